@@ -1,0 +1,12 @@
+# ts_warnings: linked PRIVATE by every project target (never by generated code).
+add_library(ts_warnings INTERFACE)
+target_compile_options(ts_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                                             -Wold-style-cast -Wcast-align -Woverloaded-virtual
+                                             -Wimplicit-fallthrough)
+if(TS_WARNINGS_AS_ERRORS)
+  target_compile_options(ts_warnings INTERFACE -Werror)
+endif()
+if(TS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()

@@ -1,0 +1,11 @@
+# ts::core: the pure core. Experiment model, grids, interpolation, physics. No I/O.
+add_library(ts_core
+  src/experiment.cpp
+  src/grid.cpp
+  src/temporal.cpp
+  src/pile_interpolation.cpp
+)
+add_library(ts::core ALIAS ts_core)
+target_include_directories(ts_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(ts_core PUBLIC ts::base PRIVATE ts_warnings)
+target_compile_features(ts_core PUBLIC cxx_std_20)

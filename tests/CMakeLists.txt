@@ -1,0 +1,25 @@
+# One GoogleTest binary per library, each case registered with ctest through gtest_discover_tests.
+# Labels: unit, integration, render, stability.
+set(TS_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# ts_add_test_binary(name LABEL label SOURCES ... LIBS ...)
+function(ts_add_test_binary name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main ts_warnings)
+  target_compile_definitions(${name} PRIVATE TS_TEST_DATA_DIR="${TS_TEST_DATA_DIR}"
+                                             TS_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(unit/core)
+foreach(part import store proto service cli render)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${part}/CMakeLists.txt)
+    add_subdirectory(unit/${part})
+  endif()
+endforeach()
+foreach(part integration render)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

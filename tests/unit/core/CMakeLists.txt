@@ -1,0 +1,3 @@
+ts_add_test_binary(core_tests LABEL unit
+  SOURCES temporal_test.cpp pile_interpolation_test.cpp experiment_test.cpp
+  LIBS ts::core)
