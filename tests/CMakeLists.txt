@@ -1,6 +1,7 @@
 # One GoogleTest binary per library, each case registered with ctest through gtest_discover_tests.
 # Labels: unit, integration, render, stability.
 set(TS_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(TS_SAMPLES_DIR ${PROJECT_SOURCE_DIR}/samples)
 
 # ts_add_test_binary(name LABEL label SOURCES ... LIBS ...)
 function(ts_add_test_binary name)
@@ -8,7 +9,8 @@ function(ts_add_test_binary name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main ts_warnings)
   target_compile_definitions(${name} PRIVATE TS_TEST_DATA_DIR="${TS_TEST_DATA_DIR}"
-                                             TS_BINARY_DIR="${CMAKE_BINARY_DIR}")
+                                             TS_BINARY_DIR="${CMAKE_BINARY_DIR}"
+                                             TS_SAMPLES_DIR="${TS_SAMPLES_DIR}")
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
