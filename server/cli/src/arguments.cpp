@@ -1,0 +1,71 @@
+#include "arguments.h"
+
+#include <algorithm>
+
+namespace ts::cli {
+
+const std::vector<CommandSpec>& Commands() {
+  static const std::vector<CommandSpec> kCommands = {
+      {"import", {"fds"}, {"tunnel", "name"}, 1, 2,
+       "import BUNDLE_DIR | import --fds CASE.fds CASE_devc.csv [--tunnel L,W,H] [--name NAME]"},
+      {"list", {"json"}, {}, 0, 0, "list [--json]"},
+      {"info", {"json"}, {}, 1, 1, "info NAME [--json]"},
+      {"delete", {}, {}, 1, 1, "delete NAME"},
+      {"export", {}, {}, 2, 2, "export NAME DIR"},
+  };
+  return kCommands;
+}
+
+std::string UsageText() {
+  std::string text = "usage: tunnelsight --db FILE COMMAND [ARGS]\ncommands:\n";
+  for (const auto& c : Commands()) text += "  " + c.usage + "\n";
+  return text;
+}
+
+Result<Arguments> ParseArguments(const std::vector<std::string>& argv) {
+  Arguments args;
+  std::size_t i = 0;
+  // Global options come before the command.
+  for (; i < argv.size() && argv[i].starts_with("--"); ++i) {
+    if (argv[i] == "--help" || argv[i] == "-h") {
+      args.help = true;
+    } else if (argv[i] == "--db") {
+      if (i + 1 >= argv.size()) return Status::InvalidArgument("--db needs a FILE");
+      args.db = argv[++i];
+    } else {
+      return Status::InvalidArgument("unknown option '" + argv[i] + "'");
+    }
+  }
+  if (args.help) return args;
+  if (i >= argv.size()) return Status::InvalidArgument("no command given");
+  args.command = argv[i++];
+  const auto& commands = Commands();
+  auto spec = std::find_if(commands.begin(), commands.end(),
+                           [&](const CommandSpec& c) { return c.name == args.command; });
+  if (spec == commands.end()) return Status::InvalidArgument("unknown command '" + args.command + "'");
+  for (; i < argv.size(); ++i) {
+    const std::string& a = argv[i];
+    if (a == "--help" || a == "-h") {
+      args.help = true;
+    } else if (a.starts_with("--")) {
+      const std::string name = a.substr(2);
+      if (spec->flags.count(name)) {
+        args.flags.insert(name);
+      } else if (spec->valued.count(name)) {
+        if (i + 1 >= argv.size()) return Status::InvalidArgument(a + " needs a value");
+        args.options[name] = argv[++i];
+      } else {
+        return Status::InvalidArgument("'" + args.command + "' has no option '" + a + "'");
+      }
+    } else {
+      args.positional.push_back(a);
+    }
+  }
+  if (args.help) return args;
+  if (args.positional.size() < spec->min_positional || args.positional.size() > spec->max_positional)
+    return Status::InvalidArgument("wrong number of arguments: " + spec->usage);
+  if (!args.db) return Status::InvalidArgument("--db FILE is required");
+  return args;
+}
+
+}  // namespace ts::cli

@@ -1,0 +1,41 @@
+// Command-line parsing for `tunnelsight`: global options, a command, its positional arguments and
+// its options. Pure; errors are usage errors (exit status 2) with a one-line message.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "ts/status.h"
+
+namespace ts::cli {
+
+struct Arguments {
+  std::optional<std::string> db;         // --db FILE (local mode)
+  std::string command;                   // import, list, info, delete, export
+  std::vector<std::string> positional;   // the command's operands
+  std::set<std::string> flags;           // e.g. "json", "fds"
+  std::map<std::string, std::string> options;  // e.g. "tunnel" -> "10,0.4,0.3"
+  bool help = false;
+};
+
+// Which options a command takes: flags have no value, valued options take the next argument.
+struct CommandSpec {
+  std::string name;
+  std::set<std::string> flags;
+  std::set<std::string> valued;
+  std::size_t min_positional = 0;
+  std::size_t max_positional = 0;
+  std::string usage;  // e.g. "import BUNDLE_DIR | import --fds CASE.fds CASE_devc.csv [--tunnel L,W,H]"
+};
+
+const std::vector<CommandSpec>& Commands();
+
+// kInvalidArgument with a message fit for "usage error: <message>".
+Result<Arguments> ParseArguments(const std::vector<std::string>& argv);
+
+std::string UsageText();
+
+}  // namespace ts::cli

@@ -1,0 +1,49 @@
+#include "series_blob.h"
+
+#include <bit>
+#include <cstdint>
+
+namespace ts::store {
+namespace {
+
+// Byte by byte through the integer's bits, so the format does not depend on the host's byte order;
+// GCC turns these loops into plain moves on a little-endian host.
+template <typename Float, typename Bits>
+std::vector<std::byte> Encode(std::span<const Float> samples) {
+  std::vector<std::byte> out(samples.size() * sizeof(Bits));
+  std::byte* p = out.data();
+  for (Float f : samples) {
+    const auto bits = std::bit_cast<Bits>(f);
+    for (std::size_t b = 0; b < sizeof(Bits); ++b) *p++ = static_cast<std::byte>((bits >> (8 * b)) & 0xffu);
+  }
+  return out;
+}
+
+template <typename Float, typename Bits>
+std::optional<std::vector<Float>> Decode(std::span<const std::byte> bytes, std::size_t count) {
+  if (bytes.size() / sizeof(Bits) != count || bytes.size() % sizeof(Bits) != 0) return std::nullopt;
+  std::vector<Float> out(count);
+  const std::byte* p = bytes.data();
+  for (Float& f : out) {
+    Bits bits = 0;
+    for (std::size_t b = 0; b < sizeof(Bits); ++b) bits |= static_cast<Bits>(std::to_integer<Bits>(*p++) << (8 * b));
+    f = std::bit_cast<Float>(bits);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::byte> EncodeTimes(std::span<const double> times_s) { return Encode<double, std::uint64_t>(times_s); }
+
+std::vector<std::byte> EncodeValues(std::span<const float> values) { return Encode<float, std::uint32_t>(values); }
+
+std::optional<std::vector<double>> DecodeTimes(std::span<const std::byte> bytes, std::size_t count) {
+  return Decode<double, std::uint64_t>(bytes, count);
+}
+
+std::optional<std::vector<float>> DecodeValues(std::span<const std::byte> bytes, std::size_t count) {
+  return Decode<float, std::uint32_t>(bytes, count);
+}
+
+}  // namespace ts::store

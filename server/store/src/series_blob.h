@@ -1,0 +1,20 @@
+// The stored form of a series: times as little-endian IEEE-754 float64, values as little-endian
+// float32, one after another with no header, NaN kept bit for bit (docs/store.md). Pure functions,
+// thread-safe; the byte order is fixed, whatever the host's.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace ts::store {
+
+std::vector<std::byte> EncodeTimes(std::span<const double> times_s);
+std::vector<std::byte> EncodeValues(std::span<const float> values);
+
+// The decoded series, or nullopt when `bytes` is not exactly `count` samples long.
+std::optional<std::vector<double>> DecodeTimes(std::span<const std::byte> bytes, std::size_t count);
+std::optional<std::vector<float>> DecodeValues(std::span<const std::byte> bytes, std::size_t count);
+
+}  // namespace ts::store

@@ -1,0 +1,113 @@
+// Thin RAII owners of sqlite3* and sqlite3_stmt*, and the one place SQLite result codes become a
+// ts::Status ("<what was being done>: <sqlite3_errmsg>"). Internal to ts_store.
+//
+// Ownership: a Connection closes its handle when destroyed; a Statement finalizes its handle and must
+// not outlive the Connection it was prepared on. Thread-safety: none of their own; the store uses
+// one Connection under one mutex. Failure: every call that can fail returns Status or Result.
+#pragma once
+
+#include <sqlite3.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "ts/status.h"
+
+namespace ts::store::sqlite {
+
+// The Status for result code `rc` on `db`: constraint violations are kInvalidArgument (the caller's
+// data broke a rule of the schema), everything else kIoError.
+Status ErrorStatus(sqlite3* db, int rc, std::string_view what);
+
+class Statement {
+ public:
+  Statement() = default;
+  Statement(sqlite3_stmt* stmt, std::string what) : stmt_(stmt), what_(std::move(what)) {}
+
+  // Parameter indices start at 1, as in SQLite. Text and blobs are copied by SQLite.
+  Status BindDouble(int index, double value);  // NaN binds NULL (SQLite's rule)
+  Status BindInt(int index, std::int64_t value);
+  Status BindText(int index, std::string_view text);
+  Status BindOptional(int index, std::optional<double> value);  // nullopt binds NULL
+  Status BindBlob(int index, std::span<const std::byte> bytes);  // empty binds a zero-length blob
+
+  // Advances the statement: true when a row is ready to read, false when it has finished.
+  Result<bool> Step();
+  // Steps a statement that returns no rows to completion, then resets it for reuse.
+  Status Run();
+  // Makes the statement ready to run again; bindings are kept until rebound.
+  void Reset();
+
+  // Column indices start at 0. Valid only after Step() returned true.
+  bool IsNull(int column) const;
+  int Type(int column) const;  // SQLITE_INTEGER, SQLITE_FLOAT, SQLITE_TEXT, SQLITE_BLOB or SQLITE_NULL
+  double Double(int column) const;
+  std::int64_t Int(int column) const;
+  std::string Text(int column) const;
+  // The blob's bytes, valid until the next Step, Reset or destruction.
+  std::span<const std::byte> Blob(int column) const;
+
+ private:
+  struct Finalizer {
+    void operator()(sqlite3_stmt* s) const { sqlite3_finalize(s); }
+  };
+  Status Check(int rc, int index) const;
+
+  std::unique_ptr<sqlite3_stmt, Finalizer> stmt_;
+  std::string what_;  // what the statement does, for error messages
+};
+
+class Connection {
+ public:
+  // Opens (creating if missing) `file` read-write. Errors name the file.
+  static Result<Connection> Open(const std::filesystem::path& file);
+
+  sqlite3* get() const { return db_.get(); }
+  // Runs `sql` (one or more statements, no rows wanted). `what` says what it does, for errors.
+  Status Exec(std::string_view sql, std::string_view what);
+  // Prepares one statement. `what` says what it does, for errors.
+  Result<Statement> Prepare(std::string_view sql, std::string_view what);
+  // Rows changed by the last finished INSERT, UPDATE or DELETE.
+  std::int64_t Changes() const;
+  std::int64_t LastInsertRowId() const;
+
+ private:
+  struct Closer {
+    void operator()(sqlite3* db) const { sqlite3_close_v2(db); }
+  };
+  explicit Connection(sqlite3* db) : db_(db) {}
+
+  std::unique_ptr<sqlite3, Closer> db_;
+};
+
+// A transaction that rolls back unless committed: BEGIN IMMEDIATE for writes (takes the write lock at
+// once, so a concurrent writer waits in busy_timeout rather than failing mid-way), BEGIN DEFERRED for
+// reads (one consistent snapshot across several SELECTs).
+class Transaction {
+ public:
+  enum class Mode { kRead, kWrite };
+  static Result<Transaction> Begin(Connection& db, Mode mode, std::string_view what);
+
+  Transaction(Transaction&& other) noexcept : db_(std::exchange(other.db_, nullptr)), what_(std::move(other.what_)) {}
+  Transaction& operator=(Transaction&&) = delete;
+  Transaction(const Transaction&) = delete;
+  Transaction& operator=(const Transaction&) = delete;
+  ~Transaction();
+
+  Status Commit();
+
+ private:
+  Transaction(Connection* db, std::string what) : db_(db), what_(std::move(what)) {}
+
+  Connection* db_;  // null once committed, rolled back or moved from
+  std::string what_;
+};
+
+}  // namespace ts::store::sqlite

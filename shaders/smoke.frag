@@ -1,0 +1,56 @@
+#version 330 core
+// Colour and opacity of a smoke slice from temperature. Below the fire threshold: grey smoke whose
+// opacity rises with (T - ambient) relative to the experiment's display range, darker as it
+// thickens. Above it: flame colour instead of smoke. A marbled, drifting texture breaks up flat
+// areas, and slices fade out where they meet the walls, road and ceiling (seed section 5.3.6).
+
+uniform float u_ambient_c;
+uniform float u_fire_temperature_c;
+uniform float u_display_min_c;
+uniform float u_display_max_c;
+uniform float u_opacity_scale;  // opacity per unit of normalised excess temperature
+uniform vec3 u_tunnel_size;     // length (x), width (y), height (z), m
+uniform float u_time_s;
+
+in float v_temperature;
+in vec3 v_position;
+
+out vec4 o_colour;
+
+float Hash(vec2 p) { return fract(sin(dot(p, vec2(127.1, 311.7))) * 43758.5453); }
+
+float Noise(vec2 p) {
+  vec2 i = floor(p);
+  vec2 f = fract(p);
+  vec2 u = f * f * (3.0 - 2.0 * f);
+  return mix(mix(Hash(i), Hash(i + vec2(1.0, 0.0)), u.x),
+             mix(Hash(i + vec2(0.0, 1.0)), Hash(i + vec2(1.0, 1.0)), u.x), u.y);
+}
+
+void main() {
+  vec3 p = v_position;
+  float half_width = 0.5 * u_tunnel_size.y;
+  float edge = smoothstep(0.0, 0.6, half_width - abs(p.y)) * smoothstep(0.0, 0.3, p.z) *
+               smoothstep(0.0, 0.3, u_tunnel_size.z - p.z);
+  float span = max(u_display_max_c - u_display_min_c, 1.0);
+  vec3 colour;
+  float alpha;
+  if (v_temperature > u_fire_temperature_c) {
+    float heat = clamp((v_temperature - u_fire_temperature_c) /
+                       max(u_display_max_c - u_fire_temperature_c, 1.0), 0.0, 1.0);
+    // Flames rise: the texture moves up and sways sideways (seed section 5.3.3.1).
+    vec2 uv = vec2(p.y * 0.9 + 0.4 * sin(u_time_s * 1.3 + p.x), p.z * 0.6 - 1.5 * u_time_s);
+    float flicker = 0.5 * Noise(uv) + 0.5 * Noise(uv * 2.3 + 7.0);
+    colour = mix(vec3(0.85, 0.22, 0.02), vec3(1.0, 0.85, 0.35), clamp(heat + 0.4 * flicker - 0.2, 0.0, 1.0));
+    alpha = (0.35 + 0.45 * heat) * (0.7 + 0.6 * flicker) * edge;
+  } else {
+    float excess = clamp((v_temperature - u_ambient_c) / span, 0.0, 1.0);
+    float density = clamp(u_opacity_scale * excess, 0.0, 1.0);
+    vec2 uv = p.yz * 0.7 + vec2(0.07 * u_time_s, 0.0);
+    float marble = 0.7 + 0.6 * (0.6 * Noise(uv) + 0.4 * Noise(uv * 3.1 + 3.0));
+    colour = mix(vec3(0.62, 0.62, 0.6), vec3(0.2, 0.2, 0.2), density);
+    alpha = clamp(density * 0.85 * marble, 0.0, 1.0) * edge;
+  }
+  if (alpha < 0.004) discard;
+  o_colour = vec4(colour, alpha);
+}

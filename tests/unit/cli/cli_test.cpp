@@ -1,0 +1,207 @@
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "ts/store/experiment_store.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string Quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("ts-cli-" + std::to_string(std::random_device{}()));
+    fs::create_directories(dir_);
+    db_ = (dir_ / "t.db").string();
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs `tunnelsight --db <db> args...`.
+  Outcome Cli(const std::vector<std::string>& args, bool with_db = true) {
+    std::string cmd = Quote(TS_CLI_BIN);
+    if (with_db) cmd += " --db " + Quote(db_);
+    for (const auto& a : args) cmd += " " + Quote(a);
+    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+    cmd += " >" + Quote(out.string()) + " 2>" + Quote(err.string());
+    const int raw = std::system(cmd.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Slurp(out), Slurp(err)};
+  }
+
+  // A copy of the sample bundle under a new name, for editing.
+  fs::path CopySample(const std::string& name) {
+    const fs::path b = dir_ / name;
+    fs::copy(fs::path(TS_SAMPLES_DIR) / "memorial-615b", b, fs::copy_options::recursive);
+    for (const auto& f : fs::directory_iterator(b)) fs::permissions(f.path(), fs::perms::owner_write, fs::perm_options::add);
+    ReplaceLine(b / "experiment.toml", 1, "name = \"" + name + "\"");
+    return b;
+  }
+
+  // Replaces line `index` (0-based) of a text file.
+  static void ReplaceLine(const fs::path& file, std::size_t index, const std::string& text) {
+    std::vector<std::string> lines;
+    std::ifstream in(file);
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    in.close();
+    ASSERT_LT(index, lines.size());
+    lines[index] = text;
+    std::ofstream out(file, std::ios::trunc);
+    for (const auto& l : lines) out << l << "\n";
+  }
+
+  std::string StoreFingerprint() { return Cli({"list", "--json"}).out; }
+
+  fs::path dir_;
+  std::string db_;
+};
+
+TEST_F(CliTest, ImportsTheSampleAndListsItAsJson) {
+  auto imported = Cli({"import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"});
+  ASSERT_EQ(imported.exit_code, 0) << imported.err;
+  EXPECT_NE(imported.out.find("214 sensors"), std::string::npos) << imported.out;
+  auto list = Cli({"list", "--json"});
+  ASSERT_EQ(list.exit_code, 0);
+  EXPECT_NE(list.out.find("\"name\":\"memorial-615b\""), std::string::npos) << list.out;
+  EXPECT_NE(list.out.find("\"sensor_count\":214"), std::string::npos) << list.out;
+}
+
+TEST_F(CliTest, InfoJsonReportsEverySensor) {
+  ASSERT_EQ(Cli({"import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"}).exit_code, 0);
+  auto info = Cli({"info", "memorial-615b", "--json"});
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("\"sensor_count\":214"), std::string::npos);
+  std::size_t ids = 0;
+  for (std::size_t p = 0; (p = info.out.find("\"id\":", p)) != std::string::npos; ++p) ++ids;
+  EXPECT_EQ(ids, 214u);
+  auto text = Cli({"info", "memorial-615b"});
+  EXPECT_NE(text.out.find("853.40 x 8.80 x 7.90 m"), std::string::npos) << text.out;
+}
+
+TEST_F(CliTest, BadBundleExitsOneNamingFileLineAndFieldAndLeavesTheStoreAsItWas) {
+  ASSERT_EQ(Cli({"import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"}).exit_code, 0);
+  const std::string before = StoreFingerprint();
+  fs::path bad = CopySample("bad-number");
+  std::ifstream in(bad / "readings.csv");
+  std::string line;
+  for (int i = 0; i < 6; ++i) std::getline(in, line);
+  in.close();
+  line.replace(line.find(',') + 1, line.find(',', line.find(',') + 1) - line.find(',') - 1, "abc");
+  ReplaceLine(bad / "readings.csv", 5, line);
+  auto r = Cli({"import", bad.string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("readings.csv"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("6"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("TC_214_A"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(StoreFingerprint(), before);
+}
+
+TEST_F(CliTest, ANameAlreadyInTheStoreIsRefused) {
+  const std::string sample = std::string(TS_SAMPLES_DIR) + "/memorial-615b";
+  ASSERT_EQ(Cli({"import", sample}).exit_code, 0);
+  const std::string before = StoreFingerprint();
+  auto again = Cli({"import", sample});
+  EXPECT_EQ(again.exit_code, 1);
+  EXPECT_NE(again.err.find("memorial-615b"), std::string::npos) << again.err;
+  EXPECT_EQ(StoreFingerprint(), before);
+}
+
+TEST_F(CliTest, UnknownExperimentIsAUserError) {
+  for (auto args : std::vector<std::vector<std::string>>{
+           {"info", "nope"}, {"delete", "nope"}, {"export", "nope", (dir_ / "x").string()}}) {
+    auto r = Cli(args);
+    EXPECT_EQ(r.exit_code, 1) << args[0];
+    EXPECT_NE(r.err.find("nope"), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(CliTest, UsageErrorsExitTwo) {
+  EXPECT_EQ(Cli({}).exit_code, 2);
+  EXPECT_EQ(Cli({"frobnicate"}).exit_code, 2);
+  EXPECT_EQ(Cli({"list", "--colour"}).exit_code, 2);
+  EXPECT_EQ(Cli({"info"}).exit_code, 2);
+  EXPECT_EQ(Cli({"list"}, /*with_db=*/false).exit_code, 2);
+  EXPECT_EQ(Cli({"import", "--fds", "only-one.fds"}).exit_code, 1);
+}
+
+TEST_F(CliTest, DeleteRemovesTheExperiment) {
+  ASSERT_EQ(Cli({"import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"}).exit_code, 0);
+  ASSERT_EQ(Cli({"delete", "memorial-615b"}).exit_code, 0);
+  EXPECT_EQ(Cli({"list", "--json"}).out.find("memorial-615b"), std::string::npos);
+}
+
+TEST_F(CliTest, ExportImportsBackToIdenticalSeries) {
+  ASSERT_EQ(Cli({"import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"}).exit_code, 0);
+  const fs::path out = dir_ / "exported";
+  auto exported = Cli({"export", "memorial-615b", out.string()});
+  ASSERT_EQ(exported.exit_code, 0) << exported.err;
+  ReplaceLine(out / "experiment.toml", 1, "name = \"memorial-615b-again\"");
+  auto again = Cli({"import", out.string()});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+
+  auto store = ts::store::ExperimentStore::Open(db_);
+  ASSERT_TRUE(store.ok()) << store.status().ToString();
+  auto a = (*store)->Load("memorial-615b");
+  auto b = (*store)->Load("memorial-615b-again");
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a->sensors.size(), b->sensors.size());
+  for (std::size_t i = 0; i < a->sensors.size(); ++i) {
+    const auto& sa = a->sensors[i].series;
+    const auto& sb = b->sensors[i].series;
+    EXPECT_EQ(a->sensors[i].id, b->sensors[i].id);
+    EXPECT_EQ(a->sensors[i].position, b->sensors[i].position);
+    ASSERT_EQ(sa.times_s, sb.times_s);
+    ASSERT_EQ(sa.values.size(), sb.values.size());
+    EXPECT_EQ(std::memcmp(sa.values.data(), sb.values.data(), sa.values.size() * sizeof(float)), 0) << a->sensors[i].id;
+  }
+  EXPECT_EQ(a->info.title, b->info.title);
+  EXPECT_EQ(a->info.ranges, b->info.ranges);
+  EXPECT_EQ(a->signals.size(), b->signals.size());
+}
+
+TEST_F(CliTest, ImportsAnFdsCase) {
+  const fs::path fds = fs::path(TS_TEST_DATA_DIR) / "import" / "fds-model-tunnel";
+  auto r = Cli({"import", "--fds", (fds / "model_tunnel.fds").string(), (fds / "model_tunnel_devc.csv").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto info = Cli({"info", "model_tunnel", "--json"});
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("\"length_m\":10"), std::string::npos) << info.out.substr(0, 400);
+}
+
+TEST_F(CliTest, FdsTunnelOptionMustBeThreeNumbers) {
+  const fs::path fds = fs::path(TS_TEST_DATA_DIR) / "import" / "fds-model-tunnel";
+  auto r = Cli({"import", "--fds", (fds / "model_tunnel.fds").string(), (fds / "model_tunnel_devc.csv").string(),
+                "--tunnel", "10,0.4"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--tunnel"), std::string::npos) << r.err;
+}
+
+}  // namespace
