@@ -1,0 +1,117 @@
+#include "ts/core/visibility_ray.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace ts::core {
+namespace {
+
+const Tunnel kTunnel{100, 10, 10, "rectangular"};
+constexpr double kLn10 = std::numbers::ln10;
+
+// A field over the whole tunnel that depends on x only: k(x) sampled every `dx` from `x0`.
+template <typename F>
+ScalarField AlongX(F k, double x0, double dx, int nx) {
+  ScalarField f{GridSpec{{x0, -5, 0}, {dx, 10, 10}, nx, 2, 2}, {}};
+  f.values.resize(f.grid.size());
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < 2; ++j)
+      for (int l = 0; l < 2; ++l) f.values[f.grid.Index(i, j, l)] = static_cast<float>(k(x0 + i * dx));
+  return f;
+}
+
+ScalarField Uniform(double k) { return AlongX([k](double) { return k; }, 0, 10, 11); }
+
+RayQuery Along(Vec3 dir, Vec3 from = {0, 0, 5}, double c = 3.0, double cap = 1000.0) { return {from, dir, c, cap}; }
+
+TEST(VisibilityRayTest, VectorV1UniformSmokeIsJinsLaw) {
+  auto r = TraceVisibilityExact(Uniform(0.1 * kLn10), kTunnel, Along({1, 0, 0}));
+  ASSERT_TRUE(r.ok());
+  EXPECT_NEAR(r->distance_m, 13.028834, 1e-6);
+  EXPECT_EQ(r->reason, RayEnd::kThreshold);
+  auto lit = TraceVisibilityExact(Uniform(0.1 * kLn10), kTunnel, Along({1, 0, 0}, {0, 0, 5}, 8.0));
+  EXPECT_NEAR(lit->distance_m, 34.743559, 1e-6);
+}
+
+TEST(VisibilityRayTest, VectorV2DenserSmokeBeyondTenMetres) {
+  // Grid points straddle x = 10 symmetrically, so the ramp integrates to the step exactly.
+  auto f = AlongX([](double x) { return (x < 10 ? 0.05 : 0.5) * kLn10; }, -0.0005, 0.001, 40001);
+  auto r = TraceVisibilityExact(f, kTunnel, Along({1, 0, 0}));
+  EXPECT_NEAR(r->distance_m, 11.605767, 1e-6);
+}
+
+TEST(VisibilityRayTest, VectorV4PiecewiseLinearWithExactCrossing) {
+  const double d[] = {0.02, 0.02, 0.02, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.5, 0.5, 0.5, 0.5};
+  auto f = AlongX([&](double x) { return d[static_cast<int>(std::lround(x / 1.25))] * kLn10; }, 0, 1.25, 13);
+  auto r = TraceVisibilityExact(f, kTunnel, Along({1, 0, 0}));
+  EXPECT_NEAR(r->distance_m, 9.176517, 1e-6);
+}
+
+TEST(VisibilityRayTest, VectorV5ObliqueRayMeasuresAlongTheRay) {
+  const double a = std::numbers::pi / 6;
+  auto r = TraceVisibilityExact(Uniform(0.1 * kLn10), kTunnel, Along({std::cos(a), std::sin(a) * 0.1, 0}));
+  // Nearly along x with a small y part, so the ray stays inside the 10 m width.
+  auto oblique = TraceVisibilityExact(Uniform(0.1 * kLn10), kTunnel, Along({std::cos(a), 0, std::sin(a)}, {0, 0, 0}));
+  EXPECT_NEAR(oblique->distance_m, 13.028834, 1e-6);
+  EXPECT_NEAR(oblique->end.x, 11.283302, 1e-6);
+  EXPECT_NEAR(r->distance_m, 13.028834, 1e-6);
+}
+
+TEST(VisibilityRayTest, LinearFieldMatchesTheClosedForm) {
+  const double a = 0.0625, b = 0.015625;  // K = a + b x, exact in float32 at every grid point
+  auto f = AlongX([&](double x) { return a + b * x; }, 0, 2.0, 51);
+  auto r = TraceVisibilityExact(f, kTunnel, Along({1, 0, 0}));
+  const double s = (-a + std::sqrt(a * a + 2 * b * 3.0)) / b;
+  EXPECT_NEAR(r->distance_m, s, 1e-9 * s);
+  EXPECT_NEAR(r->optical_depth, 3.0, 1e-12);
+}
+
+TEST(VisibilityRayTest, FixedStepConvergesToExact) {
+  // A grid much finer than the steps, so that the fixed step cannot land on every kink.
+  auto f = AlongX([](double x) { return 0.02 + 0.001 * x * x; }, 0, 0.05, 2001);
+  const double exact = TraceVisibilityExact(f, kTunnel, Along({1, 0, 0}))->distance_m;
+  double previous_error = 1e9;
+  for (double step : {2.0, 0.7, 0.2}) {
+    const double e = std::abs(TraceVisibilityFixedStep(f, kTunnel, Along({1, 0, 0}), step)->distance_m - exact);
+    EXPECT_LT(e, previous_error);
+    previous_error = e;
+  }
+  EXPECT_LT(previous_error, 1e-3);
+}
+
+TEST(VisibilityRayTest, CleanAirEndsAtTheCapOrTheSurface) {
+  auto cap = TraceVisibilityExact(Uniform(0), kTunnel, Along({1, 0, 0}, {0, 0, 5}, 3, 30));
+  EXPECT_EQ(cap->reason, RayEnd::kCap);
+  EXPECT_DOUBLE_EQ(cap->distance_m, 30);
+  auto portal = TraceVisibilityExact(Uniform(0), kTunnel, Along({-1, 0, 0}, {20, 0, 5}));
+  EXPECT_EQ(portal->reason, RayEnd::kPortal);
+  EXPECT_NEAR(portal->distance_m, 20, 1e-12);
+  EXPECT_EQ(TraceVisibilityExact(Uniform(0), kTunnel, Along({0, 1, 0}, {20, 0, 5}))->reason, RayEnd::kWall);
+  EXPECT_EQ(TraceVisibilityExact(Uniform(0), kTunnel, Along({0, 0, 1}, {20, 0, 5}))->reason, RayEnd::kCeiling);
+  EXPECT_EQ(TraceVisibilityExact(Uniform(0), kTunnel, Along({0, 0, -1}, {20, 0, 5}))->reason, RayEnd::kRoad);
+}
+
+TEST(VisibilityRayTest, OpaqueSmokeEndsAtOnce) {
+  auto r = TraceVisibilityExact(Uniform(1e4), kTunnel, Along({1, 0, 0}, {50, 0, 5}));
+  EXPECT_NEAR(r->distance_m, 3e-4, 1e-12);
+  EXPECT_EQ(r->reason, RayEnd::kThreshold);
+}
+
+TEST(VisibilityRayTest, StartingOnAWallLookingOutIsZero) {
+  auto r = TraceVisibilityExact(Uniform(0), kTunnel, Along({0, 1, 0}, {20, 5, 5}));
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->distance_m, 0);
+  EXPECT_EQ(r->reason, RayEnd::kWall);
+}
+
+TEST(VisibilityRayTest, BadQueriesAreErrors) {
+  EXPECT_FALSE(TraceVisibilityExact(Uniform(0), kTunnel, Along({0, 0, 0})).ok());
+  EXPECT_FALSE(TraceVisibilityExact(Uniform(0), kTunnel, Along({1, 0, 0}, {-3, 0, 5})).ok());
+  EXPECT_FALSE(TraceVisibilityExact(Uniform(0), kTunnel, Along({1, 0, 0}, {NAN, 0, 5})).ok());
+  EXPECT_FALSE(TraceVisibilityFixedStep(Uniform(0), kTunnel, Along({1, 0, 0}), 0).ok());
+}
+
+}  // namespace
+}  // namespace ts::core
