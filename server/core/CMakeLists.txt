@@ -8,6 +8,7 @@ add_library(ts_core
   src/derivation.cpp
   src/field_sampling.cpp
   src/visibility_ray.cpp
+  src/route_dose.cpp
 )
 add_library(ts::core ALIAS ts_core)
 target_include_directories(ts_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

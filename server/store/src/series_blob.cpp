@@ -7,7 +7,7 @@ namespace ts::store {
 namespace {
 
 // Byte by byte through the integer's bits, so the format does not depend on the host's byte order;
-// GCC turns these loops into plain moves on a little-endian host.
+// the compiler folds the loops into plain loads and stores on a little-endian host.
 template <typename Float, typename Bits>
 std::vector<std::byte> Encode(std::span<const Float> samples) {
   std::vector<std::byte> out(samples.size() * sizeof(Bits));

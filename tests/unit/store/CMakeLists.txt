@@ -1,0 +1,9 @@
+ts_add_test_binary(store_tests LABEL unit
+  SOURCES
+    store_test_support.cpp
+    open_test.cpp
+    import_load_test.cpp
+    import_failure_test.cpp
+    list_delete_test.cpp
+    concurrency_test.cpp
+  LIBS ts::store SQLite::SQLite3)

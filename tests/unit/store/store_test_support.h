@@ -1,0 +1,62 @@
+// Helpers for the store tests: a temporary directory per test, experiments built in code (never by
+// the importer), a bit-for-bit comparison, and a second, raw SQLite connection to look at (or break)
+// what the store wrote.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "ts/core/experiment.h"
+#include "ts/store/experiment_store.h"
+
+namespace ts::store::testing {
+
+// A fresh, uniquely named directory under the system temp directory, removed with its contents.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// The base fixture: a database file in a temporary directory of its own.
+class StoreTest : public ::testing::Test {
+ protected:
+  std::filesystem::path db_file() const { return dir_.path() / "store.db"; }
+  // Opens the store on db_file(); fails the test (and returns null) when it cannot.
+  std::unique_ptr<ExperimentStore> OpenStore() const {
+    auto store = ExperimentStore::Open(db_file());
+    EXPECT_TRUE(store.ok()) << store.status().ToString();
+    return store.ok() ? std::move(store).value() : nullptr;
+  }
+
+  TempDir dir_;
+};
+
+// An experiment with every metadata field set away from its default, `sensors` sensors of
+// `samples` samples on one shared time column (sensor 0 on a second one), NaN dropouts at known
+// places, and one signal on its own time column.
+core::Experiment MakeExperiment(const std::string& name, std::size_t sensors = 6, std::size_t samples = 12);
+
+// Fails the current test (with the field named) when `actual` differs from `expected` in any field
+// or any bit of any sample.
+void ExpectSameExperiment(const core::Experiment& expected, const core::Experiment& actual);
+
+// A raw SQLite connection of its own on `db_file`, outside the store.
+// Every table's schema and every row, in rowid order, blobs in hex: equal dumps mean equal content.
+std::string Dump(const std::filesystem::path& db_file);
+// The first column of the first row of `sql` as text ("" when there is no row).
+std::string QueryText(const std::filesystem::path& db_file, const std::string& sql);
+// Runs `sql`; fails the current test when it fails.
+void ExecRaw(const std::filesystem::path& db_file, const std::string& sql);
+
+}  // namespace ts::store::testing
