@@ -1,1 +1,19 @@
-# (being written)
+# ts::import: experiment bundle reader/writer and the FDS case importer, into the core model.
+add_library(ts_import
+  src/numbers.cpp
+  src/text_file.cpp
+  src/csv.cpp
+  src/series_table.cpp
+  src/experiment_toml.cpp
+  src/sensors_csv.cpp
+  src/bundle.cpp
+  src/fds_namelist.cpp
+  src/fds_devc_csv.cpp
+  src/fds_input.cpp
+  src/fds.cpp
+)
+add_library(ts::import ALIAS ts_import)
+target_include_directories(ts_import PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ts_import PUBLIC ts::core PRIVATE tomlplusplus::tomlplusplus ts_warnings)
+target_compile_features(ts_import PUBLIC cxx_std_20)

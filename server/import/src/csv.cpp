@@ -72,8 +72,8 @@ Result<std::vector<CsvRecord>> ParseCsv(std::string_view text, const std::filesy
 }
 
 std::string CsvField(std::string_view cell) {
-  bool needs_quotes = !cell.empty() && (cell.front() == ' ' || cell.back() == ' ' || cell.front() == '\t' ||
-                                        cell.back() == '\t');
+  bool needs_quotes =
+      !cell.empty() && (cell.front() == ' ' || cell.back() == ' ' || cell.front() == '\t' || cell.back() == '\t');
   for (char c : cell)
     if (c == ',' || c == '"' || c == '\n' || c == '\r') needs_quotes = true;
   if (!needs_quotes) return std::string(cell);

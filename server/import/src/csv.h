@@ -15,9 +15,9 @@
 namespace ts::import {
 
 struct CsvRecord {
-  std::size_t line = 0;            // 1-based line on which the record starts
-  std::vector<std::string> cells;  // empty for a blank line
-  bool ends_file_mid_line = false; // the file ended without a line break after this record
+  std::size_t line = 0;             // 1-based line on which the record starts
+  std::vector<std::string> cells;   // empty for a blank line
+  bool ends_file_mid_line = false;  // the file ended without a line break after this record
 };
 
 // Splits `text` into records. The only error is a quote left open at the end of the file;

@@ -1,10 +1,13 @@
 #include "experiment_toml.h"
 
+#include <toml++/toml.h>
+
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <optional>
-
-#include <toml++/toml.h>
+#include <tuple>
+#include <utility>
 
 #include "numbers.h"
 #include "text_file.h"
@@ -93,7 +96,8 @@ class InfoReader {
     std::optional<std::string> s;
     TS_RETURN_IF_ERROR(GetString(root, "", "format", true, s));
     if (*s != kBundleFormat)
-      return Error(*root.get("format"), "", "format", "must be '" + std::string(kBundleFormat) + "', found " + Quote(*s));
+      return Error(*root.get("format"), "", "format",
+                   "must be '" + std::string(kBundleFormat) + "', found " + Quote(*s));
     TS_RETURN_IF_ERROR(GetString(root, "", "name", true, s));
     if (!IsValidExperimentName(*s))
       return Error(*root.get("name"), "", "name", Quote(*s) + " must be lower case letters, digits, '-' or '_'");
@@ -105,7 +109,8 @@ class InfoReader {
       *field = *s;
     }
     TS_RETURN_IF_ERROR(GetString(root, "", "scale", true, s));
-    if (*s != "full" && *s != "model") return Error(*root.get("scale"), "", "scale", "must be 'full' or 'model', found " + Quote(*s));
+    if (*s != "full" && *s != "model")
+      return Error(*root.get("scale"), "", "scale", "must be 'full' or 'model', found " + Quote(*s));
     info.scale = *s;
     std::optional<double> d;
     TS_RETURN_IF_ERROR(GetNumber(root, "", "scale_factor", true, d));
@@ -198,10 +203,9 @@ class InfoReader {
     if (const toml::node* node = root.get("thresholds")) {
       if (!node->is_table()) return Error(*node, "", "thresholds", "must be a table");
       const toml::table& t = *node->as_table();
-      for (auto [key, field, positive] :
-           {std::tuple{"fire_temperature_c", &info.thresholds.fire_temperature_c, false},
-            std::tuple{"visibility_factor", &info.thresholds.visibility_factor, true},
-            std::tuple{"max_visibility_m", &info.thresholds.max_visibility_m, true}}) {
+      for (auto [key, field, positive] : {std::tuple{"fire_temperature_c", &info.thresholds.fire_temperature_c, false},
+                                          std::tuple{"visibility_factor", &info.thresholds.visibility_factor, true},
+                                          std::tuple{"max_visibility_m", &info.thresholds.max_visibility_m, true}}) {
         std::optional<double> d;
         TS_RETURN_IF_ERROR(GetNumber(t, "thresholds", key, false, d));
         if (!d) continue;
@@ -211,7 +215,7 @@ class InfoReader {
     }
     if (const toml::node* node = root.get("ranges")) {
       if (!node->is_table()) return Error(*node, "", "ranges", "must be a table");
-      for (const auto& [key, value] : *node->as_table()) {
+      for (auto&& [key, value] : *node->as_table()) {
         const toml::array* a = value.as_array();
         std::optional<double> lo, hi;
         if (a != nullptr && a->size() == 2 && (*a)[0].is_number() && (*a)[1].is_number()) {
@@ -225,7 +229,7 @@ class InfoReader {
     }
     if (const toml::node* node = root.get("derivation")) {
       if (!node->is_table()) return Error(*node, "", "derivation", "must be a table");
-      for (const auto& [key, value] : *node->as_table()) {
+      for (auto&& [key, value] : *node->as_table()) {
         std::optional<double> d;
         TS_RETURN_IF_ERROR(NumberOf(value, "derivation", key.str(), d));
         info.derivation[std::string(key.str())] = *d;
@@ -242,13 +246,27 @@ std::string TomlString(std::string_view s) {
   std::string out = "\"";
   for (char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\b': out += "\\b"; break;
-      case '\t': out += "\\t"; break;
-      case '\n': out += "\\n"; break;
-      case '\f': out += "\\f"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {
           char buf[8];

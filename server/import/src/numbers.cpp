@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstddef>
 #include <system_error>
 
 namespace ts::import {
@@ -25,12 +26,17 @@ std::optional<T> ParseFinite(std::string_view text) {
   return value;
 }
 
+// Shortest round-trip text, in plain decimal when that stays short ("100000", "0.00007") and in
+// scientific notation otherwise ("1e-30"); either form parses back to the same bits.
 template <typename T>
 std::string FormatShortest(T value) {
+  constexpr std::ptrdiff_t kMaxFixed = 20;
   std::array<char, 64> buf{};
-  auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), value);
-  if (ec != std::errc()) return "nan";  // cannot happen with 64 bytes; keeps the output parseable as missing
-  return std::string(buf.data(), end);
+  auto fixed = std::to_chars(buf.data(), buf.data() + buf.size(), value, std::chars_format::fixed);
+  if (fixed.ec == std::errc() && fixed.ptr - buf.data() <= kMaxFixed) return std::string(buf.data(), fixed.ptr);
+  auto any = std::to_chars(buf.data(), buf.data() + buf.size(), value);
+  if (any.ec != std::errc()) return "nan";  // cannot happen with 64 bytes; reads back as missing
+  return std::string(buf.data(), any.ptr);
 }
 
 }  // namespace

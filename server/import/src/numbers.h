@@ -25,7 +25,8 @@ std::optional<float> ParseFloat(std::string_view text);
 // A cell of a series table: empty or exactly "NaN" is a missing sample.
 bool IsMissingCell(std::string_view text);
 
-// Shortest round-trip text ("0.1", "2507", "1e-07"); NaN and infinities as "nan", "inf", "-inf".
+// Shortest round-trip text: plain decimal while short ("0.1", "2507", "0.00007"), else scientific
+// ("1e-30"). NaN and infinities as "nan", "inf", "-inf".
 std::string FormatDouble(double value);
 std::string FormatFloat(float value);
 

@@ -70,12 +70,13 @@ Result<SeriesTable> ReadSeriesTable(const std::filesystem::path& path) {
     if (!table.times_s.empty()) {
       double prev = table.times_s.back();
       if (*t == prev)
-        return ErrorAt(path, row.line, "column time_s: time " + FormatDouble(*t) + " repeats the time of line " +
-                                           std::to_string(previous_line));
+        return ErrorAt(
+            path, row.line,
+            "column time_s: time " + FormatDouble(*t) + " repeats the time of line " + std::to_string(previous_line));
       if (*t < prev)
-        return ErrorAt(path, row.line, "column time_s: time " + FormatDouble(*t) +
-                                           " does not increase (previous " + FormatDouble(prev) + " at line " +
-                                           std::to_string(previous_line) + ")");
+        return ErrorAt(path, row.line,
+                       "column time_s: time " + FormatDouble(*t) + " does not increase (previous " +
+                           FormatDouble(prev) + " at line " + std::to_string(previous_line) + ")");
     }
     table.times_s.push_back(*t);
     previous_line = row.line;

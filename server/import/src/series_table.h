@@ -18,9 +18,9 @@
 namespace ts::import {
 
 struct SeriesTable {
-  std::vector<std::string> columns;         // header names after time_s
-  std::vector<double> times_s;              // one per row
-  std::vector<std::vector<float>> values;   // values[column][row], NaN where missing
+  std::vector<std::string> columns;        // header names after time_s
+  std::vector<double> times_s;             // one per row
+  std::vector<std::vector<float>> values;  // values[column][row], NaN where missing
 };
 
 Result<SeriesTable> ReadSeriesTable(const std::filesystem::path& path);

@@ -20,7 +20,7 @@
 namespace ts::import {
 
 struct FdsOptions {
-  // The tunnel box; when absent, taken from the &MESH (and &OBST) extents of the input file.
+  // The tunnel box; when absent, taken from the union of the &MESH extents of the input file.
   std::optional<core::Tunnel> tunnel;
   // The experiment's name; when absent, derived from CHID (lower-cased, '_' kept).
   std::optional<std::string> name;

@@ -1,0 +1,86 @@
+#include "test_files.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+namespace ts::import::testing {
+
+namespace fs = std::filesystem;
+
+TempDir::TempDir() {
+  static std::atomic<int> counter{0};
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = info != nullptr ? std::string(info->test_suite_name()) + "-" + info->name() : "import";
+  path_ = fs::temp_directory_path() /
+          ("ts-import-" + name + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  fs::remove_all(path_);
+  fs::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+}
+
+std::string ReadAll(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  EXPECT_TRUE(in.good()) << file;
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void WriteAll(const fs::path& file, std::string_view text) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  EXPECT_TRUE(out.good()) << file;
+}
+
+std::vector<std::string> Lines(const fs::path& file) {
+  std::vector<std::string> out;
+  std::istringstream in(ReadAll(file));
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+void WriteLines(const fs::path& file, const std::vector<std::string>& lines) {
+  std::string text;
+  for (const std::string& line : lines) text += line + "\n";
+  WriteAll(file, text);
+}
+
+void EditLine(const fs::path& file, std::size_t line, const std::string& text) {
+  std::vector<std::string> lines = Lines(file);
+  ASSERT_GE(lines.size(), line) << file;
+  lines[line - 1] = text;
+  WriteLines(file, lines);
+}
+
+void ReplaceInLine(const fs::path& file, std::size_t line, std::string_view from, std::string_view to) {
+  std::vector<std::string> lines = Lines(file);
+  ASSERT_GE(lines.size(), line) << file;
+  std::size_t at = lines[line - 1].find(from);
+  ASSERT_NE(at, std::string::npos) << "'" << from << "' not on line " << line << " of " << file;
+  lines[line - 1].replace(at, from.size(), to);
+  WriteLines(file, lines);
+}
+
+void CopyFolder(const fs::path& from, const fs::path& to) {
+  fs::create_directories(to);
+  for (const auto& entry : fs::directory_iterator(from))
+    if (entry.is_regular_file()) fs::copy_file(entry.path(), to / entry.path().filename());
+}
+
+::testing::AssertionResult ErrorMentions(const Status& status, const std::vector<std::string>& parts) {
+  if (status.ok()) return ::testing::AssertionFailure() << "expected an error, got OK";
+  if (status.message().find('\n') != std::string::npos)
+    return ::testing::AssertionFailure() << "message is not one line: " << status.message();
+  for (const std::string& part : parts)
+    if (status.message().find(part) == std::string::npos)
+      return ::testing::AssertionFailure() << "message lacks '" << part << "': " << status.message();
+  return ::testing::AssertionSuccess();
+}
+
+}  // namespace ts::import::testing

@@ -1,0 +1,44 @@
+// Helpers for the importer tests: a private temporary folder per test and small verbs that copy
+// and edit real files in it. Not thread-safe; one per test.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ts/status.h"
+
+namespace ts::import::testing {
+
+// A fresh folder under the system temp directory, removed at destruction.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+std::string ReadAll(const std::filesystem::path& file);
+void WriteAll(const std::filesystem::path& file, std::string_view text);
+// The file's lines without their line breaks.
+std::vector<std::string> Lines(const std::filesystem::path& file);
+void WriteLines(const std::filesystem::path& file, const std::vector<std::string>& lines);
+// Replaces the text of 1-based line `line`.
+void EditLine(const std::filesystem::path& file, std::size_t line, const std::string& text);
+// Replaces the first `from` in 1-based line `line` by `to`; fails the test when absent.
+void ReplaceInLine(const std::filesystem::path& file, std::size_t line, std::string_view from, std::string_view to);
+// Copies every file of folder `from` into a new folder `to`.
+void CopyFolder(const std::filesystem::path& from, const std::filesystem::path& to);
+
+// Asserts that `status` failed and that its message holds each of `parts`.
+::testing::AssertionResult ErrorMentions(const Status& status, const std::vector<std::string>& parts);
+
+}  // namespace ts::import::testing
