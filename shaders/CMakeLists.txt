@@ -8,3 +8,15 @@ ts_embed_files(TARGET ts_shaders NAMESPACE ts::shaders HEADER shaders.h FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/smoke.vert
   ${CMAKE_CURRENT_SOURCE_DIR}/smoke.frag)
 add_library(ts::shaders ALIAS ts_shaders)
+
+# Where the reference compiler is installed, each file is also checked on its own (the render tests
+# check them as linked programs against a real driver either way).
+if(BUILD_TESTING)
+  find_program(TS_GLSLANG_VALIDATOR glslangValidator)
+  if(TS_GLSLANG_VALIDATOR)
+    foreach(stage tunnel.vert tunnel.frag fire_box.frag smoke.vert smoke.frag)
+      add_test(NAME glslang.${stage} COMMAND ${TS_GLSLANG_VALIDATOR} ${CMAKE_CURRENT_SOURCE_DIR}/${stage})
+      set_tests_properties(glslang.${stage} PROPERTIES LABELS render)
+    endforeach()
+  endif()
+endif()

@@ -33,8 +33,9 @@ vec3 RoadAlbedo(vec3 p) {
   vec3 asphalt = vec3(0.11, 0.11, 0.12) * (0.75 + 0.5 * grain);
   float half_width = 0.5 * u_tunnel_size.y;
   // Solid edge lines 0.5 m from the walls; a dashed centre line, 3 m dashes every 12 m.
-  float edge = step(abs(abs(p.y) - (half_width - 0.5)), 0.075);
-  float centre = step(abs(p.y), 0.075) * step(mod(p.x, 12.0), 3.0);
+  float blur = max(fwidth(p.y), 1e-4);
+  float edge = 1.0 - smoothstep(0.075 - blur, 0.075 + blur, abs(abs(p.y) - (half_width - 0.5)));
+  float centre = (1.0 - smoothstep(0.075 - blur, 0.075 + blur, abs(p.y))) * step(mod(p.x, 12.0), 3.0);
   return mix(asphalt, vec3(0.85, 0.85, 0.78), max(edge, centre));
 }
 
@@ -45,8 +46,14 @@ vec3 WallAlbedo(vec3 p) {
   // Ceramic tiles of 0.6 m x 0.3 m with 1 cm grout.
   vec2 tile = vec2(p.x / 0.6, (p.z - 0.25) / 0.3);
   vec2 f = fract(tile);
-  float grout = max(step(f.x, 0.017), step(f.y, 0.033));
-  vec3 tile_colour = vec3(0.80, 0.81, 0.76) * (0.93 + 0.07 * Hash(floor(tile)));
+  // Grout lines filtered by the pixel's footprint, fading to their mean where tiles get smaller
+  // than a few pixels, so that distant walls do not shimmer.
+  vec2 footprint = max(fwidth(tile), vec2(1e-4));
+  const vec2 kGrout = vec2(0.017, 0.033);
+  vec2 line = 1.0 - smoothstep(kGrout - footprint, kGrout + footprint, f);
+  float fade = clamp(2.0 - 4.0 * max(footprint.x, footprint.y), 0.0, 1.0);
+  float grout = mix(kGrout.x + kGrout.y, max(line.x, line.y), fade);
+  vec3 tile_colour = vec3(0.80, 0.81, 0.76) * (0.93 + 0.07 * mix(0.5, Hash(floor(tile)), fade));
   return mix(tile_colour, vec3(0.3, 0.3, 0.28), grout);
 }
 
@@ -54,10 +61,19 @@ vec3 CeilingAlbedo(vec3 p) {
   return vec3(0.36, 0.36, 0.35) * (0.8 + 0.4 * Noise(p.xy * 0.8));
 }
 
+// Lamps are evenly spaced along x, so only the few nearest a point light it noticeably (at five
+// bays the inverse-square falloff leaves under 1 %): the first of the 2 * kReach + 1 to visit.
+const int kReach = 2;
+int FirstNearLamp(float x) {
+  float spacing = max(u_lamp_positions[1].x - u_lamp_positions[0].x, 1e-3);
+  int nearest = int(floor(x / spacing));
+  return clamp(nearest - kReach, 0, max(u_lamp_count - (2 * kReach + 1), 0));
+}
+
 // Lamp fittings on the ceiling: 2 m x 0.4 m bright panels at each lamp position.
-float LampFitting(vec3 p) {
+float LampFitting(vec3 p, int first) {
   float lit = 0.0;
-  for (int i = 0; i < u_lamp_count; ++i) {
+  for (int i = first; i < min(first + 2 * kReach + 1, u_lamp_count); ++i) {
     vec3 d = abs(p - u_lamp_positions[i]);
     lit = max(lit, step(d.x, 1.0) * step(d.y, 0.2));
   }
@@ -70,7 +86,8 @@ void main() {
   vec3 albedo = v_surface == 0 ? RoadAlbedo(p) : (v_surface == 1 ? WallAlbedo(p) : CeilingAlbedo(p));
 
   vec3 light = vec3(0.06);
-  for (int i = 0; i < u_lamp_count; ++i) {
+  int first = FirstNearLamp(p.x);
+  for (int i = first; i < min(first + 2 * kReach + 1, u_lamp_count); ++i) {
     vec3 to_lamp = u_lamp_positions[i] - p;
     float d2 = dot(to_lamp, to_lamp);
     float lambert = max(dot(n, to_lamp * inversesqrt(max(d2, 1e-4))), 0.0);
@@ -82,7 +99,7 @@ void main() {
   light += vec3(1.0, 0.5, 0.15) * 6.0 * u_fire_glow * fire_lambert / (1.0 + 0.004 * f2);
 
   vec3 colour = albedo * light;
-  if (v_surface == 2) colour = mix(colour, vec3(1.0, 0.97, 0.9), LampFitting(p));
+  if (v_surface == 2) colour = mix(colour, vec3(1.0, 0.97, 0.9), LampFitting(p, first));
 
   // Far surfaces fade into the haze, so that the tunnel's depth reads at a glance.
   float distance_m = length(p - u_camera_position);

@@ -1,1 +1,20 @@
-# (being written)
+# ts::render: the OpenGL 3.3 renderer. Scene pieces (src/) see only the backend-neutral interface
+# of include/ts/render/renderer.h; the OpenGL backend lives in gl/. Knows nothing of the wire.
+add_library(ts_render STATIC
+  src/camera.cpp
+  src/fire_box.cpp
+  src/scene.cpp
+  src/shader_spec.cpp
+  src/smoke_slices.cpp
+  src/surface_geometry.cpp
+  src/tunnel_mesh.cpp
+  src/tunnel_scene.cpp
+  gl/gl_mesh.cpp
+  gl/gl_program.cpp
+  gl/gl_renderer.cpp
+  gl/gl_target.cpp)
+add_library(ts::render ALIAS ts_render)
+target_include_directories(ts_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/gl)
+target_compile_features(ts_render PUBLIC cxx_std_20)
+target_link_libraries(ts_render PUBLIC ts::base glm::glm PRIVATE OpenGL::GL ts::shaders ts_warnings)

@@ -1,0 +1,291 @@
+// End to end: a real SQLite database made from the Memorial Tunnel sample, the real
+// tunnelsight-server on 127.0.0.1:0, and the real tunnelsight-viewer rendering offscreen PNGs that
+// are read back and measured.
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <stb/stb_image.h>
+
+#include "child_process.h"
+#include "keyframe_fetcher.h"
+#include "ts/client/client.h"
+#include "ts/import/bundle.h"
+#include "ts/store/experiment_store.h"
+
+namespace ts {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using testing::ChildProcess;
+
+constexpr const char* kExperiment = "memorial-615b";
+constexpr double kHotTime = 1200;  // the fire near 100 MW, fans pushing the smoke to +x
+constexpr float kFireX = 616.65f;
+
+struct Png {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+  // Mean RGB over the middle fifth of the picture in each direction.
+  glm::dvec3 CentreMean() const {
+    glm::dvec3 sum(0);
+    int n = 0;
+    for (int y = height * 2 / 5; y < height * 3 / 5; ++y) {
+      for (int x = width * 2 / 5; x < width * 3 / 5; ++x) {
+        const unsigned char* p = &rgb[(static_cast<std::size_t>(y) * width + x) * 3];
+        sum += glm::dvec3(p[0], p[1], p[2]);
+        ++n;
+      }
+    }
+    return sum / static_cast<double>(n);
+  }
+  std::size_t DistinctColours() const {
+    std::vector<bool> seen(1u << 24);
+    std::size_t n = 0;
+    for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) {
+      const std::size_t c = std::size_t{rgb[i]} << 16 | std::size_t{rgb[i + 1]} << 8 | rgb[i + 2];
+      if (!seen[c]) seen[c] = true, ++n;
+    }
+    return n;
+  }
+};
+
+Result<Png> ReadPng(const fs::path& path) {
+  Png png;
+  int channels = 0;
+  unsigned char* data = stbi_load(path.c_str(), &png.width, &png.height, &channels, 3);
+  if (data == nullptr) return Status::IoError(path.string() + ": " + stbi_failure_reason());
+  png.rgb.assign(data, data + static_cast<std::size_t>(png.width) * png.height * 3);
+  stbi_image_free(data);
+  return png;
+}
+
+// A port nothing listens on: bound once by us, then released.
+std::uint16_t ClosedPort() {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = 0;
+  bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
+  socklen_t length = sizeof address;
+  getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
+  close(fd);
+  return ntohs(address.sin_port);
+}
+
+struct ViewerRun {
+  int exit_code = -1;
+  std::string output;
+};
+
+class ViewerEndToEndTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    std::random_device random;
+    dir_ = new fs::path(fs::temp_directory_path() / ("ts-viewer-e2e-" + std::to_string(getpid()) + "-" +
+                                                     std::to_string(random())));
+    fs::create_directories(*dir_);
+    auto experiment = import::ReadBundle(fs::path(TS_SAMPLES_DIR) / kExperiment);
+    ASSERT_TRUE(experiment.ok()) << experiment.status().ToString();
+    {
+      auto store = store::ExperimentStore::Open(*dir_ / "tunnelsight.db");
+      ASSERT_TRUE(store.ok()) << store.status().ToString();
+      Status imported = (*store)->Import(*experiment);
+      ASSERT_TRUE(imported.ok()) << imported.ToString();
+    }
+    auto server = ChildProcess::Start(
+        {TS_SERVER_BIN, "--db", (*dir_ / "tunnelsight.db").string(), "--listen", "127.0.0.1:0"},
+        ChildProcess::Environment());
+    ASSERT_TRUE(server.ok()) << server.status().ToString();
+    server_ = server->release();
+    auto address = server_->WaitForLine("listening on ", 20s);
+    ASSERT_TRUE(address.ok()) << address.status().ToString();
+    address_ = new std::string(*address);
+  }
+
+  static void TearDownTestSuite() {
+    if (server_ != nullptr) {
+      auto code = server_->Stop(10s);
+      EXPECT_TRUE(code.ok()) << code.status().ToString();
+      if (code.ok()) {
+        EXPECT_EQ(*code, 0) << server_->output();
+      }
+      delete server_;
+      server_ = nullptr;
+    }
+    if (dir_ != nullptr) {
+      std::error_code ignored;
+      fs::remove_all(*dir_, ignored);
+      delete dir_;
+      dir_ = nullptr;
+    }
+    delete address_;
+    address_ = nullptr;
+  }
+
+  void SetUp() override {
+    ASSERT_NE(server_, nullptr) << "the server did not start";
+    ASSERT_NE(address_, nullptr);
+  }
+
+  static ViewerRun RunViewer(std::vector<std::string> args, const std::vector<std::string>& env_drop = {}) {
+    args.insert(args.begin(), TS_VIEWER_BIN);
+    ViewerRun run;
+    auto viewer = ChildProcess::Start(args, ChildProcess::Environment(env_drop));
+    if (!viewer.ok()) {
+      run.output = viewer.status().ToString();
+      return run;
+    }
+    auto code = (*viewer)->Wait(120s);
+    run.exit_code = code.ok() ? *code : -1;
+    run.output = (*viewer)->output();
+    return run;
+  }
+
+  // Renders the hot phase offscreen from `camera` looking at `look_at` and reads the PNG back.
+  static Result<Png> Frame(const std::string& name, double time_s, const std::string& camera,
+                           const std::string& look_at) {
+    const fs::path out = *dir_ / (name + ".png");
+    ViewerRun run = RunViewer({"--server", *address_, "--experiment", kExperiment, "--offscreen", "--size",
+                               "640x360", "--time", std::to_string(time_s), "--camera", camera, "--look-at",
+                               look_at, "--out", out.string()});
+    if (run.exit_code != 0) {
+      return Status::Internal("viewer exit " + std::to_string(run.exit_code) + ": " + run.output);
+    }
+    if (run.output.find(out.string()) == std::string::npos) {
+      return Status::Internal("viewer did not print " + out.string() + ": " + run.output);
+    }
+    return ReadPng(out);
+  }
+
+  static inline fs::path* dir_ = nullptr;
+  static inline ChildProcess* server_ = nullptr;
+  static inline std::string* address_ = nullptr;
+};
+
+TEST_F(ViewerEndToEndTest, OffscreenFrameIsNotUniform) {
+  const fs::path out = *dir_ / "tmp.png";
+  ViewerRun run = RunViewer({"--server", *address_, "--offscreen", "--size", "640x360", "--time", "1200", "--out",
+                             out.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find(out.string()), std::string::npos) << run.output;
+  auto png = ReadPng(out);
+  ASSERT_TRUE(png.ok()) << png.status().ToString();
+  EXPECT_EQ(png->width, 640);
+  EXPECT_EQ(png->height, 360);
+  EXPECT_GT(png->DistinctColours(), 500u);
+}
+
+TEST_F(ViewerEndToEndTest, SmokeNearTheFireDiffersFromTheUpstreamPortal) {
+  // In the hot smoke 60 m downstream of the fire, looking downstream; and at the upstream portal,
+  // looking out of the tunnel, away from the fire. Each view at the hot time and at the record's
+  // start, so that what changes in a view is the smoke alone, not the geometry. (Closer to the
+  // fire the fire's glow on the walls beside it changes the picture even without any smoke, so
+  // that view could not tell a missing smoke layer.)
+  const std::string near_eye = std::to_string(kFireX + 60) + ",0,1.7";
+  const std::string near_target = std::to_string(kFireX + 200) + ",0,1.7";
+  auto near_hot = Frame("near-hot", kHotTime, near_eye, near_target);
+  auto near_cold = Frame("near-cold", 0, near_eye, near_target);
+  auto portal_hot = Frame("portal-hot", kHotTime, "5,0,1.7", "-100,0,1.7");
+  auto portal_cold = Frame("portal-cold", 0, "5,0,1.7", "-100,0,1.7");
+  ASSERT_TRUE(near_hot.ok()) << near_hot.status().ToString();
+  ASSERT_TRUE(near_cold.ok()) << near_cold.status().ToString();
+  ASSERT_TRUE(portal_hot.ok()) << portal_hot.status().ToString();
+  ASSERT_TRUE(portal_cold.ok()) << portal_cold.status().ToString();
+
+  const glm::dvec3 near = near_hot->CentreMean();
+  const glm::dvec3 portal = portal_hot->CentreMean();
+  auto show = [](const glm::dvec3& c) {
+    return "rgb " + std::to_string(c.r) + " " + std::to_string(c.g) + " " + std::to_string(c.b);
+  };
+  // The hot gas downstream of the fire (250 to 560 degC there at t = 1200 s) fills the view.
+  EXPECT_GT(glm::length(near - near_cold->CentreMean()), 40.0) << show(near) << " vs " << show(near_cold->CentreMean());
+  // Upstream the air stays at ambient: the portal view does not change.
+  EXPECT_LT(glm::length(portal - portal_cold->CentreMean()), 3.0) << show(portal) << " vs "
+                                                                  << show(portal_cold->CentreMean());
+  // Above the flame threshold the smoke is drawn as flame: warm, not grey.
+  EXPECT_GT(near.r, near.b + 40.0) << show(near);
+  EXPECT_GT(glm::length(near - portal), 40.0) << show(near) << " vs " << show(portal);
+}
+
+TEST_F(ViewerEndToEndTest, WithoutDisplayRendersOffscreenAnyway) {
+  const fs::path out = *dir_ / "no-display.png";
+  ViewerRun run = RunViewer({"--server", *address_, "--time", "600", "--size", "320x180", "--out", out.string()},
+                            {"DISPLAY", "WAYLAND_DISPLAY"});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("no display: rendering offscreen to " + out.string()), std::string::npos) << run.output;
+  auto png = ReadPng(out);
+  ASSERT_TRUE(png.ok()) << png.status().ToString();
+  EXPECT_EQ(png->width, 320);
+  EXPECT_GT(png->DistinctColours(), 100u);
+}
+
+TEST_F(ViewerEndToEndTest, UnknownExperimentFailsWithOneLine) {
+  ViewerRun run = RunViewer({"--server", *address_, "--experiment", "no-such-tunnel", "--offscreen", "--out",
+                             (*dir_ / "never.png").string()});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("no-such-tunnel"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find('\n'), run.output.size() - 1) << run.output;
+  EXPECT_FALSE(fs::exists(*dir_ / "never.png"));
+}
+
+TEST_F(ViewerEndToEndTest, UnreachableServerFailsWithOneLine) {
+  ViewerRun run = RunViewer({"--server", "127.0.0.1:" + std::to_string(ClosedPort()), "--offscreen"});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.output.find('\n'), run.output.size() - 1) << run.output;
+}
+
+TEST_F(ViewerEndToEndTest, UnknownFlagPrintsUsage) {
+  ViewerRun run = RunViewer({"--server", *address_, "--fly"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("usage: tunnelsight-viewer"), std::string::npos) << run.output;
+}
+
+TEST_F(ViewerEndToEndTest, FetcherDeliversTheWantedKeyframes) {
+  auto address = client::ParseHostPort(*address_);
+  ASSERT_TRUE(address.ok());
+  auto client = client::Client::Connect(address->first, address->second);
+  ASSERT_TRUE(client.ok()) << client.status().ToString();
+  auto metadata = (*client)->GetMetadata(kExperiment);
+  ASSERT_TRUE(metadata.ok()) << metadata.status().ToString();
+  const std::vector<double>& times = metadata->keyframe_times_s;
+  ASSERT_GT(times.size(), 40u);
+  viewer::KeyframeFetcher fetcher(address->first, address->second, *metadata);
+  const std::vector<double> wanted = {times[40], times[41]};
+  fetcher.Want(wanted);
+  Status arrived = fetcher.WaitFor(wanted, 30s);
+  ASSERT_TRUE(arrived.ok()) << arrived.ToString();
+  auto frame = fetcher.Get(times[40]);
+  ASSERT_NE(frame, nullptr);
+  EXPECT_EQ(frame->values_c.size(), frame->size());
+  EXPECT_GE(frame->nx, 16);
+  EXPECT_EQ(fetcher.last_error(), "");
+  // A keyframe no longer wanted is dropped.
+  fetcher.Want({times[41]});
+  EXPECT_EQ(fetcher.Get(times[40]), nullptr);
+  EXPECT_NE(fetcher.Get(times[41]), nullptr);
+}
+
+TEST_F(ViewerEndToEndTest, FetcherReportsAnUnreachableServer) {
+  client::ExperimentMetadata metadata;
+  metadata.name = kExperiment;
+  metadata.tunnel_size_m = {853.4, 8.8, 7.9};
+  viewer::KeyframeFetcher fetcher("127.0.0.1", ClosedPort(), metadata);
+  fetcher.Want({0.0});
+  Status arrived = fetcher.WaitFor({0.0}, 10s);
+  EXPECT_EQ(arrived.code(), StatusCode::kUnavailable);
+  EXPECT_NE(fetcher.last_error(), "");
+}
+
+}  // namespace
+}  // namespace ts

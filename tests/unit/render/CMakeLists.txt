@@ -1,0 +1,6 @@
+# render_tests: the renderer against a real OpenGL context (a hidden GLFW window; run under Xvfb:
+# without DISPLAY the drawing tests fail, saying so), plus the viewer's pure logic.
+ts_add_test_binary(render_tests LABEL render
+  SOURCES gl_test_context.cpp shader_test.cpp camera_test.cpp smoke_slices_test.cpp scene_render_test.cpp
+          viewer_options_test.cpp playback_test.cpp convert_test.cpp
+  LIBS ts::render ts_viewer_lib glfw)

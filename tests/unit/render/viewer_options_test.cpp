@@ -1,0 +1,70 @@
+#include "options.h"
+
+#include <string_view>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace ts::viewer {
+namespace {
+
+Result<ViewerOptions> Parse(std::vector<std::string_view> args) { return ParseViewerOptions(args); }
+
+TEST(ViewerOptionsTest, OffscreenFrameFlagsAreRead) {
+  auto o = Parse({"--server", "127.0.0.1:7000", "--offscreen", "--size", "640x360", "--time", "1200", "--out",
+                  "tmp.png", "--camera", "586.65,0,1.7", "--look-at", "700,0,1.7", "--experiment", "memorial-615b"});
+  ASSERT_TRUE(o.ok()) << o.status().ToString();
+  EXPECT_EQ(o->server, "127.0.0.1:7000");
+  EXPECT_TRUE(o->offscreen);
+  EXPECT_EQ(o->width, 640);
+  EXPECT_EQ(o->height, 360);
+  EXPECT_EQ(o->time_s, 1200.0);
+  EXPECT_EQ(o->out, "tmp.png");
+  EXPECT_EQ(o->camera, glm::vec3(586.65f, 0, 1.7f));
+  EXPECT_EQ(o->look_at, glm::vec3(700, 0, 1.7f));
+  EXPECT_EQ(o->experiment, "memorial-615b");
+}
+
+TEST(ViewerOptionsTest, DefaultsNeedOnlyTheServer) {
+  auto o = Parse({"--server", "localhost:1"});
+  ASSERT_TRUE(o.ok());
+  EXPECT_FALSE(o->offscreen);
+  EXPECT_FALSE(o->experiment.has_value());
+  EXPECT_FALSE(o->time_s.has_value());
+  EXPECT_EQ(o->width, 1280);
+}
+
+TEST(ViewerOptionsTest, UnknownFlagIsNamed) {
+  auto o = Parse({"--server", "h:1", "--frobnicate"});
+  ASSERT_FALSE(o.ok());
+  EXPECT_NE(o.status().message().find("--frobnicate"), std::string::npos);
+}
+
+TEST(ViewerOptionsTest, MissingServerIsRejected) { EXPECT_FALSE(Parse({"--offscreen"}).ok()); }
+
+TEST(ViewerOptionsTest, HelpNeedsNoServer) {
+  auto o = Parse({"--help"});
+  ASSERT_TRUE(o.ok());
+  EXPECT_TRUE(o->help);
+}
+
+TEST(ViewerOptionsTest, MalformedValuesAreRejected) {
+  for (auto bad : std::vector<std::vector<std::string_view>>{{"--server", "h:1", "--size", "640"},
+                                                             {"--server", "h:1", "--size", "0x10"},
+                                                             {"--server", "h:1", "--size", "64x"},
+                                                             {"--server", "h:1", "--time", "soon"},
+                                                             {"--server", "h:1", "--time", "nan"},
+                                                             {"--server", "h:1", "--camera", "1,2"},
+                                                             {"--server", "h:1", "--camera", "1,2,3,4"},
+                                                             {"--server", "h:1", "--look-at", "1,x,3"},
+                                                             {"--server", "h:1", "--time"}}) {
+    EXPECT_FALSE(Parse(bad).ok()) << bad.back();
+  }
+}
+
+TEST(ViewerOptionsTest, CameraAtItsTargetIsRejected) {
+  EXPECT_FALSE(Parse({"--server", "h:1", "--camera", "1,2,3", "--look-at", "1,2,3"}).ok());
+}
+
+}  // namespace
+}  // namespace ts::viewer

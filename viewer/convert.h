@@ -1,0 +1,29 @@
+// The edge between the client library's structs and the renderer's: frames become temperature
+// grids, metadata becomes the scene description. Pure functions, thread-safe.
+#pragma once
+
+#include <optional>
+
+#include "ts/client/client.h"
+#include "ts/render/temperature_grid.h"
+#include "ts/render/tunnel_scene.h"
+#include "ts/status.h"
+
+namespace ts::viewer {
+
+// The request for the keyframe at `time_s`: temperature over the whole tunnel, about one slice
+// every 8 m along x (16 to 128 slices) and 9 x 9 points across.
+client::FrameRequest KeyframeRequest(const client::ExperimentMetadata& metadata, double time_s);
+
+// kInvalidArgument when the frame has no "temperature" field, a degenerate grid, or a field whose
+// size does not match the grid.
+Result<render::TemperatureGrid> ToTemperatureGrid(const client::Frame& frame);
+
+// The median of the grid's known values; nullopt when none is known.
+std::optional<float> MedianTemperature(const render::TemperatureGrid& grid);
+
+// The scene of an experiment. The metadata carries no ambient temperature, so the caller passes
+// one measured from the data (the median of the first keyframe, taken before the fire grows).
+render::TunnelScene ToTunnelScene(const client::ExperimentMetadata& metadata, float ambient_c);
+
+}  // namespace ts::viewer

@@ -1,0 +1,108 @@
+#include "gl_context.h"
+
+#include <cstdlib>
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+namespace ts::viewer {
+namespace {
+
+class GlfwContext final : public GlContext {
+ public:
+  explicit GlfwContext(GLFWwindow* window) : window_(window) {}
+  ~GlfwContext() override {
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+  }
+  GLFWwindow* window() const override { return window_; }
+
+ private:
+  GLFWwindow* window_;
+};
+
+class EglContext final : public GlContext {
+ public:
+  EglContext(EGLDisplay display, EGLContext context) : display_(display), context_(context) {}
+  ~EglContext() override {
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    eglDestroyContext(display_, context_);
+    eglTerminate(display_);
+  }
+  GLFWwindow* window() const override { return nullptr; }
+
+ private:
+  EGLDisplay display_;
+  EGLContext context_;
+};
+
+std::string GlfwError() {
+  const char* description = nullptr;
+  glfwGetError(&description);
+  return description != nullptr ? description : "unknown GLFW error";
+}
+
+}  // namespace
+
+bool HasDisplay() {
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  return (display != nullptr && *display != '\0') || (wayland != nullptr && *wayland != '\0');
+}
+
+Result<std::unique_ptr<GlContext>> CreateWindowContext(int width, int height, const std::string& title,
+                                                       bool visible) {
+  if (glfwInit() != GLFW_TRUE) return Status::Unavailable("cannot open a window: " + GlfwError());
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
+  GLFWwindow* window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  if (window == nullptr) {
+    std::string error = GlfwError();
+    glfwTerminate();
+    return Status::Unavailable("no OpenGL 3.3 core window: " + error);
+  }
+  glfwMakeContextCurrent(window);
+  return std::unique_ptr<GlContext>(new GlfwContext(window));
+}
+
+Result<std::unique_ptr<GlContext>> CreateHeadlessContext() {
+  auto get_platform_display =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  EGLDisplay display = EGL_NO_DISPLAY;
+  if (get_platform_display != nullptr) {
+    display = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  }
+  if (display == EGL_NO_DISPLAY) return Status::Unavailable("no headless EGL display (surfaceless platform)");
+  EGLint major = 0, minor = 0;
+  if (eglInitialize(display, &major, &minor) != EGL_TRUE) {
+    return Status::Unavailable("eglInitialize failed on the surfaceless platform");
+  }
+  if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) {
+    eglTerminate(display);
+    return Status::Unavailable("EGL offers no desktop OpenGL");
+  }
+  const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+                                       EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                       EGL_NONE};
+  // Rendering goes to framebuffer objects only, so no config or surface is needed
+  // (EGL_KHR_no_config_context, EGL_KHR_surfaceless_context).
+  EGLContext context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attributes);
+  if (context == EGL_NO_CONTEXT) {
+    eglTerminate(display);
+    return Status::Unavailable("no headless OpenGL 3.3 core context (EGL error " +
+                               std::to_string(eglGetError()) + ")");
+  }
+  if (eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) != EGL_TRUE) {
+    eglDestroyContext(display, context);
+    eglTerminate(display);
+    return Status::Unavailable("cannot make the headless context current");
+  }
+  return std::unique_ptr<GlContext>(new EglContext(display, context));
+}
+
+}  // namespace ts::viewer

@@ -1,0 +1,73 @@
+// tunnelsight-viewer: wiring only. Parses the command line, opens a session with the server, and
+// runs the window or renders one frame offscreen. Exit codes: 0 done, 1 runtime failure (server
+// unreachable, unknown experiment, no OpenGL), 2 bad command line.
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <string_view>
+#include <vector>
+
+#include "gl_context.h"
+#include "offscreen.h"
+#include "options.h"
+#include "session.h"
+#include "window_app.h"
+
+namespace {
+
+constexpr const char* kDefaultFrame = "var/frame.png";
+
+int Run(int argc, char** argv) {
+  using namespace ts::viewer;
+  const std::vector<std::string_view> args(argv + 1, argv + argc);
+  auto options = ParseViewerOptions(args);
+  if (!options.ok()) {
+    std::cerr << "tunnelsight-viewer: " << options.status().message() << "\n" << ViewerUsage();
+    return 2;
+  }
+  if (options->help) {
+    std::cout << ViewerUsage();
+    return 0;
+  }
+  if (auto address = ts::client::ParseHostPort(options->server); !address.ok()) {
+    std::cerr << "tunnelsight-viewer: --server: " << address.status().message() << "\n" << ViewerUsage();
+    return 2;
+  }
+  std::filesystem::path out = options->out.value_or(kDefaultFrame);
+  bool offscreen = options->offscreen;
+  if (!offscreen && !HasDisplay()) {
+    std::cerr << "no display: rendering offscreen to " << out.string() << "\n";
+    offscreen = true;
+  }
+
+  auto session = OpenSession(*options);
+  if (!session.ok()) {
+    std::cerr << "tunnelsight-viewer: " << session.status().ToString() << "\n";
+    return 1;
+  }
+  if (offscreen) {
+    if (ts::Status s = RenderOffscreen(*session, *options, out); !s.ok()) {
+      std::cerr << "tunnelsight-viewer: " << s.ToString() << "\n";
+      return 1;
+    }
+    std::cout << out.string() << "\n";
+    return 0;
+  }
+  if (ts::Status s = RunWindow(*session, *options); !s.ok()) {
+    std::cerr << "tunnelsight-viewer: " << s.ToString() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // The program's edge: nothing thrown below may end it without a message.
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "tunnelsight-viewer: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,117 @@
+#include "options.h"
+
+#include <charconv>
+#include <cmath>
+#include <vector>
+
+namespace ts::viewer {
+namespace {
+
+constexpr int kMaxSide = 16384;
+
+std::optional<double> ParseNumber(std::string_view text) {
+  double value = 0;
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+std::optional<glm::vec3> ParseVec3(std::string_view text) {
+  std::vector<float> parts;
+  std::size_t start = 0;
+  while (parts.size() < 4) {
+    std::size_t comma = text.find(',', start);
+    auto number = ParseNumber(text.substr(start, comma == std::string_view::npos ? text.npos : comma - start));
+    if (!number) return std::nullopt;
+    parts.push_back(static_cast<float>(*number));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  if (parts.size() != 3) return std::nullopt;
+  return glm::vec3(parts[0], parts[1], parts[2]);
+}
+
+std::optional<std::pair<int, int>> ParseSize(std::string_view text) {
+  std::size_t x = text.find('x');
+  if (x == std::string_view::npos) return std::nullopt;
+  int w = 0, h = 0;
+  auto a = std::from_chars(text.data(), text.data() + x, w);
+  auto b = std::from_chars(text.data() + x + 1, text.data() + text.size(), h);
+  if (a.ec != std::errc() || a.ptr != text.data() + x || b.ec != std::errc() ||
+      b.ptr != text.data() + text.size()) {
+    return std::nullopt;
+  }
+  if (w < 1 || h < 1 || w > kMaxSide || h > kMaxSide) return std::nullopt;
+  return std::make_pair(w, h);
+}
+
+}  // namespace
+
+std::string ViewerUsage() {
+  return "usage: tunnelsight-viewer --server HOST:PORT [--experiment NAME] [--size WxH] [--time T]\n"
+         "                          [--camera X,Y,Z] [--look-at X,Y,Z] [--offscreen] [--out FILE.png]\n"
+         "  --server HOST:PORT   the tunnelsight-server to ask for every number shown\n"
+         "  --experiment NAME    the experiment to show (default: the first the server lists)\n"
+         "  --size WxH           window or image size in pixels (default 1280x720)\n"
+         "  --time T             playback time in seconds (default: the experiment's start)\n"
+         "  --camera X,Y,Z       eye position in metres (default: near the upstream portal)\n"
+         "  --look-at X,Y,Z      point to look at in metres (default: towards the fire)\n"
+         "  --offscreen          render one frame to a PNG without a visible window\n"
+         "  --out FILE.png       where --offscreen writes (default var/frame.png)\n"
+         "keys: arrows move forward/back and turn, PageUp/PageDown up/down, space plays/pauses,\n"
+         "      +/- playback speed, Esc quits\n";
+}
+
+Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args) {
+  ViewerOptions options;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view flag = args[i];
+    if (flag == "--help" || flag == "-h") {
+      options.help = true;
+      continue;
+    }
+    if (flag == "--offscreen") {
+      options.offscreen = true;
+      continue;
+    }
+    const bool takes_value = flag == "--server" || flag == "--experiment" || flag == "--size" ||
+                             flag == "--time" || flag == "--out" || flag == "--camera" || flag == "--look-at";
+    if (!takes_value) return Status::InvalidArgument("unknown flag '" + std::string(flag) + "'");
+    if (i + 1 >= args.size()) return Status::InvalidArgument(std::string(flag) + " needs a value");
+    const std::string_view value = args[++i];
+    auto bad = [&](const char* what) {
+      return Status::InvalidArgument(std::string(flag) + ": '" + std::string(value) + "' is not " + what);
+    };
+    if (flag == "--server") {
+      if (value.empty()) return bad("HOST:PORT");
+      options.server = value;
+    } else if (flag == "--experiment") {
+      if (value.empty()) return bad("an experiment name");
+      options.experiment = std::string(value);
+    } else if (flag == "--size") {
+      auto size = ParseSize(value);
+      if (!size) return bad("WxH with sides from 1 to 16384");
+      options.width = size->first;
+      options.height = size->second;
+    } else if (flag == "--time") {
+      auto t = ParseNumber(value);
+      if (!t) return bad("a number of seconds");
+      options.time_s = *t;
+    } else if (flag == "--out") {
+      if (value.empty()) return bad("a file name");
+      options.out = std::string(value);
+    } else {
+      auto v = ParseVec3(value);
+      if (!v) return bad("X,Y,Z in metres");
+      (flag == "--camera" ? options.camera : options.look_at) = *v;
+    }
+  }
+  if (!options.help && options.server.empty()) return Status::InvalidArgument("--server HOST:PORT is required");
+  if (options.camera && options.look_at && *options.camera == *options.look_at) {
+    return Status::InvalidArgument("--camera and --look-at are the same point");
+  }
+  return options;
+}
+
+}  // namespace ts::viewer

@@ -1,0 +1,48 @@
+#include "gl_target.h"
+
+#include <cstdio>
+#include <string>
+
+namespace ts::render::gl {
+
+Result<std::unique_ptr<GlTarget>> GlTarget::Create(int width, int height) {
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+  if (width < 1 || height < 1 || width > max_size || height > max_size) {
+    return Status::InvalidArgument("render target " + std::to_string(width) + "x" + std::to_string(height) +
+                                   " is outside 1.." + std::to_string(max_size) + " per side");
+  }
+  std::unique_ptr<GlTarget> target(new GlTarget());
+  target->width_ = width;
+  target->height_ = height;
+  glGenFramebuffers(1, &target->framebuffer_);
+  glGenRenderbuffers(1, &target->colour_);
+  glGenRenderbuffers(1, &target->depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, target->colour_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  glBindRenderbuffer(GL_RENDERBUFFER, target->depth_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, target->framebuffer_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, target->colour_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, target->depth_);
+  const GLenum complete = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (complete != GL_FRAMEBUFFER_COMPLETE) {
+    char code[16];
+    std::snprintf(code, sizeof code, "0x%04x", complete);
+    return Status::Unavailable(std::string("framebuffer incomplete (status ") + code + ")");
+  }
+  if (std::string errors = TakeGlErrors(); !errors.empty()) {
+    return Status::Internal("creating a render target: GL error " + errors);
+  }
+  return target;
+}
+
+GlTarget::~GlTarget() {
+  glDeleteFramebuffers(1, &framebuffer_);
+  glDeleteRenderbuffers(1, &colour_);
+  glDeleteRenderbuffers(1, &depth_);
+}
+
+}  // namespace ts::render::gl

@@ -1,0 +1,27 @@
+// The fire source box at the experiment's fire position and size: opaque, its top glowing with
+// the fire (FrameContext::fire_glow).
+//
+// Ownership: created from and drawn with one Renderer, which must outlive it. Not thread-safe.
+#pragma once
+
+#include <memory>
+
+#include "ts/render/frame_context.h"
+#include "ts/render/renderer.h"
+#include "ts/render/tunnel_scene.h"
+#include "ts/status.h"
+
+namespace ts::render {
+
+class FireBox {
+ public:
+  static Result<std::unique_ptr<FireBox>> Create(Renderer& renderer, const TunnelScene& scene);
+  Status Draw(Renderer& renderer, const FrameContext& frame);
+
+ private:
+  FireBox() = default;
+  std::unique_ptr<ShaderProgram> program_;
+  std::unique_ptr<Mesh> mesh_;
+};
+
+}  // namespace ts::render

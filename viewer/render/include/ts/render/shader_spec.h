@@ -1,0 +1,47 @@
+// Shader programs as data: each program names its two GLSL stages (sources embedded from shaders/
+// at build time) and declares the attributes and uniforms it uses. A backend binds the attributes
+// to locations 0..n-1 in the declared order and, after linking, checks that every declared name is
+// active, so a spec and its GLSL cannot drift apart silently.
+//
+// Plain values; the functions are thread-safe (they read only the embedded, immutable sources).
+#pragma once
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ts/status.h"
+
+namespace ts::render {
+
+struct ShaderStage {
+  std::string file;    // e.g. "smoke.frag": names the stage in error messages
+  std::string source;  // GLSL
+};
+
+struct ShaderSpec {
+  std::string name;  // e.g. "smoke"
+  ShaderStage vertex;
+  ShaderStage fragment;
+  std::vector<std::string> attributes;  // location i = attributes[i]
+  std::vector<std::string> uniforms;    // arrays by their base name ("u_lamp_positions")
+};
+
+// The programs the scene pieces use.
+enum class BuiltinShader { kTunnel, kFireBox, kSmoke };
+
+std::span<const BuiltinShader> AllBuiltinShaders();
+
+// The spec of a built-in program with its embedded sources. kNotFound when a stage's file was not
+// embedded (a build mistake).
+Result<ShaderSpec> BuiltinShaderSpec(BuiltinShader which);
+
+// The embedded file `file` ("smoke.vert"); kNotFound when there is none.
+Result<std::string_view> EmbeddedShaderSource(std::string_view file);
+
+// `source` with each line prefixed by its 1-based number ("   7 | ..."), as shader compilers count
+// lines, so that a log's "0:7(12): error" can be read against it.
+std::string NumberSourceLines(std::string_view source);
+
+}  // namespace ts::render

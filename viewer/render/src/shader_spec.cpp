@@ -1,0 +1,83 @@
+#include "ts/render/shader_spec.h"
+
+#include <array>
+#include <cstdio>
+
+#include "shaders.h"
+
+namespace ts::render {
+namespace {
+
+constexpr std::array kBuiltins = {BuiltinShader::kTunnel, BuiltinShader::kFireBox, BuiltinShader::kSmoke};
+
+struct BuiltinDecl {
+  const char* name;
+  const char* vertex_file;
+  const char* fragment_file;
+  std::vector<std::string> attributes;
+  std::vector<std::string> uniforms;
+};
+
+BuiltinDecl Declaration(BuiltinShader which) {
+  switch (which) {
+    case BuiltinShader::kTunnel:
+      return {"tunnel", "tunnel.vert", "tunnel.frag", {"a_position", "a_normal", "a_surface"},
+              {"u_view_projection", "u_tunnel_size", "u_lamp_count", "u_lamp_positions", "u_fire_position",
+               "u_fire_glow", "u_camera_position", "u_background"}};
+    case BuiltinShader::kFireBox:
+      // Shares the tunnel's vertex stage: same attributes, its own material.
+      return {"fire_box", "tunnel.vert", "fire_box.frag", {"a_position", "a_normal", "a_surface"},
+              {"u_view_projection", "u_time_s", "u_fire_glow"}};
+    case BuiltinShader::kSmoke:
+      return {"smoke", "smoke.vert", "smoke.frag", {"a_position", "a_temp0", "a_temp1"},
+              {"u_view_projection", "u_mix", "u_ambient_c", "u_fire_temperature_c", "u_display_min_c",
+               "u_display_max_c", "u_opacity_scale", "u_tunnel_size", "u_time_s", "u_fire_position",
+               "u_fire_glow"}};
+  }
+  return {};
+}
+
+}  // namespace
+
+std::span<const BuiltinShader> AllBuiltinShaders() { return kBuiltins; }
+
+Result<std::string_view> EmbeddedShaderSource(std::string_view file) {
+  for (const auto& embedded : ts::shaders::Files()) {
+    if (embedded.name == file) return embedded.data;
+  }
+  return Status::NotFound("no embedded shader file '" + std::string(file) + "'");
+}
+
+Result<ShaderSpec> BuiltinShaderSpec(BuiltinShader which) {
+  BuiltinDecl decl = Declaration(which);
+  if (decl.name == nullptr) return Status::Internal("unknown built-in shader");
+  auto vertex = EmbeddedShaderSource(decl.vertex_file);
+  if (!vertex.ok()) return vertex.status();
+  auto fragment = EmbeddedShaderSource(decl.fragment_file);
+  if (!fragment.ok()) return fragment.status();
+  return ShaderSpec{decl.name,
+                    {decl.vertex_file, std::string(*vertex)},
+                    {decl.fragment_file, std::string(*fragment)},
+                    std::move(decl.attributes),
+                    std::move(decl.uniforms)};
+}
+
+std::string NumberSourceLines(std::string_view source) {
+  std::string out;
+  int line = 1;
+  std::size_t start = 0;
+  while (start <= source.size()) {
+    std::size_t end = source.find('\n', start);
+    if (end == std::string_view::npos) end = source.size();
+    if (start == source.size() && end == start) break;  // no empty line after a final newline
+    char number[16];
+    std::snprintf(number, sizeof number, "%4d | ", line++);
+    out += number;
+    out.append(source.substr(start, end - start));
+    out += '\n';
+    start = end + 1;
+  }
+  return out;
+}
+
+}  // namespace ts::render

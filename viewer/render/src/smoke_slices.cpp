@@ -1,0 +1,172 @@
+#include "ts/render/smoke_slices.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+namespace ts::render {
+namespace {
+
+constexpr std::array kLayout = {VertexAttribute{"a_position", 3}, VertexAttribute{"a_temp0", 1},
+                                VertexAttribute{"a_temp1", 1}};
+
+std::vector<float> KnownOrAmbient(const std::vector<float>& values, float ambient_c) {
+  std::vector<float> out(values);
+  for (float& v : out) {
+    if (!std::isfinite(v)) v = ambient_c;
+  }
+  return out;
+}
+
+Status CheckGrid(const TemperatureGrid& grid, const char* which) {
+  if (grid.nx < 1 || grid.ny < 2 || grid.nz < 2) {
+    return Status::InvalidArgument(std::string(which) + " keyframe: a slice needs at least 2 x 2 points, got " +
+                                   std::to_string(grid.ny) + " x " + std::to_string(grid.nz));
+  }
+  if (grid.values_c.size() != grid.size()) {
+    return Status::InvalidArgument(std::string(which) + " keyframe: " + std::to_string(grid.values_c.size()) +
+                                   " values for " + std::to_string(grid.size()) + " grid points");
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+std::vector<int> BackToFront(std::span<const float> slice_x, float eye_x) {
+  std::vector<int> order(slice_x.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return std::abs(slice_x[a] - eye_x) > std::abs(slice_x[b] - eye_x);
+  });
+  return order;
+}
+
+std::vector<std::uint32_t> SliceTriangles(int ny, int nz) {
+  std::vector<std::uint32_t> indices;
+  if (ny < 2 || nz < 2) return indices;
+  indices.reserve(static_cast<std::size_t>(ny - 1) * (nz - 1) * 6);
+  auto at = [nz](int j, int k) { return static_cast<std::uint32_t>(j * nz + k); };
+  for (int j = 0; j + 1 < ny; ++j) {
+    for (int k = 0; k + 1 < nz; ++k) {
+      indices.insert(indices.end(), {at(j, k), at(j + 1, k), at(j + 1, k + 1)});
+      indices.insert(indices.end(), {at(j, k), at(j + 1, k + 1), at(j, k + 1)});
+    }
+  }
+  return indices;
+}
+
+Result<std::unique_ptr<SmokeSlices>> SmokeSlices::Create(Renderer& renderer, const TunnelScene& scene) {
+  auto spec = BuiltinShaderSpec(BuiltinShader::kSmoke);
+  if (!spec.ok()) return spec.status();
+  auto program = renderer.CreateProgram(*spec);
+  if (!program.ok()) return program.status();
+  std::unique_ptr<SmokeSlices> smoke(new SmokeSlices());
+  smoke->scene_ = scene;
+  smoke->program_ = std::move(*program);
+  return smoke;
+}
+
+void SmokeSlices::Clear() {
+  slices_.clear();
+  slice_x_.clear();
+  before_.clear();
+  after_.clear();
+  shape_ = TemperatureGrid{};
+}
+
+Status SmokeSlices::SetKeyframes(Renderer& renderer, const TemperatureGrid& before,
+                                 const TemperatureGrid& after) {
+  TS_RETURN_IF_ERROR(CheckGrid(before, "earlier"));
+  TS_RETURN_IF_ERROR(CheckGrid(after, "later"));
+  if (!before.SameShape(after)) {
+    return Status::InvalidArgument("the two keyframes lie on different grids");
+  }
+  const auto per_slice = static_cast<std::size_t>(before.ny) * before.nz;
+  if (slices_.empty() || !shape_.SameShape(before)) {
+    // A new grid: build one mesh per x index with its fixed positions and triangles.
+    Clear();
+    const std::vector<std::uint32_t> triangles = SliceTriangles(before.ny, before.nz);
+    for (int i = 0; i < before.nx; ++i) {
+      auto mesh = renderer.CreateMesh(kLayout, per_slice);
+      if (!mesh.ok()) {
+        Clear();
+        return mesh.status();
+      }
+      std::vector<float> positions;
+      positions.reserve(per_slice * 3);
+      for (int j = 0; j < before.ny; ++j) {
+        for (int k = 0; k < before.nz; ++k) {
+          glm::vec3 p = before.Point(i, j, k);
+          positions.insert(positions.end(), {p.x, p.y, p.z});
+        }
+      }
+      Status s = (*mesh)->SetAttribute("a_position", positions);
+      if (s.ok()) s = (*mesh)->SetTriangles(triangles);
+      if (!s.ok()) {
+        Clear();
+        return s;
+      }
+      slices_.push_back(std::move(*mesh));
+      slice_x_.push_back(before.Point(i, 0, 0).x);
+    }
+    shape_ = before;
+    shape_.values_c.clear();
+  }
+  before_ = KnownOrAmbient(before.values_c, scene_.ambient_c);
+  after_ = KnownOrAmbient(after.values_c, scene_.ambient_c);
+  for (std::size_t i = 0; i < slices_.size(); ++i) {
+    std::span<const float> t0(before_.data() + i * per_slice, per_slice);
+    std::span<const float> t1(after_.data() + i * per_slice, per_slice);
+    TS_RETURN_IF_ERROR(slices_[i]->SetAttribute("a_temp0", t0));
+    TS_RETURN_IF_ERROR(slices_[i]->SetAttribute("a_temp1", t1));
+  }
+  return Status::Ok();
+}
+
+Status SmokeSlices::Draw(Renderer& renderer, const FrameContext& frame, float mix) {
+  if (slices_.empty()) return Status::Ok();
+  ShaderProgram& p = *program_;
+  p.SetUniform("u_view_projection", frame.view_projection);
+  p.SetUniform("u_mix", std::clamp(mix, 0.0f, 1.0f));
+  p.SetUniform("u_ambient_c", scene_.ambient_c);
+  p.SetUniform("u_fire_temperature_c", scene_.fire_temperature_c);
+  p.SetUniform("u_display_min_c", scene_.display_min_c);
+  p.SetUniform("u_display_max_c", scene_.display_max_c);
+  p.SetUniform("u_opacity_scale", scene_.smoke_opacity_scale);
+  p.SetUniform("u_tunnel_size", scene_.tunnel_size_m);
+  p.SetUniform("u_time_s", frame.time_s);
+  p.SetUniform("u_fire_position", FireLightPosition(scene_));
+  p.SetUniform("u_fire_glow", frame.fire_glow);
+  DrawState state;
+  state.depth_write = false;
+  state.alpha_blend = true;
+  for (int i : BackToFront(slice_x_, frame.camera_position.x)) {
+    TS_RETURN_IF_ERROR(renderer.Draw(p, *slices_[i], state));
+  }
+  return Status::Ok();
+}
+
+float SmokeSlices::MaxTemperature(float x_lo, float x_hi, float mix) const {
+  if (slices_.empty()) return scene_.ambient_c;
+  const auto per_slice = static_cast<std::size_t>(shape_.ny) * shape_.nz;
+  const float m = std::clamp(mix, 0.0f, 1.0f);
+  auto slice_max = [&](std::size_t i) {
+    float best = -1e30f;
+    for (std::size_t v = i * per_slice; v < (i + 1) * per_slice; ++v) {
+      best = std::max(best, before_[v] + m * (after_[v] - before_[v]));
+    }
+    return best;
+  };
+  float best = -1e30f;
+  std::size_t nearest = 0;
+  for (std::size_t i = 0; i < slice_x_.size(); ++i) {
+    if (slice_x_[i] >= x_lo && slice_x_[i] <= x_hi) best = std::max(best, slice_max(i));
+    const float centre = 0.5f * (x_lo + x_hi);
+    if (std::abs(slice_x_[i] - centre) < std::abs(slice_x_[nearest] - centre)) nearest = i;
+  }
+  return best > -1e30f ? best : slice_max(nearest);
+}
+
+}  // namespace ts::render

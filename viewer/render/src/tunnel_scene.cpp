@@ -1,0 +1,25 @@
+#include "ts/render/tunnel_scene.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ts::render {
+
+glm::vec3 FireLightPosition(const TunnelScene& scene) {
+  return scene.fire_base_centre_m + glm::vec3(0.0f, 0.0f, scene.fire_size_m.z + 1.0f);
+}
+
+std::vector<glm::vec3> LampPositions(const TunnelScene& scene) {
+  const float length = scene.tunnel_size_m.x;
+  const int count = std::clamp(static_cast<int>(std::lround(length / 30.0f)), 4, kMaxLamps);
+  const float spacing = length / static_cast<float>(count);
+  std::vector<glm::vec3> lamps;
+  lamps.reserve(count);
+  for (int i = 0; i < count; ++i) {
+    // Centred in equal bays, so the first and last lamp sit half a bay in from the portals.
+    lamps.emplace_back((static_cast<float>(i) + 0.5f) * spacing, 0.0f, scene.tunnel_size_m.z - 0.05f);
+  }
+  return lamps;
+}
+
+}  // namespace ts::render

@@ -1,0 +1,58 @@
+#include "session.h"
+
+#include <algorithm>
+
+#include "convert.h"
+#include "ts/render/scene.h"
+
+namespace ts::viewer {
+
+Result<Session> OpenSession(const ViewerOptions& options) {
+  auto address = client::ParseHostPort(options.server);
+  if (!address.ok()) return address.status();
+  Session session;
+  session.host = address->first;
+  session.port = address->second;
+  auto connected = client::Client::Connect(session.host, session.port);
+  if (!connected.ok()) return connected.status();
+  session.client = std::move(*connected);
+
+  std::string name;
+  if (options.experiment) {
+    name = *options.experiment;
+  } else {
+    auto list = session.client->ListExperiments();
+    if (!list.ok()) return list.status();
+    if (list->empty()) return Status::NotFound("the server at " + options.server + " holds no experiments");
+    name = list->front().name;
+  }
+  auto metadata = session.client->GetMetadata(name);
+  if (!metadata.ok()) return metadata.status();
+  session.metadata = std::move(*metadata);
+
+  // Ambient: the median of the record's first keyframe, before the fire has warmed the tunnel.
+  float ambient_c = 20.0f;
+  const auto& times = session.metadata.keyframe_times_s;
+  const double first_s = times.empty() ? session.metadata.start_time_s : times.front();
+  auto frame = session.client->GetFrame(KeyframeRequest(session.metadata, first_s));
+  if (!frame.ok()) return frame.status();
+  auto grid = ToTemperatureGrid(*frame);
+  if (!grid.ok()) return grid.status();
+  if (auto median = MedianTemperature(*grid)) ambient_c = *median;
+  session.scene = ToTunnelScene(session.metadata, ambient_c);
+  return session;
+}
+
+render::Camera InitialCamera(const ViewerOptions& options, const render::TunnelScene& scene) {
+  render::Camera camera = render::DefaultCamera(scene);
+  if (!options.camera && !options.look_at) return camera;
+  const glm::vec3 eye = options.camera.value_or(camera.position());
+  // An eye without a target looks along the tunnel towards the fire, level.
+  glm::vec3 target = eye + glm::vec3(scene.fire_base_centre_m.x >= eye.x ? 1.0f : -1.0f, 0.0f, 0.0f);
+  if (options.look_at) target = *options.look_at;
+  render::Camera chosen = render::Camera::LookingAt(eye, target);
+  chosen.set_clip(0.1f, std::max(1000.0f, 1.5f * scene.tunnel_size_m.x));
+  return chosen;
+}
+
+}  // namespace ts::viewer
