@@ -9,6 +9,15 @@ add_library(ts_core
   src/field_sampling.cpp
   src/visibility_ray.cpp
   src/route_dose.cpp
+  src/interpolation.cpp
+  src/interpolation_input.cpp
+  src/idw_interpolation.cpp
+  src/rbf_interpolation.cpp
+  src/scattered_sites.cpp
+  src/site_sums.cpp
+  src/dense_solve.cpp
+  src/affine_span.cpp
+  src/nearest_sensor.cpp
 )
 add_library(ts::core ALIAS ts_core)
 target_include_directories(ts_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -1,0 +1,126 @@
+#include "ts/core/interpolation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "interpolation_input.h"
+#include "nearest_sensor.h"
+
+namespace ts::core {
+namespace {
+
+Status CheckPileOptions(const InterpolationOptions& options) {
+  // A zero tolerance would leave every pile empty.
+  if (!(options.pile_x_tolerance_m > 0 && std::isfinite(options.pile_x_tolerance_m)))
+    return Status::InvalidArgument("pile_x_tolerance_m must be > 0");
+  return Status::Ok();
+}
+
+// The pile method does not use y (pile_interpolation.h), so one x-z section is computed and
+// copied across the grid's width: nx * nz evaluations instead of nx * ny * nz.
+void PileOntoGrid(const PileInterpolator& pile, const GridSpec& grid, std::span<float> out) {
+  if (out.empty()) return;
+  for (int i = 0; i < grid.nx; ++i) {
+    float* first_row = &out[grid.Index(i, 0, 0)];
+    for (int k = 0; k < grid.nz; ++k) first_row[k] = internal::ToFieldValue(*pile.At(grid.Point(i, 0, k)));
+    for (int j = 1; j < grid.ny; ++j) std::copy_n(first_row, grid.nz, &out[grid.Index(i, j, 0)]);
+  }
+}
+
+Status ValuesOntoGrid(InterpolationMethod method, std::span<const PointSample> live, const GridSpec& grid,
+                      const InterpolationOptions& options, std::span<float> out) {
+  switch (method) {
+    case InterpolationMethod::kPile:
+      TS_RETURN_IF_ERROR(CheckPileOptions(options));
+      PileOntoGrid(PileInterpolator(live, options.pile_x_tolerance_m), grid, out);
+      return Status::Ok();
+    case InterpolationMethod::kIdw: {
+      auto idw = IdwInterpolator::Create(live, options.idw);
+      if (!idw.ok()) return idw.status();
+      return idw->Evaluate(grid, out);
+    }
+    case InterpolationMethod::kRbf: {
+      auto rbf = RbfInterpolator::Create(live, options.rbf);
+      if (!rbf.ok()) return rbf.status();
+      return rbf->Evaluate(grid, out);
+    }
+  }
+  return Status::InvalidArgument("unknown interpolation method");
+}
+
+}  // namespace
+
+std::string_view InterpolationMethodName(InterpolationMethod method) {
+  switch (method) {
+    case InterpolationMethod::kPile: return "pile";
+    case InterpolationMethod::kIdw: return "idw";
+    case InterpolationMethod::kRbf: return "rbf";
+  }
+  return "unknown";
+}
+
+Result<InterpolationMethod> ParseInterpolationMethod(std::string_view name) {
+  for (InterpolationMethod m : kInterpolationMethods)
+    if (InterpolationMethodName(m) == name) return m;
+  return Status::InvalidArgument("unknown interpolation method '" + std::string(name) +
+                                 "' (known: pile, idw, rbf)");
+}
+
+Status InterpolateInto(InterpolationMethod method, std::span<const PointSample> samples, const GridSpec& grid,
+                       const InterpolationOptions& options, std::span<float> values,
+                       std::span<float> nearest_sensor_m) {
+  return internal::GuardAllocation([&]() -> Status {
+    TS_RETURN_IF_ERROR(internal::CheckGrid(grid));
+    if (values.size() != grid.size() || (!nearest_sensor_m.empty() && nearest_sensor_m.size() != grid.size()))
+      return Status::InvalidArgument("output size differs from the grid's");
+    auto live = internal::LiveSamples(samples);
+    if (!live.ok()) return live.status();
+    TS_RETURN_IF_ERROR(ValuesOntoGrid(method, *live, grid, options, values));
+    if (!nearest_sensor_m.empty()) internal::NearestSensorDistances(*live, grid, nearest_sensor_m);
+    return Status::Ok();
+  });
+}
+
+Result<InterpolatedField> Interpolate(InterpolationMethod method, std::span<const PointSample> samples,
+                                      const GridSpec& grid, const InterpolationOptions& options) {
+  return internal::GuardAllocation([&]() -> Result<InterpolatedField> {
+    TS_RETURN_IF_ERROR(internal::CheckGrid(grid));
+    InterpolatedField field{{grid, std::vector<float>(grid.size())}, {grid, std::vector<float>(grid.size())}};
+    TS_RETURN_IF_ERROR(
+        InterpolateInto(method, samples, grid, options, field.values.values, field.nearest_sensor_m.values));
+    return field;
+  });
+}
+
+Result<std::vector<double>> InterpolateAt(InterpolationMethod method, std::span<const PointSample> samples,
+                                          std::span<const Vec3> points, const InterpolationOptions& options) {
+  return internal::GuardAllocation([&]() -> Result<std::vector<double>> {
+    TS_RETURN_IF_ERROR(internal::CheckPoints(points));
+    auto live = internal::LiveSamples(samples);
+    if (!live.ok()) return live.status();
+    switch (method) {
+      case InterpolationMethod::kPile: {
+        TS_RETURN_IF_ERROR(CheckPileOptions(options));
+        const PileInterpolator pile(*live, options.pile_x_tolerance_m);
+        std::vector<double> out;
+        out.reserve(points.size());
+        for (const Vec3& p : points) out.push_back(*pile.At(p));
+        return out;
+      }
+      case InterpolationMethod::kIdw: {
+        auto idw = IdwInterpolator::Create(*live, options.idw);
+        if (!idw.ok()) return idw.status();
+        return idw->Evaluate(points);
+      }
+      case InterpolationMethod::kRbf: {
+        auto rbf = RbfInterpolator::Create(*live, options.rbf);
+        if (!rbf.ok()) return rbf.status();
+        return rbf->Evaluate(points);
+      }
+    }
+    return Status::InvalidArgument("unknown interpolation method");
+  });
+}
+
+}  // namespace ts::core
