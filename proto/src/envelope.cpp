@@ -1,0 +1,123 @@
+#include "ts/proto/envelope.h"
+
+namespace ts::proto {
+
+v1::ErrorCode ToErrorCode(StatusCode code) {
+  switch (code) {
+    case StatusCode::kOk:
+      return v1::ERROR_CODE_UNSPECIFIED;
+    case StatusCode::kInvalidArgument:
+      return v1::ERROR_CODE_INVALID_ARGUMENT;
+    case StatusCode::kNotFound:
+      return v1::ERROR_CODE_NOT_FOUND;
+    case StatusCode::kAlreadyExists:
+      return v1::ERROR_CODE_ALREADY_EXISTS;
+    case StatusCode::kPermissionDenied:
+      return v1::ERROR_CODE_PERMISSION_DENIED;
+    case StatusCode::kResourceExhausted:
+      return v1::ERROR_CODE_RESOURCE_EXHAUSTED;
+    case StatusCode::kUnavailable:
+      return v1::ERROR_CODE_UNAVAILABLE;
+    case StatusCode::kIoError:
+      return v1::ERROR_CODE_IO_ERROR;
+    case StatusCode::kInternal:
+      return v1::ERROR_CODE_INTERNAL;
+  }
+  return v1::ERROR_CODE_INTERNAL;
+}
+
+StatusCode FromErrorCode(v1::ErrorCode code) {
+  switch (code) {
+    case v1::ERROR_CODE_INVALID_ARGUMENT:
+      return StatusCode::kInvalidArgument;
+    case v1::ERROR_CODE_NOT_FOUND:
+      return StatusCode::kNotFound;
+    case v1::ERROR_CODE_ALREADY_EXISTS:
+      return StatusCode::kAlreadyExists;
+    case v1::ERROR_CODE_PERMISSION_DENIED:
+      return StatusCode::kPermissionDenied;
+    case v1::ERROR_CODE_RESOURCE_EXHAUSTED:
+      return StatusCode::kResourceExhausted;
+    case v1::ERROR_CODE_UNAVAILABLE:
+      return StatusCode::kUnavailable;
+    case v1::ERROR_CODE_IO_ERROR:
+      return StatusCode::kIoError;
+    default:
+      return StatusCode::kInternal;
+  }
+}
+
+std::string_view ErrorCodeName(v1::ErrorCode code) {
+  switch (code) {
+    case v1::ERROR_CODE_INVALID_ARGUMENT:
+      return "invalid_argument";
+    case v1::ERROR_CODE_NOT_FOUND:
+      return "not_found";
+    case v1::ERROR_CODE_ALREADY_EXISTS:
+      return "already_exists";
+    case v1::ERROR_CODE_PERMISSION_DENIED:
+      return "permission_denied";
+    case v1::ERROR_CODE_RESOURCE_EXHAUSTED:
+      return "resource_exhausted";
+    case v1::ERROR_CODE_UNAVAILABLE:
+      return "unavailable";
+    case v1::ERROR_CODE_IO_ERROR:
+      return "io_error";
+    case v1::ERROR_CODE_INTERNAL:
+      return "internal";
+    default:
+      return "unspecified";
+  }
+}
+
+v1::Envelope MakeErrorReply(std::uint64_t request_id, const Status& status, std::string field) {
+  v1::Envelope out;
+  out.set_request_id(request_id);
+  v1::ErrorReply* error = out.mutable_error();
+  error->set_code(ToErrorCode(status.ok() ? StatusCode::kInternal : status.code()));
+  error->set_message(status.message());
+  error->set_field(std::move(field));
+  return out;
+}
+
+Status StatusFromError(const v1::ErrorReply& error) { return Status(FromErrorCode(error.code()), error.message()); }
+
+std::string_view KindName(const v1::Envelope& envelope) {
+  switch (envelope.body_case()) {
+    case v1::Envelope::kHello:
+      return "hello";
+    case v1::Envelope::kHelloReply:
+      return "hello_reply";
+    case v1::Envelope::kListExperimentsRequest:
+      return "list_experiments";
+    case v1::Envelope::kListExperimentsReply:
+      return "list_experiments_reply";
+    case v1::Envelope::kGetMetadataRequest:
+      return "get_metadata";
+    case v1::Envelope::kGetMetadataReply:
+      return "get_metadata_reply";
+    case v1::Envelope::kGetFrameRequest:
+      return "get_frame";
+    case v1::Envelope::kGetFrameReply:
+      return "get_frame_reply";
+    case v1::Envelope::kError:
+      return "error";
+    case v1::Envelope::BODY_NOT_SET:
+      return "empty";
+  }
+  return "empty";
+}
+
+const std::string& ExperimentOf(const v1::Envelope& envelope) {
+  static const std::string kNone;
+  switch (envelope.body_case()) {
+    case v1::Envelope::kGetMetadataRequest:
+      return envelope.get_metadata_request().experiment();
+    case v1::Envelope::kGetFrameRequest:
+      return envelope.get_frame_request().experiment();
+    default:
+      return kNone;
+  }
+}
+
+}  // namespace ts::proto

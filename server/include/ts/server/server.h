@@ -1,0 +1,58 @@
+// The running server, wired: the experiment store, the service on a worker thread pool (SQLite and
+// interpolation never run on network threads), and the network layer on its own io_context threads.
+// main and the integration tests start it the same way, through Server::Start.
+//
+// Shutdown (Shutdown, or destruction): close the listening socket, let every session finish the
+// replies it is computing (at most shutdown_grace), close the rest, join the workers, then the
+// network threads (stopping the io_context only if they have not finished after a further grace).
+//
+// Thread-safety: Start and Shutdown from one controlling thread; port() and address() from any.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "ts/net/session.h"
+#include "ts/status.h"
+
+namespace ts::server {
+
+struct ServerConfig {
+  std::filesystem::path db_file;   // must exist: the server never creates an empty database
+  std::string host = "127.0.0.1";  // a literal address
+  std::uint16_t port = 7420;       // 0: any free port, see port()
+  int worker_threads = 0;          // service threads; 0: one per hardware thread, at least 2
+  int io_threads = 2;              // network threads
+  std::chrono::milliseconds shutdown_grace{5'000};
+  net::SessionOptions session;  // server_version is filled in when left at its default
+};
+
+class Server {
+ public:
+  // Opens the database, binds and starts serving. kNotFound when db_file does not exist, the store's
+  // error when it cannot be opened, kInvalidArgument for a host that is not an address,
+  // kUnavailable when the endpoint cannot be bound. Each message is one line naming the file or
+  // the endpoint.
+  static Result<std::unique_ptr<Server>> Start(ServerConfig config);
+
+  ~Server();
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  // The bound port (the real one when 0 was asked for).
+  std::uint16_t port() const;
+  // "HOST:PORT" as bound, e.g. "127.0.0.1:7420".
+  std::string address() const;
+  // Stops as described above and returns when every thread has been joined. Idempotent.
+  void Shutdown();
+
+ private:
+  struct Impl;
+  explicit Server(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ts::server

@@ -1,0 +1,69 @@
+// tunnelsight-server: parses flags, starts the wired server (ts/server/server.h), prints
+// "listening on HOST:PORT", and shuts down cleanly on SIGINT or SIGTERM (exit 0).
+// Exit status: 0 after a signal, 1 when the server cannot start (bad database, busy port),
+// 2 for a usage error.
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <string_view>
+#include <vector>
+
+#include "ts/net/asio.h"
+#include "ts/net/request_log.h"
+#include "ts/server/flags.h"
+#include "ts/server/server.h"
+#include "tunnelsight.pb.h"
+
+namespace {
+
+int Run(int argc, char** argv) {
+  const std::vector<std::string_view> args(argv + 1, argv + argc);
+  auto flags = ts::server::ParseFlags(args);
+  if (!flags.ok()) {
+    std::cerr << "tunnelsight-server: " << flags.status().message() << "\n" << ts::server::Usage();
+    return 2;
+  }
+  if (flags->help) {
+    std::cout << ts::server::Usage();
+    return 0;
+  }
+
+  // Signals are caught from here on: one that arrives while the server starts is queued.
+  boost::asio::io_context signal_io;
+  boost::asio::signal_set signals(signal_io, SIGINT, SIGTERM);
+
+  ts::server::ServerConfig config;
+  config.db_file = flags->db_file;
+  config.host = flags->host;
+  config.port = flags->port;
+  config.worker_threads = flags->worker_threads;
+  config.session.log = ts::net::StderrLogSink();
+  auto server = ts::server::Server::Start(std::move(config));
+  if (!server.ok()) {
+    std::cerr << "tunnelsight-server: " << server.status().message() << "\n";
+    return 1;
+  }
+  std::cout << "listening on " << (*server)->address() << std::endl;
+
+  int received = 0;
+  signals.async_wait([&](const boost::system::error_code& ec, int signal) {
+    if (!ec) received = signal;
+  });
+  signal_io.run();
+  std::cerr << "tunnelsight-server: " << (received == SIGINT ? "SIGINT" : "SIGTERM") << ", shutting down\n";
+  (*server)->Shutdown();
+  std::cerr << "tunnelsight-server: stopped\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  GOOGLE_PROTOBUF_VERIFY_VERSION;
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "tunnelsight-server: " << e.what() << "\n";
+    return 1;
+  }
+}

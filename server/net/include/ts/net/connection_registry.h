@@ -1,0 +1,49 @@
+// The connection registry: every live session, so that shutdown can drain or stop them all and wait
+// for them to finish. Holds weak references (sessions own themselves through their pending
+// operations); calls into sessions happen after the lock is released, like Beast's chat-multi
+// shared_state.
+//
+// Thread-safety: every method may be called from any thread.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace ts::net {
+
+class Session;
+
+class ConnectionRegistry {
+ public:
+  ConnectionRegistry() = default;
+  ConnectionRegistry(const ConnectionRegistry&) = delete;
+  ConnectionRegistry& operator=(const ConnectionRegistry&) = delete;
+
+  // Tracks `session`; false (not tracked) once DrainAll or StopAll has been called.
+  bool Add(const std::shared_ptr<Session>& session);
+  // Forgets `session`; a no-op when it is not tracked.
+  void Remove(const Session* session);
+  std::size_t size() const;
+
+  // Refuses new sessions, then asks each live one to finish its in-flight replies and close.
+  void DrainAll();
+  // Refuses new sessions, then closes each live one now.
+  void StopAll();
+  // Blocks until no session is tracked or `deadline` passes; whether none is left.
+  bool WaitUntilEmpty(std::chrono::steady_clock::time_point deadline);
+
+ private:
+  std::vector<std::shared_ptr<Session>> Snapshot();
+
+  mutable std::mutex mu_;
+  std::condition_variable emptied_;
+  std::map<const Session*, std::weak_ptr<Session>> sessions_;  // guarded by mu_
+  bool closed_ = false;                                        // guarded by mu_
+};
+
+}  // namespace ts::net

@@ -1,0 +1,50 @@
+// The listener: accepts connections on one TCP endpoint and starts a Session for each, every socket
+// on its own strand (make_strand(io_context)), like Beast's advanced_server listener. A failed
+// accept (e.g. out of file descriptors) is logged and retried after a short pause.
+//
+// Thread-safety: Start and Close may be called from any thread. The io_context must outlive it.
+#pragma once
+
+#include <memory>
+
+#include "ts/net/asio.h"
+#include "ts/net/connection_registry.h"
+#include "ts/net/session.h"
+#include "ts/status.h"
+
+namespace ts::net {
+
+class Listener : public std::enable_shared_from_this<Listener> {
+ public:
+  // Binds and listens on `endpoint` (port 0: any free port). kUnavailable naming the endpoint when
+  // that fails. Nothing is accepted before Start.
+  static Result<std::shared_ptr<Listener>> Open(boost::asio::io_context& io,
+                                                const boost::asio::ip::tcp::endpoint& endpoint, RequestHandler handler,
+                                                std::shared_ptr<const SessionOptions> options,
+                                                std::shared_ptr<ConnectionRegistry> registry);
+
+  void Start();
+  // Stops accepting and closes the listening socket; existing sessions are not touched.
+  void Close();
+
+  // The bound endpoint, with the real port when 0 was asked for.
+  const boost::asio::ip::tcp::endpoint& local_endpoint() const { return local_endpoint_; }
+
+  Listener(boost::asio::io_context& io, RequestHandler handler, std::shared_ptr<const SessionOptions> options,
+           std::shared_ptr<ConnectionRegistry> registry);  // use Open
+
+ private:
+  void DoAccept();
+
+  boost::asio::io_context& io_;
+  boost::asio::strand<boost::asio::io_context::executor_type> strand_;
+  boost::asio::ip::tcp::acceptor acceptor_;
+  boost::asio::steady_timer retry_timer_;
+  RequestHandler handler_;
+  std::shared_ptr<const SessionOptions> options_;
+  std::shared_ptr<ConnectionRegistry> registry_;
+  boost::asio::ip::tcp::endpoint local_endpoint_;
+  bool closed_ = false;  // on strand_
+};
+
+}  // namespace ts::net

@@ -1,0 +1,36 @@
+// The request log: one structured line per request, e.g.
+//   ts=2024-05-01T12:00:00.123Z client=127.0.0.1:50312 kind=get_frame experiment=x duration_ms=1.2 outcome=ok
+// Values that are not plain words are quoted, so a client cannot forge fields or lines.
+// Formatting is pure; the stderr sink is thread-safe (one write per line under a mutex).
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <string>
+#include <string_view>
+
+namespace ts::net {
+
+struct RequestLogEntry {
+  std::chrono::system_clock::time_point at;
+  std::string client;      // "127.0.0.1:50312"
+  std::string kind;        // "get_frame", "hello", "stream" (for errors about the byte stream) ...
+  std::string experiment;  // "" when the request names none (logged as "-")
+  double duration_ms = 0;
+  std::string outcome;  // "ok" or an error code name ("not_found", ...)
+};
+
+// The line for `entry`, without a newline.
+std::string FormatRequestLog(const RequestLogEntry& entry);
+
+// `value` as is when it is a plain word ([A-Za-z0-9._:/+-]+), else double-quoted with \" \\ and
+// \xNN escapes; "-" when empty.
+std::string LogValue(std::string_view value);
+
+// Receives finished log lines (no newline). Must be thread-safe.
+using LogSink = std::function<void(const std::string& line)>;
+
+// A sink writing each line plus '\n' to stderr.
+LogSink StderrLogSink();
+
+}  // namespace ts::net

@@ -1,0 +1,111 @@
+// One client connection, shaped like Beast's advanced_server session: all of its state lives on its
+// own strand (the socket's executor), at most one write is in flight, and the send queue is bounded:
+// replies still being computed count against it, and reading pauses while it is full.
+//
+// Protocol: the first message must be Hello of kProtocolVersion, answered here with HelloReply (or
+// an ErrorReply naming both versions, then close). Every later request goes to the RequestHandler;
+// its reply is framed and queued. Client mistakes get an ErrorReply, never a silent disconnect: a
+// framing error or a missing Hello is answered, then the connection closes. Timeouts: no Hello
+// within handshake_timeout, or nothing sent, received or computed for idle_timeout, gets an
+// ErrorReply and a close; a close waits at most close_grace for in-flight replies.
+//
+// Thread-safety: Start, Drain and Stop may be called from any thread; the rest runs on the strand.
+// Lifetime: held by shared_ptr; every pending operation and every outstanding `done` callback keeps
+// the session alive. The io_context must outlive every `done` call (join the workers first).
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cstddef>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "ts/net/asio.h"
+#include "ts/net/request_log.h"
+#include "ts/proto/envelope.h"
+#include "ts/proto/framing.h"
+
+namespace ts::net {
+
+namespace v1 = ::tunnelsight::v1;
+
+// Serves one request. Called on the session's strand; it must not block: post the work elsewhere
+// and call `done` exactly once, from any thread, with the reply.
+using RequestHandler = std::function<void(v1::Envelope request, std::function<void(v1::Envelope reply)> done)>;
+
+struct SessionOptions {
+  std::string server_version = "tunnelsight-server";
+  std::chrono::milliseconds handshake_timeout{5'000};
+  std::chrono::milliseconds idle_timeout{300'000};
+  std::chrono::milliseconds close_grace{5'000};
+  // Replies queued or being computed, at most; reading pauses at the limit.
+  std::size_t send_queue_limit = 16;
+  std::size_t max_message_bytes = proto::kMaxMessageBytes;
+  LogSink log;  // empty: no request log
+};
+
+class ConnectionRegistry;
+
+class Session : public std::enable_shared_from_this<Session> {
+ public:
+  // `socket` is connected and its executor is a strand. `registry` tracks the session until closed.
+  Session(boost::asio::ip::tcp::socket socket, RequestHandler handler, std::shared_ptr<const SessionOptions> options,
+          std::shared_ptr<ConnectionRegistry> registry);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  // Registers with the registry and starts reading. Call once.
+  void Start();
+  // Stops reading, lets in-flight replies finish (at most close_grace), then closes.
+  void Drain();
+  // Closes now; replies still being computed are dropped when they arrive.
+  void Stop();
+
+  // "127.0.0.1:50312".
+  const std::string& peer() const { return peer_; }
+
+ private:
+  enum class Phase { kAwaitingHello, kReady, kClosing, kClosed };
+
+  void Pump();
+  void Handle(v1::Envelope message);
+  void Greet(const v1::Envelope& message);
+  void Dispatch(v1::Envelope message);
+  void OnReply(std::string frame);
+  // Frames `reply` and queues it, logging it as the answer to a `kind` message.
+  void SendLocal(const v1::Envelope& reply, std::string kind, std::string experiment);
+  void Enqueue(std::string frame);
+  void DoRead();
+  void OnRead(const boost::system::error_code& ec, std::size_t n);
+  void DoWrite();
+  void OnWrite(const boost::system::error_code& ec);
+  void ArmTimer(std::chrono::milliseconds after);
+  void OnTimer();
+  void BeginClose(std::string reason);
+  void MaybeFinishClose();
+  void CloseNow();
+  bool HasRoom() const { return in_service_ + send_queue_.size() < options_->send_queue_limit; }
+  void Log(std::string kind, std::string experiment, double duration_ms, std::string outcome) const;
+
+  boost::asio::ip::tcp::socket socket_;
+  boost::asio::steady_timer timer_;
+  RequestHandler handler_;
+  std::shared_ptr<const SessionOptions> options_;
+  std::shared_ptr<ConnectionRegistry> registry_;
+  std::string peer_;
+
+  Phase phase_ = Phase::kAwaitingHello;
+  std::string close_reason_;
+  proto::FrameDecoder decoder_;
+  std::array<char, 64 * 1024> read_buffer_{};
+  bool reading_ = false;
+  bool peer_finished_ = false;          // the client closed its side
+  std::deque<std::string> send_queue_;  // framed messages; front() is being written while writing_
+  bool writing_ = false;
+  std::size_t in_service_ = 0;  // requests handed to the handler whose reply has not come back
+};
+
+}  // namespace ts::net

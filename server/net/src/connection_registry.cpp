@@ -1,0 +1,47 @@
+#include "ts/net/connection_registry.h"
+
+#include "ts/net/session.h"
+
+namespace ts::net {
+
+bool ConnectionRegistry::Add(const std::shared_ptr<Session>& session) {
+  std::lock_guard lock(mu_);
+  if (closed_) return false;
+  sessions_[session.get()] = session;
+  return true;
+}
+
+void ConnectionRegistry::Remove(const Session* session) {
+  std::lock_guard lock(mu_);
+  if (sessions_.erase(session) > 0 && sessions_.empty()) emptied_.notify_all();
+}
+
+std::size_t ConnectionRegistry::size() const {
+  std::lock_guard lock(mu_);
+  return sessions_.size();
+}
+
+std::vector<std::shared_ptr<Session>> ConnectionRegistry::Snapshot() {
+  std::lock_guard lock(mu_);
+  closed_ = true;
+  std::vector<std::shared_ptr<Session>> live;
+  for (const auto& [key, weak] : sessions_) {
+    if (auto s = weak.lock()) live.push_back(std::move(s));
+  }
+  return live;
+}
+
+void ConnectionRegistry::DrainAll() {
+  for (const auto& s : Snapshot()) s->Drain();
+}
+
+void ConnectionRegistry::StopAll() {
+  for (const auto& s : Snapshot()) s->Stop();
+}
+
+bool ConnectionRegistry::WaitUntilEmpty(std::chrono::steady_clock::time_point deadline) {
+  std::unique_lock lock(mu_);
+  return emptied_.wait_until(lock, deadline, [this] { return sessions_.empty(); });
+}
+
+}  // namespace ts::net

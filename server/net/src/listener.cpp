@@ -1,0 +1,76 @@
+#include "ts/net/listener.h"
+
+namespace ts::net {
+namespace {
+
+namespace asio = boost::asio;
+using tcp = asio::ip::tcp;
+
+constexpr std::chrono::milliseconds kAcceptRetry{100};
+
+std::string ToString(const tcp::endpoint& ep) { return ep.address().to_string() + ":" + std::to_string(ep.port()); }
+
+}  // namespace
+
+Listener::Listener(asio::io_context& io, RequestHandler handler, std::shared_ptr<const SessionOptions> options,
+                   std::shared_ptr<ConnectionRegistry> registry)
+    : io_(io),
+      strand_(asio::make_strand(io)),
+      acceptor_(strand_),
+      retry_timer_(strand_),
+      handler_(std::move(handler)),
+      options_(std::move(options)),
+      registry_(std::move(registry)) {}
+
+Result<std::shared_ptr<Listener>> Listener::Open(asio::io_context& io, const tcp::endpoint& endpoint,
+                                                 RequestHandler handler, std::shared_ptr<const SessionOptions> options,
+                                                 std::shared_ptr<ConnectionRegistry> registry) {
+  auto listener = std::make_shared<Listener>(io, std::move(handler), std::move(options), std::move(registry));
+  boost::system::error_code ec;
+  auto fail = [&](const char* step) {
+    return Status::Unavailable(std::string("cannot listen on ") + ToString(endpoint) + ": " + step + ": " +
+                               ec.message());
+  };
+  tcp::acceptor& a = listener->acceptor_;
+  if (a.open(endpoint.protocol(), ec)) return fail("open");
+  if (a.set_option(asio::socket_base::reuse_address(true), ec)) return fail("set reuse_address");
+  if (a.bind(endpoint, ec)) return fail("bind");
+  if (a.listen(asio::socket_base::max_listen_connections, ec)) return fail("listen");
+  listener->local_endpoint_ = a.local_endpoint(ec);
+  if (ec) return fail("local_endpoint");
+  return listener;
+}
+
+void Listener::Start() {
+  asio::post(strand_, [self = shared_from_this()] { self->DoAccept(); });
+}
+
+void Listener::Close() {
+  asio::post(strand_, [self = shared_from_this()] {
+    self->closed_ = true;
+    boost::system::error_code ignored;
+    self->retry_timer_.cancel();
+    self->acceptor_.close(ignored);
+  });
+}
+
+void Listener::DoAccept() {
+  if (closed_) return;
+  // Each accepted socket gets a strand of its own: the session's state lives there.
+  acceptor_.async_accept(
+      asio::make_strand(io_), [self = shared_from_this()](const boost::system::error_code& ec, tcp::socket socket) {
+        if (self->closed_ || ec == asio::error::operation_aborted) return;
+        if (ec) {
+          if (self->options_->log) self->options_->log("listener: accept failed: " + ec.message() + "; retrying");
+          self->retry_timer_.expires_after(kAcceptRetry);
+          self->retry_timer_.async_wait([self](const boost::system::error_code& wait_ec) {
+            if (!wait_ec) self->DoAccept();
+          });
+          return;
+        }
+        std::make_shared<Session>(std::move(socket), self->handler_, self->options_, self->registry_)->Start();
+        self->DoAccept();
+      });
+}
+
+}  // namespace ts::net

@@ -1,0 +1,34 @@
+// Conversion between the wire messages (tunnelsight.v1) and the domain types the service computes
+// with; request validation happens here, at the edge, so the frame builder sees only valid specs.
+// Pure functions, thread-safe.
+#pragma once
+
+#include <cstddef>
+
+#include "ts/core/experiment.h"
+#include "ts/service/frame_builder.h"
+#include "ts/service/request_error.h"
+#include "ts/store/experiment_store.h"
+#include "tunnelsight.pb.h"
+
+namespace ts::service {
+
+namespace v1 = ::tunnelsight::v1;
+
+v1::ExperimentEntry ToProto(const store::ExperimentSummary& summary);
+
+// Everything the client's ExperimentMetadata holds: info, tunnel, fire, ventilation, thresholds,
+// ranges, record span, keyframe times and the sensors with their positions.
+v1::GetMetadataReply ToMetadataReply(const core::Experiment& experiment);
+
+// The validated frame spec of `request` for an experiment in `tunnel`. Errors, each naming its
+// field: time_s not finite; fields (see CheckFields); nx, ny or nz < 1; region corners not finite
+// or lo > hi; more than `max_cells` grid points (kResourceExhausted, field: the largest of nx, ny,
+// nz); values too large for one message (kResourceExhausted, field "fields").
+// Without a region the grid spans the whole tunnel: [0, L] x [-W/2, W/2] x [0, H].
+Checked<FrameSpec> ToFrameSpec(const v1::GetFrameRequest& request, const core::Tunnel& tunnel, std::size_t max_cells);
+
+// The reply for `frame`: each field's values as little-endian float32 bytes.
+v1::GetFrameReply ToFrameReply(const Frame& frame);
+
+}  // namespace ts::service

@@ -1,0 +1,48 @@
+// The experiment cache: each experiment is loaded from the store once, then shared read-only by
+// every connection. Concurrent first requests for one name wait for a single load.
+//
+// Thread-safety: every method may be called from any thread. The store must outlive the cache.
+// Failure: a failed load is returned to every caller waiting on it and is not cached, so the next
+// request tries again. Entries are never evicted (the store does not change under a running server).
+#pragma once
+
+#include <cstddef>
+#include <future>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+
+#include "ts/core/experiment.h"
+#include "ts/status.h"
+#include "ts/store/experiment_store.h"
+
+namespace ts::service {
+
+class ExperimentCache {
+ public:
+  using Entry = std::shared_ptr<const core::Experiment>;
+
+  explicit ExperimentCache(const store::ExperimentStore& store);
+  ExperimentCache(const ExperimentCache&) = delete;
+  ExperimentCache& operator=(const ExperimentCache&) = delete;
+
+  // The experiment `name`: kNotFound for an unknown name, the store's error when loading fails.
+  Result<Entry> Get(std::string_view name);
+
+  // How many experiments are loaded or loading.
+  std::size_t size() const;
+  // How many times the store has been asked to load an experiment (for tests and logs).
+  std::size_t loads() const;
+
+ private:
+  Result<Entry> Load(std::string_view name) const;
+
+  const store::ExperimentStore& store_;
+  mutable std::mutex mu_;
+  std::map<std::string, std::shared_future<Result<Entry>>, std::less<>> entries_;  // guarded by mu_
+  std::size_t loads_ = 0;                                                          // guarded by mu_
+};
+
+}  // namespace ts::service

@@ -1,0 +1,55 @@
+#include "ts/service/experiment_cache.h"
+
+namespace ts::service {
+
+ExperimentCache::ExperimentCache(const store::ExperimentStore& store) : store_(store) {}
+
+Result<ExperimentCache::Entry> ExperimentCache::Load(std::string_view name) const {
+  try {
+    auto loaded = store_.Load(name);
+    if (!loaded.ok()) return loaded.status();
+    return Entry(std::make_shared<const core::Experiment>(std::move(loaded).value()));
+  } catch (const std::exception& e) {
+    return Status::Internal(std::string("loading experiment '") + std::string(name) + "': " + e.what());
+  }
+}
+
+Result<ExperimentCache::Entry> ExperimentCache::Get(std::string_view name) {
+  std::shared_future<Result<Entry>> pending;
+  std::promise<Result<Entry>> promise;
+  bool load_here = false;
+  {
+    std::lock_guard lock(mu_);
+    if (auto it = entries_.find(name); it != entries_.end()) {
+      pending = it->second;
+    } else {
+      pending = promise.get_future().share();
+      entries_.emplace(std::string(name), pending);
+      ++loads_;
+      load_here = true;
+    }
+  }
+  if (load_here) {
+    // Loading happens outside the lock: other experiments load in parallel, and callers for this
+    // one wait on the future instead of loading it again.
+    Result<Entry> result = Load(name);
+    if (!result.ok()) {
+      std::lock_guard lock(mu_);
+      entries_.erase(entries_.find(name));
+    }
+    promise.set_value(std::move(result));
+  }
+  return pending.get();
+}
+
+std::size_t ExperimentCache::size() const {
+  std::lock_guard lock(mu_);
+  return entries_.size();
+}
+
+std::size_t ExperimentCache::loads() const {
+  std::lock_guard lock(mu_);
+  return loads_;
+}
+
+}  // namespace ts::service

@@ -1,0 +1,90 @@
+#include "ts/server/flags.h"
+
+#include <charconv>
+#include <optional>
+
+namespace ts::server {
+namespace {
+
+std::optional<unsigned> ParseUnsigned(std::string_view text) {
+  unsigned value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+// "HOST:PORT" with a literal IPv4 or bracketed IPv6 address; the server does not resolve names.
+Status ParseListen(std::string_view text, Flags& flags) {
+  auto bad = [&] { return Status::InvalidArgument("--listen: '" + std::string(text) + "' is not HOST:PORT"); };
+  std::string_view host, port;
+  if (text.starts_with('[')) {
+    const auto close = text.find("]:");
+    if (close == std::string_view::npos) return bad();
+    host = text.substr(1, close - 1);
+    port = text.substr(close + 2);
+  } else {
+    const auto colon = text.rfind(':');
+    if (colon == std::string_view::npos) return bad();
+    host = text.substr(0, colon);
+    port = text.substr(colon + 1);
+  }
+  const auto value = ParseUnsigned(port);
+  if (host.empty() || !value || *value > 65535) return bad();
+  flags.host = std::string(host);
+  flags.port = static_cast<std::uint16_t>(*value);
+  return Status::Ok();
+}
+
+}  // namespace
+
+std::string Usage() {
+  return "usage: tunnelsight-server --db FILE [--listen HOST:PORT] [--threads N]\n"
+         "  --db FILE           the experiment database (create it with `tunnelsight import`)\n"
+         "  --listen HOST:PORT  where to accept clients (default 127.0.0.1:7420: this machine only;\n"
+         "                      port 0 picks a free port, printed as \"listening on HOST:PORT\")\n"
+         "  --threads N         worker threads for database reads and frames (default: one per core)\n"
+         "  -h, --help          this text\n"
+         "Stops cleanly on SIGINT or SIGTERM.\n";
+}
+
+Result<Flags> ParseFlags(std::span<const std::string_view> args) {
+  Flags flags;
+  bool have_db = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    std::string_view arg = args[i];
+    if (arg == "-h" || arg == "--help") {
+      flags.help = true;
+      return flags;
+    }
+    std::string_view name = arg;
+    std::optional<std::string_view> value;
+    if (const auto eq = arg.find('='); arg.starts_with("--") && eq != std::string_view::npos) {
+      name = arg.substr(0, eq);
+      value = arg.substr(eq + 1);
+    }
+    if (name != "--db" && name != "--listen" && name != "--threads") {
+      return Status::InvalidArgument("unknown flag '" + std::string(arg) + "'");
+    }
+    if (!value) {
+      if (i + 1 >= args.size()) return Status::InvalidArgument(std::string(name) + " needs a value");
+      value = args[++i];
+    }
+    if (name == "--db") {
+      if (value->empty()) return Status::InvalidArgument("--db needs a file name");
+      flags.db_file = std::filesystem::path(std::string(*value));
+      have_db = true;
+    } else if (name == "--listen") {
+      TS_RETURN_IF_ERROR(ParseListen(*value, flags));
+    } else {
+      const auto n = ParseUnsigned(*value);
+      if (!n || *n < 1 || *n > 256) {
+        return Status::InvalidArgument("--threads: '" + std::string(*value) + "' is not a number from 1 to 256");
+      }
+      flags.worker_threads = static_cast<int>(*n);
+    }
+  }
+  if (!have_db) return Status::InvalidArgument("--db FILE is required");
+  return flags;
+}
+
+}  // namespace ts::server

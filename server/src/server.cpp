@@ -1,0 +1,146 @@
+#include "ts/server/server.h"
+
+#include <algorithm>
+#include <condition_variable>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "ts/net/asio.h"
+#include "ts/net/connection_registry.h"
+#include "ts/net/listener.h"
+#include "ts/proto/envelope.h"
+#include "ts/service/service.h"
+#include "ts/store/experiment_store.h"
+
+namespace ts::server {
+namespace {
+
+namespace asio = boost::asio;
+namespace v1 = ::tunnelsight::v1;
+using Clock = std::chrono::steady_clock;
+
+// How long network threads get to finish on their own once every session is closed.
+constexpr std::chrono::seconds kIoStopGrace{2};
+
+int WorkerCount(int asked) {
+  if (asked > 0) return asked;
+  return std::max(2, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+}  // namespace
+
+// Members are declared in dependency order, so they are destroyed in the reverse one: the network
+// (which calls the service through the workers) goes before the service, the service before the
+// store, and the registry outlives every session.
+struct Server::Impl {
+  ServerConfig config;
+  std::unique_ptr<store::ExperimentStore> store;
+  std::unique_ptr<service::Service> service;
+  std::shared_ptr<net::ConnectionRegistry> registry = std::make_shared<net::ConnectionRegistry>();
+  std::unique_ptr<asio::thread_pool> workers;
+  asio::io_context io;
+  std::optional<asio::executor_work_guard<asio::io_context::executor_type>> work{io.get_executor()};
+  std::shared_ptr<net::Listener> listener;
+  std::vector<std::thread> io_threads;
+  std::mutex io_mu;
+  std::condition_variable io_done;
+  int io_running = 0;  // guarded by io_mu
+  bool shut_down = false;
+
+  void RunIo() {
+    // No exception may end a network thread silently: log it and keep serving.
+    for (;;) {
+      try {
+        io.run();
+        break;
+      } catch (const std::exception& e) {
+        if (config.session.log) config.session.log(std::string("network thread: unexpected exception: ") + e.what());
+      }
+    }
+    std::lock_guard lock(io_mu);
+    --io_running;
+    io_done.notify_all();
+  }
+};
+
+Server::Server(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+Server::~Server() { Shutdown(); }
+
+Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
+  std::error_code fs_ec;
+  if (!std::filesystem::is_regular_file(config.db_file, fs_ec)) {
+    return Status::NotFound("no database at '" + config.db_file.string() + "' (create one with `tunnelsight import`)");
+  }
+  boost::system::error_code ec;
+  const asio::ip::address address = asio::ip::make_address(config.host, ec);
+  if (ec) return Status::InvalidArgument("--listen: '" + config.host + "' is not an IP address");
+
+  auto impl = std::make_unique<Impl>();
+  auto store = store::ExperimentStore::Open(config.db_file);
+  if (!store.ok()) return store.status();  // its message names the file
+  impl->store = std::move(store).value();
+  impl->service = std::make_unique<service::Service>(*impl->store);
+  impl->workers = std::make_unique<asio::thread_pool>(static_cast<std::size_t>(WorkerCount(config.worker_threads)));
+  if (config.session.server_version == net::SessionOptions{}.server_version) {
+    config.session.server_version = std::string("tunnelsight-server/") + TS_VERSION;
+  }
+
+  // The service runs on the worker pool; the session's `done` posts the reply back to its strand.
+  net::RequestHandler handler = [service = impl->service.get(), workers = impl->workers.get()](
+                                    v1::Envelope request, std::function<void(v1::Envelope)> done) {
+    asio::post(*workers, [service, request = std::move(request), done = std::move(done)] {
+      try {
+        done(service->Handle(request));
+      } catch (const std::exception& e) {
+        // Handle never throws; framing the reply in `done` may (bad_alloc). Answer rather than hang.
+        done(proto::MakeErrorReply(request.request_id(), Status::Internal(std::string("server error: ") + e.what())));
+      }
+    });
+  };
+  auto listener = net::Listener::Open(impl->io, asio::ip::tcp::endpoint(address, config.port), std::move(handler),
+                                      std::make_shared<const net::SessionOptions>(config.session), impl->registry);
+  if (!listener.ok()) return listener.status();
+  impl->listener = std::move(listener).value();
+  impl->config = std::move(config);
+  impl->listener->Start();
+
+  const int n = std::max(1, impl->config.io_threads);
+  impl->io_running = n;
+  for (int i = 0; i < n; ++i) impl->io_threads.emplace_back([raw = impl.get()] { raw->RunIo(); });
+  return std::unique_ptr<Server>(new Server(std::move(impl)));
+}
+
+std::uint16_t Server::port() const { return impl_->listener->local_endpoint().port(); }
+
+std::string Server::address() const {
+  const auto& ep = impl_->listener->local_endpoint();
+  const std::string host = ep.address().to_string();
+  return (ep.address().is_v6() ? "[" + host + "]" : host) + ":" + std::to_string(ep.port());
+}
+
+void Server::Shutdown() {
+  Impl& s = *impl_;
+  if (s.shut_down) return;
+  s.shut_down = true;
+
+  s.listener->Close();
+  s.registry->DrainAll();
+  const bool drained = s.registry->WaitUntilEmpty(Clock::now() + s.config.shutdown_grace);
+  if (!drained) s.registry->StopAll();
+  // After a drain nothing is queued; after a forced stop, queued requests are dropped unanswered.
+  if (!drained) s.workers->stop();
+  s.workers->join();
+
+  s.work.reset();
+  {
+    std::unique_lock lock(s.io_mu);
+    if (!s.io_done.wait_for(lock, kIoStopGrace, [&] { return s.io_running == 0; })) s.io.stop();
+  }
+  for (auto& t : s.io_threads) t.join();
+  s.io_threads.clear();
+}
+
+}  // namespace ts::server
