@@ -60,7 +60,7 @@ TEST_F(ShaderProgramTest, BrokenShaderReportsLogAndNumberedSource) {
   auto program = renderer().CreateProgram(MinimalSpec(
       "#version 330 core\nuniform vec3 u_colour;\nout vec4 o_colour;\nvoid main() { o_colour = vec4(u_colour, 1.0) }\n"));
   ASSERT_FALSE(program.ok());
-  const std::string& message = program.status().message();
+  const std::string message = program.status().message();
   EXPECT_NE(message.find("minimal.frag failed to compile"), std::string::npos) << message;
   EXPECT_NE(message.find("error"), std::string::npos) << message;  // the compiler's own log
   EXPECT_NE(message.find("   4 | void main() { o_colour = vec4(u_colour, 1.0) }"), std::string::npos) << message;
