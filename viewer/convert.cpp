@@ -51,18 +51,6 @@ Result<render::TemperatureGrid> ToTemperatureGrid(const client::Frame& frame) {
   return grid;
 }
 
-std::optional<float> MedianTemperature(const render::TemperatureGrid& grid) {
-  std::vector<float> known;
-  known.reserve(grid.values_c.size());
-  for (float v : grid.values_c) {
-    if (std::isfinite(v)) known.push_back(v);
-  }
-  if (known.empty()) return std::nullopt;
-  auto middle = known.begin() + static_cast<std::ptrdiff_t>(known.size() / 2);
-  std::nth_element(known.begin(), middle, known.end());
-  return *middle;
-}
-
 render::TunnelScene ToTunnelScene(const client::ExperimentMetadata& metadata, float ambient_c) {
   render::TunnelScene scene;
   scene.tunnel_size_m = ToVec3(metadata.tunnel_size_m);

@@ -19,11 +19,8 @@ client::FrameRequest KeyframeRequest(const client::ExperimentMetadata& metadata,
 // size does not match the grid.
 Result<render::TemperatureGrid> ToTemperatureGrid(const client::Frame& frame);
 
-// The median of the grid's known values; nullopt when none is known.
-std::optional<float> MedianTemperature(const render::TemperatureGrid& grid);
-
-// The scene of an experiment. The metadata carries no ambient temperature, so the caller passes
-// one measured from the data (the median of the first keyframe, taken before the fire grows).
+// The scene of an experiment; `ambient_c` is the air before the fire (the metadata's
+// ambient_temperature_c).
 render::TunnelScene ToTunnelScene(const client::ExperimentMetadata& metadata, float ambient_c);
 
 }  // namespace ts::viewer

@@ -30,16 +30,7 @@ Result<Session> OpenSession(const ViewerOptions& options) {
   if (!metadata.ok()) return metadata.status();
   session.metadata = std::move(*metadata);
 
-  // Ambient: the median of the record's first keyframe, before the fire has warmed the tunnel.
-  float ambient_c = 20.0f;
-  const auto& times = session.metadata.keyframe_times_s;
-  const double first_s = times.empty() ? session.metadata.start_time_s : times.front();
-  auto frame = session.client->GetFrame(KeyframeRequest(session.metadata, first_s));
-  if (!frame.ok()) return frame.status();
-  auto grid = ToTemperatureGrid(*frame);
-  if (!grid.ok()) return grid.status();
-  if (auto median = MedianTemperature(*grid)) ambient_c = *median;
-  session.scene = ToTunnelScene(session.metadata, ambient_c);
+  session.scene = ToTunnelScene(session.metadata, static_cast<float>(session.metadata.ambient_temperature_c));
   return session;
 }
 

@@ -65,6 +65,7 @@ ExperimentMetadata FromProto(const v1::GetMetadataReply& r) {
   m.source = r.source();
   m.scale = r.scale();
   m.scale_factor = r.scale_factor();
+  m.ambient_temperature_c = r.ambient_temperature_c();
   m.tunnel_size_m = {r.tunnel().length_m(), r.tunnel().width_m(), r.tunnel().height_m()};
   m.fire_base_centre_m = FromVec(r.fire().base_centre_m());
   m.fire_size_m = FromVec(r.fire().size_m());

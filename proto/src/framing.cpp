@@ -45,10 +45,11 @@ Status FrameDecoder::Feed(std::string_view bytes) {
   if (failed()) return status_;
   while (!bytes.empty()) {
     if (!payload_length_) {
-      const std::size_t take = std::min(kFrameHeaderBytes - header_fill_, bytes.size());
-      std::copy_n(bytes.begin(), take, header_ + header_fill_);
-      header_fill_ += take;
-      bytes.remove_prefix(take);
+      // Byte by byte: at most four, and the bound stays visible to the compiler.
+      while (header_fill_ < kFrameHeaderBytes && !bytes.empty()) {
+        header_[header_fill_++] = static_cast<unsigned char>(bytes.front());
+        bytes.remove_prefix(1);
+      }
       if (header_fill_ < kFrameHeaderBytes) break;
       const std::size_t n = (std::size_t{header_[0]} << 24) | (std::size_t{header_[1]} << 16) |
                             (std::size_t{header_[2]} << 8) | std::size_t{header_[3]};

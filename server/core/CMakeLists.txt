@@ -9,6 +9,7 @@ add_library(ts_core
   src/field_sampling.cpp
   src/visibility_ray.cpp
   src/route_dose.cpp
+  src/field_model.cpp
   src/interpolation.cpp
   src/interpolation_input.cpp
   src/idw_interpolation.cpp

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "ts/core/derivation.h"
 #include "ts/proto/framing.h"
 #include "ts/service/metadata.h"
 
@@ -63,6 +64,9 @@ v1::GetMetadataReply ToMetadataReply(const core::Experiment& experiment) {
   r.set_source(info.source);
   r.set_scale(info.scale);
   r.set_scale_factor(info.scale_factor);
+  const auto ambient = info.derivation.find("ambient_temperature_c");
+  r.set_ambient_temperature_c(ambient != info.derivation.end() ? ambient->second
+                                                               : core::DerivationParams{}.ambient_temperature_c);
   r.mutable_tunnel()->set_length_m(info.tunnel.length_m);
   r.mutable_tunnel()->set_width_m(info.tunnel.width_m);
   r.mutable_tunnel()->set_height_m(info.tunnel.height_m);

@@ -41,14 +41,6 @@ TEST(ConvertTest, FieldOfTheWrongSizeIsRejected) {
   EXPECT_EQ(ToTemperatureGrid(frame).status().code(), StatusCode::kInvalidArgument);
 }
 
-TEST(ConvertTest, MedianIgnoresUnknownValues) {
-  render::TemperatureGrid grid;
-  grid.values_c = {std::numeric_limits<float>::quiet_NaN(), 9, 30, 11, 10};
-  EXPECT_EQ(MedianTemperature(grid), 11.0f);
-  grid.values_c = {std::numeric_limits<float>::quiet_NaN()};
-  EXPECT_FALSE(MedianTemperature(grid).has_value());
-}
-
 TEST(ConvertTest, SceneTakesGeometryThresholdsAndDisplayRange) {
   client::ExperimentMetadata m;
   m.tunnel_size_m = {853.4, 8.8, 7.9};

@@ -129,6 +129,7 @@ TEST_F(ServiceTest, MetadataCarriesTheWholeExperimentDescription) {
   EXPECT_EQ(m.ventilation().velocity_m_s(), 1.5);
   EXPECT_EQ(m.thresholds().fire_temperature_c(), 350.0);
   EXPECT_EQ(m.ranges().at("temperature_c").max(), 800.0);
+  EXPECT_EQ(m.ambient_temperature_c(), 14.5);
   EXPECT_EQ(m.start_time_s(), 0.0);
   EXPECT_EQ(m.end_time_s(), 30.0);
   ASSERT_EQ(m.sensors_size(), 11);

@@ -25,6 +25,7 @@ inline core::Experiment LinearExperiment(const std::string& name = "linear-tunne
   e.info.ventilation = {"longitudinal", 1.5, "+x"};
   e.info.thresholds = {350.0, 3.0, 25.0};
   e.info.ranges["temperature_c"] = {0.0, 800.0};
+  e.info.derivation["ambient_temperature_c"] = 14.5;
   for (double x : {10.0, 40.0, 70.0}) {
     for (double z : {1.0, 3.0, 5.0}) {
       core::Sensor s;

@@ -50,6 +50,7 @@ struct ExperimentMetadata {
   std::optional<double> ventilation_velocity_m_s;
   double fire_temperature_c = 400, visibility_factor = 3, max_visibility_m = 30;
   std::map<std::string, std::pair<double, double>> ranges;  // display ranges, e.g. temperature_c
+  double ambient_temperature_c = 20;     // the air before the fire
   double start_time_s = 0, end_time_s = 0;
   std::vector<double> keyframe_times_s;  // the data's own sample times (union over sensors)
   std::vector<SensorInfo> sensors;

@@ -1,0 +1,80 @@
+// The fields of an experiment at any time and place: temperature interpolated from the sensors by a
+// chosen method, and the quantities derived from it (physics.md 3), replaced near measuring sensors
+// by what they measured. Every entry point takes the fields and the points (or grid) it must
+// produce and computes nothing else.
+//
+// Measured and derived values are combined per field: where live sensors of that quantity exist at
+// the instant, their values are spread by inverse distance weighting, and the result is
+//   w * measured + (1 - w) * derived,  w = max(0, 1 - d / R),
+// d the distance to the nearest live sensor of that quantity and R the measured radius (by default
+// the tunnel height: one cross-section's reach). Smoke sensors (optical density or extinction) set
+// optical_density, extinction and visibility together (blended on the extinction coefficient).
+//
+// A FieldModel borrows its experiment, which must outlive it. Const methods are thread-safe.
+#pragma once
+
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "ts/core/derivation.h"
+#include "ts/core/experiment.h"
+#include "ts/core/grid.h"
+#include "ts/core/interpolation.h"
+#include "ts/core/route_dose.h"
+#include "ts/status.h"
+
+namespace ts::core {
+
+enum class Field { kTemperature, kOpticalDensity, kExtinction, kVisibility, kO2, kCo, kCo2 };
+
+// "temperature", "optical_density", "extinction", "visibility", "o2", "co", "co2".
+std::string_view FieldName(Field field);
+// "C", "1/m", "1/m", "m", "%", "ppm", "%".
+std::string_view FieldUnit(Field field);
+// kInvalidArgument naming the known fields otherwise.
+Result<Field> ParseField(std::string_view name);
+
+struct FieldModelOptions {
+  InterpolationMethod method = InterpolationMethod::kPile;
+  InterpolationOptions interpolation;
+  double measured_radius_m = 0;  // R above; 0 means the tunnel height
+};
+
+// One vector per requested field, in request order, one value per point.
+using PointValues = std::vector<std::vector<double>>;
+
+struct GridValues {
+  std::vector<ScalarField> fields;  // in request order
+  ScalarField nearest_sensor_m;     // distance to the nearest live temperature sensor
+};
+
+class FieldModel {
+ public:
+  // kInvalidArgument for a bad [derivation] table or options.
+  static Result<FieldModel> Create(const Experiment& experiment, const FieldModelOptions& options = {});
+
+  // `fields` at `points` at time `t_s`. kInvalidArgument when no temperature sensor is live at t.
+  Result<PointValues> At(double t_s, std::span<const Field> fields, std::span<const Vec3> points) const;
+  // `fields` on `grid` at time `t_s`.
+  Result<GridValues> OnGrid(double t_s, std::span<const Field> fields, const GridSpec& grid) const;
+  // Everything a dose needs at one place and time (clean ambient air when nothing is known).
+  Conditions ConditionsAt(double t_s, const Vec3& position) const;
+
+  const Experiment& experiment() const { return *experiment_; }
+  const DerivationParams& derivation() const { return derivation_; }
+
+ private:
+  FieldModel(const Experiment& e, FieldModelOptions o, DerivationParams d)
+      : experiment_(&e), options_(o), derivation_(d) {}
+  // Fills values[f][p] for the fields other than temperature, from temperature[p].
+  void Derive(double t_s, std::span<const Field> fields, std::span<const Vec3> points,
+              std::span<const float> temperature, std::vector<std::span<float>> out) const;
+  double radius_m() const;
+
+  const Experiment* experiment_;
+  FieldModelOptions options_;
+  DerivationParams derivation_;
+};
+
+}  // namespace ts::core

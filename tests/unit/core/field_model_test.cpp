@@ -1,0 +1,105 @@
+#include "ts/core/field_model.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace ts::core {
+namespace {
+
+// A 100 m tunnel, piles at x = 0, 50, 100 (z = 1, 5) reading 20 + x + 10 z degC, and one CO analyser
+// at x = 50, z = 2 reading 300 ppm.
+Experiment Sample() {
+  Experiment e;
+  e.info.name = "sample";
+  e.info.tunnel = {100, 10, 6, "rectangular"};
+  e.info.derivation["ambient_temperature_c"] = 20;
+  for (double x : {0.0, 50.0, 100.0})
+    for (double z : {1.0, 5.0}) {
+      const auto v = static_cast<float>(20 + x + 10 * z);
+      e.sensors.push_back({"T", SensorKind::kThermocouple, Quantity::kTemperature, {x, 0, z}, {{0, 60}, {v, v}}});
+    }
+  e.sensors.push_back({"CO", SensorKind::kGasAnalyser, Quantity::kCo, {50, 0, 2}, {{0, 60}, {300, 300}}});
+  return e;
+}
+
+TEST(FieldModelTest, FieldNamesParseAndUnknownOnesAreRefused) {
+  EXPECT_EQ(*ParseField("optical_density"), Field::kOpticalDensity);
+  auto bad = ParseField("humidity");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("humidity"), std::string::npos);
+}
+
+TEST(FieldModelTest, TemperatureFollowsTheChosenMethod) {
+  Experiment e = Sample();
+  auto model = FieldModel::Create(e);
+  const Field f[] = {Field::kTemperature};
+  const Vec3 p[] = {{25, 0, 3}};
+  EXPECT_NEAR((*model->At(30, f, p))[0][0], 20 + 25 + 30, 1e-9);
+}
+
+TEST(FieldModelTest, DerivedFieldsComeFromTheLocalTemperature) {
+  Experiment e = Sample();
+  auto model = FieldModel::Create(e);
+  const Field f[] = {Field::kO2, Field::kExtinction, Field::kOpticalDensity, Field::kVisibility};
+  const Vec3 p[] = {{90, 0, 3}};
+  auto v = *model->At(30, f, p);
+  const DerivedAir air = DeriveFromTemperature(20 + 90 + 30, DerivationParams{});
+  EXPECT_NEAR(v[0][0], air.o2_pct, 1e-5);
+  EXPECT_NEAR(v[1][0], air.extinction_per_m, 1e-6);
+  EXPECT_NEAR(v[2][0], air.extinction_per_m / std::numbers::ln10, 1e-6);
+  EXPECT_NEAR(v[3][0], LocalVisibility(air.extinction_per_m, 3, 30), 1e-5);
+}
+
+TEST(FieldModelTest, MeasuredGasReplacesTheDerivedValueNearItsSensor) {
+  Experiment e = Sample();
+  auto model = FieldModel::Create(e);  // radius: the tunnel height, 6 m
+  const Field f[] = {Field::kCo};
+  const Vec3 p[] = {{50, 0, 2}, {53, 0, 2}, {90, 0, 2}};
+  auto v = *model->At(30, f, p);
+  const double derived_53 = DeriveFromTemperature(20 + 53 + 20, DerivationParams{}).co_ppm;
+  EXPECT_NEAR(v[0][0], 300, 1e-3);
+  EXPECT_NEAR(v[0][1], 0.5 * 300 + 0.5 * derived_53, 1e-3);
+  EXPECT_NEAR(v[0][2], DeriveFromTemperature(20 + 90 + 20, DerivationParams{}).co_ppm, 1e-3);
+}
+
+TEST(FieldModelTest, GridValuesMatchPointValues) {
+  Experiment e = Sample();
+  auto model = FieldModel::Create(e);
+  const Field f[] = {Field::kCo, Field::kTemperature};
+  const GridSpec grid = GridSpec::Spanning({0, -5, 0}, {100, 5, 6}, 11, 3, 4);
+  auto g = *model->OnGrid(30, f, grid);
+  const Vec3 p[] = {grid.Point(5, 1, 2)};
+  auto v = *model->At(30, f, p);
+  EXPECT_NEAR(g.fields[0].values[grid.Index(5, 1, 2)], v[0][0], 1e-3);
+  EXPECT_NEAR(g.fields[1].values[grid.Index(5, 1, 2)], v[1][0], 1e-3);
+  EXPECT_NEAR(g.nearest_sensor_m.values[grid.Index(0, 1, 0)], 1.0, 1e-5);
+}
+
+TEST(FieldModelTest, NoLiveTemperatureSensorIsAnError) {
+  Experiment e = Sample();
+  for (auto& s : e.sensors) s.series.values.assign(s.series.values.size(), NAN);
+  auto model = FieldModel::Create(e);
+  const Field f[] = {Field::kTemperature};
+  const Vec3 p[] = {{1, 0, 1}};
+  EXPECT_FALSE(model->At(30, f, p).ok());
+}
+
+TEST(FieldModelTest, ConditionsForTheDoseAreAmbientWhenNothingIsKnown) {
+  Experiment e = Sample();
+  for (auto& s : e.sensors) s.series.values.assign(s.series.values.size(), NAN);
+  auto model = FieldModel::Create(e);
+  const Conditions c = model->ConditionsAt(30, {1, 0, 1});
+  EXPECT_DOUBLE_EQ(c.temperature_c, 20);
+  EXPECT_DOUBLE_EQ(c.visibility_m, 30);
+}
+
+TEST(FieldModelTest, BadDerivationTableIsRefused) {
+  Experiment e = Sample();
+  e.info.derivation["warp_factor"] = 9;
+  EXPECT_FALSE(FieldModel::Create(e).ok());
+}
+
+}  // namespace
+}  // namespace ts::core
