@@ -10,6 +10,7 @@ add_library(ts_core
   src/visibility_ray.cpp
   src/route_dose.cpp
   src/field_model.cpp
+  src/queries.cpp
   src/interpolation.cpp
   src/interpolation_input.cpp
   src/idw_interpolation.cpp

@@ -1,0 +1,99 @@
+#include "ts/core/queries.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace ts::core {
+namespace {
+
+constexpr std::size_t kMaxDepartures = 10'000;
+
+Vec3 Add(const Vec3& a, const Vec3& b, double s) { return {a.x + s * b.x, a.y + s * b.y, a.z + s * b.z}; }
+
+// The grid of the extinction field a ray needs: the box around its path, nothing else.
+GridSpec RayGrid(const Tunnel& tunnel, const Vec3& from, const Vec3& unit, double length, double h) {
+  const Vec3 to = Add(from, unit, length);
+  const Vec3 lo{std::max(0.0, std::min(from.x, to.x) - h), std::max(-tunnel.width_m / 2, std::min(from.y, to.y) - h),
+                std::max(0.0, std::min(from.z, to.z) - h)};
+  const Vec3 hi{std::min(tunnel.length_m, std::max(from.x, to.x) + h),
+                std::min(tunnel.width_m / 2, std::max(from.y, to.y) + h),
+                std::min(tunnel.height_m, std::max(from.z, to.z) + h)};
+  auto points = [h](double a, double b) { return std::max(2, static_cast<int>(std::ceil((b - a) / h)) + 1); };
+  return GridSpec::Spanning(lo, hi, points(lo.x, hi.x), points(lo.y, hi.y), points(lo.z, hi.z));
+}
+
+}  // namespace
+
+Scaling ScalingOf(const ExperimentInfo& info) {
+  if (info.scale != "model" || !(info.scale_factor > 0)) return {};
+  return {info.scale_factor, std::sqrt(info.scale_factor)};
+}
+
+Result<VisibilityAnswer> QueryVisibility(const FieldModel& model, double t_s, const Vec3& from, const Vec3& direction,
+                                         const VisibilityOptions& options) {
+  const ExperimentInfo& info = model.experiment().info;
+  const Scaling scale = ScalingOf(info);
+  const double len = std::sqrt(direction.x * direction.x + direction.y * direction.y + direction.z * direction.z);
+  if (!std::isfinite(len) || len == 0) return Status::InvalidArgument("dir: must be a non-zero vector");
+  if (!info.tunnel.Contains(from, 1e-9)) return Status::InvalidArgument("from: the point is outside the tunnel");
+  const Vec3 unit{direction.x / len, direction.y / len, direction.z / len};
+  // In model units: sight ends where scale * integral K ds = C, capped at the full-scale cap.
+  RayQuery ray{from, unit, info.thresholds.visibility_factor / scale.length,
+               info.thresholds.max_visibility_m / scale.length};
+  const double h = options.grid_spacing_m > 0 ? options.grid_spacing_m
+                                              : std::min(info.tunnel.width_m, info.tunnel.height_m) / 32.0;
+  const Field k[] = {Field::kExtinction};
+  auto field = model.OnGrid(t_s, k, RayGrid(info.tunnel, from, unit, ray.max_distance_m, h));
+  if (!field.ok()) return field.status();
+  auto traced = options.fixed_step_m > 0
+                    ? TraceVisibilityFixedStep(field->fields[0], info.tunnel, ray, options.fixed_step_m)
+                    : TraceVisibilityExact(field->fields[0], info.tunnel, ray);
+  if (!traced.ok()) return traced.status();
+  VisibilityAnswer answer{*traced, !scale.full_scale()};
+  answer.ray.distance_m *= scale.length;
+  answer.ray.optical_depth *= scale.length;
+  return answer;
+}
+
+Result<DoseAnswer> QueryRouteDose(const FieldModel& model, const DoseQuery& q) {
+  const ExperimentInfo& info = model.experiment().info;
+  for (std::size_t i = 0; i < q.route.size(); ++i)
+    if (!info.tunnel.Contains(q.route[i].position, 1e-6))
+      return Status::InvalidArgument("route: waypoint " + std::to_string(i + 1) + " is outside the tunnel");
+  const double step_m = q.max_step_m > 0 ? q.max_step_m : std::min(info.tunnel.width_m, info.tunnel.height_m) / 16.0;
+  auto walk = PlanWalk({q.route, q.speed_m_s, q.start_time_s, q.max_step_s, step_m, q.max_steps});
+  if (!walk.ok()) return walk.status();
+  const Scaling scale = ScalingOf(info);
+  auto conditions = [&model](double t, const Vec3& p) { return model.ConditionsAt(t, p); };
+  return DoseAnswer{IntegrateDose(*walk, conditions, q.dose, q.rule, scale.time), scale.full_scale()};
+}
+
+Result<SweepAnswer> QuerySweep(const FieldModel& model, const DoseQuery& query, double from_s, double to_s,
+                               double every_s) {
+  if (!std::isfinite(from_s) || !std::isfinite(to_s) || to_s < from_s)
+    return Status::InvalidArgument("from/to: need finite times with from <= to");
+  if (!(every_s > 0) || !std::isfinite(every_s)) return Status::InvalidArgument("every: must be positive");
+  if ((to_s - from_s) / every_s + 1 > static_cast<double>(kMaxDepartures))
+    return Status::ResourceExhausted("sweep: more than " + std::to_string(kMaxDepartures) + " departures");
+  SweepAnswer answer;
+  bool still_safe = true;
+  DoseQuery q = query;
+  for (std::size_t i = 0;; ++i) {
+    const double start = from_s + static_cast<double>(i) * every_s;
+    if (start > to_s + 1e-9 * std::max(1.0, std::abs(to_s))) break;
+    q.start_time_s = start;
+    auto dose = QueryRouteDose(model, q);
+    if (!dose.ok()) return dose.status();
+    Departure d{start, {}, {}};
+    if (dose->dose.fed_0_3) d.t_fed_0_3_s = dose->dose.fed_0_3->time_s;
+    if (dose->dose.fed_1) d.t_fed_1_s = dose->dose.fed_1->time_s;
+    still_safe = still_safe && !d.t_fed_0_3_s;
+    if (still_safe) answer.latest_safe_start_s = start;
+    answer.full_scale_time = dose->full_scale_time;
+    answer.departures.push_back(d);
+  }
+  return answer;
+}
+
+}  // namespace ts::core

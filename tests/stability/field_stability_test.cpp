@@ -1,0 +1,104 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "stability_support.h"
+#include "ts/core/field_model.h"
+
+namespace ts::core {
+namespace {
+
+using stability::Thermocouple;
+
+constexpr Field kAll[] = {Field::kTemperature, Field::kOpticalDensity, Field::kExtinction, Field::kVisibility,
+                          Field::kO2, Field::kCo, Field::kCo2};
+const Vec3 kProbe[] = {{0, 0, 0}, {10, -4, 6}, {57.3, 1, 2}, {199.9, 3.9, 0.1}};
+
+FieldModelOptions Using(InterpolationMethod method) {
+  FieldModelOptions options;
+  options.method = method;
+  return options;
+}
+
+Experiment With(std::vector<Sensor> sensors) {
+  Experiment e = stability::Tunnel();
+  e.sensors = std::move(sensors);
+  return e;
+}
+
+void ExpectAllFinite(const Experiment& e, InterpolationMethod method, double t = 30) {
+  auto model = FieldModel::Create(e, Using(method));
+  ASSERT_TRUE(model.ok());
+  auto v = model->At(t, kAll, kProbe);
+  ASSERT_TRUE(v.ok()) << v.status().ToString();
+  for (const auto& field : *v)
+    for (double x : field) EXPECT_TRUE(std::isfinite(x)) << InterpolationMethodName(method);
+}
+
+TEST(FieldStabilityTest, CoincidentSensors) {
+  auto e = With({Thermocouple({50, 0, 3}, {0, 60}, {100, 100}), Thermocouple({50, 0, 3}, {0, 60}, {300, 300}),
+                 Thermocouple({60, 0, 1}, {0, 60}, {20, 20})});
+  for (auto m : kInterpolationMethods) ExpectAllFinite(e, m);
+}
+
+TEST(FieldStabilityTest, CollinearSensors) {
+  auto e = With({Thermocouple({10, 0, 3}, {0, 60}, {30, 30}), Thermocouple({20, 0, 3}, {0, 60}, {60, 60}),
+                 Thermocouple({30, 0, 3}, {0, 60}, {90, 90})});
+  for (auto m : kInterpolationMethods) ExpectAllFinite(e, m);
+}
+
+TEST(FieldStabilityTest, CoplanarSensors) {
+  auto e = With({Thermocouple({10, 0, 1}, {0, 60}, {30, 30}), Thermocouple({20, 0, 3}, {0, 60}, {60, 60}),
+                 Thermocouple({30, 0, 5}, {0, 60}, {90, 90}), Thermocouple({40, 0, 2}, {0, 60}, {50, 50})});
+  for (auto m : kInterpolationMethods) ExpectAllFinite(e, m);
+}
+
+TEST(FieldStabilityTest, ASingleSensorGivesAConstantField) {
+  auto e = With({Thermocouple({50, 0, 3}, {0, 60}, {120, 120})});
+  for (auto m : kInterpolationMethods) {
+    auto model = FieldModel::Create(e, Using(m));
+    const Field t[] = {Field::kTemperature};
+    auto v = model->At(30, t, kProbe);
+    ASSERT_TRUE(v.ok());
+    for (double x : (*v)[0]) EXPECT_NEAR(x, 120, 1e-4) << InterpolationMethodName(m);
+  }
+}
+
+TEST(FieldStabilityTest, AllSamplesMissingAtAnInstantIsAClearError) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  auto e = With({Thermocouple({50, 0, 3}, {0, 60}, {nan, nan}), Thermocouple({60, 0, 3}, {0, 60}, {nan, nan})});
+  auto model = FieldModel::Create(e);
+  auto v = model->At(30, kAll, kProbe);
+  ASSERT_FALSE(v.ok());
+  EXPECT_NE(v.status().message().find("no live sensors"), std::string::npos) << v.status().message();
+}
+
+TEST(FieldStabilityTest, NegativeAndNaNSensorValues) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  auto e = With({Thermocouple({50, 0, 3}, {0, 60}, {-40, nan}), Thermocouple({60, 0, 3}, {0, 60}, {nan, -10}),
+                 Thermocouple({70, 0, 1}, {0, 60}, {20, 25})});
+  for (auto m : kInterpolationMethods) ExpectAllFinite(e, m);
+}
+
+TEST(FieldStabilityTest, TimesNotAlignedAcrossSensors) {
+  auto e = With({Thermocouple({50, 0, 3}, {0, 7, 31}, {20, 200, 400}), Thermocouple({60, 0, 3}, {3, 30}, {20, 300}),
+                 Thermocouple({70, 0, 1}, {1.5, 2.5, 90}, {20, 21, 22})});
+  for (auto m : kInterpolationMethods)
+    for (double t : {0.0, 2.0, 7.0, 29.99, 1000.0}) ExpectAllFinite(e, m, t);
+}
+
+TEST(FieldStabilityTest, TemperaturesAtTheExtremesDeriveFiniteAir) {
+  auto e = With({Thermocouple({50, 0, 3}, {0, 60}, {1400, 1400}), Thermocouple({60, 0, 3}, {0, 60}, {-30, -30})});
+  for (auto m : kInterpolationMethods) ExpectAllFinite(e, m);
+}
+
+TEST(FieldStabilityTest, ANonFiniteTimeIsRefused) {
+  auto e = stability::Tunnel();
+  auto model = FieldModel::Create(e);
+  EXPECT_FALSE(model->At(std::numeric_limits<double>::quiet_NaN(), kAll, kProbe).ok());
+  EXPECT_FALSE(model->At(std::numeric_limits<double>::infinity(), kAll, kProbe).ok());
+}
+
+}  // namespace
+}  // namespace ts::core
