@@ -3,6 +3,7 @@ add_library(ts_cli_lib STATIC
   src/arguments.cpp
   src/json_writer.cpp
   src/local_commands.cpp
+  src/science_commands.cpp
 )
 target_include_directories(ts_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(ts_cli_lib PUBLIC ts::import ts::store ts::core PRIVATE ts_warnings)

@@ -11,6 +11,10 @@ add_library(ts_import
   src/fds_devc_csv.cpp
   src/fds_input.cpp
   src/fds.cpp
+  src/json.cpp
+  src/route.cpp
+  src/route_csv.cpp
+  src/route_json.cpp
 )
 add_library(ts::import ALIAS ts_import)
 target_include_directories(ts_import PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

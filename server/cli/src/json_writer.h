@@ -21,6 +21,12 @@ class JsonWriter {
   JsonWriter& Int(long long value);
   JsonWriter& Bool(bool value);
   JsonWriter& Null();
+  // Writes one value with `write(*this)`: for values that need a helper (an optional, a point).
+  template <typename F>
+  JsonWriter& Call(F&& write) {
+    write(*this);
+    return *this;
+  }
 
   const std::string& str() const { return out_; }
 

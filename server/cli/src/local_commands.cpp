@@ -7,6 +7,7 @@
 #include <string>
 
 #include "json_writer.h"
+#include "science_commands.h"
 #include "ts/import/bundle.h"
 #include "ts/import/fds.h"
 
@@ -232,6 +233,11 @@ Status RunLocalCommand(const Arguments& args, store::ExperimentStore& store, std
   if (args.command == "info") return Info(args, store, out);
   if (args.command == "delete") return Delete(args, store, out);
   if (args.command == "export") return Export(args, store, out);
+  if (IsScienceCommand(args.command)) {
+    auto experiment = store.Load(args.positional[0]);
+    if (!experiment.ok()) return experiment.status();
+    return RunScienceCommand(args, *experiment, out);
+  }
   return Status::InvalidArgument("unknown command '" + args.command + "'");
 }
 

@@ -204,4 +204,97 @@ TEST_F(CliTest, FdsTunnelOptionMustBeThreeNumbers) {
   EXPECT_NE(r.err.find("--tunnel"), std::string::npos) << r.err;
 }
 
+class CliScienceTest : public CliTest {
+ protected:
+  void SetUp() override {
+    CliTest::SetUp();
+    ASSERT_EQ(Cli({"import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"}).exit_code, 0);
+  }
+  std::string Route(const std::string& text) {
+    const fs::path p = dir_ / "route.csv";
+    std::ofstream(p) << text;
+    return p.string();
+  }
+};
+
+TEST_F(CliScienceTest, ProbeJsonHasOneKeyPerField) {
+  auto r = Cli({"probe", "memorial-615b", "--t", "1200", "--at", "620,0,6;100,0,1.6", "--fields",
+                "temperature,co,visibility", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"points\":[{\"x_m\":620,"), std::string::npos) << r.out;
+  for (const char* key : {"\"temperature\":", "\"co\":", "\"visibility\":"})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key;
+}
+
+TEST_F(CliScienceTest, ProbeMethodsDifferButAllAnswer) {
+  std::string last;
+  for (const char* m : {"pile", "idw", "rbf"}) {
+    auto r = Cli({"probe", "memorial-615b", "--t", "1200", "--at", "660,0,5", "--method", m, "--json"});
+    ASSERT_EQ(r.exit_code, 0) << m << ": " << r.err;
+    EXPECT_NE(r.out, last);
+    last = r.out;
+  }
+}
+
+TEST_F(CliScienceTest, ProbeRefusesUnknownFieldsMethodsAndOutsidePoints) {
+  auto field = Cli({"probe", "memorial-615b", "--t", "10", "--at", "1,0,1", "--fields", "humidity"});
+  EXPECT_EQ(field.exit_code, 1);
+  EXPECT_NE(field.err.find("humidity"), std::string::npos);
+  EXPECT_EQ(Cli({"probe", "memorial-615b", "--t", "10", "--at", "1,0,1", "--method", "kriging"}).exit_code, 1);
+  auto outside = Cli({"probe", "memorial-615b", "--t", "10", "--at", "1,0,1;1,0,99"});
+  EXPECT_EQ(outside.exit_code, 1);
+  EXPECT_NE(outside.err.find("point 2"), std::string::npos) << outside.err;
+}
+
+TEST_F(CliScienceTest, VisibilityJsonFollowsTheContract) {
+  auto r = Cli({"visibility", "memorial-615b", "--t", "1200", "--from", "700,0,1.6", "--dir", "-1,0,0", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* key : {"\"distance_m\":", "\"reason\":", "\"end\":[", "\"optical_depth\":"})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+  auto clean = Cli({"visibility", "memorial-615b", "--t", "0", "--from", "100,0,1.6", "--dir", "0,1,0", "--json"});
+  EXPECT_NE(clean.out.find("\"reason\":\"wall\""), std::string::npos) << clean.out;
+  EXPECT_NE(clean.out.find("\"distance_m\":4.4"), std::string::npos) << clean.out;
+}
+
+TEST_F(CliScienceTest, VisibilityWithAZeroDirectionIsAUserError) {
+  auto r = Cli({"visibility", "memorial-615b", "--t", "10", "--from", "100,0,1.6", "--dir", "0,0,0"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("dir"), std::string::npos) << r.err;
+}
+
+TEST_F(CliScienceTest, DoseJsonCarriesTotalsAndEveryStep) {
+  const std::string route = Route("x_m,y_m,z_m\n700,0,1.6\n800,0,1.6\n");
+  auto r = Cli({"dose", "memorial-615b", "--route", route, "--speed", "1.2", "--start", "900", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* key : {"\"fed\":", "\"fed_gas\":", "\"fed_co2\":", "\"fed_heat\":", "\"governing\":",
+                          "\"t_fed_0_3_s\":", "\"t_fed_1_s\":", "\"mode\":\"seed\"", "\"full_scale_time\":true",
+                          "\"steps\":[{\"t_s\":900,", "\"optical_density_per_m\":", "\"visibility_m\":"})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key;
+}
+
+TEST_F(CliScienceTest, DoseDownstreamOfTheFireExceedsDoseUpstream) {
+  auto fed = [&](const std::string& route) {
+    auto r = Cli({"dose", "memorial-615b", "--route", Route(route), "--speed", "1", "--start", "600", "--json"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return std::stod(r.out.substr(r.out.find("\"fed\":") + 6));
+  };
+  EXPECT_GT(fed("x_m,y_m,z_m\n640,0,1.6\n760,0,1.6\n"), 10 * fed("x_m,y_m,z_m\n50,0,1.6\n170,0,1.6\n"));
+}
+
+TEST_F(CliScienceTest, DoseRefusesARouteOutsideTheTunnel) {
+  auto r = Cli({"dose", "memorial-615b", "--route", Route("x_m,y_m,z_m\n700,0,1.6\n900,0,1.6\n"), "--speed", "1"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("waypoint 2"), std::string::npos) << r.err;
+}
+
+TEST_F(CliScienceTest, SweepGivesADepartureForEveryStart) {
+  auto r = Cli({"sweep", "memorial-615b", "--route", Route("x_m,y_m,z_m\n640,0,1.6\n700,0,1.6\n"), "--speed", "1",
+                "--from", "0", "--to", "600", "--every", "300", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::size_t n = 0;
+  for (std::size_t p = 0; (p = r.out.find("\"start_s\":", p)) != std::string::npos; ++p) ++n;
+  EXPECT_EQ(n, 3u);
+  EXPECT_NE(r.out.find("\"latest_safe_start_s\":"), std::string::npos);
+}
+
 }  // namespace
