@@ -1,5 +1,5 @@
-# ts::proto: the wire protocol (tunnelsight.proto, package tunnelsight.v1), its generated code and
-# the framing codec. No sockets. ts::client: the blocking client library built on it.
+# ts::proto: the wire protocol (tunnelsight.proto, package tunnelsight.v1), its generated code, the
+# framing codec and the HOST:PORT parser. No sockets. ts::client: the blocking client library built on it.
 
 # Generated code gets no project warnings: it is compiled in its own target without ts_warnings and
 # its include directory is SYSTEM for everyone who includes it.
@@ -16,6 +16,7 @@ protobuf_generate(TARGET ts_proto_messages LANGUAGE cpp
 add_library(ts_proto
   src/framing.cpp
   src/envelope.cpp
+  src/host_port.cpp
 )
 add_library(ts::proto ALIAS ts_proto)
 target_include_directories(ts_proto PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -25,7 +26,6 @@ target_compile_features(ts_proto PUBLIC cxx_std_20)
 add_library(ts_client
   src/client.cpp
   src/client_convert.cpp
-  src/host_port.cpp
 )
 add_library(ts::client ALIAS ts_client)
 target_include_directories(ts_client PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -14,6 +14,7 @@ function(ts_add_test_binary name)
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(support)
 add_subdirectory(unit/core)
 add_subdirectory(unit/import)
 add_subdirectory(unit/store)

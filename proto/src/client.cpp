@@ -10,6 +10,7 @@
 #include "client_convert.h"
 #include "ts/proto/envelope.h"
 #include "ts/proto/framing.h"
+#include "ts/proto/host_port.h"
 
 namespace ts::client {
 namespace {
@@ -212,6 +213,11 @@ class AsioClient final : public Client {
 };
 
 }  // namespace
+
+// Out of line, so that users of ts::client need not link ts_proto themselves.
+Result<std::pair<std::string, std::uint16_t>> ParseHostPort(std::string_view text) {
+  return proto::ParseHostPort(text);
+}
 
 Result<std::unique_ptr<Client>> Client::Connect(const std::string& host, std::uint16_t port,
                                                 std::chrono::milliseconds timeout) {

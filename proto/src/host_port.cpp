@@ -1,8 +1,8 @@
+#include "ts/proto/host_port.h"
+
 #include <charconv>
 
-#include "ts/client/client.h"
-
-namespace ts::client {
+namespace ts::proto {
 
 Result<std::pair<std::string, std::uint16_t>> ParseHostPort(std::string_view text) {
   auto bad = [&] {
@@ -28,4 +28,4 @@ Result<std::pair<std::string, std::uint16_t>> ParseHostPort(std::string_view tex
   return std::pair{std::string(host), static_cast<std::uint16_t>(value)};
 }
 
-}  // namespace ts::client
+}  // namespace ts::proto

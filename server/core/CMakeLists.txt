@@ -11,6 +11,7 @@ add_library(ts_core
   src/route_dose.cpp
   src/field_model.cpp
   src/queries.cpp
+  src/correlations.cpp
   src/interpolation.cpp
   src/interpolation_input.cpp
   src/idw_interpolation.cpp
@@ -20,6 +21,7 @@ add_library(ts_core
   src/dense_solve.cpp
   src/affine_span.cpp
   src/nearest_sensor.cpp
+  src/quantize.cpp
 )
 add_library(ts::core ALIAS ts_core)
 target_include_directories(ts_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

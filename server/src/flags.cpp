@@ -2,6 +2,9 @@
 
 #include <charconv>
 #include <optional>
+#include <utility>
+
+#include "ts/proto/host_port.h"
 
 namespace ts::server {
 namespace {
@@ -13,25 +16,13 @@ std::optional<unsigned> ParseUnsigned(std::string_view text) {
   return value;
 }
 
-// "HOST:PORT" with a literal IPv4 or bracketed IPv6 address; the server does not resolve names.
+// The shared HOST:PORT parser, in the server's own words. It resolves nothing: a name passes here
+// and Server::Start refuses what is not a literal IP address.
 Status ParseListen(std::string_view text, Flags& flags) {
-  auto bad = [&] { return Status::InvalidArgument("--listen: '" + std::string(text) + "' is not HOST:PORT"); };
-  std::string_view host, port;
-  if (text.starts_with('[')) {
-    const auto close = text.find("]:");
-    if (close == std::string_view::npos) return bad();
-    host = text.substr(1, close - 1);
-    port = text.substr(close + 2);
-  } else {
-    const auto colon = text.rfind(':');
-    if (colon == std::string_view::npos) return bad();
-    host = text.substr(0, colon);
-    port = text.substr(colon + 1);
-  }
-  const auto value = ParseUnsigned(port);
-  if (host.empty() || !value || *value > 65535) return bad();
-  flags.host = std::string(host);
-  flags.port = static_cast<std::uint16_t>(*value);
+  auto parsed = proto::ParseHostPort(text);
+  if (!parsed.ok()) return Status::InvalidArgument("--listen: '" + std::string(text) + "' is not HOST:PORT");
+  flags.host = std::move(parsed->first);
+  flags.port = parsed->second;
   return Status::Ok();
 }
 

@@ -8,8 +8,6 @@
 #include <unistd.h>
 
 #include <csignal>
-#include <fstream>
-#include <sstream>
 #include <thread>
 
 #include "test_support.h"
@@ -93,13 +91,6 @@ class ServerProcess {
   bool exited_ = false;
 };
 
-std::string ReadFile(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(ServerBinaryTest, ServesTheClientAndExitsCleanlyOnSigterm) {
   TempDir dir("binary");
   const auto db = dir.path() / "experiments.db";
@@ -107,7 +98,7 @@ TEST(ServerBinaryTest, ServesTheClientAndExitsCleanlyOnSigterm) {
   ServerProcess server({"--db", db.string(), "--listen", "127.0.0.1:0", "--threads", "2"}, dir.path() / "stderr.txt");
   ASSERT_TRUE(server.started());
   const auto line = server.ReadLine(10s);
-  ASSERT_TRUE(line.has_value()) << ReadFile(dir.path() / "stderr.txt");
+  ASSERT_TRUE(line.has_value()) << ReadAll(dir.path() / "stderr.txt");
   const std::string prefix = "listening on 127.0.0.1:";
   ASSERT_EQ(line->rfind(prefix, 0), 0u) << *line;
   const std::string digits = line->substr(prefix.size());
@@ -132,7 +123,7 @@ TEST(ServerBinaryTest, ServesTheClientAndExitsCleanlyOnSigterm) {
 
   ASSERT_TRUE(server.Signal(SIGTERM));
   EXPECT_EQ(server.Wait(10s), std::optional<int>(0));
-  const std::string log = ReadFile(dir.path() / "stderr.txt");
+  const std::string log = ReadAll(dir.path() / "stderr.txt");
   EXPECT_NE(log.find("kind=get_frame experiment=memorial-615b"), std::string::npos) << log;
   EXPECT_NE(log.find("outcome=ok"), std::string::npos) << log;
 }
@@ -142,7 +133,7 @@ TEST(ServerBinaryTest, UnknownFlagPrintsUsageAndExitsTwo) {
   ServerProcess server({"--db", "x.db", "--frobnicate"}, dir.path() / "stderr.txt");
   ASSERT_TRUE(server.started());
   EXPECT_EQ(server.Wait(10s), std::optional<int>(2));
-  const std::string err = ReadFile(dir.path() / "stderr.txt");
+  const std::string err = ReadAll(dir.path() / "stderr.txt");
   EXPECT_NE(err.find("unknown flag '--frobnicate'"), std::string::npos) << err;
   EXPECT_NE(err.find("usage: tunnelsight-server"), std::string::npos) << err;
 }
@@ -150,11 +141,11 @@ TEST(ServerBinaryTest, UnknownFlagPrintsUsageAndExitsTwo) {
 TEST(ServerBinaryTest, BadDatabaseIsAOneLineErrorAndExitsOne) {
   TempDir dir("binary-baddb");
   const auto bad = dir.path() / "not-a-db.txt";
-  std::ofstream(bad) << "this is not SQLite\n";
+  WriteAll(bad, "this is not SQLite\n");
   ServerProcess server({"--db", bad.string(), "--listen", "127.0.0.1:0"}, dir.path() / "stderr.txt");
   ASSERT_TRUE(server.started());
   EXPECT_EQ(server.Wait(10s), std::optional<int>(1));
-  const std::string err = ReadFile(dir.path() / "stderr.txt");
+  const std::string err = ReadAll(dir.path() / "stderr.txt");
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_NE(err.find(bad.string()), std::string::npos) << err;
 }

@@ -6,7 +6,6 @@
 #include <sys/time.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
 
 #include "ts/import/bundle.h"
@@ -15,19 +14,6 @@
 namespace ts::testing {
 
 namespace fs = std::filesystem;
-
-TempDir::TempDir(const std::string& tag) {
-  static std::atomic<int> counter{0};
-  path_ = fs::temp_directory_path() /
-          ("ts-" + tag + "-" + std::to_string(getpid()) + "-" + std::to_string(counter.fetch_add(1)));
-  fs::remove_all(path_);
-  fs::create_directories(path_);
-}
-
-TempDir::~TempDir() {
-  std::error_code ignored;
-  fs::remove_all(path_, ignored);
-}
 
 Status MakeSampleDatabase(const fs::path& db_file) {
   auto experiment = import::ReadBundle(fs::path(TS_SAMPLES_DIR) / "memorial-615b");

@@ -1,5 +1,6 @@
-// Helpers for the integration tests: a temporary database holding the sample experiment, and a raw
-// TCP connection that speaks the framing by hand (to send what a well-behaved client never would).
+// Helpers for the integration tests, beside the shared ones of tests/support (TempDir, ReadAll): a
+// temporary database holding the sample experiment, and a raw TCP connection that speaks the
+// framing by hand (to send what a well-behaved client never would).
 #pragma once
 
 #include <chrono>
@@ -15,21 +16,9 @@
 #include "ts/proto/framing.h"
 #include "ts/server/server.h"
 #include "ts/status.h"
+#include "ts/testing/temp_dir.h"
 
 namespace ts::testing {
-
-// A fresh directory under the system temp dir, removed on destruction.
-class TempDir {
- public:
-  explicit TempDir(const std::string& tag);
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
 
 // Creates `db_file` holding the sample bundle samples/memorial-615b.
 Status MakeSampleDatabase(const std::filesystem::path& db_file);

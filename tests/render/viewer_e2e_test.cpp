@@ -8,7 +8,6 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -20,6 +19,7 @@
 #include "ts/client/client.h"
 #include "ts/import/bundle.h"
 #include "ts/store/experiment_store.h"
+#include "ts/testing/temp_dir.h"
 
 namespace ts {
 namespace {
@@ -91,20 +91,17 @@ struct ViewerRun {
 class ViewerEndToEndTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    std::random_device random;
-    dir_ = new fs::path(fs::temp_directory_path() / ("ts-viewer-e2e-" + std::to_string(getpid()) + "-" +
-                                                     std::to_string(random())));
-    fs::create_directories(*dir_);
+    temp_ = new testing::TempDir("viewer-e2e");
     auto experiment = import::ReadBundle(fs::path(TS_SAMPLES_DIR) / kExperiment);
     ASSERT_TRUE(experiment.ok()) << experiment.status().ToString();
     {
-      auto store = store::ExperimentStore::Open(*dir_ / "tunnelsight.db");
+      auto store = store::ExperimentStore::Open(temp_->path() / "tunnelsight.db");
       ASSERT_TRUE(store.ok()) << store.status().ToString();
       Status imported = (*store)->Import(*experiment);
       ASSERT_TRUE(imported.ok()) << imported.ToString();
     }
     auto server = ChildProcess::Start(
-        {TS_SERVER_BIN, "--db", (*dir_ / "tunnelsight.db").string(), "--listen", "127.0.0.1:0"},
+        {TS_SERVER_BIN, "--db", (temp_->path() / "tunnelsight.db").string(), "--listen", "127.0.0.1:0"},
         ChildProcess::Environment());
     ASSERT_TRUE(server.ok()) << server.status().ToString();
     server_ = server->release();
@@ -123,12 +120,8 @@ class ViewerEndToEndTest : public ::testing::Test {
       delete server_;
       server_ = nullptr;
     }
-    if (dir_ != nullptr) {
-      std::error_code ignored;
-      fs::remove_all(*dir_, ignored);
-      delete dir_;
-      dir_ = nullptr;
-    }
+    delete temp_;  // removes the directory
+    temp_ = nullptr;
     delete address_;
     address_ = nullptr;
   }
@@ -155,7 +148,7 @@ class ViewerEndToEndTest : public ::testing::Test {
   // Renders the hot phase offscreen from `camera` looking at `look_at` and reads the PNG back.
   static Result<Png> Frame(const std::string& name, double time_s, const std::string& camera,
                            const std::string& look_at) {
-    const fs::path out = *dir_ / (name + ".png");
+    const fs::path out = temp_->path() / (name + ".png");
     ViewerRun run = RunViewer({"--server", *address_, "--experiment", kExperiment, "--offscreen", "--size",
                                "640x360", "--time", std::to_string(time_s), "--camera", camera, "--look-at",
                                look_at, "--out", out.string()});
@@ -168,13 +161,13 @@ class ViewerEndToEndTest : public ::testing::Test {
     return ReadPng(out);
   }
 
-  static inline fs::path* dir_ = nullptr;
+  static inline testing::TempDir* temp_ = nullptr;
   static inline ChildProcess* server_ = nullptr;
   static inline std::string* address_ = nullptr;
 };
 
 TEST_F(ViewerEndToEndTest, OffscreenFrameIsNotUniform) {
-  const fs::path out = *dir_ / "tmp.png";
+  const fs::path out = temp_->path() / "tmp.png";
   ViewerRun run = RunViewer({"--server", *address_, "--offscreen", "--size", "640x360", "--time", "1200", "--out",
                              out.string()});
   ASSERT_EQ(run.exit_code, 0) << run.output;
@@ -219,7 +212,7 @@ TEST_F(ViewerEndToEndTest, SmokeNearTheFireDiffersFromTheUpstreamPortal) {
 }
 
 TEST_F(ViewerEndToEndTest, WithoutDisplayRendersOffscreenAnyway) {
-  const fs::path out = *dir_ / "no-display.png";
+  const fs::path out = temp_->path() / "no-display.png";
   ViewerRun run = RunViewer({"--server", *address_, "--time", "600", "--size", "320x180", "--out", out.string()},
                             {"DISPLAY", "WAYLAND_DISPLAY"});
   ASSERT_EQ(run.exit_code, 0) << run.output;
@@ -232,11 +225,11 @@ TEST_F(ViewerEndToEndTest, WithoutDisplayRendersOffscreenAnyway) {
 
 TEST_F(ViewerEndToEndTest, UnknownExperimentFailsWithOneLine) {
   ViewerRun run = RunViewer({"--server", *address_, "--experiment", "no-such-tunnel", "--offscreen", "--out",
-                             (*dir_ / "never.png").string()});
+                             (temp_->path() / "never.png").string()});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.output.find("no-such-tunnel"), std::string::npos) << run.output;
   EXPECT_EQ(run.output.find('\n'), run.output.size() - 1) << run.output;
-  EXPECT_FALSE(fs::exists(*dir_ / "never.png"));
+  EXPECT_FALSE(fs::exists(temp_->path() / "never.png"));
 }
 
 TEST_F(ViewerEndToEndTest, UnreachableServerFailsWithOneLine) {

@@ -1,42 +1,10 @@
 #include "test_files.h"
 
-#include <unistd.h>
-
-#include <atomic>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 
 namespace ts::import::testing {
 
 namespace fs = std::filesystem;
-
-TempDir::TempDir() {
-  static std::atomic<int> counter{0};
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = info != nullptr ? std::string(info->test_suite_name()) + "-" + info->name() : "import";
-  path_ = fs::temp_directory_path() /
-          ("ts-import-" + name + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  fs::remove_all(path_);
-  fs::create_directories(path_);
-}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  fs::remove_all(path_, ec);
-}
-
-std::string ReadAll(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  EXPECT_TRUE(in.good()) << file;
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-void WriteAll(const fs::path& file, std::string_view text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  EXPECT_TRUE(out.good()) << file;
-}
 
 std::vector<std::string> Lines(const fs::path& file) {
   std::vector<std::string> out;

@@ -1,5 +1,5 @@
-// Helpers for the importer tests: a private temporary folder per test and small verbs that copy
-// and edit real files in it. Not thread-safe; one per test.
+// Helpers for the importer tests: a private temporary folder per test (ts::testing::TempDir) and
+// small verbs that copy and edit real files in it. Not thread-safe; one per test.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -10,24 +10,15 @@
 #include <vector>
 
 #include "ts/status.h"
+#include "ts/testing/temp_dir.h"
 
 namespace ts::import::testing {
 
-// A fresh folder under the system temp directory, removed at destruction.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
+// The shared helpers (tests/support), under the names these tests use.
+using ::ts::testing::ReadAll;
+using ::ts::testing::TempDir;
+using ::ts::testing::WriteAll;
 
- private:
-  std::filesystem::path path_;
-};
-
-std::string ReadAll(const std::filesystem::path& file);
-void WriteAll(const std::filesystem::path& file, std::string_view text);
 // The file's lines without their line breaks.
 std::vector<std::string> Lines(const std::filesystem::path& file);
 void WriteLines(const std::filesystem::path& file, const std::vector<std::string>& lines);

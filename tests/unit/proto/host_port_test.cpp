@@ -1,8 +1,10 @@
+#include "ts/proto/host_port.h"
+
 #include <gtest/gtest.h>
 
 #include "ts/client/client.h"
 
-namespace ts::client {
+namespace ts::proto {
 namespace {
 
 TEST(ParseHostPortTest, SplitsHostAndPort) {
@@ -17,8 +19,11 @@ TEST(ParseHostPortTest, AcceptsBracketedIpv6AndNames) {
   EXPECT_EQ(ParseHostPort("localhost:65535")->second, 65535);
 }
 
+TEST(ParseHostPortTest, AcceptsPortZero) { EXPECT_EQ(ParseHostPort("127.0.0.1:0")->second, 0); }
+
 TEST(ParseHostPortTest, RejectsMalformedTextNamingIt) {
-  for (const char* bad : {"", "7420", "host:", ":7420", "host:65536", "host:12a", "host:-1", "::1:80"}) {
+  for (const char* bad : {"", "7420", "host:", ":7420", "host:65536", "host:12a", "host:-1", "::1:80", "[::1]",
+                          "[::1]80", "[]:80", "host:000080"}) {
     auto r = ParseHostPort(bad);
     ASSERT_FALSE(r.ok()) << bad;
     EXPECT_EQ(r.status().code(), StatusCode::kInvalidArgument);
@@ -26,5 +31,13 @@ TEST(ParseHostPortTest, RejectsMalformedTextNamingIt) {
   }
 }
 
+TEST(ParseHostPortTest, ClientLibraryParsesTheSameWay) {
+  auto r = client::ParseHostPort("[fe80::1]:7420");
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->first, "fe80::1");
+  EXPECT_EQ(r->second, 7420);
+  EXPECT_EQ(client::ParseHostPort("::1:80").status().code(), StatusCode::kInvalidArgument);
+}
+
 }  // namespace
-}  // namespace ts::client
+}  // namespace ts::proto

@@ -1,38 +1,16 @@
 #include "ts/service/experiment_cache.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
 #include <thread>
 #include <vector>
 
-#include "test_experiment.h"
+#include "linear_store_test.h"
 
 namespace ts::service {
 namespace {
 
-namespace fs = std::filesystem;
-
-class ExperimentCacheTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ts-cache-test-" + std::to_string(getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    auto store = store::ExperimentStore::Open(dir_ / "experiments.db");
-    ASSERT_TRUE(store.ok()) << store.status().ToString();
-    store_ = std::move(store).value();
-    ASSERT_TRUE(store_->Import(testing::LinearExperiment()).ok());
-  }
-  void TearDown() override {
-    store_.reset();
-    fs::remove_all(dir_);
-  }
-  fs::path dir_;
-  std::unique_ptr<store::ExperimentStore> store_;
-};
+using ExperimentCacheTest = testing::LinearStoreTest;
 
 TEST_F(ExperimentCacheTest, ConcurrentFirstRequestsShareOneLoad) {
   ExperimentCache cache(*store_);

@@ -1,14 +1,12 @@
 #include "ts/service/service.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <limits>
 
-#include "test_experiment.h"
+#include "linear_store_test.h"
 #include "ts/core/pile_interpolation.h"
 #include "ts/store/experiment_store.h"
 
@@ -16,27 +14,15 @@ namespace ts::service {
 namespace {
 
 namespace v1 = ::tunnelsight::v1;
-namespace fs = std::filesystem;
 using testing::LinearExperiment;
 using testing::LinearTemperature;
 
-class ServiceTest : public ::testing::Test {
+class ServiceTest : public testing::LinearStoreTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ts-service-test-" + std::to_string(getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    auto store = store::ExperimentStore::Open(dir_ / "experiments.db");
-    ASSERT_TRUE(store.ok()) << store.status().ToString();
-    store_ = std::move(store).value();
-    ASSERT_TRUE(store_->Import(LinearExperiment()).ok());
+    LinearStoreTest::SetUp();
+    if (HasFatalFailure()) return;
     service_ = std::make_unique<Service>(*store_);
-  }
-  void TearDown() override {
-    service_.reset();
-    store_.reset();
-    fs::remove_all(dir_);
   }
 
   void Import(const core::Experiment& e) { ASSERT_TRUE(store_->Import(e).ok()); }
@@ -98,8 +84,6 @@ class ServiceTest : public ::testing::Test {
     EXPECT_NE(reply.error().message().find(text), std::string::npos) << reply.error().message();
   }
 
-  fs::path dir_;
-  std::unique_ptr<store::ExperimentStore> store_;
   std::unique_ptr<Service> service_;
 };
 

@@ -1,6 +1,4 @@
 #include <chrono>
-#include <fstream>
-#include <iterator>
 #include <string>
 
 #include "store_test_support.h"
@@ -16,10 +14,6 @@ class StoreOpenTest : public testing::StoreTest {
   static std::int64_t Now() {
     return std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch())
         .count();
-  }
-  std::string ReadFile(const std::filesystem::path& p) const {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   }
 };
 
@@ -90,14 +84,14 @@ TEST_F(StoreOpenTest, RefusesDatabaseNewerThanThisBuild) {
 TEST_F(StoreOpenTest, RefusesFileThatIsNotADatabaseAndLeavesItAlone) {
   std::string text;
   for (int i = 0; i < 200; ++i) text += "time_s,TC_1\n0.0,19.5\n";
-  { std::ofstream(db_file(), std::ios::binary) << text; }
+  testing::WriteAll(db_file(), text);
   auto store = ExperimentStore::Open(db_file());
   ASSERT_FALSE(store.ok());
   EXPECT_EQ(store.status().code(), StatusCode::kIoError);
   EXPECT_NE(store.status().message().find("'" + db_file().string() + "'"), std::string::npos)
       << store.status().message();
   EXPECT_NE(store.status().message().find("not a database"), std::string::npos) << store.status().message();
-  EXPECT_EQ(ReadFile(db_file()), text);
+  EXPECT_EQ(testing::ReadAll(db_file()), text);
 }
 
 TEST_F(StoreOpenTest, MissingDirectoryIsAnErrorNamingTheFile) {

@@ -2,13 +2,8 @@
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
-#include <unistd.h>
 
-#include <atomic>
-#include <bit>
-#include <chrono>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -70,39 +65,7 @@ std::string Rows(sqlite3* db, const std::string& sql) {
   return out;
 }
 
-std::vector<std::uint64_t> Bits(const std::vector<double>& v) {
-  std::vector<std::uint64_t> out;
-  for (double d : v) out.push_back(std::bit_cast<std::uint64_t>(d));
-  return out;
-}
-
-std::vector<std::uint32_t> Bits(const std::vector<float>& v) {
-  std::vector<std::uint32_t> out;
-  for (float f : v) out.push_back(std::bit_cast<std::uint32_t>(f));
-  return out;
-}
-
-void ExpectSameSeries(const core::Series& expected, const core::Series& actual, const std::string& what) {
-  EXPECT_EQ(Bits(expected.times_s), Bits(actual.times_s)) << what << " times";
-  EXPECT_EQ(Bits(expected.values), Bits(actual.values)) << what << " values";
-}
-
 }  // namespace
-
-TempDir::TempDir() {
-  static std::atomic<int> counter{0};
-  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string label = test != nullptr ? std::string(test->test_suite_name()) + "-" + test->name() : "none";
-  path_ = std::filesystem::temp_directory_path() /
-          ("ts-store-" + label + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" +
-           std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-  std::filesystem::create_directories(path_);
-}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  std::filesystem::remove_all(path_, ec);
-}
 
 core::Experiment MakeExperiment(const std::string& name, std::size_t sensors, std::size_t samples) {
   core::Experiment e;
@@ -151,48 +114,6 @@ core::Experiment MakeExperiment(const std::string& name, std::size_t sensors, st
   }
   e.signals.push_back(std::move(hrr));
   return e;
-}
-
-void ExpectSameExperiment(const core::Experiment& expected, const core::Experiment& actual) {
-  const core::ExperimentInfo& a = expected.info;
-  const core::ExperimentInfo& b = actual.info;
-  EXPECT_EQ(a.name, b.name);
-  EXPECT_EQ(a.title, b.title);
-  EXPECT_EQ(a.description, b.description);
-  EXPECT_EQ(a.source, b.source);
-  EXPECT_EQ(a.scale, b.scale);
-  EXPECT_EQ(a.scale_factor, b.scale_factor);
-  EXPECT_EQ(a.tunnel.length_m, b.tunnel.length_m);
-  EXPECT_EQ(a.tunnel.width_m, b.tunnel.width_m);
-  EXPECT_EQ(a.tunnel.height_m, b.tunnel.height_m);
-  EXPECT_EQ(a.tunnel.cross_section, b.tunnel.cross_section);
-  EXPECT_EQ(a.fire.base_centre, b.fire.base_centre);
-  EXPECT_EQ(a.fire.size_m, b.fire.size_m);
-  EXPECT_EQ(a.fire.peak_hrr_kw, b.fire.peak_hrr_kw);
-  EXPECT_EQ(a.ventilation.kind, b.ventilation.kind);
-  EXPECT_EQ(a.ventilation.velocity_m_s, b.ventilation.velocity_m_s);
-  EXPECT_EQ(a.ventilation.direction, b.ventilation.direction);
-  EXPECT_EQ(a.thresholds.fire_temperature_c, b.thresholds.fire_temperature_c);
-  EXPECT_EQ(a.thresholds.visibility_factor, b.thresholds.visibility_factor);
-  EXPECT_EQ(a.thresholds.max_visibility_m, b.thresholds.max_visibility_m);
-  EXPECT_EQ(a.ranges, b.ranges);
-  EXPECT_EQ(a.derivation, b.derivation);
-
-  ASSERT_EQ(expected.sensors.size(), actual.sensors.size());
-  for (std::size_t i = 0; i < expected.sensors.size(); ++i) {
-    const core::Sensor& s = expected.sensors[i];
-    const core::Sensor& t = actual.sensors[i];
-    EXPECT_EQ(s.id, t.id) << "sensor " << i;
-    EXPECT_EQ(s.kind, t.kind) << s.id;
-    EXPECT_EQ(s.quantity, t.quantity) << s.id;
-    EXPECT_EQ(s.position, t.position) << s.id;
-    ExpectSameSeries(s.series, t.series, "sensor " + s.id);
-  }
-  ASSERT_EQ(expected.signals.size(), actual.signals.size());
-  for (std::size_t i = 0; i < expected.signals.size(); ++i) {
-    EXPECT_EQ(expected.signals[i].name, actual.signals[i].name);
-    ExpectSameSeries(expected.signals[i].series, actual.signals[i].series, "signal " + expected.signals[i].name);
-  }
 }
 
 std::string Dump(const std::filesystem::path& db_file) {

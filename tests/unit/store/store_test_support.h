@@ -12,21 +12,16 @@
 
 #include "ts/core/experiment.h"
 #include "ts/store/experiment_store.h"
+#include "ts/testing/same_experiment.h"
+#include "ts/testing/temp_dir.h"
 
 namespace ts::store::testing {
 
-// A fresh, uniquely named directory under the system temp directory, removed with its contents.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
+// The shared helpers (tests/support), under the names these tests use.
+using ::ts::testing::ExpectSameExperiment;
+using ::ts::testing::ReadAll;
+using ::ts::testing::TempDir;
+using ::ts::testing::WriteAll;
 
 // The base fixture: a database file in a temporary directory of its own.
 class StoreTest : public ::testing::Test {
@@ -39,17 +34,13 @@ class StoreTest : public ::testing::Test {
     return store.ok() ? std::move(store).value() : nullptr;
   }
 
-  TempDir dir_;
+  TempDir dir_{"store"};
 };
 
 // An experiment with every metadata field set away from its default, `sensors` sensors of
 // `samples` samples on one shared time column (sensor 0 on a second one), NaN dropouts at known
 // places, and one signal on its own time column.
 core::Experiment MakeExperiment(const std::string& name, std::size_t sensors = 6, std::size_t samples = 12);
-
-// Fails the current test (with the field named) when `actual` differs from `expected` in any field
-// or any bit of any sample.
-void ExpectSameExperiment(const core::Experiment& expected, const core::Experiment& actual);
 
 // A raw SQLite connection of its own on `db_file`, outside the store.
 // Every table's schema and every row, in rowid order, blobs in hex: equal dumps mean equal content.

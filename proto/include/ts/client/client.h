@@ -73,7 +73,8 @@ struct Frame {
   std::map<std::string, std::vector<float>> fields;
 };
 
-// "HOST:PORT" -> (host, port); kInvalidArgument naming the text otherwise.
+// "HOST:PORT" -> (host, port); kInvalidArgument naming the text otherwise. The same parser as
+// ts::proto::ParseHostPort (ts/proto/host_port.h, which says what it accepts).
 Result<std::pair<std::string, std::uint16_t>> ParseHostPort(std::string_view text);
 
 class Client {
