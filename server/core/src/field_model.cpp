@@ -24,7 +24,6 @@ constexpr std::array<std::pair<Field, std::string_view>, 7> kFieldNames{{
 
 // The measured groups that can replace derived values.
 enum class Group { kO2, kCo, kCo2, kSmoke };
-constexpr int kGroups = 4;
 
 std::optional<Group> GroupOf(Field f) {
   switch (f) {
@@ -62,12 +61,6 @@ std::vector<PointSample> MeasuredSamples(const Experiment& e, Group g, double t)
 }
 
 double Distance(const Vec3& a, const Vec3& b) { return std::hypot(a.x - b.x, a.y - b.y, a.z - b.z); }
-
-// A measured group spread over the query points: IDW values and distances to the nearest sensor.
-struct Spread {
-  bool present = false;
-  std::vector<float> value, nearest_m;
-};
 
 float Clamp(double v) {
   constexpr double kMax = std::numeric_limits<float>::max();
@@ -111,15 +104,22 @@ Result<FieldModel> FieldModel::Create(const Experiment& experiment, const FieldM
   return FieldModel(experiment, options, *derivation);
 }
 
+FieldModel::FieldModel(const Experiment& e, FieldModelOptions o, DerivationParams d)
+    : experiment_(&e), options_(o), derivation_(d) {
+  for (const auto& s : e.sensors) knots_s_.insert(knots_s_.end(), s.series.times_s.begin(), s.series.times_s.end());
+  std::sort(knots_s_.begin(), knots_s_.end());
+  knots_s_.erase(std::unique(knots_s_.begin(), knots_s_.end()), knots_s_.end());
+}
+
 double FieldModel::radius_m() const {
   return options_.measured_radius_m > 0 ? options_.measured_radius_m
                                         : std::max(experiment_->info.tunnel.height_m, 1e-6);
 }
 
-void FieldModel::Derive(double t_s, std::span<const Field> fields, std::span<const Vec3> points,
-                        std::span<const float> temperature, std::vector<std::span<float>> out) const {
-  const std::size_t n = temperature.size();
-  std::array<Spread, kGroups> spread;
+FieldModel::Spreads FieldModel::MeasuredSpreads(double t_s, std::span<const Field> fields,
+                                                std::span<const Vec3> points) const {
+  const std::size_t n = points.size();
+  Spreads spread;
   for (Field f : fields) {
     const auto g = GroupOf(f);
     if (!g || spread[static_cast<int>(*g)].present) continue;
@@ -138,6 +138,12 @@ void FieldModel::Derive(double t_s, std::span<const Field> fields, std::span<con
       s.nearest_m[p] = static_cast<float>(d);
     }
   }
+  return spread;
+}
+
+void FieldModel::DeriveWith(std::span<const Field> fields, std::span<const float> temperature,
+                            const Spreads& spread, std::vector<std::span<float>> out) const {
+  const std::size_t n = temperature.size();
   const double radius = radius_m();
   const auto& th = experiment_->info.thresholds;
   auto blend = [&](Group g, std::size_t p, double derived) {
@@ -215,14 +221,89 @@ Result<GridValues> FieldModel::OnGrid(double t_s, std::span<const Field> fields,
   return out;
 }
 
+Result<PointValues> FieldModel::AtEach(std::span<const double> times, std::span<const Field> fields,
+                                       std::span<const Vec3> points) const {
+  if (times.size() != points.size()) return Status::InvalidArgument("times and points differ in number");
+  for (double t : times)
+    if (!std::isfinite(t)) return Status::InvalidArgument("t: must be a finite time");
+  PointValues values(fields.size(), std::vector<double>(points.size()));
+  if (points.empty()) return values;
+  // The data interval of each pair: [knots[k], knots[k+1]], with k = -1 / K-1 before / after the record.
+  const auto knots = std::span<const double>(knots_s_);
+  std::vector<std::pair<std::ptrdiff_t, std::size_t>> order(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    order[i] = {std::upper_bound(knots.begin(), knots.end(), times[i]) - knots.begin() - 1, i};
+  std::sort(order.begin(), order.end());
+  const auto last = static_cast<std::ptrdiff_t>(knots.size()) - 1;
+  std::vector<Vec3> group;
+  std::vector<float> temperature;
+  for (std::size_t a = 0; a < order.size();) {
+    std::size_t b = a;
+    while (b < order.size() && order[b].first == order[a].first) ++b;
+    const std::ptrdiff_t k = order[a].first;
+    // Outside the record every sensor holds its end value: one evaluation suffices.
+    const double ta = knots.empty() ? times[order[a].second] : knots[static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(k, 0, last))];
+    const double tb = (k >= 0 && k < last) ? knots[static_cast<std::size_t>(k + 1)] : ta;
+    group.clear();
+    for (std::size_t i = a; i < b; ++i) group.push_back(points[order[i].second]);
+    auto ends = [&](double t) { return InterpolateAt(options_.method, TemperatureSamples(*experiment_, t), group,
+                                                     options_.interpolation); };
+    auto t_a = ends(ta);
+    if (!t_a.ok()) return t_a.status();
+    auto t_b = tb == ta ? t_a : ends(tb);
+    if (!t_b.ok()) return t_b.status();
+    Spreads s_a = MeasuredSpreads(ta, fields, group);
+    const Spreads s_b = tb == ta ? s_a : MeasuredSpreads(tb, fields, group);
+    temperature.resize(group.size());
+    for (std::size_t i = 0; i < group.size(); ++i) {
+      const double t = times[order[a + i].second];
+      const double w = tb > ta ? std::clamp((t - ta) / (tb - ta), 0.0, 1.0) : 0.0;
+      temperature[i] = static_cast<float>((1 - w) * (*t_a)[i] + w * (*t_b)[i]);
+      for (std::size_t g = 0; g < s_a.size(); ++g) {
+        if (!s_a[g].present || !s_b[g].present) continue;  // the live set is the same at both ends
+        s_a[g].value[i] = static_cast<float>((1 - w) * s_a[g].value[i] + w * s_b[g].value[i]);
+      }
+    }
+    std::vector<std::vector<float>> buffers(fields.size(), std::vector<float>(group.size()));
+    std::vector<std::span<float>> out(buffers.begin(), buffers.end());
+    DeriveWith(fields, temperature, s_a, out);
+    for (std::size_t f = 0; f < fields.size(); ++f)
+      for (std::size_t i = 0; i < group.size(); ++i) {
+        const double t = times[order[a + i].second];
+        const double w = tb > ta ? std::clamp((t - ta) / (tb - ta), 0.0, 1.0) : 0.0;
+        values[f][order[a + i].second] =
+            fields[f] == Field::kTemperature ? (1 - w) * (*t_a)[i] + w * (*t_b)[i] : buffers[f][i];
+      }
+    a = b;
+  }
+  return values;
+}
+
+namespace {
+constexpr Field kDoseFields[] = {Field::kTemperature, Field::kO2, Field::kCo, Field::kCo2, Field::kOpticalDensity,
+                                 Field::kVisibility};
+}  // namespace
+
 Conditions FieldModel::ConditionsAt(double t_s, const Vec3& position) const {
-  static constexpr Field kDoseFields[] = {Field::kTemperature, Field::kO2,         Field::kCo,
-                                          Field::kCo2,         Field::kOpticalDensity, Field::kVisibility};
-  Conditions c{derivation_.ambient_temperature_c, derivation_.ambient_o2_pct, 0, derivation_.ambient_co2_pct, 0,
-               experiment_->info.thresholds.max_visibility_m};
-  auto v = At(t_s, kDoseFields, std::span<const Vec3>(&position, 1));
-  if (!v.ok()) return c;
-  return {(*v)[0][0], (*v)[1][0], (*v)[2][0], (*v)[3][0], (*v)[4][0], (*v)[5][0]};
+  const TimedPoint one{t_s, position};
+  return ConditionsAlong(std::span<const TimedPoint>(&one, 1)).front();
+}
+
+std::vector<Conditions> FieldModel::ConditionsAlong(std::span<const TimedPoint> walk) const {
+  const Conditions ambient{derivation_.ambient_temperature_c, derivation_.ambient_o2_pct, 0,
+                           derivation_.ambient_co2_pct,       0, experiment_->info.thresholds.max_visibility_m};
+  std::vector<double> times;
+  std::vector<Vec3> points;
+  for (const auto& p : walk) {
+    times.push_back(p.time_s);
+    points.push_back(p.position);
+  }
+  auto v = AtEach(times, kDoseFields, points);
+  std::vector<Conditions> out(walk.size(), ambient);
+  if (!v.ok()) return out;
+  for (std::size_t i = 0; i < walk.size(); ++i)
+    out[i] = {(*v)[0][i], (*v)[1][i], (*v)[2][i], (*v)[3][i], (*v)[4][i], (*v)[5][i]};
+  return out;
 }
 
 }  // namespace ts::core

@@ -65,7 +65,7 @@ Result<DoseAnswer> QueryRouteDose(const FieldModel& model, const DoseQuery& q) {
   auto walk = PlanWalk({q.route, q.speed_m_s, q.start_time_s, q.max_step_s, step_m, q.max_steps});
   if (!walk.ok()) return walk.status();
   const Scaling scale = ScalingOf(info);
-  auto conditions = [&model](double t, const Vec3& p) { return model.ConditionsAt(t, p); };
+  const std::vector<Conditions> conditions = model.ConditionsAlong(*walk);
   return DoseAnswer{IntegrateDose(*walk, conditions, q.dose, q.rule, scale.time), scale.full_scale()};
 }
 

@@ -65,11 +65,19 @@ Result<std::vector<TimedPoint>> PlanWalk(const WalkPlan& plan) {
 
 RouteDose IntegrateDose(std::span<const TimedPoint> walk, const ConditionsAt& conditions, const DoseOptions& options,
                         DoseRule rule, double time_scale) {
+  std::vector<Conditions> known;
+  known.reserve(walk.size());
+  for (const auto& p : walk) known.push_back(conditions(p.time_s, p.position));
+  return IntegrateDose(walk, known, options, rule, time_scale);
+}
+
+RouteDose IntegrateDose(std::span<const TimedPoint> walk, std::span<const Conditions> conditions,
+                        const DoseOptions& options, DoseRule rule, double time_scale) {
   RouteDose out;
   DoseAccumulator acc;
   DoseRates previous{};
   for (std::size_t i = 0; i < walk.size(); ++i) {
-    DoseStep step{walk[i], conditions(walk[i].time_s, walk[i].position), {}};
+    DoseStep step{walk[i], conditions[i], {}};
     const DoseRates rates = RatesPerMinute(ToExposure(step.conditions), options);
     if (i > 0) {
       const double dt_min = std::max(0.0, walk[i].time_s - walk[i - 1].time_s) * time_scale / 60.0;

@@ -101,5 +101,28 @@ TEST(FieldModelTest, BadDerivationTableIsRefused) {
   EXPECT_FALSE(FieldModel::Create(e).ok());
 }
 
+TEST(FieldModelTest, AtEachGivesTheSameNumbersAsAtPointByPoint) {
+  Experiment e = Sample();
+  // Irregular times, a dropout and sensors on different clocks, so that pairs span several intervals.
+  e.sensors[0].series = {{0, 7, 20, 60}, {20, 80, NAN, 200}};
+  e.sensors[3].series = {{5, 33}, {100, 400}};
+  e.sensors.back().series = {{0, 12, 60}, {0, 900, 100}};
+  auto model = FieldModel::Create(e);
+  const Field f[] = {Field::kTemperature, Field::kCo, Field::kVisibility, Field::kO2};
+  std::vector<double> times;
+  std::vector<Vec3> points;
+  for (int i = 0; i < 40; ++i) {
+    times.push_back(-5.0 + 2.0 * i);  // from before the record to after it
+    points.push_back({2.5 * i, 0.1 * i - 2, 0.5 + 0.1 * i});
+  }
+  auto each = model->AtEach(times, f, points);
+  ASSERT_TRUE(each.ok()) << each.status().ToString();
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    auto one = model->At(times[i], f, std::span<const Vec3>(&points[i], 1));
+    for (std::size_t k = 0; k < 4; ++k)
+      EXPECT_NEAR((*each)[k][i], (*one)[k][0], 1e-3 * std::max(1.0, std::abs((*one)[k][0]))) << i << " field " << k;
+  }
+}
+
 }  // namespace
 }  // namespace ts::core

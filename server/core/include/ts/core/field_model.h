@@ -13,6 +13,7 @@
 // A FieldModel borrows its experiment, which must outlive it. Const methods are thread-safe.
 #pragma once
 
+#include <array>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -58,23 +59,43 @@ class FieldModel {
   Result<PointValues> At(double t_s, std::span<const Field> fields, std::span<const Vec3> points) const;
   // `fields` on `grid` at time `t_s`.
   Result<GridValues> OnGrid(double t_s, std::span<const Field> fields, const GridSpec& grid) const;
+  // `fields` at each (times[i], points[i]) pair, e.g. along a walk. Between two sample times of the
+  // data every sensor's value is linear in time and every method is linear in the sensor values, so
+  // the interpolant is evaluated once at each end of every data interval the pairs fall in and
+  // blended: far faster than one At() per pair, and the same numbers.
+  // REQUIRES: times.size() == points.size().
+  Result<PointValues> AtEach(std::span<const double> times, std::span<const Field> fields,
+                             std::span<const Vec3> points) const;
   // Everything a dose needs at one place and time (clean ambient air when nothing is known).
   Conditions ConditionsAt(double t_s, const Vec3& position) const;
+  // ConditionsAt at every point of a walk, through AtEach.
+  std::vector<Conditions> ConditionsAlong(std::span<const TimedPoint> walk) const;
 
   const Experiment& experiment() const { return *experiment_; }
   const DerivationParams& derivation() const { return derivation_; }
 
  private:
-  FieldModel(const Experiment& e, FieldModelOptions o, DerivationParams d)
-      : experiment_(&e), options_(o), derivation_(d) {}
-  // Fills values[f][p] for the fields other than temperature, from temperature[p].
+  FieldModel(const Experiment& e, FieldModelOptions o, DerivationParams d);
+  // A measured quantity spread over query points: IDW values and the distance to its nearest sensor.
+  struct Spread {
+    bool present = false;
+    std::vector<float> value, nearest_m;
+  };
+  using Spreads = std::array<Spread, 4>;
+  Spreads MeasuredSpreads(double t_s, std::span<const Field> fields, std::span<const Vec3> points) const;
+  // Fills out[f][p] for every requested field from temperature[p] and the measured spreads.
+  void DeriveWith(std::span<const Field> fields, std::span<const float> temperature, const Spreads& spreads,
+                  std::vector<std::span<float>> out) const;
   void Derive(double t_s, std::span<const Field> fields, std::span<const Vec3> points,
-              std::span<const float> temperature, std::vector<std::span<float>> out) const;
+              std::span<const float> temperature, std::vector<std::span<float>> out) const {
+    DeriveWith(fields, temperature, MeasuredSpreads(t_s, fields, points), std::move(out));
+  }
   double radius_m() const;
 
   const Experiment* experiment_;
   FieldModelOptions options_;
   DerivationParams derivation_;
+  std::vector<double> knots_s_;  // the sorted union of every sensor's sample times
 };
 
 }  // namespace ts::core

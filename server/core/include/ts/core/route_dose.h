@@ -79,5 +79,8 @@ struct RouteDose {
 // the dose (sqrt of the scale factor for a model-scale experiment, 1 at full scale).
 RouteDose IntegrateDose(std::span<const TimedPoint> walk, const ConditionsAt& conditions, const DoseOptions& options,
                         DoseRule rule = DoseRule::kTrapezoid, double time_scale = 1.0);
+// The same with the conditions already known at every point. REQUIRES: one per point of `walk`.
+RouteDose IntegrateDose(std::span<const TimedPoint> walk, std::span<const Conditions> conditions,
+                        const DoseOptions& options, DoseRule rule = DoseRule::kTrapezoid, double time_scale = 1.0);
 
 }  // namespace ts::core
