@@ -16,9 +16,9 @@ const std::vector<CommandSpec>& Commands() {
        "probe NAME --t T --at x,y,z[;x,y,z...] [--fields f1,f2...] [--method pile|idw|rbf] [--json]"},
       {"visibility", {"json"}, {"t", "from", "dir", "method", "step"}, 1, 1,
        "visibility NAME --t T --from x,y,z --dir dx,dy,dz [--method M] [--step S] [--json]"},
-      {"dose", {"json"}, {"route", "speed", "start", "mode", "activity", "rule", "method"}, 1, 1,
-       "dose NAME --route FILE [--speed V --start T] [--mode seed|fds] [--activity rest|light|heavy] "
-       "[--rule trapezoid|seed-samples] [--method M] [--json]"},
+      {"dose", {"json"}, {"route", "speed", "start", "at", "from", "to", "mode", "activity", "rule", "method"}, 1, 1,
+       "dose NAME (--route FILE [--speed V --start T] | --at x,y,z --from T0 --to T1) [--mode seed|fds] "
+       "[--activity rest|light|heavy] [--rule trapezoid|seed-samples] [--method M] [--json]"},
       {"sweep", {"json"}, {"route", "speed", "from", "to", "every", "mode", "activity", "rule", "method"}, 1, 1,
        "sweep NAME --route FILE --speed V --from T0 --to T1 --every DT [--mode seed|fds] [--method M] [--json]"},
   };

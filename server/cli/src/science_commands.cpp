@@ -184,10 +184,23 @@ Status Visibility(const Arguments& a, const core::Experiment& e, std::ostream& o
 Result<core::DoseQuery> DoseQueryFrom(const Arguments& a, const core::Experiment& e) {
   core::DoseQuery q;
   const std::string* route = Option(a, "route");
-  if (!route) return Status::InvalidArgument("--route FILE is required");
-  auto waypoints = import::ReadRoute(*route);
-  if (!waypoints.ok()) return waypoints.status();
-  q.route = std::move(*waypoints);
+  if (Option(a, "at") && a.command == "dose") {
+    // A person standing at one point over a time range: a route of two timed waypoints.
+    if (route || Option(a, "speed")) return Status::InvalidArgument("--at excludes --route and --speed");
+    auto at = RequiredVec3(a, "at");
+    if (!at.ok()) return at.status();
+    auto from = RequiredNumber(a, "from");
+    if (!from.ok()) return from.status();
+    auto to = RequiredNumber(a, "to");
+    if (!to.ok()) return to.status();
+    if (*to < *from) return Status::InvalidArgument("--to: must not be before --from");
+    q.route = {{*at, *from}, {*at, *to}};
+  } else {
+    if (!route) return Status::InvalidArgument("--route FILE (or --at x,y,z --from T0 --to T1) is required");
+    auto waypoints = import::ReadRoute(*route);
+    if (!waypoints.ok()) return waypoints.status();
+    q.route = std::move(*waypoints);
+  }
   if (const std::string* s = Option(a, "speed")) {
     auto speed = Number("speed", *s);
     if (!speed.ok()) return speed.status();

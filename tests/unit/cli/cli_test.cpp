@@ -297,4 +297,11 @@ TEST_F(CliScienceTest, SweepGivesADepartureForEveryStart) {
   EXPECT_NE(r.out.find("\"latest_safe_start_s\":"), std::string::npos);
 }
 
+TEST_F(CliScienceTest, DoseAtAPointOverATimeRange) {
+  auto r = Cli({"dose", "memorial-615b", "--at", "660,0,1.6", "--from", "600", "--to", "660", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"steps\":[{\"t_s\":600,\"x_m\":660,"), std::string::npos) << r.out.substr(0, 300);
+  EXPECT_EQ(Cli({"dose", "memorial-615b", "--at", "660,0,1.6", "--from", "600", "--to", "500"}).exit_code, 1);
+}
+
 }  // namespace
