@@ -191,10 +191,11 @@ Result<PointValues> FieldModel::At(double t_s, std::span<const Field> fields, st
   return values;
 }
 
-Result<GridValues> FieldModel::OnGrid(double t_s, std::span<const Field> fields, const GridSpec& grid) const {
+Result<GridValues> FieldModel::OnGrid(double t_s, std::span<const Field> fields, const GridSpec& grid,
+                                      bool with_nearest_sensor) const {
   if (!std::isfinite(t_s)) return Status::InvalidArgument("t: must be a finite time");
   GridValues out;
-  out.nearest_sensor_m = {grid, std::vector<float>(grid.size())};
+  out.nearest_sensor_m = {grid, std::vector<float>(with_nearest_sensor ? grid.size() : 0)};
   std::vector<float> temperature(grid.size());
   TS_RETURN_IF_ERROR(InterpolateInto(options_.method, TemperatureSamples(*experiment_, t_s), grid,
                                      options_.interpolation, temperature, out.nearest_sensor_m.values));

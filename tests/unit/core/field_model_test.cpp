@@ -69,7 +69,7 @@ TEST(FieldModelTest, GridValuesMatchPointValues) {
   auto model = FieldModel::Create(e);
   const Field f[] = {Field::kCo, Field::kTemperature};
   const GridSpec grid = GridSpec::Spanning({0, -5, 0}, {100, 5, 6}, 11, 3, 4);
-  auto g = *model->OnGrid(30, f, grid);
+  auto g = *model->OnGrid(30, f, grid, /*with_nearest_sensor=*/true);
   const Vec3 p[] = {grid.Point(5, 1, 2)};
   auto v = *model->At(30, f, p);
   EXPECT_NEAR(g.fields[0].values[grid.Index(5, 1, 2)], v[0][0], 1e-3);
@@ -122,6 +122,16 @@ TEST(FieldModelTest, AtEachGivesTheSameNumbersAsAtPointByPoint) {
     for (std::size_t k = 0; k < 4; ++k)
       EXPECT_NEAR((*each)[k][i], (*one)[k][0], 1e-3 * std::max(1.0, std::abs((*one)[k][0]))) << i << " field " << k;
   }
+}
+
+TEST(FieldModelTest, GridComputesTheSensorDistanceOnlyWhenAsked) {
+  Experiment e = Sample();
+  auto model = FieldModel::Create(e);
+  const Field f[] = {Field::kTemperature};
+  auto g = model->OnGrid(30, f, GridSpec::Spanning({0, -5, 0}, {100, 5, 6}, 5, 2, 2));
+  ASSERT_TRUE(g.ok());
+  EXPECT_TRUE(g->nearest_sensor_m.values.empty());
+  EXPECT_EQ(g->fields[0].values.size(), 20u);
 }
 
 }  // namespace

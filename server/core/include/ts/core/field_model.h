@@ -47,7 +47,7 @@ using PointValues = std::vector<std::vector<double>>;
 
 struct GridValues {
   std::vector<ScalarField> fields;  // in request order
-  ScalarField nearest_sensor_m;     // distance to the nearest live temperature sensor
+  ScalarField nearest_sensor_m;     // distance to the nearest live temperature sensor, when asked for
 };
 
 class FieldModel {
@@ -57,8 +57,10 @@ class FieldModel {
 
   // `fields` at `points` at time `t_s`. kInvalidArgument when no temperature sensor is live at t.
   Result<PointValues> At(double t_s, std::span<const Field> fields, std::span<const Vec3> points) const;
-  // `fields` on `grid` at time `t_s`.
-  Result<GridValues> OnGrid(double t_s, std::span<const Field> fields, const GridSpec& grid) const;
+  // `fields` on `grid` at time `t_s`; the distance to the nearest temperature sensor only when
+  // `with_nearest_sensor` (GridValues::nearest_sensor_m is empty otherwise).
+  Result<GridValues> OnGrid(double t_s, std::span<const Field> fields, const GridSpec& grid,
+                            bool with_nearest_sensor = false) const;
   // `fields` at each (times[i], points[i]) pair, e.g. along a walk. Between two sample times of the
   // data every sensor's value is linear in time and every method is linear in the sensor values, so
   // the interpolant is evaluated once at each end of every data interval the pairs fall in and
