@@ -60,7 +60,11 @@ std::vector<PointSample> MeasuredSamples(const Experiment& e, Group g, double t)
   return {};
 }
 
-double Distance(const Vec3& a, const Vec3& b) { return std::hypot(a.x - b.x, a.y - b.y, a.z - b.z); }
+// Not std::hypot: its overflow care costs several times the arithmetic, and positions are metres.
+double Distance(const Vec3& a, const Vec3& b) {
+  const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
 
 float Clamp(double v) {
   constexpr double kMax = std::numeric_limits<float>::max();
@@ -141,6 +145,24 @@ FieldModel::Spreads FieldModel::MeasuredSpreads(double t_s, std::span<const Fiel
   return spread;
 }
 
+FieldModel::Spreads FieldModel::MeasuredSpreads(double t_s, std::span<const Field> fields,
+                                                const GridSpec& grid) const {
+  Spreads spread;
+  for (Field f : fields) {
+    const auto g = GroupOf(f);
+    if (!g || spread[static_cast<int>(*g)].present) continue;
+    auto samples = MeasuredSamples(*experiment_, *g, t_s);
+    if (samples.empty()) continue;
+    auto field = Interpolate(InterpolationMethod::kIdw, samples, grid);
+    if (!field.ok()) continue;  // no finite measured sample: derived values stand
+    Spread& s = spread[static_cast<int>(*g)];
+    s.present = true;
+    s.value = std::move(field->values.values);
+    s.nearest_m = std::move(field->nearest_sensor_m.values);
+  }
+  return spread;
+}
+
 void FieldModel::DeriveWith(std::span<const Field> fields, std::span<const float> temperature,
                             const Spreads& spread, std::vector<std::span<float>> out) const {
   const std::size_t n = temperature.size();
@@ -212,13 +234,7 @@ Result<GridValues> FieldModel::OnGrid(double t_s, std::span<const Field> fields,
     }
   }
   if (!derived) return out;
-  // The measured spread needs positions; only grids that ask for derived fields build them.
-  std::vector<Vec3> points;
-  points.reserve(grid.size());
-  for (int i = 0; i < grid.nx; ++i)
-    for (int j = 0; j < grid.ny; ++j)
-      for (int k = 0; k < grid.nz; ++k) points.push_back(grid.Point(i, j, k));
-  Derive(t_s, fields, points, temperature, spans);
+  DeriveWith(fields, temperature, MeasuredSpreads(t_s, fields, grid), spans);
   return out;
 }
 

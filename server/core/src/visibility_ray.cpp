@@ -51,20 +51,34 @@ Result<Ray> Validate(const Tunnel& t, const RayQuery& q) {
 
 double Extinction(const ScalarField& f, const Ray& r, double s) { return std::max(0.0, SampleTrilinear(f, r.At(s))); }
 
-// The distances at which the ray crosses grid planes, in (0, s_end), sorted, with 0 and s_end.
+// The distances at which the ray crosses one axis's grid planes inside (0, s_end), increasing:
+// only the planes between the ray's ends are visited, in the order the ray meets them.
+void AxisCrossings(double o, double d, double origin, double h, int n, double s_end, std::vector<double>& out) {
+  out.clear();
+  if (n <= 1 || h <= 0 || d == 0) return;
+  const double a = (o - origin) / h, b = (o + d * s_end - origin) / h;  // plane indices at the ends
+  const int lo = std::max(0, static_cast<int>(std::ceil(std::min(a, b))));
+  const int hi = std::min(n - 1, static_cast<int>(std::floor(std::max(a, b))));
+  for (int k = 0; k <= hi - lo; ++k) {
+    const int i = d > 0 ? lo + k : hi - k;
+    const double t = (origin + i * h - o) / d;
+    if (t > 0 && t < s_end) out.push_back(t);
+  }
+}
+
+// The distances at which the ray crosses grid planes, in (0, s_end), sorted, with 0 and s_end:
+// three increasing sequences merged in linear time.
 std::vector<double> Breakpoints(const GridSpec& g, const Ray& r, double s_end) {
-  std::vector<double> s{0.0, s_end};
-  auto axis = [&](double o, double d, double origin, double h, int n) {
-    if (n <= 1 || h <= 0 || d == 0) return;
-    for (int i = 0; i < n; ++i) {
-      const double t = (origin + i * h - o) / d;
-      if (t > 0 && t < s_end) s.push_back(t);
-    }
-  };
-  axis(r.o.x, r.d.x, g.origin.x, g.spacing.x, g.nx);
-  axis(r.o.y, r.d.y, g.origin.y, g.spacing.y, g.ny);
-  axis(r.o.z, r.d.z, g.origin.z, g.spacing.z, g.nz);
-  std::sort(s.begin(), s.end());
+  thread_local std::vector<double> x, y, z, xy;
+  AxisCrossings(r.o.x, r.d.x, g.origin.x, g.spacing.x, g.nx, s_end, x);
+  AxisCrossings(r.o.y, r.d.y, g.origin.y, g.spacing.y, g.ny, s_end, y);
+  AxisCrossings(r.o.z, r.d.z, g.origin.z, g.spacing.z, g.nz, s_end, z);
+  xy.resize(x.size() + y.size());
+  std::merge(x.begin(), x.end(), y.begin(), y.end(), xy.begin());
+  std::vector<double> s(xy.size() + z.size() + 2);
+  s.front() = 0.0;
+  std::merge(xy.begin(), xy.end(), z.begin(), z.end(), s.begin() + 1);
+  s.back() = s_end;
   return s;
 }
 

@@ -85,6 +85,8 @@ class FieldModel {
   };
   using Spreads = std::array<Spread, 4>;
   Spreads MeasuredSpreads(double t_s, std::span<const Field> fields, std::span<const Vec3> points) const;
+  // The same on a grid, through the interpolation's own (bucketed) nearest-sensor search.
+  Spreads MeasuredSpreads(double t_s, std::span<const Field> fields, const GridSpec& grid) const;
   // Fills out[f][p] for every requested field from temperature[p] and the measured spreads.
   void DeriveWith(std::span<const Field> fields, std::span<const float> temperature, const Spreads& spreads,
                   std::vector<std::span<float>> out) const;
