@@ -215,27 +215,36 @@ Result<PointValues> FieldModel::At(double t_s, std::span<const Field> fields, st
 
 Result<GridValues> FieldModel::OnGrid(double t_s, std::span<const Field> fields, const GridSpec& grid,
                                       bool with_nearest_sensor) const {
-  if (!std::isfinite(t_s)) return Status::InvalidArgument("t: must be a finite time");
   GridValues out;
-  out.nearest_sensor_m = {grid, std::vector<float>(with_nearest_sensor ? grid.size() : 0)};
-  std::vector<float> temperature(grid.size());
+  TS_RETURN_IF_ERROR(OnGridInto(t_s, fields, grid, with_nearest_sensor, out));
+  return out;
+}
+
+Status FieldModel::OnGridInto(double t_s, std::span<const Field> fields, const GridSpec& grid,
+                              bool with_nearest_sensor, GridValues& out) const {
+  if (!std::isfinite(t_s)) return Status::InvalidArgument("t: must be a finite time");
+  out.nearest_sensor_m.grid = grid;
+  out.nearest_sensor_m.values.resize(with_nearest_sensor ? grid.size() : 0);
+  out.fields.resize(fields.size());
+  std::vector<std::span<float>> spans(fields.size());
+  std::span<float> temperature;
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    out.fields[f].grid = grid;
+    out.fields[f].values.resize(grid.size());
+    spans[f] = out.fields[f].values;
+    if (fields[f] == Field::kTemperature) temperature = spans[f];
+  }
+  thread_local std::vector<float> scratch;  // temperature, when only derived fields were asked for
+  if (temperature.empty()) {
+    scratch.resize(grid.size());
+    temperature = scratch;
+  }
   TS_RETURN_IF_ERROR(InterpolateInto(options_.method, TemperatureSamples(*experiment_, t_s), grid,
                                      options_.interpolation, temperature, out.nearest_sensor_m.values));
   const bool derived = std::any_of(fields.begin(), fields.end(), [](Field f) { return f != Field::kTemperature; });
-  out.fields.resize(fields.size());
-  std::vector<std::span<float>> spans(fields.size());
-  for (std::size_t f = 0; f < fields.size(); ++f) {
-    out.fields[f].grid = grid;
-    if (fields[f] == Field::kTemperature) {
-      out.fields[f].values = temperature;
-    } else {
-      out.fields[f].values.resize(grid.size());
-      spans[f] = out.fields[f].values;
-    }
-  }
-  if (!derived) return out;
+  if (!derived) return Status::Ok();
   DeriveWith(fields, temperature, MeasuredSpreads(t_s, fields, grid), spans);
-  return out;
+  return Status::Ok();
 }
 
 Result<PointValues> FieldModel::AtEach(std::span<const double> times, std::span<const Field> fields,

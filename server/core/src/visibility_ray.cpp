@@ -82,10 +82,12 @@ std::vector<double> Breakpoints(const GridSpec& g, const Ray& r, double s_end) {
   return s;
 }
 
-// Exact integral of a cubic over [a, b] by two-point Gauss-Legendre.
+// Exact integral of a cubic over [a, b] by two-point Gauss-Legendre. The piece lies in one grid cell,
+// so its eight corner values are read once for both points.
 double GaussIntegral(const ScalarField& f, const Ray& r, double a, double b) {
   const double half = 0.5 * (b - a), mid = 0.5 * (a + b), off = half / std::sqrt(3.0);
-  return half * (Extinction(f, r, mid - off) + Extinction(f, r, mid + off));
+  const TrilinearCell cell(f, r.At(mid));
+  return half * (std::max(0.0, cell.At(r.At(mid - off))) + std::max(0.0, cell.At(r.At(mid + off))));
 }
 
 // The s in [a, b] where tau_a + integral_a^s K = target. REQUIRES the target is reached by b.
@@ -159,8 +161,10 @@ Result<RayResult> TraceVisibilityFixedStep(const ScalarField& field, const Tunne
     const double piece = 0.5 * (k0 + k1) * h;
     if (tau + piece >= q.visibility_factor) {
       // tau(s0 + u) = tau + k0 u + (k1 - k0) u^2 / (2h): the crossing of the linear segment.
+      // The root in the form without cancellation: 2 need / (k0 + sqrt(k0^2 + 4 a need)).
       const double need = q.visibility_factor - tau, a = 0.5 * (k1 - k0) / h;
-      double u = std::abs(a) < 1e-300 ? need / k0 : (-k0 + std::sqrt(std::max(0.0, k0 * k0 + 4 * a * need))) / (2 * a);
+      const double root = k0 + std::sqrt(std::max(0.0, k0 * k0 + 4 * a * need));
+      double u = root > 0 ? 2 * need / root : h;
       u = std::clamp(std::isfinite(u) ? u : h, 0.0, h);
       return Finish(r, s0 + u, RayEnd::kThreshold, q.visibility_factor);
     }

@@ -115,3 +115,19 @@ TEST(VisibilityRayTest, BadQueriesAreErrors) {
 
 }  // namespace
 }  // namespace ts::core
+
+#include "ts/core/field_sampling.h"
+
+namespace ts::core {
+namespace {
+
+TEST(TrilinearCellTest, EqualsSampleTrilinearInsideItsCell) {
+  ScalarField f{GridSpec{{0, -1, 0}, {2, 1, 0.5}, 4, 3, 5}, {}};
+  for (std::size_t i = 0; i < f.grid.size(); ++i) f.values.push_back(static_cast<float>((i * 7919) % 97));
+  const TrilinearCell cell(f, {3.0, -0.5, 1.2});
+  for (Vec3 p : {Vec3{2.1, -0.9, 1.01}, Vec3{3.9, -0.01, 1.49}, Vec3{3.0, -0.5, 1.2}})
+    EXPECT_NEAR(cell.At(p), SampleTrilinear(f, p), 1e-12);
+}
+
+}  // namespace
+}  // namespace ts::core

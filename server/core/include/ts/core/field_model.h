@@ -61,6 +61,10 @@ class FieldModel {
   // `with_nearest_sensor` (GridValues::nearest_sensor_m is empty otherwise).
   Result<GridValues> OnGrid(double t_s, std::span<const Field> fields, const GridSpec& grid,
                             bool with_nearest_sensor = false) const;
+  // As OnGrid, into `out`, whose buffers are reused: a frame loop that keeps its GridValues neither
+  // allocates nor touches fresh pages once the sizes settle.
+  Status OnGridInto(double t_s, std::span<const Field> fields, const GridSpec& grid, bool with_nearest_sensor,
+                    GridValues& out) const;
   // `fields` at each (times[i], points[i]) pair, e.g. along a walk. Between two sample times of the
   // data every sensor's value is linear in time and every method is linear in the sensor values, so
   // the interpolant is evaluated once at each end of every data interval the pairs fall in and
