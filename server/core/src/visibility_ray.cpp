@@ -67,15 +67,15 @@ void AxisCrossings(double o, double d, double origin, double h, int n, double s_
 }
 
 // The distances at which the ray crosses grid planes, in (0, s_end), sorted, with 0 and s_end:
-// three increasing sequences merged in linear time.
-std::vector<double> Breakpoints(const GridSpec& g, const Ray& r, double s_end) {
-  thread_local std::vector<double> x, y, z, xy;
+// three increasing sequences merged in linear time, into per-thread buffers reused across rays.
+const std::vector<double>& Breakpoints(const GridSpec& g, const Ray& r, double s_end) {
+  thread_local std::vector<double> x, y, z, xy, s;
   AxisCrossings(r.o.x, r.d.x, g.origin.x, g.spacing.x, g.nx, s_end, x);
   AxisCrossings(r.o.y, r.d.y, g.origin.y, g.spacing.y, g.ny, s_end, y);
   AxisCrossings(r.o.z, r.d.z, g.origin.z, g.spacing.z, g.nz, s_end, z);
   xy.resize(x.size() + y.size());
   std::merge(x.begin(), x.end(), y.begin(), y.end(), xy.begin());
-  std::vector<double> s(xy.size() + z.size() + 2);
+  s.resize(xy.size() + z.size() + 2);
   s.front() = 0.0;
   std::merge(xy.begin(), xy.end(), z.begin(), z.end(), s.begin() + 1);
   s.back() = s_end;
@@ -133,7 +133,7 @@ Result<RayResult> TraceVisibilityExact(const ScalarField& field, const Tunnel& t
   const Ray& r = *ray;
   const Exit exit = ExitOf(r, tunnel);
   const double limit = std::min(exit.s, q.max_distance_m);
-  const std::vector<double> s = Breakpoints(field.grid, r, limit);
+  const std::vector<double>& s = Breakpoints(field.grid, r, limit);
   double tau = 0;
   for (std::size_t i = 1; i < s.size(); ++i) {
     if (s[i] <= s[i - 1]) continue;
