@@ -120,47 +120,46 @@ double FieldModel::radius_m() const {
                                         : std::max(experiment_->info.tunnel.height_m, 1e-6);
 }
 
-FieldModel::Spreads FieldModel::MeasuredSpreads(double t_s, std::span<const Field> fields,
-                                                std::span<const Vec3> points) const {
-  const std::size_t n = points.size();
-  Spreads spread;
+FieldModel::Spreads FieldModel::CollectSpreads(
+    double t_s, std::span<const Field> fields,
+    const std::function<bool(const std::vector<PointSample>&, Spread&)>& spread) const {
+  Spreads out;
   for (Field f : fields) {
     const auto g = GroupOf(f);
-    if (!g || spread[static_cast<int>(*g)].present) continue;
-    auto samples = MeasuredSamples(*experiment_, *g, t_s);
-    if (samples.empty()) continue;
+    if (!g || out[static_cast<int>(*g)].present) continue;
+    const auto samples = MeasuredSamples(*experiment_, *g, t_s);
+    Spread& s = out[static_cast<int>(*g)];
+    s.present = !samples.empty() && spread(samples, s);
+  }
+  return out;
+}
+
+FieldModel::Spreads FieldModel::MeasuredSpreads(double t_s, std::span<const Field> fields,
+                                                std::span<const Vec3> points) const {
+  return CollectSpreads(t_s, fields, [&](const std::vector<PointSample>& samples, Spread& s) {
     auto values = InterpolateAt(InterpolationMethod::kIdw, samples, points);
-    if (!values.ok()) continue;  // no finite measured sample: derived values stand
-    Spread& s = spread[static_cast<int>(*g)];
-    s.present = true;
+    if (!values.ok()) return false;
     s.value.assign(values->begin(), values->end());
-    s.nearest_m.resize(n);
-    for (std::size_t p = 0; p < n; ++p) {
+    s.nearest_m.resize(points.size());
+    for (std::size_t p = 0; p < points.size(); ++p) {
       double d = std::numeric_limits<double>::infinity();
       for (const auto& m : samples)
         if (std::isfinite(m.value)) d = std::min(d, Distance(points[p], m.position));
       s.nearest_m[p] = static_cast<float>(d);
     }
-  }
-  return spread;
+    return true;
+  });
 }
 
 FieldModel::Spreads FieldModel::MeasuredSpreads(double t_s, std::span<const Field> fields,
                                                 const GridSpec& grid) const {
-  Spreads spread;
-  for (Field f : fields) {
-    const auto g = GroupOf(f);
-    if (!g || spread[static_cast<int>(*g)].present) continue;
-    auto samples = MeasuredSamples(*experiment_, *g, t_s);
-    if (samples.empty()) continue;
+  return CollectSpreads(t_s, fields, [&](const std::vector<PointSample>& samples, Spread& s) {
     auto field = Interpolate(InterpolationMethod::kIdw, samples, grid);
-    if (!field.ok()) continue;  // no finite measured sample: derived values stand
-    Spread& s = spread[static_cast<int>(*g)];
-    s.present = true;
+    if (!field.ok()) return false;
     s.value = std::move(field->values.values);
     s.nearest_m = std::move(field->nearest_sensor_m.values);
-  }
-  return spread;
+    return true;
+  });
 }
 
 void FieldModel::DeriveWith(std::span<const Field> fields, std::span<const float> temperature,

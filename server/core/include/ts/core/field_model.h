@@ -14,6 +14,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -88,6 +89,10 @@ class FieldModel {
     std::vector<float> value, nearest_m;
   };
   using Spreads = std::array<Spread, 4>;
+  // Calls `spread` once per measured group that `fields` need and that has samples at t; a group
+  // whose `spread` returns false (no finite sample) is left out, so derived values stand there.
+  Spreads CollectSpreads(double t_s, std::span<const Field> fields,
+                         const std::function<bool(const std::vector<PointSample>&, Spread&)>& spread) const;
   Spreads MeasuredSpreads(double t_s, std::span<const Field> fields, std::span<const Vec3> points) const;
   // The same on a grid, through the interpolation's own (bucketed) nearest-sensor search.
   Spreads MeasuredSpreads(double t_s, std::span<const Field> fields, const GridSpec& grid) const;
