@@ -22,11 +22,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import scipy  # noqa: E402
 
-GENERAL = ["idw", "idw-x0.1", "rbf", "rbf-x0.1"]
+GENERAL = ["idw", "idw-x0.1", "idw-k8-x0.1", "rbf", "rbf-x0.1"]
 DEFAULT_GENERAL = ["idw", "rbf"]
 CPP_METHODS = ["pile"] + GENERAL
 PEERS = ["griddata-linear", "griddata-nearest"]
-STYLE = {"pile": ("C0", "o"), "idw": ("C1", "s"), "idw-x0.1": ("C1", "D"), "rbf": ("C2", "^"),
+STYLE = {"pile": ("C0", "o"), "idw": ("C1", "s"), "idw-x0.1": ("C1", "D"), "idw-k8-x0.1": ("C5", "P"), "rbf": ("C2", "^"),
          "rbf-x0.1": ("C2", "v"), "griddata-linear": ("C3", "x"), "griddata-nearest": ("C4", "+"),
          "fixed-step RMS": ("C0", "o"), "fixed-step max": ("C1", "s"), "trapezoid": ("C0", "o"),
          "seed-samples": ("C3", "s")}

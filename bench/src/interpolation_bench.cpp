@@ -113,6 +113,10 @@ std::vector<Variant> InterpolationVariants() {
   core::InterpolationOptions idw_scaled;
   idw_scaled.idw.x_scale = 0.1;
   v.push_back({"idw-x0.1", core::InterpolationMethod::kIdw, idw_scaled});
+  core::InterpolationOptions idw_k8;
+  idw_k8.idw.x_scale = 0.1;
+  idw_k8.idw.k_nearest = 8;
+  v.push_back({"idw-k8-x0.1", core::InterpolationMethod::kIdw, idw_k8});
   v.push_back({"rbf", core::InterpolationMethod::kRbf, {}});
   core::InterpolationOptions rbf_scaled;
   rbf_scaled.rbf.x_scale = 0.1;
