@@ -94,9 +94,61 @@ class AsioClient final : public Client {
     return Guarded([&]() -> Result<Frame> { return DoGetFrame(request); });
   }
 
+  Result<ProbeResult> Probe(const ProbeRequest& request) override {
+    return Guarded([&]() -> Result<ProbeResult> {
+      v1::Envelope e;
+      *e.mutable_probe_request() = ToProto(request);
+      return Ask<ProbeResult>(std::move(e), v1::Envelope::kProbeReply, &v1::Envelope::probe_reply);
+    });
+  }
+  Result<VisibilityResult> Visibility(const VisibilityRequest& request) override {
+    return Guarded([&]() -> Result<VisibilityResult> {
+      v1::Envelope e;
+      *e.mutable_visibility_request() = ToProto(request);
+      return Ask<VisibilityResult>(std::move(e), v1::Envelope::kVisibilityReply, &v1::Envelope::visibility_reply);
+    });
+  }
+  Result<DoseResult> Dose(const DoseRequest& request) override {
+    return Guarded([&]() -> Result<DoseResult> {
+      v1::Envelope e;
+      *e.mutable_dose_request() = ToProto(request);
+      return Ask<DoseResult>(std::move(e), v1::Envelope::kDoseReply, &v1::Envelope::dose_reply);
+    });
+  }
+  Result<SweepResult> Sweep(const SweepRequest& request) override {
+    return Guarded([&]() -> Result<SweepResult> {
+      v1::Envelope e;
+      *e.mutable_sweep_request() = ToProto(request);
+      return Ask<SweepResult>(std::move(e), v1::Envelope::kSweepReply, &v1::Envelope::sweep_reply);
+    });
+  }
+  Result<SensorSeries> GetSensorSeries(std::string_view experiment, std::string_view sensor_id) override {
+    return Guarded([&]() -> Result<SensorSeries> {
+      v1::Envelope e;
+      e.mutable_sensor_series_request()->set_experiment(std::string(experiment));
+      e.mutable_sensor_series_request()->set_sensor_id(std::string(sensor_id));
+      return Ask<SensorSeries>(std::move(e), v1::Envelope::kSensorSeriesReply, &v1::Envelope::sensor_series_reply);
+    });
+  }
+  Result<ServerStatus> GetServerStatus() override {
+    return Guarded([&]() -> Result<ServerStatus> {
+      v1::Envelope e;
+      e.mutable_server_status_request();
+      return Ask<ServerStatus>(std::move(e), v1::Envelope::kServerStatusReply, &v1::Envelope::server_status_reply);
+    });
+  }
+
   const std::string& server_version() const override { return server_version_; }
 
  private:
+  // One request, its reply's body converted by FromProto.
+  template <typename Out, typename Body>
+  Result<Out> Ask(v1::Envelope request, v1::Envelope::BodyCase expected, const Body& (v1::Envelope::*body)() const) {
+    auto reply = Call(std::move(request), expected, Clock::now() + kRequestTimeout);
+    if (!reply.ok()) return reply.status();
+    return FromProto(((*reply).*body)());
+  }
+
   Result<std::vector<ExperimentEntry>> DoListExperiments() {
     v1::Envelope request;
     request.mutable_list_experiments_request();

@@ -28,6 +28,23 @@ std::vector<float> DecodeFloats(const std::string& bytes) {
   return out;
 }
 
+void ToWaypoints(const std::vector<RouteWaypoint>& waypoints,
+                 google::protobuf::RepeatedPtrField<v1::RouteWaypoint>* out) {
+  out->Reserve(static_cast<int>(waypoints.size()));
+  for (const RouteWaypoint& w : waypoints) {
+    v1::RouteWaypoint* p = out->Add();
+    ToVec(w.position_m, p->mutable_position_m());
+    if (w.time_s) p->set_time_s(*w.time_s);
+  }
+}
+
+DoseCrossing FromCrossing(const v1::DoseCrossing& c) { return {c.time_s(), FromVec(c.position_m())}; }
+
+// A proto3 optional scalar as a std::optional.
+std::optional<double> IfPresent(bool present, double value) {
+  return present ? std::optional<double>(value) : std::nullopt;
+}
+
 }  // namespace
 
 Result<v1::GetFrameRequest> ToProto(const FrameRequest& request) {
@@ -52,7 +69,8 @@ std::vector<ExperimentEntry> FromProto(const v1::ListExperimentsReply& reply) {
   std::vector<ExperimentEntry> out;
   out.reserve(static_cast<std::size_t>(reply.experiments_size()));
   for (const auto& e : reply.experiments()) {
-    out.push_back({e.name(), e.title(), e.scale(), e.sensor_count(), e.start_time_s(), e.end_time_s()});
+    out.push_back(
+        {e.name(), e.title(), e.scale(), e.sensor_count(), e.start_time_s(), e.end_time_s(), e.imported_at_unix_s()});
   }
   return out;
 }
@@ -67,6 +85,7 @@ ExperimentMetadata FromProto(const v1::GetMetadataReply& r) {
   m.scale_factor = r.scale_factor();
   m.ambient_temperature_c = r.ambient_temperature_c();
   m.tunnel_size_m = {r.tunnel().length_m(), r.tunnel().width_m(), r.tunnel().height_m()};
+  m.tunnel_cross_section = r.tunnel().cross_section();
   m.fire_base_centre_m = FromVec(r.fire().base_centre_m());
   m.fire_size_m = FromVec(r.fire().size_m());
   if (r.fire().has_peak_hrr_kw()) m.peak_hrr_kw = r.fire().peak_hrr_kw();
@@ -82,8 +101,11 @@ ExperimentMetadata FromProto(const v1::GetMetadataReply& r) {
   m.keyframe_times_s.assign(r.keyframe_times_s().begin(), r.keyframe_times_s().end());
   m.sensors.reserve(static_cast<std::size_t>(r.sensors_size()));
   for (const auto& s : r.sensors()) {
-    m.sensors.push_back({s.id(), s.kind(), s.quantity(), s.unit(), FromVec(s.position_m())});
+    m.sensors.push_back(
+        {s.id(), s.kind(), s.quantity(), s.unit(), FromVec(s.position_m()), s.sample_count(), s.missing_count()});
   }
+  m.derivation.insert(r.derivation().begin(), r.derivation().end());
+  m.signals.assign(r.signals().begin(), r.signals().end());
   return m;
 }
 
@@ -108,6 +130,115 @@ Result<Frame> FromProto(const v1::GetFrameReply& r) {
     f.fields[field.name()] = DecodeFloats(field.values());
   }
   return f;
+}
+
+v1::ProbeRequest ToProto(const ProbeRequest& request) {
+  v1::ProbeRequest out;
+  out.set_experiment(request.experiment);
+  out.set_time_s(request.time_s);
+  for (const auto& f : request.fields) out.add_fields(f);
+  out.mutable_points()->Reserve(static_cast<int>(request.points.size()));
+  for (const auto& p : request.points) ToVec(p, out.add_points());
+  out.set_method(request.method);
+  return out;
+}
+
+v1::VisibilityRequest ToProto(const VisibilityRequest& request) {
+  v1::VisibilityRequest out;
+  out.set_experiment(request.experiment);
+  out.set_time_s(request.time_s);
+  ToVec(request.from_m, out.mutable_from_m());
+  ToVec(request.direction, out.mutable_direction());
+  out.set_method(request.method);
+  out.set_fixed_step_m(request.fixed_step_m);
+  return out;
+}
+
+v1::DoseRequest ToProto(const DoseRequest& request) {
+  v1::DoseRequest out;
+  out.set_experiment(request.experiment);
+  ToWaypoints(request.waypoints, out.mutable_waypoints());
+  if (request.speed_m_s) out.set_speed_m_s(*request.speed_m_s);
+  if (request.start_time_s) out.set_start_time_s(*request.start_time_s);
+  out.set_mode(request.mode);
+  out.set_activity(request.activity);
+  out.set_rule(request.rule);
+  out.set_method(request.method);
+  return out;
+}
+
+v1::SweepRequest ToProto(const SweepRequest& request) {
+  v1::SweepRequest out;
+  out.set_experiment(request.experiment);
+  ToWaypoints(request.waypoints, out.mutable_waypoints());
+  out.set_speed_m_s(request.speed_m_s);
+  out.set_mode(request.mode);
+  out.set_activity(request.activity);
+  out.set_rule(request.rule);
+  out.set_method(request.method);
+  out.set_from_s(request.from_s);
+  out.set_to_s(request.to_s);
+  out.set_every_s(request.every_s);
+  return out;
+}
+
+ProbeResult FromProto(const v1::ProbeReply& reply) {
+  ProbeResult out;
+  out.time_s = reply.time_s();
+  for (const auto& f : reply.fields())
+    out.fields.push_back({f.name(), f.unit(), {f.values().begin(), f.values().end()}});
+  return out;
+}
+
+VisibilityResult FromProto(const v1::VisibilityReply& r) {
+  return {r.distance_m(), r.reason(), FromVec(r.end_m()), r.optical_depth(), r.full_scale()};
+}
+
+DoseResult FromProto(const v1::DoseReply& r) {
+  DoseResult out;
+  const v1::DoseTotals& t = r.totals();
+  out.totals = {t.fed(), t.gas(), t.co2(), t.heat(), t.governing()};
+  if (r.has_fed_0_3()) out.fed_0_3 = FromCrossing(r.fed_0_3());
+  if (r.has_fed_1()) out.fed_1 = FromCrossing(r.fed_1());
+  out.full_scale_time = r.full_scale_time();
+  out.steps.reserve(static_cast<std::size_t>(r.steps_size()));
+  for (const v1::DoseStep& s : r.steps()) {
+    out.steps.push_back({s.time_s(), FromVec(s.position_m()), s.temperature_c(), s.o2_pct(), s.co_ppm(), s.co2_pct(),
+                         s.optical_density_per_m(), s.visibility_m(), s.fed_gas(), s.fed_co2(), s.fed_heat(), s.fed()});
+  }
+  return out;
+}
+
+SweepResult FromProto(const v1::SweepReply& r) {
+  SweepResult out;
+  out.departures.reserve(static_cast<std::size_t>(r.departures_size()));
+  for (const v1::Departure& d : r.departures()) {
+    out.departures.push_back(
+        {d.start_s(), IfPresent(d.has_t_fed_0_3_s(), d.t_fed_0_3_s()), IfPresent(d.has_t_fed_1_s(), d.t_fed_1_s())});
+  }
+  out.latest_safe_start_s = IfPresent(r.has_latest_safe_start_s(), r.latest_safe_start_s());
+  out.full_scale_time = r.full_scale_time();
+  return out;
+}
+
+SensorSeries FromProto(const v1::SensorSeriesReply& r) {
+  return {r.id(),
+          r.kind(),
+          r.quantity(),
+          r.unit(),
+          FromVec(r.position_m()),
+          {r.times_s().begin(), r.times_s().end()},
+          {r.values().begin(), r.values().end()}};
+}
+
+ServerStatus FromProto(const v1::ServerStatusReply& r) {
+  ServerStatus out;
+  out.server_version = r.server_version();
+  out.uptime_s = r.uptime_s();
+  out.experiments = r.experiments();
+  if (r.has_connections()) out.connections = r.connections();
+  out.requests_served = r.requests_served();
+  return out;
 }
 
 }  // namespace ts::client

@@ -20,4 +20,16 @@ ExperimentMetadata FromProto(const v1::GetMetadataReply& reply);
 // kInternal when the grid or a field's byte count is inconsistent (a server bug).
 Result<Frame> FromProto(const v1::GetFrameReply& reply);
 
+v1::ProbeRequest ToProto(const ProbeRequest& request);
+v1::VisibilityRequest ToProto(const VisibilityRequest& request);
+v1::DoseRequest ToProto(const DoseRequest& request);
+v1::SweepRequest ToProto(const SweepRequest& request);
+
+ProbeResult FromProto(const v1::ProbeReply& reply);
+VisibilityResult FromProto(const v1::VisibilityReply& reply);
+DoseResult FromProto(const v1::DoseReply& reply);
+SweepResult FromProto(const v1::SweepReply& reply);
+SensorSeries FromProto(const v1::SensorSeriesReply& reply);
+ServerStatus FromProto(const v1::ServerStatusReply& reply);
+
 }  // namespace ts::client

@@ -102,6 +102,30 @@ std::string_view KindName(const v1::Envelope& envelope) {
       return "get_frame_reply";
     case v1::Envelope::kError:
       return "error";
+    case v1::Envelope::kProbeRequest:
+      return "probe";
+    case v1::Envelope::kProbeReply:
+      return "probe_reply";
+    case v1::Envelope::kVisibilityRequest:
+      return "visibility";
+    case v1::Envelope::kVisibilityReply:
+      return "visibility_reply";
+    case v1::Envelope::kDoseRequest:
+      return "dose";
+    case v1::Envelope::kDoseReply:
+      return "dose_reply";
+    case v1::Envelope::kSweepRequest:
+      return "sweep";
+    case v1::Envelope::kSweepReply:
+      return "sweep_reply";
+    case v1::Envelope::kSensorSeriesRequest:
+      return "sensor_series";
+    case v1::Envelope::kSensorSeriesReply:
+      return "sensor_series_reply";
+    case v1::Envelope::kServerStatusRequest:
+      return "server_status";
+    case v1::Envelope::kServerStatusReply:
+      return "server_status_reply";
     case v1::Envelope::BODY_NOT_SET:
       return "empty";
   }
@@ -115,6 +139,16 @@ const std::string& ExperimentOf(const v1::Envelope& envelope) {
       return envelope.get_metadata_request().experiment();
     case v1::Envelope::kGetFrameRequest:
       return envelope.get_frame_request().experiment();
+    case v1::Envelope::kProbeRequest:
+      return envelope.probe_request().experiment();
+    case v1::Envelope::kVisibilityRequest:
+      return envelope.visibility_request().experiment();
+    case v1::Envelope::kDoseRequest:
+      return envelope.dose_request().experiment();
+    case v1::Envelope::kSweepRequest:
+      return envelope.sweep_request().experiment();
+    case v1::Envelope::kSensorSeriesRequest:
+      return envelope.sensor_series_request().experiment();
     default:
       return kNone;
   }

@@ -1,12 +1,18 @@
-# tunnelsight: the command-line tool (local mode on a database file).
+# tunnelsight: the command-line tool, local mode (a database file: store + core in this process) and
+# remote mode (a server, through the client library), printing the same answers.
 add_library(ts_cli_lib STATIC
   src/arguments.cpp
+  src/catalog_output.cpp
   src/json_writer.cpp
   src/local_commands.cpp
-  src/science_commands.cpp
+  src/local_source.cpp
+  src/questions.cpp
+  src/read_commands.cpp
+  src/remote_source.cpp
+  src/science_output.cpp
 )
 target_include_directories(ts_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ts_cli_lib PUBLIC ts::import ts::store ts::core PRIVATE ts_warnings)
+target_link_libraries(ts_cli_lib PUBLIC ts::import ts::store ts::core ts::client PRIVATE ts_warnings)
 
 add_executable(tunnelsight src/main.cpp)
 target_link_libraries(tunnelsight PRIVATE ts_cli_lib ts_warnings)

@@ -2,32 +2,40 @@
 
 #include <algorithm>
 
+#include "ts/client/client.h"
+
 namespace ts::cli {
 
 const std::vector<CommandSpec>& Commands() {
+  // One row per command reads better than one line per member.
+  // clang-format off
   static const std::vector<CommandSpec> kCommands = {
       {"import", {"fds"}, {"tunnel", "name"}, 1, 2,
        "import BUNDLE_DIR | import --fds CASE.fds CASE_devc.csv [--tunnel L,W,H] [--name NAME]"},
-      {"list", {"json"}, {}, 0, 0, "list [--json]"},
-      {"info", {"json"}, {}, 1, 1, "info NAME [--json]"},
+      {"list", {"json"}, {}, 0, 0, "list [--json]", true},
+      {"info", {"json"}, {}, 1, 1, "info NAME [--json]", true},
       {"delete", {}, {}, 1, 1, "delete NAME"},
       {"export", {}, {}, 2, 2, "export NAME DIR"},
       {"probe", {"json"}, {"t", "at", "fields", "method"}, 1, 1,
-       "probe NAME --t T --at x,y,z[;x,y,z...] [--fields f1,f2...] [--method pile|idw|rbf] [--json]"},
+       "probe NAME --t T --at x,y,z[;x,y,z...] [--fields f1,f2...] [--method pile|idw|rbf] [--json]", true},
       {"visibility", {"json"}, {"t", "from", "dir", "method", "step"}, 1, 1,
-       "visibility NAME --t T --from x,y,z --dir dx,dy,dz [--method M] [--step S] [--json]"},
+       "visibility NAME --t T --from x,y,z --dir dx,dy,dz [--method M] [--step S] [--json]", true},
       {"dose", {"json"}, {"route", "speed", "start", "at", "from", "to", "mode", "activity", "rule", "method"}, 1, 1,
        "dose NAME (--route FILE [--speed V --start T] | --at x,y,z --from T0 --to T1) [--mode seed|fds] "
-       "[--activity rest|light|heavy] [--rule trapezoid|seed-samples] [--method M] [--json]"},
+       "[--activity rest|light|heavy] [--rule trapezoid|seed-samples] [--method M] [--json]", true},
       {"sweep", {"json"}, {"route", "speed", "from", "to", "every", "mode", "activity", "rule", "method"}, 1, 1,
-       "sweep NAME --route FILE --speed V --from T0 --to T1 --every DT [--mode seed|fds] [--method M] [--json]"},
+       "sweep NAME --route FILE --speed V --from T0 --to T1 --every DT [--mode seed|fds] [--method M] [--json]", true},
+      {"series", {"json"}, {}, 2, 2, "series NAME SENSOR_ID [--json]", true},
   };
+  // clang-format on
   return kCommands;
 }
 
 std::string UsageText() {
-  std::string text = "usage: tunnelsight --db FILE COMMAND [ARGS]\ncommands:\n";
-  for (const auto& c : Commands()) text += "  " + c.usage + "\n";
+  std::string text =
+      "usage: tunnelsight (--db FILE | --server HOST:PORT) COMMAND [ARGS]\n"
+      "commands (those marked * also with --server):\n";
+  for (const auto& c : Commands()) text += std::string(c.remote ? "* " : "  ") + c.usage + "\n";
   return text;
 }
 
@@ -41,6 +49,12 @@ Result<Arguments> ParseArguments(const std::vector<std::string>& argv) {
     } else if (argv[i] == "--db") {
       if (i + 1 >= argv.size()) return Status::InvalidArgument("--db needs a FILE");
       args.db = argv[++i];
+    } else if (argv[i] == "--server") {
+      if (i + 1 >= argv.size()) return Status::InvalidArgument("--server needs HOST:PORT");
+      const std::string& text = argv[++i];
+      auto address = client::ParseHostPort(text);
+      if (!address.ok()) return Status::InvalidArgument("--server: " + address.status().message());
+      args.server = ServerAddress{address->first, address->second, text};
     } else {
       return Status::InvalidArgument("unknown option '" + argv[i] + "'");
     }
@@ -49,8 +63,8 @@ Result<Arguments> ParseArguments(const std::vector<std::string>& argv) {
   if (i >= argv.size()) return Status::InvalidArgument("no command given");
   args.command = argv[i++];
   const auto& commands = Commands();
-  auto spec = std::find_if(commands.begin(), commands.end(),
-                           [&](const CommandSpec& c) { return c.name == args.command; });
+  auto spec =
+      std::find_if(commands.begin(), commands.end(), [&](const CommandSpec& c) { return c.name == args.command; });
   if (spec == commands.end()) return Status::InvalidArgument("unknown command '" + args.command + "'");
   for (; i < argv.size(); ++i) {
     const std::string& a = argv[i];
@@ -73,7 +87,10 @@ Result<Arguments> ParseArguments(const std::vector<std::string>& argv) {
   if (args.help) return args;
   if (args.positional.size() < spec->min_positional || args.positional.size() > spec->max_positional)
     return Status::InvalidArgument("wrong number of arguments: " + spec->usage);
-  if (!args.db) return Status::InvalidArgument("--db FILE is required");
+  if (args.db && args.server) return Status::InvalidArgument("--db and --server exclude each other");
+  if (!args.db && !args.server) return Status::InvalidArgument("--db FILE or --server HOST:PORT is required");
+  if (args.server && !spec->remote)
+    return Status::InvalidArgument("'" + args.command + "' works on a database file only (--db FILE)");
   return args;
 }
 

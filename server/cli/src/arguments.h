@@ -1,7 +1,9 @@
-// Command-line parsing for `tunnelsight`: global options, a command, its positional arguments and
-// its options. Pure; errors are usage errors (exit status 2) with a one-line message.
+// Command-line parsing for `tunnelsight`: the data source (--db FILE or --server HOST:PORT, exactly
+// one), a command, its positional arguments and its options. Pure; errors are usage errors (exit
+// status 2) with a one-line message.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
@@ -12,11 +14,18 @@
 
 namespace ts::cli {
 
+struct ServerAddress {
+  std::string host;
+  std::uint16_t port = 0;
+  std::string text;  // as given, "HOST:PORT"
+};
+
 struct Arguments {
-  std::optional<std::string> db;         // --db FILE (local mode)
-  std::string command;                   // import, list, info, delete, export
-  std::vector<std::string> positional;   // the command's operands
-  std::set<std::string> flags;           // e.g. "json", "fds"
+  std::optional<std::string> db;               // --db FILE (local mode)
+  std::optional<ServerAddress> server;         // --server HOST:PORT (remote mode)
+  std::string command;                         // import, list, info, delete, export, probe, ...
+  std::vector<std::string> positional;         // the command's operands
+  std::set<std::string> flags;                 // e.g. "json", "fds"
   std::map<std::string, std::string> options;  // e.g. "tunnel" -> "10,0.4,0.3"
   bool help = false;
 };
@@ -28,7 +37,8 @@ struct CommandSpec {
   std::set<std::string> valued;
   std::size_t min_positional = 0;
   std::size_t max_positional = 0;
-  std::string usage;  // e.g. "import BUNDLE_DIR | import --fds CASE.fds CASE_devc.csv [--tunnel L,W,H]"
+  std::string usage;    // e.g. "import BUNDLE_DIR | import --fds CASE.fds CASE_devc.csv [--tunnel L,W,H]"
+  bool remote = false;  // also runs against a server (--server)
 };
 
 const std::vector<CommandSpec>& Commands();

@@ -1,5 +1,5 @@
 // tunnelsight: the command-line tool. Exit status 0 on success, 1 on a user error (one line on
-// stderr), 2 on a usage error.
+// stderr, also when the server cannot be reached), 2 on a usage error.
 #include <exception>
 #include <iostream>
 #include <string>
@@ -7,9 +7,20 @@
 
 #include "arguments.h"
 #include "local_commands.h"
+#include "local_source.h"
+#include "remote_source.h"
+#include "read_commands.h"
 #include "ts/store/experiment_store.h"
 
 namespace {
+
+ts::Status RunLocal(const ts::cli::Arguments& args) {
+  auto store = ts::store::ExperimentStore::Open(*args.db);
+  if (!store.ok()) return store.status();
+  if (ts::cli::IsStoreCommand(args.command)) return ts::cli::RunStoreCommand(args, **store, std::cout);
+  ts::cli::LocalSource source(**store, *args.db);
+  return ts::cli::RunReadCommand(args, source, std::cout);
+}
 
 int Run(const std::vector<std::string>& argv) {
   auto args = ts::cli::ParseArguments(argv);
@@ -21,12 +32,14 @@ int Run(const std::vector<std::string>& argv) {
     std::cout << ts::cli::UsageText();
     return 0;
   }
-  auto store = ts::store::ExperimentStore::Open(*args->db);
-  if (!store.ok()) {
-    std::cerr << "tunnelsight: error: " << store.status().message() << "\n";
-    return 1;
+  ts::Status status;
+  if (args->server) {
+    // ParseArguments lets only reading commands through with --server.
+    ts::cli::RemoteSource source(*args->server);
+    status = ts::cli::RunReadCommand(*args, source, std::cout);
+  } else {
+    status = RunLocal(*args);
   }
-  ts::Status status = ts::cli::RunLocalCommand(*args, **store, std::cout);
   if (!status.ok()) {
     std::cerr << "tunnelsight: error: " << status.message() << "\n";
     return 1;

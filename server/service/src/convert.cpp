@@ -52,6 +52,7 @@ v1::ExperimentEntry ToProto(const store::ExperimentSummary& s) {
   e.set_sensor_count(s.sensor_count);
   e.set_start_time_s(s.start_time_s);
   e.set_end_time_s(s.end_time_s);
+  e.set_imported_at_unix_s(s.imported_at_unix_s);
   return e;
 }
 
@@ -96,7 +97,13 @@ v1::GetMetadataReply ToMetadataReply(const core::Experiment& experiment) {
     out->set_quantity(std::string(core::QuantityName(s.quantity)));
     out->set_unit(std::string(core::UnitOf(s.quantity)));
     ToVec(s.position, out->mutable_position_m());
+    out->set_sample_count(static_cast<std::int32_t>(s.series.values.size()));
+    std::int32_t missing = 0;
+    for (float v : s.series.values) missing += std::isnan(v) ? 1 : 0;
+    out->set_missing_count(missing);
   }
+  r.mutable_derivation()->insert(info.derivation.begin(), info.derivation.end());
+  for (const core::Signal& signal : experiment.signals) r.add_signals(signal.name);
   return r;
 }
 

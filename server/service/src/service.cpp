@@ -1,19 +1,48 @@
 #include "ts/service/service.h"
 
+#include <limits>
+
 #include "ts/proto/envelope.h"
 #include "ts/service/convert.h"
+#include "ts/service/convert_queries.h"
 
 namespace ts::service {
 namespace {
 
 v1::Envelope Error(const RequestError& e) { return proto::MakeErrorReply(0, e.status, e.field); }
 
+// Answers a checked `spec` (or its error): `run` on the experiment's model for the spec's method,
+// the answer put into the reply by `set`.
+template <typename Spec, typename Out>
+v1::Envelope RunQuery(const ExperimentCache::Entry& experiment, FieldModelCache& models, Checked<Spec> spec,
+                      core::InterpolationMethod (*method_of)(const Spec&),
+                      Checked<Out> (*run)(const core::FieldModel&, const Spec&),
+                      const std::function<void(const Spec&, const Out&, v1::Envelope&)>& set) {
+  if (auto* e = std::get_if<RequestError>(&spec)) return Error(*e);
+  const Spec& checked = std::get<Spec>(spec);
+  auto model = models.Get(experiment, method_of(checked));
+  if (!model.ok()) return proto::MakeErrorReply(0, model.status(), "experiment");  // its [derivation] table
+  auto answer = run((*model)->model, checked);
+  if (auto* e = std::get_if<RequestError>(&answer)) return Error(*e);
+  v1::Envelope reply;
+  set(checked, std::get<Out>(answer), reply);
+  return reply;
+}
+
+core::InterpolationMethod ProbeMethod(const ProbeSpec& s) { return s.method; }
+core::InterpolationMethod VisibilityMethod(const VisibilitySpec& s) { return s.method; }
+core::InterpolationMethod DoseMethod(const DoseSpec& s) { return s.method; }
+core::InterpolationMethod SweepMethod(const SweepSpec& s) { return s.walk.method; }
+
 }  // namespace
 
+const char* const ServiceOptions::kDefaultServerVersion = "tunnelsight-server/" TS_VERSION;
+
 Service::Service(const store::ExperimentStore& store, ServiceOptions options)
-    : store_(store), options_(options), cache_(store) {}
+    : store_(store), options_(std::move(options)), cache_(store) {}
 
 v1::Envelope Service::Handle(const v1::Envelope& request) {
+  ++requests_;
   v1::Envelope reply;
   try {
     reply = Dispatch(request);
@@ -65,6 +94,17 @@ v1::Envelope Service::Dispatch(const v1::Envelope& request) {
       *reply.mutable_get_frame_reply() = ToFrameReply(*frame);
       return reply;
     }
+    case v1::Envelope::kProbeRequest:
+    case v1::Envelope::kVisibilityRequest:
+    case v1::Envelope::kDoseRequest:
+    case v1::Envelope::kSweepRequest:
+    case v1::Envelope::kSensorSeriesRequest: {
+      auto entry = experiment(proto::ExperimentOf(request));
+      if (auto* e = std::get_if<RequestError>(&entry)) return Error(*e);
+      return Query(request, std::get<ExperimentCache::Entry>(entry));
+    }
+    case v1::Envelope::kServerStatusRequest:
+      return StatusReply();
     case v1::Envelope::kHello:
       return proto::MakeErrorReply(0, Status::InvalidArgument("hello is only valid as a connection's first message"),
                                    "hello");
@@ -75,6 +115,60 @@ v1::Envelope Service::Dispatch(const v1::Envelope& request) {
           0, Status::InvalidArgument("'" + std::string(proto::KindName(request)) + "' is a reply, not a request"),
           "body");
   }
+}
+
+v1::Envelope Service::Query(const v1::Envelope& request, const ExperimentCache::Entry& entry) {
+  const core::Experiment& e = *entry;
+  switch (request.body_case()) {
+    case v1::Envelope::kProbeRequest:
+      return RunQuery<ProbeSpec, core::PointValues>(
+          entry, models_, ToProbeSpec(request.probe_request(), e), ProbeMethod, RunProbe,
+          [](const ProbeSpec& s, const core::PointValues& v, v1::Envelope& r) {
+            *r.mutable_probe_reply() = ToProbeReply(s, v);
+          });
+    case v1::Envelope::kVisibilityRequest:
+      return RunQuery<VisibilitySpec, core::VisibilityAnswer>(
+          entry, models_, ToVisibilitySpec(request.visibility_request(), e), VisibilityMethod, RunVisibility,
+          [](const VisibilitySpec&, const core::VisibilityAnswer& a, v1::Envelope& r) {
+            *r.mutable_visibility_reply() = ToVisibilityReply(a);
+          });
+    case v1::Envelope::kDoseRequest:
+      return RunQuery<DoseSpec, core::DoseAnswer>(entry, models_, ToDoseSpec(request.dose_request(), e), DoseMethod,
+                                                  RunDose,
+                                                  [](const DoseSpec&, const core::DoseAnswer& a, v1::Envelope& r) {
+                                                    *r.mutable_dose_reply() = ToDoseReply(a);
+                                                  });
+    case v1::Envelope::kSweepRequest:
+      return RunQuery<SweepSpec, core::SweepAnswer>(entry, models_, ToSweepSpec(request.sweep_request(), e),
+                                                    SweepMethod, RunSweep,
+                                                    [](const SweepSpec&, const core::SweepAnswer& a, v1::Envelope& r) {
+                                                      *r.mutable_sweep_reply() = ToSweepReply(a);
+                                                    });
+    default: {
+      auto sensor = FindSensor(e, request.sensor_series_request().sensor_id());
+      if (auto* err = std::get_if<RequestError>(&sensor)) return Error(*err);
+      v1::Envelope reply;
+      *reply.mutable_sensor_series_reply() = ToSensorSeriesReply(*std::get<const core::Sensor*>(sensor));
+      return reply;
+    }
+  }
+}
+
+v1::Envelope Service::StatusReply() {
+  ServerStatusFacts facts;
+  facts.server_version = options_.server_version;
+  facts.uptime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  auto list = store_.List();
+  if (!list.ok()) return proto::MakeErrorReply(0, list.status());
+  facts.experiments = static_cast<int>(list->size());
+  if (options_.connections) {
+    const std::size_t n = options_.connections();
+    facts.connections = static_cast<int>(std::min<std::size_t>(n, std::numeric_limits<int>::max()));
+  }
+  facts.requests_served = requests_.load();
+  v1::Envelope reply;
+  *reply.mutable_server_status_reply() = ToServerStatusReply(facts);
+  return reply;
 }
 
 }  // namespace ts::service

@@ -1,6 +1,8 @@
-# The CLI driven as a user drives it: the real binary on real files.
+# The CLI driven as a user drives it: the real binary on real files, and in remote mode against the
+# real tunnelsight-server started by the test.
 ts_add_test_binary(cli_tests LABEL integration
-  SOURCES cli_test.cpp
-  LIBS ts::store)
-target_compile_definitions(cli_tests PRIVATE TS_CLI_BIN="$<TARGET_FILE:tunnelsight>")
-add_dependencies(cli_tests tunnelsight)
+  SOURCES cli_test.cpp cli_process.cpp remote_cli_test.cpp
+  LIBS ts::store ts_test_support)
+target_compile_definitions(cli_tests PRIVATE TS_CLI_BIN="$<TARGET_FILE:tunnelsight>"
+                                             TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>")
+add_dependencies(cli_tests tunnelsight tunnelsight-server)

@@ -28,6 +28,8 @@ struct SensorInfo {
   std::string quantity;  // "temperature", ...
   std::string unit;      // "C", ...
   std::array<double, 3> position_m{};
+  int sample_count = 0;   // samples in the series, missing ones included
+  int missing_count = 0;  // of which missing (dropouts)
 };
 
 struct ExperimentEntry {
@@ -37,23 +39,27 @@ struct ExperimentEntry {
   int sensor_count = 0;
   double start_time_s = 0;
   double end_time_s = 0;
+  std::int64_t imported_at_unix_s = 0;
 };
 
 struct ExperimentMetadata {
   std::string name, title, description, source, scale;
   double scale_factor = 1;
-  std::array<double, 3> tunnel_size_m{};      // length, width, height
-  std::array<double, 3> fire_base_centre_m{}; // centre of the fire box's base
+  std::array<double, 3> tunnel_size_m{};       // length, width, height
+  std::array<double, 3> fire_base_centre_m{};  // centre of the fire box's base
   std::array<double, 3> fire_size_m{};
   std::optional<double> peak_hrr_kw;
   std::string ventilation_kind, ventilation_direction;
   std::optional<double> ventilation_velocity_m_s;
   double fire_temperature_c = 400, visibility_factor = 3, max_visibility_m = 30;
   std::map<std::string, std::pair<double, double>> ranges;  // display ranges, e.g. temperature_c
-  double ambient_temperature_c = 20;     // the air before the fire
+  double ambient_temperature_c = 20;                        // the air before the fire
   double start_time_s = 0, end_time_s = 0;
   std::vector<double> keyframe_times_s;  // the data's own sample times (union over sensors)
   std::vector<SensorInfo> sensors;
+  std::string tunnel_cross_section;          // "rectangular", ...
+  std::map<std::string, double> derivation;  // the experiment's [derivation] table as stored
+  std::vector<std::string> signals;          // whole-experiment signal names, e.g. "hrr_kw"
 };
 
 struct FrameRequest {
@@ -73,6 +79,119 @@ struct Frame {
   std::map<std::string, std::vector<float>> fields;
 };
 
+// ---- Queries (proto/README.md, "Queries"). Positions are {x, y, z} in the tunnel's metres, times
+// experiment seconds. Names ("pile", "seed", "trapezoid", ...) are the wire's; "" means the default.
+
+struct ProbeRequest {
+  std::string experiment;
+  double time_s = 0;
+  std::vector<std::string> fields{"temperature"};  // "temperature", "co", "visibility", ...
+  std::vector<std::array<double, 3>> points;       // at most 10,000, inside the tunnel
+  std::string method;                              // "pile" (""), "idw" or "rbf"
+};
+
+struct ProbeField {
+  std::string name;
+  std::string unit;            // "C", "1/m", "m", "%", "ppm"
+  std::vector<double> values;  // one per requested point
+};
+
+struct ProbeResult {
+  double time_s = 0;
+  std::vector<ProbeField> fields;  // in request order
+};
+
+struct VisibilityRequest {
+  std::string experiment;
+  double time_s = 0;
+  std::array<double, 3> from_m{};
+  std::array<double, 3> direction{};  // non-zero
+  std::string method;
+  double fixed_step_m = 0;  // 0: the exact integrator
+};
+
+struct VisibilityResult {
+  double distance_m = 0;  // full-scale metres for a model-scale experiment
+  std::string reason;     // "threshold", "wall", "ceiling", "road", "portal" or "cap"
+  std::array<double, 3> end_m{};
+  double optical_depth = 0;
+  bool full_scale = false;  // true when a model-scale answer was scaled to full scale
+};
+
+struct RouteWaypoint {
+  std::array<double, 3> position_m{};
+  std::optional<double> time_s;  // required on every waypoint without a speed
+};
+
+struct DoseRequest {
+  std::string experiment;
+  std::vector<RouteWaypoint> waypoints;  // at most 100,000
+  std::optional<double> speed_m_s;       // absent: walk at the waypoints' times
+  std::optional<double> start_time_s;    // with a speed; absent: the start of the record
+  std::string mode;                      // "seed" ("") or "fds"
+  std::string activity;                  // "rest", "light" ("") or "heavy"
+  std::string rule;                      // "trapezoid" ("") or "seed-samples"
+  std::string method;
+};
+
+struct DoseTotals {
+  double fed = 0, gas = 0, co2 = 0, heat = 0;
+  std::string governing;  // "gas", "co2" or "heat"
+};
+
+struct DoseCrossing {
+  double time_s = 0;
+  std::array<double, 3> position_m{};
+};
+
+struct DoseStep {
+  double time_s = 0;
+  std::array<double, 3> position_m{};
+  double temperature_c = 0, o2_pct = 0, co_ppm = 0, co2_pct = 0, optical_density_per_m = 0, visibility_m = 0;
+  double fed_gas = 0, fed_co2 = 0, fed_heat = 0, fed = 0;  // accumulated up to this step
+};
+
+struct DoseResult {
+  DoseTotals totals;
+  std::optional<DoseCrossing> fed_0_3, fed_1;  // absent when not reached
+  bool full_scale_time = true;
+  std::vector<DoseStep> steps;  // every sub-step
+};
+
+struct SweepRequest {
+  std::string experiment;
+  std::vector<RouteWaypoint> waypoints;
+  double speed_m_s = 0;  // > 0
+  std::string mode, activity, rule, method;
+  double from_s = 0, to_s = 0, every_s = 0;  // at most 10,000 starts
+};
+
+struct Departure {
+  double start_s = 0;
+  std::optional<double> t_fed_0_3_s, t_fed_1_s;  // absent: never reached
+};
+
+struct SweepResult {
+  std::vector<Departure> departures;
+  std::optional<double> latest_safe_start_s;
+  bool full_scale_time = true;
+};
+
+struct SensorSeries {
+  std::string id, kind, quantity, unit;
+  std::array<double, 3> position_m{};
+  std::vector<double> times_s;
+  std::vector<float> values;  // NaN marks a missing sample
+};
+
+struct ServerStatus {
+  std::string server_version;
+  double uptime_s = 0;
+  int experiments = 0;
+  std::optional<int> connections;  // absent when the server does not count them
+  std::uint64_t requests_served = 0;
+};
+
 // "HOST:PORT" -> (host, port); kInvalidArgument naming the text otherwise. The same parser as
 // ts::proto::ParseHostPort (ts/proto/host_port.h, which says what it accepts).
 Result<std::pair<std::string, std::uint16_t>> ParseHostPort(std::string_view text);
@@ -89,6 +208,14 @@ class Client {
   virtual Result<std::vector<ExperimentEntry>> ListExperiments() = 0;
   virtual Result<ExperimentMetadata> GetMetadata(std::string_view name) = 0;
   virtual Result<Frame> GetFrame(const FrameRequest& request) = 0;
+  // The queries. A server error (unknown experiment, field or method, a point outside the tunnel, a
+  // route too long, ...) is its Status; the connection stays usable after one.
+  virtual Result<ProbeResult> Probe(const ProbeRequest& request) = 0;
+  virtual Result<VisibilityResult> Visibility(const VisibilityRequest& request) = 0;
+  virtual Result<DoseResult> Dose(const DoseRequest& request) = 0;
+  virtual Result<SweepResult> Sweep(const SweepRequest& request) = 0;
+  virtual Result<SensorSeries> GetSensorSeries(std::string_view experiment, std::string_view sensor_id) = 0;
+  virtual Result<ServerStatus> GetServerStatus() = 0;
   // The version string the server sent in the handshake.
   virtual const std::string& server_version() const = 0;
 

@@ -29,8 +29,9 @@ v1::Envelope MakeErrorReply(std::uint64_t request_id, const Status& status, std:
 // The Status an ErrorReply stands for: its code and message.
 Status StatusFromError(const v1::ErrorReply& error);
 
-// The body's kind: "hello", "hello_reply", "list_experiments", "list_experiments_reply",
-// "get_metadata", "get_metadata_reply", "get_frame", "get_frame_reply", "error", or "empty".
+// The body's kind: "hello", "hello_reply", "list_experiments", "get_metadata", "get_frame", "probe",
+// "visibility", "dose", "sweep", "sensor_series", "server_status" (requests), the same with
+// "_reply" for their replies, "error", or "empty".
 std::string_view KindName(const v1::Envelope& envelope);
 // The experiment a request names ("" for requests that name none).
 const std::string& ExperimentOf(const v1::Envelope& envelope);

@@ -18,7 +18,8 @@ namespace v1 = ::tunnelsight::v1;
 v1::ExperimentEntry ToProto(const store::ExperimentSummary& summary);
 
 // Everything the client's ExperimentMetadata holds: info, tunnel, fire, ventilation, thresholds,
-// ranges, record span, keyframe times and the sensors with their positions.
+// ranges, the [derivation] table, record span, keyframe times, signal names and the sensors with
+// their positions and sample counts.
 v1::GetMetadataReply ToMetadataReply(const core::Experiment& experiment);
 
 // The validated frame spec of `request` for an experiment in `tunnel`. Errors, each naming its

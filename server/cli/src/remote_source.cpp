@@ -1,0 +1,193 @@
+#include "remote_source.h"
+
+#include <array>
+
+namespace ts::cli {
+namespace {
+
+core::Vec3 ToVec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+std::array<double, 3> FromVec3(const core::Vec3& v) { return {v.x, v.y, v.z}; }
+
+Status BadReply(const std::string& what) { return Status::Internal("the server's " + what + " reply is malformed"); }
+
+std::vector<client::RouteWaypoint> Waypoints(const std::vector<core::Waypoint>& route) {
+  std::vector<client::RouteWaypoint> out;
+  out.reserve(route.size());
+  for (const auto& w : route) out.push_back({FromVec3(w.position), w.time_s});
+  return out;
+}
+
+Result<core::RayEnd> ParseRayEnd(const std::string& name) {
+  for (core::RayEnd end : {core::RayEnd::kThreshold, core::RayEnd::kWall, core::RayEnd::kCeiling, core::RayEnd::kRoad,
+                           core::RayEnd::kPortal, core::RayEnd::kCap}) {
+    if (core::RayEndName(end) == name) return end;
+  }
+  return BadReply("visibility");
+}
+
+core::RouteDose ToRouteDose(const client::DoseResult& r) {
+  core::RouteDose d;
+  d.total = {r.totals.gas, r.totals.co2, r.totals.heat};
+  if (r.fed_0_3) d.fed_0_3 = core::DoseCrossing{r.fed_0_3->time_s, ToVec3(r.fed_0_3->position_m)};
+  if (r.fed_1) d.fed_1 = core::DoseCrossing{r.fed_1->time_s, ToVec3(r.fed_1->position_m)};
+  d.steps.reserve(r.steps.size());
+  for (const auto& s : r.steps) {
+    d.steps.push_back({{s.time_s, ToVec3(s.position_m)},
+                       {s.temperature_c, s.o2_pct, s.co_ppm, s.co2_pct, s.optical_density_per_m, s.visibility_m},
+                       {s.fed_gas, s.fed_co2, s.fed_heat}});
+  }
+  return d;
+}
+
+}  // namespace
+
+Result<client::Client*> RemoteSource::Connection() {
+  if (!client_) {
+    auto connected = client::Client::Connect(server_.host, server_.port);
+    if (!connected.ok()) return Failure(connected.status());
+    client_ = std::move(connected).value();
+  }
+  return client_.get();
+}
+
+Status RemoteSource::Failure(const Status& status) const {
+  if (status.code() != StatusCode::kUnavailable) return status;
+  return Status::Unavailable("cannot reach the server at " + server_.text + ": " + status.message());
+}
+
+Result<std::vector<store::ExperimentSummary>> RemoteSource::List() {
+  auto c = Connection();
+  if (!c.ok()) return c.status();
+  auto list = (*c)->ListExperiments();
+  if (!list.ok()) return Failure(list.status());
+  std::vector<store::ExperimentSummary> out;
+  for (const auto& e : *list)
+    out.push_back({e.name, e.title, e.scale, e.sensor_count, e.start_time_s, e.end_time_s, e.imported_at_unix_s});
+  return out;
+}
+
+Result<ExperimentDescription> RemoteSource::Describe(const std::string& experiment) {
+  auto c = Connection();
+  if (!c.ok()) return c.status();
+  auto m = (*c)->GetMetadata(experiment);
+  if (!m.ok()) return Failure(m.status());
+  ExperimentDescription d;
+  core::ExperimentInfo& i = d.info;
+  i.name = m->name;
+  i.title = m->title;
+  i.description = m->description;
+  i.source = m->source;
+  i.scale = m->scale;
+  i.scale_factor = m->scale_factor;
+  i.tunnel = {m->tunnel_size_m[0], m->tunnel_size_m[1], m->tunnel_size_m[2], m->tunnel_cross_section};
+  i.fire = {ToVec3(m->fire_base_centre_m), ToVec3(m->fire_size_m), m->peak_hrr_kw};
+  i.ventilation = {m->ventilation_kind, m->ventilation_velocity_m_s, m->ventilation_direction};
+  i.thresholds = {m->fire_temperature_c, m->visibility_factor, m->max_visibility_m};
+  for (const auto& [name, range] : m->ranges) i.ranges[name] = {range.first, range.second};
+  i.derivation = m->derivation;
+  for (const auto& s : m->sensors) {
+    if (s.sample_count < 0 || s.missing_count < 0) return BadReply("metadata");
+    d.sensors.push_back({s.id, s.kind, s.quantity, s.unit, ToVec3(s.position_m),
+                         static_cast<std::size_t>(s.sample_count), static_cast<std::size_t>(s.missing_count)});
+  }
+  d.signals = m->signals;
+  return d;
+}
+
+Result<core::PointValues> RemoteSource::Probe(const ProbeQuestion& q) {
+  auto c = Connection();
+  if (!c.ok()) return c.status();
+  client::ProbeRequest request;
+  request.experiment = q.experiment;
+  request.time_s = q.t_s;
+  request.fields.clear();
+  for (core::Field f : q.fields) request.fields.emplace_back(core::FieldName(f));
+  for (const auto& p : q.points) request.points.push_back(FromVec3(p));
+  request.method = core::InterpolationMethodName(q.method);
+  auto r = (*c)->Probe(request);
+  if (!r.ok()) return Failure(r.status());
+  if (r->fields.size() != q.fields.size()) return BadReply("probe");
+  core::PointValues values;
+  for (auto& f : r->fields) {
+    if (f.values.size() != q.points.size()) return BadReply("probe");
+    values.push_back(std::move(f.values));
+  }
+  return values;
+}
+
+Result<core::VisibilityAnswer> RemoteSource::Visibility(const VisibilityQuestion& q) {
+  auto c = Connection();
+  if (!c.ok()) return c.status();
+  client::VisibilityRequest request;
+  request.experiment = q.experiment;
+  request.time_s = q.t_s;
+  request.from_m = FromVec3(q.from);
+  request.direction = FromVec3(q.direction);
+  request.method = core::InterpolationMethodName(q.method);
+  request.fixed_step_m = q.options.fixed_step_m;
+  auto r = (*c)->Visibility(request);
+  if (!r.ok()) return Failure(r.status());
+  auto reason = ParseRayEnd(r->reason);
+  if (!reason.ok()) return reason.status();
+  return core::VisibilityAnswer{{r->distance_m, *reason, ToVec3(r->end_m), r->optical_depth}, r->full_scale};
+}
+
+Result<core::DoseAnswer> RemoteSource::Dose(const DoseQuestion& q) {
+  auto c = Connection();
+  if (!c.ok()) return c.status();
+  client::DoseRequest request;
+  request.experiment = q.experiment;
+  request.waypoints = Waypoints(q.route);
+  request.speed_m_s = q.speed_m_s;
+  request.start_time_s = q.start_time_s;
+  request.mode = ModeName(q.dose.mode);
+  request.activity = ActivityName(q.dose.activity);
+  request.rule = RuleName(q.rule);
+  request.method = core::InterpolationMethodName(q.method);
+  auto r = (*c)->Dose(request);
+  if (!r.ok()) return Failure(r.status());
+  return core::DoseAnswer{ToRouteDose(*r), r->full_scale_time};
+}
+
+Result<core::SweepAnswer> RemoteSource::Sweep(const SweepQuestion& q) {
+  auto c = Connection();
+  if (!c.ok()) return c.status();
+  client::SweepRequest request;
+  request.experiment = q.walk.experiment;
+  request.waypoints = Waypoints(q.walk.route);
+  request.speed_m_s = q.walk.speed_m_s.value_or(0);
+  request.mode = ModeName(q.walk.dose.mode);
+  request.activity = ActivityName(q.walk.dose.activity);
+  request.rule = RuleName(q.walk.rule);
+  request.method = core::InterpolationMethodName(q.walk.method);
+  request.from_s = q.from_s;
+  request.to_s = q.to_s;
+  request.every_s = q.every_s;
+  auto r = (*c)->Sweep(request);
+  if (!r.ok()) return Failure(r.status());
+  core::SweepAnswer answer;
+  for (const auto& d : r->departures) answer.departures.push_back({d.start_s, d.t_fed_0_3_s, d.t_fed_1_s});
+  answer.latest_safe_start_s = r->latest_safe_start_s;
+  answer.full_scale_time = r->full_scale_time;
+  return answer;
+}
+
+Result<core::Sensor> RemoteSource::Series(const SeriesQuestion& q) {
+  auto c = Connection();
+  if (!c.ok()) return c.status();
+  auto r = (*c)->GetSensorSeries(q.experiment, q.sensor_id);
+  if (!r.ok()) return Failure(r.status());
+  const auto kind = core::ParseKind(r->kind);
+  const auto quantity = core::ParseQuantity(r->quantity);
+  if (!kind || !quantity || r->times_s.size() != r->values.size()) return BadReply("sensor series");
+  core::Sensor s;
+  s.id = r->id;
+  s.kind = *kind;
+  s.quantity = *quantity;
+  s.position = ToVec3(r->position_m);
+  s.series.times_s = std::move(r->times_s);
+  s.series.values = std::move(r->values);
+  return s;
+}
+
+}  // namespace ts::cli

@@ -1,0 +1,38 @@
+// The remote data source: answers from tunnelsight-server through the client library, converted
+// back to the core's answer structs so that they print exactly as the local ones. Connects on the
+// first call. A server that cannot be reached (or a connection that breaks) is one message,
+// "cannot reach the server at HOST:PORT: ...". Not thread-safe.
+#pragma once
+
+#include <memory>
+
+#include "arguments.h"
+#include "data_source.h"
+#include "ts/client/client.h"
+
+namespace ts::cli {
+
+class RemoteSource final : public DataSource {
+ public:
+  explicit RemoteSource(ServerAddress server) : server_(std::move(server)) {}
+
+  std::string Where() const override { return "on " + server_.text; }
+  Result<std::vector<store::ExperimentSummary>> List() override;
+  Result<ExperimentDescription> Describe(const std::string& experiment) override;
+  Result<core::PointValues> Probe(const ProbeQuestion& question) override;
+  Result<core::VisibilityAnswer> Visibility(const VisibilityQuestion& question) override;
+  Result<core::DoseAnswer> Dose(const DoseQuestion& question) override;
+  Result<core::SweepAnswer> Sweep(const SweepQuestion& question) override;
+  Result<core::Sensor> Series(const SeriesQuestion& question) override;
+
+ private:
+  // The connected client, connecting first when needed.
+  Result<client::Client*> Connection();
+  // `status` as the user sees it: an unavailable server names the address.
+  Status Failure(const Status& status) const;
+
+  ServerAddress server_;
+  std::unique_ptr<client::Client> client_;
+};
+
+}  // namespace ts::cli

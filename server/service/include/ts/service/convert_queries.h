@@ -1,0 +1,54 @@
+// Conversion between the query messages (ProbeRequest ... ServerStatusReply) and the service's
+// domain specs and the core's answers. Requests are validated here, at the edge, against the
+// experiment they name and the limits of query_limits.h; every error names its request field.
+// Pure functions, thread-safe.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "ts/core/experiment.h"
+#include "ts/core/interpolation.h"
+#include "ts/service/query_handlers.h"
+#include "ts/service/request_error.h"
+#include "tunnelsight.pb.h"
+
+namespace ts::service {
+
+namespace v1 = ::tunnelsight::v1;
+
+// "pile" (also ""), "idw" or "rbf"; kInvalidArgument, field "method", naming the known methods.
+Checked<core::InterpolationMethod> ToMethod(const std::string& name);
+
+// Errors: time_s not finite; fields empty or unknown ("fields"); points empty, not finite or
+// outside the tunnel (kInvalidArgument) or more than kMaxProbePoints (kResourceExhausted), field
+// "points"; method.
+Checked<ProbeSpec> ToProbeSpec(const v1::ProbeRequest& request, const core::Experiment& experiment);
+// Errors: time_s; from_m not finite or outside the tunnel; direction not finite or zero;
+// fixed_step_m negative or not finite; method.
+Checked<VisibilitySpec> ToVisibilitySpec(const v1::VisibilityRequest& request, const core::Experiment& experiment);
+// Errors: waypoints empty, not finite, outside the tunnel, without a time when there is no speed
+// (kInvalidArgument) or more than kMaxRouteWaypoints (kResourceExhausted); speed_m_s not positive;
+// start_time_s not finite; mode, activity, rule, method unknown. Without start_time_s the walk
+// leaves at the start of the record.
+Checked<DoseSpec> ToDoseSpec(const v1::DoseRequest& request, const core::Experiment& experiment);
+// As ToDoseSpec, with speed_m_s required; and from_s, to_s (finite, from_s <= to_s), every_s
+// (positive; at most kMaxSweepDepartures starts, else kResourceExhausted).
+Checked<SweepSpec> ToSweepSpec(const v1::SweepRequest& request, const core::Experiment& experiment);
+
+v1::ProbeReply ToProbeReply(const ProbeSpec& spec, const core::PointValues& values);
+v1::VisibilityReply ToVisibilityReply(const core::VisibilityAnswer& answer);
+v1::DoseReply ToDoseReply(const core::DoseAnswer& answer);
+v1::SweepReply ToSweepReply(const core::SweepAnswer& answer);
+v1::SensorSeriesReply ToSensorSeriesReply(const core::Sensor& sensor);
+
+struct ServerStatusFacts {
+  std::string server_version;
+  double uptime_s = 0;
+  int experiments = 0;
+  std::optional<int> connections;
+  std::uint64_t requests_served = 0;
+};
+v1::ServerStatusReply ToServerStatusReply(const ServerStatusFacts& facts);
+
+}  // namespace ts::service

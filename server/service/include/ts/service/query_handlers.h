@@ -1,0 +1,58 @@
+// The queries as the service runs them, on domain types only (no protobuf): the checked request
+// specs that convert_queries.h builds from the wire, and the calls into ts::core that answer them.
+// The answers are the core's own (core/queries.h), so a reply equals what the CLI's local mode
+// computes for the same question. A core error becomes a RequestError naming the request field it
+// concerns.
+//
+// Pure functions, thread-safe (the FieldModel is only read).
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "ts/core/experiment.h"
+#include "ts/core/field_model.h"
+#include "ts/core/interpolation.h"
+#include "ts/core/queries.h"
+#include "ts/service/request_error.h"
+
+namespace ts::service {
+
+struct ProbeSpec {
+  double time_s = 0;                // s, finite
+  std::vector<core::Field> fields;  // at least one
+  std::vector<core::Vec3> points;   // 1 .. kMaxProbePoints, inside the tunnel
+  core::InterpolationMethod method = core::InterpolationMethod::kPile;
+};
+
+struct VisibilitySpec {
+  double time_s = 0;
+  core::Vec3 from;       // inside the tunnel
+  core::Vec3 direction;  // finite, non-zero
+  core::VisibilityOptions options;
+  core::InterpolationMethod method = core::InterpolationMethod::kPile;
+};
+
+struct DoseSpec {
+  core::DoseQuery query;  // 1 .. kMaxRouteWaypoints waypoints, each inside the tunnel; max_steps = kMaxRouteSteps
+  core::InterpolationMethod method = core::InterpolationMethod::kPile;
+};
+
+struct SweepSpec {
+  DoseSpec walk;                             // with a speed
+  double from_s = 0, to_s = 0, every_s = 0;  // at most kMaxSweepDepartures starts
+};
+
+Checked<core::PointValues> RunProbe(const core::FieldModel& model, const ProbeSpec& spec);
+Checked<core::VisibilityAnswer> RunVisibility(const core::FieldModel& model, const VisibilitySpec& spec);
+Checked<core::DoseAnswer> RunDose(const core::FieldModel& model, const DoseSpec& spec);
+Checked<core::SweepAnswer> RunSweep(const core::FieldModel& model, const SweepSpec& spec);
+
+// The sensor `id` of `experiment`: kNotFound (field "sensor_id") naming it otherwise.
+Checked<const core::Sensor*> FindSensor(const core::Experiment& experiment, std::string_view id);
+
+// The request field a core error concerns, read from the field name the core puts before its
+// message ("route: ...", "t: ..."); `fallback` when it names none.
+RequestError FromCoreError(const Status& status, std::string_view fallback);
+
+}  // namespace ts::service

@@ -1,0 +1,19 @@
+// The size limits of the query requests (proto/README.md, "Queries"): one place for every number,
+// so that the service, its tests and the documentation agree. A request beyond a limit is answered
+// with RESOURCE_EXHAUSTED naming the field, before any computation starts.
+#pragma once
+
+#include <cstddef>
+
+namespace ts::service {
+
+// ProbeRequest.points.
+inline constexpr std::size_t kMaxProbePoints = 10'000;
+// DoseRequest.waypoints and SweepRequest.waypoints.
+inline constexpr std::size_t kMaxRouteWaypoints = 100'000;
+// Sub-steps one walk is cut into (core::DoseQuery::max_steps); per departure in a sweep.
+inline constexpr std::size_t kMaxRouteSteps = 200'000;
+// Start times of one sweep.
+inline constexpr std::size_t kMaxSweepDepartures = 10'000;
+
+}  // namespace ts::service

@@ -1,0 +1,68 @@
+#include "ts/service/query_handlers.h"
+
+#include <algorithm>
+#include <array>
+#include <string>
+#include <utility>
+
+namespace ts::service {
+namespace {
+
+template <typename T>
+Checked<T> Answer(Result<T> result, std::string_view fallback) {
+  if (!result.ok()) return FromCoreError(result.status(), fallback);
+  return std::move(result).value();
+}
+
+}  // namespace
+
+RequestError FromCoreError(const Status& status, std::string_view fallback) {
+  // The core's prefixes (core/src/*.cpp) and the wire's field names they stand for.
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 10> kPrefixes{{
+      {"t:", "time_s"},
+      {"no live sensors", "time_s"},
+      {"route:", "waypoints"},
+      {"speed:", "speed_m_s"},
+      {"start:", "start_time_s"},
+      {"dir:", "direction"},
+      {"direction:", "direction"},
+      {"from/to:", "from_s"},
+      {"from:", "from_m"},
+      {"every:", "every_s"},
+  }};
+  const std::string& message = status.message();
+  for (const auto& [prefix, field] : kPrefixes) {
+    if (message.starts_with(prefix)) return {status, std::string(field)};
+  }
+  if (message.starts_with("sweep:")) return {status, "every_s"};
+  return {status, std::string(fallback)};
+}
+
+Checked<core::PointValues> RunProbe(const core::FieldModel& model, const ProbeSpec& spec) {
+  return Answer(model.At(spec.time_s, spec.fields, spec.points), "");
+}
+
+Checked<core::VisibilityAnswer> RunVisibility(const core::FieldModel& model, const VisibilitySpec& spec) {
+  return Answer(core::QueryVisibility(model, spec.time_s, spec.from, spec.direction, spec.options), "");
+}
+
+Checked<core::DoseAnswer> RunDose(const core::FieldModel& model, const DoseSpec& spec) {
+  return Answer(core::QueryRouteDose(model, spec.query), "");
+}
+
+Checked<core::SweepAnswer> RunSweep(const core::FieldModel& model, const SweepSpec& spec) {
+  return Answer(core::QuerySweep(model, spec.walk.query, spec.from_s, spec.to_s, spec.every_s), "");
+}
+
+Checked<const core::Sensor*> FindSensor(const core::Experiment& experiment, std::string_view id) {
+  auto it = std::find_if(experiment.sensors.begin(), experiment.sensors.end(),
+                         [&](const core::Sensor& s) { return s.id == id; });
+  if (it == experiment.sensors.end()) {
+    return RequestError{
+        Status::NotFound("experiment '" + experiment.info.name + "' has no sensor '" + std::string(id) + "'"),
+        "sensor_id"};
+  }
+  return &*it;
+}
+
+}  // namespace ts::service

@@ -1,0 +1,180 @@
+// Remote mode against a real tunnelsight-server: for every reading command the output with
+// --server is byte for byte the output with --db on the same database, as text and as --json.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <memory>
+
+#include "cli_process.h"
+#include "ts/testing/temp_dir.h"
+
+namespace ts::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Where two outputs first differ, for a readable failure on outputs of many kilobytes.
+std::string FirstDifference(const std::string& a, const std::string& b) {
+  const auto diff = std::mismatch(a.begin(), a.end(), b.begin(), b.end());
+  const auto at = static_cast<std::size_t>(diff.first - a.begin());
+  const std::size_t from = at < 40 ? 0 : at - 40;
+  return "sizes " + std::to_string(a.size()) + " and " + std::to_string(b.size()) + ", first difference at byte " +
+         std::to_string(at) + ":\n  local:  " + a.substr(from, 120) + "\n  remote: " + b.substr(from, 120);
+}
+
+class RemoteCliTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir("remote-cli");
+    db_ = new std::string((dir_->path() / "experiments.db").string());
+    const auto imported =
+        RunCli({"--db", *db_, "import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"}, dir_->path());
+    ASSERT_EQ(imported.exit_code, 0) << imported.err;
+    server_ = new ServerProcess(*db_, dir_->path() / "server-stderr");
+    ASSERT_NE(server_->port(), 0) << ReadAll(dir_->path() / "server-stderr");
+    address_ = new std::string("127.0.0.1:" + std::to_string(server_->port()));
+    std::ofstream(dir_->path() / "route.csv") << "x_m,y_m,z_m\n640,0,1.6\n700,0,1.6\n760,0.5,2\n";
+  }
+  static void TearDownTestSuite() {
+    delete server_;
+    delete address_;
+    delete db_;
+    delete dir_;
+  }
+
+  void SetUp() override {
+    if (server_ == nullptr || server_->port() == 0) GTEST_SKIP() << "the server did not start (see the suite's setup)";
+  }
+
+  static std::vector<std::string> With(std::vector<std::string> mode, const std::vector<std::string>& args) {
+    mode.insert(mode.end(), args.begin(), args.end());
+    return mode;
+  }
+  CliOutcome Local(const std::vector<std::string>& args) { return RunCli(With({"--db", *db_}, args), scratch_.path()); }
+  CliOutcome Remote(const std::vector<std::string>& args) {
+    return RunCli(With({"--server", *address_}, args), scratch_.path());
+  }
+  static std::string Route() { return (dir_->path() / "route.csv").string(); }
+
+  // Both modes succeed and print the same bytes, with and without --json.
+  void ExpectSame(const std::vector<std::string>& args) {
+    for (bool json : {false, true}) {
+      std::vector<std::string> a = args;
+      if (json) a.push_back("--json");
+      const CliOutcome local = Local(a);
+      const CliOutcome remote = Remote(a);
+      ASSERT_EQ(local.exit_code, 0) << local.err;
+      ASSERT_EQ(remote.exit_code, 0) << remote.err;
+      EXPECT_GT(local.out.size(), 20u);
+      EXPECT_TRUE(local.out == remote.out)
+          << args[0] << (json ? " --json: " : ": ") << FirstDifference(local.out, remote.out);
+      EXPECT_EQ(remote.err, "");
+    }
+  }
+
+  static TempDir* dir_;
+  static std::string* db_;
+  static std::string* address_;
+  static ServerProcess* server_;
+  TempDir scratch_{"remote-cli-run"};
+};
+
+TempDir* RemoteCliTest::dir_ = nullptr;
+std::string* RemoteCliTest::db_ = nullptr;
+std::string* RemoteCliTest::address_ = nullptr;
+ServerProcess* RemoteCliTest::server_ = nullptr;
+
+TEST_F(RemoteCliTest, ListIsTheSameInBothModes) { ExpectSame({"list"}); }
+
+TEST_F(RemoteCliTest, InfoIsTheSameInBothModes) { ExpectSame({"info", "memorial-615b"}); }
+
+TEST_F(RemoteCliTest, ProbeIsTheSameInBothModes) {
+  ExpectSame({"probe", "memorial-615b", "--t", "1200", "--at", "620,0,6;100,0,1.6;700,-2,3", "--fields",
+              "temperature,co,co2,o2,visibility,extinction,optical_density"});
+  ExpectSame({"probe", "memorial-615b", "--t", "977.5", "--at", "660,0,5", "--method", "rbf"});
+}
+
+TEST_F(RemoteCliTest, VisibilityIsTheSameInBothModes) {
+  ExpectSame({"visibility", "memorial-615b", "--t", "1200", "--from", "700,0,1.6", "--dir", "-1,0,0"});
+  ExpectSame({"visibility", "memorial-615b", "--t", "900", "--from", "650,1,2", "--dir", "1,0.2,0", "--step", "0.1",
+              "--method", "idw"});
+}
+
+TEST_F(RemoteCliTest, DoseIsTheSameInBothModes) {
+  ExpectSame({"dose", "memorial-615b", "--route", Route(), "--speed", "1.2", "--start", "900"});
+  ExpectSame({"dose", "memorial-615b", "--route", Route(), "--speed", "0.8", "--mode", "fds", "--activity", "heavy"});
+  ExpectSame({"dose", "memorial-615b", "--at", "660,0,1.6", "--from", "600", "--to", "700", "--rule", "seed-samples"});
+}
+
+TEST_F(RemoteCliTest, SweepIsTheSameInBothModes) {
+  ExpectSame(
+      {"sweep", "memorial-615b", "--route", Route(), "--speed", "1", "--from", "0", "--to", "1200", "--every", "150"});
+}
+
+TEST_F(RemoteCliTest, SeriesIsTheSameInBothModes) {
+  ExpectSame({"series", "memorial-615b", "TC_214_A"});
+  ExpectSame({"series", "memorial-615b", "TC_213_H"});
+}
+
+TEST_F(RemoteCliTest, SeriesPrintsEverySample) {
+  const CliOutcome r = Remote({"series", "memorial-615b", "TC_214_A", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("{\"experiment\":\"memorial-615b\",\"id\":\"TC_214_A\",\"kind\":\"thermocouple\"", 0), 0u)
+      << r.out.substr(0, 200);
+  const CliOutcome text = Remote({"series", "memorial-615b", "TC_214_A"});
+  const auto samples = std::stoul(text.out.substr(text.out.find("), ") + 3));
+  EXPECT_GT(samples, 10u);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(text.out.begin(), text.out.end(), '\n')), samples + 2);
+}
+
+TEST_F(RemoteCliTest, ServerErrorsAreOneLineAndExitOne) {
+  for (const auto& args :
+       std::vector<std::vector<std::string>>{{"info", "nope"},
+                                             {"series", "memorial-615b", "NOPE"},
+                                             {"probe", "memorial-615b", "--t", "10", "--at", "1,0,1;1,0,99"},
+                                             {"dose", "nope", "--at", "1,0,1", "--from", "0", "--to", "10"}}) {
+    const CliOutcome local = Local(args);
+    const CliOutcome remote = Remote(args);
+    EXPECT_EQ(remote.exit_code, 1) << args[0];
+    EXPECT_EQ(std::count(remote.err.begin(), remote.err.end(), '\n'), 1) << remote.err;
+    EXPECT_EQ(remote.err, local.err) << args[0];
+    EXPECT_EQ(remote.out, "");
+  }
+}
+
+TEST_F(RemoteCliTest, AnUnreachableServerIsOneLineAndExitOne) {
+  const std::string address = "127.0.0.1:" + std::to_string(UnusedPort());
+  for (const char* command : {"list", "info"}) {
+    std::vector<std::string> args{"--server", address, command};
+    if (std::string(command) == "info") args.push_back("memorial-615b");
+    const CliOutcome r = RunCli(args, scratch_.path());
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_EQ(r.err.rfind("tunnelsight: error: cannot reach the server at " + address + ": ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.out, "");
+  }
+}
+
+TEST_F(RemoteCliTest, DbAndServerExcludeEachOther) {
+  const CliOutcome both = RunCli({"--db", *db_, "--server", *address_, "list"}, scratch_.path());
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("--db and --server exclude each other"), std::string::npos) << both.err;
+  const CliOutcome neither = RunCli({"list"}, scratch_.path());
+  EXPECT_EQ(neither.exit_code, 2);
+  EXPECT_NE(neither.err.find("--db FILE or --server HOST:PORT is required"), std::string::npos) << neither.err;
+  EXPECT_EQ(RunCli({"--server", "no-port", "list"}, scratch_.path()).exit_code, 2);
+}
+
+TEST_F(RemoteCliTest, CommandsThatChangeTheStoreNeedADatabase) {
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"}, {"delete", "memorial-615b"}}) {
+    const CliOutcome r = Remote(args);
+    EXPECT_EQ(r.exit_code, 2) << args[0];
+    EXPECT_NE(r.err.find("works on a database file only"), std::string::npos) << r.err;
+  }
+  EXPECT_NE(Local({"list", "--json"}).out.find("memorial-615b"), std::string::npos) << "the store is unchanged";
+}
+
+}  // namespace
+}  // namespace ts::testing
