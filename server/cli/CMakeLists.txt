@@ -4,6 +4,7 @@ add_library(ts_cli_lib STATIC
   src/arguments.cpp
   src/catalog_output.cpp
   src/json_writer.cpp
+  src/text_format.cpp
   src/local_commands.cpp
   src/local_source.cpp
   src/questions.cpp

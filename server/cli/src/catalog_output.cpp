@@ -4,15 +4,10 @@
 #include <map>
 
 #include "json_writer.h"
+#include "text_format.h"
 
 namespace ts::cli {
 namespace {
-
-std::string Fixed(double v, int decimals = 2) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
 void WriteInfoJson(const ExperimentDescription& d, std::ostream& out) {
   const auto& i = d.info;

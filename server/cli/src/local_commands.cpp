@@ -5,17 +5,12 @@
 #include <cstdio>
 #include <string>
 
+#include "text_format.h"
 #include "ts/import/bundle.h"
 #include "ts/import/fds.h"
 
 namespace ts::cli {
 namespace {
-
-std::string Fixed(double v, int decimals = 2) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
 // "L,W,H" in metres, each positive.
 Result<core::Tunnel> ParseTunnel(const std::string& text) {

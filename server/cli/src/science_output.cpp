@@ -6,19 +6,13 @@
 #include <string>
 
 #include "json_writer.h"
+#include "text_format.h"
 
 namespace ts::cli {
 namespace {
 
 using core::Field;
 using core::Vec3;
-
-std::string Fixed(double v, int decimals) {
-  if (!std::isfinite(v)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
 void Point(JsonWriter& w, const Vec3& p) { w.BeginArray().Number(p.x).Number(p.y).Number(p.z).EndArray(); }
 void OptionalNumber(JsonWriter& w, const std::optional<double>& v) { v ? w.Number(*v) : w.Null(); }
