@@ -42,34 +42,46 @@ double SampleTrilinear(const ScalarField& field, const Vec3& p) {
   return c0 * (1 - fx) + c1 * fx;
 }
 
-TrilinearCell::TrilinearCell(const ScalarField& field, const Vec3& p) {
+TrilinearSampler::TrilinearSampler(const ScalarField& field) : field_(&field) {
   const GridSpec& g = field.grid;
-  if (g.size() == 0 || field.values.size() != g.size()) return;
-  int i, j, k;
-  double f;
-  Locate(p.x, g.origin.x, g.spacing.x, g.nx, i, f);
-  Locate(p.y, g.origin.y, g.spacing.y, g.ny, j, f);
-  Locate(p.z, g.origin.z, g.spacing.z, g.nz, k, f);
-  const int i1 = std::min(i + 1, g.nx - 1), j1 = std::min(j + 1, g.ny - 1), k1 = std::min(k + 1, g.nz - 1);
-  const int is[2] = {i, i1}, js[2] = {j, j1}, ks[2] = {k, k1};
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b)
-      for (int c = 0; c < 2; ++c) {
-        const float v = field.values[g.Index(is[a], js[b], ks[c])];
-        c_[a * 4 + b * 2 + c] = std::isfinite(v) ? static_cast<double>(v) : 0.0;
-      }
-  // Single-point axes (n == 1 or no spacing) have a zero inverse: their fraction stays 0.
+  valid_ = g.size() > 0 && field.values.size() == g.size();
   auto inv = [](double h, int n) { return n > 1 && h > 0 ? 1.0 / h : 0.0; };
-  lo_ = g.Point(i, j, k);
   inv_spacing_ = {inv(g.spacing.x, g.nx), inv(g.spacing.y, g.ny), inv(g.spacing.z, g.nz)};
 }
 
-double TrilinearCell::At(const Vec3& p) const {
-  const double fx = std::clamp((p.x - lo_.x) * inv_spacing_.x, 0.0, 1.0);
-  const double fy = std::clamp((p.y - lo_.y) * inv_spacing_.y, 0.0, 1.0);
-  const double fz = std::clamp((p.z - lo_.z) * inv_spacing_.z, 0.0, 1.0);
-  const double c00 = c_[0] * (1 - fz) + c_[1] * fz, c01 = c_[2] * (1 - fz) + c_[3] * fz;
-  const double c10 = c_[4] * (1 - fz) + c_[5] * fz, c11 = c_[6] * (1 - fz) + c_[7] * fz;
+TrilinearSampler::Cell TrilinearSampler::CellAt(const Vec3& p) const {
+  Cell cell;
+  if (!valid_) return cell;
+  const GridSpec& g = field_->grid;
+  // The lower corner's index per axis, clamped to [0, n-2] (0 on single-point axes).
+  auto index = [](double q, double origin, double inv, int n) {
+    if (inv == 0) return 0;
+    const double u = std::clamp((q - origin) * inv, 0.0, static_cast<double>(n - 1));
+    return std::min(static_cast<int>(u), n - 2);
+  };
+  const int i = index(p.x, g.origin.x, inv_spacing_.x, g.nx);
+  const int j = index(p.y, g.origin.y, inv_spacing_.y, g.ny);
+  const int k = index(p.z, g.origin.z, inv_spacing_.z, g.nz);
+  const std::size_t di = g.nx > 1 ? static_cast<std::size_t>(g.ny) * g.nz : 0;
+  const std::size_t dj = g.ny > 1 ? static_cast<std::size_t>(g.nz) : 0;
+  const std::size_t dk = g.nz > 1 ? 1 : 0;
+  const float* base = field_->values.data() + g.Index(i, j, k);
+  const std::size_t offsets[8] = {0, dk, dj, dj + dk, di, di + dk, di + dj, di + dj + dk};
+  for (int c = 0; c < 8; ++c) {
+    const float v = base[offsets[c]];
+    cell.c[c] = std::isfinite(v) ? static_cast<double>(v) : 0.0;
+  }
+  cell.lo = g.Point(i, j, k);
+  cell.inv_spacing = inv_spacing_;
+  return cell;
+}
+
+double TrilinearSampler::Cell::At(const Vec3& p) const {
+  const double fx = std::clamp((p.x - lo.x) * inv_spacing.x, 0.0, 1.0);
+  const double fy = std::clamp((p.y - lo.y) * inv_spacing.y, 0.0, 1.0);
+  const double fz = std::clamp((p.z - lo.z) * inv_spacing.z, 0.0, 1.0);
+  const double c00 = c[0] * (1 - fz) + c[1] * fz, c01 = c[2] * (1 - fz) + c[3] * fz;
+  const double c10 = c[4] * (1 - fz) + c[5] * fz, c11 = c[6] * (1 - fz) + c[7] * fz;
   const double c0 = c00 * (1 - fy) + c01 * fy, c1 = c10 * (1 - fy) + c11 * fy;
   return c0 * (1 - fx) + c1 * fx;
 }

@@ -49,7 +49,7 @@ Result<Ray> Validate(const Tunnel& t, const RayQuery& q) {
   return Ray{q.origin, {d.x / len, d.y / len, d.z / len}};
 }
 
-double Extinction(const ScalarField& f, const Ray& r, double s) { return std::max(0.0, SampleTrilinear(f, r.At(s))); }
+double Extinction(const TrilinearSampler& f, const Ray& r, double s) { return std::max(0.0, f.At(r.At(s))); }
 
 // The distances at which the ray crosses one axis's grid planes inside (0, s_end), increasing:
 // only the planes between the ray's ends are visited, in the order the ray meets them.
@@ -84,14 +84,14 @@ const std::vector<double>& Breakpoints(const GridSpec& g, const Ray& r, double s
 
 // Exact integral of a cubic over [a, b] by two-point Gauss-Legendre. The piece lies in one grid cell,
 // so its eight corner values are read once for both points.
-double GaussIntegral(const ScalarField& f, const Ray& r, double a, double b) {
+double GaussIntegral(const TrilinearSampler& f, const Ray& r, double a, double b) {
   const double half = 0.5 * (b - a), mid = 0.5 * (a + b), off = half / std::sqrt(3.0);
-  const TrilinearCell cell(f, r.At(mid));
+  const TrilinearSampler::Cell cell = f.CellAt(r.At(mid));
   return half * (std::max(0.0, cell.At(r.At(mid - off))) + std::max(0.0, cell.At(r.At(mid + off))));
 }
 
 // The s in [a, b] where tau_a + integral_a^s K = target. REQUIRES the target is reached by b.
-double SolveCrossing(const ScalarField& f, const Ray& r, double a, double b, double tau_a, double target) {
+double SolveCrossing(const TrilinearSampler& f, const Ray& r, double a, double b, double tau_a, double target) {
   double lo = a, hi = b, s = 0.5 * (a + b);
   for (int it = 0; it < 60; ++it) {
     const double g = tau_a + GaussIntegral(f, r, a, s) - target;
@@ -134,12 +134,13 @@ Result<RayResult> TraceVisibilityExact(const ScalarField& field, const Tunnel& t
   const Exit exit = ExitOf(r, tunnel);
   const double limit = std::min(exit.s, q.max_distance_m);
   const std::vector<double>& s = Breakpoints(field.grid, r, limit);
+  const TrilinearSampler sampler(field);
   double tau = 0;
   for (std::size_t i = 1; i < s.size(); ++i) {
     if (s[i] <= s[i - 1]) continue;
-    const double piece = GaussIntegral(field, r, s[i - 1], s[i]);
+    const double piece = GaussIntegral(sampler, r, s[i - 1], s[i]);
     if (tau + piece >= q.visibility_factor)
-      return Finish(r, SolveCrossing(field, r, s[i - 1], s[i], tau, q.visibility_factor), RayEnd::kThreshold,
+      return Finish(r, SolveCrossing(sampler, r, s[i - 1], s[i], tau, q.visibility_factor), RayEnd::kThreshold,
                     q.visibility_factor);
     tau += piece;
   }
@@ -154,10 +155,11 @@ Result<RayResult> TraceVisibilityFixedStep(const ScalarField& field, const Tunne
   const Ray& r = *ray;
   const Exit exit = ExitOf(r, tunnel);
   const double limit = std::min(exit.s, q.max_distance_m);
-  double tau = 0, s0 = 0, k0 = Extinction(field, r, 0);
+  const TrilinearSampler sampler(field);
+  double tau = 0, s0 = 0, k0 = Extinction(sampler, r, 0);
   while (s0 < limit) {
     const double s1 = std::min(limit, s0 + step_m), h = s1 - s0;
-    const double k1 = Extinction(field, r, s1);
+    const double k1 = Extinction(sampler, r, s1);
     const double piece = 0.5 * (k0 + k1) * h;
     if (tau + piece >= q.visibility_factor) {
       // tau(s0 + u) = tau + k0 u + (k1 - k0) u^2 / (2h): the crossing of the linear segment.

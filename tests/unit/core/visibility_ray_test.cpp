@@ -121,12 +121,15 @@ TEST(VisibilityRayTest, BadQueriesAreErrors) {
 namespace ts::core {
 namespace {
 
-TEST(TrilinearCellTest, EqualsSampleTrilinearInsideItsCell) {
+TEST(TrilinearSamplerTest, EqualsSampleTrilinearEverywhere) {
   ScalarField f{GridSpec{{0, -1, 0}, {2, 1, 0.5}, 4, 3, 5}, {}};
   for (std::size_t i = 0; i < f.grid.size(); ++i) f.values.push_back(static_cast<float>((i * 7919) % 97));
-  const TrilinearCell cell(f, {3.0, -0.5, 1.2});
+  const TrilinearSampler sampler(f);
+  const TrilinearSampler::Cell cell = sampler.CellAt({3.0, -0.5, 1.2});
   for (Vec3 p : {Vec3{2.1, -0.9, 1.01}, Vec3{3.9, -0.01, 1.49}, Vec3{3.0, -0.5, 1.2}})
-    EXPECT_NEAR(cell.At(p), SampleTrilinear(f, p), 1e-12);
+    EXPECT_NEAR(cell.At(p), SampleTrilinear(f, p), 1e-12);  // inside the cell
+  for (Vec3 p : {Vec3{-5, -3, -1}, Vec3{0, -1, 0}, Vec3{6, 1, 2}, Vec3{9, 4, 7}, Vec3{4.5, 0.3, 0.7}})
+    EXPECT_NEAR(sampler.At(p), SampleTrilinear(f, p), 1e-12);  // anywhere, clamped outside
 }
 
 }  // namespace

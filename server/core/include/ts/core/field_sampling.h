@@ -9,17 +9,26 @@ namespace ts::core {
 
 double SampleTrilinear(const ScalarField& field, const Vec3& p);
 
-// The grid cell holding one point, with its eight corner values read once, for evaluating several
-// points of the same cell (e.g. the quadrature points of a ray piece). At() clamps to the cell, so
-// it equals SampleTrilinear for any point inside it.
-class TrilinearCell {
+// A field prepared for many samples (e.g. along a ray): inverse spacings and strides computed once.
+// CellAt() reads the eight corners of the cell holding a point, for evaluating several points of
+// that cell; Cell::At() clamps to the cell, so it equals SampleTrilinear for any point inside it.
+// Borrows the field, which must outlive the sampler.
+class TrilinearSampler {
  public:
-  TrilinearCell(const ScalarField& field, const Vec3& p);
-  double At(const Vec3& p) const;
+  explicit TrilinearSampler(const ScalarField& field);
+
+  struct Cell {
+    Vec3 lo, inv_spacing;
+    double c[8] = {};  // corner (a, b, c) at index a*4 + b*2 + c
+    double At(const Vec3& p) const;
+  };
+  Cell CellAt(const Vec3& p) const;
+  double At(const Vec3& p) const { return CellAt(p).At(p); }
 
  private:
-  Vec3 lo_, inv_spacing_;
-  double c_[8] = {};  // corner (a, b, c) at index a*4 + b*2 + c
+  const ScalarField* field_;
+  Vec3 inv_spacing_;  // 0 on axes with a single point
+  bool valid_;
 };
 
 }  // namespace ts::core
