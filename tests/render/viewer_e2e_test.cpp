@@ -1,10 +1,6 @@
 // End to end: a real SQLite database made from the Memorial Tunnel sample, the real
 // tunnelsight-server on 127.0.0.1:0, and the real tunnelsight-viewer rendering offscreen PNGs that
 // are read back and measured.
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -14,11 +10,11 @@
 #include <gtest/gtest.h>
 #include <stb/stb_image.h>
 
-#include "child_process.h"
 #include "keyframe_fetcher.h"
 #include "ts/client/client.h"
 #include "ts/import/bundle.h"
 #include "ts/store/experiment_store.h"
+#include "ts/testing/child_process.h"
 #include "ts/testing/temp_dir.h"
 
 namespace ts {
@@ -69,20 +65,6 @@ Result<Png> ReadPng(const fs::path& path) {
   return png;
 }
 
-// A port nothing listens on: bound once by us, then released.
-std::uint16_t ClosedPort() {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  address.sin_port = 0;
-  bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
-  socklen_t length = sizeof address;
-  getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
-  close(fd);
-  return ntohs(address.sin_port);
-}
-
 struct ViewerRun {
   int exit_code = -1;
   std::string output;
@@ -100,22 +82,19 @@ class ViewerEndToEndTest : public ::testing::Test {
       Status imported = (*store)->Import(*experiment);
       ASSERT_TRUE(imported.ok()) << imported.ToString();
     }
-    auto server = ChildProcess::Start(
-        {TS_SERVER_BIN, "--db", (temp_->path() / "tunnelsight.db").string(), "--listen", "127.0.0.1:0"},
-        ChildProcess::Environment());
+    auto server = testing::StartServer(TS_SERVER_BIN, {"--db", (temp_->path() / "tunnelsight.db").string()},
+                                       ServerLog(), 20s);
     ASSERT_TRUE(server.ok()) << server.status().ToString();
-    server_ = server->release();
-    auto address = server_->WaitForLine("listening on ", 20s);
-    ASSERT_TRUE(address.ok()) << address.status().ToString();
-    address_ = new std::string(*address);
+    server_ = server->process.release();
+    address_ = new std::string(server->Address());
   }
 
   static void TearDownTestSuite() {
     if (server_ != nullptr) {
-      auto code = server_->Stop(10s);
+      auto code = server_->Terminate(10s);
       EXPECT_TRUE(code.ok()) << code.status().ToString();
       if (code.ok()) {
-        EXPECT_EQ(*code, 0) << server_->output();
+        EXPECT_EQ(*code, 0) << testing::ReadAll(ServerLog());
       }
       delete server_;
       server_ = nullptr;
@@ -131,10 +110,13 @@ class ViewerEndToEndTest : public ::testing::Test {
     ASSERT_NE(address_, nullptr);
   }
 
+  // The server's stderr (its request log), kept in a file so that nothing has to drain it.
+  static fs::path ServerLog() { return temp_->path() / "server-stderr.txt"; }
+
   static ViewerRun RunViewer(std::vector<std::string> args, const std::vector<std::string>& env_drop = {}) {
     args.insert(args.begin(), TS_VIEWER_BIN);
     ViewerRun run;
-    auto viewer = ChildProcess::Start(args, ChildProcess::Environment(env_drop));
+    auto viewer = ChildProcess::Start(args, {.env = ChildProcess::Environment(env_drop), .stderr_file = {}});
     if (!viewer.ok()) {
       run.output = viewer.status().ToString();
       return run;
@@ -233,7 +215,7 @@ TEST_F(ViewerEndToEndTest, UnknownExperimentFailsWithOneLine) {
 }
 
 TEST_F(ViewerEndToEndTest, UnreachableServerFailsWithOneLine) {
-  ViewerRun run = RunViewer({"--server", "127.0.0.1:" + std::to_string(ClosedPort()), "--offscreen"});
+  ViewerRun run = RunViewer({"--server", "127.0.0.1:" + std::to_string(testing::UnusedPort()), "--offscreen"});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.output.find('\n'), run.output.size() - 1) << run.output;
 }
@@ -273,7 +255,7 @@ TEST_F(ViewerEndToEndTest, FetcherReportsAnUnreachableServer) {
   client::ExperimentMetadata metadata;
   metadata.name = kExperiment;
   metadata.tunnel_size_m = {853.4, 8.8, 7.9};
-  viewer::KeyframeFetcher fetcher("127.0.0.1", ClosedPort(), metadata);
+  viewer::KeyframeFetcher fetcher("127.0.0.1", testing::UnusedPort(), metadata);
   fetcher.Want({0.0});
   Status arrived = fetcher.WaitFor({0.0}, 10s);
   EXPECT_EQ(arrived.code(), StatusCode::kUnavailable);

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cli_process.h"
+#include "ts/testing/child_process.h"
 #include "ts/testing/temp_dir.h"
 
 namespace ts::testing {
@@ -31,9 +32,10 @@ class RemoteCliTest : public ::testing::Test {
     const auto imported =
         RunCli({"--db", *db_, "import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"}, dir_->path());
     ASSERT_EQ(imported.exit_code, 0) << imported.err;
-    server_ = new ServerProcess(*db_, dir_->path() / "server-stderr");
-    ASSERT_NE(server_->port(), 0) << ReadAll(dir_->path() / "server-stderr");
-    address_ = new std::string("127.0.0.1:" + std::to_string(server_->port()));
+    auto server = StartServer(TS_SERVER_BIN, {"--db", *db_, "--threads", "2"}, dir_->path() / "server-stderr");
+    ASSERT_TRUE(server.ok()) << server.status().ToString();
+    server_ = new ServerChild(std::move(*server));
+    address_ = new std::string(server_->Address());
     std::ofstream(dir_->path() / "route.csv") << "x_m,y_m,z_m\n640,0,1.6\n700,0,1.6\n760,0.5,2\n";
   }
   static void TearDownTestSuite() {
@@ -44,7 +46,7 @@ class RemoteCliTest : public ::testing::Test {
   }
 
   void SetUp() override {
-    if (server_ == nullptr || server_->port() == 0) GTEST_SKIP() << "the server did not start (see the suite's setup)";
+    if (server_ == nullptr) GTEST_SKIP() << "the server did not start (see the suite's setup)";
   }
 
   static std::vector<std::string> With(std::vector<std::string> mode, const std::vector<std::string>& args) {
@@ -76,14 +78,14 @@ class RemoteCliTest : public ::testing::Test {
   static TempDir* dir_;
   static std::string* db_;
   static std::string* address_;
-  static ServerProcess* server_;
+  static ServerChild* server_;
   TempDir scratch_{"remote-cli-run"};
 };
 
 TempDir* RemoteCliTest::dir_ = nullptr;
 std::string* RemoteCliTest::db_ = nullptr;
 std::string* RemoteCliTest::address_ = nullptr;
-ServerProcess* RemoteCliTest::server_ = nullptr;
+ServerChild* RemoteCliTest::server_ = nullptr;
 
 TEST_F(RemoteCliTest, ListIsTheSameInBothModes) { ExpectSame({"list"}); }
 
