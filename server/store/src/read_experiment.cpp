@@ -24,10 +24,7 @@ Result<std::map<std::int64_t, Timebase>> ReadTimebases(sqlite::Connection& db, s
   if (!stmt.ok()) return stmt.status();
   TS_RETURN_IF_ERROR(stmt->BindInt(1, experiment_id));
   std::map<std::int64_t, Timebase> out;
-  for (;;) {
-    auto row = stmt->Step();
-    if (!row.ok()) return row.status();
-    if (!*row) break;
+  TS_RETURN_IF_ERROR(stmt->ForEachRow([&] {
     Timebase tb;
     tb.sample_count = stmt->Int(1);
     if (tb.sample_count >= 0 && stmt->Type(2) == SQLITE_BLOB) {
@@ -38,7 +35,8 @@ Result<std::map<std::int64_t, Timebase>> ReadTimebases(sqlite::Connection& db, s
     }
     // A broken time column is reported by the first series that uses it, which names a sensor.
     out.emplace(stmt->Int(0), std::move(tb));
-  }
+    return Status::Ok();
+  }));
   return out;
 }
 
@@ -56,10 +54,12 @@ Result<core::Series> DecodeSeries(const sqlite::Statement& stmt, int count_col,
     return Status::IoError(what + ": " + std::to_string(count) + " stored values but " +
                            std::to_string(tb->second.sample_count) + " stored times");
   std::optional<std::vector<float>> values;
-  if (stmt.Type(count_col + 2) == SQLITE_BLOB) values = DecodeValues(stmt.Blob(count_col + 2), static_cast<std::size_t>(count));
+  if (stmt.Type(count_col + 2) == SQLITE_BLOB)
+    values = DecodeValues(stmt.Blob(count_col + 2), static_cast<std::size_t>(count));
   if (!values)
-    return Status::IoError(what + ": its stored values are corrupt (" + std::to_string(stmt.Blob(count_col + 2).size()) +
-                           " bytes, expected " + std::to_string(count) + " little-endian float32 samples)");
+    return Status::IoError(what + ": its stored values are corrupt (" +
+                           std::to_string(stmt.Blob(count_col + 2).size()) + " bytes, expected " +
+                           std::to_string(count) + " little-endian float32 samples)");
   return core::Series{tb->second.times_s, std::move(*values)};
 }
 
@@ -99,23 +99,18 @@ Status ReadRangesAndDerivation(sqlite::Connection& db, std::int64_t id, core::Ex
   auto ranges = db.Prepare("SELECT key, min, max FROM ranges WHERE experiment_id = ?1", context + ": reading ranges");
   if (!ranges.ok()) return ranges.status();
   TS_RETURN_IF_ERROR(ranges->BindInt(1, id));
-  for (;;) {
-    auto row = ranges->Step();
-    if (!row.ok()) return row.status();
-    if (!*row) break;
+  TS_RETURN_IF_ERROR(ranges->ForEachRow([&] {
     info.ranges[ranges->Text(0)] = core::Range{ranges->Double(1), ranges->Double(2)};
-  }
+    return Status::Ok();
+  }));
   auto derivation =
       db.Prepare("SELECT key, value FROM derivation WHERE experiment_id = ?1", context + ": reading derivation");
   if (!derivation.ok()) return derivation.status();
   TS_RETURN_IF_ERROR(derivation->BindInt(1, id));
-  for (;;) {
-    auto row = derivation->Step();
-    if (!row.ok()) return row.status();
-    if (!*row) break;
+  return derivation->ForEachRow([&] {
     info.derivation[derivation->Text(0)] = derivation->Double(1);
-  }
-  return Status::Ok();
+    return Status::Ok();
+  });
 }
 
 Status ReadSensors(sqlite::Connection& db, std::int64_t id, const std::map<std::int64_t, Timebase>& timebases,
@@ -126,10 +121,7 @@ Status ReadSensors(sqlite::Connection& db, std::int64_t id, const std::map<std::
       context + ": reading sensors");
   if (!stmt.ok()) return stmt.status();
   TS_RETURN_IF_ERROR(stmt->BindInt(1, id));
-  for (;;) {
-    auto row = stmt->Step();
-    if (!row.ok()) return row.status();
-    if (!*row) break;
+  return stmt->ForEachRow([&] {
     core::Sensor sensor;
     sensor.id = stmt->Text(0);
     const std::string what = context + " sensor " + Quoted(sensor.id);
@@ -146,29 +138,26 @@ Status ReadSensors(sqlite::Connection& db, std::int64_t id, const std::map<std::
     if (!series.ok()) return series.status();
     sensor.series = std::move(*series);
     sensors.push_back(std::move(sensor));
-  }
-  return Status::Ok();
+    return Status::Ok();
+  });
 }
 
 Status ReadSignals(sqlite::Connection& db, std::int64_t id, const std::map<std::int64_t, Timebase>& timebases,
                    std::vector<core::Signal>& signals, const std::string& context) {
-  auto stmt = db.Prepare(
-      "SELECT name, sample_count, timebase_id, \"values\" FROM signals WHERE experiment_id = ?1 ORDER BY id",
-      context + ": reading signals");
+  auto stmt =
+      db.Prepare("SELECT name, sample_count, timebase_id, \"values\" FROM signals WHERE experiment_id = ?1 ORDER BY id",
+                 context + ": reading signals");
   if (!stmt.ok()) return stmt.status();
   TS_RETURN_IF_ERROR(stmt->BindInt(1, id));
-  for (;;) {
-    auto row = stmt->Step();
-    if (!row.ok()) return row.status();
-    if (!*row) break;
+  return stmt->ForEachRow([&] {
     core::Signal signal;
     signal.name = stmt->Text(0);
     auto series = DecodeSeries(*stmt, 1, timebases, context + " signal " + Quoted(signal.name));
     if (!series.ok()) return series.status();
     signal.series = std::move(*series);
     signals.push_back(std::move(signal));
-  }
-  return Status::Ok();
+    return Status::Ok();
+  });
 }
 
 }  // namespace
@@ -180,10 +169,7 @@ Result<std::vector<ExperimentSummary>> ReadSummaries(sqlite::Connection& db) {
       "listing experiments");
   if (!stmt.ok()) return stmt.status();
   std::vector<ExperimentSummary> out;
-  for (;;) {
-    auto row = stmt->Step();
-    if (!row.ok()) return row.status();
-    if (!*row) break;
+  TS_RETURN_IF_ERROR(stmt->ForEachRow([&] {
     ExperimentSummary s;
     s.name = stmt->Text(0);
     s.title = stmt->Text(1);
@@ -193,7 +179,8 @@ Result<std::vector<ExperimentSummary>> ReadSummaries(sqlite::Connection& db) {
     s.end_time_s = stmt->Double(5);
     s.imported_at_unix_s = stmt->Int(6);
     out.push_back(std::move(s));
-  }
+    return Status::Ok();
+  }));
   return out;
 }
 

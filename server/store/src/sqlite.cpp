@@ -55,6 +55,15 @@ Result<bool> Statement::Step() {
   return ErrorStatus(sqlite3_db_handle(stmt_.get()), rc, what_);
 }
 
+Status Statement::ForEachRow(const std::function<Status()>& read_row) {
+  for (;;) {
+    Result<bool> row = Step();
+    if (!row.ok()) return row.status();
+    if (!*row) return Status::Ok();
+    TS_RETURN_IF_ERROR(read_row());
+  }
+}
+
 Status Statement::Run() {
   Result<bool> row = Step();
   Reset();

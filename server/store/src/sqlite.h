@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -42,6 +43,9 @@ class Statement {
   Result<bool> Step();
   // Steps a statement that returns no rows to completion, then resets it for reuse.
   Status Run();
+  // Steps through every row, calling `read_row` while the row is current; stops at the first error,
+  // of the step or of `read_row`.
+  Status ForEachRow(const std::function<Status()>& read_row);
   // Makes the statement ready to run again; bindings are kept until rebound.
   void Reset();
 
