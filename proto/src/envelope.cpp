@@ -83,53 +83,17 @@ v1::Envelope MakeErrorReply(std::uint64_t request_id, const Status& status, std:
 Status StatusFromError(const v1::ErrorReply& error) { return Status(FromErrorCode(error.code()), error.message()); }
 
 std::string_view KindName(const v1::Envelope& envelope) {
-  switch (envelope.body_case()) {
-    case v1::Envelope::kHello:
-      return "hello";
-    case v1::Envelope::kHelloReply:
-      return "hello_reply";
-    case v1::Envelope::kListExperimentsRequest:
-      return "list_experiments";
-    case v1::Envelope::kListExperimentsReply:
-      return "list_experiments_reply";
-    case v1::Envelope::kGetMetadataRequest:
-      return "get_metadata";
-    case v1::Envelope::kGetMetadataReply:
-      return "get_metadata_reply";
-    case v1::Envelope::kGetFrameRequest:
-      return "get_frame";
-    case v1::Envelope::kGetFrameReply:
-      return "get_frame_reply";
-    case v1::Envelope::kError:
-      return "error";
-    case v1::Envelope::kProbeRequest:
-      return "probe";
-    case v1::Envelope::kProbeReply:
-      return "probe_reply";
-    case v1::Envelope::kVisibilityRequest:
-      return "visibility";
-    case v1::Envelope::kVisibilityReply:
-      return "visibility_reply";
-    case v1::Envelope::kDoseRequest:
-      return "dose";
-    case v1::Envelope::kDoseReply:
-      return "dose_reply";
-    case v1::Envelope::kSweepRequest:
-      return "sweep";
-    case v1::Envelope::kSweepReply:
-      return "sweep_reply";
-    case v1::Envelope::kSensorSeriesRequest:
-      return "sensor_series";
-    case v1::Envelope::kSensorSeriesReply:
-      return "sensor_series_reply";
-    case v1::Envelope::kServerStatusRequest:
-      return "server_status";
-    case v1::Envelope::kServerStatusReply:
-      return "server_status_reply";
-    case v1::Envelope::BODY_NOT_SET:
-      return "empty";
+  // The body's field name in tunnelsight.proto, less "_request": one rule for every message, so a
+  // new message needs no entry here. Descriptor strings live as long as the program.
+  if (envelope.body_case() == v1::Envelope::BODY_NOT_SET) return "empty";
+  const auto* field = v1::Envelope::descriptor()->FindFieldByNumber(static_cast<int>(envelope.body_case()));
+  if (field == nullptr) return "unknown";
+  std::string_view name = field->name();
+  constexpr std::string_view kRequest = "_request";
+  if (name.size() > kRequest.size() && name.substr(name.size() - kRequest.size()) == kRequest) {
+    name.remove_suffix(kRequest.size());
   }
-  return "empty";
+  return name;
 }
 
 const std::string& ExperimentOf(const v1::Envelope& envelope) {
@@ -149,6 +113,14 @@ const std::string& ExperimentOf(const v1::Envelope& envelope) {
       return envelope.sweep_request().experiment();
     case v1::Envelope::kSensorSeriesRequest:
       return envelope.sensor_series_request().experiment();
+    case v1::Envelope::kDeleteRequest:
+      return envelope.delete_request().experiment();
+    case v1::Envelope::kOpenSceneRequest:
+      return envelope.open_scene_request().spec().experiment();
+    case v1::Envelope::kUpdateSceneRequest:
+      return envelope.update_scene_request().spec().experiment();
+    case v1::Envelope::kJoinSessionRequest:
+      return envelope.join_session_request().experiment();
     default:
       return kNone;
   }

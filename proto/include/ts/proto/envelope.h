@@ -29,9 +29,9 @@ v1::Envelope MakeErrorReply(std::uint64_t request_id, const Status& status, std:
 // The Status an ErrorReply stands for: its code and message.
 Status StatusFromError(const v1::ErrorReply& error);
 
-// The body's kind: "hello", "hello_reply", "list_experiments", "get_metadata", "get_frame", "probe",
-// "visibility", "dose", "sweep", "sensor_series", "server_status" (requests), the same with
-// "_reply" for their replies, "error", or "empty".
+// The body's kind: its field name in tunnelsight.proto without "_request" ("hello", "probe",
+// "open_scene", ...; replies keep "_reply": "probe_reply"; pushes are "keyframe" and
+// "session_state"), "error", or "empty".
 std::string_view KindName(const v1::Envelope& envelope);
 // The experiment a request names ("" for requests that name none).
 const std::string& ExperimentOf(const v1::Envelope& envelope);

@@ -1,0 +1,1 @@
+# ts::stream (being written)
