@@ -27,3 +27,4 @@ add_executable(ts_bench_targets src/targets_bench.cpp)
 target_link_libraries(ts_bench_targets PRIVATE ts_bench_common benchmark::benchmark ts_warnings)
 target_compile_definitions(ts_bench_targets PRIVATE
   TS_BENCH_MEMORIAL_DEFAULT="${PROJECT_SOURCE_DIR}/samples/memorial-615b")
+add_subdirectory(net)

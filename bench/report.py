@@ -22,12 +22,16 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import scipy  # noqa: E402
 
-GENERAL = ["idw", "idw-x0.1", "idw-k8-x0.1", "rbf", "rbf-x0.1"]
-DEFAULT_GENERAL = ["idw", "rbf"]
+# The general methods with the server's defaults, then the comparison variants (the previous
+# defaults of idw and rbf, and delaunay filled by the nearest sensor outside the hull).
+DEFAULT_GENERAL = ["idw", "rbf", "delaunay"]
+VARIANTS = ["idw-classic", "rbf-cubic", "delaunay-nearest"]
+GENERAL = DEFAULT_GENERAL + VARIANTS
 CPP_METHODS = ["pile"] + GENERAL
 PEERS = ["griddata-linear", "griddata-nearest"]
-STYLE = {"pile": ("C0", "o"), "idw": ("C1", "s"), "idw-x0.1": ("C1", "D"), "idw-k8-x0.1": ("C5", "P"), "rbf": ("C2", "^"),
-         "rbf-x0.1": ("C2", "v"), "griddata-linear": ("C3", "x"), "griddata-nearest": ("C4", "+"),
+STYLE = {"pile": ("C0", "o"), "idw": ("C1", "s"), "idw-classic": ("C1", "D"), "rbf": ("C2", "^"),
+         "rbf-cubic": ("C2", "v"), "delaunay": ("C5", "P"), "delaunay-nearest": ("C5", "X"),
+         "griddata-linear": ("C3", "x"), "griddata-nearest": ("C4", "+"),
          "fixed-step RMS": ("C0", "o"), "fixed-step max": ("C1", "s"), "trapezoid": ("C0", "o"),
          "seed-samples": ("C3", "s")}
 
@@ -75,6 +79,7 @@ class Results:
         self.lopo = read_csv(os.path.join(d, "lopo.csv"))
         self.lopo_time = read_csv(os.path.join(d, "lopo_time.csv"))
         self.derived = read_csv(os.path.join(d, "derived.csv"))
+        self.triangulation = read_csv(os.path.join(d, "triangulation.csv"))
         self.vis = read_csv(os.path.join(d, "visibility.csv"))
         self.vis_single = read_csv(os.path.join(d, "visibility_single.csv"))
         self.dose = read_csv(os.path.join(d, "route_dose.csv"))
@@ -126,7 +131,7 @@ def plot_curves(ax, curves, xlabel, ylabel, title):
             continue
         color, marker = STYLE.get(name, ("k", "."))
         ax.plot([p[0] for p in pts], [p[1] for p in pts], marker=marker, color=color, label=name,
-                linestyle="--" if name.startswith("griddata") else "-")
+                linestyle="--" if name.startswith("griddata") else (":" if name in VARIANTS else "-"))
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel(xlabel)
@@ -361,10 +366,12 @@ def main():
     lin_ok = [d for d in lin if d[3] < d[4] and d[5] <= d[6]]
     near = [d for d in dom if d[1] in DEFAULT_GENERAL and d[2] == "griddata-nearest"]
     near_ok = [d for d in near if d[3] < d[4] and d[5] <= d[6]]
-    rows.append(["every general method (idw, rbf) faster than griddata at equal or lower error",
+    per_method = "; ".join(
+        f"{m} {sum(1 for d in lin_ok if d[1] == m)} of {sum(1 for d in lin if d[1] == m)}" for m in DEFAULT_GENERAL)
+    rows.append(["every general method (idw, rbf, delaunay) faster than griddata at equal or lower error",
                  "faster and RMS ≤ on every case",
-                 f"against griddata linear: {len(lin_ok)} of {len(lin)} comparisons; against griddata nearest: "
-                 f"{len(near_ok)} of {len(near)} (details below)",
+                 f"against griddata linear: {len(lin_ok)} of {len(lin)} comparisons ({per_method}); against griddata "
+                 f"nearest: {len(near_ok)} of {len(near)} (details below)",
                  verdict(len(lin_ok) == len(lin) and len(lin) > 0)])
     w(table(["target", "wanted", "measured", "verdict"], rows))
     if six and six_kept:
@@ -376,9 +383,15 @@ def main():
           "buffers each time and pays the page faults of fresh memory. The verdict uses the first figure.\n")
     w("\nThe griddata comparison counts a case as won only when the method is both faster and at least "
       "as accurate (RMS) as griddata on the same sensors and points; the verdict is against griddata's "
-      "default, linear (with its NaN outside the convex hull filled by nearest, as an engineer must). "
-      "Lost comparisons:\n")
-    lost = [d for d in dom if not (d[3] < d[4] and d[5] <= d[6])]
+      "default, linear (with its NaN outside the convex hull filled by nearest, as an engineer must), for "
+      "the three general methods with the defaults the server uses (one set for every case). Every "
+      "comparison with griddata linear:\n")
+    w(table(["case", "method", "method ms", "griddata ms", "method RMS K", "griddata RMS K", "won"],
+            [[c, m, fmt(tm), fmt(tp), fmt(em), fmt(ep), "yes" if (tm < tp and em <= ep) else
+              "**no** (" + " and ".join(x for x, bad in (("time", tm >= tp), ("error", em > ep)) if bad) + ")"]
+             for c, m, p, tm, tp, em, ep in lin]))
+    lost = [d for d in dom if d[1] in DEFAULT_GENERAL and not (d[3] < d[4] and d[5] <= d[6])]
+    w("\nLost comparisons of the defaults against either griddata variant:\n")
     if lost:
         w(table(["case", "method", "against", "method ms", "griddata ms", "method RMS", "griddata RMS", "lost on"],
                 [[c, m, p, fmt(tm), fmt(tp), fmt(em), fmt(ep),
@@ -386,14 +399,28 @@ def main():
                  for c, m, p, tm, tp, em, ep in lost]))
     else:
         w("none.\n")
+    frames = [(m, res.gb_median(f"SixFields100k/{i}")) for i, m in enumerate(["pile"] + DEFAULT_GENERAL)]
+    frames = [(m, f) for m, f in frames if f]
+    if frames:
+        w("\nThe six-field frame of the first target with each method (Google Benchmark, `OnGridInto`, "
+          "100,000 points, 200 sensors): " + ", ".join(f"{m} {fmt(ms_of(f[0], f[2]))} ms" for m, f in frames) +
+          ".\n")
 
     # --- interpolation
     w("\n## 1. Interpolation\n")
-    w("Methods: `pile` (the seed's), `idw` (inverse distance, power 2, all sensors), `rbf` (polyharmonic "
-      "r³ with a linear term); `-x0.1` counts an along-tunnel metre as 0.1 m (the option for long, thin "
-      "tunnels). Times per frame through `FieldModel::OnGrid`: the live samples at t, the interpolation "
-      "with the distance to the nearest sensor, and, for six fields, temperature, optical density, O2, CO, "
-      "CO2 and visibility. griddata gets the samples ready-made and computes one field without distances.\n")
+    w("Methods, with the defaults the server uses (docs/science.md): `pile` (the seed's); `idw` (the 16 "
+      "nearest sensors, eight upstream and eight downstream, power 1, each sensor's value carried along its "
+      "vertical gradient, within the range of the values used); `rbf` (polyharmonic r with a linear term); "
+      "`delaunay` (linear on CGAL's Delaunay tetrahedralisation, the nearest hull point's value outside the "
+      "hull). The three general methods measure distance with an across-tunnel metre counted as 0.3 m (rbf "
+      "also an along-tunnel one). Variants for comparison: `idw-classic` and `rbf-cubic` are the previous "
+      "defaults (Shepard's global power-2 mean; r³; both Euclidean), `delaunay-nearest` fills outside the "
+      "hull with the nearest sensor (in the same metric), as griddata's users do. Times per frame through "
+      "`FieldModel::OnGrid`: the live samples at t, the interpolation, and, for six fields, temperature, "
+      "optical density, O2, CO, CO2 and visibility. delaunay's triangulation is built once per set of live "
+      "sensors and kept by the model, so the timed frames reuse it as a server's frames do; its cost alone "
+      "is in the triangulation table. griddata gets the samples ready-made, triangulates on every call and "
+      "computes one field.\n")
     w("### (a) Analytic field, physics.md §4.7\n")
     w("The Memorial tunnel's box (853.4 × 8.8 × 7.9 m), fire at x = 616.65 m, 2.2 m/s, a 100 MW design "
       "fire (n = 3, 100 GJ) at t = 300 s; 200 thermocouples at 20 stations (the Memorial loops and five more), "
@@ -413,11 +440,16 @@ def main():
     if cover:
         w(f"\ngriddata linear covers {fmt(100 * num(cover[0]['hull_coverage']), 2)} % of the points with its "
           "hull (the rest filled by nearest).\n")
-    worst = [(m, r["worst_at"]) for m in ("pile", "rbf-x0.1")
+    worst = [(m, r["worst_at"]) for m in ("pile", "rbf", "delaunay")
              if (r := res.frame("analytic", "t300", m, grids[-1])) and r.get("worst_at")]
     if worst:
         w(f"\nWorst points on the {grids[-1]} grid: " + "; ".join(f"{m} {at} °C" for m, at in worst) + ".\n")
     w("\n![analytic](" + plot_analytic(res, args.out_dir, grids) + ")\n")
+    if res.triangulation:
+        w("\nWhat delaunay's first frame adds (a triangulation built anew; later frames reuse it while the "
+          "live sensors stay the same):\n")
+        w(table(["data", "sensors", "dimension of their hull", "ms"],
+                [[r["dataset"], r["sensors"], r["dimension"], fmt(num(r["ms_median"]))] for r in res.triangulation]))
 
     w("\n### (b) FDS model tunnel: sensors = the 58 thermocouples, truth = the lattice\n")
     if full:
@@ -486,6 +518,10 @@ def main():
     w(table(["method", "RMS K", "max K"] + [f"RMS t = {t} s" for t in times] + ["sensors scored", "sweep ms"],
             rows))
     w("\n![lopo](" + plot_lopo(res, args.out_dir, lopo) + ")\n")
+    w("\nThe leave-one-pile-out error is dominated by the three piles beside the fire (x = 603.6, 615.2 and "
+      "627.2 m), which no method can predict from piles 12 to 30 m away; differences of a few kelvin in the "
+      "overall RMS there decide the comparison. The sweep calls `InterpolateAt` without a cache: every case "
+      "pays its own triangulation.\n")
     mem = [r for r in res.frames if r["dataset"] == "memorial"]
     if mem:
         w("\nMemorial frames (t = 1200 s, 100k points), timed only: its 18 CO analysers add the measured-gas "

@@ -26,6 +26,8 @@ target_compile_features(ts_proto PUBLIC cxx_std_20)
 add_library(ts_client
   src/client.cpp
   src/client_convert.cpp
+  src/scene_client.cpp
+  src/wire_connection.cpp
 )
 add_library(ts::client ALIAS ts_client)
 target_include_directories(ts_client PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -1,10 +1,11 @@
-// tunnelsight-server: parses flags, starts the wired server (ts/server/server.h), prints
-// "listening on HOST:PORT", and shuts down cleanly on SIGINT or SIGTERM (exit 0).
-// Exit status: 0 after a signal, 1 when the server cannot start (bad database, busy port),
-// 2 for a usage error.
+// tunnelsight-server: parses flags, loads the access tokens, starts the wired server
+// (ts/server/server.h), prints "listening on HOST:PORT", and shuts down cleanly on SIGINT or SIGTERM
+// (exit 0). Exit status: 0 after a signal, 1 when the server cannot start (bad database, busy port,
+// a token file that is unreadable, malformed or not private), 2 for a usage error.
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <string_view>
 #include <vector>
 
@@ -32,7 +33,16 @@ int Run(int argc, char** argv) {
   boost::asio::io_context signal_io;
   boost::asio::signal_set signals(signal_io, SIGINT, SIGTERM);
 
+  auto access = ts::server::LoadAccessPolicy(*flags);
+  if (!access.ok()) {
+    std::cerr << "tunnelsight-server: " << access.status().message() << "\n";
+    return 1;
+  }
+
   ts::server::ServerConfig config;
+  // Every Hello's token is checked against --tokens (and --require-read-token).
+  config.session.authenticate = [policy = std::make_shared<const ts::auth::AccessPolicy>(std::move(access).value())](
+                                    std::string_view token) { return policy->Authenticate(token); };
   config.db_file = flags->db_file;
   config.host = flags->host;
   config.port = flags->port;

@@ -104,23 +104,42 @@ std::optional<core::Field> FieldOf(core::Quantity q) {
   }
 }
 
+// What a first frame pays on top of the timed ones: the triangulation of the live sensors.
+void TimeTriangulation(const InterpolationBench& b, const std::string& dataset,
+                       const std::vector<core::PointSample>& samples) {
+  Result<core::DelaunayInterpolator> d = Status::Internal("unset");
+  const Timing t = TimeIt([&] { d = core::DelaunayInterpolator::Create(samples); }, b.budget);
+  b.tables.triangulation->Row({dataset, std::to_string(samples.size()), d.ok() ? std::to_string(d->dimension()) : "-",
+                               Ms(t.median_s), Ms(t.min_s), std::to_string(t.repeats)});
+}
+
 }  // namespace
 
 std::vector<Variant> InterpolationVariants() {
   std::vector<Variant> v;
+  // The four methods with the defaults the server uses.
   v.push_back({"pile", core::InterpolationMethod::kPile, {}});
   v.push_back({"idw", core::InterpolationMethod::kIdw, {}});
-  core::InterpolationOptions idw_scaled;
-  idw_scaled.idw.x_scale = 0.1;
-  v.push_back({"idw-x0.1", core::InterpolationMethod::kIdw, idw_scaled});
-  core::InterpolationOptions idw_k8;
-  idw_k8.idw.x_scale = 0.1;
-  idw_k8.idw.k_nearest = 8;
-  v.push_back({"idw-k8-x0.1", core::InterpolationMethod::kIdw, idw_k8});
   v.push_back({"rbf", core::InterpolationMethod::kRbf, {}});
-  core::InterpolationOptions rbf_scaled;
-  rbf_scaled.rbf.x_scale = 0.1;
-  v.push_back({"rbf-x0.1", core::InterpolationMethod::kRbf, rbf_scaled});
+  v.push_back({"delaunay", core::InterpolationMethod::kDelaunay, {}});
+  // For comparison: the previous defaults of idw (Shepard's classic global method) and rbf (r^3,
+  // Euclidean), and delaunay with the nearest sensor's value outside the hull.
+  core::InterpolationOptions classic;
+  classic.idw.power = 2;
+  classic.idw.k_nearest = 0;
+  classic.idw.x_scale = 1;
+  classic.idw.y_scale = 1;
+  classic.idw.vertical_gradients = false;
+  classic.idw.balance_along_x = false;
+  v.push_back({"idw-classic", core::InterpolationMethod::kIdw, classic});
+  core::InterpolationOptions cubic;
+  cubic.rbf.kernel = core::RbfKernel::kCubic;
+  cubic.rbf.x_scale = 1;
+  cubic.rbf.y_scale = 1;
+  v.push_back({"rbf-cubic", core::InterpolationMethod::kRbf, cubic});
+  core::InterpolationOptions nearest;
+  nearest.delaunay.outside = core::DelaunayOutside::kNearestSensor;
+  v.push_back({"delaunay-nearest", core::InterpolationMethod::kDelaunay, nearest});
   return v;
 }
 
@@ -129,6 +148,7 @@ Status RunAnalytic(const InterpolationBench& b) {
   constexpr double kT = 300;
   const core::Experiment e = SyntheticExperiment(fire, kT, 1.5, 615);
   const auto samples = core::SamplesAt(e.sensors, core::Quantity::kTemperature, kT);
+  TimeTriangulation(b, "analytic", samples);
   for (const GridSize& size : GridSizes()) {
     const core::GridSpec grid = TunnelGrid(e.info.tunnel, size);
     const auto points = GridPoints(grid);
@@ -156,6 +176,7 @@ Status RunFds(const InterpolationBench& b, const FdsData& fds) {
   const std::string dataset = "fds";
   constexpr double kTimingT = 60;
   const auto timing_samples = core::SamplesAt(e.sensors, core::Quantity::kTemperature, kTimingT);
+  TimeTriangulation(b, dataset, timing_samples);
   for (const GridSize& size : GridSizes()) {
     const core::GridSpec grid = TunnelGrid(e.info.tunnel, size);
     TS_RETURN_IF_ERROR(
@@ -267,6 +288,7 @@ Status RunLeaveOnePileOut(const InterpolationBench& b, const core::Experiment& m
 Status RunMemorialFrames(const InterpolationBench& b, const core::Experiment& memorial) {
   constexpr double kT = 1200;
   const auto samples = core::SamplesAt(memorial.sensors, core::Quantity::kTemperature, kT);
+  TimeTriangulation(b, "memorial", samples);
   const GridSize size = GridSizes()[1];
   const core::GridSpec grid = TunnelGrid(memorial.info.tunnel, size);
   for (const Variant& v : InterpolationVariants()) {

@@ -17,7 +17,7 @@
 namespace ts::bench {
 
 struct Variant {
-  std::string name;  // pile, idw, idw-x0.1, rbf, rbf-x0.1
+  std::string name;  // pile, idw, rbf, delaunay, and variants: idw-classic, rbf-cubic, delaunay-nearest
   core::InterpolationMethod method;
   core::InterpolationOptions options;
 };
@@ -33,6 +33,9 @@ struct InterpolationTables {
   Table* lopo_time;
   // dataset, time_s, method, field, n, rms, max, truth_mean
   Table* derived;
+  // dataset, sensors, dimension, ms_median, ms_min, repeats: one Delaunay triangulation, built anew
+  // (frames reuse it while the live sensors stay the same)
+  Table* triangulation;
 };
 
 struct InterpolationBench {

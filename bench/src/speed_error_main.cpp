@@ -111,8 +111,10 @@ int main(int argc, char** argv) {
   Table lopo(args->out / "lopo.csv", {"pile_x_m", "time_s", "method", "n", "sum_sq", "max_abs"});
   Table lopo_time(args->out / "lopo_time.csv", {"method", "cases", "ms_median", "ms_min", "wall_ms", "repeats"});
   Table derived(args->out / "derived.csv", {"dataset", "time_s", "method", "field", "n", "rms", "max", "truth_mean"});
+  Table triangulation(args->out / "triangulation.csv",
+                      {"dataset", "sensors", "dimension", "ms_median", "ms_min", "repeats"});
   if (wanted("interpolation")) {
-    const InterpolationBench ib{&*dump, budget, {&frames, &lopo, &lopo_time, &derived}};
+    const InterpolationBench ib{&*dump, budget, {&frames, &lopo, &lopo_time, &derived, &triangulation}};
     Progress("interpolation: analytic field");
     if (auto s = RunAnalytic(ib); !s.ok()) return Fail(s);
     Progress("interpolation: FDS lattice");
@@ -147,7 +149,7 @@ int main(int argc, char** argv) {
     if (auto s = RunEncoding(*memorial, budget, encoding); !s.ok()) return Fail(s);
   }
 
-  for (const Table* t : {&frames, &lopo, &lopo_time, &derived, &rays, &single, &steps, &route, &encoding})
+  for (const Table* t : {&frames, &lopo, &lopo_time, &derived, &triangulation, &rays, &single, &steps, &route, &encoding})
     if (!t->ok()) return Fail(ts::Status::IoError(args->out.string() + ": a results table could not be written"));
   Progress("done");
   return 0;

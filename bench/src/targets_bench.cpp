@@ -55,7 +55,8 @@ void SixFields100k(benchmark::State& state) {
   state.SetLabel(v.name + ", " + std::to_string(Synthetic().sensors.size()) + " sensors, " +
                  std::to_string(grid.size()) + " points");
 }
-BENCHMARK(SixFields100k)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+// pile, idw, rbf, delaunay (the first four variants: the defaults the server uses).
+BENCHMARK(SixFields100k)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 struct RayScene {
   core::ScalarField extinction;

@@ -3,7 +3,9 @@
 // closed, the aborted operation is allowed to complete, and the Client is marked broken.
 #include "ts/client/client.h"
 
+#include <algorithm>
 #include <array>
+#include <fstream>
 #include <functional>
 
 #include "asio.h"
@@ -16,12 +18,15 @@ namespace ts::client {
 namespace {
 
 namespace asio = boost::asio;
+namespace fs = std::filesystem;
 using tcp = asio::ip::tcp;
 using Clock = std::chrono::steady_clock;
 
 // Requests after the handshake may wait for the server to compute a large frame; this bounds them.
 constexpr std::chrono::seconds kRequestTimeout{60};
 constexpr std::size_t kReadChunkBytes = 64 * 1024;
+// Upload chunks: well under the server's 8 MiB limit, small enough for a lively progress line.
+constexpr std::size_t kUploadChunkBytes = 1 << 20;
 
 // Runs `body`, turning an escaping exception (bad_alloc, an Asio or protobuf throw) into a Status:
 // no exception leaves the library.
@@ -46,7 +51,8 @@ class AsioClient final : public Client {
     socket_.close(ignored);
   }
 
-  Status Open(const std::string& host, std::uint16_t port, std::chrono::milliseconds timeout) {
+  Status Open(const std::string& host, std::uint16_t port, const ConnectOptions& options) {
+    const std::chrono::milliseconds timeout = options.timeout;
     const auto deadline = Clock::now() + timeout;
     const std::string where = host + ":" + std::to_string(port);
 
@@ -77,10 +83,12 @@ class AsioClient final : public Client {
 
     v1::Envelope hello;
     hello.mutable_hello()->set_protocol_version(proto::kProtocolVersion);
-    hello.mutable_hello()->set_client_name("tunnelsight-client");
+    hello.mutable_hello()->set_client_name(options.client_name);
+    hello.mutable_hello()->set_token(options.token);
     auto reply = Call(std::move(hello), v1::Envelope::kHelloReply, deadline);
     if (!reply.ok()) return reply.status();
     server_version_ = reply->hello_reply().server_version();
+    role_ = reply->hello_reply().role();
     return Status::Ok();
   }
 
@@ -138,9 +146,97 @@ class AsioClient final : public Client {
     });
   }
 
+  Result<std::string> UploadBundle(const fs::path& dir, const UploadProgress& progress) override {
+    return Guarded([&]() -> Result<std::string> { return DoUpload(dir, progress); });
+  }
+  Result<ImportResult> Import(std::string_view upload_id, bool replace) override {
+    return Guarded([&]() -> Result<ImportResult> {
+      v1::Envelope e;
+      e.mutable_import_request()->set_upload_id(std::string(upload_id));
+      e.mutable_import_request()->set_replace(replace);
+      return Ask<ImportResult>(std::move(e), v1::Envelope::kImportReply, &v1::Envelope::import_reply);
+    });
+  }
+  Status Delete(std::string_view name) override {
+    return Guarded([&]() -> Status {
+      v1::Envelope e;
+      e.mutable_delete_request()->set_experiment(std::string(name));
+      auto reply = Call(std::move(e), v1::Envelope::kDeleteReply, Clock::now() + kRequestTimeout);
+      return reply.ok() ? Status::Ok() : reply.status();
+    });
+  }
+
   const std::string& server_version() const override { return server_version_; }
+  const std::string& role() const override { return role_; }
 
  private:
+  struct BundleFile {
+    fs::path path;
+    std::string name;  // its path in the bundle
+    std::uint64_t size = 0;
+  };
+
+  // The bundle's regular files, hidden ones left out, by name.
+  static Result<std::vector<BundleFile>> BundleFiles(const fs::path& dir) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) return Status::InvalidArgument(dir.string() + ": bundle folder not found");
+    std::vector<BundleFile> files;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      if (name.starts_with(".") || !it->is_regular_file(ec)) continue;
+      const std::uint64_t size = it->file_size(ec);
+      if (ec) break;
+      files.push_back({it->path(), name, size});
+    }
+    if (ec) return Status::IoError(dir.string() + ": cannot list the folder: " + ec.message());
+    if (files.empty()) return Status::InvalidArgument(dir.string() + ": the folder holds no file");
+    std::sort(files.begin(), files.end(), [](const BundleFile& a, const BundleFile& b) { return a.name < b.name; });
+    return files;
+  }
+
+  Result<std::string> DoUpload(const fs::path& dir, const UploadProgress& progress) {
+    auto files = BundleFiles(dir);
+    if (!files.ok()) return files.status();
+    std::uint64_t total = 0;
+    for (const auto& f : *files) total += f.size;
+    v1::Envelope begin;
+    begin.mutable_begin_upload_request()->set_total_bytes(total);
+    auto began = Call(std::move(begin), v1::Envelope::kBeginUploadReply, Clock::now() + kRequestTimeout);
+    if (!began.ok()) return began.status();
+    const std::string id = began->begin_upload_reply().upload_id();
+
+    std::uint64_t sent = 0;
+    if (progress) progress(sent, total);
+    std::string buffer;
+    for (const auto& f : *files) {
+      std::ifstream in(f.path, std::ios::binary);
+      if (!in) return Status::IoError(f.path.string() + ": cannot open");
+      std::uint64_t offset = 0;
+      // An empty file still goes as one empty chunk, so that it exists on the server too.
+      do {
+        const auto want = static_cast<std::size_t>(std::min<std::uint64_t>(kUploadChunkBytes, f.size - offset));
+        buffer.resize(want);
+        in.read(buffer.data(), static_cast<std::streamsize>(want));
+        if (static_cast<std::size_t>(in.gcount()) != want) {
+          return Status::IoError(f.path.string() + ": changed while being uploaded (shorter than " +
+                                 std::to_string(f.size) + " bytes)");
+        }
+        v1::Envelope chunk;
+        v1::UploadChunkRequest* c = chunk.mutable_upload_chunk_request();
+        c->set_upload_id(id);
+        c->set_path(f.name);
+        c->set_offset(offset);
+        c->set_data(buffer);
+        auto taken = Call(std::move(chunk), v1::Envelope::kUploadChunkReply, Clock::now() + kRequestTimeout);
+        if (!taken.ok()) return taken.status();
+        offset += want;
+        sent += want;
+        if (progress) progress(sent, total);
+      } while (offset < f.size);
+    }
+    return id;
+  }
+
   // One request, its reply's body converted by FromProto.
   template <typename Out, typename Body>
   Result<Out> Ask(v1::Envelope request, v1::Envelope::BodyCase expected, const Body& (v1::Envelope::*body)() const) {
@@ -262,6 +358,7 @@ class AsioClient final : public Client {
   std::uint64_t next_id_ = 1;
   bool broken_ = false;
   std::string server_version_;
+  std::string role_;
 };
 
 }  // namespace
@@ -273,11 +370,24 @@ Result<std::pair<std::string, std::uint16_t>> ParseHostPort(std::string_view tex
 
 Result<std::unique_ptr<Client>> Client::Connect(const std::string& host, std::uint16_t port,
                                                 std::chrono::milliseconds timeout) {
+  ConnectOptions options;
+  options.timeout = timeout;
+  return Connect(host, port, options);
+}
+
+Result<std::unique_ptr<Client>> Client::Connect(const std::string& host, std::uint16_t port,
+                                                const ConnectOptions& options) {
   return Guarded([&]() -> Result<std::unique_ptr<Client>> {
     auto client = std::make_unique<AsioClient>();
-    TS_RETURN_IF_ERROR(client->Open(host, port, timeout));
+    TS_RETURN_IF_ERROR(client->Open(host, port, options));
     return std::unique_ptr<Client>(std::move(client));
   });
+}
+
+Result<ImportResult> Client::ImportBundle(const fs::path& dir, bool replace, const UploadProgress& progress) {
+  auto id = UploadBundle(dir, progress);
+  if (!id.ok()) return id.status();
+  return Import(*id, replace);
 }
 
 }  // namespace ts::client

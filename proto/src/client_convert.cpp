@@ -38,6 +38,10 @@ void ToWaypoints(const std::vector<RouteWaypoint>& waypoints,
   }
 }
 
+ExperimentEntry FromEntry(const v1::ExperimentEntry& e) {
+  return {e.name(), e.title(), e.scale(), e.sensor_count(), e.start_time_s(), e.end_time_s(), e.imported_at_unix_s()};
+}
+
 DoseCrossing FromCrossing(const v1::DoseCrossing& c) { return {c.time_s(), FromVec(c.position_m())}; }
 
 // A proto3 optional scalar as a std::optional.
@@ -68,10 +72,7 @@ Result<v1::GetFrameRequest> ToProto(const FrameRequest& request) {
 std::vector<ExperimentEntry> FromProto(const v1::ListExperimentsReply& reply) {
   std::vector<ExperimentEntry> out;
   out.reserve(static_cast<std::size_t>(reply.experiments_size()));
-  for (const auto& e : reply.experiments()) {
-    out.push_back(
-        {e.name(), e.title(), e.scale(), e.sensor_count(), e.start_time_s(), e.end_time_s(), e.imported_at_unix_s()});
-  }
+  for (const auto& e : reply.experiments()) out.push_back(FromEntry(e));
   return out;
 }
 
@@ -238,6 +239,13 @@ ServerStatus FromProto(const v1::ServerStatusReply& r) {
   out.experiments = r.experiments();
   if (r.has_connections()) out.connections = r.connections();
   out.requests_served = r.requests_served();
+  return out;
+}
+
+ImportResult FromProto(const v1::ImportReply& r) {
+  ImportResult out;
+  out.experiment = FromEntry(r.experiment());
+  out.notes.assign(r.notes().begin(), r.notes().end());
   return out;
 }
 

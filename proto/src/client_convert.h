@@ -31,5 +31,6 @@ DoseResult FromProto(const v1::DoseReply& reply);
 SweepResult FromProto(const v1::SweepReply& reply);
 SensorSeries FromProto(const v1::SensorSeriesReply& reply);
 ServerStatus FromProto(const v1::ServerStatusReply& reply);
+ImportResult FromProto(const v1::ImportReply& reply);
 
 }  // namespace ts::client

@@ -1,6 +1,8 @@
 # ts::auth: roles, the token file and which role each request needs. Pure, no sockets.
 add_library(ts_auth
   src/role.cpp
+  src/token_table.cpp
+  src/access.cpp
 )
 add_library(ts::auth ALIAS ts_auth)
 target_include_directories(ts_auth PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -10,7 +10,9 @@ add_library(ts_cli_lib STATIC
   src/questions.cpp
   src/read_commands.cpp
   src/remote_source.cpp
+  src/remote_writes.cpp
   src/science_output.cpp
+  src/write_output.cpp
 )
 target_include_directories(ts_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(ts_cli_lib PUBLIC ts::import ts::store ts::core ts::client PRIVATE ts_warnings)

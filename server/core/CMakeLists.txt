@@ -1,4 +1,15 @@
 # ts::core: the pure core. Experiment model, grids, interpolation, physics. No I/O.
+
+# CGAL (Debian's libcgal-dev 5.5, header-only, with GMP and MPFR) through its own CMake package;
+# only the Delaunay unit sees it, in an object library of its own, so that the -frounding-math CGAL
+# asks for applies to that file and not to the rest of the core.
+# A Debug build of the core is for tests; CGAL's notice about Release builds is not news there.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE CACHE INTERNAL "")
+find_package(CGAL 5.5 REQUIRED)
+add_library(ts_core_delaunay OBJECT src/delaunay_interpolation.cpp)
+target_include_directories(ts_core_delaunay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ts_core_delaunay PRIVATE ts::base CGAL::CGAL ts_warnings)
+target_compile_features(ts_core_delaunay PRIVATE cxx_std_20)
 add_library(ts_core
   src/experiment.cpp
   src/grid.cpp
@@ -22,8 +33,10 @@ add_library(ts_core
   src/affine_span.cpp
   src/nearest_sensor.cpp
   src/quantize.cpp
+  $<TARGET_OBJECTS:ts_core_delaunay>
 )
 add_library(ts::core ALIAS ts_core)
 target_include_directories(ts_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(ts_core PUBLIC ts::base PRIVATE ts_warnings)
+# CGAL's libraries (GMP, MPFR) for the Delaunay objects, without its compile options.
+target_link_libraries(ts_core PUBLIC ts::base PRIVATE $<LINK_ONLY:CGAL::CGAL> ts_warnings)
 target_compile_features(ts_core PUBLIC cxx_std_20)

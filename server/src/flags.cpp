@@ -29,12 +29,16 @@ Status ParseListen(std::string_view text, Flags& flags) {
 }  // namespace
 
 std::string Usage() {
-  return "usage: tunnelsight-server --db FILE [--listen HOST:PORT] [--threads N]\n"
-         "  --db FILE           the experiment database (create it with `tunnelsight import`)\n"
-         "  --listen HOST:PORT  where to accept clients (default 127.0.0.1:7420: this machine only;\n"
-         "                      port 0 picks a free port, printed as \"listening on HOST:PORT\")\n"
-         "  --threads N         worker threads for database reads and frames (default: one per core)\n"
-         "  -h, --help          this text\n"
+  return "usage: tunnelsight-server --db FILE [--listen HOST:PORT] [--threads N] [--tokens FILE "
+         "[--require-read-token]]\n"
+         "  --db FILE             the experiment database (create it with `tunnelsight import`)\n"
+         "  --listen HOST:PORT    where to accept clients (default 127.0.0.1:7420: this machine only;\n"
+         "                        port 0 picks a free port, printed as \"listening on HOST:PORT\")\n"
+         "  --threads N           worker threads for database reads and frames (default: one per core)\n"
+         "  --tokens FILE         access tokens, one `TOKEN ROLE` line each (role read, write or admin);\n"
+         "                        the file must be private (chmod 600). Without it nobody may write\n"
+         "  --require-read-token  reading needs a token too (default: anyone may read)\n"
+         "  -h, --help            this text\n"
          "Stops cleanly on SIGINT or SIGTERM.\n";
 }
 
@@ -53,7 +57,12 @@ Result<Flags> ParseFlags(std::span<const std::string_view> args) {
       name = arg.substr(0, eq);
       value = arg.substr(eq + 1);
     }
-    if (name != "--db" && name != "--listen" && name != "--threads") {
+    if (name == "--require-read-token") {
+      if (value) return Status::InvalidArgument("--require-read-token takes no value");
+      flags.require_read_token = true;
+      continue;
+    }
+    if (name != "--db" && name != "--listen" && name != "--threads" && name != "--tokens") {
       return Status::InvalidArgument("unknown flag '" + std::string(arg) + "'");
     }
     if (!value) {
@@ -66,6 +75,9 @@ Result<Flags> ParseFlags(std::span<const std::string_view> args) {
       have_db = true;
     } else if (name == "--listen") {
       TS_RETURN_IF_ERROR(ParseListen(*value, flags));
+    } else if (name == "--tokens") {
+      if (value->empty()) return Status::InvalidArgument("--tokens needs a file name");
+      flags.tokens_file = std::filesystem::path(std::string(*value));
     } else {
       const auto n = ParseUnsigned(*value);
       if (!n || *n < 1 || *n > 256) {
@@ -75,7 +87,21 @@ Result<Flags> ParseFlags(std::span<const std::string_view> args) {
     }
   }
   if (!have_db) return Status::InvalidArgument("--db FILE is required");
+  if (flags.require_read_token && flags.tokens_file.empty()) {
+    return Status::InvalidArgument("--require-read-token needs --tokens FILE (else nobody could read)");
+  }
   return flags;
+}
+
+Result<auth::AccessPolicy> LoadAccessPolicy(const Flags& flags) {
+  auth::AccessPolicy policy;
+  policy.require_read_token = flags.require_read_token;
+  if (!flags.tokens_file.empty()) {
+    auto table = auth::TokenTable::Load(flags.tokens_file);
+    if (!table.ok()) return Status(table.status().code(), "--tokens: " + table.status().message());
+    policy.tokens = std::move(table).value();
+  }
+  return policy;
 }
 
 }  // namespace ts::server

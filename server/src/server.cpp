@@ -11,8 +11,12 @@
 #include "ts/net/connection_registry.h"
 #include "ts/net/listener.h"
 #include "ts/proto/envelope.h"
+#include "ts/service/experiment_cache.h"
+#include "ts/service/field_model_cache.h"
 #include "ts/service/service.h"
 #include "ts/store/experiment_store.h"
+#include "ts/stream/server_clock.h"
+#include "ts/stream/stream_server.h"
 
 namespace ts::server {
 namespace {
@@ -32,22 +36,35 @@ int WorkerCount(int asked) {
 }  // namespace
 
 // Members are declared in dependency order, so they are destroyed in the reverse one: the network
-// (which calls the service through the workers) goes before the service, the service before the
-// store, and the registry outlives every session.
+// (which calls the stream server and the service through the workers) goes before them, the
+// service before the store, and the registry outlives every session.
 struct Server::Impl {
   ServerConfig config;
   std::unique_ptr<store::ExperimentStore> store;
+  // The scenes' own experiment and model caches: the service's are not open to others. An import
+  // or delete drops the experiment from them and from the frame cache (ExperimentChanged).
+  std::unique_ptr<service::ExperimentCache> stream_experiments;
+  service::FieldModelCache stream_models;
   std::unique_ptr<service::Service> service;
+  std::unique_ptr<stream::StreamServer> streams;
   std::shared_ptr<net::ConnectionRegistry> registry = std::make_shared<net::ConnectionRegistry>();
-  std::unique_ptr<asio::thread_pool> workers;
   asio::io_context io;
   std::optional<asio::executor_work_guard<asio::io_context::executor_type>> work{io.get_executor()};
+  // After the io_context, so that tasks a forced stop abandoned (holding sessions, sockets and
+  // strands) are destroyed while it still exists.
+  std::unique_ptr<asio::thread_pool> workers;
   std::shared_ptr<net::Listener> listener;
   std::vector<std::thread> io_threads;
   std::mutex io_mu;
   std::condition_variable io_done;
   int io_running = 0;  // guarded by io_mu
   bool shut_down = false;
+
+  void ExperimentChanged(const std::string& name) {
+    stream_experiments->Erase(name);
+    stream_models.Erase(name);
+    if (streams) streams->ExperimentChanged(name);
+  }
 
   void RunIo() {
     // No exception may end a network thread silently: log it and keep serving.
@@ -82,25 +99,32 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
   auto store = store::ExperimentStore::Open(config.db_file);
   if (!store.ok()) return store.status();  // its message names the file
   impl->store = std::move(store).value();
-  impl->service = std::make_unique<service::Service>(*impl->store);
+  impl->stream_experiments = std::make_unique<service::ExperimentCache>(*impl->store);
+  service::ServiceOptions service_options;
+  service_options.connections = [registry = impl->registry] { return registry->size(); };
+  // Told after an import or delete changed an experiment, on a worker, while the server runs.
+  service_options.experiment_changed = [raw = impl.get()](const std::string& name) { raw->ExperimentChanged(name); };
+  impl->service = std::make_unique<service::Service>(*impl->store, std::move(service_options));
   impl->workers = std::make_unique<asio::thread_pool>(static_cast<std::size_t>(WorkerCount(config.worker_threads)));
   if (config.session.server_version == net::SessionOptions{}.server_version) {
     config.session.server_version = std::string("tunnelsight-server/") + TS_VERSION;
   }
 
-  // The service runs on the worker pool; the session's `done` posts the reply back to its strand.
-  net::RequestHandler handler = [service = impl->service.get(), workers = impl->workers.get()](
-                                    v1::Envelope request, std::function<void(v1::Envelope)> done) {
-    asio::post(*workers, [service, request = std::move(request), done = std::move(done)] {
+  // Requests, frames and encodings run on the worker pool; the session's `done` posts the reply
+  // back to its strand. Scene, session and clock requests are the stream server's; the rest go on
+  // to the service with the connection's role.
+  auto post = [workers = impl->workers.get()](std::function<void()> task) {
+    asio::post(*workers, [task = std::move(task)] {
       try {
-        done(service->Handle(request));
-      } catch (const std::exception& e) {
-        // Handle never throws; framing the reply in `done` may (bad_alloc). Answer rather than hang.
-        done(proto::MakeErrorReply(request.request_id(), Status::Internal(std::string("server error: ") + e.what())));
+        task();
+      } catch (const std::exception&) {
+        // Tasks answer their own errors; one that still throws (bad_alloc) must not end a worker.
       }
     });
   };
-  auto listener = net::Listener::Open(impl->io, asio::ip::tcp::endpoint(address, config.port), std::move(handler),
+  impl->streams = std::make_unique<stream::StreamServer>(*impl->service, *impl->stream_experiments, impl->stream_models,
+                                                         post, stream::MonotonicClock().AsFunction(), config.stream);
+  auto listener = net::Listener::Open(impl->io, asio::ip::tcp::endpoint(address, config.port), impl->streams->Factory(),
                                       std::make_shared<const net::SessionOptions>(config.session), impl->registry);
   if (!listener.ok()) return listener.status();
   impl->listener = std::move(listener).value();
@@ -130,6 +154,8 @@ void Server::Shutdown() {
   s.registry->DrainAll();
   const bool drained = s.registry->WaitUntilEmpty(Clock::now() + s.config.shutdown_grace);
   if (!drained) s.registry->StopAll();
+  // No scene wakes up by itself any more: once the last task is done, nothing posts to the workers.
+  s.streams->Shutdown();
   // After a drain nothing is queued; after a forced stop, queued requests are dropped unanswered.
   if (!drained) s.workers->stop();
   s.workers->join();

@@ -5,3 +5,11 @@ ts_add_test_binary(integration_tests LABEL integration
   LIBS ts_server_lib ts::client ts::net ts::proto ts::store ts::import ts::core ts_test_support)
 target_compile_definitions(integration_tests PRIVATE TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>")
 add_dependencies(integration_tests tunnelsight-server)
+
+# Tokens, roles and writes: the server's access flags, and the client library's uploads, imports and
+# deletes against the real tunnelsight-server started with --tokens.
+ts_add_test_binary(writes_tests LABEL integration
+  SOURCES access_flags_test.cpp client_writes_test.cpp
+  LIBS ts_server_lib ts::client ts::store ts_test_support)
+target_compile_definitions(writes_tests PRIVATE TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>")
+add_dependencies(writes_tests tunnelsight-server)

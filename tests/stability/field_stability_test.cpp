@@ -68,10 +68,33 @@ TEST(FieldStabilityTest, ASingleSensorGivesAConstantField) {
 TEST(FieldStabilityTest, AllSamplesMissingAtAnInstantIsAClearError) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   auto e = With({Thermocouple({50, 0, 3}, {0, 60}, {nan, nan}), Thermocouple({60, 0, 3}, {0, 60}, {nan, nan})});
-  auto model = FieldModel::Create(e);
-  auto v = model->At(30, kAll, kProbe);
-  ASSERT_FALSE(v.ok());
-  EXPECT_NE(v.status().message().find("no live sensors"), std::string::npos) << v.status().message();
+  for (auto m : kInterpolationMethods) {
+    auto model = FieldModel::Create(e, Using(m));
+    auto v = model->At(30, kAll, kProbe);
+    ASSERT_FALSE(v.ok()) << InterpolationMethodName(m);
+    EXPECT_NE(v.status().message().find("no live sensors"), std::string::npos) << v.status().message();
+    auto grid = model->OnGrid(30, kAll, GridSpec::Spanning({0, -4, 0}, {200, 4, 6}, 5, 3, 3));
+    EXPECT_FALSE(grid.ok()) << InterpolationMethodName(m);
+  }
+}
+
+TEST(FieldStabilityTest, GapsInTimeKeepEveryMethodFiniteAcrossAFrameLoop) {
+  // One frame loop, back and forth in time over a sensor's missing samples, with the work the
+  // model keeps across frames (delaunay's triangulation).
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  auto e = With({Thermocouple({50, 0, 3}, {0, 10, 20, 30}, {100, nan, nan, 120}),
+                 Thermocouple({60, 0, 1}, {0, 30}, {20, 25}), Thermocouple({60, 0, 5}, {0, 30}, {300, 310}),
+                 Thermocouple({90, 2, 3}, {0, 30}, {40, 45})});
+  const GridSpec grid = GridSpec::Spanning({0, -4, 0}, {200, 4, 6}, 21, 5, 7);
+  for (auto m : kInterpolationMethods) {
+    auto model = FieldModel::Create(e, Using(m));
+    GridValues frame;
+    for (double t : {0.0, 10.0, 20.0, 30.0, 10.0, 0.0}) {
+      ASSERT_TRUE(model->OnGridInto(t, kAll, grid, true, frame).ok()) << InterpolationMethodName(m);
+      for (const auto& f : frame.fields)
+        for (float v : f.values) ASSERT_TRUE(std::isfinite(v)) << InterpolationMethodName(m) << " t " << t;
+    }
+  }
 }
 
 TEST(FieldStabilityTest, NegativeAndNaNSensorValues) {

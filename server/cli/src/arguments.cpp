@@ -10,11 +10,12 @@ const std::vector<CommandSpec>& Commands() {
   // One row per command reads better than one line per member.
   // clang-format off
   static const std::vector<CommandSpec> kCommands = {
-      {"import", {"fds"}, {"tunnel", "name"}, 1, 2,
-       "import BUNDLE_DIR | import --fds CASE.fds CASE_devc.csv [--tunnel L,W,H] [--name NAME]"},
+      {"import", {"fds", "replace", "json"}, {"tunnel", "name"}, 1, 2,
+       "import BUNDLE_DIR [--replace] [--json] | import --fds CASE.fds CASE_devc.csv [--tunnel L,W,H] [--name NAME]",
+       true},
       {"list", {"json"}, {}, 0, 0, "list [--json]", true},
       {"info", {"json"}, {}, 1, 1, "info NAME [--json]", true},
-      {"delete", {}, {}, 1, 1, "delete NAME"},
+      {"delete", {"json"}, {}, 1, 1, "delete NAME [--json]", true},
       {"export", {}, {}, 2, 2, "export NAME DIR"},
       {"probe", {"json"}, {"t", "at", "fields", "method"}, 1, 1,
        "probe NAME --t T --at x,y,z[;x,y,z...] [--fields f1,f2...] [--method pile|idw|rbf] [--json]", true},
@@ -33,8 +34,9 @@ const std::vector<CommandSpec>& Commands() {
 
 std::string UsageText() {
   std::string text =
-      "usage: tunnelsight (--db FILE | --server HOST:PORT) COMMAND [ARGS]\n"
-      "commands (those marked * also with --server):\n";
+      "usage: tunnelsight (--db FILE | --server HOST:PORT [--token TOKEN]) COMMAND [ARGS]\n"
+      "commands (those marked * also with --server, where import and delete need a token of role write\n"
+      "from --token or TUNNELSIGHT_TOKEN; import --replace needs --server and role admin, --fds needs --db):\n";
   for (const auto& c : Commands()) text += std::string(c.remote ? "* " : "  ") + c.usage + "\n";
   return text;
 }
@@ -55,6 +57,9 @@ Result<Arguments> ParseArguments(const std::vector<std::string>& argv) {
       auto address = client::ParseHostPort(text);
       if (!address.ok()) return Status::InvalidArgument("--server: " + address.status().message());
       args.server = ServerAddress{address->first, address->second, text};
+    } else if (argv[i] == "--token") {
+      if (i + 1 >= argv.size()) return Status::InvalidArgument("--token needs a TOKEN");
+      args.token = argv[++i];
     } else {
       return Status::InvalidArgument("unknown option '" + argv[i] + "'");
     }
@@ -70,6 +75,9 @@ Result<Arguments> ParseArguments(const std::vector<std::string>& argv) {
     const std::string& a = argv[i];
     if (a == "--help" || a == "-h") {
       args.help = true;
+    } else if (a == "--token") {
+      if (i + 1 >= argv.size()) return Status::InvalidArgument("--token needs a TOKEN");
+      args.token = argv[++i];
     } else if (a.starts_with("--")) {
       const std::string name = a.substr(2);
       if (spec->flags.count(name)) {
@@ -91,6 +99,11 @@ Result<Arguments> ParseArguments(const std::vector<std::string>& argv) {
   if (!args.db && !args.server) return Status::InvalidArgument("--db FILE or --server HOST:PORT is required");
   if (args.server && !spec->remote)
     return Status::InvalidArgument("'" + args.command + "' works on a database file only (--db FILE)");
+  if (args.token && !args.server) return Status::InvalidArgument("--token works with --server only");
+  if (args.server && (args.flags.count("fds") || args.options.count("tunnel") || args.options.count("name")))
+    return Status::InvalidArgument("import --fds works on a database file only (--db FILE)");
+  if (args.db && args.flags.count("replace"))
+    return Status::InvalidArgument("--replace works with --server only (locally: delete NAME, then import)");
   return args;
 }
 

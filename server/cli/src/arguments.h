@@ -1,6 +1,7 @@
 // Command-line parsing for `tunnelsight`: the data source (--db FILE or --server HOST:PORT, exactly
-// one), a command, its positional arguments and its options. Pure; errors are usage errors (exit
-// status 2) with a one-line message.
+// one), the access token for a server (--token TOKEN, anywhere on the line), a command, its
+// positional arguments and its options. Pure (the TUNNELSIGHT_TOKEN variable is main's business);
+// errors are usage errors (exit status 2) with a one-line message.
 #pragma once
 
 #include <cstdint>
@@ -23,6 +24,7 @@ struct ServerAddress {
 struct Arguments {
   std::optional<std::string> db;               // --db FILE (local mode)
   std::optional<ServerAddress> server;         // --server HOST:PORT (remote mode)
+  std::optional<std::string> token;            // --token TOKEN (remote mode only)
   std::string command;                         // import, list, info, delete, export, probe, ...
   std::vector<std::string> positional;         // the command's operands
   std::set<std::string> flags;                 // e.g. "json", "fds"

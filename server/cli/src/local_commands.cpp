@@ -6,6 +6,7 @@
 #include <string>
 
 #include "text_format.h"
+#include "write_output.h"
 #include "ts/import/bundle.h"
 #include "ts/import/fds.h"
 
@@ -32,7 +33,7 @@ Result<core::Tunnel> ParseTunnel(const std::string& text) {
   return core::Tunnel{v[0], v[1], v[2], "rectangular"};
 }
 
-void PrintImported(const core::Experiment& e, const std::string& db, std::ostream& out) {
+void PrintImportedLocally(const core::Experiment& e, const std::string& db, std::ostream& out) {
   double t0 = INFINITY, t1 = -INFINITY;
   std::size_t samples = 0;
   for (const auto& s : e.sensors) {
@@ -54,6 +55,7 @@ Status Import(const Arguments& args, store::ExperimentStore& store, std::ostream
   if (!fds && (args.options.count("tunnel") || args.options.count("name")))
     return Status::InvalidArgument("--tunnel and --name apply to import --fds only");
   core::Experiment experiment;
+  std::vector<std::string> notes;
   if (fds) {
     import::FdsOptions options;
     if (auto it = args.options.find("tunnel"); it != args.options.end()) {
@@ -64,7 +66,7 @@ Status Import(const Arguments& args, store::ExperimentStore& store, std::ostream
     if (auto it = args.options.find("name"); it != args.options.end()) options.name = it->second;
     auto read = import::ReadFds(args.positional[0], args.positional[1], options);
     if (!read.ok()) return read.status();
-    for (const auto& note : read->notes) out << "note: " << note << "\n";
+    notes = std::move(read->notes);
     experiment = std::move(read->experiment);
   } else {
     auto read = import::ReadBundle(args.positional[0]);
@@ -72,13 +74,22 @@ Status Import(const Arguments& args, store::ExperimentStore& store, std::ostream
     experiment = std::move(*read);
   }
   TS_RETURN_IF_ERROR(store.Import(experiment));
-  PrintImported(experiment, *args.db, out);
+  if (args.flags.count("json")) {
+    auto list = store.List();
+    if (!list.ok()) return list.status();
+    for (const auto& summary : *list) {
+      if (summary.name == experiment.info.name) PrintImported(summary, notes, "into " + *args.db, true, out);
+    }
+    return Status::Ok();
+  }
+  for (const auto& note : notes) out << "note: " << note << "\n";
+  PrintImportedLocally(experiment, *args.db, out);
   return Status::Ok();
 }
 
 Status Delete(const Arguments& args, store::ExperimentStore& store, std::ostream& out) {
   TS_RETURN_IF_ERROR(store.Delete(args.positional[0]));
-  out << "deleted " << args.positional[0] << "\n";
+  PrintDeleted(args.positional[0], args.flags.count("json") > 0, out);
   return Status::Ok();
 }
 

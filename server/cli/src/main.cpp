@@ -1,5 +1,8 @@
 // tunnelsight: the command-line tool. Exit status 0 on success, 1 on a user error (one line on
 // stderr, also when the server cannot be reached), 2 on a usage error.
+#include <unistd.h>
+
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -8,8 +11,9 @@
 #include "arguments.h"
 #include "local_commands.h"
 #include "local_source.h"
-#include "remote_source.h"
 #include "read_commands.h"
+#include "remote_source.h"
+#include "remote_writes.h"
 #include "ts/store/experiment_store.h"
 
 namespace {
@@ -34,9 +38,20 @@ int Run(const std::vector<std::string>& argv) {
   }
   ts::Status status;
   if (args->server) {
-    // ParseArguments lets only reading commands through with --server.
-    ts::cli::RemoteSource source(*args->server);
-    status = ts::cli::RunReadCommand(*args, source, std::cout);
+    // ParseArguments lets only the commands that have a remote form through with --server.
+    std::string token = args->token.value_or("");
+    if (!args->token) {
+      if (const char* env = std::getenv("TUNNELSIGHT_TOKEN")) token = env;
+    }
+    ts::cli::RemoteSource source(*args->server, token);
+    if (ts::cli::IsStoreCommand(args->command)) {
+      status = ts::cli::RunRemoteWrite(*args, source, std::cout, std::cerr, ::isatty(STDERR_FILENO) == 1);
+    } else {
+      status = ts::cli::RunReadCommand(*args, source, std::cout);
+    }
+    if (status.code() == ts::StatusCode::kPermissionDenied && token.empty()) {
+      status = ts::Status(status.code(), status.message() + " (give one with --token TOKEN or TUNNELSIGHT_TOKEN)");
+    }
   } else {
     status = RunLocal(*args);
   }

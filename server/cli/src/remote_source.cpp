@@ -43,7 +43,10 @@ core::RouteDose ToRouteDose(const client::DoseResult& r) {
 
 Result<client::Client*> RemoteSource::Connection() {
   if (!client_) {
-    auto connected = client::Client::Connect(server_.host, server_.port);
+    client::ConnectOptions options;
+    options.token = token_;
+    options.client_name = "tunnelsight-cli";
+    auto connected = client::Client::Connect(server_.host, server_.port, options);
     if (!connected.ok()) return Failure(connected.status());
     client_ = std::move(connected).value();
   }

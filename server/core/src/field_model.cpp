@@ -60,6 +60,18 @@ std::vector<PointSample> MeasuredSamples(const Experiment& e, Group g, double t)
   return {};
 }
 
+// The measured spreads' method, kept as it was documented whatever the defaults of "idw" become.
+InterpolationOptions ClassicShepard() {
+  InterpolationOptions o;
+  o.idw.power = 2;
+  o.idw.k_nearest = 0;
+  o.idw.x_scale = 1;
+  o.idw.y_scale = 1;
+  o.idw.vertical_gradients = false;
+  o.idw.balance_along_x = false;
+  return o;
+}
+
 // Not std::hypot: its overflow care costs several times the arithmetic, and positions are metres.
 double Distance(const Vec3& a, const Vec3& b) {
   const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
@@ -109,7 +121,7 @@ Result<FieldModel> FieldModel::Create(const Experiment& experiment, const FieldM
 }
 
 FieldModel::FieldModel(const Experiment& e, FieldModelOptions o, DerivationParams d)
-    : experiment_(&e), options_(o), derivation_(d) {
+    : experiment_(&e), options_(o), derivation_(d), cache_(std::make_shared<InterpolationCache>()) {
   for (const auto& s : e.sensors) knots_s_.insert(knots_s_.end(), s.series.times_s.begin(), s.series.times_s.end());
   std::sort(knots_s_.begin(), knots_s_.end());
   knots_s_.erase(std::unique(knots_s_.begin(), knots_s_.end()), knots_s_.end());
@@ -137,7 +149,7 @@ FieldModel::Spreads FieldModel::CollectSpreads(
 FieldModel::Spreads FieldModel::MeasuredSpreads(double t_s, std::span<const Field> fields,
                                                 std::span<const Vec3> points) const {
   return CollectSpreads(t_s, fields, [&](const std::vector<PointSample>& samples, Spread& s) {
-    auto values = InterpolateAt(InterpolationMethod::kIdw, samples, points);
+    auto values = InterpolateAt(InterpolationMethod::kIdw, samples, points, ClassicShepard());
     if (!values.ok()) return false;
     s.value.assign(values->begin(), values->end());
     s.nearest_m.resize(points.size());
@@ -154,7 +166,7 @@ FieldModel::Spreads FieldModel::MeasuredSpreads(double t_s, std::span<const Fiel
 FieldModel::Spreads FieldModel::MeasuredSpreads(double t_s, std::span<const Field> fields,
                                                 const GridSpec& grid) const {
   return CollectSpreads(t_s, fields, [&](const std::vector<PointSample>& samples, Spread& s) {
-    auto field = Interpolate(InterpolationMethod::kIdw, samples, grid);
+    auto field = Interpolate(InterpolationMethod::kIdw, samples, grid, ClassicShepard());
     if (!field.ok()) return false;
     s.value = std::move(field->values.values);
     s.nearest_m = std::move(field->nearest_sensor_m.values);
@@ -196,7 +208,7 @@ void FieldModel::DeriveWith(std::span<const Field> fields, std::span<const float
 Result<PointValues> FieldModel::At(double t_s, std::span<const Field> fields, std::span<const Vec3> points) const {
   if (!std::isfinite(t_s)) return Status::InvalidArgument("t: must be a finite time");
   auto temperature = InterpolateAt(options_.method, TemperatureSamples(*experiment_, t_s), points,
-                                   options_.interpolation);
+                                   options_.interpolation, cache_.get());
   if (!temperature.ok()) return temperature.status();
   std::vector<float> t_float(temperature->begin(), temperature->end());
   std::vector<std::vector<float>> buffers(fields.size(), std::vector<float>(points.size()));
@@ -239,7 +251,7 @@ Status FieldModel::OnGridInto(double t_s, std::span<const Field> fields, const G
     temperature = scratch;
   }
   TS_RETURN_IF_ERROR(InterpolateInto(options_.method, TemperatureSamples(*experiment_, t_s), grid,
-                                     options_.interpolation, temperature, out.nearest_sensor_m.values));
+                                     options_.interpolation, temperature, out.nearest_sensor_m.values, cache_.get()));
   const bool derived = std::any_of(fields.begin(), fields.end(), [](Field f) { return f != Field::kTemperature; });
   if (!derived) return Status::Ok();
   DeriveWith(fields, temperature, MeasuredSpreads(t_s, fields, grid), spans);
@@ -272,7 +284,7 @@ Result<PointValues> FieldModel::AtEach(std::span<const double> times, std::span<
     group.clear();
     for (std::size_t i = a; i < b; ++i) group.push_back(points[order[i].second]);
     auto ends = [&](double t) { return InterpolateAt(options_.method, TemperatureSamples(*experiment_, t), group,
-                                                     options_.interpolation); };
+                                                     options_.interpolation, cache_.get()); };
     auto t_a = ends(ta);
     if (!t_a.ok()) return t_a.status();
     auto t_b = tb == ta ? t_a : ends(tb);

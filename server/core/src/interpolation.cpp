@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <string>
 
 #include "interpolation_input.h"
@@ -28,8 +29,13 @@ void PileOntoGrid(const PileInterpolator& pile, const GridSpec& grid, std::span<
   }
 }
 
+Result<DelaunayInterpolator> MakeDelaunay(std::span<const PointSample> live, const InterpolationOptions& options,
+                                          InterpolationCache* cache) {
+  return cache ? cache->Delaunay(live, options.delaunay) : DelaunayInterpolator::Create(live, options.delaunay);
+}
+
 Status ValuesOntoGrid(InterpolationMethod method, std::span<const PointSample> live, const GridSpec& grid,
-                      const InterpolationOptions& options, std::span<float> out) {
+                      const InterpolationOptions& options, std::span<float> out, InterpolationCache* cache) {
   switch (method) {
     case InterpolationMethod::kPile:
       TS_RETURN_IF_ERROR(CheckPileOptions(options));
@@ -45,17 +51,50 @@ Status ValuesOntoGrid(InterpolationMethod method, std::span<const PointSample> l
       if (!rbf.ok()) return rbf.status();
       return rbf->Evaluate(grid, out);
     }
+    case InterpolationMethod::kDelaunay: {
+      auto delaunay = MakeDelaunay(live, options, cache);
+      if (!delaunay.ok()) return delaunay.status();
+      return delaunay->Evaluate(grid, out);
+    }
   }
   return Status::InvalidArgument("unknown interpolation method");
 }
 
 }  // namespace
 
+Result<DelaunayInterpolator> InterpolationCache::Delaunay(std::span<const PointSample> samples,
+                                                          const DelaunayOptions& options) {
+  std::vector<std::shared_ptr<const internal::DelaunayMesh>> kept;
+  {
+    const std::lock_guard lock(mutex_);
+    kept = kept_;
+  }
+  // Triangulating happens outside the lock: concurrent frames of another live set do not wait.
+  auto made = DelaunayInterpolator::Create(samples, options, kept);
+  if (!made.ok()) return made;
+  const std::lock_guard lock(mutex_);
+  const auto at = std::find(kept_.begin(), kept_.end(), made->mesh());
+  if (at == kept_.end()) {
+    ++built_;
+    kept_.insert(kept_.begin(), made->mesh());
+    if (kept_.size() > kKept) kept_.pop_back();
+  } else {
+    std::rotate(kept_.begin(), at, at + 1);
+  }
+  return made;
+}
+
+std::size_t InterpolationCache::triangulations_built() const {
+  const std::lock_guard lock(mutex_);
+  return built_;
+}
+
 std::string_view InterpolationMethodName(InterpolationMethod method) {
   switch (method) {
     case InterpolationMethod::kPile: return "pile";
     case InterpolationMethod::kIdw: return "idw";
     case InterpolationMethod::kRbf: return "rbf";
+    case InterpolationMethod::kDelaunay: return "delaunay";
   }
   return "unknown";
 }
@@ -64,37 +103,39 @@ Result<InterpolationMethod> ParseInterpolationMethod(std::string_view name) {
   for (InterpolationMethod m : kInterpolationMethods)
     if (InterpolationMethodName(m) == name) return m;
   return Status::InvalidArgument("unknown interpolation method '" + std::string(name) +
-                                 "' (known: pile, idw, rbf)");
+                                 "' (known: pile, idw, rbf, delaunay)");
 }
 
 Status InterpolateInto(InterpolationMethod method, std::span<const PointSample> samples, const GridSpec& grid,
                        const InterpolationOptions& options, std::span<float> values,
-                       std::span<float> nearest_sensor_m) {
+                       std::span<float> nearest_sensor_m, InterpolationCache* cache) {
   return internal::GuardAllocation([&]() -> Status {
     TS_RETURN_IF_ERROR(internal::CheckGrid(grid));
     if (values.size() != grid.size() || (!nearest_sensor_m.empty() && nearest_sensor_m.size() != grid.size()))
       return Status::InvalidArgument("output size differs from the grid's");
     auto live = internal::LiveSamples(samples);
     if (!live.ok()) return live.status();
-    TS_RETURN_IF_ERROR(ValuesOntoGrid(method, *live, grid, options, values));
+    TS_RETURN_IF_ERROR(ValuesOntoGrid(method, *live, grid, options, values, cache));
     if (!nearest_sensor_m.empty()) internal::NearestSensorDistances(*live, grid, nearest_sensor_m);
     return Status::Ok();
   });
 }
 
 Result<InterpolatedField> Interpolate(InterpolationMethod method, std::span<const PointSample> samples,
-                                      const GridSpec& grid, const InterpolationOptions& options) {
+                                      const GridSpec& grid, const InterpolationOptions& options,
+                                      InterpolationCache* cache) {
   return internal::GuardAllocation([&]() -> Result<InterpolatedField> {
     TS_RETURN_IF_ERROR(internal::CheckGrid(grid));
     InterpolatedField field{{grid, std::vector<float>(grid.size())}, {grid, std::vector<float>(grid.size())}};
     TS_RETURN_IF_ERROR(
-        InterpolateInto(method, samples, grid, options, field.values.values, field.nearest_sensor_m.values));
+        InterpolateInto(method, samples, grid, options, field.values.values, field.nearest_sensor_m.values, cache));
     return field;
   });
 }
 
 Result<std::vector<double>> InterpolateAt(InterpolationMethod method, std::span<const PointSample> samples,
-                                          std::span<const Vec3> points, const InterpolationOptions& options) {
+                                          std::span<const Vec3> points, const InterpolationOptions& options,
+                                          InterpolationCache* cache) {
   return internal::GuardAllocation([&]() -> Result<std::vector<double>> {
     TS_RETURN_IF_ERROR(internal::CheckPoints(points));
     auto live = internal::LiveSamples(samples);
@@ -117,6 +158,11 @@ Result<std::vector<double>> InterpolateAt(InterpolationMethod method, std::span<
         auto rbf = RbfInterpolator::Create(*live, options.rbf);
         if (!rbf.ok()) return rbf.status();
         return rbf->Evaluate(points);
+      }
+      case InterpolationMethod::kDelaunay: {
+        auto delaunay = MakeDelaunay(*live, options, cache);
+        if (!delaunay.ok()) return delaunay.status();
+        return delaunay->Evaluate(points);
       }
     }
     return Status::InvalidArgument("unknown interpolation method");

@@ -53,6 +53,12 @@ Status CheckXScale(double x_scale) {
   return Status::Ok();
 }
 
+Status CheckYScale(double y_scale) {
+  if (!(y_scale >= kMinXScale && y_scale <= kMaxXScale))
+    return Status::InvalidArgument("y_scale must lie in [0.001, 1000]");
+  return Status::Ok();
+}
+
 float ToFieldValue(double v) {
   constexpr double kMax = std::numeric_limits<float>::max();
   return static_cast<float>(std::clamp(v, -kMax, kMax));

@@ -21,7 +21,7 @@ inline constexpr double kMaxCoordinateM = 1e9;
 inline constexpr double kCoincidentM = 1e-3;
 // A query closer than this to a site, in the method's metric, is "at" the site.
 inline constexpr double kAtSiteM = 1e-6;
-// The accepted range of the along-tunnel metric scale (x_scale).
+// The accepted range of the metric's along- and across-tunnel scales (x_scale, y_scale).
 inline constexpr double kMinXScale = 1e-3;
 inline constexpr double kMaxXScale = 1e3;
 // Larger grids are refused (two float fields of this size already take 512 MiB).
@@ -38,6 +38,8 @@ Status CheckPoints(std::span<const Vec3> points);
 Status CheckGrid(const GridSpec& grid);
 // OK when kMinXScale <= x_scale <= kMaxXScale.
 Status CheckXScale(double x_scale);
+// The same for y_scale.
+Status CheckYScale(double y_scale);
 
 // Converts a computed value to a field value: clamped to the float range, so that a finite double
 // never becomes an infinite float.

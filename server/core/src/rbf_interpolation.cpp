@@ -21,7 +21,8 @@ struct RbfInterpolator::State {
   std::size_t kernel_sites = 0;         // 0 when the field is constant (a single site)
   std::size_t merged_sites = 0;
   int terms = 1;
-  double x_scale = 1;
+  RbfKernel kernel = RbfKernel::kLinear;
+  double x_scale = 1, y_scale = 1;
   std::array<double, 3> centre{};
   double inv_length = 1;
   double constant = 0;                   // the linear part: constant + gradient . q
@@ -37,12 +38,16 @@ struct RbfInterpolator::State {
       const State& s = state_;
       for (int b = 0; b < internal::kBlock; ++b) {
         q.x[b] = (world.x[b] * s.x_scale - s.centre[0]) * s.inv_length;
-        q.y[b] = (world.y[b] - s.centre[1]) * s.inv_length;
+        q.y[b] = (world.y[b] * s.y_scale - s.centre[1]) * s.inv_length;
         q.z[b] = (world.z[b] - s.centre[2]) * s.inv_length;
         values[b] = s.constant + s.gradient[0] * q.x[b] + s.gradient[1] * q.y[b] + s.gradient[2] * q.z[b];
       }
-      if (s.kernel_sites > 0)
-        internal::AddCubicSums({s.x.data(), s.y.data(), s.z.data(), s.weight.data(), s.kernel_sites}, q, values);
+      if (s.kernel_sites == 0) return;
+      const internal::SiteArrays sites{s.x.data(), s.y.data(), s.z.data(), s.weight.data(), s.kernel_sites};
+      if (s.kernel == RbfKernel::kLinear)
+        internal::AddLinearSums(sites, q, values);
+      else
+        internal::AddCubicSums(sites, q, values);
     }
 
    private:
@@ -52,22 +57,27 @@ struct RbfInterpolator::State {
 
 namespace {
 
-double Cube(double r2) { return r2 * std::sqrt(r2); }
+double Kernel(RbfKernel kernel, double r2) { return kernel == RbfKernel::kLinear ? std::sqrt(r2) : r2 * std::sqrt(r2); }
 
 }  // namespace
 
 Result<RbfInterpolator> RbfInterpolator::Create(std::span<const PointSample> samples, const RbfOptions& options) {
   return internal::GuardAllocation([&]() -> Result<RbfInterpolator> {
     TS_RETURN_IF_ERROR(internal::CheckXScale(options.x_scale));
+    TS_RETURN_IF_ERROR(internal::CheckYScale(options.y_scale));
+    if (options.kernel != RbfKernel::kLinear && options.kernel != RbfKernel::kCubic)
+      return Status::InvalidArgument("rbf: unknown kernel");
     auto live = internal::LiveSamples(samples);
     if (!live.ok()) return live.status();
-    const internal::Sites sites = internal::MergedSites(*live, options.x_scale);
+    const internal::Sites sites = internal::MergedSites(*live, {options.x_scale, options.y_scale});
     const std::size_t n = sites.size();
     if (n > kMaxSites) return Status::ResourceExhausted("rbf: more than 2000 sensors");
 
     auto state = std::make_shared<State>();
     state->merged_sites = n;
     state->x_scale = options.x_scale;
+    state->y_scale = options.y_scale;
+    state->kernel = options.kernel;
     // Solving for the deviation from the mean keeps a constant field exactly constant (zero
     // right-hand side, zero solution).
     const double mean = std::accumulate(sites.value.begin(), sites.value.end(), 0.0) / static_cast<double>(n);
@@ -97,13 +107,13 @@ Result<RbfInterpolator> RbfInterpolator::Create(std::span<const PointSample> sam
     const std::size_t size = n + m;
 
     // [ K  P ] [w]   [v - mean]
-    // [ P' 0 ] [a] = [   0    ]   with K_ij = |q_i - q_j|^3 and P_i = (1, e_1 . q_i, ...).
+    // [ P' 0 ] [a] = [   0    ]   with K_ij = phi(|q_i - q_j|) and P_i = (1, e_1 . q_i, ...).
     std::vector<double> a(size * size, 0.0), rhs(size, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t j = 0; j < i; ++j) {
         const double dx = state->x[i] - state->x[j], dy = state->y[i] - state->y[j],
                      dz = state->z[i] - state->z[j];
-        a[i * size + j] = a[j * size + i] = Cube(dx * dx + dy * dy + dz * dz);
+        a[i * size + j] = a[j * size + i] = Kernel(options.kernel, dx * dx + dy * dy + dz * dz);
       }
       a[i * size + n] = a[n * size + i] = 1.0;
       for (std::size_t d = 0; d < directions.size(); ++d) {

@@ -6,21 +6,26 @@
 
 namespace ts::core::internal {
 
-Sites MergedSites(std::span<const PointSample> live, double x_scale) {
-  struct Metric {
+Sites MergedSites(std::span<const PointSample> live, const Metric& metric, std::vector<std::size_t>* site_of) {
+  struct Scaled {
     double x, y, z, value;
+    std::size_t input;
   };
-  std::vector<Metric> points;
+  std::vector<Scaled> points;
   points.reserve(live.size());
-  for (const PointSample& s : live) points.push_back({s.position.x * x_scale, s.position.y, s.position.z, s.value});
-  std::sort(points.begin(), points.end(), [](const Metric& a, const Metric& b) { return a.x < b.x; });
+  for (std::size_t i = 0; i < live.size(); ++i) {
+    const PointSample& s = live[i];
+    points.push_back({s.position.x * metric.x_scale, s.position.y * metric.y_scale, s.position.z, s.value, i});
+  }
+  std::sort(points.begin(), points.end(), [](const Scaled& a, const Scaled& b) { return a.x < b.x; });
+  if (site_of) site_of->assign(live.size(), 0);
 
   constexpr double kTol2 = kCoincidentM * kCoincidentM;
   std::vector<bool> taken(points.size(), false);
   Sites sites;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (taken[i]) continue;
-    const Metric& first = points[i];
+    const Scaled& first = points[i];
     double sx = 0, sy = 0, sz = 0, sv = 0;
     int count = 0;
     // Sorted by x, so only the run of points within kCoincidentM along x can join this group.
@@ -29,6 +34,7 @@ Sites MergedSites(std::span<const PointSample> live, double x_scale) {
       const double dx = points[j].x - first.x, dy = points[j].y - first.y, dz = points[j].z - first.z;
       if (dx * dx + dy * dy + dz * dz >= kTol2) continue;
       taken[j] = true;
+      if (site_of) (*site_of)[points[j].input] = sites.size();
       sx += points[j].x;
       sy += points[j].y;
       sz += points[j].z;

@@ -16,13 +16,15 @@ constexpr double kFloorD2 = kAtSiteM * kAtSiteM;
 
 // ---- plain loops: the reference, and the path on every other processor
 
-void AddCubicSumsPlain(const SiteArrays& s, const PointBlock& q, double* acc) {
+// kCubic true: weight * r^3; false: weight * r.
+template <bool kCubic>
+void AddKernelSumsPlain(const SiteArrays& s, const PointBlock& q, double* acc) {
   for (std::size_t i = 0; i < s.n; ++i) {
     const double sx = s.x[i], sy = s.y[i], sz = s.z[i], sw = s.weight[i];
     for (int b = 0; b < kBlock; ++b) {
       const double dx = q.x[b] - sx, dy = q.y[b] - sy, dz = q.z[b] - sz;
       const double r2 = dx * dx + dy * dy + dz * dz;
-      acc[b] += sw * r2 * std::sqrt(r2);
+      acc[b] += (kCubic ? sw * r2 : sw) * std::sqrt(r2);
     }
   }
 }
@@ -82,7 +84,8 @@ bool HaveAvx2Fma() {
 }
 
 // Two groups of four points per pass, so that two independent chains hide the sqrt latency.
-[[gnu::target("avx2,fma")]] void AddCubicSumsAvx2(const SiteArrays& s, const PointBlock& q, double* acc) {
+template <bool kCubic>
+[[gnu::target("avx2,fma")]] void AddKernelSumsAvx2(const SiteArrays& s, const PointBlock& q, double* acc) {
   for (int b = 0; b < kBlock; b += 8) {
     const __m256d ax = _mm256_load_pd(&q.x[b]), ay = _mm256_load_pd(&q.y[b]), az = _mm256_load_pd(&q.z[b]);
     const __m256d bx = _mm256_load_pd(&q.x[b + 4]), by = _mm256_load_pd(&q.y[b + 4]),
@@ -93,8 +96,13 @@ bool HaveAvx2Fma() {
                     sz = _mm256_broadcast_sd(s.z + i), sw = _mm256_broadcast_sd(s.weight + i);
       const __m256d ra = SquaredDistance(ax, ay, az, sx, sy, sz);
       const __m256d rb = SquaredDistance(bx, by, bz, sx, sy, sz);
-      sum_a = _mm256_fmadd_pd(_mm256_mul_pd(sw, ra), _mm256_sqrt_pd(ra), sum_a);
-      sum_b = _mm256_fmadd_pd(_mm256_mul_pd(sw, rb), _mm256_sqrt_pd(rb), sum_b);
+      if constexpr (kCubic) {
+        sum_a = _mm256_fmadd_pd(_mm256_mul_pd(sw, ra), _mm256_sqrt_pd(ra), sum_a);
+        sum_b = _mm256_fmadd_pd(_mm256_mul_pd(sw, rb), _mm256_sqrt_pd(rb), sum_b);
+      } else {
+        sum_a = _mm256_fmadd_pd(sw, _mm256_sqrt_pd(ra), sum_a);
+        sum_b = _mm256_fmadd_pd(sw, _mm256_sqrt_pd(rb), sum_b);
+      }
     }
     _mm256_storeu_pd(acc + b, _mm256_add_pd(_mm256_loadu_pd(acc + b), sum_a));
     _mm256_storeu_pd(acc + b + 4, _mm256_add_pd(_mm256_loadu_pd(acc + b + 4), sum_b));
@@ -153,9 +161,16 @@ void InverseDistanceSumsFor(const SiteArrays& s, double power, const PointBlock&
 
 void AddCubicSums(const SiteArrays& sites, const PointBlock& q, double* acc) {
 #ifdef TS_SITE_SUMS_AVX2
-  if (HaveAvx2Fma()) return AddCubicSumsAvx2(sites, q, acc);
+  if (HaveAvx2Fma()) return AddKernelSumsAvx2<true>(sites, q, acc);
 #endif
-  AddCubicSumsPlain(sites, q, acc);
+  AddKernelSumsPlain<true>(sites, q, acc);
+}
+
+void AddLinearSums(const SiteArrays& sites, const PointBlock& q, double* acc) {
+#ifdef TS_SITE_SUMS_AVX2
+  if (HaveAvx2Fma()) return AddKernelSumsAvx2<false>(sites, q, acc);
+#endif
+  AddKernelSumsPlain<false>(sites, q, acc);
 }
 
 void InverseDistanceSums(const SiteArrays& sites, double power, const PointBlock& q, double* sum_w,

@@ -1,6 +1,6 @@
 // The inner sums of the scattered-data methods (private to ts::core), over every site for one block
-// of query points: the cubic kernel sum of the RBF and the inverse-distance sums of Shepard's
-// method. On x86-64 processors with AVX2 and FMA (checked once at run time) they use 4-wide vector
+// of query points: the linear and cubic kernel sums of the RBF and the inverse-distance sums of
+// Shepard's method. On x86-64 processors with AVX2 and FMA (checked once at run time) they use 4-wide vector
 // instructions; elsewhere a plain loop gives the same sums to rounding. O(sites x kBlock) per call,
 // no allocation, thread-safe.
 #pragma once
@@ -22,6 +22,8 @@ struct SiteArrays {
 
 // acc[b] += sum over sites of weight * |q_b - site|^3, for every b < kBlock.
 void AddCubicSums(const SiteArrays& sites, const PointBlock& q, double* acc);
+// acc[b] += sum over sites of weight * |q_b - site|, for every b < kBlock.
+void AddLinearSums(const SiteArrays& sites, const PointBlock& q, double* acc);
 
 // For every b < kBlock, with d the distance from q_b to a site floored at kAtSiteM:
 // sum_w[b] = sum of d^-power, sum_wv[b] = sum of d^-power * weight, and min_d2[b] = the smallest

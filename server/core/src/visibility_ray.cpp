@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
-#include <vector>
 
 #include "ts/core/field_sampling.h"
 
@@ -51,53 +51,147 @@ Result<Ray> Validate(const Tunnel& t, const RayQuery& q) {
 
 double Extinction(const TrilinearSampler& f, const Ray& r, double s) { return std::max(0.0, f.At(r.At(s))); }
 
-// The distances at which the ray crosses one axis's grid planes inside (0, s_end), increasing:
-// only the planes between the ray's ends are visited, in the order the ray meets them.
-void AxisCrossings(double o, double d, double origin, double h, int n, double s_end, std::vector<double>& out) {
-  out.clear();
-  if (n <= 1 || h <= 0 || d == 0) return;
-  const double a = (o - origin) / h, b = (o + d * s_end - origin) / h;  // plane indices at the ends
-  const int lo = std::max(0, static_cast<int>(std::ceil(std::min(a, b))));
-  const int hi = std::min(n - 1, static_cast<int>(std::floor(std::max(a, b))));
-  for (int k = 0; k <= hi - lo; ++k) {
-    const int i = d > 0 ? lo + k : hi - k;
-    const double t = (origin + i * h - o) / d;
-    if (t > 0 && t < s_end) out.push_back(t);
+// Two doubles in one register (GCC and Clang vector extensions): the two Gauss nodes of a piece
+// go through the trilinear formula together.
+using Pair = double __attribute__((vector_size(16)));
+
+// The trilinear field along one piece of the ray that lies in one grid cell: the eight corners
+// (NaN read as 0) and, per axis, the fraction within the cell as w + s * du, clamped to [0, 1]
+// (an axis outside the grid's extent, or with a single point, keeps its edge value).
+struct CellPiece {
+  double c[8];  // corner (a, b, c) at index a*4 + b*2 + c
+  double w[3], du[3];
+
+  // The field at two distances at once.
+  Pair At(Pair s) const {
+    const Pair zero = {0, 0}, one = {1, 1};
+    Pair f[3];
+    for (int a = 0; a < 3; ++a) {
+      const Pair u = w[a] + s * du[a];
+      f[a] = u < zero ? zero : (u > one ? one : u);
+    }
+    const Pair c00 = c[0] + f[2] * (c[1] - c[0]), c01 = c[2] + f[2] * (c[3] - c[2]);
+    const Pair c10 = c[4] + f[2] * (c[5] - c[4]), c11 = c[6] + f[2] * (c[7] - c[6]);
+    const Pair c0 = c00 + f[1] * (c01 - c00), c1 = c10 + f[1] * (c11 - c10);
+    return c0 + f[0] * (c1 - c0);
   }
-}
+  double Extinction(double s) const {
+    const Pair k = At(Pair{s, s});
+    return std::max(0.0, k[0]);
+  }
 
-// The distances at which the ray crosses grid planes, in (0, s_end), sorted, with 0 and s_end:
-// three increasing sequences merged in linear time, into per-thread buffers reused across rays.
-const std::vector<double>& Breakpoints(const GridSpec& g, const Ray& r, double s_end) {
-  thread_local std::vector<double> x, y, z, xy, s;
-  AxisCrossings(r.o.x, r.d.x, g.origin.x, g.spacing.x, g.nx, s_end, x);
-  AxisCrossings(r.o.y, r.d.y, g.origin.y, g.spacing.y, g.ny, s_end, y);
-  AxisCrossings(r.o.z, r.d.z, g.origin.z, g.spacing.z, g.nz, s_end, z);
-  xy.resize(x.size() + y.size());
-  std::merge(x.begin(), x.end(), y.begin(), y.end(), xy.begin());
-  s.resize(xy.size() + z.size() + 2);
-  s.front() = 0.0;
-  std::merge(xy.begin(), xy.end(), z.begin(), z.end(), s.begin() + 1);
-  s.back() = s_end;
-  return s;
-}
+  // Exact integral over [a, b] of the cubic the trilinear field is along a straight line: two-point
+  // Gauss-Legendre (K is clamped at 0 at the two nodes; a field of non-negative corners never is).
+  double Integral(double a, double b) const {
+    constexpr double kNode = 0.28867513459481287;  // 1 / (2 sqrt 3)
+    const double h = b - a, mid = 0.5 * (a + b);
+    const Pair zero = {0, 0};
+    Pair k = At(Pair{mid - kNode * h, mid + kNode * h});
+    k = k < zero ? zero : k;
+    return 0.5 * h * (k[0] + k[1]);
+  }
+};
 
-// Exact integral of a cubic over [a, b] by two-point Gauss-Legendre. The piece lies in one grid cell,
-// so its eight corner values are read once for both points.
-double GaussIntegral(const TrilinearSampler& f, const Ray& r, double a, double b) {
-  const double half = 0.5 * (b - a), mid = 0.5 * (a + b), off = half / std::sqrt(3.0);
-  const TrilinearSampler::Cell cell = f.CellAt(r.At(mid));
-  return half * (std::max(0.0, cell.At(r.At(mid - off))) + std::max(0.0, cell.At(r.At(mid + off))));
-}
+// Walks the grid cells a ray crosses (a 3-D DDA): per axis the next grid plane and the distance to
+// it, so that each step costs a few comparisons and one multiply-add, not a division or a floor,
+// and picks the axis without a branch (an oblique ray's next axis is unpredictable). The pieces
+// come in order along the ray; a piece starting on a plane belongs to the cell the ray enters.
+class CellWalk {
+ public:
+  CellWalk(const ScalarField& field, const Ray& r) : values_(field.values.data()) {
+    const GridSpec& g = field.grid;
+    const double o[3] = {r.o.x, r.o.y, r.o.z}, d[3] = {r.d.x, r.d.y, r.d.z};
+    const double origin[3] = {g.origin.x, g.origin.y, g.origin.z}, h[3] = {g.spacing.x, g.spacing.y, g.spacing.z};
+    const int n[3] = {g.nx, g.ny, g.nz};
+    const std::ptrdiff_t stride[3] = {static_cast<std::ptrdiff_t>(g.ny) * g.nz, g.nz, 1};
+    std::ptrdiff_t used[3] = {0, 0, 0};  // 0 on constant axes: both corners are the same point
+    for (int a = 0; a < 3; ++a) {
+      Axis& x = axis_[a];
+      piece_.w[a] = piece_.du[a] = 0;
+      // An axis of one point (or an unusable spacing) is constant: index 0, both corners alike.
+      if (n[a] <= 1 || !(h[a] > 0) || !std::isfinite(1.0 / h[a])) continue;
+      const double inv = 1.0 / h[a], u0 = (o[a] - origin[a]) * inv;
+      used[a] = stride[a];
+      x.last_cell = n[a] - 2;
+      x.stride = stride[a];
+      // Plane p lies at s = (origin + p h - o) / d = first + p * per_plane.
+      x.first = d[a] != 0 ? (origin[a] - o[a]) / d[a] : 0.0;
+      x.per_plane = d[a] != 0 ? h[a] / d[a] : 0.0;
+      // The cell of the first piece; on a plane, the one the ray goes into.
+      const double below = d[a] < 0 ? std::ceil(u0) - 1 : std::floor(u0);
+      x.cell = static_cast<int>(std::clamp(below, 0.0, static_cast<double>(x.last_cell)));
+      if (d[a] > 0) {
+        x.step = 1;
+        x.enter = 0;  // past plane p going up: cell p
+        x.plane = static_cast<int>(std::clamp(std::floor(u0) + 1, 0.0, static_cast<double>(n[a])));
+        x.planes_end = n[a];  // planes 0 .. n-1 bound the grid's cells
+      } else if (d[a] < 0) {
+        x.step = -1;
+        x.enter = -1;  // past plane p going down: cell p - 1
+        x.plane = static_cast<int>(std::clamp(std::ceil(u0) - 1, -1.0, static_cast<double>(n[a] - 1)));
+        x.planes_end = -1;
+      }
+      next_[a] = x.step != 0 && x.plane != x.planes_end ? x.first + x.plane * x.per_plane : kInf;
+      offset_ += x.cell * x.stride;
+      piece_.w[a] = u0 - x.cell;
+      piece_.du[a] = d[a] * inv;
+    }
+    const std::ptrdiff_t di = used[0], dj = used[1], dk = used[2];
+    const std::ptrdiff_t at[8] = {0, dk, dj, dj + dk, di, di + dk, di + dj, di + dj + dk};
+    std::copy(at, at + 8, corner_);
+  }
 
-// The s in [a, b] where tau_a + integral_a^s K = target. REQUIRES the target is reached by b.
-double SolveCrossing(const TrilinearSampler& f, const Ray& r, double a, double b, double tau_a, double target) {
+  // The distance at which the walk next crosses a plane (infinity when no plane is left).
+  double NextCrossing() const { return std::min({next_[0], next_[1], next_[2]}); }
+
+  // The current cell's piece of the field, its fractions as functions of the distance along the ray.
+  const CellPiece& Piece() {
+    const float* base = values_ + offset_;
+    for (int c = 0; c < 8; ++c) {
+      const float v = base[corner_[c]];
+      piece_.c[c] = std::isfinite(v) ? static_cast<double>(v) : 0.0;
+    }
+    return piece_;
+  }
+
+  // Crosses the nearest plane (one axis; a tie is crossed on the next call, after an empty piece).
+  void Cross() {
+    const double t0 = next_[0], t1 = next_[1], t2 = next_[2];
+    const double t01 = t1 < t0 ? t1 : t0;
+    const int a = t2 < t01 ? 2 : (t1 < t0 ? 1 : 0);
+    Axis& x = axis_[a];
+    const int cell = std::clamp(x.plane + x.enter, 0, x.last_cell);
+    offset_ += (cell - x.cell) * x.stride;
+    piece_.w[a] += x.cell - cell;
+    x.cell = cell;
+    x.plane += x.step;
+    next_[a] = x.plane != x.planes_end ? x.first + x.plane * x.per_plane : kInf;
+  }
+
+ private:
+  struct Axis {
+    int cell = 0, last_cell = 0, step = 0, enter = 0, plane = 0, planes_end = 0;
+    std::ptrdiff_t stride = 0;
+    double first = 0, per_plane = 0;
+  };
+
+  const float* values_;
+  std::ptrdiff_t offset_ = 0;
+  std::ptrdiff_t corner_[8] = {};
+  Axis axis_[3];
+  double next_[3] = {kInf, kInf, kInf};
+  CellPiece piece_{};
+};
+
+// The s in [a, b] where tau_a + integral_a^s K = target, within one cell's piece. REQUIRES the
+// target is reached by b. Safeguarded Newton: the derivative of the integral is K itself.
+double SolveCrossing(const CellPiece& p, double a, double b, double tau_a, double target) {
   double lo = a, hi = b, s = 0.5 * (a + b);
   for (int it = 0; it < 60; ++it) {
-    const double g = tau_a + GaussIntegral(f, r, a, s) - target;
+    const double g = tau_a + p.Integral(a, s) - target;
     if (std::abs(g) <= 1e-14 * std::max(1.0, target)) break;
     (g > 0 ? hi : lo) = s;
-    const double k = Extinction(f, r, s);
+    const double k = p.Extinction(s);
     double next = k > 0 ? s - g / k : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket: bisect
     if (hi - lo <= 1e-13 * std::max(1.0, b)) break;
@@ -133,16 +227,24 @@ Result<RayResult> TraceVisibilityExact(const ScalarField& field, const Tunnel& t
   const Ray& r = *ray;
   const Exit exit = ExitOf(r, tunnel);
   const double limit = std::min(exit.s, q.max_distance_m);
-  const std::vector<double>& s = Breakpoints(field.grid, r, limit);
-  const TrilinearSampler sampler(field);
-  double tau = 0;
-  for (std::size_t i = 1; i < s.size(); ++i) {
-    if (s[i] <= s[i - 1]) continue;
-    const double piece = GaussIntegral(sampler, r, s[i - 1], s[i]);
-    if (tau + piece >= q.visibility_factor)
-      return Finish(r, SolveCrossing(sampler, r, s[i - 1], s[i], tau, q.visibility_factor), RayEnd::kThreshold,
-                    q.visibility_factor);
-    tau += piece;
+  const GridSpec& g = field.grid;
+  // No usable field: clean air, as TrilinearSampler reads it.
+  if (g.size() == 0 || field.values.size() != g.size()) return Unreached(r, exit, limit, 0);
+  CellWalk walk(field, r);
+  double tau = 0, s0 = 0;
+  while (s0 < limit) {
+    const double s1 = std::min(walk.NextCrossing(), limit);
+    if (s1 > s0) {
+      const CellPiece& piece = walk.Piece();
+      const double part = piece.Integral(s0, s1);
+      if (tau + part >= q.visibility_factor)
+        return Finish(r, SolveCrossing(piece, s0, s1, tau, q.visibility_factor), RayEnd::kThreshold,
+                      q.visibility_factor);
+      tau += part;
+      s0 = s1;
+    }
+    if (s1 >= limit) break;
+    walk.Cross();
   }
   return Unreached(r, exit, limit, tau);
 }

@@ -12,20 +12,20 @@ std::string ToString(const tcp::endpoint& ep) { return ep.address().to_string() 
 
 }  // namespace
 
-Listener::Listener(asio::io_context& io, RequestHandler handler, std::shared_ptr<const SessionOptions> options,
+Listener::Listener(asio::io_context& io, HandlerFactory factory, std::shared_ptr<const SessionOptions> options,
                    std::shared_ptr<ConnectionRegistry> registry)
     : io_(io),
       strand_(asio::make_strand(io)),
       acceptor_(strand_),
       retry_timer_(strand_),
-      handler_(std::move(handler)),
+      factory_(std::move(factory)),
       options_(std::move(options)),
       registry_(std::move(registry)) {}
 
 Result<std::shared_ptr<Listener>> Listener::Open(asio::io_context& io, const tcp::endpoint& endpoint,
-                                                 RequestHandler handler, std::shared_ptr<const SessionOptions> options,
+                                                 HandlerFactory factory, std::shared_ptr<const SessionOptions> options,
                                                  std::shared_ptr<ConnectionRegistry> registry) {
-  auto listener = std::make_shared<Listener>(io, std::move(handler), std::move(options), std::move(registry));
+  auto listener = std::make_shared<Listener>(io, std::move(factory), std::move(options), std::move(registry));
   boost::system::error_code ec;
   auto fail = [&](const char* step) {
     return Status::Unavailable(std::string("cannot listen on ") + ToString(endpoint) + ": " + step + ": " +
@@ -68,7 +68,7 @@ void Listener::DoAccept() {
           });
           return;
         }
-        std::make_shared<Session>(std::move(socket), self->handler_, self->options_, self->registry_)->Start();
+        std::make_shared<Session>(std::move(socket), self->factory_, self->options_, self->registry_)->Start();
         self->DoAccept();
       });
 }

@@ -1,5 +1,7 @@
 #include "ts/net/session.h"
 
+#include <google/protobuf/descriptor.h>
+
 #include "ts/net/connection_registry.h"
 
 namespace ts::net {
@@ -19,6 +21,33 @@ std::string Outcome(const v1::Envelope& reply) {
   return reply.has_error() ? std::string(proto::ErrorCodeName(reply.error().code())) : "ok";
 }
 
+// proto::KindName, or for a body it does not know (newer messages) the body's field name without
+// "_request", so every request is logged by name.
+std::string KindOf(const v1::Envelope& e) {
+  std::string kind(proto::KindName(e));
+  if (kind != "empty" || e.body_case() == v1::Envelope::BODY_NOT_SET) return kind;
+  const auto* field = v1::Envelope::descriptor()->FindFieldByNumber(static_cast<int>(e.body_case()));
+  if (field == nullptr) return kind;
+  kind = field->name();
+  constexpr std::string_view kSuffix = "_request";
+  if (kind.size() > kSuffix.size() && kind.ends_with(kSuffix)) kind.resize(kind.size() - kSuffix.size());
+  return kind;
+}
+
+// proto::ExperimentOf, and the experiment of the scene and session requests it does not know.
+std::string ExperimentNamed(const v1::Envelope& e) {
+  switch (e.body_case()) {
+    case v1::Envelope::kOpenSceneRequest:
+      return e.open_scene_request().spec().experiment();
+    case v1::Envelope::kUpdateSceneRequest:
+      return e.update_scene_request().spec().experiment();
+    case v1::Envelope::kJoinSessionRequest:
+      return e.join_session_request().experiment();
+    default:
+      return proto::ExperimentOf(e);
+  }
+}
+
 std::string Seconds(std::chrono::milliseconds d) {
   const auto ms = d.count();
   return ms % 1000 == 0 ? std::to_string(ms / 1000) + " s" : std::to_string(ms) + " ms";
@@ -26,17 +55,53 @@ std::string Seconds(std::chrono::milliseconds d) {
 
 }  // namespace
 
-Session::Session(asio::ip::tcp::socket socket, RequestHandler handler, std::shared_ptr<const SessionOptions> options,
+void PushChannel::Push(std::string key, const v1::Envelope& message, PushCallback done) {
+  auto frame = proto::EncodeFrame(message);
+  if (!frame.ok()) {
+    if (done) done(PushOutcome::kDropped);
+    return;
+  }
+  PushFrame(std::move(key), std::move(frame).value(), std::move(done));
+}
+
+// The handler's way back to its session: holds it weakly, so a handler that outlives its
+// connection pushes into nothing rather than keeping the socket alive.
+class Session::Channel final : public PushChannel {
+ public:
+  explicit Channel(const std::shared_ptr<Session>& session)
+      : session_(session), executor_(session->socket_.get_executor()) {}
+
+  void PushFrame(std::string key, std::string frame, PushCallback done) override {
+    // The strand's executor stays valid while the io_context lives, even after the session is gone.
+    asio::post(executor_,
+               [weak = session_, key = std::move(key), frame = std::move(frame), done = std::move(done)]() mutable {
+                 if (auto self = weak.lock()) {
+                   self->QueuePush(std::move(key), std::move(frame), std::move(done));
+                 } else if (done) {
+                   done(PushOutcome::kDropped);
+                 }
+               });
+  }
+
+ private:
+  std::weak_ptr<Session> session_;
+  asio::ip::tcp::socket::executor_type executor_;
+};
+
+Session::Session(asio::ip::tcp::socket socket, HandlerFactory factory, std::shared_ptr<const SessionOptions> options,
                  std::shared_ptr<ConnectionRegistry> registry)
     : socket_(std::move(socket)),
       timer_(socket_.get_executor()),
-      handler_(std::move(handler)),
+      factory_(std::move(factory)),
       options_(std::move(options)),
       registry_(std::move(registry)),
       peer_(PeerOf(socket_)),
       decoder_(options_->max_message_bytes) {}
 
-Session::~Session() { registry_->Remove(this); }
+Session::~Session() {
+  if (handler_) handler_->Closed();
+  registry_->Remove(this);
+}
 
 void Session::Start() {
   if (!registry_->Add(shared_from_this())) {
@@ -71,7 +136,7 @@ void Session::Pump() {
     while (auto late = decoder_.Next()) {
       SendLocal(
           proto::MakeErrorReply(late->request_id(), Status::Unavailable("the connection is closing: " + close_reason_)),
-          std::string(proto::KindName(*late)), proto::ExperimentOf(*late));
+          KindOf(*late), ExperimentNamed(*late));
     }
     MaybeFinishClose();
     return;
@@ -82,6 +147,13 @@ void Session::Pump() {
     return;
   }
   if (peer_finished_ && !decoder_.has_message()) {
+    if (decoder_.buffered_bytes() > 0) {
+      // The client's side ended inside a message: say so (it may still be reading), then close.
+      SendLocal(proto::MakeErrorReply(
+                    0, Status::InvalidArgument("framing error: the stream ended inside a message (" +
+                                               std::to_string(decoder_.buffered_bytes()) + " bytes of it received)")),
+                "stream", "");
+    }
     BeginClose("the client closed its side");  // answers what is in flight, then closes
     return;
   }
@@ -109,7 +181,7 @@ void Session::Greet(const v1::Envelope& message) {
                                     Status::InvalidArgument("the first message must be hello, not " +
                                                             std::string(proto::KindName(message))),
                                     "body"),
-              std::string(proto::KindName(message)), proto::ExperimentOf(message));
+              KindOf(message), ExperimentNamed(message));
     BeginClose("no hello");
     return;
   }
@@ -124,10 +196,35 @@ void Session::Greet(const v1::Envelope& message) {
     BeginClose("protocol version mismatch");
     return;
   }
+  ConnectionContext context{peer_, auth::Role::kRead, ""};
+  if (options_->authenticate) {
+    Result<auth::Grant> granted = Status::Internal("the token check failed");
+    try {
+      granted = options_->authenticate(message.hello().token());
+    } catch (const std::exception& e) {
+      granted = Status::Internal(std::string("the token check failed: ") + e.what());
+    }
+    if (!granted.ok()) {
+      SendLocal(proto::MakeErrorReply(id, Status::PermissionDenied(granted.status().message()), "token"), "hello", "");
+      BeginClose("token refused");
+      return;
+    }
+    context.role = granted->role;
+    context.token_id = granted->token_id;
+  }
+  try {
+    handler_ = factory_(context, std::make_shared<Channel>(shared_from_this()));
+  } catch (const std::exception& e) {
+    SendLocal(proto::MakeErrorReply(id, Status::Internal(std::string("cannot serve this connection: ") + e.what())),
+              "hello", "");
+    BeginClose("no handler");
+    return;
+  }
   v1::Envelope reply;
   reply.set_request_id(id);
   reply.mutable_hello_reply()->set_protocol_version(proto::kProtocolVersion);
   reply.mutable_hello_reply()->set_server_version(options_->server_version);
+  reply.mutable_hello_reply()->set_role(std::string(auth::RoleName(context.role)));
   phase_ = Phase::kReady;
   ArmTimer(options_->idle_timeout);
   SendLocal(reply, "hello", "");
@@ -135,8 +232,8 @@ void Session::Greet(const v1::Envelope& message) {
 
 void Session::Dispatch(v1::Envelope message) {
   const std::uint64_t id = message.request_id();
-  std::string kind(proto::KindName(message));
-  std::string experiment = proto::ExperimentOf(message);
+  std::string kind = KindOf(message);
+  std::string experiment = ExperimentNamed(message);
   ++in_service_;
   // `done` may run on any thread: it frames the reply there (keeping big serializations off the
   // network threads), logs, and posts the bytes back to this session's strand.
@@ -154,7 +251,7 @@ void Session::Dispatch(v1::Envelope message) {
                [self, bytes = std::move(bytes)]() mutable { self->OnReply(std::move(bytes)); });
   };
   try {
-    handler_(std::move(message), std::move(done));
+    handler_->Handle(std::move(message), std::move(done));
   } catch (const std::exception& e) {
     --in_service_;
     SendLocal(proto::MakeErrorReply(id, Status::Internal(std::string("the request could not be queued: ") + e.what())),
@@ -179,6 +276,32 @@ void Session::SendLocal(const v1::Envelope& reply, std::string kind, std::string
 void Session::Enqueue(std::string frame) {
   send_queue_.push_back(std::move(frame));
   if (!writing_) DoWrite();
+}
+
+void Session::QueuePush(std::string key, std::string frame, PushCallback done) {
+  if (phase_ != Phase::kReady) {
+    if (done) done(PushOutcome::kDropped);
+    return;
+  }
+  for (PendingPush& p : pushes_) {
+    if (p.key != key) continue;
+    // The newer one takes the older one's place: it is the same stream, one step later.
+    PushCallback replaced = std::move(p.done);
+    p.frame = std::move(frame);
+    p.done = std::move(done);
+    if (replaced) replaced(PushOutcome::kReplaced);
+    return;
+  }
+  pushes_.push_back({std::move(key), std::move(frame), std::move(done)});
+  if (!writing_) DoWrite();
+}
+
+void Session::DropPushes() {
+  std::deque<PendingPush> dropped;
+  dropped.swap(pushes_);
+  for (PendingPush& p : dropped) {
+    if (p.done) p.done(PushOutcome::kDropped);
+  }
 }
 
 void Session::DoRead() {
@@ -208,23 +331,39 @@ void Session::OnRead(const boost::system::error_code& ec, std::size_t n) {
   Pump();
 }
 
+// Replies go before pushes: an answer is what a client waits for, and pushes are replaceable.
 void Session::DoWrite() {
+  if (!send_queue_.empty()) {
+    writing_frame_ = std::move(send_queue_.front());
+    send_queue_.pop_front();
+    writing_push_ = nullptr;
+  } else if (!pushes_.empty()) {
+    writing_frame_ = std::move(pushes_.front().frame);
+    writing_push_ = std::move(pushes_.front().done);
+    pushes_.pop_front();
+  } else {
+    return;
+  }
   writing_ = true;
   asio::async_write(
-      socket_, asio::buffer(send_queue_.front()),
+      socket_, asio::buffer(writing_frame_),
       [self = shared_from_this()](const boost::system::error_code& ec, std::size_t) { self->OnWrite(ec); });
 }
 
 void Session::OnWrite(const boost::system::error_code& ec) {
   writing_ = false;
+  PushCallback push = std::move(writing_push_);
+  writing_push_ = nullptr;
+  std::string().swap(writing_frame_);  // a big keyframe's bytes are not kept until the next write
+  const bool ok = !ec && phase_ != Phase::kClosed;
+  if (push) push(ok ? PushOutcome::kWritten : PushOutcome::kDropped);
   if (phase_ == Phase::kClosed) return;
   if (ec) {
     CloseNow();
     return;
   }
-  send_queue_.pop_front();
   if (phase_ == Phase::kReady) ArmTimer(options_->idle_timeout);
-  if (!send_queue_.empty()) DoWrite();
+  if (!writing_) DoWrite();
   Pump();
 }
 
@@ -271,6 +410,9 @@ void Session::BeginClose(std::string reason) {
   if (phase_ == Phase::kClosing || phase_ == Phase::kClosed) return;
   phase_ = Phase::kClosing;
   close_reason_ = std::move(reason);
+  // Streams stop here; replies in flight still go out.
+  DropPushes();
+  if (auto handler = std::move(handler_)) handler->Closed();
   ArmTimer(options_->close_grace);
   Pump();
 }
@@ -286,8 +428,10 @@ void Session::CloseNow() {
   timer_.cancel();
   socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ignored);
   socket_.close(ignored);
-  // send_queue_ is left alone: a write that was in flight still refers to its front until its
+  // writing_frame_ is left alone: a write that was in flight still refers to it until its
   // (aborted) completion runs.
+  DropPushes();
+  if (auto handler = std::move(handler_)) handler->Closed();
   registry_->Remove(this);
 }
 

@@ -18,14 +18,15 @@ Result<ExperimentCache::Entry> ExperimentCache::Get(std::string_view name) {
   std::shared_future<Result<Entry>> pending;
   std::promise<Result<Entry>> promise;
   bool load_here = false;
+  std::size_t load = 0;
   {
     std::lock_guard lock(mu_);
     if (auto it = entries_.find(name); it != entries_.end()) {
-      pending = it->second;
+      pending = it->second.entry;
     } else {
       pending = promise.get_future().share();
-      entries_.emplace(std::string(name), pending);
-      ++loads_;
+      load = ++loads_;
+      entries_.emplace(std::string(name), Slot{load, pending});
       load_here = true;
     }
   }
@@ -34,12 +35,18 @@ Result<ExperimentCache::Entry> ExperimentCache::Get(std::string_view name) {
     // one wait on the future instead of loading it again.
     Result<Entry> result = Load(name);
     if (!result.ok()) {
+      // Only this load's own entry: an Erase and a newer load may have replaced it meanwhile.
       std::lock_guard lock(mu_);
-      entries_.erase(entries_.find(name));
+      if (auto it = entries_.find(name); it != entries_.end() && it->second.load == load) entries_.erase(it);
     }
     promise.set_value(std::move(result));
   }
   return pending.get();
+}
+
+void ExperimentCache::Erase(std::string_view name) {
+  std::lock_guard lock(mu_);
+  if (auto it = entries_.find(name); it != entries_.end()) entries_.erase(it);
 }
 
 std::size_t ExperimentCache::size() const {

@@ -49,6 +49,13 @@ Result<FieldModelCache::Entry> FieldModelCache::Get(const ExperimentCache::Entry
   return pending.get();
 }
 
+void FieldModelCache::Erase(const std::string& name) {
+  std::lock_guard lock(mu_);
+  for (auto it = slots_.begin(); it != slots_.end();) {
+    it = it->first.first == name ? slots_.erase(it) : std::next(it);
+  }
+}
+
 std::size_t FieldModelCache::size() const {
   std::lock_guard lock(mu_);
   return slots_.size();

@@ -5,6 +5,7 @@
 #include "ts/proto/envelope.h"
 #include "ts/service/convert.h"
 #include "ts/service/convert_queries.h"
+#include "writes.h"
 
 namespace ts::service {
 namespace {
@@ -38,14 +39,22 @@ core::InterpolationMethod SweepMethod(const SweepSpec& s) { return s.walk.method
 
 const char* const ServiceOptions::kDefaultServerVersion = "tunnelsight-server/" TS_VERSION;
 
-Service::Service(const store::ExperimentStore& store, ServiceOptions options)
-    : store_(store), options_(std::move(options)), cache_(store) {}
+Service::Service(store::ExperimentStore& store, ServiceOptions options)
+    : store_(store), options_(std::move(options)), cache_(store) {
+  writes_ = std::make_unique<Writes>(
+      store_, cache_, models_,
+      WriteOptions{options_.upload_parent, options_.upload_limits, options_.upload_clock, options_.experiment_changed});
+}
 
-v1::Envelope Service::Handle(const v1::Envelope& request) {
+Service::~Service() = default;
+
+UploadStore* Service::uploads() { return writes_->uploads(); }
+
+v1::Envelope Service::Handle(const v1::Envelope& request, const RequestContext& context) {
   ++requests_;
   v1::Envelope reply;
   try {
-    reply = Dispatch(request);
+    reply = Dispatch(request, context);
   } catch (const std::exception& e) {
     reply = proto::MakeErrorReply(0, Status::Internal(std::string("the service failed: ") + e.what()));
   } catch (...) {
@@ -55,7 +64,12 @@ v1::Envelope Service::Handle(const v1::Envelope& request) {
   return reply;
 }
 
-v1::Envelope Service::Dispatch(const v1::Envelope& request) {
+v1::Envelope Service::Dispatch(const v1::Envelope& request, const RequestContext& context) {
+  // Before anything else, so that a refused request changes nothing and learns nothing.
+  if (const auth::Action action = ActionOf(request); !auth::Allows(context.role, auth::NeededRole(action))) {
+    return proto::MakeErrorReply(0, auth::Refusal(action, context.role), "token");
+  }
+
   // Looks up the experiment a request names; the error already phrased for the client.
   auto experiment = [this](const std::string& name) -> Checked<ExperimentCache::Entry> {
     if (name.empty()) return RequestError{Status::InvalidArgument("the request names no experiment"), "experiment"};
@@ -105,6 +119,14 @@ v1::Envelope Service::Dispatch(const v1::Envelope& request) {
     }
     case v1::Envelope::kServerStatusRequest:
       return StatusReply();
+    case v1::Envelope::kBeginUploadRequest:
+      return writes_->BeginUpload(request.begin_upload_request(), context);
+    case v1::Envelope::kUploadChunkRequest:
+      return writes_->UploadChunk(request.upload_chunk_request(), context);
+    case v1::Envelope::kImportRequest:
+      return writes_->Import(request.import_request(), context);
+    case v1::Envelope::kDeleteRequest:
+      return writes_->Delete(request.delete_request());
     case v1::Envelope::kHello:
       return proto::MakeErrorReply(0, Status::InvalidArgument("hello is only valid as a connection's first message"),
                                    "hello");

@@ -62,6 +62,21 @@ Status SqliteExperimentStore::Import(const core::Experiment& experiment) {
   return tx->Commit();
 }
 
+Status SqliteExperimentStore::Replace(const core::Experiment& experiment) {
+  TS_RETURN_IF_ERROR(CheckImportable(experiment));
+  std::lock_guard lock(mutex_);
+  const std::string what = "replacing experiment '" + experiment.info.name + "'";
+  auto tx = Transaction::Begin(db_, Transaction::Mode::kWrite, what);
+  if (!tx.ok()) return tx.status();
+  // The delete cascades to everything the old experiment owns; both steps commit together or not at all.
+  auto stmt = db_.Prepare("DELETE FROM experiments WHERE name = ?1", what + " (deleting the old one)");
+  if (!stmt.ok()) return stmt.status();
+  TS_RETURN_IF_ERROR(stmt->BindText(1, experiment.info.name));
+  TS_RETURN_IF_ERROR(stmt->Run());
+  TS_RETURN_IF_ERROR(InsertExperiment(db_, experiment, UnixNow()));
+  return tx->Commit();
+}
+
 Result<std::vector<ExperimentSummary>> SqliteExperimentStore::List() const {
   std::lock_guard lock(mutex_);
   auto tx = Transaction::Begin(db_, Transaction::Mode::kRead, "listing experiments");

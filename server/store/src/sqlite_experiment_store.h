@@ -27,6 +27,7 @@ class SqliteExperimentStore final : public ExperimentStore {
   static Result<std::unique_ptr<ExperimentStore>> Open(const std::filesystem::path& db_file);
 
   Status Import(const core::Experiment& experiment) override;
+  Status Replace(const core::Experiment& experiment) override;
   Result<std::vector<ExperimentSummary>> List() const override;
   Result<core::Experiment> Load(std::string_view name) const override;
   Status Delete(std::string_view name) override;

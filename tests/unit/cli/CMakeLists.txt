@@ -1,7 +1,7 @@
 # The CLI driven as a user drives it: the real binary on real files, and in remote mode against the
-# real tunnelsight-server started by the test.
+# real tunnelsight-server started by the test (reads, and with --tokens the writes).
 ts_add_test_binary(cli_tests LABEL integration
-  SOURCES cli_test.cpp cli_process.cpp remote_cli_test.cpp
+  SOURCES cli_test.cpp cli_process.cpp remote_cli_test.cpp remote_writes_cli_test.cpp
   LIBS ts::store ts_test_support)
 target_compile_definitions(cli_tests PRIVATE TS_CLI_BIN="$<TARGET_FILE:tunnelsight>"
                                              TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>")

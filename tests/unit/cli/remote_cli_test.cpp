@@ -168,14 +168,24 @@ TEST_F(RemoteCliTest, DbAndServerExcludeEachOther) {
   EXPECT_EQ(RunCli({"--server", "no-port", "list"}, scratch_.path()).exit_code, 2);
 }
 
-TEST_F(RemoteCliTest, CommandsThatChangeTheStoreNeedADatabase) {
+TEST_F(RemoteCliTest, ServerWithoutTokensRefusesEveryWrite) {
   for (const auto& args : std::vector<std::vector<std::string>>{
            {"import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"}, {"delete", "memorial-615b"}}) {
     const CliOutcome r = Remote(args);
-    EXPECT_EQ(r.exit_code, 2) << args[0];
-    EXPECT_NE(r.err.find("works on a database file only"), std::string::npos) << r.err;
+    EXPECT_EQ(r.exit_code, 1) << args[0];
+    EXPECT_NE(r.err.find("needs a token with role write or admin; this connection has role read"), std::string::npos)
+        << r.err;
   }
+  const CliOutcome with_token = Remote({"--token", "some-token-0123456789abcdef", "delete", "memorial-615b"});
+  EXPECT_EQ(with_token.exit_code, 1);
+  EXPECT_EQ(with_token.err, "tunnelsight: error: this server accepts no tokens (it was started without --tokens)\n");
   EXPECT_NE(Local({"list", "--json"}).out.find("memorial-615b"), std::string::npos) << "the store is unchanged";
+}
+
+TEST_F(RemoteCliTest, ExportNeedsADatabase) {
+  const CliOutcome r = Remote({"export", "memorial-615b", scratch_.path().string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("works on a database file only"), std::string::npos) << r.err;
 }
 
 }  // namespace

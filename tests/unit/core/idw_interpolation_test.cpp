@@ -55,6 +55,18 @@ double BruteForce(const std::vector<PointSample>& s, const Vec3& p, double power
   return swv / sw;
 }
 
+// Shepard's classic method: power 2, every sensor, Euclidean, plain values.
+IdwOptions Classic() {
+  IdwOptions o;
+  o.power = 2;
+  o.k_nearest = 0;
+  o.x_scale = 1;
+  o.y_scale = 1;
+  o.vertical_gradients = false;
+  o.balance_along_x = false;
+  return o;
+}
+
 TEST(IdwInterpolatorTest, ReturnsEachSensorsValueAtItsPosition) {
   const auto samples = Scattered(40, 1);
   std::vector<Vec3> at;
@@ -74,7 +86,7 @@ TEST(IdwInterpolatorTest, MatchesShepardsFormulaForEachPower) {
   const auto samples = Scattered(30, 2);
   const auto points = Queries(100, 3);
   for (double power : {1.0, 2.0, 3.0, 4.0, 2.5}) {
-    IdwOptions options;
+    IdwOptions options = Classic();
     options.power = power;
     auto idw = IdwInterpolator::Create(samples, options);
     ASSERT_TRUE(idw.ok());
@@ -91,7 +103,7 @@ TEST(IdwInterpolatorTest, KNearestMatchesShepardsFormulaOverTheNearest) {
   const auto samples = Scattered(200, 4);
   const auto points = Queries(300, 5);
   for (int k : {1, 3, 12}) {
-    IdwOptions options;
+    IdwOptions options = Classic();
     options.k_nearest = k;
     auto idw = IdwInterpolator::Create(samples, options);
     ASSERT_TRUE(idw.ok());
@@ -108,7 +120,7 @@ TEST(IdwInterpolatorTest, RadiusWithAndWithoutKNearestMatchesShepardsFormula) {
   const auto samples = Scattered(150, 11);
   const auto points = Queries(300, 12);
   for (int k : {0, 4}) {
-    IdwOptions options;
+    IdwOptions options = Classic();
     options.k_nearest = k;
     options.radius_m = 12.0;
     auto values = IdwInterpolator::Create(samples, options)->Evaluate(points);
@@ -122,7 +134,7 @@ TEST(IdwInterpolatorTest, RadiusWithAndWithoutKNearestMatchesShepardsFormula) {
 
 TEST(IdwInterpolatorTest, RadiusLeavesOutFarSensors) {
   std::vector<PointSample> samples{{{0, 0, 1}, 10.0}, {{10, 0, 1}, 30.0}, {{12, 0, 1}, 50.0}};
-  IdwOptions options;
+  IdwOptions options = Classic();
   options.radius_m = 5.0;
   auto idw = IdwInterpolator::Create(samples, options);
   ASSERT_TRUE(idw.ok());
@@ -158,11 +170,11 @@ TEST(IdwInterpolatorTest, NeverLeavesTheSampleRange) {
   }
 }
 
-TEST(IdwInterpolatorTest, TendsToTheMeanOfTheSensorsFarAway) {
+TEST(IdwInterpolatorTest, TheClassicMethodTendsToTheMeanOfTheSensorsFarAway) {
   const auto samples = Scattered(25, 9);
   double mean = 0;
   for (const auto& s : samples) mean += s.value / static_cast<double>(samples.size());
-  auto values = IdwInterpolator::Create(samples)->Evaluate(std::vector<Vec3>{{5e8, 0, 0}, {0, -5e8, 5e8}});
+  auto values = IdwInterpolator::Create(samples, Classic())->Evaluate(std::vector<Vec3>{{5e8, 0, 0}, {0, -5e8, 5e8}});
   ASSERT_TRUE(values.ok());
   EXPECT_NEAR((*values)[0], mean, 1e-5 * mean);
   EXPECT_NEAR((*values)[1], mean, 1e-5 * mean);
@@ -172,13 +184,96 @@ TEST(IdwInterpolatorTest, AnXScaleBelowOneFavoursSensorsAlongTheTunnel) {
   // From (0, 0, 0): sensor A is 10 m along the tunnel, sensor B 3 m up.
   std::vector<PointSample> samples{{{10, 0, 0}, 1.0}, {{0, 0, 3}, 0.0}};
   const std::vector<Vec3> at{{0, 0, 0}};
-  IdwOptions scaled;
+  IdwOptions scaled = Classic();
   scaled.x_scale = 0.1;  // A now counts as 1 m away
-  auto plain = IdwInterpolator::Create(samples)->Evaluate(at);
+  auto plain = IdwInterpolator::Create(samples, Classic())->Evaluate(at);
   auto along = IdwInterpolator::Create(samples, scaled)->Evaluate(at);
   ASSERT_TRUE(plain.ok() && along.ok());
   EXPECT_NEAR((*plain)[0], (1.0 / 100) / (1.0 / 100 + 1.0 / 9), 1e-12);
   EXPECT_NEAR((*along)[0], 1.0 / (1.0 + 1.0 / 9), 1e-12);
+}
+
+TEST(IdwInterpolatorTest, AYScaleBelowOneFavoursSensorsAcrossTheTunnel) {
+  // From (0, 0, 0): sensor A is 4 m across the tunnel, sensor B 2 m up.
+  std::vector<PointSample> samples{{{0, 4, 0}, 1.0}, {{0, 0, 2}, 0.0}};
+  IdwOptions scaled = Classic();
+  scaled.y_scale = 0.25;  // A now counts as 1 m away
+  auto across = IdwInterpolator::Create(samples, scaled)->Evaluate(std::vector<Vec3>{{0, 0, 0}});
+  ASSERT_TRUE(across.ok());
+  EXPECT_NEAR((*across)[0], 1.0 / (1.0 + 1.0 / 4), 1e-12);
+}
+
+// Two piles of sensors, 20 m apart, with a field that depends on height alone.
+std::vector<PointSample> PilesLinearInHeight() {
+  std::vector<PointSample> out;
+  for (double x : {0.0, 20.0})
+    for (double z : {0.5, 1.5, 3.0, 4.5, 6.0}) out.push_back({{x, 0, z}, 30 + 40 * z});
+  return out;
+}
+
+TEST(IdwInterpolatorTest, NodalGradientsReproduceAFieldLinearInHeight) {
+  auto idw = IdwInterpolator::Create(PilesLinearInHeight());
+  ASSERT_TRUE(idw.ok());
+  const std::vector<Vec3> between{{7, 0.5, 0.9}, {13, -2, 2.2}, {19, 1, 5.99}, {0.5, 0, 4.1}};
+  auto values = idw->Evaluate(between);
+  ASSERT_TRUE(values.ok());
+  for (std::size_t i = 0; i < between.size(); ++i) EXPECT_NEAR((*values)[i], 30 + 40 * between[i].z, 1e-9);
+  // Without them the profile between two sensor heights is a blend of plateaus, not the line.
+  IdwOptions flat;
+  flat.vertical_gradients = false;
+  auto stepped = IdwInterpolator::Create(PilesLinearInHeight(), flat)->Evaluate(between);
+  EXPECT_GT(std::abs((*stepped)[0] - (30 + 40 * 0.9)), 1.0);
+}
+
+TEST(IdwInterpolatorTest, NodalValuesAreClampedToTheSensorsUsed) {
+  // Above the top sensor the nodal functions would keep rising; the field stops at the top value.
+  auto values = IdwInterpolator::Create(PilesLinearInHeight())->Evaluate(std::vector<Vec3>{{10, 0, 50}, {10, 0, -50}});
+  ASSERT_TRUE(values.ok());
+  EXPECT_DOUBLE_EQ((*values)[0], 30 + 40 * 6.0);
+  EXPECT_DOUBLE_EQ((*values)[1], 30 + 40 * 0.5);
+}
+
+TEST(IdwInterpolatorTest, BalancedNeighboursComeFromBothSidesAlongTheTunnel) {
+  // Beside a station at x = 1..3 with the previous one 10 m upstream: the two nearest are both
+  // downstream, the balanced two one from each side.
+  std::vector<PointSample> samples{{{-10, 0, 1}, 0.0}, {{1, 0, 1}, 100.0}, {{2, 0, 1}, 100.0}, {{3, 0, 1}, 100.0}};
+  IdwOptions options = Classic();
+  options.k_nearest = 2;
+  options.power = 1;
+  auto nearest = IdwInterpolator::Create(samples, options)->Evaluate(std::vector<Vec3>{{0, 0, 1}});
+  options.balance_along_x = true;
+  auto balanced = IdwInterpolator::Create(samples, options)->Evaluate(std::vector<Vec3>{{0, 0, 1}});
+  ASSERT_TRUE(nearest.ok() && balanced.ok());
+  EXPECT_DOUBLE_EQ((*nearest)[0], 100.0);
+  EXPECT_NEAR((*balanced)[0], 100.0 * 10 / 11, 1e-12);  // weights 1/10 and 1/1: linear between them
+  // Beyond the last station nothing lies downstream: the upstream side makes up the k.
+  auto beyond = IdwInterpolator::Create(samples, options)->Evaluate(std::vector<Vec3>{{5, 0, 1}});
+  EXPECT_DOUBLE_EQ((*beyond)[0], 100.0);
+}
+
+TEST(IdwInterpolatorTest, BalancedKNearestMatchesABruteForceSelection) {
+  const auto samples = Scattered(120, 13);
+  const auto points = Queries(300, 14);
+  IdwOptions options = Classic();
+  options.k_nearest = 6;
+  options.balance_along_x = true;
+  auto values = IdwInterpolator::Create(samples, options)->Evaluate(points);
+  ASSERT_TRUE(values.ok());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::vector<std::pair<double, double>> up, down;
+    for (const auto& s : samples)
+      (s.position.x <= points[i].x ? up : down).push_back({Distance(s.position, points[i]), s.value});
+    std::sort(up.begin(), up.end());
+    std::sort(down.begin(), down.end());
+    std::size_t take_up = std::min<std::size_t>(up.size(), 3);
+    const std::size_t take_down = std::min(down.size(), 6 - take_up);
+    take_up = std::min(up.size(), 6 - take_down);
+    double sw = 0, swv = 0;
+    for (std::size_t k = 0; k < take_up; ++k) sw += 1 / (up[k].first * up[k].first), swv += up[k].second / (up[k].first * up[k].first);
+    for (std::size_t k = 0; k < take_down; ++k)
+      sw += 1 / (down[k].first * down[k].first), swv += down[k].second / (down[k].first * down[k].first);
+    ASSERT_NEAR((*values)[i], swv / sw, 1e-9 * std::abs(swv / sw)) << i;
+  }
 }
 
 TEST(IdwInterpolatorTest, MergesCoincidentSensors) {
@@ -204,6 +299,9 @@ TEST(IdwInterpolatorTest, RefusesOptionsOutOfRange) {
   EXPECT_TRUE(refused([](IdwOptions& o) { o.x_scale = 0; }));
   EXPECT_TRUE(refused([](IdwOptions& o) { o.x_scale = 1e4; }));
   EXPECT_FALSE(refused([](IdwOptions& o) { o.x_scale = 0.01; }));
+  EXPECT_TRUE(refused([](IdwOptions& o) { o.y_scale = 0; }));
+  EXPECT_TRUE(refused([](IdwOptions& o) { o.y_scale = 1e4; }));
+  EXPECT_TRUE(refused([](IdwOptions& o) { o.gradient_neighbours = 0; }));
 }
 
 }  // namespace

@@ -53,6 +53,8 @@ TEST(InterpolationTest, MethodNamesRoundTrip) {
   EXPECT_EQ(InterpolationMethodName(InterpolationMethod::kPile), "pile");
   EXPECT_EQ(InterpolationMethodName(InterpolationMethod::kIdw), "idw");
   EXPECT_EQ(InterpolationMethodName(InterpolationMethod::kRbf), "rbf");
+  EXPECT_EQ(InterpolationMethodName(InterpolationMethod::kDelaunay), "delaunay");
+  EXPECT_EQ(*ParseInterpolationMethod("delaunay"), InterpolationMethod::kDelaunay);
 }
 
 TEST(InterpolationTest, UnknownMethodNamesAreRefused) {
@@ -243,8 +245,9 @@ TEST(InterpolationStabilityTest, CollinearSensorsGiveFiniteFieldsExactAtTheSenso
     auto field = Interpolate(m, samples, kGrid);
     auto values = InterpolateAt(m, samples, positions);
     ASSERT_TRUE(field.ok() && values.ok()) << InterpolationMethodName(m);
-    EXPECT_TRUE(AllFinite(field->values.values));
-    for (std::size_t i = 0; i < samples.size(); ++i) EXPECT_NEAR((*values)[i], samples[i].value, 1e-9);
+    EXPECT_TRUE(AllFinite(field->values.values)) << InterpolationMethodName(m);
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      EXPECT_NEAR((*values)[i], samples[i].value, 1e-9) << InterpolationMethodName(m);
   }
 }
 
@@ -257,8 +260,9 @@ TEST(InterpolationStabilityTest, CoplanarSensorsGiveFiniteFieldsExactAtTheSensor
     auto field = Interpolate(m, samples, kGrid);
     auto values = InterpolateAt(m, samples, positions);
     ASSERT_TRUE(field.ok() && values.ok()) << InterpolationMethodName(m);
-    EXPECT_TRUE(AllFinite(field->values.values));
-    for (std::size_t i = 0; i < samples.size(); ++i) EXPECT_NEAR((*values)[i], samples[i].value, 1e-9);
+    EXPECT_TRUE(AllFinite(field->values.values)) << InterpolationMethodName(m);
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      EXPECT_NEAR((*values)[i], samples[i].value, 1e-9) << InterpolationMethodName(m);
   }
 }
 
@@ -283,14 +287,23 @@ TEST(InterpolationStabilityTest, PointsFarOutsideTheSensorsGetTheDocumentedExtra
   auto clamped = InterpolateAt(InterpolationMethod::kPile, samples, std::vector<Vec3>{{0, 0, 1}});
   ASSERT_TRUE(pile.ok() && clamped.ok());
   EXPECT_DOUBLE_EQ((*pile)[0], (*clamped)[0]);  // upstream of the first pile: the first pile
-  auto idw = InterpolateAt(InterpolationMethod::kIdw, samples, far);
+  // idw and delaunay stay within the samples' range however far away.
+  for (InterpolationMethod m : {InterpolationMethod::kIdw, InterpolationMethod::kDelaunay}) {
+    auto v = InterpolateAt(m, samples, far);
+    ASSERT_TRUE(v.ok());
+    for (double x : *v) {
+      EXPECT_GE(x, lo) << InterpolationMethodName(m);
+      EXPECT_LE(x, hi) << InterpolationMethodName(m);
+    }
+  }
+  // Classic Shepard (every sensor, plain values) tends to the sensors' mean.
+  InterpolationOptions classic;
+  classic.idw.k_nearest = 0;
+  classic.idw.vertical_gradients = false;
+  auto idw = InterpolateAt(InterpolationMethod::kIdw, samples, far, classic);
   ASSERT_TRUE(idw.ok());
   double mean = 0;
   for (const auto& s : samples) mean += s.value / static_cast<double>(samples.size());
-  for (double v : *idw) {
-    EXPECT_GE(v, lo);
-    EXPECT_LE(v, hi);
-  }
   EXPECT_NEAR((*idw)[2], mean, 1e-6 * std::abs(mean));
   auto rbf = InterpolateAt(InterpolationMethod::kRbf, samples, far);
   ASSERT_TRUE(rbf.ok());

@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
+
+#include "ts/core/field_sampling.h"
 
 namespace ts::core {
 namespace {
@@ -104,6 +108,57 @@ TEST(VisibilityRayTest, StartingOnAWallLookingOutIsZero) {
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r->distance_m, 0);
   EXPECT_EQ(r->reason, RayEnd::kWall);
+}
+
+// The optical depth along a ray computed independently of the cell walk: every grid plane's
+// crossing found by brute force and sorted, then each piece integrated by three-point Gauss (exact
+// for the cubic a trilinear field is along a line) of SampleTrilinear, the field's definition.
+double ReferenceDepth(const ScalarField& f, Vec3 o, Vec3 d, double length) {
+  const double n = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+  d = {d.x / n, d.y / n, d.z / n};
+  const GridSpec& g = f.grid;
+  std::vector<double> cuts{0, length};
+  auto planes = [&](double oa, double da, double origin, double h, int count) {
+    for (int i = 0; i < count && da != 0; ++i) {
+      const double t = (origin + i * h - oa) / da;
+      if (t > 0 && t < length) cuts.push_back(t);
+    }
+  };
+  planes(o.x, d.x, g.origin.x, g.spacing.x, g.nx);
+  planes(o.y, d.y, g.origin.y, g.spacing.y, g.ny);
+  planes(o.z, d.z, g.origin.z, g.spacing.z, g.nz);
+  std::sort(cuts.begin(), cuts.end());
+  auto k = [&](double s) { return std::max(0.0, SampleTrilinear(f, {o.x + s * d.x, o.y + s * d.y, o.z + s * d.z})); };
+  const double node = std::sqrt(0.6);
+  double sum = 0;
+  for (std::size_t i = 1; i < cuts.size(); ++i) {
+    const double m = 0.5 * (cuts[i] + cuts[i - 1]), h = 0.5 * (cuts[i] - cuts[i - 1]);
+    sum += h * (5 * k(m - node * h) + 8 * k(m) + 5 * k(m + node * h)) / 9;
+  }
+  return sum;
+}
+
+TEST(VisibilityRayTest, CellWalkMatchesBruteForceOnARandomField) {
+  // A grid smaller than the tunnel (the ray leaves it, where the field keeps its edge values), with
+  // holes, walked along oblique rays in both senses, from a grid plane and from inside a cell.
+  ScalarField f{GridSpec{{10, -3, 1}, {0.7, 0.5, 0.45}, 40, 13, 15}, {}};
+  for (std::size_t i = 0; i < f.grid.size(); ++i)
+    f.values.push_back(i % 53 == 0 ? NAN : static_cast<float>(0.05 + 0.04 * ((i * 7919) % 101) / 100.0));
+  const Vec3 starts[] = {{10.7, -3, 1.45}, {24.33, 0.71, 4.02}, {5, 4.5, 9}, {38.0, -2.5, 2.2}};
+  const Vec3 dirs[] = {{1, 0.13, 0.07}, {-1, 0.3, -0.2}, {0.2, -1, 0.5}, {0.01, 0.02, 1}, {1, 0, 0}, {-0.7, -0.7, 0}};
+  for (const Vec3& o : starts)
+    for (const Vec3& d : dirs) {
+      auto r = TraceVisibilityExact(f, kTunnel, Along(d, o, 1e9, 25));
+      ASSERT_TRUE(r.ok());
+      ASSERT_NE(r->reason, RayEnd::kThreshold);
+      const double want = ReferenceDepth(f, o, d, r->distance_m);
+      EXPECT_NEAR(r->optical_depth, want, 1e-9 * std::max(1.0, want)) << o.x << " " << d.x << " " << d.y;
+      // The same ray with C at half the depth it reaches: the crossing is where half is reached.
+      if (want <= 0) continue;
+      auto half = TraceVisibilityExact(f, kTunnel, Along(d, o, want / 2, 25));
+      ASSERT_EQ(half->reason, RayEnd::kThreshold);
+      EXPECT_NEAR(ReferenceDepth(f, o, d, half->distance_m), want / 2, 1e-9 * want);
+    }
 }
 
 TEST(VisibilityRayTest, BadQueriesAreErrors) {

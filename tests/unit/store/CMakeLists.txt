@@ -3,6 +3,7 @@ ts_add_test_binary(store_tests LABEL unit
     store_test_support.cpp
     open_test.cpp
     import_load_test.cpp
+    replace_test.cpp
     import_failure_test.cpp
     list_delete_test.cpp
     concurrency_test.cpp

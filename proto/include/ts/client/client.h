@@ -1,6 +1,7 @@
 // The client library every tunnelsight client uses (viewer, CLI, tests): a blocking connection to
-// tunnelsight-server over the framed protocol of proto/README.md, with the version handshake done
-// in Connect. Replies are converted to the plain structs below, so callers never see protobuf.
+// tunnelsight-server over the framed protocol of proto/README.md, with the version handshake (and
+// the access token, "Tokens and roles") done in Connect. Replies are converted to the plain structs
+// below, so callers never see protobuf.
 //
 // Thread-safety: a Client is used from one thread at a time (one request in flight).
 // Failure: every call returns a Status; a server error reply becomes a Status with the server's
@@ -10,6 +11,8 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -192,15 +195,36 @@ struct ServerStatus {
   std::uint64_t requests_served = 0;
 };
 
+// ---- Writes (proto/README.md, "Writes"): need a token of role write (replace: admin).
+
+// What an import stored.
+struct ImportResult {
+  ExperimentEntry experiment;
+  std::vector<std::string> notes;  // the server's notes for people ("replaced the experiment ...")
+};
+
+// Told after each chunk the server has taken: bytes sent so far and the bundle's total.
+using UploadProgress = std::function<void(std::uint64_t sent_bytes, std::uint64_t total_bytes)>;
+
+struct ConnectOptions {
+  std::string token;                             // Hello.token; "" for none
+  std::string client_name = "tunnelsight-client";  // Hello.client_name, for the server's logs
+  std::chrono::milliseconds timeout = std::chrono::seconds(5);  // connect and handshake
+};
+
 // "HOST:PORT" -> (host, port); kInvalidArgument naming the text otherwise. The same parser as
 // ts::proto::ParseHostPort (ts/proto/host_port.h, which says what it accepts).
 Result<std::pair<std::string, std::uint16_t>> ParseHostPort(std::string_view text);
 
 class Client {
  public:
-  // Connects and performs the version handshake within `timeout`.
+  // Connects and performs the version handshake within `timeout`, without a token.
   static Result<std::unique_ptr<Client>> Connect(const std::string& host, std::uint16_t port,
                                                  std::chrono::milliseconds timeout = std::chrono::seconds(5));
+  // Connects with `options`. A token the server refuses is kPermissionDenied with its message
+  // ("the token is not valid on this server").
+  static Result<std::unique_ptr<Client>> Connect(const std::string& host, std::uint16_t port,
+                                                 const ConnectOptions& options);
   virtual ~Client() = default;
   Client(const Client&) = delete;
   Client& operator=(const Client&) = delete;
@@ -216,8 +240,27 @@ class Client {
   virtual Result<SweepResult> Sweep(const SweepRequest& request) = 0;
   virtual Result<SensorSeries> GetSensorSeries(std::string_view experiment, std::string_view sensor_id) = 0;
   virtual Result<ServerStatus> GetServerStatus() = 0;
+
+  // Sends the bundle in `dir` (its regular files, hidden ones left out; docs/formats.md) in chunks
+  // of at most 1 MiB, calling `progress` after each; the upload id for Import. kInvalidArgument
+  // when `dir` is not a folder or holds no file, kIoError when a file cannot be read or changes
+  // size meanwhile; the server's refusals (no write token: kPermissionDenied; too large:
+  // kResourceExhausted) as they come.
+  virtual Result<std::string> UploadBundle(const std::filesystem::path& dir, const UploadProgress& progress = {}) = 0;
+  // Imports a finished upload. A bad bundle is the importer's error naming the file, line and
+  // field ("readings.csv:6: column TC_214_B: 'abc' is not a number"), and the store is unchanged;
+  // an existing name is kAlreadyExists unless `replace` (which needs role admin).
+  virtual Result<ImportResult> Import(std::string_view upload_id, bool replace) = 0;
+  // UploadBundle, then Import.
+  Result<ImportResult> ImportBundle(const std::filesystem::path& dir, bool replace, const UploadProgress& progress = {});
+  // Deletes an experiment. kNotFound for an unknown name.
+  virtual Status Delete(std::string_view name) = 0;
+
   // The version string the server sent in the handshake.
   virtual const std::string& server_version() const = 0;
+  // What this connection may do, from HelloReply.role: "read", "write", "admin", "none" (the
+  // server needs a token even to read), or "" from a server that does not say.
+  virtual const std::string& role() const = 0;
 
  protected:
   Client() = default;

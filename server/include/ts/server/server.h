@@ -1,10 +1,12 @@
-// The running server, wired: the experiment store, the service on a worker thread pool (SQLite and
+// The running server, wired: the experiment store, the service and the stream server (scenes,
+// playback, shared sessions; ts/stream/stream_server.h) on a worker thread pool (SQLite and
 // interpolation never run on network threads), and the network layer on its own io_context threads.
 // main and the integration tests start it the same way, through Server::Start.
 //
 // Shutdown (Shutdown, or destruction): close the listening socket, let every session finish the
-// replies it is computing (at most shutdown_grace), close the rest, join the workers, then the
-// network threads (stopping the io_context only if they have not finished after a further grace).
+// replies it is computing (at most shutdown_grace; streams stop at once), close the rest, stop the
+// scenes' ticker, join the workers, then the network threads (stopping the io_context only if they
+// have not finished after a further grace).
 //
 // Thread-safety: Start and Shutdown from one controlling thread; port() and address() from any.
 #pragma once
@@ -17,6 +19,7 @@
 
 #include "ts/net/session.h"
 #include "ts/status.h"
+#include "ts/stream/stream_server.h"
 
 namespace ts::server {
 
@@ -28,6 +31,7 @@ struct ServerConfig {
   int io_threads = 2;              // network threads
   std::chrono::milliseconds shutdown_grace{5'000};
   net::SessionOptions session;  // server_version is filled in when left at its default
+  stream::StreamOptions stream;  // scene limits, frame cache size, scenes and sessions per connection
 };
 
 class Server {

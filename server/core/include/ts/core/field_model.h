@@ -4,17 +4,21 @@
 // produce and computes nothing else.
 //
 // Measured and derived values are combined per field: where live sensors of that quantity exist at
-// the instant, their values are spread by inverse distance weighting, and the result is
+// the instant, their values are spread by inverse distance weighting (the classic global form:
+// power 2, every sensor, Euclidean distance, whatever the temperature's method), and the result is
 //   w * measured + (1 - w) * derived,  w = max(0, 1 - d / R),
 // d the distance to the nearest live sensor of that quantity and R the measured radius (by default
 // the tunnel height: one cross-section's reach). Smoke sensors (optical density or extinction) set
 // optical_density, extinction and visibility together (blended on the extinction coefficient).
 //
-// A FieldModel borrows its experiment, which must outlive it. Const methods are thread-safe.
+// A FieldModel borrows its experiment, which must outlive it. Const methods are thread-safe. It keeps
+// what the method can reuse while the live sensors stay the same (Delaunay's triangulation) in an
+// InterpolationCache that its copies share.
 #pragma once
 
 #include <array>
 #include <functional>
+#include <memory>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -109,6 +113,7 @@ class FieldModel {
   FieldModelOptions options_;
   DerivationParams derivation_;
   std::vector<double> knots_s_;  // the sorted union of every sensor's sample times
+  std::shared_ptr<InterpolationCache> cache_;
 };
 
 }  // namespace ts::core

@@ -1,8 +1,16 @@
 // Radial basis function interpolation of scattered sensors: the polyharmonic spline
-//   s(p) = sum_i w_i |p - c_i|^3 + a_0 + a . p
+//   s(p) = sum_i w_i phi(|p - c_i|) + a_0 + a . p,   phi(r) = r (default) or r^3,
 // through every sensor, with the moment conditions sum_i w_i = 0 and sum_i w_i c_i = 0, distances
-// taken in the anisotropic metric sqrt((dx * x_scale)^2 + dy^2 + dz^2). Solved once per Create by
-// a dense LU factorisation with partial pivoting of the (n + m) x (n + m) saddle system.
+// taken in the anisotropic metric sqrt((dx * x_scale)^2 + (dy * y_scale)^2 + dz^2). Solved once per
+// Create by a dense LU factorisation with partial pivoting of the (n + m) x (n + m) saddle system.
+//
+// Why r by default: the cubic's smoothness makes it overshoot near the steep fronts a fire makes
+// (leaving out one pile of the Memorial data, r^3 errs several times more than r: see
+// docs/bench/speed-vs-error.md); r is the lowest-order polyharmonic kernel, and in 1-D it is
+// exactly piecewise-linear interpolation.
+// Why the metric: a tunnel is long and thin and stratified in height, its sensors in piles; a metre
+// along or across the tunnel counts as 0.3 m of height by default, so that the spline follows the
+// layers between stations instead of blending a station's heights together.
 //
 // Promises:
 // - Interpolates the (merged) samples exactly, to rounding.
@@ -16,9 +24,9 @@
 //   plane; collinear sensors keep one; a single sensor gives a constant field. Fields linear within
 //   the sensors' hull are then reproduced exactly, and constant along the missing directions.
 // - Outside the sensors' reach the field continues as the fitted linear trend plus the kernel sum,
-//   whose moment conditions cancel its cubic and quadratic growth: far away s grows at most
-//   linearly with distance (like the trend), and it is not bounded by the samples' range, so it
-//   can overshoot (e.g. fall below ambient, or below zero) near steep gradients and beyond the
+//   whose moment conditions cancel its growth: far away the kernel part of r decays (like 1/d) and
+//   that of r^3 grows at most linearly, so s follows the linear trend. It is not bounded by the
+//   samples' range: it can overshoot (e.g. fall below ambient) near steep gradients and beyond the
 //   sensors. Callers that need a physical range clamp afterwards.
 // - Missing samples (non-finite value or position) are left out. Finite input gives finite output.
 // Cost: O(n^3 / 3) to build (about 1 ms for 200 sensors), at most 2000 sensors after merging;
@@ -39,11 +47,16 @@
 
 namespace ts::core {
 
+enum class RbfKernel { kLinear, kCubic };  // phi(r) = r, phi(r) = r^3
+
+// The defaults are what the server uses for "rbf": one set for every tunnel and experiment.
 struct RbfOptions {
-  // How much an along-tunnel metre counts against a metre across or up, in [0.001, 1000]; the
-  // default 1 is the plain Euclidean distance (see IdwOptions::x_scale for why a tunnel may want
-  // less). Linear fields are reproduced exactly whatever the scale.
-  double x_scale = 1.0;
+  RbfKernel kernel = RbfKernel::kLinear;
+  // How much an along-tunnel (x_scale) and an across-tunnel (y_scale) metre count against a
+  // vertical one, each in [0.001, 1000]; 1 and 1 is the plain Euclidean distance. Linear fields are
+  // reproduced exactly whatever the scales.
+  double x_scale = 0.3;
+  double y_scale = 0.3;
 };
 
 class RbfInterpolator {
@@ -52,7 +65,7 @@ class RbfInterpolator {
   static constexpr std::size_t kMaxSites = 2000;
 
   // kInvalidArgument "no live sensors at this instant" when no sample has a finite value and
-  // position; kInvalidArgument for an x_scale out of range or a sensor beyond 1e9 m;
+  // position; kInvalidArgument for a scale out of range or a sensor beyond 1e9 m;
   // kResourceExhausted above kMaxSites; kInternal if the system is numerically singular.
   static Result<RbfInterpolator> Create(std::span<const PointSample> samples, const RbfOptions& options = {});
 

@@ -3,9 +3,10 @@
 // visibility factor C, or where the ray leaves the tunnel (wall, ceiling, road, portal), or the cap.
 //
 // Two integrators over the same trilinear field (field_sampling.h):
-//  - exact: splits the ray where it crosses the grid's planes; inside each piece the trilinear field
-//    is a cubic in the distance, integrated exactly (two-point Gauss) and solved for the crossing by
-//    safeguarded Newton iteration;
+//  - exact: walks the grid cells the ray crosses (a 3-D DDA: the next plane per axis, no division
+//    or floor per cell), reading each cell's eight corners once; inside each cell the trilinear
+//    field is a cubic in the distance, integrated exactly (two-point Gauss), and only the cell where
+//    the threshold falls is solved for the crossing, by safeguarded Newton iteration;
 //  - fixed-step: trapezoids of length `step_m` with a linear crossing, to compare against.
 // Pure and thread-safe. Never returns NaN or infinity; bad queries are kInvalidArgument.
 #pragma once

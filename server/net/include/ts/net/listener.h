@@ -19,7 +19,7 @@ class Listener : public std::enable_shared_from_this<Listener> {
   // Binds and listens on `endpoint` (port 0: any free port). kUnavailable naming the endpoint when
   // that fails. Nothing is accepted before Start.
   static Result<std::shared_ptr<Listener>> Open(boost::asio::io_context& io,
-                                                const boost::asio::ip::tcp::endpoint& endpoint, RequestHandler handler,
+                                                const boost::asio::ip::tcp::endpoint& endpoint, HandlerFactory factory,
                                                 std::shared_ptr<const SessionOptions> options,
                                                 std::shared_ptr<ConnectionRegistry> registry);
 
@@ -30,7 +30,7 @@ class Listener : public std::enable_shared_from_this<Listener> {
   // The bound endpoint, with the real port when 0 was asked for.
   const boost::asio::ip::tcp::endpoint& local_endpoint() const { return local_endpoint_; }
 
-  Listener(boost::asio::io_context& io, RequestHandler handler, std::shared_ptr<const SessionOptions> options,
+  Listener(boost::asio::io_context& io, HandlerFactory factory, std::shared_ptr<const SessionOptions> options,
            std::shared_ptr<ConnectionRegistry> registry);  // use Open
 
  private:
@@ -40,7 +40,7 @@ class Listener : public std::enable_shared_from_this<Listener> {
   boost::asio::strand<boost::asio::io_context::executor_type> strand_;
   boost::asio::ip::tcp::acceptor acceptor_;
   boost::asio::steady_timer retry_timer_;
-  RequestHandler handler_;
+  HandlerFactory factory_;
   std::shared_ptr<const SessionOptions> options_;
   std::shared_ptr<ConnectionRegistry> registry_;
   boost::asio::ip::tcp::endpoint local_endpoint_;

@@ -3,15 +3,20 @@
 // replies still being computed count against it, and reading pauses while it is full.
 //
 // Protocol: the first message must be Hello of kProtocolVersion, answered here with HelloReply (or
-// an ErrorReply naming both versions, then close). Every later request goes to the RequestHandler;
-// its reply is framed and queued. Client mistakes get an ErrorReply, never a silent disconnect: a
-// framing error or a missing Hello is answered, then the connection closes. Timeouts: no Hello
-// within handshake_timeout, or nothing sent, received or computed for idle_timeout, gets an
-// ErrorReply and a close; a close waits at most close_grace for in-flight replies.
+// an ErrorReply naming both versions, then close). Its token goes to SessionOptions::authenticate:
+// a refused token gets an ErrorReply (PERMISSION_DENIED, field "token") and a close; otherwise the
+// HelloReply names the role and the HandlerFactory makes the connection's handler, which gets every
+// later request and may push messages (ts/net/connection.h). Replies are framed and queued ahead of
+// pushes; pushes wait under their replace key (one unsent per key). Client mistakes get an
+// ErrorReply, never a silent disconnect: a framing error, a stream that ends inside a message, or a
+// missing Hello is answered, then the connection closes. Timeouts: no Hello within handshake_timeout, or nothing sent,
+// received or computed for idle_timeout, gets an ErrorReply and a close; a close waits at most close_grace for
+// in-flight replies, and drops unsent pushes at once (streams stop, replies finish).
 //
 // Thread-safety: Start, Drain and Stop may be called from any thread; the rest runs on the strand.
 // Lifetime: held by shared_ptr; every pending operation and every outstanding `done` callback keeps
-// the session alive. The io_context must outlive every `done` call (join the workers first).
+// the session alive (a PushChannel does not). The io_context must outlive every `done` call (join
+// the workers first).
 #pragma once
 
 #include <array>
@@ -21,8 +26,11 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 
+#include "ts/auth/token_table.h"
 #include "ts/net/asio.h"
+#include "ts/net/connection.h"
 #include "ts/net/request_log.h"
 #include "ts/proto/envelope.h"
 #include "ts/proto/framing.h"
@@ -30,10 +38,6 @@
 namespace ts::net {
 
 namespace v1 = ::tunnelsight::v1;
-
-// Serves one request. Called on the session's strand; it must not block: post the work elsewhere
-// and call `done` exactly once, from any thread, with the reply.
-using RequestHandler = std::function<void(v1::Envelope request, std::function<void(v1::Envelope reply)> done)>;
 
 struct SessionOptions {
   std::string server_version = "tunnelsight-server";
@@ -44,6 +48,11 @@ struct SessionOptions {
   std::size_t send_queue_limit = 16;
   std::size_t max_message_bytes = proto::kMaxMessageBytes;
   LogSink log;  // empty: no request log
+  // Checks Hello.token ("" when the client sent none) and says what it grants; an error refuses
+  // the connection (its message is sent). Called on a network thread: fast and thread-safe.
+  // Empty: no token is checked and every connection gets role read.
+  // (auth::AccessPolicy::Authenticate is such a check.)
+  std::function<Result<auth::Grant>(std::string_view token)> authenticate;
 };
 
 class ConnectionRegistry;
@@ -51,7 +60,7 @@ class ConnectionRegistry;
 class Session : public std::enable_shared_from_this<Session> {
  public:
   // `socket` is connected and its executor is a strand. `registry` tracks the session until closed.
-  Session(boost::asio::ip::tcp::socket socket, RequestHandler handler, std::shared_ptr<const SessionOptions> options,
+  Session(boost::asio::ip::tcp::socket socket, HandlerFactory factory, std::shared_ptr<const SessionOptions> options,
           std::shared_ptr<ConnectionRegistry> registry);
   ~Session();
   Session(const Session&) = delete;
@@ -69,6 +78,12 @@ class Session : public std::enable_shared_from_this<Session> {
 
  private:
   enum class Phase { kAwaitingHello, kReady, kClosing, kClosed };
+  class Channel;
+  struct PendingPush {
+    std::string key;
+    std::string frame;
+    PushCallback done;
+  };
 
   void Pump();
   void Handle(v1::Envelope message);
@@ -78,6 +93,8 @@ class Session : public std::enable_shared_from_this<Session> {
   // Frames `reply` and queues it, logging it as the answer to a `kind` message.
   void SendLocal(const v1::Envelope& reply, std::string kind, std::string experiment);
   void Enqueue(std::string frame);
+  void QueuePush(std::string key, std::string frame, PushCallback done);
+  void DropPushes();
   void DoRead();
   void OnRead(const boost::system::error_code& ec, std::size_t n);
   void DoWrite();
@@ -92,7 +109,8 @@ class Session : public std::enable_shared_from_this<Session> {
 
   boost::asio::ip::tcp::socket socket_;
   boost::asio::steady_timer timer_;
-  RequestHandler handler_;
+  HandlerFactory factory_;
+  std::shared_ptr<ConnectionHandler> handler_;  // made after the Hello
   std::shared_ptr<const SessionOptions> options_;
   std::shared_ptr<ConnectionRegistry> registry_;
   std::string peer_;
@@ -103,7 +121,10 @@ class Session : public std::enable_shared_from_this<Session> {
   std::array<char, 64 * 1024> read_buffer_{};
   bool reading_ = false;
   bool peer_finished_ = false;          // the client closed its side
-  std::deque<std::string> send_queue_;  // framed messages; front() is being written while writing_
+  std::deque<std::string> send_queue_;  // framed replies, oldest first
+  std::deque<PendingPush> pushes_;      // unsent pushes, at most one per key, oldest first
+  std::string writing_frame_;           // the frame being written while writing_
+  PushCallback writing_push_;           // its callback when it is a push
   bool writing_ = false;
   std::size_t in_service_ = 0;  // requests handed to the handler whose reply has not come back
 };

@@ -3,7 +3,8 @@
 //
 // Thread-safety: every method may be called from any thread. The store must outlive the cache.
 // Failure: a failed load is returned to every caller waiting on it and is not cached, so the next
-// request tries again. Entries are never evicted (the store does not change under a running server).
+// request tries again. Entries stay until Erase: whoever changes an experiment in the store (an
+// import that replaces it, a delete) erases it here afterwards.
 #pragma once
 
 #include <cstddef>
@@ -31,6 +32,10 @@ class ExperimentCache {
   // The experiment `name`: kNotFound for an unknown name, the store's error when loading fails.
   Result<Entry> Get(std::string_view name);
 
+  // Forgets `name` (loaded or loading), so the next Get loads it from the store again. Callers
+  // holding an Entry keep it. Call after the store has changed the experiment.
+  void Erase(std::string_view name);
+
   // How many experiments are loaded or loading.
   std::size_t size() const;
   // How many times the store has been asked to load an experiment (for tests and logs).
@@ -40,9 +45,14 @@ class ExperimentCache {
   Result<Entry> Load(std::string_view name) const;
 
   const store::ExperimentStore& store_;
+  struct Slot {
+    std::size_t load;  // which load made it (loads_ then), so a finished load finds its own slot
+    std::shared_future<Result<Entry>> entry;
+  };
+
   mutable std::mutex mu_;
-  std::map<std::string, std::shared_future<Result<Entry>>, std::less<>> entries_;  // guarded by mu_
-  std::size_t loads_ = 0;                                                          // guarded by mu_
+  std::map<std::string, Slot, std::less<>> entries_;  // guarded by mu_
+  std::size_t loads_ = 0;                             // guarded by mu_
 };
 
 }  // namespace ts::service

@@ -40,6 +40,10 @@ class FieldModelCache {
   // the same name (one loaded again) is replaced. REQUIRES: experiment != nullptr.
   Result<Entry> Get(const ExperimentCache::Entry& experiment, core::InterpolationMethod method);
 
+  // Forgets every model of the experiment `name` (built or being built); holders keep theirs.
+  // Call after the store has changed the experiment.
+  void Erase(const std::string& name);
+
   // How many models are cached or being built.
   std::size_t size() const;
   // How many models have been built (for tests and logs).

@@ -39,6 +39,9 @@ class ExperimentStore {
 
   // Stores `experiment` in one transaction. kAlreadyExists when the name is taken.
   virtual Status Import(const core::Experiment& experiment) = 0;
+  // Stores `experiment` in place of the one of the same name (or as new when there is none), in one
+  // transaction: afterwards the database holds either the old experiment or the new one, whole.
+  virtual Status Replace(const core::Experiment& experiment) = 0;
   // Every stored experiment, ordered by name.
   virtual Result<std::vector<ExperimentSummary>> List() const = 0;
   // The whole experiment, series included. kNotFound for an unknown name.

@@ -1,0 +1,59 @@
+// A light streaming client: one blocking TCP connection to tunnelsight-server that frames and
+// parses Envelopes with ts::proto (EncodeFrame, FrameDecoder) but never decodes keyframe values,
+// so that what it costs is the protocol, not the viewer's work. The benchmark's load generator.
+//
+// Thread-safety: one thread drives a LightClient; bytes_received() may be read from any thread.
+// Failure: a broken connection, a framing error or an ErrorReply is a Status; after a transport
+// error the client is unusable.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ts/proto/framing.h"
+#include "ts/status.h"
+
+namespace ts::bench {
+
+namespace v1 = ::tunnelsight::v1;
+
+class LightClient {
+ public:
+  using Clock = std::chrono::steady_clock;
+  using PushSink = std::function<void(const v1::Envelope& push)>;
+
+  // Connects to 127.0.0.1:port and does the handshake (Hello, HelloReply) within `timeout`.
+  static Result<std::unique_ptr<LightClient>> Connect(std::uint16_t port, std::chrono::milliseconds timeout);
+  ~LightClient();
+  LightClient(const LightClient&) = delete;
+  LightClient& operator=(const LightClient&) = delete;
+
+  // Frames and sends `request` under a fresh request id; that id.
+  Result<std::uint64_t> Send(v1::Envelope request);
+  // The next message, waiting until `deadline`; nullopt when none is complete by then.
+  Result<std::optional<v1::Envelope>> Next(Clock::time_point deadline);
+  // Sends `request` and reads until its reply (within `timeout`), handing pushes read meanwhile to
+  // `on_push`. An ErrorReply for it is its Status.
+  Result<v1::Envelope> Call(v1::Envelope request, const PushSink& on_push, std::chrono::milliseconds timeout);
+
+  // Every byte read from the socket so far.
+  std::uint64_t bytes_received() const { return bytes_received_.load(std::memory_order_relaxed); }
+
+ private:
+  explicit LightClient(int fd) : fd_(fd), buffer_(kBufferBytes) {}
+  static constexpr std::size_t kBufferBytes = 256 * 1024;
+
+  int fd_ = -1;
+  std::uint64_t next_id_ = 1;
+  proto::FrameDecoder decoder_;
+  std::vector<char> buffer_;
+  std::atomic<std::uint64_t> bytes_received_{0};
+};
+
+}  // namespace ts::bench

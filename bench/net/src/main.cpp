@@ -1,0 +1,322 @@
+// ts_bench_server: the server throughput benchmark of issue 4. Builds a dense copy of Memorial 615B
+// in a temporary database, starts the real tunnelsight-server on it, and measures aggregate frame
+// throughput to 1, 8, 32 and 64 clients against raw loopback TCP in the same run, seek latency,
+// query latency under load and the server's memory; prints the markdown report (report.h) and
+// writes it to --out. How the figures are taken: bench/net/run and docs/bench/server-throughput.md.
+//
+// Usage: ts_bench_server [--out FILE] [--commit TEXT] [--server BINARY] [--bundle DIR]
+//                        [--server-env NAME=VALUE]... [--warmup-s S] [--measure-s S] [--keep]
+#include <unistd.h>
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cpu_meter.h"
+#include "dense_experiment.h"
+#include "latency.h"
+#include "machine.h"
+#include "raw_loopback.h"
+#include "report.h"
+#include "server_process.h"
+#include "stream_load.h"
+
+namespace ts::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kClientCounts[] = {1, 8, 32, 64};
+constexpr int kSceneClientCounts[] = {1, 32};
+constexpr int kLoadClients = 32;
+constexpr int kQueries = 200;  // of each kind
+constexpr int kServerThreads = 2;
+
+struct Args {
+  fs::path out, server = TS_BENCH_SERVER_BINARY, bundle = TS_BENCH_MEMORIAL_BUNDLE;
+  std::string commit = "unknown";
+  std::vector<std::string> server_env;  // --server-env NAME=VALUE, for experiments
+  PhaseTiming timing;
+  bool keep = false;
+};
+
+std::optional<double> ParseSeconds(const std::string& text) {
+  double v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || !(v >= 0) || v > 600) return std::nullopt;
+  return v;
+}
+
+Result<Args> ParseArgs(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--keep") {
+      a.keep = true;
+      continue;
+    }
+    if (i + 1 >= argc) return Status::InvalidArgument(flag + " needs a value (or is unknown)");
+    const std::string value = argv[++i];
+    if (flag == "--out") {
+      a.out = value;
+    } else if (flag == "--commit") {
+      a.commit = value;
+    } else if (flag == "--server") {
+      a.server = value;
+    } else if (flag == "--bundle") {
+      a.bundle = value;
+    } else if (flag == "--server-env") {
+      if (value.find('=') == std::string::npos || value.front() == '=') {
+        return Status::InvalidArgument("--server-env: '" + value + "' is not NAME=VALUE");
+      }
+      a.server_env.push_back(value);
+    } else if (flag == "--warmup-s" || flag == "--measure-s") {
+      const auto s = ParseSeconds(value);
+      if (!s) return Status::InvalidArgument(flag + ": '" + value + "' is not a number of seconds from 0 to 600");
+      (flag == "--warmup-s" ? a.timing.warmup_s : a.timing.measure_s) = *s;
+    } else {
+      return Status::InvalidArgument("unknown flag '" + flag + "'");
+    }
+  }
+  if (!(a.timing.measure_s > 0)) return Status::InvalidArgument("--measure-s must be above 0");
+  return a;
+}
+
+void Progress(const std::string& line) { std::cerr << "ts_bench_server: " << line << std::endl; }
+
+// The server's counters as the report keeps them.
+Result<ServerCounters> Counters(std::uint16_t port) {
+  auto s = QueryServerStatus(port);
+  if (!s.ok()) return s.status();
+  return ServerCounters{s->frames_computed(), s->keyframes_sent()};
+}
+
+struct PhaseOutcome {
+  StreamRow row;
+  std::uint64_t rss_last_kib = 0, rss_max_kib = 0;
+};
+
+// `clients` clients stream for the warm-up and the measured interval; the server's memory is
+// sampled every 0.25 s of the measured interval.
+Result<PhaseOutcome> RunStreamPhase(ClientKind kind, const ServerProcess& server, const StreamScenario& scenario,
+                                    int clients, const PhaseTiming& timing) {
+  auto load = StreamLoad::Start(kind, server.port(), scenario, clients);
+  if (!load.ok()) return load.status();
+  std::this_thread::sleep_for(std::chrono::duration<double>(timing.warmup_s));
+  PhaseOutcome out;
+  CpuMeter cpu(server.pid());
+  cpu.Begin();
+  const LoadSnapshot s0 = (*load)->Sample();
+  const auto t0 = Clock::now();
+  const auto end = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timing.measure_s));
+  while (Clock::now() < end) {
+    std::this_thread::sleep_for(std::min<Clock::duration>(std::chrono::milliseconds(250), end - Clock::now()));
+    if (auto m = server.Memory(); m.ok()) {
+      out.rss_last_kib = m->rss_kib;
+      out.rss_max_kib = std::max(out.rss_max_kib, m->rss_kib);
+    }
+  }
+  const LoadSnapshot s1 = (*load)->Sample();
+  const auto t1 = Clock::now();
+  const CpuUse use = cpu.End();
+  TS_RETURN_IF_ERROR((*load)->Stop());
+  out.row.kind = kind;
+  out.row.timeout_examples = (*load)->TimeoutExamples(3);
+  out.row.server = Throughput{clients, s1.bytes - s0.bytes, std::chrono::duration<double>(t1 - t0).count(), use};
+  out.row.delta = LoadSnapshot{s1.bytes - s0.bytes, s1.keyframes - s0.keyframes, s1.windows - s0.windows,
+                               s1.timeouts - s0.timeouts};
+  return out;
+}
+
+std::string FileText(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
+  const auto started = Clock::now();
+  r.machine = DescribeMachine();
+  r.date = UtcNow();
+  r.commit = args.commit;
+  r.build_type = TS_BENCH_BUILD_TYPE;
+  r.load_start = LoadAverage();
+  r.timing = args.timing;
+  r.server_binary = args.server.string();
+  r.server_threads = kServerThreads;
+  r.server_env = args.server_env;
+  r.load_clients = kLoadClients;
+  r.scenario.experiment = "bench-dense";
+
+  const fs::path db = tmp / "bench.db";
+  auto keyframes = MakeDenseDatabase(args.bundle, ResampleSpec{"bench-dense", 600, 1200, 1}, db);
+  if (!keyframes.ok()) return keyframes.status();
+  r.keyframes = *keyframes;
+  Progress("database with " + std::to_string(r.keyframes) + " sample times in " + db.string());
+
+  const fs::path log = tmp / "server.log";
+  auto server = ServerProcess::Start(args.server,
+                                     {"--db", db.string(), "--listen", "127.0.0.1:0", "--threads",
+                                      std::to_string(kServerThreads)},
+                                     args.server_env, log, std::chrono::seconds(20));
+  if (!server.ok()) return server.status();
+  ServerProcess& s = **server;
+  Progress("server pid " + std::to_string(s.pid()) + " on port " + std::to_string(s.port()));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  if (auto m = s.Memory(); m.ok()) r.rss_fresh_kib = m->rss_kib;
+
+  StreamScenario warm = r.scenario;
+  warm.speed = 4;  // slow enough that the server computes each frame before the playback passes it
+  warm.window_timeout = std::chrono::seconds(30);
+  auto pass = WarmFrameCache(s.port(), warm);
+  if (!pass.ok()) return pass.status();
+  r.warm = *pass;
+  Progress("frame cache warm: " + std::to_string(r.warm.keyframes_seen) + " keyframes of " +
+           std::to_string(r.warm.max_frame_bytes) + " bytes in " + std::to_string(r.warm.seconds) + " s");
+  if (r.warm.max_frame_bytes == 0) return Status::Unavailable("the warm-up pass received no keyframe");
+  auto counters = Counters(s.port());
+  if (!counters.ok()) return counters.status();
+  r.after_warm = *counters;
+  if (auto m = s.Memory(); m.ok()) r.rss_warm_kib = m->rss_kib;
+
+  for (int n : kClientCounts) {
+    auto raw = MeasureRawLoopback(n, r.warm.max_frame_bytes, args.timing, s.pid());
+    if (!raw.ok()) return raw.status();
+    r.raw.push_back(*raw);
+    auto phase = RunStreamPhase(ClientKind::kLight, s, r.scenario, n, args.timing);
+    if (!phase.ok()) return Status(phase.status().code(), std::to_string(n) + " light clients: " + phase.status().message());
+    phase->row.raw = *raw;
+    r.streams.push_back(phase->row);
+    if (n == 64) {
+      r.rss_64_kib = phase->rss_last_kib;
+      r.rss_64_max_kib = phase->rss_max_kib;
+    }
+    Progress(std::to_string(n) + " light clients: " + std::to_string(phase->row.server.BytesPerSecond() / 1e9) +
+             " GB/s, raw " + std::to_string(raw->BytesPerSecond() / 1e9) + " GB/s");
+  }
+  for (int n : kSceneClientCounts) {
+    auto phase = RunStreamPhase(ClientKind::kSceneClient, s, r.scenario, n, args.timing);
+    if (!phase.ok()) return Status(phase.status().code(), std::to_string(n) + " SceneClients: " + phase.status().message());
+    for (const auto& raw : r.raw) {
+      if (raw.clients == n) phase->row.raw = raw;
+    }
+    r.streams.push_back(phase->row);
+    Progress(std::to_string(n) + " SceneClients: " + std::to_string(phase->row.server.BytesPerSecond() / 1e9) + " GB/s");
+  }
+  counters = Counters(s.port());
+  if (!counters.ok()) return counters.status();
+  r.after_throughput = *counters;
+
+  auto idle = MeasureSeekLatency(s.port(), r.scenario, r.seek_options);
+  if (!idle.ok()) return Status(idle.status().code(), "seeks, idle: " + idle.status().message());
+  r.seek_idle = *idle;
+  auto idle_queries = MeasureQueryLatency(s.port(), r.scenario.experiment, kQueries, 5);
+  if (!idle_queries.ok()) return Status(idle_queries.status().code(), "queries, idle: " + idle_queries.status().message());
+  r.queries_idle = *idle_queries;
+  Progress("idle: seek p99 " + std::to_string(r.seek_idle.p99_ms) + " ms, probe p99 " +
+           std::to_string(r.queries_idle.probe.p99_ms) + " ms");
+
+  {
+    auto load = StreamLoad::Start(ClientKind::kLight, s.port(), r.scenario, kLoadClients);
+    if (!load.ok()) return load.status();
+    std::this_thread::sleep_for(std::chrono::duration<double>(args.timing.warmup_s));
+    CpuMeter cpu(s.pid());
+    cpu.Begin();
+    const LoadSnapshot l0 = (*load)->Sample();
+    const auto t0 = Clock::now();
+    SeekOptions loaded_seeks = r.seek_options;
+    loaded_seeks.seed = r.seek_options.seed + 1;
+    auto loaded = MeasureSeekLatency(s.port(), r.scenario, loaded_seeks);
+    auto queries = loaded.ok() ? MeasureQueryLatency(s.port(), r.scenario.experiment, kQueries, 7)
+                               : Result<QueryLatency>(loaded.status());
+    const LoadSnapshot l1 = (*load)->Sample();
+    const auto t1 = Clock::now();
+    const CpuUse use = cpu.End();
+    const Status stopped = (*load)->Stop();
+    if (!loaded.ok()) return Status(loaded.status().code(), "seeks under load: " + loaded.status().message());
+    if (!queries.ok()) return Status(queries.status().code(), "queries under load: " + queries.status().message());
+    TS_RETURN_IF_ERROR(stopped);
+    r.seek_loaded = *loaded;
+    r.queries = *queries;
+    r.load_during_latency =
+        Throughput{kLoadClients, l1.bytes - l0.bytes, std::chrono::duration<double>(t1 - t0).count(), use};
+    Progress("seek under load p99 " + std::to_string(r.seek_loaded.p99_ms) + " ms; probe p99 " +
+             std::to_string(r.queries.probe.p99_ms) + " ms");
+  }
+
+  counters = Counters(s.port());
+  if (!counters.ok()) return counters.status();
+  r.at_end = *counters;
+  if (auto m = s.Memory(); m.ok()) r.hwm_kib = m->hwm_kib;
+  auto code = s.Stop(std::chrono::seconds(10));
+  r.server_exit_code = code.ok() ? *code : -1;
+  const std::string text = FileText(log);
+  r.server_log_bytes = text.size();
+  r.server_log_lines = static_cast<std::uint64_t>(std::count(text.begin(), text.end(), '\n'));
+  r.load_end = LoadAverage();
+  r.total_seconds = std::chrono::duration<double>(Clock::now() - started).count();
+  return Status::Ok();
+}
+
+int Main(int argc, char** argv) {
+  auto args = ParseArgs(argc, argv);
+  if (!args.ok()) {
+    std::cerr << "ts_bench_server: " << args.status().message() << "\n"
+              << "usage: ts_bench_server [--out FILE] [--commit TEXT] [--server BINARY] [--bundle DIR] "
+                 "[--server-env NAME=VALUE]... [--warmup-s S] [--measure-s S] [--keep]\n";
+    return 2;
+  }
+  const fs::path tmp = fs::temp_directory_path() /
+                       ("ts-bench-server-" + std::to_string(getpid()) + "-" +
+                        std::to_string(Clock::now().time_since_epoch().count()));
+  std::error_code ec;
+  fs::create_directories(tmp, ec);
+  if (ec) {
+    std::cerr << "ts_bench_server: cannot create " << tmp << ": " << ec.message() << "\n";
+    return 1;
+  }
+  BenchResults results;
+  const Status status = Run(*args, results, tmp);
+  if (!status.ok()) {
+    // What the server said last is the first thing to read when a phase failed.
+    const std::string log = FileText(tmp / "server.log");
+    const std::size_t from = log.size() > 4000 ? log.size() - 4000 : 0;
+    if (!log.empty()) std::cerr << "ts_bench_server: the server's stderr ends with:\n" << log.substr(from) << "\n";
+  }
+  if (args->keep) {
+    Progress("kept " + tmp.string());
+  } else {
+    fs::remove_all(tmp, ec);
+  }
+  if (!status.ok()) {
+    std::cerr << "ts_bench_server: " << status.ToString() << "\n";
+    return 1;
+  }
+  const std::string report = RenderMarkdown(results);
+  std::cout << report;
+  if (!args->out.empty()) {
+    if (args->out.has_parent_path()) fs::create_directories(args->out.parent_path(), ec);
+    std::ofstream out(args->out, std::ios::binary | std::ios::trunc);
+    out << report;
+    if (!out) {
+      std::cerr << "ts_bench_server: cannot write " << args->out << "\n";
+      return 1;
+    }
+    Progress("wrote " + args->out.string());
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace ts::bench
+
+int main(int argc, char** argv) { return ts::bench::Main(argc, argv); }

@@ -1,0 +1,27 @@
+// The raw loopback TCP baseline the server's streaming is compared with, measured in the same run:
+// an in-process Boost.Asio sender on 2 threads writes one fixed message back to back to each of N
+// connections (one async_write in flight per connection), and N reader threads read with blocking
+// recv into a buffer and count the bytes. No framing, no parsing, no copies beyond the kernel's.
+// Runs on its own threads and returns when they are joined; thread-safe (no shared state).
+#pragma once
+
+#include <sys/types.h>
+
+#include <cstddef>
+
+#include "throughput.h"
+#include "ts/status.h"
+
+namespace ts::bench {
+
+// The read buffer of the raw readers and of the light clients (the same, so that both make the
+// same number of recv calls per byte).
+inline constexpr std::size_t kReadBufferBytes = 256 * 1024;
+
+// Aggregate bytes per second over `timing.measure_s`, after `timing.warmup_s`, to `clients`
+// readers, each sent `message_bytes` messages, with the CPU use over it (`server_pid` is the
+// server's, idle meanwhile; -1 for none). kUnavailable when the sockets cannot be set up.
+Result<Throughput> MeasureRawLoopback(int clients, std::size_t message_bytes, const PhaseTiming& timing,
+                                      pid_t server_pid);
+
+}  // namespace ts::bench

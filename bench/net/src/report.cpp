@@ -1,0 +1,182 @@
+#include "report.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace ts::bench {
+namespace {
+
+std::string Fixed(double v, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+std::string GBs(double bytes_per_s) { return Fixed(bytes_per_s / 1e9, 2) + " GB/s"; }
+std::string Gbit(double bytes_per_s) { return Fixed(bytes_per_s * 8 / 1e9, 1) + " Gbit/s"; }
+std::string MiB(std::uint64_t kib) { return Fixed(static_cast<double>(kib) / 1024.0, 0) + " MiB"; }
+std::string Ms(double ms) { return Fixed(ms, ms < 10 ? 2 : 1) + " ms"; }
+// "1.20 / 0.70 / 0.10 cores" (server, bench, others) or "0.70 / 0.10 cores" without the server.
+std::string Cpu(const CpuUse& c, bool with_server) {
+  return (with_server ? Fixed(c.server_cores, 2) + " / " : std::string()) + Fixed(c.bench_cores, 2) + " / " +
+         Fixed(c.other_cores, 2);
+}
+std::string Verdict(bool pass) { return pass ? "**PASS**" : "**FAIL**"; }
+
+const char* KindName(ClientKind kind) { return kind == ClientKind::kLight ? "light (parses, no decode)" : "SceneClient (decodes)"; }
+
+void LatencyRow(std::ostringstream& out, const std::string& what, const LatencyStats& s) {
+  out << "| " << what << " | " << s.samples << " | " << Ms(s.p50_ms) << " | " << Ms(s.p99_ms) << " | " << Ms(s.max_ms)
+      << " | " << s.failures << (s.first_failure.empty() ? "" : " (" + s.first_failure + ")") << " |\n";
+}
+
+}  // namespace
+
+std::string RenderMarkdown(const BenchResults& r) {
+  std::ostringstream out;
+  const double frame_mb = static_cast<double>(r.warm.max_frame_bytes) / 1e6;
+  out << "# Server throughput (issue 4)\n\n"
+      << "Written by `bench/net/run` (`ts_bench_server`); every figure below is from the run described here.\n\n"
+      << "| | |\n|---|---|\n"
+      << "| machine | " << r.machine.cpu << ", " << r.machine.cores << " cores, " << r.machine.memory << " |\n"
+      << "| system | " << r.machine.os << ", Linux " << r.machine.kernel << " |\n"
+      << "| date | " << r.date << " |\n"
+      << "| commit | " << r.commit << " |\n"
+      << "| build | " << r.build_type << " |\n"
+      << "| load average (1, 5, 15 min) | at start " << r.load_start << "; at end " << r.load_end << " |\n"
+      << "| server | `tunnelsight-server --threads " << r.server_threads << "` (child process, 2 network threads)";
+  for (const auto& e : r.server_env) out << ", environment `" << e << "`";
+  out << " |\n"
+      << "| run time | " << Fixed(r.total_seconds, 0) << " s |\n\n";
+
+  out << "## Setup\n\n"
+      << "- Experiment `" << r.scenario.experiment << "`: `samples/memorial-615b` read with the bundle importer, every "
+      << "sensor resampled to 1 s steps over t = 600 to 1200 s (linear in time, NaN where the source has no value), "
+      << "stored with `ts::store`: " << r.keyframes << " keyframes.\n"
+      << "- Scene: temperature, float32, the whole tunnel on " << r.scenario.nx << " x " << r.scenario.ny << " x "
+      << r.scenario.nz << " = " << r.scenario.nx * r.scenario.ny * r.scenario.nz << " points; one keyframe is "
+      << r.warm.max_frame_bytes << " bytes on the wire (" << Fixed(frame_mb, 2) << " MB). lookahead_s "
+      << Fixed(r.scenario.lookahead_s, 0) << ", speed " << Fixed(r.scenario.speed, 0) << ", loop, play.\n"
+      << "- Each client seeks to the next window (windows start every " << r.scenario.window
+      << " keyframes, cycling through the record; client i starts at window i) and reads until it holds the "
+      << r.scenario.window << " keyframes of that window or " << r.scenario.window_timeout.count()
+      << " ms passed (a timeout), counting every byte received.\n"
+      << "- Frame cache warmed first by one light client walking every window at speed 4: " << r.warm.keyframes_seen
+      << " of " << r.warm.keyframes_total << " keyframes in " << Fixed(r.warm.seconds, 1) << " s ("
+      << r.warm.windows_timed_out << " windows timed out); `frames_computed` " << r.after_warm.frames_computed
+      << " after it, " << r.after_throughput.frames_computed << " after the throughput phases, "
+      << r.at_end.frames_computed << " at the end (equal: every later frame came from the cache).\n"
+      << "- Light clients frame and parse Envelopes with `ts::proto` (`FrameDecoder`) but do not decode values; the "
+      << "SceneClient rows use the real client library, which decodes every keyframe on its reader thread.\n"
+      << "- Raw loopback: an in-process Boost.Asio sender on 2 threads writes a fixed " << r.warm.max_frame_bytes
+      << "-byte message back to back (one `async_write` in flight per connection) to N reader threads doing "
+      << "blocking `recv` into a 256 KiB buffer (the light clients' buffer size). Measured just before the server "
+      << "phase of the same N.\n"
+      << "- Every phase: " << Fixed(r.timing.warmup_s, 1) << " s warm-up, then " << Fixed(r.timing.measure_s, 1)
+      << " s measured. Clients, readers and the server share the machine's " << r.machine.cores << " cores.\n\n";
+
+  out << "## Aggregate frame throughput\n\n"
+      << "CPU is in cores (CPU seconds per second) over the measured interval: the server child, this benchmark's "
+      << "process (clients; for raw loopback the sender and readers) and everything else on the machine.\n\n"
+      << "| clients | client | server → clients | keyframes/s | raw loopback, same N | ratio | CPU server / bench / "
+         "others | server page faults per keyframe | windows done / timed out |\n"
+      << "|---:|---|---:|---:|---:|---:|---|---:|---:|\n";
+  for (const auto& row : r.streams) {
+    const double kf_s = row.server.seconds > 0 ? static_cast<double>(row.delta.keyframes) / row.server.seconds : 0;
+    out << "| " << row.server.clients << " | " << KindName(row.kind) << " | " << GBs(row.server.BytesPerSecond()) << " ("
+        << Gbit(row.server.BytesPerSecond()) << ") | " << Fixed(kf_s, 0) << " | ";
+    if (row.raw) {
+      out << GBs(row.raw->BytesPerSecond()) << " | "
+          << Fixed(100.0 * row.server.BytesPerSecond() / row.raw->BytesPerSecond(), 0) << " %";
+    } else {
+      out << "– | –";
+    }
+    const double faults = row.delta.keyframes > 0 ? static_cast<double>(row.server.cpu.server_minor_faults) /
+                                                        static_cast<double>(row.delta.keyframes)
+                                                  : 0;
+    out << " | " << Cpu(row.server.cpu, true) << " | " << Fixed(faults, 0) << " | " << row.delta.windows << " / "
+        << row.delta.timeouts << " |\n";
+  }
+  out << "\n| readers | raw loopback | CPU bench / others |\n|---:|---:|---|\n";
+  for (const auto& raw : r.raw) {
+    out << "| " << raw.clients << " | " << GBs(raw.BytesPerSecond()) << " (" << Gbit(raw.BytesPerSecond()) << ") | "
+        << Cpu(raw.cpu, false) << " |\n";
+  }
+  bool any_timeout = false;
+  for (const auto& row : r.streams) any_timeout = any_timeout || !row.timeout_examples.empty();
+  if (any_timeout || !r.warm.first_timeout.empty()) {
+    out << "\nWindows given up on (the first per client, up to three clients per row):\n\n";
+    if (!r.warm.first_timeout.empty()) out << "- warm-up pass: " << r.warm.first_timeout << "\n";
+    for (const auto& row : r.streams) {
+      for (const auto& e : row.timeout_examples) {
+        out << "- " << row.server.clients << " " << (row.kind == ClientKind::kLight ? "light clients" : "SceneClients")
+            << ": " << e << "\n";
+      }
+    }
+  }
+
+  out << "\n## Seek to first keyframe\n\n"
+      << "The real SceneClient plays the same scene at 1x (looping, the server's default lookahead) and seeks "
+      << r.seek_options.seeks << " times to random keyframe times, each at least " << r.seek_options.min_jump
+      << " keyframes from the previous one; a sample is the time from sending the PlaybackRequest to the arrival "
+      << "(the last byte read, stamped by the client's reader thread) of the keyframe at the target time, the first "
+      << "of the new bracketing pair. Frames come from the warm cache. The last keyframe is never a target: with loop "
+      << "on, a clock at the record's end reads as its start.\n\n"
+      << "| load | seeks | p50 | p99 | max | failed |\n|---|---:|---:|---:|---:|---|\n";
+  LatencyRow(out, "idle (no other client)", r.seek_idle);
+  LatencyRow(out, std::to_string(r.load_clients) + " light clients streaming", r.seek_loaded);
+
+  out << "\n## Queries\n\n"
+      << "The real Client, one request after another: probe (" << r.queries.probe_points << " random points, "
+      << r.queries.probe_fields << " fields: temperature, optical_density, o2, co, co2, visibility), visibility (one "
+      << "ray along the tunnel from a random point at 1.8 m, the exact integrator), dose (a "
+      << Fixed(r.queries.route_m, 0) << " m route at " << Fixed(r.queries.speed_m_s, 1) << " m/s, cut by the server into "
+      << r.queries.dose_steps << " sub-steps per docs/science.md); random times of the record; one uncounted call "
+      << "of each first. Idle, then while " << r.load_clients << " light clients stream: they received "
+      << GBs(r.load_during_latency.BytesPerSecond()) << " over the " << Fixed(r.load_during_latency.seconds, 1)
+      << " s of the loaded seeks and queries (CPU server / bench / others " << Cpu(r.load_during_latency.cpu, true)
+      << " cores).\n\n"
+      << "| query | load | requests | p50 | p99 | max | failed |\n|---|---|---:|---:|---:|---:|---|\n";
+  const std::string loaded = std::to_string(r.load_clients) + " streaming";
+  LatencyRow(out, "probe | idle", r.queries_idle.probe);
+  LatencyRow(out, "probe | " + loaded, r.queries.probe);
+  LatencyRow(out, "visibility | idle", r.queries_idle.visibility);
+  LatencyRow(out, "visibility | " + loaded, r.queries.visibility);
+  LatencyRow(out, "dose | idle", r.queries_idle.dose);
+  LatencyRow(out, "dose | " + loaded, r.queries.dose);
+
+  out << "\n## Server memory\n\n| when | VmRSS |\n|---|---:|\n"
+      << "| started, 0 clients | " << MiB(r.rss_fresh_kib) << " |\n"
+      << "| frame cache warm, 0 clients | " << MiB(r.rss_warm_kib) << " |\n"
+      << "| 64 light clients streaming (end of phase) | " << MiB(r.rss_64_kib) << " |\n"
+      << "| 64 light clients streaming (highest sample, every 0.25 s) | " << MiB(r.rss_64_max_kib) << " |\n"
+      << "| VmHWM (peak) at the end | " << MiB(r.hwm_kib) << " |\n\n"
+      << "The server's stderr (one log line per request) took " << r.server_log_lines << " lines, "
+      << r.server_log_bytes << " bytes; `keyframes_sent` " << r.at_end.keyframes_sent
+      << "; exit code after SIGTERM " << r.server_exit_code << ".\n";
+
+  out << "\n## Targets\n\n| target | measured | verdict |\n|---|---|---|\n";
+  for (const auto& row : r.streams) {
+    if (row.kind != ClientKind::kLight || row.server.clients != 32 || !row.raw) continue;
+    const double ratio = row.server.BytesPerSecond() / row.raw->BytesPerSecond();
+    out << "| throughput with 32 clients >= 70 % of raw loopback | " << GBs(row.server.BytesPerSecond()) << " of "
+        << GBs(row.raw->BytesPerSecond()) << " = " << Fixed(100 * ratio, 0) << " % | " << Verdict(ratio >= 0.70)
+        << " |\n";
+  }
+  auto seek_line = [&](const std::string& when, const LatencyStats& s) {
+    out << "| seek p99 < 20 ms, " << when << " | " << Ms(s.p99_ms) << " (" << s.failures << " failed) | "
+        << Verdict(s.samples > 0 && s.failures == 0 && s.p99_ms < 20) << " |\n";
+  };
+  seek_line("idle", r.seek_idle);
+  seek_line("under " + std::to_string(r.load_clients) + " streaming clients", r.seek_loaded);
+  auto query_line = [&](const std::string& what, const LatencyStats& s) {
+    out << "| " << what << " p99 < 10 ms under " << r.load_clients << " streaming clients | " << Ms(s.p99_ms) << " ("
+        << s.failures << " failed) | " << Verdict(s.samples > 0 && s.failures == 0 && s.p99_ms < 10) << " |\n";
+  };
+  query_line("probe", r.queries.probe);
+  query_line("visibility", r.queries.visibility);
+  query_line("dose", r.queries.dose);
+  return out.str();
+}
+
+}  // namespace ts::bench

@@ -1,0 +1,225 @@
+// The streaming client (proto/README.md, "Scenes", "Playback", "Shared sessions", "Clock sync"):
+// one connection to tunnelsight-server with a reader thread, on which a client opens scenes and
+// receives their keyframes, controls playback, and joins shared sessions. Requests are blocking
+// calls returning the plain structs below (no protobuf here, like client.h); pushed keyframes and
+// session states arrive on the reader thread and go to the callbacks in SceneClientOptions, or, when
+// none is set, to bounded queues read with NextKeyframe / NextSessionState.
+//
+// Keyframes come decoded: float values per field, quantized ones dequantized (value = offset + code
+// * scale, computed in double and rounded once; the reserved top code is NaN), each field with the
+// worst-case error the server stated for it (0 for float32).
+//
+// Clock: the client estimates the offset of the server's monotonic clock to its own (NTP-style:
+// several ClockSync round trips, the one with the shortest round trip wins) at Connect, before a
+// JoinSession, and every `clock_resync` after that; ExperimentTimeNow(state) is then the experiment
+// time a PlaybackState shows right now, the same instant for every client that follows one clock.
+//
+// Thread-safety: every method may be called from any thread, several calls in flight at once.
+// The callbacks run on the reader thread: they must not block or call this client.
+// Failure: a server error is its Status (the connection stays usable); a broken connection is
+// kUnavailable for every later call; a call past `request_timeout` is kUnavailable alone.
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ts/status.h"
+
+namespace ts::client {
+
+enum class Encoding { kFloat32, kQuant16, kQuant8 };
+enum class Axis { kX, kY, kZ };
+
+// What a scene needs (SceneSpec). At most one of box and plane; neither: the whole tunnel.
+struct SceneSpec {
+  struct Box {
+    std::array<double, 3> lo_m{}, hi_m{};
+  };
+  struct Plane {
+    Axis axis = Axis::kX;
+    double position_m = 0;  // along `axis`
+  };
+  std::string experiment;
+  std::vector<std::string> fields{"temperature"};
+  std::optional<Box> box;
+  std::optional<Plane> plane;  // the grid then has 1 point along its axis
+  int nx = 32, ny = 8, nz = 8;
+  Encoding encoding = Encoding::kFloat32;
+  std::string method;           // "" = "pile"
+  bool nearest_sensor = false;  // also the field "nearest_sensor_m"
+};
+
+// Point (i, j, k) is at origin + (i, j, k) * spacing; values index (i * ny + j) * nz + k.
+struct Grid {
+  std::array<double, 3> origin_m{}, spacing_m{};
+  int nx = 0, ny = 0, nz = 0;
+  std::size_t size() const { return static_cast<std::size_t>(nx) * ny * nz; }
+};
+
+// A playback clock (PlaybackState): the experiment time at server time T is
+// playing ? clamp_or_loop(time_s + speed * (T - server_time_s)) : time_s.
+struct PlaybackState {
+  bool playing = false;
+  double speed = 1;
+  bool loop = false;
+  double time_s = 0, server_time_s = 0, start_s = 0, end_s = 0;
+  std::uint64_t version = 0;
+  double TimeAt(double server_time_s) const;
+};
+
+struct SceneInfo {
+  std::uint32_t scene_id = 0;
+  std::uint64_t spec_version = 0;
+  Grid grid;
+  std::vector<double> keyframe_times_s;
+  PlaybackState playback;
+};
+
+struct SceneUpdate {
+  std::uint64_t spec_version = 0;
+  Grid grid;
+};
+
+struct KeyframeField {
+  std::string name;  // a spec field, or "nearest_sensor_m"
+  std::string unit;
+  Encoding encoding = Encoding::kFloat32;
+  std::vector<float> values;  // grid.size(), decoded; NaN unknown
+  double max_abs_error = 0;   // stated by the server: |value - float32 value| <= this
+};
+
+struct Keyframe {
+  std::uint32_t scene_id = 0;
+  std::uint64_t spec_version = 0;
+  std::uint32_t index = 0;  // into SceneInfo.keyframe_times_s
+  double time_s = 0;
+  Grid grid;
+  std::vector<KeyframeField> fields;
+  PlaybackState playback;      // the scene's clock when it was sent
+  std::size_t wire_bytes = 0;  // its frame on the wire, header included
+  std::chrono::steady_clock::time_point received;
+
+  // The field named `name`, or nullptr.
+  const KeyframeField* Field(std::string_view name) const;
+};
+
+// One PlaybackRequest action.
+struct PlaybackCommand {
+  enum class Kind { kPlay, kPause, kSpeed, kSeek, kStep, kLoop, kRealTime };
+  Kind kind = Kind::kPlay;
+  double value = 0;  // speed, seek_s, step (whole number), loop (0 or 1)
+
+  static PlaybackCommand Play() { return {Kind::kPlay, 0}; }
+  static PlaybackCommand Pause() { return {Kind::kPause, 0}; }
+  static PlaybackCommand Speed(double speed) { return {Kind::kSpeed, speed}; }
+  static PlaybackCommand Seek(double time_s) { return {Kind::kSeek, time_s}; }
+  static PlaybackCommand Step(int keyframes) { return {Kind::kStep, static_cast<double>(keyframes)}; }
+  static PlaybackCommand Loop(bool on) { return {Kind::kLoop, on ? 1.0 : 0.0}; }
+  static PlaybackCommand RealTime() { return {Kind::kRealTime, 0}; }
+};
+
+enum class Follow { kClockAndCamera, kClock, kDetached };
+
+struct CameraPose {
+  std::array<double, 3> eye_m{}, look_at_m{}, up{0, 0, 1};
+  double fov_y_deg = 60;
+};
+
+struct SessionState {
+  std::string name, experiment;
+  PlaybackState playback;
+  std::optional<CameraPose> camera;  // none until the lead sets one
+  std::uint64_t lead_member_id = 0;  // 0: nobody leads
+  std::uint32_t members = 0;
+  std::uint64_t camera_version = 0;
+};
+
+struct SessionJoin {
+  std::uint64_t member_id = 0;
+  bool leading = false;
+  SessionState state;
+};
+
+// server clock = local clock + offset_s.
+struct ClockEstimate {
+  double offset_s = 0;
+  double round_trip_s = 0;  // of the round trip the estimate came from: its error is at most half
+  int samples = 0;
+};
+
+struct SceneClientOptions {
+  std::string token;  // Hello.token; "" for none
+  std::string client_name = "tunnelsight-scene-client";
+  std::chrono::milliseconds connect_timeout{5'000};
+  std::chrono::milliseconds request_timeout{60'000};
+  std::chrono::milliseconds clock_resync{10'000};  // 0: only at Connect and JoinSession
+  int clock_rounds = 8;                            // round trips per estimate
+  std::size_t max_queued = 64;                     // per queue; the oldest queued keyframe (or state) is dropped beyond
+  std::function<void(Keyframe)> on_keyframe;       // set: keyframes go here, not to the queue
+  std::function<void(SessionState)> on_session_state;  // set: states go here, not to the queue
+};
+
+class SceneClient {
+ public:
+  // Connects, does the handshake and a first clock estimate.
+  static Result<std::unique_ptr<SceneClient>> Connect(const std::string& host, std::uint16_t port,
+                                                      SceneClientOptions options = {});
+  ~SceneClient();
+  SceneClient(const SceneClient&) = delete;
+  SceneClient& operator=(const SceneClient&) = delete;
+
+  // Opens a scene starting at `time_s` (paused), or following `session` (joined first).
+  // `lookahead_s` 0: the server's default (2 s).
+  Result<SceneInfo> OpenScene(const SceneSpec& spec, double time_s = 0, const std::string& session = {},
+                              double lookahead_s = 0);
+  Result<SceneUpdate> UpdateScene(std::uint32_t scene_id, const SceneSpec& spec);
+  Status CloseScene(std::uint32_t scene_id);
+  // A scene's own clock.
+  Result<PlaybackState> Playback(std::uint32_t scene_id, const PlaybackCommand& command);
+  // A shared session's clock (the lead only).
+  Result<PlaybackState> SessionPlayback(const std::string& session, const PlaybackCommand& command);
+
+  // Joins (creating when absent, then `experiment` is needed); re-estimates the clock first.
+  Result<SessionJoin> JoinSession(const std::string& session, const std::string& experiment = {}, bool lead = false,
+                                  Follow follow = Follow::kClockAndCamera);
+  Status LeaveSession(const std::string& session);
+  Result<std::uint64_t> SetCamera(const std::string& session, const CameraPose& camera);
+  Result<SessionState> HandOver(const std::string& session, std::uint64_t to_member_id);
+  Result<SessionState> SetFollow(const std::string& session, Follow follow);
+
+  // `rounds` ClockSync round trips; the best becomes the current estimate.
+  Result<ClockEstimate> SyncClock(int rounds = 8);
+  std::optional<ClockEstimate> clock() const;
+  // This client's monotonic clock in seconds, and the server's estimated from it.
+  double LocalNow() const;
+  double ServerNow() const;
+  // The experiment time `state` shows now (by the estimated server clock).
+  double ExperimentTimeNow(const PlaybackState& state) const;
+
+  // The oldest queued push, waiting at most `timeout`; nullopt when none came.
+  std::optional<Keyframe> NextKeyframe(std::chrono::milliseconds timeout);
+  std::optional<SessionState> NextSessionState(std::chrono::milliseconds timeout);
+
+  std::uint64_t bytes_received() const;     // every byte read from the socket
+  std::uint64_t keyframes_dropped() const;  // queue overflows and undecodable keyframes
+  const std::string& server_version() const;
+  const std::string& role() const;  // HelloReply.role
+  // OK while the connection is usable.
+  Status status() const;
+
+  struct Impl;
+
+ private:
+  explicit SceneClient(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ts::client

@@ -1,0 +1,520 @@
+// The streaming client on an internal::WireConnection: plain structs to and from the wire, decoded
+// keyframes into callbacks or bounded queues, and the clock-offset estimate kept fresh by a small
+// resync thread (which also keeps an idle viewer's connection alive).
+#include "ts/client/scene_client.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <condition_variable>
+#include <cstring>
+#include <deque>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "wire_connection.h"
+
+namespace ts::client {
+namespace {
+
+namespace v1 = ::tunnelsight::v1;
+using internal::Clock;
+
+double Seconds(Clock::time_point t) { return std::chrono::duration<double>(t.time_since_epoch()).count(); }
+
+template <typename F>
+auto Guarded(F&& body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    return Status::Internal(std::string("client library error: ") + e.what());
+  }
+}
+
+v1::Vec3 Vec(const std::array<double, 3>& v) {
+  v1::Vec3 out;
+  out.set_x(v[0]);
+  out.set_y(v[1]);
+  out.set_z(v[2]);
+  return out;
+}
+
+std::array<double, 3> Arr(const v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+v1::Encoding ToProto(Encoding e) {
+  switch (e) {
+    case Encoding::kFloat32:
+      return v1::ENCODING_FLOAT32;
+    case Encoding::kQuant16:
+      return v1::ENCODING_QUANT16;
+    case Encoding::kQuant8:
+      return v1::ENCODING_QUANT8;
+  }
+  return v1::ENCODING_FLOAT32;
+}
+
+v1::Follow ToProto(Follow f) {
+  switch (f) {
+    case Follow::kClockAndCamera:
+      return v1::FOLLOW_CLOCK_AND_CAMERA;
+    case Follow::kClock:
+      return v1::FOLLOW_CLOCK;
+    case Follow::kDetached:
+      return v1::DETACHED;
+  }
+  return v1::FOLLOW_CLOCK_AND_CAMERA;
+}
+
+Result<v1::SceneSpec> ToProto(const SceneSpec& spec) {
+  if (spec.box && spec.plane) return Status::InvalidArgument("a scene has a box or a plane, not both");
+  v1::SceneSpec out;
+  out.set_experiment(spec.experiment);
+  for (const auto& f : spec.fields) out.add_fields(f);
+  if (spec.box) {
+    *out.mutable_box()->mutable_lo_m() = Vec(spec.box->lo_m);
+    *out.mutable_box()->mutable_hi_m() = Vec(spec.box->hi_m);
+  }
+  if (spec.plane) {
+    out.mutable_plane()->set_axis(spec.plane->axis == Axis::kX   ? v1::AXIS_X
+                                  : spec.plane->axis == Axis::kY ? v1::AXIS_Y
+                                                                 : v1::AXIS_Z);
+    out.mutable_plane()->set_position_m(spec.plane->position_m);
+  }
+  out.set_nx(spec.nx);
+  out.set_ny(spec.ny);
+  out.set_nz(spec.nz);
+  out.set_encoding(ToProto(spec.encoding));
+  out.set_method(spec.method);
+  out.set_nearest_sensor(spec.nearest_sensor);
+  return out;
+}
+
+void Set(const PlaybackCommand& c, v1::PlaybackRequest& r) {
+  using Kind = PlaybackCommand::Kind;
+  switch (c.kind) {
+    case Kind::kPlay:
+      r.set_play(true);
+      return;
+    case Kind::kPause:
+      r.set_play(false);
+      return;
+    case Kind::kSpeed:
+      r.set_speed(c.value);
+      return;
+    case Kind::kSeek:
+      r.set_seek_s(c.value);
+      return;
+    case Kind::kStep:
+      r.set_step(static_cast<std::int32_t>(std::lround(c.value)));
+      return;
+    case Kind::kLoop:
+      r.set_loop(c.value != 0);
+      return;
+    case Kind::kRealTime:
+      r.set_real_time(true);
+      return;
+  }
+}
+
+Grid FromProto(const v1::Grid& g) { return {Arr(g.origin_m()), Arr(g.spacing_m()), g.nx(), g.ny(), g.nz()}; }
+
+PlaybackState FromProto(const v1::PlaybackState& p) {
+  return {p.playing(), p.speed(), p.loop(), p.time_s(), p.server_time_s(), p.start_s(), p.end_s(), p.version()};
+}
+
+SessionState FromProto(const v1::SessionState& s) {
+  SessionState out;
+  out.name = s.name();
+  out.experiment = s.experiment();
+  out.playback = FromProto(s.playback());
+  if (s.has_camera()) {
+    out.camera =
+        CameraPose{Arr(s.camera().eye_m()), Arr(s.camera().look_at_m()), Arr(s.camera().up()), s.camera().fov_y_deg()};
+  }
+  out.lead_member_id = s.lead_member_id();
+  out.members = s.members();
+  out.camera_version = s.camera_version();
+  return out;
+}
+
+// One field's values, decoded; kInternal when the bytes do not match the grid (a server bug).
+Result<KeyframeField> Decode(const v1::EncodedField& f, std::size_t points) {
+  KeyframeField out;
+  out.name = f.name();
+  out.unit = f.unit();
+  out.max_abs_error = f.max_abs_error();
+  out.values.resize(points);
+  const std::string& bytes = f.values();
+  auto size_error = [&](std::size_t per) {
+    return Status::Internal("field '" + f.name() + "' has " + std::to_string(bytes.size()) + " bytes, not " +
+                            std::to_string(points * per));
+  };
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  switch (f.encoding()) {
+    case v1::ENCODING_FLOAT32: {
+      out.encoding = Encoding::kFloat32;
+      if (bytes.size() != points * 4) return size_error(4);
+      for (std::size_t i = 0; i < points; ++i) {
+        const std::uint32_t bits = std::uint32_t{data[4 * i]} | (std::uint32_t{data[4 * i + 1]} << 8) |
+                                   (std::uint32_t{data[4 * i + 2]} << 16) | (std::uint32_t{data[4 * i + 3]} << 24);
+        out.values[i] = std::bit_cast<float>(bits);
+      }
+      return out;
+    }
+    case v1::ENCODING_QUANT16:
+    case v1::ENCODING_QUANT8: {
+      const bool wide = f.encoding() == v1::ENCODING_QUANT16;
+      out.encoding = wide ? Encoding::kQuant16 : Encoding::kQuant8;
+      const std::size_t per = wide ? 2 : 1;
+      if (bytes.size() != points * per) return size_error(per);
+      const std::uint32_t nan_code = wide ? 0xFFFFu : 0xFFu;
+      const double offset = f.offset();
+      const double scale = f.scale();
+      for (std::size_t i = 0; i < points; ++i) {
+        const std::uint32_t code =
+            wide ? (std::uint32_t{data[2 * i]} | (std::uint32_t{data[2 * i + 1]} << 8)) : std::uint32_t{data[i]};
+        out.values[i] = code == nan_code ? std::numeric_limits<float>::quiet_NaN()
+                                         : static_cast<float>(offset + static_cast<double>(code) * scale);
+      }
+      return out;
+    }
+    default:
+      return Status::Internal("field '" + f.name() + "' has an unknown encoding");
+  }
+}
+
+Result<Keyframe> FromProto(const v1::Keyframe& k) {
+  Keyframe out;
+  out.scene_id = k.scene_id();
+  out.spec_version = k.spec_version();
+  out.index = k.index();
+  out.time_s = k.time_s();
+  out.grid = FromProto(k.grid());
+  out.playback = FromProto(k.playback());
+  for (const auto& f : k.fields()) {
+    auto field = Decode(f, out.grid.size());
+    if (!field.ok()) return field.status();
+    out.fields.push_back(std::move(field).value());
+  }
+  return out;
+}
+
+}  // namespace
+
+double PlaybackState::TimeAt(double now) const {
+  if (!playing) return time_s;
+  const double raw = time_s + speed * (now - server_time_s);
+  if (!loop) return std::clamp(raw, start_s, end_s);
+  const double span = end_s - start_s;
+  if (!(span > 0)) return start_s;
+  double into = std::fmod(raw - start_s, span);
+  if (into < 0) into += span;
+  return start_s + into;
+}
+
+const KeyframeField* Keyframe::Field(std::string_view name) const {
+  for (const auto& f : fields) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
+
+struct SceneClient::Impl {
+  SceneClientOptions options;
+  std::unique_ptr<internal::WireConnection> wire;
+
+  mutable std::mutex mu;
+  std::condition_variable pushed;
+  std::deque<Keyframe> keyframes;         // guarded by mu
+  std::deque<SessionState> states;        // guarded by mu
+  std::optional<ClockEstimate> estimate;  // guarded by mu
+  std::atomic<std::uint64_t> dropped{0};
+  bool stopping = false;  // guarded by mu
+  std::condition_variable stop_cv;
+  std::thread resync;
+
+  // The reader thread delivers into the members above: it stops before they go.
+  ~Impl() {
+    if (wire) wire->Close();
+  }
+
+  // On the reader thread.
+  void OnPush(v1::Envelope message, Clock::time_point received, std::size_t bytes) {
+    if (message.has_keyframe()) {
+      auto keyframe = FromProto(message.keyframe());
+      if (!keyframe.ok()) {
+        ++dropped;
+        return;
+      }
+      keyframe->wire_bytes = bytes;
+      keyframe->received = received;
+      if (options.on_keyframe) {
+        options.on_keyframe(std::move(keyframe).value());
+        return;
+      }
+      {
+        std::lock_guard lock(mu);
+        keyframes.push_back(std::move(keyframe).value());
+        if (keyframes.size() > options.max_queued) {
+          keyframes.pop_front();
+          ++dropped;
+        }
+      }
+      pushed.notify_all();
+    } else if (message.has_session_state()) {
+      SessionState state = FromProto(message.session_state());
+      if (options.on_session_state) {
+        options.on_session_state(std::move(state));
+        return;
+      }
+      {
+        std::lock_guard lock(mu);
+        states.push_back(std::move(state));
+        if (states.size() > options.max_queued) states.pop_front();
+      }
+      pushed.notify_all();
+    }
+  }
+
+  void ResyncLoop() {
+    std::unique_lock lock(mu);
+    while (!stopping) {
+      stop_cv.wait_for(lock, options.clock_resync);
+      if (stopping) return;
+      lock.unlock();
+      const bool usable = wire->broken().ok();
+      if (usable) (void)Sync(std::max(1, options.clock_rounds / 2));
+      lock.lock();
+      if (!usable) return;
+    }
+  }
+
+  Result<ClockEstimate> Sync(int rounds) {
+    std::optional<ClockEstimate> best;
+    for (int r = 0; r < std::max(1, rounds); ++r) {
+      v1::Envelope request;
+      const double t1 = Seconds(Clock::now());
+      request.mutable_clock_sync_request()->set_client_send_s(t1);
+      auto reply = wire->Call(std::move(request), v1::Envelope::kClockSyncReply, options.request_timeout);
+      if (!reply.ok()) return reply.status();
+      const auto& sync = reply->envelope.clock_sync_reply();
+      const double t4 = Seconds(reply->received);
+      const double t2 = sync.server_receive_s();
+      const double t3 = sync.server_send_s();
+      const double round_trip = (t4 - t1) - (t3 - t2);
+      const double offset = ((t2 - t1) + (t3 - t4)) / 2;
+      if (!best || round_trip < best->round_trip_s) best = ClockEstimate{offset, round_trip, 0};
+    }
+    best->samples = std::max(1, rounds);
+    std::lock_guard lock(mu);
+    estimate = best;
+    return *best;
+  }
+};
+
+SceneClient::SceneClient(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+SceneClient::~SceneClient() {
+  {
+    std::lock_guard lock(impl_->mu);
+    impl_->stopping = true;
+  }
+  impl_->stop_cv.notify_all();
+  if (impl_->resync.joinable()) impl_->resync.join();
+  if (impl_->wire) impl_->wire->Close();
+}
+
+Result<std::unique_ptr<SceneClient>> SceneClient::Connect(const std::string& host, std::uint16_t port,
+                                                          SceneClientOptions options) {
+  return Guarded([&]() -> Result<std::unique_ptr<SceneClient>> {
+    auto impl = std::make_unique<Impl>();
+    impl->options = std::move(options);
+    internal::WireOptions wire_options;
+    wire_options.client_name = impl->options.client_name;
+    wire_options.token = impl->options.token;
+    wire_options.connect_timeout = impl->options.connect_timeout;
+    Impl* raw = impl.get();
+    auto wire = internal::WireConnection::Open(
+        host, port, wire_options,
+        [raw](v1::Envelope m, Clock::time_point at, std::size_t bytes) { raw->OnPush(std::move(m), at, bytes); });
+    if (!wire.ok()) return wire.status();
+    impl->wire = std::move(wire).value();
+    auto first = impl->Sync(impl->options.clock_rounds);
+    if (!first.ok()) return first.status();
+    if (impl->options.clock_resync.count() > 0) impl->resync = std::thread([raw] { raw->ResyncLoop(); });
+    return std::unique_ptr<SceneClient>(new SceneClient(std::move(impl)));
+  });
+}
+
+Result<SceneInfo> SceneClient::OpenScene(const SceneSpec& spec, double time_s, const std::string& session,
+                                         double lookahead_s) {
+  return Guarded([&]() -> Result<SceneInfo> {
+    auto proto_spec = ToProto(spec);
+    if (!proto_spec.ok()) return proto_spec.status();
+    v1::Envelope e;
+    auto* r = e.mutable_open_scene_request();
+    *r->mutable_spec() = std::move(proto_spec).value();
+    r->set_time_s(time_s);
+    r->set_session(session);
+    r->set_lookahead_s(lookahead_s);
+    auto reply = impl_->wire->Call(std::move(e), v1::Envelope::kOpenSceneReply, impl_->options.request_timeout);
+    if (!reply.ok()) return reply.status();
+    const auto& o = reply->envelope.open_scene_reply();
+    return SceneInfo{o.scene_id(), o.spec_version(), FromProto(o.grid()),
+                     std::vector<double>(o.keyframe_times_s().begin(), o.keyframe_times_s().end()),
+                     FromProto(o.playback())};
+  });
+}
+
+Result<SceneUpdate> SceneClient::UpdateScene(std::uint32_t scene_id, const SceneSpec& spec) {
+  return Guarded([&]() -> Result<SceneUpdate> {
+    auto proto_spec = ToProto(spec);
+    if (!proto_spec.ok()) return proto_spec.status();
+    v1::Envelope e;
+    e.mutable_update_scene_request()->set_scene_id(scene_id);
+    *e.mutable_update_scene_request()->mutable_spec() = std::move(proto_spec).value();
+    auto reply = impl_->wire->Call(std::move(e), v1::Envelope::kUpdateSceneReply, impl_->options.request_timeout);
+    if (!reply.ok()) return reply.status();
+    const auto& u = reply->envelope.update_scene_reply();
+    return SceneUpdate{u.spec_version(), FromProto(u.grid())};
+  });
+}
+
+Status SceneClient::CloseScene(std::uint32_t scene_id) {
+  return Guarded([&]() -> Status {
+    v1::Envelope e;
+    e.mutable_close_scene_request()->set_scene_id(scene_id);
+    auto reply = impl_->wire->Call(std::move(e), v1::Envelope::kCloseSceneReply, impl_->options.request_timeout);
+    return reply.ok() ? Status::Ok() : reply.status();
+  });
+}
+
+Result<PlaybackState> SceneClient::Playback(std::uint32_t scene_id, const PlaybackCommand& command) {
+  return Guarded([&]() -> Result<PlaybackState> {
+    v1::Envelope e;
+    e.mutable_playback_request()->set_scene_id(scene_id);
+    Set(command, *e.mutable_playback_request());
+    auto reply = impl_->wire->Call(std::move(e), v1::Envelope::kPlaybackReply, impl_->options.request_timeout);
+    if (!reply.ok()) return reply.status();
+    return FromProto(reply->envelope.playback_reply().playback());
+  });
+}
+
+Result<PlaybackState> SceneClient::SessionPlayback(const std::string& session, const PlaybackCommand& command) {
+  return Guarded([&]() -> Result<PlaybackState> {
+    v1::Envelope e;
+    e.mutable_playback_request()->set_session(session);
+    Set(command, *e.mutable_playback_request());
+    auto reply = impl_->wire->Call(std::move(e), v1::Envelope::kPlaybackReply, impl_->options.request_timeout);
+    if (!reply.ok()) return reply.status();
+    return FromProto(reply->envelope.playback_reply().playback());
+  });
+}
+
+Result<SessionJoin> SceneClient::JoinSession(const std::string& session, const std::string& experiment, bool lead,
+                                             Follow follow) {
+  return Guarded([&]() -> Result<SessionJoin> {
+    // A fresh estimate at join: this is when following the session's clock starts.
+    auto synced = impl_->Sync(impl_->options.clock_rounds);
+    if (!synced.ok()) return synced.status();
+    v1::Envelope e;
+    auto* r = e.mutable_join_session_request();
+    r->set_session(session);
+    r->set_experiment(experiment);
+    r->set_lead(lead);
+    r->set_follow(ToProto(follow));
+    auto reply = impl_->wire->Call(std::move(e), v1::Envelope::kJoinSessionReply, impl_->options.request_timeout);
+    if (!reply.ok()) return reply.status();
+    const auto& j = reply->envelope.join_session_reply();
+    return SessionJoin{j.member_id(), j.leading(), FromProto(j.state())};
+  });
+}
+
+Status SceneClient::LeaveSession(const std::string& session) {
+  return Guarded([&]() -> Status {
+    v1::Envelope e;
+    e.mutable_leave_session_request()->set_session(session);
+    auto reply = impl_->wire->Call(std::move(e), v1::Envelope::kLeaveSessionReply, impl_->options.request_timeout);
+    return reply.ok() ? Status::Ok() : reply.status();
+  });
+}
+
+Result<std::uint64_t> SceneClient::SetCamera(const std::string& session, const CameraPose& camera) {
+  return Guarded([&]() -> Result<std::uint64_t> {
+    v1::Envelope e;
+    auto* r = e.mutable_set_camera_request();
+    r->set_session(session);
+    *r->mutable_camera()->mutable_eye_m() = Vec(camera.eye_m);
+    *r->mutable_camera()->mutable_look_at_m() = Vec(camera.look_at_m);
+    *r->mutable_camera()->mutable_up() = Vec(camera.up);
+    r->mutable_camera()->set_fov_y_deg(camera.fov_y_deg);
+    auto reply = impl_->wire->Call(std::move(e), v1::Envelope::kSetCameraReply, impl_->options.request_timeout);
+    if (!reply.ok()) return reply.status();
+    return reply->envelope.set_camera_reply().camera_version();
+  });
+}
+
+Result<SessionState> SceneClient::HandOver(const std::string& session, std::uint64_t to_member_id) {
+  return Guarded([&]() -> Result<SessionState> {
+    v1::Envelope e;
+    e.mutable_hand_over_request()->set_session(session);
+    e.mutable_hand_over_request()->set_to_member_id(to_member_id);
+    auto reply = impl_->wire->Call(std::move(e), v1::Envelope::kHandOverReply, impl_->options.request_timeout);
+    if (!reply.ok()) return reply.status();
+    return FromProto(reply->envelope.hand_over_reply().state());
+  });
+}
+
+Result<SessionState> SceneClient::SetFollow(const std::string& session, Follow follow) {
+  return Guarded([&]() -> Result<SessionState> {
+    v1::Envelope e;
+    e.mutable_set_follow_request()->set_session(session);
+    e.mutable_set_follow_request()->set_follow(ToProto(follow));
+    auto reply = impl_->wire->Call(std::move(e), v1::Envelope::kSetFollowReply, impl_->options.request_timeout);
+    if (!reply.ok()) return reply.status();
+    return FromProto(reply->envelope.set_follow_reply().state());
+  });
+}
+
+Result<ClockEstimate> SceneClient::SyncClock(int rounds) {
+  return Guarded([&]() -> Result<ClockEstimate> { return impl_->Sync(rounds); });
+}
+
+std::optional<ClockEstimate> SceneClient::clock() const {
+  std::lock_guard lock(impl_->mu);
+  return impl_->estimate;
+}
+
+double SceneClient::LocalNow() const { return Seconds(Clock::now()); }
+
+double SceneClient::ServerNow() const {
+  const auto estimate = clock();
+  return LocalNow() + (estimate ? estimate->offset_s : 0.0);
+}
+
+double SceneClient::ExperimentTimeNow(const PlaybackState& state) const { return state.TimeAt(ServerNow()); }
+
+std::optional<Keyframe> SceneClient::NextKeyframe(std::chrono::milliseconds timeout) {
+  std::unique_lock lock(impl_->mu);
+  if (!impl_->pushed.wait_for(lock, timeout, [&] { return !impl_->keyframes.empty(); })) return std::nullopt;
+  Keyframe k = std::move(impl_->keyframes.front());
+  impl_->keyframes.pop_front();
+  return k;
+}
+
+std::optional<SessionState> SceneClient::NextSessionState(std::chrono::milliseconds timeout) {
+  std::unique_lock lock(impl_->mu);
+  if (!impl_->pushed.wait_for(lock, timeout, [&] { return !impl_->states.empty(); })) return std::nullopt;
+  SessionState s = std::move(impl_->states.front());
+  impl_->states.pop_front();
+  return s;
+}
+
+std::uint64_t SceneClient::bytes_received() const { return impl_->wire->bytes_received(); }
+std::uint64_t SceneClient::keyframes_dropped() const { return impl_->dropped.load(); }
+const std::string& SceneClient::server_version() const { return impl_->wire->server_version(); }
+const std::string& SceneClient::role() const { return impl_->wire->role(); }
+Status SceneClient::status() const { return impl_->wire->broken(); }
+
+}  // namespace ts::client

@@ -1,0 +1,74 @@
+// The seam between a connection (ts::net::Session) and whatever serves it: a ConnectionHandler made
+// per connection once the handshake is done, told of every request and of the close, and a
+// PushChannel through which it sends unrequested messages (keyframes, session states) from any
+// thread.
+//
+// Pushes carry a replace key: a push with the key of an unsent earlier one takes its place in the
+// queue, and the earlier one is dropped. A connection therefore holds at most one unsent push per
+// key (plus the one being written), so a client that stops reading never grows the server's memory
+// past that, and other connections never wait for it. Each push's callback says whether it reached
+// the socket, was replaced, or was dropped because the connection is closing, so a sender can track
+// what the client really has (and stops sending on a close).
+//
+// Thread-safety: PushChannel methods may be called from any thread; callbacks run on the
+// connection's strand and must not block. ConnectionHandler methods are called on the strand.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "ts/auth/role.h"
+#include "ts/status.h"
+#include "tunnelsight.pb.h"
+
+namespace ts::net {
+
+namespace v1 = ::tunnelsight::v1;
+
+// Who a connection is, from its socket and its Hello token. A plain value.
+struct ConnectionContext {
+  std::string peer;                     // "127.0.0.1:50312"
+  auth::Role role = auth::Role::kRead;  // from the token; kRead when the server checks none
+  std::string token_id;                 // a short, non-secret name of the token ("" for none), for logs
+};
+
+// Receives a request's reply; call it exactly once, from any thread.
+using ReplyCallback = std::function<void(v1::Envelope reply)>;
+enum class PushOutcome {
+  kWritten,   // the whole frame went to the socket
+  kReplaced,  // a newer push with the same key took its place before it was sent
+  kDropped,   // the connection is closing or closed: it was not (fully) sent, and nothing more will be
+};
+// Told once what became of a push.
+using PushCallback = std::function<void(PushOutcome outcome)>;
+
+class PushChannel {
+ public:
+  virtual ~PushChannel() = default;
+
+  // Queues `frame` (one framed Envelope with request_id 0, see proto::EncodeFrame) under `key`,
+  // replacing an unsent push of the same key (whose callback then gets kReplaced). After the
+  // connection began closing, `done(kDropped)` comes at once. `done` may be empty.
+  virtual void PushFrame(std::string key, std::string frame, PushCallback done) = 0;
+  // As PushFrame, framing `message` first; a message too large to frame is dropped (kDropped).
+  void Push(std::string key, const v1::Envelope& message, PushCallback done);
+};
+
+class ConnectionHandler {
+ public:
+  virtual ~ConnectionHandler() = default;
+
+  // Serves one request. Must not block: post the work elsewhere and call `done` once.
+  virtual void Handle(v1::Envelope request, ReplyCallback done) = 0;
+  // The connection began closing (the client left, a timeout, a framing error, or the server
+  // shuts down): pushes are dropped from now on, and requests already handed over still get their
+  // replies. Called once; the handler should stop its streams and let go of what it holds.
+  virtual void Closed() = 0;
+};
+
+// Makes the handler of a connection whose handshake succeeded. Called on the connection's strand.
+using HandlerFactory =
+    std::function<std::shared_ptr<ConnectionHandler>(const ConnectionContext& context, std::shared_ptr<PushChannel>)>;
+
+}  // namespace ts::net

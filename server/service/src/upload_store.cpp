@@ -1,0 +1,290 @@
+#include "ts/service/upload_store.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <random>
+#include <system_error>
+
+namespace ts::service {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string RandomId() {
+  // random_device reads the kernel's entropy (getrandom) on Linux: ids are not guessable, so an
+  // upload cannot be continued by someone who merely counts.
+  std::random_device device;
+  static const char kHex[] = "0123456789abcdef";
+  std::string id;
+  for (int i = 0; i < 4; ++i) {
+    std::uint32_t word = device();
+    for (int j = 0; j < 8; ++j, word >>= 4) id += kHex[word & 0xfu];
+  }
+  return id;
+}
+
+std::string MiB(std::uint64_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
+
+// Whether one of `a` and `b` is a folder of the other ("x" and "x/y"): they cannot both be files.
+bool Nested(std::string_view a, std::string_view b) {
+  if (a.size() == b.size()) return false;
+  const std::string_view shorter = a.size() < b.size() ? a : b;
+  const std::string_view longer = a.size() < b.size() ? b : a;
+  return longer.starts_with(shorter) && longer[shorter.size()] == '/';
+}
+
+// Appends `data` to `file` (created when absent). On failure the file is cut back to `size_before`,
+// so that what the store counts is what is on disk.
+Status AppendToFile(const fs::path& file, std::uint64_t size_before, std::string_view data) {
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | O_NOFOLLOW, 0600);
+  if (fd < 0) return Status::IoError(std::string("storing the upload failed: ") + std::strerror(errno));
+  std::size_t done = 0;
+  int error = 0;
+  while (done < data.size()) {
+    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      error = errno;
+      break;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (error != 0) {
+    (void)::ftruncate(fd, static_cast<off_t>(size_before));
+    ::close(fd);
+    return Status::IoError(std::string("storing the upload failed: ") + std::strerror(error));
+  }
+  if (::close(fd) != 0) return Status::IoError(std::string("storing the upload failed: ") + std::strerror(errno));
+  return Status::Ok();
+}
+
+}  // namespace
+
+struct UploadStore::Upload {
+  // Set once at Begin.
+  std::string owner;
+  std::uint64_t total_bytes = 0;
+  fs::path dir;
+  Time last_used;  // guarded by the store's mu_
+
+  std::mutex mu;  // serialises the chunks of this upload
+  bool closed = false;                                 // taken or dropped; guarded by mu
+  std::uint64_t received = 0;                          // guarded by mu
+  std::map<std::string, std::uint64_t, std::less<>> files;  // path -> bytes held; guarded by mu
+};
+
+FinishedUpload::~FinishedUpload() {
+  if (dir_.empty()) return;
+  std::error_code ignored;
+  fs::remove_all(dir_, ignored);
+}
+
+UploadStore::UploadStore(fs::path root, UploadLimits limits, Clock now)
+    : root_(std::move(root)), limits_(limits), now_(std::move(now)) {}
+
+Result<std::unique_ptr<UploadStore>> UploadStore::Create(const fs::path& parent, UploadLimits limits, Clock now) {
+  std::error_code ec;
+  const fs::path base = parent.empty() ? fs::temp_directory_path(ec) : parent;
+  if (ec) return Status::IoError("no temporary directory for uploads: " + ec.message());
+  std::string pattern = (base / "tunnelsight-uploads-XXXXXX").string();
+  // mkdtemp makes the directory 0700 and never reuses an existing one.
+  if (::mkdtemp(pattern.data()) == nullptr) {
+    return Status::IoError("cannot make a directory for uploads in '" + base.string() + "': " + std::strerror(errno));
+  }
+  if (!now) now = [] { return std::chrono::steady_clock::now(); };
+  return std::unique_ptr<UploadStore>(new UploadStore(fs::path(pattern), limits, std::move(now)));
+}
+
+UploadStore::~UploadStore() {
+  std::error_code ignored;
+  fs::remove_all(root_, ignored);
+}
+
+RequestError UploadStore::Unknown(std::string_view id) const {
+  std::string shown(id.substr(0, 64));
+  for (char& c : shown) c = (c >= 0x20 && c < 0x7f) ? c : '?';
+  return {Status::NotFound("no upload '" + shown + "' (never begun with this token, imported already, or dropped after " +
+                           std::to_string(limits_.idle_timeout.count()) + " minutes idle)"),
+          "upload_id"};
+}
+
+void UploadStore::Close(Upload& upload) {
+  std::lock_guard lock(upload.mu);
+  upload.closed = true;
+  std::error_code ignored;
+  fs::remove_all(upload.dir, ignored);
+}
+
+std::vector<std::shared_ptr<UploadStore::Upload>> UploadStore::TakeIdleLocked(Time now) {
+  std::vector<std::shared_ptr<Upload>> idle;
+  for (auto it = uploads_.begin(); it != uploads_.end();) {
+    if (now - it->second->last_used >= limits_.idle_timeout) {
+      idle.push_back(std::move(it->second));
+      it = uploads_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  return idle;
+}
+
+std::shared_ptr<UploadStore::Upload> UploadStore::Find(std::string_view owner, std::string_view id) {
+  std::shared_ptr<Upload> found;
+  std::vector<std::shared_ptr<Upload>> idle;
+  {
+    std::lock_guard lock(mu_);
+    const Time now = now_();
+    idle = TakeIdleLocked(now);
+    if (auto it = uploads_.find(id); it != uploads_.end() && it->second->owner == owner) {
+      found = it->second;
+      found->last_used = now;
+    }
+  }
+  for (auto& u : idle) Close(*u);
+  return found;
+}
+
+std::size_t UploadStore::size() {
+  std::vector<std::shared_ptr<Upload>> idle;
+  std::size_t n = 0;
+  {
+    std::lock_guard lock(mu_);
+    idle = TakeIdleLocked(now_());
+    n = uploads_.size();
+  }
+  for (auto& u : idle) Close(*u);
+  return n;
+}
+
+Checked<std::string> UploadStore::Begin(std::string_view owner, std::uint64_t total_bytes) {
+  if (total_bytes == 0) {
+    return RequestError{Status::InvalidArgument("total_bytes is 0: a bundle has at least experiment.toml"),
+                        "total_bytes"};
+  }
+  if (total_bytes > limits_.max_upload_bytes) {
+    return RequestError{Status::ResourceExhausted("a bundle of " + std::to_string(total_bytes) +
+                                                  " bytes is larger than the server accepts (" +
+                                                  MiB(limits_.max_upload_bytes) + ")"),
+                        "total_bytes"};
+  }
+  auto upload = std::make_shared<Upload>();
+  upload->owner = std::string(owner);
+  upload->total_bytes = total_bytes;
+  std::vector<std::shared_ptr<Upload>> idle;
+  std::string id;
+  Checked<std::string> result = std::string();
+  {
+    std::lock_guard lock(mu_);
+    const Time now = now_();
+    idle = TakeIdleLocked(now);
+    std::size_t mine = 0;
+    for (const auto& [_, u] : uploads_) mine += u->owner == owner ? 1 : 0;
+    if (mine >= limits_.max_uploads_per_token) {
+      result = RequestError{Status::ResourceExhausted("this token has " + std::to_string(mine) +
+                                                      " uploads in progress, the most it may have; import them or "
+                                                      "wait until they are dropped (" +
+                                                      std::to_string(limits_.idle_timeout.count()) + " minutes idle)"),
+                            "total_bytes"};
+    } else if (uploads_.size() >= limits_.max_uploads) {
+      result = RequestError{Status::ResourceExhausted("the server has " + std::to_string(uploads_.size()) +
+                                                      " uploads in progress, the most it takes; try again later"),
+                            "total_bytes"};
+    } else {
+      do {
+        id = RandomId();
+      } while (uploads_.count(id) != 0);
+      upload->dir = root_ / id;
+      upload->last_used = now;
+      uploads_.emplace(id, upload);
+      result = id;
+    }
+  }
+  for (auto& u : idle) Close(*u);
+  if (std::holds_alternative<RequestError>(result)) return result;
+  std::error_code ec;
+  fs::create_directory(upload->dir, ec);
+  if (ec) {
+    std::lock_guard lock(mu_);
+    uploads_.erase(id);
+    return RequestError{Status::IoError("the server cannot store the upload: " + ec.message()), ""};
+  }
+  return result;
+}
+
+Checked<std::uint64_t> UploadStore::Append(std::string_view owner, std::string_view upload_id, std::string_view path,
+                                           std::uint64_t offset, std::string_view data) {
+  if (data.size() > limits_.max_chunk_bytes) {
+    return RequestError{Status::ResourceExhausted("a chunk of " + std::to_string(data.size()) +
+                                                  " bytes is larger than the server accepts (" +
+                                                  MiB(limits_.max_chunk_bytes) + ")"),
+                        "data"};
+  }
+  if (Status p = CheckUploadPath(path); !p.ok()) return RequestError{p, "path"};
+  auto upload = Find(owner, upload_id);
+  if (!upload) return Unknown(upload_id);
+
+  std::lock_guard lock(upload->mu);
+  if (upload->closed) return Unknown(upload_id);
+  auto file = upload->files.find(path);
+  const std::uint64_t held = file == upload->files.end() ? 0 : file->second;
+  if (offset != held) {
+    return RequestError{Status::InvalidArgument("offset " + std::to_string(offset) + " of '" + std::string(path) +
+                                                "' does not follow the " + std::to_string(held) +
+                                                " bytes the server holds of it"),
+                        "offset"};
+  }
+  if (data.size() > upload->total_bytes - upload->received) {
+    return RequestError{Status::ResourceExhausted("this chunk would take the upload past the " +
+                                                  std::to_string(upload->total_bytes) +
+                                                  " bytes announced in total_bytes"),
+                        "data"};
+  }
+  if (file == upload->files.end()) {
+    if (upload->files.size() >= limits_.max_files) {
+      return RequestError{
+          Status::ResourceExhausted("an upload holds at most " + std::to_string(limits_.max_files) + " files"), "path"};
+    }
+    for (const auto& [other, _] : upload->files) {
+      if (Nested(other, path)) {
+        return RequestError{Status::InvalidArgument("path '" + std::string(path) + "' and '" + other +
+                                                    "' cannot both be files"),
+                            "path"};
+      }
+    }
+    const fs::path parent = (upload->dir / std::string(path)).parent_path();
+    std::error_code ec;
+    fs::create_directories(parent, ec);
+    if (ec) return RequestError{Status::IoError("the server cannot store the upload: " + ec.message()), ""};
+  }
+  if (Status s = AppendToFile(upload->dir / std::string(path), held, data); !s.ok()) return RequestError{s, ""};
+  if (file == upload->files.end()) {
+    upload->files.emplace(std::string(path), data.size());
+  } else {
+    file->second += data.size();
+  }
+  upload->received += data.size();
+  return upload->received;
+}
+
+Checked<FinishedUpload> UploadStore::Take(std::string_view owner, std::string_view upload_id) {
+  auto upload = Find(owner, upload_id);
+  if (!upload) return Unknown(upload_id);
+  std::lock_guard lock(upload->mu);
+  if (upload->closed) return Unknown(upload_id);
+  if (upload->received != upload->total_bytes) {
+    return RequestError{Status::InvalidArgument("the upload is incomplete: " + std::to_string(upload->received) +
+                                                " of " + std::to_string(upload->total_bytes) + " bytes received"),
+                        "upload_id"};
+  }
+  upload->closed = true;
+  {
+    std::lock_guard map_lock(mu_);
+    if (auto it = uploads_.find(upload_id); it != uploads_.end() && it->second == upload) uploads_.erase(it);
+  }
+  return FinishedUpload(upload->dir);
+}
+
+}  // namespace ts::service

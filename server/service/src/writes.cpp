@@ -1,0 +1,147 @@
+#include "writes.h"
+
+#include "ts/import/bundle.h"
+#include "ts/proto/envelope.h"
+#include "ts/service/convert.h"
+
+namespace ts::service {
+namespace {
+
+v1::Envelope Error(const RequestError& e) { return proto::MakeErrorReply(0, e.status, e.field); }
+
+void ReplaceAll(std::string& text, const std::string& from, const std::string& to) {
+  if (from.empty()) return;
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+}
+
+// The importer names files by their path on the server; the client knows them by their path in
+// the bundle it sent ("readings.csv:6: column TC_214_B: ..."), and the server's folders are none of
+// its business.
+Status InBundleTerms(const Status& status, const std::filesystem::path& dir) {
+  std::string message = status.message();
+  ReplaceAll(message, dir.string() + "/", "");
+  ReplaceAll(message, dir.string(), "the uploaded bundle");
+  return Status(status.code(), message);
+}
+
+}  // namespace
+
+auth::Action ActionOf(const v1::Envelope& request) {
+  switch (request.body_case()) {
+    case v1::Envelope::kBeginUploadRequest:
+    case v1::Envelope::kUploadChunkRequest:
+      return auth::Action::kUpload;
+    case v1::Envelope::kImportRequest:
+      return request.import_request().replace() ? auth::Action::kReplace : auth::Action::kImport;
+    case v1::Envelope::kDeleteRequest:
+      return auth::Action::kDelete;
+    default:
+      return auth::Action::kRead;
+  }
+}
+
+Writes::Writes(store::ExperimentStore& store, ExperimentCache& cache, FieldModelCache& models, WriteOptions options)
+    : store_(store), cache_(cache), models_(models), options_(std::move(options)) {}
+
+Result<UploadStore*> Writes::Uploads() {
+  std::lock_guard lock(uploads_mu_);
+  if (!uploads_) {
+    auto made = UploadStore::Create(options_.upload_parent, options_.limits, options_.clock);
+    if (!made.ok()) return Status::IoError("the server cannot take uploads: " + made.status().message());
+    uploads_ = std::move(made).value();
+  }
+  return uploads_.get();
+}
+
+UploadStore* Writes::uploads() {
+  auto u = Uploads();
+  return u.ok() ? *u : nullptr;
+}
+
+v1::Envelope Writes::BeginUpload(const v1::BeginUploadRequest& request, const RequestContext& context) {
+  auto uploads = Uploads();
+  if (!uploads.ok()) return proto::MakeErrorReply(0, uploads.status());
+  auto id = (*uploads)->Begin(context.token_id, request.total_bytes());
+  if (auto* e = std::get_if<RequestError>(&id)) return Error(*e);
+  v1::Envelope reply;
+  reply.mutable_begin_upload_reply()->set_upload_id(std::get<std::string>(id));
+  return reply;
+}
+
+v1::Envelope Writes::UploadChunk(const v1::UploadChunkRequest& request, const RequestContext& context) {
+  auto uploads = Uploads();
+  if (!uploads.ok()) return proto::MakeErrorReply(0, uploads.status());
+  auto held = (*uploads)->Append(context.token_id, request.upload_id(), request.path(), request.offset(), request.data());
+  if (auto* e = std::get_if<RequestError>(&held)) return Error(*e);
+  v1::Envelope reply;
+  reply.mutable_upload_chunk_reply()->set_received_bytes(std::get<std::uint64_t>(held));
+  return reply;
+}
+
+v1::Envelope Writes::Import(const v1::ImportRequest& request, const RequestContext& context) {
+  auto uploads = Uploads();
+  if (!uploads.ok()) return proto::MakeErrorReply(0, uploads.status());
+  auto taken = (*uploads)->Take(context.token_id, request.upload_id());
+  if (auto* e = std::get_if<RequestError>(&taken)) return Error(*e);
+  // The files go when `upload` does, whatever the outcome: a bad bundle is sent again, fixed.
+  const FinishedUpload upload = std::get<FinishedUpload>(std::move(taken));
+  auto experiment = import::ReadBundle(upload.dir());
+  if (!experiment.ok()) return proto::MakeErrorReply(0, InBundleTerms(experiment.status(), upload.dir()), "upload_id");
+
+  auto notes = Store(*experiment, request.replace());
+  if (auto* e = std::get_if<RequestError>(&notes)) return Error(*e);
+  auto list = store_.List();
+  if (!list.ok()) return proto::MakeErrorReply(0, list.status());
+  v1::Envelope reply;
+  v1::ImportReply* out = reply.mutable_import_reply();
+  for (const auto& summary : *list) {
+    if (summary.name == experiment->info.name) *out->mutable_experiment() = ToProto(summary);
+  }
+  for (const auto& note : std::get<std::vector<std::string>>(notes)) out->add_notes(note);
+  return reply;
+}
+
+Checked<std::vector<std::string>> Writes::Store(const core::Experiment& experiment, bool replace) {
+  const std::string& name = experiment.info.name;
+  std::lock_guard lock(store_mu_);
+  std::vector<std::string> notes;
+  Status stored = store_.Import(experiment);
+  if (stored.code() == StatusCode::kAlreadyExists && !replace) {
+    return RequestError{Status::AlreadyExists(stored.message() +
+                                              "; import with replace (a token of role admin) to replace it"),
+                        "replace"};
+  }
+  if (stored.code() == StatusCode::kAlreadyExists) {
+    // One transaction: a failed or interrupted replace leaves the old experiment whole.
+    stored = store_.Replace(experiment);
+    if (stored.ok()) notes.push_back("replaced the experiment '" + name + "' stored before");
+  }
+  if (!stored.ok()) return RequestError{stored, ""};
+  Forget(name);
+  return notes;
+}
+
+v1::Envelope Writes::Delete(const v1::DeleteRequest& request) {
+  const std::string& name = request.experiment();
+  if (name.empty()) return proto::MakeErrorReply(0, Status::InvalidArgument("the request names no experiment"), "experiment");
+  {
+    std::lock_guard lock(store_mu_);
+    Status s = store_.Delete(name);
+    if (!s.ok()) return proto::MakeErrorReply(0, s, s.code() == StatusCode::kNotFound ? "experiment" : "");
+    Forget(name);
+  }
+  v1::Envelope reply;
+  reply.mutable_delete_reply();
+  return reply;
+}
+
+void Writes::Forget(const std::string& name) {
+  // After the store: a request that loads the experiment from now on sees the store's new state.
+  cache_.Erase(name);
+  models_.Erase(name);
+  if (options_.changed) options_.changed(name);
+}
+
+}  // namespace ts::service

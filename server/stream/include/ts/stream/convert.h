@@ -1,0 +1,30 @@
+// Conversion between the stream's domain values (playback clocks, grids, session states, cameras,
+// playback actions) and their tunnelsight.v1 messages. Requests are checked here, at the edge;
+// errors name the request field. Pure functions, thread-safe.
+#pragma once
+
+#include "ts/core/grid.h"
+#include "ts/service/request_error.h"
+#include "ts/stream/playback_clock.h"
+#include "ts/stream/session_hub.h"
+#include "tunnelsight.pb.h"
+
+namespace ts::stream {
+
+namespace v1 = ::tunnelsight::v1;
+
+v1::PlaybackState ToProto(const PlaybackState& state);
+v1::Grid ToProto(const core::GridSpec& grid);
+v1::CameraPose ToProto(const CameraPose& camera);
+v1::SessionState ToProto(const SessionSnapshot& state);
+v1::Follow ToProto(Follow follow);
+
+// FOLLOW_UNSPECIFIED reads as FOLLOW_CLOCK_AND_CAMERA; an unknown number is kInvalidArgument "follow".
+service::Checked<Follow> FromProto(v1::Follow follow);
+// A usable camera: finite, eye != look_at, up non-zero and not parallel to the view, fov in (0, 180).
+// kInvalidArgument "camera" otherwise.
+service::Checked<CameraPose> FromProto(const v1::CameraPose& camera);
+// The request's action; kInvalidArgument "action" when it carries none.
+service::Checked<PlaybackAction> ActionOf(const v1::PlaybackRequest& request);
+
+}  // namespace ts::stream

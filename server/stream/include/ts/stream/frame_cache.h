@@ -1,0 +1,119 @@
+// The frame cache shared by every connection: one field's values for (experiment copy, method,
+// field, grid, keyframe time) are computed once, even when many connections ask at the same moment
+// (later askers wait for the computation in flight rather than starting their own), and encoded
+// once per encoding; what connections then send is the shared encoded record.
+//
+// - Computation runs on the worker threads given as `post`, never on the caller's thread: Get only
+//   books the request and returns. A request for several fields computes the missing ones in one
+//   core::FieldModel::OnGridInto call (they share the temperature interpolation).
+// - Bounded by bytes (values plus encodings), least recently used first out. An entry in use stays
+//   valid for its holders after eviction. An entry keeps its field model (and so its experiment)
+//   alive, so a key's model address is never reused while the key exists.
+// - An instant at which the model cannot compute (no live temperature sensor) gives all-NaN
+//   values: the field is unknown there.
+// - computed() counts field frames computed (the misses): ServerStatusReply.frames_computed.
+//
+// Thread-safety: every method may be called from any thread. `post` must run each task once, on
+// some thread, and may be called with the cache's internal lock released only.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <list>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ts/core/field_model.h"
+#include "ts/core/grid.h"
+#include "ts/service/field_model_cache.h"
+#include "ts/stream/scene_spec.h"
+
+namespace ts::stream {
+
+class FrameCache {
+ public:
+  using Post = std::function<void(std::function<void()>)>;
+  // One record per field of the request (keyframe_wire.h), then nearest_sensor_m when asked for.
+  using Records = std::vector<std::shared_ptr<const std::string>>;
+  using Ready = std::function<void(Result<Records>)>;
+
+  struct Request {
+    service::FieldModelCache::Entry model;  // the experiment and method; REQUIRES: not null
+    std::vector<core::Field> fields;
+    bool nearest_sensor = false;
+    core::GridSpec grid;
+    double time_s = 0;
+    Encoding encoding = Encoding::kFloat32;
+  };
+
+  FrameCache(Post post, std::size_t max_bytes);
+  FrameCache(const FrameCache&) = delete;
+  FrameCache& operator=(const FrameCache&) = delete;
+
+  // Calls `ready` once, from a task given to `post` (never from inside Get), with the records of
+  // `request`, or kInternal when encoding failed.
+  void Get(const Request& request, Ready ready);
+
+  // Starts computing the fields of `request` that are neither cached nor being computed, so that a
+  // Get soon after finds them; encodes nothing and calls nothing back.
+  void Prefetch(const Request& request);
+
+  // Drops the cached frames of experiment `name` (after it was replaced or deleted).
+  void Forget(std::string_view name);
+
+  std::uint64_t computed() const { return computed_.load(); }
+  std::size_t bytes() const;
+  std::size_t entries() const;
+
+ private:
+  // One field at one instant on one grid.
+  struct Key {
+    const void* model;
+    int field;  // core::Field, or kNearestSensor
+    double ox, oy, oz, sx, sy, sz;
+    int nx, ny, nz;
+    double time_s;
+    auto operator<=>(const Key&) const = default;
+  };
+  // One field's values, and its records per encoding made on first use.
+  struct Entry {
+    service::FieldModelCache::Entry model;  // keeps the key's model address taken
+    std::string name, unit;
+    std::vector<float> values;
+    std::mutex mu;                                              // guards records
+    std::array<std::shared_ptr<const std::string>, 3> records;  // by Encoding
+    std::size_t bytes = 0;                                      // under the cache's mu_
+    bool cached = false;                                        // under the cache's mu_
+  };
+  struct Slot {
+    std::shared_ptr<Entry> entry;  // null while being computed
+    std::vector<std::function<void(const std::shared_ptr<Entry>&)>> waiters;
+    std::list<Key>::iterator lru;  // valid while entry is set
+  };
+  struct Gather;
+  static constexpr int kNearestSensor = -1;
+
+  static std::vector<int> FieldsOf(const Request& request);
+  static Key KeyOf(const Request& request, int field);
+  void Compute(Request request, std::vector<std::pair<int, Key>> claimed);
+  void Insert(const Key& key, const std::shared_ptr<Entry>& entry);
+  void Finish(const std::shared_ptr<Gather>& gather);
+  void EvictLocked();
+
+  Post post_;
+  const std::size_t max_bytes_;
+  std::atomic<std::uint64_t> computed_{0};
+  mutable std::mutex mu_;
+  std::map<Key, Slot> slots_;  // guarded by mu_
+  std::list<Key> lru_;         // guarded by mu_: ready keys, most recently used first
+  std::size_t bytes_ = 0;      // guarded by mu_
+};
+
+}  // namespace ts::stream

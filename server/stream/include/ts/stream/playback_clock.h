@@ -1,0 +1,75 @@
+// A playback clock: the experiment time a scene (or a shared session) shows at each instant of the
+// server's clock, with the semantics of tunnelsight.v1.PlaybackState (proto/README.md, "Playback"):
+//
+//   time(T) = playing ? clamp_or_loop(time_s + speed * (T - server_time_s)) : time_s
+//
+// Every action first re-bases the state at `now` (time_s = time(now), server_time_s = now), then
+// changes it and increments version, so a client that knows the state and the server's clock
+// computes the same time as the server. Rules:
+//   - speed: |speed| in [0.1, 16] (else kInvalidArgument, field "speed"); negative plays backwards.
+//   - at an end without loop the clock stops there (Settle makes that explicit: paused at the end);
+//     with loop it jumps to the other end and goes on.
+//   - play at the end it would run off (forward at end_s, backward at start_s, without loop) starts
+//     again from the other end, like a media player.
+//   - seek: any finite time (else "seek_s"), clamped to [start_s, end_s]; playing or paused as before.
+//   - step n: n keyframes from the current time (from the keyframe at it, or from the gap it is in:
+//     +1 is the next keyframe after it, -1 the one before), clamped to the first and last, and pauses.
+//   - real time: speed 1 and play.
+//
+// Pure: no clock of its own, no I/O; a plain value used by one thread at a time.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "ts/service/request_error.h"
+#include "ts/status.h"
+
+namespace ts::stream {
+
+inline constexpr double kMinSpeed = 0.1;
+inline constexpr double kMaxSpeed = 16.0;
+
+struct PlaybackState {
+  bool playing = false;
+  double speed = 1;
+  bool loop = false;
+  double time_s = 0;         // the experiment time at server_time_s
+  double server_time_s = 0;  // server seconds
+  double start_s = 0;
+  double end_s = 0;
+  std::uint64_t version = 1;
+
+  // The experiment time at server time `now` (the formula above).
+  double TimeAt(double now) const;
+};
+
+class PlaybackClock {
+ public:
+  // Paused at `time_s` (clamped to [start_s, end_s]), speed 1, no loop, version 1.
+  // REQUIRES: start_s <= end_s, all finite.
+  PlaybackClock(double start_s, double end_s, double time_s, double now);
+  explicit PlaybackClock(PlaybackState state) : state_(state) {}
+
+  const PlaybackState& state() const { return state_; }
+  double TimeAt(double now) const { return state_.TimeAt(now); }
+
+  // When playing without loop and an end was reached by `now`: paused at that end (a new version).
+  // Whether the state changed.
+  bool Settle(double now);
+
+  void Play(bool play, double now);
+  service::Checked<bool> SetSpeed(double speed, double now);
+  service::Checked<bool> Seek(double time_s, double now);
+  // `keyframe_times_s` sorted ascending; with none, the clock only pauses.
+  void Step(int n, std::span<const double> keyframe_times_s, double now);
+  void SetLoop(bool loop, double now);
+  void RealTime(double now);
+
+ private:
+  void Rebase(double now);
+
+  PlaybackState state_;
+};
+
+}  // namespace ts::stream

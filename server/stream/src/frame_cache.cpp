@@ -1,0 +1,228 @@
+#include "ts/stream/frame_cache.h"
+
+#include <cmath>
+#include <limits>
+
+#include "ts/stream/keyframe_wire.h"
+
+namespace ts::stream {
+
+// One Get: the entries it needs, filled as they become ready; the last one in finishes it.
+struct FrameCache::Gather {
+  Encoding encoding = Encoding::kFloat32;
+  Ready ready;
+  std::mutex mu;
+  std::vector<std::shared_ptr<Entry>> entries;  // guarded by mu
+  std::size_t missing = 0;                      // guarded by mu
+
+  // Whether this was the last missing entry.
+  bool Set(std::size_t i, const std::shared_ptr<Entry>& e) {
+    std::lock_guard lock(mu);
+    entries[i] = e;
+    return --missing == 0;
+  }
+};
+
+namespace {
+
+std::size_t ValueBytes(const std::vector<float>& v) { return v.size() * sizeof(float); }
+
+}  // namespace
+
+FrameCache::FrameCache(Post post, std::size_t max_bytes) : post_(std::move(post)), max_bytes_(max_bytes) {}
+
+std::vector<int> FrameCache::FieldsOf(const Request& request) {
+  std::vector<int> fields;
+  for (core::Field f : request.fields) fields.push_back(static_cast<int>(f));
+  if (request.nearest_sensor) fields.push_back(kNearestSensor);
+  return fields;
+}
+
+FrameCache::Key FrameCache::KeyOf(const Request& request, int field) {
+  const core::GridSpec& g = request.grid;
+  return Key{request.model.get(), field,       g.origin.x, g.origin.y, g.origin.z, g.spacing.x,
+             g.spacing.y,         g.spacing.z, g.nx,       g.ny,       g.nz,       request.time_s};
+}
+
+void FrameCache::Prefetch(const Request& request) {
+  std::vector<std::pair<int, Key>> claimed;
+  {
+    std::lock_guard lock(mu_);
+    for (int field : FieldsOf(request)) {
+      const Key key = KeyOf(request, field);
+      if (slots_.try_emplace(key).second) claimed.emplace_back(field, key);
+    }
+  }
+  if (!claimed.empty()) {
+    post_([this, request, claimed = std::move(claimed)]() mutable { Compute(std::move(request), std::move(claimed)); });
+  }
+}
+
+void FrameCache::Get(const Request& request, Ready ready) {
+  const std::vector<int> fields = FieldsOf(request);
+
+  auto gather = std::make_shared<Gather>();
+  gather->encoding = request.encoding;
+  gather->ready = std::move(ready);
+  gather->entries.resize(fields.size());
+  gather->missing = fields.size();
+
+  std::vector<std::pair<std::size_t, std::shared_ptr<Entry>>> present;
+  std::vector<std::pair<int, Key>> claimed;
+  {
+    std::lock_guard lock(mu_);
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      const Key key = KeyOf(request, fields[i]);
+      auto [it, fresh] = slots_.try_emplace(key);
+      Slot& slot = it->second;
+      if (slot.entry) {
+        lru_.splice(lru_.begin(), lru_, slot.lru);
+        present.emplace_back(i, slot.entry);
+        continue;
+      }
+      slot.waiters.push_back([this, gather, i](const std::shared_ptr<Entry>& e) {
+        if (gather->Set(i, e)) Finish(gather);
+      });
+      if (fresh) claimed.emplace_back(fields[i], key);
+    }
+  }
+  if (fields.empty()) {
+    post_([gather] { gather->ready(Records{}); });
+    return;
+  }
+  for (const auto& [i, e] : present) {
+    if (gather->Set(i, e)) Finish(gather);
+  }
+  if (!claimed.empty()) {
+    post_([this, request, claimed = std::move(claimed)]() mutable { Compute(std::move(request), std::move(claimed)); });
+  }
+}
+
+void FrameCache::Compute(Request request, std::vector<std::pair<int, Key>> claimed) {
+  std::vector<core::Field> fields;
+  bool nearest = false;
+  for (const auto& [field, key] : claimed) {
+    if (field == kNearestSensor) {
+      nearest = true;
+    } else {
+      fields.push_back(static_cast<core::Field>(field));
+    }
+  }
+  core::GridValues out;
+  bool computed = false;
+  try {
+    computed = request.model->model.OnGridInto(request.time_s, fields, request.grid, nearest, out).ok();
+  } catch (const std::exception&) {
+    computed = false;  // out of memory, most likely: the frame is unknown rather than the server down
+  }
+  computed_ += claimed.size();
+  std::size_t next_field = 0;
+  for (const auto& [field, key] : claimed) {
+    auto e = std::make_shared<Entry>();
+    e->model = request.model;
+    if (field == kNearestSensor) {
+      e->name = "nearest_sensor_m";
+      e->unit = "m";
+      if (computed) e->values = std::move(out.nearest_sensor_m.values);
+    } else {
+      const auto f = static_cast<core::Field>(field);
+      e->name = std::string(core::FieldName(f));
+      e->unit = std::string(core::FieldUnit(f));
+      if (computed) e->values = std::move(out.fields[next_field].values);
+      ++next_field;
+    }
+    if (!computed) e->values.assign(request.grid.size(), std::numeric_limits<float>::quiet_NaN());
+    Insert(key, e);
+  }
+}
+
+void FrameCache::Insert(const Key& key, const std::shared_ptr<Entry>& entry) {
+  std::vector<std::function<void(const std::shared_ptr<Entry>&)>> waiters;
+  {
+    std::lock_guard lock(mu_);
+    Slot& slot = slots_[key];
+    waiters.swap(slot.waiters);
+    slot.entry = entry;
+    lru_.push_front(key);
+    slot.lru = lru_.begin();
+    entry->bytes = ValueBytes(entry->values);
+    entry->cached = true;
+    bytes_ += entry->bytes;
+    EvictLocked();
+  }
+  for (auto& w : waiters) w(entry);
+}
+
+void FrameCache::Finish(const std::shared_ptr<Gather>& gather) {
+  post_([this, gather] {
+    Records records;
+    records.reserve(gather->entries.size());
+    const auto slot = static_cast<std::size_t>(gather->encoding);
+    for (const auto& e : gather->entries) {
+      std::shared_ptr<const std::string> record;
+      std::size_t added = 0;
+      {
+        std::lock_guard lock(e->mu);
+        if (!e->records[slot]) {
+          auto encoded = EncodeFieldRecord(e->name, e->unit, e->values, gather->encoding);
+          if (!encoded.ok()) {
+            gather->ready(encoded.status());
+            return;
+          }
+          e->records[slot] = std::make_shared<const std::string>(std::move(encoded).value());
+          added = e->records[slot]->size();
+        }
+        record = e->records[slot];
+      }
+      if (added > 0) {
+        std::lock_guard lock(mu_);
+        // The record counts only while its entry is cached: an evicted one was already subtracted.
+        if (e->cached) {
+          e->bytes += added;
+          bytes_ += added;
+          EvictLocked();
+        }
+      }
+      records.push_back(std::move(record));
+    }
+    gather->ready(std::move(records));
+  });
+}
+
+void FrameCache::EvictLocked() {
+  while (bytes_ > max_bytes_ && !lru_.empty()) {
+    auto it = slots_.find(lru_.back());
+    lru_.pop_back();
+    if (it == slots_.end()) continue;
+    bytes_ -= it->second.entry->bytes;
+    it->second.entry->cached = false;
+    slots_.erase(it);
+  }
+}
+
+void FrameCache::Forget(std::string_view name) {
+  std::lock_guard lock(mu_);
+  for (auto it = slots_.begin(); it != slots_.end();) {
+    Slot& slot = it->second;
+    if (slot.entry && slot.entry->model->experiment->info.name == name) {
+      bytes_ -= slot.entry->bytes;
+      slot.entry->cached = false;
+      lru_.erase(slot.lru);
+      it = slots_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+std::size_t FrameCache::bytes() const {
+  std::lock_guard lock(mu_);
+  return bytes_;
+}
+
+std::size_t FrameCache::entries() const {
+  std::lock_guard lock(mu_);
+  return lru_.size();
+}
+
+}  // namespace ts::stream

@@ -1,0 +1,99 @@
+#include "ts/stream/scheduler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ts::stream {
+namespace {
+
+void Add(std::vector<std::uint32_t>& out, long i) {
+  const auto u = static_cast<std::uint32_t>(i);
+  if (std::find(out.begin(), out.end(), u) == out.end()) out.push_back(u);
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> WantedKeyframes(std::span<const double> times, const PlaybackState& clock, double now,
+                                           double lookahead_s) {
+  std::vector<std::uint32_t> out;
+  if (times.empty()) return out;
+  const long n = static_cast<long>(times.size());
+  const double t = clock.TimeAt(now);
+  const bool backwards = clock.playing && clock.speed < 0;
+  // hi: the first keyframe after t; lo: the last at or before it.
+  const long hi = std::upper_bound(times.begin(), times.end(), t) - times.begin();
+  const long lo = hi - 1;
+  if (lo < 0) {
+    Add(out, 0);
+  } else if (hi >= n) {
+    Add(out, n - 1);
+  } else if (backwards) {
+    Add(out, hi);
+    Add(out, lo);
+  } else {
+    Add(out, lo);
+    Add(out, hi);
+  }
+
+  if (!clock.playing) {
+    if (hi < n && hi + 1 < n) Add(out, hi + 1);
+    if (lo - 1 >= 0) Add(out, lo - 1);
+    return out;
+  }
+
+  // Walk in the direction of play until a keyframe at or past the window's end, or wrap.
+  const double reach = std::fabs(clock.speed) * std::max(0.0, lookahead_s);
+  const double span = clock.end_s - clock.start_s;
+  double remaining = reach;  // experiment seconds still to cover from `from`
+  double from = t;
+  long i = backwards ? lo : hi;
+  for (std::size_t guard = 0; out.size() < kMaxWanted && guard < 2 * kMaxWanted; ++guard) {
+    if (i < 0 || i >= n) {
+      if (!clock.loop || !(span > 0)) break;
+      // Around the end: the rest of the window continues from the other end.
+      remaining -= backwards ? (from - clock.start_s) : (clock.end_s - from);
+      if (remaining < 0) break;
+      from = backwards ? clock.end_s : clock.start_s;
+      i = backwards ? n - 1 : 0;
+      continue;
+    }
+    const double k = times[static_cast<std::size_t>(i)];
+    Add(out, i);
+    const double travelled = backwards ? from - k : k - from;
+    if (travelled >= remaining) break;  // this one is past the window's end: the far side of its last pair
+    i += backwards ? -1 : 1;
+  }
+  return out;
+}
+
+std::optional<double> NextChangeIn(std::span<const double> times, const PlaybackState& clock, double now,
+                                   double lookahead_s, double max_wait_s) {
+  if (!clock.playing) return std::nullopt;
+  const double speed = std::fabs(clock.speed);
+  if (!(speed > 0)) return std::nullopt;
+  const bool backwards = clock.speed < 0;
+  const double t = clock.TimeAt(now);
+  const double window_end = t + clock.speed * std::max(0.0, lookahead_s);
+  double wait = max_wait_s;
+  // The next keyframe each of the playback and the window's end will cross, and the record's end.
+  auto consider = [&](double at) {
+    double distance = std::numeric_limits<double>::infinity();
+    if (backwards) {
+      auto it = std::lower_bound(times.begin(), times.end(), at);
+      if (it != times.begin()) distance = at - *(it - 1);
+      distance = std::min(distance, at - clock.start_s);
+    } else {
+      auto it = std::upper_bound(times.begin(), times.end(), at);
+      if (it != times.end()) distance = *it - at;
+      distance = std::min(distance, clock.end_s - at);
+    }
+    if (distance > 0 && std::isfinite(distance)) wait = std::min(wait, distance / speed);
+  };
+  consider(t);
+  consider(window_end);
+  // A little past the crossing, so that the re-evaluation sees the new side.
+  return std::max(wait, 0.0) + 1e-3;
+}
+
+}  // namespace ts::stream

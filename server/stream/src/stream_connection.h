@@ -1,0 +1,110 @@
+// The handler of one connection (see stream_server.h): its scenes with their schedulers and push
+// state, and its memberships of shared sessions. Internal to ts_stream.
+//
+// Locking: one mutex per connection guards its scenes and memberships. It is never held while
+// calling the session hub (whose listeners lock connections) nor while composing a keyframe's
+// bytes; the frame cache, the ticker and the push channel only post, so they may be called under
+// it.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "stream_core.h"
+#include "ts/net/connection.h"
+#include "ts/stream/frame_cache.h"
+#include "ts/stream/playback_clock.h"
+#include "ts/stream/scene_spec.h"
+#include "ts/stream/session_hub.h"
+
+namespace ts::stream {
+
+class StreamConnection final : public net::ConnectionHandler,
+                               public SessionHub::Listener,
+                               public std::enable_shared_from_this<StreamConnection> {
+ public:
+  StreamConnection(std::shared_ptr<StreamServer::Core> core, net::ConnectionContext context,
+                   std::shared_ptr<net::PushChannel> channel);
+  ~StreamConnection() override;
+
+  void Handle(v1::Envelope request, net::ReplyCallback done) override;
+  void Closed() override;
+  void OnSessionState(const SessionSnapshot& state) override;
+
+ private:
+  struct Scene {
+    std::uint32_t id = 0;
+    std::string session;  // the shared session whose clock it follows unless detached; "" for none
+    PlaybackClock own{0, 0, 0, 0};
+    ScenePlan plan;
+    std::uint64_t spec_version = 1;
+    service::FieldModelCache::Entry model;  // plan.method on the experiment copy the scene opened on
+    std::vector<double> times;              // its keyframe times
+    double lookahead_s = 2;
+    std::set<std::uint32_t> sent;  // keyframes of spec_version the client holds (as far as we know)
+    struct Pending {
+      std::uint64_t issue = 0;
+      std::uint32_t index = 0;
+    };
+    std::optional<Pending> pending;  // the keyframe being computed, queued or written
+    std::optional<std::chrono::steady_clock::time_point> tick_at;
+  };
+  struct Membership {
+    std::uint64_t member_id = 0;
+    Follow follow = Follow::kClockAndCamera;
+    SessionSnapshot state;  // the newest this connection has seen
+  };
+  // Work to do once a reply has been handed back (so that it goes out before what follows it).
+  using After = std::function<void()>;
+
+  v1::Envelope Serve(const v1::Envelope& request, After& after);
+  v1::Envelope Forward(const v1::Envelope& request);
+  v1::Envelope OpenScene(const v1::OpenSceneRequest& request, After& after);
+  v1::Envelope UpdateScene(const v1::UpdateSceneRequest& request, After& after);
+  v1::Envelope CloseScene(const v1::CloseSceneRequest& request);
+  v1::Envelope Playback(const v1::PlaybackRequest& request, After& after);
+  v1::Envelope JoinSession(const v1::JoinSessionRequest& request);
+  v1::Envelope LeaveSession(const v1::LeaveSessionRequest& request);
+  v1::Envelope SetCamera(const v1::SetCameraRequest& request);
+  v1::Envelope HandOver(const v1::HandOverRequest& request);
+  v1::Envelope SetFollow(const v1::SetFollowRequest& request);
+
+  // The member id of this connection in `session`, or the error reply.
+  service::Checked<std::uint64_t> MemberOf(const std::string& session);
+  After EvaluateLater(std::uint32_t scene_id);
+
+  // REQUIRES: mu_ held, for the rest.
+  bool Following(const Scene& scene) const;
+  PlaybackState ClockOf(const Scene& scene) const;
+  void Evaluate(Scene& scene);
+  void Issue(Scene& scene, std::uint32_t index);
+  void ScheduleTick(Scene& scene, double delay_s);
+  void PushState(const SessionSnapshot& state);
+
+  void OnFrame(std::uint32_t scene_id, std::uint64_t issue, Result<FrameCache::Records> records);
+  void OnPushed(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index, std::uint64_t spec_version,
+                net::PushOutcome outcome);
+  void OnTick(std::uint32_t scene_id);
+
+  const std::shared_ptr<StreamServer::Core> core_;
+  const net::ConnectionContext context_;
+  const std::shared_ptr<net::PushChannel> channel_;
+
+  std::mutex mu_;
+  bool closed_ = false;                                  // guarded by mu_
+  std::uint32_t next_scene_id_ = 1;                      // guarded by mu_
+  std::uint64_t next_issue_ = 1;                         // guarded by mu_
+  std::map<std::uint32_t, Scene> scenes_;                // guarded by mu_
+  std::map<std::string, Membership> memberships_;        // guarded by mu_
+  std::set<std::string> joining_;                        // guarded by mu_
+  std::map<std::string, SessionSnapshot> early_states_;  // guarded by mu_: heard while joining
+};
+
+}  // namespace ts::stream

@@ -1,0 +1,41 @@
+// What every connection of a StreamServer shares: the service and its caches, the worker pool,
+// the frame cache, the session hub, the ticker and the counters. Internal to ts_stream.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+
+#include "ts/stream/frame_cache.h"
+#include "ts/stream/session_hub.h"
+#include "ts/stream/stream_server.h"
+#include "ts/stream/ticker.h"
+
+namespace ts::stream {
+
+struct StreamServer::Core {
+  Core(service::Service& s, service::ExperimentCache& e, service::FieldModelCache& m, StreamServer::Post p,
+       ServerClock n, StreamOptions o)
+      : service(s),
+        experiments(e),
+        models(m),
+        post(std::move(p)),
+        now(std::move(n)),
+        options(o),
+        frames(post, options.frame_cache_bytes),
+        hub(now) {}
+
+  service::Service& service;
+  service::ExperimentCache& experiments;
+  service::FieldModelCache& models;
+  StreamServer::Post post;
+  ServerClock now;
+  StreamOptions options;
+  FrameCache frames;
+  SessionHub hub;
+  Ticker ticker;
+  std::atomic<std::size_t> scenes{0};
+  std::atomic<std::uint64_t> keyframes_sent{0};
+};
+
+}  // namespace ts::stream

@@ -1,0 +1,160 @@
+// The Python example client against a real server on a database the real CLI imported: it lists,
+// asks for a dose (the same numbers as the C++ client), reads keyframes in every encoding, and
+// reports a server error plainly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "ts/client/client.h"
+#include "ts/testing/child_process.h"
+#include "ts/testing/temp_dir.h"
+
+namespace ts::testing {
+namespace {
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+Outcome RunProgram(const std::vector<std::string>& argv, const std::filesystem::path& err_file) {
+  Outcome run;
+  auto child = ChildProcess::Start(argv, {.env = std::nullopt, .stderr_file = err_file});
+  if (!child.ok()) {
+    run.err = child.status().ToString();
+    return run;
+  }
+  auto code = (*child)->Wait(std::chrono::seconds(60));
+  run.exit_code = code.ok() ? *code : -1;
+  run.out = (*child)->output();
+  run.err = ReadAll(err_file);
+  return run;
+}
+
+// The number after `"key": ` at its first occurrence; NaN when absent (the script prints json.dumps).
+double NumberAfter(const std::string& json, const std::string& key, std::size_t from = 0) {
+  const std::string needle = "\"" + key + "\": ";
+  const auto at = json.find(needle, from);
+  if (at == std::string::npos) return std::nan("");
+  return std::strtod(json.c_str() + at + needle.size(), nullptr);
+}
+
+std::size_t Count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+class PythonClientTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir("python-client");
+    const auto db = (dir_->path() / "experiments.db").string();
+    const auto imported = RunProgram({TS_CLI_BIN, "--db", db, "import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"},
+                                     dir_->path() / "import-stderr");
+    ASSERT_EQ(imported.exit_code, 0) << imported.out << imported.err;
+    auto server = StartServer(TS_SERVER_BIN, {"--db", db, "--threads", "2"}, dir_->path() / "server-stderr");
+    ASSERT_TRUE(server.ok()) << server.status().ToString();
+    server_ = new ServerChild(std::move(*server));
+    std::ofstream(dir_->path() / "route.csv") << "x_m,y_m,z_m\n640,0,1.6\n700,0,1.6\n760,0.5,2\n";
+  }
+  static void TearDownTestSuite() {
+    delete server_;
+    server_ = nullptr;
+    delete dir_;
+  }
+  void SetUp() override {
+    if (server_ == nullptr) GTEST_SKIP() << "the server did not start (see the suite's setup)";
+  }
+
+  Outcome Python(std::vector<std::string> args) {
+    std::vector<std::string> argv{"/usr/bin/python3", TS_PYTHON_CLIENT, "--server", server_->Address(), "--pb-dir",
+                                  TS_PYTHON_PROTO_DIR};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return RunProgram(argv, scratch_.path() / "python-stderr");
+  }
+  static std::string Route() { return (dir_->path() / "route.csv").string(); }
+
+  TempDir scratch_{"python-run"};
+  static inline TempDir* dir_ = nullptr;
+  static inline ServerChild* server_ = nullptr;
+};
+
+TEST_F(PythonClientTest, ListsTheImportedExperiment) {
+  const Outcome run = Python({"list"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("\"name\": \"memorial-615b\""), std::string::npos) << run.out;
+  EXPECT_EQ(NumberAfter(run.out, "sensor_count"), 214);
+}
+
+TEST_F(PythonClientTest, DoseAlongARouteEqualsTheCppClients) {
+  const Outcome run = Python({"dose", "memorial-615b", "--route", Route(), "--speed", "1.2", "--start", "900"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+
+  auto client = client::Client::Connect("127.0.0.1", server_->port);
+  ASSERT_TRUE(client.ok()) << client.status().ToString();
+  client::DoseRequest request;
+  request.experiment = "memorial-615b";
+  request.speed_m_s = 1.2;
+  request.start_time_s = 900;
+  for (const auto& p : std::vector<std::array<double, 3>>{{640, 0, 1.6}, {700, 0, 1.6}, {760, 0.5, 2}}) {
+    client::RouteWaypoint waypoint;
+    waypoint.position_m = p;
+    request.waypoints.push_back(waypoint);
+  }
+  auto dose = (*client)->Dose(request);
+  ASSERT_TRUE(dose.ok()) << dose.status().ToString();
+  EXPECT_GT(dose->totals.fed, 0);
+  EXPECT_DOUBLE_EQ(NumberAfter(run.out, "fed"), dose->totals.fed);
+  EXPECT_DOUBLE_EQ(NumberAfter(run.out, "heat"), dose->totals.heat);
+  EXPECT_EQ(NumberAfter(run.out, "steps"), static_cast<double>(dose->steps.size()));
+}
+
+TEST_F(PythonClientTest, ReadsKeyframesInEveryEncoding) {
+  double float_max = 0;
+  for (const std::string encoding : {"float32", "quant16", "quant8"}) {
+    const Outcome run = Python({"keyframes", "memorial-615b", "--encoding", encoding, "--time", "900", "--count", "2",
+                            "--nx", "40", "--ny", "4", "--nz", "6"});
+    ASSERT_EQ(run.exit_code, 0) << encoding << ": " << run.err;
+    EXPECT_EQ(Count(run.out, "\"time_s\""), 2u) << run.out;
+    EXPECT_EQ(NumberAfter(run.out, "count"), 40 * 4 * 6) << run.out;
+    const double bytes_per_point = encoding == "float32" ? 4 : encoding == "quant16" ? 2 : 1;
+    EXPECT_EQ(NumberAfter(run.out, "bytes"), 40 * 4 * 6 * bytes_per_point);
+    const double max = NumberAfter(run.out, "max");
+    const double error = NumberAfter(run.out, "max_abs_error");
+    if (encoding == "float32") {
+      float_max = max;
+      EXPECT_EQ(error, 0);
+      EXPECT_GT(max, 20);  // a fire is burning at t = 900 s
+    } else {
+      EXPECT_GT(error, 0);
+      EXPECT_LE(std::abs(max - float_max), error * 1.0001 + 1e-9) << encoding;
+    }
+  }
+}
+
+TEST_F(PythonClientTest, ACrossSectionCostsLessThanTheVolume) {
+  const Outcome volume = Python({"keyframes", "memorial-615b", "--count", "1", "--nx", "40", "--ny", "8", "--nz", "8"});
+  const Outcome section = Python(
+      {"keyframes", "memorial-615b", "--count", "1", "--nx", "40", "--ny", "8", "--nz", "8", "--section-x", "620"});
+  ASSERT_EQ(volume.exit_code, 0) << volume.err;
+  ASSERT_EQ(section.exit_code, 0) << section.err;
+  EXPECT_EQ(NumberAfter(volume.out, "bytes"), 40 * 8 * 8 * 4);
+  EXPECT_EQ(NumberAfter(section.out, "bytes"), 8 * 8 * 4);
+}
+
+TEST_F(PythonClientTest, ReportsAServerErrorWithItsCodeAndField) {
+  const Outcome run = Python({"dose", "no-such-experiment", "--route", Route(), "--speed", "1"});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("NOT_FOUND (experiment)"), std::string::npos) << run.err;
+  EXPECT_EQ(run.out, "");
+}
+
+}  // namespace
+}  // namespace ts::testing

@@ -1,0 +1,187 @@
+#include "ts/service/upload_store.h"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include "ts/testing/temp_dir.h"
+
+namespace ts::service {
+namespace {
+
+namespace fs = std::filesystem;
+using Time = std::chrono::steady_clock::time_point;
+
+TEST(UploadPathTest, AcceptsRelativeBundlePaths) {
+  for (const char* p : {"sensors.csv", "experiment.toml", "data/readings.csv", "a/b/c/d.csv", "PROVENANCE.md"}) {
+    EXPECT_TRUE(CheckUploadPath(p).ok()) << p;
+  }
+}
+
+TEST(UploadPathTest, RefusesPathsThatLeaveTheBundle) {
+  for (const char* p : {"", "/etc/passwd", "../x.csv", "a/../../b", "./a", "a//b", "a/", ".hidden", "a\\b.csv",
+                        "a b.csv", "c:x", "a/b/c/d/e.csv"}) {
+    const Status s = CheckUploadPath(p);
+    EXPECT_EQ(s.code(), StatusCode::kInvalidArgument) << p;
+  }
+  EXPECT_EQ(CheckUploadPath("../x").message(), "path '../x': '.' and '..' are not allowed");
+  EXPECT_EQ(CheckUploadPath("/x").message(), "path '/x': absolute; paths are relative to the bundle");
+  EXPECT_FALSE(CheckUploadPath(std::string(201, 'a')).ok());
+  EXPECT_FALSE(CheckUploadPath(std::string(101, 'a')).ok());
+  EXPECT_TRUE(CheckUploadPath(std::string(100, 'a')).ok());
+}
+
+class UploadStoreTest : public ::testing::Test {
+ protected:
+  void SetUp() override { Make(UploadLimits{}); }
+  void Make(UploadLimits limits) {
+    store_.reset();
+    auto made = UploadStore::Create(dir_.path(), limits, [this] { return now_; });
+    ASSERT_TRUE(made.ok()) << made.status().ToString();
+    store_ = std::move(made).value();
+  }
+  std::string Begin(std::uint64_t total, const std::string& owner = "line1") {
+    auto id = store_->Begin(owner, total);
+    EXPECT_TRUE(std::holds_alternative<std::string>(id));
+    return std::holds_alternative<std::string>(id) ? std::get<std::string>(id) : "";
+  }
+  static void ExpectRefused(const auto& checked, StatusCode code, const std::string& field) {
+    ASSERT_TRUE(std::holds_alternative<RequestError>(checked));
+    const RequestError& e = std::get<RequestError>(checked);
+    EXPECT_EQ(e.status.code(), code) << e.status.message();
+    EXPECT_EQ(e.field, field) << e.status.message();
+  }
+
+  ::ts::testing::TempDir dir_{"uploads"};
+  Time now_ = std::chrono::steady_clock::now();
+  std::unique_ptr<UploadStore> store_;
+};
+
+TEST_F(UploadStoreTest, ChunksAddUpAndTakeHandsOverTheFiles) {
+  const std::string id = Begin(10);
+  EXPECT_EQ(id.size(), 32u);
+  EXPECT_EQ(std::get<std::uint64_t>(store_->Append("line1", id, "a.csv", 0, "abcd")), 4u);
+  EXPECT_EQ(std::get<std::uint64_t>(store_->Append("line1", id, "sub/b.csv", 0, "xy")), 6u);
+  EXPECT_EQ(std::get<std::uint64_t>(store_->Append("line1", id, "a.csv", 4, "efgh")), 10u);
+  auto taken = store_->Take("line1", id);
+  ASSERT_TRUE(std::holds_alternative<FinishedUpload>(taken));
+  fs::path dir;
+  {
+    const FinishedUpload upload = std::get<FinishedUpload>(std::move(taken));
+    dir = upload.dir();
+    EXPECT_EQ(::ts::testing::ReadAll(dir / "a.csv"), "abcdefgh");
+    EXPECT_EQ(::ts::testing::ReadAll(dir / "sub" / "b.csv"), "xy");
+    EXPECT_EQ(store_->size(), 0u);
+  }
+  EXPECT_FALSE(fs::exists(dir));
+  ExpectRefused(store_->Take("line1", id), StatusCode::kNotFound, "upload_id");
+}
+
+TEST_F(UploadStoreTest, DirectoryIsPrivateAndGoesWithTheStore) {
+  const fs::path root = store_->root();
+  EXPECT_EQ(root.parent_path(), dir_.path());
+  struct stat st {};
+  ASSERT_EQ(::stat(root.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777u, 0700u);
+  const std::string id = Begin(3);
+  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", id, "a", 0, "abc")));
+  store_.reset();
+  EXPECT_FALSE(fs::exists(root));
+}
+
+TEST_F(UploadStoreTest, OffsetMustFollowWhatIsHeld) {
+  const std::string id = Begin(10);
+  ExpectRefused(store_->Append("line1", id, "a.csv", 3, "abc"), StatusCode::kInvalidArgument, "offset");
+  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", id, "a.csv", 0, "abc")));
+  ExpectRefused(store_->Append("line1", id, "a.csv", 2, "abc"), StatusCode::kInvalidArgument, "offset");
+  ExpectRefused(store_->Append("line1", id, "a.csv", 0, "abc"), StatusCode::kInvalidArgument, "offset");
+  EXPECT_EQ(std::get<std::uint64_t>(store_->Append("line1", id, "a.csv", 3, "d")), 4u);
+}
+
+TEST_F(UploadStoreTest, SizesAreLimited) {
+  UploadLimits limits;
+  limits.max_upload_bytes = 100;
+  limits.max_chunk_bytes = 8;
+  Make(limits);
+  ExpectRefused(store_->Begin("line1", 0), StatusCode::kInvalidArgument, "total_bytes");
+  ExpectRefused(store_->Begin("line1", 101), StatusCode::kResourceExhausted, "total_bytes");
+  const std::string id = Begin(10);
+  ExpectRefused(store_->Append("line1", id, "a", 0, "123456789"), StatusCode::kResourceExhausted, "data");
+  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", id, "a", 0, "12345678")));
+  ExpectRefused(store_->Append("line1", id, "a", 8, "123"), StatusCode::kResourceExhausted, "data");
+  EXPECT_EQ(std::get<std::uint64_t>(store_->Append("line1", id, "a", 8, "12")), 10u);
+}
+
+TEST_F(UploadStoreTest, DefaultLimitsAreOneGibAndEightMib) {
+  EXPECT_EQ(store_->limits().max_upload_bytes, 1024ull * 1024 * 1024);
+  EXPECT_EQ(store_->limits().max_chunk_bytes, 8u * 1024 * 1024);
+  EXPECT_EQ(store_->limits().idle_timeout, std::chrono::minutes(10));
+  ExpectRefused(store_->Begin("line1", (1ull << 30) + 1), StatusCode::kResourceExhausted, "total_bytes");
+  const std::string id = Begin(1ull << 30);
+  ExpectRefused(store_->Append("line1", id, "a", 0, std::string((8u << 20) + 1, 'x')), StatusCode::kResourceExhausted,
+                "data");
+}
+
+TEST_F(UploadStoreTest, FilesAreLimitedAndCannotNest) {
+  UploadLimits limits;
+  limits.max_files = 2;
+  Make(limits);
+  const std::string id = Begin(10);
+  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", id, "a", 0, "1")));
+  ExpectRefused(store_->Append("line1", id, "a/b", 0, "1"), StatusCode::kInvalidArgument, "path");
+  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", id, "b", 0, "1")));
+  ExpectRefused(store_->Append("line1", id, "c", 0, "1"), StatusCode::kResourceExhausted, "path");
+  ExpectRefused(store_->Append("line1", id, "../c", 0, "1"), StatusCode::kInvalidArgument, "path");
+}
+
+TEST_F(UploadStoreTest, IncompleteUploadIsNotTakenAndCanBeFinished) {
+  const std::string id = Begin(6);
+  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", id, "a", 0, "abc")));
+  auto early = store_->Take("line1", id);
+  ExpectRefused(early, StatusCode::kInvalidArgument, "upload_id");
+  EXPECT_EQ(std::get<RequestError>(early).status.message(), "the upload is incomplete: 3 of 6 bytes received");
+  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", id, "a", 3, "def")));
+  EXPECT_TRUE(std::holds_alternative<FinishedUpload>(store_->Take("line1", id)));
+}
+
+TEST_F(UploadStoreTest, AnUploadBelongsToItsOwner) {
+  const std::string id = Begin(6, "line1");
+  ExpectRefused(store_->Append("line2", id, "a", 0, "abc"), StatusCode::kNotFound, "upload_id");
+  ExpectRefused(store_->Take("line2", id), StatusCode::kNotFound, "upload_id");
+  ExpectRefused(store_->Append("line1", "0123", "a", 0, "abc"), StatusCode::kNotFound, "upload_id");
+  EXPECT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", id, "a", 0, "abc")));
+}
+
+TEST_F(UploadStoreTest, UploadsPerOwnerAndInAllAreLimited) {
+  UploadLimits limits;
+  limits.max_uploads_per_token = 2;
+  limits.max_uploads = 3;
+  Make(limits);
+  Begin(1, "line1");
+  Begin(1, "line1");
+  ExpectRefused(store_->Begin("line1", 1), StatusCode::kResourceExhausted, "total_bytes");
+  Begin(1, "line2");
+  ExpectRefused(store_->Begin("line3", 1), StatusCode::kResourceExhausted, "total_bytes");
+  EXPECT_EQ(store_->size(), 3u);
+}
+
+TEST_F(UploadStoreTest, IdleUploadsAreDroppedWithTheirFiles) {
+  const std::string idle = Begin(6);
+  const std::string busy = Begin(6);
+  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", idle, "a", 0, "abc")));
+  now_ += std::chrono::minutes(6);
+  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", busy, "a", 0, "abc")));
+  now_ += std::chrono::minutes(5);
+  EXPECT_EQ(store_->size(), 1u);
+  EXPECT_FALSE(fs::exists(store_->root() / idle));
+  ExpectRefused(store_->Append("line1", idle, "a", 3, "def"), StatusCode::kNotFound, "upload_id");
+  EXPECT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", busy, "a", 3, "def")));
+}
+
+TEST_F(UploadStoreTest, ParentThatCannotHoldUploadsIsAnError) {
+  auto made = UploadStore::Create(dir_.path() / "missing" / "deeper", UploadLimits{});
+  ASSERT_FALSE(made.ok());
+  EXPECT_EQ(made.status().code(), StatusCode::kIoError);
+}
+
+}  // namespace
+}  // namespace ts::service

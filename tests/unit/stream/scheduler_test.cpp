@@ -1,0 +1,78 @@
+#include "ts/stream/scheduler.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace ts::stream {
+namespace {
+
+using Indexes = std::vector<std::uint32_t>;
+
+// Keyframes every 10 s from 0 to 100; the server clock at 0.
+class SchedulerTest : public ::testing::Test {
+ protected:
+  PlaybackState At(double t, bool playing = false, double speed = 1, bool loop = false) {
+    PlaybackState s;
+    s.playing = playing;
+    s.speed = speed;
+    s.loop = loop;
+    s.time_s = t;
+    s.start_s = 0;
+    s.end_s = 100;
+    return s;
+  }
+  Indexes Wanted(const PlaybackState& s, double lookahead_s = 2) { return WantedKeyframes(times_, s, 0, lookahead_s); }
+  std::vector<double> times_{0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100};
+};
+
+TEST_F(SchedulerTest, PausedWantsThePairFirstThenItsNeighbours) { EXPECT_EQ(Wanted(At(35)), (Indexes{3, 4, 5, 2})); }
+
+TEST_F(SchedulerTest, OnAKeyframeThePairIsItAndTheNext) {
+  EXPECT_EQ(Wanted(At(30)).at(0), 3u);
+  EXPECT_EQ(Wanted(At(30)).at(1), 4u);
+}
+
+TEST_F(SchedulerTest, PlayingWantsWhatTheLookaheadReachesInOrder) {
+  // At 4x, 5 s of lookahead cover 20 s: 35 -> 55, so up to the keyframe at 60.
+  EXPECT_EQ(Wanted(At(35, true, 4), 5), (Indexes{3, 4, 5, 6}));
+}
+
+TEST_F(SchedulerTest, BackwardsWantsTheLaterOneFirstAndGoesDown) {
+  EXPECT_EQ(Wanted(At(35, true, -4), 5), (Indexes{4, 3, 2, 1}));
+}
+
+TEST_F(SchedulerTest, LoopingWrapsAroundTheEnd) {
+  // 95 + 16 * 1 s = 111: wraps to 11, so 100, then 0, 10 and 20.
+  EXPECT_EQ(Wanted(At(95, true, 16, true), 1), (Indexes{9, 10, 0, 1, 2}));
+}
+
+TEST_F(SchedulerTest, WithoutLoopTheWindowStopsAtTheEnd) { EXPECT_EQ(Wanted(At(95, true, 16), 1), (Indexes{9, 10})); }
+
+TEST_F(SchedulerTest, BeforeTheFirstAndAfterTheLastOneKeyframeBrackets) {
+  std::vector<double> later{20, 40};
+  PlaybackState s = At(5);
+  EXPECT_EQ(WantedKeyframes(later, s, 0, 2).front(), 0u);
+  s.time_s = 60;
+  EXPECT_EQ(WantedKeyframes(later, s, 0, 2).front(), 1u);
+}
+
+TEST_F(SchedulerTest, AfterASeekTheNewPairComesFirst) {
+  const Indexes before = Wanted(At(12, true, 2));
+  const Indexes after = Wanted(At(71, true, 2));
+  EXPECT_EQ(before.front(), 1u);
+  EXPECT_EQ((Indexes{after[0], after[1]}), (Indexes{7, 8}));
+}
+
+TEST_F(SchedulerTest, NoKeyframesWantsNothing) { EXPECT_TRUE(WantedKeyframes({}, At(3), 0, 2).empty()); }
+
+TEST_F(SchedulerTest, NextChangeIsWhenTheWindowReachesTheNextKeyframe) {
+  // Playing at 2x from 35 with 2 s of lookahead: the window's end (39) reaches 40 after 0.5 s.
+  auto wait = NextChangeIn(times_, At(35, true, 2), 0, 2);
+  ASSERT_TRUE(wait.has_value());
+  EXPECT_NEAR(*wait, 0.5, 0.01);
+  EXPECT_FALSE(NextChangeIn(times_, At(35), 0, 2).has_value());
+}
+
+}  // namespace
+}  // namespace ts::stream
