@@ -1,6 +1,6 @@
-// The blocking client: every call runs the Asio operations it needs on the Client's own io_context
-// with run_one_until(deadline), so a call never waits past its deadline; on timeout the socket is
-// closed, the aborted operation is allowed to complete, and the Client is marked broken.
+// The blocking client: each call is one request and one reply over the shared WireConnection
+// (wire_connection.h: connect, handshake, a reader thread matching replies to requests by id), the
+// same transport the SceneClient uses; this file only converts requests and replies.
 #include "ts/client/client.h"
 
 #include <algorithm>
@@ -8,23 +8,18 @@
 #include <fstream>
 #include <functional>
 
-#include "asio.h"
 #include "client_convert.h"
-#include "ts/proto/envelope.h"
-#include "ts/proto/framing.h"
 #include "ts/proto/host_port.h"
+#include "wire_connection.h"
 
 namespace ts::client {
 namespace {
 
-namespace asio = boost::asio;
 namespace fs = std::filesystem;
-using tcp = asio::ip::tcp;
 using Clock = std::chrono::steady_clock;
 
 // Requests after the handshake may wait for the server to compute a large frame; this bounds them.
 constexpr std::chrono::seconds kRequestTimeout{60};
-constexpr std::size_t kReadChunkBytes = 64 * 1024;
 // Upload chunks: well under the server's 8 MiB limit, small enough for a lively progress line.
 constexpr std::size_t kUploadChunkBytes = 1 << 20;
 
@@ -39,56 +34,17 @@ auto Guarded(F&& body) -> decltype(body()) {
   }
 }
 
-std::string Millis(Clock::duration d) {
-  return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(d).count()) + " ms";
-}
-
-class AsioClient final : public Client {
+class WireClient final : public Client {
  public:
-  AsioClient() : socket_(io_) {}
-  ~AsioClient() override {
-    boost::system::error_code ignored;
-    socket_.close(ignored);
-  }
-
   Status Open(const std::string& host, std::uint16_t port, const ConnectOptions& options) {
-    const std::chrono::milliseconds timeout = options.timeout;
-    const auto deadline = Clock::now() + timeout;
-    const std::string where = host + ":" + std::to_string(port);
-
-    tcp::resolver resolver(io_);
-    tcp::resolver::results_type endpoints;
-    boost::system::error_code ec;
-    bool done = false;
-    resolver.async_resolve(host, std::to_string(port), [&](const boost::system::error_code& e, auto results) {
-      ec = e;
-      endpoints = std::move(results);
-      done = true;
-    });
-    if (!RunUntil(done, deadline, [&] { resolver.cancel(); })) {
-      return Status::Unavailable("resolving " + host + " timed out after " + Millis(timeout));
-    }
-    if (ec) return Status::Unavailable("cannot resolve " + host + ": " + ec.message());
-
-    done = false;
-    asio::async_connect(socket_, endpoints, [&](const boost::system::error_code& e, const tcp::endpoint&) {
-      ec = e;
-      done = true;
-    });
-    if (!RunUntil(done, deadline, [&] { CloseSocket(); })) {
-      return Status::Unavailable("connecting to " + where + " timed out after " + Millis(timeout));
-    }
-    if (ec) return Status::Unavailable("cannot connect to " + where + ": " + ec.message());
-    socket_.set_option(tcp::no_delay(true), ec);
-
-    v1::Envelope hello;
-    hello.mutable_hello()->set_protocol_version(proto::kProtocolVersion);
-    hello.mutable_hello()->set_client_name(options.client_name);
-    hello.mutable_hello()->set_token(options.token);
-    auto reply = Call(std::move(hello), v1::Envelope::kHelloReply, deadline);
-    if (!reply.ok()) return reply.status();
-    server_version_ = reply->hello_reply().server_version();
-    role_ = reply->hello_reply().role();
+    internal::WireOptions wire;
+    wire.client_name = options.client_name;
+    wire.token = options.token;
+    wire.connect_timeout = options.timeout;
+    // A request-reply client opens no scene, so the server pushes nothing to it: nothing to keep.
+    auto connection = internal::WireConnection::Open(host, port, wire, [](v1::Envelope, Clock::time_point, std::size_t) {});
+    if (!connection.ok()) return connection.status();
+    connection_ = std::move(connection).value();
     return Status::Ok();
   }
 
@@ -166,8 +122,8 @@ class AsioClient final : public Client {
     });
   }
 
-  const std::string& server_version() const override { return server_version_; }
-  const std::string& role() const override { return role_; }
+  const std::string& server_version() const override { return connection_->server_version(); }
+  const std::string& role() const override { return connection_->role(); }
 
  private:
   struct BundleFile {
@@ -271,94 +227,16 @@ class AsioClient final : public Client {
     return FromProto(reply->get_frame_reply());
   }
 
-  void CloseSocket() {
-    boost::system::error_code ignored;
-    socket_.close(ignored);
-  }
-
-  // Runs io_ until `done` or `deadline`. On timeout calls `cancel` and lets the aborted operation
-  // complete (its handler refers to locals of the caller). Returns whether `done` came in time.
-  bool RunUntil(const bool& done, Clock::time_point deadline, const std::function<void()>& cancel) {
-    io_.restart();
-    while (!done && Clock::now() < deadline) {
-      if (io_.run_one_until(deadline) == 0 && io_.stopped()) break;
-    }
-    if (done) return true;
-    cancel();
-    io_.restart();
-    while (!done && io_.run_one() > 0) {
-    }
-    return false;
-  }
-
-  // Sends `request` with a fresh id and waits for the reply with that id. An ErrorReply becomes its
-  // Status; a reply of another kind than `expected` is kInternal; I/O failures and timeouts are
-  // kUnavailable and break the connection.
+  // Sends `request` and waits for its reply. An ErrorReply becomes its Status; a reply of another
+  // kind than `expected` is kInternal; a broken connection is kUnavailable.
   Result<v1::Envelope> Call(v1::Envelope request, v1::Envelope::BodyCase expected, Clock::time_point deadline) {
-    if (broken_) return Status::Unavailable("the connection to the server is broken; connect again");
-    const std::uint64_t id = next_id_++;
-    request.set_request_id(id);
-    const std::string_view kind = proto::KindName(request);
-    auto frame = proto::EncodeFrame(request);
-    if (!frame.ok()) return frame.status();
-
-    boost::system::error_code ec;
-    bool done = false;
-    asio::async_write(socket_, asio::buffer(*frame), [&](const boost::system::error_code& e, std::size_t) {
-      ec = e;
-      done = true;
-    });
-    if (!RunUntil(done, deadline, [&] { CloseSocket(); })) return Broken("sending " + std::string(kind) + " timed out");
-    if (ec) return Broken("sending " + std::string(kind) + " failed: " + ec.message());
-
-    for (;;) {
-      while (auto message = decoder_.Next()) {
-        if (message->request_id() == id) {
-          if (message->has_error()) return proto::StatusFromError(message->error());
-          if (message->body_case() != expected) {
-            return Status::Internal("the server answered " + std::string(kind) + " with " +
-                                    std::string(proto::KindName(*message)));
-          }
-          return std::move(*message);
-        }
-        // Id 0 carries errors about the stream itself; the server closes after sending one.
-        if (message->request_id() == 0 && message->has_error()) {
-          broken_ = true;
-          return proto::StatusFromError(message->error());
-        }
-      }
-      if (decoder_.failed()) return Broken("the server sent a malformed message: " + decoder_.status().message());
-      std::size_t n = 0;
-      done = false;
-      socket_.async_read_some(asio::buffer(read_buffer_), [&](const boost::system::error_code& e, std::size_t got) {
-        ec = e;
-        n = got;
-        done = true;
-      });
-      if (!RunUntil(done, deadline, [&] { CloseSocket(); })) {
-        return Broken("no reply to " + std::string(kind) + " in time");
-      }
-      if (ec == asio::error::eof) return Broken("the server closed the connection");
-      if (ec) return Broken("receiving the reply to " + std::string(kind) + " failed: " + ec.message());
-      // A decoding error is reported by the failed() check on the next pass.
-      (void)decoder_.Feed(std::string_view(read_buffer_.data(), n));
-    }
+    const auto timeout = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    auto reply = connection_->Call(std::move(request), expected, std::max(timeout, std::chrono::milliseconds(1)));
+    if (!reply.ok()) return reply.status();
+    return std::move(reply->envelope);
   }
 
-  Status Broken(std::string message) {
-    broken_ = true;
-    CloseSocket();
-    return Status::Unavailable(std::move(message));
-  }
-
-  asio::io_context io_;
-  tcp::socket socket_;
-  proto::FrameDecoder decoder_;
-  std::array<char, kReadChunkBytes> read_buffer_{};
-  std::uint64_t next_id_ = 1;
-  bool broken_ = false;
-  std::string server_version_;
-  std::string role_;
+  std::unique_ptr<internal::WireConnection> connection_;
 };
 
 }  // namespace
@@ -378,7 +256,7 @@ Result<std::unique_ptr<Client>> Client::Connect(const std::string& host, std::ui
 Result<std::unique_ptr<Client>> Client::Connect(const std::string& host, std::uint16_t port,
                                                 const ConnectOptions& options) {
   return Guarded([&]() -> Result<std::unique_ptr<Client>> {
-    auto client = std::make_unique<AsioClient>();
+    auto client = std::make_unique<WireClient>();
     TS_RETURN_IF_ERROR(client->Open(host, port, options));
     return std::unique_ptr<Client>(std::move(client));
   });

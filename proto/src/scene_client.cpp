@@ -13,6 +13,7 @@
 #include <mutex>
 #include <thread>
 
+#include "ts/proto/playback_time.h"
 #include "wire_connection.h"
 
 namespace ts::client {
@@ -203,14 +204,7 @@ Result<Keyframe> FromProto(const v1::Keyframe& k) {
 }  // namespace
 
 double PlaybackState::TimeAt(double now) const {
-  if (!playing) return time_s;
-  const double raw = time_s + speed * (now - server_time_s);
-  if (!loop) return std::clamp(raw, start_s, end_s);
-  const double span = end_s - start_s;
-  if (!(span > 0)) return start_s;
-  double into = std::fmod(raw - start_s, span);
-  if (into < 0) into += span;
-  return start_s + into;
+  return proto::PlaybackTimeAt({playing, speed, loop, time_s, server_time_s, start_s, end_s}, now);
 }
 
 const KeyframeField* Keyframe::Field(std::string_view name) const {

@@ -1,6 +1,5 @@
 #include "wire_connection.h"
 
-#include <google/protobuf/descriptor.h>
 
 #include "ts/proto/envelope.h"
 
@@ -12,14 +11,6 @@ using tcp = asio::ip::tcp;
 
 std::string Millis(Clock::duration d) {
   return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(d).count()) + " ms";
-}
-
-// proto::KindName, or the body's field name for the newer messages it does not name.
-std::string KindOf(const v1::Envelope& e) {
-  std::string kind(proto::KindName(e));
-  if (kind != "empty" || e.body_case() == v1::Envelope::BODY_NOT_SET) return kind;
-  const auto* field = v1::Envelope::descriptor()->FindFieldByNumber(static_cast<int>(e.body_case()));
-  return field != nullptr ? field->name() : kind;
 }
 
 }  // namespace
@@ -188,7 +179,7 @@ void WireConnection::WriteNext() {
 Result<WireReply> WireConnection::Call(v1::Envelope request, v1::Envelope::BodyCase expected,
                                        std::chrono::milliseconds timeout) {
   const auto deadline = Clock::now() + timeout;
-  const std::string kind = KindOf(request);
+  const std::string kind(proto::KindName(request));
   std::uint64_t id = 0;
   {
     std::lock_guard lock(mu_);
@@ -216,7 +207,7 @@ Result<WireReply> WireConnection::Call(v1::Envelope request, v1::Envelope::BodyC
   WireReply reply = std::move(*got).value();
   if (reply.envelope.has_error()) return proto::StatusFromError(reply.envelope.error());
   if (reply.envelope.body_case() != expected) {
-    return Status::Internal("the server answered " + kind + " with " + KindOf(reply.envelope));
+    return Status::Internal("the server answered " + kind + " with " + std::string(proto::KindName(reply.envelope)));
   }
   return reply;
 }

@@ -41,10 +41,6 @@ int WorkerCount(int asked) {
 struct Server::Impl {
   ServerConfig config;
   std::unique_ptr<store::ExperimentStore> store;
-  // The scenes' own experiment and model caches: the service's are not open to others. An import
-  // or delete drops the experiment from them and from the frame cache (ExperimentChanged).
-  std::unique_ptr<service::ExperimentCache> stream_experiments;
-  service::FieldModelCache stream_models;
   std::unique_ptr<service::Service> service;
   std::unique_ptr<stream::StreamServer> streams;
   std::shared_ptr<net::ConnectionRegistry> registry = std::make_shared<net::ConnectionRegistry>();
@@ -60,9 +56,9 @@ struct Server::Impl {
   int io_running = 0;  // guarded by io_mu
   bool shut_down = false;
 
+  // After an import or delete: the service has already dropped the experiment from its caches
+  // (which the scenes share); the frame cache forgets its frames.
   void ExperimentChanged(const std::string& name) {
-    stream_experiments->Erase(name);
-    stream_models.Erase(name);
     if (streams) streams->ExperimentChanged(name);
   }
 
@@ -99,7 +95,6 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
   auto store = store::ExperimentStore::Open(config.db_file);
   if (!store.ok()) return store.status();  // its message names the file
   impl->store = std::move(store).value();
-  impl->stream_experiments = std::make_unique<service::ExperimentCache>(*impl->store);
   service::ServiceOptions service_options;
   service_options.connections = [registry = impl->registry] { return registry->size(); };
   // Told after an import or delete changed an experiment, on a worker, while the server runs.
@@ -122,7 +117,9 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
       }
     });
   };
-  impl->streams = std::make_unique<stream::StreamServer>(*impl->service, *impl->stream_experiments, impl->stream_models,
+  // Scenes and queries share one experiment cache and one field-model cache: an experiment is
+  // loaded, and its interpolation prepared, once.
+  impl->streams = std::make_unique<stream::StreamServer>(*impl->service, impl->service->cache(), impl->service->models(),
                                                          post, stream::MonotonicClock().AsFunction(), config.stream);
   auto listener = net::Listener::Open(impl->io, asio::ip::tcp::endpoint(address, config.port), impl->streams->Factory(),
                                       std::make_shared<const net::SessionOptions>(config.session), impl->registry);

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -42,6 +43,24 @@ ProcessStat StatOf(pid_t pid) {
   return out;
 }
 
+// Context switches of every thread of `pid` (/proc/PID/task/*/status); 0 when unreadable.
+std::uint64_t ContextSwitches(pid_t pid) {
+  if (pid <= 0) return 0;
+  std::uint64_t total = 0;
+  std::error_code ec;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task", ec)) {
+    std::ifstream in(task.path() / "status");
+    std::string line;
+    while (std::getline(in, line)) {
+      if (!line.starts_with("voluntary_ctxt_switches:") && !line.starts_with("nonvoluntary_ctxt_switches:")) continue;
+      std::istringstream value(line.substr(line.find(':') + 1));
+      std::uint64_t n = 0;
+      if (value >> n) total += n;
+    }
+  }
+  return total;
+}
+
 // Busy time of all cores together from /proc/stat's "cpu" line (all but idle and iowait).
 double MachineBusySeconds() {
   std::ifstream in("/proc/stat");
@@ -63,6 +82,7 @@ CpuMeter::Sample CpuMeter::Take() const {
   const ProcessStat server = StatOf(server_);
   s.server_s = server.cpu_s;
   s.server_faults = server.minflt;
+  s.server_switches = ContextSwitches(server_);
   s.busy_s = MachineBusySeconds();
   s.at = std::chrono::steady_clock::now();
   return s;
@@ -79,6 +99,8 @@ CpuUse CpuMeter::End() const {
   use.server_cores = (end.server_s - begin_.server_s) / wall;
   use.other_cores = std::max(0.0, (end.busy_s - begin_.busy_s) / wall - use.bench_cores - use.server_cores);
   use.server_minor_faults = end.server_faults - begin_.server_faults;
+  // Threads that ended meanwhile take their count with them: never below zero.
+  use.server_context_switches = end.server_switches > begin_.server_switches ? end.server_switches - begin_.server_switches : 0;
   return use;
 }
 

@@ -15,7 +15,8 @@ struct CpuUse {
   double bench_cores = 0;   // this process, all threads
   double server_cores = 0;  // the server child, all threads
   double other_cores = 0;   // the rest of the machine's busy time
-  std::uint64_t server_minor_faults = 0;  // page faults the server took (fresh pages mapped in)
+  std::uint64_t server_minor_faults = 0;      // page faults the server took (fresh pages mapped in)
+  std::uint64_t server_context_switches = 0;  // of all its threads, voluntary and not
 };
 
 class CpuMeter {
@@ -29,7 +30,7 @@ class CpuMeter {
  private:
   struct Sample {
     double self_s = 0, server_s = 0, busy_s = 0;
-    std::uint64_t server_faults = 0;
+    std::uint64_t server_faults = 0, server_switches = 0;
     std::chrono::steady_clock::time_point at;
   };
   Sample Take() const;

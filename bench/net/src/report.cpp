@@ -79,7 +79,7 @@ std::string RenderMarkdown(const BenchResults& r) {
       << "CPU is in cores (CPU seconds per second) over the measured interval: the server child, this benchmark's "
       << "process (clients; for raw loopback the sender and readers) and everything else on the machine.\n\n"
       << "| clients | client | server → clients | keyframes/s | raw loopback, same N | ratio | CPU server / bench / "
-         "others | server page faults per keyframe | windows done / timed out |\n"
+         "others | server page faults / context switches per keyframe | windows done / timed out |\n"
       << "|---:|---|---:|---:|---:|---:|---|---:|---:|\n";
   for (const auto& row : r.streams) {
     const double kf_s = row.server.seconds > 0 ? static_cast<double>(row.delta.keyframes) / row.server.seconds : 0;
@@ -91,10 +91,11 @@ std::string RenderMarkdown(const BenchResults& r) {
     } else {
       out << "– | –";
     }
-    const double faults = row.delta.keyframes > 0 ? static_cast<double>(row.server.cpu.server_minor_faults) /
-                                                        static_cast<double>(row.delta.keyframes)
-                                                  : 0;
-    out << " | " << Cpu(row.server.cpu, true) << " | " << Fixed(faults, 0) << " | " << row.delta.windows << " / "
+    auto per_keyframe = [&](std::uint64_t count) {
+      return row.delta.keyframes > 0 ? static_cast<double>(count) / static_cast<double>(row.delta.keyframes) : 0.0;
+    };
+    out << " | " << Cpu(row.server.cpu, true) << " | " << Fixed(per_keyframe(row.server.cpu.server_minor_faults), 1)
+        << " / " << Fixed(per_keyframe(row.server.cpu.server_context_switches), 1) << " | " << row.delta.windows << " / "
         << row.delta.timeouts << " |\n";
   }
   out << "\n| readers | raw loopback | CPU bench / others |\n|---:|---:|---|\n";

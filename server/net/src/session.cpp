@@ -1,6 +1,5 @@
 #include "ts/net/session.h"
 
-#include <google/protobuf/descriptor.h>
 
 #include "ts/net/connection_registry.h"
 
@@ -19,33 +18,6 @@ std::string PeerOf(const asio::ip::tcp::socket& socket) {
 
 std::string Outcome(const v1::Envelope& reply) {
   return reply.has_error() ? std::string(proto::ErrorCodeName(reply.error().code())) : "ok";
-}
-
-// proto::KindName, or for a body it does not know (newer messages) the body's field name without
-// "_request", so every request is logged by name.
-std::string KindOf(const v1::Envelope& e) {
-  std::string kind(proto::KindName(e));
-  if (kind != "empty" || e.body_case() == v1::Envelope::BODY_NOT_SET) return kind;
-  const auto* field = v1::Envelope::descriptor()->FindFieldByNumber(static_cast<int>(e.body_case()));
-  if (field == nullptr) return kind;
-  kind = field->name();
-  constexpr std::string_view kSuffix = "_request";
-  if (kind.size() > kSuffix.size() && kind.ends_with(kSuffix)) kind.resize(kind.size() - kSuffix.size());
-  return kind;
-}
-
-// proto::ExperimentOf, and the experiment of the scene and session requests it does not know.
-std::string ExperimentNamed(const v1::Envelope& e) {
-  switch (e.body_case()) {
-    case v1::Envelope::kOpenSceneRequest:
-      return e.open_scene_request().spec().experiment();
-    case v1::Envelope::kUpdateSceneRequest:
-      return e.update_scene_request().spec().experiment();
-    case v1::Envelope::kJoinSessionRequest:
-      return e.join_session_request().experiment();
-    default:
-      return proto::ExperimentOf(e);
-  }
 }
 
 std::string Seconds(std::chrono::milliseconds d) {
@@ -136,7 +108,7 @@ void Session::Pump() {
     while (auto late = decoder_.Next()) {
       SendLocal(
           proto::MakeErrorReply(late->request_id(), Status::Unavailable("the connection is closing: " + close_reason_)),
-          KindOf(*late), ExperimentNamed(*late));
+          std::string(proto::KindName(*late)), proto::ExperimentOf(*late));
     }
     MaybeFinishClose();
     return;
@@ -181,7 +153,7 @@ void Session::Greet(const v1::Envelope& message) {
                                     Status::InvalidArgument("the first message must be hello, not " +
                                                             std::string(proto::KindName(message))),
                                     "body"),
-              KindOf(message), ExperimentNamed(message));
+              std::string(proto::KindName(message)), proto::ExperimentOf(message));
     BeginClose("no hello");
     return;
   }
@@ -232,8 +204,8 @@ void Session::Greet(const v1::Envelope& message) {
 
 void Session::Dispatch(v1::Envelope message) {
   const std::uint64_t id = message.request_id();
-  std::string kind = KindOf(message);
-  std::string experiment = ExperimentNamed(message);
+  std::string kind(proto::KindName(message));
+  std::string experiment = proto::ExperimentOf(message);
   ++in_service_;
   // `done` may run on any thread: it frames the reply there (keeping big serializations off the
   // network threads), logs, and posts the bytes back to this session's strand.

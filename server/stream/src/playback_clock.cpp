@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "ts/proto/playback_time.h"
+
 namespace ts::stream {
 namespace {
 
@@ -17,14 +19,7 @@ service::RequestError Invalid(std::string message, std::string field) {
 }  // namespace
 
 double PlaybackState::TimeAt(double now) const {
-  if (!playing) return time_s;
-  const double raw = time_s + speed * (now - server_time_s);
-  if (!loop) return std::clamp(raw, start_s, end_s);
-  const double span = end_s - start_s;
-  if (!(span > 0)) return start_s;
-  double into = std::fmod(raw - start_s, span);
-  if (into < 0) into += span;
-  return start_s + into;
+  return proto::PlaybackTimeAt({playing, speed, loop, time_s, server_time_s, start_s, end_s}, now);
 }
 
 PlaybackClock::PlaybackClock(double start_s, double end_s, double time_s, double now) {
