@@ -10,12 +10,9 @@
 #include <cerrno>
 #include <cstring>
 
-#include "raw_loopback.h"
 #include "ts/proto/envelope.h"
 
 namespace ts::bench {
-
-static_assert(kReadBufferBytes == 256 * 1024, "the light client reads as the raw readers do");
 
 Result<std::unique_ptr<LightClient>> LightClient::Connect(std::uint16_t port, std::chrono::milliseconds timeout) {
   const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);

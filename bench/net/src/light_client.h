@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "throughput.h"
 #include "ts/proto/framing.h"
 #include "ts/status.h"
 
@@ -46,8 +47,7 @@ class LightClient {
   std::uint64_t bytes_received() const { return bytes_received_.load(std::memory_order_relaxed); }
 
  private:
-  explicit LightClient(int fd) : fd_(fd), buffer_(kBufferBytes) {}
-  static constexpr std::size_t kBufferBytes = 256 * 1024;
+  explicit LightClient(int fd) : fd_(fd), buffer_(kReadBufferBytes) {}
 
   int fd_ = -1;
   std::uint64_t next_id_ = 1;

@@ -14,10 +14,6 @@
 
 namespace ts::bench {
 
-// The read buffer of the raw readers and of the light clients (the same, so that both make the
-// same number of recv calls per byte).
-inline constexpr std::size_t kReadBufferBytes = 256 * 1024;
-
 // Aggregate bytes per second over `timing.measure_s`, after `timing.warmup_s`, to `clients`
 // readers, each sent `message_bytes` messages, with the CPU use over it (`server_pid` is the
 // server's, idle meanwhile; -1 for none). kUnavailable when the sockets cannot be set up.

@@ -73,7 +73,9 @@ std::string RenderMarkdown(const BenchResults& r) {
       << "blocking `recv` into a 256 KiB buffer (the light clients' buffer size). Measured just before the server "
       << "phase of the same N.\n"
       << "- Every phase: " << Fixed(r.timing.warmup_s, 1) << " s warm-up, then " << Fixed(r.timing.measure_s, 1)
-      << " s measured. Clients, readers and the server share the machine's " << r.machine.cores << " cores.\n\n";
+      << " s measured. Clients, readers and the server share the machine's " << r.machine.cores << " cores (and "
+      << "with whatever else runs on it: the CPU columns say how much), so figures under load include waiting for a "
+      << "core that the benchmark's own clients hold.\n\n";
 
   out << "## Aggregate frame throughput\n\n"
       << "CPU is in cores (CPU seconds per second) over the measured interval: the server child, this benchmark's "

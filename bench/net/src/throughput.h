@@ -1,11 +1,16 @@
 // What a throughput phase measured, and how long its phases last. Plain values.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "cpu_meter.h"
 
 namespace ts::bench {
+
+// The read buffer of the raw loopback readers and of the light clients: the same, so that both
+// make the same number of recv calls per byte.
+inline constexpr std::size_t kReadBufferBytes = 256 * 1024;
 
 struct PhaseTiming {
   double warmup_s = 0.5;   // running, not counted

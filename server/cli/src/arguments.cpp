@@ -18,7 +18,7 @@ const std::vector<CommandSpec>& Commands() {
       {"delete", {"json"}, {}, 1, 1, "delete NAME [--json]", true},
       {"export", {}, {}, 2, 2, "export NAME DIR"},
       {"probe", {"json"}, {"t", "at", "fields", "method"}, 1, 1,
-       "probe NAME --t T --at x,y,z[;x,y,z...] [--fields f1,f2...] [--method pile|idw|rbf] [--json]", true},
+       "probe NAME --t T --at x,y,z[;x,y,z...] [--fields f1,f2...] [--method pile|idw|rbf|delaunay] [--json]", true},
       {"visibility", {"json"}, {"t", "from", "dir", "method", "step"}, 1, 1,
        "visibility NAME --t T --from x,y,z --dir dx,dy,dz [--method M] [--step S] [--json]", true},
       {"dose", {"json"}, {"route", "speed", "start", "at", "from", "to", "mode", "activity", "rule", "method"}, 1, 1,

@@ -228,7 +228,7 @@ TEST_F(CliScienceTest, ProbeJsonHasOneKeyPerField) {
 
 TEST_F(CliScienceTest, ProbeMethodsDifferButAllAnswer) {
   std::string last;
-  for (const char* m : {"pile", "idw", "rbf"}) {
+  for (const char* m : {"pile", "idw", "rbf", "delaunay"}) {
     auto r = Cli({"probe", "memorial-615b", "--t", "1200", "--at", "660,0,5", "--method", m, "--json"});
     ASSERT_EQ(r.exit_code, 0) << m << ": " << r.err;
     EXPECT_NE(r.out, last);

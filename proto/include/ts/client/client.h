@@ -90,7 +90,7 @@ struct ProbeRequest {
   double time_s = 0;
   std::vector<std::string> fields{"temperature"};  // "temperature", "co", "visibility", ...
   std::vector<std::array<double, 3>> points;       // at most 10,000, inside the tunnel
-  std::string method;                              // "pile" (""), "idw" or "rbf"
+  std::string method;                              // "pile" (""), "idw", "rbf" or "delaunay"
 };
 
 struct ProbeField {

@@ -17,7 +17,7 @@ namespace ts::service {
 
 namespace v1 = ::tunnelsight::v1;
 
-// "pile" (also ""), "idw" or "rbf"; kInvalidArgument, field "method", naming the known methods.
+// "pile" (also ""), "idw", "rbf" or "delaunay"; kInvalidArgument, field "method", naming the known methods.
 Checked<core::InterpolationMethod> ToMethod(const std::string& name);
 
 // Errors: time_s not finite; fields empty or unknown ("fields"); points empty, not finite or
