@@ -36,6 +36,10 @@ void PushChannel::Push(std::string key, const v1::Envelope& message, PushCallbac
   PushFrame(std::move(key), std::move(frame).value(), std::move(done));
 }
 
+void PushChannel::PushFrame(std::string key, std::string frame, PushCallback done) {
+  PushParts(std::move(key), std::move(frame), {}, nullptr, std::move(done));
+}
+
 // The handler's way back to its session: holds it weakly, so a handler that outlives its
 // connection pushes into nothing rather than keeping the socket alive.
 class Session::Channel final : public PushChannel {
@@ -43,16 +47,17 @@ class Session::Channel final : public PushChannel {
   explicit Channel(const std::shared_ptr<Session>& session)
       : session_(session), executor_(session->socket_.get_executor()) {}
 
-  void PushFrame(std::string key, std::string frame, PushCallback done) override {
+  void PushParts(std::string key, std::string head, std::vector<SharedBytes> parts, PushStarted started,
+                 PushCallback done) override {
     // The strand's executor stays valid while the io_context lives, even after the session is gone.
-    asio::post(executor_,
-               [weak = session_, key = std::move(key), frame = std::move(frame), done = std::move(done)]() mutable {
-                 if (auto self = weak.lock()) {
-                   self->QueuePush(std::move(key), std::move(frame), std::move(done));
-                 } else if (done) {
-                   done(PushOutcome::kDropped);
-                 }
-               });
+    asio::post(executor_, [weak = session_, push = PendingPush{std::move(key), std::move(head), std::move(parts),
+                                                                std::move(started), std::move(done)}]() mutable {
+      if (auto self = weak.lock()) {
+        self->QueuePush(std::move(push));
+      } else if (push.done) {
+        push.done(PushOutcome::kDropped);
+      }
+    });
   }
 
  private:
@@ -68,7 +73,12 @@ Session::Session(asio::ip::tcp::socket socket, HandlerFactory factory, std::shar
       options_(std::move(options)),
       registry_(std::move(registry)),
       peer_(PeerOf(socket_)),
-      decoder_(options_->max_message_bytes) {}
+      decoder_(options_->max_message_bytes) {
+  // Replies are small and awaited; without this, one sent while a keyframe's tail is unacknowledged
+  // waits for the peer's (possibly delayed) ACK.
+  boost::system::error_code ignored;
+  socket_.set_option(asio::ip::tcp::no_delay(true), ignored);
+}
 
 Session::~Session() {
   if (handler_) handler_->Closed();
@@ -250,21 +260,20 @@ void Session::Enqueue(std::string frame) {
   if (!writing_) DoWrite();
 }
 
-void Session::QueuePush(std::string key, std::string frame, PushCallback done) {
+void Session::QueuePush(PendingPush push) {
   if (phase_ != Phase::kReady) {
-    if (done) done(PushOutcome::kDropped);
+    if (push.done) push.done(PushOutcome::kDropped);
     return;
   }
   for (PendingPush& p : pushes_) {
-    if (p.key != key) continue;
+    if (p.key != push.key) continue;
     // The newer one takes the older one's place: it is the same stream, one step later.
     PushCallback replaced = std::move(p.done);
-    p.frame = std::move(frame);
-    p.done = std::move(done);
+    p = std::move(push);
     if (replaced) replaced(PushOutcome::kReplaced);
     return;
   }
-  pushes_.push_back({std::move(key), std::move(frame), std::move(done)});
+  pushes_.push_back(std::move(push));
   if (!writing_) DoWrite();
 }
 
@@ -305,28 +314,40 @@ void Session::OnRead(const boost::system::error_code& ec, std::size_t n) {
 
 // Replies go before pushes: an answer is what a client waits for, and pushes are replaceable.
 void Session::DoWrite() {
+  PushStarted started;
   if (!send_queue_.empty()) {
     writing_frame_ = std::move(send_queue_.front());
     send_queue_.pop_front();
+    writing_parts_.clear();
     writing_push_ = nullptr;
   } else if (!pushes_.empty()) {
-    writing_frame_ = std::move(pushes_.front().frame);
-    writing_push_ = std::move(pushes_.front().done);
+    PendingPush push = std::move(pushes_.front());
     pushes_.pop_front();
+    writing_frame_ = std::move(push.head);
+    writing_parts_ = std::move(push.parts);
+    writing_push_ = std::move(push.done);
+    started = std::move(push.started);
   } else {
     return;
   }
   writing_ = true;
+  // One gathered write of the head and the shared parts: the parts' bytes are never copied here.
+  writing_buffers_.clear();
+  writing_buffers_.push_back(asio::buffer(writing_frame_));
+  for (const SharedBytes& part : writing_parts_) writing_buffers_.push_back(asio::buffer(*part));
   asio::async_write(
-      socket_, asio::buffer(writing_frame_),
+      socket_, writing_buffers_,
       [self = shared_from_this()](const boost::system::error_code& ec, std::size_t) { self->OnWrite(ec); });
+  // Told once the write is booked, so that the sender's next push can wait right behind it.
+  if (started) started();
 }
 
 void Session::OnWrite(const boost::system::error_code& ec) {
   writing_ = false;
   PushCallback push = std::move(writing_push_);
   writing_push_ = nullptr;
-  std::string().swap(writing_frame_);  // a big keyframe's bytes are not kept until the next write
+  std::string().swap(writing_frame_);  // a big reply's bytes are not kept until the next write
+  writing_parts_.clear();              // nor a keyframe's shared records
   const bool ok = !ec && phase_ != Phase::kClosed;
   if (push) push(ok ? PushOutcome::kWritten : PushOutcome::kDropped);
   if (phase_ == Phase::kClosed) return;
@@ -400,8 +421,8 @@ void Session::CloseNow() {
   timer_.cancel();
   socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ignored);
   socket_.close(ignored);
-  // writing_frame_ is left alone: a write that was in flight still refers to it until its
-  // (aborted) completion runs.
+  // writing_frame_ and writing_parts_ are left alone: a write that was in flight still refers to
+  // them until its (aborted) completion runs.
   DropPushes();
   if (auto handler = std::move(handler_)) handler->Closed();
   registry_->Remove(this);

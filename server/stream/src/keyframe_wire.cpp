@@ -74,9 +74,9 @@ Result<std::string> EncodeFieldRecord(std::string_view name, std::string_view un
   return Prefix(kKeyframeFieldsNumber, body.size()) + body;
 }
 
-Result<std::string> ComposeKeyframe(const v1::Keyframe& head,
-                                    std::span<const std::shared_ptr<const std::string>> records,
-                                    std::size_t max_message_bytes) {
+Result<std::string> KeyframeFrameHead(const v1::Keyframe& head,
+                                      std::span<const std::shared_ptr<const std::string>> records,
+                                      std::size_t max_message_bytes) {
   std::string head_bytes;
   if (!head.SerializeToString(&head_bytes)) return Status::Internal("serializing a keyframe failed");
   std::size_t keyframe_bytes = head_bytes.size();
@@ -88,11 +88,22 @@ Result<std::string> ComposeKeyframe(const v1::Keyframe& head,
                                      " bytes exceeds the limit of " + std::to_string(max_message_bytes) + " bytes");
   }
   std::string out;
-  out.reserve(proto::kFrameHeaderBytes + envelope_bytes);
+  out.reserve(proto::kFrameHeaderBytes + envelope_prefix.size() + head_bytes.size());
   out += proto::EncodeLength(envelope_bytes);
   out += envelope_prefix;
   out += head_bytes;
-  for (const auto& r : records) out += *r;
+  return out;
+}
+
+Result<std::string> ComposeKeyframe(const v1::Keyframe& head,
+                                    std::span<const std::shared_ptr<const std::string>> records,
+                                    std::size_t max_message_bytes) {
+  auto out = KeyframeFrameHead(head, records, max_message_bytes);
+  if (!out.ok()) return out;
+  std::size_t total = out->size();
+  for (const auto& r : records) total += r->size();
+  out->reserve(total);
+  for (const auto& r : records) *out += *r;
   return out;
 }
 

@@ -236,6 +236,7 @@ v1::Envelope StreamConnection::UpdateScene(const v1::UpdateSceneRequest& request
   ++s.spec_version;
   s.sent.clear();
   s.pending.reset();
+  s.writing.reset();  // of the old spec: its completion no longer counts
   v1::Envelope reply;
   reply.mutable_update_scene_reply()->set_spec_version(s.spec_version);
   *reply.mutable_update_scene_reply()->mutable_grid() = ToProto(s.plan.grid);
@@ -520,12 +521,15 @@ void StreamConnection::Evaluate(Scene& scene) {
   const PlaybackState clock = ClockOf(scene);
   const std::vector<std::uint32_t> wanted = WantedKeyframes(scene.times, clock, now, scene.lookahead_s);
   // What fell out of the window the client may have dropped: it is sent again if wanted again.
+  // (A mark per keyframe: this runs for every keyframe sent, so no scan of `wanted` per held one.)
+  std::vector<bool> is_wanted(scene.times.size(), false);
+  for (std::uint32_t w : wanted) is_wanted[w] = true;
   for (auto it = scene.sent.begin(); it != scene.sent.end();) {
-    it = std::find(wanted.begin(), wanted.end(), *it) == wanted.end() ? scene.sent.erase(it) : std::next(it);
+    it = (*it < is_wanted.size() && is_wanted[*it]) ? std::next(it) : scene.sent.erase(it);
   }
   std::vector<std::uint32_t> missing;
   for (std::uint32_t w : wanted) {
-    if (scene.sent.count(w) == 0) missing.push_back(w);
+    if (scene.sent.count(w) == 0 && !(scene.writing && scene.writing->index == w)) missing.push_back(w);
   }
   // The most urgent missing keyframe goes out next; one in flight already for it is left alone,
   // one in flight for another (a seek, a moved pair) is overtaken (replaced if still unsent).
@@ -547,6 +551,35 @@ void StreamConnection::Issue(Scene& scene, std::uint32_t index) {
   });
 }
 
+void StreamConnection::PushKeyframe(Scene& scene, std::uint64_t issue, std::uint32_t index,
+                                    const FrameCache::Records& records) {
+  v1::Keyframe head;
+  head.set_scene_id(scene.id);
+  head.set_spec_version(scene.spec_version);
+  head.set_index(index);
+  head.set_time_s(scene.times[index]);
+  *head.mutable_grid() = ToProto(scene.plan.grid);
+  *head.mutable_playback() = ToProto(ClockOf(scene));
+  auto bytes = KeyframeFrameHead(head, records, core_->options.limits.max_message_bytes);
+  if (!bytes.ok()) {
+    // Cannot be sent: skipped (counted as held) rather than retried for ever.
+    scene.sent.insert(index);
+    scene.pending.reset();
+    Evaluate(scene);
+    return;
+  }
+  const std::uint32_t scene_id = scene.id;
+  const std::uint64_t spec_version = scene.spec_version;
+  channel_->PushParts(
+      SceneKey(scene_id), std::move(bytes).value(), records,
+      [weak = weak_from_this(), scene_id, issue] {
+        if (auto self = weak.lock()) self->OnStarted(scene_id, issue);
+      },
+      [weak = weak_from_this(), scene_id, issue, index, spec_version](net::PushOutcome outcome) {
+        if (auto self = weak.lock()) self->OnPushed(scene_id, issue, index, spec_version, outcome);
+      });
+}
+
 void StreamConnection::ScheduleTick(Scene& scene, double delay_s) {
   const auto when = Ticker::Clock::now() + std::chrono::duration_cast<Ticker::Clock::duration>(
                                                std::chrono::duration<double>(std::max(0.0, delay_s)));
@@ -561,48 +594,32 @@ void StreamConnection::ScheduleTick(Scene& scene, double delay_s) {
 }
 
 void StreamConnection::OnFrame(std::uint32_t scene_id, std::uint64_t issue, Result<FrameCache::Records> records) {
-  v1::Keyframe head;
-  std::uint32_t index = 0;
-  std::uint64_t spec_version = 0;
-  {
-    std::lock_guard lock(mu_);
-    auto it = scenes_.find(scene_id);
-    if (closed_ || it == scenes_.end()) return;
-    Scene& s = it->second;
-    if (!s.pending || s.pending->issue != issue) return;  // overtaken while it was computed
-    index = s.pending->index;
-    if (!records.ok()) {
-      // Cannot be encoded: skipped (counted as held) rather than retried for ever.
-      s.sent.insert(index);
-      s.pending.reset();
-      Evaluate(s);
-      return;
-    }
-    spec_version = s.spec_version;
-    head.set_scene_id(s.id);
-    head.set_spec_version(s.spec_version);
-    head.set_index(index);
-    head.set_time_s(s.times[index]);
-    *head.mutable_grid() = ToProto(s.plan.grid);
-    *head.mutable_playback() = ToProto(ClockOf(s));
+  std::lock_guard lock(mu_);
+  auto it = scenes_.find(scene_id);
+  if (closed_ || it == scenes_.end()) return;
+  Scene& s = it->second;
+  if (!s.pending || s.pending->issue != issue) return;  // overtaken while it was computed
+  if (!records.ok()) {
+    // Cannot be encoded: skipped (counted as held) rather than retried for ever.
+    s.sent.insert(s.pending->index);
+    s.pending.reset();
+    Evaluate(s);
+    return;
   }
-  // The values are copied into the message outside the lock: a big frame takes milliseconds.
-  auto frame = ComposeKeyframe(head, *records, core_->options.limits.max_message_bytes);
+  // Only the small head is built here: the records are shared, so this is cheap under the lock.
+  PushKeyframe(s, issue, s.pending->index, *records);
+}
+
+void StreamConnection::OnStarted(std::uint32_t scene_id, std::uint64_t issue) {
   std::lock_guard lock(mu_);
   auto it = scenes_.find(scene_id);
   if (closed_ || it == scenes_.end()) return;
   Scene& s = it->second;
   if (!s.pending || s.pending->issue != issue) return;
-  if (!frame.ok()) {
-    s.sent.insert(index);
-    s.pending.reset();
-    Evaluate(s);
-    return;
-  }
-  channel_->PushFrame(SceneKey(scene_id), std::move(frame).value(),
-                      [weak = weak_from_this(), scene_id, issue, index, spec_version](net::PushOutcome outcome) {
-                        if (auto self = weak.lock()) self->OnPushed(scene_id, issue, index, spec_version, outcome);
-                      });
+  // No longer replaceable: the next keyframe may now wait in the queue behind it.
+  s.writing = s.pending;
+  s.pending.reset();
+  Evaluate(s);
 }
 
 void StreamConnection::OnPushed(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index,
@@ -615,6 +632,7 @@ void StreamConnection::OnPushed(std::uint32_t scene_id, std::uint64_t issue, std
   Scene& s = it->second;
   if (outcome == net::PushOutcome::kWritten && s.spec_version == spec_version) s.sent.insert(index);
   if (s.pending && s.pending->issue == issue) s.pending.reset();
+  if (s.writing && s.writing->issue == issue) s.writing.reset();
   Evaluate(s);
 }
 

@@ -2,9 +2,12 @@
 // state, and its memberships of shared sessions. Internal to ts_stream.
 //
 // Locking: one mutex per connection guards its scenes and memberships. It is never held while
-// calling the session hub (whose listeners lock connections) nor while composing a keyframe's
-// bytes; the frame cache, the ticker and the push channel only post, so they may be called under
-// it.
+// calling the session hub (whose listeners lock connections); the frame cache, the ticker and the
+// push channel only post, so they may be called under it.
+//
+// Streaming: a keyframe's bytes are the cache's shared records behind a small per-send head, never
+// copied per connection (only the head is built per send, cheaply, under the lock); the next one of a scene is queued as soon as the previous one starts going to the
+// socket, so the socket stays busy while a scene still has at most one unsent push.
 #pragma once
 
 #include <cstdint>
@@ -53,7 +56,8 @@ class StreamConnection final : public net::ConnectionHandler,
       std::uint64_t issue = 0;
       std::uint32_t index = 0;
     };
-    std::optional<Pending> pending;  // the keyframe being computed, queued or written
+    std::optional<Pending> pending;  // the keyframe being computed or queued (still replaceable)
+    std::optional<Pending> writing;  // the keyframe going to the socket now, no longer replaceable
     std::optional<std::chrono::steady_clock::time_point> tick_at;
   };
   struct Membership {
@@ -85,10 +89,12 @@ class StreamConnection final : public net::ConnectionHandler,
   PlaybackState ClockOf(const Scene& scene) const;
   void Evaluate(Scene& scene);
   void Issue(Scene& scene, std::uint32_t index);
+  void PushKeyframe(Scene& scene, std::uint64_t issue, std::uint32_t index, const FrameCache::Records& records);
   void ScheduleTick(Scene& scene, double delay_s);
   void PushState(const SessionSnapshot& state);
 
   void OnFrame(std::uint32_t scene_id, std::uint64_t issue, Result<FrameCache::Records> records);
+  void OnStarted(std::uint32_t scene_id, std::uint64_t issue);
   void OnPushed(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index, std::uint64_t spec_version,
                 net::PushOutcome outcome);
   void OnTick(std::uint32_t scene_id);

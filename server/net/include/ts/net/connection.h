@@ -10,6 +10,12 @@
 // the socket, was replaced, or was dropped because the connection is closing, so a sender can track
 // what the client really has (and stops sending on a close).
 //
+// A push is written as a small head of its own followed by shared, immutable parts (PushParts), so
+// a big keyframe's records, shared by every connection that sends them, are never copied per send.
+// A push may say when it starts going to the socket (`started`): from then on it is no longer
+// replaceable, and its sender may queue the next one under the same key, which keeps the socket
+// busy while still holding at most one unsent push per key.
+//
 // Thread-safety: PushChannel methods may be called from any thread; callbacks run on the
 // connection's strand and must not block. ConnectionHandler methods are called on the strand.
 #pragma once
@@ -17,6 +23,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "ts/auth/role.h"
 #include "ts/status.h"
@@ -42,6 +49,10 @@ enum class PushOutcome {
 };
 // Told once what became of a push.
 using PushCallback = std::function<void(PushOutcome outcome)>;
+// Told, at most once and before the PushCallback, that the push's first byte goes to the socket now.
+using PushStarted = std::function<void()>;
+// Immutable bytes shared between pushes (and connections); a push keeps them alive until written.
+using SharedBytes = std::shared_ptr<const std::string>;
 
 class PushChannel {
  public:
@@ -50,7 +61,12 @@ class PushChannel {
   // Queues `frame` (one framed Envelope with request_id 0, see proto::EncodeFrame) under `key`,
   // replacing an unsent push of the same key (whose callback then gets kReplaced). After the
   // connection began closing, `done(kDropped)` comes at once. `done` may be empty.
-  virtual void PushFrame(std::string key, std::string frame, PushCallback done) = 0;
+  void PushFrame(std::string key, std::string frame, PushCallback done);
+  // As PushFrame, the frame being `head` followed by every one of `parts` (none null): the parts
+  // are shared, not copied. `started` (may be empty) is told when the write of this push begins;
+  // a push that is replaced or dropped before that never tells it.
+  virtual void PushParts(std::string key, std::string head, std::vector<SharedBytes> parts, PushStarted started,
+                         PushCallback done) = 0;
   // As PushFrame, framing `message` first; a message too large to frame is dropped (kDropped).
   void Push(std::string key, const v1::Envelope& message, PushCallback done);
 };

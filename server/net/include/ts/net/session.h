@@ -27,6 +27,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "ts/auth/token_table.h"
 #include "ts/net/asio.h"
@@ -81,7 +82,9 @@ class Session : public std::enable_shared_from_this<Session> {
   class Channel;
   struct PendingPush {
     std::string key;
-    std::string frame;
+    std::string head;
+    std::vector<SharedBytes> parts;
+    PushStarted started;
     PushCallback done;
   };
 
@@ -93,7 +96,7 @@ class Session : public std::enable_shared_from_this<Session> {
   // Frames `reply` and queues it, logging it as the answer to a `kind` message.
   void SendLocal(const v1::Envelope& reply, std::string kind, std::string experiment);
   void Enqueue(std::string frame);
-  void QueuePush(std::string key, std::string frame, PushCallback done);
+  void QueuePush(PendingPush push);
   void DropPushes();
   void DoRead();
   void OnRead(const boost::system::error_code& ec, std::size_t n);
@@ -123,8 +126,10 @@ class Session : public std::enable_shared_from_this<Session> {
   bool peer_finished_ = false;          // the client closed its side
   std::deque<std::string> send_queue_;  // framed replies, oldest first
   std::deque<PendingPush> pushes_;      // unsent pushes, at most one per key, oldest first
-  std::string writing_frame_;           // the frame being written while writing_
-  PushCallback writing_push_;           // its callback when it is a push
+  std::string writing_frame_;             // the reply, or a push's head, being written while writing_
+  std::vector<SharedBytes> writing_parts_;  // a push's shared parts, after writing_frame_
+  std::vector<boost::asio::const_buffer> writing_buffers_;  // what the write in flight refers to
+  PushCallback writing_push_;             // its callback when it is a push
   bool writing_ = false;
   std::size_t in_service_ = 0;  // requests handed to the handler whose reply has not come back
 };
