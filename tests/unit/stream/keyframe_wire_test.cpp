@@ -63,6 +63,17 @@ TEST(KeyframeWireTest, AComposedKeyframeParsesAsOneEnvelope) {
   EXPECT_EQ(k.fields(1).values().size(), 4u);
 }
 
+TEST(KeyframeWireTest, TheHeadFollowedByTheRecordsIsTheComposedFrame) {
+  const std::vector<std::shared_ptr<const std::string>> records{
+      Record("temperature", {1, 2, 3, 4}, Encoding::kFloat32), Record("o2", {20.9f, 20, 19, 18}, Encoding::kQuant16)};
+  auto head = KeyframeFrameHead(Head(), records, proto::kMaxMessageBytes);
+  auto whole = ComposeKeyframe(Head(), records, proto::kMaxMessageBytes);
+  ASSERT_TRUE(head.ok());
+  ASSERT_TRUE(whole.ok());
+  EXPECT_EQ(*head + *records[0] + *records[1], *whole);
+  EXPECT_LT(head->size(), 100u);  // the per-send part stays small: the values are shared
+}
+
 TEST(KeyframeWireTest, Float32IsLittleEndianIeee) {
   const v1::Envelope e = Decode(
       ComposeKeyframe(Head(), std::vector{Record("t", {1.0f}, Encoding::kFloat32)}, proto::kMaxMessageBytes).value());
