@@ -13,6 +13,7 @@ add_executable(ts_bench_server
   src/report.cpp
   src/machine.cpp
   src/cpu_meter.cpp
+  src/server_log.cpp
 )
 target_link_libraries(ts_bench_server PRIVATE
   ts::store ts::import ts::core ts::client ts::proto Boost::headers Threads::Threads ts_warnings)

@@ -5,7 +5,7 @@
 // writes it to --out. How the figures are taken: bench/net/run and docs/bench/server-throughput.md.
 //
 // Usage: ts_bench_server [--out FILE] [--commit TEXT] [--server BINARY] [--bundle DIR]
-//                        [--server-env NAME=VALUE]... [--warmup-s S] [--measure-s S] [--keep]
+//                        [--server-env NAME=VALUE]... [--nice-load] [--warmup-s S] [--measure-s S] [--keep]
 #include <unistd.h>
 
 #include <algorithm>
@@ -27,6 +27,7 @@
 #include "machine.h"
 #include "raw_loopback.h"
 #include "report.h"
+#include "server_log.h"
 #include "server_process.h"
 #include "stream_load.h"
 
@@ -48,6 +49,7 @@ struct Args {
   std::vector<std::string> server_env;  // --server-env NAME=VALUE, for experiments
   PhaseTiming timing;
   bool keep = false;
+  bool nice_load = false;  // --nice-load: the streaming clients at nice 19
 };
 
 std::optional<double> ParseSeconds(const std::string& text) {
@@ -63,6 +65,10 @@ Result<Args> ParseArgs(int argc, char** argv) {
     const std::string flag = argv[i];
     if (flag == "--keep") {
       a.keep = true;
+      continue;
+    }
+    if (flag == "--nice-load") {
+      a.nice_load = true;
       continue;
     }
     if (i + 1 >= argc) return Status::InvalidArgument(flag + " needs a value (or is unknown)");
@@ -138,6 +144,34 @@ Result<PhaseOutcome> RunStreamPhase(ClientKind kind, const ServerProcess& server
   return out;
 }
 
+// The latency phases' requests in the server's log. Their connections are told apart by how many
+// requests of a kind they made (the streaming clients make fewer), idle first: the seek clients
+// made two setup requests and `seeks` seeks, the query clients one uncounted request and
+// kQueries counted ones of each kind.
+ServerSide ServerSideOf(const std::string& log, int seeks) {
+  const std::vector<LoggedRequest> requests = ParseRequestLog(log);
+  auto phases = [&](std::string_view kind, std::size_t setup, std::size_t counted) {
+    std::vector<LatencyStats> out;
+    for (auto& durations : DurationsByClient(requests, kind)) {
+      if (durations.size() != setup + counted) continue;
+      out.push_back(Summarize(std::vector<double>(durations.begin() + static_cast<long>(setup), durations.end())));
+    }
+    return out;
+  };
+  auto assign = [](const std::vector<LatencyStats>& found, std::optional<LatencyStats>& idle,
+                   std::optional<LatencyStats>& loaded) {
+    if (found.size() != 2) return;  // not told apart: say nothing rather than something wrong
+    idle = found[0];
+    loaded = found[1];
+  };
+  ServerSide side;
+  assign(phases("playback", 2, static_cast<std::size_t>(seeks)), side.seek_idle, side.seek_loaded);
+  assign(phases("probe", 1, static_cast<std::size_t>(kQueries)), side.probe_idle, side.probe_loaded);
+  assign(phases("visibility", 1, static_cast<std::size_t>(kQueries)), side.visibility_idle, side.visibility_loaded);
+  assign(phases("dose", 1, static_cast<std::size_t>(kQueries)), side.dose_idle, side.dose_loaded);
+  return side;
+}
+
 std::string FileText(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
@@ -156,6 +190,7 @@ Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
   r.server_env = args.server_env;
   r.load_clients = kLoadClients;
   r.scenario.experiment = "bench-dense";
+  r.scenario.nice = args.nice_load;
 
   const fs::path db = tmp / "bench.db";
   auto keyframes = MakeDenseDatabase(args.bundle, ResampleSpec{"bench-dense", 600, 1200, 1}, db);
@@ -176,7 +211,7 @@ Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
 
   StreamScenario warm = r.scenario;
   warm.speed = 4;  // slow enough that the server computes each frame before the playback passes it
-  warm.window_timeout = std::chrono::seconds(30);
+  warm.window_timeout = std::chrono::seconds(10);
   auto pass = WarmFrameCache(s.port(), warm);
   if (!pass.ok()) return pass.status();
   r.warm = *pass;
@@ -216,12 +251,15 @@ Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
   if (!counters.ok()) return counters.status();
   r.after_throughput = *counters;
 
+  CpuMeter idle_cpu(s.pid());
+  idle_cpu.Begin();
   auto idle = MeasureSeekLatency(s.port(), r.scenario, r.seek_options);
   if (!idle.ok()) return Status(idle.status().code(), "seeks, idle: " + idle.status().message());
   r.seek_idle = *idle;
   auto idle_queries = MeasureQueryLatency(s.port(), r.scenario.experiment, kQueries, 5);
   if (!idle_queries.ok()) return Status(idle_queries.status().code(), "queries, idle: " + idle_queries.status().message());
   r.queries_idle = *idle_queries;
+  r.idle_latency_cpu = idle_cpu.End();
   Progress("idle: seek p99 " + std::to_string(r.seek_idle.p99_ms) + " ms, probe p99 " +
            std::to_string(r.queries_idle.probe.p99_ms) + " ms");
 
@@ -262,6 +300,7 @@ Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
   const std::string text = FileText(log);
   r.server_log_bytes = text.size();
   r.server_log_lines = static_cast<std::uint64_t>(std::count(text.begin(), text.end(), '\n'));
+  r.server_side = ServerSideOf(text, r.seek_options.seeks);
   r.load_end = LoadAverage();
   r.total_seconds = std::chrono::duration<double>(Clock::now() - started).count();
   return Status::Ok();
@@ -272,7 +311,7 @@ int Main(int argc, char** argv) {
   if (!args.ok()) {
     std::cerr << "ts_bench_server: " << args.status().message() << "\n"
               << "usage: ts_bench_server [--out FILE] [--commit TEXT] [--server BINARY] [--bundle DIR] "
-                 "[--server-env NAME=VALUE]... [--warmup-s S] [--measure-s S] [--keep]\n";
+                 "[--server-env NAME=VALUE]... [--nice-load] [--warmup-s S] [--measure-s S] [--keep]\n";
     return 2;
   }
   const fs::path tmp = fs::temp_directory_path() /

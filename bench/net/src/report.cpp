@@ -21,13 +21,19 @@ std::string Cpu(const CpuUse& c, bool with_server) {
   return (with_server ? Fixed(c.server_cores, 2) + " / " : std::string()) + Fixed(c.bench_cores, 2) + " / " +
          Fixed(c.other_cores, 2);
 }
+// Phases in which the rest of the machine took this much CPU are marked as disturbed.
+constexpr double kBusyCores = 0.5;
+constexpr const char* kBusyMark = "†";
+std::string Busy(const CpuUse& c) { return c.other_cores > kBusyCores ? std::string(" ") + kBusyMark : std::string(); }
 std::string Verdict(bool pass) { return pass ? "**PASS**" : "**FAIL**"; }
 
 const char* KindName(ClientKind kind) { return kind == ClientKind::kLight ? "light (parses, no decode)" : "SceneClient (decodes)"; }
 
-void LatencyRow(std::ostringstream& out, const std::string& what, const LatencyStats& s) {
+void LatencyRow(std::ostringstream& out, const std::string& what, const LatencyStats& s,
+                const std::optional<LatencyStats>& server) {
   out << "| " << what << " | " << s.samples << " | " << Ms(s.p50_ms) << " | " << Ms(s.p99_ms) << " | " << Ms(s.max_ms)
-      << " | " << s.failures << (s.first_failure.empty() ? "" : " (" + s.first_failure + ")") << " |\n";
+      << " | " << (server ? Ms(server->p50_ms) + " / " + Ms(server->p99_ms) : std::string("–")) << " | " << s.failures
+      << (s.first_failure.empty() ? "" : " (" + s.first_failure + ")") << " |\n";
 }
 
 }  // namespace
@@ -46,6 +52,7 @@ std::string RenderMarkdown(const BenchResults& r) {
       << "| load average (1, 5, 15 min) | at start " << r.load_start << "; at end " << r.load_end << " |\n"
       << "| server | `tunnelsight-server --threads " << r.server_threads << "` (child process, 2 network threads)";
   for (const auto& e : r.server_env) out << ", environment `" << e << "`";
+  if (r.scenario.nice) out << "; the streaming clients run at nice 19 (`--nice-load`)";
   out << " |\n"
       << "| run time | " << Fixed(r.total_seconds, 0) << " s |\n\n";
 
@@ -65,7 +72,10 @@ std::string RenderMarkdown(const BenchResults& r) {
       << " of " << r.warm.keyframes_total << " keyframes in " << Fixed(r.warm.seconds, 1) << " s ("
       << r.warm.windows_timed_out << " windows timed out); `frames_computed` " << r.after_warm.frames_computed
       << " after it, " << r.after_throughput.frames_computed << " after the throughput phases, "
-      << r.at_end.frames_computed << " at the end (equal: every later frame came from the cache).\n"
+      << r.at_end.frames_computed << " at the end"
+      << (r.at_end.frames_computed == r.after_warm.frames_computed
+              ? " (equal: every later frame came from the cache).\n"
+              : " (not equal: the cache did not hold every frame, and later phases computed some again).\n")
       << "- Light clients frame and parse Envelopes with `ts::proto` (`FrameDecoder`) but do not decode values; the "
       << "SceneClient rows use the real client library, which decodes every keyframe on its reader thread.\n"
       << "- Raw loopback: an in-process Boost.Asio sender on 2 threads writes a fixed " << r.warm.max_frame_bytes
@@ -96,14 +106,23 @@ std::string RenderMarkdown(const BenchResults& r) {
     auto per_keyframe = [&](std::uint64_t count) {
       return row.delta.keyframes > 0 ? static_cast<double>(count) / static_cast<double>(row.delta.keyframes) : 0.0;
     };
-    out << " | " << Cpu(row.server.cpu, true) << " | " << Fixed(per_keyframe(row.server.cpu.server_minor_faults), 1)
+    out << " | " << Cpu(row.server.cpu, true) << Busy(row.server.cpu) << " | "
+        << Fixed(per_keyframe(row.server.cpu.server_minor_faults), 1)
         << " / " << Fixed(per_keyframe(row.server.cpu.server_context_switches), 1) << " | " << row.delta.windows << " / "
         << row.delta.timeouts << " |\n";
   }
   out << "\n| readers | raw loopback | CPU bench / others |\n|---:|---:|---|\n";
   for (const auto& raw : r.raw) {
     out << "| " << raw.clients << " | " << GBs(raw.BytesPerSecond()) << " (" << Gbit(raw.BytesPerSecond()) << ") | "
-        << Cpu(raw.cpu, false) << " |\n";
+        << Cpu(raw.cpu, false) << Busy(raw.cpu) << " |\n";
+  }
+  bool busy = r.load_during_latency.cpu.other_cores > kBusyCores || r.idle_latency_cpu.other_cores > kBusyCores;
+  for (const auto& raw : r.raw) busy = busy || raw.cpu.other_cores > kBusyCores;
+  for (const auto& row : r.streams) busy = busy || row.server.cpu.other_cores > kBusyCores;
+  if (busy) {
+    out << "\n" << kBusyMark << " other processes took more than " << Fixed(kBusyCores, 1)
+        << " cores during that phase (here or in a latency phase below): its figure is not comparable with the "
+           "others.\n";
   }
   bool any_timeout = false;
   for (const auto& row : r.streams) any_timeout = any_timeout || !row.timeout_examples.empty();
@@ -125,9 +144,13 @@ std::string RenderMarkdown(const BenchResults& r) {
       << "(the last byte read, stamped by the client's reader thread) of the keyframe at the target time, the first "
       << "of the new bracketing pair. Frames come from the warm cache. The last keyframe is never a target: with loop "
       << "on, a clock at the record's end reads as its start.\n\n"
-      << "| load | seeks | p50 | p99 | max | failed |\n|---|---:|---:|---:|---:|---|\n";
-  LatencyRow(out, "idle (no other client)", r.seek_idle);
-  LatencyRow(out, std::to_string(r.load_clients) + " light clients streaming", r.seek_loaded);
+      << "The server-side column is the server's own log (`duration_ms`: from the request handed to its handler to "
+      << "the reply handed back, i.e. waiting for a worker and the work; not reading, writing or the keyframe's "
+      << "way out).\n\n"
+      << "| load | seeks | p50 | p99 | max | server-side p50 / p99 | failed |\n|---|---:|---:|---:|---:|---:|---|\n";
+  LatencyRow(out, "idle (no other client)" + std::string(Busy(r.idle_latency_cpu)), r.seek_idle, r.server_side.seek_idle);
+  LatencyRow(out, std::to_string(r.load_clients) + " light clients streaming" + Busy(r.load_during_latency.cpu),
+             r.seek_loaded, r.server_side.seek_loaded);
 
   out << "\n## Queries\n\n"
       << "The real Client, one request after another: probe (" << r.queries.probe_points << " random points, "
@@ -138,15 +161,18 @@ std::string RenderMarkdown(const BenchResults& r) {
       << "of each first. Idle, then while " << r.load_clients << " light clients stream: they received "
       << GBs(r.load_during_latency.BytesPerSecond()) << " over the " << Fixed(r.load_during_latency.seconds, 1)
       << " s of the loaded seeks and queries (CPU server / bench / others " << Cpu(r.load_during_latency.cpu, true)
-      << " cores).\n\n"
-      << "| query | load | requests | p50 | p99 | max | failed |\n|---|---|---:|---:|---:|---:|---|\n";
-  const std::string loaded = std::to_string(r.load_clients) + " streaming";
-  LatencyRow(out, "probe | idle", r.queries_idle.probe);
-  LatencyRow(out, "probe | " + loaded, r.queries.probe);
-  LatencyRow(out, "visibility | idle", r.queries_idle.visibility);
-  LatencyRow(out, "visibility | " + loaded, r.queries.visibility);
-  LatencyRow(out, "dose | idle", r.queries_idle.dose);
-  LatencyRow(out, "dose | " + loaded, r.queries.dose);
+      << " cores" << Busy(r.load_during_latency.cpu) << ").\n\n"
+      << "| query | load | requests | p50 | p99 | max | server-side p50 / p99 | failed |\n"
+      << "|---|---|---:|---:|---:|---:|---:|---|\n";
+  const std::string idle = "idle" + Busy(r.idle_latency_cpu);
+  const std::string loaded = std::to_string(r.load_clients) + " streaming" + Busy(r.load_during_latency.cpu);
+  const ServerSide& side = r.server_side;
+  LatencyRow(out, "probe | " + idle, r.queries_idle.probe, side.probe_idle);
+  LatencyRow(out, "probe | " + loaded, r.queries.probe, side.probe_loaded);
+  LatencyRow(out, "visibility | " + idle, r.queries_idle.visibility, side.visibility_idle);
+  LatencyRow(out, "visibility | " + loaded, r.queries.visibility, side.visibility_loaded);
+  LatencyRow(out, "dose | " + idle, r.queries_idle.dose, side.dose_idle);
+  LatencyRow(out, "dose | " + loaded, r.queries.dose, side.dose_loaded);
 
   out << "\n## Server memory\n\n| when | VmRSS |\n|---|---:|\n"
       << "| started, 0 clients | " << MiB(r.rss_fresh_kib) << " |\n"
@@ -158,23 +184,36 @@ std::string RenderMarkdown(const BenchResults& r) {
       << r.server_log_bytes << " bytes; `keyframes_sent` " << r.at_end.keyframes_sent
       << "; exit code after SIGTERM " << r.server_exit_code << ".\n";
 
-  out << "\n## Targets\n\n| target | measured | verdict |\n|---|---|---|\n";
+  out << "\n## Targets\n\n"
+      << "Other processes taking more than " << Fixed(kBusyCores, 1) << " cores can only slow the server's phases "
+      << "down, so a target met despite them is met; one missed while they ran, or a raw loopback baseline taken "
+      << "while they ran, is **NOT COMPARABLE**.\n\n"
+      << "| target | measured | verdict |\n|---|---|---|\n";
+  auto verdict = [&](bool pass, bool disturbed) {
+    return pass || !disturbed ? Verdict(pass) : std::string("**NOT COMPARABLE**");
+  };
   for (const auto& row : r.streams) {
     if (row.kind != ClientKind::kLight || row.server.clients != 32 || !row.raw) continue;
     const double ratio = row.server.BytesPerSecond() / row.raw->BytesPerSecond();
+    // A slowed baseline flatters the ratio: then not even a pass counts.
+    const bool raw_disturbed = row.raw->cpu.other_cores > kBusyCores;
+    const bool disturbed = row.server.cpu.other_cores > kBusyCores;
     out << "| throughput with 32 clients >= 70 % of raw loopback | " << GBs(row.server.BytesPerSecond()) << " of "
-        << GBs(row.raw->BytesPerSecond()) << " = " << Fixed(100 * ratio, 0) << " % | " << Verdict(ratio >= 0.70)
-        << " |\n";
+        << GBs(row.raw->BytesPerSecond()) << " = " << Fixed(100 * ratio, 0) << " % | "
+        << (raw_disturbed ? std::string("**NOT COMPARABLE**") : verdict(ratio >= 0.70, disturbed)) << " |\n";
   }
-  auto seek_line = [&](const std::string& when, const LatencyStats& s) {
+  const bool idle_disturbed = r.idle_latency_cpu.other_cores > kBusyCores;
+  const bool load_disturbed = r.load_during_latency.cpu.other_cores > kBusyCores;
+  auto seek_line = [&](const std::string& when, const LatencyStats& s, bool disturbed) {
     out << "| seek p99 < 20 ms, " << when << " | " << Ms(s.p99_ms) << " (" << s.failures << " failed) | "
-        << Verdict(s.samples > 0 && s.failures == 0 && s.p99_ms < 20) << " |\n";
+        << verdict(s.samples > 0 && s.failures == 0 && s.p99_ms < 20, disturbed) << " |\n";
   };
-  seek_line("idle", r.seek_idle);
-  seek_line("under " + std::to_string(r.load_clients) + " streaming clients", r.seek_loaded);
+  seek_line("idle", r.seek_idle, idle_disturbed);
+  seek_line("under " + std::to_string(r.load_clients) + " streaming clients", r.seek_loaded, load_disturbed);
   auto query_line = [&](const std::string& what, const LatencyStats& s) {
     out << "| " << what << " p99 < 10 ms under " << r.load_clients << " streaming clients | " << Ms(s.p99_ms) << " ("
-        << s.failures << " failed) | " << Verdict(s.samples > 0 && s.failures == 0 && s.p99_ms < 10) << " |\n";
+        << s.failures << " failed) | " << verdict(s.samples > 0 && s.failures == 0 && s.p99_ms < 10, load_disturbed)
+        << " |\n";
   };
   query_line("probe", r.queries.probe);
   query_line("visibility", r.queries.visibility);

@@ -23,6 +23,13 @@ struct StreamRow {
   std::vector<std::string> timeout_examples;  // windows given up on, described
 };
 
+// The server's own handling time of the latency phases' requests, from its request log: idle
+// and loaded each; absent where the log did not tell.
+struct ServerSide {
+  std::optional<LatencyStats> seek_idle, seek_loaded;
+  std::optional<LatencyStats> probe_idle, probe_loaded, visibility_idle, visibility_loaded, dose_idle, dose_loaded;
+};
+
 struct ServerCounters {
   std::uint64_t frames_computed = 0, keyframes_sent = 0;
 };
@@ -44,6 +51,8 @@ struct BenchResults {
   SeekOptions seek_options;
   QueryLatency queries, queries_idle;
   Throughput load_during_latency;  // the 32 light clients while seeks and queries ran
+  CpuUse idle_latency_cpu;         // while the idle seeks and queries ran
+  ServerSide server_side;
   int load_clients = 32;
   std::uint64_t rss_fresh_kib = 0, rss_warm_kib = 0, rss_64_kib = 0, rss_64_max_kib = 0, hwm_kib = 0;
   std::uint64_t server_log_bytes = 0, server_log_lines = 0;

@@ -1,5 +1,8 @@
 #include "stream_load.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <condition_variable>
 #include <mutex>
@@ -263,6 +266,8 @@ Result<std::unique_ptr<StreamLoad>> StreamLoad::Start(ClientKind kind, std::uint
     ClientState& st = *load->clients_[static_cast<std::size_t>(i)];
     load->threads_.emplace_back([&st, gate, kind, port, scenario, i, stop = &load->stop_] {
       Status status;
+      // Threads the client library starts from this one inherit its nice value.
+      if (scenario.nice) (void)setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 19);
       try {
         status = kind == ClientKind::kLight ? RunLight(port, scenario, static_cast<std::size_t>(i), st, *stop, *gate)
                                             : RunSceneClient(port, scenario, static_cast<std::size_t>(i), st, *stop, *gate);
@@ -325,10 +330,13 @@ Result<WarmPass> WarmFrameCache(std::uint16_t port, const StreamScenario& scenar
   LightClient& c = **connected;
   WarmPass pass;
   std::vector<char> seen;
+  std::optional<Window> window;
+  // Also while setting up: what arrives then is held, and the server will not send it again.
   auto on_keyframe = [&](const v1::Envelope& m) {
     if (!m.has_keyframe()) return;
     pass.max_frame_bytes = std::max(pass.max_frame_bytes, proto::kFrameHeaderBytes + m.ByteSizeLong());
     const std::uint32_t index = m.keyframe().index();
+    if (window) window->Add(index);
     if (index < seen.size() && !seen[index]) {
       seen[index] = 1;
       ++pass.keyframes_seen;
@@ -341,6 +349,7 @@ Result<WarmPass> WarmFrameCache(std::uint16_t port, const StreamScenario& scenar
   pass.keyframes_total = static_cast<std::size_t>(times.size());
   if (times.empty()) return Status::Unavailable("the scene has no keyframes");
   seen.assign(pass.keyframes_total, 0);
+  window.emplace(pass.keyframes_total, scenario.window);
   for (int step = 0; step < 3; ++step) {
     v1::Envelope e = PlaybackRequest(scene_id);
     if (step == 0) e.mutable_playback_request()->set_speed(scenario.speed);
@@ -349,23 +358,23 @@ Result<WarmPass> WarmFrameCache(std::uint16_t port, const StreamScenario& scenar
     auto reply = c.Call(std::move(e), on_keyframe, kSetupTimeout);
     if (!reply.ok()) return reply.status();
   }
-  Window window(pass.keyframes_total, scenario.window);
-  for (std::size_t w = 0; w < pass.keyframes_total; w += window.size()) {
-    window.MoveTo(w);
+  for (std::size_t w = 0; w < pass.keyframes_total; w += window->size()) {
+    window->MoveTo(w);
     v1::Envelope seek = PlaybackRequest(scene_id);
     seek.mutable_playback_request()->set_seek_s(times[static_cast<int>(w)]);
     auto sent = c.Send(std::move(seek));
     if (!sent.ok()) return sent.status();
     const auto deadline = Clock::now() + scenario.window_timeout;
-    while (!window.full() && Clock::now() < deadline) {
+    while (!window->full() && Clock::now() < deadline) {
       auto message = c.Next(deadline);
       if (!message.ok()) return message.status();
       if (!message->has_value()) break;
-      if ((*message)->has_error()) return Status::Unavailable("the server answered with an error: " + (*message)->error().message());
+      if ((*message)->has_error()) {
+        return Status::Unavailable("the server answered with an error: " + (*message)->error().message());
+      }
       on_keyframe(**message);
-      if ((*message)->has_keyframe()) window.Add((*message)->keyframe().index());
     }
-    if (!window.full() && pass.windows_timed_out++ == 0) pass.first_timeout = window.Describe(w);
+    if (!window->full() && pass.windows_timed_out++ == 0) pass.first_timeout = window->Describe(w);
   }
   pass.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return pass;

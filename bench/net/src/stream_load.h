@@ -30,6 +30,9 @@ struct StreamScenario {
   double speed = 16;                    // looping
   std::size_t window = 64;              // keyframes per window; windows start every `window` keyframes
   std::chrono::milliseconds window_timeout{2'000};
+  // Run the clients' threads at nice 19, so that they take only the CPU the server leaves: an
+  // approximation of clients on other machines, for experiments.
+  bool nice = false;
 };
 
 enum class ClientKind { kLight, kSceneClient };
