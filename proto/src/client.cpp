@@ -17,22 +17,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+using internal::Guarded;
 
 // Requests after the handshake may wait for the server to compute a large frame; this bounds them.
 constexpr std::chrono::seconds kRequestTimeout{60};
 // Upload chunks: well under the server's 8 MiB limit, small enough for a lively progress line.
 constexpr std::size_t kUploadChunkBytes = 1 << 20;
-
-// Runs `body`, turning an escaping exception (bad_alloc, an Asio or protobuf throw) into a Status:
-// no exception leaves the library.
-template <typename F>
-auto Guarded(F&& body) -> decltype(body()) {
-  try {
-    return body();
-  } catch (const std::exception& e) {
-    return Status::Internal(std::string("client library error: ") + e.what());
-  }
-}
 
 class WireClient final : public Client {
  public:

@@ -21,17 +21,9 @@ namespace {
 
 namespace v1 = ::tunnelsight::v1;
 using internal::Clock;
+using internal::Guarded;
 
 double Seconds(Clock::time_point t) { return std::chrono::duration<double>(t.time_since_epoch()).count(); }
-
-template <typename F>
-auto Guarded(F&& body) -> decltype(body()) {
-  try {
-    return body();
-  } catch (const std::exception& e) {
-    return Status::Internal(std::string("client library error: ") + e.what());
-  }
-}
 
 v1::Vec3 Vec(const std::array<double, 3>& v) {
   v1::Vec3 out;

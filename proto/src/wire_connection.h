@@ -34,6 +34,17 @@ namespace ts::client::internal {
 namespace v1 = ::tunnelsight::v1;
 using Clock = std::chrono::steady_clock;
 
+// Runs `body`, turning an escaping exception (bad_alloc, an Asio or protobuf throw) into a Status:
+// no exception leaves the client library.
+template <typename F>
+auto Guarded(F&& body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    return Status::Internal(std::string("client library error: ") + e.what());
+  }
+}
+
 struct WireOptions {
   std::string client_name = "tunnelsight-client";
   std::string token;                                 // Hello.token; "" for none
