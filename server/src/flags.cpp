@@ -34,7 +34,7 @@ std::string Usage() {
          "  --db FILE             the experiment database (create it with `tunnelsight import`)\n"
          "  --listen HOST:PORT    where to accept clients (default 127.0.0.1:7420: this machine only;\n"
          "                        port 0 picks a free port, printed as \"listening on HOST:PORT\")\n"
-         "  --threads N           worker threads for database reads and frames (default: one per core)\n"
+         "  --threads N           threads of each worker pool, requests and streaming (default: one per core)\n"
          "  --tokens FILE         access tokens, one `TOKEN ROLE` line each (role read, write or admin);\n"
          "                        the file must be private (chmod 600). Without it nobody may write\n"
          "  --require-read-token  reading needs a token too (default: anyone may read)\n"

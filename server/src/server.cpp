@@ -47,8 +47,9 @@ struct Server::Impl {
   asio::io_context io;
   std::optional<asio::executor_work_guard<asio::io_context::executor_type>> work{io.get_executor()};
   // After the io_context, so that tasks a forced stop abandoned (holding sessions, sockets and
-  // strands) are destroyed while it still exists.
-  std::unique_ptr<asio::thread_pool> workers;
+  // strands) are destroyed while it still exists. Two lanes (stream_server.h): requests, streaming.
+  std::unique_ptr<asio::thread_pool> request_workers;
+  std::unique_ptr<asio::thread_pool> stream_workers;
   std::shared_ptr<net::Listener> listener;
   std::vector<std::thread> io_threads;
   std::mutex io_mu;
@@ -100,7 +101,9 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
   // Told after an import or delete changed an experiment, on a worker, while the server runs.
   service_options.experiment_changed = [raw = impl.get()](const std::string& name) { raw->ExperimentChanged(name); };
   impl->service = std::make_unique<service::Service>(*impl->store, std::move(service_options));
-  impl->workers = std::make_unique<asio::thread_pool>(static_cast<std::size_t>(WorkerCount(config.worker_threads)));
+  const auto threads_per_pool = static_cast<std::size_t>(WorkerCount(config.worker_threads));
+  impl->request_workers = std::make_unique<asio::thread_pool>(threads_per_pool);
+  impl->stream_workers = std::make_unique<asio::thread_pool>(threads_per_pool);
   if (config.session.server_version == net::SessionOptions{}.server_version) {
     config.session.server_version = std::string("tunnelsight-server/") + TS_VERSION;
   }
@@ -108,19 +111,23 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
   // Requests, frames and encodings run on the worker pool; the session's `done` posts the reply
   // back to its strand. Scene, session and clock requests are the stream server's; the rest go on
   // to the service with the connection's role.
-  auto post = [workers = impl->workers.get()](std::function<void()> task) {
-    asio::post(*workers, [task = std::move(task)] {
-      try {
-        task();
-      } catch (const std::exception&) {
-        // Tasks answer their own errors; one that still throws (bad_alloc) must not end a worker.
-      }
-    });
+  auto post_to = [](asio::thread_pool* workers) {
+    return [workers](std::function<void()> task) {
+      asio::post(*workers, [task = std::move(task)] {
+        try {
+          task();
+        } catch (const std::exception&) {
+          // Tasks answer their own errors; one that still throws (bad_alloc) must not end a worker.
+        }
+      });
+    };
   };
   // Scenes and queries share one experiment cache and one field-model cache: an experiment is
   // loaded, and its interpolation prepared, once.
   impl->streams = std::make_unique<stream::StreamServer>(*impl->service, impl->service->cache(), impl->service->models(),
-                                                         post, stream::MonotonicClock().AsFunction(), config.stream);
+                                                         stream::StreamServer::Lanes{post_to(impl->request_workers.get()),
+                                                                                     post_to(impl->stream_workers.get())},
+                                                         stream::MonotonicClock().AsFunction(), config.stream);
   auto listener = net::Listener::Open(impl->io, asio::ip::tcp::endpoint(address, config.port), impl->streams->Factory(),
                                       std::make_shared<const net::SessionOptions>(config.session), impl->registry);
   if (!listener.ok()) return listener.status();
@@ -154,8 +161,11 @@ void Server::Shutdown() {
   // No scene wakes up by itself any more: once the last task is done, nothing posts to the workers.
   s.streams->Shutdown();
   // After a drain nothing is queued; after a forced stop, queued requests are dropped unanswered.
-  if (!drained) s.workers->stop();
-  s.workers->join();
+  // Requests first: one may still book streaming work (a scene's first keyframe) as it finishes.
+  if (!drained) s.request_workers->stop();
+  s.request_workers->join();
+  if (!drained) s.stream_workers->stop();
+  s.stream_workers->join();
 
   s.work.reset();
   {

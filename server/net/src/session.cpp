@@ -208,6 +208,7 @@ void Session::Greet(const v1::Envelope& message) {
   reply.mutable_hello_reply()->set_server_version(options_->server_version);
   reply.mutable_hello_reply()->set_role(std::string(auth::RoleName(context.role)));
   phase_ = Phase::kReady;
+  last_activity_ = Clock::now();
   ArmTimer(options_->idle_timeout);
   SendLocal(reply, "hello", "");
 }
@@ -308,7 +309,7 @@ void Session::OnRead(const boost::system::error_code& ec, std::size_t n) {
   }
   // A framing error is reported by Pump through decoder_.failed().
   (void)decoder_.Feed(std::string_view(read_buffer_.data(), n));
-  if (phase_ == Phase::kReady) ArmTimer(options_->idle_timeout);
+  if (phase_ == Phase::kReady) last_activity_ = Clock::now();
   Pump();
 }
 
@@ -355,7 +356,9 @@ void Session::OnWrite(const boost::system::error_code& ec) {
     CloseNow();
     return;
   }
-  if (phase_ == Phase::kReady) ArmTimer(options_->idle_timeout);
+  // Not a re-armed timer per write: at thousands of keyframes a second that churn costs more than
+  // the bookkeeping it replaces. The idle timer checks this when it fires.
+  if (phase_ == Phase::kReady) last_activity_ = Clock::now();
   if (!writing_) DoWrite();
   Pump();
 }
@@ -378,6 +381,11 @@ void Session::OnTimer() {
       BeginClose("handshake timeout");
       return;
     case Phase::kReady:
+      if (const auto idle_since = Clock::now() - last_activity_; idle_since < options_->idle_timeout) {
+        ArmTimer(std::chrono::duration_cast<std::chrono::milliseconds>(options_->idle_timeout - idle_since) +
+                 std::chrono::milliseconds(1));
+        return;
+      }
       if (in_service_ > 0) {
         ArmTimer(options_->idle_timeout);  // computing a reply is not idleness
         return;

@@ -72,7 +72,7 @@ void StreamConnection::Handle(v1::Envelope request, net::ReplyCallback done) {
     done(std::move(reply));
     return;
   }
-  core_->post([self = shared_from_this(), request = std::move(request), done = std::move(done)]() mutable {
+  core_->post_request([self = shared_from_this(), request = std::move(request), done = std::move(done)]() mutable {
     After after;
     v1::Envelope reply;
     try {

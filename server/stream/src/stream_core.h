@@ -1,4 +1,4 @@
-// What every connection of a StreamServer shares: the service and its caches, the worker pool,
+// What every connection of a StreamServer shares: the service and its caches, the two worker lanes,
 // the frame cache, the session hub, the ticker and the counters. Internal to ts_stream.
 #pragma once
 
@@ -14,11 +14,12 @@
 namespace ts::stream {
 
 struct StreamServer::Core {
-  Core(service::Service& s, service::ExperimentCache& e, service::FieldModelCache& m, StreamServer::Post p,
-       ServerClock n, StreamOptions o)
+  Core(service::Service& s, service::ExperimentCache& e, service::FieldModelCache& m, StreamServer::Post r,
+       StreamServer::Post p, ServerClock n, StreamOptions o)
       : service(s),
         experiments(e),
         models(m),
+        post_request(std::move(r)),
         post(std::move(p)),
         now(std::move(n)),
         options(o),
@@ -28,7 +29,8 @@ struct StreamServer::Core {
   service::Service& service;
   service::ExperimentCache& experiments;
   service::FieldModelCache& models;
-  StreamServer::Post post;
+  StreamServer::Post post_request;  // the requests' lane
+  StreamServer::Post post;          // the streaming lane
   ServerClock now;
   StreamOptions options;
   FrameCache frames;

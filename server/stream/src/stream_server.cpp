@@ -6,8 +6,9 @@
 namespace ts::stream {
 
 StreamServer::StreamServer(service::Service& service, service::ExperimentCache& experiments,
-                           service::FieldModelCache& models, Post post, ServerClock now, StreamOptions options)
-    : core_(std::make_shared<Core>(service, experiments, models, std::move(post), std::move(now), options)) {}
+                           service::FieldModelCache& models, Lanes lanes, ServerClock now, StreamOptions options)
+    : core_(std::make_shared<Core>(service, experiments, models, std::move(lanes.requests), std::move(lanes.streaming),
+                                   std::move(now), options)) {}
 
 StreamServer::~StreamServer() = default;
 

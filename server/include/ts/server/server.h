@@ -1,6 +1,7 @@
 // The running server, wired: the experiment store, the service and the stream server (scenes,
-// playback, shared sessions; ts/stream/stream_server.h) on a worker thread pool (SQLite and
-// interpolation never run on network threads), and the network layer on its own io_context threads.
+// playback, shared sessions; ts/stream/stream_server.h) on two worker pools, one for requests and
+// one for streaming (SQLite and interpolation never run on network threads), and the network layer
+// on its own io_context threads.
 // main and the integration tests start it the same way, through Server::Start.
 //
 // Shutdown (Shutdown, or destruction): close the listening socket, let every session finish the
@@ -27,7 +28,7 @@ struct ServerConfig {
   std::filesystem::path db_file;   // must exist: the server never creates an empty database
   std::string host = "127.0.0.1";  // a literal address
   std::uint16_t port = 7420;       // 0: any free port, see port()
-  int worker_threads = 0;          // service threads; 0: one per hardware thread, at least 2
+  int worker_threads = 0;          // threads of each worker pool; 0: one per hardware thread, at least 2
   int io_threads = 2;              // network threads
   std::chrono::milliseconds shutdown_grace{5'000};
   net::SessionOptions session;  // server_version is filled in when left at its default

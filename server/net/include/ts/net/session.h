@@ -112,6 +112,7 @@ class Session : public std::enable_shared_from_this<Session> {
 
   boost::asio::ip::tcp::socket socket_;
   boost::asio::steady_timer timer_;
+  std::chrono::steady_clock::time_point last_activity_;  // the last read or write completed (kReady)
   HandlerFactory factory_;
   std::shared_ptr<ConnectionHandler> handler_;  // made after the Hello
   std::shared_ptr<const SessionOptions> options_;

@@ -4,14 +4,16 @@
 // other request goes to service::Service::Handle with the connection's RequestContext, and the
 // ServerStatusReply gets the stream's counters.
 //
-// Threads: requests and frame computations run on the worker pool given as `post`, never on the
-// network threads (only clock sync is answered where it arrives, for its timestamps). One ticker
+// Threads: two worker lanes, never the network threads (only clock sync is answered where it
+// arrives, for its timestamps): a client's requests (what it waits for: queries, seeks, scene and
+// session changes) run on `lanes.requests`, the streaming work (frame computations, keyframe
+// bookkeeping, scene wake-ups) on `lanes.streaming`, so that no answer waits behind keyframes. One ticker
 // thread wakes scenes whose lookahead window moves while nothing else happens. Keyframes leave
 // through the connection's PushChannel under one replace key per scene, one push per scene in
 // flight: the next is pushed when the previous was written, so replacement only ever drops a
 // keyframe the scheduler no longer puts first (after a seek or a spec change), never a needed one.
 //
-// Lifetime: the service and caches must outlive it; `post` must run every task it is given
+// Lifetime: the service and caches must outlive it; each lane must run every task it is given
 // (tasks refer to the stream server: join the workers before destroying it). Handlers may
 // outlive it only as long as no task of theirs runs.
 // Thread-safety: every method may be called from any thread.
@@ -44,9 +46,13 @@ struct StreamOptions {
 class StreamServer {
  public:
   using Post = std::function<void(std::function<void()>)>;
+  struct Lanes {
+    Post requests;   // a client's requests and the service's work for them
+    Post streaming;  // frames, keyframe bookkeeping, ticks
+  };
 
   StreamServer(service::Service& service, service::ExperimentCache& experiments, service::FieldModelCache& models,
-               Post post, ServerClock now, StreamOptions options = {});
+               Lanes lanes, ServerClock now, StreamOptions options = {});
   ~StreamServer();
   StreamServer(const StreamServer&) = delete;
   StreamServer& operator=(const StreamServer&) = delete;
