@@ -8,6 +8,7 @@ add_executable(ts_bench_server
   src/server_process.cpp
   src/raw_loopback.cpp
   src/light_client.cpp
+  src/skim_decoder.cpp
   src/stream_load.cpp
   src/latency.cpp
   src/report.cpp

@@ -14,7 +14,8 @@
 
 namespace ts::bench {
 
-Result<std::unique_ptr<LightClient>> LightClient::Connect(std::uint16_t port, std::chrono::milliseconds timeout) {
+Result<std::unique_ptr<LightClient>> LightClient::Connect(std::uint16_t port, std::chrono::milliseconds timeout,
+                                                          Framing framing) {
   const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (fd < 0) return Status::Unavailable(std::string("socket: ") + std::strerror(errno));
   sockaddr_in addr{};
@@ -29,7 +30,7 @@ Result<std::unique_ptr<LightClient>> LightClient::Connect(std::uint16_t port, st
   // As the real client library does: requests are small and must not wait for Nagle.
   const int one = 1;
   ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-  std::unique_ptr<LightClient> client(new LightClient(fd));
+  std::unique_ptr<LightClient> client(new LightClient(fd, framing));
   v1::Envelope hello;
   hello.mutable_hello()->set_protocol_version(proto::kProtocolVersion);
   hello.mutable_hello()->set_client_name("ts_bench_server light client");
@@ -60,20 +61,41 @@ Result<std::uint64_t> LightClient::Send(v1::Envelope request) {
 
 Result<std::optional<v1::Envelope>> LightClient::Next(Clock::time_point deadline) {
   for (;;) {
-    if (auto message = decoder_.Next()) return std::optional<v1::Envelope>(std::move(*message));
-    if (decoder_.failed()) return Status::Unavailable("the server sent a malformed frame: " + decoder_.status().message());
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-    if (left <= 0) return std::optional<v1::Envelope>();
-    pollfd p{fd_, POLLIN, 0};
-    const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left, 1000)));
-    if (ready < 0 && errno != EINTR) return Status::Unavailable(std::string("poll: ") + std::strerror(errno));
-    if (ready <= 0) continue;
-    const ssize_t n = ::recv(fd_, buffer_.data(), buffer_.size(), 0);
+    if (auto message = Ready()) return message;
+    if (Status why; Failed(why)) return Status::Unavailable("the server sent a malformed frame: " + why.message());
+    // Read what is there first; wait (poll) only when nothing is: under load data is usually
+    // waiting, and a poll per read would double the system calls.
+    ssize_t n = ::recv(fd_, buffer_.data(), buffer_.size(), MSG_DONTWAIT);
+    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+      if (left <= 0) return std::optional<v1::Envelope>();
+      pollfd p{fd_, POLLIN, 0};
+      const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left, 1000)));
+      if (ready < 0 && errno != EINTR) return Status::Unavailable(std::string("poll: ") + std::strerror(errno));
+      continue;
+    }
     if (n < 0 && errno == EINTR) continue;
     if (n == 0) return Status::Unavailable("the server closed the connection");
     if (n < 0) return Status::Unavailable(std::string("receiving failed: ") + std::strerror(errno));
     bytes_received_.fetch_add(static_cast<std::uint64_t>(n), std::memory_order_relaxed);
-    (void)decoder_.Feed(std::string_view(buffer_.data(), static_cast<std::size_t>(n)));
+    Feed(std::string_view(buffer_.data(), static_cast<std::size_t>(n)));
+  }
+}
+
+std::optional<v1::Envelope> LightClient::Ready() {
+  return framing_ == Framing::kParse ? decoder_.Next() : skimmer_.Next();
+}
+
+bool LightClient::Failed(Status& why) const {
+  why = framing_ == Framing::kParse ? decoder_.status() : skimmer_.status();
+  return !why.ok();
+}
+
+void LightClient::Feed(std::string_view bytes) {
+  if (framing_ == Framing::kParse) {
+    (void)decoder_.Feed(bytes);
+  } else {
+    (void)skimmer_.Feed(bytes);
   }
 }
 

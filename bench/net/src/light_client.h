@@ -1,6 +1,8 @@
 // A light streaming client: one blocking TCP connection to tunnelsight-server that frames and
 // parses Envelopes with ts::proto (EncodeFrame, FrameDecoder) but never decodes keyframe values,
 // so that what it costs is the protocol, not the viewer's work. The benchmark's load generator.
+// With Framing::kSkim it does not even parse a keyframe's values into a message: it reads the
+// head and skips the rest (skim_decoder.h), costing what a raw loopback reader costs.
 //
 // Thread-safety: one thread drives a LightClient; bytes_received() may be read from any thread.
 // Failure: a broken connection, a framing error or an ErrorReply is a Status; after a transport
@@ -16,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "skim_decoder.h"
 #include "throughput.h"
 #include "ts/proto/framing.h"
 #include "ts/status.h"
@@ -28,9 +31,11 @@ class LightClient {
  public:
   using Clock = std::chrono::steady_clock;
   using PushSink = std::function<void(const v1::Envelope& push)>;
+  enum class Framing { kParse, kSkim };
 
   // Connects to 127.0.0.1:port and does the handshake (Hello, HelloReply) within `timeout`.
-  static Result<std::unique_ptr<LightClient>> Connect(std::uint16_t port, std::chrono::milliseconds timeout);
+  static Result<std::unique_ptr<LightClient>> Connect(std::uint16_t port, std::chrono::milliseconds timeout,
+                                                     Framing framing = Framing::kParse);
   ~LightClient();
   LightClient(const LightClient&) = delete;
   LightClient& operator=(const LightClient&) = delete;
@@ -47,11 +52,16 @@ class LightClient {
   std::uint64_t bytes_received() const { return bytes_received_.load(std::memory_order_relaxed); }
 
  private:
-  explicit LightClient(int fd) : fd_(fd), buffer_(kReadBufferBytes) {}
+  LightClient(int fd, Framing framing) : fd_(fd), framing_(framing), buffer_(kReadBufferBytes) {}
+  std::optional<v1::Envelope> Ready();
+  bool Failed(Status& why) const;
+  void Feed(std::string_view bytes);
 
   int fd_ = -1;
   std::uint64_t next_id_ = 1;
-  proto::FrameDecoder decoder_;
+  Framing framing_;
+  proto::FrameDecoder decoder_;  // kParse
+  SkimDecoder skimmer_;          // kSkim
   std::vector<char> buffer_;
   std::atomic<std::uint64_t> bytes_received_{0};
 };

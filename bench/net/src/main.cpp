@@ -38,7 +38,7 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 constexpr int kClientCounts[] = {1, 8, 32, 64};
-constexpr int kSceneClientCounts[] = {1, 32};
+constexpr int kComparisonClientCounts[] = {1, 32};
 constexpr int kLoadClients = 32;
 constexpr int kQueries = 200;  // of each kind
 constexpr int kServerThreads = 2;
@@ -227,25 +227,30 @@ Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
     auto raw = MeasureRawLoopback(n, r.warm.max_frame_bytes, args.timing, s.pid());
     if (!raw.ok()) return raw.status();
     r.raw.push_back(*raw);
-    auto phase = RunStreamPhase(ClientKind::kLight, s, r.scenario, n, args.timing);
-    if (!phase.ok()) return Status(phase.status().code(), std::to_string(n) + " light clients: " + phase.status().message());
+    auto phase = RunStreamPhase(ClientKind::kSkim, s, r.scenario, n, args.timing);
+    if (!phase.ok()) return Status(phase.status().code(), std::to_string(n) + " skimming clients: " + phase.status().message());
     phase->row.raw = *raw;
     r.streams.push_back(phase->row);
     if (n == 64) {
       r.rss_64_kib = phase->rss_last_kib;
       r.rss_64_max_kib = phase->rss_max_kib;
     }
-    Progress(std::to_string(n) + " light clients: " + std::to_string(phase->row.server.BytesPerSecond() / 1e9) +
+    Progress(std::to_string(n) + " skimming clients: " + std::to_string(phase->row.server.BytesPerSecond() / 1e9) +
              " GB/s, raw " + std::to_string(raw->BytesPerSecond() / 1e9) + " GB/s");
   }
-  for (int n : kSceneClientCounts) {
-    auto phase = RunStreamPhase(ClientKind::kSceneClient, s, r.scenario, n, args.timing);
-    if (!phase.ok()) return Status(phase.status().code(), std::to_string(n) + " SceneClients: " + phase.status().message());
-    for (const auto& raw : r.raw) {
-      if (raw.clients == n) phase->row.raw = raw;
+  // The costlier clients, for comparison: on a machine whose cores the clients share with the
+  // server, what a client spends per byte is taken from the server.
+  for (ClientKind kind : {ClientKind::kLight, ClientKind::kSceneClient}) {
+    for (int n : kComparisonClientCounts) {
+      auto phase = RunStreamPhase(kind, s, r.scenario, n, args.timing);
+      if (!phase.ok()) return Status(phase.status().code(), std::to_string(n) + " " + Describe(kind).name + " clients: " + phase.status().message());
+      for (const auto& raw : r.raw) {
+        if (raw.clients == n) phase->row.raw = raw;
+      }
+      r.streams.push_back(phase->row);
+      Progress(std::to_string(n) + " " + Describe(kind).name + " clients: " +
+               std::to_string(phase->row.server.BytesPerSecond() / 1e9) + " GB/s");
     }
-    r.streams.push_back(phase->row);
-    Progress(std::to_string(n) + " SceneClients: " + std::to_string(phase->row.server.BytesPerSecond() / 1e9) + " GB/s");
   }
   counters = Counters(s.port());
   if (!counters.ok()) return counters.status();
@@ -264,7 +269,7 @@ Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
            std::to_string(r.queries_idle.probe.p99_ms) + " ms");
 
   {
-    auto load = StreamLoad::Start(ClientKind::kLight, s.port(), r.scenario, kLoadClients);
+    auto load = StreamLoad::Start(ClientKind::kSkim, s.port(), r.scenario, kLoadClients);
     if (!load.ok()) return load.status();
     std::this_thread::sleep_for(std::chrono::duration<double>(args.timing.warmup_s));
     CpuMeter cpu(s.pid());

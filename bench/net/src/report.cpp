@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "skim_decoder.h"
+
 namespace ts::bench {
 namespace {
 
@@ -27,7 +29,7 @@ constexpr const char* kBusyMark = "†";
 std::string Busy(const CpuUse& c) { return c.other_cores > kBusyCores ? std::string(" ") + kBusyMark : std::string(); }
 std::string Verdict(bool pass) { return pass ? "**PASS**" : "**FAIL**"; }
 
-const char* KindName(ClientKind kind) { return kind == ClientKind::kLight ? "light (parses, no decode)" : "SceneClient (decodes)"; }
+const char* KindName(ClientKind kind) { return Describe(kind).description; }
 
 void LatencyRow(std::ostringstream& out, const std::string& what, const LatencyStats& s,
                 const std::optional<LatencyStats>& server) {
@@ -76,8 +78,13 @@ std::string RenderMarkdown(const BenchResults& r) {
       << (r.at_end.frames_computed == r.after_warm.frames_computed
               ? " (equal: every later frame came from the cache).\n"
               : " (not equal: the cache did not hold every frame, and later phases computed some again).\n")
-      << "- Light clients frame and parse Envelopes with `ts::proto` (`FrameDecoder`) but do not decode values; the "
-      << "SceneClient rows use the real client library, which decodes every keyframe on its reader thread.\n"
+      << "- Three kinds of client. Skimming clients (the targets' rows) find frame boundaries and parse small "
+      << "messages whole, but of a keyframe read only its head (scene, index, time) from the first "
+      << kSkimPrefixBytes << " bytes and skip its values without copying them: per byte they cost what a raw "
+      << "loopback reader costs, so that the ratio measures the server, not the clients it shares the cores with. "
+      << "Light clients parse every Envelope with `ts::proto` (`FrameDecoder`; a copy of the values into the "
+      << "message) but do not decode values. SceneClients are the real client library, which decodes every "
+      << "keyframe on its reader thread.\n"
       << "- Raw loopback: an in-process Boost.Asio sender on 2 threads writes a fixed " << r.warm.max_frame_bytes
       << "-byte message back to back (one `async_write` in flight per connection) to N reader threads doing "
       << "blocking `recv` into a 256 KiB buffer (the light clients' buffer size). Measured just before the server "
@@ -131,7 +138,7 @@ std::string RenderMarkdown(const BenchResults& r) {
     if (!r.warm.first_timeout.empty()) out << "- warm-up pass: " << r.warm.first_timeout << "\n";
     for (const auto& row : r.streams) {
       for (const auto& e : row.timeout_examples) {
-        out << "- " << row.server.clients << " " << (row.kind == ClientKind::kLight ? "light clients" : "SceneClients")
+        out << "- " << row.server.clients << " " << Describe(row.kind).name << " clients"
             << ": " << e << "\n";
       }
     }
@@ -149,7 +156,7 @@ std::string RenderMarkdown(const BenchResults& r) {
       << "way out).\n\n"
       << "| load | seeks | p50 | p99 | max | server-side p50 / p99 | failed |\n|---|---:|---:|---:|---:|---:|---|\n";
   LatencyRow(out, "idle (no other client)" + std::string(Busy(r.idle_latency_cpu)), r.seek_idle, r.server_side.seek_idle);
-  LatencyRow(out, std::to_string(r.load_clients) + " light clients streaming" + Busy(r.load_during_latency.cpu),
+  LatencyRow(out, std::to_string(r.load_clients) + " skimming clients streaming" + Busy(r.load_during_latency.cpu),
              r.seek_loaded, r.server_side.seek_loaded);
 
   out << "\n## Queries\n\n"
@@ -158,7 +165,7 @@ std::string RenderMarkdown(const BenchResults& r) {
       << "ray along the tunnel from a random point at 1.8 m, the exact integrator), dose (a "
       << Fixed(r.queries.route_m, 0) << " m route at " << Fixed(r.queries.speed_m_s, 1) << " m/s, cut by the server into "
       << r.queries.dose_steps << " sub-steps per docs/science.md); random times of the record; one uncounted call "
-      << "of each first. Idle, then while " << r.load_clients << " light clients stream: they received "
+      << "of each first. Idle, then while " << r.load_clients << " skimming clients stream: they received "
       << GBs(r.load_during_latency.BytesPerSecond()) << " over the " << Fixed(r.load_during_latency.seconds, 1)
       << " s of the loaded seeks and queries (CPU server / bench / others " << Cpu(r.load_during_latency.cpu, true)
       << " cores" << Busy(r.load_during_latency.cpu) << ").\n\n"
@@ -177,8 +184,8 @@ std::string RenderMarkdown(const BenchResults& r) {
   out << "\n## Server memory\n\n| when | VmRSS |\n|---|---:|\n"
       << "| started, 0 clients | " << MiB(r.rss_fresh_kib) << " |\n"
       << "| frame cache warm, 0 clients | " << MiB(r.rss_warm_kib) << " |\n"
-      << "| 64 light clients streaming (end of phase) | " << MiB(r.rss_64_kib) << " |\n"
-      << "| 64 light clients streaming (highest sample, every 0.25 s) | " << MiB(r.rss_64_max_kib) << " |\n"
+      << "| 64 skimming clients streaming (end of phase) | " << MiB(r.rss_64_kib) << " |\n"
+      << "| 64 skimming clients streaming (highest sample, every 0.25 s) | " << MiB(r.rss_64_max_kib) << " |\n"
       << "| VmHWM (peak) at the end | " << MiB(r.hwm_kib) << " |\n\n"
       << "The server's stderr (one log line per request) took " << r.server_log_lines << " lines, "
       << r.server_log_bytes << " bytes; `keyframes_sent` " << r.at_end.keyframes_sent
@@ -193,7 +200,7 @@ std::string RenderMarkdown(const BenchResults& r) {
     return pass || !disturbed ? Verdict(pass) : std::string("**NOT COMPARABLE**");
   };
   for (const auto& row : r.streams) {
-    if (row.kind != ClientKind::kLight || row.server.clients != 32 || !row.raw) continue;
+    if (row.kind != ClientKind::kSkim || row.server.clients != 32 || !row.raw) continue;
     const double ratio = row.server.BytesPerSecond() / row.raw->BytesPerSecond();
     // A slowed baseline flatters the ratio: then not even a pass counts.
     const bool raw_disturbed = row.raw->cpu.other_cores > kBusyCores;

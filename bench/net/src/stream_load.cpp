@@ -99,6 +99,18 @@ client::SceneSpec SceneSpecOf(const StreamScenario& s) {
 
 }  // namespace
 
+ClientKindText Describe(ClientKind kind) {
+  switch (kind) {
+    case ClientKind::kSkim:
+      return {"skim", "skim (reads keyframe heads)"};
+    case ClientKind::kLight:
+      return {"light", "light (parses, no decode)"};
+    case ClientKind::kSceneClient:
+      return {"SceneClient", "SceneClient (decodes)"};
+  }
+  return {"?", "?"};
+}
+
 struct StreamLoad::ClientState {
   std::atomic<std::uint64_t> keyframes{0}, windows{0}, timeouts{0};
   Status error;               // written by the client's thread only, read after it was joined
@@ -130,9 +142,9 @@ struct StartGate {
   }
 };
 
-Status RunLight(std::uint16_t port, const StreamScenario& s, std::size_t start_window, StreamLoad::ClientState& st,
-                const std::atomic<bool>& stop, StartGate& gate) {
-  auto connected = LightClient::Connect(port, kSetupTimeout);
+Status RunLight(LightClient::Framing framing, std::uint16_t port, const StreamScenario& s, std::size_t start_window,
+                StreamLoad::ClientState& st, const std::atomic<bool>& stop, StartGate& gate) {
+  auto connected = LightClient::Connect(port, kSetupTimeout, framing);
   if (!connected.ok()) return connected.status();
   st.light = std::move(connected).value();
   LightClient& c = *st.light;
@@ -269,8 +281,18 @@ Result<std::unique_ptr<StreamLoad>> StreamLoad::Start(ClientKind kind, std::uint
       // Threads the client library starts from this one inherit its nice value.
       if (scenario.nice) (void)setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 19);
       try {
-        status = kind == ClientKind::kLight ? RunLight(port, scenario, static_cast<std::size_t>(i), st, *stop, *gate)
-                                            : RunSceneClient(port, scenario, static_cast<std::size_t>(i), st, *stop, *gate);
+        const auto start_window = static_cast<std::size_t>(i);
+        switch (kind) {
+          case ClientKind::kSkim:
+            status = RunLight(LightClient::Framing::kSkim, port, scenario, start_window, st, *stop, *gate);
+            break;
+          case ClientKind::kLight:
+            status = RunLight(LightClient::Framing::kParse, port, scenario, start_window, st, *stop, *gate);
+            break;
+          case ClientKind::kSceneClient:
+            status = RunSceneClient(port, scenario, start_window, st, *stop, *gate);
+            break;
+        }
       } catch (const std::exception& e) {
         status = Status::Internal(std::string("client thread: ") + e.what());
       }

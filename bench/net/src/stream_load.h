@@ -1,8 +1,9 @@
 // Streaming load on a running server: N clients (threads), each with one scene on the benchmark's
 // experiment, playing fast and looping, that repeatedly seek to the next window of keyframes and
 // read until they hold that whole window (or a timeout passed), counting every byte received.
-// Light clients parse Envelopes but do not decode values (light_client.h); SceneClients are the
-// real client library, which decodes every keyframe on its reader thread.
+// Light clients parse Envelopes (or, skimming, only keyframe heads) but do not decode values
+// (light_client.h); SceneClients are the real client library, which decodes every keyframe on its
+// reader thread.
 //
 // Thread-safety: a StreamLoad is driven by one thread; Sample() may be called while it runs.
 #pragma once
@@ -35,7 +36,16 @@ struct StreamScenario {
   bool nice = false;
 };
 
-enum class ClientKind { kLight, kSceneClient };
+// kSkim: light clients that read only each keyframe's head (as cheap as a raw loopback reader);
+// kLight: light clients that parse every Envelope; kSceneClient: the real client library.
+enum class ClientKind { kSkim, kLight, kSceneClient };
+
+// A kind's short name ("skim", "light", "SceneClient") and what it does, for the report.
+struct ClientKindText {
+  const char* name;
+  const char* description;
+};
+ClientKindText Describe(ClientKind kind);
 
 // Sums over the clients since they started.
 struct LoadSnapshot {

@@ -258,6 +258,30 @@ Status FieldModel::OnGridInto(double t_s, std::span<const Field> fields, const G
   return Status::Ok();
 }
 
+Result<FieldModel::Instant> FieldModel::InstantAt(double t_s, std::span<const Field> fields,
+                                                  std::span<const Vec3> points) const {
+  auto temperature = InterpolateAt(options_.method, TemperatureSamples(*experiment_, t_s), points,
+                                   options_.interpolation, cache_.get());
+  if (!temperature.ok()) return temperature.status();
+  return Instant{std::move(temperature).value(), MeasuredSpreads(t_s, fields, points)};
+}
+
+FieldModel::Instant FieldModel::SplitOff(Instant& whole, std::size_t n) {
+  Instant tail;
+  auto split = [n](auto& from, auto& to) {
+    const auto cut = from.begin() + static_cast<std::ptrdiff_t>(std::min(n, from.size()));
+    to.assign(cut, from.end());
+    from.erase(cut, from.end());
+  };
+  split(whole.temperature, tail.temperature);
+  for (std::size_t m = 0; m < whole.spreads.size(); ++m) {
+    tail.spreads[m].present = whole.spreads[m].present;
+    split(whole.spreads[m].value, tail.spreads[m].value);
+    split(whole.spreads[m].nearest_m, tail.spreads[m].nearest_m);
+  }
+  return tail;
+}
+
 Result<PointValues> FieldModel::AtEach(std::span<const double> times, std::span<const Field> fields,
                                        std::span<const Vec3> points) const {
   if (times.size() != points.size()) return Status::InvalidArgument("times and points differ in number");
@@ -272,8 +296,13 @@ Result<PointValues> FieldModel::AtEach(std::span<const double> times, std::span<
     order[i] = {std::upper_bound(knots.begin(), knots.end(), times[i]) - knots.begin() - 1, i};
   std::sort(order.begin(), order.end());
   const auto last = static_cast<std::ptrdiff_t>(knots.size()) - 1;
-  std::vector<Vec3> group;
-  std::vector<float> temperature;
+  // The walk's groups: points sharing a data interval, in the order of the intervals.
+  struct Group {
+    std::ptrdiff_t k;
+    std::size_t begin, end;  // into `order`
+    double ta, tb;
+  };
+  std::vector<Group> groups;
   for (std::size_t a = 0; a < order.size();) {
     std::size_t b = a;
     while (b < order.size() && order[b].first == order[a].first) ++b;
@@ -281,24 +310,54 @@ Result<PointValues> FieldModel::AtEach(std::span<const double> times, std::span<
     // Outside the record every sensor holds its end value: one evaluation suffices.
     const double ta = knots.empty() ? times[order[a].second] : knots[static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(k, 0, last))];
     const double tb = (k >= 0 && k < last) ? knots[static_cast<std::size_t>(k + 1)] : ta;
+    groups.push_back({k, a, b, ta, tb});
+    a = b;
+  }
+  auto points_of = [&](const Group& g, std::vector<Vec3>& out) {
+    for (std::size_t i = g.begin; i < g.end; ++i) out.push_back(points[order[i].second]);
+  };
+  std::vector<Vec3> group, both;
+  std::vector<float> temperature;
+  std::optional<Instant> carried;  // the next group's values at its start, from its shared knot
+  for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+    const Group& g = groups[gi];
+    const double ta = g.ta, tb = g.tb;
     group.clear();
-    for (std::size_t i = a; i < b; ++i) group.push_back(points[order[i].second]);
-    auto ends = [&](double t) { return InterpolateAt(options_.method, TemperatureSamples(*experiment_, t), group,
-                                                     options_.interpolation, cache_.get()); };
-    auto t_a = ends(ta);
-    if (!t_a.ok()) return t_a.status();
-    auto t_b = tb == ta ? t_a : ends(tb);
-    if (!t_b.ok()) return t_b.status();
-    Spreads s_a = MeasuredSpreads(ta, fields, group);
-    const Spreads s_b = tb == ta ? s_a : MeasuredSpreads(tb, fields, group);
+    points_of(g, group);
+    Instant at_a;
+    if (carried) {
+      at_a = std::move(*carried);
+      carried.reset();
+    } else {
+      auto e = InstantAt(ta, fields, group);
+      if (!e.ok()) return e.status();
+      at_a = std::move(e).value();
+    }
+    Instant at_b;
+    if (tb == ta) {
+      at_b = at_a;
+    } else {
+      // The knot that ends this interval starts the next one: one evaluation for both groups.
+      const bool shared = gi + 1 < groups.size() && groups[gi + 1].ta == tb;
+      both = group;
+      if (shared) points_of(groups[gi + 1], both);
+      auto e = InstantAt(tb, fields, both);
+      if (!e.ok()) return e.status();
+      at_b = std::move(e).value();
+      if (shared) carried = SplitOff(at_b, group.size());
+    }
+    const std::vector<double>& t_a = at_a.temperature;
+    const std::vector<double>& t_b = at_b.temperature;
+    Spreads& s_a = at_a.spreads;
+    const Spreads& s_b = at_b.spreads;
     temperature.resize(group.size());
     for (std::size_t i = 0; i < group.size(); ++i) {
-      const double t = times[order[a + i].second];
+      const double t = times[order[g.begin + i].second];
       const double w = tb > ta ? std::clamp((t - ta) / (tb - ta), 0.0, 1.0) : 0.0;
-      temperature[i] = static_cast<float>((1 - w) * (*t_a)[i] + w * (*t_b)[i]);
-      for (std::size_t g = 0; g < s_a.size(); ++g) {
-        if (!s_a[g].present || !s_b[g].present) continue;  // the live set is the same at both ends
-        s_a[g].value[i] = static_cast<float>((1 - w) * s_a[g].value[i] + w * s_b[g].value[i]);
+      temperature[i] = static_cast<float>((1 - w) * t_a[i] + w * t_b[i]);
+      for (std::size_t m = 0; m < s_a.size(); ++m) {
+        if (!s_a[m].present || !s_b[m].present) continue;  // the live set is the same at both ends
+        s_a[m].value[i] = static_cast<float>((1 - w) * s_a[m].value[i] + w * s_b[m].value[i]);
       }
     }
     std::vector<std::vector<float>> buffers(fields.size(), std::vector<float>(group.size()));
@@ -306,12 +365,11 @@ Result<PointValues> FieldModel::AtEach(std::span<const double> times, std::span<
     DeriveWith(fields, temperature, s_a, out);
     for (std::size_t f = 0; f < fields.size(); ++f)
       for (std::size_t i = 0; i < group.size(); ++i) {
-        const double t = times[order[a + i].second];
+        const double t = times[order[g.begin + i].second];
         const double w = tb > ta ? std::clamp((t - ta) / (tb - ta), 0.0, 1.0) : 0.0;
-        values[f][order[a + i].second] =
-            fields[f] == Field::kTemperature ? (1 - w) * (*t_a)[i] + w * (*t_b)[i] : buffers[f][i];
+        values[f][order[g.begin + i].second] =
+            fields[f] == Field::kTemperature ? (1 - w) * t_a[i] + w * t_b[i] : buffers[f][i];
       }
-    a = b;
   }
   return values;
 }

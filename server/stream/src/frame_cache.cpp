@@ -58,6 +58,27 @@ void FrameCache::Prefetch(const Request& request) {
   }
 }
 
+std::optional<FrameCache::Records> FrameCache::TryGet(const Request& request) {
+  const std::vector<int> fields = FieldsOf(request);
+  if (fields.empty()) return std::nullopt;
+  const auto encoding = static_cast<std::size_t>(request.encoding);
+  Records records;
+  records.reserve(fields.size());
+  std::lock_guard lock(mu_);
+  std::vector<std::list<Key>::iterator> used;
+  for (int field : fields) {
+    auto it = slots_.find(KeyOf(request, field));
+    if (it == slots_.end() || !it->second.entry) return std::nullopt;
+    Entry& e = *it->second.entry;
+    std::lock_guard entry_lock(e.mu);  // the cache's lock, then an entry's: never the other way
+    if (!e.records[encoding]) return std::nullopt;
+    records.push_back(e.records[encoding]);
+    used.push_back(it->second.lru);
+  }
+  for (auto u : used) lru_.splice(lru_.begin(), lru_, u);
+  return records;
+}
+
 void FrameCache::Get(const Request& request, Ready ready) {
   const std::vector<int> fields = FieldsOf(request);
 

@@ -546,6 +546,12 @@ void StreamConnection::Issue(Scene& scene, std::uint32_t index) {
   scene.pending = Scene::Pending{issue, index};
   FrameCache::Request request{scene.model,     scene.plan.fields,  scene.plan.nearest_sensor,
                               scene.plan.grid, scene.times[index], scene.plan.encoding};
+  // Cached and encoded already: pushed from here, without a detour through a worker (two thread
+  // wake-ups fewer per keyframe).
+  if (auto records = core_->frames.TryGet(request)) {
+    PushKeyframe(scene, issue, index, *records);
+    return;
+  }
   core_->frames.Get(request, [weak = weak_from_this(), id = scene.id, issue](Result<FrameCache::Records> records) {
     if (auto self = weak.lock()) self->OnFrame(id, issue, std::move(records));
   });

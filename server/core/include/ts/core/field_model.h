@@ -108,6 +108,15 @@ class FieldModel {
     DeriveWith(fields, temperature, MeasuredSpreads(t_s, fields, points), std::move(out));
   }
   double radius_m() const;
+  // Interpolated temperature and measured spreads at `points` at one instant; AtEach evaluates
+  // each data knot once for the points of both intervals it bounds.
+  struct Instant {
+    std::vector<double> temperature;
+    Spreads spreads;
+  };
+  Result<Instant> InstantAt(double t_s, std::span<const Field> fields, std::span<const Vec3> points) const;
+  // Moves the values of points [n, end) out of `whole` into the returned Instant.
+  static Instant SplitOff(Instant& whole, std::size_t n);
 
   const Experiment* experiment_;
   FieldModelOptions options_;

@@ -26,6 +26,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -60,6 +61,12 @@ class FrameCache {
   // Calls `ready` once, from a task given to `post` (never from inside Get), with the records of
   // `request`, or kInternal when encoding failed.
   void Get(const Request& request, Ready ready);
+
+  // The records of `request` when every one of its fields is cached and already encoded in its
+  // encoding (the common case of a keyframe many viewers play); nullopt otherwise, and then Get.
+  // Computes, encodes and calls back nothing, so it may be called under the caller's own locks;
+  // counts as a use for the LRU order.
+  std::optional<Records> TryGet(const Request& request);
 
   // Starts computing the fields of `request` that are neither cached nor being computed, so that a
   // Get soon after finds them; encodes nothing and calls nothing back.
