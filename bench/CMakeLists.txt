@@ -28,3 +28,4 @@ target_link_libraries(ts_bench_targets PRIVATE ts_bench_common benchmark::benchm
 target_compile_definitions(ts_bench_targets PRIVATE
   TS_BENCH_MEMORIAL_DEFAULT="${PROJECT_SOURCE_DIR}/samples/memorial-615b")
 add_subdirectory(net)
+add_subdirectory(soak)

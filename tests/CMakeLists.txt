@@ -1,5 +1,5 @@
 # One GoogleTest binary per library, each case registered with ctest through gtest_discover_tests.
-# Labels: unit, integration, render, stability.
+# Labels: unit, integration, render, stability, reliability.
 set(TS_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(TS_SAMPLES_DIR ${PROJECT_SOURCE_DIR}/samples)
 
@@ -27,6 +27,7 @@ add_subdirectory(integration)
 add_subdirectory(integration/stream)
 add_subdirectory(examples)
 add_subdirectory(stability)
+add_subdirectory(reliability)
 if(TS_BUILD_VIEWER)
   add_subdirectory(unit/render)
   add_subdirectory(render)

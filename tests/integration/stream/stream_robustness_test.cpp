@@ -20,32 +20,6 @@ namespace v1 = ::tunnelsight::v1;
 using namespace std::chrono_literals;
 using client::PlaybackCommand;
 
-v1::Envelope OpenRequest(std::uint64_t id, const v1::SceneSpec& spec, double time_s) {
-  v1::Envelope e;
-  e.set_request_id(id);
-  *e.mutable_open_scene_request()->mutable_spec() = spec;
-  e.mutable_open_scene_request()->set_time_s(time_s);
-  return e;
-}
-
-v1::SceneSpec WireVolume(int nx, int ny, int nz) {
-  v1::SceneSpec spec;
-  spec.set_experiment(kSample);
-  spec.add_fields("temperature");
-  spec.set_nx(nx);
-  spec.set_ny(ny);
-  spec.set_nz(nz);
-  return spec;
-}
-
-v1::Envelope SeekRequest(std::uint64_t id, std::uint32_t scene, double t) {
-  v1::Envelope e;
-  e.set_request_id(id);
-  e.mutable_playback_request()->set_scene_id(scene);
-  e.mutable_playback_request()->set_seek_s(t);
-  return e;
-}
-
 // Seeks `scene` to `t` and waits for the keyframe at or before it.
 bool SeekAndReceive(client::SceneClient& c, const client::SceneInfo& info, double t, std::chrono::milliseconds within) {
   if (!c.Playback(info.scene_id, PlaybackCommand::Seek(t)).ok()) return false;

@@ -65,6 +65,34 @@ std::optional<client::Keyframe> WaitForKeyframe(client::SceneClient& c, std::uin
   return got.back();
 }
 
+namespace v1 = ::tunnelsight::v1;
+
+v1::Envelope OpenRequest(std::uint64_t id, const v1::SceneSpec& spec, double time_s) {
+  v1::Envelope e;
+  e.set_request_id(id);
+  *e.mutable_open_scene_request()->mutable_spec() = spec;
+  e.mutable_open_scene_request()->set_time_s(time_s);
+  return e;
+}
+
+v1::SceneSpec WireVolume(int nx, int ny, int nz) {
+  v1::SceneSpec spec;
+  spec.set_experiment(kSample);
+  spec.add_fields("temperature");
+  spec.set_nx(nx);
+  spec.set_ny(ny);
+  spec.set_nz(nz);
+  return spec;
+}
+
+v1::Envelope SeekRequest(std::uint64_t id, std::uint32_t scene, double t) {
+  v1::Envelope e;
+  e.set_request_id(id);
+  e.mutable_playback_request()->set_scene_id(scene);
+  e.mutable_playback_request()->set_seek_s(t);
+  return e;
+}
+
 std::size_t ResidentBytes(int pid) {
   std::ifstream in("/proc/" + std::to_string(pid) + "/status");
   std::string line;

@@ -1,6 +1,7 @@
 // Helpers for the streaming integration tests: scene specs on the sample experiment
 // (memorial-615b: 853.4 x 8.8 x 7.9 m, 86 keyframes from 0 to 2507 s), a connected SceneClient,
-// waiting for keyframes of one scene, and the resident memory of a process.
+// waiting for keyframes of one scene, raw scene and seek messages, and the resident memory of a
+// process.
 #pragma once
 
 #include <chrono>
@@ -13,6 +14,7 @@
 
 #include "ts/client/scene_client.h"
 #include "ts/status.h"
+#include "tunnelsight.pb.h"
 
 namespace ts::testing {
 
@@ -38,6 +40,13 @@ std::vector<client::Keyframe> KeyframesUntil(client::SceneClient& c, std::uint32
 std::optional<client::Keyframe> WaitForKeyframe(client::SceneClient& c, std::uint32_t scene, std::uint32_t index,
                                                 std::chrono::milliseconds timeout,
                                                 std::optional<std::uint64_t> spec_version = std::nullopt);
+
+// Wire messages for raw connections (RawConnection), to send what SceneClient would not: an
+// OpenSceneRequest of `spec` starting at `time_s`, a whole-tunnel temperature spec of the sample,
+// and a PlaybackRequest seeking `scene` to `t`.
+::tunnelsight::v1::Envelope OpenRequest(std::uint64_t id, const ::tunnelsight::v1::SceneSpec& spec, double time_s);
+::tunnelsight::v1::SceneSpec WireVolume(int nx, int ny, int nz);
+::tunnelsight::v1::Envelope SeekRequest(std::uint64_t id, std::uint32_t scene, double t);
 
 // VmRSS of process `pid` in bytes (from /proc/<pid>/status); 0 when unreadable.
 std::size_t ResidentBytes(int pid);

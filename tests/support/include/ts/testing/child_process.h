@@ -52,6 +52,9 @@ class ChildProcess {
   // SIGTERM, then Wait(timeout): SIGKILL and kUnavailable when it has not exited by then.
   Result<int> Terminate(std::chrono::milliseconds timeout);
 
+  // The child's process id (for signals and /proc); the child is reaped only through Wait.
+  pid_t pid() const { return pid_; }
+
   // Everything read from the child so far.
   const std::string& output() const { return output_; }
 
