@@ -245,7 +245,9 @@ TEST_F(FaultyClientTest, AThousandConnectionsAtOnceAreAllGreetedAndCostLittleMem
       "closed; a second %d: %s, %s after; peak %s\n",
       n, Mib(first).c_str(), Mib(baseline_).c_str(), per_connection_kib, Mib(after_first).c_str(), n,
       Mib(second).c_str(), Mib(after).c_str(), Mib(watch.peak()).c_str());
-  EXPECT_LT(first, baseline_ + static_cast<std::size_t>(n) * 160 * 1024);
+  // About 8 KiB a connection is measured (the read buffer's untouched pages cost nothing): 32 KiB
+  // leaves room for allocator slack and catches a buffer that is filled up front again.
+  EXPECT_LT(first, baseline_ + static_cast<std::size_t>(n) * 32 * 1024);
   EXPECT_LT(second, first + 8 * kMiB);
 }
 

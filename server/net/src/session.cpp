@@ -289,7 +289,7 @@ void Session::DropPushes() {
 void Session::DoRead() {
   reading_ = true;
   socket_.async_read_some(
-      asio::buffer(read_buffer_),
+      asio::buffer(read_buffer_.get(), kReadBufferBytes),
       [self = shared_from_this()](const boost::system::error_code& ec, std::size_t n) { self->OnRead(ec, n); });
 }
 
@@ -299,7 +299,7 @@ void Session::OnRead(const boost::system::error_code& ec, std::size_t n) {
   if (ec == asio::error::eof) {
     // The client has said all it will; answer what it asked, then close.
     peer_finished_ = true;
-    (void)decoder_.Feed(std::string_view(read_buffer_.data(), n));
+    (void)decoder_.Feed(std::string_view(read_buffer_.get(), n));
     Pump();
     return;
   }
@@ -308,7 +308,7 @@ void Session::OnRead(const boost::system::error_code& ec, std::size_t n) {
     return;
   }
   // A framing error is reported by Pump through decoder_.failed().
-  (void)decoder_.Feed(std::string_view(read_buffer_.data(), n));
+  (void)decoder_.Feed(std::string_view(read_buffer_.get(), n));
   if (phase_ == Phase::kReady) last_activity_ = Clock::now();
   Pump();
 }

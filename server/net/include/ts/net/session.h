@@ -19,7 +19,6 @@
 // the workers first).
 #pragma once
 
-#include <array>
 #include <chrono>
 #include <cstddef>
 #include <deque>
@@ -122,7 +121,10 @@ class Session : public std::enable_shared_from_this<Session> {
   Phase phase_ = Phase::kAwaitingHello;
   std::string close_reason_;
   proto::FrameDecoder decoder_;
-  std::array<char, 64 * 1024> read_buffer_{};
+  // Not zero-filled: an idle connection then holds only the pages its reads touched (a thousand
+  // idle connections cost ~68 KiB each with a zeroed array).
+  static constexpr std::size_t kReadBufferBytes = 64 * 1024;
+  std::unique_ptr<char[]> read_buffer_ = std::make_unique_for_overwrite<char[]>(kReadBufferBytes);
   bool reading_ = false;
   bool peer_finished_ = false;          // the client closed its side
   std::deque<std::string> send_queue_;  // framed replies, oldest first
