@@ -24,6 +24,8 @@ target_include_directories(ts_proto PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
 target_link_libraries(ts_proto PUBLIC ts_proto_messages ts::base protobuf::libprotobuf PRIVATE ts_warnings)
 target_compile_features(ts_proto PUBLIC cxx_std_20)
 
+add_subdirectory(transport)
+
 add_library(ts_client
   src/client.cpp
   src/client_convert.cpp
@@ -32,5 +34,5 @@ add_library(ts_client
 )
 add_library(ts::client ALIAS ts_client)
 target_include_directories(ts_client PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(ts_client PUBLIC ts::base PRIVATE ts_proto Boost::headers Threads::Threads ts_warnings)
+target_link_libraries(ts_client PUBLIC ts::base PRIVATE ts_proto ts::transport Boost::headers Threads::Threads ts_warnings)
 target_compile_features(ts_client PUBLIC cxx_std_20)

@@ -13,6 +13,7 @@
 #include "ts/net/request_log.h"
 #include "ts/server/flags.h"
 #include "ts/server/server.h"
+#include "ts/transport/tls_context.h"
 #include "tunnelsight.pb.h"
 
 namespace {
@@ -47,6 +48,14 @@ int Run(int argc, char** argv) {
   config.host = flags->host;
   config.port = flags->port;
   config.worker_threads = flags->worker_threads;
+  if (!flags->tls_cert_file.empty()) {
+    auto tls = ts::transport::ServerTlsContext(flags->tls_cert_file, flags->tls_key_file);
+    if (!tls.ok()) {
+      std::cerr << "tunnelsight-server: " << tls.status().message() << "\n";
+      return 1;
+    }
+    config.session.tls = std::move(tls).value();
+  }
   config.session.log = ts::net::StderrLogSink();
   auto server = ts::server::Server::Start(std::move(config));
   if (!server.ok()) {
@@ -54,6 +63,22 @@ int Run(int argc, char** argv) {
     return 1;
   }
   std::cout << "listening on " << (*server)->address() << std::endl;
+  // Who can reach it, said plainly at start (stderr: stdout's first line is the contract above).
+  boost::system::error_code address_ec;
+  const auto bound = boost::asio::ip::make_address(flags->host, address_ec);
+  if (flags->tls_cert_file.empty()) {
+    std::cerr << "tunnelsight-server: plain TCP (no TLS): tokens and data cross the network unencrypted\n";
+  } else {
+    std::cerr << "tunnelsight-server: TLS only, certificate " << flags->tls_cert_file.string() << "\n";
+  }
+  if (!address_ec && bound.is_loopback()) {
+    std::cerr << "tunnelsight-server: bound to the loopback address " << flags->host
+              << ": only this machine can connect (--listen 0.0.0.0:PORT serves the network)\n";
+  } else {
+    std::cerr << "tunnelsight-server: bound to " << flags->host << ": other machines can connect"
+              << (flags->tokens_file.empty() ? "; without --tokens nobody can write, and anyone can read" : "")
+              << "\n";
+  }
 
   int received = 0;
   signals.async_wait([&](const boost::system::error_code& ec, int signal) {

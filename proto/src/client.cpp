@@ -31,6 +31,7 @@ class WireClient final : public Client {
     wire.client_name = options.client_name;
     wire.token = options.token;
     wire.connect_timeout = options.timeout;
+    wire.tls = options.tls;
     // A request-reply client opens no scene, so the server pushes nothing to it: nothing to keep.
     auto connection = internal::WireConnection::Open(host, port, wire, [](v1::Envelope, Clock::time_point, std::size_t) {});
     if (!connection.ok()) return connection.status();

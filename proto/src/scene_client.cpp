@@ -320,6 +320,7 @@ Result<std::unique_ptr<SceneClient>> SceneClient::Connect(const std::string& hos
     wire_options.client_name = impl->options.client_name;
     wire_options.token = impl->options.token;
     wire_options.connect_timeout = impl->options.connect_timeout;
+    wire_options.tls = impl->options.tls;
     Impl* raw = impl.get();
     auto wire = internal::WireConnection::Open(
         host, port, wire_options,

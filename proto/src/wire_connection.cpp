@@ -1,5 +1,6 @@
 #include "wire_connection.h"
 
+#include "ts/transport/tls_context.h"
 
 #include "ts/proto/envelope.h"
 
@@ -25,7 +26,7 @@ Result<std::unique_ptr<WireConnection>> WireConnection::Open(const std::string& 
   try {
     const auto deadline = Clock::now() + options.connect_timeout;
     std::unique_ptr<WireConnection> c(new WireConnection(std::move(on_push), options.max_message_bytes));
-    TS_RETURN_IF_ERROR(c->Connect(host, port, deadline));
+    TS_RETURN_IF_ERROR(c->Connect(host, port, options.tls, deadline));
     c->StartReading();
     v1::Envelope hello;
     hello.mutable_hello()->set_protocol_version(proto::kProtocolVersion);
@@ -42,7 +43,8 @@ Result<std::unique_ptr<WireConnection>> WireConnection::Open(const std::string& 
   }
 }
 
-Status WireConnection::Connect(const std::string& host, std::uint16_t port, Clock::time_point deadline) {
+Status WireConnection::Connect(const std::string& host, std::uint16_t port, const TlsOptions& tls,
+                               Clock::time_point deadline) {
   const std::string where = host + ":" + std::to_string(port);
   // Runs io_ on this thread until `done` or the deadline; on timeout cancels and drains.
   auto run_until = [&](const bool& done, const std::function<void()>& cancel) {
@@ -77,6 +79,36 @@ Status WireConnection::Connect(const std::string& host, std::uint16_t port, Cloc
   if (ec) return Status::Unavailable("cannot connect to " + where + ": " + ec.message());
   socket_.set_option(tcp::no_delay(true), ec);
   io_.restart();
+  if (!tls.enabled) {
+    stream_.emplace(std::move(socket_));
+    return Status::Ok();
+  }
+  auto context = transport::ClientTlsContext(tls.ca_file);
+  if (!context.ok()) return context.status();
+  tls_context_ = std::move(context).value();
+  stream_.emplace(std::move(socket_), *tls_context_);
+  auto* ssl_stream = stream_->tls_stream();
+  // The name the certificate must carry (SNI tells the server which one is wanted).
+  // SSL_set_tlsext_host_name without its macro's C cast.
+  (void)SSL_ctrl(ssl_stream->native_handle(), SSL_CTRL_SET_TLSEXT_HOSTNAME, TLSEXT_NAMETYPE_host_name,
+                 const_cast<char*>(host.c_str()));
+  ssl_stream->set_verify_callback(asio::ssl::host_name_verification(host), ec);
+  done = false;
+  stream_->AsyncHandshake(transport::AnyStream::Side::client, [&](const boost::system::error_code& e) {
+    ec = e;
+    done = true;
+  });
+  if (!run_until(done, [&] { stream_->Close(); })) {
+    return Status::Unavailable("the TLS handshake with " + where + " timed out (is it a TLS server?)");
+  }
+  if (ec) {
+    const std::string why = transport::TlsErrorText(ec);
+    const bool plain = ec == asio::ssl::error::stream_truncated || ec == asio::error::eof ||
+                       why.find("wrong version number") != std::string::npos;
+    return Status::Unavailable("TLS with " + where + " failed: " + why +
+                               (plain ? " (the server does not seem to speak TLS: connect without --tls)" : ""));
+  }
+  io_.restart();
   return Status::Ok();
 }
 
@@ -96,7 +128,7 @@ void WireConnection::StartReading() {
 }
 
 void WireConnection::ReadMore() {
-  socket_.async_read_some(asio::buffer(read_buffer_), [this](const boost::system::error_code& ec, std::size_t n) {
+  stream_->AsyncReadSome(asio::buffer(read_buffer_), [this](const boost::system::error_code& ec, std::size_t n) {
     if (ec) {
       Break(Status::Unavailable(ec == asio::error::eof ? "the server closed the connection"
                                                        : "receiving from the server failed: " + ec.message()));
@@ -148,8 +180,7 @@ void WireConnection::Break(Status why) {
   }
   replied_.notify_all();
   asio::post(io_, [this] {
-    boost::system::error_code ignored;
-    socket_.close(ignored);
+    if (stream_) stream_->Close();
   });
 }
 
@@ -165,7 +196,7 @@ void WireConnection::QueueWrite(std::string frame) {
 }
 
 void WireConnection::WriteNext() {
-  asio::async_write(socket_, asio::buffer(writes_.front()), [this](const boost::system::error_code& ec, std::size_t) {
+  stream_->AsyncWrite(asio::buffer(writes_.front()), [this](const boost::system::error_code& ec, std::size_t) {
     if (ec) {
       writes_.clear();
       Break(Status::Unavailable("sending to the server failed: " + ec.message()));
@@ -219,9 +250,7 @@ void WireConnection::Close() {
     closed_ = true;
   }
   asio::post(io_, [this] {
-    boost::system::error_code ignored;
-    socket_.shutdown(tcp::socket::shutdown_both, ignored);
-    socket_.close(ignored);
+    if (stream_) stream_->Close();
   });
   work_.reset();
   if (reader_.joinable()) reader_.join();

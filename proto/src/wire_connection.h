@@ -1,5 +1,5 @@
-// A client's connection to tunnelsight-server, internal to ts_client: TCP connect and the Hello
-// handshake (with the token), then a reader thread that decodes every frame. Replies are matched
+// A client's connection to tunnelsight-server, internal to ts_client: TCP connect (and the TLS
+// handshake, when asked for), the Hello handshake (with the token), then a reader thread that decodes every frame. Replies are matched
 // to their requests by id, so calls from several threads may be in flight at once; pushes (request
 // id 0, not errors) go to a handler on the reader thread, stamped with their arrival time.
 //
@@ -25,6 +25,8 @@
 #include <thread>
 
 #include "asio.h"
+#include "ts/client/tls_options.h"
+#include "ts/transport/any_stream.h"
 #include "ts/proto/framing.h"
 #include "ts/status.h"
 #include "tunnelsight.pb.h"
@@ -50,6 +52,7 @@ struct WireOptions {
   std::string token;                                 // Hello.token; "" for none
   std::chrono::milliseconds connect_timeout{5'000};  // resolve, connect and handshake together
   std::size_t max_message_bytes = proto::kMaxMessageBytes;
+  TlsOptions tls;
 };
 
 struct WireReply {
@@ -87,7 +90,7 @@ class WireConnection {
 
  private:
   explicit WireConnection(PushHandler on_push, std::size_t max_message_bytes);
-  Status Connect(const std::string& host, std::uint16_t port, Clock::time_point deadline);
+  Status Connect(const std::string& host, std::uint16_t port, const TlsOptions& tls, Clock::time_point deadline);
   void StartReading();
   void ReadMore();
   void OnMessage(v1::Envelope message, Clock::time_point received);
@@ -96,7 +99,9 @@ class WireConnection {
   void WriteNext();
 
   boost::asio::io_context io_;
-  boost::asio::ip::tcp::socket socket_;
+  boost::asio::ip::tcp::socket socket_;  // while connecting; then moved into stream_
+  std::shared_ptr<boost::asio::ssl::context> tls_context_;  // outlives stream_
+  std::optional<transport::AnyStream> stream_;            // once connected
   std::optional<boost::asio::executor_work_guard<boost::asio::io_context::executor_type>> work_;
   std::thread reader_;
   PushHandler on_push_;

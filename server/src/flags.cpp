@@ -30,7 +30,7 @@ Status ParseListen(std::string_view text, Flags& flags) {
 
 std::string Usage() {
   return "usage: tunnelsight-server --db FILE [--listen HOST:PORT] [--threads N] [--tokens FILE "
-         "[--require-read-token]]\n"
+         "[--require-read-token]] [--tls-cert FILE --tls-key FILE]\n"
          "  --db FILE             the experiment database (create it with `tunnelsight import`)\n"
          "  --listen HOST:PORT    where to accept clients (default 127.0.0.1:7420: this machine only;\n"
          "                        port 0 picks a free port, printed as \"listening on HOST:PORT\")\n"
@@ -38,6 +38,9 @@ std::string Usage() {
          "  --tokens FILE         access tokens, one `TOKEN ROLE` line each (role read, write or admin);\n"
          "                        the file must be private (chmod 600). Without it nobody may write\n"
          "  --require-read-token  reading needs a token too (default: anyone may read)\n"
+         "  --tls-cert FILE       serve TLS only, with this PEM certificate chain (and --tls-key);\n"
+         "                        clients connect with --tls (and --tls-ca FILE for a private CA)\n"
+         "  --tls-key FILE        the certificate's PEM private key (keep it private: chmod 600)\n"
          "  -h, --help            this text\n"
          "Stops cleanly on SIGINT or SIGTERM.\n";
 }
@@ -62,7 +65,8 @@ Result<Flags> ParseFlags(std::span<const std::string_view> args) {
       flags.require_read_token = true;
       continue;
     }
-    if (name != "--db" && name != "--listen" && name != "--threads" && name != "--tokens") {
+    if (name != "--db" && name != "--listen" && name != "--threads" && name != "--tokens" && name != "--tls-cert" &&
+        name != "--tls-key") {
       return Status::InvalidArgument("unknown flag '" + std::string(arg) + "'");
     }
     if (!value) {
@@ -75,6 +79,9 @@ Result<Flags> ParseFlags(std::span<const std::string_view> args) {
       have_db = true;
     } else if (name == "--listen") {
       TS_RETURN_IF_ERROR(ParseListen(*value, flags));
+    } else if (name == "--tls-cert" || name == "--tls-key") {
+      if (value->empty()) return Status::InvalidArgument(std::string(name) + " needs a file name");
+      (name == "--tls-cert" ? flags.tls_cert_file : flags.tls_key_file) = std::filesystem::path(std::string(*value));
     } else if (name == "--tokens") {
       if (value->empty()) return Status::InvalidArgument("--tokens needs a file name");
       flags.tokens_file = std::filesystem::path(std::string(*value));
@@ -87,6 +94,9 @@ Result<Flags> ParseFlags(std::span<const std::string_view> args) {
     }
   }
   if (!have_db) return Status::InvalidArgument("--db FILE is required");
+  if (flags.tls_cert_file.empty() != flags.tls_key_file.empty()) {
+    return Status::InvalidArgument("--tls-cert and --tls-key go together");
+  }
   if (flags.require_read_token && flags.tokens_file.empty()) {
     return Status::InvalidArgument("--require-read-token needs --tokens FILE (else nobody could read)");
   }

@@ -34,7 +34,9 @@ const std::vector<CommandSpec>& Commands() {
 
 std::string UsageText() {
   std::string text =
-      "usage: tunnelsight (--db FILE | --server HOST:PORT [--token TOKEN]) COMMAND [ARGS]\n"
+      "usage: tunnelsight (--db FILE | --server HOST:PORT [--token TOKEN] [--tls [--tls-ca FILE]]) COMMAND [ARGS]\n"
+      "  --tls: the server speaks TLS (started with --tls-cert); --tls-ca FILE: the PEM certificate that\n"
+      "  vouches for it (its CA, or its self-signed certificate), else the system's CAs\n"
       "commands (those marked * also with --server, where import and delete need a token of role write\n"
       "from --token or TUNNELSIGHT_TOKEN; import --replace needs --server and role admin, --fds needs --db):\n";
   for (const auto& c : Commands()) text += std::string(c.remote ? "* " : "  ") + c.usage + "\n";
@@ -60,6 +62,12 @@ Result<Arguments> ParseArguments(const std::vector<std::string>& argv) {
     } else if (argv[i] == "--token") {
       if (i + 1 >= argv.size()) return Status::InvalidArgument("--token needs a TOKEN");
       args.token = argv[++i];
+    } else if (argv[i] == "--tls") {
+      args.tls.enabled = true;
+    } else if (argv[i] == "--tls-ca") {
+      if (i + 1 >= argv.size()) return Status::InvalidArgument("--tls-ca needs a FILE");
+      args.tls.enabled = true;
+      args.tls.ca_file = argv[++i];
     } else {
       return Status::InvalidArgument("unknown option '" + argv[i] + "'");
     }
@@ -96,6 +104,7 @@ Result<Arguments> ParseArguments(const std::vector<std::string>& argv) {
   if (args.positional.size() < spec->min_positional || args.positional.size() > spec->max_positional)
     return Status::InvalidArgument("wrong number of arguments: " + spec->usage);
   if (args.db && args.server) return Status::InvalidArgument("--db and --server exclude each other");
+  if (args.tls.enabled && !args.server) return Status::InvalidArgument("--tls and --tls-ca need --server");
   if (!args.db && !args.server) return Status::InvalidArgument("--db FILE or --server HOST:PORT is required");
   if (args.server && !spec->remote)
     return Status::InvalidArgument("'" + args.command + "' works on a database file only (--db FILE)");

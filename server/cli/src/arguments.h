@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "ts/client/tls_options.h"
 #include "ts/status.h"
 
 namespace ts::cli {
@@ -25,6 +26,7 @@ struct Arguments {
   std::optional<std::string> db;               // --db FILE (local mode)
   std::optional<ServerAddress> server;         // --server HOST:PORT (remote mode)
   std::optional<std::string> token;            // --token TOKEN (remote mode only)
+  client::TlsOptions tls;                      // --tls [--tls-ca FILE] (remote mode only)
   std::string command;                         // import, list, info, delete, export, probe, ...
   std::vector<std::string> positional;         // the command's operands
   std::set<std::string> flags;                 // e.g. "json", "fds"

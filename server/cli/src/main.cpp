@@ -43,7 +43,7 @@ int Run(const std::vector<std::string>& argv) {
     if (!args->token) {
       if (const char* env = std::getenv("TUNNELSIGHT_TOKEN")) token = env;
     }
-    ts::cli::RemoteSource source(*args->server, token);
+    ts::cli::RemoteSource source(*args->server, token, args->tls);
     if (ts::cli::IsStoreCommand(args->command)) {
       status = ts::cli::RunRemoteWrite(*args, source, std::cout, std::cerr, ::isatty(STDERR_FILENO) == 1);
     } else {

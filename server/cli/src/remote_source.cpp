@@ -46,6 +46,7 @@ Result<client::Client*> RemoteSource::Connection() {
     client::ConnectOptions options;
     options.token = token_;
     options.client_name = "tunnelsight-cli";
+    options.tls = tls_;
     auto connected = client::Client::Connect(server_.host, server_.port, options);
     if (!connected.ok()) return Failure(connected.status());
     client_ = std::move(connected).value();

@@ -15,8 +15,8 @@ namespace ts::cli {
 
 class RemoteSource final : public DataSource {
  public:
-  explicit RemoteSource(ServerAddress server, std::string token = {})
-      : server_(std::move(server)), token_(std::move(token)) {}
+  explicit RemoteSource(ServerAddress server, std::string token = {}, client::TlsOptions tls = {})
+      : server_(std::move(server)), token_(std::move(token)), tls_(std::move(tls)) {}
 
   std::string Where() const override { return "on " + server_.text; }
   Result<std::vector<store::ExperimentSummary>> List() override;
@@ -37,6 +37,7 @@ class RemoteSource final : public DataSource {
  private:
   ServerAddress server_;
   std::string token_;
+  client::TlsOptions tls_;
   std::unique_ptr<client::Client> client_;
 };
 

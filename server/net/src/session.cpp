@@ -1,7 +1,11 @@
 #include "ts/net/session.h"
 
 
+#include <algorithm>
+#include <vector>
+
 #include "ts/net/connection_registry.h"
+#include "ts/transport/tls_context.h"
 
 namespace ts::net {
 namespace {
@@ -45,7 +49,7 @@ void PushChannel::PushFrame(std::string key, std::string frame, PushCallback don
 class Session::Channel final : public PushChannel {
  public:
   explicit Channel(const std::shared_ptr<Session>& session)
-      : session_(session), executor_(session->socket_.get_executor()) {}
+      : session_(session), executor_(session->stream_.get_executor()) {}
 
   void PushParts(std::string key, std::string head, std::vector<SharedBytes> parts, PushStarted started,
                  PushCallback done) override {
@@ -67,17 +71,18 @@ class Session::Channel final : public PushChannel {
 
 Session::Session(asio::ip::tcp::socket socket, HandlerFactory factory, std::shared_ptr<const SessionOptions> options,
                  std::shared_ptr<ConnectionRegistry> registry)
-    : socket_(std::move(socket)),
-      timer_(socket_.get_executor()),
+    : stream_(options->tls ? transport::AnyStream(std::move(socket), *options->tls)
+                           : transport::AnyStream(std::move(socket))),
+      timer_(stream_.get_executor()),
       factory_(std::move(factory)),
       options_(std::move(options)),
       registry_(std::move(registry)),
-      peer_(PeerOf(socket_)),
+      peer_(PeerOf(stream_.socket())),
       decoder_(options_->max_message_bytes) {
   // Replies are small and awaited; without this, one sent while a keyframe's tail is unacknowledged
   // waits for the peer's (possibly delayed) ACK.
   boost::system::error_code ignored;
-  socket_.set_option(asio::ip::tcp::no_delay(true), ignored);
+  stream_.socket().set_option(asio::ip::tcp::no_delay(true), ignored);
 }
 
 Session::~Session() {
@@ -88,30 +93,88 @@ Session::~Session() {
 void Session::Start() {
   if (!registry_->Add(shared_from_this())) {
     // The server is shutting down: refuse, with a reason the client can show.
-    asio::post(socket_.get_executor(), [self = shared_from_this()] {
+    asio::post(stream_.get_executor(), [self = shared_from_this()] {
+      if (self->stream_.tls()) {
+        self->CloseNow();  // nothing can be said before the TLS handshake
+        return;
+      }
+      self->transport_ready_ = true;
       self->SendLocal(proto::MakeErrorReply(0, Status::Unavailable("the server is shutting down")), "connect", "");
       self->BeginClose("the server is shutting down");
     });
     return;
   }
-  asio::post(socket_.get_executor(), [self = shared_from_this()] {
+  asio::post(stream_.get_executor(), [self = shared_from_this()] {
     self->ArmTimer(self->options_->handshake_timeout);
+    if (self->stream_.tls()) {
+      self->ExpectTls();
+      return;
+    }
+    self->transport_ready_ = true;
     self->Pump();
   });
 }
 
 void Session::Drain() {
-  asio::post(socket_.get_executor(), [self = shared_from_this()] { self->BeginClose("the server is shutting down"); });
+  asio::post(stream_.get_executor(), [self = shared_from_this()] { self->BeginClose("the server is shutting down"); });
 }
 
 void Session::Stop() {
-  asio::post(socket_.get_executor(), [self = shared_from_this()] { self->CloseNow(); });
+  asio::post(stream_.get_executor(), [self = shared_from_this()] { self->CloseNow(); });
+}
+
+// A TLS port: a first byte that is not a TLS handshake record (22) comes from a plain-text
+// client, which is told so in plain text; otherwise the TLS handshake, then the protocol.
+void Session::ExpectTls() {
+  stream_.socket().async_wait(asio::socket_base::wait_read, [self = shared_from_this()](const boost::system::error_code& ec) {
+    if (self->phase_ == Phase::kClosed) return;
+    unsigned char first = 0;
+    boost::system::error_code peek_ec;
+    const std::size_t n =
+        ec ? 0 : self->stream_.socket().receive(asio::buffer(&first, 1), asio::socket_base::message_peek, peek_ec);
+    if (ec || peek_ec || n == 0) {
+      self->CloseNow();
+      return;
+    }
+    if (first != kTlsHandshakeRecord) {
+      self->RefusePlainText();
+      return;
+    }
+    self->stream_.AsyncHandshake(transport::AnyStream::Side::server, [self](const boost::system::error_code& hs) {
+      if (self->phase_ == Phase::kClosed) return;
+      if (hs) {
+        self->Log("tls", "", 0, transport::TlsErrorText(hs));
+        self->CloseNow();
+        return;
+      }
+      self->transport_ready_ = true;
+      self->Pump();
+    });
+  });
+}
+
+void Session::RefusePlainText() {
+  // What the client sent (its Hello) is read first: closing with it unread would reset the
+  // connection and could destroy the answer before the client reads it.
+  boost::system::error_code ignored;
+  std::vector<char> unread(std::min<std::size_t>(stream_.socket().available(ignored), kReadBufferBytes));
+  if (!unread.empty()) (void)stream_.socket().receive(asio::buffer(unread), 0, ignored);
+  auto frame = proto::EncodeFrame(proto::MakeErrorReply(
+      0, Status::Unavailable("this server speaks TLS: connect with TLS (the CLI's and viewer's --tls)"), "tls"));
+  auto bytes = std::make_shared<std::string>(frame.ok() ? std::move(frame).value() : std::string());
+  Log("connect", "", 0, "plain text on a TLS port");
+  asio::async_write(stream_.socket(), asio::buffer(*bytes),
+                    [self = shared_from_this(), bytes](const boost::system::error_code&, std::size_t) {
+                      boost::system::error_code e;
+                      self->stream_.socket().shutdown(asio::ip::tcp::socket::shutdown_send, e);
+                      self->CloseNow();
+                    });
 }
 
 // Moves the session forward after any event: dispatches decoded messages while there is room, then
 // reads more only when nothing decoded is waiting and the send queue has room (backpressure).
 void Session::Pump() {
-  if (phase_ == Phase::kClosed) return;
+  if (phase_ == Phase::kClosed || !transport_ready_) return;
   while (phase_ != Phase::kClosing && decoder_.has_message() && HasRoom()) Handle(*decoder_.Next());
   if (phase_ == Phase::kClosing) {
     // Requests that arrived after the close began still get an answer.
@@ -230,7 +293,7 @@ void Session::Dispatch(v1::Envelope message) {
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
     self->Log(kind, experiment, ms, Outcome(reply));
     std::string bytes = frame.ok() ? std::move(frame).value() : std::string();
-    asio::post(self->socket_.get_executor(),
+    asio::post(self->stream_.get_executor(),
                [self, bytes = std::move(bytes)]() mutable { self->OnReply(std::move(bytes)); });
   };
   try {
@@ -288,7 +351,7 @@ void Session::DropPushes() {
 
 void Session::DoRead() {
   reading_ = true;
-  socket_.async_read_some(
+  stream_.AsyncReadSome(
       asio::buffer(read_buffer_.get(), kReadBufferBytes),
       [self = shared_from_this()](const boost::system::error_code& ec, std::size_t n) { self->OnRead(ec, n); });
 }
@@ -336,8 +399,8 @@ void Session::DoWrite() {
   writing_buffers_.clear();
   writing_buffers_.push_back(asio::buffer(writing_frame_));
   for (const SharedBytes& part : writing_parts_) writing_buffers_.push_back(asio::buffer(*part));
-  asio::async_write(
-      socket_, writing_buffers_,
+  stream_.AsyncWrite(
+      writing_buffers_,
       [self = shared_from_this()](const boost::system::error_code& ec, std::size_t) { self->OnWrite(ec); });
   // Told once the write is booked, so that the sender's next push can wait right behind it.
   if (started) started();
@@ -373,6 +436,10 @@ void Session::ArmTimer(std::chrono::milliseconds after) {
 void Session::OnTimer() {
   // A wait that completed just before the timer was re-armed is stale: the new wait is pending.
   if (phase_ == Phase::kClosed || timer_.expiry() > asio::steady_timer::clock_type::now()) return;
+  if (!transport_ready_) {
+    CloseNow();  // the TLS handshake did not finish in time: nothing can be said on this stream
+    return;
+  }
   switch (phase_) {
     case Phase::kAwaitingHello:
       SendLocal(proto::MakeErrorReply(0, Status::Unavailable("no hello within " + Seconds(options_->handshake_timeout)),
@@ -425,10 +492,8 @@ void Session::MaybeFinishClose() {
 void Session::CloseNow() {
   if (phase_ == Phase::kClosed) return;
   phase_ = Phase::kClosed;
-  boost::system::error_code ignored;
   timer_.cancel();
-  socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ignored);
-  socket_.close(ignored);
+  stream_.Close();
   // writing_frame_ and writing_parts_ are left alone: a write that was in flight still refers to
   // them until its (aborted) completion runs.
   DropPushes();

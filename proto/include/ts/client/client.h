@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "ts/client/tls_options.h"
 #include "ts/status.h"
 
 namespace ts::client {
@@ -210,6 +211,7 @@ struct ConnectOptions {
   std::string token;                             // Hello.token; "" for none
   std::string client_name = "tunnelsight-client";  // Hello.client_name, for the server's logs
   std::chrono::milliseconds timeout = std::chrono::seconds(5);  // connect and handshake
+  TlsOptions tls;
 };
 
 // "HOST:PORT" -> (host, port); kInvalidArgument naming the text otherwise. The same parser as

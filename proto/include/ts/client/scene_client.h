@@ -31,6 +31,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ts/client/tls_options.h"
 #include "ts/status.h"
 
 namespace ts::client {
@@ -159,6 +160,7 @@ struct SceneClientOptions {
   std::string token;  // Hello.token; "" for none
   std::string client_name = "tunnelsight-scene-client";
   std::chrono::milliseconds connect_timeout{5'000};
+  TlsOptions tls;
   std::chrono::milliseconds request_timeout{60'000};
   std::chrono::milliseconds clock_resync{10'000};  // 0: only at Connect and JoinSession
   int clock_rounds = 8;                            // round trips per estimate

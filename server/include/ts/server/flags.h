@@ -23,12 +23,14 @@ struct Flags {
   // nobody may write.
   std::filesystem::path tokens_file;
   bool require_read_token = false;  // --require-read-token: reading needs a token too
+  // --tls-cert FILE --tls-key FILE (both or neither): serve TLS only.
+  std::filesystem::path tls_cert_file, tls_key_file;
   bool help = false;
 };
 
 // The flags in `args` (argv without the program name); "--flag VALUE" and "--flag=VALUE" both work.
-// kInvalidArgument naming the flag for an unknown flag, a missing or malformed value, no --db, or
-// --require-read-token without --tokens. With --help / -h, returns help = true and checks nothing else.
+// kInvalidArgument naming the flag for an unknown flag, a missing or malformed value, no --db,
+// --require-read-token without --tokens, or only one of --tls-cert and --tls-key. With --help / -h, returns help = true and checks nothing else.
 Result<Flags> ParseFlags(std::span<const std::string_view> args);
 
 // The access rules `flags` ask for: the token table read from --tokens (refused, with the reason,

@@ -2,6 +2,7 @@
 // own strand (the socket's executor), at most one write is in flight, and the send queue is bounded:
 // replies still being computed count against it, and reading pauses while it is full.
 //
+// Transport: plain TCP, or TLS when SessionOptions::tls is set (transport/any_stream.h).
 // Protocol: the first message must be Hello of kProtocolVersion, answered here with HelloReply (or
 // an ErrorReply naming both versions, then close). Its token goes to SessionOptions::authenticate:
 // a refused token gets an ErrorReply (PERMISSION_DENIED, field "token") and a close; otherwise the
@@ -34,6 +35,7 @@
 #include "ts/net/request_log.h"
 #include "ts/proto/envelope.h"
 #include "ts/proto/framing.h"
+#include "ts/transport/any_stream.h"
 
 namespace ts::net {
 
@@ -53,6 +55,9 @@ struct SessionOptions {
   // Empty: no token is checked and every connection gets role read.
   // (auth::AccessPolicy::Authenticate is such a check.)
   std::function<Result<auth::Grant>(std::string_view token)> authenticate;
+  // Set: every connection speaks TLS (the handshake counts against handshake_timeout); a client
+  // that starts in plain text gets a plain ErrorReply saying so, then the close. Null: plain TCP.
+  std::shared_ptr<boost::asio::ssl::context> tls;
 };
 
 class ConnectionRegistry;
@@ -98,6 +103,9 @@ class Session : public std::enable_shared_from_this<Session> {
   void QueuePush(PendingPush push);
   void DropPushes();
   void DoRead();
+  void ExpectTls();
+  void RefusePlainText();
+  static constexpr unsigned char kTlsHandshakeRecord = 22;
   void OnRead(const boost::system::error_code& ec, std::size_t n);
   void DoWrite();
   void OnWrite(const boost::system::error_code& ec);
@@ -109,7 +117,8 @@ class Session : public std::enable_shared_from_this<Session> {
   bool HasRoom() const { return in_service_ + send_queue_.size() < options_->send_queue_limit; }
   void Log(std::string kind, std::string experiment, double duration_ms, std::string outcome) const;
 
-  boost::asio::ip::tcp::socket socket_;
+  transport::AnyStream stream_;
+  bool transport_ready_ = false;  // TLS handshake done (at once for plain TCP): messages may flow
   boost::asio::steady_timer timer_;
   std::chrono::steady_clock::time_point last_activity_;  // the last read or write completed (kReady)
   HandlerFactory factory_;
