@@ -3,10 +3,10 @@
 // given CA file and the server's name; every mismatch is a clear error, never a hang.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <string>
 
 #include "test_support.h"
+#include "ts/testing/certificate.h"
 #include "ts/client/client.h"
 #include "ts/client/scene_client.h"
 #include "ts/transport/tls_context.h"
@@ -15,20 +15,6 @@ namespace ts::testing {
 namespace {
 
 constexpr const char* kExperiment = "memorial-615b";
-
-// A self-signed certificate for localhost and 127.0.0.1, made with the openssl command.
-struct Certificate {
-  std::filesystem::path cert, key;
-};
-
-std::optional<Certificate> MakeCertificate(const std::filesystem::path& dir, const std::string& name) {
-  Certificate c{dir / (name + "-cert.pem"), dir / (name + "-key.pem")};
-  const std::string command = "openssl req -x509 -newkey rsa:2048 -nodes -days 2 -subj /CN=localhost -addext "
-                              "subjectAltName=DNS:localhost,IP:127.0.0.1 -keyout '" +
-                              c.key.string() + "' -out '" + c.cert.string() + "' >/dev/null 2>&1";
-  if (std::system(command.c_str()) != 0) return std::nullopt;
-  return c;
-}
 
 class TlsTest : public ::testing::Test {
  protected:

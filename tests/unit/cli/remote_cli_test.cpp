@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cli_process.h"
+#include "ts/testing/certificate.h"
 #include "ts/testing/child_process.h"
 #include "ts/testing/temp_dir.h"
 
@@ -186,6 +187,24 @@ TEST_F(RemoteCliTest, ExportNeedsADatabase) {
   const CliOutcome r = Remote({"export", "memorial-615b", scratch_.path().string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("works on a database file only"), std::string::npos) << r.err;
+}
+
+TEST(RemoteCliTlsTest, ListOverTlsAndAPlainAttemptToldToUseTls) {
+  TempDir dir("remote-cli-tls");
+  const std::string db = (dir.path() / "experiments.db").string();
+  ASSERT_EQ(RunCli({"--db", db, "import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"}, dir.path()).exit_code, 0);
+  auto cert = MakeCertificate(dir.path(), "server");
+  ASSERT_TRUE(cert);
+  auto server = StartServer(TS_SERVER_BIN,
+                            {"--db", db, "--tls-cert", cert->cert.string(), "--tls-key", cert->key.string()},
+                            dir.path() / "server-stderr");
+  ASSERT_TRUE(server.ok()) << server.status().ToString();
+  const auto tls = RunCli({"--server", server->Address(), "--tls-ca", cert->cert.string(), "list"}, dir.path());
+  EXPECT_EQ(tls.exit_code, 0) << tls.err;
+  EXPECT_NE(tls.out.find("memorial-615b"), std::string::npos) << tls.out;
+  const auto plain = RunCli({"--server", server->Address(), "list"}, dir.path());
+  EXPECT_EQ(plain.exit_code, 1);
+  EXPECT_NE(plain.err.find("this server speaks TLS"), std::string::npos) << plain.err;
 }
 
 }  // namespace
