@@ -6,7 +6,11 @@ ts_embed_files(TARGET ts_shaders NAMESPACE ts::shaders HEADER shaders.h FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/tunnel.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/fire_box.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/smoke.vert
-  ${CMAKE_CURRENT_SOURCE_DIR}/smoke.frag)
+  ${CMAKE_CURRENT_SOURCE_DIR}/smoke.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/cross_section.vert
+  ${CMAKE_CURRENT_SOURCE_DIR}/cross_section.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/particles.vert
+  ${CMAKE_CURRENT_SOURCE_DIR}/particles.frag)
 add_library(ts::shaders ALIAS ts_shaders)
 
 # Where the reference compiler is installed, each file is also checked on its own (the render tests
@@ -14,7 +18,8 @@ add_library(ts::shaders ALIAS ts_shaders)
 if(BUILD_TESTING)
   find_program(TS_GLSLANG_VALIDATOR glslangValidator)
   if(TS_GLSLANG_VALIDATOR)
-    foreach(stage tunnel.vert tunnel.frag fire_box.frag smoke.vert smoke.frag)
+    foreach(stage tunnel.vert tunnel.frag fire_box.frag smoke.vert smoke.frag cross_section.vert cross_section.frag
+                  particles.vert particles.frag)
       add_test(NAME glslang.${stage} COMMAND ${TS_GLSLANG_VALIDATOR} ${CMAKE_CURRENT_SOURCE_DIR}/${stage})
       set_tests_properties(glslang.${stage} PROPERTIES LABELS render)
     endforeach()

@@ -1,14 +1,17 @@
 #version 330 core
 // Procedural tunnel materials (asphalt with road markings, tiled walls, concrete ceiling with lamp
-// fittings) lit by ceiling lamps at even spacing and by the fire's glow.
+// fittings) lit by ceiling lamps at even spacing, each dimmed by the smoke below it (seed section
+// 5.3.7), and by the fire's warm, flickering light, strongest downstream.
 
 const int kMaxLamps = 32;
 
 uniform vec3 u_tunnel_size;  // length (x), width (y), height (z), m
 uniform int u_lamp_count;
 uniform vec3 u_lamp_positions[kMaxLamps];
+uniform float u_lamp_intensity[kMaxLamps];  // 0 (dark) .. 1 (clear air below the lamp)
 uniform vec3 u_fire_position;
-uniform float u_fire_glow;  // 0 (cold) .. 1 (burning)
+uniform float u_fire_glow;       // 0 (cold) .. 1 (burning), times the flicker
+uniform vec3 u_fire_downstream;  // unit x direction the smoke goes, or 0 (no ventilation)
 uniform vec3 u_camera_position;
 uniform vec3 u_background;  // what lies beyond the portals, also the far haze
 
@@ -91,12 +94,15 @@ void main() {
     vec3 to_lamp = u_lamp_positions[i] - p;
     float d2 = dot(to_lamp, to_lamp);
     float lambert = max(dot(n, to_lamp * inversesqrt(max(d2, 1e-4))), 0.0);
-    light += vec3(1.0, 0.95, 0.85) * 2.2 * lambert / (1.0 + 0.02 * d2);
+    light += vec3(1.0, 0.95, 0.85) * 2.2 * u_lamp_intensity[i] * lambert / (1.0 + 0.02 * d2);
   }
   vec3 to_fire = u_fire_position - p;
   float f2 = dot(to_fire, to_fire);
   float fire_lambert = max(dot(n, to_fire * inversesqrt(max(f2, 1e-4))), 0.0);
-  light += vec3(1.0, 0.5, 0.15) * 6.0 * u_fire_glow * fire_lambert / (1.0 + 0.004 * f2);
+  // Directed downstream: full strength there, a third of it upstream; even all round without flow.
+  float along = dot(-to_fire * inversesqrt(max(f2, 1e-4)), u_fire_downstream);
+  float lobe = dot(u_fire_downstream, u_fire_downstream) > 0.5 ? mix(0.33, 1.0, 0.5 + 0.5 * along) : 0.8;
+  light += vec3(1.0, 0.5, 0.15) * 6.0 * u_fire_glow * lobe * fire_lambert / (1.0 + 0.004 * f2);
 
   vec3 colour = albedo * light;
   if (v_surface == 2) colour = mix(colour, vec3(1.0, 0.97, 0.9), LampFitting(p, first));

@@ -2,9 +2,15 @@
 # of include/ts/render/renderer.h; the OpenGL backend lives in gl/. Knows nothing of the wire.
 add_library(ts_render STATIC
   src/camera.cpp
+  src/colour_map.cpp
+  src/cross_section.cpp
   src/fire_box.cpp
+  src/flame_particles.cpp
+  src/lighting.cpp
+  src/particle_draw.cpp
   src/scene.cpp
   src/shader_spec.cpp
+  src/smoke_optics.cpp
   src/smoke_slices.cpp
   src/surface_geometry.cpp
   src/tunnel_mesh.cpp

@@ -4,3 +4,11 @@ ts_add_test_binary(render_tests LABEL render
   SOURCES gl_test_context.cpp shader_test.cpp camera_test.cpp smoke_slices_test.cpp scene_render_test.cpp
           viewer_options_test.cpp playback_test.cpp convert_test.cpp
   LIBS ts::render ts_viewer_lib glfw)
+
+# render_effects_tests: the rendering effects (smoke optics, colour maps, flames, lamps) with only
+# ts::render: pure logic, plus pictures drawn with a real context like render_tests.
+ts_add_test_binary(render_effects_tests LABEL render
+  SOURCES gl_test_context.cpp colour_map_test.cpp smoke_optics_test.cpp flame_particles_test.cpp lighting_test.cpp
+          effects_render_test.cpp
+  LIBS ts::render glfw)
+

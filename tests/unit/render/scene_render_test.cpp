@@ -8,6 +8,7 @@
 
 #include "gl_test_context.h"
 #include "image_stats.h"
+#include "synthetic_tunnel.h"
 #include "ts/render/scene.h"
 
 namespace ts::render {
@@ -17,31 +18,12 @@ using testing::DistinctColours;
 using testing::MeanColour;
 using testing::MeanDifference;
 
-constexpr float kAmbient = 20.0f;
-
-TunnelScene SyntheticTunnel() {
-  TunnelScene scene;
-  scene.tunnel_size_m = {100, 10, 6};
-  scene.fire_base_centre_m = {60, 0, 0};
-  scene.fire_size_m = {4, 3, 0.5f};
-  scene.ambient_c = kAmbient;
-  scene.fire_temperature_c = 400;
-  scene.display_min_c = 0;
-  scene.display_max_c = 1000;
-  return scene;
-}
+constexpr float kAmbient = testing::kSyntheticAmbient;
+using testing::SyntheticTunnel;
 
 // A keyframe over the whole synthetic tunnel: 26 slices 4 m apart, 6 x 5 points each.
 TemperatureGrid Keyframe(const std::function<float(glm::vec3)>& temperature, double time_s = 0) {
-  TemperatureGrid grid;
-  grid.time_s = time_s;
-  grid.origin_m = {0, -5, 0};
-  grid.spacing_m = {4, 2, 1.5f};
-  grid.nx = 26, grid.ny = 6, grid.nz = 5;
-  for (int i = 0; i < grid.nx; ++i)
-    for (int j = 0; j < grid.ny; ++j)
-      for (int k = 0; k < grid.nz; ++k) grid.values_c.push_back(temperature(grid.Point(i, j, k)));
-  return grid;
+  return testing::SyntheticKeyframe(temperature, nullptr, time_s);
 }
 
 TemperatureGrid Uniform(float t_c) {
@@ -124,11 +106,12 @@ TEST_F(SceneRenderTest, UnknownValuesDrawNothing) {
 
 TEST_F(SceneRenderTest, SmokeOnlyWhereItIsHot) {
   // Hot only from x = 80 on, clear of the fire box (whose glow would light the whole tunnel):
-  // looking back upstream from x = 30 sees no difference at all.
+  // looking back upstream from x = 30 sees no smoke. The one lamp over the smoke (87.5 m) dims
+  // (seed section 5.3.7), which the far end of the view shows as a hair less light.
   TemperatureGrid frame = Keyframe([](glm::vec3 p) { return p.x >= 80 ? 300.0f : kAmbient; });
   const Camera upstream = Camera::LookingAt({30, 0, 1.7f}, {0, 0, 1.7f});
   const Camera downstream = Camera::LookingAt({30, 0, 1.7f}, {100, 0, 1.7f});
-  EXPECT_EQ(MeanDifference(Render(std::make_pair(frame, frame), 0, upstream), Render(std::nullopt, 0, upstream)), 0.0);
+  EXPECT_LT(MeanDifference(Render(std::make_pair(frame, frame), 0, upstream), Render(std::nullopt, 0, upstream)), 0.5);
   // The hot stretch fills only the middle of the downstream view, 50 m ahead.
   const glm::dvec3 smoky = MeanColour(Render(std::make_pair(frame, frame), 0, downstream), 0.45, 0.45, 0.55, 0.55);
   const glm::dvec3 clear = MeanColour(Render(std::nullopt, 0, downstream), 0.45, 0.45, 0.55, 0.55);

@@ -175,4 +175,9 @@ void GlProgram::SetUniform(std::string_view name, std::span<const glm::vec3> val
   }
 }
 
+void GlProgram::SetUniform(std::string_view name, std::span<const float> values) {
+  if (values.empty()) return;
+  if (GLint at = Use(name); at >= 0) glUniform1fv(at, static_cast<GLsizei>(values.size()), values.data());
+}
+
 }  // namespace ts::render::gl

@@ -27,6 +27,7 @@ class GlProgram final : public ShaderProgram {
   void SetUniform(std::string_view name, const glm::vec3& value) override;
   void SetUniform(std::string_view name, const glm::mat4& value) override;
   void SetUniform(std::string_view name, std::span<const glm::vec3> values) override;
+  void SetUniform(std::string_view name, std::span<const float> values) override;
 
  private:
   GlProgram(ShaderSpec spec, GLuint id) : spec_(std::move(spec)), id_(id) {}

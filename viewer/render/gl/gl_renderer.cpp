@@ -1,6 +1,8 @@
 #include "ts/render/gl/gl_renderer.h"
 
+#include <algorithm>
 #include <cstring>
+#include <limits>
 
 #include "gl_api.h"
 #include "gl_mesh.h"
@@ -52,12 +54,20 @@ class GlRenderer final : public Renderer {
   }
 
   Status Draw(ShaderProgram& program, Mesh& mesh, const DrawState& state) override {
+    return DrawRange(program, mesh, state, 0, std::numeric_limits<std::size_t>::max() / 3);
+  }
+
+  Status DrawRange(ShaderProgram& program, Mesh& mesh, const DrawState& state, std::size_t first_triangle,
+                   std::size_t triangle_count) override {
     auto* gl_program = dynamic_cast<GlProgram*>(&program);
     auto* gl_mesh = dynamic_cast<GlMesh*>(&mesh);
     if (gl_program == nullptr || gl_mesh == nullptr) {
       return Status::Internal("a program or mesh from another renderer was drawn with the GL renderer");
     }
-    if (gl_mesh->index_count() == 0) return Status::Ok();
+    const auto total = static_cast<std::size_t>(gl_mesh->index_count());
+    const std::size_t first = std::min(first_triangle * 3, total);
+    const std::size_t count = std::min(triangle_count * 3, total - first);
+    if (count == 0) return Status::Ok();
     state.depth_test ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(state.depth_write ? GL_TRUE : GL_FALSE);
@@ -76,7 +86,8 @@ class GlRenderer final : public Renderer {
     }
     glUseProgram(gl_program->id());
     TS_RETURN_IF_ERROR(gl_mesh->BindFor(*gl_program));
-    glDrawElements(GL_TRIANGLES, gl_mesh->index_count(), GL_UNSIGNED_INT, nullptr);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(first * sizeof(std::uint32_t)));
     glBindVertexArray(0);
     if (std::string errors = TakeGlErrors(); !errors.empty()) {
       return Status::Internal("drawing with shader '" + gl_program->spec().name + "': GL error " + errors);

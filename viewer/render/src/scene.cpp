@@ -1,6 +1,9 @@
 #include "ts/render/scene.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "ts/render/lighting.h"
 
 namespace ts::render {
 
@@ -21,6 +24,13 @@ Result<std::unique_ptr<Scene>> Scene::Create(Renderer& renderer, const TunnelSce
   if (!fire_box.ok()) return fire_box.status();
   auto smoke = SmokeSlices::Create(renderer, scene);
   if (!smoke.ok()) return smoke.status();
+  auto section = CrossSection::Create(renderer);
+  if (!section.ok()) return section.status();
+  auto particle_draw = ParticleDraw::Create(renderer, scene);
+  if (!particle_draw.ok()) return particle_draw.status();
+  out->section_ = std::move(*section);
+  out->particle_draw_ = std::move(*particle_draw);
+  out->lamp_intensity_.assign(LampPositions(scene).size(), 1.0f);
   out->tunnel_ = std::move(*tunnel);
   out->fire_box_ = std::move(*fire_box);
   out->smoke_ = std::move(*smoke);
@@ -28,15 +38,46 @@ Result<std::unique_ptr<Scene>> Scene::Create(Renderer& renderer, const TunnelSce
 }
 
 Status Scene::SetKeyframes(const TemperatureGrid& before, const TemperatureGrid& after) {
-  return smoke_->SetKeyframes(renderer_, before, after);
+  TS_RETURN_IF_ERROR(smoke_->SetKeyframes(renderer_, before, after));
+  before_ = before;
+  after_ = after;
+  resample_ = true;
+  if (section_spec_ && !section_->Set(renderer_, *section_spec_, before, after).ok()) section_->Clear();
+  return Status::Ok();
 }
 
-void Scene::ClearKeyframes() { smoke_->Clear(); }
+void Scene::ClearKeyframes() {
+  smoke_->Clear();
+  section_->Clear();
+  before_.reset();
+  after_.reset();
+  particles_.SetEmitters({});
+  particles_.Clear();
+  lamp_intensity_.assign(lamp_intensity_.size(), 1.0f);
+}
+
+Status Scene::SetCrossSection(const std::optional<CrossSectionSpec>& spec) {
+  section_spec_ = spec;
+  if (!spec) {
+    section_->Clear();
+    return Status::Ok();
+  }
+  if (!before_) {
+    section_->Clear();
+    return Status::InvalidArgument("cross-section of '" + spec->field + "': no keyframes are bound yet");
+  }
+  Status set = section_->Set(renderer_, *spec, *before_, *after_);
+  if (!set.ok()) section_->Clear();
+  return set;
+}
+
+const ColourBar* Scene::colour_bar() const { return section_->empty() ? nullptr : &section_->colour_bar(); }
 
 Status Scene::Draw(const Camera& camera, float aspect, float mix, float time_s) {
   FrameContext frame;
   frame.view_projection = camera.Projection(aspect) * camera.View();
   frame.camera_position = camera.position();
+  frame.camera_forward = camera.Forward();
   frame.time_s = time_s;
   // The fire glows as hot as the gas over the fire source is, relative to the flame threshold.
   const float half_x = 0.5f * scene_.fire_size_m.x;
@@ -44,11 +85,41 @@ Status Scene::Draw(const Camera& camera, float aspect, float mix, float time_s) 
                                                scene_.fire_base_centre_m.x + half_x, mix);
   const float span = std::max(scene_.fire_temperature_c - scene_.ambient_c, 1.0f);
   frame.fire_glow = std::clamp((hottest - scene_.ambient_c) / span, 0.0f, 1.0f);
+  frame.fire_light = frame.fire_glow * FireFlicker(time_s);
+
+  const double second = std::floor(time_s);
+  if (!smoke_->empty() && (resample_ || second != sampled_second_)) {
+    sampled_second_ = second;
+    resample_ = false;
+    const TemperatureGrid& shape = smoke_->shape();
+    lamp_intensity_ = LampIntensities(LampPositions(scene_), shape, smoke_->Extinction(mix));
+    const std::vector<float> temperature = smoke_->Temperature(mix);
+    const int sign = DownstreamSign(shape, temperature, scene_.fire_base_centre_m.x, scene_.ambient_c);
+    downstream_ = glm::vec3(static_cast<float>(sign), 0.0f, 0.0f);
+    particles_.SetEmitters(PlaceEmitters(shape, temperature, scene_, sign));
+  }
+  frame.lamp_intensity = lamp_intensity_;
+  frame.fire_downstream = downstream_;
+  if (particles_on_ && !smoke_->empty()) {
+    const float dt = last_time_s_ ? time_s - *last_time_s_ : 1e9f;
+    if (std::abs(dt) > 1.0f) {
+      particles_.Clear();
+      particles_.WarmUp(3.0f);
+    } else {
+      particles_.Step(dt);
+    }
+    last_time_s_ = time_s;
+  }
 
   renderer_.Clear(TunnelMesh::BackgroundColour());
   TS_RETURN_IF_ERROR(tunnel_->Draw(renderer_, frame));
   TS_RETURN_IF_ERROR(fire_box_->Draw(renderer_, frame));
-  return smoke_->Draw(renderer_, frame, mix);
+  TS_RETURN_IF_ERROR(section_->Draw(renderer_, frame, mix));
+  if (!particles_on_ || smoke_->empty()) return smoke_->Draw(renderer_, frame, mix);
+  TS_RETURN_IF_ERROR(particle_draw_->Prepare(renderer_, particles_.particles(), frame));
+  return smoke_->Draw(renderer_, frame, mix, [&](float distance_x) {
+    return particle_draw_->DrawFartherThan(renderer_, frame, distance_x);
+  });
 }
 
 }  // namespace ts::render

@@ -8,7 +8,8 @@
 namespace ts::render {
 namespace {
 
-constexpr std::array kBuiltins = {BuiltinShader::kTunnel, BuiltinShader::kFireBox, BuiltinShader::kSmoke};
+constexpr std::array kBuiltins = {BuiltinShader::kTunnel, BuiltinShader::kFireBox, BuiltinShader::kSmoke,
+                                   BuiltinShader::kCrossSection, BuiltinShader::kParticles};
 
 struct BuiltinDecl {
   const char* name;
@@ -22,17 +23,22 @@ BuiltinDecl Declaration(BuiltinShader which) {
   switch (which) {
     case BuiltinShader::kTunnel:
       return {"tunnel", "tunnel.vert", "tunnel.frag", {"a_position", "a_normal", "a_surface"},
-              {"u_view_projection", "u_tunnel_size", "u_lamp_count", "u_lamp_positions", "u_fire_position",
-               "u_fire_glow", "u_camera_position", "u_background"}};
+              {"u_view_projection", "u_tunnel_size", "u_lamp_count", "u_lamp_positions", "u_lamp_intensity",
+               "u_fire_position", "u_fire_glow", "u_fire_downstream", "u_camera_position", "u_background"}};
     case BuiltinShader::kFireBox:
       // Shares the tunnel's vertex stage: same attributes, its own material.
       return {"fire_box", "tunnel.vert", "fire_box.frag", {"a_position", "a_normal", "a_surface"},
               {"u_view_projection", "u_time_s", "u_fire_glow"}};
     case BuiltinShader::kSmoke:
-      return {"smoke", "smoke.vert", "smoke.frag", {"a_position", "a_temp0", "a_temp1"},
-              {"u_view_projection", "u_mix", "u_ambient_c", "u_fire_temperature_c", "u_display_min_c",
-               "u_display_max_c", "u_opacity_scale", "u_tunnel_size", "u_time_s", "u_fire_position",
-               "u_fire_glow"}};
+      return {"smoke", "smoke.vert", "smoke.frag", {"a_position", "a_temp0", "a_temp1", "a_ext0", "a_ext1"},
+              {"u_view_projection", "u_mix", "u_offset_x", "u_fire_temperature_c", "u_display_max_c", "u_slice_spacing", "u_depth_scale", "u_tunnel_size",
+               "u_time_s", "u_fire_position", "u_fire_glow"}};
+    case BuiltinShader::kCrossSection:
+      return {"cross_section", "cross_section.vert", "cross_section.frag", {"a_position", "a_value0", "a_value1"},
+              {"u_view_projection", "u_mix", "u_scale", "u_lo", "u_hi"}};
+    case BuiltinShader::kParticles:
+      return {"particles", "particles.vert", "particles.frag", {"a_centre", "a_corner", "a_alpha"},
+              {"u_view_projection", "u_camera_right", "u_camera_up", "u_size_m", "u_time_s", "u_tunnel_size"}};
   }
   return {};
 }

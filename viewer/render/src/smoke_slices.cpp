@@ -6,11 +6,16 @@
 #include <numeric>
 #include <string>
 
+#include "ts/render/smoke_optics.h"
+
 namespace ts::render {
 namespace {
 
 constexpr std::array kLayout = {VertexAttribute{"a_position", 3}, VertexAttribute{"a_temp0", 1},
-                                VertexAttribute{"a_temp1", 1}};
+                                VertexAttribute{"a_temp1", 1}, VertexAttribute{"a_ext0", 1},
+                                VertexAttribute{"a_ext1", 1}};
+// How far in front of the eye the moving slice sits: past the near plane (0.1 m).
+constexpr float kMovingSliceAhead = 0.3f;
 
 std::vector<float> KnownOrAmbient(const std::vector<float>& values, float ambient_c) {
   std::vector<float> out(values);
@@ -73,6 +78,8 @@ void SmokeSlices::Clear() {
   slice_x_.clear();
   before_.clear();
   after_.clear();
+  ext_before_.clear();
+  ext_after_.clear();
   shape_ = TemperatureGrid{};
 }
 
@@ -116,25 +123,44 @@ Status SmokeSlices::SetKeyframes(Renderer& renderer, const TemperatureGrid& befo
   }
   before_ = KnownOrAmbient(before.values_c, scene_.ambient_c);
   after_ = KnownOrAmbient(after.values_c, scene_.ambient_c);
+  spacing_m_ = before.nx > 1 ? before.spacing_m.x : scene_.tunnel_size_m.x;
+  ext_before_ = PointExtinction(before, scene_, spacing_m_);
+  ext_after_ = PointExtinction(after, scene_, spacing_m_);
   for (std::size_t i = 0; i < slices_.size(); ++i) {
-    std::span<const float> t0(before_.data() + i * per_slice, per_slice);
-    std::span<const float> t1(after_.data() + i * per_slice, per_slice);
-    TS_RETURN_IF_ERROR(slices_[i]->SetAttribute("a_temp0", t0));
-    TS_RETURN_IF_ERROR(slices_[i]->SetAttribute("a_temp1", t1));
+    auto part = [&](const std::vector<float>& v) { return std::span<const float>(v.data() + i * per_slice, per_slice); };
+    TS_RETURN_IF_ERROR(slices_[i]->SetAttribute("a_temp0", part(before_)));
+    TS_RETURN_IF_ERROR(slices_[i]->SetAttribute("a_temp1", part(after_)));
+    TS_RETURN_IF_ERROR(slices_[i]->SetAttribute("a_ext0", part(ext_before_)));
+    TS_RETURN_IF_ERROR(slices_[i]->SetAttribute("a_ext1", part(ext_after_)));
   }
   return Status::Ok();
 }
 
-Status SmokeSlices::Draw(Renderer& renderer, const FrameContext& frame, float mix) {
-  if (slices_.empty()) return Status::Ok();
+std::vector<SliceDraw> SmokeSlices::DrawOrder(const FrameContext& frame) const {
+  std::vector<SliceDraw> draws;
+  const auto moving = MovingSliceFor(slice_x_, frame.camera_position.x, frame.camera_forward.x, kMovingSliceAhead);
+  for (int i : BackToFront(slice_x_, frame.camera_position.x)) {
+    if (moving && i == moving->slice) continue;
+    draws.push_back({i, slice_x_[i], 1.0f});
+  }
+  if (moving && moving->weight > 0.0f) {
+    // Nearest of all along x, so it goes last.
+    draws.push_back({moving->slice, moving->x_m, moving->weight});
+  }
+  return draws;
+}
+
+Status SmokeSlices::Draw(Renderer& renderer, const FrameContext& frame, float mix,
+                         const std::function<Status(float distance_x)>& before_slice) {
+  if (slices_.empty()) {
+    return before_slice ? before_slice(-1.0f) : Status::Ok();
+  }
   ShaderProgram& p = *program_;
   p.SetUniform("u_view_projection", frame.view_projection);
   p.SetUniform("u_mix", std::clamp(mix, 0.0f, 1.0f));
-  p.SetUniform("u_ambient_c", scene_.ambient_c);
   p.SetUniform("u_fire_temperature_c", scene_.fire_temperature_c);
-  p.SetUniform("u_display_min_c", scene_.display_min_c);
   p.SetUniform("u_display_max_c", scene_.display_max_c);
-  p.SetUniform("u_opacity_scale", scene_.smoke_opacity_scale);
+  p.SetUniform("u_slice_spacing", spacing_m_);
   p.SetUniform("u_tunnel_size", scene_.tunnel_size_m);
   p.SetUniform("u_time_s", frame.time_s);
   p.SetUniform("u_fire_position", FireLightPosition(scene_));
@@ -142,10 +168,20 @@ Status SmokeSlices::Draw(Renderer& renderer, const FrameContext& frame, float mi
   DrawState state;
   state.depth_write = false;
   state.alpha_blend = true;
-  for (int i : BackToFront(slice_x_, frame.camera_position.x)) {
-    TS_RETURN_IF_ERROR(renderer.Draw(p, *slices_[i], state));
+  for (const SliceDraw& d : DrawOrder(frame)) {
+    if (before_slice) TS_RETURN_IF_ERROR(before_slice(std::abs(d.x_m - frame.camera_position.x)));
+    p.SetUniform("u_offset_x", d.x_m - slice_x_[d.slice]);
+    p.SetUniform("u_depth_scale", d.depth_scale);
+    TS_RETURN_IF_ERROR(renderer.Draw(p, *slices_[d.slice], state));
   }
-  return Status::Ok();
+  return before_slice ? before_slice(-1.0f) : Status::Ok();
+}
+
+std::vector<float> SmokeSlices::Mixed(const std::vector<float>& a, const std::vector<float>& b, float mix) {
+  const float m = std::clamp(mix, 0.0f, 1.0f);
+  std::vector<float> out(a.size());
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) out[i] = a[i] + m * (b[i] - a[i]);
+  return out;
 }
 
 float SmokeSlices::MaxTemperature(float x_lo, float x_hi, float mix) const {

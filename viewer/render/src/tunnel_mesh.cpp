@@ -38,7 +38,11 @@ Status TunnelMesh::Draw(Renderer& renderer, const FrameContext& frame) {
   p.SetUniform("u_lamp_count", static_cast<int>(lamps_.size()));
   p.SetUniform("u_lamp_positions", lamps_);
   p.SetUniform("u_fire_position", FireLightPosition(scene_));
-  p.SetUniform("u_fire_glow", frame.fire_glow);
+  p.SetUniform("u_fire_glow", frame.fire_light);
+  p.SetUniform("u_fire_downstream", frame.fire_downstream);
+  std::vector<float> intensity(frame.lamp_intensity);
+  intensity.resize(lamps_.size(), 1.0f);
+  p.SetUniform("u_lamp_intensity", std::span<const float>(intensity));
   p.SetUniform("u_camera_position", frame.camera_position);
   p.SetUniform("u_background", BackgroundColour());
   return renderer.Draw(p, *mesh_, DrawState{});

@@ -1,6 +1,8 @@
 // The per-frame values every scene piece draws with. Plain value.
 #pragma once
 
+#include <vector>
+
 #include <glm/glm.hpp>
 
 namespace ts::render {
@@ -8,8 +10,12 @@ namespace ts::render {
 struct FrameContext {
   glm::mat4 view_projection{1.0f};
   glm::vec3 camera_position{0.0f};
+  glm::vec3 camera_forward{1.0f, 0.0f, 0.0f};
   float time_s = 0.0f;     // playback time: animates flames and smoke texture
   float fire_glow = 0.0f;  // 0 (cold) .. 1 (burning): lights the tunnel and the fire box
+  float fire_light = 0.0f;  // fire_glow times its flicker: the fire's light on the tunnel
+  glm::vec3 fire_downstream{0.0f};       // unit x direction the smoke goes, or 0 without flow
+  std::vector<float> lamp_intensity;     // per ceiling lamp, 0 .. 1 (LampIntensities); empty: all 1
 };
 
 }  // namespace ts::render

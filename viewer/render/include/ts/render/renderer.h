@@ -35,6 +35,7 @@ class ShaderProgram {
   virtual void SetUniform(std::string_view name, const glm::vec3& value) = 0;
   virtual void SetUniform(std::string_view name, const glm::mat4& value) = 0;
   virtual void SetUniform(std::string_view name, std::span<const glm::vec3> values) = 0;
+  virtual void SetUniform(std::string_view name, std::span<const float> values) = 0;
 };
 
 // A vertex attribute of a mesh: `components` floats per vertex.
@@ -95,6 +96,10 @@ class Renderer {
   // Draws `mesh` with `program`; kInvalidArgument when the mesh lacks an attribute the program
   // declares.
   virtual Status Draw(ShaderProgram& program, Mesh& mesh, const DrawState& state) = 0;
+  // Draws only the triangles [first_triangle, first_triangle + triangle_count) of `mesh` (clamped
+  // to its triangle list): how sorted transparent pieces interleave with other draws.
+  virtual Status DrawRange(ShaderProgram& program, Mesh& mesh, const DrawState& state, std::size_t first_triangle,
+                           std::size_t triangle_count) = 0;
   // Waits for drawing to finish and reads `target` back.
   virtual Result<Image> ReadPixels(RenderTarget& target) = 0;
 };

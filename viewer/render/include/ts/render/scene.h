@@ -1,14 +1,26 @@
-// The whole picture of one experiment: the tunnel, the fire source box and the smoke slices, drawn
-// in the right order (opaque first, then the smoke back to front).
+// The whole picture of one experiment: the tunnel lit by lamps that dim under smoke and by the
+// fire's flickering light, the fire source box, an optional cross-section, the smoke and flame
+// slices and the flame particles, drawn in the right order: opaque first, then every transparent
+// piece back to front along x (smoke_slices.h says why sorting and not weighted OIT).
+//
+// What is sampled once per second of playback time (seed sections 5.3.3.2 and 5.3.7): the lamp
+// intensities (LampIntensities), the fire's downstream direction and the particle emitters
+// (PlaceEmitters). Particles move with playback time; a pause freezes them, a jump of more than a
+// second (or the first frame) starts them afresh in full flow.
 //
 // Ownership: the Renderer passed to Create must outlive the Scene. Not thread-safe: use it on the
 // renderer's thread.
 #pragma once
 
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "ts/render/camera.h"
+#include "ts/render/cross_section.h"
 #include "ts/render/fire_box.h"
+#include "ts/render/flame_particles.h"
+#include "ts/render/particle_draw.h"
 #include "ts/render/renderer.h"
 #include "ts/render/smoke_slices.h"
 #include "ts/render/temperature_grid.h"
@@ -26,9 +38,23 @@ class Scene {
  public:
   static Result<std::unique_ptr<Scene>> Create(Renderer& renderer, const TunnelScene& scene);
 
-  // See SmokeSlices::SetKeyframes.
+  // See SmokeSlices::SetKeyframes. Keyframes may carry more fields than temperature
+  // (TemperatureGrid::fields): "extinction" or "optical_density" set the smoke's opacity, and any
+  // field can be shown on the cross-section. The cross-section, if any, follows the new keyframes;
+  // if they lack its field it is cleared (the Status still reports OK for the smoke).
   Status SetKeyframes(const TemperatureGrid& before, const TemperatureGrid& after);
   void ClearKeyframes();
+
+  // Shows `spec`'s cross-section from now on (nullopt: none). kInvalidArgument when the bound
+  // keyframes lack its field, or when none are bound yet.
+  Status SetCrossSection(const std::optional<CrossSectionSpec>& spec);
+  // The shown cross-section's colour bar (the app draws it with ImGui), or null.
+  const ColourBar* colour_bar() const;
+
+  void set_particles_enabled(bool on) { particles_on_ = on; }
+  // The lamps' intensities (0..1) as last sampled, one per LampPositions entry.
+  const std::vector<float>& lamp_intensity() const { return lamp_intensity_; }
+  const ParticleSystem& particles() const { return particles_; }
   bool has_keyframes() const { return !smoke_->empty(); }
 
   // Clears the bound target and draws the scene from `camera` for a viewport of `aspect`
@@ -44,6 +70,17 @@ class Scene {
   std::unique_ptr<TunnelMesh> tunnel_;
   std::unique_ptr<FireBox> fire_box_;
   std::unique_ptr<SmokeSlices> smoke_;
+  std::unique_ptr<CrossSection> section_;
+  std::optional<CrossSectionSpec> section_spec_;
+  std::unique_ptr<ParticleDraw> particle_draw_;
+  ParticleSystem particles_;
+  bool particles_on_ = true;
+  std::optional<TemperatureGrid> before_, after_;
+  std::vector<float> lamp_intensity_;
+  glm::vec3 downstream_{0.0f};
+  double sampled_second_ = -1e300;  // floor of the playback time of the last once-a-second sample
+  bool resample_ = true;            // new keyframes: sample on the next draw
+  std::optional<float> last_time_s_;
 };
 
 }  // namespace ts::render

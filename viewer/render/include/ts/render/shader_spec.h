@@ -29,7 +29,7 @@ struct ShaderSpec {
 };
 
 // The programs the scene pieces use.
-enum class BuiltinShader { kTunnel, kFireBox, kSmoke };
+enum class BuiltinShader { kTunnel, kFireBox, kSmoke, kCrossSection, kParticles };
 
 std::span<const BuiltinShader> AllBuiltinShaders();
 

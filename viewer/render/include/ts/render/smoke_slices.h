@@ -1,14 +1,25 @@
 // Smoke slices across the tunnel (seed section 5.3.2, Algorithm 1): one slice per grid x index, a
-// triangle mesh over that slice's y-z grid points. Each vertex holds the temperatures of the two
-// keyframes around the playback time as two attributes; the vertex shader interpolates them by a
-// uniform every frame, so a new keyframe pair is uploaded only when playback crosses a keyframe.
-// Slices are drawn back to front from the camera with alpha blending and depth writes off.
+// triangle mesh over that slice's y-z grid points. Each vertex holds the temperature and the
+// extinction coefficient K (smoke_optics.h: from the keyframe's extinction or optical density, or a
+// stand-in from temperature) of the two keyframes around the playback time; the vertex shader
+// interpolates them by a uniform every frame, so a new keyframe pair is uploaded only when playback
+// crosses a keyframe. Each slice's opacity is 1 - exp(-K * spacing) (Beer–Lambert), no smoke is
+// drawn above the fire threshold (flame instead), and the slice the camera last passed moves along
+// in front of it with its remaining share of optical depth (section 5.3.5).
+//
+// Transparency: slices are drawn back to front with alpha blending and depth writes off. Slices
+// are planes of constant x, so the distance along x orders them exactly from any viewpoint inside
+// the tunnel; other transparent things (flame particles) are merged into that order through the
+// `before_slice` hook of Draw. Sorting was chosen over weighted order-independent transparency
+// because Beer–Lambert over the slices is an "over" product that weighted OIT only approximates,
+// and the order is known for free.
 //
 // Unknown values (NaN) are uploaded as the ambient temperature: where the server knows nothing,
 // nothing is drawn.
 // Ownership: created from and drawn with one Renderer, which must outlive it. Not thread-safe.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -28,6 +39,13 @@ std::vector<int> BackToFront(std::span<const float> slice_x, float eye_x);
 // The triangle list of one ny x nz slice whose vertex (j, k) is j*nz + k: two triangles per cell.
 std::vector<std::uint32_t> SliceTriangles(int ny, int nz);
 
+// One slice draw: slice `slice` placed at x `x_m` with its optical depth times `depth_scale`.
+struct SliceDraw {
+  int slice = 0;
+  float x_m = 0;
+  float depth_scale = 1;
+};
+
 class SmokeSlices {
  public:
   static Result<std::unique_ptr<SmokeSlices>> Create(Renderer& renderer, const TunnelScene& scene);
@@ -39,8 +57,24 @@ class SmokeSlices {
   bool empty() const { return slices_.empty(); }
   int slice_count() const { return static_cast<int>(slices_.size()); }
 
-  // Draws every slice back to front. `mix` in [0, 1]: 0 is `before`, 1 is `after`.
-  Status Draw(Renderer& renderer, const FrameContext& frame, float mix);
+  // The slices in the order Draw draws them (farthest along x first, the moving slice last).
+  std::vector<SliceDraw> DrawOrder(const FrameContext& frame) const;
+
+  // Draws every slice back to front. `mix` in [0, 1]: 0 is `before`, 1 is `after`. When given,
+  // `before_slice(d)` runs before each slice, d being that slice's distance along x from the eye,
+  // and once more at the end with d = -1, so that a caller can draw what lies farther than d.
+  Status Draw(Renderer& renderer, const FrameContext& frame, float mix,
+              const std::function<Status(float distance_x)>& before_slice = {});
+
+  // The slice spacing along x (m) of the bound grid; the tunnel's length for a single slice.
+  float spacing_m() const { return spacing_m_; }
+  // The bound grid's shape (its values are not kept there), and the per-point temperature (degC)
+  // and extinction (1/m) at `mix` as uploaded; empty when no keyframes are bound.
+  const TemperatureGrid& shape() const { return shape_; }
+  std::vector<float> Temperature(float mix) const { return Mixed(before_, after_, mix); }
+  std::vector<float> Extinction(float mix) const { return Mixed(ext_before_, ext_after_, mix); }
+  // The x of each slice, increasing.
+  const std::vector<float>& slice_x() const { return slice_x_; }
 
   // The highest temperature at `mix` over slices with x in [x_lo, x_hi] (the nearest slice when
   // none lies inside); the ambient temperature when empty.
@@ -48,12 +82,15 @@ class SmokeSlices {
 
  private:
   SmokeSlices() = default;
+  static std::vector<float> Mixed(const std::vector<float>& a, const std::vector<float>& b, float mix);
   TunnelScene scene_;
   std::unique_ptr<ShaderProgram> program_;
   TemperatureGrid shape_;  // the bound grid's shape (values unused)
   std::vector<std::unique_ptr<Mesh>> slices_;
   std::vector<float> slice_x_;
   std::vector<float> before_, after_;  // as uploaded (NaN replaced)
+  std::vector<float> ext_before_, ext_after_;  // K, 1/m, as uploaded
+  float spacing_m_ = 1.0f;
 };
 
 }  // namespace ts::render

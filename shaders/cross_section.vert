@@ -1,0 +1,17 @@
+#version 330 core
+// A cross-section plane: the field's value at the two keyframes around the playback time, mixed
+// per vertex by u_mix (like the smoke).
+
+uniform mat4 u_view_projection;
+uniform float u_mix;
+
+in vec3 a_position;
+in float a_value0;
+in float a_value1;
+
+out float v_value;
+
+void main() {
+  v_value = mix(a_value0, a_value1, u_mix);
+  gl_Position = u_view_projection * vec4(a_position, 1.0);
+}
