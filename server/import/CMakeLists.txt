@@ -15,6 +15,7 @@ add_library(ts_import
   src/route.cpp
   src/route_csv.cpp
   src/route_json.cpp
+  src/utf8.cpp
 )
 add_library(ts::import ALIAS ts_import)
 target_include_directories(ts_import PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -35,7 +35,9 @@ Result<DerivationParams> DerivationParams::FromTable(const std::map<std::string,
       {"ambient_co2_pct", &p.ambient_co2_pct, false},
   };
   for (const auto& [key, value] : table) {
-    const Field* f = std::find_if(std::begin(fields), std::end(fields), [&](const Field& x) { return key == x.key; });
+    // Captured through a named reference: clang before 16 cannot capture a structured binding.
+    const Field* f =
+        std::find_if(std::begin(fields), std::end(fields), [&k = key](const Field& x) { return k == x.key; });
     if (f == std::end(fields)) return Status::InvalidArgument("[derivation] " + key + ": unknown parameter");
     if (!std::isfinite(value)) return Status::InvalidArgument("[derivation] " + key + ": must be a finite number");
     const bool is_temperature = f->value == &p.ambient_temperature_c;

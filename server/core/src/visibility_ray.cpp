@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <string>
 
 #include "ts/core/field_sampling.h"
 
@@ -257,6 +258,11 @@ Result<RayResult> TraceVisibilityFixedStep(const ScalarField& field, const Tunne
   const Ray& r = *ray;
   const Exit exit = ExitOf(r, tunnel);
   const double limit = std::min(exit.s, q.max_distance_m);
+  // Without this, a tiny step takes forever, and one below the spacing of doubles near s0 never
+  // advances at all (s0 + step_m == s0).
+  if (limit / step_m > static_cast<double>(kMaxFixedSteps))
+    return Status::ResourceExhausted("step_m: the ray would take more than " + std::to_string(kMaxFixedSteps) +
+                                     " steps of this length; take a longer step");
   const TrilinearSampler sampler(field);
   double tau = 0, s0 = 0, k0 = Extinction(sampler, r, 0);
   while (s0 < limit) {

@@ -366,7 +366,17 @@ Result<FdsCase> ReadFds(const fs::path& fds_file, const fs::path& devc_csv, cons
     cross_components = cross_components || d->quantity == "V-VELOCITY" || d->quantity == "W-VELOCITY";
     s.series.times_s = table->times_s;
     s.series.values.reserve(table->times_s.size());
-    for (double v : table->values[c]) s.series.values.push_back(static_cast<float>(v * *factor));
+    for (std::size_t r = 0; r < table->values[c].size(); ++r) {
+      const double v = table->values[c][r];
+      const float stored = static_cast<float>(v * *factor);
+      // A finite double beyond float32 (or pushed there by the unit factor) would be stored as
+      // infinity, which no bundle can spell: refuse it as the bundle reader does.
+      if (std::isinf(stored))
+        return ErrorAt(devc_csv, table->lines[r],
+                       "column " + d->id + ": " + FormatDouble(v) + " " + table->units[c] +
+                           " is out of the float32 range once converted");
+      s.series.values.push_back(stored);
+    }
     out.experiment.sensors.push_back(std::move(s));
   }
 

@@ -6,6 +6,7 @@
 #include "csv.h"
 #include "numbers.h"
 #include "text_file.h"
+#include "utf8.h"
 
 namespace ts::import {
 namespace {
@@ -53,6 +54,10 @@ Result<DevcTable> ReadDevcCsv(const std::filesystem::path& path, const std::set<
   std::set<std::string> seen;
   for (std::size_t c = 1; c < width; ++c) {
     std::string id(Trim(ids.cells[c]));
+    // IDs and units may be quoted in the importer's notes, which are sent as UTF-8 text.
+    if (!IsValidUtf8(id) || !IsValidUtf8(units.cells[c]))
+      return ErrorAt(path, IsValidUtf8(id) ? units.line : ids.line,
+                     "column " + std::to_string(c + 1) + ": not valid UTF-8");
     if (wanted_ids.contains(id)) {
       if (!seen.insert(id).second) return ErrorAt(path, ids.line, "column " + id + ": appears twice");
       wanted[c] = true;
@@ -72,6 +77,7 @@ Result<DevcTable> ReadDevcCsv(const std::filesystem::path& path, const std::set<
                      "column Time: time " + FormatDouble(*t) + " does not increase (previous " +
                          FormatDouble(table.times_s.back()) + ")");
     table.times_s.push_back(*t);
+    table.lines.push_back(row.line);
     for (std::size_t c = 1; c < width; ++c) {
       if (!wanted[c]) continue;
       const std::string& cell = row.cells[c];

@@ -6,6 +6,7 @@
 // checked. Errors read "path:line: column <ID>: what". Pure, thread-safe.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -19,6 +20,7 @@ struct DevcTable {
   std::vector<std::string> ids;    // column IDs after Time
   std::vector<std::string> units;  // unit of each of those columns (trimmed)
   std::vector<double> times_s;
+  std::vector<std::size_t> lines;  // the file line of each time's row, for errors found later
   std::vector<std::vector<double>> values;  // values[column][row] for wanted columns, NaN where
                                             // empty or NaN; empty for the others
 };

@@ -4,6 +4,7 @@
 
 #include "numbers.h"
 #include "text_file.h"
+#include "utf8.h"
 
 namespace ts::import {
 namespace {
@@ -145,6 +146,9 @@ Result<NamelistRecord> TakeRecord(Scanner& s, const std::filesystem::path& path)
       if (s.AtEnd() || s.Peek() == '/' || AtParamName(s)) break;
       Result<NamelistValue> v = TakeValue(s, path);
       if (!v.ok()) return v.status();
+      // Values become names, titles and notes, all stored and sent as UTF-8 text.
+      if (!IsValidUtf8(v->text))
+        return ErrorAt(path, param.line, "&" + record.group + " " + param.name + ": the value is not valid UTF-8");
       param.values.push_back(std::move(v).value());
     }
     record.params.push_back(std::move(param));

@@ -36,7 +36,7 @@ class JsonValue {
   using Data = std::variant<std::nullptr_t, bool, double, std::string, Array, Object>;
 
   JsonValue() = default;
-  JsonValue(Data data, std::size_t offset) : data_(std::move(data)), offset_(offset) {}
+  JsonValue(Data data, std::size_t offset);  // defined below, where JsonMember is complete (clang needs it)
 
   JsonType type() const { return static_cast<JsonType>(data_.index()); }
   // REQUIRES: type() is the matching kind.
@@ -62,6 +62,8 @@ struct JsonMember {
   std::size_t key_offset = 0;  // byte offset of the key's opening quote
   JsonValue value;
 };
+
+inline JsonValue::JsonValue(Data data, std::size_t offset) : data_(std::move(data)), offset_(offset) {}
 
 struct JsonLimits {
   std::size_t max_bytes = std::size_t{64} << 20;

@@ -18,7 +18,7 @@ Checked<T> Answer(Result<T> result, std::string_view fallback) {
 
 RequestError FromCoreError(const Status& status, std::string_view fallback) {
   // The core's prefixes (core/src/*.cpp) and the wire's field names they stand for.
-  static constexpr std::array<std::pair<std::string_view, std::string_view>, 10> kPrefixes{{
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 11> kPrefixes{{
       {"t:", "time_s"},
       {"no live sensors", "time_s"},
       {"route:", "waypoints"},
@@ -29,6 +29,7 @@ RequestError FromCoreError(const Status& status, std::string_view fallback) {
       {"from/to:", "from_s"},
       {"from:", "from_m"},
       {"every:", "every_s"},
+      {"step_m:", "fixed_step_m"},
   }};
   const std::string& message = status.message();
   for (const auto& [prefix, field] : kPrefixes) {

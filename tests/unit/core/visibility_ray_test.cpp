@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -185,6 +187,20 @@ TEST(TrilinearSamplerTest, EqualsSampleTrilinearEverywhere) {
     EXPECT_NEAR(cell.At(p), SampleTrilinear(f, p), 1e-12);  // inside the cell
   for (Vec3 p : {Vec3{-5, -3, -1}, Vec3{0, -1, 0}, Vec3{6, 1, 2}, Vec3{9, 4, 7}, Vec3{4.5, 0.3, 0.7}})
     EXPECT_NEAR(sampler.At(p), SampleTrilinear(f, p), 1e-12);  // anywhere, clamped outside
+}
+
+// Found by fuzzing (tests/fuzz, target service): a step below the spacing of doubles along the ray
+// never advanced it, and the call never returned.
+TEST(VisibilityRayTest, StepTooShortForTheRayIsResourceExhausted) {
+  const double fuzzed_step = std::bit_cast<double>(std::uint64_t{0x29e0000000000000});  // 5.45e-107 m
+  for (double step : {fuzzed_step, 1e-9}) {
+    auto r = TraceVisibilityFixedStep(Uniform(0), kTunnel, Along({1, 0, 0}), step);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.status().code(), StatusCode::kResourceExhausted);
+    EXPECT_TRUE(r.status().message().starts_with("step_m:")) << r.status().message();
+  }
+  // The ray runs 100 m to the portal: a million steps of 0.1 mm is the most allowed.
+  EXPECT_TRUE(TraceVisibilityFixedStep(Uniform(0), kTunnel, Along({1, 0, 0}), 1e-4).ok());
 }
 
 }  // namespace

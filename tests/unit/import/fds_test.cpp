@@ -26,6 +26,16 @@ class FdsTest : public ::testing::Test {
   Result<FdsCase> Read(const fs::path& dir, const FdsOptions& options = {}) {
     return ReadFds(dir / "model_tunnel.fds", dir / "model_tunnel_devc.csv", options);
   }
+  // The sample with the first device's cell on devc line `line` (from 1) replaced by `cell`.
+  fs::path SampleWithCell(std::size_t line, const std::string& cell) {
+    fs::path dir = CopySample();
+    std::vector<std::string> lines = testing::Lines(dir / "model_tunnel_devc.csv");
+    std::string& row = lines[line - 1];
+    const std::size_t first = row.find(',') + 1;
+    row.replace(first, row.find(',', first) - first, cell);
+    testing::WriteLines(dir / "model_tunnel_devc.csv", lines);
+    return dir;
+  }
   // Writes a small case from its two files' text.
   fs::path WriteCase(const std::string& fds, const std::string& devc) {
     fs::path dir = tmp_.path() / "small";
@@ -134,14 +144,30 @@ TEST_F(FdsTest, OptionsOverrideTunnelAndName) {
 }
 
 TEST_F(FdsTest, BadNumberNamesFileLineAndColumn) {
-  fs::path dir = CopySample();
-  std::vector<std::string> lines = testing::Lines(dir / "model_tunnel_devc.csv");
-  std::size_t first = lines[9].find(',') + 1;  // the first device's cell on line 10
-  lines[9].replace(first, lines[9].find(',', first) - first, " 2.0000000E+0x1");
-  testing::WriteLines(dir / "model_tunnel_devc.csv", lines);
+  fs::path dir = SampleWithCell(10, " 2.0000000E+0x1");
   Status s = Read(dir).status();
   EXPECT_TRUE(ErrorMentions(s, {(dir / "model_tunnel_devc.csv").string() + ":10:", "column TC_x0.5000_y0.2000_z0.0450",
                                 "' 2.0000000E+0x1' is not a number"}));
+}
+
+// Found by fuzzing (tests/fuzz, target fds): a finite number beyond float32 was stored as infinity,
+// so the import succeeded and its export could not be read back.
+TEST_F(FdsTest, ValueBeyondFloat32NamesFileLineAndColumn) {
+  fs::path dir = SampleWithCell(3, " 2.0000000E+081");
+  Status s = Read(dir).status();
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+  EXPECT_TRUE(ErrorMentions(s, {(dir / "model_tunnel_devc.csv").string() + ":3:", "column TC_x0.5000_y0.2000_z0.0450",
+                                "out of the float32 range"}));
+}
+
+// Found by fuzzing (tests/fuzz, target fds): a CHID that is not UTF-8 became the title, which no
+// bundle (TOML) can hold and no client can parse; so could a devc ID, quoted in a note.
+TEST_F(FdsTest, TextThatIsNotUtf8NamesFileLineAndField) {
+  const std::string rest = "&MESH XB=0,100,0,10,0,6 /\n&DEVC ID='T1', QUANTITY='THERMOCOUPLE', XYZ=1,5,1 /\n";
+  fs::path dir = WriteCase("&HEAD CHID='model_t\xc1nnel' /\n" + rest, "s,C\nTime,T1\n0.0,20.0\n");
+  EXPECT_TRUE(ErrorMentions(Read(dir).status(), {"model_tunnel.fds:1:", "&HEAD CHID", "not valid UTF-8"}));
+  dir = WriteCase("&HEAD CHID='c' /\n" + rest, "s,C,C\nTime,T1,T\xfd\n0.0,20.0,21.0\n");
+  EXPECT_TRUE(ErrorMentions(Read(dir).status(), {"model_tunnel_devc.csv:2:", "column 3", "not valid UTF-8"}));
 }
 
 TEST_F(FdsTest, DeviceWithoutColumnIsANote) {

@@ -2,7 +2,9 @@
 // inputs (computed here from the stored experiment), and each error names its request field.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "linear_store_test.h"
@@ -348,6 +350,21 @@ TEST_F(QueryTest, BadVisibilityParametersNameTheirFields) {
   r->set_fixed_step_m(0);
   r->set_time_s(std::nan(""));
   ExpectError(Call(v), v1::ERROR_CODE_INVALID_ARGUMENT, "time_s", "finite");
+}
+
+// Found by fuzzing (tests/fuzz, target service): this step never advanced the ray, and the request
+// held its worker thread forever.
+TEST_F(QueryTest, FixedStepTooShortForTheRayIsResourceExhaustedNamingFixedStep) {
+  v1::Envelope v;
+  auto* r = v.mutable_visibility_request();
+  r->set_experiment("linear-tunnel");
+  r->set_time_s(20);
+  Set(r->mutable_from_m(), {60, 0, 5});
+  Set(r->mutable_direction(), {1, 0, 0});
+  r->set_fixed_step_m(std::bit_cast<double>(std::uint64_t{0x29e0000000000000}));  // 5.45e-107 m
+  ExpectError(Call(v), v1::ERROR_CODE_RESOURCE_EXHAUSTED, "fixed_step_m", "steps");
+  r->set_fixed_step_m(0.01);
+  EXPECT_TRUE(Call(v).has_visibility_reply());
 }
 
 TEST_F(QueryTest, TooManyPointsIsResourceExhaustedNamingPoints) {

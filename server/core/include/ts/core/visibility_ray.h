@@ -8,9 +8,11 @@
 //    field is a cubic in the distance, integrated exactly (two-point Gauss), and only the cell where
 //    the threshold falls is solved for the crossing, by safeguarded Newton iteration;
 //  - fixed-step: trapezoids of length `step_m` with a linear crossing, to compare against.
-// Pure and thread-safe. Never returns NaN or infinity; bad queries are kInvalidArgument.
+// Pure and thread-safe. Never returns NaN or infinity; bad queries are kInvalidArgument, a fixed
+// step too short for the ray kResourceExhausted.
 #pragma once
 
+#include <cstddef>
 #include <string_view>
 
 #include "ts/core/experiment.h"
@@ -38,6 +40,9 @@ struct RayResult {
 
 // `extinction` is K in 1/m (natural base) on a grid in the tunnel's coordinates.
 Result<RayResult> TraceVisibilityExact(const ScalarField& extinction, const Tunnel& tunnel, const RayQuery& query);
+// The most steps the fixed-step integrator takes: a step shorter than the ray's length over this is
+// kResourceExhausted ("step_m: ..."), so that no step is too short to advance the ray.
+inline constexpr std::size_t kMaxFixedSteps = 1'000'000;
 Result<RayResult> TraceVisibilityFixedStep(const ScalarField& extinction, const Tunnel& tunnel, const RayQuery& query,
                                            double step_m);
 
