@@ -3,17 +3,21 @@
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
-# Pure logic (command line, playback clock): no GL, no network, unit-tested on its own.
-add_library(ts_viewer_logic STATIC options.cpp playback.cpp)
+# Pure logic (command line, playback helpers, camera moves and clicks, the walk, tours): no GL, no
+# network, unit-tested on its own. ts_client only for its plain structs.
+add_library(ts_viewer_logic STATIC options.cpp playback.cpp camera_control.cpp walk.cpp tour.cpp)
 target_include_directories(ts_viewer_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ts_viewer_logic PUBLIC ts::base glm::glm PRIVATE ts_warnings)
+target_link_libraries(ts_viewer_logic PUBLIC ts::base ts::render ts_client glm::glm
+                                      PRIVATE protobuf::libprotobuf ts_warnings)
 
-# The edge to the server: conversions and the background keyframe fetcher.
-add_library(ts_viewer_lib STATIC convert.cpp keyframe_fetcher.cpp session.cpp)
+# The edge to the server: conversions, the scene stream, the query worker, and drawing the stream
+# (no window): what the tests drive against a real server.
+add_library(ts_viewer_lib STATIC convert.cpp scene_stream.cpp queries.cpp scene_drawer.cpp session.cpp
+                                 capture.cpp png_writer.cpp)
 target_link_libraries(ts_viewer_lib PUBLIC ts_viewer_logic ts::render ts_client Threads::Threads
-                                    PRIVATE ts_warnings)
+                                    PRIVATE PkgConfig::STB ts_warnings)
 
-add_executable(tunnelsight-viewer main.cpp gl_context.cpp offscreen.cpp png_writer.cpp window_app.cpp)
+add_executable(tunnelsight-viewer main.cpp gl_context.cpp offscreen.cpp hud.cpp window_app.cpp)
 target_link_libraries(tunnelsight-viewer PRIVATE ts_viewer_lib ts::render glfw PkgConfig::IMGUI PkgConfig::STB
                                                  OpenGL::GL OpenGL::EGL ts_warnings)
 install(TARGETS tunnelsight-viewer RUNTIME DESTINATION bin)

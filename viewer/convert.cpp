@@ -14,41 +14,47 @@ glm::vec3 ToVec3(const std::array<double, 3>& v) {
 
 }  // namespace
 
-client::FrameRequest KeyframeRequest(const client::ExperimentMetadata& metadata, double time_s) {
-  client::FrameRequest request;
-  request.experiment = metadata.name;
-  request.time_s = time_s;
-  request.fields = {"temperature"};
+client::SceneSpec ViewerSceneSpec(const client::ExperimentMetadata& metadata, client::Encoding encoding) {
+  client::SceneSpec spec;
+  spec.experiment = metadata.name;
+  spec.fields = {kTemperatureField, kOpticalDensityField};
   const double length = metadata.tunnel_size_m[0];
-  request.nx = std::clamp(static_cast<int>(std::lround(length / 8.0)) + 1, 16, 128);
-  request.ny = 9;
-  request.nz = 9;
-  return request;
+  spec.nx = std::clamp(static_cast<int>(std::lround(length / 8.0)) + 1, 16, 128);
+  spec.ny = 9;
+  spec.nz = 9;
+  spec.encoding = encoding;
+  return spec;
 }
 
-Result<render::TemperatureGrid> ToTemperatureGrid(const client::Frame& frame) {
-  auto field = frame.fields.find("temperature");
-  if (field == frame.fields.end()) {
-    return Status::InvalidArgument("the server's frame at t = " + std::to_string(frame.time_s) +
-                                   " s has no temperature field");
+Result<ViewerKeyframe> ToViewerKeyframe(const client::Keyframe& keyframe) {
+  const std::string at = "the server's keyframe at t = " + std::to_string(keyframe.time_s) + " s";
+  if (keyframe.Field(kTemperatureField) == nullptr) return Status::InvalidArgument(at + " has no temperature field");
+  const client::Grid& g = keyframe.grid;
+  if (g.nx < 1 || g.ny < 1 || g.nz < 1) return Status::InvalidArgument(at + " has an empty grid");
+  ViewerKeyframe out;
+  out.index = keyframe.index;
+  render::TemperatureGrid& grid = out.grid;
+  grid.time_s = keyframe.time_s;
+  grid.origin_m = ToVec3(g.origin_m);
+  grid.spacing_m = ToVec3(g.spacing_m);
+  grid.nx = g.nx;
+  grid.ny = g.ny;
+  grid.nz = g.nz;
+  auto check_size = [&](const client::KeyframeField& field) -> Status {
+    if (field.values.size() == grid.size()) return Status::Ok();
+    return Status::InvalidArgument(at + ": field " + field.name + " has " + std::to_string(field.values.size()) +
+                                   " values for a " + std::to_string(g.nx) + "x" + std::to_string(g.ny) + "x" +
+                                   std::to_string(g.nz) + " grid");
+  };
+  for (const client::KeyframeField& field : keyframe.fields) {
+    TS_RETURN_IF_ERROR(check_size(field));
+    if (field.name == kTemperatureField) {
+      grid.values_c = field.values;
+    } else {
+      grid.fields[field.name] = field.values;
+    }
   }
-  if (frame.nx < 1 || frame.ny < 1 || frame.nz < 1) {
-    return Status::InvalidArgument("the server's frame has an empty grid");
-  }
-  render::TemperatureGrid grid;
-  grid.time_s = frame.time_s;
-  grid.origin_m = ToVec3(frame.origin_m);
-  grid.spacing_m = ToVec3(frame.spacing_m);
-  grid.nx = frame.nx;
-  grid.ny = frame.ny;
-  grid.nz = frame.nz;
-  if (field->second.size() != grid.size()) {
-    return Status::InvalidArgument("the server's temperature field has " + std::to_string(field->second.size()) +
-                                   " values for a " + std::to_string(frame.nx) + "x" + std::to_string(frame.ny) +
-                                   "x" + std::to_string(frame.nz) + " grid");
-  }
-  grid.values_c = field->second;
-  return grid;
+  return out;
 }
 
 render::TunnelScene ToTunnelScene(const client::ExperimentMetadata& metadata, float ambient_c) {

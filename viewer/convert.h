@@ -1,23 +1,37 @@
-// The edge between the client library's structs and the renderer's: frames become temperature
-// grids, metadata becomes the scene description. Pure functions, thread-safe.
+// The edge between the client library's structs and the renderer's: the scene the viewer asks the
+// server for, its keyframes become temperature grids (plus the optical density the HUD and later
+// effects use), metadata becomes the scene description. Pure functions, thread-safe.
 #pragma once
 
-#include <optional>
+#include <cstdint>
+#include <vector>
 
 #include "ts/client/client.h"
+#include "ts/client/scene_client.h"
 #include "ts/render/temperature_grid.h"
 #include "ts/render/tunnel_scene.h"
 #include "ts/status.h"
 
 namespace ts::viewer {
 
-// The request for the keyframe at `time_s`: temperature over the whole tunnel, about one slice
-// every 8 m along x (16 to 128 slices) and 9 x 9 points across.
-client::FrameRequest KeyframeRequest(const client::ExperimentMetadata& metadata, double time_s);
+// The fields the viewer renders, in the order it asks for them.
+inline constexpr const char* kTemperatureField = "temperature";
+inline constexpr const char* kOpticalDensityField = "optical_density";
 
-// kInvalidArgument when the frame has no "temperature" field, a degenerate grid, or a field whose
-// size does not match the grid.
-Result<render::TemperatureGrid> ToTemperatureGrid(const client::Frame& frame);
+// The scene the viewer opens: temperature and optical density over the whole tunnel, about one
+// slice every 8 m along x (16 to 128 slices) and 9 x 9 points across, in `encoding`.
+client::SceneSpec ViewerSceneSpec(const client::ExperimentMetadata& metadata, client::Encoding encoding);
+
+// One keyframe as the viewer holds it: the temperature in grid.values_c, every other field the
+// server sent (optical_density, ...) in grid.fields under its wire name.
+struct ViewerKeyframe {
+  std::uint32_t index = 0;  // into the scene's keyframe times
+  render::TemperatureGrid grid;
+};
+
+// kInvalidArgument, naming the keyframe's time and the field, when the keyframe has no
+// "temperature" field, a degenerate grid, or a field whose size does not match the grid.
+Result<ViewerKeyframe> ToViewerKeyframe(const client::Keyframe& keyframe);
 
 // The scene of an experiment; `ambient_c` is the air before the fire (the metadata's
 // ambient_temperature_c).

@@ -1,9 +1,10 @@
 // tunnelsight-viewer: wiring only. Parses the command line, opens a session with the server, and
-// runs the window or renders one frame offscreen. Exit codes: 0 done, 1 runtime failure (server
+// runs the window, renders one frame offscreen, records a tour or runs the benchmark. Exit codes: 0 done, 1 runtime failure (server
 // unreachable, unknown experiment, no OpenGL), 2 bad command line.
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -40,23 +41,40 @@ int Run(int argc, char** argv) {
     offscreen = true;
   }
 
+  // A bad tour file is told before anything is connected.
+  std::optional<Tour> tour;
+  if (options->tour) {
+    auto read = ReadTour(*options->tour);
+    if (!read.ok()) {
+      std::cerr << "tunnelsight-viewer: " << read.status().ToString() << "\n";
+      return 1;
+    }
+    tour = std::move(*read);
+  }
+
   auto session = OpenSession(*options);
   if (!session.ok()) {
     std::cerr << "tunnelsight-viewer: " << session.status().ToString() << "\n";
     return 1;
   }
+  auto fail = [](const ts::Status& s) {
+    std::cerr << "tunnelsight-viewer: " << s.ToString() << "\n";
+    return 1;
+  };
+  if (options->benchmark) {
+    if (ts::Status s = RunBenchmark(*session, *options, std::cout); !s.ok()) return fail(s);
+    return 0;
+  }
+  if (tour) {
+    if (ts::Status s = RecordTour(*session, *options, *tour, *options->record, std::cerr); !s.ok()) return fail(s);
+    return 0;
+  }
   if (offscreen) {
-    if (ts::Status s = RenderOffscreen(*session, *options, out); !s.ok()) {
-      std::cerr << "tunnelsight-viewer: " << s.ToString() << "\n";
-      return 1;
-    }
+    if (ts::Status s = RenderOffscreen(*session, *options, out, std::cout); !s.ok()) return fail(s);
     std::cout << out.string() << "\n";
     return 0;
   }
-  if (ts::Status s = RunWindow(*session, *options); !s.ok()) {
-    std::cerr << "tunnelsight-viewer: " << s.ToString() << "\n";
-    return 1;
-  }
+  if (ts::Status s = RunWindow(*session, *options); !s.ok()) return fail(s);
   return 0;
 }
 

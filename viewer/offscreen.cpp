@@ -1,14 +1,28 @@
 #include "offscreen.h"
 
-#include "convert.h"
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <numeric>
+#include <vector>
+
+#include <unistd.h>
+
+#include "capture.h"
+#include "camera_control.h"
 #include "gl_context.h"
-#include "playback.h"
 #include "png_writer.h"
+#include "queries.h"
+#include "scene_drawer.h"
 #include "ts/render/gl/gl_renderer.h"
 #include "ts/render/scene.h"
 
 namespace ts::viewer {
 namespace {
+
+constexpr std::chrono::seconds kKeyframeTimeout{60};
 
 Result<std::unique_ptr<GlContext>> OffscreenContext() {
   if (HasDisplay()) {
@@ -18,54 +32,161 @@ Result<std::unique_ptr<GlContext>> OffscreenContext() {
   return CreateHeadlessContext();
 }
 
-Result<render::TemperatureGrid> FetchKeyframe(Session& session, double time_s) {
-  auto frame = session.client->GetFrame(KeyframeRequest(session.metadata, time_s));
-  if (!frame.ok()) return frame.status();
-  return ToTemperatureGrid(*frame);
+// A context, a renderer, the scene and a target of the wanted size, destroyed in the right order.
+class OffscreenFrames {
+ public:
+  static Result<std::unique_ptr<OffscreenFrames>> Create(const render::TunnelScene& description, int width,
+                                                         int height) {
+    std::unique_ptr<OffscreenFrames> f(new OffscreenFrames());
+    auto context = OffscreenContext();
+    if (!context.ok()) return context.status();
+    f->context_ = std::move(*context);
+    auto renderer = render::gl::CreateGlRenderer();
+    if (!renderer.ok()) return renderer.status();
+    f->renderer_ = std::move(*renderer);
+    auto scene = render::Scene::Create(*f->renderer_, description);
+    if (!scene.ok()) return scene.status();
+    f->scene_ = std::move(*scene);
+    auto target = f->renderer_->CreateTarget(width, height);
+    if (!target.ok()) return target.status();
+    f->target_ = std::move(*target);
+    f->drawer_ = std::make_unique<SceneDrawer>(*f->scene_);
+    f->aspect_ = static_cast<float>(width) / static_cast<float>(height);
+    return f;
+  }
+  ~OffscreenFrames() {
+    drawer_.reset();
+    target_.reset();
+    scene_.reset();
+    renderer_.reset();
+    context_.reset();
+  }
+
+  // The frame at `t_s` from `camera`. REQUIRES: the pair around t_s has arrived (SeekAndWait).
+  Result<render::Image> Render(SceneStream& stream, double t_s, const render::Camera& camera) {
+    auto bound = drawer_->Update(stream, t_s);
+    if (!bound.ok()) return bound.status();
+    renderer_->BindTarget(*target_);
+    TS_RETURN_IF_ERROR(drawer_->Draw(camera, aspect_, t_s));
+    return renderer_->ReadPixels(*target_);
+  }
+
+ private:
+  OffscreenFrames() = default;
+  std::unique_ptr<GlContext> context_;
+  std::unique_ptr<render::Renderer> renderer_;
+  std::unique_ptr<render::Scene> scene_;
+  std::unique_ptr<render::RenderTarget> target_;
+  std::unique_ptr<SceneDrawer> drawer_;
+  float aspect_ = 1;
+};
+
+render::Camera PoseCamera(const TourPose& pose, const render::TunnelScene& scene) {
+  render::Camera camera = render::Camera::LookingAt(pose.position, pose.look_at);
+  camera.set_clip(0.1f, FarClip(scene));
+  return camera;
+}
+
+double Percentile(std::vector<double> sorted, double p) {
+  if (sorted.empty()) return 0;
+  const auto i = static_cast<std::size_t>(std::min<double>(sorted.size() - 1, std::ceil(p * sorted.size()) - 1));
+  return sorted[i];
 }
 
 }  // namespace
 
-Status RenderOffscreen(Session& session, const ViewerOptions& options, const std::filesystem::path& out) {
-  const auto& metadata = session.metadata;
-  const double t_s = options.time_s.value_or(metadata.start_time_s);
-  const auto& times = metadata.keyframe_times_s;
-  std::optional<render::TemperatureGrid> before, after;
-  float mix = 0;
+Status RenderOffscreen(Session& session, const ViewerOptions& options, const std::filesystem::path& out,
+                       std::ostream& report) {
+  const double t_s = options.time_s.value_or(session.metadata.start_time_s);
   // The network first, so a server error is reported before any GL work.
-  if (auto pair = Bracket(times, t_s)) {
-    auto a = FetchKeyframe(session, times[pair->before]);
-    if (!a.ok()) return a.status();
-    before = std::move(*a);
-    if (pair->after == pair->before) {
-      after = before;
-    } else {
-      auto b = FetchKeyframe(session, times[pair->after]);
-      if (!b.ok()) return b.status();
-      after = std::move(*b);
-    }
-    mix = pair->mix;
-  }
+  TS_RETURN_IF_ERROR(session.stream->SeekAndWait(t_s, kKeyframeTimeout));
+  auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
+  if (!frames.ok()) return frames.status();
+  const render::Camera camera = InitialCamera(options, session.scene);
+  auto image = (*frames)->Render(*session.stream, t_s, camera);
+  if (!image.ok()) return image.status();
+  TS_RETURN_IF_ERROR(WritePng(*image, out));
+  if (!options.click) return Status::Ok();
+  QueryWorker queries(session.host, session.port);
+  const client::VisibilityRequest request = ClickRequest(session.metadata.name, t_s, camera, options.width,
+                                                         options.height, options.click->x, options.click->y);
+  auto answer = queries.WaitForVisibility(queries.AskVisibility(request), kKeyframeTimeout);
+  if (!answer) return Status::Unavailable("no visibility answer within " + std::to_string(kKeyframeTimeout.count()) + " s");
+  if (!answer->status.ok()) return answer->status;
+  const auto& r = answer->result;
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "click %g,%g: from %.6f,%.6f,%.6f direction %.6f,%.6f,%.6f t=%.3f: %.3f m (%s) end %.6f,%.6f,%.6f",
+                options.click->x, options.click->y, request.from_m[0], request.from_m[1], request.from_m[2],
+                request.direction[0], request.direction[1], request.direction[2], request.time_s, r.distance_m,
+                r.reason.c_str(), r.end_m[0], r.end_m[1], r.end_m[2]);
+  report << line << "\n";
+  return Status::Ok();
+}
 
-  auto context = OffscreenContext();
-  if (!context.ok()) return context.status();
-  auto renderer = render::gl::CreateGlRenderer();
-  if (!renderer.ok()) return renderer.status();
-  // Everything GL dies inside this scope, before `renderer` and `context`.
-  Status written = [&]() -> Status {
-    auto scene = render::Scene::Create(**renderer, session.scene);
-    if (!scene.ok()) return scene.status();
-    if (before) TS_RETURN_IF_ERROR((*scene)->SetKeyframes(*before, *after));
-    auto target = (*renderer)->CreateTarget(options.width, options.height);
-    if (!target.ok()) return target.status();
-    (*renderer)->BindTarget(**target);
-    const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
-    TS_RETURN_IF_ERROR((*scene)->Draw(InitialCamera(options, session.scene), aspect, mix, static_cast<float>(t_s)));
-    auto image = (*renderer)->ReadPixels(**target);
+Status RecordTour(Session& session, const ViewerOptions& options, const Tour& tour, const std::filesystem::path& out,
+                  std::ostream& progress) {
+  TS_RETURN_IF_ERROR(session.stream->SeekAndWait(tour.Frame(0).t_s, kKeyframeTimeout));
+  auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
+  if (!frames.ok()) return frames.status();
+  auto sink = OpenFrameSink(out, options.width, options.height, tour.fps);
+  if (!sink.ok()) return sink.status();
+  const bool terminal = isatty(STDERR_FILENO) != 0 && &progress == &std::cerr;
+  const int n = tour.frame_count();
+  const auto started = std::chrono::steady_clock::now();
+  int last_tenth = -1;
+  for (int i = 0; i < n; ++i) {
+    const TourPose pose = tour.Frame(i);
+    TS_RETURN_IF_ERROR(session.stream->SeekAndWait(pose.t_s, kKeyframeTimeout));
+    auto image = (*frames)->Render(*session.stream, pose.t_s, PoseCamera(pose, session.scene));
     if (!image.ok()) return image.status();
-    return WritePng(*image, out);
-  }();
-  return written;
+    TS_RETURN_IF_ERROR((*sink)->Write(*image));
+    const int tenth = (i + 1) * 10 / n;
+    if (terminal || tenth != last_tenth) {
+      last_tenth = tenth;
+      char line[160];
+      std::snprintf(line, sizeof line, "recording %s: frame %d/%d (%3d%%), t = %.1f s", out.c_str(), i + 1, n,
+                    (i + 1) * 100 / n, pose.t_s);
+      progress << (terminal ? "\r" : "") << line << (terminal ? "" : "\n") << std::flush;
+    }
+  }
+  if (terminal) progress << "\n";
+  TS_RETURN_IF_ERROR((*sink)->Finish());
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  progress << out.string() << ": " << (*sink)->frames() << " frames, " << options.width << "x" << options.height
+           << ", " << took << " s\n";
+  return Status::Ok();
+}
+
+Status RunBenchmark(Session& session, const ViewerOptions& options, std::ostream& out) {
+  const Tour tour = BenchmarkTour(session.scene, session.metadata.start_time_s, session.metadata.end_time_s);
+  TS_RETURN_IF_ERROR(session.stream->SeekAndWait(tour.Frame(0).t_s, kKeyframeTimeout));
+  auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
+  if (!frames.ok()) return frames.status();
+  std::vector<double> frame_ms;
+  const int n = tour.frame_count();
+  for (int i = 0; i < n; ++i) {
+    const TourPose pose = tour.Frame(i);
+    TS_RETURN_IF_ERROR(session.stream->SeekAndWait(pose.t_s, kKeyframeTimeout));
+    const auto start = std::chrono::steady_clock::now();
+    auto image = (*frames)->Render(*session.stream, pose.t_s, PoseCamera(pose, session.scene));
+    if (!image.ok()) return image.status();
+    frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  // The first frames compile shaders and warm caches: the steady state is what the target is about.
+  const std::size_t warm = std::min<std::size_t>(5, frame_ms.size() / 10);
+  std::vector<double> steady(frame_ms.begin() + static_cast<std::ptrdiff_t>(warm), frame_ms.end());
+  std::sort(steady.begin(), steady.end());
+  const double mean = std::accumulate(steady.begin(), steady.end(), 0.0) / static_cast<double>(steady.size());
+  char line[200];
+  std::snprintf(line, sizeof line, "benchmark: %zu frames at %dx%d over t = %.0f..%.0f s (first %zu left out)",
+                steady.size(), options.width, options.height, tour.keyframes.front().t_s, tour.keyframes.back().t_s,
+                warm);
+  out << line << "\n";
+  std::snprintf(line, sizeof line, "frame_ms mean=%.2f p50=%.2f p99=%.2f fps=%.1f", mean, Percentile(steady, 0.5),
+                Percentile(steady, 0.99), 1000.0 / mean);
+  out << line << "\n";
+  return Status::Ok();
 }
 
 }  // namespace ts::viewer

@@ -59,8 +59,17 @@ std::string ViewerUsage() {
          "  --look-at X,Y,Z      point to look at in metres (default: towards the fire)\n"
          "  --offscreen          render one frame to a PNG without a visible window\n"
          "  --out FILE.png       where --offscreen writes (default var/frame.png)\n"
-         "keys: arrows move forward/back and turn, PageUp/PageDown up/down, space plays/pauses,\n"
-         "      +/- playback speed, Esc quits\n";
+         "  --encoding E         keyframes as float32 (default), quant16 or quant8\n"
+         "  --tour TOUR.json     with --offscreen: render the camera tour as a movie (needs --record)\n"
+         "  --record OUT         OUT.mp4 through ffmpeg, else a folder of numbered PNGs; in the window,\n"
+         "                       where R records to (default var/record.mp4)\n"
+         "  --click PX,PY        with --offscreen: also click that pixel of the frame and print the\n"
+         "                       visibility request and the server's answer\n"
+         "  --benchmark          fly a fixed tour offscreen at --size; last line:\n"
+         "                       frame_ms mean=M p50=A p99=B fps=F\n"
+         "keys (F1 in the window lists them): arrows or W/S move and turn, A/D step sideways,\n"
+         "      right mouse drag looks around, PageUp/PageDown or E/Q up/down, left click asks the\n"
+         "      visibility that way, space plays/pauses, +/- speed, F12 screenshot, R records, Esc quits\n";
 }
 
 Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args) {
@@ -75,8 +84,14 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
       options.offscreen = true;
       continue;
     }
+    if (flag == "--benchmark") {
+      options.benchmark = true;
+      continue;
+    }
     const bool takes_value = flag == "--server" || flag == "--experiment" || flag == "--size" ||
-                             flag == "--time" || flag == "--out" || flag == "--camera" || flag == "--look-at";
+                             flag == "--time" || flag == "--out" || flag == "--camera" || flag == "--look-at" ||
+                             flag == "--encoding" || flag == "--tour" || flag == "--record" ||
+                             flag == "--click";
     if (!takes_value) return Status::InvalidArgument("unknown flag '" + std::string(flag) + "'");
     if (i + 1 >= args.size()) return Status::InvalidArgument(std::string(flag) + " needs a value");
     const std::string_view value = args[++i];
@@ -101,6 +116,25 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
     } else if (flag == "--out") {
       if (value.empty()) return bad("a file name");
       options.out = std::string(value);
+    } else if (flag == "--encoding") {
+      if (value == "float32") {
+        options.encoding = client::Encoding::kFloat32;
+      } else if (value == "quant16") {
+        options.encoding = client::Encoding::kQuant16;
+      } else if (value == "quant8") {
+        options.encoding = client::Encoding::kQuant8;
+      } else {
+        return bad("float32, quant16 or quant8");
+      }
+    } else if (flag == "--click") {
+      const std::size_t comma = value.find(',');
+      auto x = ParseNumber(value.substr(0, comma));
+      auto y = comma == std::string_view::npos ? std::nullopt : ParseNumber(value.substr(comma + 1));
+      if (!x || !y) return bad("PX,PY in pixels");
+      options.click = glm::dvec2(*x, *y);
+    } else if (flag == "--tour" || flag == "--record") {
+      if (value.empty()) return bad("a file name");
+      (flag == "--tour" ? options.tour : options.record) = std::string(value);
     } else {
       auto v = ParseVec3(value);
       if (!v) return bad("X,Y,Z in metres");
@@ -108,6 +142,9 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
     }
   }
   if (!options.help && options.server.empty()) return Status::InvalidArgument("--server HOST:PORT is required");
+  if (options.click && !options.offscreen) return Status::InvalidArgument("--click needs --offscreen");
+  if (options.tour && !options.offscreen) return Status::InvalidArgument("--tour needs --offscreen");
+  if (options.tour && !options.record) return Status::InvalidArgument("--tour needs --record OUT");
   if (options.camera && options.look_at && *options.camera == *options.look_at) {
     return Status::InvalidArgument("--camera and --look-at are the same point");
   }

@@ -1,6 +1,8 @@
 // The viewer's command line:
 //   tunnelsight-viewer --server HOST:PORT [--experiment NAME] [--size WxH] [--time T]
 //                      [--camera X,Y,Z] [--look-at X,Y,Z] [--offscreen] [--out FILE.png]
+//                      [--encoding float32|quant16|quant8] [--tour TOUR.json] [--record OUT]
+//                      [--benchmark] [--click PX,PY]
 // Parsing only: nothing is connected or opened here. Thread-safe (no state).
 #pragma once
 
@@ -11,6 +13,7 @@
 
 #include <glm/glm.hpp>
 
+#include "ts/client/scene_client.h"
 #include "ts/status.h"
 
 namespace ts::viewer {
@@ -24,11 +27,17 @@ struct ViewerOptions {
   std::optional<std::string> out;         // PNG path of an offscreen frame
   std::optional<glm::vec3> camera;        // eye, m
   std::optional<glm::vec3> look_at;       // target, m
+  client::Encoding encoding = client::Encoding::kFloat32;  // of the scene's keyframes
+  std::optional<std::string> tour;        // camera tour JSON (tour.h)
+  std::optional<std::string> record;      // OUT.mp4 (ffmpeg pipe) or a folder of PNGs
+  std::optional<glm::dvec2> click;        // with --offscreen: a click at pixel (x, y), answered
+  bool benchmark = false;                 // fly the fixed tour, print frame times
   bool help = false;
 };
 
 // `args` without the program name. kInvalidArgument, naming the flag, for an unknown flag, a
-// missing or malformed value, or a missing --server (unless --help).
+// missing or malformed value, a missing --server (unless --help), or --tour without --offscreen
+// (a tour is a movie: it is rendered headless).
 Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args);
 
 std::string ViewerUsage();

@@ -1,6 +1,7 @@
 #include "playback.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ts::viewer {
 
@@ -20,26 +21,13 @@ float MixBetween(double t0_s, double t1_s, double t_s) {
   return static_cast<float>(std::clamp((t_s - t0_s) / (t1_s - t0_s), 0.0, 1.0));
 }
 
-PlaybackClock::PlaybackClock(double start_s, double end_s)
-    : start_s_(start_s), end_s_(std::max(start_s, end_s)), time_s_(start_s) {}
-
-void PlaybackClock::Advance(double wall_s) {
-  if (!playing_) return;
-  time_s_ += wall_s * speed_;
-  if (time_s_ >= end_s_) {
-    time_s_ = end_s_;
-    playing_ = false;
-  }
+double StepSpeed(double speed, int steps) {
+  constexpr double kMin = 0.1, kMax = 16.0;
+  const double sign = speed < 0 ? -1.0 : 1.0;
+  double magnitude = std::abs(speed);
+  for (; steps > 0; --steps) magnitude *= 2.0;
+  for (; steps < 0; ++steps) magnitude /= 2.0;
+  return sign * std::clamp(magnitude, kMin, kMax);
 }
-
-void PlaybackClock::TogglePlaying() {
-  // Playing again from the end starts over.
-  if (!playing_ && time_s_ >= end_s_) time_s_ = start_s_;
-  playing_ = !playing_;
-}
-
-void PlaybackClock::Seek(double t_s) { time_s_ = std::clamp(t_s, start_s_, end_s_); }
-
-void PlaybackClock::set_speed(double speed) { speed_ = std::clamp(speed, 1.0 / 64.0, 64.0); }
 
 }  // namespace ts::viewer

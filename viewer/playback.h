@@ -1,6 +1,6 @@
 // Playback time and the keyframes it needs (seed Algorithm 1): the viewer keeps the two keyframes
-// around the playback time and the GPU interpolates between them every frame. Pure values, no
-// I/O; not thread-safe (the render thread owns them).
+// around the playback time and the GPU interpolates between them every frame. The clock itself is
+// the server's (SceneStream); these are the pure helpers around it. No I/O, no state.
 #pragma once
 
 #include <cstddef>
@@ -25,29 +25,9 @@ std::optional<KeyframePair> Bracket(std::span<const double> times_s, double t_s)
 // Where `t_s` lies between keyframe times `t0_s` and `t1_s`, clamped to [0, 1] (0 when equal).
 float MixBetween(double t0_s, double t1_s, double t_s);
 
-// The playback clock: real time (1 s = 1 s) times `speed`, from the experiment's start, stopping
-// at its end.
-class PlaybackClock {
- public:
-  PlaybackClock(double start_s, double end_s);
-
-  // Moves time on by `wall_s` seconds of wall-clock time when playing; pauses at the end.
-  void Advance(double wall_s);
-  void TogglePlaying();
-  // Jumps to `t_s`, held within the record.
-  void Seek(double t_s);
-  // Playback speed, a factor on real time, held within [1/64, 64].
-  void set_speed(double speed);
-
-  double time_s() const { return time_s_; }
-  double speed() const { return speed_; }
-  bool playing() const { return playing_; }
-
- private:
-  double start_s_, end_s_;
-  double time_s_;
-  double speed_ = 1.0;
-  bool playing_ = true;
-};
+// The speed one step faster (steps > 0) or slower (steps < 0) than `speed`, by doublings, within
+// the server's range: |speed| from 0.1 to 16, negative rewinds. Slowing down through 0.1 does not
+// cross to rewinding (that is the rewind button's job).
+double StepSpeed(double speed, int steps);
 
 }  // namespace ts::viewer

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "camera_control.h"
 #include "convert.h"
 #include "ts/render/scene.h"
 
@@ -31,6 +32,10 @@ Result<Session> OpenSession(const ViewerOptions& options) {
   session.metadata = std::move(*metadata);
 
   session.scene = ToTunnelScene(session.metadata, static_cast<float>(session.metadata.ambient_temperature_c));
+  auto stream = SceneStream::Open(session.host, session.port, session.metadata, options.encoding,
+                                  options.time_s.value_or(session.metadata.start_time_s));
+  if (!stream.ok()) return stream.status();
+  session.stream = std::move(*stream);
   return session;
 }
 
@@ -42,7 +47,7 @@ render::Camera InitialCamera(const ViewerOptions& options, const render::TunnelS
   glm::vec3 target = eye + glm::vec3(scene.fire_base_centre_m.x >= eye.x ? 1.0f : -1.0f, 0.0f, 0.0f);
   if (options.look_at) target = *options.look_at;
   render::Camera chosen = render::Camera::LookingAt(eye, target);
-  chosen.set_clip(0.1f, std::max(1000.0f, 1.5f * scene.tunnel_size_m.x));
+  chosen.set_clip(0.1f, FarClip(scene));
   return chosen;
 }
 

@@ -1,6 +1,7 @@
 // What every viewer mode starts from: a connection to the server, the chosen experiment's
-// metadata, and the scene description built from it.
-// Not thread-safe: the Client belongs to the thread that opened the session.
+// metadata, the scene description built from it, and the viewer's scene on the server
+// (SceneStream) opened paused at the chosen time.
+// Not thread-safe: the Client belongs to the thread that opened the session (the stream is).
 #pragma once
 
 #include <cstdint>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "options.h"
+#include "scene_stream.h"
 #include "ts/client/client.h"
 #include "ts/render/camera.h"
 #include "ts/render/tunnel_scene.h"
@@ -21,11 +23,13 @@ struct Session {
   std::unique_ptr<client::Client> client;
   client::ExperimentMetadata metadata;
   render::TunnelScene scene;
+  std::unique_ptr<SceneStream> stream;
 };
 
 // Connects to options.server, picks options.experiment (or the first the server lists), reads its
-// metadata, and measures the ambient temperature from the first keyframe. kUnavailable when the
-// server cannot be reached, kNotFound for an unknown experiment or an empty server.
+// metadata and opens the scene at options.time_s (default: the record's start), paused.
+// kUnavailable when the server cannot be reached, kNotFound for an unknown experiment or an empty
+// server.
 Result<Session> OpenSession(const ViewerOptions& options);
 
 // The camera of --camera / --look-at, each defaulting to the default view's (scene.h).

@@ -1,8 +1,9 @@
 #include "window_app.h"
 
-#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <memory>
+#include <utility>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -10,92 +11,208 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include "camera_control.h"
+#include "capture.h"
 #include "gl_context.h"
-#include "keyframe_fetcher.h"
+#include "hud.h"
 #include "playback.h"
+#include "queries.h"
+#include "scene_drawer.h"
 #include "ts/render/gl/gl_renderer.h"
 #include "ts/render/scene.h"
+#include "walk.h"
 
 namespace ts::viewer {
 namespace {
 
-constexpr float kWalkSpeed = 8.0f;    // m/s; Shift runs four times faster
-constexpr float kTurnSpeed = 1.2f;    // rad/s
-constexpr float kClimbSpeed = 3.0f;   // m/s
+constexpr float kWalkSpeed = 8.0f;     // m/s; Shift runs four times faster
+constexpr float kTurnSpeed = 1.2f;     // rad/s
+constexpr float kClimbSpeed = 3.0f;    // m/s
+constexpr float kMouseLook = 0.003f;   // rad per pixel of drag
+constexpr double kDoseEvery = 2.0;     // s of wall time between dose requests
+constexpr double kRecordFps = 30;      // what a window recording is encoded at
+constexpr const char* kDefaultRecording = "var/record.mp4";
+constexpr const char* kScreenshotFolder = "var";
 
-// Key presses that act once (the held keys are polled each frame).
-struct PendingKeys {
-  bool toggle_play = false;
-  int speed_steps = 0;  // doublings (+) and halvings (-) of the playback speed
+// Key presses and clicks that act once (held keys are polled each frame).
+struct PendingInput {
+  bool toggle_play = false, rewind = false, loop = false, real_time = false;
+  int speed_steps = 0;  // doublings (+) and halvings (-)
+  int step = 0;         // keyframes
+  bool screenshot = false, toggle_recording = false, toggle_keys = false;
+  std::optional<glm::dvec2> click;  // window coordinates
+  bool looking = false;
+  glm::dvec2 last_cursor{0.0};
+  glm::dvec2 look_delta{0.0};
 };
+
+PendingInput& Input(GLFWwindow* window) { return *static_cast<PendingInput*>(glfwGetWindowUserPointer(window)); }
 
 void OnKey(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mods*/) {
   if (action != GLFW_PRESS) return;
   if (ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantCaptureKeyboard) return;
-  auto* pending = static_cast<PendingKeys*>(glfwGetWindowUserPointer(window));
-  if (key == GLFW_KEY_SPACE) pending->toggle_play = true;
-  if (key == GLFW_KEY_KP_ADD || key == GLFW_KEY_EQUAL) pending->speed_steps += 1;
-  if (key == GLFW_KEY_KP_SUBTRACT || key == GLFW_KEY_MINUS) pending->speed_steps -= 1;
-  if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(window, GLFW_TRUE);
+  PendingInput& in = Input(window);
+  switch (key) {
+    case GLFW_KEY_SPACE: in.toggle_play = true; break;
+    case GLFW_KEY_KP_ADD: case GLFW_KEY_EQUAL: in.speed_steps += 1; break;
+    case GLFW_KEY_KP_SUBTRACT: case GLFW_KEY_MINUS: in.speed_steps -= 1; break;
+    case GLFW_KEY_BACKSPACE: in.rewind = true; break;
+    case GLFW_KEY_COMMA: in.step -= 1; break;
+    case GLFW_KEY_PERIOD: in.step += 1; break;
+    case GLFW_KEY_L: in.loop = true; break;
+    case GLFW_KEY_T: in.real_time = true; break;
+    case GLFW_KEY_F12: in.screenshot = true; break;
+    case GLFW_KEY_R: in.toggle_recording = true; break;
+    case GLFW_KEY_F1: in.toggle_keys = true; break;
+    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
+    default: break;
+  }
+}
+
+void OnMouseButton(GLFWwindow* window, int button, int action, int /*mods*/) {
+  if (ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantCaptureMouse) return;
+  PendingInput& in = Input(window);
+  double x = 0, y = 0;
+  glfwGetCursorPos(window, &x, &y);
+  if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS) in.click = glm::dvec2(x, y);
+  if (button == GLFW_MOUSE_BUTTON_RIGHT) {
+    in.looking = action == GLFW_PRESS;
+    in.last_cursor = glm::dvec2(x, y);
+  }
+}
+
+void OnCursor(GLFWwindow* window, double x, double y) {
+  PendingInput& in = Input(window);
+  if (!in.looking) return;
+  in.look_delta += glm::dvec2(x, y) - in.last_cursor;
+  in.last_cursor = glm::dvec2(x, y);
 }
 
 void MoveCamera(GLFWwindow* window, render::Camera& camera, float dt) {
   auto held = [window](int key) { return glfwGetKey(window, key) == GLFW_PRESS; };
   const float run = held(GLFW_KEY_LEFT_SHIFT) || held(GLFW_KEY_RIGHT_SHIFT) ? 4.0f : 1.0f;
-  if (held(GLFW_KEY_UP)) camera.MoveForward(kWalkSpeed * run * dt);
-  if (held(GLFW_KEY_DOWN)) camera.MoveForward(-kWalkSpeed * run * dt);
+  const float walk = kWalkSpeed * run * dt, climb = kClimbSpeed * run * dt;
+  if (held(GLFW_KEY_UP) || held(GLFW_KEY_W)) camera.MoveForward(walk);
+  if (held(GLFW_KEY_DOWN) || held(GLFW_KEY_S)) camera.MoveForward(-walk);
+  if (held(GLFW_KEY_A)) Strafe(camera, -walk);
+  if (held(GLFW_KEY_D)) Strafe(camera, walk);
   if (held(GLFW_KEY_LEFT)) camera.Turn(kTurnSpeed * dt);
   if (held(GLFW_KEY_RIGHT)) camera.Turn(-kTurnSpeed * dt);
-  if (held(GLFW_KEY_PAGE_UP)) camera.MoveUp(kClimbSpeed * run * dt);
-  if (held(GLFW_KEY_PAGE_DOWN)) camera.MoveUp(-kClimbSpeed * run * dt);
+  if (held(GLFW_KEY_PAGE_UP) || held(GLFW_KEY_E)) camera.MoveUp(climb);
+  if (held(GLFW_KEY_PAGE_DOWN) || held(GLFW_KEY_Q)) camera.MoveUp(-climb);
 }
 
-// The keyframe pair on the GPU, by the times it was asked for.
-struct ShownKeyframes {
-  std::shared_ptr<const render::TemperatureGrid> before, after;
-  double before_s = 0, after_s = 0;
-};
-
-class HudGuard {
+class ImGuiGuard {
  public:
-  explicit HudGuard(GLFWwindow* window) {
+  explicit ImGuiGuard(GLFWwindow* window) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to wherever the viewer runs
     ImGui::StyleColorsDark();
-    ImGui_ImplGlfw_InitForOpenGL(window, true);  // chains the viewer's own key callback
+    ImGui_ImplGlfw_InitForOpenGL(window, true);  // chains the viewer's own callbacks
     ImGui_ImplOpenGL3_Init("#version 330 core");
   }
-  ~HudGuard() {
+  ~ImGuiGuard() {
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
   }
-  HudGuard(const HudGuard&) = delete;
-  HudGuard& operator=(const HudGuard&) = delete;
+  ImGuiGuard(const ImGuiGuard&) = delete;
+  ImGuiGuard& operator=(const ImGuiGuard&) = delete;
 };
 
-void DrawHud(const Session& session, const PlaybackClock& clock, const render::Camera& camera, double frame_ms,
-             bool has_keyframes, const std::string& error) {
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
-  ImGui::NewFrame();
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_Always);
-  ImGui::Begin("tunnelsight", nullptr,
-               ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
-  const auto& m = session.metadata;
-  ImGui::TextUnformatted(m.title.empty() ? m.name.c_str() : m.title.c_str());
-  ImGui::Text("time %.1f s  (%.0f .. %.0f s)", clock.time_s(), m.start_time_s, m.end_time_s);
-  ImGui::Text("speed %gx  %s", clock.speed(), clock.playing() ? "playing" : "paused (space plays)");
-  ImGui::Text("frame %.1f ms", frame_ms);
-  const glm::vec3& p = camera.position();
-  ImGui::Text("camera x %.1f  y %.1f  z %.1f m", p.x, p.y, p.z);
-  if (!has_keyframes) ImGui::TextUnformatted("loading keyframes ...");
-  if (!error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.3f, 1.0f), "%s", error.c_str());
-  ImGui::End();
-  ImGui::Render();
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+// The playback commands of this frame's keys, in the order they apply.
+std::vector<client::PlaybackCommand> KeyCommands(PendingInput& in, const client::PlaybackState& state,
+                                                 bool* moved_time) {
+  std::vector<client::PlaybackCommand> commands;
+  if (in.toggle_play) commands.push_back(state.playing ? client::PlaybackCommand::Pause() : client::PlaybackCommand::Play());
+  if (in.speed_steps != 0) commands.push_back(client::PlaybackCommand::Speed(StepSpeed(state.speed, in.speed_steps)));
+  if (in.rewind) {
+    commands.push_back(client::PlaybackCommand::Speed(-state.speed));
+    *moved_time = true;
+  }
+  if (in.step != 0) {
+    commands.push_back(client::PlaybackCommand::Step(in.step));
+    *moved_time = true;
+  }
+  if (in.loop) commands.push_back(client::PlaybackCommand::Loop(!state.loop));
+  if (in.real_time) commands.push_back(client::PlaybackCommand::RealTime());
+  in.toggle_play = in.rewind = in.loop = in.real_time = false;
+  in.speed_steps = in.step = 0;
+  return commands;
 }
+
+// Screenshots and recordings: the scene drawn a second time into a target of the window's size
+// and read back (ts_render reads targets, not the window), without the HUD.
+class WindowCapture {
+ public:
+  WindowCapture(render::Renderer& renderer, std::filesystem::path recording)
+      : renderer_(renderer), recording_path_(std::move(recording)) {}
+
+  bool recording() const { return sink_ != nullptr; }
+  const std::string& note() const { return note_; }
+
+  Status ToggleRecording(int width, int height) {
+    if (sink_) return StopRecording();
+    auto sink = OpenFrameSink(recording_path_, width, height, kRecordFps);
+    if (!sink.ok()) {
+      note_ = sink.status().message();
+      return Status::Ok();
+    }
+    sink_ = std::move(*sink);
+    note_ = "recording to " + recording_path_.string();
+    return Status::Ok();
+  }
+
+  // Draws with `draw` into the capture target and takes the frame where it is wanted.
+  template <typename DrawFn>
+  Status Capture(int width, int height, bool screenshot, DrawFn&& draw) {
+    if (!screenshot && !sink_) return Status::Ok();
+    if (sink_ && (width != record_width_ || height != record_height_) && record_width_ != 0) {
+      note_ = "the window changed size: recording stopped";
+      return StopRecording();
+    }
+    if (!target_ || target_->width() != width || target_->height() != height) {
+      auto target = renderer_.CreateTarget(width, height);
+      if (!target.ok()) return target.status();
+      target_ = std::move(*target);
+    }
+    renderer_.BindTarget(*target_);
+    TS_RETURN_IF_ERROR(draw());
+    auto image = renderer_.ReadPixels(*target_);
+    if (!image.ok()) return image.status();
+    if (screenshot) {
+      auto path = WriteScreenshot(*image, kScreenshotFolder);
+      note_ = path.ok() ? "screenshot " + path->string() : path.status().message();
+    }
+    if (sink_) {
+      record_width_ = width, record_height_ = height;
+      if (Status s = sink_->Write(*image); !s.ok()) {
+        note_ = s.message();
+        sink_.reset();
+      }
+    }
+    return Status::Ok();
+  }
+
+  Status StopRecording() {
+    if (!sink_) return Status::Ok();
+    Status finished = sink_->Finish();
+    note_ = finished.ok() ? recording_path_.string() + ": " + std::to_string(sink_->frames()) + " frames"
+                          : finished.message();
+    sink_.reset();
+    record_width_ = record_height_ = 0;
+    return Status::Ok();
+  }
+
+ private:
+  render::Renderer& renderer_;
+  std::filesystem::path recording_path_;
+  std::unique_ptr<render::RenderTarget> target_;
+  std::unique_ptr<FrameSink> sink_;
+  int record_width_ = 0, record_height_ = 0;
+  std::string note_;
+};
 
 }  // namespace
 
@@ -106,27 +223,34 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
   if (!context.ok()) return context.status();
   GLFWwindow* window = (*context)->window();
   glfwSwapInterval(1);
-  PendingKeys pending;
-  glfwSetWindowUserPointer(window, &pending);
+  PendingInput input;
+  glfwSetWindowUserPointer(window, &input);
   glfwSetKeyCallback(window, OnKey);
+  glfwSetMouseButtonCallback(window, OnMouseButton);
+  glfwSetCursorPosCallback(window, OnCursor);
 
   auto renderer = render::gl::CreateGlRenderer();
   if (!renderer.ok()) return renderer.status();
-  HudGuard hud(window);
+  ImGuiGuard imgui(window);
   auto scene = render::Scene::Create(**renderer, session.scene);
   if (!scene.ok()) return scene.status();
+  SceneDrawer drawer(**scene);
+  WindowCapture capture(**renderer, options.record.value_or(kDefaultRecording));
+  QueryWorker queries(session.host, session.port);
+  WalkRecorder walk(session.scene.tunnel_size_m);
+  SceneStream& stream = *session.stream;
+  TS_RETURN_IF_ERROR(stream.Control(client::PlaybackCommand::Play()));
 
   render::Camera camera = InitialCamera(options, session.scene);
-  PlaybackClock clock(m.start_time_s, m.end_time_s);
-  if (options.time_s) clock.Seek(*options.time_s);
-  KeyframeFetcher fetcher(session.host, session.port, m);
-  ShownKeyframes shown;
-  const auto& times = m.keyframe_times_s;
+  const float far_m = FarClip(session.scene);
+  bool show_keys = false;
   std::string error;
-
   using Clock = std::chrono::steady_clock;
   auto last = Clock::now();
+  auto last_dose = last;
+  std::uint64_t dose_version = 0;
   double frame_ms = 0;
+  HudActions hud_actions;
   while (glfwWindowShouldClose(window) == GLFW_FALSE) {
     glfwPollEvents();
     const auto now = Clock::now();
@@ -135,40 +259,81 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
     frame_ms = frame_ms == 0 ? dt * 1000.0 : 0.9 * frame_ms + 0.1 * dt * 1000.0;
 
     if (!ImGui::GetIO().WantCaptureKeyboard) MoveCamera(window, camera, static_cast<float>(dt));
-    if (pending.toggle_play) clock.TogglePlaying();
-    for (; pending.speed_steps > 0; --pending.speed_steps) clock.set_speed(clock.speed() * 2.0);
-    for (; pending.speed_steps < 0; ++pending.speed_steps) clock.set_speed(clock.speed() / 2.0);
-    pending.toggle_play = false;
-    clock.Advance(dt);
-
-    if (auto pair = Bracket(times, clock.time_s())) {
-      // The pair around now, then the next keyframe so that crossing into it does not stall.
-      const std::size_t next = std::min(pair->after + 1, times.size() - 1);
-      fetcher.Want({times[pair->before], times[pair->after], times[next]});
-      auto before = fetcher.Get(times[pair->before]);
-      auto after = fetcher.Get(times[pair->after]);
-      if (before && after && (before != shown.before || after != shown.after)) {
-        Status bound = (*scene)->SetKeyframes(*before, *after);
-        if (!bound.ok()) return bound;
-        shown = {before, after, times[pair->before], times[pair->after]};
-      }
+    if (input.look_delta != glm::dvec2(0.0)) {
+      Look(camera, static_cast<float>(-input.look_delta.x * kMouseLook),
+           static_cast<float>(-input.look_delta.y * kMouseLook), far_m);
+      input.look_delta = glm::dvec2(0.0);
     }
-    error = fetcher.last_error();
+    // The HUD's actions are last frame's clicks: used once, then cleared.
+    const HudActions clicked = std::exchange(hud_actions, HudActions{});
+    bool moved_time = clicked.moved_time;
+    std::vector<client::PlaybackCommand> commands = KeyCommands(input, stream.playback(), &moved_time);
+    commands.insert(commands.begin(), clicked.commands.begin(), clicked.commands.end());
+    for (const auto& command : commands) {
+      if (Status s = stream.Control(command); !s.ok()) error = s.message();
+    }
+    if (moved_time) walk.Restart();
+    if (clicked.toggle_keys || input.toggle_keys) show_keys = !show_keys;
+    input.toggle_keys = false;
 
-    int width = 0, height = 0;
+    const double t_s = stream.TimeNow();
+    walk.Record(camera.position(), t_s);
+    if (now - last_dose > std::chrono::duration<double>(kDoseEvery) && walk.version() != dose_version &&
+        walk.waypoints().size() >= 2 && !queries.dose_pending()) {
+      queries.AskDose(walk.Request(m.name));
+      dose_version = walk.version();
+      last_dose = now;
+    }
+    auto bound = drawer.Update(stream, t_s);
+    if (!bound.ok()) return bound.status();
+    if (!stream.last_error().empty()) error = stream.last_error();
+
+    int width = 0, height = 0, window_w = 0, window_h = 0;
     glfwGetFramebufferSize(window, &width, &height);
-    if (width > 0 && height > 0) {
+    glfwGetWindowSize(window, &window_w, &window_h);
+    if (width > 0 && height > 0 && window_w > 0 && window_h > 0) {
+      const float aspect = static_cast<float>(width) / static_cast<float>(height);
+      if (input.click) {
+        // Window coordinates to framebuffer pixels (they differ on high-density screens).
+        const double sx = static_cast<double>(width) / window_w, sy = static_cast<double>(height) / window_h;
+        queries.AskVisibility(ClickRequest(m.name, t_s, camera, width, height, input.click->x * sx, input.click->y * sy));
+        input.click.reset();
+      }
+      if (input.toggle_recording || clicked.toggle_recording) TS_RETURN_IF_ERROR(capture.ToggleRecording(width, height));
+      input.toggle_recording = false;
+      TS_RETURN_IF_ERROR(capture.Capture(width, height, input.screenshot || clicked.screenshot,
+                                         [&] { return drawer.Draw(camera, aspect, t_s); }));
+      input.screenshot = false;
+
       (*renderer)->BindWindow(width, height);
-      // Until the new pair arrives the old one is held at its nearest end.
-      const float mix = MixBetween(shown.before_s, shown.after_s, clock.time_s());
-      Status drawn = (*scene)->Draw(camera, static_cast<float>(width) / static_cast<float>(height), mix,
-                                    static_cast<float>(clock.time_s()));
-      if (!drawn.ok()) return drawn;
-      DrawHud(session, clock, camera, frame_ms, (*scene)->has_keyframes(), error);
+      TS_RETURN_IF_ERROR(drawer.Draw(camera, aspect, t_s));
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      HudView view;
+      view.metadata = &m;
+      view.playback = stream.playback();
+      view.time_s = t_s;
+      view.frame_ms = frame_ms;
+      view.camera_m = camera.position();
+      view.has_keyframes = *bound;
+      view.error = error;
+      view.visibility = queries.visibility();
+      view.dose = queries.dose();
+      view.walk_waypoints = walk.waypoints().size();
+      view.capture_note = capture.note();
+      view.recording = capture.recording();
+      view.show_keys = show_keys;
+      view.view_projection = camera.Projection(aspect) * camera.View();
+      view.width = window_w;
+      view.height = window_h;
+      hud_actions = DrawHud(view);
+      ImGui::Render();
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     }
     glfwSwapBuffers(window);
   }
-  return Status::Ok();
+  return capture.StopRecording();
 }
 
 }  // namespace ts::viewer

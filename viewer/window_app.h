@@ -1,6 +1,7 @@
-// The interactive viewer: a GLFW window with the scene, seed-style camera keys, real-time playback
-// fed by a background KeyframeFetcher, and a small Dear ImGui HUD. Returns when the window closes.
-// Use from the main thread (GLFW requires it).
+// The interactive viewer: a GLFW window with the scene played by the server's clock (SceneStream),
+// seed-style arrow keys plus WASD and mouse look, clicks that ask the server for the visibility
+// that way, the walk's dose, the Dear ImGui HUD and timeline (hud.h), F12 screenshots and R
+// recording (capture.h). Returns when the window closes. Use from the main thread (GLFW needs it).
 #pragma once
 
 #include "options.h"

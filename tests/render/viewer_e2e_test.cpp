@@ -2,6 +2,8 @@
 // tunnelsight-server on 127.0.0.1:0, and the real tunnelsight-viewer rendering offscreen PNGs that
 // are read back and measured.
 #include <chrono>
+#include <cstdio>
+#include <fstream>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -10,7 +12,7 @@
 #include <gtest/gtest.h>
 #include <stb/stb_image.h>
 
-#include "keyframe_fetcher.h"
+#include "ts/render/camera.h"
 #include "ts/client/client.h"
 #include "ts/import/bundle.h"
 #include "ts/store/experiment_store.h"
@@ -226,40 +228,87 @@ TEST_F(ViewerEndToEndTest, UnknownFlagPrintsUsage) {
   EXPECT_NE(run.output.find("usage: tunnelsight-viewer"), std::string::npos) << run.output;
 }
 
-TEST_F(ViewerEndToEndTest, FetcherDeliversTheWantedKeyframes) {
-  auto address = client::ParseHostPort(*address_);
-  ASSERT_TRUE(address.ok());
-  auto client = client::Client::Connect(address->first, address->second);
-  ASSERT_TRUE(client.ok()) << client.status().ToString();
-  auto metadata = (*client)->GetMetadata(kExperiment);
-  ASSERT_TRUE(metadata.ok()) << metadata.status().ToString();
-  const std::vector<double>& times = metadata->keyframe_times_s;
-  ASSERT_GT(times.size(), 40u);
-  viewer::KeyframeFetcher fetcher(address->first, address->second, *metadata);
-  const std::vector<double> wanted = {times[40], times[41]};
-  fetcher.Want(wanted);
-  Status arrived = fetcher.WaitFor(wanted, 30s);
-  ASSERT_TRUE(arrived.ok()) << arrived.ToString();
-  auto frame = fetcher.Get(times[40]);
-  ASSERT_NE(frame, nullptr);
-  EXPECT_EQ(frame->values_c.size(), frame->size());
-  EXPECT_GE(frame->nx, 16);
-  EXPECT_EQ(fetcher.last_error(), "");
-  // A keyframe no longer wanted is dropped.
-  fetcher.Want({times[41]});
-  EXPECT_EQ(fetcher.Get(times[40]), nullptr);
-  EXPECT_NE(fetcher.Get(times[41]), nullptr);
+TEST_F(ViewerEndToEndTest, ClickSendsTheVisibilityRequestThroughThatPixel) {
+  // A point ahead and off to the left and above; the click lands on its pixel, so the request
+  // must leave the eye in its direction.
+  const glm::vec3 eye(100, 0, 1.7f), target(200, 0, 1.7f), aim(130, 2, 3);
+  render::Camera camera = render::Camera::LookingAt(eye, target);
+  camera.set_clip(0.1f, 1280.1f);
+  const int w = 640, h = 360;
+  const glm::vec4 clip = camera.Projection(float(w) / h) * camera.View() * glm::vec4(aim, 1);
+  const double px = (clip.x / clip.w * 0.5 + 0.5) * w, py = (0.5 - clip.y / clip.w * 0.5) * h;
+  ViewerRun run = RunViewer({"--server", *address_, "--experiment", kExperiment, "--offscreen", "--size", "640x360",
+                             "--time", "1200", "--camera", "100,0,1.7", "--look-at", "200,0,1.7", "--out",
+                             (temp_->path() / "click.png").string(), "--click",
+                             std::to_string(px) + "," + std::to_string(py)});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  glm::dvec3 from, d, end;
+  double t = 0, distance = 0;
+  char reason[32] = {};
+  const std::size_t at = run.output.find(": from ");
+  ASSERT_NE(at, std::string::npos) << run.output;
+  ASSERT_EQ(std::sscanf(run.output.c_str() + at, ": from %lf,%lf,%lf direction %lf,%lf,%lf t=%lf: %lf m (%31[a-z]) end %lf,%lf,%lf",
+                        &from.x, &from.y, &from.z, &d.x, &d.y, &d.z, &t, &distance, reason, &end.x, &end.y, &end.z),
+            12)
+      << run.output;
+  const glm::dvec3 expected = glm::normalize(glm::dvec3(aim) - glm::dvec3(eye));
+  EXPECT_LT(glm::length(from - glm::dvec3(eye)), 1e-4) << run.output;
+  EXPECT_LT(glm::length(d - expected), 1e-3) << run.output;
+  EXPECT_EQ(t, 1200);
+  // The server's answer lies on that ray (a full-scale experiment: distance in the tunnel's metres).
+  EXPECT_GT(distance, 0);
+  EXPECT_LT(glm::length(end - (from + distance * d)), 0.05) << run.output;
 }
 
-TEST_F(ViewerEndToEndTest, FetcherReportsAnUnreachableServer) {
-  client::ExperimentMetadata metadata;
-  metadata.name = kExperiment;
-  metadata.tunnel_size_m = {853.4, 8.8, 7.9};
-  viewer::KeyframeFetcher fetcher("127.0.0.1", testing::UnusedPort(), metadata);
-  fetcher.Want({0.0});
-  Status arrived = fetcher.WaitFor({0.0}, 10s);
-  EXPECT_EQ(arrived.code(), StatusCode::kUnavailable);
-  EXPECT_NE(fetcher.last_error(), "");
+TEST_F(ViewerEndToEndTest, OffscreenTourBecomesAnMp4WithEveryFrame) {
+  const fs::path tour = temp_->path() / "tour.json";
+  {
+    std::ofstream out(tour);
+    out << R"({"fps": 10, "keyframes": [
+      {"at_s": 0, "t_s": 900, "position": [20, 0, 1.7], "look_at": [120, 0, 1.7]},
+      {"at_s": 1, "t_s": 1000, "position": [60, 1, 2.0], "look_at": [160, 0, 1.7]},
+      {"at_s": 2, "t_s": 1100, "position": [100, 0, 1.7], "look_at": [200, 0, 1.7]}]})";
+  }
+  const fs::path movie = temp_->path() / "tour.mp4";
+  ViewerRun run = RunViewer({"--server", *address_, "--experiment", kExperiment, "--offscreen", "--size", "320x240",
+                             "--tour", tour.string(), "--record", movie.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("frame 21/21 (100%)"), std::string::npos) << run.output;
+  auto probe = ChildProcess::Start({"/usr/bin/env", "ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+                                    "-show_entries", "stream=nb_read_frames,width,height", "-of", "csv=p=0",
+                                    movie.string()},
+                                   {.env = ChildProcess::Environment(), .stderr_file = {}});
+  ASSERT_TRUE(probe.ok()) << probe.status().ToString();
+  auto code = (*probe)->Wait(60s);
+  ASSERT_TRUE(code.ok());
+  EXPECT_EQ(*code, 0) << (*probe)->output();
+  EXPECT_EQ((*probe)->output(), "320,240,21\n");
+}
+
+TEST_F(ViewerEndToEndTest, BadTourIsOneLineNamingTheField) {
+  const fs::path tour = temp_->path() / "bad-tour.json";
+  {
+    std::ofstream out(tour);
+    out << R"({"fps": 30, "keyframes": [{"at_s": 0, "t_s": 0, "position": [1, 0], "look_at": [2, 0, 1]}]})";
+  }
+  ViewerRun run = RunViewer({"--server", *address_, "--offscreen", "--tour", tour.string(), "--record",
+                             (temp_->path() / "never.mp4").string()});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.output.find("bad-tour.json: keyframes[0].position"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(temp_->path() / "never.mp4"));
+}
+
+TEST_F(ViewerEndToEndTest, BenchmarkEndsWithTheFrameTimeLine) {
+  ViewerRun run = RunViewer({"--server", *address_, "--experiment", kExperiment, "--benchmark", "--size", "160x90"});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string out = run.output;
+  const std::size_t last = out.rfind('\n', out.size() - 2);
+  const std::string line = out.substr(last == std::string::npos ? 0 : last + 1);
+  double mean = 0, p50 = 0, p99 = 0, fps = 0;
+  ASSERT_EQ(std::sscanf(line.c_str(), "frame_ms mean=%lf p50=%lf p99=%lf fps=%lf", &mean, &p50, &p99, &fps), 4) << out;
+  EXPECT_GT(mean, 0);
+  EXPECT_LE(p50, p99);
+  EXPECT_NEAR(fps, 1000.0 / mean, 0.1);
 }
 
 }  // namespace

@@ -36,40 +36,12 @@ TEST(PlaybackTest, MixBetweenIsClamped) {
   EXPECT_FLOAT_EQ(MixBetween(10, 10, 10), 0.0f);
 }
 
-TEST(PlaybackTest, ClockRunsInRealTimeFromTheStart) {
-  PlaybackClock clock(100, 200);
-  EXPECT_EQ(clock.time_s(), 100);
-  EXPECT_TRUE(clock.playing());
-  clock.Advance(1.5);
-  EXPECT_DOUBLE_EQ(clock.time_s(), 101.5);
-}
-
-TEST(PlaybackTest, PausedClockStands) {
-  PlaybackClock clock(0, 10);
-  clock.TogglePlaying();
-  clock.Advance(3);
-  EXPECT_EQ(clock.time_s(), 0);
-}
-
-TEST(PlaybackTest, ClockStopsAtTheEndAndPlayingAgainStartsOver) {
-  PlaybackClock clock(0, 10);
-  clock.Advance(25);
-  EXPECT_EQ(clock.time_s(), 10);
-  EXPECT_FALSE(clock.playing());
-  clock.TogglePlaying();
-  EXPECT_EQ(clock.time_s(), 0);
-  EXPECT_TRUE(clock.playing());
-}
-
-TEST(PlaybackTest, SpeedScalesTimeAndSeekStaysInTheRecord) {
-  PlaybackClock clock(0, 100);
-  clock.set_speed(4);
-  clock.Advance(2);
-  EXPECT_DOUBLE_EQ(clock.time_s(), 8);
-  clock.Seek(-3);
-  EXPECT_EQ(clock.time_s(), 0);
-  clock.set_speed(1e6);
-  EXPECT_EQ(clock.speed(), 64);
+TEST(PlaybackTest, StepSpeedDoublesAndHalvesWithinTheServersRange) {
+  EXPECT_DOUBLE_EQ(StepSpeed(1, 1), 2);
+  EXPECT_DOUBLE_EQ(StepSpeed(1, -2), 0.25);
+  EXPECT_DOUBLE_EQ(StepSpeed(8, 3), 16);
+  EXPECT_DOUBLE_EQ(StepSpeed(0.2, -5), 0.1);
+  EXPECT_DOUBLE_EQ(StepSpeed(-2, 1), -4);  // rewinding faster stays a rewind
 }
 
 }  // namespace

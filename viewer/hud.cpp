@@ -1,0 +1,171 @@
+#include "hud.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include <imgui.h>
+
+#include "playback.h"
+
+namespace ts::viewer {
+namespace {
+
+constexpr ImGuiWindowFlags kPanel =
+    ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing;
+
+// Where a point lands on the screen, or nullopt behind the camera.
+std::optional<ImVec2> ToScreen(const HudView& v, const std::array<double, 3>& p) {
+  const glm::vec4 clip = v.view_projection * glm::vec4(p[0], p[1], p[2], 1.0);
+  if (clip.w <= 1e-3f) return std::nullopt;
+  const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+  return ImVec2((ndc.x * 0.5f + 0.5f) * static_cast<float>(v.width), (0.5f - ndc.y * 0.5f) * static_cast<float>(v.height));
+}
+
+// The ray of the last click, from half a metre ahead of where it started (the start itself is the
+// eye, which projects nowhere useful) to its end, with the end marked.
+void DrawRay(const HudView& v) {
+  if (!v.visibility || !v.visibility->status.ok()) return;
+  const auto& request = v.visibility->request;
+  const auto& end = v.visibility->result.end_m;
+  std::array<double, 3> start{};
+  for (int i = 0; i < 3; ++i) start[i] = request.from_m[i] + 0.5 * request.direction[i];
+  auto a = ToScreen(v, start);
+  auto b = ToScreen(v, end);
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const ImU32 colour = IM_COL32(255, 220, 60, 255);
+  if (a && b) draw->AddLine(*a, *b, colour, 2.0f);
+  if (b) {
+    draw->AddCircle(*b, 7.0f, colour, 16, 2.0f);
+    char label[64];
+    std::snprintf(label, sizeof label, "%.1f m", v.visibility->result.distance_m);
+    draw->AddText(ImVec2(b->x + 9, b->y - 7), colour, label);
+  }
+}
+
+void StatusPanel(const HudView& v) {
+  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  ImGui::Begin("tunnelsight", nullptr, kPanel);
+  const auto& m = *v.metadata;
+  ImGui::TextUnformatted(m.title.empty() ? m.name.c_str() : m.title.c_str());
+  ImGui::Text("time %.1f s  (%.0f .. %.0f s)", v.time_s, m.start_time_s, m.end_time_s);
+  ImGui::Text("speed %+.2gx  %s%s", v.playback.speed, v.playback.playing ? "playing" : "paused",
+              v.playback.loop ? ", looping" : "");
+  ImGui::Text("frame %.1f ms (%.0f fps)", v.frame_ms, v.frame_ms > 0 ? 1000.0 / v.frame_ms : 0.0);
+  ImGui::Text("camera x %.1f  y %.1f  z %.1f m", v.camera_m.x, v.camera_m.y, v.camera_m.z);
+  ImGui::Separator();
+  if (!v.visibility) {
+    ImGui::TextUnformatted("visibility: click in the scene");
+  } else if (!v.visibility->status.ok()) {
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "visibility: %s", v.visibility->status.message().c_str());
+  } else {
+    const auto& r = v.visibility->result;
+    ImGui::Text("visibility %.1f m (%s) at t = %.1f s%s", r.distance_m, r.reason.c_str(), v.visibility->request.time_s,
+                r.full_scale ? ", full scale" : "");
+  }
+  if (!v.dose) {
+    ImGui::Text("walk dose: %zu waypoints, waiting for time to run", v.walk_waypoints);
+  } else if (!v.dose->status.ok()) {
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "walk dose: %s", v.dose->status.message().c_str());
+  } else {
+    const auto& d = v.dose->totals;
+    ImGui::Text("walk FED %.3f (governing: %s) over %zu waypoints", d.fed, d.governing.c_str(), v.dose->waypoints);
+    ImGui::Text("  gas %.3f  CO2 %.3f  heat %.3f", d.gas, d.co2, d.heat);
+  }
+  if (v.recording) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "recording");
+  if (!v.capture_note.empty()) ImGui::TextUnformatted(v.capture_note.c_str());
+  if (!v.has_keyframes) ImGui::TextUnformatted("loading keyframes ...");
+  if (!v.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", v.error.c_str());
+  ImGui::TextDisabled("F1: keys");
+  ImGui::End();
+}
+
+void Timeline(const HudView& v, HudActions& actions) {
+  const auto& m = *v.metadata;
+  ImGui::SetNextWindowPos(ImVec2(10, static_cast<float>(v.height) - 90), ImGuiCond_FirstUseEver);
+  ImGui::Begin("timeline", nullptr, kPanel);
+  const double speed = v.playback.speed;
+  if (ImGui::Button("rewind")) {
+    actions.commands.push_back(client::PlaybackCommand::Speed(-std::abs(speed)));
+    actions.commands.push_back(client::PlaybackCommand::Play());
+    actions.moved_time = true;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("|<")) {
+    actions.commands.push_back(client::PlaybackCommand::Step(-1));
+    actions.moved_time = true;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(v.playback.playing ? "pause" : "play")) {
+    actions.commands.push_back(v.playback.playing ? client::PlaybackCommand::Pause() : client::PlaybackCommand::Play());
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(">|")) {
+    actions.commands.push_back(client::PlaybackCommand::Step(1));
+    actions.moved_time = true;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("slower")) actions.commands.push_back(client::PlaybackCommand::Speed(StepSpeed(speed, -1)));
+  ImGui::SameLine();
+  if (ImGui::Button("faster")) actions.commands.push_back(client::PlaybackCommand::Speed(StepSpeed(speed, 1)));
+  ImGui::SameLine();
+  if (ImGui::Button("real time")) actions.commands.push_back(client::PlaybackCommand::RealTime());
+  ImGui::SameLine();
+  bool loop = v.playback.loop;
+  if (ImGui::Checkbox("loop", &loop)) actions.commands.push_back(client::PlaybackCommand::Loop(loop));
+  ImGui::SameLine();
+  ImGui::Text("%+.2gx", speed);
+
+  static float seek = 0;  // the slider's own value while dragged; follows the clock otherwise
+  if (!ImGui::IsAnyItemActive()) seek = static_cast<float>(v.time_s);
+  ImGui::SetNextItemWidth(std::max(200.0f, static_cast<float>(v.width) * 0.6f));
+  ImGui::SliderFloat("##seek", &seek, static_cast<float>(m.start_time_s), static_cast<float>(m.end_time_s), "%.1f s");
+  if (ImGui::IsItemDeactivatedAfterEdit()) {
+    actions.commands.push_back(client::PlaybackCommand::Seek(seek));
+    actions.moved_time = true;
+  }
+  ImGui::End();
+}
+
+void KeysPanel(const HudView& v) {
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(v.width) - 420, 10), ImGuiCond_FirstUseEver);
+  ImGui::Begin("keys (F1)", nullptr, kPanel);
+  for (const std::string& line : KeyList()) ImGui::TextUnformatted(line.c_str());
+  ImGui::End();
+}
+
+}  // namespace
+
+const std::vector<std::string>& KeyList() {
+  static const std::vector<std::string> keys = {
+      "Up / W, Down / S      walk forward, back (Shift: run)",
+      "Left, Right           turn",
+      "A, D                  step left, right",
+      "right mouse drag      look around",
+      "PageUp / E, PageDown / Q   rise, sink",
+      "left click            visibility in that direction",
+      "Space                 play / pause",
+      "+ / -                 faster / slower",
+      "Backspace             reverse the direction of play",
+      ", / .                 step one keyframe back / on",
+      "L                     loop on / off",
+      "T                     real time (1 s = 1 s)",
+      "F12                   screenshot (var/screenshot-NNNN.png)",
+      "R                     start / stop recording (--record, default var/record.mp4)",
+      "F1                    this list",
+      "Esc                   quit",
+  };
+  return keys;
+}
+
+HudActions DrawHud(const HudView& view) {
+  HudActions actions;
+  DrawRay(view);
+  StatusPanel(view);
+  Timeline(view, actions);
+  if (view.show_keys) KeysPanel(view);
+  return actions;
+}
+
+}  // namespace ts::viewer

@@ -1,0 +1,51 @@
+// The window's Dear ImGui overlay: the status panel (experiment and playback time, speed, frame
+// time, the last click's visibility, the walk's dose), the timeline (play/pause, speed, rewind,
+// step, seek, loop, real time), the key list (F1), and the clicked ray drawn over the scene with
+// its end marked. Drawing only: what the user asked for comes back as HudActions, to be sent by
+// the caller. Call between ImGui::NewFrame and ImGui::Render, on the render thread.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "queries.h"
+#include "ts/client/client.h"
+#include "ts/client/scene_client.h"
+
+namespace ts::viewer {
+
+struct HudView {
+  const client::ExperimentMetadata* metadata = nullptr;  // REQUIRES: set
+  client::PlaybackState playback;
+  double time_s = 0;
+  double frame_ms = 0;
+  glm::vec3 camera_m{0.0f};
+  bool has_keyframes = false;
+  std::string error;
+  std::optional<VisibilityAnswer> visibility;
+  std::optional<DoseAnswer> dose;
+  std::size_t walk_waypoints = 0;
+  std::string capture_note;  // the last screenshot or recording line
+  bool recording = false;
+  bool show_keys = false;
+  glm::mat4 view_projection{1.0f};  // of the drawn frame, for the ray overlay
+  int width = 0, height = 0;        // of the window, in ImGui's (window) coordinates
+};
+
+struct HudActions {
+  std::vector<client::PlaybackCommand> commands;  // in order
+  bool moved_time = false;  // a seek, step or rewind: the walk starts over
+  bool toggle_recording = false;
+  bool screenshot = false;
+  bool toggle_keys = false;
+};
+
+HudActions DrawHud(const HudView& view);
+
+// The F1 key list, one key per line.
+const std::vector<std::string>& KeyList();
+
+}  // namespace ts::viewer

@@ -1,0 +1,81 @@
+// The viewer's questions to the server that are not keyframes: the visibility along a clicked
+// direction and the dose along the camera's walk. They run on one background thread with its own
+// Client, so that drawing never waits for an answer; the render thread posts a request and reads
+// the latest answer when it is there. A request posted while one of the same kind waits to start
+// replaces it (only the newest click or walk matters).
+//
+// Thread-safety: every method may be called from any thread.
+// Failure: a failed connect or query is the answer's Status; the connection is made again for the
+// next request after a broken one.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "ts/client/client.h"
+#include "ts/status.h"
+
+namespace ts::viewer {
+
+struct VisibilityAnswer {
+  std::uint64_t serial = 0;  // 1 for the first request, counting up
+  client::VisibilityRequest request;
+  Status status;             // OK: result holds the server's answer
+  client::VisibilityResult result;
+};
+
+struct DoseAnswer {
+  std::uint64_t serial = 0;
+  std::size_t waypoints = 0;
+  Status status;
+  client::DoseTotals totals;
+};
+
+class QueryWorker {
+ public:
+  QueryWorker(std::string host, std::uint16_t port);
+  ~QueryWorker();  // stops and joins the thread; a query in flight is finished first
+  QueryWorker(const QueryWorker&) = delete;
+  QueryWorker& operator=(const QueryWorker&) = delete;
+
+  // Returns the serial the answer will carry.
+  std::uint64_t AskVisibility(client::VisibilityRequest request);
+  std::uint64_t AskDose(client::DoseRequest request);
+
+  std::optional<VisibilityAnswer> visibility() const;
+  std::optional<DoseAnswer> dose() const;
+  // Whether a dose request waits or runs (the caller then does not post another).
+  bool dose_pending() const;
+
+  // Waits until the visibility answer with `serial` (or a later one) is there.
+  std::optional<VisibilityAnswer> WaitForVisibility(std::uint64_t serial, std::chrono::milliseconds timeout) const;
+
+ private:
+  void Run();
+  // Replaces what waits in `slot` and counts `serial` on, under mutex_; wakes the thread.
+  template <typename Request>
+  std::uint64_t Post(std::optional<Request>& slot, std::uint64_t& serial, Request request);
+  Status EnsureConnected(std::unique_ptr<client::Client>& client) const;
+
+  const std::string host_;
+  const std::uint16_t port_;
+
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  std::optional<client::VisibilityRequest> next_visibility_;
+  std::optional<client::DoseRequest> next_dose_;
+  std::uint64_t visibility_serial_ = 0, dose_serial_ = 0;  // of the newest request
+  bool dose_running_ = false;
+  std::optional<VisibilityAnswer> visibility_;
+  std::optional<DoseAnswer> dose_;
+  bool stop_ = false;
+  std::thread thread_;  // last: starts once everything above exists
+};
+
+}  // namespace ts::viewer
