@@ -33,6 +33,7 @@ Result<ViewerKeyframe> ToViewerKeyframe(const client::Keyframe& keyframe) {
   if (g.nx < 1 || g.ny < 1 || g.nz < 1) return Status::InvalidArgument(at + " has an empty grid");
   ViewerKeyframe out;
   out.index = keyframe.index;
+  out.spec_version = keyframe.spec_version;
   render::TemperatureGrid& grid = out.grid;
   grid.time_s = keyframe.time_s;
   grid.origin_m = ToVec3(g.origin_m);

@@ -26,6 +26,7 @@ client::SceneSpec ViewerSceneSpec(const client::ExperimentMetadata& metadata, cl
 // server sent (optical_density, ...) in grid.fields under its wire name.
 struct ViewerKeyframe {
   std::uint32_t index = 0;  // into the scene's keyframe times
+  std::uint64_t spec_version = 0;  // of the scene spec it was made for
   render::TemperatureGrid grid;
 };
 

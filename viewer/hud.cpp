@@ -128,6 +128,63 @@ void Timeline(const HudView& v, HudActions& actions) {
   ImGui::End();
 }
 
+// The bar as swatches with round tick values under it, the title (field and unit) above.
+void DrawColourBar(const render::ColourBar& bar) {
+  ImGui::TextUnformatted(bar.title.c_str());
+  constexpr float kWidth = 260, kHeight = 14;
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const auto n = static_cast<float>(std::max<std::size_t>(bar.swatches.size(), 1));
+  for (std::size_t i = 0; i < bar.swatches.size(); ++i) {
+    const glm::vec3 c = glm::clamp(bar.swatches[i], 0.0f, 1.0f) * 255.0f;
+    const float x0 = at.x + kWidth * static_cast<float>(i) / n, x1 = at.x + kWidth * static_cast<float>(i + 1) / n;
+    draw->AddRectFilled(ImVec2(x0, at.y), ImVec2(x1, at.y + kHeight),
+                        IM_COL32(static_cast<int>(c.r), static_cast<int>(c.g), static_cast<int>(c.b), 255));
+  }
+  for (const auto& tick : bar.ticks) {
+    const float x = at.x + kWidth * tick.position;
+    draw->AddLine(ImVec2(x, at.y + kHeight), ImVec2(x, at.y + kHeight + 4), IM_COL32(255, 255, 255, 255));
+    draw->AddText(ImVec2(x - 8, at.y + kHeight + 5), IM_COL32(255, 255, 255, 255), tick.label.c_str());
+  }
+  ImGui::Dummy(ImVec2(kWidth, kHeight + 22));
+}
+
+void SectionPanel(const HudView& v, HudActions& actions) {
+  static const char* kPlanes[] = {"none", "x = const (across)", "y = const (along, vertical)", "z = const (level)"};
+  static const char* kFields[] = {"temperature", "optical_density", "visibility", "o2", "co", "co2"};
+  ImGui::SetNextWindowPos(ImVec2(10, 330), ImGuiCond_FirstUseEver);
+  ImGui::Begin("cross-section", nullptr, kPanel);
+  SectionOption s = v.section.value_or(SectionOption{});
+  int plane = v.section ? s.axis + 1 : 0;
+  int field = 0;
+  for (int i = 0; i < 6; ++i) {
+    if (s.field == kFields[i]) field = i;
+  }
+  bool changed = ImGui::Combo("plane", &plane, kPlanes, 4);
+  changed = ImGui::Combo("field", &field, kFields, 6) || changed;
+  if (plane > 0) {
+    const auto& size = v.metadata->tunnel_size_m;  // length, width, height
+    const int axis = plane - 1;
+    const float lo = axis == 1 ? static_cast<float>(-size[1] / 2) : 0.0f;
+    const float hi = axis == 0 ? static_cast<float>(size[0]) : axis == 1 ? static_cast<float>(size[1] / 2)
+                                                                        : static_cast<float>(size[2]);
+    float position = static_cast<float>(std::clamp(s.position_m, static_cast<double>(lo), static_cast<double>(hi)));
+    if (ImGui::SliderFloat("position (m)", &position, lo, hi, "%.1f")) changed = true;
+    s.position_m = position;
+  }
+  if (changed) {
+    if (plane == 0) {
+      actions.section = std::optional<SectionOption>();
+    } else {
+      s.axis = plane - 1;
+      s.field = kFields[field];
+      actions.section = std::optional<SectionOption>(s);
+    }
+  }
+  if (v.colour_bar) DrawColourBar(*v.colour_bar);
+  ImGui::End();
+}
+
 void KeysPanel(const HudView& v) {
   ImGui::SetNextWindowPos(ImVec2(static_cast<float>(v.width) - 420, 10), ImGuiCond_FirstUseEver);
   ImGui::Begin("keys (F1)", nullptr, kPanel);
@@ -164,6 +221,7 @@ HudActions DrawHud(const HudView& view) {
   DrawRay(view);
   StatusPanel(view);
   Timeline(view, actions);
+  SectionPanel(view, actions);
   if (view.show_keys) KeysPanel(view);
   return actions;
 }

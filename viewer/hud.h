@@ -1,7 +1,8 @@
 // The window's Dear ImGui overlay: the status panel (experiment and playback time, speed, frame
 // time, the last click's visibility, the walk's dose), the timeline (play/pause, speed, rewind,
-// step, seek, loop, real time), the key list (F1), and the clicked ray drawn over the scene with
-// its end marked. Drawing only: what the user asked for comes back as HudActions, to be sent by
+// step, seek, loop, real time), the cross-section panel (plane, field, position) with the shown
+// section's colour bar, the key list (F1), and the clicked ray drawn over the scene with its end
+// marked. Drawing only: what the user asked for comes back as HudActions, to be sent by
 // the caller. Call between ImGui::NewFrame and ImGui::Render, on the render thread.
 #pragma once
 
@@ -11,7 +12,9 @@
 
 #include <glm/glm.hpp>
 
+#include "options.h"
 #include "queries.h"
+#include "ts/render/colour_map.h"
 #include "ts/client/client.h"
 #include "ts/client/scene_client.h"
 
@@ -33,6 +36,8 @@ struct HudView {
   bool show_keys = false;
   glm::mat4 view_projection{1.0f};  // of the drawn frame, for the ray overlay
   int width = 0, height = 0;        // of the window, in ImGui's (window) coordinates
+  std::optional<SectionOption> section;         // the cross-section asked for
+  const render::ColourBar* colour_bar = nullptr;  // the shown one's bar, or null
 };
 
 struct HudActions {
@@ -41,6 +46,8 @@ struct HudActions {
   bool toggle_recording = false;
   bool screenshot = false;
   bool toggle_keys = false;
+  // Set when the cross-section panel changed it: the new section, or nullopt for none.
+  std::optional<std::optional<SectionOption>> section;
 };
 
 HudActions DrawHud(const HudView& view);

@@ -62,6 +62,11 @@ class OffscreenFrames {
     context_.reset();
   }
 
+  // Shows `section` on every frame (none when nullopt). Ask the stream for its field first.
+  void ShowSection(const std::optional<SectionOption>& section) {
+    drawer_->WantSection(section ? std::optional(ToCrossSection(*section)) : std::nullopt);
+  }
+
   // The frame at `t_s` from `camera`. REQUIRES: the pair around t_s has arrived (SeekAndWait).
   Result<render::Image> Render(SceneStream& stream, double t_s, const render::Camera& camera) {
     auto bound = drawer_->Update(stream, t_s);
@@ -99,9 +104,11 @@ Status RenderOffscreen(Session& session, const ViewerOptions& options, const std
                        std::ostream& report) {
   const double t_s = options.time_s.value_or(session.metadata.start_time_s);
   // The network first, so a server error is reported before any GL work.
+  if (options.section) TS_RETURN_IF_ERROR(session.stream->ShowField(options.section->field));
   TS_RETURN_IF_ERROR(session.stream->SeekAndWait(t_s, kKeyframeTimeout));
   auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
   if (!frames.ok()) return frames.status();
+  (*frames)->ShowSection(options.section);
   const render::Camera camera = InitialCamera(options, session.scene);
   auto image = (*frames)->Render(*session.stream, t_s, camera);
   if (!image.ok()) return image.status();
@@ -126,9 +133,11 @@ Status RenderOffscreen(Session& session, const ViewerOptions& options, const std
 
 Status RecordTour(Session& session, const ViewerOptions& options, const Tour& tour, const std::filesystem::path& out,
                   std::ostream& progress) {
+  if (options.section) TS_RETURN_IF_ERROR(session.stream->ShowField(options.section->field));
   TS_RETURN_IF_ERROR(session.stream->SeekAndWait(tour.Frame(0).t_s, kKeyframeTimeout));
   auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
   if (!frames.ok()) return frames.status();
+  (*frames)->ShowSection(options.section);
   auto sink = OpenFrameSink(out, options.width, options.height, tour.fps);
   if (!sink.ok()) return sink.status();
   const bool terminal = isatty(STDERR_FILENO) != 0 && &progress == &std::cerr;
@@ -160,9 +169,11 @@ Status RecordTour(Session& session, const ViewerOptions& options, const Tour& to
 
 Status RunBenchmark(Session& session, const ViewerOptions& options, std::ostream& out) {
   const Tour tour = BenchmarkTour(session.scene, session.metadata.start_time_s, session.metadata.end_time_s);
+  if (options.section) TS_RETURN_IF_ERROR(session.stream->ShowField(options.section->field));
   TS_RETURN_IF_ERROR(session.stream->SeekAndWait(tour.Frame(0).t_s, kKeyframeTimeout));
   auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
   if (!frames.ok()) return frames.status();
+  (*frames)->ShowSection(options.section);
   std::vector<double> frame_ms;
   const int n = tour.frame_count();
   for (int i = 0; i < n; ++i) {

@@ -65,11 +65,21 @@ std::string ViewerUsage() {
          "                       where R records to (default var/record.mp4)\n"
          "  --click PX,PY        with --offscreen: also click that pixel of the frame and print the\n"
          "                       visibility request and the server's answer\n"
+         "  --section A=POS[,F]  a cross-section: the plane x, y or z = POS m, coloured by field F\n"
+         "                       (temperature, optical_density, extinction, visibility, o2, co, co2;\n"
+         "                       default temperature), e.g. --section z=1.7,co\n"
          "  --benchmark          fly a fixed tour offscreen at --size; last line:\n"
          "                       frame_ms mean=M p50=A p99=B fps=F\n"
          "keys (F1 in the window lists them): arrows or W/S move and turn, A/D step sideways,\n"
          "      right mouse drag looks around, PageUp/PageDown or E/Q up/down, left click asks the\n"
          "      visibility that way, space plays/pauses, +/- speed, F12 screenshot, R records, Esc quits\n";
+}
+
+bool IsSectionField(std::string_view field) {
+  for (std::string_view known : {"temperature", "optical_density", "extinction", "visibility", "o2", "co", "co2"}) {
+    if (field == known) return true;
+  }
+  return false;
 }
 
 Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args) {
@@ -91,7 +101,7 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
     const bool takes_value = flag == "--server" || flag == "--experiment" || flag == "--size" ||
                              flag == "--time" || flag == "--out" || flag == "--camera" || flag == "--look-at" ||
                              flag == "--encoding" || flag == "--tour" || flag == "--record" ||
-                             flag == "--click";
+                             flag == "--click" || flag == "--section";
     if (!takes_value) return Status::InvalidArgument("unknown flag '" + std::string(flag) + "'");
     if (i + 1 >= args.size()) return Status::InvalidArgument(std::string(flag) + " needs a value");
     const std::string_view value = args[++i];
@@ -126,6 +136,22 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
       } else {
         return bad("float32, quant16 or quant8");
       }
+    } else if (flag == "--section") {
+      const std::size_t eq = value.find('=');
+      if (eq != 1 || (value[0] != 'x' && value[0] != 'y' && value[0] != 'z')) return bad("x|y|z=POS[,FIELD]");
+      SectionOption section;
+      section.axis = value[0] - 'x';
+      std::string_view rest = value.substr(2);
+      const std::size_t comma = rest.find(',');
+      if (comma != std::string_view::npos) {
+        section.field = std::string(rest.substr(comma + 1));
+        rest = rest.substr(0, comma);
+        if (!IsSectionField(section.field)) return bad("x|y|z=POS[,FIELD] with a known field");
+      }
+      const auto position = ParseNumber(rest);
+      if (!position) return bad("x|y|z=POS[,FIELD] with POS in metres");
+      section.position_m = *position;
+      options.section = section;
     } else if (flag == "--click") {
       const std::size_t comma = value.find(',');
       auto x = ParseNumber(value.substr(0, comma));

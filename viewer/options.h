@@ -2,7 +2,7 @@
 //   tunnelsight-viewer --server HOST:PORT [--experiment NAME] [--size WxH] [--time T]
 //                      [--camera X,Y,Z] [--look-at X,Y,Z] [--offscreen] [--out FILE.png]
 //                      [--encoding float32|quant16|quant8] [--tour TOUR.json] [--record OUT]
-//                      [--benchmark] [--click PX,PY]
+//                      [--benchmark] [--click PX,PY] [--section x|y|z=POS[,FIELD]]
 // Parsing only: nothing is connected or opened here. Thread-safe (no state).
 #pragma once
 
@@ -18,6 +18,16 @@
 
 namespace ts::viewer {
 
+// A cross-section: the plane axis = position (m), coloured by one field (a scene field name).
+struct SectionOption {
+  int axis = 2;  // 0 x (across the tunnel's length), 1 y, 2 z
+  double position_m = 1.7;
+  std::string field = "temperature";
+};
+
+// The fields a cross-section can show, as the server names them.
+bool IsSectionField(std::string_view field);
+
 struct ViewerOptions {
   std::string server;                     // "HOST:PORT", as given
   std::optional<std::string> experiment;  // absent: the first of the server's list
@@ -32,6 +42,7 @@ struct ViewerOptions {
   std::optional<std::string> record;      // OUT.mp4 (ffmpeg pipe) or a folder of PNGs
   std::optional<glm::dvec2> click;        // with --offscreen: a click at pixel (x, y), answered
   bool benchmark = false;                 // fly the fixed tour, print frame times
+  std::optional<SectionOption> section;   // shown from the start (the window's panel changes it)
   bool help = false;
 };
 

@@ -8,13 +8,18 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 
+#include "options.h"
 #include "scene_stream.h"
 #include "ts/render/camera.h"
 #include "ts/render/scene.h"
 #include "ts/status.h"
 
 namespace ts::viewer {
+
+// The render library's cross-section for `option`, on the field's default display range.
+render::CrossSectionSpec ToCrossSection(const SectionOption& option);
 
 class SceneDrawer {
  public:
@@ -23,6 +28,11 @@ class SceneDrawer {
   // Binds the pair around `t_s` if it has arrived and is not bound yet. Returns whether a pair is
   // bound now (new or held).
   Result<bool> Update(SceneStream& stream, double t_s);
+  // The cross-section to show from now on (nullopt: none). Shown as soon as a bound pair carries
+  // its field (after SceneStream::ShowField the next keyframes do); until then the picture has none.
+  void WantSection(std::optional<render::CrossSectionSpec> spec);
+  const std::optional<render::CrossSectionSpec>& section() const { return section_; }
+
   // Draws into the bound target (Update first).
   Status Draw(const render::Camera& camera, float aspect, double t_s);
 
@@ -33,6 +43,8 @@ class SceneDrawer {
  private:
   render::Scene& scene_;
   std::shared_ptr<const ViewerKeyframe> before_, after_;
+  std::optional<render::CrossSectionSpec> section_;
+  bool section_shown_ = false;  // section_ is on the scene now
 };
 
 }  // namespace ts::viewer

@@ -1,5 +1,6 @@
 #include "scene_stream.h"
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "playback.h"
@@ -24,10 +25,12 @@ Result<std::unique_ptr<SceneStream>> SceneStream::Open(const std::string& host, 
   auto connected = client::SceneClient::Connect(host, port, std::move(options));
   if (!connected.ok()) return connected.status();
   stream->client_ = std::move(*connected);
-  auto info = stream->client_->OpenScene(ViewerSceneSpec(metadata, encoding), time_s);
+  stream->base_spec_ = ViewerSceneSpec(metadata, encoding);
+  auto info = stream->client_->OpenScene(stream->base_spec_, time_s);
   if (!info.ok()) return info.status();
   std::lock_guard lock(stream->mutex_);
   stream->info_ = std::move(*info);
+  stream->spec_version_ = stream->info_.spec_version;
   if (stream->info_.playback.version >= stream->state_.version) stream->state_ = stream->info_.playback;
   return stream;
 }
@@ -39,12 +42,30 @@ void SceneStream::OnKeyframe(client::Keyframe keyframe) {
   auto converted = ToViewerKeyframe(keyframe);
   std::lock_guard lock(mutex_);
   if (keyframe.playback.version > state_.version) state_ = keyframe.playback;
+  if (keyframe.spec_version < spec_version_) return;  // made for the spec before the last ShowField
   if (!converted.ok()) {
     last_error_ = converted.status().message();
     return;
   }
   keyframes_[keyframe.index] = std::make_shared<const ViewerKeyframe>(std::move(*converted));
   arrived_.notify_all();
+}
+
+Status SceneStream::ShowField(const std::string& field) {
+  client::SceneSpec spec = base_spec_;
+  if (!field.empty() && std::find(spec.fields.begin(), spec.fields.end(), field) == spec.fields.end()) {
+    spec.fields.push_back(field);
+  }
+  auto update = client_->UpdateScene(info_.scene_id, spec);
+  if (!update.ok()) return update.status();
+  std::lock_guard lock(mutex_);
+  if (update->spec_version > spec_version_) {
+    spec_version_ = update->spec_version;
+    for (auto it = keyframes_.begin(); it != keyframes_.end();) {
+      it = it->second->spec_version < spec_version_ ? keyframes_.erase(it) : std::next(it);
+    }
+  }
+  return Status::Ok();
 }
 
 Status SceneStream::Control(const client::PlaybackCommand& command) {

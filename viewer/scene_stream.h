@@ -56,6 +56,11 @@ class SceneStream {
   // held). kUnavailable on timeout or a broken connection.
   Status SeekAndWait(double t_s, std::chrono::milliseconds timeout);
 
+  // Asks the server for `field` as well as what the viewer renders, for a cross-section ("": no
+  // extra field), with UpdateScene: only what is shown is computed and sent. Keyframes of the
+  // older spec are dropped as they arrive; the pair drawn meanwhile stays (SceneDrawer holds it).
+  Status ShowField(const std::string& field);
+
   std::size_t held_keyframes() const;
   std::string last_error() const;
 
@@ -66,11 +71,13 @@ class SceneStream {
 
   std::unique_ptr<client::SceneClient> client_;
   client::SceneInfo info_;
+  client::SceneSpec base_spec_;  // what the viewer renders, without a cross-section's field
 
   mutable std::mutex mutex_;
   std::condition_variable arrived_;
   client::PlaybackState state_;  // the newest by version
   std::map<std::uint32_t, std::shared_ptr<const ViewerKeyframe>> keyframes_;  // by index
+  std::uint64_t spec_version_ = 0;  // keyframes of an older spec are dropped
   std::string last_error_;
 };
 

@@ -214,6 +214,18 @@ class WindowCapture {
   std::string note_;
 };
 
+// Switches the cross-section to `wanted`: the server is asked for its field only when the field
+// changes (UpdateScene), the plane itself is the render library's.
+Status ShowSection(SceneStream& stream, SceneDrawer& drawer, const std::optional<SectionOption>& wanted,
+                   std::optional<SectionOption>& shown) {
+  const std::string field = wanted ? wanted->field : "";
+  const std::string before = shown ? shown->field : "";
+  if (field != before) TS_RETURN_IF_ERROR(stream.ShowField(field));
+  drawer.WantSection(wanted ? std::optional(ToCrossSection(*wanted)) : std::nullopt);
+  shown = wanted;
+  return Status::Ok();
+}
+
 }  // namespace
 
 Status RunWindow(Session& session, const ViewerOptions& options) {
@@ -240,6 +252,8 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
   WalkRecorder walk(session.scene.tunnel_size_m);
   SceneStream& stream = *session.stream;
   TS_RETURN_IF_ERROR(stream.Control(client::PlaybackCommand::Play()));
+  std::optional<SectionOption> section;
+  if (options.section) TS_RETURN_IF_ERROR(ShowSection(stream, drawer, options.section, section));
 
   render::Camera camera = InitialCamera(options, session.scene);
   const float far_m = FarClip(session.scene);
@@ -273,6 +287,9 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
       if (Status s = stream.Control(command); !s.ok()) error = s.message();
     }
     if (moved_time) walk.Restart();
+    if (clicked.section) {
+      TS_RETURN_IF_ERROR(ShowSection(stream, drawer, *clicked.section, section));
+    }
     if (clicked.toggle_keys || input.toggle_keys) show_keys = !show_keys;
     input.toggle_keys = false;
 
@@ -327,6 +344,8 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
       view.view_projection = camera.Projection(aspect) * camera.View();
       view.width = window_w;
       view.height = window_h;
+      view.section = section;
+      view.colour_bar = (*scene)->colour_bar();
       hud_actions = DrawHud(view);
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

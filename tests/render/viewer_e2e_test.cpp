@@ -131,11 +131,13 @@ class ViewerEndToEndTest : public ::testing::Test {
 
   // Renders the hot phase offscreen from `camera` looking at `look_at` and reads the PNG back.
   static Result<Png> Frame(const std::string& name, double time_s, const std::string& camera,
-                           const std::string& look_at) {
+                           const std::string& look_at, const std::vector<std::string>& more = {}) {
     const fs::path out = temp_->path() / (name + ".png");
-    ViewerRun run = RunViewer({"--server", *address_, "--experiment", kExperiment, "--offscreen", "--size",
-                               "640x360", "--time", std::to_string(time_s), "--camera", camera, "--look-at",
-                               look_at, "--out", out.string()});
+    std::vector<std::string> args = {"--server", *address_, "--experiment", kExperiment, "--offscreen", "--size",
+                                     "640x360", "--time", std::to_string(time_s), "--camera", camera, "--look-at",
+                                     look_at, "--out", out.string()};
+    args.insert(args.end(), more.begin(), more.end());
+    ViewerRun run = RunViewer(args);
     if (run.exit_code != 0) {
       return Status::Internal("viewer exit " + std::to_string(run.exit_code) + ": " + run.output);
     }
@@ -193,6 +195,26 @@ TEST_F(ViewerEndToEndTest, SmokeNearTheFireDiffersFromTheUpstreamPortal) {
   // Above the flame threshold the smoke is drawn as flame: warm, not grey.
   EXPECT_GT(near.r, near.b + 40.0) << show(near);
   EXPECT_GT(glm::length(near - portal), 40.0) << show(near) << " vs " << show(portal);
+}
+
+TEST_F(ViewerEndToEndTest, CrossSectionShowsTheFieldOnItsColourScale) {
+  // At the record's start the air is at ambient everywhere: a plane across the tunnel 3 m ahead
+  // fills the view in the colour of the low end of each scale (seed 5.3.8): temperature blue
+  // (hue 240), CO2 green (hue 120). Without the section the same view is the grey tunnel.
+  const std::vector<std::string> temperature = {"--section", "x=103,temperature"};
+  const std::vector<std::string> co2 = {"--section", "x=103,co2"};
+  auto plain = Frame("section-none", 0, "100,0,1.7", "110,0,1.7");
+  auto hot_scale = Frame("section-temperature", 0, "100,0,1.7", "110,0,1.7", temperature);
+  auto gas_scale = Frame("section-co2", 0, "100,0,1.7", "110,0,1.7", co2);
+  ASSERT_TRUE(plain.ok()) << plain.status().ToString();
+  ASSERT_TRUE(hot_scale.ok()) << hot_scale.status().ToString();
+  ASSERT_TRUE(gas_scale.ok()) << gas_scale.status().ToString();
+  const glm::dvec3 t = hot_scale->CentreMean(), g = gas_scale->CentreMean(), n = plain->CentreMean();
+  EXPECT_GT(t.b, 180.0) << t.r << " " << t.g << " " << t.b;
+  EXPECT_LT(std::max(t.r, t.g), 60.0) << t.r << " " << t.g << " " << t.b;
+  EXPECT_GT(g.g, 180.0) << g.r << " " << g.g << " " << g.b;
+  EXPECT_LT(std::max(g.r, g.b), 60.0) << g.r << " " << g.g << " " << g.b;
+  EXPECT_GT(glm::length(t - n), 100.0) << n.r << " " << n.g << " " << n.b;
 }
 
 TEST_F(ViewerEndToEndTest, WithoutDisplayRendersOffscreenAnyway) {

@@ -42,6 +42,27 @@ TEST(ViewerOptionsTest, UnknownFlagIsNamed) {
 
 TEST(ViewerOptionsTest, MissingServerIsRejected) { EXPECT_FALSE(Parse({"--offscreen"}).ok()); }
 
+TEST(ViewerOptionsTest, SectionNamesPlanePositionAndField) {
+  auto o = Parse({"--server", "h:1", "--section", "z=1.7,co"});
+  ASSERT_TRUE(o.ok()) << o.status().ToString();
+  ASSERT_TRUE(o->section);
+  EXPECT_EQ(o->section->axis, 2);
+  EXPECT_DOUBLE_EQ(o->section->position_m, 1.7);
+  EXPECT_EQ(o->section->field, "co");
+  auto x = Parse({"--server", "h:1", "--section", "x=600"});
+  ASSERT_TRUE(x.ok());
+  EXPECT_EQ(x->section->axis, 0);
+  EXPECT_EQ(x->section->field, "temperature");
+}
+
+TEST(ViewerOptionsTest, SectionWithAnUnknownPlaneOrFieldIsNamed) {
+  auto plane = Parse({"--server", "h:1", "--section", "w=3"});
+  ASSERT_FALSE(plane.ok());
+  EXPECT_NE(plane.status().message().find("--section"), std::string::npos);
+  EXPECT_FALSE(Parse({"--server", "h:1", "--section", "x=3,smell"}).ok());
+  EXPECT_FALSE(Parse({"--server", "h:1", "--section", "x=far"}).ok());
+}
+
 TEST(ViewerOptionsTest, HelpNeedsNoServer) {
   auto o = Parse({"--help"});
   ASSERT_TRUE(o.ok());
