@@ -114,7 +114,7 @@ Status RenderOffscreen(Session& session, const ViewerOptions& options, const std
   if (!image.ok()) return image.status();
   TS_RETURN_IF_ERROR(WritePng(*image, out));
   if (!options.click) return Status::Ok();
-  QueryWorker queries(session.host, session.port);
+  QueryWorker queries(session.host, session.port, session.tls);
   const client::VisibilityRequest request = ClickRequest(session.metadata.name, t_s, camera, options.width,
                                                          options.height, options.click->x, options.click->y);
   auto answer = queries.WaitForVisibility(queries.AskVisibility(request), kKeyframeTimeout);

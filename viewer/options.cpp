@@ -68,6 +68,8 @@ std::string ViewerUsage() {
          "  --section A=POS[,F]  a cross-section: the plane x, y or z = POS m, coloured by field F\n"
          "                       (temperature, optical_density, extinction, visibility, o2, co, co2;\n"
          "                       default temperature), e.g. --section z=1.7,co\n"
+         "  --tls                the server speaks TLS (started with --tls-cert); --tls-ca FILE: the\n"
+         "                       PEM certificate that vouches for it, else the system's CAs\n"
          "  --benchmark          fly a fixed tour offscreen at --size; last line:\n"
          "                       frame_ms mean=M p50=A p99=B fps=F\n"
          "keys (F1 in the window lists them): arrows or W/S move and turn, A/D step sideways,\n"
@@ -98,10 +100,14 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
       options.benchmark = true;
       continue;
     }
+    if (flag == "--tls") {
+      options.tls.enabled = true;
+      continue;
+    }
     const bool takes_value = flag == "--server" || flag == "--experiment" || flag == "--size" ||
                              flag == "--time" || flag == "--out" || flag == "--camera" || flag == "--look-at" ||
                              flag == "--encoding" || flag == "--tour" || flag == "--record" ||
-                             flag == "--click" || flag == "--section";
+                             flag == "--click" || flag == "--section" || flag == "--tls-ca";
     if (!takes_value) return Status::InvalidArgument("unknown flag '" + std::string(flag) + "'");
     if (i + 1 >= args.size()) return Status::InvalidArgument(std::string(flag) + " needs a value");
     const std::string_view value = args[++i];
@@ -136,6 +142,10 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
       } else {
         return bad("float32, quant16 or quant8");
       }
+    } else if (flag == "--tls-ca") {
+      if (value.empty()) return bad("a file name");
+      options.tls.enabled = true;
+      options.tls.ca_file = std::string(value);
     } else if (flag == "--section") {
       const std::size_t eq = value.find('=');
       if (eq != 1 || (value[0] != 'x' && value[0] != 'y' && value[0] != 'z')) return bad("x|y|z=POS[,FIELD]");

@@ -3,6 +3,7 @@
 //                      [--camera X,Y,Z] [--look-at X,Y,Z] [--offscreen] [--out FILE.png]
 //                      [--encoding float32|quant16|quant8] [--tour TOUR.json] [--record OUT]
 //                      [--benchmark] [--click PX,PY] [--section x|y|z=POS[,FIELD]]
+//                      [--tls [--tls-ca FILE]]
 // Parsing only: nothing is connected or opened here. Thread-safe (no state).
 #pragma once
 
@@ -43,6 +44,7 @@ struct ViewerOptions {
   std::optional<glm::dvec2> click;        // with --offscreen: a click at pixel (x, y), answered
   bool benchmark = false;                 // fly the fixed tour, print frame times
   std::optional<SectionOption> section;   // shown from the start (the window's panel changes it)
+  client::TlsOptions tls;                 // --tls, --tls-ca FILE: the server speaks TLS
   bool help = false;
 };
 

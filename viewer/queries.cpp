@@ -2,8 +2,8 @@
 
 namespace ts::viewer {
 
-QueryWorker::QueryWorker(std::string host, std::uint16_t port)
-    : host_(std::move(host)), port_(port), thread_([this] { Run(); }) {}
+QueryWorker::QueryWorker(std::string host, std::uint16_t port, client::TlsOptions tls)
+    : host_(std::move(host)), port_(port), tls_(std::move(tls)), thread_([this] { Run(); }) {}
 
 QueryWorker::~QueryWorker() {
   {
@@ -59,7 +59,10 @@ std::optional<VisibilityAnswer> QueryWorker::WaitForVisibility(std::uint64_t ser
 
 Status QueryWorker::EnsureConnected(std::unique_ptr<client::Client>& client) const {
   if (client) return Status::Ok();
-  auto connected = client::Client::Connect(host_, port_);
+  client::ConnectOptions options;
+  options.client_name = "tunnelsight-viewer queries";
+  options.tls = tls_;
+  auto connected = client::Client::Connect(host_, port_, options);
   if (!connected.ok()) return connected.status();
   client = std::move(*connected);
   return Status::Ok();

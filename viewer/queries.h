@@ -39,7 +39,7 @@ struct DoseAnswer {
 
 class QueryWorker {
  public:
-  QueryWorker(std::string host, std::uint16_t port);
+  QueryWorker(std::string host, std::uint16_t port, client::TlsOptions tls = {});
   ~QueryWorker();  // stops and joins the thread; a query in flight is finished first
   QueryWorker(const QueryWorker&) = delete;
   QueryWorker& operator=(const QueryWorker&) = delete;
@@ -65,6 +65,7 @@ class QueryWorker {
 
   const std::string host_;
   const std::uint16_t port_;
+  const client::TlsOptions tls_;
 
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;

@@ -15,11 +15,13 @@ constexpr std::int64_t kKeepAround = 48;
 }  // namespace
 
 Result<std::unique_ptr<SceneStream>> SceneStream::Open(const std::string& host, std::uint16_t port,
+                                                       const client::TlsOptions& tls,
                                                        const client::ExperimentMetadata& metadata,
                                                        client::Encoding encoding, double time_s) {
   std::unique_ptr<SceneStream> stream(new SceneStream());
   client::SceneClientOptions options;
   options.client_name = "tunnelsight-viewer";
+  options.tls = tls;
   SceneStream* self = stream.get();
   options.on_keyframe = [self](client::Keyframe keyframe) { self->OnKeyframe(std::move(keyframe)); };
   auto connected = client::SceneClient::Connect(host, port, std::move(options));

@@ -36,6 +36,7 @@ class SceneStream {
  public:
   // Connects to host:port and opens the viewer's scene (ViewerSceneSpec) paused at `time_s`.
   static Result<std::unique_ptr<SceneStream>> Open(const std::string& host, std::uint16_t port,
+                                                   const client::TlsOptions& tls,
                                                    const client::ExperimentMetadata& metadata,
                                                    client::Encoding encoding, double time_s);
   ~SceneStream();

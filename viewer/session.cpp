@@ -14,7 +14,11 @@ Result<Session> OpenSession(const ViewerOptions& options) {
   Session session;
   session.host = address->first;
   session.port = address->second;
-  auto connected = client::Client::Connect(session.host, session.port);
+  session.tls = options.tls;
+  client::ConnectOptions connect;
+  connect.client_name = "tunnelsight-viewer";
+  connect.tls = options.tls;
+  auto connected = client::Client::Connect(session.host, session.port, connect);
   if (!connected.ok()) return connected.status();
   session.client = std::move(*connected);
 
@@ -32,7 +36,7 @@ Result<Session> OpenSession(const ViewerOptions& options) {
   session.metadata = std::move(*metadata);
 
   session.scene = ToTunnelScene(session.metadata, static_cast<float>(session.metadata.ambient_temperature_c));
-  auto stream = SceneStream::Open(session.host, session.port, session.metadata, options.encoding,
+  auto stream = SceneStream::Open(session.host, session.port, session.tls, session.metadata, options.encoding,
                                   options.time_s.value_or(session.metadata.start_time_s));
   if (!stream.ok()) return stream.status();
   session.stream = std::move(*stream);

@@ -20,6 +20,7 @@ namespace ts::viewer {
 struct Session {
   std::string host;
   std::uint16_t port = 0;
+  client::TlsOptions tls;  // how every connection of this viewer reaches the server
   std::unique_ptr<client::Client> client;
   client::ExperimentMetadata metadata;
   render::TunnelScene scene;

@@ -248,7 +248,7 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
   if (!scene.ok()) return scene.status();
   SceneDrawer drawer(**scene);
   WindowCapture capture(**renderer, options.record.value_or(kDefaultRecording));
-  QueryWorker queries(session.host, session.port);
+  QueryWorker queries(session.host, session.port, session.tls);
   WalkRecorder walk(session.scene.tunnel_size_m);
   SceneStream& stream = *session.stream;
   TS_RETURN_IF_ERROR(stream.Control(client::PlaybackCommand::Play()));

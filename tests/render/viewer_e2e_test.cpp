@@ -16,6 +16,7 @@
 #include "ts/client/client.h"
 #include "ts/import/bundle.h"
 #include "ts/store/experiment_store.h"
+#include "ts/testing/certificate.h"
 #include "ts/testing/child_process.h"
 #include "ts/testing/temp_dir.h"
 
@@ -215,6 +216,25 @@ TEST_F(ViewerEndToEndTest, CrossSectionShowsTheFieldOnItsColourScale) {
   EXPECT_GT(g.g, 180.0) << g.r << " " << g.g << " " << g.b;
   EXPECT_LT(std::max(g.r, g.b), 60.0) << g.r << " " << g.g << " " << g.b;
   EXPECT_GT(glm::length(t - n), 100.0) << n.r << " " << n.g << " " << n.b;
+}
+
+TEST_F(ViewerEndToEndTest, ViewerReachesATlsServerWithItsCertificateAndSaysWhenTlsIsMissing) {
+  auto cert = testing::MakeCertificate(temp_->path(), "viewer-tls");
+  ASSERT_TRUE(cert);
+  auto tls_server = testing::StartServer(TS_SERVER_BIN,
+                                         {"--db", (temp_->path() / "tunnelsight.db").string(), "--tls-cert",
+                                          cert->cert.string(), "--tls-key", cert->key.string()},
+                                         temp_->path() / "tls-server-stderr.txt", 20s);
+  ASSERT_TRUE(tls_server.ok()) << tls_server.status().ToString();
+  const fs::path out = temp_->path() / "tls.png";
+  ViewerRun over_tls = RunViewer({"--server", tls_server->Address(), "--tls-ca", cert->cert.string(), "--offscreen",
+                                  "--size", "160x90", "--time", "600", "--out", out.string()});
+  EXPECT_EQ(over_tls.exit_code, 0) << over_tls.output;
+  EXPECT_TRUE(ReadPng(out).ok());
+  ViewerRun plain = RunViewer({"--server", tls_server->Address(), "--offscreen", "--size", "160x90", "--out",
+                               (temp_->path() / "plain.png").string()});
+  EXPECT_NE(plain.exit_code, 0);
+  EXPECT_NE(plain.output.find("speaks TLS"), std::string::npos) << plain.output;
 }
 
 TEST_F(ViewerEndToEndTest, WithoutDisplayRendersOffscreenAnyway) {

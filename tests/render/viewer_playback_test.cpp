@@ -53,7 +53,7 @@ class ViewerPlaybackTest : public ::testing::Test {
     auto m = (*c)->GetMetadata("memorial-615b");
     ASSERT_TRUE(m.ok()) << m.status().ToString();
     metadata_ = *m;
-    auto s = SceneStream::Open("127.0.0.1", port_, metadata_, client::Encoding::kQuant16, 600);
+    auto s = SceneStream::Open("127.0.0.1", port_, {}, metadata_, client::Encoding::kQuant16, 600);
     ASSERT_TRUE(s.ok()) << s.status().ToString();
     stream_ = std::move(*s);
   }
