@@ -66,16 +66,14 @@ int Run(int argc, char** argv) {
   // Who can reach it, said plainly at start (stderr: stdout's first line is the contract above).
   boost::system::error_code address_ec;
   const auto bound = boost::asio::ip::make_address(flags->host, address_ec);
-  if (flags->tls_cert_file.empty()) {
-    std::cerr << "tunnelsight-server: plain TCP (no TLS): tokens and data cross the network unencrypted\n";
-  } else {
-    std::cerr << "tunnelsight-server: TLS only, certificate " << flags->tls_cert_file.string() << "\n";
-  }
+  const bool tls = !flags->tls_cert_file.empty();
   if (!address_ec && bound.is_loopback()) {
     std::cerr << "tunnelsight-server: bound to the loopback address " << flags->host
-              << ": only this machine can connect (--listen 0.0.0.0:PORT serves the network)\n";
+              << ": only this machine can connect (--listen 0.0.0.0:PORT serves the network)"
+              << (tls ? "; TLS only" : "") << "\n";
   } else {
     std::cerr << "tunnelsight-server: bound to " << flags->host << ": other machines can connect"
+              << (tls ? "; TLS only" : "; plain TCP: tokens and data travel unencrypted (--tls-cert/--tls-key)")
               << (flags->tokens_file.empty() ? "; without --tokens nobody can write, and anyone can read" : "")
               << "\n";
   }

@@ -19,11 +19,7 @@ void WalkRecorder::Record(const glm::vec3& position_m, double time_s) {
   const glm::vec3 p(std::clamp(position_m.x, kInsetM, tunnel_size_m_.x - kInsetM),
                     std::clamp(position_m.y, -half.y + kInsetM, half.y - kInsetM),
                     std::clamp(position_m.z, kInsetM, tunnel_size_m_.z - kInsetM));
-  if (!waypoints_.empty()) {
-    const auto& last = waypoints_.back();
-    const double last_t = *last.time_s;
-    if (time_s < last_t) Restart();
-  }
+  if (!waypoints_.empty() && time_s < *waypoints_.back().time_s) Restart();  // time went back: a new walk
   if (!waypoints_.empty()) {
     const auto& last = waypoints_.back();
     const double last_t = *last.time_s;

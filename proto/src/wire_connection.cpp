@@ -1,8 +1,7 @@
 #include "wire_connection.h"
 
-#include "ts/transport/tls_context.h"
-
 #include "ts/proto/envelope.h"
+#include "ts/transport/tls_context.h"
 
 namespace ts::client::internal {
 namespace {
@@ -102,10 +101,11 @@ Status WireConnection::Connect(const std::string& host, std::uint16_t port, cons
     return Status::Unavailable("the TLS handshake with " + where + " timed out (is it a TLS server?)");
   }
   if (ec) {
-    const std::string why = transport::TlsErrorText(ec);
+    // A plain server answers the ClientHello with bytes that are no TLS record, or hangs up.
     const bool plain = ec == asio::ssl::error::stream_truncated || ec == asio::error::eof ||
-                       why.find("wrong version number") != std::string::npos;
-    return Status::Unavailable("TLS with " + where + " failed: " + why +
+                       (ec.category() == asio::error::get_ssl_category() &&
+                        ERR_GET_REASON(static_cast<unsigned long>(ec.value())) == SSL_R_WRONG_VERSION_NUMBER);
+    return Status::Unavailable("TLS with " + where + " failed: " + transport::TlsErrorText(ec) +
                                (plain ? " (the server does not seem to speak TLS: connect without --tls)" : ""));
   }
   io_.restart();

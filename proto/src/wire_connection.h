@@ -1,7 +1,8 @@
 // A client's connection to tunnelsight-server, internal to ts_client: TCP connect (and the TLS
-// handshake, when asked for), the Hello handshake (with the token), then a reader thread that decodes every frame. Replies are matched
-// to their requests by id, so calls from several threads may be in flight at once; pushes (request
-// id 0, not errors) go to a handler on the reader thread, stamped with their arrival time.
+// handshake, when asked for), the Hello handshake (with the token), then a reader thread that
+// decodes every frame. Replies are matched to their requests by id, so calls from several threads
+// may be in flight at once; pushes (request id 0, not errors) go to a handler on the reader
+// thread, stamped with their arrival time.
 //
 // Thread-safety: Call, Send and the accessors may be used from any thread. The push handler runs
 // on the reader thread and must not call Call (it would wait for itself).
@@ -26,9 +27,9 @@
 
 #include "asio.h"
 #include "ts/client/tls_options.h"
-#include "ts/transport/any_stream.h"
 #include "ts/proto/framing.h"
 #include "ts/status.h"
+#include "ts/transport/any_stream.h"
 #include "tunnelsight.pb.h"
 
 namespace ts::client::internal {

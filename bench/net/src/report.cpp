@@ -29,8 +29,6 @@ constexpr const char* kBusyMark = "†";
 std::string Busy(const CpuUse& c) { return c.other_cores > kBusyCores ? std::string(" ") + kBusyMark : std::string(); }
 std::string Verdict(bool pass) { return pass ? "**PASS**" : "**FAIL**"; }
 
-const char* KindName(ClientKind kind) { return Describe(kind).description; }
-
 void LatencyRow(std::ostringstream& out, const std::string& what, const LatencyStats& s,
                 const std::optional<LatencyStats>& server) {
   out << "| " << what << " | " << s.samples << " | " << Ms(s.p50_ms) << " | " << Ms(s.p99_ms) << " | " << Ms(s.max_ms)
@@ -102,7 +100,7 @@ std::string RenderMarkdown(const BenchResults& r) {
       << "|---:|---|---:|---:|---:|---:|---|---:|---:|\n";
   for (const auto& row : r.streams) {
     const double kf_s = row.server.seconds > 0 ? static_cast<double>(row.delta.keyframes) / row.server.seconds : 0;
-    out << "| " << row.server.clients << " | " << KindName(row.kind) << " | " << GBs(row.server.BytesPerSecond()) << " ("
+    out << "| " << row.server.clients << " | " << Describe(row.kind).description << " | " << GBs(row.server.BytesPerSecond()) << " ("
         << Gbit(row.server.BytesPerSecond()) << ") | " << Fixed(kf_s, 0) << " | ";
     if (row.raw) {
       out << GBs(row.raw->BytesPerSecond()) << " | "

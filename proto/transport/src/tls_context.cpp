@@ -25,12 +25,11 @@ Status Readable(const std::filesystem::path& file, const std::string& what) {
 
 std::string TlsErrorText(const boost::system::error_code& ec) {
   if (ec.category() == boost::asio::error::get_ssl_category()) {
+    const auto code = static_cast<unsigned long>(ec.value());
+    if (const char* reason = ERR_reason_error_string(code)) return std::string("TLS: ") + reason;
     char text[256] = {};
-    ERR_error_string_n(static_cast<unsigned long>(ec.value()), text, sizeof text);
-    const std::string reason = ERR_reason_error_string(static_cast<unsigned long>(ec.value())) != nullptr
-                                   ? ERR_reason_error_string(static_cast<unsigned long>(ec.value()))
-                                   : text;
-    return "TLS: " + reason;
+    ERR_error_string_n(code, text, sizeof text);
+    return std::string("TLS: ") + text;
   }
   if (ec == ssl::error::stream_truncated) return "TLS: the peer closed the connection during the TLS exchange";
   return ec.message();

@@ -298,9 +298,8 @@ Result<PointValues> FieldModel::AtEach(std::span<const double> times, std::span<
   const auto last = static_cast<std::ptrdiff_t>(knots.size()) - 1;
   // The walk's groups: points sharing a data interval, in the order of the intervals.
   struct Group {
-    std::ptrdiff_t k;
     std::size_t begin, end;  // into `order`
-    double ta, tb;
+    double ta, tb;           // the data interval's ends (equal outside the record)
   };
   std::vector<Group> groups;
   for (std::size_t a = 0; a < order.size();) {
@@ -310,7 +309,7 @@ Result<PointValues> FieldModel::AtEach(std::span<const double> times, std::span<
     // Outside the record every sensor holds its end value: one evaluation suffices.
     const double ta = knots.empty() ? times[order[a].second] : knots[static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(k, 0, last))];
     const double tb = (k >= 0 && k < last) ? knots[static_cast<std::size_t>(k + 1)] : ta;
-    groups.push_back({k, a, b, ta, tb});
+    groups.push_back({a, b, ta, tb});
     a = b;
   }
   auto points_of = [&](const Group& g, std::vector<Vec3>& out) {

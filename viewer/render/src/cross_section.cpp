@@ -57,9 +57,7 @@ Result<PlaneSamples> SamplePlane(const TemperatureGrid& grid, std::span<const fl
 }
 
 Result<std::unique_ptr<CrossSection>> CrossSection::Create(Renderer& renderer) {
-  auto spec = BuiltinShaderSpec(BuiltinShader::kCrossSection);
-  if (!spec.ok()) return spec.status();
-  auto program = renderer.CreateProgram(*spec);
+  auto program = renderer.CreateBuiltinProgram(BuiltinShader::kCrossSection);
   if (!program.ok()) return program.status();
   std::unique_ptr<CrossSection> section(new CrossSection());
   section->program_ = std::move(*program);

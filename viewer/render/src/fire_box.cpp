@@ -5,9 +5,7 @@
 namespace ts::render {
 
 Result<std::unique_ptr<FireBox>> FireBox::Create(Renderer& renderer, const TunnelScene& scene) {
-  auto spec = BuiltinShaderSpec(BuiltinShader::kFireBox);
-  if (!spec.ok()) return spec.status();
-  auto program = renderer.CreateProgram(*spec);
+  auto program = renderer.CreateBuiltinProgram(BuiltinShader::kFireBox);
   if (!program.ok()) return program.status();
 
   const glm::vec3 c = scene.fire_base_centre_m;

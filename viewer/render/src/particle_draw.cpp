@@ -26,9 +26,7 @@ std::vector<int> ParticlesBackToFront(std::span<const Particle> particles, const
 }
 
 Result<std::unique_ptr<ParticleDraw>> ParticleDraw::Create(Renderer& renderer, const TunnelScene& scene) {
-  auto spec = BuiltinShaderSpec(BuiltinShader::kParticles);
-  if (!spec.ok()) return spec.status();
-  auto program = renderer.CreateProgram(*spec);
+  auto program = renderer.CreateBuiltinProgram(BuiltinShader::kParticles);
   if (!program.ok()) return program.status();
   std::unique_ptr<ParticleDraw> draw(new ParticleDraw());
   draw->scene_ = scene;

@@ -63,9 +63,7 @@ std::vector<std::uint32_t> SliceTriangles(int ny, int nz) {
 }
 
 Result<std::unique_ptr<SmokeSlices>> SmokeSlices::Create(Renderer& renderer, const TunnelScene& scene) {
-  auto spec = BuiltinShaderSpec(BuiltinShader::kSmoke);
-  if (!spec.ok()) return spec.status();
-  auto program = renderer.CreateProgram(*spec);
+  auto program = renderer.CreateBuiltinProgram(BuiltinShader::kSmoke);
   if (!program.ok()) return program.status();
   std::unique_ptr<SmokeSlices> smoke(new SmokeSlices());
   smoke->scene_ = scene;

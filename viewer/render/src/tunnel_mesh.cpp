@@ -7,9 +7,7 @@ namespace ts::render {
 glm::vec3 TunnelMesh::BackgroundColour() { return {0.62f, 0.68f, 0.74f}; }
 
 Result<std::unique_ptr<TunnelMesh>> TunnelMesh::Create(Renderer& renderer, const TunnelScene& scene) {
-  auto spec = BuiltinShaderSpec(BuiltinShader::kTunnel);
-  if (!spec.ok()) return spec.status();
-  auto program = renderer.CreateProgram(*spec);
+  auto program = renderer.CreateBuiltinProgram(BuiltinShader::kTunnel);
   if (!program.ok()) return program.status();
 
   const float l = scene.tunnel_size_m.x;

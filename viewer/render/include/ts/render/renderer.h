@@ -85,6 +85,12 @@ class Renderer {
   // Compiles and links `spec`. On failure the Status carries the compiler's log and the failing
   // stage's source with numbered lines.
   virtual Result<std::unique_ptr<ShaderProgram>> CreateProgram(const ShaderSpec& spec) = 0;
+  // One of the built-in shaders (shader_spec.h), compiled and linked.
+  Result<std::unique_ptr<ShaderProgram>> CreateBuiltinProgram(BuiltinShader which) {
+    auto spec = BuiltinShaderSpec(which);
+    if (!spec.ok()) return spec.status();
+    return CreateProgram(*spec);
+  }
   virtual Result<std::unique_ptr<Mesh>> CreateMesh(std::span<const VertexAttribute> layout,
                                                    std::size_t vertex_count) = 0;
   virtual Result<std::unique_ptr<RenderTarget>> CreateTarget(int width, int height) = 0;
