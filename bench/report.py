@@ -353,12 +353,15 @@ def main():
                      f"{fmt(us)} µs ({ray[3]}; wall {fmt(ms_of(ray[1], ray[2]) * 1e3)} µs)" +
                      (f"; {fmt(num(single['us_median']))} µs in the sweep" if single else ""),
                      verdict(us < 5) + ("" if us < 5 else f" ({fmt(us / 5, 2)}× the target)")])
-    route = res.gb_median("RouteDose1km")
+    route = res.gb_median("RouteDose1km/0")  # every knot prepared afresh: a first query
+    route_kept = res.gb_median("RouteDose1km/1")  # the knots a previous walk prepared, kept
     if route:
         ms = ms_of(route[0], route[2])
         q = next((r for r in res.route if r["what"] == "query"), None)
         rows.append(["1 km route dose at 1 s steps", "< 5 ms",
-                     f"{fmt(ms)} ms ({route[3]}; wall {fmt(ms_of(route[1], route[2]))} ms)" +
+                     f"{fmt(ms)} ms with every knot prepared afresh ({route[3]}; wall {fmt(ms_of(route[1], route[2]))} ms)" +
+                     (f"; {fmt(ms_of(route_kept[0], route_kept[2]))} ms with the knots kept from an earlier query"
+                      if route_kept else "") +
                      (f"; {fmt(num(q['ms_median']))} ms in the sweep" if q else ""),
                      verdict(ms < 5) + ("" if ms < 5 else f" ({fmt(ms / 5, 2)}× the target)")])
     dom = dominance(res, grids, fds_times, lopo)

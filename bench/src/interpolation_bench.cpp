@@ -125,12 +125,7 @@ std::vector<Variant> InterpolationVariants() {
   // For comparison: the previous defaults of idw (Shepard's classic global method) and rbf (r^3,
   // Euclidean), and delaunay with the nearest sensor's value outside the hull.
   core::InterpolationOptions classic;
-  classic.idw.power = 2;
-  classic.idw.k_nearest = 0;
-  classic.idw.x_scale = 1;
-  classic.idw.y_scale = 1;
-  classic.idw.vertical_gradients = false;
-  classic.idw.balance_along_x = false;
+  classic.idw = core::ClassicShepardOptions();
   v.push_back({"idw-classic", core::InterpolationMethod::kIdw, classic});
   core::InterpolationOptions cubic;
   cubic.rbf.kernel = core::RbfKernel::kCubic;

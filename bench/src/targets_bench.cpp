@@ -90,8 +90,13 @@ void VisibilityRay200Cells(benchmark::State& state) {
 }
 BENCHMARK(VisibilityRay200Cells)->Unit(benchmark::kMicrosecond);
 
+// state.range(0): 1 = the default FieldModel, which keeps the knots a walk prepared, so every
+// iteration after the first finds them (a server answering many doses); 0 = every knot prepared
+// afresh, as a first query meets them.
 void RouteDose1km(benchmark::State& state) {
-  auto model = core::FieldModel::Create(Memorial());
+  core::FieldModelOptions options;
+  if (state.range(0) == 0) options.knot_cache_bytes = 0;
+  auto model = core::FieldModel::Create(Memorial(), options);
   const core::DoseQuery q = Route1km();
   std::size_t steps = 0;
   for (auto _ : state) {
@@ -103,9 +108,10 @@ void RouteDose1km(benchmark::State& state) {
     steps = d->dose.steps.size();
     benchmark::DoNotOptimize(d);
   }
-  state.SetLabel("pile, Memorial 615B, " + std::to_string(steps) + " steps");
+  state.SetLabel("pile, Memorial 615B, " + std::to_string(steps) + " steps, " +
+                 (state.range(0) ? "kept knots" : "knots afresh"));
 }
-BENCHMARK(RouteDose1km)->Unit(benchmark::kMillisecond);
+BENCHMARK(RouteDose1km)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace ts::bench

@@ -21,6 +21,7 @@ add_library(ts_core
   src/visibility_ray.cpp
   src/route_dose.cpp
   src/field_model.cpp
+  src/knot_instants.cpp
   src/queries.cpp
   src/correlations.cpp
   src/interpolation.cpp

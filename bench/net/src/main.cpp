@@ -224,19 +224,25 @@ Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
   if (auto m = s.Memory(); m.ok()) r.rss_warm_kib = m->rss_kib;
 
   for (int n : kClientCounts) {
-    auto raw = MeasureRawLoopback(n, r.warm.max_frame_bytes, args.timing, s.pid());
+    auto raw = MeasureRawLoopback(n, r.warm.max_frame_bytes, 1, args.timing, s.pid());
     if (!raw.ok()) return raw.status();
     r.raw.push_back(*raw);
+    auto raw_footprint =
+        MeasureRawLoopback(n, r.warm.max_frame_bytes, r.warm.keyframes_total, args.timing, s.pid());
+    if (!raw_footprint.ok()) return raw_footprint.status();
+    r.raw_footprint.push_back(*raw_footprint);
     auto phase = RunStreamPhase(ClientKind::kSkim, s, r.scenario, n, args.timing);
     if (!phase.ok()) return Status(phase.status().code(), std::to_string(n) + " skimming clients: " + phase.status().message());
     phase->row.raw = *raw;
+    phase->row.raw_footprint = *raw_footprint;
     r.streams.push_back(phase->row);
     if (n == 64) {
       r.rss_64_kib = phase->rss_last_kib;
       r.rss_64_max_kib = phase->rss_max_kib;
     }
     Progress(std::to_string(n) + " skimming clients: " + std::to_string(phase->row.server.BytesPerSecond() / 1e9) +
-             " GB/s, raw " + std::to_string(raw->BytesPerSecond() / 1e9) + " GB/s");
+             " GB/s, raw " + std::to_string(raw->BytesPerSecond() / 1e9) + " GB/s (one message), " +
+             std::to_string(raw_footprint->BytesPerSecond() / 1e9) + " GB/s (the frame cache's footprint)");
   }
   // The costlier clients, for comparison: on a machine whose cores the clients share with the
   // server, what a client spends per byte is taken from the server.
@@ -244,8 +250,10 @@ Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
     for (int n : kComparisonClientCounts) {
       auto phase = RunStreamPhase(kind, s, r.scenario, n, args.timing);
       if (!phase.ok()) return Status(phase.status().code(), std::to_string(n) + " " + Describe(kind).name + " clients: " + phase.status().message());
-      for (const auto& raw : r.raw) {
-        if (raw.clients == n) phase->row.raw = raw;
+      for (std::size_t i = 0; i < r.raw.size(); ++i) {
+        if (r.raw[i].clients != n) continue;
+        phase->row.raw = r.raw[i];
+        phase->row.raw_footprint = r.raw_footprint[i];
       }
       r.streams.push_back(phase->row);
       Progress(std::to_string(n) + " " + Describe(kind).name + " clients: " +

@@ -5,6 +5,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <memory>
@@ -43,12 +44,15 @@ int ConnectBlocking(std::uint16_t port) {
   return fd;
 }
 
-void WriteForever(const std::shared_ptr<tcp::socket>& socket, const std::shared_ptr<const std::string>& message,
-                  const std::shared_ptr<std::atomic<bool>>& stop) {
-  asio::async_write(*socket, asio::buffer(*message),
-                    [socket, message, stop](const boost::system::error_code& ec, std::size_t) {
+using Messages = std::vector<std::string>;
+
+// Writes messages[next], messages[next + 1], ... (wrapping) back to back until `stop`.
+void WriteForever(const std::shared_ptr<tcp::socket>& socket, const std::shared_ptr<const Messages>& messages,
+                  std::size_t next, const std::shared_ptr<std::atomic<bool>>& stop) {
+  asio::async_write(*socket, asio::buffer((*messages)[next]),
+                    [socket, messages, next, stop](const boost::system::error_code& ec, std::size_t) {
                       if (ec || stop->load(std::memory_order_relaxed)) return;
-                      WriteForever(socket, message, stop);
+                      WriteForever(socket, messages, (next + 1) % messages->size(), stop);
                     });
 }
 
@@ -60,8 +64,8 @@ std::uint64_t Sum(const std::vector<Counter>& counters) {
 
 }  // namespace
 
-Result<Throughput> MeasureRawLoopback(int clients, std::size_t message_bytes, const PhaseTiming& timing,
-                                      pid_t server_pid) {
+Result<Throughput> MeasureRawLoopback(int clients, std::size_t message_bytes, std::size_t distinct_messages,
+                                      const PhaseTiming& timing, pid_t server_pid) {
   try {
     asio::io_context io;
     tcp::acceptor acceptor(io, tcp::endpoint(asio::ip::address_v4::loopback(), 0));
@@ -99,9 +103,15 @@ Result<Throughput> MeasureRawLoopback(int clients, std::size_t message_bytes, co
         }
       });
     }
-    auto message = std::make_shared<const std::string>(message_bytes, '\x5a');
+    // Distinct bytes in each (every page written, so that it is real memory).
+    auto messages = std::make_shared<Messages>();
+    for (std::size_t m = 0; m < std::max<std::size_t>(distinct_messages, 1); ++m)
+      messages->emplace_back(message_bytes, static_cast<char>('A' + m % 26));
     auto stop = std::make_shared<std::atomic<bool>>(false);
-    for (const auto& s : senders) WriteForever(s, message, stop);
+    for (std::size_t c = 0; c < senders.size(); ++c) {
+      // Connections spread over the messages, as the clients' windows spread over the keyframes.
+      WriteForever(senders[c], messages, c * messages->size() / senders.size(), stop);
+    }
     std::vector<std::thread> io_threads;
     for (int i = 0; i < 2; ++i) io_threads.emplace_back([&io] { io.run(); });
 

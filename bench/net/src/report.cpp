@@ -83,10 +83,14 @@ std::string RenderMarkdown(const BenchResults& r) {
       << "Light clients parse every Envelope with `ts::proto` (`FrameDecoder`; a copy of the values into the "
       << "message) but do not decode values. SceneClients are the real client library, which decodes every "
       << "keyframe on its reader thread.\n"
-      << "- Raw loopback: an in-process Boost.Asio sender on 2 threads writes a fixed " << r.warm.max_frame_bytes
-      << "-byte message back to back (one `async_write` in flight per connection) to N reader threads doing "
-      << "blocking `recv` into a 256 KiB buffer (the light clients' buffer size). Measured just before the server "
-      << "phase of the same N.\n"
+      << "- Raw loopback: an in-process Boost.Asio sender on 2 threads writes " << r.warm.max_frame_bytes
+      << "-byte messages back to back (one `async_write` in flight per connection) to N reader threads doing "
+      << "blocking `recv` into a 256 KiB buffer (the light clients' buffer size), twice: with *one* message, "
+      << "the same cache-hot bytes copied by every write, and with *" << r.warm.keyframes_total
+      << " distinct* messages, each connection walking them from its own start, so that the sender reads from "
+      << "as much memory as the server's frame cache holds (" << Fixed(static_cast<double>(r.warm.keyframes_total) *
+                                                                     static_cast<double>(r.warm.max_frame_bytes) / 1048576.0, 0)
+      << " MiB), as the server's writes must. Both measured just before the server phase of the same N.\n"
       << "- Every phase: " << Fixed(r.timing.warmup_s, 1) << " s warm-up, then " << Fixed(r.timing.measure_s, 1)
       << " s measured. Clients, readers and the server share the machine's " << r.machine.cores << " cores (and "
       << "with whatever else runs on it: the CPU columns say how much), so figures under load include waiting for a "
@@ -95,16 +99,18 @@ std::string RenderMarkdown(const BenchResults& r) {
   out << "## Aggregate frame throughput\n\n"
       << "CPU is in cores (CPU seconds per second) over the measured interval: the server child, this benchmark's "
       << "process (clients; for raw loopback the sender and readers) and everything else on the machine.\n\n"
-      << "| clients | client | server → clients | keyframes/s | raw loopback, same N | ratio | CPU server / bench / "
+      << "| clients | client | server → clients | keyframes/s | raw loopback, same N: one message / frame-cache "
+         "footprint | ratio to each | CPU server / bench / "
          "others | server page faults / context switches per keyframe | windows done / timed out |\n"
       << "|---:|---|---:|---:|---:|---:|---|---:|---:|\n";
   for (const auto& row : r.streams) {
     const double kf_s = row.server.seconds > 0 ? static_cast<double>(row.delta.keyframes) / row.server.seconds : 0;
     out << "| " << row.server.clients << " | " << Describe(row.kind).description << " | " << GBs(row.server.BytesPerSecond()) << " ("
         << Gbit(row.server.BytesPerSecond()) << ") | " << Fixed(kf_s, 0) << " | ";
-    if (row.raw) {
-      out << GBs(row.raw->BytesPerSecond()) << " | "
-          << Fixed(100.0 * row.server.BytesPerSecond() / row.raw->BytesPerSecond(), 0) << " %";
+    if (row.raw && row.raw_footprint) {
+      out << GBs(row.raw->BytesPerSecond()) << " / " << GBs(row.raw_footprint->BytesPerSecond()) << " | "
+          << Fixed(100.0 * row.server.BytesPerSecond() / row.raw->BytesPerSecond(), 0) << " % / "
+          << Fixed(100.0 * row.server.BytesPerSecond() / row.raw_footprint->BytesPerSecond(), 0) << " %";
     } else {
       out << "– | –";
     }
@@ -116,13 +122,18 @@ std::string RenderMarkdown(const BenchResults& r) {
         << " / " << Fixed(per_keyframe(row.server.cpu.server_context_switches), 1) << " | " << row.delta.windows << " / "
         << row.delta.timeouts << " |\n";
   }
-  out << "\n| readers | raw loopback | CPU bench / others |\n|---:|---:|---|\n";
-  for (const auto& raw : r.raw) {
-    out << "| " << raw.clients << " | " << GBs(raw.BytesPerSecond()) << " (" << Gbit(raw.BytesPerSecond()) << ") | "
-        << Cpu(raw.cpu, false) << Busy(raw.cpu) << " |\n";
+  out << "\n| readers | raw loopback, one message | CPU bench / others | raw loopback, frame-cache footprint | CPU "
+         "bench / others |\n|---:|---:|---|---:|---|\n";
+  for (std::size_t i = 0; i < r.raw.size() && i < r.raw_footprint.size(); ++i) {
+    const Throughput& hot = r.raw[i];
+    const Throughput& wide = r.raw_footprint[i];
+    out << "| " << hot.clients << " | " << GBs(hot.BytesPerSecond()) << " (" << Gbit(hot.BytesPerSecond()) << ") | "
+        << Cpu(hot.cpu, false) << Busy(hot.cpu) << " | " << GBs(wide.BytesPerSecond()) << " ("
+        << Gbit(wide.BytesPerSecond()) << ") | " << Cpu(wide.cpu, false) << Busy(wide.cpu) << " |\n";
   }
   bool busy = r.load_during_latency.cpu.other_cores > kBusyCores || r.idle_latency_cpu.other_cores > kBusyCores;
   for (const auto& raw : r.raw) busy = busy || raw.cpu.other_cores > kBusyCores;
+  for (const auto& raw : r.raw_footprint) busy = busy || raw.cpu.other_cores > kBusyCores;
   for (const auto& row : r.streams) busy = busy || row.server.cpu.other_cores > kBusyCores;
   if (busy) {
     out << "\n" << kBusyMark << " other processes took more than " << Fixed(kBusyCores, 1)
@@ -198,14 +209,19 @@ std::string RenderMarkdown(const BenchResults& r) {
     return pass || !disturbed ? Verdict(pass) : std::string("**NOT COMPARABLE**");
   };
   for (const auto& row : r.streams) {
-    if (row.kind != ClientKind::kSkim || row.server.clients != 32 || !row.raw) continue;
-    const double ratio = row.server.BytesPerSecond() / row.raw->BytesPerSecond();
-    // A slowed baseline flatters the ratio: then not even a pass counts.
-    const bool raw_disturbed = row.raw->cpu.other_cores > kBusyCores;
+    if (row.kind != ClientKind::kSkim || row.server.clients != 32 || !row.raw || !row.raw_footprint) continue;
     const bool disturbed = row.server.cpu.other_cores > kBusyCores;
-    out << "| throughput with 32 clients >= 70 % of raw loopback | " << GBs(row.server.BytesPerSecond()) << " of "
-        << GBs(row.raw->BytesPerSecond()) << " = " << Fixed(100 * ratio, 0) << " % | "
-        << (raw_disturbed ? std::string("**NOT COMPARABLE**") : verdict(ratio >= 0.70, disturbed)) << " |\n";
+    auto line = [&](const std::string& baseline, const Throughput& raw) {
+      const double ratio = row.server.BytesPerSecond() / raw.BytesPerSecond();
+      // A slowed baseline flatters the ratio: then not even a pass counts.
+      const bool raw_disturbed = raw.cpu.other_cores > kBusyCores;
+      out << "| throughput with 32 clients >= 70 % of raw loopback (" << baseline << ") | "
+          << GBs(row.server.BytesPerSecond()) << " of " << GBs(raw.BytesPerSecond()) << " = " << Fixed(100 * ratio, 0)
+          << " % | " << (raw_disturbed ? std::string("**NOT COMPARABLE**") : verdict(ratio >= 0.70, disturbed))
+          << " |\n";
+    };
+    line("one cache-hot message", *row.raw);
+    line("messages spanning the frame cache's footprint", *row.raw_footprint);
   }
   const bool idle_disturbed = r.idle_latency_cpu.other_cores > kBusyCores;
   const bool load_disturbed = r.load_during_latency.cpu.other_cores > kBusyCores;

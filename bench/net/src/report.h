@@ -19,7 +19,8 @@ struct StreamRow {
   ClientKind kind = ClientKind::kLight;
   Throughput server;  // keyframe bytes received by the clients
   LoadSnapshot delta;  // over the measured interval
-  std::optional<Throughput> raw;  // the raw loopback figure of the same N, this run
+  std::optional<Throughput> raw;  // the raw loopback figure of the same N, this run: one hot message
+  std::optional<Throughput> raw_footprint;  // ... and messages spanning the frame cache's footprint
   std::vector<std::string> timeout_examples;  // windows given up on, described
 };
 
@@ -45,7 +46,7 @@ struct BenchResults {
   std::size_t keyframes = 0;  // in the bench experiment
   WarmPass warm;
   ServerCounters after_warm, after_throughput, at_end;
-  std::vector<Throughput> raw;
+  std::vector<Throughput> raw, raw_footprint;  // per N: one hot message; keyframes_total distinct ones
   std::vector<StreamRow> streams;
   LatencyStats seek_idle, seek_loaded;
   SeekOptions seek_options;

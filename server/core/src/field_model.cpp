@@ -7,6 +7,8 @@
 #include <numbers>
 #include <optional>
 
+#include "interpolation_input.h"
+#include "knot_instants.h"
 #include "ts/core/pile_interpolation.h"
 
 namespace ts::core {
@@ -22,8 +24,7 @@ constexpr std::array<std::pair<Field, std::string_view>, 7> kFieldNames{{
     {Field::kCo2, "co2"},
 }};
 
-// The measured groups that can replace derived values.
-enum class Group { kO2, kCo, kCo2, kSmoke };
+using Group = internal::MeasuredGroup;
 
 std::optional<Group> GroupOf(Field f) {
   switch (f) {
@@ -42,40 +43,20 @@ std::vector<PointSample> TemperatureSamples(const Experiment& e, double t) {
   return SamplesAt(e.sensors, Quantity::kTemperature, t);
 }
 
-// Live measured samples of a group at t; smoke is expressed as the extinction coefficient.
-std::vector<PointSample> MeasuredSamples(const Experiment& e, Group g, double t) {
-  switch (g) {
-    case Group::kO2: return SamplesAt(e.sensors, Quantity::kO2, t);
-    case Group::kCo: return SamplesAt(e.sensors, Quantity::kCo, t);
-    case Group::kCo2: return SamplesAt(e.sensors, Quantity::kCo2, t);
-    case Group::kSmoke: {
-      auto k = SamplesAt(e.sensors, Quantity::kExtinctionCoefficient, t);
-      for (auto s : SamplesAt(e.sensors, Quantity::kOpticalDensity, t)) {
-        s.value *= std::numbers::ln10;
-        k.push_back(s);
-      }
-      return k;
-    }
-  }
-  return {};
-}
-
-// The measured spreads' method, kept as it was documented whatever the defaults of "idw" become.
-InterpolationOptions ClassicShepard() {
-  InterpolationOptions o;
-  o.idw.power = 2;
-  o.idw.k_nearest = 0;
-  o.idw.x_scale = 1;
-  o.idw.y_scale = 1;
-  o.idw.vertical_gradients = false;
-  o.idw.balance_along_x = false;
-  return o;
-}
-
+// Per point, the distance to the nearest sample with a finite value (infinity when none). Squared
+// distances are compared and one root taken: sqrt is monotonic, so the result is the same.
 // Not std::hypot: its overflow care costs several times the arithmetic, and positions are metres.
-double Distance(const Vec3& a, const Vec3& b) {
-  const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
+void NearestDistances(std::span<const PointSample> samples, std::span<const Vec3> points, std::vector<float>& out) {
+  out.resize(points.size());
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    double d2 = std::numeric_limits<double>::infinity();
+    for (const auto& m : samples) {
+      if (!std::isfinite(m.value)) continue;
+      const double dx = points[p].x - m.position.x, dy = points[p].y - m.position.y, dz = points[p].z - m.position.z;
+      d2 = std::min(d2, dx * dx + dy * dy + dz * dz);
+    }
+    out[p] = static_cast<float>(std::sqrt(d2));
+  }
 }
 
 float Clamp(double v) {
@@ -125,6 +106,8 @@ FieldModel::FieldModel(const Experiment& e, FieldModelOptions o, DerivationParam
   for (const auto& s : e.sensors) knots_s_.insert(knots_s_.end(), s.series.times_s.begin(), s.series.times_s.end());
   std::sort(knots_s_.begin(), knots_s_.end());
   knots_s_.erase(std::unique(knots_s_.begin(), knots_s_.end()), knots_s_.end());
+  knot_cache_ = std::make_shared<const internal::KnotInstantCache>(e, knots_s_, o.method, o.interpolation,
+                                                                   o.knot_cache_bytes);
 }
 
 double FieldModel::radius_m() const {
@@ -139,7 +122,7 @@ FieldModel::Spreads FieldModel::CollectSpreads(
   for (Field f : fields) {
     const auto g = GroupOf(f);
     if (!g || out[static_cast<int>(*g)].present) continue;
-    const auto samples = MeasuredSamples(*experiment_, *g, t_s);
+    const auto samples = internal::MeasuredSamples(*experiment_, *g, t_s);
     Spread& s = out[static_cast<int>(*g)];
     s.present = !samples.empty() && spread(samples, s);
   }
@@ -149,16 +132,10 @@ FieldModel::Spreads FieldModel::CollectSpreads(
 FieldModel::Spreads FieldModel::MeasuredSpreads(double t_s, std::span<const Field> fields,
                                                 std::span<const Vec3> points) const {
   return CollectSpreads(t_s, fields, [&](const std::vector<PointSample>& samples, Spread& s) {
-    auto values = InterpolateAt(InterpolationMethod::kIdw, samples, points, ClassicShepard());
+    auto values = InterpolateAt(InterpolationMethod::kIdw, samples, points, internal::ClassicShepard());
     if (!values.ok()) return false;
     s.value.assign(values->begin(), values->end());
-    s.nearest_m.resize(points.size());
-    for (std::size_t p = 0; p < points.size(); ++p) {
-      double d = std::numeric_limits<double>::infinity();
-      for (const auto& m : samples)
-        if (std::isfinite(m.value)) d = std::min(d, Distance(points[p], m.position));
-      s.nearest_m[p] = static_cast<float>(d);
-    }
+    NearestDistances(samples, points, s.nearest_m);
     return true;
   });
 }
@@ -166,7 +143,7 @@ FieldModel::Spreads FieldModel::MeasuredSpreads(double t_s, std::span<const Fiel
 FieldModel::Spreads FieldModel::MeasuredSpreads(double t_s, std::span<const Field> fields,
                                                 const GridSpec& grid) const {
   return CollectSpreads(t_s, fields, [&](const std::vector<PointSample>& samples, Spread& s) {
-    auto field = Interpolate(InterpolationMethod::kIdw, samples, grid, ClassicShepard());
+    auto field = Interpolate(InterpolationMethod::kIdw, samples, grid, internal::ClassicShepard());
     if (!field.ok()) return false;
     s.value = std::move(field->values.values);
     s.nearest_m = std::move(field->nearest_sensor_m.values);
@@ -260,10 +237,41 @@ Status FieldModel::OnGridInto(double t_s, std::span<const Field> fields, const G
 
 Result<FieldModel::Instant> FieldModel::InstantAt(double t_s, std::span<const Field> fields,
                                                   std::span<const Vec3> points) const {
+  if (const auto knot = knot_cache_->At(t_s)) return InstantAt(*knot, fields, points);
   auto temperature = InterpolateAt(options_.method, TemperatureSamples(*experiment_, t_s), points,
                                    options_.interpolation, cache_.get());
   if (!temperature.ok()) return temperature.status();
   return Instant{std::move(temperature).value(), MeasuredSpreads(t_s, fields, points)};
+}
+
+Result<FieldModel::Instant> FieldModel::InstantAt(const internal::KnotInstant& knot, std::span<const Field> fields,
+                                                  std::span<const Vec3> points) const {
+  return internal::GuardAllocation([&]() -> Result<Instant> {
+    Instant out;
+    if (knot.pile) {  // InterpolateAt's pile path, with the interpolator already built
+      TS_RETURN_IF_ERROR(internal::CheckPoints(points));
+      out.temperature.reserve(points.size());
+      for (const Vec3& p : points) out.temperature.push_back(*knot.pile->At(p));
+    } else {
+      auto temperature = InterpolateAt(options_.method, knot.temperature, points, options_.interpolation, cache_.get());
+      if (!temperature.ok()) return temperature.status();
+      out.temperature = std::move(temperature).value();
+    }
+    // As MeasuredSpreads: a group with no sample, or whose spread fails, is left out.
+    for (Field f : fields) {
+      const auto g = GroupOf(f);
+      if (!g) continue;
+      Spread& s = out.spreads[static_cast<int>(*g)];
+      const auto& measured = knot.measured[static_cast<std::size_t>(*g)];
+      if (s.present || measured.samples.empty() || !measured.idw) continue;
+      auto values = measured.idw->Evaluate(points);
+      if (!values.ok()) continue;
+      s.value.assign(values->begin(), values->end());
+      NearestDistances(measured.samples, points, s.nearest_m);
+      s.present = true;
+    }
+    return out;
+  });
 }
 
 FieldModel::Instant FieldModel::SplitOff(Instant& whole, std::size_t n) {

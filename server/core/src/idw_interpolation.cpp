@@ -109,8 +109,8 @@ struct IdwInterpolator::State {
     // greatest distance cannot be among the k nearest of any point of the block. Balanced, each
     // side's k nearest are bounded the same way by the sites on that side of the whole block.
     void Local(const internal::PointBlock& q, double* values) {
-      const internal::Sites& sites = state_.sites;
-      const std::size_t n = sites.size();
+      const internal::Sites& all = state_.sites;  // not `sites`: that names State's field (-Wshadow)
+      const std::size_t n = all.size();
       std::array<double, 3> lo{q.x[0], q.y[0], q.z[0]}, hi = lo;
       for (int b = 1; b < q.count; ++b) {
         const std::array<double, 3> p{q.x[b], q.y[b], q.z[b]};
@@ -122,7 +122,7 @@ struct IdwInterpolator::State {
       least_.resize(n);
       greatest_.resize(n);
       for (std::size_t s = 0; s < n; ++s) {
-        const std::array<double, 3> p{sites.x[s], sites.y[s], sites.z[s]};
+        const std::array<double, 3> p{all.x[s], all.y[s], all.z[s]};
         double least = 0, greatest = 0;
         for (int a = 0; a < 3; ++a) {
           const double below = lo[a] - p[a], above = p[a] - hi[a];
@@ -142,8 +142,8 @@ struct IdwInterpolator::State {
       } else if (options_.k_nearest > 0) {
         // Sites on one side of every point of the block. When both sides hold their share for
         // every point, each side's share bounds it; otherwise one side may take up to all k.
-        const auto up = [&](std::size_t s) { return sites.x[s] <= lo[0]; };
-        const auto down = [&](std::size_t s) { return sites.x[s] > hi[0]; };
+        const auto up = [&](std::size_t s) { return all.x[s] <= lo[0]; };
+        const auto down = [&](std::size_t s) { return all.x[s] > hi[0]; };
         const std::size_t up_share = k / 2, down_share = k - k / 2;
         std::size_t ups = 0, downs = 0;
         for (std::size_t s = 0; s < n; ++s) {
@@ -166,13 +166,13 @@ struct IdwInterpolator::State {
         near_.clear();
         Neighbour nearest{kInf, 0};
         for (std::size_t s : candidates_) {
-          const double dx = sites.x[s] - q.x[b], dy = sites.y[s] - q.y[b], dz = sites.z[s] - q.z[b];
+          const double dx = all.x[s] - q.x[b], dy = all.y[s] - q.y[b], dz = all.z[s] - q.z[b];
           const Neighbour nb{dx * dx + dy * dy + dz * dz, s};
           if (nb.d2 < nearest.d2) nearest = nb;
           if (nb.d2 <= r2) near_.push_back(nb);
         }
         if (nearest.d2 < kAtSite2 || near_.empty()) {
-          values[b] = sites.value[nearest.site];
+          values[b] = all.value[nearest.site];
           continue;
         }
         const std::size_t used = options_.balance_along_x ? Balanced(k, q.x[b]) : Nearest(near_.begin(), near_.end(), k);
@@ -193,12 +193,12 @@ struct IdwInterpolator::State {
           const double w = weight_[m];
           const std::size_t site = near_[m].site;
           sum_w += w;
-          sum_wv += w * (sites.value[site] + state_.slope[site] * (q.z[b] - sites.z[site]));
-          least = std::min(least, sites.value[site]);
-          most = std::max(most, sites.value[site]);
+          sum_wv += w * (all.value[site] + state_.slope[site] * (q.z[b] - all.z[site]));
+          least = std::min(least, all.value[site]);
+          most = std::max(most, all.value[site]);
         }
         const double v = sum_wv / sum_w;
-        values[b] = (sum_w > 0 && std::isfinite(v)) ? std::clamp(v, least, most) : sites.value[nearest.site];
+        values[b] = (sum_w > 0 && std::isfinite(v)) ? std::clamp(v, least, most) : all.value[nearest.site];
       }
     }
 
@@ -348,6 +348,17 @@ Status IdwInterpolator::Evaluate(const GridSpec& grid, std::span<float> out) con
     internal::EvaluateGridBlocks(grid, State::BlockEvaluator(options_, *state_), out.data());
     return Status::Ok();
   });
+}
+
+IdwOptions ClassicShepardOptions() {
+  IdwOptions o;
+  o.power = 2;
+  o.k_nearest = 0;
+  o.x_scale = 1;
+  o.y_scale = 1;
+  o.vertical_gradients = false;
+  o.balance_along_x = false;
+  return o;
 }
 
 }  // namespace ts::core

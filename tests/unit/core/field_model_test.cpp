@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <thread>
+#include <vector>
 
 namespace ts::core {
 namespace {
@@ -122,6 +124,69 @@ TEST(FieldModelTest, AtEachGivesTheSameNumbersAsAtPointByPoint) {
     for (std::size_t k = 0; k < 4; ++k)
       EXPECT_NEAR((*each)[k][i], (*one)[k][0], 1e-3 * std::max(1.0, std::abs((*one)[k][0]))) << i << " field " << k;
   }
+}
+
+// Sample() on 100 irregular sample times, with a dropout, a smoke meter and a walk over them all.
+struct LongWalk {
+  Experiment experiment;
+  std::vector<double> times;
+  std::vector<Vec3> points;
+};
+LongWalk MakeLongWalk() {
+  LongWalk w{Sample(), {}, {}};
+  w.experiment.sensors.push_back({"OD", SensorKind::kSmokeMeter, Quantity::kOpticalDensity, {70, 0, 3}, {}});
+  for (auto& s : w.experiment.sensors) {
+    s.series = {};
+    for (int k = 0; k < 100; ++k) {
+      s.series.times_s.push_back(k * 1.5 + 0.01 * (k % 7));
+      s.series.values.push_back(static_cast<float>(20 + s.position.x + 3 * k + 10 * s.position.z));
+    }
+  }
+  w.experiment.sensors[1].series.values[40] = NAN;
+  for (int i = 0; i < 400; ++i) {
+    w.times.push_back(-3.0 + 0.4 * i);
+    w.points.push_back({0.25 * i, 0.01 * i - 2, 0.5 + 0.01 * i});
+  }
+  return w;
+}
+
+constexpr Field kWalkFields[] = {Field::kTemperature, Field::kCo, Field::kVisibility, Field::kO2, Field::kExtinction};
+
+PointValues WalkWith(const LongWalk& w, std::size_t knot_cache_bytes, InterpolationMethod method) {
+  FieldModelOptions o;
+  o.method = method;
+  o.knot_cache_bytes = knot_cache_bytes;
+  auto model = FieldModel::Create(w.experiment, o);
+  auto first = model->AtEach(w.times, kWalkFields, w.points);
+  auto again = model->AtEach(w.times, kWalkFields, w.points);  // from the knots kept by the first
+  EXPECT_TRUE(first.ok() && again.ok());
+  EXPECT_EQ(*first, *again);
+  return *again;
+}
+
+TEST(FieldModelTest, KeptKnotsGiveTheSameNumbersAsPreparingEachAfresh) {
+  const LongWalk w = MakeLongWalk();
+  for (InterpolationMethod method : {InterpolationMethod::kPile, InterpolationMethod::kIdw}) {
+    const PointValues fresh = WalkWith(w, 0, method);
+    EXPECT_EQ(WalkWith(w, FieldModelOptions{}.knot_cache_bytes, method), fresh);
+    EXPECT_EQ(WalkWith(w, 1, method), fresh);  // a cache too small for the walk: knots share slots
+  }
+}
+
+TEST(FieldModelTest, ConcurrentWalksAgreeWithOneAlone) {
+  const LongWalk w = MakeLongWalk();
+  const PointValues alone = WalkWith(w, 0, InterpolationMethod::kPile);
+  FieldModelOptions o;
+  o.knot_cache_bytes = 1;  // few slots: threads replace each other's knots
+  auto model = FieldModel::Create(w.experiment, o);
+  std::vector<PointValues> seen(4);
+  std::vector<std::thread> threads;
+  for (auto& out : seen)
+    threads.emplace_back([&] {
+      for (int r = 0; r < 5; ++r) out = *model->AtEach(w.times, kWalkFields, w.points);
+    });
+  for (auto& t : threads) t.join();
+  for (const auto& out : seen) EXPECT_EQ(out, alone);
 }
 
 TEST(FieldModelTest, GridComputesTheSensorDistanceOnlyWhenAsked) {

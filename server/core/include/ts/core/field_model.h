@@ -13,10 +13,12 @@
 //
 // A FieldModel borrows its experiment, which must outlive it. Const methods are thread-safe. It keeps
 // what the method can reuse while the live sensors stay the same (Delaunay's triangulation) in an
-// InterpolationCache that its copies share.
+// InterpolationCache that its copies share, and what it read at data knots in a bounded cache
+// (FieldModelOptions::knot_cache_bytes), also shared.
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <span>
@@ -31,6 +33,10 @@
 #include "ts/status.h"
 
 namespace ts::core {
+namespace internal {
+class KnotInstantCache;
+struct KnotInstant;
+}  // namespace internal
 
 enum class Field { kTemperature, kOpticalDensity, kExtinction, kVisibility, kO2, kCo, kCo2 };
 
@@ -45,6 +51,10 @@ struct FieldModelOptions {
   InterpolationMethod method = InterpolationMethod::kPile;
   InterpolationOptions interpolation;
   double measured_radius_m = 0;  // R above; 0 means the tunnel height
+  // What the samples and interpolators prepared at data knots may take, kept for the next query at
+  // the same knots (walks and sweeps meet them again and again); 0 prepares every knot afresh.
+  // The answers are the same either way.
+  std::size_t knot_cache_bytes = std::size_t{32} << 20;
 };
 
 // One vector per requested field, in request order, one value per point.
@@ -115,6 +125,9 @@ class FieldModel {
     Spreads spreads;
   };
   Result<Instant> InstantAt(double t_s, std::span<const Field> fields, std::span<const Vec3> points) const;
+  // The same from a knot the knot cache prepared.
+  Result<Instant> InstantAt(const internal::KnotInstant& knot, std::span<const Field> fields,
+                            std::span<const Vec3> points) const;
   // Moves the values of points [n, end) out of `whole` into the returned Instant.
   static Instant SplitOff(Instant& whole, std::size_t n);
 
@@ -123,6 +136,7 @@ class FieldModel {
   DerivationParams derivation_;
   std::vector<double> knots_s_;  // the sorted union of every sensor's sample times
   std::shared_ptr<InterpolationCache> cache_;
+  std::shared_ptr<const internal::KnotInstantCache> knot_cache_;  // shared by copies, like cache_
 };
 
 }  // namespace ts::core

@@ -71,6 +71,10 @@ struct IdwOptions {
   int gradient_neighbours = 8;
 };
 
+// Shepard's classic global method: power 2, every sensor, Euclidean distance, no gradients, no
+// balancing along x (the measured gases' spreading method, field_model.h, and a comparison case).
+IdwOptions ClassicShepardOptions();
+
 class IdwInterpolator {
  public:
   // kInvalidArgument "no live sensors at this instant" when no sample has a finite value and
