@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <csignal>
 #include <fstream>
 #include <memory>
 
@@ -157,6 +158,40 @@ TEST_F(RemoteCliTest, AnUnreachableServerIsOneLineAndExitOne) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(r.out, "");
   }
+}
+
+// The server killed between two commands, then started again on the same database and port: the
+// command meanwhile says plainly that the server cannot be reached; the next one after the restart
+// answers as before, with nothing lost.
+TEST_F(RemoteCliTest, AServerThatGoesAwayIsSaidPlainlyAndServesAgainWhenBack) {
+  const std::uint16_t port = UnusedPort();
+  ASSERT_NE(port, 0);
+  const std::string address = "127.0.0.1:" + std::to_string(port);
+  auto start = [&]() -> std::unique_ptr<ChildProcess> {
+    auto child = ChildProcess::Start({TS_SERVER_BIN, "--db", *db_, "--listen", address},
+                                     {.env = std::nullopt, .stderr_file = scratch_.path() / "server-stderr.txt"});
+    if (!child.ok()) return nullptr;
+    if (!(*child)->WaitForLine("listening on", std::chrono::seconds(20)).ok()) return nullptr;
+    return std::move(*child);
+  };
+  auto server = start();
+  ASSERT_NE(server, nullptr);
+  const std::vector<std::string> info{"--server", address, "info", "memorial-615b", "--json"};
+  const CliOutcome before = RunCli(info, scratch_.path());
+  ASSERT_EQ(before.exit_code, 0) << before.err;
+
+  ASSERT_EQ(::kill(server->pid(), SIGKILL), 0);
+  ASSERT_TRUE(server->Wait(std::chrono::seconds(10)).ok());
+  const CliOutcome away = RunCli(info, scratch_.path());
+  EXPECT_EQ(away.exit_code, 1);
+  EXPECT_EQ(away.err.rfind("tunnelsight: error: cannot reach the server at " + address + ": ", 0), 0u) << away.err;
+  EXPECT_EQ(away.out, "");
+
+  server = start();
+  ASSERT_NE(server, nullptr);
+  const CliOutcome back = RunCli(info, scratch_.path());
+  EXPECT_EQ(back.exit_code, 0) << back.err;
+  EXPECT_EQ(back.out, before.out);
 }
 
 TEST_F(RemoteCliTest, DbAndServerExcludeEachOther) {
