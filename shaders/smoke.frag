@@ -38,7 +38,13 @@ void main() {
                smoothstep(0.0, 0.3, u_tunnel_size.z - p.z);
   float depth = v_extinction * u_slice_spacing * u_depth_scale;  // optical depth of the slab
   float density = 1.0 - exp(-depth);
+  // TS_NO_FLAME (SmokeSlices' fast path, for slices nowhere near the flame threshold) leaves the
+  // flame's work out: a CPU rasterizer computes both sides of the mix below.
+#ifdef TS_NO_FLAME
+  const float burning = 0.0;
+#else
   float burning = smoothstep(u_fire_temperature_c - 25.0, u_fire_temperature_c + 25.0, v_temperature);
+#endif
   // Clear air, the most of most slices: leave before any texture work (1.3 is the marble's peak).
   if (burning == 0.0 && (1.0 - exp(-1.3 * depth)) * edge < 0.004) discard;
 
@@ -51,6 +57,10 @@ void main() {
   // The marble scales the optical depth, with mean 1, so that on average the slab passes exp(-K d).
   float smoke_alpha = 1.0 - exp(-depth * marble);
 
+#ifdef TS_NO_FLAME
+  vec3 colour = smoke;
+  float alpha = smoke_alpha * edge;
+#else
   // Flame: rises (the texture moves up) and sways sideways (seed section 5.3.3.1).
   float heat = clamp((v_temperature - u_fire_temperature_c) /
                      max(u_display_max_c - u_fire_temperature_c, 1.0), 0.0, 1.0);
@@ -63,6 +73,7 @@ void main() {
   // boundary does not draw a hard line across the tunnel.
   vec3 colour = mix(smoke, flame, burning);
   float alpha = mix(smoke_alpha, flame_alpha, burning) * edge;
+#endif
   if (alpha < 0.004) discard;
   o_colour = vec4(min(colour, vec3(1.0)), alpha);
 }

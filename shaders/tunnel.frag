@@ -86,7 +86,15 @@ float LampFitting(vec3 p, int first) {
 void main() {
   vec3 p = v_position;
   vec3 n = normalize(v_normal);
-  vec3 albedo = v_surface == 0 ? RoadAlbedo(p) : (v_surface == 1 ? WallAlbedo(p) : CeilingAlbedo(p));
+  // TS_SURFACE, when defined (TunnelMesh's fast path compiles one program per surface), makes the
+  // surface a constant, so that only its own material is computed: a CPU rasterizer evaluates
+  // both sides of a per-fragment choice.
+#ifdef TS_SURFACE
+  const int surface = TS_SURFACE;
+#else
+  int surface = v_surface;
+#endif
+  vec3 albedo = surface == 0 ? RoadAlbedo(p) : (surface == 1 ? WallAlbedo(p) : CeilingAlbedo(p));
 
   vec3 light = vec3(0.06);
   int first = FirstNearLamp(p.x);
@@ -105,7 +113,7 @@ void main() {
   light += vec3(1.0, 0.5, 0.15) * 6.0 * u_fire_glow * lobe * fire_lambert / (1.0 + 0.004 * f2);
 
   vec3 colour = albedo * light;
-  if (v_surface == 2) colour = mix(colour, vec3(1.0, 0.97, 0.9), LampFitting(p, first));
+  if (surface == 2) colour = mix(colour, vec3(1.0, 0.97, 0.9), LampFitting(p, first));
 
   // Far surfaces fade into the haze, so that the tunnel's depth reads at a glance.
   float distance_m = length(p - u_camera_position);

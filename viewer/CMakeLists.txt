@@ -5,7 +5,8 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # Pure logic (command line, playback helpers, camera moves and clicks, the walk, tours): no GL, no
 # network, unit-tested on its own. ts_client only for its plain structs.
-add_library(ts_viewer_logic STATIC options.cpp playback.cpp camera_control.cpp walk.cpp tour.cpp)
+add_library(ts_viewer_logic STATIC options.cpp playback.cpp camera_control.cpp walk.cpp tour.cpp tour_writer.cpp
+                                   viewpoints.cpp wall_frustum.cpp session_camera.cpp)
 target_include_directories(ts_viewer_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ts_viewer_logic PUBLIC ts::base ts::render ts_client glm::glm
                                       PRIVATE protobuf::libprotobuf ts_warnings)
@@ -17,7 +18,14 @@ add_library(ts_viewer_lib STATIC convert.cpp scene_stream.cpp queries.cpp scene_
 target_link_libraries(ts_viewer_lib PUBLIC ts_viewer_logic ts::render ts_client Threads::Threads
                                     PRIVATE PkgConfig::STB ts_warnings)
 
-add_executable(tunnelsight-viewer main.cpp gl_context.cpp offscreen.cpp hud.cpp window_app.cpp)
-target_link_libraries(tunnelsight-viewer PRIVATE ts_viewer_lib ts::render glfw PkgConfig::IMGUI PkgConfig::STB
+# The sensor picker: the series fetch (tested against a real server) and its ImGui panel.
+add_library(ts_viewer_sensors STATIC sensor_panel.cpp)
+target_include_directories(ts_viewer_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ts_viewer_sensors PUBLIC ts::base ts_client glm::glm Threads::Threads
+                                        PRIVATE PkgConfig::IMGUI ts_warnings)
+
+add_executable(tunnelsight-viewer main.cpp gl_context.cpp offscreen.cpp hud.cpp window_app.cpp
+                                  wall_app.cpp viewpoint_panel.cpp)
+target_link_libraries(tunnelsight-viewer PRIVATE ts_viewer_lib ts_viewer_sensors ts::render glfw PkgConfig::IMGUI PkgConfig::STB
                                                  OpenGL::GL OpenGL::EGL ts_warnings)
 install(TARGETS tunnelsight-viewer RUNTIME DESTINATION bin)

@@ -27,6 +27,7 @@ client::SceneSpec ViewerSceneSpec(const client::ExperimentMetadata& metadata, cl
 struct ViewerKeyframe {
   std::uint32_t index = 0;  // into the scene's keyframe times
   std::uint64_t spec_version = 0;  // of the scene spec it was made for
+  std::uint64_t connection = 0;    // which of the viewer's connections brought it (SceneStream)
   render::TemperatureGrid grid;
 };
 

@@ -52,15 +52,28 @@ bool HasDisplay() {
   return (display != nullptr && *display != '\0') || (wayland != nullptr && *wayland != '\0');
 }
 
-Result<std::unique_ptr<GlContext>> CreateWindowContext(int width, int height, const std::string& title,
-                                                       bool visible) {
+namespace {
+
+// A GLFW window with an OpenGL 3.3 core context: of `width` x `height`, or over the whole primary
+// monitor at its own mode when `fullscreen`.
+Result<std::unique_ptr<GlContext>> CreateGlfwContext(int width, int height, const std::string& title, bool visible,
+                                                     bool fullscreen) {
   if (glfwInit() != GLFW_TRUE) return Status::Unavailable("cannot open a window: " + GlfwError());
+  GLFWmonitor* monitor = fullscreen ? glfwGetPrimaryMonitor() : nullptr;
+  if (fullscreen) {
+    const GLFWvidmode* mode = monitor != nullptr ? glfwGetVideoMode(monitor) : nullptr;
+    if (mode == nullptr) {
+      glfwTerminate();
+      return Status::Unavailable("no monitor to go fullscreen on: " + GlfwError());
+    }
+    width = mode->width, height = mode->height;
+  }
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
-  GLFWwindow* window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  GLFWwindow* window = glfwCreateWindow(width, height, title.c_str(), monitor, nullptr);
   if (window == nullptr) {
     std::string error = GlfwError();
     glfwTerminate();
@@ -68,6 +81,17 @@ Result<std::unique_ptr<GlContext>> CreateWindowContext(int width, int height, co
   }
   glfwMakeContextCurrent(window);
   return std::unique_ptr<GlContext>(new GlfwContext(window));
+}
+
+}  // namespace
+
+Result<std::unique_ptr<GlContext>> CreateWindowContext(int width, int height, const std::string& title,
+                                                       bool visible) {
+  return CreateGlfwContext(width, height, title, visible, /*fullscreen=*/false);
+}
+
+Result<std::unique_ptr<GlContext>> CreateFullscreenContext(const std::string& title) {
+  return CreateGlfwContext(0, 0, title, /*visible=*/true, /*fullscreen=*/true);
 }
 
 Result<std::unique_ptr<GlContext>> CreateHeadlessContext() {

@@ -77,6 +77,7 @@ void StatusPanel(const HudView& v) {
   if (!v.capture_note.empty()) ImGui::TextUnformatted(v.capture_note.c_str());
   if (!v.has_keyframes) ImGui::TextUnformatted("loading keyframes ...");
   if (!v.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", v.error.c_str());
+  if (!v.session_note.empty()) ImGui::TextColored(ImVec4(0.5f, 0.8f, 1, 1), "%s", v.session_note.c_str());
   ImGui::TextDisabled("F1: keys");
   ImGui::End();
 }
@@ -85,6 +86,10 @@ void Timeline(const HudView& v, HudActions& actions) {
   const auto& m = *v.metadata;
   ImGui::SetNextWindowPos(ImVec2(10, static_cast<float>(v.height) - 90), ImGuiCond_FirstUseEver);
   ImGui::Begin("timeline", nullptr, kPanel);
+  if (v.timeline_locked) {
+    ImGui::TextUnformatted("the session's time: its lead drives it");
+    ImGui::BeginDisabled();
+  }
   const double speed = v.playback.speed;
   if (ImGui::Button("rewind")) {
     actions.commands.push_back(client::PlaybackCommand::Speed(-std::abs(speed)));
@@ -125,7 +130,22 @@ void Timeline(const HudView& v, HudActions& actions) {
     actions.commands.push_back(client::PlaybackCommand::Seek(seek));
     actions.moved_time = true;
   }
+  if (v.timeline_locked) {
+    ImGui::EndDisabled();
+    actions.commands.clear();
+    actions.moved_time = false;
+  }
   ImGui::End();
+}
+
+// The server is away: said across the top of the picture, which stays as it last was.
+void LostBanner(const HudView& v) {
+  if (v.lost_note.empty()) return;
+  ImDrawList* draw = ImGui::GetForegroundDrawList();
+  const ImVec2 size = ImGui::CalcTextSize(v.lost_note.c_str());
+  const float x = std::max(10.0f, 0.5f * (static_cast<float>(v.width) - size.x));
+  draw->AddRectFilled(ImVec2(x - 12, 40), ImVec2(x + size.x + 12, 48 + size.y + 8), IM_COL32(150, 20, 20, 230), 4.0f);
+  draw->AddText(ImVec2(x, 48), IM_COL32(255, 255, 255, 255), v.lost_note.c_str());
 }
 
 // The bar as swatches with round tick values under it, the title (field and unit) above.
@@ -210,6 +230,11 @@ const std::vector<std::string>& KeyList() {
       "T                     real time (1 s = 1 s)",
       "F12                   screenshot (var/screenshot-NNNN.png)",
       "R                     start / stop recording (--record, default var/record.mp4)",
+      "Ctrl+1 .. Ctrl+9      save the viewpoint (camera and time) in that slot",
+      "1 .. 9                go to that saved viewpoint",
+      "K                     add the camera and time to the tour being flown",
+      "J                     write that tour (var/tour-<experiment>.json, as --tour reads)",
+      "M                     distance markers every metre (--markers)",
       "F1                    this list",
       "Esc                   quit",
   };
@@ -223,6 +248,7 @@ HudActions DrawHud(const HudView& view) {
   Timeline(view, actions);
   SectionPanel(view, actions);
   if (view.show_keys) KeysPanel(view);
+  LostBanner(view);
   return actions;
 }
 

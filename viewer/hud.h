@@ -38,6 +38,9 @@ struct HudView {
   int width = 0, height = 0;        // of the window, in ImGui's (window) coordinates
   std::optional<SectionOption> section;         // the cross-section asked for
   const render::ColourBar* colour_bar = nullptr;  // the shown one's bar, or null
+  std::string session_note;  // "session NAME: leading" or "... following (its lead drives the clock)"
+  bool timeline_locked = false;  // a follower: the timeline shows the session's time, sends nothing
+  std::string lost_note;     // "lost the server at ...; retrying" while it is away: a banner
 };
 
 struct HudActions {

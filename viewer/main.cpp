@@ -12,6 +12,7 @@
 #include "offscreen.h"
 #include "options.h"
 #include "session.h"
+#include "wall_app.h"
 #include "window_app.h"
 
 namespace {
@@ -72,6 +73,10 @@ int Run(int argc, char** argv) {
   if (offscreen) {
     if (ts::Status s = RenderOffscreen(*session, *options, out, std::cout); !s.ok()) return fail(s);
     std::cout << out.string() << "\n";
+    return 0;
+  }
+  if (options->wall) {
+    if (ts::Status s = RunWall(*session, *options); !s.ok()) return fail(s);
     return 0;
   }
   if (ts::Status s = RunWindow(*session, *options); !s.ok()) return fail(s);

@@ -62,6 +62,13 @@ class OffscreenFrames {
     context_.reset();
   }
 
+  // Quality and markers as the command line asked; pass timing for --benchmark --passes.
+  void Configure(const ViewerOptions& options) {
+    scene_->set_options({options.quality, options.volume_scale, options.markers});
+    scene_->set_measure_passes(options.benchmark && options.passes);
+  }
+  const render::PassTimes& pass_times() const { return scene_->pass_times(); }
+
   // Shows `section` on every frame (none when nullopt). Ask the stream for its field first.
   void ShowSection(const std::optional<SectionOption>& section) {
     drawer_->WantSection(section ? std::optional(ToCrossSection(*section)) : std::nullopt);
@@ -73,8 +80,13 @@ class OffscreenFrames {
     if (!bound.ok()) return bound.status();
     renderer_->BindTarget(*target_);
     TS_RETURN_IF_ERROR(drawer_->Draw(camera, aspect_, t_s));
-    return renderer_->ReadPixels(*target_);
+    const auto read_start = std::chrono::steady_clock::now();
+    auto image = renderer_->ReadPixels(*target_);
+    read_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - read_start).count();
+    return image;
   }
+  // How long the last Render's read-back took (with --passes, the drawing had finished before it).
+  double read_ms() const { return read_ms_; }
 
  private:
   OffscreenFrames() = default;
@@ -84,6 +96,7 @@ class OffscreenFrames {
   std::unique_ptr<render::RenderTarget> target_;
   std::unique_ptr<SceneDrawer> drawer_;
   float aspect_ = 1;
+  double read_ms_ = 0;
 };
 
 render::Camera PoseCamera(const TourPose& pose, const render::TunnelScene& scene) {
@@ -102,14 +115,18 @@ double Percentile(std::vector<double> sorted, double p) {
 
 Status RenderOffscreen(Session& session, const ViewerOptions& options, const std::filesystem::path& out,
                        std::ostream& report) {
-  const double t_s = options.time_s.value_or(session.metadata.start_time_s);
+  // In a session, the time its clock shows (a wall tile's picture joins its neighbours' when the
+  // lead has paused it).
+  const double t_s = options.session ? session.stream->TimeNow() : options.time_s.value_or(session.metadata.start_time_s);
   // The network first, so a server error is reported before any GL work.
   if (options.section) TS_RETURN_IF_ERROR(session.stream->ShowField(options.section->field));
   TS_RETURN_IF_ERROR(session.stream->SeekAndWait(t_s, kKeyframeTimeout));
   auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
   if (!frames.ok()) return frames.status();
   (*frames)->ShowSection(options.section);
-  const render::Camera camera = InitialCamera(options, session.scene);
+  (*frames)->Configure(options);
+  const render::Camera camera = SessionCamera(options, *session.stream, session.scene, options.width, options.height,
+                                              InitialCamera(options, session.scene));
   auto image = (*frames)->Render(*session.stream, t_s, camera);
   if (!image.ok()) return image.status();
   TS_RETURN_IF_ERROR(WritePng(*image, out));
@@ -138,6 +155,7 @@ Status RecordTour(Session& session, const ViewerOptions& options, const Tour& to
   auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
   if (!frames.ok()) return frames.status();
   (*frames)->ShowSection(options.section);
+  (*frames)->Configure(options);
   auto sink = OpenFrameSink(out, options.width, options.height, tour.fps);
   if (!sink.ok()) return sink.status();
   const bool terminal = isatty(STDERR_FILENO) != 0 && &progress == &std::cerr;
@@ -167,14 +185,22 @@ Status RecordTour(Session& session, const ViewerOptions& options, const Tour& to
   return Status::Ok();
 }
 
-Status RunBenchmark(Session& session, const ViewerOptions& options, std::ostream& out) {
+Status RunBenchmark(Session& session, const ViewerOptions& asked, std::ostream& out) {
   const Tour tour = BenchmarkTour(session.scene, session.metadata.start_time_s, session.metadata.end_time_s);
+  // Every effect on: the distance markers, and without --section a temperature section along the
+  // tunnel a quarter of its width off the axis (the seed's own view of the smoke layer).
+  ViewerOptions options = asked;
+  options.markers = true;
+  if (!options.section) options.section = SectionOption{1, -0.25 * session.metadata.tunnel_size_m[1], "temperature"};
   if (options.section) TS_RETURN_IF_ERROR(session.stream->ShowField(options.section->field));
   TS_RETURN_IF_ERROR(session.stream->SeekAndWait(tour.Frame(0).t_s, kKeyframeTimeout));
   auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
   if (!frames.ok()) return frames.status();
   (*frames)->ShowSection(options.section);
+  (*frames)->Configure(options);
   std::vector<double> frame_ms;
+  render::PassTimes passes;  // sums over the steady frames
+  double read_ms = 0;
   const int n = tour.frame_count();
   for (int i = 0; i < n; ++i) {
     const TourPose pose = tour.Frame(i);
@@ -183,6 +209,12 @@ Status RunBenchmark(Session& session, const ViewerOptions& options, std::ostream
     auto image = (*frames)->Render(*session.stream, pose.t_s, PoseCamera(pose, session.scene));
     if (!image.ok()) return image.status();
     frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    if (i >= 5) {
+      const render::PassTimes& p = (*frames)->pass_times();
+      passes.setup_ms += p.setup_ms, passes.opaque_ms += p.opaque_ms;
+      passes.transparent_ms += p.transparent_ms, passes.composite_ms += p.composite_ms;
+      read_ms += (*frames)->read_ms();
+    }
   }
   // The first frames compile shaders and warm caches: the steady state is what the target is about.
   const std::size_t warm = std::min<std::size_t>(5, frame_ms.size() / 10);
@@ -194,6 +226,13 @@ Status RunBenchmark(Session& session, const ViewerOptions& options, std::ostream
                 steady.size(), options.width, options.height, tour.keyframes.front().t_s, tour.keyframes.back().t_s,
                 warm);
   out << line << "\n";
+  if (options.passes && n > 5) {
+    const double k = 1.0 / (n - 5);
+    std::snprintf(line, sizeof line, "passes_ms setup=%.2f opaque=%.2f transparent=%.2f composite=%.2f read=%.2f",
+                  passes.setup_ms * k, passes.opaque_ms * k, passes.transparent_ms * k, passes.composite_ms * k,
+                  read_ms * k);
+    out << line << "\n";
+  }
   std::snprintf(line, sizeof line, "frame_ms mean=%.2f p50=%.2f p99=%.2f fps=%.1f", mean, Percentile(steady, 0.5),
                 Percentile(steady, 0.99), 1000.0 / mean);
   out << line << "\n";

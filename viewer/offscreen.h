@@ -14,7 +14,8 @@
 
 namespace ts::viewer {
 
-// Renders `session`'s experiment at options.time_s (default: its start) from InitialCamera, at
+// Renders `session`'s experiment at options.time_s (default: its start; in a shared session the
+// time its clock shows) from InitialCamera (a wall tile: SessionCamera), at
 // options.width x options.height, into the PNG `out`. With options.click, then asks the server for
 // the visibility through that pixel (as a click in the window does) and writes to `report`
 //   click PX,PY: from X,Y,Z direction DX,DY,DZ t=T: D m (REASON) end X,Y,Z

@@ -8,6 +8,7 @@ namespace ts::viewer {
 namespace {
 
 constexpr int kMaxSide = 16384;
+constexpr int kMaxWallSide = 64;  // screens along a wall's side
 
 std::optional<double> ParseNumber(std::string_view text) {
   double value = 0;
@@ -46,6 +47,31 @@ std::optional<std::pair<int, int>> ParseSize(std::string_view text) {
   return std::make_pair(w, h);
 }
 
+// "C,R", both whole numbers from 0.
+std::optional<glm::ivec2> ParseIntPair(std::string_view text) {
+  const std::size_t comma = text.find(',');
+  if (comma == std::string_view::npos) return std::nullopt;
+  int c = -1, r = -1;
+  auto a = std::from_chars(text.data(), text.data() + comma, c);
+  auto b = std::from_chars(text.data() + comma + 1, text.data() + text.size(), r);
+  if (a.ec != std::errc() || a.ptr != text.data() + comma || b.ec != std::errc() ||
+      b.ptr != text.data() + text.size() || c < 0 || r < 0) {
+    return std::nullopt;
+  }
+  return glm::ivec2(c, r);
+}
+
+// As the server checks them (proto/README.md, "Shared sessions").
+bool IsSessionName(std::string_view name) {
+  if (name.empty() || name.size() > 64) return false;
+  for (char ch : name) {
+    const bool ok = (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' ||
+                    ch == '.' || ch == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string ViewerUsage() {
@@ -70,8 +96,23 @@ std::string ViewerUsage() {
          "                       default temperature), e.g. --section z=1.7,co\n"
          "  --tls                the server speaks TLS (started with --tls-cert); --tls-ca FILE: the\n"
          "                       PEM certificate that vouches for it, else the system's CAs\n"
-         "  --benchmark          fly a fixed tour offscreen at --size; last line:\n"
+         "  --benchmark          fly a fixed tour offscreen at --size with every effect on (markers, and\n"
+         "                       a section y = -width/4 unless --section says otherwise); last line:\n"
          "                       frame_ms mean=M p50=A p99=B fps=F\n"
+         "  --passes             with --benchmark: also the mean time of each render pass\n"
+         "  --quality Q          fast (default: smoke and flames at half resolution, composited) or\n"
+         "                       full (every pass at full resolution, for comparison and capture)\n"
+         "  --volume-scale N     with --quality fast: smoke and flames at 1/N size per side (1..4, default 2)\n"
+         "  --markers            distance markers every metre at eye height (key M toggles them)\n"
+         "  --session NAME       join the shared session NAME: follow its clock with a camera of your own\n"
+         "  --lead               with --session: create or lead it; the timeline drives the session's\n"
+         "                       clock and the camera is published to its followers\n"
+         "  --wall CxR --tile C,R  with --session: be tile C,R (0,0 the top left) of a COLSxROWS video\n"
+         "                       wall: fullscreen (or --offscreen at --size), the session's clock and\n"
+         "                       presenter camera, one picture over all tiles, no GUI\n"
+         "  --bezel PX           with --wall: pixels hidden between two neighbouring tiles (default 0)\n"
+         "  --viewpoints FILE    saved viewpoints (Ctrl+1..9 save, 1..9 recall; default\n"
+         "                       var/viewpoints-<experiment>.json)\n"
          "keys (F1 in the window lists them): arrows or W/S move and turn, A/D step sideways,\n"
          "      right mouse drag looks around, PageUp/PageDown or E/Q up/down, left click asks the\n"
          "      visibility that way, space plays/pauses, +/- speed, F12 screenshot, R records, Esc quits\n";
@@ -86,6 +127,7 @@ bool IsSectionField(std::string_view field) {
 
 Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args) {
   ViewerOptions options;
+  bool tile_given = false, bezel_given = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view flag = args[i];
     if (flag == "--help" || flag == "-h") {
@@ -104,10 +146,21 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
       options.tls.enabled = true;
       continue;
     }
+    if (flag == "--lead") {
+      options.lead = true;
+      continue;
+    }
+    if (flag == "--markers" || flag == "--passes") {
+      (flag == "--markers" ? options.markers : options.passes) = true;
+      continue;
+    }
     const bool takes_value = flag == "--server" || flag == "--experiment" || flag == "--size" ||
                              flag == "--time" || flag == "--out" || flag == "--camera" || flag == "--look-at" ||
                              flag == "--encoding" || flag == "--tour" || flag == "--record" ||
-                             flag == "--click" || flag == "--section" || flag == "--tls-ca";
+                             flag == "--click" || flag == "--section" || flag == "--tls-ca" ||
+                             flag == "--quality" || flag == "--session" || flag == "--wall" ||
+                             flag == "--tile" || flag == "--bezel" || flag == "--viewpoints" ||
+                             flag == "--volume-scale";
     if (!takes_value) return Status::InvalidArgument("unknown flag '" + std::string(flag) + "'");
     if (i + 1 >= args.size()) return Status::InvalidArgument(std::string(flag) + " needs a value");
     const std::string_view value = args[++i];
@@ -142,6 +195,35 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
       } else {
         return bad("float32, quant16 or quant8");
       }
+    } else if (flag == "--session") {
+      if (!IsSessionName(value)) return bad("a session name ([A-Za-z0-9_.-], 1 to 64 characters)");
+      options.session = std::string(value);
+    } else if (flag == "--wall") {
+      auto size = ParseSize(value);
+      if (!size || size->first > kMaxWallSide || size->second > kMaxWallSide) return bad("COLSxROWS, each 1 to 64");
+      options.wall = glm::ivec2(size->first, size->second);
+    } else if (flag == "--tile") {
+      auto tile = ParseIntPair(value);
+      if (!tile) return bad("C,R (whole numbers from 0)");
+      options.tile = *tile;
+      tile_given = true;
+    } else if (flag == "--bezel") {
+      int px = -1;
+      auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), px);
+      if (ec != std::errc() || ptr != value.data() + value.size() || px < 0 || px > kMaxSide) {
+        return bad("a number of pixels from 0");
+      }
+      options.bezel_px = px;
+      bezel_given = true;
+    } else if (flag == "--viewpoints") {
+      if (value.empty()) return bad("a file name");
+      options.viewpoints = std::string(value);
+    } else if (flag == "--quality") {
+      if (value != "fast" && value != "full") return bad("fast or full");
+      options.quality = value == "full" ? render::Quality::kFull : render::Quality::kFast;
+    } else if (flag == "--volume-scale") {
+      if (value.size() != 1 || value[0] < '1' || value[0] > '4') return bad("1, 2, 3 or 4");
+      options.volume_scale = value[0] - '0';
     } else if (flag == "--tls-ca") {
       if (value.empty()) return bad("a file name");
       options.tls.enabled = true;
@@ -181,6 +263,16 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
   if (options.click && !options.offscreen) return Status::InvalidArgument("--click needs --offscreen");
   if (options.tour && !options.offscreen) return Status::InvalidArgument("--tour needs --offscreen");
   if (options.tour && !options.record) return Status::InvalidArgument("--tour needs --record OUT");
+  if (options.lead && !options.session) return Status::InvalidArgument("--lead needs --session NAME");
+  if (options.wall && !options.session) return Status::InvalidArgument("--wall needs --session NAME");
+  if (options.wall && options.lead) return Status::InvalidArgument("--wall and --lead: a wall tile follows the lead");
+  if ((tile_given || bezel_given) && !options.wall) return Status::InvalidArgument("--tile and --bezel need --wall");
+  if (options.wall && !tile_given) return Status::InvalidArgument("--wall needs --tile C,R");
+  if (options.wall && (options.tile.x >= options.wall->x || options.tile.y >= options.wall->y)) {
+    return Status::InvalidArgument("--tile " + std::to_string(options.tile.x) + "," + std::to_string(options.tile.y) +
+                                   " lies outside the " + std::to_string(options.wall->x) + "x" +
+                                   std::to_string(options.wall->y) + " wall");
+  }
   if (options.camera && options.look_at && *options.camera == *options.look_at) {
     return Status::InvalidArgument("--camera and --look-at are the same point");
   }

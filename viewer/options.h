@@ -3,7 +3,9 @@
 //                      [--camera X,Y,Z] [--look-at X,Y,Z] [--offscreen] [--out FILE.png]
 //                      [--encoding float32|quant16|quant8] [--tour TOUR.json] [--record OUT]
 //                      [--benchmark] [--click PX,PY] [--section x|y|z=POS[,FIELD]]
-//                      [--tls [--tls-ca FILE]]
+//                      [--tls [--tls-ca FILE]] [--quality fast|full] [--markers] [--passes]
+//                      [--session NAME [--lead | --wall COLSxROWS --tile C,R [--bezel PX]]]
+//                      [--viewpoints FILE]
 // Parsing only: nothing is connected or opened here. Thread-safe (no state).
 #pragma once
 
@@ -15,6 +17,7 @@
 #include <glm/glm.hpp>
 
 #include "ts/client/scene_client.h"
+#include "ts/render/render_options.h"
 #include "ts/status.h"
 
 namespace ts::viewer {
@@ -45,12 +48,23 @@ struct ViewerOptions {
   bool benchmark = false;                 // fly the fixed tour, print frame times
   std::optional<SectionOption> section;   // shown from the start (the window's panel changes it)
   client::TlsOptions tls;                 // --tls, --tls-ca FILE: the server speaks TLS
+  render::Quality quality = render::Quality::kFast;  // --quality fast|full
+  int volume_scale = 2;                   // --volume-scale N: the fast path's smoke layer at 1/N size
+  bool markers = false;                   // --markers: distance markers every metre (key M)
+  bool passes = false;                    // --passes: with --benchmark, the mean time of each pass
+  std::optional<std::string> session;     // --session NAME: join that shared session
+  bool lead = false;                      // --lead: create or lead it (the timeline drives its clock)
+  std::optional<glm::ivec2> wall;         // --wall COLSxROWS: a wall tile following clock and camera
+  glm::ivec2 tile{0, 0};                  // --tile C,R: which tile, (0, 0) the top left
+  int bezel_px = 0;                       // --bezel PX: pixels hidden between two tiles
+  std::optional<std::string> viewpoints;  // --viewpoints FILE (default var/viewpoints-<experiment>.json)
   bool help = false;
 };
 
 // `args` without the program name. kInvalidArgument, naming the flag, for an unknown flag, a
 // missing or malformed value, a missing --server (unless --help), or --tour without --offscreen
-// (a tour is a movie: it is rendered headless).
+// (a tour is a movie: it is rendered headless); --lead or --wall without --session, both at once,
+// --tile or --bezel without --wall, a tile outside the wall.
 Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args);
 
 std::string ViewerUsage();

@@ -1,9 +1,12 @@
 #include "scene_stream.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
+#include <iostream>
 
 #include "playback.h"
+#include "session_camera.h"
 
 namespace ts::viewer {
 namespace {
@@ -11,40 +14,185 @@ namespace {
 // Keyframes kept on each side of the pair in use: enough to turn round without asking again, few
 // enough that an hour-long record does not pile up (about 100 KB each at the default grid).
 constexpr std::int64_t kKeepAround = 48;
+// How often the keeper looks at the connection, and the backoff between reconnection attempts.
+constexpr std::chrono::milliseconds kWatchEvery{50};
+constexpr std::chrono::milliseconds kFirstRetry{100};
+constexpr std::chrono::milliseconds kMaxRetry{2000};
+constexpr std::chrono::milliseconds kCameraEvery{50};  // 20 Hz
+
+std::string Address(const std::string& host, std::uint16_t port) { return host + ":" + std::to_string(port); }
 
 }  // namespace
 
 Result<std::unique_ptr<SceneStream>> SceneStream::Open(const std::string& host, std::uint16_t port,
                                                        const client::TlsOptions& tls,
                                                        const client::ExperimentMetadata& metadata,
-                                                       client::Encoding encoding, double time_s) {
+                                                       client::Encoding encoding, double time_s,
+                                                       const std::optional<StreamSession>& session,
+                                                       std::ostream* log) {
   std::unique_ptr<SceneStream> stream(new SceneStream());
-  client::SceneClientOptions options;
-  options.client_name = "tunnelsight-viewer";
-  options.tls = tls;
-  SceneStream* self = stream.get();
-  options.on_keyframe = [self](client::Keyframe keyframe) { self->OnKeyframe(std::move(keyframe)); };
-  auto connected = client::SceneClient::Connect(host, port, std::move(options));
-  if (!connected.ok()) return connected.status();
-  stream->client_ = std::move(*connected);
+  stream->host_ = host;
+  stream->port_ = port;
+  stream->tls_ = tls;
+  stream->session_ = session;
+  stream->log_ = log != nullptr ? log : &std::cerr;
   stream->base_spec_ = ViewerSceneSpec(metadata, encoding);
-  auto info = stream->client_->OpenScene(stream->base_spec_, time_s);
-  if (!info.ok()) return info.status();
-  std::lock_guard lock(stream->mutex_);
-  stream->info_ = std::move(*info);
-  stream->spec_version_ = stream->info_.spec_version;
-  if (stream->info_.playback.version >= stream->state_.version) stream->state_ = stream->info_.playback;
+  TS_RETURN_IF_ERROR(stream->Connect(stream->base_spec_, time_s));
+  stream->keeper_ = std::thread([self = stream.get()] { self->Keep(); });
   return stream;
 }
 
-// The client (and its reader thread, which calls OnKeyframe) goes before the members it uses.
-SceneStream::~SceneStream() { client_.reset(); }
+Status SceneStream::Connect(const client::SceneSpec& spec, double time_s) {
+  client::SceneClientOptions options;
+  options.client_name = "tunnelsight-viewer";
+  options.tls = tls_;
+  std::uint64_t connection = 0;
+  {
+    std::lock_guard lock(mutex_);
+    connection = ++connections_made_;
+  }
+  options.on_keyframe = [this, connection](client::Keyframe keyframe) { OnKeyframe(connection, std::move(keyframe)); };
+  options.on_session_state = [this](client::SessionState state) { OnSessionState(std::move(state)); };
+  auto connected = client::SceneClient::Connect(host_, port_, std::move(options));
+  if (!connected.ok()) return connected.status();
+  std::shared_ptr<client::SceneClient> fresh = std::move(*connected);
+  std::optional<client::SessionJoin> join;
+  if (session_) {
+    auto joined = fresh->JoinSession(session_->name, spec.experiment, session_->lead, session_->follow);
+    if (!joined.ok()) return joined.status();
+    if (joined->leading && !session_->lead) {
+      // A follower that came back before its lead would have created the session and lead it:
+      // leave it for the lead to make, and try again later.
+      (void)fresh->LeaveSession(session_->name);
+      return Status::Unavailable("session " + session_->name + " is not there yet: waiting for its lead");
+    }
+    join = std::move(*joined);
+  }
+  auto info = fresh->OpenScene(spec, time_s, session_ ? session_->name : std::string());
+  if (!info.ok()) return info.status();
+  std::shared_ptr<client::SceneClient> old;
+  {
+    std::lock_guard lock(mutex_);
+    if (info_.keyframe_times_s.empty()) info_ = *info;
+    scene_id_ = info->scene_id;
+    spec_version_ = info->spec_version;
+    connection_ = connection;
+    // A new server counts versions afresh: its clock replaces the old one whatever the numbers.
+    state_ = info->playback;
+    if (join) {
+      leading_ = join->leading;
+      session_state_ = join->state;
+      if (join->state.playback.version >= state_.version) state_ = join->state.playback;
+    }
+    published_at_ = {};  // a lead sends its camera again at once
+    old = std::exchange(client_, std::move(fresh));
+  }
+  return Status::Ok();  // `old` (a broken client) joins its reader thread here, outside the lock
+}
 
-void SceneStream::OnKeyframe(client::Keyframe keyframe) {
+// The keeper goes first (it reconnects), then the client and its reader thread, which calls
+// OnKeyframe, before the members they use.
+SceneStream::~SceneStream() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  keeper_wake_.notify_all();
+  if (keeper_.joinable()) keeper_.join();
+  std::shared_ptr<client::SceneClient> client;
+  {
+    std::lock_guard lock(mutex_);
+    client = std::move(client_);
+  }
+  client.reset();
+}
+
+void SceneStream::Keep() {
+  std::chrono::milliseconds retry = kFirstRetry;
+  std::unique_lock lock(mutex_);
+  while (!stop_) {
+    keeper_wake_.wait_for(lock, lost_ ? retry : kWatchEvery, [&] { return stop_; });
+    if (stop_) break;
+    std::shared_ptr<client::SceneClient> client = client_;
+    if (!lost_) {
+      lock.unlock();
+      Status health = client->status();
+      lock.lock();
+      if (health.ok()) continue;
+      // Frozen where it was shown: the picture stays, and the scene comes back at this time.
+      lost_state_ = state_;
+      lock.unlock();
+      const double t_s = client->ExperimentTimeNow(lost_state_);
+      lock.lock();
+      lost_ = true;
+      lost_time_s_ = t_s;
+      lost_note_ = "lost the server at " + Address(host_, port_) + ": " + health.message() + "; retrying";
+      *log_ << "tunnelsight-viewer: " << lost_note_ << std::endl;
+      retry = kFirstRetry;
+      continue;
+    }
+    client::SceneSpec spec = base_spec_;
+    if (!shown_field_.empty()) spec.fields.push_back(shown_field_);
+    const double t_s = lost_time_s_;
+    const client::PlaybackState was = lost_state_;
+    lock.unlock();
+    Status back = Connect(spec, t_s);
+    if (back.ok()) back = Restore(was, t_s);
+    lock.lock();
+    if (!back.ok()) {
+      retry = std::min(retry * 2, kMaxRetry);
+      continue;
+    }
+    lost_ = false;
+    lost_note_.clear();
+    ++reconnections_;
+    // The keyframes of the old connection: the bound pair stays with the drawer, the rest go. Those
+    // the new one sent while it was being set up stay: the server will not send them again.
+    for (auto it = keyframes_.begin(); it != keyframes_.end();)
+      it = it->second->connection != connection_ ? keyframes_.erase(it) : std::next(it);
+    char line[160];
+    std::snprintf(line, sizeof line, "reconnected to %s at t = %.3f s", Address(host_, port_).c_str(), t_s);
+    *log_ << "tunnelsight-viewer: " << line << std::endl;
+  }
+}
+
+Status SceneStream::Restore(const client::PlaybackState& was, double time_s) {
+  std::shared_ptr<client::SceneClient> client = Client();
+  const bool lead = leading();
+  if (session_ && !lead) return Status::Ok();  // the lead restores the session's clock
+  std::vector<client::PlaybackCommand> commands;
+  if (session_) commands.push_back(client::PlaybackCommand::Seek(time_s));  // a fresh session starts at 0
+  if (was.speed != 1) commands.push_back(client::PlaybackCommand::Speed(was.speed));
+  if (was.loop) commands.push_back(client::PlaybackCommand::Loop(true));
+  if (was.playing) commands.push_back(client::PlaybackCommand::Play());
+  std::uint32_t scene_id = 0;
+  std::optional<client::CameraPose> camera;
+  {
+    std::lock_guard lock(mutex_);
+    scene_id = scene_id_;
+    camera = published_;
+  }
+  for (const auto& command : commands) {
+    auto state = session_ ? client->SessionPlayback(session_->name, command) : client->Playback(scene_id, command);
+    if (!state.ok()) return state.status();
+    std::lock_guard lock(mutex_);
+    if (state->version >= state_.version) state_ = *state;
+  }
+  if (camera) {
+    auto sent = client->SetCamera(session_->name, *camera);
+    if (!sent.ok()) return sent.status();
+  }
+  return Status::Ok();
+}
+
+void SceneStream::OnKeyframe(std::uint64_t connection, client::Keyframe keyframe) {
   auto converted = ToViewerKeyframe(keyframe);
+  if (converted.ok()) converted->connection = connection;
   std::lock_guard lock(mutex_);
+  if (connection < connection_) return;  // from a connection given up
   if (keyframe.playback.version > state_.version) state_ = keyframe.playback;
-  if (keyframe.spec_version < spec_version_) return;  // made for the spec before the last ShowField
+  // Made for the spec before the last ShowField (a newer connection's versions count afresh).
+  if (connection == connection_ && keyframe.spec_version < spec_version_) return;
   if (!converted.ok()) {
     last_error_ = converted.status().message();
     return;
@@ -53,14 +201,32 @@ void SceneStream::OnKeyframe(client::Keyframe keyframe) {
   arrived_.notify_all();
 }
 
+void SceneStream::OnSessionState(client::SessionState state) {
+  std::lock_guard lock(mutex_);
+  if (state.playback.version > state_.version) state_ = state.playback;
+  session_state_ = std::move(state);  // pushed in order: the newest
+}
+
+std::shared_ptr<client::SceneClient> SceneStream::Client() const {
+  std::lock_guard lock(mutex_);
+  return client_;
+}
+
 Status SceneStream::ShowField(const std::string& field) {
+  std::uint32_t scene_id = 0;
+  {
+    std::lock_guard lock(mutex_);
+    if (lost_) return Status::Unavailable(lost_note_);
+    scene_id = scene_id_;
+  }
   client::SceneSpec spec = base_spec_;
   if (!field.empty() && std::find(spec.fields.begin(), spec.fields.end(), field) == spec.fields.end()) {
     spec.fields.push_back(field);
   }
-  auto update = client_->UpdateScene(info_.scene_id, spec);
+  auto update = Client()->UpdateScene(scene_id, spec);
   if (!update.ok()) return update.status();
   std::lock_guard lock(mutex_);
+  shown_field_ = spec.fields.size() > base_spec_.fields.size() ? field : "";
   if (update->spec_version > spec_version_) {
     spec_version_ = update->spec_version;
     for (auto it = keyframes_.begin(); it != keyframes_.end();) {
@@ -71,18 +237,38 @@ Status SceneStream::ShowField(const std::string& field) {
 }
 
 Status SceneStream::Control(const client::PlaybackCommand& command) {
-  auto state = client_->Playback(info_.scene_id, command);
+  std::uint32_t scene_id = 0;
+  {
+    std::lock_guard lock(mutex_);
+    if (lost_) return Status::Unavailable(lost_note_);
+    if (session_ && !leading_) {
+      return Status::PermissionDenied("following session " + session_->name + ": its lead drives the clock");
+    }
+    scene_id = scene_id_;
+  }
+  auto client = Client();
+  auto state = session_ ? client->SessionPlayback(session_->name, command) : client->Playback(scene_id, command);
   if (!state.ok()) return state.status();
   std::lock_guard lock(mutex_);
   if (state->version >= state_.version) state_ = *state;
   return Status::Ok();
 }
 
-double SceneStream::TimeNow() const { return client_->ExperimentTimeNow(playback()); }
+double SceneStream::TimeNow() const {
+  {
+    std::lock_guard lock(mutex_);
+    if (lost_) return lost_time_s_;
+  }
+  return Client()->ExperimentTimeNow(playback());
+}
 
 client::PlaybackState SceneStream::playback() const {
   std::lock_guard lock(mutex_);
-  return state_;
+  if (!lost_) return state_;
+  client::PlaybackState frozen = lost_state_;
+  frozen.time_s = lost_time_s_;
+  frozen.playing = false;
+  return frozen;
 }
 
 bool SceneStream::HasPairLocked(double t_s) const {
@@ -108,17 +294,21 @@ std::optional<KeyframePairView> SceneStream::PairAt(double t_s) {
 }
 
 Status SceneStream::SeekAndWait(double t_s, std::chrono::milliseconds timeout) {
+  bool follower = false;
   {
     std::lock_guard lock(mutex_);
     if (HasPairLocked(t_s)) return Status::Ok();
+    follower = session_ && !leading_;
   }
-  TS_RETURN_IF_ERROR(Control(client::PlaybackCommand::Seek(t_s)));
+  // A follower cannot seek: the session's clock is there already, its keyframes on the way.
+  if (!follower) TS_RETURN_IF_ERROR(Control(client::PlaybackCommand::Seek(t_s)));
+  auto client = Client();
   std::unique_lock lock(mutex_);
-  if (arrived_.wait_for(lock, timeout, [&] { return HasPairLocked(t_s) || !client_->status().ok(); }) &&
+  if (arrived_.wait_for(lock, timeout, [&] { return HasPairLocked(t_s) || !client->status().ok(); }) &&
       HasPairLocked(t_s)) {
     return Status::Ok();
   }
-  if (!client_->status().ok()) return client_->status();
+  if (!client->status().ok()) return client->status();
   return Status::Unavailable("the keyframes around t = " + std::to_string(t_s) + " s did not arrive within " +
                              std::to_string(timeout.count()) + " ms");
 }
@@ -131,6 +321,46 @@ std::size_t SceneStream::held_keyframes() const {
 std::string SceneStream::last_error() const {
   std::lock_guard lock(mutex_);
   return last_error_;
+}
+
+bool SceneStream::leading() const {
+  std::lock_guard lock(mutex_);
+  return leading_;
+}
+
+std::optional<client::SessionState> SceneStream::session_state() const {
+  std::lock_guard lock(mutex_);
+  return session_state_;
+}
+
+Status SceneStream::PublishCamera(const client::CameraPose& pose) {
+  const auto now = std::chrono::steady_clock::now();
+  {
+    std::lock_guard lock(mutex_);
+    if (!session_ || !leading_ || lost_) return Status::Ok();
+    if (published_ && (!PoseMoved(*published_, pose) || now - published_at_ < kCameraEvery)) return Status::Ok();
+  }
+  auto sent = Client()->SetCamera(session_->name, pose);
+  if (!sent.ok()) return sent.status();
+  std::lock_guard lock(mutex_);
+  published_ = pose;
+  published_at_ = now;
+  return Status::Ok();
+}
+
+bool SceneStream::lost() const {
+  std::lock_guard lock(mutex_);
+  return lost_;
+}
+
+std::string SceneStream::lost_note() const {
+  std::lock_guard lock(mutex_);
+  return lost_note_;
+}
+
+int SceneStream::reconnections() const {
+  std::lock_guard lock(mutex_);
+  return reconnections_;
 }
 
 }  // namespace ts::viewer

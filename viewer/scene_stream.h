@@ -4,9 +4,22 @@
 // timeline's commands (Control); keyframes arrive on the client's reader thread and are kept by
 // index, those far from the playback time dropped.
 //
+// Shared sessions (proto/README.md, "Shared sessions"): with StreamSession the connection joins the
+// session first and the scene follows the session's clock. A lead's Control moves the session's
+// clock and PublishCamera its presenter camera; a follower's Control is refused (the lead drives
+// it); session_state() is the newest state pushed (the presenter camera for a wall tile).
+//
+// The server going away: a keeper thread notices a broken connection within 50 ms, freezes the
+// clock at the time shown, writes "lost the server at HOST:PORT: WHY; retrying" to the log stream
+// and keeps trying (backoff 0.1 s doubling to 2 s). When the server answers again it opens the same
+// scene (fields, cross-section field, encoding), in the same session, at the frozen time with the
+// same playback (playing, speed, loop; a lead restores the session's clock and camera), writes
+// "reconnected to HOST:PORT at t = T s" and lost() turns false. Meanwhile the held keyframes stay,
+// so the last frame is still drawn.
+//
 // Thread-safety: every method may be called from any thread.
 // Failure: Open and Control return the server's Status; a keyframe that cannot be converted is
-// dropped and kept as last_error().
+// dropped and kept as last_error(); while lost, Control and ShowField are kUnavailable.
 #pragma once
 
 #include <chrono>
@@ -15,8 +28,10 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <ostream>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "convert.h"
@@ -32,13 +47,24 @@ struct KeyframePairView {
   float mix = 0;
 };
 
+// The shared session a stream joins.
+struct StreamSession {
+  std::string name;
+  bool lead = false;  // ask to lead (a creator leads anyway)
+  client::Follow follow = client::Follow::kClock;
+};
+
 class SceneStream {
  public:
-  // Connects to host:port and opens the viewer's scene (ViewerSceneSpec) paused at `time_s`.
+  // Connects to host:port and opens the viewer's scene (ViewerSceneSpec) paused at `time_s`, or
+  // following `session` (joined first, created at the record's start when absent; time_s unused).
+  // Loss and reconnection lines go to `log` (which must outlive the stream; default std::cerr).
   static Result<std::unique_ptr<SceneStream>> Open(const std::string& host, std::uint16_t port,
                                                    const client::TlsOptions& tls,
                                                    const client::ExperimentMetadata& metadata,
-                                                   client::Encoding encoding, double time_s);
+                                                   client::Encoding encoding, double time_s,
+                                                   const std::optional<StreamSession>& session = std::nullopt,
+                                                   std::ostream* log = nullptr);
   ~SceneStream();
   SceneStream(const SceneStream&) = delete;
   SceneStream& operator=(const SceneStream&) = delete;
@@ -65,20 +91,68 @@ class SceneStream {
   std::size_t held_keyframes() const;
   std::string last_error() const;
 
+  // The session joined (nullopt: none), whether this viewer leads it, and its newest state.
+  const std::optional<StreamSession>& session() const { return session_; }
+  bool leading() const;
+  std::optional<client::SessionState> session_state() const;
+  // A lead's camera for its followers: sent when it moved (session_camera.h's PoseMoved) and at
+  // most every 50 ms (20 Hz); otherwise nothing is sent. OK without a session or when not leading.
+  Status PublishCamera(const client::CameraPose& pose);
+
+  // Whether the server is lost now, and the line saying so ("" when not lost).
+  bool lost() const;
+  std::string lost_note() const;
+  // Reconnections so far.
+  int reconnections() const;
+
  private:
   SceneStream() = default;
-  void OnKeyframe(client::Keyframe keyframe);
+  // `connection`: the Connect that set this callback up (1, 2, ... in order).
+  void OnKeyframe(std::uint64_t connection, client::Keyframe keyframe);
+  void OnSessionState(client::SessionState state);
   bool HasPairLocked(double t_s) const;
+  std::shared_ptr<client::SceneClient> Client() const;
+  // Connects, joins the session and opens the scene with `spec` at `time_s`; on success the new
+  // client and scene replace the old ones.
+  Status Connect(const client::SceneSpec& spec, double time_s);
+  // After a reconnection: the playback (and a lead's camera) as they were when the server was lost.
+  Status Restore(const client::PlaybackState& was, double time_s);
+  void Keep();  // the keeper thread
 
-  std::unique_ptr<client::SceneClient> client_;
-  client::SceneInfo info_;
+  std::string host_;
+  std::uint16_t port_ = 0;
+  client::TlsOptions tls_;
+  std::optional<StreamSession> session_;
+  std::ostream* log_ = nullptr;
+
+  std::shared_ptr<client::SceneClient> client_;  // guarded by mutex_; replaced on reconnection
+  client::SceneInfo info_;       // as first opened (keyframe times and grid do not change)
+  std::uint32_t scene_id_ = 0;   // on the current connection; guarded by mutex_
   client::SceneSpec base_spec_;  // what the viewer renders, without a cross-section's field
+  std::string shown_field_;      // the cross-section's extra field ("": none); guarded by mutex_
+  bool leading_ = false;
+  std::optional<client::SessionState> session_state_;
+  std::optional<client::CameraPose> published_;
+  std::chrono::steady_clock::time_point published_at_{};
+
+  bool lost_ = false;
+  double lost_time_s_ = 0;
+  client::PlaybackState lost_state_;
+  std::string lost_note_;
+  int reconnections_ = 0;
+  bool stop_ = false;
+  std::condition_variable keeper_wake_;
+  std::thread keeper_;
 
   mutable std::mutex mutex_;
   std::condition_variable arrived_;
   client::PlaybackState state_;  // the newest by version
   std::map<std::uint32_t, std::shared_ptr<const ViewerKeyframe>> keyframes_;  // by index
   std::uint64_t spec_version_ = 0;  // keyframes of an older spec are dropped
+  // Connections made so far, and the one whose scene is the current one. A keyframe from a newer
+  // connection (arriving while it opens its scene) is kept; one from an older connection is not.
+  std::uint64_t connections_made_ = 0;
+  std::uint64_t connection_ = 0;
   std::string last_error_;
 };
 

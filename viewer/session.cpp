@@ -4,6 +4,7 @@
 
 #include "camera_control.h"
 #include "convert.h"
+#include "session_camera.h"
 #include "ts/render/scene.h"
 
 namespace ts::viewer {
@@ -36,11 +37,30 @@ Result<Session> OpenSession(const ViewerOptions& options) {
   session.metadata = std::move(*metadata);
 
   session.scene = ToTunnelScene(session.metadata, static_cast<float>(session.metadata.ambient_temperature_c));
+  std::optional<StreamSession> shared;
+  if (options.session) {
+    shared = StreamSession{*options.session, options.lead,
+                           options.wall ? client::Follow::kClockAndCamera : client::Follow::kClock};
+  }
   auto stream = SceneStream::Open(session.host, session.port, session.tls, session.metadata, options.encoding,
-                                  options.time_s.value_or(session.metadata.start_time_s));
+                                  options.time_s.value_or(session.metadata.start_time_s), shared);
   if (!stream.ok()) return stream.status();
   session.stream = std::move(*stream);
   return session;
+}
+
+std::optional<WallLayout> WallOf(const ViewerOptions& options, int width, int height) {
+  if (!options.wall) return std::nullopt;
+  return WallLayout{options.wall->x, options.wall->y, width, height, options.bezel_px};
+}
+
+render::Camera SessionCamera(const ViewerOptions& options, const SceneStream& stream, const render::TunnelScene& scene,
+                             int width, int height, const render::Camera& own) {
+  auto wall = WallOf(options, width, height);
+  if (!wall) return own;
+  auto state = stream.session_state();
+  client::CameraPose pose = state && state->camera ? *state->camera : ToCameraPose(own);
+  return WallTileCamera(pose, *wall, options.tile.x, options.tile.y, FarClip(scene));
 }
 
 render::Camera InitialCamera(const ViewerOptions& options, const render::TunnelScene& scene) {

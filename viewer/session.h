@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "options.h"
@@ -14,6 +15,7 @@
 #include "ts/render/camera.h"
 #include "ts/render/tunnel_scene.h"
 #include "ts/status.h"
+#include "wall_frustum.h"
 
 namespace ts::viewer {
 
@@ -28,12 +30,21 @@ struct Session {
 };
 
 // Connects to options.server, picks options.experiment (or the first the server lists), reads its
-// metadata and opens the scene at options.time_s (default: the record's start), paused.
+// metadata and opens the scene at options.time_s (default: the record's start), paused; with
+// options.session, the scene follows that shared session (a wall tile its camera too).
 // kUnavailable when the server cannot be reached, kNotFound for an unknown experiment or an empty
 // server.
 Result<Session> OpenSession(const ViewerOptions& options);
 
 // The camera of --camera / --look-at, each defaulting to the default view's (scene.h).
 render::Camera InitialCamera(const ViewerOptions& options, const render::TunnelScene& scene);
+
+// The wall this viewer is a tile of, each tile `width` x `height` pixels (nullopt: not a wall).
+std::optional<WallLayout> WallOf(const ViewerOptions& options, int width, int height);
+
+// What a viewer draws with: a wall tile the session's presenter camera through its tile's frustum
+// (`own` until the lead has set one); anyone else `own`.
+render::Camera SessionCamera(const ViewerOptions& options, const SceneStream& stream, const render::TunnelScene& scene,
+                             int width, int height, const render::Camera& own);
 
 }  // namespace ts::viewer

@@ -8,6 +8,8 @@
 #include <google/protobuf/struct.pb.h>
 #include <google/protobuf/util/json_util.h>
 
+#include "json_fields.h"
+
 namespace ts::viewer {
 namespace {
 
@@ -18,37 +20,6 @@ glm::vec3 CatmullRom(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& 
   return 0.5f * (2.0f * p1 + (p2 - p0) * u + (2.0f * p0 - 5.0f * p1 + 4.0f * p2 - p3) * u2 +
                  (3.0f * p1 - p0 - 3.0f * p2 + p3) * u3);
 }
-
-class FieldReader {
- public:
-  explicit FieldReader(std::string name) : name_(std::move(name)) {}
-  Status Error(const std::string& field, const std::string& what) const {
-    return Status::InvalidArgument(name_ + ": " + field + ": " + what);
-  }
-  Result<double> Number(const google::protobuf::Struct& object, const std::string& key, const std::string& field) const {
-    auto it = object.fields().find(key);
-    if (it == object.fields().end()) return Error(field, "missing");
-    if (it->second.kind_case() != Value::kNumberValue) return Error(field, "not a number");
-    return it->second.number_value();
-  }
-  Result<glm::vec3> Vec3(const google::protobuf::Struct& object, const std::string& key, const std::string& field) const {
-    auto it = object.fields().find(key);
-    if (it == object.fields().end()) return Error(field, "missing");
-    if (it->second.kind_case() != Value::kListValue || it->second.list_value().values_size() != 3) {
-      return Error(field, "not an array of 3 numbers [x, y, z] in metres");
-    }
-    glm::vec3 v;
-    for (int i = 0; i < 3; ++i) {
-      const Value& c = it->second.list_value().values(i);
-      if (c.kind_case() != Value::kNumberValue) return Error(field, "not an array of 3 numbers [x, y, z] in metres");
-      v[i] = static_cast<float>(c.number_value());
-    }
-    return v;
-  }
-
- private:
-  std::string name_;
-};
 
 }  // namespace
 

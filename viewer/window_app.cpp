@@ -18,6 +18,11 @@
 #include "playback.h"
 #include "queries.h"
 #include "scene_drawer.h"
+#include "sensor_panel.h"
+#include "session_camera.h"
+#include "tour_writer.h"
+#include "viewpoint_panel.h"
+#include "viewpoints.h"
 #include "ts/render/gl/gl_renderer.h"
 #include "ts/render/scene.h"
 #include "walk.h"
@@ -40,18 +45,24 @@ struct PendingInput {
   int speed_steps = 0;  // doublings (+) and halvings (-)
   int step = 0;         // keyframes
   bool screenshot = false, toggle_recording = false, toggle_keys = false;
+  bool toggle_markers = false;  // M: the distance markers
   std::optional<glm::dvec2> click;  // window coordinates
   bool looking = false;
   glm::dvec2 last_cursor{0.0};
   glm::dvec2 look_delta{0.0};
+  ViewpointActions viewpoint;  // Ctrl+digit, digit, K, J
 };
 
 PendingInput& Input(GLFWwindow* window) { return *static_cast<PendingInput*>(glfwGetWindowUserPointer(window)); }
 
-void OnKey(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mods*/) {
+void OnKey(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) {
   if (action != GLFW_PRESS) return;
   if (ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantCaptureKeyboard) return;
   PendingInput& in = Input(window);
+  if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) {
+    ((mods & GLFW_MOD_CONTROL) != 0 ? in.viewpoint.save_slot : in.viewpoint.recall_slot) = key - GLFW_KEY_1 + 1;
+    return;
+  }
   switch (key) {
     case GLFW_KEY_SPACE: in.toggle_play = true; break;
     case GLFW_KEY_KP_ADD: case GLFW_KEY_EQUAL: in.speed_steps += 1; break;
@@ -64,6 +75,9 @@ void OnKey(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mods
     case GLFW_KEY_F12: in.screenshot = true; break;
     case GLFW_KEY_R: in.toggle_recording = true; break;
     case GLFW_KEY_F1: in.toggle_keys = true; break;
+    case GLFW_KEY_M: in.toggle_markers = true; break;
+    case GLFW_KEY_K: in.viewpoint.add_tour_key = true; break;
+    case GLFW_KEY_J: in.viewpoint.write_tour = true; break;
     case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
     default: break;
   }
@@ -226,6 +240,65 @@ Status ShowSection(SceneStream& stream, SceneDrawer& drawer, const std::optional
   return Status::Ok();
 }
 
+// Saved viewpoints and the tour being flown: what the keys and the panel ask, done on the camera
+// (and, for a recall, the clock) and written to their files.
+class ViewpointBook {
+ public:
+  ViewpointBook(const ViewerOptions& options, const std::string& experiment)
+      : path_(options.viewpoints ? std::filesystem::path(*options.viewpoints) : DefaultViewpointsFile(experiment)),
+        tour_path_(std::filesystem::path(kScreenshotFolder) / ("tour-" + experiment + ".json")) {
+    auto read = ReadViewpoints(path_, experiment);
+    if (read.ok()) {
+      viewpoints_ = std::move(*read);
+    } else {
+      viewpoints_.experiment = experiment;
+      note_ = read.status().message();
+    }
+  }
+  const Viewpoints& viewpoints() const { return viewpoints_; }
+  std::size_t tour_keys() const { return tour_.size(); }
+  const std::string& note() const { return note_; }
+
+  // Applies `a`; a recall moves `camera` and returns the time to seek to.
+  std::optional<double> Apply(const ViewpointActions& a, render::Camera& camera, double t_s, float far_m) {
+    const glm::vec3 look_at = camera.position() + kLookAtDistance * camera.Forward();
+    std::optional<double> seek;
+    if (a.save_slot) {
+      viewpoints_.slots[static_cast<std::size_t>(*a.save_slot) - 1] = Viewpoint{camera.position(), look_at, t_s};
+      Status saved = WriteViewpoints(viewpoints_, path_);
+      note_ = saved.ok() ? "viewpoint " + std::to_string(*a.save_slot) + " saved to " + path_.string() : saved.message();
+    }
+    if (a.recall_slot) {
+      if (const auto& v = viewpoints_.slots[static_cast<std::size_t>(*a.recall_slot) - 1]) {
+        camera = render::Camera::LookingAt(v->position, v->look_at);
+        camera.set_clip(0.1f, far_m);
+        seek = v->t_s;
+        note_ = "viewpoint " + std::to_string(*a.recall_slot);
+      } else {
+        note_ = "viewpoint " + std::to_string(*a.recall_slot) + " is empty (Ctrl+" +
+                std::to_string(*a.recall_slot) + " saves it)";
+      }
+    }
+    if (a.add_tour_key) {
+      const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+      tour_.Add(wall_s, t_s, camera.position(), look_at);
+      note_ = "tour keyframe " + std::to_string(tour_.size());
+    }
+    if (a.write_tour) {
+      Status written = WriteTour(tour_.tour(), tour_path_);
+      note_ = written.ok() ? "tour of " + std::to_string(tour_.size()) + " keyframes written to " + tour_path_.string()
+                           : written.message();
+    }
+    return seek;
+  }
+
+ private:
+  std::filesystem::path path_, tour_path_;
+  Viewpoints viewpoints_;
+  TourRecorder tour_;
+  std::string note_;
+};
+
 }  // namespace
 
 Status RunWindow(Session& session, const ViewerOptions& options) {
@@ -247,16 +320,22 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
   auto scene = render::Scene::Create(**renderer, session.scene);
   if (!scene.ok()) return scene.status();
   SceneDrawer drawer(**scene);
+  (*scene)->set_options({options.quality, options.volume_scale, options.markers});
+  SensorPanel sensor_panel(session.host, session.port, session.tls, m.name, m.sensors);
+  TS_RETURN_IF_ERROR((*scene)->SetSensors(sensor_panel.Positions(), -1));
   WindowCapture capture(**renderer, options.record.value_or(kDefaultRecording));
   QueryWorker queries(session.host, session.port, session.tls);
   WalkRecorder walk(session.scene.tunnel_size_m);
   SceneStream& stream = *session.stream;
-  TS_RETURN_IF_ERROR(stream.Control(client::PlaybackCommand::Play()));
+  // A follower's clock is the session's: its lead plays it.
+  if (!stream.session() || stream.leading()) TS_RETURN_IF_ERROR(stream.Control(client::PlaybackCommand::Play()));
   std::optional<SectionOption> section;
   if (options.section) TS_RETURN_IF_ERROR(ShowSection(stream, drawer, options.section, section));
 
   render::Camera camera = InitialCamera(options, session.scene);
   const float far_m = FarClip(session.scene);
+  ViewpointBook book(options, m.name);
+  ViewpointActions panel_actions;
   bool show_keys = false;
   std::string error;
   using Clock = std::chrono::steady_clock;
@@ -283,6 +362,14 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
     bool moved_time = clicked.moved_time;
     std::vector<client::PlaybackCommand> commands = KeyCommands(input, stream.playback(), &moved_time);
     commands.insert(commands.begin(), clicked.commands.begin(), clicked.commands.end());
+    const ViewpointActions asked = MergeActions(std::exchange(input.viewpoint, {}), std::exchange(panel_actions, {}));
+    if (auto seek = book.Apply(asked, camera, stream.TimeNow(), far_m)) {
+      commands.push_back(client::PlaybackCommand::Seek(*seek));
+      moved_time = true;
+    }
+    // A follower's timeline shows the session's time; only its lead moves it.
+    const bool follower = stream.session() && !stream.leading();
+    if (follower) commands.clear();
     for (const auto& command : commands) {
       if (Status s = stream.Control(command); !s.ok()) error = s.message();
     }
@@ -292,8 +379,14 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
     }
     if (clicked.toggle_keys || input.toggle_keys) show_keys = !show_keys;
     input.toggle_keys = false;
+    if (std::exchange(input.toggle_markers, false)) {
+      render::RenderOptions render_options = (*scene)->options();
+      render_options.markers = !render_options.markers;
+      (*scene)->set_options(render_options);
+    }
 
     const double t_s = stream.TimeNow();
+    if (Status s = stream.PublishCamera(ToCameraPose(camera)); !s.ok()) error = s.message();
     walk.Record(camera.position(), t_s);
     if (now - last_dose > std::chrono::duration<double>(kDoseEvery) && walk.version() != dose_version &&
         walk.waypoints().size() >= 2 && !queries.dose_pending()) {
@@ -346,7 +439,18 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
       view.height = window_h;
       view.section = section;
       view.colour_bar = (*scene)->colour_bar();
+      if (stream.session()) {
+        view.session_note = "session " + stream.session()->name +
+                            (follower ? ": following its clock (its lead drives the timeline)" : ": leading");
+      }
+      view.timeline_locked = follower;
+      view.lost_note = stream.lost_note();
       hud_actions = DrawHud(view);
+      panel_actions = DrawViewpointPanel(book.viewpoints(), book.tour_keys(), book.note());
+      sensor_panel.Poll();
+      if (sensor_panel.Draw(t_s)) {
+        TS_RETURN_IF_ERROR((*scene)->SetSensors(sensor_panel.Positions(), sensor_panel.picked()));
+      }
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     }

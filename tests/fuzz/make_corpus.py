@@ -51,14 +51,82 @@ REQUESTS = {
 }
 
 
-def encode(text):
+def encode(text, message="Envelope"):
     return subprocess.run(
-        ["protoc", "--encode=tunnelsight.v1.Envelope", f"-I{ROOT / 'proto'}", "tunnelsight.proto"],
+        ["protoc", f"--encode=tunnelsight.v1.{message}", f"-I{ROOT / 'proto'}", "tunnelsight.proto"],
         input=text.encode(), capture_output=True, check=True).stdout
 
 
 def frame(payload):
     return struct.pack(">I", len(payload)) + payload
+
+
+# scene: the request kinds in the order of tests/fuzz/scene_fuzz.cpp, then "wait".
+SCENE_KINDS = ["OpenSceneRequest", "UpdateSceneRequest", "CloseSceneRequest", "PlaybackRequest",
+               "JoinSessionRequest", "LeaveSessionRequest", "SetCameraRequest", "HandOverRequest",
+               "SetFollowRequest", "ClockSyncRequest", "wait"]
+SPEC = f'spec {{ {EXP} fields: "temperature" nx: 8 ny: 2 nz: 3 }}'
+CAMERA = "camera { eye_m { x: 300 y: 0 z: 2 } look_at_m { x: 400 y: 0 z: 2 } up { z: 1 } fov_y_deg: 60 }"
+
+
+def scene_input(tokens, records):
+    """Byte 0: the tokens of connections A and B (0 none, 1 read, 2 write, 3 admin); then per record
+    the selector (kind << 1 | connection), the payload's length (2 bytes, little-endian), the
+    payload: the request message, or for "wait" one byte of milliseconds."""
+    out = bytes([tokens[0] | tokens[1] << 2])
+    for conn, kind, text in records:
+        payload = bytes([int(text)]) if kind == "wait" else encode(text, kind)
+        out += bytes([SCENE_KINDS.index(kind) << 1 | conn]) + struct.pack("<H", len(payload)) + payload
+    return out
+
+
+def scene_corpus():
+    A, B = 0, 1
+    return {
+        "open-play-update-close": scene_input((1, 1), [
+            (A, "OpenSceneRequest", f"{SPEC} time_s: 300"),
+            (A, "PlaybackRequest", "scene_id: 1 speed: 16"),
+            (A, "PlaybackRequest", "scene_id: 1 play: true"),
+            (A, "wait", "15"),
+            (A, "UpdateSceneRequest", f'scene_id: 1 spec {{ {EXP} fields: "co" fields: "visibility" nx: 4 ny: 2 nz: 2 '
+                                      "encoding: ENCODING_QUANT8 }"),
+            (A, "wait", "10"),
+            (A, "PlaybackRequest", "scene_id: 1 seek_s: 900"),
+            (A, "CloseSceneRequest", "scene_id: 1")]),
+        "shared-session": scene_input((2, 1), [
+            (A, "JoinSessionRequest", f'session: "wall" {EXP} lead: true'),
+            (A, "OpenSceneRequest", f'{SPEC} session: "wall" lookahead_s: 1'),
+            (B, "JoinSessionRequest", 'session: "wall" follow: FOLLOW_CLOCK'),
+            (B, "OpenSceneRequest", f'{SPEC} session: "wall"'),
+            (A, "PlaybackRequest", 'session: "wall" real_time: true'),
+            (A, "SetCameraRequest", f'session: "wall" {CAMERA}'),
+            (A, "wait", "8"),
+            (A, "HandOverRequest", 'session: "wall" to_member_id: 2'),
+            (B, "PlaybackRequest", 'session: "wall" step: -3'),
+            (B, "SetFollowRequest", 'session: "wall" follow: DETACHED'),
+            (B, "PlaybackRequest", "scene_id: 1 play: true"),
+            (A, "LeaveSessionRequest", 'session: "wall"'),
+            (B, "SetFollowRequest", 'session: "wall" follow: FOLLOW_CLOCK_AND_CAMERA'),
+            (B, "wait", "5")]),
+        "plane-backwards-loop": scene_input((1, 3), [
+            (B, "OpenSceneRequest", f'spec {{ {EXP} fields: "temperature" fields: "co" plane {{ axis: AXIS_X '
+                                    'position_m: 610 } ny: 6 nz: 5 encoding: ENCODING_QUANT16 nearest_sensor: true '
+                                    'method: "idw" } time_s: 1200'),
+            (B, "PlaybackRequest", "scene_id: 1 loop: true"),
+            (B, "PlaybackRequest", "scene_id: 1 speed: -8"),
+            (B, "PlaybackRequest", "scene_id: 1 play: true"),
+            (B, "wait", "12"),
+            (B, "PlaybackRequest", "scene_id: 1 step: 2"),
+            (B, "ClockSyncRequest", "client_send_s: 12.5")]),
+        "refused": scene_input((0, 1), [
+            (A, "OpenSceneRequest", f"{SPEC} time_s: 300"),
+            (B, "CloseSceneRequest", "scene_id: 5"),
+            (B, "OpenSceneRequest", 'spec { fields: "temperature" nx: 2 ny: 2 nz: 2 }'),
+            (B, "OpenSceneRequest", f'spec {{ {EXP} fields: "temperature" nx: 2000 ny: 2000 nz: 2000 }}'),
+            (B, "HandOverRequest", 'session: "none" to_member_id: 9'),
+            (B, "JoinSessionRequest", 'session: "bad name!"'),
+            (A, "ClockSyncRequest", "client_send_s: 1")]),
+    }
 
 
 def write(target, name, data):
@@ -111,6 +179,9 @@ def main():
     write("session", "hello-twice", hello + hello)
     write("session", "hello-then-truncated", hello + frame(env["metadata"])[:-3])
     write("session", "hello-then-zero-length", hello + b"\0\0\0\0")
+
+    for name, data in scene_corpus().items():
+        write("scene", name, data)
 
     # framing: byte 0 the chunk size (0: all at once), byte 1 the limit (< 128: the default), then
     # the stream.

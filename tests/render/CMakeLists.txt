@@ -3,7 +3,11 @@
 # and ffprobe), its clicks answered by the server. Under ctest, run with DISPLAY set (Xvfb); one
 # case removes DISPLAY on purpose (headless EGL).
 # viewer_playback_tests: the viewer's SceneStream on that server's playback clock.
-# viewer_logic_tests: tours, the walk and clicks, no server, no GL.
+# viewer_logic_tests: tours, the walk and clicks, the wall's frustum, saved tours and viewpoints;
+# no server, no GL.
+# viewer_wall_tests: wall tiles of a shared session (a lead in the test) rendered by the real viewer
+# and joined, against one full-size render.
+# viewer_reconnect_tests: the SceneStream across a server killed and restarted on its port.
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 ts_add_test_binary(viewer_e2e_tests LABEL render
   SOURCES viewer_e2e_test.cpp
@@ -19,5 +23,26 @@ target_compile_definitions(viewer_playback_tests PRIVATE TS_SERVER_BIN="$<TARGET
 add_dependencies(viewer_playback_tests tunnelsight-server)
 
 ts_add_test_binary(viewer_logic_tests LABEL render
-  SOURCES viewer_logic_test.cpp
-  LIBS ts_viewer_logic)
+  SOURCES viewer_logic_test.cpp viewer_wall_logic_test.cpp
+  LIBS ts_viewer_logic ts_test_support)
+
+ts_add_test_binary(viewer_wall_tests LABEL render
+  SOURCES viewer_wall_test.cpp
+  LIBS ts::import ts::store ts_client ts_test_support PkgConfig::STB)
+target_compile_definitions(viewer_wall_tests PRIVATE TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>"
+                                                     TS_VIEWER_BIN="$<TARGET_FILE:tunnelsight-viewer>")
+add_dependencies(viewer_wall_tests tunnelsight-server tunnelsight-viewer)
+
+ts_add_test_binary(viewer_reconnect_tests LABEL render
+  SOURCES viewer_reconnect_test.cpp
+  LIBS ts::import ts::store ts_viewer_lib ts_test_support)
+target_compile_definitions(viewer_reconnect_tests PRIVATE TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>")
+add_dependencies(viewer_reconnect_tests tunnelsight-server)
+
+# viewer_sensor_tests: the sensor panel's data path against the real server: a picked sensor's
+# series equals the samples the bundle stored.
+ts_add_test_binary(viewer_sensor_tests LABEL render
+  SOURCES viewer_sensor_test.cpp
+  LIBS ts::import ts::store ts_viewer_sensors ts_test_support)
+target_compile_definitions(viewer_sensor_tests PRIVATE TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>")
+add_dependencies(viewer_sensor_tests tunnelsight-server)

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sample_server.h"
 #include "scene_stream.h"
 #include "ts/client/client.h"
 #include "ts/import/bundle.h"
@@ -24,30 +25,18 @@ using client::PlaybackCommand;
 class ViewerPlaybackTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    temp_ = new testing::TempDir("viewer-playback");
-    auto experiment = import::ReadBundle(fs::path(TS_SAMPLES_DIR) / "memorial-615b");
-    ASSERT_TRUE(experiment.ok()) << experiment.status().ToString();
-    {
-      auto store = store::ExperimentStore::Open(temp_->path() / "tunnelsight.db");
-      ASSERT_TRUE(store.ok()) << store.status().ToString();
-      ASSERT_TRUE((*store)->Import(*experiment).ok());
-    }
-    auto server = testing::StartServer(TS_SERVER_BIN, {"--db", (temp_->path() / "tunnelsight.db").string()},
-                                       temp_->path() / "server-stderr.txt", 20s);
-    ASSERT_TRUE(server.ok()) << server.status().ToString();
-    server_ = server->process.release();
-    port_ = server->port;
+    auto started = testing::StartSampleServer(TS_SERVER_BIN, "viewer-playback");
+    ASSERT_TRUE(started.ok()) << started.status().ToString();
+    sample_ = started->release();
+    port_ = sample_->server.port;
   }
   static void TearDownTestSuite() {
-    if (server_ != nullptr) (void)server_->Terminate(10s);
-    delete server_;
-    server_ = nullptr;
-    delete temp_;
-    temp_ = nullptr;
+    delete sample_;  // stops the server
+    sample_ = nullptr;
   }
 
   void SetUp() override {
-    ASSERT_NE(server_, nullptr);
+    ASSERT_NE(sample_, nullptr);
     auto c = client::Client::Connect("127.0.0.1", port_);
     ASSERT_TRUE(c.ok()) << c.status().ToString();
     auto m = (*c)->GetMetadata("memorial-615b");
@@ -71,8 +60,7 @@ class ViewerPlaybackTest : public ::testing::Test {
     return (e1 - e0) / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
-  static inline testing::TempDir* temp_ = nullptr;
-  static inline testing::ChildProcess* server_ = nullptr;
+  static inline testing::SampleServer* sample_ = nullptr;
   static inline std::uint16_t port_ = 0;
   client::ExperimentMetadata metadata_;
   std::unique_ptr<SceneStream> stream_;

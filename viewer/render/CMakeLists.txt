@@ -9,12 +9,15 @@ add_library(ts_render STATIC
   src/lighting.cpp
   src/particle_draw.cpp
   src/scene.cpp
+  src/sensor_marks.cpp
   src/shader_spec.cpp
   src/smoke_optics.cpp
   src/smoke_slices.cpp
   src/surface_geometry.cpp
   src/tunnel_mesh.cpp
   src/tunnel_scene.cpp
+  src/visibility_markers.cpp
+  src/volume_layer.cpp
   gl/gl_mesh.cpp
   gl/gl_program.cpp
   gl/gl_renderer.cpp
@@ -24,3 +27,9 @@ target_include_directories(ts_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SO
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/gl)
 target_compile_features(ts_render PUBLIC cxx_std_20)
 target_link_libraries(ts_render PUBLIC ts::base glm::glm PRIVATE OpenGL::GL ts::shaders ts_warnings)
+
+# tunnelsight-image-diff: mean and largest pixel difference of two renders of a frame (the fast
+# path against --quality full, docs/bench/viewer-frame-rate.md).
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+add_executable(tunnelsight-image-diff tools/image_diff.cpp)
+target_link_libraries(tunnelsight-image-diff PRIVATE PkgConfig::STB)

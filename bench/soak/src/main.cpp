@@ -8,7 +8,9 @@
 #include <iostream>
 #include <thread>
 
+#include "cpu_meter.h"
 #include "dense_experiment.h"
+#include "light_client.h"
 #include "server_process.h"
 #include "soak_client.h"
 #include "soak_flags.h"
@@ -18,6 +20,7 @@
 namespace fs = std::filesystem;
 using namespace ts;
 using namespace ts::soak;
+namespace v1 = ::tunnelsight::v1;
 
 namespace {
 
@@ -62,6 +65,21 @@ Result<Server> PrepareServer(const SoakFlags& flags) {
   return s;
 }
 
+// The server's keyframe counters (ServerStatusReply), read on a connection of their own.
+struct ServerCounters {
+  std::uint64_t frames_computed = 0, keyframes_sent = 0;
+};
+Result<ServerCounters> ReadServerCounters(std::uint16_t port) {
+  auto c = bench::LightClient::Connect(port, std::chrono::seconds(5));
+  if (!c.ok()) return c.status();
+  v1::Envelope request;
+  request.mutable_server_status_request();
+  auto reply = (*c)->Call(std::move(request), nullptr, std::chrono::seconds(5));
+  if (!reply.ok()) return reply.status();
+  if (!reply->has_server_status_reply()) return Status::Unavailable("no ServerStatusReply");
+  return ServerCounters{reply->server_status_reply().frames_computed(), reply->server_status_reply().keyframes_sent()};
+}
+
 struct Totals {
   std::uint64_t keyframes = 0, bytes = 0, reconnects = 0;
   std::array<std::uint64_t, kQueryKinds> queries{};
@@ -99,6 +117,15 @@ int Run(const SoakFlags& flags) {
   std::vector<SampleRow> rows;
   Totals last;
   auto last_at = start;
+  // The counters and the CPU split say whether a slow interval is the server wasting work (frames
+  // computed but never sent) or the machine being short of CPU.
+  const bool local = server->target.host == "127.0.0.1";
+  std::optional<ServerCounters> last_counters;
+  if (local) {
+    if (auto c = ReadServerCounters(server->target.port); c.ok()) last_counters = *c;
+  }
+  bench::CpuMeter cpu(server->process ? server->process->pid() : -1);
+  cpu.Begin();
   for (auto next = start + flags.sample_every; next <= start + flags.duration; next += flags.sample_every) {
     std::this_thread::sleep_until(next);
     const auto now = Clock::now();
@@ -118,6 +145,19 @@ int Run(const SoakFlags& flags) {
       auto status = (*monitor)->GetServerStatus();
       if (status.ok()) row.connections = status->connections;
       if (!status.ok()) errors.Add(-1, "server", "status: " + status.status().ToString());
+    }
+    const bench::CpuUse use = cpu.End();
+    cpu.Begin();
+    if (server->process) row.server_cores = use.server_cores;
+    row.soak_cores = use.bench_cores;
+    row.other_cores = use.other_cores;
+    if (local) {
+      auto c = ReadServerCounters(server->target.port);
+      if (c.ok() && last_counters) {
+        row.frames_computed_per_s = static_cast<double>(c->frames_computed - last_counters->frames_computed) / dt;
+        row.keyframes_sent_per_s = static_cast<double>(c->keyframes_sent - last_counters->keyframes_sent) / dt;
+      }
+      if (c.ok()) last_counters = *c;
     }
     row.keyframes_per_s = static_cast<double>(t.keyframes - last.keyframes) / dt;
     row.mib_per_s = static_cast<double>(t.bytes - last.bytes) / (1 << 20) / dt;
@@ -154,6 +194,18 @@ int Run(const SoakFlags& flags) {
   summary.p50_ms = Quantile(all, 0.5);
   summary.p99_ms = Quantile(all, 0.99);
   summary.max_ms = Quantile(all, 1);
+  for (std::size_t i = 0; i < clients.size(); ++i) {
+    const Counters& c = clients[i]->counters();
+    summary.stalls += c.stalls.load();
+    summary.recoveries += c.recoveries.load();
+    if (c.stalls.load() > 0) summary.stalled_clients++;
+    const double gap = static_cast<double>(c.longest_gap_ns.load()) * 1e-9;
+    if (gap > summary.longest_gap_s) {
+      summary.longest_gap_s = gap;
+      summary.longest_gap_client = static_cast<int>(i);
+    }
+    if (clients[i]->since_keyframe_s() > 10) summary.silent_at_end++;
+  }
   if (server->process) {
     auto code = server->process->Stop(std::chrono::seconds(10));
     if (!code.ok() || *code != 0) {

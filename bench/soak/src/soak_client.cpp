@@ -87,6 +87,8 @@ Status Ask(client::Client& c, int kind, const Target& t, std::mt19937& rng) {
 
 }  // namespace
 
+double SoakClient::since_keyframe_s() const { return static_cast<double>(NowNs() - last_keyframe_ns_.load()) * 1e-9; }
+
 void SoakClient::Run(const std::atomic<bool>& stop) {
   std::mt19937 rng(static_cast<unsigned>(index_ + 1));
   std::unique_ptr<client::SceneClient> scenes;
@@ -108,8 +110,11 @@ void SoakClient::Run(const std::atomic<bool>& stop) {
       if (!whole) errors_.Add(index_, "stream", "keyframe " + std::to_string(k.index) + " does not fill the grid");
       counters_.keyframes++;
       counters_.keyframe_bytes += k.wire_bytes;
-      last_keyframe_ns_ = NowNs();
+      const std::int64_t now = NowNs(), gap = now - last_keyframe_ns_.exchange(now);
+      if (gap > counters_.longest_gap_ns.load()) counters_.longest_gap_ns = gap;
+      if (stalled_.exchange(false)) counters_.recoveries++;
     };
+    last_keyframe_ns_ = NowNs();  // the first gap counts from here: keyframes may come before OpenScene returns
     auto c = client::SceneClient::Connect(target_.host, target_.port, options);
     if (!c.ok()) return c.status();
     scenes = std::move(c).value();
@@ -131,6 +136,7 @@ void SoakClient::Run(const std::atomic<bool>& stop) {
     return Status::Ok();
   };
   bool first = true;
+  std::int64_t last_stall_check_ns = 0;  // when the latest stall was recorded
   for (int kind = 0; !stop.load(); kind = (kind + 1) % kQueryKinds) {
     if (!scenes || !scenes->status().ok()) {
       if (scenes) errors_.Add(index_, "stream", scenes->status().ToString());
@@ -143,9 +149,12 @@ void SoakClient::Run(const std::atomic<bool>& stop) {
         continue;
       }
     }
-    if (NowNs() - last_keyframe_ns_.load() > std::chrono::nanoseconds(10s).count()) {
+    if (NowNs() - std::max(last_keyframe_ns_.load(), last_stall_check_ns) > std::chrono::nanoseconds(10s).count()) {
       errors_.Add(index_, "stream", "no keyframe for 10 s while playing");
-      last_keyframe_ns_ = NowNs();
+      counters_.stalls++;
+      stalled_ = true;
+      // Only the check restarts: the gap measured at the next keyframe stays the whole one.
+      last_stall_check_ns = NowNs();
     }
     if (!queries) {
       if (!first) counters_.reconnects++;

@@ -67,6 +67,9 @@ struct Target {
 
 struct Counters {
   std::atomic<std::uint64_t> keyframes{0}, keyframe_bytes{0}, reconnects{0};
+  // Stalls (10 s without a keyframe), and those after which keyframes came again.
+  std::atomic<std::uint64_t> stalls{0}, recoveries{0};
+  std::atomic<std::int64_t> longest_gap_ns{0};  // the longest time between two keyframes
   std::array<std::atomic<std::uint64_t>, kQueryKinds> queries{};
 };
 
@@ -78,6 +81,8 @@ class SoakClient {
   // Streams and asks until `stop`.
   void Run(const std::atomic<bool>& stop);
   const Counters& counters() const { return counters_; }
+  // Seconds since its latest keyframe (or since its scene was opened).
+  double since_keyframe_s() const;
 
  private:
   int index_;
@@ -87,6 +92,7 @@ class SoakClient {
   LatencyLog& latencies_;
   Counters counters_;
   std::atomic<std::int64_t> last_keyframe_ns_{0};  // Clock time of the latest keyframe
+  std::atomic<bool> stalled_{false};               // a stall was recorded and no keyframe came since
 };
 
 }  // namespace ts::soak

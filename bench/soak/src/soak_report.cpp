@@ -34,8 +34,9 @@ double Quantile(std::vector<double>& values, double q) {
 
 std::string RowHeader() {
   return "| t (s) | RSS (MiB) | peak RSS (MiB) | connections | keyframes/s | MiB/s | probes/s | visibility/s | "
-         "doses/s | query p50 (ms) | p99 (ms) | max (ms) | errors |\n"
-         "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+         "doses/s | query p50 (ms) | p99 (ms) | max (ms) | errors | frames computed/s | keyframes sent/s | "
+         "server cores | soak cores | other cores |\n"
+         "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
 }
 
 std::string FormatRow(const SampleRow& r) {
@@ -44,7 +45,9 @@ std::string FormatRow(const SampleRow& r) {
       << (r.connections ? std::to_string(*r.connections) : "n/a") << " | " << F(r.keyframes_per_s, 1) << " | "
       << F(r.mib_per_s, 1);
   for (double q : r.queries_per_s) out << " | " << F(q, 1);
-  out << " | " << F(r.p50_ms, 2) << " | " << F(r.p99_ms, 2) << " | " << F(r.max_ms, 1) << " | " << r.errors << " |\n";
+  out << " | " << F(r.p50_ms, 2) << " | " << F(r.p99_ms, 2) << " | " << F(r.max_ms, 1) << " | " << r.errors << " | "
+      << Opt(r.frames_computed_per_s) << " | " << Opt(r.keyframes_sent_per_s) << " | " << Opt(r.server_cores) << " | "
+      << F(r.soak_cores, 2) << " | " << F(r.other_cores, 2) << " |\n";
   return out.str();
 }
 
@@ -75,6 +78,11 @@ std::string FormatReport(const SoakSummary& s, const std::vector<SampleRow>& row
       << F(s.max_ms, 1) << " |\n";
   out << "| server RSS first / min / max / last (MiB) | " << Opt(rss_first) << " / " << Opt(rss_min) << " / "
       << Opt(rss_max) << " / " << Opt(rss_last) << " |\n";
+  out << "| stalls (10 s without a keyframe) / recovered / clients | " << s.stalls << " / " << s.recoveries << " / "
+      << s.stalled_clients << " |\n";
+  out << "| longest gap between keyframes (s) | " << F(s.longest_gap_s, 1)
+      << (s.longest_gap_client >= 0 ? " (client " + std::to_string(s.longest_gap_client) + ")" : "") << " |\n";
+  out << "| clients without a keyframe in the last 10 s | " << s.silent_at_end << " |\n";
   out << "| reconnects | " << s.reconnects << " |\n| errors | " << errors.size() << " |\n";
   out << "\n## Errors\n\n";
   if (errors.empty()) {

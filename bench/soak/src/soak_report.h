@@ -19,6 +19,12 @@ struct SampleRow {
   std::array<double, kQueryKinds> queries_per_s{};
   double p50_ms = 0, p99_ms = 0, max_ms = 0;  // query latency in the interval
   std::size_t errors = 0;                     // since the start
+  // The server's own counters (ServerStatusReply) in the interval: field frames computed and
+  // keyframes written to sockets; absent when the status could not be read.
+  std::optional<double> frames_computed_per_s, keyframes_sent_per_s;
+  // CPU cores used in the interval: the server (when started here), ts_soak, the rest of the machine.
+  std::optional<double> server_cores;
+  double soak_cores = 0, other_cores = 0;
 };
 
 struct SoakSummary {
@@ -27,6 +33,12 @@ struct SoakSummary {
   std::uint64_t keyframes = 0, keyframe_bytes = 0, reconnects = 0;
   std::array<std::uint64_t, kQueryKinds> queries{};
   double p50_ms = 0, p99_ms = 0, max_ms = 0;
+  // Stalls (10 s without a keyframe) and how they ended.
+  std::uint64_t stalls = 0, recoveries = 0;
+  int stalled_clients = 0;           // clients with at least one stall
+  double longest_gap_s = 0;          // the longest time between two keyframes of one client
+  int longest_gap_client = -1;
+  int silent_at_end = 0;             // clients without a keyframe in the last 10 s of the run
 };
 
 // The q-quantile (0..1) of `values` (sorted in place); 0 when empty.

@@ -34,6 +34,29 @@ TEST(ViewerOptionsTest, DefaultsNeedOnlyTheServer) {
   EXPECT_EQ(o->width, 1280);
 }
 
+TEST(ViewerOptionsTest, QualityMarkersAndPassesAreRead) {
+  auto o = Parse({"--server", "h:1", "--quality", "full", "--markers", "--benchmark", "--passes", "--volume-scale", "3"});
+  ASSERT_TRUE(o.ok()) << o.status().ToString();
+  EXPECT_EQ(o->quality, render::Quality::kFull);
+  EXPECT_TRUE(o->markers);
+  EXPECT_TRUE(o->passes);
+  EXPECT_EQ(o->volume_scale, 3);
+  auto d = Parse({"--server", "h:1"});
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d->quality, render::Quality::kFast);
+  EXPECT_FALSE(d->markers);
+  EXPECT_EQ(d->volume_scale, 2);
+}
+
+TEST(ViewerOptionsTest, BadQualityOrVolumeScaleIsNamed) {
+  auto q = Parse({"--server", "h:1", "--quality", "best"});
+  ASSERT_FALSE(q.ok());
+  EXPECT_NE(q.status().message().find("--quality"), std::string::npos);
+  auto v = Parse({"--server", "h:1", "--volume-scale", "8"});
+  ASSERT_FALSE(v.ok());
+  EXPECT_NE(v.status().message().find("--volume-scale"), std::string::npos);
+}
+
 TEST(ViewerOptionsTest, UnknownFlagIsNamed) {
   auto o = Parse({"--server", "h:1", "--frobnicate"});
   ASSERT_FALSE(o.ok());

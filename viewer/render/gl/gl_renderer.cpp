@@ -38,12 +38,43 @@ class GlRenderer final : public Renderer {
     if (gl_target == nullptr) return;
     glBindFramebuffer(GL_FRAMEBUFFER, gl_target->framebuffer());
     glViewport(0, 0, gl_target->width(), gl_target->height());
+    bound_ = {&target, gl_target->width(), gl_target->height()};
   }
 
   void BindWindow(int width, int height) override {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, width, height);
+    bound_ = {nullptr, width, height};
   }
+
+  Binding bound() const override { return bound_; }
+
+  Status CopyDepth(const Binding& from, RenderTarget& to) override {
+    auto* source = dynamic_cast<GlTarget*>(from.target);
+    auto* dest = dynamic_cast<GlTarget*>(&to);
+    if (dest == nullptr || (from.target != nullptr && source == nullptr)) {
+      return Status::Internal("a render target from another renderer was given to CopyDepth");
+    }
+    TakeGlErrors();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, source != nullptr ? source->framebuffer() : 0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, dest->framebuffer());
+    glBlitFramebuffer(0, 0, from.width, from.height, 0, 0, dest->width(), dest->height(), GL_DEPTH_BUFFER_BIT,
+                      GL_NEAREST);
+    const std::string errors = TakeGlErrors();
+    BindTarget(to);
+    if (!errors.empty()) return Status::Unavailable("copying depth between framebuffers: GL error " + errors);
+    return Status::Ok();
+  }
+
+  void BindTargetTexture(RenderTarget& target, int unit) override {
+    auto* gl_target = dynamic_cast<GlTarget*>(&target);
+    if (gl_target == nullptr || unit < 0 || unit > 7) return;
+    glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+    glBindTexture(GL_TEXTURE_2D, gl_target->colour_texture());
+    glActiveTexture(GL_TEXTURE0);
+  }
+
+  void Finish() override { glFinish(); }
 
   void Clear(const glm::vec3& colour) override {
     // A previous draw may have left depth writes off, which would keep glClear off the depth buffer.
@@ -71,12 +102,20 @@ class GlRenderer final : public Renderer {
     state.depth_test ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(state.depth_write ? GL_TRUE : GL_FALSE);
-    if (state.alpha_blend) {
-      glEnable(GL_BLEND);
-      // Colour blends over what is there; alpha accumulates coverage, so a read-back is opaque.
-      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    } else {
-      glDisable(GL_BLEND);
+    switch (state.blend) {
+      case Blend::kNone: glDisable(GL_BLEND); break;
+      case Blend::kOver:
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        break;
+      case Blend::kLayer:
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
+        break;
+      case Blend::kComposite:
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_ONE, GL_SRC_ALPHA, GL_ZERO, GL_ONE);
+        break;
     }
     if (state.cull_back_faces) {
       glEnable(GL_CULL_FACE);
@@ -102,21 +141,30 @@ class GlRenderer final : public Renderer {
     image.width = gl_target->width();
     image.height = gl_target->height();
     const std::size_t row = static_cast<std::size_t>(image.width) * 4;
-    std::vector<std::uint8_t> bottom_up(row * static_cast<std::size_t>(image.height));
+    image.rgba.resize(row * static_cast<std::size_t>(image.height));
     glBindFramebuffer(GL_FRAMEBUFFER, gl_target->framebuffer());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+    glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
     if (std::string errors = TakeGlErrors(); !errors.empty()) {
       return Status::Internal("reading pixels: GL error " + errors);
     }
-    // GL counts rows from the bottom; images count from the top.
-    image.rgba.resize(bottom_up.size());
-    for (int y = 0; y < image.height; ++y) {
-      std::memcpy(image.rgba.data() + static_cast<std::size_t>(y) * row,
-                  bottom_up.data() + static_cast<std::size_t>(image.height - 1 - y) * row, row);
+    // GL counts rows from the bottom; images count from the top. Flipped in place: no second
+    // frame-sized buffer per read.
+    std::vector<std::uint8_t> swap(row);
+    for (int y = 0; y < image.height / 2; ++y) {
+      std::uint8_t* a = image.rgba.data() + static_cast<std::size_t>(y) * row;
+      std::uint8_t* b = image.rgba.data() + static_cast<std::size_t>(image.height - 1 - y) * row;
+      std::memcpy(swap.data(), a, row);
+      std::memcpy(a, b, row);
+      std::memcpy(b, swap.data(), row);
     }
+    // The binding drawing had goes back (ReadPixels may come between a target's draws).
+    if (bound_.target != &target && bound_.width > 0) Rebind(bound_);
     return image;
   }
+
+ private:
+  Binding bound_;
 };
 
 }  // namespace

@@ -1,4 +1,6 @@
-// Internal: a RenderTarget as a framebuffer object with RGBA8 colour and 24-bit depth.
+// Internal: a RenderTarget as a framebuffer object with an RGBA8 colour texture (bilinear, clamped)
+// and a 24-bit depth + 8-bit stencil renderbuffer: the format windows usually have, so that depth
+// can be blitted between a window and a target.
 #pragma once
 
 #include <memory>
@@ -19,6 +21,7 @@ class GlTarget final : public RenderTarget {
   int width() const override { return width_; }
   int height() const override { return height_; }
   GLuint framebuffer() const { return framebuffer_; }
+  GLuint colour_texture() const { return colour_; }
 
  private:
   GlTarget() = default;

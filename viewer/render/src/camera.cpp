@@ -29,6 +29,7 @@ glm::vec3 Camera::Forward() const {
 glm::mat4 Camera::View() const { return glm::lookAt(position_, position_ + Forward(), kUp); }
 
 glm::mat4 Camera::Projection(float aspect) const {
+  if (projection_override_) return *projection_override_;
   return glm::perspective(fov_y_, aspect, near_m_, far_m_);
 }
 

@@ -91,7 +91,7 @@ Status ParticleDraw::DrawFartherThan(Renderer& renderer, const FrameContext& fra
   p.SetUniform("u_tunnel_size", scene_.tunnel_size_m);
   DrawState state;
   state.depth_write = false;
-  state.alpha_blend = true;
+  state.blend = frame.transparent_blend;
   Status drawn = renderer.DrawRange(p, *mesh_, state, next_ * 2, (end - next_) * 2);
   next_ = end;
   return drawn;

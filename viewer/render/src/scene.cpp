@@ -1,6 +1,7 @@
 #include "ts/render/scene.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "ts/render/lighting.h"
@@ -28,6 +29,12 @@ Result<std::unique_ptr<Scene>> Scene::Create(Renderer& renderer, const TunnelSce
   if (!section.ok()) return section.status();
   auto particle_draw = ParticleDraw::Create(renderer, scene);
   if (!particle_draw.ok()) return particle_draw.status();
+  auto layer = VolumeLayer::Create(renderer);
+  if (!layer.ok()) return layer.status();
+  out->layer_ = std::move(*layer);
+  auto sensors = SensorMarks::Create(renderer);
+  if (!sensors.ok()) return sensors.status();
+  out->sensors_ = std::move(*sensors);
   out->section_ = std::move(*section);
   out->particle_draw_ = std::move(*particle_draw);
   out->lamp_intensity_.assign(LampPositions(scene).size(), 1.0f);
@@ -56,6 +63,10 @@ void Scene::ClearKeyframes() {
   lamp_intensity_.assign(lamp_intensity_.size(), 1.0f);
 }
 
+Status Scene::SetSensors(std::span<const glm::vec3> positions, int picked) {
+  return sensors_->Set(renderer_, positions, picked);
+}
+
 Status Scene::SetCrossSection(const std::optional<CrossSectionSpec>& spec) {
   section_spec_ = spec;
   if (!spec) {
@@ -73,12 +84,33 @@ Status Scene::SetCrossSection(const std::optional<CrossSectionSpec>& spec) {
 
 const ColourBar* Scene::colour_bar() const { return section_->empty() ? nullptr : &section_->colour_bar(); }
 
-Status Scene::Draw(const Camera& camera, float aspect, float mix, float time_s) {
-  FrameContext frame;
-  frame.view_projection = camera.Projection(aspect) * camera.View();
-  frame.camera_position = camera.position();
-  frame.camera_forward = camera.Forward();
-  frame.time_s = time_s;
+namespace {
+
+// Milliseconds since `start`, after waiting for the renderer when measuring.
+class PassClock {
+ public:
+  PassClock(Renderer& renderer, bool on) : renderer_(renderer), on_(on) {
+    if (on_) renderer_.Finish();
+    start_ = std::chrono::steady_clock::now();
+  }
+  double Lap() {
+    if (!on_) return 0;
+    renderer_.Finish();
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - start_).count();
+    start_ = now;
+    return ms;
+  }
+
+ private:
+  Renderer& renderer_;
+  bool on_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+void Scene::Sample(float mix, float time_s, FrameContext& frame) {
   // The fire glows as hot as the gas over the fire source is, relative to the flame threshold.
   const float half_x = 0.5f * scene_.fire_size_m.x;
   const float hottest = smoke_->MaxTemperature(scene_.fire_base_centre_m.x - half_x,
@@ -110,16 +142,66 @@ Status Scene::Draw(const Camera& camera, float aspect, float mix, float time_s) 
     }
     last_time_s_ = time_s;
   }
+}
 
+Status Scene::DrawOpaque(const FrameContext& frame, float mix) {
   renderer_.Clear(TunnelMesh::BackgroundColour());
-  TS_RETURN_IF_ERROR(tunnel_->Draw(renderer_, frame));
+  // Fast: the tunnel last, so that the depth test spares its costly fragments behind the others.
+  const bool tunnel_last = frame.quality == Quality::kFast;
+  if (!tunnel_last) TS_RETURN_IF_ERROR(tunnel_->Draw(renderer_, frame));
   TS_RETURN_IF_ERROR(fire_box_->Draw(renderer_, frame));
   TS_RETURN_IF_ERROR(section_->Draw(renderer_, frame, mix));
+  if (options_.markers) {
+    if (markers_ == nullptr) {
+      auto markers = VisibilityMarkers::Create(renderer_, scene_);
+      if (!markers.ok()) return markers.status();
+      markers_ = std::move(*markers);
+    }
+    TS_RETURN_IF_ERROR(markers_->Draw(renderer_, frame));
+  }
+  TS_RETURN_IF_ERROR(sensors_->Draw(renderer_, frame));
+  return tunnel_last ? tunnel_->Draw(renderer_, frame) : Status::Ok();
+}
+
+Status Scene::DrawTransparent(const FrameContext& frame, float mix) {
   if (!particles_on_ || smoke_->empty()) return smoke_->Draw(renderer_, frame, mix);
   TS_RETURN_IF_ERROR(particle_draw_->Prepare(renderer_, particles_.particles(), frame));
   return smoke_->Draw(renderer_, frame, mix, [&](float distance_x) {
     return particle_draw_->DrawFartherThan(renderer_, frame, distance_x);
   });
+}
+
+Status Scene::Draw(const Camera& camera, float aspect, float mix, float time_s) {
+  PassClock clock(renderer_, measure_passes_);
+  FrameContext frame;
+  frame.view_projection = camera.Projection(aspect) * camera.View();
+  frame.camera_position = camera.position();
+  frame.camera_forward = camera.Forward();
+  frame.time_s = time_s;
+  frame.quality = options_.quality;
+  Sample(mix, time_s, frame);
+  pass_times_ = PassTimes{};
+  pass_times_.setup_ms = clock.Lap();
+
+  TS_RETURN_IF_ERROR(DrawOpaque(frame, mix));
+  pass_times_.opaque_ms = clock.Lap();
+  const bool fast = options_.quality == Quality::kFast && !layer_failed_ && !smoke_->empty();
+  if (fast) {
+    if (Status begun = layer_->Begin(renderer_, std::max(1, options_.volume_scale)); !begun.ok()) {
+      // A window whose depth cannot be copied: draw as the full path does, from now on.
+      layer_failed_ = true;
+    } else {
+      frame.transparent_blend = Blend::kLayer;
+      TS_RETURN_IF_ERROR(DrawTransparent(frame, mix));
+      pass_times_.transparent_ms = clock.Lap();
+      TS_RETURN_IF_ERROR(layer_->End(renderer_));
+      pass_times_.composite_ms = clock.Lap();
+      return Status::Ok();
+    }
+  }
+  TS_RETURN_IF_ERROR(DrawTransparent(frame, mix));
+  pass_times_.transparent_ms = clock.Lap();
+  return Status::Ok();
 }
 
 }  // namespace ts::render

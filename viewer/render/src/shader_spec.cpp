@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdio>
+#include <string>
 
 #include "shaders.h"
 
@@ -9,7 +10,8 @@ namespace ts::render {
 namespace {
 
 constexpr std::array kBuiltins = {BuiltinShader::kTunnel, BuiltinShader::kFireBox, BuiltinShader::kSmoke,
-                                   BuiltinShader::kCrossSection, BuiltinShader::kParticles};
+                                   BuiltinShader::kCrossSection, BuiltinShader::kParticles,
+                                   BuiltinShader::kComposite,    BuiltinShader::kMarkers};
 
 struct BuiltinDecl {
   const char* name;
@@ -39,6 +41,13 @@ BuiltinDecl Declaration(BuiltinShader which) {
     case BuiltinShader::kParticles:
       return {"particles", "particles.vert", "particles.frag", {"a_centre", "a_corner", "a_alpha"},
               {"u_view_projection", "u_camera_right", "u_camera_up", "u_size_m", "u_time_s", "u_tunnel_size"}};
+    case BuiltinShader::kComposite:
+      return {"composite", "composite.vert", "composite.frag", {"a_position"}, {"u_layer"}};
+    case BuiltinShader::kMarkers:
+      // Shares the tunnel's vertex stage: the surface id carries the marker's metre. Self-lit, so
+      // the normal is not read.
+      return {"markers", "tunnel.vert", "markers.frag", {"a_position", "a_surface"},
+              {"u_view_projection", "u_camera_position", "u_background"}};
   }
   return {};
 }
@@ -66,6 +75,22 @@ Result<ShaderSpec> BuiltinShaderSpec(BuiltinShader which) {
                     {decl.fragment_file, std::string(*fragment)},
                     std::move(decl.attributes),
                     std::move(decl.uniforms)};
+}
+
+Result<ShaderSpec> SpecialiseFragment(ShaderSpec spec, const std::string& define,
+                                      std::span<const std::string_view> inactive) {
+  std::string& source = spec.fragment.source;
+  const std::size_t line_end = source.find('\n');
+  if (!source.starts_with("#version") || line_end == std::string::npos) {
+    return Status::InvalidArgument(spec.fragment.file + ": no #version line to put '#define " + define + "' after");
+  }
+  source.insert(line_end + 1, "#define " + define + "\n");
+  spec.name += " (" + define + ")";
+  for (std::string_view name : inactive) {
+    std::erase(spec.attributes, name);
+    std::erase(spec.uniforms, name);
+  }
+  return spec;
 }
 
 std::string NumberSourceLines(std::string_view source) {

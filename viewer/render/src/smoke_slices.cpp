@@ -68,6 +68,15 @@ Result<std::unique_ptr<SmokeSlices>> SmokeSlices::Create(Renderer& renderer, con
   std::unique_ptr<SmokeSlices> smoke(new SmokeSlices());
   smoke->scene_ = scene;
   smoke->program_ = std::move(*program);
+  // Without the flame, temperature is not read at all.
+  auto spec = BuiltinShaderSpec(BuiltinShader::kSmoke);
+  if (!spec.ok()) return spec.status();
+  constexpr std::string_view kInactive[] = {"a_temp0", "a_temp1", "u_fire_temperature_c", "u_display_max_c"};
+  auto smoke_only = SpecialiseFragment(std::move(*spec), "TS_NO_FLAME", kInactive);
+  if (!smoke_only.ok()) return smoke_only.status();
+  auto smoke_only_program = renderer.CreateProgram(*smoke_only);
+  if (!smoke_only_program.ok()) return smoke_only_program.status();
+  smoke->smoke_only_ = std::move(*smoke_only_program);
   return smoke;
 }
 
@@ -78,6 +87,7 @@ void SmokeSlices::Clear() {
   after_.clear();
   ext_before_.clear();
   ext_after_.clear();
+  kinds_.clear();
   shape_ = TemperatureGrid{};
 }
 
@@ -131,7 +141,30 @@ Status SmokeSlices::SetKeyframes(Renderer& renderer, const TemperatureGrid& befo
     TS_RETURN_IF_ERROR(slices_[i]->SetAttribute("a_ext0", part(ext_before_)));
     TS_RETURN_IF_ERROR(slices_[i]->SetAttribute("a_ext1", part(ext_after_)));
   }
+  Classify();
   return Status::Ok();
+}
+
+void SmokeSlices::Classify() {
+  // The shader's own thresholds (smoke.frag): burning is exactly 0 below fire - 25 degC, and a
+  // fragment is discarded when 1 - exp(-1.3 K spacing) < 0.004 (1.3 the marble's peak, the edge
+  // fade and the moving slice's weight only lower it). Mixed values lie between the keyframes'.
+  const float no_flame_below = scene_.fire_temperature_c - 25.0f;
+  const float clear_below = -std::log(1.0f - 0.004f) / (1.3f * std::max(spacing_m_, 1e-6f));
+  const auto per_slice = static_cast<std::size_t>(shape_.ny) * shape_.nz;
+  kinds_.assign(slices_.size(), SliceKind::kClear);
+  for (std::size_t i = 0; i < slices_.size(); ++i) {
+    float hottest = -1e30f, densest = 0.0f;
+    for (std::size_t v = i * per_slice; v < (i + 1) * per_slice; ++v) {
+      hottest = std::max({hottest, before_[v], after_[v]});
+      densest = std::max({densest, ext_before_[v], ext_after_[v]});
+    }
+    if (hottest >= no_flame_below) {
+      kinds_[i] = SliceKind::kSmokeAndFlame;
+    } else if (densest >= clear_below) {
+      kinds_[i] = SliceKind::kSmokeOnly;
+    }
+  }
 }
 
 std::vector<SliceDraw> SmokeSlices::DrawOrder(const FrameContext& frame) const {
@@ -153,21 +186,27 @@ Status SmokeSlices::Draw(Renderer& renderer, const FrameContext& frame, float mi
   if (slices_.empty()) {
     return before_slice ? before_slice(-1.0f) : Status::Ok();
   }
-  ShaderProgram& p = *program_;
-  p.SetUniform("u_view_projection", frame.view_projection);
-  p.SetUniform("u_mix", std::clamp(mix, 0.0f, 1.0f));
-  p.SetUniform("u_fire_temperature_c", scene_.fire_temperature_c);
-  p.SetUniform("u_display_max_c", scene_.display_max_c);
-  p.SetUniform("u_slice_spacing", spacing_m_);
-  p.SetUniform("u_tunnel_size", scene_.tunnel_size_m);
-  p.SetUniform("u_time_s", frame.time_s);
-  p.SetUniform("u_fire_position", FireLightPosition(scene_));
-  p.SetUniform("u_fire_glow", frame.fire_glow);
+  const bool fast = frame.quality == Quality::kFast;
+  for (ShaderProgram* p : {program_.get(), fast ? smoke_only_.get() : nullptr}) {
+    if (p == nullptr) continue;
+    p->SetUniform("u_view_projection", frame.view_projection);
+    p->SetUniform("u_mix", std::clamp(mix, 0.0f, 1.0f));
+    p->SetUniform("u_fire_temperature_c", scene_.fire_temperature_c);
+    p->SetUniform("u_display_max_c", scene_.display_max_c);
+    p->SetUniform("u_slice_spacing", spacing_m_);
+    p->SetUniform("u_tunnel_size", scene_.tunnel_size_m);
+    p->SetUniform("u_time_s", frame.time_s);
+    p->SetUniform("u_fire_position", FireLightPosition(scene_));
+    p->SetUniform("u_fire_glow", frame.fire_glow);
+  }
   DrawState state;
   state.depth_write = false;
-  state.alpha_blend = true;
+  state.blend = frame.transparent_blend;
   for (const SliceDraw& d : DrawOrder(frame)) {
     if (before_slice) TS_RETURN_IF_ERROR(before_slice(std::abs(d.x_m - frame.camera_position.x)));
+    const SliceKind k = fast ? kinds_[static_cast<std::size_t>(d.slice)] : SliceKind::kSmokeAndFlame;
+    if (k == SliceKind::kClear) continue;
+    ShaderProgram& p = k == SliceKind::kSmokeOnly ? *smoke_only_ : *program_;
     p.SetUniform("u_offset_x", d.x_m - slice_x_[d.slice]);
     p.SetUniform("u_depth_scale", d.depth_scale);
     TS_RETURN_IF_ERROR(renderer.Draw(p, *slices_[d.slice], state));

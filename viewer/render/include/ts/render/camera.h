@@ -3,6 +3,8 @@
 // down. Plain value, no shared state.
 #pragma once
 
+#include <optional>
+
 #include <glm/glm.hpp>
 
 namespace ts::render {
@@ -13,8 +15,12 @@ class Camera {
   static Camera LookingAt(const glm::vec3& eye, const glm::vec3& target);
 
   glm::mat4 View() const;
-  // Perspective projection for a viewport of `aspect` = width / height.
+  // Perspective projection for a viewport of `aspect` = width / height, or the override when one
+  // is set (then `aspect` is not used).
   glm::mat4 Projection(float aspect) const;
+  // A projection to use instead of the symmetric perspective, e.g. one tile's off-axis frustum of a
+  // video wall (nullopt: back to the perspective).
+  void set_projection_override(const std::optional<glm::mat4>& projection) { projection_override_ = projection; }
 
   // Moves along the heading, kept horizontal so that walking stays at the same height.
   void MoveForward(float metres);
@@ -37,6 +43,7 @@ class Camera {
   float fov_y_ = 1.0f;  // about 57 degrees
   float near_m_ = 0.1f;
   float far_m_ = 2000.0f;
+  std::optional<glm::mat4> projection_override_;
 };
 
 }  // namespace ts::render

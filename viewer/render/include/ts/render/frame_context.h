@@ -5,6 +5,9 @@
 
 #include <glm/glm.hpp>
 
+#include "ts/render/render_options.h"
+#include "ts/render/renderer.h"
+
 namespace ts::render {
 
 struct FrameContext {
@@ -16,6 +19,11 @@ struct FrameContext {
   float fire_light = 0.0f;  // fire_glow times its flicker: the fire's light on the tunnel
   glm::vec3 fire_downstream{0.0f};       // unit x direction the smoke goes, or 0 without flow
   std::vector<float> lamp_intensity;     // per ceiling lamp, 0 .. 1 (LampIntensities); empty: all 1
+  // How smoke, flames and particles blend: kOver onto the picture, kLayer into the volume layer.
+  Blend transparent_blend = Blend::kOver;
+  // kFast lets pieces use their cheaper programs that draw the same pixels (TunnelMesh: one
+  // program per surface); kFull draws exactly as before the fast path existed.
+  Quality quality = Quality::kFull;
 };
 
 }  // namespace ts::render

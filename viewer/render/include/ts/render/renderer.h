@@ -63,7 +63,8 @@ struct Image {
   std::vector<std::uint8_t> rgba;
 };
 
-// An offscreen colour + depth buffer of a fixed size.
+// An offscreen colour + depth buffer of a fixed size; its colour can be sampled as a texture
+// (BindTargetTexture), bilinearly filtered.
 class RenderTarget {
  public:
   virtual ~RenderTarget() = default;
@@ -71,11 +72,29 @@ class RenderTarget {
   virtual int height() const = 0;
 };
 
+// How a draw's colour combines with what is there.
+enum class Blend {
+  kNone,
+  // Source alpha over what is there; alpha accumulates coverage, so a read-back is opaque.
+  kOver,
+  // Into a transparent layer cleared to (0, 0, 0, 1): colour as kOver (so it is premultiplied over
+  // black), alpha keeps the transmittance, times (1 - source alpha) each draw.
+  kLayer,
+  // Such a layer put over what is there: colour + transmittance * what is there; alpha kept.
+  kComposite,
+};
+
 struct DrawState {
   bool depth_test = true;
   bool depth_write = true;
-  bool alpha_blend = false;  // source alpha over what is there
+  Blend blend = Blend::kNone;
   bool cull_back_faces = false;
+};
+
+// Where drawing goes now: a target, or the window's framebuffer (target null) of that size.
+struct Binding {
+  RenderTarget* target = nullptr;
+  int width = 0, height = 0;
 };
 
 class Renderer {
@@ -98,6 +117,17 @@ class Renderer {
   // Directs drawing to `target` (viewport = its size), or to the window's own framebuffer.
   virtual void BindTarget(RenderTarget& target) = 0;
   virtual void BindWindow(int width, int height) = 0;
+  virtual Binding bound() const = 0;
+  void Rebind(const Binding& binding) {
+    binding.target != nullptr ? BindTarget(*binding.target) : BindWindow(binding.width, binding.height);
+  }
+  // Copies the depth buffer of `from` into `to`, scaled to its size (nearest sample), and leaves
+  // `to` bound. kUnavailable when the two depth formats differ (a window of another format).
+  virtual Status CopyDepth(const Binding& from, RenderTarget& to) = 0;
+  // Samples `target`'s colour on texture unit `unit` (0..7) for the draws that follow.
+  virtual void BindTargetTexture(RenderTarget& target, int unit) = 0;
+  // Waits until every draw issued so far has finished (for timing passes).
+  virtual void Finish() = 0;
   virtual void Clear(const glm::vec3& colour) = 0;
   // Draws `mesh` with `program`; kInvalidArgument when the mesh lacks an attribute the program
   // declares.

@@ -8,6 +8,13 @@
 // (PlaceEmitters). Particles move with playback time; a pause freezes them, a jump of more than a
 // second (or the first frame) starts them afresh in full flow.
 //
+// Quality (render_options.h): the fast path (default) draws the transparent pieces into a volume
+// layer of lower resolution and composites it (volume_layer.h), and lets the pieces use their
+// specialised programs; kFull draws everything at full size with the original programs, for
+// comparison and capture (docs/bench/viewer-frame-rate.md has the speed and the error). A window
+// whose depth cannot be copied into the layer falls back to the full path. Options add distance
+// markers every metre (visibility_markers.h); SetSensors marks the sensors (sensor_marks.h).
+//
 // Ownership: the Renderer passed to Create must outlive the Scene. Not thread-safe: use it on the
 // renderer's thread.
 #pragma once
@@ -21,11 +28,15 @@
 #include "ts/render/fire_box.h"
 #include "ts/render/flame_particles.h"
 #include "ts/render/particle_draw.h"
+#include "ts/render/render_options.h"
 #include "ts/render/renderer.h"
+#include "ts/render/sensor_marks.h"
 #include "ts/render/smoke_slices.h"
 #include "ts/render/temperature_grid.h"
 #include "ts/render/tunnel_mesh.h"
 #include "ts/render/tunnel_scene.h"
+#include "ts/render/visibility_markers.h"
+#include "ts/render/volume_layer.h"
 #include "ts/status.h"
 
 namespace ts::render {
@@ -51,7 +62,17 @@ class Scene {
   // The shown cross-section's colour bar (the app draws it with ImGui), or null.
   const ColourBar* colour_bar() const;
 
+  // Marks the experiment's sensors at `positions` (m), `picked` (index, or -1) highlighted
+  // (sensor_marks.h); drawn on every frame until set again (empty: none).
+  Status SetSensors(std::span<const glm::vec3> positions, int picked);
+
   void set_particles_enabled(bool on) { particles_on_ = on; }
+  // Fast or full quality, markers (render_options.h); takes effect on the next Draw.
+  void set_options(const RenderOptions& options) { options_ = options; }
+  const RenderOptions& options() const { return options_; }
+  // When on, Draw waits after each pass and keeps how long each took (pass_times()).
+  void set_measure_passes(bool on) { measure_passes_ = on; }
+  const PassTimes& pass_times() const { return pass_times_; }
   // The lamps' intensities (0..1) as last sampled, one per LampPositions entry.
   const std::vector<float>& lamp_intensity() const { return lamp_intensity_; }
   const ParticleSystem& particles() const { return particles_; }
@@ -65,6 +86,9 @@ class Scene {
 
  private:
   Scene(Renderer& renderer, const TunnelScene& scene) : renderer_(renderer), scene_(scene) {}
+  void Sample(float mix, float time_s, FrameContext& frame);
+  Status DrawOpaque(const FrameContext& frame, float mix);
+  Status DrawTransparent(const FrameContext& frame, float mix);
   Renderer& renderer_;
   TunnelScene scene_;
   std::unique_ptr<TunnelMesh> tunnel_;
@@ -73,6 +97,13 @@ class Scene {
   std::unique_ptr<CrossSection> section_;
   std::optional<CrossSectionSpec> section_spec_;
   std::unique_ptr<ParticleDraw> particle_draw_;
+  std::unique_ptr<VisibilityMarkers> markers_;  // made on first use
+  std::unique_ptr<VolumeLayer> layer_;
+  std::unique_ptr<SensorMarks> sensors_;
+  bool layer_failed_ = false;  // the picture's depth could not be copied: full path from then on
+  RenderOptions options_;
+  bool measure_passes_ = false;
+  PassTimes pass_times_;
   ParticleSystem particles_;
   bool particles_on_ = true;
   std::optional<TemperatureGrid> before_, after_;

@@ -29,13 +29,20 @@ struct ShaderSpec {
 };
 
 // The programs the scene pieces use.
-enum class BuiltinShader { kTunnel, kFireBox, kSmoke, kCrossSection, kParticles };
+enum class BuiltinShader { kTunnel, kFireBox, kSmoke, kCrossSection, kParticles, kComposite, kMarkers };
 
 std::span<const BuiltinShader> AllBuiltinShaders();
 
 // The spec of a built-in program with its embedded sources. kNotFound when a stage's file was not
 // embedded (a build mistake).
 Result<ShaderSpec> BuiltinShaderSpec(BuiltinShader which);
+
+// `spec` specialised: `define` ("TS_SURFACE 1") #defined in its fragment stage after the #version
+// line, " (define)" added to its name, and the attributes and uniforms the specialised program no
+// longer reads (`inactive`) left out of its interface. kInvalidArgument when the stage has no
+// #version line.
+Result<ShaderSpec> SpecialiseFragment(ShaderSpec spec, const std::string& define,
+                                      std::span<const std::string_view> inactive);
 
 // The embedded file `file` ("smoke.vert"); kNotFound when there is none.
 Result<std::string_view> EmbeddedShaderSource(std::string_view file);

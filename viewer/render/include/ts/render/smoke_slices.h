@@ -14,6 +14,11 @@
 // because Beer–Lambert over the slices is an "over" product that weighted OIT only approximates,
 // and the order is known for free.
 //
+// Fast path (FrameContext::quality kFast), the same pixels for less work: a slice whose every
+// fragment the shader would discard (clear air in both keyframes, nowhere near burning) is not
+// drawn, and a slice nowhere near the flame threshold in either keyframe is drawn with the smoke
+// program compiled without its flame part (TS_NO_FLAME).
+//
 // Unknown values (NaN) are uploaded as the ambient temperature: where the server knows nothing,
 // nothing is drawn.
 // Ownership: created from and drawn with one Renderer, which must outlive it. Not thread-safe.
@@ -80,11 +85,18 @@ class SmokeSlices {
   // none lies inside); the ambient temperature when empty.
   float MaxTemperature(float x_lo, float x_hi, float mix) const;
 
+  // What the fast path does with a slice, from its bound keyframes.
+  enum class SliceKind : std::uint8_t { kClear, kSmokeOnly, kSmokeAndFlame };
+  SliceKind kind(int slice) const { return kinds_[static_cast<std::size_t>(slice)]; }
+
  private:
   SmokeSlices() = default;
   static std::vector<float> Mixed(const std::vector<float>& a, const std::vector<float>& b, float mix);
   TunnelScene scene_;
+  void Classify();
   std::unique_ptr<ShaderProgram> program_;
+  std::unique_ptr<ShaderProgram> smoke_only_;  // TS_NO_FLAME
+  std::vector<SliceKind> kinds_;
   TemperatureGrid shape_;  // the bound grid's shape (values unused)
   std::vector<std::unique_ptr<Mesh>> slices_;
   std::vector<float> slice_x_;

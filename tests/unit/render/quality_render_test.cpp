@@ -1,0 +1,86 @@
+// The fast path against --quality full on one picture: with the volume layer at full size the
+// two agree to the 8-bit rounding of the layer (the skipped clear slices, the flame-less smoke
+// program and the per-surface tunnel programs draw the same pixels), and at half size the mean
+// difference stays small. Plus the slice classification the fast path relies on.
+#include <cmath>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "gl_test_context.h"
+#include "synthetic_tunnel.h"
+#include "ts/render/scene.h"
+
+namespace ts::render {
+namespace {
+
+constexpr int kW = 320, kH = 180;
+
+// Flames over the fire box at x = 60 m, smoke thickening downstream, clear air upstream.
+TemperatureGrid FireKeyframe() {
+  return testing::SyntheticKeyframe(
+      [](glm::vec3 p) {
+        if (std::abs(p.x - 60) <= 4 && std::abs(p.y) <= 3 && p.z <= 3) return 900.0f;
+        return p.x > 56 ? 150.0f : 20.0f;
+      },
+      [](glm::vec3 p) { return p.x > 56 ? 0.02f * (p.x - 56) / 4 : 0.0f; });
+}
+
+class QualityRenderTest : public testing::GlTest {
+ protected:
+  Image Draw(const RenderOptions& options) {
+    auto scene = Scene::Create(renderer(), testing::SyntheticTunnel());
+    EXPECT_TRUE(scene.ok()) << scene.status().ToString();
+    if (!scene.ok()) return {};
+    const TemperatureGrid keyframe = FireKeyframe();
+    EXPECT_TRUE((*scene)->SetKeyframes(keyframe, keyframe).ok());
+    (*scene)->set_particles_enabled(false);  // random billboards would differ between scenes
+    (*scene)->set_options(options);
+    auto target = renderer().CreateTarget(kW, kH);
+    EXPECT_TRUE(target.ok());
+    if (!target.ok()) return {};
+    renderer().BindTarget(**target);
+    EXPECT_TRUE((*scene)->Draw(Camera::LookingAt({40, 1, 1.7f}, {100, 0, 1.7f}), float(kW) / kH, 0.0f, 700).ok());
+    auto image = renderer().ReadPixels(**target);
+    return image.ok() ? *image : Image{};
+  }
+  static double MeanDifference(const Image& a, const Image& b, int* max) {
+    double sum = 0;
+    *max = 0;
+    for (std::size_t i = 0; i < a.rgba.size() && i < b.rgba.size(); ++i) {
+      if (i % 4 == 3) continue;
+      const int d = std::abs(int(a.rgba[i]) - int(b.rgba[i]));
+      sum += d;
+      *max = std::max(*max, d);
+    }
+    return sum / (3.0 * kW * kH);
+  }
+};
+
+TEST_F(QualityRenderTest, FastAtFullSizeMatchesFullQuality) {
+  const Image full = Draw({Quality::kFull, 2, false});
+  const Image fast = Draw({Quality::kFast, 1, false});
+  int max = 0;
+  EXPECT_LT(MeanDifference(full, fast, &max), 0.5);
+  EXPECT_LE(max, 4);
+}
+
+TEST_F(QualityRenderTest, FastAtHalfSizeStaysCloseToFullQuality) {
+  const Image full = Draw({Quality::kFull, 2, false});
+  const Image fast = Draw({Quality::kFast, 2, false});
+  int max = 0;
+  EXPECT_LT(MeanDifference(full, fast, &max), 2.0) << "max " << max;
+}
+
+TEST_F(QualityRenderTest, SlicesAreClassifiedByTheirKeyframes) {
+  auto smoke = SmokeSlices::Create(renderer(), testing::SyntheticTunnel());
+  ASSERT_TRUE(smoke.ok());
+  const TemperatureGrid keyframe = FireKeyframe();
+  ASSERT_TRUE((*smoke)->SetKeyframes(renderer(), keyframe, keyframe).ok());
+  EXPECT_EQ((*smoke)->kind(0), SmokeSlices::SliceKind::kClear);            // x = 0: clear air
+  EXPECT_EQ((*smoke)->kind(15), SmokeSlices::SliceKind::kSmokeAndFlame);   // x = 60: burning
+  EXPECT_EQ((*smoke)->kind(20), SmokeSlices::SliceKind::kSmokeOnly);       // x = 80: smoke
+}
+
+}  // namespace
+}  // namespace ts::render

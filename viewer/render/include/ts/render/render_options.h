@@ -1,0 +1,29 @@
+// How the scene is drawn: the fast path (the default: the transparent passes at a lower
+// resolution, composited) or the full-quality path (every pass at full resolution, as before the
+// fast path existed: for comparison and capture), and the optional overlays. Plain value.
+#pragma once
+
+namespace ts::render {
+
+enum class Quality { kFast = 0, kFull = 1 };
+
+struct RenderOptions {
+  Quality quality = Quality::kFast;
+  // Fast path: the smoke, flames and particles are drawn at 1/volume_scale of the picture's size
+  // per side (volume_layer.h). 1 draws them at full size through the layer.
+  int volume_scale = 2;
+  // Distance markers every metre at eye height (visibility_markers.h).
+  bool markers = false;
+};
+
+// Milliseconds each pass of the last Scene::Draw took, measured by waiting for the renderer
+// (Renderer::Finish) after each pass: only when Scene::set_measure_passes(true), since waiting
+// costs the overlap of CPU and rasterizer.
+struct PassTimes {
+  double setup_ms = 0;        // per-frame sampling, particles, uniforms (CPU)
+  double opaque_ms = 0;       // tunnel, fire box, cross-section, markers, sensors
+  double transparent_ms = 0;  // smoke slices, flames and particles (into the layer on the fast path)
+  double composite_ms = 0;    // the layer over the picture (fast path)
+};
+
+}  // namespace ts::render

@@ -1,0 +1,166 @@
+#include "sensor_panel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+#include <imgui.h>
+
+namespace ts::viewer {
+namespace {
+
+// One connection per fetch: picks are rare, and a fresh connection needs no reconnect logic.
+Result<client::SensorSeries> Fetch(const std::string& host, std::uint16_t port, const client::TlsOptions& tls,
+                                   const std::string& experiment, const std::string& id) {
+  client::ConnectOptions options;
+  options.client_name = "tunnelsight-viewer sensors";
+  options.tls = tls;
+  auto connected = client::Client::Connect(host, port, options);
+  if (!connected.ok()) return connected.status();
+  return (*connected)->GetSensorSeries(experiment, id);
+}
+
+// The series' value at `t_s`, linear between the known samples around it (clamped at the ends).
+float ValueAt(const client::SensorSeries& s, double t_s) {
+  const auto& t = s.times_s;
+  std::size_t after = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), t_s) - t.begin());
+  std::size_t a = after, b = after;  // the known samples at or before, and at or after t_s
+  while (a > 0 && (a >= t.size() || t[a] > t_s || !std::isfinite(s.values[a]))) --a;
+  while (b < t.size() && !std::isfinite(s.values[b])) ++b;
+  const bool has_a = a < t.size() && t[a] <= t_s && std::isfinite(s.values[a]);
+  const bool has_b = b < t.size();
+  if (has_a && has_b && t[b] > t[a]) {
+    const double w = (t_s - t[a]) / (t[b] - t[a]);
+    return static_cast<float>(s.values[a] + w * (s.values[b] - s.values[a]));
+  }
+  if (has_a) return s.values[a];
+  if (has_b) return s.values[b];
+  return NAN;
+}
+
+}  // namespace
+
+SensorPlot MakeSensorPlot(const client::SensorSeries& series, double time_s, int points) {
+  SensorPlot plot;
+  plot.value_label = series.quantity + " (" + series.unit + ")";
+  if (series.times_s.empty() || series.times_s.size() != series.values.size()) return plot;
+  plot.t0_s = series.times_s.front();
+  plot.t1_s = series.times_s.back();
+  const double span = plot.t1_s - plot.t0_s;
+  plot.time_fraction = span > 0 ? (time_s - plot.t0_s) / span : 0;
+  const int n = std::max(points, 2);
+  plot.values.reserve(static_cast<std::size_t>(n));
+  float lo = INFINITY, hi = -INFINITY;
+  for (int i = 0; i < n; ++i) {
+    const float v = ValueAt(series, plot.t0_s + span * i / (n - 1));
+    if (!std::isfinite(v)) {
+      plot.values.clear();  // no known sample at all
+      return plot;
+    }
+    plot.values.push_back(v);
+    lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  plot.lo = lo;
+  plot.hi = hi > lo ? hi : lo + 1;
+  return plot;
+}
+
+SensorPanel::SensorPanel(std::string host, std::uint16_t port, client::TlsOptions tls, std::string experiment,
+                         std::vector<client::SensorInfo> sensors)
+    : host_(std::move(host)), port_(port), tls_(std::move(tls)), experiment_(std::move(experiment)),
+      sensors_(std::move(sensors)) {}
+
+SensorPanel::~SensorPanel() {
+  if (fetch_.valid()) fetch_.wait();
+}
+
+std::vector<glm::vec3> SensorPanel::Positions() const {
+  std::vector<glm::vec3> out;
+  out.reserve(sensors_.size());
+  for (const auto& s : sensors_) {
+    out.emplace_back(static_cast<float>(s.position_m[0]), static_cast<float>(s.position_m[1]),
+                     static_cast<float>(s.position_m[2]));
+  }
+  return out;
+}
+
+void SensorPanel::Pick(int index) {
+  if (index < -1 || index >= static_cast<int>(sensors_.size())) index = -1;
+  if (fetch_.valid()) fetch_.wait();
+  fetch_ = {};
+  picked_ = index;
+  series_.reset();
+  status_ = Status::Ok();
+  if (index < 0) return;
+  fetch_ = std::async(std::launch::async, Fetch, host_, port_, tls_, experiment_,
+                      sensors_[static_cast<std::size_t>(index)].id);
+}
+
+bool SensorPanel::Poll() {
+  if (!fetch_.valid() || fetch_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return false;
+  Result<client::SensorSeries> got = fetch_.get();
+  if (got.ok()) {
+    series_ = std::move(*got);
+  } else {
+    status_ = got.status();
+  }
+  return true;
+}
+
+bool SensorPanel::WaitForSeries(std::chrono::milliseconds timeout) {
+  if (fetch_.valid()) fetch_.wait_for(timeout);
+  return Poll();
+}
+
+bool SensorPanel::Draw(double time_s) {
+  bool changed = false;
+  ImGui::SetNextWindowSize(ImVec2(420, 360), ImGuiCond_FirstUseEver);
+  ImGui::Begin("sensors");
+  ImGui::Text("%zu sensors", sensors_.size());
+  if (ImGui::BeginListBox("##sensors", ImVec2(-1, 140))) {
+    for (int i = 0; i < static_cast<int>(sensors_.size()); ++i) {
+      const auto& s = sensors_[static_cast<std::size_t>(i)];
+      char label[200];
+      std::snprintf(label, sizeof label, "%-10s %-13s x=%.1f y=%.1f z=%.1f", s.id.c_str(), s.kind.c_str(),
+                    s.position_m[0], s.position_m[1], s.position_m[2]);
+      if (ImGui::Selectable(label, i == picked_)) {
+        Pick(i == picked_ ? -1 : i);
+        changed = true;
+      }
+    }
+    ImGui::EndListBox();
+  }
+  if (picked_ >= 0) {
+    const auto& s = sensors_[static_cast<std::size_t>(picked_)];
+    if (!status_.ok()) {
+      ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s: %s", s.id.c_str(), status_.message().c_str());
+    } else if (!series_) {
+      ImGui::Text("%s: asking the server...", s.id.c_str());
+    } else {
+      const SensorPlot plot = MakeSensorPlot(*series_, time_s);
+      ImGui::Text("%s (%s) %s", s.id.c_str(), s.kind.c_str(), plot.value_label.c_str());
+      if (plot.values.empty()) {
+        ImGui::TextDisabled("no known sample");
+      } else {
+        ImGui::Text("%.1f", plot.hi);
+        const ImVec2 at = ImGui::GetCursorScreenPos();
+        const ImVec2 size(ImGui::GetContentRegionAvail().x, 120);
+        ImGui::PlotLines("##series", plot.values.data(), static_cast<int>(plot.values.size()), 0, nullptr, plot.lo,
+                         plot.hi, size);
+        if (plot.time_fraction >= 0 && plot.time_fraction <= 1) {
+          // The playback time as a vertical line over the plot.
+          const float x = at.x + static_cast<float>(plot.time_fraction) * size.x;
+          ImGui::GetWindowDrawList()->AddLine(ImVec2(x, at.y), ImVec2(x, at.y + size.y), IM_COL32(255, 220, 60, 255),
+                                              2.0f);
+        }
+        ImGui::Text("%.1f", plot.lo);
+        ImGui::Text("t = %.0f .. %.0f s (now %.0f s); %s", plot.t0_s, plot.t1_s, time_s, plot.value_label.c_str());
+      }
+    }
+  }
+  ImGui::End();
+  return changed;
+}
+
+}  // namespace ts::viewer
