@@ -24,7 +24,7 @@ target_include_directories(ts_viewer_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ts_viewer_sensors PUBLIC ts::base ts_client glm::glm Threads::Threads
                                         PRIVATE PkgConfig::IMGUI ts_warnings)
 
-add_executable(tunnelsight-viewer main.cpp gl_context.cpp offscreen.cpp hud.cpp window_app.cpp
+add_executable(tunnelsight-viewer main.cpp gl_context.cpp offscreen.cpp hud.cpp effects_panel.cpp window_app.cpp
                                   wall_app.cpp viewpoint_panel.cpp)
 target_link_libraries(tunnelsight-viewer PRIVATE ts_viewer_lib ts_viewer_sensors ts::render glfw PkgConfig::IMGUI PkgConfig::STB
                                                  OpenGL::GL OpenGL::EGL ts_warnings)

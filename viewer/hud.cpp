@@ -172,7 +172,7 @@ void DrawColourBar(const render::ColourBar& bar) {
 void SectionPanel(const HudView& v, HudActions& actions) {
   static const char* kPlanes[] = {"none", "x = const (across)", "y = const (along, vertical)", "z = const (level)"};
   static const char* kFields[] = {"temperature", "optical_density", "visibility", "o2", "co", "co2"};
-  ImGui::SetNextWindowPos(ImVec2(10, 330), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(10, 215), ImGuiCond_FirstUseEver);
   ImGui::Begin("cross-section", nullptr, kPanel);
   SectionOption s = v.section.value_or(SectionOption{});
   int plane = v.section ? s.axis + 1 : 0;

@@ -64,7 +64,7 @@ class OffscreenFrames {
 
   // Quality and markers as the command line asked; pass timing for --benchmark --passes.
   void Configure(const ViewerOptions& options) {
-    scene_->set_options({options.quality, options.volume_scale, options.markers});
+    scene_->set_options(RenderOptionsOf(options));
     scene_->set_measure_passes(options.benchmark && options.passes);
   }
   const render::PassTimes& pass_times() const { return scene_->pass_times(); }

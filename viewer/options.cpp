@@ -125,6 +125,14 @@ bool IsSectionField(std::string_view field) {
   return false;
 }
 
+render::RenderOptions RenderOptionsOf(const ViewerOptions& options) {
+  render::RenderOptions out;
+  out.quality = options.quality;
+  out.volume_scale = options.volume_scale;
+  out.markers = options.markers;
+  return out;
+}
+
 Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args) {
   ViewerOptions options;
   bool tile_given = false, bezel_given = false;

@@ -61,6 +61,9 @@ struct ViewerOptions {
   bool help = false;
 };
 
+// The renderer's options the command line sets (the effects start on).
+render::RenderOptions RenderOptionsOf(const ViewerOptions& options);
+
 // `args` without the program name. kInvalidArgument, naming the flag, for an unknown flag, a
 // missing or malformed value, a missing --server (unless --help), or --tour without --offscreen
 // (a tour is a movie: it is rendered headless); --lead or --wall without --session, both at once,

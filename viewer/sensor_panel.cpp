@@ -116,6 +116,8 @@ bool SensorPanel::WaitForSeries(std::chrono::milliseconds timeout) {
 bool SensorPanel::Draw(double time_s) {
   bool changed = false;
   ImGui::SetNextWindowSize(ImVec2(420, 360), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 430, 230), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
   ImGui::Begin("sensors");
   ImGui::Text("%zu sensors", sensors_.size());
   if (ImGui::BeginListBox("##sensors", ImVec2(-1, 140))) {

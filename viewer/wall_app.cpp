@@ -30,7 +30,7 @@ Status RunWall(Session& session, const ViewerOptions& options) {
   if (!renderer.ok()) return renderer.status();
   auto scene = render::Scene::Create(**renderer, session.scene);
   if (!scene.ok()) return scene.status();
-  (*scene)->set_options({options.quality, 2, options.markers});
+  (*scene)->set_options(RenderOptionsOf(options));
   SceneDrawer drawer(**scene);
   SceneStream& stream = *session.stream;
   const render::Camera own = InitialCamera(options, session.scene);

@@ -13,6 +13,7 @@
 
 #include "camera_control.h"
 #include "capture.h"
+#include "effects_panel.h"
 #include "gl_context.h"
 #include "hud.h"
 #include "playback.h"
@@ -320,7 +321,8 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
   auto scene = render::Scene::Create(**renderer, session.scene);
   if (!scene.ok()) return scene.status();
   SceneDrawer drawer(**scene);
-  (*scene)->set_options({options.quality, options.volume_scale, options.markers});
+  EffectsChoice effects{RenderOptionsOf(options), true};
+  (*scene)->set_options(effects.options);
   SensorPanel sensor_panel(session.host, session.port, session.tls, m.name, m.sensors);
   TS_RETURN_IF_ERROR((*scene)->SetSensors(sensor_panel.Positions(), -1));
   WindowCapture capture(**renderer, options.record.value_or(kDefaultRecording));
@@ -380,9 +382,8 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
     if (clicked.toggle_keys || input.toggle_keys) show_keys = !show_keys;
     input.toggle_keys = false;
     if (std::exchange(input.toggle_markers, false)) {
-      render::RenderOptions render_options = (*scene)->options();
-      render_options.markers = !render_options.markers;
-      (*scene)->set_options(render_options);
+      effects.options.markers = !effects.options.markers;
+      (*scene)->set_options(effects.options);
     }
 
     const double t_s = stream.TimeNow();
@@ -447,6 +448,10 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
       view.lost_note = stream.lost_note();
       hud_actions = DrawHud(view);
       panel_actions = DrawViewpointPanel(book.viewpoints(), book.tour_keys(), book.note());
+      if (DrawEffectsPanel(effects)) {
+        (*scene)->set_options(effects.options);
+        (*scene)->set_particles_enabled(effects.particles);
+      }
       sensor_panel.Poll();
       if (sensor_panel.Draw(t_s)) {
         TS_RETURN_IF_ERROR((*scene)->SetSensors(sensor_panel.Positions(), sensor_panel.picked()));

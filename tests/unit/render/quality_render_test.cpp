@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "gl_test_context.h"
+#include "image_stats.h"
 #include "synthetic_tunnel.h"
 #include "ts/render/scene.h"
 
@@ -58,18 +59,34 @@ class QualityRenderTest : public testing::GlTest {
 };
 
 TEST_F(QualityRenderTest, FastAtFullSizeMatchesFullQuality) {
-  const Image full = Draw({Quality::kFull, 2, false});
-  const Image fast = Draw({Quality::kFast, 1, false});
+  const Image full = Draw({.quality = Quality::kFull, .volume_scale = 2});
+  const Image fast = Draw({.quality = Quality::kFast, .volume_scale = 1});
   int max = 0;
   EXPECT_LT(MeanDifference(full, fast, &max), 0.5);
   EXPECT_LE(max, 4);
 }
 
 TEST_F(QualityRenderTest, FastAtHalfSizeStaysCloseToFullQuality) {
-  const Image full = Draw({Quality::kFull, 2, false});
-  const Image fast = Draw({Quality::kFast, 2, false});
+  const Image full = Draw({.quality = Quality::kFull, .volume_scale = 2});
+  const Image fast = Draw({.quality = Quality::kFast, .volume_scale = 2});
   int max = 0;
   EXPECT_LT(MeanDifference(full, fast, &max), 2.0) << "max " << max;
+}
+
+// The effects panel's switches: each changes the picture the way its effect says.
+TEST_F(QualityRenderTest, EachEffectCanBeSwitchedOff) {
+  const auto brightness = [](const Image& i) {
+    const glm::dvec3 c = testing::MeanColour(i);
+    return c.r + c.g + c.b;
+  };
+  const Image all = Draw({});
+  const Image no_smoke = Draw({.smoke = false});
+  const Image bright_lamps = Draw({.lamps_follow_smoke = false});
+  const Image no_fire_light = Draw({.fire_light = false});
+  int max = 0;
+  EXPECT_GT(MeanDifference(all, no_smoke, &max), 1.0);  // the smoke downstream is gone
+  EXPECT_GT(brightness(bright_lamps), brightness(all) + 1.0);  // lamps under the smoke at full strength
+  EXPECT_LT(brightness(no_fire_light), brightness(all) - 0.1);  // the fire's glow is gone
 }
 
 TEST_F(QualityRenderTest, SlicesAreClassifiedByTheirKeyframes) {

@@ -131,6 +131,8 @@ void Scene::Sample(float mix, float time_s, FrameContext& frame) {
     particles_.SetEmitters(PlaceEmitters(shape, temperature, scene_, sign));
   }
   frame.lamp_intensity = lamp_intensity_;
+  if (!options_.lamps_follow_smoke) std::fill(frame.lamp_intensity.begin(), frame.lamp_intensity.end(), 1.0f);
+  if (!options_.fire_light) frame.fire_light = 0;
   frame.fire_downstream = downstream_;
   if (particles_on_ && !smoke_->empty()) {
     const float dt = last_time_s_ ? time_s - *last_time_s_ : 1e9f;
@@ -185,6 +187,7 @@ Status Scene::Draw(const Camera& camera, float aspect, float mix, float time_s) 
 
   TS_RETURN_IF_ERROR(DrawOpaque(frame, mix));
   pass_times_.opaque_ms = clock.Lap();
+  if (!options_.smoke) return Status::Ok();
   const bool fast = options_.quality == Quality::kFast && !layer_failed_ && !smoke_->empty();
   if (fast) {
     if (Status begun = layer_->Begin(renderer_, std::max(1, options_.volume_scale)); !begun.ok()) {

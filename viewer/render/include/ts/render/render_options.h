@@ -14,6 +14,10 @@ struct RenderOptions {
   int volume_scale = 2;
   // Distance markers every metre at eye height (visibility_markers.h).
   bool markers = false;
+  // The effects, each on by default (the viewer's effects panel switches them):
+  bool smoke = true;               // smoke and flame slices, and the particles among them
+  bool lamps_follow_smoke = true;  // false: every lamp at full strength, whatever the smoke below
+  bool fire_light = true;          // the fire's warm, flickering light on the tunnel
 };
 
 // Milliseconds each pass of the last Scene::Draw took, measured by waiting for the renderer

@@ -1,0 +1,28 @@
+#include "effects_panel.h"
+
+#include <imgui.h>
+
+namespace ts::viewer {
+
+bool DrawEffectsPanel(EffectsChoice& choice) {
+  render::RenderOptions& o = choice.options;
+  bool changed = false;
+  // Top right; the sensors and viewpoints panels start folded below it (no panel covers another).
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 300, 10), ImGuiCond_FirstUseEver);
+  ImGui::Begin("effects", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  changed |= ImGui::Checkbox("smoke and flames", &o.smoke);
+  changed |= ImGui::Checkbox("flame particles", &choice.particles);
+  changed |= ImGui::Checkbox("lamps dimmed by the smoke", &o.lamps_follow_smoke);
+  changed |= ImGui::Checkbox("fire light", &o.fire_light);
+  changed |= ImGui::Checkbox("distance markers (M)", &o.markers);
+  bool full = o.quality == render::Quality::kFull;
+  if (ImGui::Checkbox("full quality (slower)", &full)) {
+    o.quality = full ? render::Quality::kFull : render::Quality::kFast;
+    changed = true;
+  }
+  if (!full) changed |= ImGui::SliderInt("smoke at 1/N size", &o.volume_scale, 1, 4);
+  ImGui::End();
+  return changed;
+}
+
+}  // namespace ts::viewer
