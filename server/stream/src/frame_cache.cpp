@@ -44,64 +44,13 @@ FrameCache::Key FrameCache::KeyOf(const Request& request, int field) {
              g.spacing.y,         g.spacing.z, g.nx,       g.ny,       g.nz,       request.time_s};
 }
 
-void FrameCache::AddWant(Slot& slot, const Request& request) {
-  if (request.wanted) {
-    slot.wants.push_back(request.wanted);
-  } else {
-    slot.always_wanted = true;
-  }
-}
-
-std::vector<std::pair<int, FrameCache::Key>> FrameCache::StillWanted(std::vector<std::pair<int, Key>> claimed) {
-  // The wants are asked without the lock (they take their owners' locks, which are held while
-  // those call into this cache); a request that joins meanwhile is seen by the count check below.
-  struct Asked {
-    std::vector<std::function<bool()>> wants;
-    bool always = false;
-  };
-  std::vector<Asked> asked(claimed.size());
-  {
-    std::lock_guard lock(mu_);
-    for (std::size_t i = 0; i < claimed.size(); ++i) {
-      auto it = slots_.find(claimed[i].second);
-      if (it == slots_.end()) continue;
-      asked[i] = {it->second.wants, it->second.always_wanted};
-    }
-  }
-  std::vector<bool> keep(claimed.size(), false);
-  for (std::size_t i = 0; i < claimed.size(); ++i) {
-    keep[i] = asked[i].always;
-    for (std::size_t w = 0; !keep[i] && w < asked[i].wants.size(); ++w) keep[i] = asked[i].wants[w]();
-  }
-  std::vector<std::pair<int, Key>> out;
-  std::vector<std::function<void(const std::shared_ptr<Entry>&)>> dropped;  // destroyed unlocked
-  {
-    std::lock_guard lock(mu_);
-    for (std::size_t i = 0; i < claimed.size(); ++i) {
-      auto it = slots_.find(claimed[i].second);
-      const bool joined = it != slots_.end() && (it->second.always_wanted != asked[i].always ||
-                                                 it->second.wants.size() != asked[i].wants.size());
-      if (keep[i] || joined || it == slots_.end()) {
-        out.push_back(claimed[i]);
-        continue;
-      }
-      for (auto& w : it->second.waiters) dropped.push_back(std::move(w));
-      slots_.erase(it);
-      ++skipped_;
-    }
-  }
-  return out;
-}
-
 void FrameCache::Prefetch(const Request& request) {
   std::vector<std::pair<int, Key>> claimed;
   {
     std::lock_guard lock(mu_);
     for (int field : FieldsOf(request)) {
       const Key key = KeyOf(request, field);
-      auto [it, fresh] = slots_.try_emplace(key);
-      if (!it->second.entry) AddWant(it->second, request);
-      if (fresh) claimed.emplace_back(field, key);
+      if (slots_.try_emplace(key).second) claimed.emplace_back(field, key);
     }
   }
   if (!claimed.empty()) {
@@ -155,7 +104,6 @@ void FrameCache::Get(const Request& request, Ready ready) {
       slot.waiters.push_back([this, gather, i](const std::shared_ptr<Entry>& e) {
         if (gather->Set(i, e)) Finish(gather);
       });
-      AddWant(slot, request);
       if (fresh) claimed.emplace_back(fields[i], key);
     }
   }
@@ -172,8 +120,6 @@ void FrameCache::Get(const Request& request, Ready ready) {
 }
 
 void FrameCache::Compute(Request request, std::vector<std::pair<int, Key>> claimed) {
-  claimed = StillWanted(std::move(claimed));
-  if (claimed.empty()) return;
   std::vector<core::Field> fields;
   bool nearest = false;
   for (const auto& [field, key] : claimed) {
@@ -217,7 +163,6 @@ void FrameCache::Insert(const Key& key, const std::shared_ptr<Entry>& entry) {
     std::lock_guard lock(mu_);
     Slot& slot = slots_[key];
     waiters.swap(slot.waiters);
-    slot.wants.clear();  // done: what they said no longer matters, and their owners may go
     slot.entry = entry;
     lru_.push_front(key);
     slot.lru = lru_.begin();

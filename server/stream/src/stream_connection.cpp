@@ -536,37 +536,16 @@ void StreamConnection::Evaluate(Scene& scene) {
   if (!missing.empty() && (!scene.pending || scene.pending->index != missing.front())) Issue(scene, missing.front());
   for (std::size_t i = 1; i < missing.size() && i <= kPrefetch; ++i) {
     core_->frames.Prefetch({scene.model, scene.plan.fields, scene.plan.nearest_sensor, scene.plan.grid,
-                            scene.times[missing[i]], scene.plan.encoding, WantedCheck(scene, missing[i], 0)});
+                            scene.times[missing[i]], scene.plan.encoding});
   }
   if (auto wait = NextChangeIn(scene.times, clock, now, scene.lookahead_s)) ScheduleTick(scene, *wait);
-}
-
-std::function<bool()> StreamConnection::WantedCheck(const Scene& scene, std::uint32_t index, std::uint64_t issue) {
-  return [weak = weak_from_this(), id = scene.id, version = scene.spec_version, index, issue] {
-    auto self = weak.lock();
-    return self && self->StillWanted(id, version, index, issue);
-  };
-}
-
-bool StreamConnection::StillWanted(std::uint32_t scene_id, std::uint64_t spec_version, std::uint32_t index,
-                                   std::uint64_t issue) {
-  std::lock_guard lock(mu_);
-  auto it = scenes_.find(scene_id);
-  if (closed_ || it == scenes_.end()) return false;
-  const Scene& s = it->second;
-  if (s.spec_version != spec_version) return false;
-  if (issue != 0 && s.pending && s.pending->issue == issue) return true;  // its Get is still awaited
-  if (s.sent.count(index) != 0) return false;
-  const auto wanted = WantedKeyframes(s.times, ClockOf(s), core_->now(), s.lookahead_s);
-  return std::find(wanted.begin(), wanted.end(), index) != wanted.end();
 }
 
 void StreamConnection::Issue(Scene& scene, std::uint32_t index) {
   const std::uint64_t issue = next_issue_++;
   scene.pending = Scene::Pending{issue, index};
   FrameCache::Request request{scene.model,     scene.plan.fields,  scene.plan.nearest_sensor,
-                              scene.plan.grid, scene.times[index], scene.plan.encoding,
-                              WantedCheck(scene, index, issue)};
+                              scene.plan.grid, scene.times[index], scene.plan.encoding};
   // Cached and encoded already: pushed from here, without a detour through a worker (two thread
   // wake-ups fewer per keyframe).
   if (auto records = core_->frames.TryGet(request)) {

@@ -98,11 +98,6 @@ class StreamConnection final : public net::ConnectionHandler,
   void OnPushed(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index, std::uint64_t spec_version,
                 net::PushOutcome outcome);
   void OnTick(std::uint32_t scene_id);
-  // Whether keyframe `index` of the scene's `spec_version` is still of use: it is the scene's
-  // pending `issue` (0: none), or it lies in the scene's window and has not been sent. Takes mu_.
-  bool StillWanted(std::uint32_t scene_id, std::uint64_t spec_version, std::uint32_t index, std::uint64_t issue);
-  // FrameCache::Request::wanted for that keyframe.
-  std::function<bool()> WantedCheck(const Scene& scene, std::uint32_t index, std::uint64_t issue);
 
   const std::shared_ptr<StreamServer::Core> core_;
   const net::ConnectionContext context_;

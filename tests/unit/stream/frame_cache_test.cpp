@@ -2,10 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstring>
-#include <functional>
 #include <future>
 #include <thread>
 
@@ -27,7 +25,7 @@ class FrameCacheTest : public ::testing::Test {
   FrameCache::Request Request(double time_s, Encoding encoding = Encoding::kFloat32) {
     return {model_, {core::Field::kTemperature, core::Field::kCo},
             false,  core::GridSpec::Spanning({0, -4, 0}, {850, 4, 7.5}, 40, 4, 6),
-            time_s, encoding, {}};
+            time_s, encoding};
   }
   FrameCache::Records Get(FrameCache& cache, const FrameCache::Request& request) {
     std::promise<Result<FrameCache::Records>> got;
@@ -65,53 +63,6 @@ TEST_F(FrameCacheTest, ManyAskingAtOnceComputeEachFieldOnce) {
     EXPECT_EQ(r[0].get(), got[0][0].get());  // one encoding shared by all
     EXPECT_EQ(r[1].get(), got[0][1].get());
   }
-}
-
-// Waits (up to 10 s) until `done` holds.
-bool Eventually(const std::function<bool()>& done) {
-  for (int i = 0; i < 1000 && !done(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  return done();
-}
-
-TEST_F(FrameCacheTest, WorkNobodyWantsAnyMoreIsNotDoneAndItsSlotIsFreed) {
-  FrameCache cache(post_, std::size_t{64} << 20);
-  FrameCache::Request stale = Request(600);
-  stale.wanted = [] { return false; };  // a scene whose playback passed this frame meanwhile
-  bool called = false;
-  cache.Get(stale, [&](Result<FrameCache::Records>) { called = true; });
-  cache.Prefetch([&] {
-    FrameCache::Request r = Request(1200);
-    r.wanted = [] { return false; };
-    return r;
-  }());
-  ASSERT_TRUE(Eventually([&] { return cache.skipped() == 4; }));
-  EXPECT_EQ(cache.computed(), 0u);
-  EXPECT_FALSE(called);
-  EXPECT_EQ(Get(cache, Request(600)).size(), 2u);  // asked again: computed then
-  EXPECT_EQ(cache.computed(), 2u);
-}
-
-TEST_F(FrameCacheTest, AFrameOneAskerStillWantsIsComputedForEveryone) {
-  FrameCache cache(post_, std::size_t{64} << 20);
-  std::promise<void> hold;
-  auto held = hold.get_future().share();
-  FrameCache::Request stale = Request(600);
-  // Its want is asked when the computation starts: by then the second asker has joined.
-  stale.wanted = [held] {
-    held.wait();
-    return false;
-  };
-  std::promise<bool> stale_answered;
-  cache.Get(stale, [&](Result<FrameCache::Records> r) { stale_answered.set_value(r.ok()); });
-  FrameCache::Request live = Request(600);
-  live.wanted = [] { return true; };
-  std::promise<bool> live_answered;
-  cache.Get(live, [&](Result<FrameCache::Records> r) { live_answered.set_value(r.ok()); });
-  hold.set_value();
-  EXPECT_TRUE(live_answered.get_future().get());
-  EXPECT_TRUE(stale_answered.get_future().get());
-  EXPECT_EQ(cache.computed(), 2u);
-  EXPECT_EQ(cache.skipped(), 0u);
 }
 
 TEST_F(FrameCacheTest, EachEncodingIsMadeOnceFromTheSameValues) {

@@ -12,12 +12,6 @@
 // - An instant at which the model cannot compute (no live temperature sensor) gives all-NaN
 //   values: the field is unknown there.
 // - computed() counts field frames computed (the misses): ServerStatusReply.frames_computed.
-// - Work nobody wants any more is not done: a request may say, through `wanted`, whether its frame
-//   is still of use (a scene whose playback moved past it while the computation waited behind
-//   others' says no). When a computation is about to start and every request that asked for a
-//   field says no, that field is not computed, its waiters are dropped uncalled and its slot is
-//   freed; skipped() counts such fields. Under overload this keeps the workers on frames that
-//   will be sent instead of on ones the playback has passed.
 //
 // Thread-safety: every method may be called from any thread. `post` must run each task once, on
 // some thread, and may be called with the cache's internal lock released only.
@@ -58,10 +52,6 @@ class FrameCache {
     core::GridSpec grid;
     double time_s = 0;
     Encoding encoding = Encoding::kFloat32;
-    // Whether the frame is still wanted; empty: always. Called from a worker, without any of the
-    // cache's locks held, just before the computation starts; it may take the caller's own locks.
-    // When it says no for a Get, that Get's `ready` may never be called.
-    std::function<bool()> wanted;
   };
 
   FrameCache(Post post, std::size_t max_bytes);
@@ -86,7 +76,6 @@ class FrameCache {
   void Forget(std::string_view name);
 
   std::uint64_t computed() const { return computed_.load(); }
-  std::uint64_t skipped() const { return skipped_.load(); }
   std::size_t bytes() const;
   std::size_t entries() const;
 
@@ -113,10 +102,6 @@ class FrameCache {
   struct Slot {
     std::shared_ptr<Entry> entry;  // null while being computed
     std::vector<std::function<void(const std::shared_ptr<Entry>&)>> waiters;
-    // While being computed: what each request that asked says of it (Request::wanted), and
-    // whether one asked that is always served.
-    std::vector<std::function<bool()>> wants;
-    bool always_wanted = false;
     std::list<Key>::iterator lru;  // valid while entry is set
   };
   struct Gather;
@@ -124,9 +109,6 @@ class FrameCache {
 
   static std::vector<int> FieldsOf(const Request& request);
   static Key KeyOf(const Request& request, int field);
-  static void AddWant(Slot& slot, const Request& request);
-  // Of `claimed`, the fields some request still wants; frees the slots of the others.
-  std::vector<std::pair<int, Key>> StillWanted(std::vector<std::pair<int, Key>> claimed);
   void Compute(Request request, std::vector<std::pair<int, Key>> claimed);
   void Insert(const Key& key, const std::shared_ptr<Entry>& entry);
   void Finish(const std::shared_ptr<Gather>& gather);
@@ -135,7 +117,6 @@ class FrameCache {
   Post post_;
   const std::size_t max_bytes_;
   std::atomic<std::uint64_t> computed_{0};
-  std::atomic<std::uint64_t> skipped_{0};
   mutable std::mutex mu_;
   std::map<Key, Slot> slots_;  // guarded by mu_
   std::list<Key> lru_;         // guarded by mu_: ready keys, most recently used first
