@@ -10,10 +10,6 @@
 #include "sample_server.h"
 #include "scene_stream.h"
 #include "ts/client/client.h"
-#include "ts/import/bundle.h"
-#include "ts/store/experiment_store.h"
-#include "ts/testing/child_process.h"
-#include "ts/testing/temp_dir.h"
 
 namespace ts::viewer {
 namespace {

@@ -16,10 +16,7 @@
 
 #include "sample_server.h"
 #include "ts/client/scene_client.h"
-#include "ts/import/bundle.h"
-#include "ts/store/experiment_store.h"
 #include "ts/testing/child_process.h"
-#include "ts/testing/temp_dir.h"
 
 namespace ts {
 namespace {

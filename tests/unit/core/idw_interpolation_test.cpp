@@ -56,16 +56,7 @@ double BruteForce(const std::vector<PointSample>& s, const Vec3& p, double power
 }
 
 // Shepard's classic method: power 2, every sensor, Euclidean, plain values.
-IdwOptions Classic() {
-  IdwOptions o;
-  o.power = 2;
-  o.k_nearest = 0;
-  o.x_scale = 1;
-  o.y_scale = 1;
-  o.vertical_gradients = false;
-  o.balance_along_x = false;
-  return o;
-}
+IdwOptions Classic() { return ClassicShepardOptions(); }
 
 TEST(IdwInterpolatorTest, ReturnsEachSensorsValueAtItsPosition) {
   const auto samples = Scattered(40, 1);

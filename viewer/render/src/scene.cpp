@@ -131,7 +131,7 @@ void Scene::Sample(float mix, float time_s, FrameContext& frame) {
     particles_.SetEmitters(PlaceEmitters(shape, temperature, scene_, sign));
   }
   frame.lamp_intensity = lamp_intensity_;
-  if (!options_.lamps_follow_smoke) std::fill(frame.lamp_intensity.begin(), frame.lamp_intensity.end(), 1.0f);
+  if (!options_.lamps_follow_smoke) frame.lamp_intensity.clear();  // empty: every lamp at full strength
   if (!options_.fire_light) frame.fire_light = 0;
   frame.fire_downstream = downstream_;
   if (particles_on_ && !smoke_->empty()) {
