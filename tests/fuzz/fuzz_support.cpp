@@ -36,6 +36,16 @@ void Require(bool ok, std::string_view what) {
   std::abort();
 }
 
+void DumpThreadsIfAsked(std::string_view why) {
+  const char* file = std::getenv("TS_FUZZ_STALL_DUMP");
+  if (file == nullptr || *file == 0) return;
+  std::fprintf(stderr, "fuzz: %.*s: writing every thread's stack to %s\n", static_cast<int>(why.size()), why.data(),
+               file);
+  const std::string command = "gdb -p " + std::to_string(getpid()) +
+                              " -batch -ex 'thread apply all bt' >'" + std::string(file) + "' 2>&1";
+  if (std::system(command.c_str()) != 0) std::fprintf(stderr, "fuzz: gdb did not run\n");
+}
+
 const fs::path& ScratchDir() {
   static Scratch scratch;
   return scratch.path;

@@ -18,6 +18,11 @@ namespace ts::fuzz {
 // Aborts with `what` on stderr when `ok` is false: a promise of the code under test was broken.
 void Require(bool ok, std::string_view what);
 
+// For a target whose server has threads: when $TS_FUZZ_STALL_DUMP names a file, writes every
+// thread's stack (gdb attached to this process) there, so that a request left unanswered can be
+// traced to what the server was doing. Does nothing otherwise.
+void DumpThreadsIfAsked(std::string_view why);
+
 // A fresh directory under $TMPDIR (or /tmp) for this process, removed at exit. Made on first use.
 const std::filesystem::path& ScratchDir();
 

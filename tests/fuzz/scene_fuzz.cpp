@@ -24,12 +24,16 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <array>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cstddef>
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
@@ -55,6 +59,24 @@ constexpr int kMaxWaitMs = 24;  // all "wait" records of one input together
 // reply 10 s late was seen so); a hung server still fails, and the input timeout (run-fuzz) is 90 s.
 constexpr auto kReplyWait = std::chrono::seconds(30);
 constexpr const char* kTokens[] = {"", "fuzz-read-token-0000001", "fuzz-write-token-000001", "fuzz-admin-token-000001"};
+
+// TS_FUZZ_SERVER_LOG: the server's request log (a line per answered request) and what the client
+// sends, appended there, to tell a request that was never answered from a reply that never arrived.
+std::FILE* TraceFile() {
+  static std::FILE* file = [] {
+    const char* name = std::getenv("TS_FUZZ_SERVER_LOG");
+    return name != nullptr && *name != 0 ? std::fopen(name, "a") : nullptr;
+  }();
+  return file;
+}
+bool Tracing() { return TraceFile() != nullptr; }
+void Trace(const std::string& line) {
+  static std::mutex mu;
+  if (!Tracing()) return;
+  std::lock_guard lock(mu);
+  std::fprintf(TraceFile(), "%s\n", line.c_str());
+  std::fflush(TraceFile());
+}
 
 struct World {
   std::unique_ptr<ts::server::Server> server;
@@ -86,6 +108,7 @@ struct World {
     config.stream.limits.max_points = 512;
     config.stream.max_lookahead_s = 4;
     config.stream.frame_cache_bytes = std::size_t{16} << 20;
+    if (Tracing()) config.session.log = [](const std::string& line) { Trace(line); };
     auto started = ts::server::Server::Start(std::move(config));
     Require(started.ok(), "the server does not start: " + started.status().ToString());
     server = std::move(started).value();
@@ -122,12 +145,20 @@ class Connection {
   Connection& operator=(const Connection&) = delete;
 
   void Send(const v1::Envelope& e) {
+    if (Tracing()) {
+      sockaddr_in local{};
+      socklen_t len = sizeof local;
+      ::getsockname(fd_, reinterpret_cast<sockaddr*>(&local), &len);
+      Trace("client port " + std::to_string(ntohs(local.sin_port)) + " sends " + std::to_string(e.request_id()) + " " +
+            std::string(ts::proto::KindName(e)));
+    }
     auto frame = ts::proto::EncodeFrame(e);
     Require(frame.ok(), "a request does not frame");
     // The server may have closed (a refused Hello): a failed send shows as a missing reply.
     std::size_t at = 0;
     while (at < frame->size()) {
       const ssize_t n = ::send(fd_, frame->data() + at, frame->size() - at, MSG_NOSIGNAL);
+      if (n < 0 && errno == EINTR) continue;
       if (n <= 0) return;
       at += static_cast<std::size_t>(n);
     }
@@ -141,9 +172,14 @@ class Connection {
       if (eof_) return std::nullopt;
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
       pollfd p{fd_, POLLIN, 0};
-      if (::poll(&p, 1, static_cast<int>(std::max<std::int64_t>(0, left))) <= 0) return std::nullopt;
+      const int ready = ::poll(&p, 1, static_cast<int>(std::max<std::int64_t>(0, left)));
+      // libFuzzer's timeout alarm (SIGALRM) interrupts whichever thread it lands on: a wait cut
+      // short by it goes on waiting, rather than reporting a reply that never came.
+      if (ready < 0 && errno == EINTR) continue;
+      if (ready <= 0) return std::nullopt;
       std::array<char, 1 << 16> buffer;
       const ssize_t n = ::recv(fd_, buffer.data(), buffer.size(), 0);
+      if (n < 0 && errno == EINTR) continue;
       if (n <= 0) {
         eof_ = true;
         continue;
@@ -242,13 +278,18 @@ void TakeReply(Connection& c, const v1::Envelope& request, const v1::Envelope& r
 // Sends `request` on `c` and waits for its reply, checking the pushes that come before it.
 void Exchange(Connection& c, const v1::Envelope& request) {
   c.Send(request);
-  const auto deadline = Clock::now() + kReplyWait;
+  const auto sent = Clock::now();
+  const auto deadline = sent + kReplyWait;
   for (;;) {
     auto m = c.Receive(deadline);
     if (!m) {
       // A connection refused at its Hello is closed by the server: nothing more is answered.
-      Require(c.eof(), "no reply to " + std::string(ts::proto::KindName(request)) + " within 30 s");
-      return;
+      if (c.eof()) return;
+      const std::string what = "no reply to " + std::string(ts::proto::KindName(request)) + " after " +
+                               std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - sent).count()) +
+                               " ms";
+      ts::fuzz::DumpThreadsIfAsked(what);
+      Require(false, what);
     }
     if (m->request_id() != request.request_id()) {
       TakePush(c, std::move(*m));
@@ -291,6 +332,7 @@ void Greet(Connection& c, const char* token) {
   const auto asked = Clock::now();
   auto reply = c.Receive(asked + kReplyWait);
   const auto ms = std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - asked).count());
+  if (!reply && !c.eof()) ts::fuzz::DumpThreadsIfAsked("no answer to a Hello");
   Require(reply.has_value(), "no answer to a Hello (" + std::string(c.eof() ? "closed" : "silent") + " after " + ms +
                                  " ms)");
   Require(reply->has_hello_reply(), "a Hello answered by " + std::string(ts::proto::KindName(*reply)) + ": " +
@@ -321,6 +363,7 @@ void RequireServerIdle(std::uint16_t port) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
   World& w = TheWorld();
+  Trace("--- input of " + std::to_string(size) + " bytes");
   const std::uint16_t port = w.server->port();
   std::array<std::unique_ptr<Connection>, 2> conns;
   for (int i = 0; i < 2; ++i) {

@@ -43,6 +43,8 @@ struct World {
     // Smaller than the server's default: a frame of the default 4 million cells takes seconds under
     // the sanitizers, and the size check is the same code at any limit.
     options.max_cells = 20'000;
+    // Likewise sweeps: the server's ten million sub-steps take minutes under the sanitizers.
+    options.max_sweep_steps = 400'000;
     options.upload_parent = ts::fuzz::ScratchDir();
     options.upload_clock = [this] { return now; };
     service = std::make_unique<ts::service::Service>(*store, std::move(options));

@@ -56,32 +56,62 @@ Result<VisibilityAnswer> QueryVisibility(const FieldModel& model, double t_s, co
   return answer;
 }
 
-Result<DoseAnswer> QueryRouteDose(const FieldModel& model, const DoseQuery& q) {
-  const ExperimentInfo& info = model.experiment().info;
+namespace {
+
+// The walk of `q`'s route, its waypoints checked to be inside the tunnel.
+Result<std::vector<TimedPoint>> PlanQueryWalk(const ExperimentInfo& info, const DoseQuery& q) {
   for (std::size_t i = 0; i < q.route.size(); ++i)
     if (!info.tunnel.Contains(q.route[i].position, 1e-6))
       return Status::InvalidArgument("route: waypoint " + std::to_string(i + 1) + " is outside the tunnel");
   const double step_m = q.max_step_m > 0 ? q.max_step_m : std::min(info.tunnel.width_m, info.tunnel.height_m) / 16.0;
-  auto walk = PlanWalk({q.route, q.speed_m_s, q.start_time_s, q.max_step_s, step_m, q.max_steps});
+  return PlanWalk({q.route, q.speed_m_s, q.start_time_s, q.max_step_s, step_m, q.max_steps});
+}
+
+}  // namespace
+
+Result<DoseAnswer> QueryRouteDose(const FieldModel& model, const DoseQuery& q) {
+  const ExperimentInfo& info = model.experiment().info;
+  auto walk = PlanQueryWalk(info, q);
   if (!walk.ok()) return walk.status();
   const Scaling scale = ScalingOf(info);
   const std::vector<Conditions> conditions = model.ConditionsAlong(*walk);
   return DoseAnswer{IntegrateDose(*walk, conditions, q.dose, q.rule, scale.time), scale.full_scale()};
 }
 
+double SweepDepartures(double from_s, double to_s, double every_s) {
+  // The relative slack keeps to_s a departure when (to - from) / every is a whole number that
+  // rounding put just below it (0 to 0.3 every 0.1); it is relative, so that no tiny every_s can
+  // make it count for more than that one.
+  return std::floor((to_s - from_s) / every_s * (1 + 1e-12)) + 1;
+}
+
 Result<SweepAnswer> QuerySweep(const FieldModel& model, const DoseQuery& query, double from_s, double to_s,
-                               double every_s) {
+                               double every_s, std::size_t max_total_steps) {
   if (!std::isfinite(from_s) || !std::isfinite(to_s) || to_s < from_s)
     return Status::InvalidArgument("from/to: need finite times with from <= to");
   if (!(every_s > 0) || !std::isfinite(every_s)) return Status::InvalidArgument("every: must be positive");
-  if ((to_s - from_s) / every_s + 1 > static_cast<double>(kMaxDepartures))
+  const double departures = SweepDepartures(from_s, to_s, every_s);
+  if (departures > static_cast<double>(kMaxDepartures))
     return Status::ResourceExhausted("sweep: more than " + std::to_string(kMaxDepartures) + " departures");
+  const auto count = static_cast<std::size_t>(departures);
   SweepAnswer answer;
   bool still_safe = true;
   DoseQuery q = query;
-  for (std::size_t i = 0;; ++i) {
-    const double start = from_s + static_cast<double>(i) * every_s;
-    if (start > to_s + 1e-9 * std::max(1.0, std::abs(to_s))) break;
+  {
+    // Every departure walks the same route at the same speed, so as many sub-steps as the first.
+    auto first = PlanQueryWalk(model.experiment().info, q);
+    if (!first.ok()) return first.status();
+    const double total = departures * static_cast<double>(first->size());
+    if (total > static_cast<double>(max_total_steps)) {
+      return Status::ResourceExhausted("every: " + std::to_string(count) +
+                                       " departures of " + std::to_string(first->size()) + " sub-steps each exceed " +
+                                       "the limit of " + std::to_string(max_total_steps) +
+                                       " sub-steps in one sweep: depart less often or walk a shorter route");
+    }
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    // The last start is to_s itself when it is one: a rounding above it does not drop it.
+    const double start = std::min(to_s, from_s + static_cast<double>(i) * every_s);
     q.start_time_s = start;
     auto dose = QueryRouteDose(model, q);
     if (!dose.ok()) return dose.status();

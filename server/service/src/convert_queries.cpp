@@ -180,20 +180,21 @@ Checked<DoseSpec> ToDoseSpec(const v1::DoseRequest& request, const core::Experim
   return spec;
 }
 
-Checked<SweepSpec> ToSweepSpec(const v1::SweepRequest& request, const core::Experiment& experiment) {
+Checked<SweepSpec> ToSweepSpec(const v1::SweepRequest& request, const core::Experiment& experiment,
+                               std::size_t max_total_steps) {
   if (!(request.speed_m_s() > 0) || !std::isfinite(request.speed_m_s()))
     return Invalid("speed_m_s must be a positive number of m/s (a sweep walks at a speed)", "speed_m_s");
   auto walk = ToWalk(request.waypoints(), request.speed_m_s(), request.mode(), request.activity(), request.rule(),
                      request.method(), experiment);
   if (auto* e = std::get_if<RequestError>(&walk)) return std::move(*e);
-  SweepSpec spec{std::get<DoseSpec>(std::move(walk)), request.from_s(), request.to_s(), request.every_s()};
+  SweepSpec spec{std::get<DoseSpec>(std::move(walk)), request.from_s(), request.to_s(), request.every_s(),
+                 max_total_steps};
   if (auto e = CheckTime(spec.from_s, "from_s")) return *e;
   if (auto e = CheckTime(spec.to_s, "to_s")) return *e;
   if (spec.to_s < spec.from_s) return Invalid("to_s must not be before from_s", "to_s");
   if (!(spec.every_s > 0) || !std::isfinite(spec.every_s))
     return Invalid("every_s must be a positive number of seconds", "every_s");
-  const double starts = std::floor((spec.to_s - spec.from_s) / spec.every_s) + 1;
-  if (starts > static_cast<double>(kMaxSweepDepartures)) {
+  if (core::SweepDepartures(spec.from_s, spec.to_s, spec.every_s) > static_cast<double>(kMaxSweepDepartures)) {
     return RequestError{
         Status::ResourceExhausted("sweep: more than " + std::to_string(kMaxSweepDepartures) + " departures"),
         "every_s"};

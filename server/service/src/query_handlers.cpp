@@ -52,7 +52,7 @@ Checked<core::DoseAnswer> RunDose(const core::FieldModel& model, const DoseSpec&
 }
 
 Checked<core::SweepAnswer> RunSweep(const core::FieldModel& model, const SweepSpec& spec) {
-  return Answer(core::QuerySweep(model, spec.walk.query, spec.from_s, spec.to_s, spec.every_s), "");
+  return Answer(core::QuerySweep(model, spec.walk.query, spec.from_s, spec.to_s, spec.every_s, spec.max_total_steps), "");
 }
 
 Checked<const core::Sensor*> FindSensor(const core::Experiment& experiment, std::string_view id) {

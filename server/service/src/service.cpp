@@ -161,7 +161,7 @@ v1::Envelope Service::Query(const v1::Envelope& request, const ExperimentCache::
                                                     *r.mutable_dose_reply() = ToDoseReply(a);
                                                   });
     case v1::Envelope::kSweepRequest:
-      return RunQuery<SweepSpec, core::SweepAnswer>(entry, models_, ToSweepSpec(request.sweep_request(), e),
+      return RunQuery<SweepSpec, core::SweepAnswer>(entry, models_, ToSweepSpec(request.sweep_request(), e, options_.max_sweep_steps),
                                                     SweepMethod, RunSweep,
                                                     [](const SweepSpec&, const core::SweepAnswer& a, v1::Envelope& r) {
                                                       *r.mutable_sweep_reply() = ToSweepReply(a);

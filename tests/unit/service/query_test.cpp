@@ -421,6 +421,47 @@ TEST_F(QueryTest, BadSweepsNameTheirFields) {
   ExpectError(Call(no_speed), v1::ERROR_CODE_INVALID_ARGUMENT, "speed_m_s", "speed");
 }
 
+TEST_F(QueryTest, SweepOverItsSubStepLimitIsRefusedAndOneAtItIsWalked) {
+  // Sweep(0, 30, 7.5) walks the same route five times.
+  const v1::Envelope dose = Call(Dose({{20, 0, 2}, {60, 0, 2}}, 2));
+  ASSERT_TRUE(dose.has_dose_reply()) << dose.ShortDebugString().substr(0, 300);
+  const auto steps = static_cast<std::size_t>(dose.dose_reply().steps_size());
+  ServiceOptions options;
+  options.max_sweep_steps = 5 * steps;
+  v1::Envelope at_limit = Sweep(0, 30, 7.5);
+  at_limit.set_request_id(7);
+  EXPECT_TRUE(Service(*store_, options).Handle(at_limit).has_sweep_reply());
+  options.max_sweep_steps = 5 * steps - 1;
+  ExpectError(Service(*store_, options).Handle(at_limit), v1::ERROR_CODE_RESOURCE_EXHAUSTED, "every_s",
+              "5 departures of " + std::to_string(steps) + " sub-steps");
+}
+
+// Found by the service fuzz target: a departure step far finer than the rounding slack at the end
+// once made the sweep walk for ever (every 8e-220 s up to 1e-9 s past to_s).
+TEST_F(QueryTest, SweepWithATinySpanAndAFinerStepWalksOnce) {
+  const v1::Envelope reply = Call(Sweep(0, 4.94065645841247e-324, 8.299356994227098e-220));
+  ASSERT_TRUE(reply.has_sweep_reply()) << reply.ShortDebugString().substr(0, 300);
+  ASSERT_EQ(reply.sweep_reply().departures_size(), 1);
+  EXPECT_EQ(reply.sweep_reply().departures(0).start_s(), 0);
+}
+
+TEST_F(QueryTest, SweepEndingAWholeNumberOfStepsAfterItsStartDepartsAtItsEnd) {
+  const v1::Envelope reply = Call(Sweep(0, 0.3, 0.1));  // 0.3 / 0.1 is 2.9999999999999996
+  ASSERT_TRUE(reply.has_sweep_reply()) << reply.ShortDebugString().substr(0, 300);
+  ASSERT_EQ(reply.sweep_reply().departures_size(), 4);
+  EXPECT_EQ(reply.sweep_reply().departures(3).start_s(), 0.3);
+}
+
+TEST_F(QueryTest, SweepOfALongRouteFromEverySecondIsRefusedByDefault) {
+  // 200 crossings of 80 m, every second for 20 minutes: far beyond the default limit.
+  v1::Envelope request = Sweep(0, 1200, 1);
+  auto* r = request.mutable_sweep_request();
+  r->clear_waypoints();
+  for (int i = 0; i < 200; ++i) Set(r->add_waypoints()->mutable_position_m(), {i % 2 == 0 ? 10.0 : 90.0, 0, 2});
+  ExpectError(Call(request), v1::ERROR_CODE_RESOURCE_EXHAUSTED, "every_s",
+              "limit of " + std::to_string(core::kMaxSweepSteps) + " sub-steps");
+}
+
 TEST_F(QueryTest, UnknownSensorNamesSensorId) {
   v1::Envelope request;
   request.mutable_sensor_series_request()->set_experiment("linear-tunnel");

@@ -73,8 +73,17 @@ struct SweepAnswer {
   bool full_scale_time = true;
 };
 
-// `query` walked from every start in [from_s, to_s] at steps of every_s (at most 10,000 starts).
+// How many departures a sweep from from_s to to_s every every_s has (finite times, from <= to,
+// every > 0): to_s is one when it lies a whole number of every_s after from_s.
+double SweepDepartures(double from_s, double to_s, double every_s);
+
+// The most sub-steps one sweep walks, all departures together (a few seconds of one core): every
+// departure walks the same number, so a sweep over this is refused before any walk starts.
+inline constexpr std::size_t kMaxSweepSteps = 10'000'000;
+
+// `query` walked from every start in [from_s, to_s] at steps of every_s (at most 10,000 starts and
+// max_total_steps sub-steps in all: kResourceExhausted "every: ..." beyond).
 Result<SweepAnswer> QuerySweep(const FieldModel& model, const DoseQuery& query, double from_s, double to_s,
-                               double every_s);
+                               double every_s, std::size_t max_total_steps = kMaxSweepSteps);
 
 }  // namespace ts::core

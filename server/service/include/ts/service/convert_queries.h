@@ -34,7 +34,8 @@ Checked<VisibilitySpec> ToVisibilitySpec(const v1::VisibilityRequest& request, c
 Checked<DoseSpec> ToDoseSpec(const v1::DoseRequest& request, const core::Experiment& experiment);
 // As ToDoseSpec, with speed_m_s required; and from_s, to_s (finite, from_s <= to_s), every_s
 // (positive; at most kMaxSweepDepartures starts, else kResourceExhausted).
-Checked<SweepSpec> ToSweepSpec(const v1::SweepRequest& request, const core::Experiment& experiment);
+Checked<SweepSpec> ToSweepSpec(const v1::SweepRequest& request, const core::Experiment& experiment,
+                               std::size_t max_total_steps = core::kMaxSweepSteps);
 
 v1::ProbeReply ToProbeReply(const ProbeSpec& spec, const core::PointValues& values);
 v1::VisibilityReply ToVisibilityReply(const core::VisibilityAnswer& answer);

@@ -41,6 +41,7 @@ struct DoseSpec {
 struct SweepSpec {
   DoseSpec walk;                             // with a speed
   double from_s = 0, to_s = 0, every_s = 0;  // at most kMaxSweepDepartures starts
+  std::size_t max_total_steps = core::kMaxSweepSteps;  // all departures' sub-steps together
 };
 
 Checked<core::PointValues> RunProbe(const core::FieldModel& model, const ProbeSpec& spec);

@@ -22,6 +22,7 @@
 #include <memory>
 #include <string>
 
+#include "ts/core/queries.h"
 #include "ts/service/experiment_cache.h"
 #include "ts/service/field_model_cache.h"
 #include "ts/service/request_context.h"
@@ -35,6 +36,8 @@ namespace ts::service {
 struct ServiceOptions {
   // The most grid points one frame may have (nx*ny*nz).
   std::size_t max_cells = 4'000'000;
+  // The most route sub-steps one SweepRequest may walk, all departures together.
+  std::size_t max_sweep_steps = core::kMaxSweepSteps;
   // ServerStatusReply.server_version.
   std::string server_version = kDefaultServerVersion;
   // The number of open connections for ServerStatusReply; without it the reply leaves it out.
