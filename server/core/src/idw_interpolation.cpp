@@ -16,15 +16,22 @@
 #include "site_sums.h"
 
 namespace ts::core {
+namespace internal {
+
+// Outside the anonymous namespace: IdwInterpolator::State holds these, and a type with external
+// linkage may not hold one with internal linkage.
+struct IdwNeighbour {
+  double d2;          // squared distance in the metric
+  std::size_t site;
+};
+
+}  // namespace internal
 namespace {
 
 constexpr double kAtSite2 = internal::kAtSiteM * internal::kAtSiteM;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-struct Neighbour {
-  double d2;          // squared distance in the metric
-  std::size_t site;
-};
+using Neighbour = internal::IdwNeighbour;
 
 // v = 1 / sqrt(v) for every element, two per instruction where SSE2 is (every x86-64 processor).
 void InverseSquareRoots(std::vector<double>& v) {

@@ -9,7 +9,7 @@
 namespace ts::render {
 namespace {
 
-constexpr std::array kLayout = {VertexAttribute{"a_position", 3}, VertexAttribute{"a_value0", 1},
+constexpr std::array kSectionLayout = {VertexAttribute{"a_position", 3}, VertexAttribute{"a_value0", 1},
                                 VertexAttribute{"a_value1", 1}};
 
 int Count(const TemperatureGrid& g, int axis) { return axis == 0 ? g.nx : (axis == 1 ? g.ny : g.nz); }
@@ -76,7 +76,7 @@ Status CrossSection::Set(Renderer& renderer, const CrossSectionSpec& spec, const
   if (!s0.ok()) return s0.status();
   auto s1 = SamplePlane(after, *v1, spec.axis, spec.position_m);
   if (!s1.ok()) return s1.status();
-  auto mesh = renderer.CreateMesh(kLayout, s0->positions.size());
+  auto mesh = renderer.CreateMesh(kSectionLayout, s0->positions.size());
   if (!mesh.ok()) return mesh.status();
   std::vector<float> positions;
   for (const glm::vec3& p : s0->positions) positions.insert(positions.end(), {p.x, p.y, p.z});

@@ -8,7 +8,7 @@
 namespace ts::render {
 namespace {
 
-constexpr std::array kLayout = {VertexAttribute{"a_centre", 3}, VertexAttribute{"a_corner", 2},
+constexpr std::array kParticleLayout = {VertexAttribute{"a_centre", 3}, VertexAttribute{"a_corner", 2},
                                 VertexAttribute{"a_alpha", 1}};
 constexpr float kSizeM = 1.2f;  // billboard edge
 
@@ -40,7 +40,7 @@ Status ParticleDraw::Prepare(Renderer& renderer, std::span<const Particle> parti
   if (particles.empty()) return Status::Ok();
   if (mesh_ == nullptr || capacity_ < particles.size()) {
     capacity_ = std::max<std::size_t>(particles.size(), 256);
-    auto mesh = renderer.CreateMesh(kLayout, capacity_ * 4);
+    auto mesh = renderer.CreateMesh(kParticleLayout, capacity_ * 4);
     if (!mesh.ok()) return mesh.status();
     std::vector<std::uint32_t> triangles;
     for (std::uint32_t q = 0; q < capacity_; ++q) {

@@ -11,7 +11,7 @@
 namespace ts::render {
 namespace {
 
-constexpr std::array kLayout = {VertexAttribute{"a_position", 3}, VertexAttribute{"a_temp0", 1},
+constexpr std::array kSliceLayout = {VertexAttribute{"a_position", 3}, VertexAttribute{"a_temp0", 1},
                                 VertexAttribute{"a_temp1", 1}, VertexAttribute{"a_ext0", 1},
                                 VertexAttribute{"a_ext1", 1}};
 // How far in front of the eye the moving slice sits: past the near plane (0.1 m).
@@ -104,7 +104,7 @@ Status SmokeSlices::SetKeyframes(Renderer& renderer, const TemperatureGrid& befo
     Clear();
     const std::vector<std::uint32_t> triangles = SliceTriangles(before.ny, before.nz);
     for (int i = 0; i < before.nx; ++i) {
-      auto mesh = renderer.CreateMesh(kLayout, per_slice);
+      auto mesh = renderer.CreateMesh(kSliceLayout, per_slice);
       if (!mesh.ok()) {
         Clear();
         return mesh.status();
