@@ -39,7 +39,9 @@ using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 using Ms = std::chrono::duration<double, std::milli>;
 
-constexpr int kTrials = 50;
+constexpr int kTrials = 50;           // at least
+constexpr int kMaxTrials = 150;       // at most, when a phase is still short of kEnoughPerPhase
+constexpr int kEnoughPerPhase = 10;  // kills inside the write transaction, imports left whole, left absent
 constexpr const char* kDense = "memorial-615b-dense";
 constexpr double kDenseStepS = 0.5;  // 5,015 sample times x 226 series: a clean import of about a second
 
@@ -190,15 +192,21 @@ TEST(CrashImportTest, AnImportKilledAtRandomMomentsLeavesTheExperimentWholeOrAbs
       "[crash] seed %u; clean import: write lock %.1f .. %.1f ms, exit at %.1f ms; moments, in turn: "
       "uniform in [0, %.1f] ms from the start, in [0, %.1f] ms after the write lock is taken, in [0, %.1f] ms "
       "after it is released\n",
-      seed, cal.lock_from_ms, cal.lock_to_ms, cal.end_ms, cal.end_ms, lock_ms + 10, tail_ms + 10);
+      seed, cal.lock_from_ms, cal.lock_to_ms, cal.end_ms, cal.end_ms, lock_ms, tail_ms + 10);
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> anywhere(0, cal.end_ms), in_write(0, lock_ms + 10), after(0, tail_ms + 10);
+  std::uniform_real_distribution<double> anywhere(0, cal.end_ms), in_write(0, lock_ms), after(0, tail_ms + 10);
   const char* const kFrom[] = {"start +", "lock +", "unlock +"};
 
   const std::uint64_t bundle_bytes = FolderBytes(bundle);
   fs::copy_file(base, db);
   int absent = 0, whole = 0, inside_transaction = 0, finished = 0;
-  for (int trial = 0; trial < kTrials; ++trial) {
+  // At least kTrials, and on until every phase was hit kEnoughPerPhase times (a loaded machine can
+  // stretch or shrink the transaction against the calibration), at most kMaxTrials.
+  const auto enough = [&] {
+    return inside_transaction >= kEnoughPerPhase && whole >= kEnoughPerPhase && absent >= kEnoughPerPhase;
+  };
+  int trials = 0;
+  for (int trial = 0; trial < kMaxTrials && (trial < kTrials || !enough()); ++trial, ++trials) {
     // Trials 1, 4, ... wait for the transaction to begin, 2, 5, ... for it to end (polling
     // /proc/locks), so that the moments fall where they should whatever the machine's load.
     const int from = trial % 3;
@@ -267,11 +275,11 @@ TEST(CrashImportTest, AnImportKilledAtRandomMomentsLeavesTheExperimentWholeOrAbs
   std::printf(
       "[crash] %d trials: %d killed inside the write transaction; %d absent, %d whole (%d finished before "
       "the kill); 0 failures\n",
-      kTrials, inside_transaction, absent, whole, finished);
+      trials, inside_transaction, absent, whole, finished);
   // The trials must have hit every phase, else they proved less than they claim.
-  EXPECT_GE(inside_transaction, 10);
-  EXPECT_GE(whole, 10);
-  EXPECT_GE(absent, 10);
+  EXPECT_GE(inside_transaction, kEnoughPerPhase);
+  EXPECT_GE(whole, kEnoughPerPhase);
+  EXPECT_GE(absent, kEnoughPerPhase);
 }
 
 }  // namespace

@@ -7,17 +7,31 @@
 namespace ts::stream {
 namespace {
 
-void Add(std::vector<std::uint32_t>& out, long i) {
-  const auto u = static_cast<std::uint32_t>(i);
-  if (std::find(out.begin(), out.end(), u) == out.end()) out.push_back(u);
-}
+// The wanted keyframes in order, each once (a window that wraps may reach one twice); a mark per
+// keyframe, since a long window at speed holds hundreds and this runs for every keyframe sent.
+class Wanted {
+ public:
+  explicit Wanted(std::size_t n) : seen_(n, false) {}
+  void Add(long i) {
+    const auto u = static_cast<std::uint32_t>(i);
+    if (seen_[u]) return;
+    seen_[u] = true;
+    out_.push_back(u);
+  }
+  std::size_t size() const { return out_.size(); }
+  std::vector<std::uint32_t> Take() { return std::move(out_); }
+
+ private:
+  std::vector<bool> seen_;
+  std::vector<std::uint32_t> out_;
+};
 
 }  // namespace
 
 std::vector<std::uint32_t> WantedKeyframes(std::span<const double> times, const PlaybackState& clock, double now,
                                            double lookahead_s) {
-  std::vector<std::uint32_t> out;
-  if (times.empty()) return out;
+  if (times.empty()) return {};
+  Wanted out(times.size());
   const long n = static_cast<long>(times.size());
   const double t = clock.TimeAt(now);
   const bool backwards = clock.playing && clock.speed < 0;
@@ -25,21 +39,21 @@ std::vector<std::uint32_t> WantedKeyframes(std::span<const double> times, const 
   const long hi = std::upper_bound(times.begin(), times.end(), t) - times.begin();
   const long lo = hi - 1;
   if (lo < 0) {
-    Add(out, 0);
+    out.Add(0);
   } else if (hi >= n) {
-    Add(out, n - 1);
+    out.Add(n - 1);
   } else if (backwards) {
-    Add(out, hi);
-    Add(out, lo);
+    out.Add(hi);
+    out.Add(lo);
   } else {
-    Add(out, lo);
-    Add(out, hi);
+    out.Add(lo);
+    out.Add(hi);
   }
 
   if (!clock.playing) {
-    if (hi < n && hi + 1 < n) Add(out, hi + 1);
-    if (lo - 1 >= 0) Add(out, lo - 1);
-    return out;
+    if (hi < n && hi + 1 < n) out.Add(hi + 1);
+    if (lo - 1 >= 0) out.Add(lo - 1);
+    return out.Take();
   }
 
   // Walk in the direction of play until a keyframe at or past the window's end, or wrap.
@@ -59,12 +73,12 @@ std::vector<std::uint32_t> WantedKeyframes(std::span<const double> times, const 
       continue;
     }
     const double k = times[static_cast<std::size_t>(i)];
-    Add(out, i);
+    out.Add(i);
     const double travelled = backwards ? from - k : k - from;
     if (travelled >= remaining) break;  // this one is past the window's end: the far side of its last pair
     i += backwards ? -1 : 1;
   }
-  return out;
+  return out.Take();
 }
 
 std::optional<double> NextChangeIn(std::span<const double> times, const PlaybackState& clock, double now,
