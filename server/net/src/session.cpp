@@ -376,28 +376,33 @@ void Session::OnRead(const boost::system::error_code& ec, std::size_t n) {
   Pump();
 }
 
-// Replies go before pushes: an answer is what a client waits for, and pushes are replaceable.
+// Replies go before pushes: an answer is what a client waits for, and pushes are replaceable. One
+// gathered write takes the queued replies (a few) and then the first push, so that the keyframe a
+// request asked for (a seek) leaves with its reply rather than a turn of the network thread later,
+// when that thread is busy with many streams.
 void Session::DoWrite() {
-  PushStarted started;
-  if (!send_queue_.empty()) {
-    writing_frame_ = std::move(send_queue_.front());
+  if (send_queue_.empty() && pushes_.empty()) return;
+  constexpr std::size_t kMaxRepliesPerWrite = 4;
+  writing_frames_.clear();
+  while (!send_queue_.empty() && writing_frames_.size() < kMaxRepliesPerWrite) {
+    writing_frames_.push_back(std::move(send_queue_.front()));
     send_queue_.pop_front();
-    writing_parts_.clear();
-    writing_push_ = nullptr;
-  } else if (!pushes_.empty()) {
+  }
+  writing_parts_.clear();
+  writing_push_ = nullptr;
+  PushStarted started;
+  if (!pushes_.empty()) {
     PendingPush push = std::move(pushes_.front());
     pushes_.pop_front();
-    writing_frame_ = std::move(push.head);
+    writing_frames_.push_back(std::move(push.head));
     writing_parts_ = std::move(push.parts);
     writing_push_ = std::move(push.done);
     started = std::move(push.started);
-  } else {
-    return;
   }
   writing_ = true;
-  // One gathered write of the head and the shared parts: the parts' bytes are never copied here.
+  // One gathered write of the frames and the shared parts: the parts' bytes are never copied here.
   writing_buffers_.clear();
-  writing_buffers_.push_back(asio::buffer(writing_frame_));
+  for (const std::string& frame : writing_frames_) writing_buffers_.push_back(asio::buffer(frame));
   for (const SharedBytes& part : writing_parts_) writing_buffers_.push_back(asio::buffer(*part));
   stream_.AsyncWrite(
       writing_buffers_,
@@ -410,8 +415,8 @@ void Session::OnWrite(const boost::system::error_code& ec) {
   writing_ = false;
   PushCallback push = std::move(writing_push_);
   writing_push_ = nullptr;
-  std::string().swap(writing_frame_);  // a big reply's bytes are not kept until the next write
-  writing_parts_.clear();              // nor a keyframe's shared records
+  writing_frames_.clear();  // a big reply's bytes are not kept until the next write
+  writing_parts_.clear();   // nor a keyframe's shared records
   const bool ok = !ec && phase_ != Phase::kClosed;
   if (push) push(ok ? PushOutcome::kWritten : PushOutcome::kDropped);
   if (phase_ == Phase::kClosed) return;
@@ -494,7 +499,7 @@ void Session::CloseNow() {
   phase_ = Phase::kClosed;
   timer_.cancel();
   stream_.Close();
-  // writing_frame_ and writing_parts_ are left alone: a write that was in flight still refers to
+  // writing_frames_ and writing_parts_ are left alone: a write that was in flight still refers to
   // them until its (aborted) completion runs.
   DropPushes();
   if (auto handler = std::move(handler_)) handler->Closed();

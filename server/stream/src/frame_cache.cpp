@@ -1,5 +1,6 @@
 #include "ts/stream/frame_cache.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -44,18 +45,57 @@ FrameCache::Key FrameCache::KeyOf(const Request& request, int field) {
              g.spacing.y,         g.spacing.z, g.nx,       g.ny,       g.nz,       request.time_s};
 }
 
-void FrameCache::Prefetch(const Request& request) {
-  std::vector<std::pair<int, Key>> claimed;
+std::uint64_t FrameCache::BookLocked(const Request& request, std::vector<std::pair<int, Key>> claimed, bool urgent) {
+  const std::uint64_t id = next_job_++;
+  if (!urgent) {
+    for (const auto& [field, key] : claimed) slots_[key].speculative_job = id;
+  }
+  (urgent ? urgent_ : speculative_).push_back(Job{id, request, std::move(claimed)});
+  return id;
+}
+
+void FrameCache::PromoteLocked(std::uint64_t id) {
+  auto it = std::find_if(speculative_.begin(), speculative_.end(), [id](const Job& j) { return j.id == id; });
+  if (it == speculative_.end()) return;  // running already
+  for (const auto& [field, key] : it->claimed) {
+    if (auto s = slots_.find(key); s != slots_.end() && s->second.speculative_job == id) s->second.speculative_job = 0;
+  }
+  urgent_.push_back(std::move(*it));
+  speculative_.erase(it);
+}
+
+void FrameCache::RunNextJob() {
+  Job job;
   {
     std::lock_guard lock(mu_);
+    std::deque<Job>& from = !urgent_.empty() ? urgent_ : speculative_;
+    if (from.empty()) return;  // cannot happen: one RunNextJob is posted per job
+    job = std::move(from.front());
+    from.pop_front();
+    for (const auto& [field, key] : job.claimed) {
+      if (auto s = slots_.find(key); s != slots_.end() && s->second.speculative_job == job.id) {
+        s->second.speculative_job = 0;
+      }
+    }
+  }
+  Compute(std::move(job.request), std::move(job.claimed));
+}
+
+void FrameCache::Prefetch(const Request& request) {
+  bool booked = false;
+  {
+    std::lock_guard lock(mu_);
+    std::vector<std::pair<int, Key>> claimed;
     for (int field : FieldsOf(request)) {
       const Key key = KeyOf(request, field);
       if (slots_.try_emplace(key).second) claimed.emplace_back(field, key);
     }
+    if (!claimed.empty()) {
+      BookLocked(request, std::move(claimed), false);
+      booked = true;
+    }
   }
-  if (!claimed.empty()) {
-    post_([this, request, claimed = std::move(claimed)]() mutable { Compute(std::move(request), std::move(claimed)); });
-  }
+  if (booked) post_([this] { RunNextJob(); });
 }
 
 std::optional<FrameCache::Records> FrameCache::TryGet(const Request& request) {
@@ -89,9 +129,10 @@ void FrameCache::Get(const Request& request, Ready ready) {
   gather->missing = fields.size();
 
   std::vector<std::pair<std::size_t, std::shared_ptr<Entry>>> present;
-  std::vector<std::pair<int, Key>> claimed;
+  bool booked = false;
   {
     std::lock_guard lock(mu_);
+    std::vector<std::pair<int, Key>> claimed;
     for (std::size_t i = 0; i < fields.size(); ++i) {
       const Key key = KeyOf(request, fields[i]);
       auto [it, fresh] = slots_.try_emplace(key);
@@ -104,7 +145,15 @@ void FrameCache::Get(const Request& request, Ready ready) {
       slot.waiters.push_back([this, gather, i](const std::shared_ptr<Entry>& e) {
         if (gather->Set(i, e)) Finish(gather);
       });
-      if (fresh) claimed.emplace_back(fields[i], key);
+      if (fresh) {
+        claimed.emplace_back(fields[i], key);
+      } else if (slot.speculative_job != 0) {
+        PromoteLocked(slot.speculative_job);  // a guess now waited for
+      }
+    }
+    if (!claimed.empty()) {
+      BookLocked(request, std::move(claimed), true);
+      booked = true;
     }
   }
   if (fields.empty()) {
@@ -114,9 +163,7 @@ void FrameCache::Get(const Request& request, Ready ready) {
   for (const auto& [i, e] : present) {
     if (gather->Set(i, e)) Finish(gather);
   }
-  if (!claimed.empty()) {
-    post_([this, request, claimed = std::move(claimed)]() mutable { Compute(std::move(request), std::move(claimed)); });
-  }
+  if (booked) post_([this] { RunNextJob(); });
 }
 
 void FrameCache::Compute(Request request, std::vector<std::pair<int, Key>> claimed) {

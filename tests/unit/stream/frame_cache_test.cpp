@@ -160,5 +160,56 @@ TEST_F(FrameCacheTest, PrefetchComputesWithoutAnswering) {
   EXPECT_EQ(cache.computed(), 2u);
 }
 
+// A worker that runs only when told: which of the booked computations runs first shows.
+class ManualWorker {
+ public:
+  FrameCache::Post Post() {
+    return [this](std::function<void()> task) { tasks_.push_back(std::move(task)); };
+  }
+  void RunFirst() { Run(tasks_.begin()); }
+  void RunLast() { Run(std::prev(tasks_.end())); }
+  std::size_t waiting() const { return tasks_.size(); }
+
+ private:
+  void Run(std::vector<std::function<void()>>::iterator it) {
+    ASSERT_FALSE(tasks_.empty());
+    auto task = std::move(*it);
+    tasks_.erase(it);
+    task();
+  }
+  std::vector<std::function<void()>> tasks_;
+};
+
+TEST_F(FrameCacheTest, WhatAGetWaitsForIsComputedBeforeEarlierPrefetches) {
+  ManualWorker worker;
+  FrameCache cache(worker.Post(), std::size_t{64} << 20);
+  cache.Prefetch(Request(600));
+  cache.Prefetch(Request(610));
+  bool answered = false;
+  cache.Get(Request(620), [&](Result<FrameCache::Records> r) { answered = r.ok(); });
+  worker.RunFirst();  // the first computation to run is the Get's
+  EXPECT_EQ(cache.computed(), 2u);
+  worker.RunLast();  // its encoding, booked by that computation
+  EXPECT_TRUE(answered);
+  while (worker.waiting() > 0) worker.RunFirst();  // the prefetches still run
+  EXPECT_EQ(cache.computed(), 6u);
+}
+
+TEST_F(FrameCacheTest, AGetForAPrefetchedFrameMovesItsComputationUp) {
+  ManualWorker worker;
+  FrameCache cache(worker.Post(), std::size_t{64} << 20);
+  cache.Prefetch(Request(600));
+  cache.Prefetch(Request(610));
+  bool answered = false;
+  cache.Get(Request(610), [&](Result<FrameCache::Records> r) { answered = r.ok(); });
+  EXPECT_EQ(worker.waiting(), 2u);  // no second computation of 610
+  worker.RunFirst();
+  worker.RunLast();
+  EXPECT_TRUE(answered);
+  EXPECT_EQ(cache.computed(), 2u);
+  worker.RunFirst();
+  EXPECT_EQ(cache.computed(), 4u);
+}
+
 }  // namespace
 }  // namespace ts::stream

@@ -138,8 +138,8 @@ class Session : public std::enable_shared_from_this<Session> {
   bool peer_finished_ = false;          // the client closed its side
   std::deque<std::string> send_queue_;  // framed replies, oldest first
   std::deque<PendingPush> pushes_;      // unsent pushes, at most one per key, oldest first
-  std::string writing_frame_;             // the reply, or a push's head, being written while writing_
-  std::vector<SharedBytes> writing_parts_;  // a push's shared parts, after writing_frame_
+  std::vector<std::string> writing_frames_;  // replies, then a push's head, being written while writing_
+  std::vector<SharedBytes> writing_parts_;  // a push's shared parts, after writing_frames_
   std::vector<boost::asio::const_buffer> writing_buffers_;  // what the write in flight refers to
   PushCallback writing_push_;             // its callback when it is a push
   bool writing_ = false;

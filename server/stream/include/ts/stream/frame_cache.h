@@ -6,6 +6,9 @@
 // - Computation runs on the worker threads given as `post`, never on the caller's thread: Get only
 //   books the request and returns. A request for several fields computes the missing ones in one
 //   core::FieldModel::OnGridInto call (they share the temperature interpolation).
+// - What a Get waits for is computed before what a Prefetch guessed at (and a Get for a frame a
+//   Prefetch booked moves that computation up): under more demand than the workers can compute,
+//   the frames players need now come out in time, rather than behind guesses that go stale.
 // - Bounded by bytes (values plus encodings), least recently used first out. An entry in use stays
 //   valid for its holders after eviction. An entry keeps its field model (and so its experiment)
 //   alive, so a key's model address is never reused while the key exists.
@@ -21,6 +24,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <list>
 #include <map>
@@ -103,12 +107,26 @@ class FrameCache {
     std::shared_ptr<Entry> entry;  // null while being computed
     std::vector<std::function<void(const std::shared_ptr<Entry>&)>> waiters;
     std::list<Key>::iterator lru;  // valid while entry is set
+    std::uint64_t speculative_job = 0;  // the queued Prefetch job that will compute it; 0: none
+  };
+  // The fields of one request still to compute, booked and waiting for a worker.
+  struct Job {
+    std::uint64_t id = 0;
+    Request request;
+    std::vector<std::pair<int, Key>> claimed;
   };
   struct Gather;
   static constexpr int kNearestSensor = -1;
 
   static std::vector<int> FieldsOf(const Request& request);
   static Key KeyOf(const Request& request, int field);
+  // Books a job (urgent: a Get waits for it) and returns its id; the caller then posts RunNextJob
+  // once, with mu_ released.
+  std::uint64_t BookLocked(const Request& request, std::vector<std::pair<int, Key>> claimed, bool urgent);
+  // Moves the speculative job `id` among the urgent ones, if it is still queued.
+  void PromoteLocked(std::uint64_t id);
+  // Computes the most urgent booked job (one per RunNextJob posted).
+  void RunNextJob();
   void Compute(Request request, std::vector<std::pair<int, Key>> claimed);
   void Insert(const Key& key, const std::shared_ptr<Entry>& entry);
   void Finish(const std::shared_ptr<Gather>& gather);
@@ -121,6 +139,8 @@ class FrameCache {
   std::map<Key, Slot> slots_;  // guarded by mu_
   std::list<Key> lru_;         // guarded by mu_: ready keys, most recently used first
   std::size_t bytes_ = 0;      // guarded by mu_
+  std::deque<Job> urgent_, speculative_;  // guarded by mu_: booked jobs, oldest first
+  std::uint64_t next_job_ = 1;            // guarded by mu_
 };
 
 }  // namespace ts::stream
