@@ -14,6 +14,9 @@ namespace ts::stream {
 namespace {
 
 class FrameCacheTest : public ::testing::Test {
+ public:
+  FrameCache::Request RequestAt(double time_s) const { return Request(time_s); }
+
  protected:
   FrameCacheTest() {
     auto model = models_.Get(testing::SampleExperiment(), core::InterpolationMethod::kPile);
@@ -22,7 +25,7 @@ class FrameCacheTest : public ::testing::Test {
   }
   ~FrameCacheTest() override { pool_.join(); }  // no task may outlive the cache
 
-  FrameCache::Request Request(double time_s, Encoding encoding = Encoding::kFloat32) {
+  FrameCache::Request Request(double time_s, Encoding encoding = Encoding::kFloat32) const {
     return {model_, {core::Field::kTemperature, core::Field::kCo},
             false,  core::GridSpec::Spanning({0, -4, 0}, {850, 4, 7.5}, 40, 4, 6),
             time_s, encoding};
@@ -180,35 +183,37 @@ class ManualWorker {
   std::vector<std::function<void()>> tasks_;
 };
 
-TEST_F(FrameCacheTest, WhatAGetWaitsForIsComputedBeforeEarlierPrefetches) {
+// Two prefetches booked (600 s, 610 s), nothing run yet; then a Get of `time_s`.
+struct TwoPrefetchesThenAGet {
+  TwoPrefetchesThenAGet(FrameCacheTest& test, double time_s) {
+    cache.Prefetch(test.RequestAt(600));
+    cache.Prefetch(test.RequestAt(610));
+    cache.Get(test.RequestAt(time_s), [this](Result<FrameCache::Records> r) { answered = r.ok(); });
+  }
   ManualWorker worker;
-  FrameCache cache(worker.Post(), std::size_t{64} << 20);
-  cache.Prefetch(Request(600));
-  cache.Prefetch(Request(610));
+  FrameCache cache{worker.Post(), std::size_t{64} << 20};
   bool answered = false;
-  cache.Get(Request(620), [&](Result<FrameCache::Records> r) { answered = r.ok(); });
-  worker.RunFirst();  // the first computation to run is the Get's
-  EXPECT_EQ(cache.computed(), 2u);
-  worker.RunLast();  // its encoding, booked by that computation
-  EXPECT_TRUE(answered);
-  while (worker.waiting() > 0) worker.RunFirst();  // the prefetches still run
-  EXPECT_EQ(cache.computed(), 6u);
+};
+
+TEST_F(FrameCacheTest, WhatAGetWaitsForIsComputedBeforeEarlierPrefetches) {
+  TwoPrefetchesThenAGet s(*this, 620);
+  s.worker.RunFirst();  // the first computation to run is the Get's
+  EXPECT_EQ(s.cache.computed(), 2u);
+  s.worker.RunLast();  // its encoding, booked by that computation
+  EXPECT_TRUE(s.answered);
+  while (s.worker.waiting() > 0) s.worker.RunFirst();  // the prefetches still run
+  EXPECT_EQ(s.cache.computed(), 6u);
 }
 
 TEST_F(FrameCacheTest, AGetForAPrefetchedFrameMovesItsComputationUp) {
-  ManualWorker worker;
-  FrameCache cache(worker.Post(), std::size_t{64} << 20);
-  cache.Prefetch(Request(600));
-  cache.Prefetch(Request(610));
-  bool answered = false;
-  cache.Get(Request(610), [&](Result<FrameCache::Records> r) { answered = r.ok(); });
-  EXPECT_EQ(worker.waiting(), 2u);  // no second computation of 610
-  worker.RunFirst();
-  worker.RunLast();
-  EXPECT_TRUE(answered);
-  EXPECT_EQ(cache.computed(), 2u);
-  worker.RunFirst();
-  EXPECT_EQ(cache.computed(), 4u);
+  TwoPrefetchesThenAGet s(*this, 610);
+  EXPECT_EQ(s.worker.waiting(), 2u);  // no second computation of 610
+  s.worker.RunFirst();
+  s.worker.RunLast();
+  EXPECT_TRUE(s.answered);
+  EXPECT_EQ(s.cache.computed(), 2u);
+  s.worker.RunFirst();
+  EXPECT_EQ(s.cache.computed(), 4u);
 }
 
 }  // namespace
