@@ -45,13 +45,12 @@ FrameCache::Key FrameCache::KeyOf(const Request& request, int field) {
              g.spacing.y,         g.spacing.z, g.nx,       g.ny,       g.nz,       request.time_s};
 }
 
-std::uint64_t FrameCache::BookLocked(const Request& request, std::vector<std::pair<int, Key>> claimed, bool urgent) {
+void FrameCache::BookLocked(const Request& request, std::vector<std::pair<int, Key>> claimed, bool urgent) {
   const std::uint64_t id = next_job_++;
   if (!urgent) {
     for (const auto& [field, key] : claimed) slots_[key].speculative_job = id;
   }
   (urgent ? urgent_ : speculative_).push_back(Job{id, request, std::move(claimed)});
-  return id;
 }
 
 void FrameCache::PromoteLocked(std::uint64_t id) {

@@ -120,9 +120,9 @@ class FrameCache {
 
   static std::vector<int> FieldsOf(const Request& request);
   static Key KeyOf(const Request& request, int field);
-  // Books a job (urgent: a Get waits for it) and returns its id; the caller then posts RunNextJob
-  // once, with mu_ released.
-  std::uint64_t BookLocked(const Request& request, std::vector<std::pair<int, Key>> claimed, bool urgent);
+  // Books a job (urgent: a Get waits for it); the caller then posts RunNextJob once, with mu_
+  // released.
+  void BookLocked(const Request& request, std::vector<std::pair<int, Key>> claimed, bool urgent);
   // Moves the speculative job `id` among the urgent ones, if it is still queued.
   void PromoteLocked(std::uint64_t id);
   // Computes the most urgent booked job (one per RunNextJob posted).
