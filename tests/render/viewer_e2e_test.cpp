@@ -348,9 +348,12 @@ TEST_F(ViewerEndToEndTest, BenchmarkEndsWithTheFrameTimeLine) {
   const std::string line = out.substr(last == std::string::npos ? 0 : last + 1);
   double mean = 0, p50 = 0, p99 = 0, fps = 0;
   ASSERT_EQ(std::sscanf(line.c_str(), "frame_ms mean=%lf p50=%lf p99=%lf fps=%lf", &mean, &p50, &p99, &fps), 4) << out;
-  EXPECT_GT(mean, 0);
+  ASSERT_GT(mean, 0);
   EXPECT_LE(p50, p99);
-  EXPECT_NEAR(fps, 1000.0 / mean, 0.1);
+  // The line prints mean to 0.005 ms and fps to 0.05: at a short frame time the mean's rounding
+  // alone moves 1000/mean by 1000 * 0.005 / mean^2.
+  const double rounding = 1000.0 * 0.005 / ((mean - 0.005) * mean) + 0.05;
+  EXPECT_NEAR(fps, 1000.0 / mean, rounding + 1e-9);
 }
 
 }  // namespace
