@@ -2,6 +2,8 @@
 // The fire source box: a dark steel pan whose top burns with the fire's glow (flickering with
 // time) and whose sides catch its light.
 
+#include "gamma.glsl"
+
 uniform float u_time_s;
 uniform float u_fire_glow;  // 0 (cold) .. 1 (burning)
 
@@ -11,15 +13,7 @@ flat in int v_surface;
 
 out vec4 o_colour;
 
-float Hash(vec2 p) { return fract(sin(dot(p, vec2(127.1, 311.7))) * 43758.5453); }
-
-float Noise(vec2 p) {
-  vec2 i = floor(p);
-  vec2 f = fract(p);
-  vec2 u = f * f * (3.0 - 2.0 * f);
-  return mix(mix(Hash(i), Hash(i + vec2(1.0, 0.0)), u.x),
-             mix(Hash(i + vec2(0.0, 1.0)), Hash(i + vec2(1.0, 1.0)), u.x), u.y);
-}
+#include "noise.glsl"
 
 void main() {
   vec3 colour;
@@ -31,5 +25,5 @@ void main() {
     float shade = 0.55 + 0.45 * abs(normalize(v_normal).x);
     colour = vec3(0.22, 0.22, 0.24) * shade + vec3(0.6, 0.25, 0.05) * u_fire_glow * shade;
   }
-  o_colour = vec4(pow(clamp(colour, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);
+  o_colour = vec4(EncodeGamma(colour), 1.0);
 }

@@ -5,6 +5,8 @@
 // opaque and drawn before the smoke, so the smoke hides them as Beer–Lambert says. The same program
 // draws the experiment's sensors as small boxes (surface 10, cyan; 11, the picked one, magenta).
 
+#include "gamma.glsl"
+
 uniform vec3 u_camera_position;
 uniform vec3 u_background;  // the far haze, as the tunnel's
 
@@ -30,5 +32,5 @@ void main() {
   if (v_surface == 11) colour = vec3(1.0, 0.15, 0.9);
   float distance_m = length(v_position - u_camera_position);
   colour = mix(u_background * 0.35, colour, exp(-distance_m / 350.0));
-  o_colour = vec4(pow(colour, vec3(1.0 / 2.2)), 1.0);
+  o_colour = vec4(EncodeGamma(colour), 1.0);
 }

@@ -1,17 +1,17 @@
 #version 330 core
 // Procedural tunnel materials (asphalt with road markings, tiled walls, concrete ceiling with lamp
-// fittings) lit by ceiling lamps at even spacing, each dimmed by the smoke below it (seed section
-// 5.3.7), and by the fire's warm, flickering light, strongest downstream.
+// fittings) lit by the ceiling lamps and the fire (tunnel_light.glsl): per fragment, or with
+// TS_VERTEX_LIGHT the light tunnel.vert computed at the vertices, interpolated.
 
-const int kMaxLamps = 32;
+#include "gamma.glsl"
+#include "lamps.glsl"
+#ifdef TS_VERTEX_LIGHT
+in vec3 v_light;
+#else
+#include "tunnel_light.glsl"
+#endif
 
 uniform vec3 u_tunnel_size;  // length (x), width (y), height (z), m
-uniform int u_lamp_count;
-uniform vec3 u_lamp_positions[kMaxLamps];
-uniform float u_lamp_intensity[kMaxLamps];  // 0 (dark) .. 1 (clear air below the lamp)
-uniform vec3 u_fire_position;
-uniform float u_fire_glow;       // 0 (cold) .. 1 (burning), times the flicker
-uniform vec3 u_fire_downstream;  // unit x direction the smoke goes, or 0 (no ventilation)
 uniform vec3 u_camera_position;
 uniform vec3 u_background;  // what lies beyond the portals, also the far haze
 
@@ -21,15 +21,7 @@ flat in int v_surface;
 
 out vec4 o_colour;
 
-float Hash(vec2 p) { return fract(sin(dot(p, vec2(127.1, 311.7))) * 43758.5453); }
-
-float Noise(vec2 p) {
-  vec2 i = floor(p);
-  vec2 f = fract(p);
-  vec2 u = f * f * (3.0 - 2.0 * f);
-  return mix(mix(Hash(i), Hash(i + vec2(1.0, 0.0)), u.x),
-             mix(Hash(i + vec2(0.0, 1.0)), Hash(i + vec2(1.0, 1.0)), u.x), u.y);
-}
+#include "noise.glsl"
 
 vec3 RoadAlbedo(vec3 p) {
   float grain = 0.6 * Noise(p.xy * 4.0) + 0.4 * Noise(p.xy * 0.7);
@@ -64,25 +56,6 @@ vec3 CeilingAlbedo(vec3 p) {
   return vec3(0.36, 0.36, 0.35) * (0.8 + 0.4 * Noise(p.xy * 0.8));
 }
 
-// Lamps are evenly spaced along x, so only the few nearest a point light it noticeably (at five
-// bays the inverse-square falloff leaves under 1 %): the first of the 2 * kReach + 1 to visit.
-const int kReach = 2;
-int FirstNearLamp(float x) {
-  float spacing = max(u_lamp_positions[1].x - u_lamp_positions[0].x, 1e-3);
-  int nearest = int(floor(x / spacing));
-  return clamp(nearest - kReach, 0, max(u_lamp_count - (2 * kReach + 1), 0));
-}
-
-// Lamp fittings on the ceiling: 2 m x 0.4 m bright panels at each lamp position.
-float LampFitting(vec3 p, int first) {
-  float lit = 0.0;
-  for (int i = first; i < min(first + 2 * kReach + 1, u_lamp_count); ++i) {
-    vec3 d = abs(p - u_lamp_positions[i]);
-    lit = max(lit, step(d.x, 1.0) * step(d.y, 0.2));
-  }
-  return lit;
-}
-
 void main() {
   vec3 p = v_position;
   vec3 n = normalize(v_normal);
@@ -96,27 +69,17 @@ void main() {
 #endif
   vec3 albedo = surface == 0 ? RoadAlbedo(p) : (surface == 1 ? WallAlbedo(p) : CeilingAlbedo(p));
 
-  vec3 light = vec3(0.06);
-  int first = FirstNearLamp(p.x);
-  for (int i = first; i < min(first + 2 * kReach + 1, u_lamp_count); ++i) {
-    vec3 to_lamp = u_lamp_positions[i] - p;
-    float d2 = dot(to_lamp, to_lamp);
-    float lambert = max(dot(n, to_lamp * inversesqrt(max(d2, 1e-4))), 0.0);
-    light += vec3(1.0, 0.95, 0.85) * 2.2 * u_lamp_intensity[i] * lambert / (1.0 + 0.02 * d2);
-  }
-  vec3 to_fire = u_fire_position - p;
-  float f2 = dot(to_fire, to_fire);
-  float fire_lambert = max(dot(n, to_fire * inversesqrt(max(f2, 1e-4))), 0.0);
-  // Directed downstream: full strength there, a third of it upstream; even all round without flow.
-  float along = dot(-to_fire * inversesqrt(max(f2, 1e-4)), u_fire_downstream);
-  float lobe = dot(u_fire_downstream, u_fire_downstream) > 0.5 ? mix(0.33, 1.0, 0.5 + 0.5 * along) : 0.8;
-  light += vec3(1.0, 0.5, 0.15) * 6.0 * u_fire_glow * lobe * fire_lambert / (1.0 + 0.004 * f2);
+#ifdef TS_VERTEX_LIGHT
+  vec3 light = v_light;
+#else
+  vec3 light = TunnelLight(p, n);
+#endif
 
   vec3 colour = albedo * light;
-  if (surface == 2) colour = mix(colour, vec3(1.0, 0.97, 0.9), LampFitting(p, first));
+  if (surface == 2) colour = mix(colour, vec3(1.0, 0.97, 0.9), LampFitting(p));
 
   // Far surfaces fade into the haze, so that the tunnel's depth reads at a glance.
   float distance_m = length(p - u_camera_position);
   colour = mix(u_background * 0.35, colour, exp(-distance_m / 350.0));
-  o_colour = vec4(pow(clamp(colour, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);
+  o_colour = vec4(EncodeGamma(colour), 1.0);
 }

@@ -20,7 +20,10 @@ bool DrawEffectsPanel(EffectsChoice& choice) {
     o.quality = full ? render::Quality::kFull : render::Quality::kFast;
     changed = true;
   }
-  if (!full) changed |= ImGui::SliderInt("smoke at 1/N size", &o.volume_scale, 1, 4);
+  if (!full) {
+    changed |= ImGui::SliderInt("smoke at 1/N size", &o.volume_scale, 1, 4);
+    changed |= ImGui::Checkbox("tunnel light per vertex", &o.vertex_light);
+  }
   ImGui::End();
   return changed;
 }

@@ -103,6 +103,8 @@ std::string ViewerUsage() {
          "  --quality Q          fast (default: smoke and flames at half resolution, composited) or\n"
          "                       full (every pass at full resolution, for comparison and capture)\n"
          "  --volume-scale N     with --quality fast: smoke and flames at 1/N size per side (1..4, default 2)\n"
+         "  --pixel-light        with --quality fast: light the tunnel per pixel, not per vertex of a\n"
+         "                       mesh graded finer near the camera\n"
          "  --markers            distance markers every metre at eye height (key M toggles them)\n"
          "  --session NAME       join the shared session NAME: follow its clock with a camera of your own\n"
          "  --lead               with --session: create or lead it; the timeline drives the session's\n"
@@ -129,6 +131,7 @@ render::RenderOptions RenderOptionsOf(const ViewerOptions& options) {
   render::RenderOptions out;
   out.quality = options.quality;
   out.volume_scale = options.volume_scale;
+  out.vertex_light = !options.pixel_light;
   out.markers = options.markers;
   return out;
 }
@@ -158,8 +161,8 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
       options.lead = true;
       continue;
     }
-    if (flag == "--markers" || flag == "--passes") {
-      (flag == "--markers" ? options.markers : options.passes) = true;
+    if (flag == "--markers" || flag == "--passes" || flag == "--pixel-light") {
+      (flag == "--markers" ? options.markers : flag == "--passes" ? options.passes : options.pixel_light) = true;
       continue;
     }
     const bool takes_value = flag == "--server" || flag == "--experiment" || flag == "--size" ||

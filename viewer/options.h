@@ -3,7 +3,7 @@
 //                      [--camera X,Y,Z] [--look-at X,Y,Z] [--offscreen] [--out FILE.png]
 //                      [--encoding float32|quant16|quant8] [--tour TOUR.json] [--record OUT]
 //                      [--benchmark] [--click PX,PY] [--section x|y|z=POS[,FIELD]]
-//                      [--tls [--tls-ca FILE]] [--quality fast|full] [--markers] [--passes]
+//                      [--tls [--tls-ca FILE]] [--quality fast|full] [--pixel-light] [--markers] [--passes]
 //                      [--session NAME [--lead | --wall COLSxROWS --tile C,R [--bezel PX]]]
 //                      [--viewpoints FILE]
 // Parsing only: nothing is connected or opened here. Thread-safe (no state).
@@ -50,6 +50,7 @@ struct ViewerOptions {
   client::TlsOptions tls;                 // --tls, --tls-ca FILE: the server speaks TLS
   render::Quality quality = render::Quality::kFast;  // --quality fast|full
   int volume_scale = 2;                   // --volume-scale N: the fast path's smoke layer at 1/N size
+  bool pixel_light = false;               // --pixel-light: the fast path lights the tunnel per pixel
   bool markers = false;                   // --markers: distance markers every metre (key M)
   bool passes = false;                    // --passes: with --benchmark, the mean time of each pass
   std::optional<std::string> session;     // --session NAME: join that shared session

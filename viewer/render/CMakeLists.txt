@@ -14,6 +14,7 @@ add_library(ts_render STATIC
   src/smoke_optics.cpp
   src/smoke_slices.cpp
   src/surface_geometry.cpp
+  src/tunnel_grading.cpp
   src/tunnel_mesh.cpp
   src/tunnel_scene.cpp
   src/visibility_markers.cpp

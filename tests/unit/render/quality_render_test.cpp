@@ -56,14 +56,36 @@ class QualityRenderTest : public testing::GlTest {
     }
     return sum / (3.0 * kW * kH);
   }
+  // The share of pixels whose largest channel difference exceeds `levels`.
+  static double ShareOver(const Image& a, const Image& b, int levels) {
+    long over = 0;
+    for (std::size_t p = 0; p + 3 < a.rgba.size() && p + 3 < b.rgba.size(); p += 4) {
+      int worst = 0;
+      for (std::size_t c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(a.rgba[p + c]) - int(b.rgba[p + c])));
+      over += worst > levels;
+    }
+    return static_cast<double>(over) / (kW * kH);
+  }
 };
 
 TEST_F(QualityRenderTest, FastAtFullSizeMatchesFullQuality) {
   const Image full = Draw({.quality = Quality::kFull, .volume_scale = 2});
-  const Image fast = Draw({.quality = Quality::kFast, .volume_scale = 1});
+  const Image fast = Draw({.quality = Quality::kFast, .volume_scale = 1, .vertex_light = false});
   int max = 0;
   EXPECT_LT(MeanDifference(full, fast, &max), 0.5);
   EXPECT_LE(max, 4);
+}
+
+// The light interpolated between the graded mesh's vertices against the light per pixel: the
+// same picture but for a few levels, with the fire's light and the lamps in view.
+TEST_F(QualityRenderTest, VertexLightStaysCloseToPixelLight) {
+  const Image pixel = Draw({.quality = Quality::kFast, .volume_scale = 1, .vertex_light = false});
+  const Image vertex = Draw({.quality = Quality::kFast, .volume_scale = 1, .vertex_light = true});
+  int max = 0;
+  const double mean = MeanDifference(pixel, vertex, &max);
+  EXPECT_GT(mean, 0.0);  // the interpolation is drawn, not the pixel path again
+  EXPECT_LT(mean, 0.5) << "max " << max;
+  EXPECT_LT(ShareOver(pixel, vertex, 16), 0.002);
 }
 
 TEST_F(QualityRenderTest, FastAtHalfSizeStaysCloseToFullQuality) {

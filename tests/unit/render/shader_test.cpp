@@ -27,13 +27,45 @@ TEST(ShaderSpecTest, NumberSourceLinesCountsFromOne) {
   EXPECT_EQ(NumberSourceLines("a\n\nc"), "   1 | a\n   2 | \n   3 | c\n");
 }
 
-TEST(ShaderSpecTest, EveryBuiltinShaderHasEmbeddedSources) {
+TEST(ShaderSpecTest, EveryBuiltinShaderHasEmbeddedSourcesWithIncludesExpanded) {
   for (BuiltinShader which : AllBuiltinShaders()) {
     auto spec = BuiltinShaderSpec(which);
     ASSERT_TRUE(spec.ok()) << spec.status().ToString();
-    EXPECT_NE(spec->vertex.source.find("#version 330 core"), std::string::npos) << spec->vertex.file;
-    EXPECT_NE(spec->fragment.source.find("#version 330 core"), std::string::npos) << spec->fragment.file;
+    for (const ShaderStage* stage : {&spec->vertex, &spec->fragment}) {
+      EXPECT_NE(stage->source.find("#version 330 core"), std::string::npos) << stage->file;
+      EXPECT_EQ(stage->source.find("#include"), std::string::npos) << stage->file;
+    }
   }
+  auto tunnel = BuiltinShaderSpec(BuiltinShader::kTunnel);
+  ASSERT_TRUE(tunnel.ok());
+  EXPECT_NE(tunnel->fragment.source.find("vec3 TunnelLight(vec3 p, vec3 n)"), std::string::npos);
+}
+
+TEST(ShaderSpecTest, AnIncludedFileIsPutInPlaceOfItsLine) {
+  auto noise = EmbeddedShaderSource("noise.glsl");
+  ASSERT_TRUE(noise.ok());
+  auto expanded = ExpandShaderIncludes("x.frag", "#version 330 core\n#include \"noise.glsl\"\nvoid main() {}\n");
+  ASSERT_TRUE(expanded.ok()) << expanded.status().ToString();
+  EXPECT_EQ(*expanded, "#version 330 core\n" + std::string(*noise) + "void main() {}\n");
+}
+
+TEST(ShaderSpecTest, AnUnknownIncludeNamesTheFileAndLine) {
+  auto expanded = ExpandShaderIncludes("x.frag", "#version 330 core\n\n#include \"nope.glsl\"\n");
+  ASSERT_FALSE(expanded.ok());
+  EXPECT_EQ(expanded.status().code(), StatusCode::kNotFound);
+  EXPECT_NE(expanded.status().message().find("x.frag:3"), std::string::npos) << expanded.status().ToString();
+  EXPECT_NE(expanded.status().message().find("nope.glsl"), std::string::npos) << expanded.status().ToString();
+  EXPECT_EQ(ExpandShaderIncludes("x.frag", "#include \"noise.glsl\n").status().code(), StatusCode::kInvalidArgument);
+}
+
+TEST(ShaderSpecTest, ADefineGoesIntoBothStages) {
+  auto spec = BuiltinShaderSpec(BuiltinShader::kTunnel);
+  ASSERT_TRUE(spec.ok());
+  auto specialised = Specialise(std::move(*spec), "TS_VERTEX_LIGHT", {});
+  ASSERT_TRUE(specialised.ok());
+  EXPECT_TRUE(specialised->vertex.source.starts_with("#version 330 core\n#define TS_VERTEX_LIGHT\n"));
+  EXPECT_TRUE(specialised->fragment.source.starts_with("#version 330 core\n#define TS_VERTEX_LIGHT\n"));
+  EXPECT_EQ(specialised->name, "tunnel (TS_VERTEX_LIGHT)");
 }
 
 TEST(ShaderSpecTest, UnknownEmbeddedFileIsNotFound) {

@@ -35,17 +35,20 @@ TEST(ViewerOptionsTest, DefaultsNeedOnlyTheServer) {
 }
 
 TEST(ViewerOptionsTest, QualityMarkersAndPassesAreRead) {
-  auto o = Parse({"--server", "h:1", "--quality", "full", "--markers", "--benchmark", "--passes", "--volume-scale", "3"});
+  auto o = Parse({"--server", "h:1", "--quality", "full", "--markers", "--benchmark", "--passes", "--volume-scale", "3",
+                  "--pixel-light"});
   ASSERT_TRUE(o.ok()) << o.status().ToString();
   EXPECT_EQ(o->quality, render::Quality::kFull);
   EXPECT_TRUE(o->markers);
   EXPECT_TRUE(o->passes);
   EXPECT_EQ(o->volume_scale, 3);
+  EXPECT_FALSE(RenderOptionsOf(*o).vertex_light);
   auto d = Parse({"--server", "h:1"});
   ASSERT_TRUE(d.ok());
   EXPECT_EQ(d->quality, render::Quality::kFast);
   EXPECT_FALSE(d->markers);
   EXPECT_EQ(d->volume_scale, 2);
+  EXPECT_TRUE(RenderOptionsOf(*d).vertex_light);
 }
 
 TEST(ViewerOptionsTest, BadQualityOrVolumeScaleIsNamed) {

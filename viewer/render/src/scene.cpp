@@ -181,6 +181,7 @@ Status Scene::Draw(const Camera& camera, float aspect, float mix, float time_s) 
   frame.camera_forward = camera.Forward();
   frame.time_s = time_s;
   frame.quality = options_.quality;
+  frame.vertex_light = options_.vertex_light;
   Sample(mix, time_s, frame);
   pass_times_ = PassTimes{};
   pass_times_.setup_ms = clock.Lap();

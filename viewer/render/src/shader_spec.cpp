@@ -52,7 +52,58 @@ BuiltinDecl Declaration(BuiltinShader which) {
   return {};
 }
 
+// `source` (the embedded file `file`) with each line `#include "name"` replaced by the embedded
+// file `name`, itself expanded (at most kMaxIncludeDepth deep, so that a cycle ends in an error).
+// Textual, before the GLSL preprocessor: an included file guards itself with #ifndef.
+constexpr int kMaxIncludeDepth = 4;
+
+Result<std::string> ExpandIncludes(std::string_view file, std::string_view source, int depth) {
+  std::string out;
+  out.reserve(source.size());
+  int line_number = 0;
+  std::size_t start = 0;
+  while (start < source.size()) {
+    std::size_t end = source.find('\n', start);
+    if (end == std::string_view::npos) end = source.size();
+    const std::string_view line = source.substr(start, end - start);
+    ++line_number;
+    start = end + 1;
+    constexpr std::string_view kDirective = "#include \"";
+    if (!line.starts_with(kDirective)) {
+      out.append(line);
+      out += '\n';
+      continue;
+    }
+    const std::string where = std::string(file) + ":" + std::to_string(line_number);
+    const std::size_t close = line.find('"', kDirective.size());
+    if (close == std::string_view::npos) return Status::InvalidArgument(where + ": #include without a closing quote");
+    const std::string_view name = line.substr(kDirective.size(), close - kDirective.size());
+    if (depth >= kMaxIncludeDepth) {
+      return Status::InvalidArgument(where + ": #include \"" + std::string(name) + "\" nested more than " +
+                                     std::to_string(kMaxIncludeDepth) + " deep (a cycle?)");
+    }
+    auto included = EmbeddedShaderSource(name);
+    if (!included.ok()) return Status::NotFound(where + ": " + included.status().message());
+    auto expanded = ExpandIncludes(name, *included, depth + 1);
+    if (!expanded.ok()) return expanded.status();
+    out += *expanded;
+  }
+  return out;
+}
+
+Result<ShaderStage> BuiltinStage(const char* file) {
+  auto source = EmbeddedShaderSource(file);
+  if (!source.ok()) return source.status();
+  auto expanded = ExpandIncludes(file, *source, 0);
+  if (!expanded.ok()) return expanded.status();
+  return ShaderStage{file, std::move(*expanded)};
+}
+
 }  // namespace
+
+Result<std::string> ExpandShaderIncludes(std::string_view file, std::string_view source) {
+  return ExpandIncludes(file, source, 0);
+}
 
 std::span<const BuiltinShader> AllBuiltinShaders() { return kBuiltins; }
 
@@ -66,25 +117,23 @@ Result<std::string_view> EmbeddedShaderSource(std::string_view file) {
 Result<ShaderSpec> BuiltinShaderSpec(BuiltinShader which) {
   BuiltinDecl decl = Declaration(which);
   if (decl.name == nullptr) return Status::Internal("unknown built-in shader");
-  auto vertex = EmbeddedShaderSource(decl.vertex_file);
+  auto vertex = BuiltinStage(decl.vertex_file);
   if (!vertex.ok()) return vertex.status();
-  auto fragment = EmbeddedShaderSource(decl.fragment_file);
+  auto fragment = BuiltinStage(decl.fragment_file);
   if (!fragment.ok()) return fragment.status();
-  return ShaderSpec{decl.name,
-                    {decl.vertex_file, std::string(*vertex)},
-                    {decl.fragment_file, std::string(*fragment)},
-                    std::move(decl.attributes),
+  return ShaderSpec{decl.name, std::move(*vertex), std::move(*fragment), std::move(decl.attributes),
                     std::move(decl.uniforms)};
 }
 
-Result<ShaderSpec> SpecialiseFragment(ShaderSpec spec, const std::string& define,
-                                      std::span<const std::string_view> inactive) {
-  std::string& source = spec.fragment.source;
-  const std::size_t line_end = source.find('\n');
-  if (!source.starts_with("#version") || line_end == std::string::npos) {
-    return Status::InvalidArgument(spec.fragment.file + ": no #version line to put '#define " + define + "' after");
+Result<ShaderSpec> Specialise(ShaderSpec spec, const std::string& define, std::span<const std::string_view> inactive) {
+  for (ShaderStage* stage : {&spec.vertex, &spec.fragment}) {
+    std::string& source = stage->source;
+    const std::size_t line_end = source.find('\n');
+    if (!source.starts_with("#version") || line_end == std::string::npos) {
+      return Status::InvalidArgument(stage->file + ": no #version line to put '#define " + define + "' after");
+    }
+    source.insert(line_end + 1, "#define " + define + "\n");
   }
-  source.insert(line_end + 1, "#define " + define + "\n");
   spec.name += " (" + define + ")";
   for (std::string_view name : inactive) {
     std::erase(spec.attributes, name);

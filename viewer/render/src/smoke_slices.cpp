@@ -72,7 +72,7 @@ Result<std::unique_ptr<SmokeSlices>> SmokeSlices::Create(Renderer& renderer, con
   auto spec = BuiltinShaderSpec(BuiltinShader::kSmoke);
   if (!spec.ok()) return spec.status();
   constexpr std::string_view kInactive[] = {"a_temp0", "a_temp1", "u_fire_temperature_c", "u_display_max_c"};
-  auto smoke_only = SpecialiseFragment(std::move(*spec), "TS_NO_FLAME", kInactive);
+  auto smoke_only = Specialise(std::move(*spec), "TS_NO_FLAME", kInactive);
   if (!smoke_only.ok()) return smoke_only.status();
   auto smoke_only_program = renderer.CreateProgram(*smoke_only);
   if (!smoke_only_program.ok()) return smoke_only_program.status();

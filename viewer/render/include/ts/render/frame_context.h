@@ -24,6 +24,8 @@ struct FrameContext {
   // kFast lets pieces use their cheaper programs that draw the same pixels (TunnelMesh: one
   // program per surface); kFull draws exactly as before the fast path existed.
   Quality quality = Quality::kFull;
+  // With kFast: the tunnel's light computed per vertex of a graded mesh (TunnelMesh), not per pixel.
+  bool vertex_light = false;
 };
 
 }  // namespace ts::render

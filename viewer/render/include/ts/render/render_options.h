@@ -12,6 +12,9 @@ struct RenderOptions {
   // Fast path: the smoke, flames and particles are drawn at 1/volume_scale of the picture's size
   // per side (volume_layer.h). 1 draws them at full size through the layer.
   int volume_scale = 2;
+  // Fast path: the tunnel's lamp and fire light computed at the vertices of a mesh graded finer
+  // near the camera and interpolated (tunnel_mesh.h); false computes it per pixel, as kFull does.
+  bool vertex_light = true;
   // Distance markers every metre at eye height (visibility_markers.h).
   bool markers = false;
   // The effects, each on by default (the viewer's effects panel switches them):

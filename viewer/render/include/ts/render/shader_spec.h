@@ -33,16 +33,22 @@ enum class BuiltinShader { kTunnel, kFireBox, kSmoke, kCrossSection, kParticles,
 
 std::span<const BuiltinShader> AllBuiltinShaders();
 
-// The spec of a built-in program with its embedded sources. kNotFound when a stage's file was not
-// embedded (a build mistake).
+// The spec of a built-in program with its embedded sources, their #include lines expanded
+// (ExpandShaderIncludes). kNotFound when a stage's file was not embedded (a build mistake).
 Result<ShaderSpec> BuiltinShaderSpec(BuiltinShader which);
 
-// `spec` specialised: `define` ("TS_SURFACE 1") #defined in its fragment stage after the #version
-// line, " (define)" added to its name, and the attributes and uniforms the specialised program no
-// longer reads (`inactive`) left out of its interface. kInvalidArgument when the stage has no
+// `source`, the embedded file `file`, with every line `#include "name"` replaced by the embedded
+// file `name`, expanded in turn (GLSL 3.30 has no #include; the pieces two stages share, such as
+// the tunnel's lighting, live in one .glsl file). Textual, before the GLSL preprocessor, so a file
+// included twice guards itself with #ifndef. kNotFound naming "file:line" for an unknown file,
+// kInvalidArgument for a malformed line or nesting over 4 deep.
+Result<std::string> ExpandShaderIncludes(std::string_view file, std::string_view source);
+
+// `spec` specialised: `define` ("TS_SURFACE 1") #defined in both stages after the #version line,
+// " (define)" added to its name, and the attributes and uniforms the specialised program no
+// longer reads (`inactive`) left out of its interface. kInvalidArgument when a stage has no
 // #version line.
-Result<ShaderSpec> SpecialiseFragment(ShaderSpec spec, const std::string& define,
-                                      std::span<const std::string_view> inactive);
+Result<ShaderSpec> Specialise(ShaderSpec spec, const std::string& define, std::span<const std::string_view> inactive);
 
 // The embedded file `file` ("smoke.vert"); kNotFound when there is none.
 Result<std::string_view> EmbeddedShaderSource(std::string_view file);

@@ -1,8 +1,11 @@
 // The tunnel box as opaque geometry: road, two walls and ceiling facing inwards (the portals stay
 // open), drawn with the procedural "tunnel" program and lit by evenly spaced ceiling lamps and the
-// fire's glow. With FrameContext::quality kFast each surface (road, walls, ceiling) is drawn with
-// its own program, the tunnel shader compiled with TS_SURFACE: the same pixels, a third of the
-// material work per fragment on a CPU rasterizer.
+// fire's glow (tunnel_light.glsl). With FrameContext::quality kFast each surface (road, walls,
+// ceiling) is drawn with its own program, the tunnel shader compiled with TS_SURFACE: the same
+// pixels, a third of the material work per fragment on a CPU rasterizer. With
+// FrameContext::vertex_light too, the light is computed at the vertices of a mesh graded finer
+// near the camera (tunnel_grading.h, rebuilt when the camera's move changes its rings) and
+// interpolated: the one approximation here, measured in docs/bench/viewer-frame-rate.md.
 //
 // Ownership: created from and drawn with one Renderer, which must outlive it. Not thread-safe.
 #pragma once
@@ -14,6 +17,7 @@
 
 #include "ts/render/frame_context.h"
 #include "ts/render/renderer.h"
+#include "ts/render/tunnel_grading.h"
 #include "ts/render/tunnel_scene.h"
 #include "ts/status.h"
 
@@ -27,13 +31,29 @@ class TunnelMesh {
 
   Status Draw(Renderer& renderer, const FrameContext& frame);
 
+  // The triangles of one surface in a mesh.
+  struct TriangleRange {
+    std::size_t first = 0, count = 0;
+  };
+
+  // The graded mesh's rings (GradedRings) as last drawn; empty before a vertex-lit draw.
+  const std::vector<float>& rings() const { return rings_; }
+
  private:
   TunnelMesh() = default;
+  Status UpdateGradedMesh(Renderer& renderer, float camera_x_m);
+
   TunnelScene scene_;
+  RingGrading grading_;
   std::vector<glm::vec3> lamps_;
   std::unique_ptr<ShaderProgram> program_;
-  std::unique_ptr<ShaderProgram> surface_programs_[3];  // road, walls, ceiling
-  std::unique_ptr<Mesh> mesh_;
+  std::unique_ptr<ShaderProgram> surface_programs_[3];     // road, walls, ceiling
+  std::unique_ptr<ShaderProgram> vertex_lit_programs_[3];  // the same with TS_VERTEX_LIGHT
+  std::unique_ptr<Mesh> whole_mesh_;  // one quad per surface piece
+  TriangleRange whole_ranges_[3];
+  std::unique_ptr<Mesh> graded_mesh_;
+  std::vector<float> rings_;
+  TriangleRange graded_ranges_[3];
 };
 
 }  // namespace ts::render
