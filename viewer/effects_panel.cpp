@@ -7,8 +7,9 @@ namespace ts::viewer {
 bool DrawEffectsPanel(EffectsChoice& choice) {
   render::RenderOptions& o = choice.options;
   bool changed = false;
-  // Top right; the sensors and viewpoints panels start folded below it (no panel covers another).
-  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 300, 10), ImGuiCond_FirstUseEver);
+  // Top right, its right edge 10 px in whatever its width; the sensors and viewpoints panels start
+  // folded below it (no panel covers another).
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 10, 10), ImGuiCond_FirstUseEver, ImVec2(1, 0));
   ImGui::Begin("effects", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   changed |= ImGui::Checkbox("smoke and flames", &o.smoke);
   changed |= ImGui::Checkbox("flame particles", &choice.particles);
