@@ -164,15 +164,23 @@ TEST(CrashImportTest, AnImportKilledAtRandomMomentsLeavesTheExperimentWholeOrAbs
     ASSERT_TRUE(import::WriteBundle(*dense, bundle).ok());
   }
   // Three clean imports (the first warms the caches); the last one's moments, and its file as the
-  // reference.
+  // reference. The write lock is held for some 30 ms, watched every millisecond: a watcher kept off
+  // the cores that long (ctest runs other tests beside this one) misses it, so a calibration that
+  // saw no lock is tried again, up to 10 times in all.
   Calibration cal;
-  for (int i = 0; i < 3; ++i) {
+  for (int good = 0, tries = 0; good < 3; ++tries) {
     std::error_code ec;
     fs::remove(clean, ec);
     fs::copy_file(base, clean);
     auto calibration = CalibratedImport(clean, bundle);
+    if (!calibration.ok() && calibration.status().message().find("write lock seen: no") != std::string::npos &&
+        tries < 10) {
+      std::printf("[crash] calibration %d saw no write lock; again\n", tries);
+      continue;
+    }
     ASSERT_TRUE(calibration.ok()) << calibration.status().ToString();
     cal = *calibration;
+    ++good;
   }
   auto sample_ref = LoadFrom(base, "memorial-615b");
   auto dense_ref = LoadFrom(clean, kDense);
