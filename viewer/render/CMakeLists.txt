@@ -9,6 +9,7 @@ add_library(ts_render STATIC
   src/lighting.cpp
   src/particle_draw.cpp
   src/scene.cpp
+  src/screen_bounds.cpp
   src/sensor_marks.cpp
   src/shader_spec.cpp
   src/smoke_optics.cpp

@@ -117,6 +117,12 @@ class GlRenderer final : public Renderer {
         glBlendFuncSeparate(GL_ONE, GL_SRC_ALPHA, GL_ZERO, GL_ONE);
         break;
     }
+    if (state.scissor) {
+      glEnable(GL_SCISSOR_TEST);
+      glScissor(state.scissor->x, state.scissor->y, state.scissor->width, state.scissor->height);
+    } else {
+      glDisable(GL_SCISSOR_TEST);
+    }
     if (state.cull_back_faces) {
       glEnable(GL_CULL_FACE);
       glCullFace(GL_BACK);
@@ -128,6 +134,7 @@ class GlRenderer final : public Renderer {
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,
                    reinterpret_cast<const void*>(first * sizeof(std::uint32_t)));
     glBindVertexArray(0);
+    glDisable(GL_SCISSOR_TEST);  // a later blit or clear must not be cut by this draw's scissor
     if (std::string errors = TakeGlErrors(); !errors.empty()) {
       return Status::Internal("drawing with shader '" + gl_program->spec().name + "': GL error " + errors);
     }

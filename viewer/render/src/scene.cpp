@@ -173,6 +173,23 @@ Status Scene::DrawTransparent(const FrameContext& frame, float mix) {
   });
 }
 
+std::optional<VolumeLayer::DrawnBox> Scene::DrawnBox(const FrameContext& frame) const {
+  // Slices span the tunnel's cross-section; a metre more each way covers the grid's reach and
+  // the particles' billboards (1.2 m) near the walls.
+  constexpr float kMargin = 1.5f;
+  const glm::vec3 size = scene_.tunnel_size_m;
+  std::optional<std::pair<float, float>> x = smoke_->FastDrawnRangeX(frame);
+  if (particles_on_) {
+    for (const Particle& p : particles_.particles()) {
+      x = x ? std::pair{std::min(x->first, p.position.x), std::max(x->second, p.position.x)}
+            : std::pair{p.position.x, p.position.x};
+    }
+  }
+  if (!x) return VolumeLayer::DrawnBox{.nothing = true};
+  return VolumeLayer::DrawnBox{{x->first - kMargin, -0.5f * size.y - kMargin, -kMargin},
+                               {x->second + kMargin, 0.5f * size.y + kMargin, size.z + kMargin}};
+}
+
 Status Scene::Draw(const Camera& camera, float aspect, float mix, float time_s) {
   PassClock clock(renderer_, measure_passes_);
   FrameContext frame;
@@ -198,7 +215,7 @@ Status Scene::Draw(const Camera& camera, float aspect, float mix, float time_s) 
       frame.transparent_blend = Blend::kLayer;
       TS_RETURN_IF_ERROR(DrawTransparent(frame, mix));
       pass_times_.transparent_ms = clock.Lap();
-      TS_RETURN_IF_ERROR(layer_->End(renderer_));
+      TS_RETURN_IF_ERROR(layer_->End(renderer_, frame.view_projection, DrawnBox(frame)));
       pass_times_.composite_ms = clock.Lap();
       return Status::Ok();
     }

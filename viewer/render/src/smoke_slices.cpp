@@ -181,6 +181,15 @@ std::vector<SliceDraw> SmokeSlices::DrawOrder(const FrameContext& frame) const {
   return draws;
 }
 
+std::optional<std::pair<float, float>> SmokeSlices::FastDrawnRangeX(const FrameContext& frame) const {
+  std::optional<std::pair<float, float>> range;
+  for (const SliceDraw& d : DrawOrder(frame)) {
+    if (kinds_[static_cast<std::size_t>(d.slice)] == SliceKind::kClear) continue;
+    range = range ? std::pair{std::min(range->first, d.x_m), std::max(range->second, d.x_m)} : std::pair{d.x_m, d.x_m};
+  }
+  return range;
+}
+
 Status SmokeSlices::Draw(Renderer& renderer, const FrameContext& frame, float mix,
                          const std::function<Status(float distance_x)>& before_slice) {
   if (slices_.empty()) {

@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "ts/render/screen_bounds.h"
+
 namespace ts::render {
 
 Result<std::unique_ptr<VolumeLayer>> VolumeLayer::Create(Renderer& renderer) {
@@ -24,6 +26,7 @@ Result<std::unique_ptr<VolumeLayer>> VolumeLayer::Create(Renderer& renderer) {
 
 Status VolumeLayer::Begin(Renderer& renderer, int scale) {
   picture_ = renderer.bound();
+  scale_ = scale;
   const int w = std::max(1, (picture_.width + scale - 1) / scale);
   const int h = std::max(1, (picture_.height + scale - 1) / scale);
   if (!target_ || target_->width() != w || target_->height() != h) {
@@ -38,13 +41,20 @@ Status VolumeLayer::Begin(Renderer& renderer, int scale) {
   return copied;
 }
 
-Status VolumeLayer::End(Renderer& renderer) {
+Status VolumeLayer::End(Renderer& renderer, const glm::mat4& view_projection, const std::optional<DrawnBox>& drawn) {
   renderer.Rebind(picture_);
-  renderer.BindTargetTexture(*target_, 0);
   DrawState state;
   state.depth_test = false;
   state.depth_write = false;
   state.blend = Blend::kComposite;
+  if (drawn && drawn->nothing) return Status::Ok();
+  if (drawn) {
+    // Bilinear upsampling reads a layer pixel (scale picture pixels) beyond what was drawn.
+    const int margin = 2 * scale_ + 1;
+    state.scissor = ScreenBoundsOfBox(view_projection, drawn->lo, drawn->hi, picture_.width, picture_.height, margin);
+    if (state.scissor->width == 0 || state.scissor->height == 0) return Status::Ok();
+  }
+  renderer.BindTargetTexture(*target_, 0);
   return renderer.Draw(*program_, *triangle_, state);
 }
 

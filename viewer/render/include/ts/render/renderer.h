@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -84,11 +85,19 @@ enum class Blend {
   kComposite,
 };
 
+// A rectangle of pixels of the bound target, origin at the bottom left (OpenGL's window
+// coordinates).
+struct PixelRect {
+  int x = 0, y = 0, width = 0, height = 0;
+  bool operator==(const PixelRect&) const = default;
+};
+
 struct DrawState {
   bool depth_test = true;
   bool depth_write = true;
   Blend blend = Blend::kNone;
   bool cull_back_faces = false;
+  std::optional<PixelRect> scissor;  // set: only these pixels are drawn
 };
 
 // Where drawing goes now: a target, or the window's framebuffer (target null) of that size.

@@ -27,6 +27,8 @@
 #include <functional>
 #include <memory>
 #include <span>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "ts/render/frame_context.h"
@@ -64,6 +66,9 @@ class SmokeSlices {
 
   // The slices in the order Draw draws them (farthest along x first, the moving slice last).
   std::vector<SliceDraw> DrawOrder(const FrameContext& frame) const;
+  // The lowest and highest x of the slices the fast path draws this frame (the clear ones left
+  // out, the moving slice where it moved to); nothing when it draws none.
+  std::optional<std::pair<float, float>> FastDrawnRangeX(const FrameContext& frame) const;
 
   // Draws every slice back to front. `mix` in [0, 1]: 0 is `before`, 1 is `after`. When given,
   // `before_slice(d)` runs before each slice, d being that slice's distance along x from the eye,

@@ -11,6 +11,9 @@
 #pragma once
 
 #include <memory>
+#include <optional>
+
+#include <glm/glm.hpp>
 
 #include "ts/render/renderer.h"
 #include "ts/status.h"
@@ -24,8 +27,16 @@ class VolumeLayer {
   // REQUIRES: `scale` >= 1. kUnavailable when the picture's depth cannot be copied (a window whose
   // depth format differs from the targets'); nothing is bound differently then.
   Status Begin(Renderer& renderer, int scale);
-  // Composites the layer over the picture bound at Begin, and leaves that picture bound.
-  Status End(Renderer& renderer);
+  // What was drawn into the layer lies inside the box [lo, hi] (world space, m).
+  struct DrawnBox {
+    glm::vec3 lo{0.0f}, hi{0.0f};
+    bool nothing = false;  // nothing was drawn at all
+  };
+  // Composites the layer over the picture bound at Begin, and leaves that picture bound. With
+  // `drawn`, only over the pixels the box can cover (ScreenBoundsOfBox, grown by the upsampling's
+  // reach): elsewhere the layer holds nothing, so those pixels stay as they are either way, and a
+  // CPU rasterizer is spared blending them. Nothing at all when the box is off screen.
+  Status End(Renderer& renderer, const glm::mat4& view_projection, const std::optional<DrawnBox>& drawn);
 
   // The layer's size after the last Begin.
   int width() const { return target_ ? target_->width() : 0; }
@@ -37,6 +48,7 @@ class VolumeLayer {
   std::unique_ptr<Mesh> triangle_;
   std::unique_ptr<RenderTarget> target_;
   Binding picture_;
+  int scale_ = 1;
 };
 
 }  // namespace ts::render
