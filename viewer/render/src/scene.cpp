@@ -173,9 +173,9 @@ Status Scene::DrawTransparent(const FrameContext& frame, float mix) {
   });
 }
 
-std::optional<VolumeLayer::DrawnBox> Scene::DrawnBox(const FrameContext& frame) const {
-  // Slices span the tunnel's cross-section; a metre more each way covers the grid's reach and
-  // the particles' billboards (1.2 m) near the walls.
+VolumeLayer::DrawnBox Scene::DrawnBox(const FrameContext& frame) const {
+  // Slices span the tunnel's cross-section; 1.5 m more each way covers the particles' billboards
+  // (1.2 m across) wherever a particle is.
   constexpr float kMargin = 1.5f;
   const glm::vec3 size = scene_.tunnel_size_m;
   std::optional<std::pair<float, float>> x = smoke_->FastDrawnRangeX(frame);

@@ -90,7 +90,7 @@ class Scene {
   Status DrawOpaque(const FrameContext& frame, float mix);
   Status DrawTransparent(const FrameContext& frame, float mix);
   // Where the fast path's transparent pass drew: its slices' and particles' box.
-  std::optional<VolumeLayer::DrawnBox> DrawnBox(const FrameContext& frame) const;
+  VolumeLayer::DrawnBox DrawnBox(const FrameContext& frame) const;
   Renderer& renderer_;
   TunnelScene scene_;
   std::unique_ptr<TunnelMesh> tunnel_;

@@ -26,8 +26,8 @@
 
 #include <functional>
 #include <memory>
-#include <span>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
