@@ -58,7 +58,6 @@ vec3 CeilingAlbedo(vec3 p) {
 
 void main() {
   vec3 p = v_position;
-  vec3 n = normalize(v_normal);
   // TS_SURFACE, when defined (TunnelMesh's fast path compiles one program per surface), makes the
   // surface a constant, so that only its own material is computed: a CPU rasterizer evaluates
   // both sides of a per-fragment choice.
@@ -72,7 +71,7 @@ void main() {
 #ifdef TS_VERTEX_LIGHT
   vec3 light = v_light;
 #else
-  vec3 light = TunnelLight(p, n);
+  vec3 light = TunnelLight(p, normalize(v_normal));
 #endif
 
   vec3 colour = albedo * light;

@@ -36,9 +36,6 @@ class TunnelMesh {
     std::size_t first = 0, count = 0;
   };
 
-  // The graded mesh's rings (GradedRings) as last drawn; empty before a vertex-lit draw.
-  const std::vector<float>& rings() const { return rings_; }
-
  private:
   TunnelMesh() = default;
   Status UpdateGradedMesh(Renderer& renderer, float camera_x_m);
