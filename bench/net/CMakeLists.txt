@@ -17,7 +17,7 @@ add_executable(ts_bench_server
   src/server_log.cpp
 )
 target_link_libraries(ts_bench_server PRIVATE
-  ts::store ts::import ts::core ts::client ts::proto Boost::headers Threads::Threads ts_warnings)
+  ts::store ts::import ts::core ts::client ts::proto ts::transport Boost::headers Threads::Threads ts_warnings)
 target_compile_definitions(ts_bench_server PRIVATE
   TS_BENCH_SERVER_BINARY="$<TARGET_FILE:tunnelsight-server>"
   TS_BENCH_MEMORIAL_BUNDLE="${PROJECT_SOURCE_DIR}/samples/memorial-615b"

@@ -44,6 +44,11 @@ struct Server::Impl {
   std::unique_ptr<service::Service> service;
   std::unique_ptr<stream::StreamServer> streams;
   std::shared_ptr<net::ConnectionRegistry> registry = std::make_shared<net::ConnectionRegistry>();
+  // The keyframe writers' io_context: before `io`, so that sessions (whose second descriptors it
+  // holds) are all gone before it is.
+  asio::io_context bulk_io;
+  std::optional<asio::executor_work_guard<asio::io_context::executor_type>> bulk_work{bulk_io.get_executor()};
+  std::vector<std::thread> bulk_threads;
   asio::io_context io;
   std::optional<asio::executor_work_guard<asio::io_context::executor_type>> work{io.get_executor()};
   // After the io_context, so that tasks a forced stop abandoned (holding sessions, sockets and
@@ -63,16 +68,23 @@ struct Server::Impl {
     if (streams) streams->ExperimentChanged(name);
   }
 
-  void RunIo() {
-    // No exception may end a network thread silently: log it and keep serving.
+  // Runs `context` until it has no more work. No exception may end a thread silently: it is logged
+  // and the thread keeps serving.
+  void Run(asio::io_context& context, const char* thread) {
     for (;;) {
       try {
-        io.run();
-        break;
+        context.run();
+        return;
       } catch (const std::exception& e) {
-        if (config.session.log) config.session.log(std::string("network thread: unexpected exception: ") + e.what());
+        if (config.session.log) config.session.log(std::string(thread) + ": unexpected exception: " + e.what());
       }
     }
+  }
+
+  void RunBulk() { Run(bulk_io, "keyframe writer"); }
+
+  void RunIo() {
+    Run(io, "network thread");
     std::lock_guard lock(io_mu);
     --io_running;
     io_done.notify_all();
@@ -128,6 +140,7 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
                                                          stream::StreamServer::Lanes{post_to(impl->request_workers.get()),
                                                                                      post_to(impl->stream_workers.get())},
                                                          stream::MonotonicClock().AsFunction(), config.stream);
+  config.session.bulk_io = config.write_threads > 0 ? &impl->bulk_io : nullptr;
   auto listener = net::Listener::Open(impl->io, asio::ip::tcp::endpoint(address, config.port), impl->streams->Factory(),
                                       std::make_shared<const net::SessionOptions>(config.session), impl->registry);
   if (!listener.ok()) return listener.status();
@@ -135,6 +148,7 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
   impl->config = std::move(config);
   impl->listener->Start();
 
+  for (int i = 0; i < impl->config.write_threads; ++i) impl->bulk_threads.emplace_back([raw = impl.get()] { raw->RunBulk(); });
   const int n = std::max(1, impl->config.io_threads);
   impl->io_running = n;
   for (int i = 0; i < n; ++i) impl->io_threads.emplace_back([raw = impl.get()] { raw->RunIo(); });
@@ -166,6 +180,14 @@ void Server::Shutdown() {
   s.request_workers->join();
   if (!drained) s.stream_workers->stop();
   s.stream_workers->join();
+
+  // The keyframe writers, while the network threads still run to take their last completions:
+  // once every session is closed (its socket shut down) a write in flight fails at once.
+  const bool closed = drained || s.registry->WaitUntilEmpty(Clock::now() + s.config.shutdown_grace);
+  s.bulk_work.reset();
+  if (!closed) s.bulk_io.stop();
+  for (auto& t : s.bulk_threads) t.join();
+  s.bulk_threads.clear();
 
   s.work.reset();
   {

@@ -2,7 +2,7 @@
 # (ts_server_lib), plus the real tunnelsight-server binary and its flag parsing.
 ts_add_test_binary(integration_tests LABEL integration
   SOURCES test_support.cpp server_test.cpp session_test.cpp server_binary_test.cpp flags_test.cpp query_test.cpp
-          tls_test.cpp
+          tls_test.cpp bulk_lane_test.cpp
   LIBS ts_server_lib ts::client ts::net ts::transport ts::proto ts::store ts::import ts::core ts_test_support)
 target_compile_definitions(integration_tests PRIVATE TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>")
 add_dependencies(integration_tests tunnelsight-server)

@@ -18,6 +18,7 @@
 #include <iterator>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -40,6 +41,7 @@ using Clock = std::chrono::steady_clock;
 constexpr int kClientCounts[] = {1, 8, 32, 64};
 constexpr int kComparisonClientCounts[] = {1, 32};
 constexpr int kLoadClients = 32;
+constexpr int kTargetRounds = 5;  // of the 32-client throughput target
 constexpr int kQueries = 200;  // of each kind
 constexpr int kServerThreads = 2;
 
@@ -50,6 +52,10 @@ struct Args {
   PhaseTiming timing;
   bool keep = false;
   bool nice_load = false;  // --nice-load: the streaming clients at nice 19
+  // --only N --repeat R: after the warm-up, only the throughput phases for N clients, R times
+  // (for A/B runs of server changes); no report.
+  int only_clients = 0;
+  int repeat = 1;
 };
 
 std::optional<double> ParseSeconds(const std::string& text) {
@@ -86,6 +92,13 @@ Result<Args> ParseArgs(int argc, char** argv) {
         return Status::InvalidArgument("--server-env: '" + value + "' is not NAME=VALUE");
       }
       a.server_env.push_back(value);
+    } else if (flag == "--only" || flag == "--repeat") {
+      int v = 0;
+      const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+      if (ec != std::errc() || end != value.data() + value.size() || v < 1 || v > 256) {
+        return Status::InvalidArgument(flag + ": '" + value + "' is not a whole number from 1 to 256");
+      }
+      (flag == "--only" ? a.only_clients : a.repeat) = v;
     } else if (flag == "--warmup-s" || flag == "--measure-s") {
       const auto s = ParseSeconds(value);
       if (!s) return Status::InvalidArgument(flag + ": '" + value + "' is not a number of seconds from 0 to 600");
@@ -177,6 +190,39 @@ std::string FileText(const fs::path& file) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+std::string Gbps(const Throughput& t) {
+  char text[96];
+  std::snprintf(text, sizeof text, "%5.2f GB/s (cpu %.2f + %.2f)", t.BytesPerSecond() / 1e9,
+                t.cpu.server_cores, t.cpu.bench_cores);
+  return text;
+}
+
+// --only N: the raw baselines and N skimming clients, side by side, `repeat` times.
+Status Explore(const Args& args, const BenchResults& r, const ServerProcess& s) {
+  const int n = args.only_clients;
+  for (int rep = 0; rep < args.repeat; ++rep) {
+    auto same = MeasureRawLoopback(n, r.warm.max_frame_bytes, 1, SenderPlacement::kSameProcess, args.timing, s.pid());
+    auto child = MeasureRawLoopback(n, r.warm.max_frame_bytes, 1, SenderPlacement::kChildProcess, args.timing, s.pid());
+    auto footprint = MeasureRawLoopback(n, r.warm.max_frame_bytes, r.warm.keyframes_total,
+                                        SenderPlacement::kSameProcess, args.timing, s.pid());
+    auto phase = RunStreamPhase(ClientKind::kSkim, s, r.scenario, n, args.timing);
+    if (!same.ok()) return same.status();
+    if (!child.ok()) return child.status();
+    if (!footprint.ok()) return footprint.status();
+    if (!phase.ok()) return phase.status();
+    const Throughput& t = phase->row.server;
+    const double kf = static_cast<double>(phase->row.delta.keyframes);
+    std::printf("%d clients: server %s, %.1f switches/keyframe | raw same %s | raw child %s | raw footprint %s | "
+                "ratio %.0f %% / %.0f %% / %.0f %%\n",
+                n, Gbps(t).c_str(), kf > 0 ? static_cast<double>(t.cpu.server_context_switches) / kf : 0.0,
+                Gbps(*same).c_str(), Gbps(*child).c_str(), Gbps(*footprint).c_str(),
+                100 * t.BytesPerSecond() / same->BytesPerSecond(), 100 * t.BytesPerSecond() / child->BytesPerSecond(),
+                100 * t.BytesPerSecond() / footprint->BytesPerSecond());
+    std::fflush(stdout);
+  }
+  return Status::Ok();
+}
+
 Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
   const auto started = Clock::now();
   r.machine = DescribeMachine();
@@ -223,12 +269,18 @@ Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
   r.after_warm = *counters;
   if (auto m = s.Memory(); m.ok()) r.rss_warm_kib = m->rss_kib;
 
+  if (args.only_clients > 0) {
+    TS_RETURN_IF_ERROR(Explore(args, r, s));
+    (void)s.Stop(std::chrono::seconds(10));
+    return Status::Ok();
+  }
+
   for (int n : kClientCounts) {
-    auto raw = MeasureRawLoopback(n, r.warm.max_frame_bytes, 1, args.timing, s.pid());
+    auto raw = MeasureRawLoopback(n, r.warm.max_frame_bytes, 1, SenderPlacement::kSameProcess, args.timing, s.pid());
     if (!raw.ok()) return raw.status();
     r.raw.push_back(*raw);
     auto raw_footprint =
-        MeasureRawLoopback(n, r.warm.max_frame_bytes, r.warm.keyframes_total, args.timing, s.pid());
+        MeasureRawLoopback(n, r.warm.max_frame_bytes, r.warm.keyframes_total, SenderPlacement::kSameProcess, args.timing, s.pid());
     if (!raw_footprint.ok()) return raw_footprint.status();
     r.raw_footprint.push_back(*raw_footprint);
     auto phase = RunStreamPhase(ClientKind::kSkim, s, r.scenario, n, args.timing);
@@ -236,6 +288,7 @@ Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
     phase->row.raw = *raw;
     phase->row.raw_footprint = *raw_footprint;
     r.streams.push_back(phase->row);
+    if (n == kLoadClients) r.target_rounds.push_back(TargetRound{*raw, *raw_footprint, phase->row.server});
     if (n == 64) {
       r.rss_64_kib = phase->rss_last_kib;
       r.rss_64_max_kib = phase->rss_max_kib;
@@ -244,6 +297,23 @@ Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
              " GB/s, raw " + std::to_string(raw->BytesPerSecond() / 1e9) + " GB/s (one message), " +
              std::to_string(raw_footprint->BytesPerSecond() / 1e9) + " GB/s (the frame cache's footprint)");
   }
+  // The 32-client target's further rounds (report.h), after the other rows rather than right after
+  // the first round, so that the rounds spread over more of the machine's drift.
+  for (int round = 1; round < kTargetRounds; ++round) {
+    auto raw = MeasureRawLoopback(kLoadClients, r.warm.max_frame_bytes, 1, SenderPlacement::kSameProcess, args.timing,
+                                  s.pid());
+    if (!raw.ok()) return raw.status();
+    auto raw_footprint = MeasureRawLoopback(kLoadClients, r.warm.max_frame_bytes, r.warm.keyframes_total,
+                                            SenderPlacement::kSameProcess, args.timing, s.pid());
+    if (!raw_footprint.ok()) return raw_footprint.status();
+    auto phase = RunStreamPhase(ClientKind::kSkim, s, r.scenario, kLoadClients, args.timing);
+    if (!phase.ok()) return Status(phase.status().code(), "target round: " + phase.status().message());
+    r.target_rounds.push_back(TargetRound{*raw, *raw_footprint, phase->row.server});
+    Progress("target round " + std::to_string(round + 1) + ": " +
+             std::to_string(phase->row.server.BytesPerSecond() / 1e9) + " GB/s, raw " +
+             std::to_string(raw->BytesPerSecond() / 1e9) + " / " + std::to_string(raw_footprint->BytesPerSecond() / 1e9));
+  }
+
   // The costlier clients, for comparison: on a machine whose cores the clients share with the
   // server, what a client spends per byte is taken from the server.
   for (ClientKind kind : {ClientKind::kLight, ClientKind::kSceneClient}) {
@@ -353,6 +423,7 @@ int Main(int argc, char** argv) {
     std::cerr << "ts_bench_server: " << status.ToString() << "\n";
     return 1;
   }
+  if (args->only_clients > 0) return 0;
   const std::string report = RenderMarkdown(results);
   std::cout << report;
   if (!args->out.empty()) {
@@ -371,4 +442,7 @@ int Main(int argc, char** argv) {
 }  // namespace
 }  // namespace ts::bench
 
-int main(int argc, char** argv) { return ts::bench::Main(argc, argv); }
+int main(int argc, char** argv) {
+  if (argc > 1 && std::string_view(argv[1]) == "--raw-sender") return ts::bench::RunRawSender(argc, argv);
+  return ts::bench::Main(argc, argv);
+}

@@ -1,9 +1,11 @@
 #include "report.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
 #include "skim_decoder.h"
+#include "ts/transport/any_stream.h"
 
 namespace ts::bench {
 namespace {
@@ -36,6 +38,19 @@ void LatencyRow(std::ostringstream& out, const std::string& what, const LatencyS
       << (s.first_failure.empty() ? "" : " (" + s.first_failure + ")") << " |\n";
 }
 
+double RatioToRaw(const TargetRound& t) { return t.server.BytesPerSecond() / t.raw.BytesPerSecond(); }
+double RatioToFootprint(const TargetRound& t) { return t.server.BytesPerSecond() / t.raw_footprint.BytesPerSecond(); }
+
+// The median of `of` over `rounds` (the mean of the middle two for an even count). REQUIRES: not empty.
+template <typename Of>
+double MedianOf(const std::vector<TargetRound>& rounds, Of of) {
+  std::vector<double> v;
+  for (const TargetRound& t : rounds) v.push_back(of(t));
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 }  // namespace
 
 std::string RenderMarkdown(const BenchResults& r) {
@@ -50,7 +65,8 @@ std::string RenderMarkdown(const BenchResults& r) {
       << "| commit | " << r.commit << " |\n"
       << "| build | " << r.build_type << " |\n"
       << "| load average (1, 5, 15 min) | at start " << r.load_start << "; at end " << r.load_end << " |\n"
-      << "| server | `tunnelsight-server --threads " << r.server_threads << "` (child process, 2 network threads)";
+      << "| server | `tunnelsight-server --threads " << r.server_threads
+      << "` (child process, 2 network threads, 2 keyframe writers)";
   for (const auto& e : r.server_env) out << ", environment `" << e << "`";
   if (r.scenario.nice) out << "; the streaming clients run at nice 19 (`--nice-load`)";
   out << " |\n"
@@ -84,7 +100,9 @@ std::string RenderMarkdown(const BenchResults& r) {
       << "message) but do not decode values. SceneClients are the real client library, which decodes every "
       << "keyframe on its reader thread.\n"
       << "- Raw loopback: an in-process Boost.Asio sender on 2 threads writes " << r.warm.max_frame_bytes
-      << "-byte messages back to back (one `async_write` in flight per connection) to N reader threads doing "
+      << "-byte messages back to back (one `async_write` in flight per connection, up to "
+      << transport::kMaxWriteBytes / 1024 << " KiB per system call as the server's writes: `transport::LargeWrites`) "
+      << "to N reader threads doing "
       << "blocking `recv` into a 256 KiB buffer (the light clients' buffer size), twice: with *one* message, "
       << "the same cache-hot bytes copied by every write, and with *" << r.warm.keyframes_total
       << " distinct* messages, each connection walking them from its own start, so that the sender reads from "
@@ -153,6 +171,30 @@ std::string RenderMarkdown(const BenchResults& r) {
     }
   }
 
+  if (!r.target_rounds.empty()) {
+    out << "\n## Throughput with 32 clients, round by round\n\n"
+        << "This machine's loopback throughput drifts by more than the target's margin from one minute to the next "
+        << "(the raw baseline alone varies by a third between rounds), so the 32-client target rests on "
+        << r.target_rounds.size() << " rounds, each the raw baselines and then the server, one after the other; the "
+        << "first is the 32-client row above. The verdict takes the median of the rounds' ratios.\n\n"
+        << "| round | server → 32 clients | raw, one message | raw, frame-cache footprint | ratio to each | CPU "
+           "server / bench / others |\n|---:|---:|---:|---:|---:|---|\n";
+    for (std::size_t i = 0; i < r.target_rounds.size(); ++i) {
+      const TargetRound& t = r.target_rounds[i];
+      out << "| " << i + 1 << " | " << GBs(t.server.BytesPerSecond()) << Busy(t.server.cpu) << " | "
+          << GBs(t.raw.BytesPerSecond()) << Busy(t.raw.cpu) << " | " << GBs(t.raw_footprint.BytesPerSecond())
+          << Busy(t.raw_footprint.cpu) << " | "
+          << Fixed(100 * t.server.BytesPerSecond() / t.raw.BytesPerSecond(), 0) << " % / "
+          << Fixed(100 * t.server.BytesPerSecond() / t.raw_footprint.BytesPerSecond(), 0) << " % | "
+          << Cpu(t.server.cpu, true) << " |\n";
+    }
+    out << "| median | " << GBs(MedianOf(r.target_rounds, [](const TargetRound& t) { return t.server.BytesPerSecond(); }))
+        << " | " << GBs(MedianOf(r.target_rounds, [](const TargetRound& t) { return t.raw.BytesPerSecond(); })) << " | "
+        << GBs(MedianOf(r.target_rounds, [](const TargetRound& t) { return t.raw_footprint.BytesPerSecond(); }))
+        << " | " << Fixed(100 * MedianOf(r.target_rounds, RatioToRaw), 0) << " % / "
+        << Fixed(100 * MedianOf(r.target_rounds, RatioToFootprint), 0) << " % | |\n";
+  }
+
   out << "\n## Seek to first keyframe\n\n"
       << "The real SceneClient plays the same scene at 1x (looping, the server's default lookahead) and seeks "
       << r.seek_options.seeks << " times to random keyframe times, each at least " << r.seek_options.min_jump
@@ -208,20 +250,26 @@ std::string RenderMarkdown(const BenchResults& r) {
   auto verdict = [&](bool pass, bool disturbed) {
     return pass || !disturbed ? Verdict(pass) : std::string("**NOT COMPARABLE**");
   };
-  for (const auto& row : r.streams) {
-    if (row.kind != ClientKind::kSkim || row.server.clients != 32 || !row.raw || !row.raw_footprint) continue;
-    const bool disturbed = row.server.cpu.other_cores > kBusyCores;
-    auto line = [&](const std::string& baseline, const Throughput& raw) {
-      const double ratio = row.server.BytesPerSecond() / raw.BytesPerSecond();
-      // A slowed baseline flatters the ratio: then not even a pass counts.
-      const bool raw_disturbed = raw.cpu.other_cores > kBusyCores;
-      out << "| throughput with 32 clients >= 70 % of raw loopback (" << baseline << ") | "
-          << GBs(row.server.BytesPerSecond()) << " of " << GBs(raw.BytesPerSecond()) << " = " << Fixed(100 * ratio, 0)
-          << " % | " << (raw_disturbed ? std::string("**NOT COMPARABLE**") : verdict(ratio >= 0.70, disturbed))
-          << " |\n";
+  if (!r.target_rounds.empty()) {
+    // A round whose baseline was slowed flatters its ratio, and one whose server phase was slowed
+    // understates it: the verdict counts only undisturbed rounds, and says so when there are none.
+    auto line = [&](const std::string& baseline, double (*ratio)(const TargetRound&), bool footprint) {
+      std::vector<TargetRound> clean;
+      for (const TargetRound& t : r.target_rounds) {
+        const Throughput& raw = footprint ? t.raw_footprint : t.raw;
+        if (raw.cpu.other_cores <= kBusyCores && t.server.cpu.other_cores <= kBusyCores) clean.push_back(t);
+      }
+      out << "| throughput with 32 clients >= 70 % of raw loopback (" << baseline << "), median of "
+          << clean.size() << " undisturbed rounds of " << r.target_rounds.size() << " | ";
+      if (clean.empty()) {
+        out << "– | **NOT COMPARABLE** |\n";
+        return;
+      }
+      const double median = MedianOf(clean, ratio);
+      out << Fixed(100 * median, 0) << " % | " << Verdict(median >= 0.70) << " |\n";
     };
-    line("one cache-hot message", *row.raw);
-    line("messages spanning the frame cache's footprint", *row.raw_footprint);
+    line("one cache-hot message", RatioToRaw, false);
+    line("messages spanning the frame cache's footprint", RatioToFootprint, true);
   }
   const bool idle_disturbed = r.idle_latency_cpu.other_cores > kBusyCores;
   const bool load_disturbed = r.load_during_latency.cpu.other_cores > kBusyCores;

@@ -35,6 +35,12 @@ struct ServerCounters {
   std::uint64_t frames_computed = 0, keyframes_sent = 0;
 };
 
+// One round of the 32-client target: the two raw baselines and the server, measured one after the
+// other.
+struct TargetRound {
+  Throughput raw, raw_footprint, server;
+};
+
 struct BenchResults {
   MachineInfo machine;
   std::string date, commit, build_type, load_start, load_end;
@@ -48,6 +54,7 @@ struct BenchResults {
   ServerCounters after_warm, after_throughput, at_end;
   std::vector<Throughput> raw, raw_footprint;  // per N: one hot message; keyframes_total distinct ones
   std::vector<StreamRow> streams;
+  std::vector<TargetRound> target_rounds;  // the first is the 32-client row of `streams`
   LatencyStats seek_idle, seek_loaded;
   SeekOptions seek_options;
   QueryLatency queries, queries_idle;

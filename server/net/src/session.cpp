@@ -1,6 +1,8 @@
 #include "ts/net/session.h"
 
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <vector>
 
@@ -41,7 +43,7 @@ void PushChannel::Push(std::string key, const v1::Envelope& message, PushCallbac
 }
 
 void PushChannel::PushFrame(std::string key, std::string frame, PushCallback done) {
-  PushParts(std::move(key), std::move(frame), {}, nullptr, std::move(done));
+  PushParts(std::move(key), std::move(frame), {}, PushLane::kPrompt, nullptr, std::move(done));
 }
 
 // The handler's way back to its session: holds it weakly, so a handler that outlives its
@@ -51,10 +53,10 @@ class Session::Channel final : public PushChannel {
   explicit Channel(const std::shared_ptr<Session>& session)
       : session_(session), executor_(session->stream_.get_executor()) {}
 
-  void PushParts(std::string key, std::string head, std::vector<SharedBytes> parts, PushStarted started,
-                 PushCallback done) override {
+  void PushParts(std::string key, std::string head, std::vector<SharedBytes> parts, PushLane lane,
+                 PushStarted started, PushCallback done) override {
     // The strand's executor stays valid while the io_context lives, even after the session is gone.
-    asio::post(executor_, [weak = session_, push = PendingPush{std::move(key), std::move(head), std::move(parts),
+    asio::post(executor_, [weak = session_, push = PendingPush{std::move(key), std::move(head), std::move(parts), lane,
                                                                 std::move(started), std::move(done)}]() mutable {
       if (auto self = weak.lock()) {
         self->QueuePush(std::move(push));
@@ -83,6 +85,27 @@ Session::Session(asio::ip::tcp::socket socket, HandlerFactory factory, std::shar
   // waits for the peer's (possibly delayed) ACK.
   boost::system::error_code ignored;
   stream_.socket().set_option(asio::ip::tcp::no_delay(true), ignored);
+  if (options_->bulk_io && !options_->tls) OpenBulkLane();
+}
+
+// A second descriptor of the socket, registered with the bulk io_context (its own epoll set). On
+// any failure the session simply writes everything on the network threads.
+void Session::OpenBulkLane() {
+  const int fd = ::dup(stream_.socket().native_handle());
+  if (fd < 0) return;
+  boost::system::error_code ec;
+  const auto protocol = stream_.socket().local_endpoint(ec).protocol();
+  if (ec) {
+    ::close(fd);
+    return;
+  }
+  auto socket = std::make_unique<asio::ip::tcp::socket>(asio::make_strand(*options_->bulk_io));
+  socket->assign(protocol, fd, ec);
+  if (ec) {
+    ::close(fd);
+    return;
+  }
+  bulk_socket_ = std::move(socket);
 }
 
 Session::~Session() {
@@ -390,8 +413,11 @@ void Session::DoWrite() {
   }
   writing_parts_.clear();
   writing_push_ = nullptr;
+  const bool replies = !writing_frames_.empty();
   PushStarted started;
-  if (!pushes_.empty()) {
+  const bool has_push = !pushes_.empty();
+  const bool bulk = has_push && !replies && bulk_socket_ && pushes_.front().lane == PushLane::kBulk;
+  if (has_push) {
     PendingPush push = std::move(pushes_.front());
     pushes_.pop_front();
     writing_frames_.push_back(std::move(push.head));
@@ -404,11 +430,27 @@ void Session::DoWrite() {
   writing_buffers_.clear();
   for (const std::string& frame : writing_frames_) writing_buffers_.push_back(asio::buffer(frame));
   for (const SharedBytes& part : writing_parts_) writing_buffers_.push_back(asio::buffer(*part));
-  stream_.AsyncWrite(
-      writing_buffers_,
-      [self = shared_from_this()](const boost::system::error_code& ec, std::size_t) { self->OnWrite(ec); });
+  if (bulk) {
+    WriteOnBulkLane();
+  } else {
+    stream_.AsyncWrite(
+        writing_buffers_,
+        [self = shared_from_this()](const boost::system::error_code& ec, std::size_t) { self->OnWrite(ec); });
+  }
   // Told once the write is booked, so that the sender's next push can wait right behind it.
   if (started) started();
+}
+
+// Started on the bulk strand, so that even the first system call (Asio tries the write at once)
+// runs on a bulk thread; the completion comes back to this session's strand. writing_buffers_ is
+// not touched on the strand until then.
+void Session::WriteOnBulkLane() {
+  asio::post(bulk_socket_->get_executor(), [self = shared_from_this()] {
+    asio::async_write(*self->bulk_socket_, self->writing_buffers_, transport::LargeWrites(),
+                      [self](const boost::system::error_code& ec, std::size_t) {
+                        asio::post(self->stream_.get_executor(), [self, ec] { self->OnWrite(ec); });
+                      });
+  });
 }
 
 void Session::OnWrite(const boost::system::error_code& ec) {
@@ -498,7 +540,13 @@ void Session::CloseNow() {
   if (phase_ == Phase::kClosed) return;
   phase_ = Phase::kClosed;
   timer_.cancel();
-  stream_.Close();
+  stream_.Close();  // shuts the socket down: a bulk write in flight fails at once
+  if (bulk_socket_) {
+    asio::post(bulk_socket_->get_executor(), [self = shared_from_this()] {
+      boost::system::error_code ignored;
+      self->bulk_socket_->close(ignored);
+    });
+  }
   // writing_frames_ and writing_parts_ are left alone: a write that was in flight still refers to
   // them until its (aborted) completion runs.
   DropPushes();

@@ -533,7 +533,13 @@ void StreamConnection::Evaluate(Scene& scene) {
   }
   // The most urgent missing keyframe goes out next; one in flight already for it is left alone,
   // one in flight for another (a seek, a moved pair) is overtaken (replaced if still unsent).
-  if (!missing.empty() && (!scene.pending || scene.pending->index != missing.front())) Issue(scene, missing.front());
+  if (!missing.empty() && (!scene.pending || scene.pending->index != missing.front())) {
+    // The pair at the playback time is what the client shows now (after a seek, a step, a new
+    // spec); the rest is sent ahead of need.
+    const std::uint32_t next = missing.front();
+    const bool prompt = next == wanted[0] || (wanted.size() > 1 && next == wanted[1]);
+    Issue(scene, next, prompt);
+  }
   for (std::size_t i = 1; i < missing.size() && i <= kPrefetch; ++i) {
     core_->frames.Prefetch({scene.model, scene.plan.fields, scene.plan.nearest_sensor, scene.plan.grid,
                             scene.times[missing[i]], scene.plan.encoding});
@@ -541,15 +547,15 @@ void StreamConnection::Evaluate(Scene& scene) {
   if (auto wait = NextChangeIn(scene.times, clock, now, scene.lookahead_s)) ScheduleTick(scene, *wait);
 }
 
-void StreamConnection::Issue(Scene& scene, std::uint32_t index) {
+void StreamConnection::Issue(Scene& scene, std::uint32_t index, bool prompt) {
   const std::uint64_t issue = next_issue_++;
-  scene.pending = Scene::Pending{issue, index};
+  scene.pending = Scene::Pending{issue, index, prompt};
   FrameCache::Request request{scene.model,     scene.plan.fields,  scene.plan.nearest_sensor,
                               scene.plan.grid, scene.times[index], scene.plan.encoding};
   // Cached and encoded already: pushed from here, without a detour through a worker (two thread
   // wake-ups fewer per keyframe).
   if (auto records = core_->frames.TryGet(request)) {
-    PushKeyframe(scene, issue, index, *records);
+    PushKeyframe(scene, *scene.pending, *records);
     return;
   }
   core_->frames.Get(request, [weak = weak_from_this(), id = scene.id, issue](Result<FrameCache::Records> records) {
@@ -557,8 +563,9 @@ void StreamConnection::Issue(Scene& scene, std::uint32_t index) {
   });
 }
 
-void StreamConnection::PushKeyframe(Scene& scene, std::uint64_t issue, std::uint32_t index,
-                                    const FrameCache::Records& records) {
+void StreamConnection::PushKeyframe(Scene& scene, Scene::Pending pending, const FrameCache::Records& records) {
+  const std::uint64_t issue = pending.issue;
+  const std::uint32_t index = pending.index;
   v1::Keyframe head;
   head.set_scene_id(scene.id);
   head.set_spec_version(scene.spec_version);
@@ -577,7 +584,7 @@ void StreamConnection::PushKeyframe(Scene& scene, std::uint64_t issue, std::uint
   const std::uint32_t scene_id = scene.id;
   const std::uint64_t spec_version = scene.spec_version;
   channel_->PushParts(
-      SceneKey(scene_id), std::move(bytes).value(), records,
+      SceneKey(scene_id), std::move(bytes).value(), records, pending.prompt ? net::PushLane::kPrompt : net::PushLane::kBulk,
       [weak = weak_from_this(), scene_id, issue] {
         if (auto self = weak.lock()) self->OnStarted(scene_id, issue);
       },
@@ -613,7 +620,7 @@ void StreamConnection::OnFrame(std::uint32_t scene_id, std::uint64_t issue, Resu
     return;
   }
   // Only the small head is built here: the records are shared, so this is cheap under the lock.
-  PushKeyframe(s, issue, s.pending->index, *records);
+  PushKeyframe(s, *s.pending, *records);
 }
 
 void StreamConnection::OnStarted(std::uint32_t scene_id, std::uint64_t issue) {

@@ -55,6 +55,7 @@ class StreamConnection final : public net::ConnectionHandler,
     struct Pending {
       std::uint64_t issue = 0;
       std::uint32_t index = 0;
+      bool prompt = false;  // one of the pair at the playback time: on the prompt lane (net::PushLane)
     };
     std::optional<Pending> pending;  // the keyframe being computed or queued (still replaceable)
     std::optional<Pending> writing;  // the keyframe going to the socket now, no longer replaceable
@@ -88,8 +89,8 @@ class StreamConnection final : public net::ConnectionHandler,
   bool Following(const Scene& scene) const;
   PlaybackState ClockOf(const Scene& scene) const;
   void Evaluate(Scene& scene);
-  void Issue(Scene& scene, std::uint32_t index);
-  void PushKeyframe(Scene& scene, std::uint64_t issue, std::uint32_t index, const FrameCache::Records& records);
+  void Issue(Scene& scene, std::uint32_t index, bool prompt);
+  void PushKeyframe(Scene& scene, Scene::Pending pending, const FrameCache::Records& records);
   void ScheduleTick(Scene& scene, double delay_s);
   void PushState(const SessionSnapshot& state);
 

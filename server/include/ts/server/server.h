@@ -1,13 +1,14 @@
 // The running server, wired: the experiment store, the service and the stream server (scenes,
 // playback, shared sessions; ts/stream/stream_server.h) on two worker pools, one for requests and
 // one for streaming (SQLite and interpolation never run on network threads), and the network layer
-// on its own io_context threads.
+// on its own io_context threads, with a second io_context whose threads write the streaming
+// keyframes (so that the network threads stay free for requests and replies).
 // main and the integration tests start it the same way, through Server::Start.
 //
 // Shutdown (Shutdown, or destruction): close the listening socket, let every session finish the
 // replies it is computing (at most shutdown_grace; streams stop at once), close the rest, stop the
 // scenes' ticker, join the workers, then the network threads (stopping the io_context only if they
-// have not finished after a further grace).
+// have not finished after a further grace), then the keyframe writers.
 //
 // Thread-safety: Start and Shutdown from one controlling thread; port() and address() from any.
 #pragma once
@@ -30,6 +31,9 @@ struct ServerConfig {
   std::uint16_t port = 7420;       // 0: any free port, see port()
   int worker_threads = 0;          // threads of each worker pool; 0: one per hardware thread, at least 2
   int io_threads = 2;              // network threads
+  // Threads that write streaming keyframes (net::SessionOptions::bulk_io); 0: the network threads
+  // write them too (and session.bulk_io is ignored: the server sets it).
+  int write_threads = 2;
   std::chrono::milliseconds shutdown_grace{5'000};
   net::SessionOptions session;  // server_version is filled in when left at its default
   stream::StreamOptions stream;  // scene limits, frame cache size, scenes and sessions per connection

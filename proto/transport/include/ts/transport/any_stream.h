@@ -8,10 +8,21 @@
 
 #include <boost/asio.hpp>
 #include <boost/asio/ssl.hpp>
+#include <cstddef>
 #include <utility>
 #include <variant>
 
 namespace ts::transport {
+
+// A completion condition for boost::asio::async_write that writes everything with up to
+// kMaxWriteBytes per system call rather than Asio's default 64 KiB: a 400 KB keyframe then goes into
+// the socket in one call when there is room, instead of seven calls each completed through the
+// connection's strand (a quarter of the context switches per keyframe, measured in
+// docs/bench/server-throughput.md).
+inline constexpr std::size_t kMaxWriteBytes = 1024 * 1024;
+inline auto LargeWrites() {
+  return [](const boost::system::error_code& ec, std::size_t) -> std::size_t { return ec ? 0 : kMaxWriteBytes; };
+}
 
 class AnyStream {
  public:
@@ -45,11 +56,13 @@ class AnyStream {
   void AsyncReadSome(const Buffers& buffers, Handler&& handler) {
     std::visit([&](auto& s) { s.async_read_some(buffers, std::forward<Handler>(handler)); }, stream_);
   }
-  // All of `buffers`, as boost::asio::async_write.
+  // All of `buffers`, as boost::asio::async_write, in system calls of up to kMaxWriteBytes each.
   template <typename Buffers, typename Handler>
   void AsyncWrite(const Buffers& buffers, Handler&& handler) {
-    std::visit([&](auto& s) { boost::asio::async_write(s, buffers, std::forward<Handler>(handler)); }, stream_);
+    std::visit([&](auto& s) { boost::asio::async_write(s, buffers, LargeWrites(), std::forward<Handler>(handler)); },
+               stream_);
   }
+
   // Shuts the TCP connection down both ways and closes it (a TLS close_notify is not waited for:
   // the protocol's own messages say when a conversation ends).
   void Close() {

@@ -54,19 +54,26 @@ using PushStarted = std::function<void()>;
 // Immutable bytes shared between pushes (and connections); a push keeps them alive until written.
 using SharedBytes = std::shared_ptr<const std::string>;
 
+// Which threads write a push when the server has a bulk lane (SessionOptions::bulk_io): kBulk for
+// streaming keyframes sent ahead of need; kPrompt for what a client is waiting for now (the
+// keyframes at the playback time after a seek, shared-session states), written by the network
+// threads as replies are, rather than queued behind other connections' bulk writes.
+enum class PushLane { kPrompt, kBulk };
+
 class PushChannel {
  public:
   virtual ~PushChannel() = default;
 
-  // Queues `frame` (one framed Envelope with request_id 0, see proto::EncodeFrame) under `key`,
+  // Queues `frame` (one framed Envelope with request_id 0, see proto::EncodeFrame; on the prompt
+  // lane) under `key`,
   // replacing an unsent push of the same key (whose callback then gets kReplaced). After the
   // connection began closing, `done(kDropped)` comes at once. `done` may be empty.
   void PushFrame(std::string key, std::string frame, PushCallback done);
   // As PushFrame, the frame being `head` followed by every one of `parts` (none null): the parts
-  // are shared, not copied. `started` (may be empty) is told when the write of this push begins;
-  // a push that is replaced or dropped before that never tells it.
-  virtual void PushParts(std::string key, std::string head, std::vector<SharedBytes> parts, PushStarted started,
-                         PushCallback done) = 0;
+  // are shared, not copied, and written on `lane`. `started` (may be empty) is told when the write
+  // of this push begins; a push that is replaced or dropped before that never tells it.
+  virtual void PushParts(std::string key, std::string head, std::vector<SharedBytes> parts, PushLane lane,
+                         PushStarted started, PushCallback done) = 0;
   // As PushFrame, framing `message` first; a message too large to frame is dropped (kDropped).
   void Push(std::string key, const v1::Envelope& message, PushCallback done);
 };

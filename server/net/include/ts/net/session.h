@@ -12,7 +12,8 @@
 // ErrorReply, never a silent disconnect: a framing error, a stream that ends inside a message, or a
 // missing Hello is answered, then the connection closes. Timeouts: no Hello within handshake_timeout, or nothing sent,
 // received or computed for idle_timeout, gets an ErrorReply and a close; a close waits at most close_grace for
-// in-flight replies, and drops unsent pushes at once (streams stop, replies finish).
+// in-flight replies, and drops unsent pushes at once (streams stop, replies finish). Pushes may be
+// written by the threads of SessionOptions::bulk_io, replies always by the network threads.
 //
 // Thread-safety: Start, Drain and Stop may be called from any thread; the rest runs on the strand.
 // Lifetime: held by shared_ptr; every pending operation and every outstanding `done` callback keeps
@@ -55,6 +56,13 @@ struct SessionOptions {
   // Empty: no token is checked and every connection gets role read.
   // (auth::AccessPolicy::Authenticate is such a check.)
   std::function<Result<auth::Grant>(std::string_view token)> authenticate;
+  // Set (plain TCP only): a write that carries only a push (a streaming keyframe, no reply) goes out
+  // on this io_context's threads, through a second descriptor of the same socket, so that the
+  // network threads stay free for reads and replies: under load a query's or a seek's answer then
+  // waits for a network thread that is not busy copying megabytes (docs/bench/server-throughput.md).
+  // One write is in flight per connection either way, so the bytes never interleave. Must outlive
+  // every session. Null: the network threads write everything.
+  boost::asio::io_context* bulk_io = nullptr;
   // Set: every connection speaks TLS (the handshake counts against handshake_timeout); a client
   // that starts in plain text gets a plain ErrorReply saying so, then the close. Null: plain TCP.
   std::shared_ptr<boost::asio::ssl::context> tls;
@@ -88,10 +96,12 @@ class Session : public std::enable_shared_from_this<Session> {
     std::string key;
     std::string head;
     std::vector<SharedBytes> parts;
+    PushLane lane = PushLane::kPrompt;
     PushStarted started;
     PushCallback done;
   };
 
+  void OpenBulkLane();
   void Pump();
   void Handle(v1::Envelope message);
   void Greet(const v1::Envelope& message);
@@ -108,6 +118,7 @@ class Session : public std::enable_shared_from_this<Session> {
   static constexpr unsigned char kTlsHandshakeRecord = 22;
   void OnRead(const boost::system::error_code& ec, std::size_t n);
   void DoWrite();
+  void WriteOnBulkLane();
   void OnWrite(const boost::system::error_code& ec);
   void ArmTimer(std::chrono::milliseconds after);
   void OnTimer();
@@ -118,6 +129,9 @@ class Session : public std::enable_shared_from_this<Session> {
   void Log(std::string kind, std::string experiment, double duration_ms, std::string outcome) const;
 
   transport::AnyStream stream_;
+  // The bulk lane's descriptor of the same socket (SessionOptions::bulk_io), on a strand of that
+  // io_context; null without one. Used only on that strand.
+  std::unique_ptr<boost::asio::ip::tcp::socket> bulk_socket_;
   bool transport_ready_ = false;  // TLS handshake done (at once for plain TCP): messages may flow
   boost::asio::steady_timer timer_;
   std::chrono::steady_clock::time_point last_activity_;  // the last read or write completed (kReady)
