@@ -1,5 +1,8 @@
 #include "ts/server/server.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <condition_variable>
 #include <mutex>
@@ -24,6 +27,9 @@ namespace {
 namespace asio = boost::asio;
 namespace v1 = ::tunnelsight::v1;
 using Clock = std::chrono::steady_clock;
+
+// The keyframe writers' nice value, relative to nothing: setpriority sets it absolutely.
+constexpr int kWriterNice = 10;
 
 // How long network threads get to finish on their own once every session is closed.
 constexpr std::chrono::seconds kIoStopGrace{2};
@@ -81,7 +87,14 @@ struct Server::Impl {
     }
   }
 
-  void RunBulk() { Run(bulk_io, "keyframe writer"); }
+  // The keyframe writers yield to everything else of the server under contention (nice 10): their
+  // work is bulk and sent ahead of need, while a reply or a seek's keyframe is waited for (the
+  // latency under load in docs/bench/server-throughput.md). Raising a thread's nice value needs no
+  // privilege; a refusal leaves it at the server's own.
+  void RunBulk() {
+    (void)::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), kWriterNice);
+    Run(bulk_io, "keyframe writer");
+  }
 
   void RunIo() {
     Run(io, "network thread");

@@ -445,10 +445,10 @@ void Session::DoWrite() {
 // runs on a bulk thread; the completion comes back to this session's strand. writing_buffers_ is
 // not touched on the strand until then.
 void Session::WriteOnBulkLane() {
-  asio::post(bulk_socket_->get_executor(), [self = shared_from_this()] {
+  asio::post(bulk_socket_->get_executor(), [self = shared_from_this(), strand = stream_.get_executor()] {
     asio::async_write(*self->bulk_socket_, self->writing_buffers_, transport::LargeWrites(),
-                      [self](const boost::system::error_code& ec, std::size_t) {
-                        asio::post(self->stream_.get_executor(), [self, ec] { self->OnWrite(ec); });
+                      [self, strand](const boost::system::error_code& ec, std::size_t) {
+                        asio::post(strand, [self, ec] { self->OnWrite(ec); });
                       });
   });
 }

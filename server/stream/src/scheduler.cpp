@@ -28,6 +28,36 @@ class Wanted {
 
 }  // namespace
 
+void KeyframeSet::Reset(std::size_t n) {
+  marks_.assign(n, 0);
+  members_.clear();
+}
+
+void KeyframeSet::Insert(std::uint32_t i) {
+  if (i >= marks_.size() || (marks_[i] & kMember)) return;
+  marks_[i] |= kMember;
+  members_.push_back(i);
+}
+
+void KeyframeSet::Clear() {
+  for (std::uint32_t i : members_) marks_[i] = 0;
+  members_.clear();
+}
+
+void KeyframeSet::RetainOnly(std::span<const std::uint32_t> keep) {
+  for (std::uint32_t k : keep) {
+    if (k < marks_.size()) marks_[k] |= kKeep;
+  }
+  std::erase_if(members_, [&](std::uint32_t i) {
+    if (marks_[i] & kKeep) return false;
+    marks_[i] = 0;
+    return true;
+  });
+  for (std::uint32_t k : keep) {
+    if (k < marks_.size()) marks_[k] &= static_cast<std::uint8_t>(~kKeep);
+  }
+}
+
 std::vector<std::uint32_t> WantedKeyframes(std::span<const double> times, const PlaybackState& clock, double now,
                                            double lookahead_s) {
   if (times.empty()) return {};

@@ -186,6 +186,7 @@ v1::Envelope StreamConnection::OpenScene(const v1::OpenSceneRequest& request, Af
   scene.plan = std::move(plan);
   scene.model = std::move(model).value();
   scene.times = std::move(times);
+  scene.sent.Reset(scene.times.size());
   scene.lookahead_s = lookahead;
   Scene& s = scenes_.emplace(scene.id, std::move(scene)).first->second;
   ++core_->scenes;
@@ -234,7 +235,7 @@ v1::Envelope StreamConnection::UpdateScene(const v1::UpdateSceneRequest& request
   // The scene keeps its experiment copy, so its keyframe times stay those the client was given.
   s.model = std::move(model).value();
   ++s.spec_version;
-  s.sent.clear();
+  s.sent.Clear();
   s.pending.reset();
   s.writing.reset();  // of the old spec: its completion no longer counts
   v1::Envelope reply;
@@ -521,15 +522,11 @@ void StreamConnection::Evaluate(Scene& scene) {
   const PlaybackState clock = ClockOf(scene);
   const std::vector<std::uint32_t> wanted = WantedKeyframes(scene.times, clock, now, scene.lookahead_s);
   // What fell out of the window the client may have dropped: it is sent again if wanted again.
-  // (A mark per keyframe: this runs for every keyframe sent, so no scan of `wanted` per held one.)
-  std::vector<bool> is_wanted(scene.times.size(), false);
-  for (std::uint32_t w : wanted) is_wanted[w] = true;
-  for (auto it = scene.sent.begin(); it != scene.sent.end();) {
-    it = (*it < is_wanted.size() && is_wanted[*it]) ? std::next(it) : scene.sent.erase(it);
-  }
+  scene.sent.RetainOnly(wanted);
   std::vector<std::uint32_t> missing;
   for (std::uint32_t w : wanted) {
-    if (scene.sent.count(w) == 0 && !(scene.writing && scene.writing->index == w)) missing.push_back(w);
+    if (!scene.sent.Contains(w) && !(scene.writing && scene.writing->index == w)) missing.push_back(w);
+    if (missing.size() > kPrefetch) break;  // the next one and those prefetched are all that is used
   }
   // The most urgent missing keyframe goes out next; one in flight already for it is left alone,
   // one in flight for another (a seek, a moved pair) is overtaken (replaced if still unsent).
@@ -540,9 +537,13 @@ void StreamConnection::Evaluate(Scene& scene) {
     const bool prompt = next == wanted[0] || (wanted.size() > 1 && next == wanted[1]);
     Issue(scene, next, prompt);
   }
-  for (std::size_t i = 1; i < missing.size() && i <= kPrefetch; ++i) {
-    core_->frames.Prefetch({scene.model, scene.plan.fields, scene.plan.nearest_sensor, scene.plan.grid,
-                            scene.times[missing[i]], scene.plan.encoding});
+  if (missing.size() > 1) {
+    FrameCache::Request ahead{scene.model,     scene.plan.fields, scene.plan.nearest_sensor,
+                              scene.plan.grid, 0,                 scene.plan.encoding};
+    for (std::size_t i = 1; i < missing.size() && i <= kPrefetch; ++i) {
+      ahead.time_s = scene.times[missing[i]];
+      core_->frames.Prefetch(ahead);
+    }
   }
   if (auto wait = NextChangeIn(scene.times, clock, now, scene.lookahead_s)) ScheduleTick(scene, *wait);
 }
@@ -576,7 +577,7 @@ void StreamConnection::PushKeyframe(Scene& scene, Scene::Pending pending, const 
   auto bytes = KeyframeFrameHead(head, records, core_->options.limits.max_message_bytes);
   if (!bytes.ok()) {
     // Cannot be sent: skipped (counted as held) rather than retried for ever.
-    scene.sent.insert(index);
+    scene.sent.Insert(index);
     scene.pending.reset();
     Evaluate(scene);
     return;
@@ -614,7 +615,7 @@ void StreamConnection::OnFrame(std::uint32_t scene_id, std::uint64_t issue, Resu
   if (!s.pending || s.pending->issue != issue) return;  // overtaken while it was computed
   if (!records.ok()) {
     // Cannot be encoded: skipped (counted as held) rather than retried for ever.
-    s.sent.insert(s.pending->index);
+    s.sent.Insert(s.pending->index);
     s.pending.reset();
     Evaluate(s);
     return;
@@ -643,7 +644,7 @@ void StreamConnection::OnPushed(std::uint32_t scene_id, std::uint64_t issue, std
   auto it = scenes_.find(scene_id);
   if (closed_ || it == scenes_.end()) return;
   Scene& s = it->second;
-  if (outcome == net::PushOutcome::kWritten && s.spec_version == spec_version) s.sent.insert(index);
+  if (outcome == net::PushOutcome::kWritten && s.spec_version == spec_version) s.sent.Insert(index);
   if (s.pending && s.pending->issue == issue) s.pending.reset();
   if (s.writing && s.writing->issue == issue) s.writing.reset();
   Evaluate(s);

@@ -24,6 +24,7 @@
 #include "ts/net/connection.h"
 #include "ts/stream/frame_cache.h"
 #include "ts/stream/playback_clock.h"
+#include "ts/stream/scheduler.h"
 #include "ts/stream/scene_spec.h"
 #include "ts/stream/session_hub.h"
 
@@ -51,7 +52,7 @@ class StreamConnection final : public net::ConnectionHandler,
     service::FieldModelCache::Entry model;  // plan.method on the experiment copy the scene opened on
     std::vector<double> times;              // its keyframe times
     double lookahead_s = 2;
-    std::set<std::uint32_t> sent;  // keyframes of spec_version the client holds (as far as we know)
+    KeyframeSet sent;  // keyframes of spec_version the client holds (as far as we know); sized to times
     struct Pending {
       std::uint64_t issue = 0;
       std::uint32_t index = 0;

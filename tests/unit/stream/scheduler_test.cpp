@@ -74,5 +74,56 @@ TEST_F(SchedulerTest, NextChangeIsWhenTheWindowReachesTheNextKeyframe) {
   EXPECT_FALSE(NextChangeIn(times_, At(35), 0, 2).has_value());
 }
 
+TEST(KeyframeSetTest, HoldsWhatWasInsertedOnceEach) {
+  KeyframeSet held;
+  held.Reset(10);
+  held.Insert(3);
+  held.Insert(3);
+  held.Insert(9);
+  EXPECT_TRUE(held.Contains(3));
+  EXPECT_TRUE(held.Contains(9));
+  EXPECT_FALSE(held.Contains(4));
+  EXPECT_EQ(held.size(), 2u);
+}
+
+TEST(KeyframeSetTest, IndexesPastItsSizeAreNeverHeld) {
+  KeyframeSet held;
+  held.Reset(4);
+  held.Insert(4);
+  EXPECT_FALSE(held.Contains(4));
+  EXPECT_FALSE(held.Contains(1000));
+  EXPECT_EQ(held.size(), 0u);
+}
+
+TEST(KeyframeSetTest, RetainOnlyDropsWhatFellOutOfTheWindowAndKeepsTheRest) {
+  KeyframeSet held;
+  held.Reset(20);
+  for (std::uint32_t i : {1u, 5u, 6u, 12u}) held.Insert(i);
+  const Indexes window{6, 7, 12, 30};  // 7 is not held, 30 is out of range
+  held.RetainOnly(window);
+  EXPECT_FALSE(held.Contains(1));
+  EXPECT_FALSE(held.Contains(5));
+  EXPECT_TRUE(held.Contains(6));
+  EXPECT_TRUE(held.Contains(12));
+  EXPECT_FALSE(held.Contains(7));
+  EXPECT_EQ(held.size(), 2u);
+  held.Insert(5);  // a dropped one may come back
+  EXPECT_TRUE(held.Contains(5));
+  held.RetainOnly(Indexes{5});
+  EXPECT_EQ(held.size(), 1u);
+  EXPECT_FALSE(held.Contains(6));
+}
+
+TEST(KeyframeSetTest, ClearEmptiesItForTheSameSize) {
+  KeyframeSet held;
+  held.Reset(8);
+  held.Insert(2);
+  held.Clear();
+  EXPECT_FALSE(held.Contains(2));
+  held.Insert(7);
+  EXPECT_TRUE(held.Contains(7));
+  EXPECT_EQ(held.size(), 1u);
+}
+
 }  // namespace
 }  // namespace ts::stream

@@ -11,6 +11,7 @@
 // goes first. Pure functions on plain values, thread-safe.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -19,6 +20,27 @@
 #include "ts/stream/playback_clock.h"
 
 namespace ts::stream {
+
+// A set of keyframe indexes below n (the keyframes a client holds): a mark per keyframe and the list
+// of members, so that insert, lookup and RetainOnly cost no allocation once sized (this runs twice
+// for every keyframe sent). A plain value; not thread-safe.
+class KeyframeSet {
+ public:
+  // Empty, for indexes below n.
+  void Reset(std::size_t n);
+  bool Contains(std::uint32_t i) const { return i < marks_.size() && (marks_[i] & kMember) != 0; }
+  // An index at or past the Reset size is ignored.
+  void Insert(std::uint32_t i);
+  void Clear();
+  // Drops every member that is not in `keep`.
+  void RetainOnly(std::span<const std::uint32_t> keep);
+  std::size_t size() const { return members_.size(); }
+
+ private:
+  static constexpr std::uint8_t kMember = 1, kKeep = 2;
+  std::vector<std::uint8_t> marks_;
+  std::vector<std::uint32_t> members_;
+};
 
 // At most this many keyframes are asked for ahead of the playback (bounds a 16x, 30 s window).
 inline constexpr std::size_t kMaxWanted = 64;
