@@ -74,31 +74,29 @@ TEST_F(SchedulerTest, NextChangeIsWhenTheWindowReachesTheNextKeyframe) {
   EXPECT_FALSE(NextChangeIn(times_, At(35), 0, 2).has_value());
 }
 
-TEST(KeyframeSetTest, HoldsWhatWasInsertedOnceEach) {
+// A set for indexes below `n` holding `members`.
+KeyframeSet Holding(std::size_t n, const Indexes& members) {
   KeyframeSet held;
-  held.Reset(10);
-  held.Insert(3);
-  held.Insert(3);
-  held.Insert(9);
-  EXPECT_TRUE(held.Contains(3));
-  EXPECT_TRUE(held.Contains(9));
+  held.Reset(n);
+  for (std::uint32_t i : members) held.Insert(i);
+  return held;
+}
+
+TEST(KeyframeSetTest, HoldsWhatWasInsertedOnceEach) {
+  const KeyframeSet held = Holding(10, {3, 3, 9});
+  EXPECT_TRUE(held.Contains(3) && held.Contains(9));
   EXPECT_FALSE(held.Contains(4));
   EXPECT_EQ(held.size(), 2u);
 }
 
 TEST(KeyframeSetTest, IndexesPastItsSizeAreNeverHeld) {
-  KeyframeSet held;
-  held.Reset(4);
-  held.Insert(4);
-  EXPECT_FALSE(held.Contains(4));
-  EXPECT_FALSE(held.Contains(1000));
+  const KeyframeSet held = Holding(4, {4});
+  EXPECT_FALSE(held.Contains(4) || held.Contains(1000));
   EXPECT_EQ(held.size(), 0u);
 }
 
 TEST(KeyframeSetTest, RetainOnlyDropsWhatFellOutOfTheWindowAndKeepsTheRest) {
-  KeyframeSet held;
-  held.Reset(20);
-  for (std::uint32_t i : {1u, 5u, 6u, 12u}) held.Insert(i);
+  KeyframeSet held = Holding(20, {1, 5, 6, 12});
   const Indexes window{6, 7, 12, 30};  // 7 is not held, 30 is out of range
   held.RetainOnly(window);
   EXPECT_FALSE(held.Contains(1));
@@ -115,9 +113,7 @@ TEST(KeyframeSetTest, RetainOnlyDropsWhatFellOutOfTheWindowAndKeepsTheRest) {
 }
 
 TEST(KeyframeSetTest, ClearEmptiesItForTheSameSize) {
-  KeyframeSet held;
-  held.Reset(8);
-  held.Insert(2);
+  KeyframeSet held = Holding(8, {2});
   held.Clear();
   EXPECT_FALSE(held.Contains(2));
   held.Insert(7);
