@@ -28,7 +28,7 @@ namespace asio = boost::asio;
 namespace v1 = ::tunnelsight::v1;
 using Clock = std::chrono::steady_clock;
 
-// The keyframe writers' nice value, relative to nothing: setpriority sets it absolutely.
+// The keyframe writers' nice value (absolute: setpriority sets it, it does not add to it).
 constexpr int kWriterNice = 10;
 
 // How long network threads get to finish on their own once every session is closed.

@@ -6,6 +6,9 @@
 // Checks beyond "no crash": everything the server sends is well framed; a client that sent any byte
 // gets at least one message, the first being a HelloReply or an ErrorReply; the session closes and
 // leaves the registry (a hang is reported by libFuzzer's -timeout).
+#include <pthread.h>
+#include <signal.h>
+
 #include <array>
 #include <chrono>
 #include <cstddef>
@@ -74,14 +77,36 @@ World& TheWorld() {
   return *world;
 }
 
+// Blocks SIGALRM on this thread while it lives; a pending alarm is delivered at its end.
+class AlarmHeldBack {
+ public:
+  AlarmHeldBack() {
+    sigset_t alarm;
+    sigemptyset(&alarm);
+    sigaddset(&alarm, SIGALRM);
+    pthread_sigmask(SIG_BLOCK, &alarm, &saved_);
+  }
+  ~AlarmHeldBack() { pthread_sigmask(SIG_SETMASK, &saved_, nullptr); }
+  AlarmHeldBack(const AlarmHeldBack&) = delete;
+  AlarmHeldBack& operator=(const AlarmHeldBack&) = delete;
+
+ private:
+  sigset_t saved_;
+};
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   World& w = TheWorld();
   tcp::socket client(w.io);
-  client.connect(w.acceptor.local_endpoint());
   tcp::socket accepted(asio::make_strand(w.io));
-  w.acceptor.accept(accepted);
+  {
+    // libFuzzer's -timeout alarm (SIGALRM) can interrupt a blocking connect, which Asio then throws
+    // as "Interrupted system call": the alarm waits until the pair is connected.
+    const AlarmHeldBack held;
+    client.connect(w.acceptor.local_endpoint());
+    w.acceptor.accept(accepted);
+  }
   ts::net::HandlerFactory factory = [](const ts::net::ConnectionContext&,
                                        std::shared_ptr<ts::net::PushChannel> channel) {
     return std::make_shared<EchoHandler>(std::move(channel));

@@ -17,8 +17,8 @@ namespace ts::transport {
 // A completion condition for boost::asio::async_write that writes everything with up to
 // kMaxWriteBytes per system call rather than Asio's default 64 KiB: a 400 KB keyframe then goes into
 // the socket in one call when there is room, instead of seven calls each completed through the
-// connection's strand (a quarter of the context switches per keyframe, measured in
-// docs/bench/server-throughput.md).
+// connection's strand, which cost the server context switches and throughput
+// (docs/bench/server-throughput.md). Larger calls hold a thread longer: 1 MiB measured best.
 inline constexpr std::size_t kMaxWriteBytes = 1024 * 1024;
 inline auto LargeWrites() {
   return [](const boost::system::error_code& ec, std::size_t) -> std::size_t { return ec ? 0 : kMaxWriteBytes; };
