@@ -190,6 +190,27 @@ std::string FileText(const fs::path& file) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+// One side-by-side round for `clients`: the raw baselines (one message; the frame cache's
+// footprint), then the server to as many skimming clients (whose phase also gives the memory).
+struct Round {
+  TargetRound figures;
+  PhaseOutcome phase;
+};
+Result<Round> MeasureRound(const BenchResults& r, const ServerProcess& s, int clients, const PhaseTiming& timing) {
+  auto raw = MeasureRawLoopback(clients, r.warm.max_frame_bytes, 1, SenderPlacement::kSameProcess, timing, s.pid());
+  if (!raw.ok()) return raw.status();
+  auto raw_footprint = MeasureRawLoopback(clients, r.warm.max_frame_bytes, r.warm.keyframes_total,
+                                          SenderPlacement::kSameProcess, timing, s.pid());
+  if (!raw_footprint.ok()) return raw_footprint.status();
+  auto phase = RunStreamPhase(ClientKind::kSkim, s, r.scenario, clients, timing);
+  if (!phase.ok()) {
+    return Status(phase.status().code(), std::to_string(clients) + " skimming clients: " + phase.status().message());
+  }
+  phase->row.raw = *raw;
+  phase->row.raw_footprint = *raw_footprint;
+  return Round{TargetRound{*raw, *raw_footprint, phase->row.server}, std::move(phase).value()};
+}
+
 std::string Gbps(const Throughput& t) {
   char text[96];
   std::snprintf(text, sizeof text, "%5.2f GB/s (cpu %.2f + %.2f)", t.BytesPerSecond() / 1e9,
@@ -201,23 +222,19 @@ std::string Gbps(const Throughput& t) {
 Status Explore(const Args& args, const BenchResults& r, const ServerProcess& s) {
   const int n = args.only_clients;
   for (int rep = 0; rep < args.repeat; ++rep) {
-    auto same = MeasureRawLoopback(n, r.warm.max_frame_bytes, 1, SenderPlacement::kSameProcess, args.timing, s.pid());
     auto child = MeasureRawLoopback(n, r.warm.max_frame_bytes, 1, SenderPlacement::kChildProcess, args.timing, s.pid());
-    auto footprint = MeasureRawLoopback(n, r.warm.max_frame_bytes, r.warm.keyframes_total,
-                                        SenderPlacement::kSameProcess, args.timing, s.pid());
-    auto phase = RunStreamPhase(ClientKind::kSkim, s, r.scenario, n, args.timing);
-    if (!same.ok()) return same.status();
     if (!child.ok()) return child.status();
-    if (!footprint.ok()) return footprint.status();
-    if (!phase.ok()) return phase.status();
-    const Throughput& t = phase->row.server;
-    const double kf = static_cast<double>(phase->row.delta.keyframes);
+    auto round = MeasureRound(r, s, n, args.timing);
+    if (!round.ok()) return round.status();
+    const TargetRound& f = round->figures;
+    const Throughput& t = f.server;
+    const double kf = static_cast<double>(round->phase.row.delta.keyframes);
     std::printf("%d clients: server %s, %.1f switches/keyframe | raw same %s | raw child %s | raw footprint %s | "
                 "ratio %.0f %% / %.0f %% / %.0f %%\n",
                 n, Gbps(t).c_str(), kf > 0 ? static_cast<double>(t.cpu.server_context_switches) / kf : 0.0,
-                Gbps(*same).c_str(), Gbps(*child).c_str(), Gbps(*footprint).c_str(),
-                100 * t.BytesPerSecond() / same->BytesPerSecond(), 100 * t.BytesPerSecond() / child->BytesPerSecond(),
-                100 * t.BytesPerSecond() / footprint->BytesPerSecond());
+                Gbps(f.raw).c_str(), Gbps(*child).c_str(), Gbps(f.raw_footprint).c_str(),
+                100 * t.BytesPerSecond() / f.raw.BytesPerSecond(), 100 * t.BytesPerSecond() / child->BytesPerSecond(),
+                100 * t.BytesPerSecond() / f.raw_footprint.BytesPerSecond());
     std::fflush(stdout);
   }
   return Status::Ok();
@@ -276,42 +293,31 @@ Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
   }
 
   for (int n : kClientCounts) {
-    auto raw = MeasureRawLoopback(n, r.warm.max_frame_bytes, 1, SenderPlacement::kSameProcess, args.timing, s.pid());
-    if (!raw.ok()) return raw.status();
-    r.raw.push_back(*raw);
-    auto raw_footprint =
-        MeasureRawLoopback(n, r.warm.max_frame_bytes, r.warm.keyframes_total, SenderPlacement::kSameProcess, args.timing, s.pid());
-    if (!raw_footprint.ok()) return raw_footprint.status();
-    r.raw_footprint.push_back(*raw_footprint);
-    auto phase = RunStreamPhase(ClientKind::kSkim, s, r.scenario, n, args.timing);
-    if (!phase.ok()) return Status(phase.status().code(), std::to_string(n) + " skimming clients: " + phase.status().message());
-    phase->row.raw = *raw;
-    phase->row.raw_footprint = *raw_footprint;
-    r.streams.push_back(phase->row);
-    if (n == kLoadClients) r.target_rounds.push_back(TargetRound{*raw, *raw_footprint, phase->row.server});
+    auto round = MeasureRound(r, s, n, args.timing);
+    if (!round.ok()) return round.status();
+    const TargetRound& f = round->figures;
+    r.raw.push_back(f.raw);
+    r.raw_footprint.push_back(f.raw_footprint);
+    r.streams.push_back(round->phase.row);
+    if (n == kLoadClients) r.target_rounds.push_back(f);
     if (n == 64) {
-      r.rss_64_kib = phase->rss_last_kib;
-      r.rss_64_max_kib = phase->rss_max_kib;
+      r.rss_64_kib = round->phase.rss_last_kib;
+      r.rss_64_max_kib = round->phase.rss_max_kib;
     }
-    Progress(std::to_string(n) + " skimming clients: " + std::to_string(phase->row.server.BytesPerSecond() / 1e9) +
-             " GB/s, raw " + std::to_string(raw->BytesPerSecond() / 1e9) + " GB/s (one message), " +
-             std::to_string(raw_footprint->BytesPerSecond() / 1e9) + " GB/s (the frame cache's footprint)");
+    Progress(std::to_string(n) + " skimming clients: " + std::to_string(f.server.BytesPerSecond() / 1e9) +
+             " GB/s, raw " + std::to_string(f.raw.BytesPerSecond() / 1e9) + " GB/s (one message), " +
+             std::to_string(f.raw_footprint.BytesPerSecond() / 1e9) + " GB/s (the frame cache's footprint)");
   }
   // The 32-client target's further rounds (report.h), after the other rows rather than right after
   // the first round, so that the rounds spread over more of the machine's drift.
-  for (int round = 1; round < kTargetRounds; ++round) {
-    auto raw = MeasureRawLoopback(kLoadClients, r.warm.max_frame_bytes, 1, SenderPlacement::kSameProcess, args.timing,
-                                  s.pid());
-    if (!raw.ok()) return raw.status();
-    auto raw_footprint = MeasureRawLoopback(kLoadClients, r.warm.max_frame_bytes, r.warm.keyframes_total,
-                                            SenderPlacement::kSameProcess, args.timing, s.pid());
-    if (!raw_footprint.ok()) return raw_footprint.status();
-    auto phase = RunStreamPhase(ClientKind::kSkim, s, r.scenario, kLoadClients, args.timing);
-    if (!phase.ok()) return Status(phase.status().code(), "target round: " + phase.status().message());
-    r.target_rounds.push_back(TargetRound{*raw, *raw_footprint, phase->row.server});
-    Progress("target round " + std::to_string(round + 1) + ": " +
-             std::to_string(phase->row.server.BytesPerSecond() / 1e9) + " GB/s, raw " +
-             std::to_string(raw->BytesPerSecond() / 1e9) + " / " + std::to_string(raw_footprint->BytesPerSecond() / 1e9));
+  for (int i = 1; i < kTargetRounds; ++i) {
+    auto round = MeasureRound(r, s, kLoadClients, args.timing);
+    if (!round.ok()) return Status(round.status().code(), "target round: " + round.status().message());
+    const TargetRound& f = round->figures;
+    r.target_rounds.push_back(f);
+    Progress("target round " + std::to_string(i + 1) + ": " + std::to_string(f.server.BytesPerSecond() / 1e9) +
+             " GB/s, raw " + std::to_string(f.raw.BytesPerSecond() / 1e9) + " / " +
+             std::to_string(f.raw_footprint.BytesPerSecond() / 1e9));
   }
 
   // The costlier clients, for comparison: on a machine whose cores the clients share with the

@@ -209,26 +209,18 @@ int RunRawSender(int argc, char** argv) {
   const auto bytes = ParseSize(argv[2]);
   const auto distinct = ParseSize(argv[3]);
   if (!bytes || !distinct) return 2;
-  asio::io_context io;
-  std::vector<std::shared_ptr<tcp::socket>> sockets;
-  std::string_view list = argv[4];
-  while (!list.empty()) {
+  std::vector<int> fds;
+  for (std::string_view list = argv[4]; !list.empty();) {
     const std::size_t comma = std::min(list.find(','), list.size());
     const auto fd = ParseSize(list.substr(0, comma));
     if (!fd) return 2;
-    auto socket = std::make_shared<tcp::socket>(io);
-    boost::system::error_code ec;
-    socket->assign(tcp::v4(), static_cast<int>(*fd), ec);
-    if (ec) return 1;
-    sockets.push_back(std::move(socket));
+    fds.push_back(static_cast<int>(*fd));
     list.remove_prefix(std::min(comma + 1, list.size()));
   }
-  auto stop = std::make_shared<std::atomic<bool>>(false);
-  StartWriting(sockets, MakeMessages(*bytes, *distinct), stop);
-  std::thread second([&io] { io.run(); });
-  io.run();  // until killed, or until every connection failed
-  second.join();
-  return 0;
+  // The in-process sender, in this process: it writes until the parent kills it.
+  auto sender = Sender::Start(SenderPlacement::kSameProcess, fds, *bytes, *distinct);
+  if (!sender.ok()) return 1;
+  for (;;) ::pause();
 }
 
 Result<Throughput> MeasureRawLoopback(int clients, std::size_t message_bytes, std::size_t distinct_messages,

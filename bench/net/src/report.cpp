@@ -184,8 +184,7 @@ std::string RenderMarkdown(const BenchResults& r) {
       out << "| " << i + 1 << " | " << GBs(t.server.BytesPerSecond()) << Busy(t.server.cpu) << " | "
           << GBs(t.raw.BytesPerSecond()) << Busy(t.raw.cpu) << " | " << GBs(t.raw_footprint.BytesPerSecond())
           << Busy(t.raw_footprint.cpu) << " | "
-          << Fixed(100 * t.server.BytesPerSecond() / t.raw.BytesPerSecond(), 0) << " % / "
-          << Fixed(100 * t.server.BytesPerSecond() / t.raw_footprint.BytesPerSecond(), 0) << " % | "
+          << Fixed(100 * RatioToRaw(t), 0) << " % / " << Fixed(100 * RatioToFootprint(t), 0) << " % | "
           << Cpu(t.server.cpu, true) << " |\n";
     }
     out << "| median | " << GBs(MedianOf(r.target_rounds, [](const TargetRound& t) { return t.server.BytesPerSecond(); }))
