@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <functional>
+#include <future>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -116,6 +118,49 @@ TEST_F(BulkLaneTest, APromptPushGoesOutWithoutTheBulkThreads) {
   auto pushed = c.Receive();
   ASSERT_TRUE(pushed && pushed->has_keyframe());
   EXPECT_EQ(pushed->keyframe().index(), 3u);
+}
+
+// As the stream server sends: each push, once its write began, queues the next under the same key.
+// The completions and the next writes stay on the bulk lane, so a stream goes on while every network
+// thread is busy (before each completion went through the network strand, and this stalled).
+TEST_F(BulkLaneTest, AStreamOfPushesGoesOnWhileTheNetworkThreadsAreBusy) {
+  StartBulk();
+  RawConnection c(listener_->local_endpoint().port(), 2s);
+  ASSERT_TRUE(c.Greet());
+  // A first push through, so that the network lane's last write (the HelloReply) has completed.
+  PushBulk(*channel(), "scene 1", KeyframeFrame(0, 1000), nullptr);
+  ASSERT_TRUE(c.Receive());
+  std::promise<void> release;
+  std::shared_future<void> released = release.get_future().share();
+  std::atomic<int> blocked{0};
+  for (std::size_t i = 0; i < io_threads_.size(); ++i) {
+    asio::post(io_, [&blocked, released] {
+      ++blocked;
+      released.wait();
+    });
+  }
+  while (blocked < static_cast<int>(io_threads_.size())) std::this_thread::sleep_for(1ms);
+  constexpr std::uint32_t kPushes = 10;
+  // Held here; the callbacks hold it weakly, so none outlives the test.
+  auto push = std::make_shared<std::function<void(std::uint32_t)>>();
+  *push = [this, weak = std::weak_ptr(push)](std::uint32_t i) {
+    net::PushStarted next;
+    if (i + 1 < kPushes) {
+      next = [weak, i] {
+        if (auto p = weak.lock()) (*p)(i + 1);
+      };
+    }
+    channel()->PushParts("scene 1", KeyframeFrame(i, 200'000), {}, net::PushLane::kBulk, std::move(next), nullptr);
+  };
+  (*push)(0);
+  std::uint32_t received = 0;
+  while (received < kPushes) {
+    auto message = c.Receive();
+    if (!message || !message->has_keyframe() || message->keyframe().index() != received) break;
+    ++received;
+  }
+  release.set_value();
+  EXPECT_EQ(received, kPushes);
 }
 
 TEST_F(BulkLaneTest, PushesAndRepliesKeepTheirOrderAndBytesAcrossTheLanes) {

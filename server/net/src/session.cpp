@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include "ts/net/connection_registry.h"
@@ -55,15 +56,14 @@ class Session::Channel final : public PushChannel {
 
   void PushParts(std::string key, std::string head, std::vector<SharedBytes> parts, PushLane lane,
                  PushStarted started, PushCallback done) override {
-    // The strand's executor stays valid while the io_context lives, even after the session is gone.
-    asio::post(executor_, [weak = session_, push = PendingPush{std::move(key), std::move(head), std::move(parts), lane,
-                                                                std::move(started), std::move(done)}]() mutable {
-      if (auto self = weak.lock()) {
-        self->QueuePush(std::move(push));
-      } else if (push.done) {
-        push.done(PushOutcome::kDropped);
-      }
-    });
+    PendingPush push{std::move(key), std::move(head), std::move(parts), lane, std::move(started), std::move(done)};
+    if (auto self = session_.lock()) {
+      self->QueuePush(std::move(push));
+      return;
+    }
+    // Not told from here: the caller may hold a lock its callback takes. The strand's executor
+    // stays valid while the io_context lives, even after the session is gone.
+    if (push.done) asio::post(executor_, [done = std::move(push.done)] { done(PushOutcome::kDropped); });
   }
 
  private:
@@ -294,7 +294,11 @@ void Session::Greet(const v1::Envelope& message) {
   reply.mutable_hello_reply()->set_server_version(options_->server_version);
   reply.mutable_hello_reply()->set_role(std::string(auth::RoleName(context.role)));
   phase_ = Phase::kReady;
-  last_activity_ = Clock::now();
+  {
+    std::lock_guard lock(write_mu_);
+    accepting_pushes_ = true;
+  }
+  Touch();
   ArmTimer(options_->idle_timeout);
   SendLocal(reply, "hello", "");
 }
@@ -343,33 +347,60 @@ void Session::SendLocal(const v1::Envelope& reply, std::string kind, std::string
 }
 
 void Session::Enqueue(std::string frame) {
-  send_queue_.push_back(std::move(frame));
-  if (!writing_) DoWrite();
+  {
+    std::lock_guard lock(write_mu_);
+    send_queue_.push_back(std::move(frame));
+  }
+  if (PushStarted started = WriteNext(Lane::kNetwork)) started();
 }
 
 void Session::QueuePush(PendingPush push) {
-  if (phase_ != Phase::kReady) {
-    if (push.done) push.done(PushOutcome::kDropped);
-    return;
+  // A push refused here (replaced, or the connection is closing) is told so from the strand, never
+  // from inside PushParts: its caller may hold a lock that the callback takes.
+  PushCallback refused;
+  PushOutcome outcome = PushOutcome::kDropped;
+  std::optional<Lane> kick;
+  {
+    std::lock_guard lock(write_mu_);
+    if (!accepting_pushes_) {
+      refused = std::move(push.done);
+    } else {
+      auto same = std::find_if(pushes_.begin(), pushes_.end(), [&](const PendingPush& p) { return p.key == push.key; });
+      if (same != pushes_.end()) {
+        // The newer one takes the older one's place: it is the same stream, one step later.
+        refused = std::move(same->done);
+        outcome = PushOutcome::kReplaced;
+        *same = std::move(push);
+      } else {
+        pushes_.push_back(std::move(push));
+      }
+      if (!writing_) kick = LaneOfNextLocked();
+    }
   }
-  for (PendingPush& p : pushes_) {
-    if (p.key != push.key) continue;
-    // The newer one takes the older one's place: it is the same stream, one step later.
-    PushCallback replaced = std::move(p.done);
-    p = std::move(push);
-    if (replaced) replaced(PushOutcome::kReplaced);
-    return;
-  }
-  pushes_.push_back(std::move(push));
-  if (!writing_) DoWrite();
+  if (refused) asio::post(stream_.get_executor(), [refused = std::move(refused), outcome] { refused(outcome); });
+  if (kick) Kick(*kick);
 }
 
 void Session::DropPushes() {
   std::deque<PendingPush> dropped;
-  dropped.swap(pushes_);
+  {
+    std::lock_guard lock(write_mu_);
+    accepting_pushes_ = false;
+    dropped.swap(pushes_);
+  }
   for (PendingPush& p : dropped) {
     if (p.done) p.done(PushOutcome::kDropped);
   }
+}
+
+bool Session::HasRoom() const {
+  std::lock_guard lock(write_mu_);
+  return in_service_ + send_queue_.size() < options_->send_queue_limit;
+}
+
+bool Session::Writing() const {
+  std::lock_guard lock(write_mu_);
+  return writing_;
 }
 
 void Session::DoRead() {
@@ -395,29 +426,58 @@ void Session::OnRead(const boost::system::error_code& ec, std::size_t n) {
   }
   // A framing error is reported by Pump through decoder_.failed().
   (void)decoder_.Feed(std::string_view(read_buffer_.get(), n));
-  if (phase_ == Phase::kReady) last_activity_ = Clock::now();
+  if (phase_ == Phase::kReady) Touch();
   Pump();
 }
 
-// Replies go before pushes: an answer is what a client waits for, and pushes are replaceable. One
-// gathered write takes the queued replies (a few) and then the first push, so that the keyframe a
-// request asked for (a seek) leaves with its reply rather than a turn of the network thread later,
-// when that thread is busy with many streams.
-void Session::DoWrite() {
-  if (send_queue_.empty() && pushes_.empty()) return;
+// Replies go before pushes: an answer is what a client waits for, and pushes are replaceable. A
+// push goes on the bulk lane when it was pushed for it and no reply waits; one gathered write on the
+// network lane takes the queued replies (a few) and then the first push, so that the keyframe a
+// request asked for (a seek) leaves with its reply rather than a turn of the network thread later.
+Session::Lane Session::LaneOfNextLocked() const {
+  const bool bulk = bulk_socket_ && send_queue_.empty() && !pushes_.empty() && pushes_.front().lane == PushLane::kBulk;
+  return bulk ? Lane::kBulk : Lane::kNetwork;
+}
+
+void Session::Kick(Lane lane) {
+  auto next = [self = shared_from_this(), lane] {
+    if (PushStarted started = self->WriteNext(lane)) started();
+  };
+  if (lane == Lane::kBulk) {
+    asio::post(bulk_socket_->get_executor(), std::move(next));
+  } else {
+    asio::post(stream_.get_executor(), std::move(next));
+  }
+}
+
+PushStarted Session::WriteNext(Lane here) {
+  PushStarted started;
+  Lane lane = here;
+  {
+    std::lock_guard lock(write_mu_);
+    if (writing_ || write_closed_ || (send_queue_.empty() && pushes_.empty())) return nullptr;
+    lane = LaneOfNextLocked();
+    if (lane == here) BookWriteLocked(lane, started);
+  }
+  if (lane != here) {
+    Kick(lane);  // the other lane's turn: it books the write itself
+    return nullptr;
+  }
+  StartWrite(lane);
+  return started;
+}
+
+void Session::BookWriteLocked(Lane lane, PushStarted& started) {
   constexpr std::size_t kMaxRepliesPerWrite = 4;
   writing_frames_.clear();
-  while (!send_queue_.empty() && writing_frames_.size() < kMaxRepliesPerWrite) {
+  while (lane == Lane::kNetwork && !send_queue_.empty() && writing_frames_.size() < kMaxRepliesPerWrite) {
     writing_frames_.push_back(std::move(send_queue_.front()));
     send_queue_.pop_front();
   }
+  writing_replies_ = !writing_frames_.empty();
   writing_parts_.clear();
   writing_push_ = nullptr;
-  const bool replies = !writing_frames_.empty();
-  PushStarted started;
-  const bool has_push = !pushes_.empty();
-  const bool bulk = has_push && !replies && bulk_socket_ && pushes_.front().lane == PushLane::kBulk;
-  if (has_push) {
+  if (!pushes_.empty()) {
     PendingPush push = std::move(pushes_.front());
     pushes_.pop_front();
     writing_frames_.push_back(std::move(push.head));
@@ -430,47 +490,60 @@ void Session::DoWrite() {
   writing_buffers_.clear();
   for (const std::string& frame : writing_frames_) writing_buffers_.push_back(asio::buffer(frame));
   for (const SharedBytes& part : writing_parts_) writing_buffers_.push_back(asio::buffer(*part));
-  if (bulk) {
-    WriteOnBulkLane();
+}
+
+// On the lane's strand, outside write_mu_: the booked write's buffers belong to this lane until its
+// completion. Asio tries the write at once, so even the first system call runs on the lane's thread.
+void Session::StartWrite(Lane lane) {
+  auto self = shared_from_this();
+  if (lane == Lane::kBulk) {
+    asio::async_write(*bulk_socket_, writing_buffers_, transport::LargeWrites(),
+                      [self](const boost::system::error_code& ec, std::size_t) { self->OnWrite(Lane::kBulk, ec); });
   } else {
-    stream_.AsyncWrite(
-        writing_buffers_,
-        [self = shared_from_this()](const boost::system::error_code& ec, std::size_t) { self->OnWrite(ec); });
+    stream_.AsyncWrite(writing_buffers_,
+                       [self](const boost::system::error_code& ec, std::size_t) { self->OnWrite(Lane::kNetwork, ec); });
   }
-  // Told once the write is booked, so that the sender's next push can wait right behind it.
-  if (started) started();
 }
 
-// Started on the bulk strand, so that even the first system call (Asio tries the write at once)
-// runs on a bulk thread; the completion comes back to this session's strand. writing_buffers_ is
-// not touched on the strand until then.
-void Session::WriteOnBulkLane() {
-  asio::post(bulk_socket_->get_executor(), [self = shared_from_this(), strand = stream_.get_executor()] {
-    asio::async_write(*self->bulk_socket_, self->writing_buffers_, transport::LargeWrites(),
-                      [self, strand](const boost::system::error_code& ec, std::size_t) {
-                        asio::post(strand, [self, ec] { self->OnWrite(ec); });
-                      });
-  });
-}
-
-void Session::OnWrite(const boost::system::error_code& ec) {
-  writing_ = false;
-  PushCallback push = std::move(writing_push_);
-  writing_push_ = nullptr;
-  writing_frames_.clear();  // a big reply's bytes are not kept until the next write
-  writing_parts_.clear();   // nor a keyframe's shared records
-  const bool ok = !ec && phase_ != Phase::kClosed;
-  if (push) push(ok ? PushOutcome::kWritten : PushOutcome::kDropped);
-  if (phase_ == Phase::kClosed) return;
-  if (ec) {
-    CloseNow();
+// On the strand of `lane`. The next write starts before the finished push's callback runs, so the
+// socket stays busy; then the callback, then the next push's `started` (a sender tracks what is in
+// flight in that order).
+void Session::OnWrite(Lane lane, const boost::system::error_code& ec) {
+  PushCallback push;
+  std::vector<std::string> frames;  // a big reply's bytes and a keyframe's records are let go of
+  std::vector<SharedBytes> parts;   // outside the lock, not kept until the next write
+  bool closed = false;
+  bool closing = false;
+  {
+    std::lock_guard lock(write_mu_);
+    writing_ = false;
+    push = std::move(writing_push_);
+    writing_push_ = nullptr;
+    frames.swap(writing_frames_);
+    parts.swap(writing_parts_);
+    writing_buffers_.clear();
+    closed = write_closed_;
+    closing = !accepting_pushes_;
+  }
+  if (ec || closed) {
+    if (push) push(PushOutcome::kDropped);
+    if (!closed) {
+      // The socket failed: the session closes on its strand.
+      asio::post(stream_.get_executor(), [self = shared_from_this()] { self->CloseNow(); });
+    }
     return;
   }
   // Not a re-armed timer per write: at thousands of keyframes a second that churn costs more than
   // the bookkeeping it replaces. The idle timer checks this when it fires.
-  if (phase_ == Phase::kReady) last_activity_ = Clock::now();
-  if (!writing_) DoWrite();
-  Pump();
+  Touch();
+  PushStarted started = WriteNext(lane);
+  if (push) push(PushOutcome::kWritten);
+  if (started) started();
+  if (lane == Lane::kNetwork) {
+    Pump();  // replies went out: room to read again, or a close may finish
+  } else if (closing) {
+    asio::post(stream_.get_executor(), [self = shared_from_this()] { self->Pump(); });
+  }
 }
 
 void Session::ArmTimer(std::chrono::milliseconds after) {
@@ -495,7 +568,7 @@ void Session::OnTimer() {
       BeginClose("handshake timeout");
       return;
     case Phase::kReady:
-      if (const auto idle_since = Clock::now() - last_activity_; idle_since < options_->idle_timeout) {
+      if (const auto idle_since = Clock::now() - LastActivity(); idle_since < options_->idle_timeout) {
         ArmTimer(std::chrono::duration_cast<std::chrono::milliseconds>(options_->idle_timeout - idle_since) +
                  std::chrono::milliseconds(1));
         return;
@@ -504,7 +577,7 @@ void Session::OnTimer() {
         ArmTimer(options_->idle_timeout);  // computing a reply is not idleness
         return;
       }
-      if (writing_) {
+      if (Writing()) {
         CloseNow();  // the client has not read a reply for a whole idle period
         return;
       }
@@ -533,12 +606,22 @@ void Session::BeginClose(std::string reason) {
 }
 
 void Session::MaybeFinishClose() {
-  if (phase_ == Phase::kClosing && in_service_ == 0 && send_queue_.empty() && !writing_) CloseNow();
+  if (phase_ != Phase::kClosing || in_service_ > 0) return;
+  bool idle = false;
+  {
+    std::lock_guard lock(write_mu_);
+    idle = send_queue_.empty() && !writing_;
+  }
+  if (idle) CloseNow();
 }
 
 void Session::CloseNow() {
   if (phase_ == Phase::kClosed) return;
   phase_ = Phase::kClosed;
+  {
+    std::lock_guard lock(write_mu_);
+    write_closed_ = true;
+  }
   timer_.cancel();
   stream_.Close();  // shuts the socket down: a bulk write in flight fails at once
   if (bulk_socket_) {
@@ -548,7 +631,7 @@ void Session::CloseNow() {
     });
   }
   // writing_frames_ and writing_parts_ are left alone: a write that was in flight still refers to
-  // them until its (aborted) completion runs.
+  // them until its (aborted) completion runs, on either lane.
   DropPushes();
   if (auto handler = std::move(handler_)) handler->Closed();
   registry_->Remove(this);

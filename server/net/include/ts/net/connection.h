@@ -16,8 +16,10 @@
 // replaceable, and its sender may queue the next one under the same key, which keeps the socket
 // busy while still holding at most one unsent push per key.
 //
-// Thread-safety: PushChannel methods may be called from any thread; callbacks run on the
-// connection's strand and must not block. ConnectionHandler methods are called on the strand.
+// Thread-safety: PushChannel methods may be called from any thread, also with the caller's own
+// locks held: a push's callbacks are never called from inside them. Callbacks run on one of the
+// connection's write lanes (its strand, or its bulk lane's strand: a keyframe stream's callbacks
+// stay on the bulk lane) and must not block. ConnectionHandler methods are called on the strand.
 #pragma once
 
 #include <functional>

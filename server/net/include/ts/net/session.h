@@ -15,17 +15,27 @@
 // in-flight replies, and drops unsent pushes at once (streams stop, replies finish). Pushes may be
 // written by the threads of SessionOptions::bulk_io, replies always by the network threads.
 //
-// Thread-safety: Start, Drain and Stop may be called from any thread; the rest runs on the strand.
+// Writes: one in flight per connection, on one of two lanes: the network lane (the strand, through
+// the socket) or the bulk lane (a strand of bulk_io, through the second descriptor). A write's
+// completion books the next one on its own lane, so a stream of keyframes on the bulk lane never
+// crosses to the network threads; the lanes hand over only when what comes next belongs to the
+// other one (a reply, a prompt push). The write queues are therefore guarded by a mutex
+// (write_mu_), never held while calling out.
+//
+// Thread-safety: Start, Drain and Stop may be called from any thread; the write path runs on either
+// lane's strand under write_mu_; the rest runs on the strand.
 // Lifetime: held by shared_ptr; every pending operation and every outstanding `done` callback keeps
 // the session alive (a PushChannel does not). The io_context must outlive every `done` call (join
 // the workers first).
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <deque>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -91,6 +101,7 @@ class Session : public std::enable_shared_from_this<Session> {
 
  private:
   enum class Phase { kAwaitingHello, kReady, kClosing, kClosed };
+  enum class Lane { kNetwork, kBulk };
   class Channel;
   struct PendingPush {
     std::string key;
@@ -110,31 +121,45 @@ class Session : public std::enable_shared_from_this<Session> {
   // Frames `reply` and queues it, logging it as the answer to a `kind` message.
   void SendLocal(const v1::Envelope& reply, std::string kind, std::string experiment);
   void Enqueue(std::string frame);
+  // From any thread (PushChannel::PushParts): queues the push; calls nothing back from here.
   void QueuePush(PendingPush push);
+  // Stops taking pushes and drops those queued (told kDropped). On the strand.
   void DropPushes();
   void DoRead();
   void ExpectTls();
   void RefusePlainText();
   static constexpr unsigned char kTlsHandshakeRecord = 22;
   void OnRead(const boost::system::error_code& ec, std::size_t n);
-  void DoWrite();
-  void WriteOnBulkLane();
-  void OnWrite(const boost::system::error_code& ec);
+  // The write path. Each runs on the strand of `here` (Kick posts there first when needed).
+  void Kick(Lane lane);
+  // Books the next write if none is in flight and starts it when it belongs to `here`, or asks the
+  // other lane to; returns the booked push's `started`, for the caller to tell outside the lock.
+  PushStarted WriteNext(Lane here);
+  Lane LaneOfNextLocked() const;
+  void BookWriteLocked(Lane lane, PushStarted& started);
+  void StartWrite(Lane lane);
+  void OnWrite(Lane lane, const boost::system::error_code& ec);
+  bool Writing() const;
   void ArmTimer(std::chrono::milliseconds after);
   void OnTimer();
   void BeginClose(std::string reason);
   void MaybeFinishClose();
   void CloseNow();
-  bool HasRoom() const { return in_service_ + send_queue_.size() < options_->send_queue_limit; }
+  bool HasRoom() const;
+  void Touch() { last_activity_.store(std::chrono::steady_clock::now().time_since_epoch().count()); }
+  std::chrono::steady_clock::time_point LastActivity() const {
+    return std::chrono::steady_clock::time_point(std::chrono::steady_clock::duration(last_activity_.load()));
+  }
   void Log(std::string kind, std::string experiment, double duration_ms, std::string outcome) const;
 
   transport::AnyStream stream_;
   // The bulk lane's descriptor of the same socket (SessionOptions::bulk_io), on a strand of that
-  // io_context; null without one. Used only on that strand.
+  // io_context; null without one. Written only by the write that holds writing_.
   std::unique_ptr<boost::asio::ip::tcp::socket> bulk_socket_;
   bool transport_ready_ = false;  // TLS handshake done (at once for plain TCP): messages may flow
   boost::asio::steady_timer timer_;
-  std::chrono::steady_clock::time_point last_activity_;  // the last read or write completed (kReady)
+  // The last read or write completed (kReady), in steady_clock ticks: written by both lanes.
+  std::atomic<std::chrono::steady_clock::rep> last_activity_{0};
   HandlerFactory factory_;
   std::shared_ptr<ConnectionHandler> handler_;  // made after the Hello
   std::shared_ptr<const SessionOptions> options_;
@@ -149,15 +174,22 @@ class Session : public std::enable_shared_from_this<Session> {
   static constexpr std::size_t kReadBufferBytes = 64 * 1024;
   std::unique_ptr<char[]> read_buffer_ = std::make_unique_for_overwrite<char[]>(kReadBufferBytes);
   bool reading_ = false;
-  bool peer_finished_ = false;          // the client closed its side
+  bool peer_finished_ = false;  // the client closed its side
+  std::size_t in_service_ = 0;  // requests handed to the handler whose reply has not come back
+
+  mutable std::mutex write_mu_;
+  // Guarded by write_mu_.
+  bool accepting_pushes_ = false;       // from the Hello's answer until the close begins
+  bool write_closed_ = false;           // CloseNow ran: nothing more is written
   std::deque<std::string> send_queue_;  // framed replies, oldest first
   std::deque<PendingPush> pushes_;      // unsent pushes, at most one per key, oldest first
-  std::vector<std::string> writing_frames_;  // replies, then a push's head, being written while writing_
-  std::vector<SharedBytes> writing_parts_;  // a push's shared parts, after writing_frames_
-  std::vector<boost::asio::const_buffer> writing_buffers_;  // what the write in flight refers to
-  PushCallback writing_push_;             // its callback when it is a push
   bool writing_ = false;
-  std::size_t in_service_ = 0;  // requests handed to the handler whose reply has not come back
+  // Owned by the lane whose write is in flight (writing_), untouched by the other.
+  std::vector<std::string> writing_frames_;  // replies, then a push's head
+  std::vector<SharedBytes> writing_parts_;   // a push's shared parts, after writing_frames_
+  std::vector<boost::asio::const_buffer> writing_buffers_;  // what the write in flight refers to
+  PushCallback writing_push_;                // its callback when it is a push
+  bool writing_replies_ = false;             // it carries replies
 };
 
 }  // namespace ts::net
