@@ -2,8 +2,8 @@
 
 #include <netinet/in.h>
 #include <netinet/tcp.h>
-#include <poll.h>
 #include <sys/socket.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -30,6 +30,8 @@ Result<std::unique_ptr<LightClient>> LightClient::Connect(std::uint16_t port, st
   // As the real client library does: requests are small and must not wait for Nagle.
   const int one = 1;
   ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+  const timeval slice{0, static_cast<suseconds_t>(std::chrono::microseconds(kWaitSlice).count())};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &slice, sizeof slice);
   std::unique_ptr<LightClient> client(new LightClient(fd, framing));
   v1::Envelope hello;
   hello.mutable_hello()->set_protocol_version(proto::kProtocolVersion);
@@ -63,15 +65,12 @@ Result<std::optional<v1::Envelope>> LightClient::Next(Clock::time_point deadline
   for (;;) {
     if (auto message = Ready()) return message;
     if (Status why; Failed(why)) return Status::Unavailable("the server sent a malformed frame: " + why.message());
-    // Read what is there first; wait (poll) only when nothing is: under load data is usually
-    // waiting, and a poll per read would double the system calls.
-    ssize_t n = ::recv(fd_, buffer_.data(), buffer_.size(), MSG_DONTWAIT);
+    // A blocking read, as the raw loopback readers do (one system call per read, rather than a
+    // failed read and a poll whenever the server is slower than the client); the socket's receive
+    // time-out (kWaitSlice) bounds how far past `deadline` it waits.
+    ssize_t n = ::recv(fd_, buffer_.data(), buffer_.size(), 0);
     if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-      if (left <= 0) return std::optional<v1::Envelope>();
-      pollfd p{fd_, POLLIN, 0};
-      const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left, 1000)));
-      if (ready < 0 && errno != EINTR) return Status::Unavailable(std::string("poll: ") + std::strerror(errno));
+      if (Clock::now() >= deadline) return std::optional<v1::Envelope>();
       continue;
     }
     if (n < 0 && errno == EINTR) continue;

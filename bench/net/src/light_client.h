@@ -42,7 +42,8 @@ class LightClient {
 
   // Frames and sends `request` under a fresh request id; that id.
   Result<std::uint64_t> Send(v1::Envelope request);
-  // The next message, waiting until `deadline`; nullopt when none is complete by then.
+  // The next message, waiting until `deadline` (or up to kWaitSlice after it); nullopt when none is
+  // complete by then.
   Result<std::optional<v1::Envelope>> Next(Clock::time_point deadline);
   // Sends `request` and reads until its reply (within `timeout`), handing pushes read meanwhile to
   // `on_push`. An ErrorReply for it is its Status.
@@ -52,6 +53,7 @@ class LightClient {
   std::uint64_t bytes_received() const { return bytes_received_.load(std::memory_order_relaxed); }
 
  private:
+  static constexpr std::chrono::milliseconds kWaitSlice{20};
   LightClient(int fd, Framing framing) : fd_(fd), framing_(framing), buffer_(kReadBufferBytes) {}
   std::optional<v1::Envelope> Ready();
   bool Failed(Status& why) const;

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <iterator>
 #include <optional>
@@ -41,7 +42,10 @@ using Clock = std::chrono::steady_clock;
 constexpr int kClientCounts[] = {1, 8, 32, 64};
 constexpr int kComparisonClientCounts[] = {1, 32};
 constexpr int kLoadClients = 32;
-constexpr int kTargetRounds = 5;  // of the 32-client throughput target
+// The 32-client throughput target rests on short rounds, so that the raw baselines and the server
+// are measured close together in time (report.h: TargetRound), in alternating order.
+constexpr int kTargetRounds = 10;
+constexpr PhaseTiming kTargetRoundTiming{0.3, 1.0};
 constexpr int kQueries = 200;  // of each kind
 constexpr int kServerThreads = 2;
 
@@ -191,50 +195,69 @@ std::string FileText(const fs::path& file) {
 }
 
 // One side-by-side round for `clients`: the raw baselines (one message; the frame cache's
-// footprint), then the server to as many skimming clients (whose phase also gives the memory).
+// footprint), then the server to as many skimming clients (whose phase also gives the memory); or,
+// `server_first`, the same in the opposite order.
 struct Round {
   TargetRound figures;
   PhaseOutcome phase;
 };
-Result<Round> MeasureRound(const BenchResults& r, const ServerProcess& s, int clients, const PhaseTiming& timing) {
-  auto raw = MeasureRawLoopback(clients, r.warm.max_frame_bytes, 1, SenderPlacement::kSameProcess, timing, s.pid());
-  if (!raw.ok()) return raw.status();
-  auto raw_footprint = MeasureRawLoopback(clients, r.warm.max_frame_bytes, r.warm.keyframes_total,
-                                          SenderPlacement::kSameProcess, timing, s.pid());
-  if (!raw_footprint.ok()) return raw_footprint.status();
-  auto phase = RunStreamPhase(ClientKind::kSkim, s, r.scenario, clients, timing);
-  if (!phase.ok()) {
-    return Status(phase.status().code(), std::to_string(clients) + " skimming clients: " + phase.status().message());
-  }
+Result<Round> MeasureRound(const BenchResults& r, const ServerProcess& s, int clients, const PhaseTiming& timing,
+                           bool server_first = false) {
+  Result<Throughput> raw = Status::Unavailable("not measured"), raw_footprint = raw;
+  Result<PhaseOutcome> phase = Status::Unavailable("not measured");
+  auto measure_raw = [&](Result<Throughput>& out, std::size_t distinct) {
+    out = MeasureRawLoopback(clients, r.warm.max_frame_bytes, distinct, SenderPlacement::kSameProcess, timing, s.pid());
+    return out.status();
+  };
+  std::vector<std::function<Status()>> steps = {
+      [&] { return measure_raw(raw, 1); },
+      [&] { return measure_raw(raw_footprint, r.warm.keyframes_total); },
+      [&] {
+        phase = RunStreamPhase(ClientKind::kSkim, s, r.scenario, clients, timing);
+        if (phase.ok()) return Status::Ok();
+        return Status(phase.status().code(), std::to_string(clients) + " skimming clients: " + phase.status().message());
+      }};
+  if (server_first) std::reverse(steps.begin(), steps.end());
+  for (const auto& step : steps) TS_RETURN_IF_ERROR(step());
   phase->row.raw = *raw;
   phase->row.raw_footprint = *raw_footprint;
   return Round{TargetRound{*raw, *raw_footprint, phase->row.server}, std::move(phase).value()};
 }
 
+// "4.81 GB/s (cpu 1.04 + 0.93, 0.216 + 0.193 core-s/GB)": the throughput, the cores of the server
+// (or child sender) and of this process, and each per gigabyte.
 std::string Gbps(const Throughput& t) {
-  char text[96];
-  std::snprintf(text, sizeof text, "%5.2f GB/s (cpu %.2f + %.2f)", t.BytesPerSecond() / 1e9,
-                t.cpu.server_cores, t.cpu.bench_cores);
+  const double gb = t.BytesPerSecond() / 1e9;
+  char text[128];
+  std::snprintf(text, sizeof text, "%5.2f GB/s (cpu %.2f + %.2f, %.3f + %.3f core-s/GB)", gb, t.cpu.server_cores,
+                t.cpu.bench_cores, gb > 0 ? t.cpu.server_cores / gb : 0.0, gb > 0 ? t.cpu.bench_cores / gb : 0.0);
   return text;
 }
 
-// --only N: the raw baselines and N skimming clients, side by side, `repeat` times.
+// --only N: the raw baselines and N skimming clients, side by side, `repeat` times; with the raw
+// sender also in a child process (whose CPU is then told apart from the readers'), for one message
+// and for the frame cache's footprint.
 Status Explore(const Args& args, const BenchResults& r, const ServerProcess& s) {
   const int n = args.only_clients;
   for (int rep = 0; rep < args.repeat; ++rep) {
     auto child = MeasureRawLoopback(n, r.warm.max_frame_bytes, 1, SenderPlacement::kChildProcess, args.timing, s.pid());
     if (!child.ok()) return child.status();
+    auto child_footprint = MeasureRawLoopback(n, r.warm.max_frame_bytes, r.warm.keyframes_total,
+                                              SenderPlacement::kChildProcess, args.timing, s.pid());
+    if (!child_footprint.ok()) return child_footprint.status();
     auto round = MeasureRound(r, s, n, args.timing);
     if (!round.ok()) return round.status();
     const TargetRound& f = round->figures;
     const Throughput& t = f.server;
     const double kf = static_cast<double>(round->phase.row.delta.keyframes);
-    std::printf("%d clients: server %s, %.1f switches/keyframe | raw same %s | raw child %s | raw footprint %s | "
-                "ratio %.0f %% / %.0f %% / %.0f %%\n",
-                n, Gbps(t).c_str(), kf > 0 ? static_cast<double>(t.cpu.server_context_switches) / kf : 0.0,
-                Gbps(f.raw).c_str(), Gbps(*child).c_str(), Gbps(f.raw_footprint).c_str(),
-                100 * t.BytesPerSecond() / f.raw.BytesPerSecond(), 100 * t.BytesPerSecond() / child->BytesPerSecond(),
-                100 * t.BytesPerSecond() / f.raw_footprint.BytesPerSecond());
+    auto ratio = [&](const Throughput& raw) { return 100 * t.BytesPerSecond() / raw.BytesPerSecond(); };
+    std::printf("%d clients, round %d: server %s, %.1f switches/keyframe\n"
+                "  raw one message:  same process %s, child %s\n"
+                "  raw footprint:    same process %s, child %s\n"
+                "  ratio to each: %.0f %% / %.0f %% / %.0f %% / %.0f %%\n",
+                n, rep + 1, Gbps(t).c_str(), kf > 0 ? static_cast<double>(t.cpu.server_context_switches) / kf : 0.0,
+                Gbps(f.raw).c_str(), Gbps(*child).c_str(), Gbps(f.raw_footprint).c_str(), Gbps(*child_footprint).c_str(),
+                ratio(f.raw), ratio(*child), ratio(f.raw_footprint), ratio(*child_footprint));
     std::fflush(stdout);
   }
   return Status::Ok();
@@ -299,7 +322,6 @@ Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
     r.raw.push_back(f.raw);
     r.raw_footprint.push_back(f.raw_footprint);
     r.streams.push_back(round->phase.row);
-    if (n == kLoadClients) r.target_rounds.push_back(f);
     if (n == 64) {
       r.rss_64_kib = round->phase.rss_last_kib;
       r.rss_64_max_kib = round->phase.rss_max_kib;
@@ -308,10 +330,10 @@ Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
              " GB/s, raw " + std::to_string(f.raw.BytesPerSecond() / 1e9) + " GB/s (one message), " +
              std::to_string(f.raw_footprint.BytesPerSecond() / 1e9) + " GB/s (the frame cache's footprint)");
   }
-  // The 32-client target's further rounds (report.h), after the other rows rather than right after
-  // the first round, so that the rounds spread over more of the machine's drift.
-  for (int i = 1; i < kTargetRounds; ++i) {
-    auto round = MeasureRound(r, s, kLoadClients, args.timing);
+  // The 32-client target's rounds (report.h), after the table's rows.
+  r.target_timing = kTargetRoundTiming;
+  for (int i = 0; i < kTargetRounds; ++i) {
+    auto round = MeasureRound(r, s, kLoadClients, kTargetRoundTiming, i % 2 == 1);
     if (!round.ok()) return Status(round.status().code(), "target round: " + round.status().message());
     const TargetRound& f = round->figures;
     r.target_rounds.push_back(f);

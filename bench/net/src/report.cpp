@@ -173,10 +173,12 @@ std::string RenderMarkdown(const BenchResults& r) {
 
   if (!r.target_rounds.empty()) {
     out << "\n## Throughput with 32 clients, round by round\n\n"
-        << "This machine's loopback throughput drifts by more than the target's margin from one minute to the next "
-        << "(the raw baseline alone varies by a third between rounds), so the 32-client target rests on "
-        << r.target_rounds.size() << " rounds, each the raw baselines and then the server, one after the other; the "
-        << "first is the 32-client row above. The verdict takes the median of the rounds' ratios.\n\n"
+        << "This machine's loopback throughput drifts by more than the target's margin within seconds (the raw "
+        << "baseline alone varies by a third between the phases above), so the 32-client target rests on "
+        << r.target_rounds.size() << " short rounds, each the raw baselines and the server right after one another ("
+        << Fixed(r.target_timing.warmup_s, 1) << " s warm-up, " << Fixed(r.target_timing.measure_s, 1)
+        << " s measured per phase; raw, then server in odd rounds, server first in even ones), after the table's "
+        << "rows. The verdict takes the median of the rounds' ratios.\n\n"
         << "| round | server → 32 clients | raw, one message | raw, frame-cache footprint | ratio to each | CPU "
            "server / bench / others |\n|---:|---:|---:|---:|---:|---|\n";
     for (std::size_t i = 0; i < r.target_rounds.size(); ++i) {

@@ -35,8 +35,9 @@ struct ServerCounters {
   std::uint64_t frames_computed = 0, keyframes_sent = 0;
 };
 
-// One round of the 32-client target: the two raw baselines and the server, measured one after the
-// other.
+// One round of the 32-client target: the two raw baselines and the server, measured one right after
+// the other in short phases (the machine's loopback throughput drifts by more than the target's
+// margin within seconds), every other round in the opposite order.
 struct TargetRound {
   Throughput raw, raw_footprint, server;
 };
@@ -54,7 +55,8 @@ struct BenchResults {
   ServerCounters after_warm, after_throughput, at_end;
   std::vector<Throughput> raw, raw_footprint;  // per N: one hot message; keyframes_total distinct ones
   std::vector<StreamRow> streams;
-  std::vector<TargetRound> target_rounds;  // the first is the 32-client row of `streams`
+  std::vector<TargetRound> target_rounds;
+  PhaseTiming target_timing;  // of each phase of a target round
   LatencyStats seek_idle, seek_loaded;
   SeekOptions seek_options;
   QueryLatency queries, queries_idle;
