@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <condition_variable>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -50,10 +51,10 @@ struct Server::Impl {
   std::unique_ptr<service::Service> service;
   std::unique_ptr<stream::StreamServer> streams;
   std::shared_ptr<net::ConnectionRegistry> registry = std::make_shared<net::ConnectionRegistry>();
-  // The keyframe writers' io_context: before `io`, so that sessions (whose second descriptors it
-  // holds) are all gone before it is.
-  asio::io_context bulk_io;
-  std::optional<asio::executor_work_guard<asio::io_context::executor_type>> bulk_work{bulk_io.get_executor()};
+  // The keyframe writers' io_contexts, one thread each: before `io`, so that sessions (whose second
+  // descriptors they hold) are all gone before they are.
+  std::vector<std::unique_ptr<asio::io_context>> bulk_io;
+  std::vector<asio::executor_work_guard<asio::io_context::executor_type>> bulk_work;
   std::vector<std::thread> bulk_threads;
   asio::io_context io;
   std::optional<asio::executor_work_guard<asio::io_context::executor_type>> work{io.get_executor()};
@@ -91,9 +92,9 @@ struct Server::Impl {
   // work is bulk and sent ahead of need, while a reply or a seek's keyframe is waited for (the
   // latency under load in docs/bench/server-throughput.md). Raising a thread's nice value needs no
   // privilege; a refusal leaves it at the server's own.
-  void RunBulk() {
+  void RunBulk(asio::io_context& writer) {
     (void)::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), kWriterNice);
-    Run(bulk_io, "keyframe writer");
+    Run(writer, "keyframe writer");
   }
 
   void RunIo() {
@@ -153,7 +154,13 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
                                                          stream::StreamServer::Lanes{post_to(impl->request_workers.get()),
                                                                                      post_to(impl->stream_workers.get())},
                                                          stream::MonotonicClock().AsFunction(), config.stream);
-  config.session.bulk_io = config.write_threads > 0 ? &impl->bulk_io : nullptr;
+  config.session.bulk_io.clear();
+  for (int i = 0; i < config.write_threads; ++i) {
+    // One thread runs it: Asio may then skip the locking a shared scheduler needs.
+    auto& writer = impl->bulk_io.emplace_back(std::make_unique<asio::io_context>(1));
+    impl->bulk_work.push_back(asio::make_work_guard(*writer));
+    config.session.bulk_io.push_back(writer.get());
+  }
   auto listener = net::Listener::Open(impl->io, asio::ip::tcp::endpoint(address, config.port), impl->streams->Factory(),
                                       std::make_shared<const net::SessionOptions>(config.session), impl->registry);
   if (!listener.ok()) return listener.status();
@@ -161,7 +168,9 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
   impl->config = std::move(config);
   impl->listener->Start();
 
-  for (int i = 0; i < impl->config.write_threads; ++i) impl->bulk_threads.emplace_back([raw = impl.get()] { raw->RunBulk(); });
+  for (auto& writer : impl->bulk_io) {
+    impl->bulk_threads.emplace_back([raw = impl.get(), io = writer.get()] { raw->RunBulk(*io); });
+  }
   const int n = std::max(1, impl->config.io_threads);
   impl->io_running = n;
   for (int i = 0; i < n; ++i) impl->io_threads.emplace_back([raw = impl.get()] { raw->RunIo(); });
@@ -197,8 +206,10 @@ void Server::Shutdown() {
   // The keyframe writers, while the network threads still run to take their last completions:
   // once every session is closed (its socket shut down) a write in flight fails at once.
   const bool closed = drained || s.registry->WaitUntilEmpty(Clock::now() + s.config.shutdown_grace);
-  s.bulk_work.reset();
-  if (!closed) s.bulk_io.stop();
+  s.bulk_work.clear();
+  if (!closed) {
+    for (auto& writer : s.bulk_io) writer->stop();
+  }
   for (auto& t : s.bulk_threads) t.join();
   s.bulk_threads.clear();
 

@@ -31,8 +31,9 @@ struct ServerConfig {
   std::uint16_t port = 7420;       // 0: any free port, see port()
   int worker_threads = 0;          // threads of each worker pool; 0: one per hardware thread, at least 2
   int io_threads = 2;              // network threads
-  // Threads that write streaming keyframes (net::SessionOptions::bulk_io); 0: the network threads
-  // write them too (and session.bulk_io is ignored: the server sets it).
+  // Threads that write streaming keyframes (net::SessionOptions::bulk_io), each running an
+  // io_context of its own (no hand-off between writers); 0: the network threads write them too
+  // (and session.bulk_io is ignored: the server sets it).
   int write_threads = 2;
   std::chrono::milliseconds shutdown_grace{5'000};
   net::SessionOptions session;  // server_version is filled in when left at its default
