@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -154,12 +155,17 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
                                                          stream::StreamServer::Lanes{post_to(impl->request_workers.get()),
                                                                                      post_to(impl->stream_workers.get())},
                                                          stream::MonotonicClock().AsFunction(), config.stream);
-  config.session.bulk_io.clear();
+  config.session.bulk_io = nullptr;
   for (int i = 0; i < config.write_threads; ++i) {
     // One thread runs it: Asio may then skip the locking a shared scheduler needs.
     auto& writer = impl->bulk_io.emplace_back(std::make_unique<asio::io_context>(1));
     impl->bulk_work.push_back(asio::make_work_guard(*writer));
-    config.session.bulk_io.push_back(writer.get());
+  }
+  if (!impl->bulk_io.empty()) {
+    // Sessions take the writers in turn.
+    config.session.bulk_io = [writers = impl.get(), next = std::make_shared<std::atomic<std::size_t>>(0)] {
+      return writers->bulk_io[next->fetch_add(1) % writers->bulk_io.size()].get();
+    };
   }
   auto listener = net::Listener::Open(impl->io, asio::ip::tcp::endpoint(address, config.port), impl->streams->Factory(),
                                       std::make_shared<const net::SessionOptions>(config.session), impl->registry);

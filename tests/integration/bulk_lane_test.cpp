@@ -50,7 +50,7 @@ class BulkLaneTest : public ::testing::Test {
  protected:
   void SetUp() override {
     auto options = std::make_shared<net::SessionOptions>();
-    options->bulk_io = {&bulk_};
+    options->bulk_io = [this] { return &bulk_; };
     net::HandlerFactory factory = [this](const net::ConnectionContext&, std::shared_ptr<net::PushChannel> channel) {
       std::lock_guard lock(mu_);
       channel_ = std::move(channel);

@@ -85,7 +85,7 @@ Session::Session(asio::ip::tcp::socket socket, HandlerFactory factory, std::shar
   // waits for the peer's (possibly delayed) ACK.
   boost::system::error_code ignored;
   stream_.socket().set_option(asio::ip::tcp::no_delay(true), ignored);
-  if (!options_->bulk_io.empty() && !options_->tls) OpenBulkLane();
+  if (options_->bulk_io && !options_->tls) OpenBulkLane();
 }
 
 // A second descriptor of the socket, registered with the bulk io_context (its own epoll set). On
@@ -99,9 +99,7 @@ void Session::OpenBulkLane() {
     ::close(fd);
     return;
   }
-  // Descriptors are distinct among open sockets and handed out low first: a fair spread.
-  asio::io_context& lane = *options_->bulk_io[static_cast<std::size_t>(fd) % options_->bulk_io.size()];
-  auto socket = std::make_unique<asio::ip::tcp::socket>(asio::make_strand(lane));
+  auto socket = std::make_unique<asio::ip::tcp::socket>(asio::make_strand(*options_->bulk_io()));
   socket->assign(protocol, fd, ec);
   if (ec) {
     ::close(fd);

@@ -67,13 +67,13 @@ struct SessionOptions {
   // (auth::AccessPolicy::Authenticate is such a check.)
   std::function<Result<auth::Grant>(std::string_view token)> authenticate;
   // Set (plain TCP only): a write that carries only a push (a streaming keyframe, no reply) goes out
-  // on the thread(s) of one of these io_contexts (each session takes one, spread by its descriptor),
-  // through a second descriptor of the same socket, so that the network threads stay free for
-  // reads and replies: under load a query's or a seek's answer then waits for a network thread that
-  // is not busy copying megabytes (docs/bench/server-throughput.md). One write is in flight per
-  // connection either way, so the bytes never interleave. Each must outlive every session. Empty:
-  // the network threads write everything.
-  std::vector<boost::asio::io_context*> bulk_io;
+  // on the thread(s) of the io_context this gives the session (called once per session, on a
+  // network thread), through a second descriptor of the same socket, so that the network threads
+  // stay free for reads and replies: under load a query's or a seek's answer then waits for a
+  // network thread that is not busy copying megabytes (docs/bench/server-throughput.md). One write
+  // is in flight per connection either way, so the bytes never interleave. What it gives must
+  // outlive every session. Empty: the network threads write everything.
+  std::function<boost::asio::io_context*()> bulk_io;
   // Set: every connection speaks TLS (the handshake counts against handshake_timeout); a client
   // that starts in plain text gets a plain ErrorReply saying so, then the close. Null: plain TCP.
   std::shared_ptr<boost::asio::ssl::context> tls;
