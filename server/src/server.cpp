@@ -57,6 +57,7 @@ struct Server::Impl {
   std::vector<std::unique_ptr<asio::io_context>> bulk_io;
   std::vector<asio::executor_work_guard<asio::io_context::executor_type>> bulk_work;
   std::vector<std::thread> bulk_threads;
+  std::atomic<std::size_t> next_writer{0};  // the writer the next session takes
   asio::io_context io;
   std::optional<asio::executor_work_guard<asio::io_context::executor_type>> work{io.get_executor()};
   // After the io_context, so that tasks a forced stop abandoned (holding sessions, sockets and
@@ -157,15 +158,13 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
                                                          stream::MonotonicClock().AsFunction(), config.stream);
   config.session.bulk_io = nullptr;
   for (int i = 0; i < config.write_threads; ++i) {
-    // One thread runs it: Asio may then skip the locking a shared scheduler needs.
+    // Run by one thread (the hint): Asio then never hands its work to another.
     auto& writer = impl->bulk_io.emplace_back(std::make_unique<asio::io_context>(1));
     impl->bulk_work.push_back(asio::make_work_guard(*writer));
   }
   if (!impl->bulk_io.empty()) {
     // Sessions take the writers in turn.
-    config.session.bulk_io = [writers = impl.get(), next = std::make_shared<std::atomic<std::size_t>>(0)] {
-      return writers->bulk_io[next->fetch_add(1) % writers->bulk_io.size()].get();
-    };
+    config.session.bulk_io = [raw = impl.get()] { return raw->bulk_io[raw->next_writer++ % raw->bulk_io.size()].get(); };
   }
   auto listener = net::Listener::Open(impl->io, asio::ip::tcp::endpoint(address, config.port), impl->streams->Factory(),
                                       std::make_shared<const net::SessionOptions>(config.session), impl->registry);

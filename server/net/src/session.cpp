@@ -474,7 +474,6 @@ void Session::BookWriteLocked(Lane lane, PushStarted& started) {
     writing_frames_.push_back(std::move(send_queue_.front()));
     send_queue_.pop_front();
   }
-  writing_replies_ = !writing_frames_.empty();
   writing_parts_.clear();
   writing_push_ = nullptr;
   if (!pushes_.empty()) {

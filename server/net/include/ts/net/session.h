@@ -190,7 +190,6 @@ class Session : public std::enable_shared_from_this<Session> {
   std::vector<SharedBytes> writing_parts_;   // a push's shared parts, after writing_frames_
   std::vector<boost::asio::const_buffer> writing_buffers_;  // what the write in flight refers to
   PushCallback writing_push_;                // its callback when it is a push
-  bool writing_replies_ = false;             // it carries replies
 };
 
 }  // namespace ts::net
