@@ -19,6 +19,11 @@ using service::RequestError;
 
 // How many keyframes beyond the one being sent are computed ahead.
 constexpr std::size_t kPrefetch = 2;
+// While a keyframe of a scene is queued or being written, its completion re-evaluates the scene:
+// a wake-up is then only needed for a client too slow to take it (whose queued keyframe goes
+// stale), and one this often is enough for that. At 16x, finer wake-ups cost two thread switches
+// every 30 ms per scene for nothing.
+constexpr double kBusyRecheckS = 0.25;
 
 v1::Envelope Error(const RequestError& e) { return proto::MakeErrorReply(0, e.status, e.field); }
 v1::Envelope Error(Status status, std::string field) { return proto::MakeErrorReply(0, status, std::move(field)); }
@@ -545,7 +550,10 @@ void StreamConnection::Evaluate(Scene& scene) {
       core_->frames.Prefetch(ahead);
     }
   }
-  if (auto wait = NextChangeIn(scene.times, clock, now, scene.lookahead_s)) ScheduleTick(scene, *wait);
+  if (auto wait = NextChangeIn(scene.times, clock, now, scene.lookahead_s)) {
+    const bool busy = scene.pending || scene.writing;
+    ScheduleTick(scene, busy ? std::max(*wait, kBusyRecheckS) : *wait);
+  }
 }
 
 void StreamConnection::Issue(Scene& scene, std::uint32_t index, bool prompt) {
@@ -647,7 +655,9 @@ void StreamConnection::OnPushed(std::uint32_t scene_id, std::uint64_t issue, std
   if (outcome == net::PushOutcome::kWritten && s.spec_version == spec_version) s.sent.Insert(index);
   if (s.pending && s.pending->issue == issue) s.pending.reset();
   if (s.writing && s.writing->issue == issue) s.writing.reset();
-  Evaluate(s);
+  // One still pending is followed by its own start or completion, which evaluates then (with the
+  // session's writes, at once: a write's completion starts the next one first).
+  if (!s.pending) Evaluate(s);
 }
 
 }  // namespace ts::stream

@@ -17,12 +17,15 @@ void Ticker::Stop() {
 }
 
 void Ticker::At(Clock::time_point when, std::function<void()> fn) {
+  bool earliest = false;
   {
     std::lock_guard lock(mu_);
     if (stop_) return;
-    due_.emplace(when, std::move(fn));
+    const auto added = due_.emplace(when, std::move(fn));
+    earliest = added == due_.begin();
   }
-  wake_.notify_all();
+  // A later entry changes nothing the thread waits for: waking it would only cost a switch.
+  if (earliest) wake_.notify_one();
 }
 
 void Ticker::Run() {
