@@ -43,8 +43,10 @@ constexpr int kClientCounts[] = {1, 8, 32, 64};
 constexpr int kComparisonClientCounts[] = {1, 32};
 constexpr int kLoadClients = 32;
 // The 32-client throughput target rests on short rounds, so that the raw baselines and the server
-// are measured close together in time (report.h: TargetRound), in alternating order.
-constexpr int kTargetRounds = 10;
+// are measured close together in time (report.h: TargetRound), in alternating order. Twenty: one
+// round's ratio ranges from about 50 to 120 % here (raw loopback alone jumps between about 3.5 and
+// 6 GB/s from one second to the next), and the median of ten still moved by 10 points between runs.
+constexpr int kTargetRounds = 20;
 constexpr PhaseTiming kTargetRoundTiming{0.3, 1.0};
 constexpr int kQueries = 200;  // of each kind
 constexpr int kServerThreads = 2;
@@ -59,6 +61,7 @@ struct Args {
   // --only N --repeat R: after the warm-up, only the throughput phases for N clients, R times
   // (for A/B runs of server changes); no report.
   int only_clients = 0;
+  bool only_latency = false;  // --only-latency: the loaded seeks and queries, `repeat` times; no report
   int repeat = 1;
 };
 
@@ -79,6 +82,10 @@ Result<Args> ParseArgs(int argc, char** argv) {
     }
     if (flag == "--nice-load") {
       a.nice_load = true;
+      continue;
+    }
+    if (flag == "--only-latency") {
+      a.only_latency = true;
       continue;
     }
     if (i + 1 >= argc) return Status::InvalidArgument(flag + " needs a value (or is unknown)");
@@ -263,6 +270,59 @@ Status Explore(const Args& args, const BenchResults& r, const ServerProcess& s) 
   return Status::Ok();
 }
 
+// Seeks and queries while kLoadClients skimming clients stream, and what those received meanwhile.
+struct LoadedLatency {
+  LatencyStats seeks;
+  QueryLatency queries;
+  Throughput load;
+};
+Result<LoadedLatency> MeasureLoadedLatency(const Args& args, const BenchResults& r, const ServerProcess& s,
+                                           std::uint32_t seed) {
+  auto load = StreamLoad::Start(ClientKind::kSkim, s.port(), r.scenario, kLoadClients);
+  if (!load.ok()) return load.status();
+  std::this_thread::sleep_for(std::chrono::duration<double>(args.timing.warmup_s));
+  CpuMeter cpu(s.pid());
+  cpu.Begin();
+  const LoadSnapshot l0 = (*load)->Sample();
+  const auto t0 = Clock::now();
+  SeekOptions seek_options = r.seek_options;
+  seek_options.seed = seed;
+  auto seeks = MeasureSeekLatency(s.port(), r.scenario, seek_options);
+  auto queries = seeks.ok() ? MeasureQueryLatency(s.port(), r.scenario.experiment, kQueries, seed + 6)
+                            : Result<QueryLatency>(seeks.status());
+  const LoadSnapshot l1 = (*load)->Sample();
+  const auto t1 = Clock::now();
+  const CpuUse use = cpu.End();
+  const Status stopped = (*load)->Stop();
+  if (!seeks.ok()) return Status(seeks.status().code(), "seeks under load: " + seeks.status().message());
+  if (!queries.ok()) return Status(queries.status().code(), "queries under load: " + queries.status().message());
+  TS_RETURN_IF_ERROR(stopped);
+  return LoadedLatency{*seeks, *queries,
+                       Throughput{kLoadClients, l1.bytes - l0.bytes, std::chrono::duration<double>(t1 - t0).count(), use}};
+}
+
+// --only-latency: the loaded seeks and queries alone, `repeat` times (for A/B runs of server changes).
+Status ExploreLatency(const Args& args, const BenchResults& r, const ServerProcess& s) {
+  auto line = [](const char* what, const LatencyStats& l) {
+    std::printf("  %-10s p50 %6.2f ms  p99 %6.2f ms  max %6.2f ms  failed %zu\n", what, l.p50_ms, l.p99_ms, l.max_ms,
+                l.failures);
+  };
+  for (int rep = 0; rep < args.repeat; ++rep) {
+    auto loaded = MeasureLoadedLatency(args, r, s, r.seek_options.seed + 1 + static_cast<std::uint32_t>(rep) * 100);
+    if (!loaded.ok()) return loaded.status();
+    std::printf("latency under %d skimming clients, round %d (they received %.2f GB/s; cpu server %.2f, bench %.2f, "
+                "others %.2f):\n",
+                kLoadClients, rep + 1, loaded->load.BytesPerSecond() / 1e9, loaded->load.cpu.server_cores,
+                loaded->load.cpu.bench_cores, loaded->load.cpu.other_cores);
+    line("seek", loaded->seeks);
+    line("probe", loaded->queries.probe);
+    line("visibility", loaded->queries.visibility);
+    line("dose", loaded->queries.dose);
+    std::fflush(stdout);
+  }
+  return Status::Ok();
+}
+
 Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
   const auto started = Clock::now();
   r.machine = DescribeMachine();
@@ -309,6 +369,11 @@ Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
   r.after_warm = *counters;
   if (auto m = s.Memory(); m.ok()) r.rss_warm_kib = m->rss_kib;
 
+  if (args.only_latency) {
+    TS_RETURN_IF_ERROR(ExploreLatency(args, r, s));
+    (void)s.Stop(std::chrono::seconds(10));
+    return Status::Ok();
+  }
   if (args.only_clients > 0) {
     TS_RETURN_IF_ERROR(Explore(args, r, s));
     (void)s.Stop(std::chrono::seconds(10));
@@ -375,29 +440,11 @@ Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
            std::to_string(r.queries_idle.probe.p99_ms) + " ms");
 
   {
-    auto load = StreamLoad::Start(ClientKind::kSkim, s.port(), r.scenario, kLoadClients);
-    if (!load.ok()) return load.status();
-    std::this_thread::sleep_for(std::chrono::duration<double>(args.timing.warmup_s));
-    CpuMeter cpu(s.pid());
-    cpu.Begin();
-    const LoadSnapshot l0 = (*load)->Sample();
-    const auto t0 = Clock::now();
-    SeekOptions loaded_seeks = r.seek_options;
-    loaded_seeks.seed = r.seek_options.seed + 1;
-    auto loaded = MeasureSeekLatency(s.port(), r.scenario, loaded_seeks);
-    auto queries = loaded.ok() ? MeasureQueryLatency(s.port(), r.scenario.experiment, kQueries, 7)
-                               : Result<QueryLatency>(loaded.status());
-    const LoadSnapshot l1 = (*load)->Sample();
-    const auto t1 = Clock::now();
-    const CpuUse use = cpu.End();
-    const Status stopped = (*load)->Stop();
-    if (!loaded.ok()) return Status(loaded.status().code(), "seeks under load: " + loaded.status().message());
-    if (!queries.ok()) return Status(queries.status().code(), "queries under load: " + queries.status().message());
-    TS_RETURN_IF_ERROR(stopped);
-    r.seek_loaded = *loaded;
-    r.queries = *queries;
-    r.load_during_latency =
-        Throughput{kLoadClients, l1.bytes - l0.bytes, std::chrono::duration<double>(t1 - t0).count(), use};
+    auto loaded = MeasureLoadedLatency(args, r, s, r.seek_options.seed + 1);
+    if (!loaded.ok()) return loaded.status();
+    r.seek_loaded = loaded->seeks;
+    r.queries = loaded->queries;
+    r.load_during_latency = loaded->load;
     Progress("seek under load p99 " + std::to_string(r.seek_loaded.p99_ms) + " ms; probe p99 " +
              std::to_string(r.queries.probe.p99_ms) + " ms");
   }
@@ -422,7 +469,7 @@ int Main(int argc, char** argv) {
   if (!args.ok()) {
     std::cerr << "ts_bench_server: " << args.status().message() << "\n"
               << "usage: ts_bench_server [--out FILE] [--commit TEXT] [--server BINARY] [--bundle DIR] "
-                 "[--server-env NAME=VALUE]... [--nice-load] [--warmup-s S] [--measure-s S] [--keep]\n";
+                 "[--server-env NAME=VALUE]... [--nice-load] [--warmup-s S] [--measure-s S] [--keep] [--only N | --only-latency] [--repeat K]\n";
     return 2;
   }
   const fs::path tmp = fs::temp_directory_path() /
@@ -451,7 +498,7 @@ int Main(int argc, char** argv) {
     std::cerr << "ts_bench_server: " << status.ToString() << "\n";
     return 1;
   }
-  if (args->only_clients > 0) return 0;
+  if (args->only_clients > 0 || args->only_latency) return 0;
   const std::string report = RenderMarkdown(results);
   std::cout << report;
   if (!args->out.empty()) {
