@@ -242,7 +242,7 @@ v1::Envelope StreamConnection::UpdateScene(const v1::UpdateSceneRequest& request
   ++s.spec_version;
   s.sent.Clear();
   s.pending.reset();
-  s.writing.reset();  // of the old spec: its completion no longer counts
+  s.writing.clear();  // of the old spec: its completion no longer counts
   v1::Envelope reply;
   reply.mutable_update_scene_reply()->set_spec_version(s.spec_version);
   *reply.mutable_update_scene_reply()->mutable_grid() = ToProto(s.plan.grid);
@@ -530,7 +530,7 @@ void StreamConnection::Evaluate(Scene& scene) {
   scene.sent.RetainOnly(wanted);
   std::vector<std::uint32_t> missing;
   for (std::uint32_t w : wanted) {
-    if (!scene.sent.Contains(w) && !(scene.writing && scene.writing->index == w)) missing.push_back(w);
+    if (!scene.sent.Contains(w) && !scene.Writing(w)) missing.push_back(w);
     if (missing.size() > kPrefetch) break;  // the next one and those prefetched are all that is used
   }
   // The most urgent missing keyframe goes out next; one in flight already for it is left alone,
@@ -551,7 +551,7 @@ void StreamConnection::Evaluate(Scene& scene) {
     }
   }
   if (auto wait = NextChangeIn(scene.times, clock, now, scene.lookahead_s)) {
-    const bool busy = scene.pending || scene.writing;
+    const bool busy = scene.pending || !scene.writing.empty();
     ScheduleTick(scene, busy ? std::max(*wait, kBusyRecheckS) : *wait);
   }
 }
@@ -594,8 +594,8 @@ void StreamConnection::PushKeyframe(Scene& scene, Scene::Pending pending, const 
   const std::uint64_t spec_version = scene.spec_version;
   channel_->PushParts(
       SceneKey(scene_id), std::move(bytes).value(), records, pending.prompt ? net::PushLane::kPrompt : net::PushLane::kBulk,
-      [weak = weak_from_this(), scene_id, issue] {
-        if (auto self = weak.lock()) self->OnStarted(scene_id, issue);
+      [weak = weak_from_this(), scene_id, issue, index, prompt = pending.prompt] {
+        if (auto self = weak.lock()) self->OnStarted(scene_id, issue, index, prompt);
       },
       [weak = weak_from_this(), scene_id, issue, index, spec_version](net::PushOutcome outcome) {
         if (auto self = weak.lock()) self->OnPushed(scene_id, issue, index, spec_version, outcome);
@@ -632,14 +632,16 @@ void StreamConnection::OnFrame(std::uint32_t scene_id, std::uint64_t issue, Resu
   PushKeyframe(s, *s.pending, *records);
 }
 
-void StreamConnection::OnStarted(std::uint32_t scene_id, std::uint64_t issue) {
+void StreamConnection::OnStarted(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index, bool prompt) {
   std::lock_guard lock(mu_);
   auto it = scenes_.find(scene_id);
   if (closed_ || it == scenes_.end()) return;
   Scene& s = it->second;
+  // Tracked even when a newer one has taken its place as pending meanwhile (it was booked for the
+  // socket just before): it goes out all the same, and must not be issued again until it has.
+  s.writing.push_back(Scene::Pending{issue, index, prompt});
   if (!s.pending || s.pending->issue != issue) return;
   // No longer replaceable: the next keyframe may now wait in the queue behind it.
-  s.writing = s.pending;
   s.pending.reset();
   Evaluate(s);
 }
@@ -654,7 +656,7 @@ void StreamConnection::OnPushed(std::uint32_t scene_id, std::uint64_t issue, std
   Scene& s = it->second;
   if (outcome == net::PushOutcome::kWritten && s.spec_version == spec_version) s.sent.Insert(index);
   if (s.pending && s.pending->issue == issue) s.pending.reset();
-  if (s.writing && s.writing->issue == issue) s.writing.reset();
+  std::erase_if(s.writing, [&](const Scene::Pending& w) { return w.issue == issue; });
   // One still pending is followed by its own start or completion, which evaluates then (with the
   // session's writes, at once: a write's completion starts the next one first).
   if (!s.pending) Evaluate(s);

@@ -10,6 +10,7 @@
 // socket, so the socket stays busy while a scene still has at most one unsent push.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -59,7 +60,13 @@ class StreamConnection final : public net::ConnectionHandler,
       bool prompt = false;  // one of the pair at the playback time: on the prompt lane (net::PushLane)
     };
     std::optional<Pending> pending;  // the keyframe being computed or queued (still replaceable)
-    std::optional<Pending> writing;  // the keyframe going to the socket now, no longer replaceable
+    // Keyframes handed to the socket and not yet reported written: no longer replaceable. Usually
+    // one, but two for a moment: a write's successor may start (on the other lane's thread) before
+    // the finished one's completion has run.
+    std::vector<Pending> writing;
+    bool Writing(std::uint32_t index) const {
+      return std::any_of(writing.begin(), writing.end(), [&](const Pending& w) { return w.index == index; });
+    }
     std::optional<std::chrono::steady_clock::time_point> tick_at;
   };
   struct Membership {
@@ -96,7 +103,7 @@ class StreamConnection final : public net::ConnectionHandler,
   void PushState(const SessionSnapshot& state);
 
   void OnFrame(std::uint32_t scene_id, std::uint64_t issue, Result<FrameCache::Records> records);
-  void OnStarted(std::uint32_t scene_id, std::uint64_t issue);
+  void OnStarted(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index, bool prompt);
   void OnPushed(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index, std::uint64_t spec_version,
                 net::PushOutcome outcome);
   void OnTick(std::uint32_t scene_id);

@@ -73,7 +73,9 @@ class PushChannel {
   void PushFrame(std::string key, std::string frame, PushCallback done);
   // As PushFrame, the frame being `head` followed by every one of `parts` (none null): the parts
   // are shared, not copied, and written on `lane`. `started` (may be empty) is told when the write
-  // of this push begins; a push that is replaced or dropped before that never tells it.
+  // of this push begins; a push that is replaced or dropped before that never tells it. A push's
+  // `started` comes before its `done`, but the `done` of the push before it may come after it
+  // (the two were written on different lanes): a sender counts both as in flight until each is done.
   virtual void PushParts(std::string key, std::string head, std::vector<SharedBytes> parts, PushLane lane,
                          PushStarted started, PushCallback done) = 0;
   // As PushFrame, framing `message` first; a message too large to frame is dropped (kDropped).
