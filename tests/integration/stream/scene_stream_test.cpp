@@ -349,7 +349,14 @@ TEST_F(SceneStreamTest, AFrameWantedByManyViewersIsComputedOnce) {
   }
   for (auto& t : threads) t.join();
   for (std::size_t r : received) EXPECT_EQ(r, 4u);
-  const v1::ServerStatusReply status = Status();
+  // keyframes_sent counts a keyframe once its write has completed on the server, which can be
+  // just after the client read it: the count is given a moment to catch up.
+  v1::ServerStatusReply status = Status();
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (status.keyframes_sent() < 4u * kViewers && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(5ms);
+    status = Status();
+  }
   EXPECT_EQ(status.frames_computed(), 4u);  // the pair and its two neighbours, once for all eight
   EXPECT_GE(status.keyframes_sent(), 4u * kViewers);
   EXPECT_EQ(status.scenes(), kViewers);

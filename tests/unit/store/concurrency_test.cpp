@@ -31,7 +31,11 @@ TEST_F(ConcurrencyTest, ImportsAndListsFromSeveralThreadsSeeWholeExperiments) {
   std::atomic<int> writers_left{2};
   std::atomic<int> bad_reads{0};
   std::atomic<int> reads{0};
+  std::atomic<bool> reader_started{false};
   auto writer = [&](const std::string& prefix) {
+    // Not before the reader runs: on a loaded machine the imports could otherwise all be done
+    // before its first read, and nothing would have been read concurrently.
+    while (!reader_started) std::this_thread::yield();
     import_failures += ImportMany(*store, prefix);
     --writers_left;
   };
@@ -39,7 +43,8 @@ TEST_F(ConcurrencyTest, ImportsAndListsFromSeveralThreadsSeeWholeExperiments) {
   std::thread b(writer, "b");
   std::thread reader([&] {
     // Every listed experiment must be whole: all its sensors, and loadable in full.
-    while (writers_left > 0) {
+    reader_started = true;
+    do {
       auto list = store->List();
       if (!list.ok()) { ++bad_reads; continue; }
       for (std::size_t i = 0; i < list->size(); ++i) {
@@ -51,7 +56,7 @@ TEST_F(ConcurrencyTest, ImportsAndListsFromSeveralThreadsSeeWholeExperiments) {
         if (!loaded.ok() || loaded->sensors.size() != kSensors) ++bad_reads;
       }
       ++reads;
-    }
+    } while (writers_left > 0);
   });
   a.join();
   b.join();
