@@ -594,8 +594,8 @@ void StreamConnection::PushKeyframe(Scene& scene, Scene::Pending pending, const 
   const std::uint64_t spec_version = scene.spec_version;
   channel_->PushParts(
       SceneKey(scene_id), std::move(bytes).value(), records, pending.prompt ? net::PushLane::kPrompt : net::PushLane::kBulk,
-      [weak = weak_from_this(), scene_id, issue, index, prompt = pending.prompt] {
-        if (auto self = weak.lock()) self->OnStarted(scene_id, issue, index, prompt);
+      [weak = weak_from_this(), scene_id, issue, index] {
+        if (auto self = weak.lock()) self->OnStarted(scene_id, issue, index);
       },
       [weak = weak_from_this(), scene_id, issue, index, spec_version](net::PushOutcome outcome) {
         if (auto self = weak.lock()) self->OnPushed(scene_id, issue, index, spec_version, outcome);
@@ -632,14 +632,14 @@ void StreamConnection::OnFrame(std::uint32_t scene_id, std::uint64_t issue, Resu
   PushKeyframe(s, *s.pending, *records);
 }
 
-void StreamConnection::OnStarted(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index, bool prompt) {
+void StreamConnection::OnStarted(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index) {
   std::lock_guard lock(mu_);
   auto it = scenes_.find(scene_id);
   if (closed_ || it == scenes_.end()) return;
   Scene& s = it->second;
   // Tracked even when a newer one has taken its place as pending meanwhile (it was booked for the
   // socket just before): it goes out all the same, and must not be issued again until it has.
-  s.writing.push_back(Scene::Pending{issue, index, prompt});
+  s.writing.push_back(Scene::Written{issue, index});
   if (!s.pending || s.pending->issue != issue) return;
   // No longer replaceable: the next keyframe may now wait in the queue behind it.
   s.pending.reset();
@@ -656,7 +656,7 @@ void StreamConnection::OnPushed(std::uint32_t scene_id, std::uint64_t issue, std
   Scene& s = it->second;
   if (outcome == net::PushOutcome::kWritten && s.spec_version == spec_version) s.sent.Insert(index);
   if (s.pending && s.pending->issue == issue) s.pending.reset();
-  std::erase_if(s.writing, [&](const Scene::Pending& w) { return w.issue == issue; });
+  std::erase_if(s.writing, [&](const Scene::Written& w) { return w.issue == issue; });
   // One still pending is followed by its own start or completion, which evaluates then (with the
   // session's writes, at once: a write's completion starts the next one first).
   if (!s.pending) Evaluate(s);

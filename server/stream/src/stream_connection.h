@@ -63,9 +63,13 @@ class StreamConnection final : public net::ConnectionHandler,
     // Keyframes handed to the socket and not yet reported written: no longer replaceable. Usually
     // one, but two for a moment: a write's successor may start (on the other lane's thread) before
     // the finished one's completion has run.
-    std::vector<Pending> writing;
+    struct Written {
+      std::uint64_t issue = 0;
+      std::uint32_t index = 0;
+    };
+    std::vector<Written> writing;
     bool Writing(std::uint32_t index) const {
-      return std::any_of(writing.begin(), writing.end(), [&](const Pending& w) { return w.index == index; });
+      return std::any_of(writing.begin(), writing.end(), [&](const Written& w) { return w.index == index; });
     }
     std::optional<std::chrono::steady_clock::time_point> tick_at;
   };
@@ -103,7 +107,7 @@ class StreamConnection final : public net::ConnectionHandler,
   void PushState(const SessionSnapshot& state);
 
   void OnFrame(std::uint32_t scene_id, std::uint64_t issue, Result<FrameCache::Records> records);
-  void OnStarted(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index, bool prompt);
+  void OnStarted(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index);
   void OnPushed(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index, std::uint64_t spec_version,
                 net::PushOutcome outcome);
   void OnTick(std::uint32_t scene_id);
