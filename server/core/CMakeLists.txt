@@ -22,6 +22,8 @@ add_library(ts_core
   src/route_dose.cpp
   src/field_model.cpp
   src/knot_instants.cpp
+  src/gas_calibration.cpp
+  src/measured_field.cpp
   src/queries.cpp
   src/correlations.cpp
   src/interpolation.cpp

@@ -9,6 +9,7 @@
 
 #include "interpolation_input.h"
 #include "knot_instants.h"
+#include "measured_field.h"
 #include "ts/core/pile_interpolation.h"
 
 namespace ts::core {
@@ -24,39 +25,8 @@ constexpr std::array<std::pair<Field, std::string_view>, 7> kFieldNames{{
     {Field::kCo2, "co2"},
 }};
 
-using Group = internal::MeasuredGroup;
-
-std::optional<Group> GroupOf(Field f) {
-  switch (f) {
-    case Field::kO2: return Group::kO2;
-    case Field::kCo: return Group::kCo;
-    case Field::kCo2: return Group::kCo2;
-    case Field::kOpticalDensity:
-    case Field::kExtinction:
-    case Field::kVisibility: return Group::kSmoke;
-    case Field::kTemperature: return std::nullopt;
-  }
-  return std::nullopt;
-}
-
 std::vector<PointSample> TemperatureSamples(const Experiment& e, double t) {
   return SamplesAt(e.sensors, Quantity::kTemperature, t);
-}
-
-// Per point, the distance to the nearest sample with a finite value (infinity when none). Squared
-// distances are compared and one root taken: sqrt is monotonic, so the result is the same.
-// Not std::hypot: its overflow care costs several times the arithmetic, and positions are metres.
-void NearestDistances(std::span<const PointSample> samples, std::span<const Vec3> points, std::vector<float>& out) {
-  out.resize(points.size());
-  for (std::size_t p = 0; p < points.size(); ++p) {
-    double d2 = std::numeric_limits<double>::infinity();
-    for (const auto& m : samples) {
-      if (!std::isfinite(m.value)) continue;
-      const double dx = points[p].x - m.position.x, dy = points[p].y - m.position.y, dz = points[p].z - m.position.z;
-      d2 = std::min(d2, dx * dx + dy * dy + dz * dz);
-    }
-    out[p] = static_cast<float>(std::sqrt(d2));
-  }
 }
 
 float Clamp(double v) {
@@ -93,12 +63,34 @@ Result<Field> ParseField(std::string_view name) {
   return Status::InvalidArgument("unknown field '" + std::string(name) + "' (known: " + known + ")");
 }
 
+std::string_view FieldSourceName(FieldSource source) {
+  switch (source) {
+    case FieldSource::kInterpolated: return "interpolated";
+    case FieldSource::kMeasured: return "measured";
+    case FieldSource::kCalibratedCorrelation: return "derived-calibrated";
+    case FieldSource::kDefaultCorrelation: return "derived-default";
+  }
+  return "";
+}
+
+std::optional<MeasuredQuantity> QuantityOf(Field f) {
+  switch (f) {
+    case Field::kO2: return MeasuredQuantity::kO2;
+    case Field::kCo: return MeasuredQuantity::kCo;
+    case Field::kCo2: return MeasuredQuantity::kCo2;
+    case Field::kOpticalDensity:
+    case Field::kExtinction:
+    case Field::kVisibility: return MeasuredQuantity::kSmoke;
+    case Field::kTemperature: return std::nullopt;
+  }
+  return std::nullopt;
+}
+
 Result<FieldModel> FieldModel::Create(const Experiment& experiment, const FieldModelOptions& options) {
   auto derivation = DerivationParams::FromTable(experiment.info.derivation);
   if (!derivation.ok()) return derivation.status();
-  if (!(options.measured_radius_m >= 0) || !std::isfinite(options.measured_radius_m))
-    return Status::InvalidArgument("measured_radius_m: must be >= 0");
-  return FieldModel(experiment, options, *derivation);
+  return internal::GuardAllocation(
+      [&]() -> Result<FieldModel> { return FieldModel(experiment, options, *derivation); });
 }
 
 FieldModel::FieldModel(const Experiment& e, FieldModelOptions o, DerivationParams d)
@@ -106,73 +98,111 @@ FieldModel::FieldModel(const Experiment& e, FieldModelOptions o, DerivationParam
   for (const auto& s : e.sensors) knots_s_.insert(knots_s_.end(), s.series.times_s.begin(), s.series.times_s.end());
   std::sort(knots_s_.begin(), knots_s_.end());
   knots_s_.erase(std::unique(knots_s_.begin(), knots_s_.end()), knots_s_.end());
-  knot_cache_ = std::make_shared<const internal::KnotInstantCache>(e, knots_s_, o.method, o.interpolation,
-                                                                   o.knot_cache_bytes);
+  calibration_ = std::make_shared<const Calibration>(internal::CalibrateExperiment(
+      e, derivation_, [this](double t, std::span<const Vec3> points) {
+        return InterpolateAt(options_.method, TemperatureSamples(*experiment_, t), points, options_.interpolation,
+                             cache_.get());
+      }));
+  knot_cache_ = std::make_shared<const internal::KnotInstantCache>(
+      e, knots_s_, internal::MeasuredContext{o.method, o.interpolation, cache_, calibration_, derivation_},
+      o.knot_cache_bytes);
 }
 
-double FieldModel::radius_m() const {
-  return options_.measured_radius_m > 0 ? options_.measured_radius_m
-                                        : std::max(experiment_->info.tunnel.height_m, 1e-6);
+FieldSource FieldModel::SourceAt(double t_s, Field field) const {
+  const auto q = QuantityOf(field);
+  if (!q) return FieldSource::kInterpolated;
+  if (!Calibrated(*q)) return FieldSource::kDefaultCorrelation;
+  if (std::isfinite(t_s) && internal::LiveSamples(internal::MeasuredSamples(*experiment_, *q, t_s)).ok())
+    return FieldSource::kMeasured;
+  return FieldSource::kCalibratedCorrelation;
 }
 
-FieldModel::Spreads FieldModel::CollectSpreads(
-    double t_s, std::span<const Field> fields,
-    const std::function<bool(const std::vector<PointSample>&, Spread&)>& spread) const {
-  Spreads out;
-  for (Field f : fields) {
-    const auto g = GroupOf(f);
-    if (!g || out[static_cast<int>(*g)].present) continue;
-    const auto samples = internal::MeasuredSamples(*experiment_, *g, t_s);
-    Spread& s = out[static_cast<int>(*g)];
-    s.present = !samples.empty() && spread(samples, s);
+bool FieldModel::Calibrated(MeasuredQuantity q) const {
+  const QuantityCalibration& c = (*calibration_)[static_cast<std::size_t>(q)];
+  return c.has_sensors && c.whole.samples > 0;
+}
+
+std::array<bool, kMeasuredQuantities> FieldModel::OwnValues(std::span<const Field> fields) const {
+  std::array<bool, kMeasuredQuantities> own{};
+  for (Field f : fields)
+    if (const auto q = QuantityOf(f)) own[static_cast<std::size_t>(*q)] = Calibrated(*q);
+  return own;
+}
+
+FieldModel::MeasuredFields FieldModel::MeasuredAt(double t_s, std::span<const Field> fields) const {
+  const auto own = OwnValues(fields);
+  if (std::none_of(own.begin(), own.end(), [](bool b) { return b; })) return {};
+  if (const auto knot = knot_cache_->At(t_s)) return knot->measured;
+  return internal::PrepareMeasured(
+      *experiment_, t_s, internal::MeasuredContext{options_.method, options_.interpolation, cache_, calibration_, derivation_});
+}
+
+namespace {
+
+// Each own quantity's values at n points: its measured field where one is live (`evaluate`), else
+// the calibrated correlation of the instant's window on the temperature at x_of(p).
+template <typename Evaluate, typename XOf>
+Status FillQuantities(const std::array<bool, kMeasuredQuantities>& own,
+                      const std::array<std::shared_ptr<const internal::MeasuredField>, kMeasuredQuantities>& measured,
+                      const Calibration& calibration, const DerivationParams& derivation, double t_s,
+                      std::span<const float> temperature, const Evaluate& evaluate, const XOf& x_of,
+                      std::array<std::vector<float>, kMeasuredQuantities>& out) {
+  for (std::size_t q = 0; q < kMeasuredQuantities; ++q) {
+    out[q].clear();
+    if (!own[q]) continue;
+    out[q].resize(temperature.size());
+    if (measured[q]) {
+      TS_RETURN_IF_ERROR(evaluate(*measured[q], out[q]));
+      continue;
+    }
+    const Correlation& c = calibration[q].At(t_s).correlation;  // no live sensor now
+    const auto quantity = static_cast<MeasuredQuantity>(q);
+    for (std::size_t p = 0; p < temperature.size(); ++p)
+      out[q][p] = internal::ToFieldValue(c.Value(CorrelationBasis(quantity, temperature[p], derivation), x_of(p)));
   }
-  return out;
+  return Status::Ok();
 }
 
-FieldModel::Spreads FieldModel::MeasuredSpreads(double t_s, std::span<const Field> fields,
-                                                std::span<const Vec3> points) const {
-  return CollectSpreads(t_s, fields, [&](const std::vector<PointSample>& samples, Spread& s) {
-    auto values = InterpolateAt(InterpolationMethod::kIdw, samples, points, internal::ClassicShepard());
-    if (!values.ok()) return false;
-    s.value.assign(values->begin(), values->end());
-    NearestDistances(samples, points, s.nearest_m);
-    return true;
-  });
+}  // namespace
+
+Status FieldModel::QuantitiesAt(double t_s, std::span<const Field> fields, const MeasuredFields& measured,
+                                std::span<const Vec3> points, std::span<const float> temperature,
+                                QuantityValues& out) const {
+  return FillQuantities(
+      OwnValues(fields), measured, *calibration_, derivation_, t_s, temperature,
+      [&](const internal::MeasuredField& m, std::span<float> values) { return m.Evaluate(points, temperature, values); },
+      [&](std::size_t p) { return points[p].x; }, out);
 }
 
-FieldModel::Spreads FieldModel::MeasuredSpreads(double t_s, std::span<const Field> fields,
-                                                const GridSpec& grid) const {
-  return CollectSpreads(t_s, fields, [&](const std::vector<PointSample>& samples, Spread& s) {
-    auto field = Interpolate(InterpolationMethod::kIdw, samples, grid, internal::ClassicShepard());
-    if (!field.ok()) return false;
-    s.value = std::move(field->values.values);
-    s.nearest_m = std::move(field->nearest_sensor_m.values);
-    return true;
-  });
+Status FieldModel::QuantitiesOnGrid(double t_s, std::span<const Field> fields, const MeasuredFields& measured,
+                                    const GridSpec& grid, std::span<const float> temperature,
+                                    QuantityValues& out) const {
+  const std::size_t per_section = static_cast<std::size_t>(grid.ny) * grid.nz;  // x outermost
+  return FillQuantities(
+      OwnValues(fields), measured, *calibration_, derivation_, t_s, temperature,
+      [&](const internal::MeasuredField& m, std::span<float> values) { return m.Evaluate(grid, temperature, values); },
+      [&](std::size_t p) { return grid.origin.x + static_cast<double>(p / per_section) * grid.spacing.x; }, out);
 }
 
 void FieldModel::DeriveWith(std::span<const Field> fields, std::span<const float> temperature,
-                            const Spreads& spread, std::vector<std::span<float>> out) const {
+                            const QuantityValues& quantities, std::vector<std::span<float>> out) const {
   const std::size_t n = temperature.size();
-  const double radius = radius_m();
   const auto& th = experiment_->info.thresholds;
-  auto blend = [&](Group g, std::size_t p, double derived) {
-    const Spread& s = spread[static_cast<int>(g)];
-    if (!s.present) return derived;
-    const double w = std::max(0.0, 1.0 - s.nearest_m[p] / radius);
-    return w * s.value[p] + (1 - w) * derived;
-  };
+  const auto& o2 = quantities[static_cast<std::size_t>(MeasuredQuantity::kO2)];
+  const auto& co = quantities[static_cast<std::size_t>(MeasuredQuantity::kCo)];
+  const auto& co2 = quantities[static_cast<std::size_t>(MeasuredQuantity::kCo2)];
+  const auto& smoke = quantities[static_cast<std::size_t>(MeasuredQuantity::kSmoke)];
   for (std::size_t p = 0; p < n; ++p) {
     const DerivedAir air = DeriveFromTemperature(temperature[p], derivation_);
-    const double k = std::max(0.0, blend(Group::kSmoke, p, air.extinction_per_m));
+    const double k = std::max(0.0, smoke.empty() ? air.extinction_per_m : double{smoke[p]});
     for (std::size_t f = 0; f < fields.size(); ++f) {
       if (out[f].empty()) continue;
       double v = 0;
       switch (fields[f]) {
         case Field::kTemperature: v = temperature[p]; break;
-        case Field::kO2: v = std::clamp(blend(Group::kO2, p, air.o2_pct), 0.0, 100.0); break;
-        case Field::kCo: v = std::max(0.0, blend(Group::kCo, p, air.co_ppm)); break;
-        case Field::kCo2: v = std::clamp(blend(Group::kCo2, p, air.co2_pct), 0.0, 100.0); break;
+        case Field::kO2: v = std::clamp(o2.empty() ? air.o2_pct : double{o2[p]}, 0.0, 100.0); break;
+        case Field::kCo: v = std::max(0.0, co.empty() ? air.co_ppm : double{co[p]}); break;
+        case Field::kCo2: v = std::clamp(co2.empty() ? air.co2_pct : double{co2[p]}, 0.0, 100.0); break;
         case Field::kExtinction: v = k; break;
         case Field::kOpticalDensity: v = k / std::numbers::ln10; break;
         case Field::kVisibility: v = LocalVisibility(k, th.visibility_factor, th.max_visibility_m); break;
@@ -190,7 +220,9 @@ Result<PointValues> FieldModel::At(double t_s, std::span<const Field> fields, st
   std::vector<float> t_float(temperature->begin(), temperature->end());
   std::vector<std::vector<float>> buffers(fields.size(), std::vector<float>(points.size()));
   std::vector<std::span<float>> out(buffers.begin(), buffers.end());
-  Derive(t_s, fields, points, t_float, out);
+  QuantityValues quantities;
+  TS_RETURN_IF_ERROR(QuantitiesAt(t_s, fields, MeasuredAt(t_s, fields), points, t_float, quantities));
+  DeriveWith(fields, t_float, quantities, out);
   PointValues values(fields.size());
   for (std::size_t f = 0; f < fields.size(); ++f) {
     if (fields[f] == Field::kTemperature)
@@ -231,45 +263,30 @@ Status FieldModel::OnGridInto(double t_s, std::span<const Field> fields, const G
                                      options_.interpolation, temperature, out.nearest_sensor_m.values, cache_.get()));
   const bool derived = std::any_of(fields.begin(), fields.end(), [](Field f) { return f != Field::kTemperature; });
   if (!derived) return Status::Ok();
-  DeriveWith(fields, temperature, MeasuredSpreads(t_s, fields, grid), spans);
+  thread_local QuantityValues quantities;  // reused across frames, like the frame buffers
+  TS_RETURN_IF_ERROR(QuantitiesOnGrid(t_s, fields, MeasuredAt(t_s, fields), grid, temperature, quantities));
+  DeriveWith(fields, temperature, quantities, spans);
   return Status::Ok();
 }
 
 Result<FieldModel::Instant> FieldModel::InstantAt(double t_s, std::span<const Field> fields,
                                                   std::span<const Vec3> points) const {
-  if (const auto knot = knot_cache_->At(t_s)) return InstantAt(*knot, fields, points);
-  auto temperature = InterpolateAt(options_.method, TemperatureSamples(*experiment_, t_s), points,
-                                   options_.interpolation, cache_.get());
-  if (!temperature.ok()) return temperature.status();
-  return Instant{std::move(temperature).value(), MeasuredSpreads(t_s, fields, points)};
-}
-
-Result<FieldModel::Instant> FieldModel::InstantAt(const internal::KnotInstant& knot, std::span<const Field> fields,
-                                                  std::span<const Vec3> points) const {
   return internal::GuardAllocation([&]() -> Result<Instant> {
     Instant out;
-    if (knot.pile) {  // InterpolateAt's pile path, with the interpolator already built
+    const auto knot = knot_cache_->At(t_s);
+    if (knot && knot->pile) {  // InterpolateAt's pile path, with the interpolator already built
       TS_RETURN_IF_ERROR(internal::CheckPoints(points));
       out.temperature.reserve(points.size());
-      for (const Vec3& p : points) out.temperature.push_back(*knot.pile->At(p));
+      for (const Vec3& p : points) out.temperature.push_back(*knot->pile->At(p));
     } else {
-      auto temperature = InterpolateAt(options_.method, knot.temperature, points, options_.interpolation, cache_.get());
+      auto temperature = InterpolateAt(options_.method, knot ? knot->temperature : TemperatureSamples(*experiment_, t_s),
+                                       points, options_.interpolation, cache_.get());
       if (!temperature.ok()) return temperature.status();
       out.temperature = std::move(temperature).value();
     }
-    // As MeasuredSpreads: a group with no sample, or whose spread fails, is left out.
-    for (Field f : fields) {
-      const auto g = GroupOf(f);
-      if (!g) continue;
-      Spread& s = out.spreads[static_cast<int>(*g)];
-      const auto& measured = knot.measured[static_cast<std::size_t>(*g)];
-      if (s.present || measured.samples.empty() || !measured.idw) continue;
-      auto values = measured.idw->Evaluate(points);
-      if (!values.ok()) continue;
-      s.value.assign(values->begin(), values->end());
-      NearestDistances(measured.samples, points, s.nearest_m);
-      s.present = true;
-    }
+    const std::vector<float> t_float(out.temperature.begin(), out.temperature.end());
+    TS_RETURN_IF_ERROR(QuantitiesAt(t_s, fields, knot ? knot->measured : MeasuredAt(t_s, fields), points, t_float,
+                                    out.quantities));
     return out;
   });
 }
@@ -282,11 +299,7 @@ FieldModel::Instant FieldModel::SplitOff(Instant& whole, std::size_t n) {
     from.erase(cut, from.end());
   };
   split(whole.temperature, tail.temperature);
-  for (std::size_t m = 0; m < whole.spreads.size(); ++m) {
-    tail.spreads[m].present = whole.spreads[m].present;
-    split(whole.spreads[m].value, tail.spreads[m].value);
-    split(whole.spreads[m].nearest_m, tail.spreads[m].nearest_m);
-  }
+  for (std::size_t q = 0; q < whole.quantities.size(); ++q) split(whole.quantities[q], tail.quantities[q]);
   return tail;
 }
 
@@ -355,21 +368,21 @@ Result<PointValues> FieldModel::AtEach(std::span<const double> times, std::span<
     }
     const std::vector<double>& t_a = at_a.temperature;
     const std::vector<double>& t_b = at_b.temperature;
-    Spreads& s_a = at_a.spreads;
-    const Spreads& s_b = at_b.spreads;
+    QuantityValues& q_a = at_a.quantities;
+    const QuantityValues& q_b = at_b.quantities;
     temperature.resize(group.size());
     for (std::size_t i = 0; i < group.size(); ++i) {
       const double t = times[order[g.begin + i].second];
       const double w = tb > ta ? std::clamp((t - ta) / (tb - ta), 0.0, 1.0) : 0.0;
       temperature[i] = static_cast<float>((1 - w) * t_a[i] + w * t_b[i]);
-      for (std::size_t m = 0; m < s_a.size(); ++m) {
-        if (!s_a[m].present || !s_b[m].present) continue;  // the live set is the same at both ends
-        s_a[m].value[i] = static_cast<float>((1 - w) * s_a[m].value[i] + w * s_b[m].value[i]);
+      for (std::size_t q = 0; q < q_a.size(); ++q) {
+        if (q_a[q].empty() || q_b[q].size() != q_a[q].size()) continue;
+        q_a[q][i] = static_cast<float>((1 - w) * q_a[q][i] + w * q_b[q][i]);
       }
     }
     std::vector<std::vector<float>> buffers(fields.size(), std::vector<float>(group.size()));
     std::vector<std::span<float>> out(buffers.begin(), buffers.end());
-    DeriveWith(fields, temperature, s_a, out);
+    DeriveWith(fields, temperature, q_a, out);
     for (std::size_t f = 0; f < fields.size(); ++f)
       for (std::size_t i = 0; i < group.size(); ++i) {
         const double t = times[order[g.begin + i].second];

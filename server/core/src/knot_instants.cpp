@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "interpolation_input.h"
 
@@ -18,56 +17,46 @@ constexpr std::size_t kMaxSlots = 1 << 16;
 
 }  // namespace
 
-std::vector<PointSample> MeasuredSamples(const Experiment& e, MeasuredGroup g, double t) {
-  switch (g) {
-    case MeasuredGroup::kO2: return SamplesAt(e.sensors, Quantity::kO2, t);
-    case MeasuredGroup::kCo: return SamplesAt(e.sensors, Quantity::kCo, t);
-    case MeasuredGroup::kCo2: return SamplesAt(e.sensors, Quantity::kCo2, t);
-    case MeasuredGroup::kSmoke: {
-      auto k = SamplesAt(e.sensors, Quantity::kExtinctionCoefficient, t);
-      for (auto s : SamplesAt(e.sensors, Quantity::kOpticalDensity, t)) {
-        s.value *= std::numbers::ln10;
-        k.push_back(s);
-      }
-      return k;
-    }
+std::array<std::shared_ptr<const MeasuredField>, kMeasuredQuantities> PrepareMeasured(const Experiment& e, double t_s,
+                                                                                      const MeasuredContext& context) {
+  std::array<std::shared_ptr<const MeasuredField>, kMeasuredQuantities> out;
+  auto temperature = SamplesAt(e.sensors, Quantity::kTemperature, t_s);
+  std::vector<Vec3> at;
+  for (MeasuredQuantity q : kAllMeasuredQuantities) {
+    const std::size_t i = static_cast<std::size_t>(q);
+    const std::vector<PointSample> samples = MeasuredSamples(e, q, t_s);
+    if (samples.empty() || !context.calibration) continue;
+    at.clear();
+    for (const auto& s : samples) at.push_back(s.position);
+    // A sensor whose position the interpolation refuses has no temperature: the instant keeps
+    // the correlation alone for that quantity (as with no live sensor).
+    auto t_at = InterpolateAt(context.method, temperature, at, context.options, context.cache.get());
+    if (!t_at.ok()) continue;
+    const QuantityCalibration& cal = (*context.calibration)[i];
+    auto field = MeasuredField::Prepare(q, samples, *t_at, cal.At(t_s), context.derivation,
+                                        DefaultFitRules(q, e.info.tunnel.length_m));
+    if (field) out[i] = std::make_shared<const MeasuredField>(std::move(*field));
   }
-  return {};
+  return out;
 }
 
-InterpolationOptions ClassicShepard() {
-  InterpolationOptions o;
-  o.idw = ClassicShepardOptions();
-  return o;
-}
-
-std::shared_ptr<const KnotInstant> PrepareKnot(const Experiment& e, double t_s, InterpolationMethod method,
-                                               const InterpolationOptions& options) {
+std::shared_ptr<const KnotInstant> PrepareKnot(const Experiment& e, double t_s, const MeasuredContext& context) {
   auto k = std::make_shared<KnotInstant>();
   k->temperature = SamplesAt(e.sensors, Quantity::kTemperature, t_s);
   auto live = LiveSamples(k->temperature);
   if (!live.ok()) {
     k->temperature_live = live.status();
-  } else if (method == InterpolationMethod::kPile && options.pile_x_tolerance_m > 0 &&
-             std::isfinite(options.pile_x_tolerance_m)) {
-    k->pile.emplace(*live, options.pile_x_tolerance_m);
+  } else if (context.method == InterpolationMethod::kPile && context.options.pile_x_tolerance_m > 0 &&
+             std::isfinite(context.options.pile_x_tolerance_m)) {
+    k->pile.emplace(*live, context.options.pile_x_tolerance_m);
   }
-  const IdwOptions shepard = ClassicShepard().idw;
-  for (std::size_t g = 0; g < kMeasuredGroups; ++g) {
-    KnotInstant::Measured& m = k->measured[g];
-    m.samples = MeasuredSamples(e, static_cast<MeasuredGroup>(g), t_s);
-    if (m.samples.empty()) continue;
-    auto measured_live = LiveSamples(m.samples);
-    if (!measured_live.ok()) continue;
-    auto idw = IdwInterpolator::Create(*measured_live, shepard);
-    if (idw.ok()) m.idw.emplace(std::move(idw).value());
-  }
+  if (live.ok()) k->measured = PrepareMeasured(e, t_s, context);
   return k;
 }
 
-KnotInstantCache::KnotInstantCache(const Experiment& e, std::vector<double> knots, InterpolationMethod method,
-                                   InterpolationOptions options, std::size_t budget_bytes)
-    : experiment_(&e), knots_(std::move(knots)), method_(method), options_(options) {
+KnotInstantCache::KnotInstantCache(const Experiment& e, std::vector<double> knots, MeasuredContext context,
+                                   std::size_t budget_bytes)
+    : experiment_(&e), knots_(std::move(knots)), context_(std::move(context)) {
   if (budget_bytes == 0 || knots_.empty()) return;
   const std::size_t per_knot = kBytesPerKnot + kBytesPerSensor * e.sensors.size();
   const std::size_t fit = budget_bytes / per_knot;
@@ -85,7 +74,7 @@ std::shared_ptr<const KnotInstant> KnotInstantCache::At(double t_s) const {
     if (slot.knot == knot) return slot.instant;
   }
   auto prepared = GuardAllocation([&]() -> Result<std::shared_ptr<const KnotInstant>> {
-    return PrepareKnot(*experiment_, t_s, method_, options_);
+    return PrepareKnot(*experiment_, t_s, context_);
   });
   if (!prepared.ok()) return nullptr;  // out of memory: the caller computes without the cache
   std::lock_guard lock(slot.mu);

@@ -1,7 +1,7 @@
 // What a FieldModel reads at one data knot (a time at which some sensor has a sample), prepared once
 // and kept for the next query that meets the same knot: the live temperature samples (and, for the
-// pile method, the interpolator built from them) and each measured group's samples with the IDW
-// interpolator that spreads them. Route doses and departure sweeps meet the same knots again and
+// pile method, the interpolator built from them) and each measured quantity's field at the knot
+// (measured_field.h: its fit and residual interpolator). Route doses and departure sweeps meet the same knots again and
 // again; sampling every sensor's series and building the interpolators was most of their time.
 // Private to ts::core.
 //
@@ -18,45 +18,44 @@
 #include <optional>
 #include <vector>
 
+#include "measured_field.h"
 #include "ts/core/experiment.h"
-#include "ts/core/idw_interpolation.h"
+#include "ts/core/gas_calibration.h"
 #include "ts/core/interpolation.h"
 #include "ts/core/pile_interpolation.h"
 #include "ts/status.h"
 
 namespace ts::core::internal {
 
-// The measured groups that can replace derived values, in FieldModel's order.
-enum class MeasuredGroup { kO2, kCo, kCo2, kSmoke };
-inline constexpr std::size_t kMeasuredGroups = 4;
+// What preparing a knot's measured fields needs besides the experiment: how the temperature is
+// interpolated, the calibration whose windows are the fits' priors, and the derivation constants.
+struct MeasuredContext {
+  InterpolationMethod method = InterpolationMethod::kPile;
+  InterpolationOptions options;
+  std::shared_ptr<InterpolationCache> cache;  // may be null
+  std::shared_ptr<const Calibration> calibration;
+  DerivationParams derivation;
+};
 
-// Live samples of a group at t; smoke is expressed as the extinction coefficient.
-std::vector<PointSample> MeasuredSamples(const Experiment& e, MeasuredGroup g, double t);
-
-// The classic Shepard options the measured spreads use (field_model.h), kept as documented
-// whatever the defaults of "idw" become.
-InterpolationOptions ClassicShepard();
+// Each measured quantity's field at t (null where no sample is live), its fit's prior the
+// calibration's window at t, on the temperature interpolated at the sensors.
+std::array<std::shared_ptr<const MeasuredField>, kMeasuredQuantities> PrepareMeasured(const Experiment& e, double t_s,
+                                                                                      const MeasuredContext& context);
 
 struct KnotInstant {
   std::vector<PointSample> temperature;  // SamplesAt(temperature): every sensor with a value at t
   Status temperature_live;               // LiveSamples' verdict on them
   std::optional<PileInterpolator> pile;  // for the pile method, when temperature_live is OK
-  struct Measured {
-    std::vector<PointSample> samples;    // MeasuredSamples(g, t)
-    std::optional<IdwInterpolator> idw;  // the spreading interpolator, when one could be made
-  };
-  std::array<Measured, kMeasuredGroups> measured;
+  std::array<std::shared_ptr<const MeasuredField>, kMeasuredQuantities> measured;  // PrepareMeasured
 };
 
 // Prepares the knot at t_s: what the cache stores (pure).
-std::shared_ptr<const KnotInstant> PrepareKnot(const Experiment& e, double t_s, InterpolationMethod method,
-                                               const InterpolationOptions& options);
+std::shared_ptr<const KnotInstant> PrepareKnot(const Experiment& e, double t_s, const MeasuredContext& context);
 
 class KnotInstantCache {
  public:
   // `knots` sorted and distinct (FieldModel's); budget_bytes 0 disables the cache. Borrows `e`.
-  KnotInstantCache(const Experiment& e, std::vector<double> knots, InterpolationMethod method,
-                   InterpolationOptions options, std::size_t budget_bytes);
+  KnotInstantCache(const Experiment& e, std::vector<double> knots, MeasuredContext context, std::size_t budget_bytes);
 
   // The knot at exactly t_s, prepared (kept, or now); nullptr when t_s is not a knot, the cache is
   // disabled, or memory ran out (the caller then computes without it).
@@ -72,8 +71,7 @@ class KnotInstantCache {
   };
   const Experiment* experiment_;
   std::vector<double> knots_;
-  InterpolationMethod method_;
-  InterpolationOptions options_;
+  MeasuredContext context_;
   mutable std::vector<Slot> slots_;  // the cache's state behind a const interface
 };
 

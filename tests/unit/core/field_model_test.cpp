@@ -54,16 +54,18 @@ TEST(FieldModelTest, DerivedFieldsComeFromTheLocalTemperature) {
   EXPECT_NEAR(v[3][0], LocalVisibility(air.extinction_per_m, 3, 30), 1e-5);
 }
 
-TEST(FieldModelTest, MeasuredGasReplacesTheDerivedValueNearItsSensor) {
+TEST(FieldModelTest, ASingleAnalyserCarriesTheDefaultSlopeThroughItsReading) {
   Experiment e = Sample();
-  auto model = FieldModel::Create(e);  // radius: the tunnel height, 6 m
+  auto model = FieldModel::Create(e);
   const Field f[] = {Field::kCo};
   const Vec3 p[] = {{50, 0, 2}, {53, 0, 2}, {90, 0, 2}};
   auto v = *model->At(30, f, p);
-  const double derived_53 = DeriveFromTemperature(20 + 53 + 20, DerivationParams{}).co_ppm;
+  // One analyser at a steady temperature determines only the intercept: the slope stays the
+  // default's, 1.381 ppm/K, through its 300 ppm.
+  const double slope = DefaultCorrelation(MeasuredQuantity::kCo, DerivationParams{}).slope;
   EXPECT_NEAR(v[0][0], 300, 1e-3);
-  EXPECT_NEAR(v[0][1], 0.5 * 300 + 0.5 * derived_53, 1e-3);
-  EXPECT_NEAR(v[0][2], DeriveFromTemperature(20 + 90 + 20, DerivationParams{}).co_ppm, 1e-3);
+  EXPECT_NEAR(v[0][1], 300 + 3 * slope, 1e-3);
+  EXPECT_NEAR(v[0][2], 300 + 40 * slope, 1e-3);
 }
 
 TEST(FieldModelTest, GridValuesMatchPointValues) {

@@ -1,32 +1,37 @@
 // The fields of an experiment at any time and place: temperature interpolated from the sensors by a
-// chosen method, and the quantities derived from it (physics.md 3), replaced near measuring sensors
-// by what they measured. Every entry point takes the fields and the points (or grid) it must
-// produce and computes nothing else.
+// chosen method, and the measured quantities (O2, CO, CO2, smoke) defined by their own sensors where
+// the experiment has them (docs/science.md, "Measured quantities"). Every entry point takes the
+// fields and the points (or grid) it must produce and computes nothing else.
 //
-// Measured and derived values are combined per field: where live sensors of that quantity exist at
-// the instant, their values are spread by inverse distance weighting (the classic global form:
-// power 2, every sensor, Euclidean distance, whatever the temperature's method), and the result is
-//   w * measured + (1 - w) * derived,  w = max(0, 1 - d / R),
-// d the distance to the nearest live sensor of that quantity and R the measured radius (by default
-// the tunnel height: one cross-section's reach). Smoke sensors (optical density or extinction) set
-// optical_density, extinction and visibility together (blended on the extinction coefficient).
+// A measured quantity with live sensors at the instant is its calibrated correlation on the local
+// temperature plus the sensors' residuals spread between them (measured_field.h): equal to each
+// measurement at its sensor, exact on uniform, linear-along-x and proportional-to-the-rise fields.
+// With no live sensor of it at the instant it is the correlation alone: calibrated on the
+// experiment's sensors at other times where it has any, else the [derivation] defaults
+// (DeriveFromTemperature). Smoke sensors (optical density or extinction) set optical_density,
+// extinction and visibility together, on the extinction coefficient. SourceAt() says which.
+//
+// Between two data knots, AtEach blends each quantity's values at the two knots linearly in time;
+// At and OnGrid fit at the instant itself. They agree at the knots and wherever the fit is linear in
+// the samples (the contract's cases); elsewhere they differ by the fit's curvature in time.
 //
 // A FieldModel borrows its experiment, which must outlive it. Const methods are thread-safe. It keeps
 // what the method can reuse while the live sensors stay the same (Delaunay's triangulation) in an
 // InterpolationCache that its copies share, and what it read at data knots in a bounded cache
-// (FieldModelOptions::knot_cache_bytes), also shared.
+// (FieldModelOptions::knot_cache_bytes), also shared. Create() calibrates the correlations once.
 #pragma once
 
 #include <array>
 #include <cstddef>
-#include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
 
 #include "ts/core/derivation.h"
 #include "ts/core/experiment.h"
+#include "ts/core/gas_calibration.h"
 #include "ts/core/grid.h"
 #include "ts/core/interpolation.h"
 #include "ts/core/route_dose.h"
@@ -35,6 +40,7 @@
 namespace ts::core {
 namespace internal {
 class KnotInstantCache;
+class MeasuredField;
 struct KnotInstant;
 }  // namespace internal
 
@@ -47,10 +53,21 @@ std::string_view FieldUnit(Field field);
 // kInvalidArgument naming the known fields otherwise.
 Result<Field> ParseField(std::string_view name);
 
+// Where a field's values come from at an instant.
+enum class FieldSource {
+  kInterpolated,           // temperature: its sensors, by the chosen method
+  kMeasured,               // live sensors of the quantity at the instant, on the calibrated trend
+  kCalibratedCorrelation,  // no live sensor now: the correlation fitted to this experiment's sensors
+  kDefaultCorrelation,     // no sensor of the quantity: the [derivation] constants
+};
+// "interpolated", "measured", "derived-calibrated", "derived-default".
+std::string_view FieldSourceName(FieldSource source);
+// The measured quantity a field belongs to (none for temperature).
+std::optional<MeasuredQuantity> QuantityOf(Field field);
+
 struct FieldModelOptions {
   InterpolationMethod method = InterpolationMethod::kPile;
   InterpolationOptions interpolation;
-  double measured_radius_m = 0;  // R above; 0 means the tunnel height
   // What the samples and interpolators prepared at data knots may take, kept for the next query at
   // the same knots (walks and sweeps meet them again and again); 0 prepares every knot afresh.
   // The answers are the same either way.
@@ -92,42 +109,43 @@ class FieldModel {
   // ConditionsAt at every point of a walk, through AtEach.
   std::vector<Conditions> ConditionsAlong(std::span<const TimedPoint> walk) const;
 
+  // Where `field`'s values come from at t.
+  FieldSource SourceAt(double t_s, Field field) const;
+  // The correlations calibrated to the experiment's sensors (Create computed them).
+  const Calibration& calibration() const { return *calibration_; }
+
   const Experiment& experiment() const { return *experiment_; }
   const DerivationParams& derivation() const { return derivation_; }
 
  private:
   FieldModel(const Experiment& e, FieldModelOptions o, DerivationParams d);
-  // A measured quantity spread over query points: IDW values and the distance to its nearest sensor.
-  struct Spread {
-    bool present = false;
-    std::vector<float> value, nearest_m;
-  };
-  using Spreads = std::array<Spread, 4>;
-  // Calls `spread` once per measured group that `fields` need and that has samples at t; a group
-  // whose `spread` returns false (no finite sample) is left out, so derived values stand there.
-  Spreads CollectSpreads(double t_s, std::span<const Field> fields,
-                         const std::function<bool(const std::vector<PointSample>&, Spread&)>& spread) const;
-  Spreads MeasuredSpreads(double t_s, std::span<const Field> fields, std::span<const Vec3> points) const;
-  // The same on a grid, through the interpolation's own (bucketed) nearest-sensor search.
-  Spreads MeasuredSpreads(double t_s, std::span<const Field> fields, const GridSpec& grid) const;
-  // Fills out[f][p] for every requested field from temperature[p] and the measured spreads.
-  void DeriveWith(std::span<const Field> fields, std::span<const float> temperature, const Spreads& spreads,
+  using MeasuredFields = std::array<std::shared_ptr<const internal::MeasuredField>, kMeasuredQuantities>;
+  // Each measured quantity's values at the points of one instant, for the quantities `fields` need
+  // that the experiment has sensors of (empty otherwise: those are derived from the temperature
+  // with the default constants, point by point, in DeriveWith).
+  using QuantityValues = std::array<std::vector<float>, kMeasuredQuantities>;
+  // The measured fields at t that `fields` need (from the knot cache at a knot).
+  MeasuredFields MeasuredAt(double t_s, std::span<const Field> fields) const;
+  // Whether the quantity's sensors gave the calibration any sample (else it is derived by default).
+  bool Calibrated(MeasuredQuantity q) const;
+  // Which quantities need values of their own: needed by `fields` and calibrated in this experiment.
+  std::array<bool, kMeasuredQuantities> OwnValues(std::span<const Field> fields) const;
+  // The quantity values at `points` (or on `grid`) whose temperatures are `temperature`.
+  Status QuantitiesAt(double t_s, std::span<const Field> fields, const MeasuredFields& measured,
+                      std::span<const Vec3> points, std::span<const float> temperature, QuantityValues& out) const;
+  Status QuantitiesOnGrid(double t_s, std::span<const Field> fields, const MeasuredFields& measured,
+                          const GridSpec& grid, std::span<const float> temperature, QuantityValues& out) const;
+  // Fills out[f][p] for every requested field from temperature[p] and the quantity values.
+  void DeriveWith(std::span<const Field> fields, std::span<const float> temperature, const QuantityValues& quantities,
                   std::vector<std::span<float>> out) const;
-  void Derive(double t_s, std::span<const Field> fields, std::span<const Vec3> points,
-              std::span<const float> temperature, std::vector<std::span<float>> out) const {
-    DeriveWith(fields, temperature, MeasuredSpreads(t_s, fields, points), std::move(out));
-  }
-  double radius_m() const;
-  // Interpolated temperature and measured spreads at `points` at one instant; AtEach evaluates
+  // Interpolated temperature and quantity values at `points` at one instant; AtEach evaluates
   // each data knot once for the points of both intervals it bounds.
   struct Instant {
     std::vector<double> temperature;
-    Spreads spreads;
+    QuantityValues quantities;
   };
+  // (From the knot cache's preparation when t_s is a data knot.)
   Result<Instant> InstantAt(double t_s, std::span<const Field> fields, std::span<const Vec3> points) const;
-  // The same from a knot the knot cache prepared.
-  Result<Instant> InstantAt(const internal::KnotInstant& knot, std::span<const Field> fields,
-                            std::span<const Vec3> points) const;
   // Moves the values of points [n, end) out of `whole` into the returned Instant.
   static Instant SplitOff(Instant& whole, std::size_t n);
 
@@ -136,6 +154,7 @@ class FieldModel {
   DerivationParams derivation_;
   std::vector<double> knots_s_;  // the sorted union of every sensor's sample times
   std::shared_ptr<InterpolationCache> cache_;
+  std::shared_ptr<const Calibration> calibration_;
   std::shared_ptr<const internal::KnotInstantCache> knot_cache_;  // shared by copies, like cache_
 };
 

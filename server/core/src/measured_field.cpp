@@ -1,0 +1,197 @@
+#include "measured_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "interpolation_input.h"
+
+namespace ts::core::internal {
+namespace {
+
+constexpr double kWindowFullScaleS = 300.0;
+constexpr std::size_t kMaxWindows = 8;
+constexpr std::size_t kInstantsPerWindow = 64;
+
+bool Measures(const Sensor& s, MeasuredQuantity q) {
+  switch (q) {
+    case MeasuredQuantity::kO2: return s.quantity == Quantity::kO2;
+    case MeasuredQuantity::kCo: return s.quantity == Quantity::kCo;
+    case MeasuredQuantity::kCo2: return s.quantity == Quantity::kCo2;
+    case MeasuredQuantity::kSmoke:
+      return s.quantity == Quantity::kExtinctionCoefficient || s.quantity == Quantity::kOpticalDensity;
+  }
+  return false;
+}
+
+// The sorted, distinct sample times of the quantity's sensors.
+std::vector<double> KnotsOf(const Experiment& e, MeasuredQuantity q) {
+  std::vector<double> knots;
+  for (const auto& s : e.sensors)
+    if (Measures(s, q)) knots.insert(knots.end(), s.series.times_s.begin(), s.series.times_s.end());
+  std::sort(knots.begin(), knots.end());
+  knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+  return knots;
+}
+
+// At most `n` of `knots[begin, end)`, evenly strided.
+std::vector<double> Thinned(std::span<const double> knots, std::size_t n) {
+  if (knots.size() <= n) return {knots.begin(), knots.end()};
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n; ++i) out.push_back(knots[i * (knots.size() - 1) / (n - 1)]);
+  return out;
+}
+
+// The trend samples of the quantity at the given instants: each live sensor's value, with the
+// basis of the interpolated temperature at it. An instant without temperature is skipped.
+std::vector<TrendSample> TrendSamples(const Experiment& e, MeasuredQuantity q, const DerivationParams& params,
+                                      const TemperatureAt& temperature, std::span<const double> instants) {
+  std::vector<TrendSample> out;
+  std::vector<Vec3> at;
+  for (double t : instants) {
+    auto live = LiveSamples(MeasuredSamples(e, q, t));
+    if (!live.ok()) continue;
+    at.clear();
+    for (const auto& s : *live) at.push_back(s.position);
+    auto temps = temperature(t, at);
+    if (!temps.ok()) continue;
+    for (std::size_t i = 0; i < live->size(); ++i)
+      out.push_back({CorrelationBasis(q, (*temps)[i], params), (*live)[i].position.x, (*live)[i].value});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<PointSample> MeasuredSamples(const Experiment& e, MeasuredQuantity q, double t) {
+  switch (q) {
+    case MeasuredQuantity::kO2: return SamplesAt(e.sensors, Quantity::kO2, t);
+    case MeasuredQuantity::kCo: return SamplesAt(e.sensors, Quantity::kCo, t);
+    case MeasuredQuantity::kCo2: return SamplesAt(e.sensors, Quantity::kCo2, t);
+    case MeasuredQuantity::kSmoke: {
+      auto k = SamplesAt(e.sensors, Quantity::kExtinctionCoefficient, t);
+      for (auto s : SamplesAt(e.sensors, Quantity::kOpticalDensity, t)) {
+        s.value *= std::numbers::ln10;
+        k.push_back(s);
+      }
+      return k;
+    }
+  }
+  return {};
+}
+
+bool HasSensorsOf(const Experiment& e, MeasuredQuantity q) {
+  return std::any_of(e.sensors.begin(), e.sensors.end(), [q](const Sensor& s) { return Measures(s, q); });
+}
+
+Calibration CalibrateExperiment(const Experiment& e, const DerivationParams& params, const TemperatureAt& temperature) {
+  Calibration out;
+  const double full_scale = e.info.scale == "model" ? std::sqrt(std::max(e.info.scale_factor, 1.0)) : 1.0;
+  for (MeasuredQuantity q : kAllMeasuredQuantities) {
+    QuantityCalibration& c = out[static_cast<std::size_t>(q)];
+    c.quantity = q;
+    c.default_correlation = DefaultCorrelation(q, params);
+    c.whole.correlation = c.default_correlation;
+    c.has_sensors = HasSensorsOf(e, q);
+    if (!c.has_sensors) continue;
+    const std::vector<double> knots = KnotsOf(e, q);
+    if (knots.empty()) continue;
+    const FitRules rules = DefaultFitRules(q, e.info.tunnel.length_m);
+    const double span_s = (knots.back() - knots.front()) * full_scale;
+    const std::size_t windows =
+        std::clamp<std::size_t>(static_cast<std::size_t>(span_s / kWindowFullScaleS), 1, kMaxWindows);
+    // Window w holds the knots in [edge(w), edge(w+1)); the last one also the final knot.
+    auto edge = [&](std::size_t w) {
+      return knots.front() + (knots.back() - knots.front()) * static_cast<double>(w) / static_cast<double>(windows);
+    };
+    std::vector<std::vector<TrendSample>> per_window(windows);
+    std::vector<TrendSample> all;
+    for (std::size_t w = 0; w < windows; ++w) {
+      const auto lo = std::lower_bound(knots.begin(), knots.end(), edge(w));
+      const auto hi = w + 1 == windows ? knots.end() : std::lower_bound(knots.begin(), knots.end(), edge(w + 1));
+      per_window[w] = TrendSamples(e, q, params, temperature, Thinned({lo, hi}, kInstantsPerWindow));
+      all.insert(all.end(), per_window[w].begin(), per_window[w].end());
+    }
+    c.whole = FitCorrelation(q, all, c.default_correlation, rules);
+    for (std::size_t w = 0; w < windows; ++w) {
+      TimedFit tf;
+      tf.t_begin_s = edge(w);
+      tf.t_end_s = w + 1 == windows ? knots.back() : edge(w + 1);
+      tf.fit = FitCorrelation(q, per_window[w], c.whole.correlation, rules);
+      c.windows.push_back(tf);
+    }
+  }
+  return out;
+}
+
+std::optional<MeasuredField> MeasuredField::Prepare(MeasuredQuantity q, std::span<const PointSample> samples,
+                                                    std::span<const double> temperature, const CorrelationFit& prior,
+                                                    const DerivationParams& params, const FitRules& rules) {
+  std::vector<TrendSample> trend;
+  std::vector<PointSample> live;
+  for (std::size_t i = 0; i < samples.size() && i < temperature.size(); ++i) {
+    const auto& s = samples[i];
+    if (!std::isfinite(s.value) || !std::isfinite(s.position.x) || !std::isfinite(s.position.y) ||
+        !std::isfinite(s.position.z) || std::abs(s.position.x) > kMaxCoordinateM ||
+        std::abs(s.position.y) > kMaxCoordinateM || std::abs(s.position.z) > kMaxCoordinateM)
+      continue;
+    live.push_back(s);
+    trend.push_back({CorrelationBasis(q, temperature[i], params), s.position.x, s.value});
+  }
+  if (live.empty()) return std::nullopt;
+  const CorrelationFit fit = FitCorrelation(q, trend, prior.correlation, rules);
+  std::vector<PointSample> residuals(live);
+  double largest = 0, scale = 0;
+  for (std::size_t i = 0; i < live.size(); ++i) {
+    residuals[i].value = live[i].value - fit.correlation.Value(trend[i].basis, trend[i].x_m);
+    largest = std::max(largest, std::abs(residuals[i].value));
+    scale = std::max(scale, std::abs(live[i].value));
+  }
+  std::optional<IdwInterpolator> residual;
+  // Residuals below the float resolution of the values change nothing a field can show.
+  if (largest > 1e-7 * std::max(scale, 1e-30)) {
+    auto idw = IdwInterpolator::Create(residuals, IdwOptions{});
+    if (idw.ok()) residual.emplace(std::move(idw).value());
+  }
+  return MeasuredField(q, fit, params, std::move(live), std::move(residual));
+}
+
+float MeasuredField::Trend(double temperature_c, double x_m) const {
+  return ToFieldValue(fit_.correlation.Value(CorrelationBasis(quantity_, temperature_c, params_), x_m));
+}
+
+Status MeasuredField::Evaluate(std::span<const Vec3> points, std::span<const float> temperature,
+                               std::span<float> out) const {
+  if (points.size() != temperature.size() || out.size() != points.size())
+    return Status::InvalidArgument("measured field: sizes differ");
+  std::vector<double> residual;
+  if (residual_) {
+    auto r = residual_->Evaluate(points);
+    if (!r.ok()) return r.status();
+    residual = std::move(r).value();
+  }
+  for (std::size_t p = 0; p < points.size(); ++p)
+    out[p] = ToFieldValue(Trend(temperature[p], points[p].x) + (residual.empty() ? 0.0 : residual[p]));
+  return Status::Ok();
+}
+
+Status MeasuredField::Evaluate(const GridSpec& grid, std::span<const float> temperature, std::span<float> out) const {
+  if (temperature.size() != grid.size() || out.size() != grid.size())
+    return Status::InvalidArgument("measured field: sizes differ");
+  if (residual_) {
+    TS_RETURN_IF_ERROR(residual_->Evaluate(grid, out));
+  } else {
+    std::fill(out.begin(), out.end(), 0.0f);
+  }
+  for (int i = 0; i < grid.nx; ++i) {
+    const double x = grid.Point(i, 0, 0).x;
+    for (int j = 0; j < grid.ny; ++j)
+      for (int k = 0; k < grid.nz; ++k) {
+        const std::size_t idx = grid.Index(i, j, k);
+        out[idx] = ToFieldValue(static_cast<double>(out[idx]) + Trend(temperature[idx], x));
+      }
+  }
+  return Status::Ok();
+}
+
+}  // namespace ts::core::internal

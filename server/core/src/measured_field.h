@@ -1,0 +1,71 @@
+// One measured quantity (O2, CO, CO2 or smoke) at one instant, defined everywhere by its live
+// sensors (private to ts::core; docs/science.md, "Measured quantities"):
+//   value(p) = trend(T(p), x) + residual(p),
+// the trend the instant's correlation fit (gas_calibration.h) on the local interpolated temperature,
+// the residual the sensors' misfit to it spread by the tunnel IDW (exact at each sensor, bounded by
+// the residuals' range, linear between stations). At a sensor the value is its measurement; on
+// uniform, linear-along-x and proportional-to-the-rise fields the residuals vanish and the trend is
+// the field.
+//
+// Also the experiment's calibration over its record (CalibrateExperiment). Immutable once prepared;
+// thread-safe. Errors are values.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "ts/core/derivation.h"
+#include "ts/core/experiment.h"
+#include "ts/core/gas_calibration.h"
+#include "ts/core/grid.h"
+#include "ts/core/idw_interpolation.h"
+#include "ts/core/pile_interpolation.h"
+#include "ts/status.h"
+
+namespace ts::core::internal {
+
+// Live samples of a quantity at t; smoke as the extinction coefficient (optical density * ln 10).
+std::vector<PointSample> MeasuredSamples(const Experiment& e, MeasuredQuantity q, double t);
+// Whether the experiment has any sensor of the quantity.
+bool HasSensorsOf(const Experiment& e, MeasuredQuantity q);
+
+// The interpolated temperature at points at one instant (the field model's method).
+using TemperatureAt = std::function<Result<std::vector<double>>(double t_s, std::span<const Vec3> points)>;
+
+// Fits every quantity that has sensors over the whole record and over windows of it (full-scale
+// time about 300 s each, at most 8), from at most 64 instants per window. Quantities without
+// sensors carry the default correlation.
+Calibration CalibrateExperiment(const Experiment& e, const DerivationParams& params, const TemperatureAt& temperature);
+
+class MeasuredField {
+ public:
+  // nullopt when no sample is live. `temperature` holds the interpolated temperature at each of
+  // `samples` (same order); `prior` is the fit of the instant's window.
+  static std::optional<MeasuredField> Prepare(MeasuredQuantity q, std::span<const PointSample> samples,
+                                              std::span<const double> temperature, const CorrelationFit& prior,
+                                              const DerivationParams& params, const FitRules& rules);
+
+  // Values at `points`, whose interpolated temperatures are `temperature`; out.size() == points.size().
+  Status Evaluate(std::span<const Vec3> points, std::span<const float> temperature, std::span<float> out) const;
+  // The same on every point of `grid`, in its index order.
+  Status Evaluate(const GridSpec& grid, std::span<const float> temperature, std::span<float> out) const;
+
+  const CorrelationFit& fit() const { return fit_; }
+  const std::vector<PointSample>& live() const { return live_; }
+
+ private:
+  MeasuredField(MeasuredQuantity q, CorrelationFit fit, DerivationParams params, std::vector<PointSample> live,
+                std::optional<IdwInterpolator> residual)
+      : quantity_(q), fit_(fit), params_(params), live_(std::move(live)), residual_(std::move(residual)) {}
+  float Trend(double temperature_c, double x_m) const;
+
+  MeasuredQuantity quantity_;
+  CorrelationFit fit_;
+  DerivationParams params_;
+  std::vector<PointSample> live_;
+  std::optional<IdwInterpolator> residual_;  // none when every residual is negligible
+};
+
+}  // namespace ts::core::internal
