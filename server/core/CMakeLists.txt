@@ -24,6 +24,7 @@ add_library(ts_core
   src/knot_instants.cpp
   src/gas_calibration.cpp
   src/measured_field.cpp
+  src/error_estimate.cpp
   src/queries.cpp
   src/correlations.cpp
   src/interpolation.cpp

@@ -15,7 +15,7 @@
 namespace ts::core {
 namespace {
 
-constexpr std::array<std::pair<Field, std::string_view>, 7> kFieldNames{{
+constexpr std::array<std::pair<Field, std::string_view>, 14> kFieldNames{{
     {Field::kTemperature, "temperature"},
     {Field::kOpticalDensity, "optical_density"},
     {Field::kExtinction, "extinction"},
@@ -23,7 +23,21 @@ constexpr std::array<std::pair<Field, std::string_view>, 7> kFieldNames{{
     {Field::kO2, "o2"},
     {Field::kCo, "co"},
     {Field::kCo2, "co2"},
+    {Field::kTemperatureError, "temperature_error"},
+    {Field::kOpticalDensityError, "optical_density_error"},
+    {Field::kExtinctionError, "extinction_error"},
+    {Field::kVisibilityError, "visibility_error"},
+    {Field::kO2Error, "o2_error"},
+    {Field::kCoError, "co_error"},
+    {Field::kCo2Error, "co2_error"},
 }};
+// Each field and its error estimate, at the same distance in the enumeration.
+constexpr int kErrorOffset = static_cast<int>(Field::kTemperatureError) - static_cast<int>(Field::kTemperature);
+// Where nothing calibrates a quantity, its estimate is this share of its rise over clean air (the
+// [derivation] constants are engineering choices; physics.md 3.3) plus the temperature's error
+// carried through the default slope.
+constexpr double kDerivedRelativeError = 0.5;
+constexpr double kCelsiusToKelvin = 273.15;
 
 std::vector<PointSample> TemperatureSamples(const Experiment& e, double t) {
   return SamplesAt(e.sensors, Quantity::kTemperature, t);
@@ -42,8 +56,18 @@ std::string_view FieldName(Field field) {
   return "unknown";
 }
 
+bool IsErrorField(Field field) { return static_cast<int>(field) >= static_cast<int>(Field::kTemperatureError); }
+
+Field EstimatedField(Field field) {
+  return IsErrorField(field) ? static_cast<Field>(static_cast<int>(field) - kErrorOffset) : field;
+}
+
+Field ErrorFieldOf(Field field) {
+  return IsErrorField(field) ? field : static_cast<Field>(static_cast<int>(field) + kErrorOffset);
+}
+
 std::string_view FieldUnit(Field field) {
-  switch (field) {
+  switch (EstimatedField(field)) {
     case Field::kTemperature: return "C";
     case Field::kOpticalDensity:
     case Field::kExtinction: return "1/m";
@@ -51,6 +75,7 @@ std::string_view FieldUnit(Field field) {
     case Field::kO2:
     case Field::kCo2: return "%";
     case Field::kCo: return "ppm";
+    default: break;
   }
   return "";
 }
@@ -74,16 +99,15 @@ std::string_view FieldSourceName(FieldSource source) {
 }
 
 std::optional<MeasuredQuantity> QuantityOf(Field f) {
-  switch (f) {
+  switch (EstimatedField(f)) {
     case Field::kO2: return MeasuredQuantity::kO2;
     case Field::kCo: return MeasuredQuantity::kCo;
     case Field::kCo2: return MeasuredQuantity::kCo2;
     case Field::kOpticalDensity:
     case Field::kExtinction:
     case Field::kVisibility: return MeasuredQuantity::kSmoke;
-    case Field::kTemperature: return std::nullopt;
+    default: return std::nullopt;
   }
-  return std::nullopt;
 }
 
 Result<FieldModel> FieldModel::Create(const Experiment& experiment, const FieldModelOptions& options) {
@@ -184,17 +208,103 @@ Status FieldModel::QuantitiesOnGrid(double t_s, std::span<const Field> fields, c
       [&](std::size_t p) { return grid.origin.x + static_cast<double>(p / per_section) * grid.spacing.x; }, out);
 }
 
+FieldModel::TemperatureErrorBasis FieldModel::TemperatureErrorAt(double t_s) const {
+  if (const auto knot = knot_cache_->At(t_s); knot && knot->temperature_error_rate)
+    return {knot->temperature_sites, knot->temperature_error_rate->Get()};
+  auto live = internal::LiveSamples(TemperatureSamples(*experiment_, t_s));
+  if (!live.ok()) return {};
+  const double rate = internal::TemperatureErrorRate(options_.method, *live, options_.interpolation,
+                                                     experiment_->info.tunnel.height_m);
+  return {std::move(live).value(), rate};
+}
+
+namespace {
+
+// The derivative of a quantity's basis with respect to temperature (1 for the gases' dT).
+double BasisSlope(MeasuredQuantity q, double temperature_c, const DerivationParams& p) {
+  if (q != MeasuredQuantity::kSmoke) return 1.0;
+  const double t_k = std::max(temperature_c + kCelsiusToKelvin, 1.0);
+  return (p.ambient_temperature_c + kCelsiusToKelvin) / (t_k * t_k);
+}
+
+// The error estimates shared by points and grids: rate * distance for the temperature and each
+// measured field, the calibrated correlation's residual plus the temperature's error through its
+// slope where an own quantity has no live sensor now. `distances(sites, out)` fills distances.
+template <typename Distances>
+void FillErrors(const std::array<bool, kMeasuredQuantities>& own,
+                const std::array<std::shared_ptr<const internal::MeasuredField>, kMeasuredQuantities>& measured,
+                const Calibration& calibration, const DerivationParams& derivation, double t_s,
+                const std::vector<PointSample>& temperature_sites, double temperature_rate,
+                std::span<const float> temperature, const Distances& distances,
+                std::vector<float>& temperature_error, std::array<std::vector<float>, kMeasuredQuantities>& out) {
+  const std::size_t n = temperature.size();
+  temperature_error.resize(n);
+  distances(std::span<const PointSample>(temperature_sites), std::span<float>(temperature_error));
+  for (float& e : temperature_error) e = internal::ToFieldValue(temperature_rate * e);
+  for (std::size_t q = 0; q < kMeasuredQuantities; ++q) {
+    out[q].clear();
+    if (!own[q]) continue;
+    out[q].resize(n);
+    if (measured[q]) {
+      distances(std::span<const PointSample>(measured[q]->live()), std::span<float>(out[q]));
+      const double rate = measured[q]->error_rate();
+      for (float& e : out[q]) e = internal::ToFieldValue(rate * e);
+      continue;
+    }
+    const CorrelationFit& fit = calibration[q].At(t_s);
+    const auto quantity = static_cast<MeasuredQuantity>(q);
+    for (std::size_t p = 0; p < n; ++p)
+      out[q][p] = internal::ToFieldValue(fit.rms_residual + std::abs(fit.correlation.slope) *
+                                                                BasisSlope(quantity, temperature[p], derivation) *
+                                                                temperature_error[p]);
+  }
+}
+
+}  // namespace
+
+void FieldModel::ErrorsAt(double t_s, std::span<const Field> fields, const MeasuredFields& measured,
+                          std::span<const Vec3> points, std::span<const float> temperature, ErrorValues& out) const {
+  const TemperatureErrorBasis basis = TemperatureErrorAt(t_s);
+  FillErrors(OwnValues(fields), measured, *calibration_, derivation_, t_s, basis.sites, basis.rate, temperature,
+             [&](std::span<const PointSample> sites, std::span<float> d) { internal::NearestDistances(sites, points, d); },
+             out.temperature, out.quantities);
+}
+
+void FieldModel::ErrorsOnGrid(double t_s, std::span<const Field> fields, const MeasuredFields& measured,
+                              const GridSpec& grid, std::span<const float> temperature, ErrorValues& out) const {
+  const TemperatureErrorBasis basis = TemperatureErrorAt(t_s);
+  FillErrors(OwnValues(fields), measured, *calibration_, derivation_, t_s, basis.sites, basis.rate, temperature,
+             [&](std::span<const PointSample> sites, std::span<float> d) { internal::NearestDistances(sites, grid, d); },
+             out.temperature, out.quantities);
+}
+
 void FieldModel::DeriveWith(std::span<const Field> fields, std::span<const float> temperature,
-                            const QuantityValues& quantities, std::vector<std::span<float>> out) const {
+                            const QuantityValues& quantities, const ErrorValues* errors,
+                            std::vector<std::span<float>> out) const {
   const std::size_t n = temperature.size();
   const auto& th = experiment_->info.thresholds;
-  const auto& o2 = quantities[static_cast<std::size_t>(MeasuredQuantity::kO2)];
-  const auto& co = quantities[static_cast<std::size_t>(MeasuredQuantity::kCo)];
-  const auto& co2 = quantities[static_cast<std::size_t>(MeasuredQuantity::kCo2)];
-  const auto& smoke = quantities[static_cast<std::size_t>(MeasuredQuantity::kSmoke)];
+  const auto index = [](MeasuredQuantity q) { return static_cast<std::size_t>(q); };
+  const auto& o2 = quantities[index(MeasuredQuantity::kO2)];
+  const auto& co = quantities[index(MeasuredQuantity::kCo)];
+  const auto& co2 = quantities[index(MeasuredQuantity::kCo2)];
+  const auto& smoke = quantities[index(MeasuredQuantity::kSmoke)];
+  const bool any_error = errors && std::any_of(fields.begin(), fields.end(), IsErrorField);
+  const Calibration& cal = *calibration_;
   for (std::size_t p = 0; p < n; ++p) {
     const DerivedAir air = DeriveFromTemperature(temperature[p], derivation_);
     const double k = std::max(0.0, smoke.empty() ? air.extinction_per_m : double{smoke[p]});
+    // Error estimates: an own quantity's from ErrorsAt, the others' from the default derivation.
+    double e_t = 0, e_k = 0;
+    auto own_or_derived = [&](MeasuredQuantity q, double rise) {
+      const auto& own = errors->quantities[index(q)];
+      if (!own.empty()) return double{own[p]};
+      return kDerivedRelativeError * std::abs(rise) +
+             std::abs(cal[index(q)].default_correlation.slope) * BasisSlope(q, temperature[p], derivation_) * e_t;
+    };
+    if (any_error) {
+      e_t = errors->temperature.empty() ? 0.0 : double{errors->temperature[p]};
+      e_k = own_or_derived(MeasuredQuantity::kSmoke, air.extinction_per_m);
+    }
     for (std::size_t f = 0; f < fields.size(); ++f) {
       if (out[f].empty()) continue;
       double v = 0;
@@ -206,6 +316,19 @@ void FieldModel::DeriveWith(std::span<const Field> fields, std::span<const float
         case Field::kExtinction: v = k; break;
         case Field::kOpticalDensity: v = k / std::numbers::ln10; break;
         case Field::kVisibility: v = LocalVisibility(k, th.visibility_factor, th.max_visibility_m); break;
+        case Field::kTemperatureError: v = e_t; break;
+        case Field::kO2Error: v = any_error ? own_or_derived(MeasuredQuantity::kO2, derivation_.ambient_o2_pct - air.o2_pct) : 0; break;
+        case Field::kCoError: v = any_error ? own_or_derived(MeasuredQuantity::kCo, air.co_ppm) : 0; break;
+        case Field::kCo2Error: v = any_error ? own_or_derived(MeasuredQuantity::kCo2, air.co2_pct - derivation_.ambient_co2_pct) : 0; break;
+        case Field::kExtinctionError: v = e_k; break;
+        case Field::kOpticalDensityError: v = e_k / std::numbers::ln10; break;
+        case Field::kVisibilityError: {
+          // S = C / max(K, C / S_max): dS/dK = -C / K^2 where K sets it; no more than the cap.
+          const double floor_k = th.visibility_factor / th.max_visibility_m;
+          const double kk = std::max(k, floor_k);
+          v = std::min(th.max_visibility_m, th.visibility_factor * e_k / (kk * kk));
+          break;
+        }
       }
       out[f][p] = Clamp(v);
     }
@@ -221,8 +344,11 @@ Result<PointValues> FieldModel::At(double t_s, std::span<const Field> fields, st
   std::vector<std::vector<float>> buffers(fields.size(), std::vector<float>(points.size()));
   std::vector<std::span<float>> out(buffers.begin(), buffers.end());
   QuantityValues quantities;
-  TS_RETURN_IF_ERROR(QuantitiesAt(t_s, fields, MeasuredAt(t_s, fields), points, t_float, quantities));
-  DeriveWith(fields, t_float, quantities, out);
+  const MeasuredFields measured = MeasuredAt(t_s, fields);
+  TS_RETURN_IF_ERROR(QuantitiesAt(t_s, fields, measured, points, t_float, quantities));
+  ErrorValues errors;
+  if (std::any_of(fields.begin(), fields.end(), IsErrorField)) ErrorsAt(t_s, fields, measured, points, t_float, errors);
+  DeriveWith(fields, t_float, quantities, &errors, out);
   PointValues values(fields.size());
   for (std::size_t f = 0; f < fields.size(); ++f) {
     if (fields[f] == Field::kTemperature)
@@ -264,8 +390,12 @@ Status FieldModel::OnGridInto(double t_s, std::span<const Field> fields, const G
   const bool derived = std::any_of(fields.begin(), fields.end(), [](Field f) { return f != Field::kTemperature; });
   if (!derived) return Status::Ok();
   thread_local QuantityValues quantities;  // reused across frames, like the frame buffers
-  TS_RETURN_IF_ERROR(QuantitiesOnGrid(t_s, fields, MeasuredAt(t_s, fields), grid, temperature, quantities));
-  DeriveWith(fields, temperature, quantities, spans);
+  thread_local ErrorValues errors;
+  const MeasuredFields measured = MeasuredAt(t_s, fields);
+  TS_RETURN_IF_ERROR(QuantitiesOnGrid(t_s, fields, measured, grid, temperature, quantities));
+  const bool estimates = std::any_of(fields.begin(), fields.end(), IsErrorField);
+  if (estimates) ErrorsOnGrid(t_s, fields, measured, grid, temperature, errors);
+  DeriveWith(fields, temperature, quantities, estimates ? &errors : nullptr, spans);
   return Status::Ok();
 }
 
@@ -285,8 +415,10 @@ Result<FieldModel::Instant> FieldModel::InstantAt(double t_s, std::span<const Fi
       out.temperature = std::move(temperature).value();
     }
     const std::vector<float> t_float(out.temperature.begin(), out.temperature.end());
-    TS_RETURN_IF_ERROR(QuantitiesAt(t_s, fields, knot ? knot->measured : MeasuredAt(t_s, fields), points, t_float,
-                                    out.quantities));
+    const MeasuredFields measured = knot ? knot->measured : MeasuredAt(t_s, fields);
+    TS_RETURN_IF_ERROR(QuantitiesAt(t_s, fields, measured, points, t_float, out.quantities));
+    if (std::any_of(fields.begin(), fields.end(), IsErrorField))
+      ErrorsAt(t_s, fields, measured, points, t_float, out.errors);
     return out;
   });
 }
@@ -299,7 +431,11 @@ FieldModel::Instant FieldModel::SplitOff(Instant& whole, std::size_t n) {
     from.erase(cut, from.end());
   };
   split(whole.temperature, tail.temperature);
-  for (std::size_t q = 0; q < whole.quantities.size(); ++q) split(whole.quantities[q], tail.quantities[q]);
+  split(whole.errors.temperature, tail.errors.temperature);
+  for (std::size_t q = 0; q < whole.quantities.size(); ++q) {
+    split(whole.quantities[q], tail.quantities[q]);
+    split(whole.errors.quantities[q], tail.errors.quantities[q]);
+  }
   return tail;
 }
 
@@ -375,14 +511,18 @@ Result<PointValues> FieldModel::AtEach(std::span<const double> times, std::span<
       const double t = times[order[g.begin + i].second];
       const double w = tb > ta ? std::clamp((t - ta) / (tb - ta), 0.0, 1.0) : 0.0;
       temperature[i] = static_cast<float>((1 - w) * t_a[i] + w * t_b[i]);
+      auto blend = [&](std::vector<float>& a, const std::vector<float>& b) {
+        if (!a.empty() && b.size() == a.size()) a[i] = static_cast<float>((1 - w) * a[i] + w * b[i]);
+      };
       for (std::size_t q = 0; q < q_a.size(); ++q) {
-        if (q_a[q].empty() || q_b[q].size() != q_a[q].size()) continue;
-        q_a[q][i] = static_cast<float>((1 - w) * q_a[q][i] + w * q_b[q][i]);
+        blend(q_a[q], q_b[q]);
+        blend(at_a.errors.quantities[q], at_b.errors.quantities[q]);
       }
+      blend(at_a.errors.temperature, at_b.errors.temperature);
     }
     std::vector<std::vector<float>> buffers(fields.size(), std::vector<float>(group.size()));
     std::vector<std::span<float>> out(buffers.begin(), buffers.end());
-    DeriveWith(fields, temperature, q_a, out);
+    DeriveWith(fields, temperature, q_a, &at_a.errors, out);
     for (std::size_t f = 0; f < fields.size(); ++f)
       for (std::size_t i = 0; i < group.size(); ++i) {
         const double t = times[order[g.begin + i].second];
@@ -419,6 +559,42 @@ std::vector<Conditions> FieldModel::ConditionsAlong(std::span<const TimedPoint> 
   for (std::size_t i = 0; i < walk.size(); ++i)
     out[i] = {(*v)[0][i], (*v)[1][i], (*v)[2][i], (*v)[3][i], (*v)[4][i], (*v)[5][i]};
   return out;
+}
+
+FieldModel::ConditionsBand FieldModel::BandAlong(std::span<const TimedPoint> walk, double sigmas) const {
+  constexpr Field kBandFields[] = {Field::kTemperature,      Field::kO2,      Field::kCo,      Field::kCo2,
+                                   Field::kOpticalDensity,   Field::kVisibility, Field::kTemperatureError,
+                                   Field::kO2Error,          Field::kCoError, Field::kCo2Error,
+                                   Field::kOpticalDensityError, Field::kVisibilityError};
+  const Conditions ambient{derivation_.ambient_temperature_c, derivation_.ambient_o2_pct, 0,
+                           derivation_.ambient_co2_pct,       0, experiment_->info.thresholds.max_visibility_m};
+  ConditionsBand band{std::vector<Conditions>(walk.size(), ambient), std::vector<Conditions>(walk.size(), ambient),
+                      std::vector<Conditions>(walk.size(), ambient)};
+  std::vector<double> times;
+  std::vector<Vec3> points;
+  for (const auto& p : walk) {
+    times.push_back(p.time_s);
+    points.push_back(p.position);
+  }
+  auto v = AtEach(times, kBandFields, points);
+  if (!v.ok()) return band;
+  const double k = std::isfinite(sigmas) ? std::max(0.0, sigmas) : 1.0;
+  const double max_visibility = experiment_->info.thresholds.max_visibility_m;
+  for (std::size_t i = 0; i < walk.size(); ++i) {
+    const auto at = [&](std::size_t f) { return (*v)[f][i]; };
+    band.expected[i] = {at(0), at(1), at(2), at(3), at(4), at(5)};
+    // Each input moved by k of its errors, towards more harm (high) and less (low), kept physical.
+    for (const double side : {1.0, -1.0}) {
+      Conditions& c = side > 0 ? band.high[i] : band.low[i];
+      c.temperature_c = at(0) + side * k * at(6);
+      c.o2_pct = std::clamp(at(1) - side * k * at(7), 0.0, std::max(at(1), derivation_.ambient_o2_pct));
+      c.co_ppm = std::max(0.0, at(2) + side * k * at(8));
+      c.co2_pct = std::clamp(at(3) + side * k * at(9), std::min(at(3), derivation_.ambient_co2_pct), 100.0);
+      c.optical_density_per_m = std::max(0.0, at(4) + side * k * at(10));
+      c.visibility_m = std::clamp(at(5) - side * k * at(11), 0.0, max_visibility);
+    }
+  }
+  return band;
 }
 
 }  // namespace ts::core

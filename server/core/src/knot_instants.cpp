@@ -10,7 +10,7 @@ namespace {
 
 // A rough upper bound on what one prepared knot holds per sensor: its sample, the pile's or the
 // IDW's copy of it and the vectors' slack.
-constexpr std::size_t kBytesPerSensor = 4 * sizeof(PointSample);
+constexpr std::size_t kBytesPerSensor = 6 * sizeof(PointSample);
 constexpr std::size_t kBytesPerKnot = 2048;
 constexpr std::size_t kMinSlots = 16;
 constexpr std::size_t kMaxSlots = 1 << 16;
@@ -34,7 +34,7 @@ std::array<std::shared_ptr<const MeasuredField>, kMeasuredQuantities> PrepareMea
     if (!t_at.ok()) continue;
     const QuantityCalibration& cal = (*context.calibration)[i];
     auto field = MeasuredField::Prepare(q, samples, *t_at, cal.At(t_s), context.derivation,
-                                        DefaultFitRules(q, e.info.tunnel.length_m));
+                                        DefaultFitRules(q, e.info.tunnel.length_m), e.info.tunnel.height_m);
     if (field) out[i] = std::make_shared<const MeasuredField>(std::move(*field));
   }
   return out;
@@ -50,7 +50,14 @@ std::shared_ptr<const KnotInstant> PrepareKnot(const Experiment& e, double t_s, 
              std::isfinite(context.options.pile_x_tolerance_m)) {
     k->pile.emplace(*live, context.options.pile_x_tolerance_m);
   }
-  if (live.ok()) k->measured = PrepareMeasured(e, t_s, context);
+  if (live.ok()) {
+    k->temperature_sites = *live;
+    k->temperature_error_rate = std::make_shared<const LazyRate>(
+        [sites = *live, method = context.method, options = context.options, h = e.info.tunnel.height_m] {
+          return TemperatureErrorRate(method, sites, options, h);
+        });
+    k->measured = PrepareMeasured(e, t_s, context);
+  }
   return k;
 }
 

@@ -18,6 +18,7 @@
 #include <optional>
 #include <vector>
 
+#include "error_estimate.h"
 #include "measured_field.h"
 #include "ts/core/experiment.h"
 #include "ts/core/gas_calibration.h"
@@ -46,6 +47,8 @@ struct KnotInstant {
   std::vector<PointSample> temperature;  // SamplesAt(temperature): every sensor with a value at t
   Status temperature_live;               // LiveSamples' verdict on them
   std::optional<PileInterpolator> pile;  // for the pile method, when temperature_live is OK
+  std::vector<PointSample> temperature_sites;  // the live ones, when temperature_live is OK
+  std::shared_ptr<const LazyRate> temperature_error_rate;  // error_estimate.h, when live
   std::array<std::shared_ptr<const MeasuredField>, kMeasuredQuantities> measured;  // PrepareMeasured
 };
 

@@ -124,9 +124,31 @@ Calibration CalibrateExperiment(const Experiment& e, const DerivationParams& par
   return out;
 }
 
+namespace {
+
+// The fit of `trend` and the residual interpolator of `live` about it (none when negligible).
+std::optional<IdwInterpolator> ResidualsAbout(const Correlation& c, std::span<const PointSample> live,
+                                              std::span<const TrendSample> trend) {
+  std::vector<PointSample> residuals(live.begin(), live.end());
+  double largest = 0, scale = 0;
+  for (std::size_t i = 0; i < live.size(); ++i) {
+    residuals[i].value = live[i].value - c.Value(trend[i].basis, trend[i].x_m);
+    largest = std::max(largest, std::abs(residuals[i].value));
+    scale = std::max(scale, std::abs(live[i].value));
+  }
+  // Residuals below the float resolution of the values change nothing a field can show.
+  if (!(largest > 1e-7 * std::max(scale, 1e-30))) return std::nullopt;
+  auto idw = IdwInterpolator::Create(residuals, IdwOptions{});
+  if (!idw.ok()) return std::nullopt;
+  return std::move(idw).value();
+}
+
+}  // namespace
+
 std::optional<MeasuredField> MeasuredField::Prepare(MeasuredQuantity q, std::span<const PointSample> samples,
                                                     std::span<const double> temperature, const CorrelationFit& prior,
-                                                    const DerivationParams& params, const FitRules& rules) {
+                                                    const DerivationParams& params, const FitRules& rules,
+                                                    double error_length_m) {
   std::vector<TrendSample> trend;
   std::vector<PointSample> live;
   for (std::size_t i = 0; i < samples.size() && i < temperature.size(); ++i) {
@@ -140,20 +162,35 @@ std::optional<MeasuredField> MeasuredField::Prepare(MeasuredQuantity q, std::spa
   }
   if (live.empty()) return std::nullopt;
   const CorrelationFit fit = FitCorrelation(q, trend, prior.correlation, rules);
-  std::vector<PointSample> residuals(live);
-  double largest = 0, scale = 0;
-  for (std::size_t i = 0; i < live.size(); ++i) {
-    residuals[i].value = live[i].value - fit.correlation.Value(trend[i].basis, trend[i].x_m);
-    largest = std::max(largest, std::abs(residuals[i].value));
-    scale = std::max(scale, std::abs(live[i].value));
-  }
-  std::optional<IdwInterpolator> residual;
-  // Residuals below the float resolution of the values change nothing a field can show.
-  if (largest > 1e-7 * std::max(scale, 1e-30)) {
-    auto idw = IdwInterpolator::Create(residuals, IdwOptions{});
-    if (idw.ok()) residual.emplace(std::move(idw).value());
-  }
-  return MeasuredField(q, fit, params, std::move(live), std::move(residual));
+  auto error_rate = std::make_shared<const LazyRate>([q, live, trend, prior = prior.correlation, rules, error_length_m] {
+    std::vector<TrendSample> kept_trend;
+    std::vector<PointSample> kept_live;
+    std::vector<Vec3> at;
+    return LeaveOneOutRate(
+        live,
+        [&](std::span<const std::size_t> left_out, std::span<const std::size_t> kept) {
+          kept_trend.clear();
+          kept_live.clear();
+          for (std::size_t j : kept) {
+            kept_trend.push_back(trend[j]);
+            kept_live.push_back(live[j]);
+          }
+          const Correlation c = FitCorrelation(q, kept_trend, prior, rules).correlation;
+          std::vector<double> predicted;
+          for (std::size_t i : left_out) predicted.push_back(c.Value(trend[i].basis, trend[i].x_m));
+          if (const auto residual = ResidualsAbout(c, kept_live, kept_trend)) {
+            at.clear();
+            for (std::size_t i : left_out) at.push_back(live[i].position);
+            auto r = residual->Evaluate(at);
+            if (!r.ok()) return std::vector<double>(left_out.size(), std::nan(""));
+            for (std::size_t m = 0; m < predicted.size(); ++m) predicted[m] += (*r)[m];
+          }
+          return predicted;
+        },
+        error_length_m);
+  });
+  auto residual = ResidualsAbout(fit.correlation, live, trend);
+  return MeasuredField(q, fit, params, std::move(live), std::move(residual), std::move(error_rate));
 }
 
 float MeasuredField::Trend(double temperature_c, double x_m) const {

@@ -12,10 +12,12 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
 
+#include "error_estimate.h"
 #include "ts/core/derivation.h"
 #include "ts/core/experiment.h"
 #include "ts/core/gas_calibration.h"
@@ -42,10 +44,12 @@ Calibration CalibrateExperiment(const Experiment& e, const DerivationParams& par
 class MeasuredField {
  public:
   // nullopt when no sample is live. `temperature` holds the interpolated temperature at each of
-  // `samples` (same order); `prior` is the fit of the instant's window.
+  // `samples` (same order); `prior` is the fit of the instant's window; `error_length_m` the
+  // error estimate's fallback length (error_estimate.h; the tunnel height).
   static std::optional<MeasuredField> Prepare(MeasuredQuantity q, std::span<const PointSample> samples,
                                               std::span<const double> temperature, const CorrelationFit& prior,
-                                              const DerivationParams& params, const FitRules& rules);
+                                              const DerivationParams& params, const FitRules& rules,
+                                              double error_length_m);
 
   // Values at `points`, whose interpolated temperatures are `temperature`; out.size() == points.size().
   Status Evaluate(std::span<const Vec3> points, std::span<const float> temperature, std::span<float> out) const;
@@ -54,11 +58,15 @@ class MeasuredField {
 
   const CorrelationFit& fit() const { return fit_; }
   const std::vector<PointSample>& live() const { return live_; }
+  // The error estimate's rate (units per metre from the nearest live sensor), leaving each sensor
+  // out of the fit and the residuals in turn; computed on first use.
+  double error_rate() const { return error_rate_->Get(); }
 
  private:
   MeasuredField(MeasuredQuantity q, CorrelationFit fit, DerivationParams params, std::vector<PointSample> live,
-                std::optional<IdwInterpolator> residual)
-      : quantity_(q), fit_(fit), params_(params), live_(std::move(live)), residual_(std::move(residual)) {}
+                std::optional<IdwInterpolator> residual, std::shared_ptr<const LazyRate> error_rate)
+      : quantity_(q), fit_(fit), params_(params), live_(std::move(live)), residual_(std::move(residual)),
+        error_rate_(std::move(error_rate)) {}
   float Trend(double temperature_c, double x_m) const;
 
   MeasuredQuantity quantity_;
@@ -66,6 +74,7 @@ class MeasuredField {
   DerivationParams params_;
   std::vector<PointSample> live_;
   std::optional<IdwInterpolator> residual_;  // none when every residual is negligible
+  std::shared_ptr<const LazyRate> error_rate_;
 };
 
 }  // namespace ts::core::internal

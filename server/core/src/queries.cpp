@@ -74,8 +74,19 @@ Result<DoseAnswer> QueryRouteDose(const FieldModel& model, const DoseQuery& q) {
   auto walk = PlanQueryWalk(info, q);
   if (!walk.ok()) return walk.status();
   const Scaling scale = ScalingOf(info);
-  const std::vector<Conditions> conditions = model.ConditionsAlong(*walk);
-  return DoseAnswer{IntegrateDose(*walk, conditions, q.dose, q.rule, scale.time), scale.full_scale()};
+  if (!q.band) {
+    const std::vector<Conditions> conditions = model.ConditionsAlong(*walk);
+    return DoseAnswer{IntegrateDose(*walk, conditions, q.dose, q.rule, scale.time), scale.full_scale(), std::nullopt};
+  }
+  if (!(q.band_sigmas >= 0) || !std::isfinite(q.band_sigmas))
+    return Status::InvalidArgument("band: sigmas must be a finite number >= 0");
+  const FieldModel::ConditionsBand conditions = model.BandAlong(*walk, q.band_sigmas);
+  DoseAnswer answer{IntegrateDose(*walk, conditions.expected, q.dose, q.rule, scale.time), scale.full_scale(),
+                    DoseBand{}};
+  const RouteDose low = IntegrateDose(*walk, conditions.low, q.dose, q.rule, scale.time);
+  const RouteDose high = IntegrateDose(*walk, conditions.high, q.dose, q.rule, scale.time);
+  answer.band = DoseBand{q.band_sigmas, low.total, high.total, high.fed_0_3, high.fed_1, low.fed_0_3, low.fed_1};
+  return answer;
 }
 
 double SweepDepartures(double from_s, double to_s, double every_s) {
@@ -95,7 +106,7 @@ Result<SweepAnswer> QuerySweep(const FieldModel& model, const DoseQuery& query, 
     return Status::ResourceExhausted("sweep: more than " + std::to_string(kMaxDepartures) + " departures");
   const auto count = static_cast<std::size_t>(departures);
   SweepAnswer answer;
-  bool still_safe = true;
+  bool still_safe = true, still_safe_high = true;
   DoseQuery q = query;
   {
     // Every departure walks the same route at the same speed, so as many sub-steps as the first.
@@ -115,11 +126,18 @@ Result<SweepAnswer> QuerySweep(const FieldModel& model, const DoseQuery& query, 
     q.start_time_s = start;
     auto dose = QueryRouteDose(model, q);
     if (!dose.ok()) return dose.status();
-    Departure d{start, {}, {}};
+    Departure d{start, {}, {}, {}, {}};
     if (dose->dose.fed_0_3) d.t_fed_0_3_s = dose->dose.fed_0_3->time_s;
     if (dose->dose.fed_1) d.t_fed_1_s = dose->dose.fed_1->time_s;
     still_safe = still_safe && !d.t_fed_0_3_s;
     if (still_safe) answer.latest_safe_start_s = start;
+    if (dose->band) {
+      if (dose->band->earliest_fed_0_3) d.earliest_t_fed_0_3_s = dose->band->earliest_fed_0_3->time_s;
+      if (dose->band->earliest_fed_1) d.earliest_t_fed_1_s = dose->band->earliest_fed_1->time_s;
+      still_safe_high = still_safe_high && !d.earliest_t_fed_0_3_s;
+      if (still_safe_high) answer.latest_safe_start_high_s = start;
+      answer.band = true;
+    }
     answer.full_scale_time = dose->full_scale_time;
     answer.departures.push_back(d);
   }

@@ -244,3 +244,138 @@ TEST(MeasuredFieldsTest, AVentilationChangeGetsAFitPerWindow) {
 
 }  // namespace
 }  // namespace ts::core
+
+namespace ts::core {
+namespace {
+
+// Error estimates (docs/science.md, "Error estimates").
+
+TEST(ErrorEstimateTest, ErrorFieldsAreNamedAfterTheirFields) {
+  EXPECT_EQ(*ParseField("co_error"), Field::kCoError);
+  EXPECT_EQ(FieldName(ErrorFieldOf(Field::kVisibility)), "visibility_error");
+  EXPECT_EQ(EstimatedField(Field::kO2Error), Field::kO2);
+  EXPECT_EQ(FieldUnit(Field::kCoError), "ppm");
+  EXPECT_TRUE(IsErrorField(Field::kTemperatureError));
+  EXPECT_FALSE(IsErrorField(Field::kCo2));
+}
+
+TEST(ErrorEstimateTest, AFieldTheAnalysersDetermineExactlyHasNoError) {
+  Experiment e = Tunnel(UniformTemperature);
+  AddAnalysers(e, Quantity::kCo, [](const Vec3& p) { return 500 + 30 * p.x; });
+  auto m = *FieldModel::Create(e);
+  for (const Vec3& p : Probes()) EXPECT_NEAR(ValueAt(m, Field::kCoError, p), 0, 1e-3);
+  EXPECT_NEAR(ValueAt(m, Field::kTemperatureError, {40, 0, 3}), 0, 1e-6);
+}
+
+TEST(ErrorEstimateTest, TheErrorIsZeroAtAnAnalyserAndGrowsAwayFromIt) {
+  Experiment e = Tunnel(PeakTemperature);
+  AddAnalysers(e, Quantity::kCo, [](const Vec3& p) { return 1000 + 0.5 * (p.x - 50) * (p.x - 50); });
+  auto m = *FieldModel::Create(e);
+  EXPECT_NEAR(ValueAt(m, Field::kCoError, {50, 0, 2}), 0, 1e-6);
+  const double near = ValueAt(m, Field::kCoError, {48, 0, 2}), far = ValueAt(m, Field::kCoError, {40, 0, 2});
+  EXPECT_GT(near, 0);
+  EXPECT_GT(far, 3 * near);
+}
+
+TEST(ErrorEstimateTest, TheEstimateIsOfTheOrderOfTheTrueErrorBetweenStations) {
+  // Curvature along x that no trend term captures: midway between stations the field errs; the
+  // leave-one-out estimate should be neither blind to it nor wildly above it.
+  Experiment e = Tunnel(UniformTemperature);
+  const Truth co = [](const Vec3& p) { return 1000 + 0.5 * (p.x - 50) * (p.x - 50); };
+  AddAnalysers(e, Quantity::kCo, co);
+  auto m = *FieldModel::Create(e);
+  for (double x : {20.0, 40.0, 60.0}) {
+    const Vec3 p{x, 0, 2};
+    const double actual = std::abs(ValueAt(m, Field::kCo, p) - co(p));
+    const double estimate = ValueAt(m, Field::kCoError, p);
+    EXPECT_GT(estimate, 0.3 * actual) << "x = " << x;
+    EXPECT_LT(estimate, 10 * actual + 1) << "x = " << x;
+  }
+}
+
+TEST(ErrorEstimateTest, ADerivedQuantityCarriesHalfItsRiseAndTheTemperatureError) {
+  Experiment e = Tunnel(PeakTemperature);
+  auto m = *FieldModel::Create(e);
+  const Vec3 p{40, 0, 3};
+  const double co = ValueAt(m, Field::kCo, p);
+  const double slope = DefaultCorrelation(MeasuredQuantity::kCo, DerivationParams{}).slope;
+  EXPECT_NEAR(ValueAt(m, Field::kCoError, p), 0.5 * co + slope * ValueAt(m, Field::kTemperatureError, p), 1e-3);
+}
+
+TEST(ErrorEstimateTest, GridsPointsAndWalksGiveTheSameEstimates) {
+  Experiment e = Tunnel(PeakTemperature);
+  AddAnalysers(e, Quantity::kCo, [](const Vec3& p) { return 1000 + 0.5 * (p.x - 50) * (p.x - 50); });
+  auto m = *FieldModel::Create(e);
+  const GridSpec grid = GridSpec::Spanning({0, -4, 0}, {100, 4, 6}, 21, 3, 4);
+  const Field f[] = {Field::kCoError, Field::kTemperatureError, Field::kVisibilityError};
+  auto g = *m.OnGrid(100, f, grid);
+  const Vec3 p = grid.Point(7, 2, 1);
+  const double t[] = {100};
+  const Vec3 ps[] = {p};
+  auto walk = *m.AtEach(t, f, ps);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(g.fields[i].values[grid.Index(7, 2, 1)], ValueAt(m, f[i], p, 100), 1e-3);
+    EXPECT_NEAR(walk[i][0], ValueAt(m, f[i], p, 100), 1e-3);
+  }
+}
+
+TEST(ErrorEstimateTest, OneAnalyserGivesAFiniteFallbackEstimate) {
+  Experiment e = Tunnel(PeakTemperature);
+  e.sensors.push_back({"CO", SensorKind::kGasAnalyser, Quantity::kCo, {50, 0, 2}, {{0, 1000}, {600, 600}}});
+  auto m = *FieldModel::Create(e);
+  const double at_6m = ValueAt(m, Field::kCoError, {56, 0, 2});
+  EXPECT_TRUE(std::isfinite(at_6m));
+  EXPECT_NEAR(at_6m, 600, 1.0);  // 100 % of the reading one tunnel height (6 m) away
+}
+
+TEST(ErrorEstimateTest, AnExactCaseHasANarrowBand) {
+  Experiment e = Tunnel(UniformTemperature);
+  AddAnalysers(e, Quantity::kCo, [](const Vec3&) { return 3500; });
+  AddAnalysers(e, Quantity::kCo2, [](const Vec3&) { return 4.2; });
+  AddAnalysers(e, Quantity::kO2, [](const Vec3&) { return 16.1; });
+  auto m = *FieldModel::Create(e);
+  DoseQuery q;
+  q.route = {{{50, 0, 1.6}, 100.0}, {{50, 0, 1.6}, 700.0}};
+  q.band = true;
+  auto d = *QueryRouteDose(m, q);
+  ASSERT_TRUE(d.band.has_value());
+  EXPECT_NEAR(d.band->low.fed(), d.dose.total.fed(), 1e-3 * d.dose.total.fed());
+  EXPECT_NEAR(d.band->high.fed(), d.dose.total.fed(), 1e-3 * d.dose.total.fed());
+}
+
+TEST(ErrorEstimateTest, TheBandHoldsTheExpectedDoseAndTheEarliestCrossingComesFirst) {
+  Experiment e = Tunnel(PeakTemperature);
+  AddAnalysers(e, Quantity::kCo, [](const Vec3& p) { return 3000 + 0.5 * (p.x - 50) * (p.x - 50); });
+  auto m = *FieldModel::Create(e);
+  DoseQuery q;
+  q.route = {{{40, 0, 1.6}, 100.0}, {{40, 0, 1.6}, 900.0}};
+  q.band = true;
+  auto d = *QueryRouteDose(m, q);
+  ASSERT_TRUE(d.band && d.dose.fed_0_3 && d.band->earliest_fed_0_3);
+  EXPECT_LT(d.band->low.fed(), d.dose.total.fed());
+  EXPECT_GT(d.band->high.fed(), d.dose.total.fed());
+  EXPECT_LE(d.band->earliest_fed_0_3->time_s, d.dose.fed_0_3->time_s);
+  if (d.band->latest_fed_0_3) {
+    EXPECT_GE(d.band->latest_fed_0_3->time_s, d.dose.fed_0_3->time_s);
+  }
+}
+
+TEST(ErrorEstimateTest, EveryDepartureOfASweepWithABandMayReachTheLevelsEarlier) {
+  Experiment e = Tunnel(PeakTemperature);
+  AddAnalysers(e, Quantity::kCo, [](const Vec3& p) { return 3000 + 0.5 * (p.x - 50) * (p.x - 50); });
+  auto m = *FieldModel::Create(e);
+  DoseQuery q;
+  q.route = {{{40, 0, 1.6}, std::nullopt}, {{90, 0, 1.6}, std::nullopt}};
+  q.speed_m_s = 0.1;
+  q.band = true;
+  auto s = *QuerySweep(m, q, 0, 300, 50);
+  EXPECT_TRUE(s.band);
+  ASSERT_EQ(s.departures.size(), 7u);
+  for (const Departure& d : s.departures) {
+    ASSERT_TRUE(d.t_fed_0_3_s && d.earliest_t_fed_0_3_s);
+    EXPECT_LE(*d.earliest_t_fed_0_3_s, *d.t_fed_0_3_s);
+  }
+}
+
+}  // namespace
+}  // namespace ts::core

@@ -44,12 +44,21 @@ class MeasuredField;
 struct KnotInstant;
 }  // namespace internal
 
-enum class Field { kTemperature, kOpticalDensity, kExtinction, kVisibility, kO2, kCo, kCo2 };
+enum class Field {
+  kTemperature, kOpticalDensity, kExtinction, kVisibility, kO2, kCo, kCo2,
+  // The error estimate of each of the above, in its unit (docs/science.md, "Error estimates").
+  kTemperatureError, kOpticalDensityError, kExtinctionError, kVisibilityError, kO2Error, kCoError, kCo2Error,
+};
 
-// "temperature", "optical_density", "extinction", "visibility", "o2", "co", "co2".
+// "temperature", "optical_density", "extinction", "visibility", "o2", "co", "co2", and each with
+// "_error" appended for its error estimate.
 std::string_view FieldName(Field field);
-// "C", "1/m", "1/m", "m", "%", "ppm", "%".
+// "C", "1/m", "1/m", "m", "%", "ppm", "%"; an error estimate has its field's unit.
 std::string_view FieldUnit(Field field);
+// Whether the field is an error estimate; the field it estimates (itself otherwise); its estimate.
+bool IsErrorField(Field field);
+Field EstimatedField(Field field);
+Field ErrorFieldOf(Field field);
 // kInvalidArgument naming the known fields otherwise.
 Result<Field> ParseField(std::string_view name);
 
@@ -62,7 +71,7 @@ enum class FieldSource {
 };
 // "interpolated", "measured", "derived-calibrated", "derived-default".
 std::string_view FieldSourceName(FieldSource source);
-// The measured quantity a field belongs to (none for temperature).
+// The measured quantity a field (or the field an estimate is of) belongs to (none for temperature).
 std::optional<MeasuredQuantity> QuantityOf(Field field);
 
 struct FieldModelOptions {
@@ -100,7 +109,8 @@ class FieldModel {
   // `fields` at each (times[i], points[i]) pair, e.g. along a walk. Between two sample times of the
   // data every sensor's value is linear in time and every method is linear in the sensor values, so
   // the interpolant is evaluated once at each end of every data interval the pairs fall in and
-  // blended: far faster than one At() per pair, and the same numbers.
+  // blended: far faster than one At() per pair, and the same numbers for temperature (measured
+  // quantities and error estimates: blended between the knots, as the header says).
   // REQUIRES: times.size() == points.size().
   Result<PointValues> AtEach(std::span<const double> times, std::span<const Field> fields,
                              std::span<const Vec3> points) const;
@@ -108,6 +118,13 @@ class FieldModel {
   Conditions ConditionsAt(double t_s, const Vec3& position) const;
   // ConditionsAt at every point of a walk, through AtEach.
   std::vector<Conditions> ConditionsAlong(std::span<const TimedPoint> walk) const;
+  // The conditions along a walk with each input moved by `sigmas` times its error estimate towards
+  // the unsafe side (high: hotter, more CO and CO2, less O2, denser smoke) and the safe side (low),
+  // within the physical range; `expected` is ConditionsAlong.
+  struct ConditionsBand {
+    std::vector<Conditions> low, expected, high;
+  };
+  ConditionsBand BandAlong(std::span<const TimedPoint> walk, double sigmas = 1.0) const;
 
   // Where `field`'s values come from at t.
   FieldSource SourceAt(double t_s, Field field) const;
@@ -135,14 +152,33 @@ class FieldModel {
                       std::span<const Vec3> points, std::span<const float> temperature, QuantityValues& out) const;
   Status QuantitiesOnGrid(double t_s, std::span<const Field> fields, const MeasuredFields& measured,
                           const GridSpec& grid, std::span<const float> temperature, QuantityValues& out) const;
-  // Fills out[f][p] for every requested field from temperature[p] and the quantity values.
+  // The error estimates at the points of one instant, when an error field is asked for: the
+  // temperature's, and each own quantity's (empty for the others, estimated in DeriveWith).
+  struct ErrorValues {
+    std::vector<float> temperature;
+    QuantityValues quantities;
+  };
+  // The temperature's live sensors at t and its error rate there (error_estimate.h).
+  struct TemperatureErrorBasis {
+    std::vector<PointSample> sites;
+    double rate = 0;
+  };
+  TemperatureErrorBasis TemperatureErrorAt(double t_s) const;
+  // The error estimates at `points` (or on `grid`) of an instant whose temperatures are `temperature`.
+  void ErrorsAt(double t_s, std::span<const Field> fields, const MeasuredFields& measured,
+                std::span<const Vec3> points, std::span<const float> temperature, ErrorValues& out) const;
+  void ErrorsOnGrid(double t_s, std::span<const Field> fields, const MeasuredFields& measured, const GridSpec& grid,
+                    std::span<const float> temperature, ErrorValues& out) const;
+  // Fills out[f][p] for every requested field from temperature[p], the quantity values and, for
+  // error fields, the error estimates (`errors` may be null when none is asked for).
   void DeriveWith(std::span<const Field> fields, std::span<const float> temperature, const QuantityValues& quantities,
-                  std::vector<std::span<float>> out) const;
-  // Interpolated temperature and quantity values at `points` at one instant; AtEach evaluates
-  // each data knot once for the points of both intervals it bounds.
+                  const ErrorValues* errors, std::vector<std::span<float>> out) const;
+  // Interpolated temperature, quantity values and error estimates at `points` at one instant;
+  // AtEach evaluates each data knot once for the points of both intervals it bounds.
   struct Instant {
     std::vector<double> temperature;
     QuantityValues quantities;
+    ErrorValues errors;
   };
   // (From the knot cache's preparation when t_s is a data knot.)
   Result<Instant> InstantAt(double t_s, std::span<const Field> fields, std::span<const Vec3> points) const;

@@ -49,11 +49,25 @@ struct DoseQuery {
   double max_step_s = 1.0;  // sub-steps no longer than this ...
   double max_step_m = 0;    // ... nor this (0: min(width, height) / 16)
   std::size_t max_steps = 200'000;
+  // Also integrate the dose with every input moved by band_sigmas of its error estimate towards
+  // the unsafe and the safe side (FieldModel::BandAlong; docs/science.md, "Error estimates").
+  bool band = false;
+  double band_sigmas = 1.0;
+};
+
+// The dose under the error estimates: high with every input on the unsafe side, low on the safe
+// side. The earliest crossings are the high walk's, the latest the low walk's.
+struct DoseBand {
+  double sigmas = 1.0;
+  DoseTotals low, high;
+  std::optional<DoseCrossing> earliest_fed_0_3, earliest_fed_1;  // FED 0.3 and 1.0 may be reached here
+  std::optional<DoseCrossing> latest_fed_0_3, latest_fed_1;      // ... and are reached by here
 };
 
 struct DoseAnswer {
   RouteDose dose;
   bool full_scale_time = true;  // false when a model-scale walk was integrated over scaled time
+  std::optional<DoseBand> band;  // when the query asked for it
 };
 
 // Errors: an empty route, a waypoint outside the tunnel (naming it), a bad speed or times, a walk of
@@ -63,6 +77,8 @@ Result<DoseAnswer> QueryRouteDose(const FieldModel& model, const DoseQuery& quer
 struct Departure {
   double start_s = 0;
   std::optional<double> t_fed_0_3_s, t_fed_1_s;  // experiment time at which the levels are reached
+  // With a band: the earliest times they may be reached (the high walk's).
+  std::optional<double> earliest_t_fed_0_3_s, earliest_t_fed_1_s;
 };
 
 struct SweepAnswer {
@@ -70,6 +86,10 @@ struct SweepAnswer {
   // The last start of the leading run of departures that never reach FED 0.3 (null when the first
   // departure already does): leaving later than this is not safe.
   std::optional<double> latest_safe_start_s;
+  // With a band: the same for the high walks (every input at its unsafe side): a departure later
+  // than this may not be safe.
+  std::optional<double> latest_safe_start_high_s;
+  bool band = false;
   bool full_scale_time = true;
 };
 
