@@ -49,6 +49,13 @@ std::optional<double> IfPresent(bool present, double value) {
   return present ? std::optional<double>(value) : std::nullopt;
 }
 
+DoseTotals FromTotals(const v1::DoseTotals& t) { return {t.fed(), t.gas(), t.co2(), t.heat(), t.governing()}; }
+
+CorrelationFit FromFit(const v1::CorrelationFit& f) {
+  return {f.intercept(),    f.slope(),   f.along_x(),      f.x_ref_m(),      f.slope_fitted(), f.along_x_fitted(),
+          f.slope_clamped(), f.samples(), f.rms_residual(), f.value_spread(), f.t_begin_s(),    f.t_end_s()};
+}
+
 }  // namespace
 
 Result<v1::GetFrameRequest> ToProto(const FrameRequest& request) {
@@ -107,6 +114,15 @@ ExperimentMetadata FromProto(const v1::GetMetadataReply& r) {
   }
   m.derivation.insert(r.derivation().begin(), r.derivation().end());
   m.signals.assign(r.signals().begin(), r.signals().end());
+  for (const auto& c : r.calibration()) {
+    QuantityCalibration q{c.quantity(),          c.unit(),
+                          c.slope_unit(),        c.has_sensors(),
+                          FromFit(c.default_fit()), FromFit(c.whole()),
+                          {},                    c.residual_radius_m(),
+                          c.residual_loo_rms(),  c.residual_loo_samples()};
+    for (const auto& w : c.windows()) q.windows.push_back(FromFit(w));
+    m.calibration.push_back(std::move(q));
+  }
   return m;
 }
 
@@ -165,6 +181,7 @@ v1::DoseRequest ToProto(const DoseRequest& request) {
   out.set_activity(request.activity);
   out.set_rule(request.rule);
   out.set_method(request.method);
+  if (request.band_sigmas) out.set_band_sigmas(*request.band_sigmas);
   return out;
 }
 
@@ -180,6 +197,7 @@ v1::SweepRequest ToProto(const SweepRequest& request) {
   out.set_from_s(request.from_s);
   out.set_to_s(request.to_s);
   out.set_every_s(request.every_s);
+  if (request.band_sigmas) out.set_band_sigmas(*request.band_sigmas);
   return out;
 }
 
@@ -187,7 +205,7 @@ ProbeResult FromProto(const v1::ProbeReply& reply) {
   ProbeResult out;
   out.time_s = reply.time_s();
   for (const auto& f : reply.fields())
-    out.fields.push_back({f.name(), f.unit(), {f.values().begin(), f.values().end()}});
+    out.fields.push_back({f.name(), f.unit(), {f.values().begin(), f.values().end()}, f.source()});
   return out;
 }
 
@@ -197,8 +215,7 @@ VisibilityResult FromProto(const v1::VisibilityReply& r) {
 
 DoseResult FromProto(const v1::DoseReply& r) {
   DoseResult out;
-  const v1::DoseTotals& t = r.totals();
-  out.totals = {t.fed(), t.gas(), t.co2(), t.heat(), t.governing()};
+  out.totals = FromTotals(r.totals());
   if (r.has_fed_0_3()) out.fed_0_3 = FromCrossing(r.fed_0_3());
   if (r.has_fed_1()) out.fed_1 = FromCrossing(r.fed_1());
   out.full_scale_time = r.full_scale_time();
@@ -207,6 +224,15 @@ DoseResult FromProto(const v1::DoseReply& r) {
     out.steps.push_back({s.time_s(), FromVec(s.position_m()), s.temperature_c(), s.o2_pct(), s.co_ppm(), s.co2_pct(),
                          s.optical_density_per_m(), s.visibility_m(), s.fed_gas(), s.fed_co2(), s.fed_heat(), s.fed()});
   }
+  if (r.has_band()) {
+    const v1::DoseBand& b = r.band();
+    DoseBand band{b.sigmas(), FromTotals(b.low()), FromTotals(b.high()), {}, {}, {}, {}};
+    if (b.has_earliest_fed_0_3()) band.earliest_fed_0_3 = FromCrossing(b.earliest_fed_0_3());
+    if (b.has_earliest_fed_1()) band.earliest_fed_1 = FromCrossing(b.earliest_fed_1());
+    if (b.has_latest_fed_0_3()) band.latest_fed_0_3 = FromCrossing(b.latest_fed_0_3());
+    if (b.has_latest_fed_1()) band.latest_fed_1 = FromCrossing(b.latest_fed_1());
+    out.band = band;
+  }
   return out;
 }
 
@@ -214,10 +240,14 @@ SweepResult FromProto(const v1::SweepReply& r) {
   SweepResult out;
   out.departures.reserve(static_cast<std::size_t>(r.departures_size()));
   for (const v1::Departure& d : r.departures()) {
-    out.departures.push_back(
-        {d.start_s(), IfPresent(d.has_t_fed_0_3_s(), d.t_fed_0_3_s()), IfPresent(d.has_t_fed_1_s(), d.t_fed_1_s())});
+    out.departures.push_back({d.start_s(), IfPresent(d.has_t_fed_0_3_s(), d.t_fed_0_3_s()),
+                              IfPresent(d.has_t_fed_1_s(), d.t_fed_1_s()),
+                              IfPresent(d.has_earliest_t_fed_0_3_s(), d.earliest_t_fed_0_3_s()),
+                              IfPresent(d.has_earliest_t_fed_1_s(), d.earliest_t_fed_1_s())});
   }
   out.latest_safe_start_s = IfPresent(r.has_latest_safe_start_s(), r.latest_safe_start_s());
+  out.latest_safe_start_high_s = IfPresent(r.has_latest_safe_start_high_s(), r.latest_safe_start_high_s());
+  out.band = r.band();
   out.full_scale_time = r.full_scale_time();
   return out;
 }

@@ -28,6 +28,7 @@ add_library(ts_core
   src/queries.cpp
   src/correlations.cpp
   src/interpolation.cpp
+  src/trend_interpolation.cpp
   src/interpolation_input.cpp
   src/idw_interpolation.cpp
   src/rbf_interpolation.cpp

@@ -125,3 +125,88 @@ TEST(FieldStabilityTest, ANonFiniteTimeIsRefused) {
 
 }  // namespace
 }  // namespace ts::core
+
+namespace ts::core {
+namespace {
+
+// Measured quantities under hard cases (docs/science.md, "Measured quantities"): every field and
+// every error estimate stays finite, and a live analyser still reads its own measurement.
+
+constexpr Field kWithErrors[] = {Field::kTemperature,      Field::kO2,         Field::kCo,
+                                 Field::kCo2,              Field::kVisibility, Field::kOpticalDensity,
+                                 Field::kTemperatureError, Field::kO2Error,    Field::kCoError,
+                                 Field::kCo2Error,         Field::kVisibilityError};
+
+Sensor Analyser(Quantity q, Vec3 at, std::vector<double> times, std::vector<float> values) {
+  return {"GA", SensorKind::kGasAnalyser, q, at, {std::move(times), std::move(values)}};
+}
+
+void ExpectFiniteEverywhere(const Experiment& e, double t = 300) {
+  for (auto m : kInterpolationMethods) {
+    auto model = FieldModel::Create(e, Using(m));
+    ASSERT_TRUE(model.ok()) << model.status().ToString();
+    auto v = model->At(t, kWithErrors, kProbe);
+    ASSERT_TRUE(v.ok()) << v.status().ToString();
+    for (const auto& field : *v)
+      for (double x : field) EXPECT_TRUE(std::isfinite(x)) << InterpolationMethodName(m);
+    const GridSpec grid = GridSpec::Spanning({0, -4, 0}, {200, 4, 6}, 9, 3, 4);
+    auto g = model->OnGrid(t, kWithErrors, grid);
+    ASSERT_TRUE(g.ok()) << g.status().ToString();
+    for (const auto& field : g->fields)
+      for (float x : field.values) EXPECT_TRUE(std::isfinite(x)) << InterpolationMethodName(m);
+  }
+}
+
+TEST(MeasuredStabilityTest, NaNAndInfinityInAnAnalysersReadings) {
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  auto e = stability::Tunnel();
+  e.sensors.push_back(Analyser(Quantity::kCo, {50, 0, 2}, {0, 200, 400, 600}, {nan, 800, inf, -inf}));
+  e.sensors.push_back(Analyser(Quantity::kCo, {150, 0, 2}, {0, 600}, {100, 300}));
+  e.sensors.push_back(Analyser(Quantity::kO2, {100, 0, 4}, {0, 600}, {nan, nan}));
+  ExpectFiniteEverywhere(e);
+}
+
+TEST(MeasuredStabilityTest, AnalysersOutsideTheThermocouplesSpan) {
+  auto e = stability::Tunnel();
+  e.info.tunnel.length_m = 400;
+  for (double x : {250.0, 320.0, 399.0})
+    e.sensors.push_back(Analyser(Quantity::kCo2, {x, 0, 3}, {0, 600}, {1.5f, 2.5f}));
+  ExpectFiniteEverywhere(e);
+  auto model = FieldModel::Create(e);
+  const Field co2[] = {Field::kCo2};
+  const Vec3 at[] = {{320, 0, 3}};
+  EXPECT_NEAR((*model->At(300, co2, at))[0][0], 2.0, 1e-4);
+}
+
+TEST(MeasuredStabilityTest, ARiseOfZeroEverywhere) {
+  auto e = stability::Tunnel(20.0f);  // every thermocouple at ambient
+  for (double x : {25.0, 75.0, 125.0})
+    e.sensors.push_back(Analyser(Quantity::kCo, {x, 0, 3}, {0, 600}, {static_cast<float>(x), static_cast<float>(x)}));
+  ExpectFiniteEverywhere(e);
+}
+
+TEST(MeasuredStabilityTest, ANegativeFitIsClampedAndTheAnalysersStillRead) {
+  // CO lowest where it is hottest: an unphysical slope, clamped to zero.
+  auto e = stability::Tunnel();
+  e.sensors.push_back(Analyser(Quantity::kCo, {50, 0, 0.5}, {0, 600}, {900, 900}));
+  e.sensors.push_back(Analyser(Quantity::kCo, {50, 0, 5.5}, {0, 600}, {100, 100}));
+  e.sensors.push_back(Analyser(Quantity::kCo, {150, 0, 3}, {0, 600}, {500, 500}));
+  ExpectFiniteEverywhere(e);
+  auto model = FieldModel::Create(e);
+  EXPECT_TRUE(model->calibration()[static_cast<std::size_t>(MeasuredQuantity::kCo)].whole.slope_clamped);
+  const Field co[] = {Field::kCo};
+  const Vec3 at[] = {{50, 0, 0.5}, {50, 0, 5.5}};
+  auto v = *model->At(300, co, at);
+  EXPECT_NEAR(v[0][0], 900, 1e-2);
+  EXPECT_NEAR(v[0][1], 100, 1e-2);
+}
+
+TEST(MeasuredStabilityTest, OneAnalyserAndHugeReadings) {
+  auto e = stability::Tunnel(1300.0f);
+  e.sensors.push_back(Analyser(Quantity::kCo, {100, 0, 3}, {0, 600}, {1e9f, 3e38f}));
+  ExpectFiniteEverywhere(e, 0);
+  ExpectFiniteEverywhere(e, 600);
+}
+
+}  // namespace
+}  // namespace ts::core

@@ -18,14 +18,14 @@ const std::vector<CommandSpec>& Commands() {
       {"delete", {"json"}, {}, 1, 1, "delete NAME [--json]", true},
       {"export", {}, {}, 2, 2, "export NAME DIR"},
       {"probe", {"json"}, {"t", "at", "fields", "method"}, 1, 1,
-       "probe NAME --t T --at x,y,z[;x,y,z...] [--fields f1,f2...] [--method pile|idw|rbf|delaunay] [--json]", true},
+       "probe NAME --t T --at x,y,z[;x,y,z...] [--fields f1,f2...] [--method trend|pile|idw|rbf|delaunay] [--json]", true},
       {"visibility", {"json"}, {"t", "from", "dir", "method", "step"}, 1, 1,
        "visibility NAME --t T --from x,y,z --dir dx,dy,dz [--method M] [--step S] [--json]", true},
-      {"dose", {"json"}, {"route", "speed", "start", "at", "from", "to", "mode", "activity", "rule", "method"}, 1, 1,
+      {"dose", {"json", "no-band"}, {"route", "speed", "start", "at", "from", "to", "mode", "activity", "rule", "method", "band"}, 1, 1,
        "dose NAME (--route FILE [--speed V --start T] | --at x,y,z --from T0 --to T1) [--mode seed|fds] "
-       "[--activity rest|light|heavy] [--rule trapezoid|seed-samples] [--method M] [--json]", true},
-      {"sweep", {"json"}, {"route", "speed", "from", "to", "every", "mode", "activity", "rule", "method"}, 1, 1,
-       "sweep NAME --route FILE --speed V --from T0 --to T1 --every DT [--mode seed|fds] [--method M] [--json]", true},
+       "[--activity rest|light|heavy] [--rule trapezoid|seed-samples] [--method M] [--band S | --no-band] [--json]", true},
+      {"sweep", {"json", "no-band"}, {"route", "speed", "from", "to", "every", "mode", "activity", "rule", "method", "band"}, 1, 1,
+       "sweep NAME --route FILE --speed V --from T0 --to T1 --every DT [--mode seed|fds] [--method M] [--band S | --no-band] [--json]", true},
       {"series", {"json"}, {}, 2, 2, "series NAME SENSOR_ID [--json]", true},
   };
   // clang-format on

@@ -1,5 +1,7 @@
 #include "catalog_output.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -8,6 +10,82 @@
 
 namespace ts::cli {
 namespace {
+
+// "calibrated" (the sensors determined the slope), "clamped" (it came out unphysical and was set
+// to 0), "default" (no sensor of the quantity read: the [derivation] constants), or
+// "default-slope" (sensors, but the slope kept the default: the rise did not vary enough).
+std::string_view CalibrationStatus(const core::QuantityCalibration& c) {
+  if (!c.has_sensors || c.whole.samples == 0) return "default";
+  if (c.whole.slope_clamped) return "clamped";
+  return c.whole.slope_fitted ? "calibrated" : "default-slope";
+}
+
+void FitJson(JsonWriter& w, const core::CorrelationFit& f) {
+  w.BeginObject().Key("intercept").Number(f.correlation.intercept).Key("slope").Number(f.correlation.slope);
+  w.Key("along_x_per_m").Number(f.correlation.along_x).Key("x_ref_m").Number(f.correlation.x_ref_m);
+  w.Key("slope_fitted").Bool(f.slope_fitted).Key("along_x_fitted").Bool(f.along_x_fitted);
+  w.Key("slope_clamped").Bool(f.slope_clamped).Key("samples").Int(static_cast<long long>(f.samples));
+  w.Key("rms_residual").Number(f.rms_residual).Key("value_spread").Number(f.value_spread);
+}
+
+void CalibrationJson(JsonWriter& w, const std::vector<core::QuantityCalibration>& calibration) {
+  w.Key("calibration").BeginArray();
+  for (const auto& c : calibration) {
+    w.BeginObject().Key("quantity").String(core::MeasuredQuantityName(c.quantity));
+    w.Key("unit").String(core::MeasuredQuantityUnit(c.quantity)).Key("slope_unit").String(core::SlopeUnit(c.quantity));
+    w.Key("has_sensors").Bool(c.has_sensors).Key("status").String(CalibrationStatus(c));
+    w.Key("default").BeginObject().Key("intercept").Number(c.default_correlation.intercept);
+    w.Key("slope").Number(c.default_correlation.slope).EndObject();
+    w.Key("whole");
+    FitJson(w, c.whole);
+    w.EndObject().Key("windows").BeginArray();
+    for (const auto& win : c.windows) {
+      FitJson(w, win.fit);
+      w.Key("t_begin_s").Number(win.t_begin_s).Key("t_end_s").Number(win.t_end_s).EndObject();
+    }
+    w.EndArray().Key("residual_radius_m");
+    std::isfinite(c.residual_radius_m) ? w.Number(c.residual_radius_m) : w.Null();  // null: everywhere
+    w.Key("residual_loo_rms").Number(c.residual_loo_rms);
+    w.Key("residual_loo_samples").Int(static_cast<long long>(c.residual_loo_samples)).EndObject();
+  }
+  w.EndArray();
+}
+
+void CalibrationText(const std::vector<core::QuantityCalibration>& calibration, std::ostream& out) {
+  if (calibration.empty()) return;
+  out << "  correlations value = intercept + slope * basis (+ along_x * (x - x_ref)); basis dT, or dT/T for "
+         "extinction\n";
+  for (const auto& c : calibration) {
+    const std::string unit(core::MeasuredQuantityUnit(c.quantity)), slope_unit(core::SlopeUnit(c.quantity));
+    const std::string_view status = CalibrationStatus(c);
+    out << "    " << core::MeasuredQuantityName(c.quantity) << ": " << status << ", slope "
+        << Fixed(c.whole.correlation.slope, 5) << " " << slope_unit;
+    if (status == "default") {
+      out << " (the [derivation] constants: no sensor of it)\n";
+      continue;
+    }
+    out << " (default " << Fixed(c.default_correlation.slope, 5) << "), intercept "
+        << Fixed(c.whole.correlation.intercept, 4) << " " << unit << ", along x "
+        << Fixed(c.whole.correlation.along_x, 5) << " " << unit << "/m, RMS residual "
+        << Fixed(c.whole.rms_residual, 4) << " " << unit << " of a spread " << Fixed(c.whole.value_spread, 4) << ", "
+        << c.whole.samples << " samples";
+    if (c.whole.slope_clamped) out << "; the fitted slope had the unphysical sign and was set to 0";
+    if (!c.windows.empty()) {
+      double lo = c.windows.front().fit.correlation.slope, hi = lo;
+      for (const auto& w : c.windows) {
+        lo = std::min(lo, w.fit.correlation.slope);
+        hi = std::max(hi, w.fit.correlation.slope);
+      }
+      out << "; " << c.windows.size() << " time windows, slope " << Fixed(lo, 5) << " to " << Fixed(hi, 5);
+    }
+    out << "; residuals reach "
+        << (std::isfinite(c.residual_radius_m) ? Fixed(c.residual_radius_m, 2) + " m" : std::string("everywhere"));
+    if (c.residual_loo_samples > 0)
+      out << " (leave-one-out RMS " << Fixed(c.residual_loo_rms, 4) << " " << unit << ", " << c.residual_loo_samples
+          << " predictions)";
+    out << "\n";
+  }
+}
 
 void WriteInfoJson(const ExperimentDescription& d, std::ostream& out) {
   const auto& i = d.info;
@@ -46,7 +124,9 @@ void WriteInfoJson(const ExperimentDescription& d, std::ostream& out) {
   w.EndArray();
   w.Key("signals").BeginArray();
   for (const auto& s : d.signals) w.String(s);
-  w.EndArray().EndObject();
+  w.EndArray();
+  CalibrationJson(w, d.calibration);
+  w.EndObject();
   out << w.str() << "\n";
 }
 
@@ -79,6 +159,7 @@ void WriteInfoText(const ExperimentDescription& d, std::ostream& out) {
     for (const auto& s : d.signals) out << " " << s;
     out << "\n";
   }
+  CalibrationText(d.calibration, out);
   char line[256];
   std::snprintf(line, sizeof line, "  %-20s %-18s %-22s %9s %9s %9s %8s\n", "ID", "KIND", "QUANTITY", "X_M", "Y_M",
                 "Z_M", "SAMPLES");

@@ -14,6 +14,7 @@
 #include "questions.h"
 #include "ts/core/experiment.h"
 #include "ts/core/field_model.h"
+#include "ts/core/gas_calibration.h"
 #include "ts/core/queries.h"
 #include "ts/status.h"
 #include "ts/store/experiment_store.h"
@@ -32,6 +33,16 @@ struct ExperimentDescription {
   core::ExperimentInfo info;
   std::vector<SensorDescription> sensors;
   std::vector<std::string> signals;  // names
+  // The measured quantities' correlations calibrated to the sensors (default interpolation method):
+  // o2, co, co2, extinction; empty when the source could not give them.
+  std::vector<core::QuantityCalibration> calibration;
+};
+
+// A probe's values, one vector per question field, and where each field's values come from
+// (core::FieldSourceName).
+struct ProbeAnswer {
+  core::PointValues values;
+  std::vector<std::string> sources;
 };
 
 class DataSource {
@@ -42,8 +53,7 @@ class DataSource {
   virtual std::string Where() const = 0;
   virtual Result<std::vector<store::ExperimentSummary>> List() = 0;
   virtual Result<ExperimentDescription> Describe(const std::string& experiment) = 0;
-  // One vector per question field, one value per point.
-  virtual Result<core::PointValues> Probe(const ProbeQuestion& question) = 0;
+  virtual Result<ProbeAnswer> Probe(const ProbeQuestion& question) = 0;
   virtual Result<core::VisibilityAnswer> Visibility(const VisibilityQuestion& question) = 0;
   virtual Result<core::DoseAnswer> Dose(const DoseQuestion& question) = 0;
   virtual Result<core::SweepAnswer> Sweep(const SweepQuestion& question) = 0;

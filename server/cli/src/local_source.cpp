@@ -61,6 +61,8 @@ Result<core::DoseQuery> DoseQueryFor(const DoseQuestion& q, const core::Experime
   query.start_time_s = q.start_time_s ? *q.start_time_s : RecordStart(e);
   query.dose = q.dose;
   query.rule = q.rule;
+  query.band = q.band_sigmas.has_value();
+  query.band_sigmas = q.band_sigmas.value_or(1.0);
   return query;
 }
 
@@ -82,18 +84,30 @@ ExperimentDescription Describe(const core::Experiment& e) {
 Result<std::vector<store::ExperimentSummary>> LocalSource::List() { return store_.List(); }
 
 Result<ExperimentDescription> LocalSource::Describe(const std::string& experiment) {
+  // The server's metadata: the experiment, and the calibration of the default method's model
+  // (none when its [derivation] table is bad: info still describes it).
   auto e = store_.Load(experiment);
   if (!e.ok()) return e.status();
-  return cli::Describe(*e);
+  ExperimentDescription d = cli::Describe(*e);
+  if (auto model = core::FieldModel::Create(*e); model.ok()) {
+    const core::Calibration& c = model->calibration();
+    d.calibration.assign(c.begin(), c.end());
+  }
+  return d;
 }
 
-Result<core::PointValues> LocalSource::Probe(const ProbeQuestion& q) {
+Result<ProbeAnswer> LocalSource::Probe(const ProbeQuestion& q) {
   auto loaded = Load(store_, q.experiment, q.method);
   if (!loaded.ok()) return loaded.status();
   const core::Experiment& e = (*loaded)->experiment;
   for (std::size_t i = 0; i < q.points.size(); ++i)
     TS_RETURN_IF_ERROR(CheckInside(e.info.tunnel, q.points[i], "point " + std::to_string(i + 1)));
-  return (*loaded)->model->At(q.t_s, q.fields, q.points);
+  auto values = (*loaded)->model->At(q.t_s, q.fields, q.points);
+  if (!values.ok()) return values.status();
+  ProbeAnswer answer{std::move(values).value(), {}};
+  for (core::Field f : q.fields)
+    answer.sources.emplace_back(core::FieldSourceName((*loaded)->model->SourceAt(q.t_s, f)));
+  return answer;
 }
 
 Result<core::VisibilityAnswer> LocalSource::Visibility(const VisibilityQuestion& q) {

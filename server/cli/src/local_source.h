@@ -14,7 +14,7 @@ class LocalSource final : public DataSource {
   std::string Where() const override { return "in " + db_; }
   Result<std::vector<store::ExperimentSummary>> List() override;
   Result<ExperimentDescription> Describe(const std::string& experiment) override;
-  Result<core::PointValues> Probe(const ProbeQuestion& question) override;
+  Result<ProbeAnswer> Probe(const ProbeQuestion& question) override;
   Result<core::VisibilityAnswer> Visibility(const VisibilityQuestion& question) override;
   Result<core::DoseAnswer> Dose(const DoseQuestion& question) override;
   Result<core::SweepAnswer> Sweep(const SweepQuestion& question) override;

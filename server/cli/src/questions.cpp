@@ -54,7 +54,7 @@ Result<Vec3> RequiredVec3(const Arguments& a, const std::string& name) {
 
 Result<core::InterpolationMethod> Method(const Arguments& a) {
   const std::string* m = Option(a, "method");
-  if (!m) return core::InterpolationMethod::kPile;
+  if (!m) return core::kDefaultInterpolationMethod;
   return core::ParseInterpolationMethod(*m);
 }
 
@@ -194,6 +194,16 @@ Result<DoseQuestion> DoseQuestionFrom(const Arguments& a) {
       q.rule = core::DoseRule::kSeedSamples;
     else
       return Status::InvalidArgument("--rule: '" + *m + "' is not trapezoid or seed-samples");
+  }
+  if (const std::string* b = Option(a, "band")) {
+    auto sigmas = Number("band", *b);
+    if (!sigmas.ok()) return sigmas.status();
+    if (!(*sigmas >= 0) || !std::isfinite(*sigmas)) return Status::InvalidArgument("--band: must be a number >= 0");
+    q.band_sigmas = *sigmas;
+  }
+  if (a.flags.count("no-band")) {
+    if (Option(a, "band")) return Status::InvalidArgument("--no-band excludes --band");
+    q.band_sigmas.reset();
   }
   auto method = Method(a);
   if (!method.ok()) return method.status();

@@ -23,7 +23,7 @@ struct ProbeQuestion {
   double t_s = 0;
   std::vector<core::Field> fields;  // --fields, default temperature
   std::vector<core::Vec3> points;   // --at
-  core::InterpolationMethod method = core::InterpolationMethod::kPile;
+  core::InterpolationMethod method = core::kDefaultInterpolationMethod;
 };
 
 struct VisibilityQuestion {
@@ -31,7 +31,7 @@ struct VisibilityQuestion {
   double t_s = 0;
   core::Vec3 from, direction;
   core::VisibilityOptions options;  // --step sets fixed_step_m
-  core::InterpolationMethod method = core::InterpolationMethod::kPile;
+  core::InterpolationMethod method = core::kDefaultInterpolationMethod;
 };
 
 struct DoseQuestion {
@@ -41,7 +41,9 @@ struct DoseQuestion {
   std::optional<double> start_time_s;  // absent: the start of the record
   core::DoseOptions dose;              // --mode, --activity
   core::DoseRule rule = core::DoseRule::kTrapezoid;
-  core::InterpolationMethod method = core::InterpolationMethod::kPile;
+  core::InterpolationMethod method = core::kDefaultInterpolationMethod;
+  // --band S (default 1): the FED band with every input moved by S error estimates; --no-band: none.
+  std::optional<double> band_sigmas = 1.0;
 };
 
 struct SweepQuestion {

@@ -41,7 +41,7 @@ Status RunReadCommand(const Arguments& args, DataSource& source, std::ostream& o
   if (c == "probe") {
     return Answer(
         ProbeQuestionFrom(args), [&](const ProbeQuestion& q) { return source.Probe(q); },
-        [&](const ProbeQuestion& q, const core::PointValues& v) { PrintProbe(q, v, json, out); });
+        [&](const ProbeQuestion& q, const ProbeAnswer& v) { PrintProbe(q, v, json, out); });
   }
   if (c == "visibility") {
     return Answer(

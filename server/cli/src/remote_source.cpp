@@ -1,5 +1,6 @@
 #include "remote_source.h"
 
+#include <algorithm>
 #include <array>
 
 namespace ts::cli {
@@ -25,11 +26,46 @@ Result<core::RayEnd> ParseRayEnd(const std::string& name) {
   return BadReply("visibility");
 }
 
+core::DoseTotals ToTotals(const client::DoseTotals& t) { return {t.gas, t.co2, t.heat}; }
+
+std::optional<core::DoseCrossing> ToCrossing(const std::optional<client::DoseCrossing>& c) {
+  if (!c) return std::nullopt;
+  return core::DoseCrossing{c->time_s, ToVec3(c->position_m)};
+}
+
+core::CorrelationFit ToFit(const client::CorrelationFit& f) {
+  core::CorrelationFit out;
+  out.correlation = {f.intercept, f.slope, f.along_x, f.x_ref_m};
+  out.slope_fitted = f.slope_fitted;
+  out.along_x_fitted = f.along_x_fitted;
+  out.slope_clamped = f.slope_clamped;
+  out.samples = f.samples > 0 ? static_cast<std::size_t>(f.samples) : 0;
+  out.rms_residual = f.rms_residual;
+  out.value_spread = f.value_spread;
+  return out;
+}
+
+Result<core::QuantityCalibration> ToCalibration(const client::QuantityCalibration& c) {
+  core::QuantityCalibration out;
+  const auto q = std::find_if(core::kAllMeasuredQuantities.begin(), core::kAllMeasuredQuantities.end(),
+                              [&](core::MeasuredQuantity m) { return core::MeasuredQuantityName(m) == c.quantity; });
+  if (q == core::kAllMeasuredQuantities.end()) return BadReply("metadata");
+  out.quantity = *q;
+  out.has_sensors = c.has_sensors;
+  out.default_correlation = ToFit(c.default_fit).correlation;
+  out.whole = ToFit(c.whole);
+  for (const auto& w : c.windows) out.windows.push_back({w.t_begin_s, w.t_end_s, ToFit(w)});
+  out.residual_radius_m = c.residual_radius_m;
+  out.residual_loo_rms = c.residual_loo_rms;
+  out.residual_loo_samples = c.residual_loo_samples > 0 ? static_cast<std::size_t>(c.residual_loo_samples) : 0;
+  return out;
+}
+
 core::RouteDose ToRouteDose(const client::DoseResult& r) {
   core::RouteDose d;
-  d.total = {r.totals.gas, r.totals.co2, r.totals.heat};
-  if (r.fed_0_3) d.fed_0_3 = core::DoseCrossing{r.fed_0_3->time_s, ToVec3(r.fed_0_3->position_m)};
-  if (r.fed_1) d.fed_1 = core::DoseCrossing{r.fed_1->time_s, ToVec3(r.fed_1->position_m)};
+  d.total = ToTotals(r.totals);
+  d.fed_0_3 = ToCrossing(r.fed_0_3);
+  d.fed_1 = ToCrossing(r.fed_1);
   d.steps.reserve(r.steps.size());
   for (const auto& s : r.steps) {
     d.steps.push_back({{s.time_s, ToVec3(s.position_m)},
@@ -95,10 +131,15 @@ Result<ExperimentDescription> RemoteSource::Describe(const std::string& experime
                          static_cast<std::size_t>(s.sample_count), static_cast<std::size_t>(s.missing_count)});
   }
   d.signals = m->signals;
+  for (const auto& quantity : m->calibration) {
+    auto q = ToCalibration(quantity);
+    if (!q.ok()) return q.status();
+    d.calibration.push_back(std::move(q).value());
+  }
   return d;
 }
 
-Result<core::PointValues> RemoteSource::Probe(const ProbeQuestion& q) {
+Result<ProbeAnswer> RemoteSource::Probe(const ProbeQuestion& q) {
   auto c = Connection();
   if (!c.ok()) return c.status();
   client::ProbeRequest request;
@@ -111,12 +152,13 @@ Result<core::PointValues> RemoteSource::Probe(const ProbeQuestion& q) {
   auto r = (*c)->Probe(request);
   if (!r.ok()) return Failure(r.status());
   if (r->fields.size() != q.fields.size()) return BadReply("probe");
-  core::PointValues values;
+  ProbeAnswer answer;
   for (auto& f : r->fields) {
     if (f.values.size() != q.points.size()) return BadReply("probe");
-    values.push_back(std::move(f.values));
+    answer.values.push_back(std::move(f.values));
+    answer.sources.push_back(f.source);
   }
-  return values;
+  return answer;
 }
 
 Result<core::VisibilityAnswer> RemoteSource::Visibility(const VisibilityQuestion& q) {
@@ -148,9 +190,21 @@ Result<core::DoseAnswer> RemoteSource::Dose(const DoseQuestion& q) {
   request.activity = ActivityName(q.dose.activity);
   request.rule = RuleName(q.rule);
   request.method = core::InterpolationMethodName(q.method);
+  request.band_sigmas = q.band_sigmas;
   auto r = (*c)->Dose(request);
   if (!r.ok()) return Failure(r.status());
-  return core::DoseAnswer{ToRouteDose(*r), r->full_scale_time};
+  core::DoseAnswer answer{ToRouteDose(*r), r->full_scale_time, std::nullopt};
+  if (r->band) {
+    const client::DoseBand& b = *r->band;
+    answer.band = core::DoseBand{b.sigmas,
+                                 ToTotals(b.low),
+                                 ToTotals(b.high),
+                                 ToCrossing(b.earliest_fed_0_3),
+                                 ToCrossing(b.earliest_fed_1),
+                                 ToCrossing(b.latest_fed_0_3),
+                                 ToCrossing(b.latest_fed_1)};
+  }
+  return answer;
 }
 
 Result<core::SweepAnswer> RemoteSource::Sweep(const SweepQuestion& q) {
@@ -167,11 +221,15 @@ Result<core::SweepAnswer> RemoteSource::Sweep(const SweepQuestion& q) {
   request.from_s = q.from_s;
   request.to_s = q.to_s;
   request.every_s = q.every_s;
+  request.band_sigmas = q.walk.band_sigmas;
   auto r = (*c)->Sweep(request);
   if (!r.ok()) return Failure(r.status());
   core::SweepAnswer answer;
-  for (const auto& d : r->departures) answer.departures.push_back({d.start_s, d.t_fed_0_3_s, d.t_fed_1_s});
+  for (const auto& d : r->departures)
+    answer.departures.push_back({d.start_s, d.t_fed_0_3_s, d.t_fed_1_s, d.earliest_t_fed_0_3_s, d.earliest_t_fed_1_s});
   answer.latest_safe_start_s = r->latest_safe_start_s;
+  answer.latest_safe_start_high_s = r->latest_safe_start_high_s;
+  answer.band = r->band;
   answer.full_scale_time = r->full_scale_time;
   return answer;
 }

@@ -21,7 +21,7 @@ class RemoteSource final : public DataSource {
   std::string Where() const override { return "on " + server_.text; }
   Result<std::vector<store::ExperimentSummary>> List() override;
   Result<ExperimentDescription> Describe(const std::string& experiment) override;
-  Result<core::PointValues> Probe(const ProbeQuestion& question) override;
+  Result<ProbeAnswer> Probe(const ProbeQuestion& question) override;
   Result<core::VisibilityAnswer> Visibility(const VisibilityQuestion& question) override;
   Result<core::DoseAnswer> Dose(const DoseQuestion& question) override;
   Result<core::SweepAnswer> Sweep(const SweepQuestion& question) override;

@@ -19,12 +19,16 @@ void OptionalNumber(JsonWriter& w, const std::optional<double>& v) { v ? w.Numbe
 
 }  // namespace
 
-void PrintProbe(const ProbeQuestion& q, const core::PointValues& values, bool json, std::ostream& out) {
+void PrintProbe(const ProbeQuestion& q, const ProbeAnswer& answer, bool json, std::ostream& out) {
+  const core::PointValues& values = answer.values;
+  auto source = [&](std::size_t f) { return f < answer.sources.size() ? answer.sources[f] : std::string(); };
   if (json) {
     JsonWriter w;
     w.BeginObject().Key("experiment").String(q.experiment).Key("t_s").Number(q.t_s);
     w.Key("units").BeginObject();
     for (Field f : q.fields) w.Key(core::FieldName(f)).String(core::FieldUnit(f));
+    w.EndObject().Key("sources").BeginObject();
+    for (std::size_t f = 0; f < q.fields.size(); ++f) w.Key(core::FieldName(q.fields[f])).String(source(f));
     w.EndObject().Key("points").BeginArray();
     for (std::size_t p = 0; p < q.points.size(); ++p) {
       w.BeginObject()
@@ -60,6 +64,9 @@ void PrintProbe(const ProbeQuestion& q, const core::PointValues& values, bool js
     }
     out << "\n";
   }
+  out << "sources:";
+  for (std::size_t f = 0; f < q.fields.size(); ++f) out << " " << core::FieldName(q.fields[f]) << " " << source(f) << ";";
+  out << "\n";
 }
 
 void PrintVisibility(const VisibilityQuestion& q, const core::VisibilityAnswer& v, bool json, std::ostream& out) {
@@ -93,6 +100,19 @@ void PrintDose(const DoseQuestion& q, const core::DoseAnswer& answer, bool json,
     w.Key("t_fed_0_3_s").Call([&](JsonWriter& j) { OptionalNumber(j, crossing(d.fed_0_3)); });
     w.Key("t_fed_1_s").Call([&](JsonWriter& j) { OptionalNumber(j, crossing(d.fed_1)); });
     w.Key("mode").String(ModeName(q.dose.mode)).Key("full_scale_time").Bool(answer.full_scale_time);
+    w.Key("band");
+    if (answer.band) {
+      const core::DoseBand& b = *answer.band;
+      w.BeginObject().Key("sigmas").Number(b.sigmas).Key("fed_low").Number(b.low.fed());
+      w.Key("fed_expected").Number(d.total.fed()).Key("fed_high").Number(b.high.fed());
+      w.Key("earliest_t_fed_0_3_s").Call([&](JsonWriter& j) { OptionalNumber(j, crossing(b.earliest_fed_0_3)); });
+      w.Key("earliest_t_fed_1_s").Call([&](JsonWriter& j) { OptionalNumber(j, crossing(b.earliest_fed_1)); });
+      w.Key("latest_t_fed_0_3_s").Call([&](JsonWriter& j) { OptionalNumber(j, crossing(b.latest_fed_0_3)); });
+      w.Key("latest_t_fed_1_s").Call([&](JsonWriter& j) { OptionalNumber(j, crossing(b.latest_fed_1)); });
+      w.EndObject();
+    } else {
+      w.Null();
+    }
     w.Key("steps").BeginArray();
     for (const auto& s : d.steps) {
       const auto& c = s.conditions;
@@ -121,6 +141,17 @@ void PrintDose(const DoseQuestion& q, const core::DoseAnswer& answer, bool json,
   };
   level("0.3", d.fed_0_3);
   level("1.0", d.fed_1);
+  if (answer.band) {
+    const core::DoseBand& b = *answer.band;
+    auto when = [](const std::optional<core::DoseCrossing>& c) {
+      return c ? "t = " + Fixed(c->time_s, 1) + " s" : std::string("not reached");
+    };
+    out << "  band (inputs moved by " << Fixed(b.sigmas, 1) << " error estimate" << (b.sigmas == 1 ? "" : "s")
+        << "): FED low " << Fixed(b.low.fed(), 4) << ", expected " << Fixed(d.total.fed(), 4) << ", high "
+        << Fixed(b.high.fed(), 4) << "\n";
+    out << "  earliest FED 0.3: " << when(b.earliest_fed_0_3) << "; earliest FED 1.0: " << when(b.earliest_fed_1)
+        << "\n";
+  }
   char row[256];
   std::snprintf(row, sizeof row, "  %9s %8s %6s %6s %8s %6s %8s %6s %8s %8s\n", "T_S", "X_M", "Y_M", "Z_M", "TEMP_C",
                 "O2_%", "CO_PPM", "CO2_%", "VIS_M", "FED");
@@ -145,11 +176,15 @@ void PrintSweep(const SweepQuestion& q, const core::SweepAnswer& sweep, bool jso
     w.BeginObject().Key("experiment").String(q.walk.experiment).Key("mode").String(mode);
     w.Key("full_scale_time").Bool(sweep.full_scale_time);
     w.Key("latest_safe_start_s").Call([&](JsonWriter& j) { OptionalNumber(j, sweep.latest_safe_start_s); });
+    w.Key("band").Bool(sweep.band);
+    w.Key("latest_safe_start_high_s").Call([&](JsonWriter& j) { OptionalNumber(j, sweep.latest_safe_start_high_s); });
     w.Key("departures").BeginArray();
     for (const auto& d : sweep.departures) {
       w.BeginObject().Key("start_s").Number(d.start_s);
       w.Key("t_fed_0_3_s").Call([&](JsonWriter& j) { OptionalNumber(j, d.t_fed_0_3_s); });
       w.Key("t_fed_1_s").Call([&](JsonWriter& j) { OptionalNumber(j, d.t_fed_1_s); });
+      w.Key("earliest_t_fed_0_3_s").Call([&](JsonWriter& j) { OptionalNumber(j, d.earliest_t_fed_0_3_s); });
+      w.Key("earliest_t_fed_1_s").Call([&](JsonWriter& j) { OptionalNumber(j, d.earliest_t_fed_1_s); });
       w.Key("latest_safe_start_s").Call([&](JsonWriter& j) { OptionalNumber(j, sweep.latest_safe_start_s); });
       w.EndObject();
     }
@@ -160,13 +195,19 @@ void PrintSweep(const SweepQuestion& q, const core::SweepAnswer& sweep, bool jso
   out << q.walk.experiment << ": latest safe departure "
       << (sweep.latest_safe_start_s ? "t = " + Fixed(*sweep.latest_safe_start_s, 1) + " s" : std::string("none"))
       << " (FED stays below 0.3; mode " << mode << ")\n";
-  char row[128];
-  std::snprintf(row, sizeof row, "  %10s %14s %14s\n", "START_S", "T_FED_0_3_S", "T_FED_1_S");
+  if (sweep.band)
+    out << "  with every input at its error estimate's unsafe side: latest safe departure "
+        << (sweep.latest_safe_start_high_s ? "t = " + Fixed(*sweep.latest_safe_start_high_s, 1) + " s"
+                                           : std::string("none"))
+        << "\n";
+  char row[160];
+  std::snprintf(row, sizeof row, "  %10s %14s %14s %16s %16s\n", "START_S", "T_FED_0_3_S", "T_FED_1_S",
+                "EARLIEST_0_3_S", "EARLIEST_1_S");
   out << row;
+  auto cell = [](const std::optional<double>& v) { return v ? Fixed(*v, 1) : std::string("-"); };
   for (const auto& d : sweep.departures) {
-    std::snprintf(row, sizeof row, "  %10.1f %14s %14s\n", d.start_s,
-                  d.t_fed_0_3_s ? Fixed(*d.t_fed_0_3_s, 1).c_str() : "-",
-                  d.t_fed_1_s ? Fixed(*d.t_fed_1_s, 1).c_str() : "-");
+    std::snprintf(row, sizeof row, "  %10.1f %14s %14s %16s %16s\n", d.start_s, cell(d.t_fed_0_3_s).c_str(),
+                  cell(d.t_fed_1_s).c_str(), cell(d.earliest_t_fed_0_3_s).c_str(), cell(d.earliest_t_fed_1_s).c_str());
     out << row;
   }
 }

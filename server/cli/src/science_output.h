@@ -6,6 +6,7 @@
 
 #include <ostream>
 
+#include "data_source.h"
 #include "questions.h"
 #include "ts/core/experiment.h"
 #include "ts/core/field_model.h"
@@ -13,7 +14,7 @@
 
 namespace ts::cli {
 
-void PrintProbe(const ProbeQuestion& question, const core::PointValues& values, bool json, std::ostream& out);
+void PrintProbe(const ProbeQuestion& question, const ProbeAnswer& answer, bool json, std::ostream& out);
 void PrintVisibility(const VisibilityQuestion& question, const core::VisibilityAnswer& answer, bool json,
                      std::ostream& out);
 void PrintDose(const DoseQuestion& question, const core::DoseAnswer& answer, bool json, std::ostream& out);

@@ -113,8 +113,12 @@ std::optional<MeasuredQuantity> QuantityOf(Field f) {
 Result<FieldModel> FieldModel::Create(const Experiment& experiment, const FieldModelOptions& options) {
   auto derivation = DerivationParams::FromTable(experiment.info.derivation);
   if (!derivation.ok()) return derivation.status();
-  return internal::GuardAllocation(
-      [&]() -> Result<FieldModel> { return FieldModel(experiment, options, *derivation); });
+  // The trend method's scene (fire, ventilation, tunnel) from the experiment, unless the caller gave one.
+  FieldModelOptions o = options;
+  if (!o.interpolation.trend.scene.known)
+    o.interpolation.trend.scene =
+        SceneOf(experiment.info, derivation->ambient_temperature_c, derivation->heat_of_combustion_kj_kg);
+  return internal::GuardAllocation([&]() -> Result<FieldModel> { return FieldModel(experiment, o, *derivation); });
 }
 
 FieldModel::FieldModel(const Experiment& e, FieldModelOptions o, DerivationParams d)

@@ -34,9 +34,21 @@ Result<DelaunayInterpolator> MakeDelaunay(std::span<const PointSample> live, con
   return cache ? cache->Delaunay(live, options.delaunay) : DelaunayInterpolator::Create(live, options.delaunay);
 }
 
+Status CheckTrend(const InterpolationOptions& options) {
+  if (options.trend_background == InterpolationMethod::kTrend)
+    return Status::InvalidArgument("trend_background must be a plain method, not trend");
+  return CheckTrendOptions(options.trend);
+}
+
 Status ValuesOntoGrid(InterpolationMethod method, std::span<const PointSample> live, const GridSpec& grid,
                       const InterpolationOptions& options, std::span<float> out, InterpolationCache* cache) {
   switch (method) {
+    case InterpolationMethod::kTrend: {
+      TS_RETURN_IF_ERROR(CheckTrend(options));
+      TS_RETURN_IF_ERROR(ValuesOntoGrid(options.trend_background, live, grid, options, out, cache));
+      FlameTrend::Fit(live, options.trend).Apply(grid, out);
+      return Status::Ok();
+    }
     case InterpolationMethod::kPile:
       TS_RETURN_IF_ERROR(CheckPileOptions(options));
       PileOntoGrid(PileInterpolator(live, options.pile_x_tolerance_m), grid, out);
@@ -55,6 +67,44 @@ Status ValuesOntoGrid(InterpolationMethod method, std::span<const PointSample> l
       auto delaunay = MakeDelaunay(live, options, cache);
       if (!delaunay.ok()) return delaunay.status();
       return delaunay->Evaluate(grid, out);
+    }
+  }
+  return Status::InvalidArgument("unknown interpolation method");
+}
+
+Result<std::vector<double>> ValuesAt(InterpolationMethod method, std::span<const PointSample> live,
+                                     std::span<const Vec3> points, const InterpolationOptions& options,
+                                     InterpolationCache* cache) {
+  switch (method) {
+    case InterpolationMethod::kTrend: {
+      TS_RETURN_IF_ERROR(CheckTrend(options));
+      auto values = ValuesAt(options.trend_background, live, points, options, cache);
+      if (!values.ok()) return values;
+      FlameTrend::Fit(live, options.trend).Apply(points, *values);
+      return values;
+    }
+    case InterpolationMethod::kPile: {
+      TS_RETURN_IF_ERROR(CheckPileOptions(options));
+      const PileInterpolator pile(live, options.pile_x_tolerance_m);
+      std::vector<double> out;
+      out.reserve(points.size());
+      for (const Vec3& p : points) out.push_back(*pile.At(p));
+      return out;
+    }
+    case InterpolationMethod::kIdw: {
+      auto idw = IdwInterpolator::Create(live, options.idw);
+      if (!idw.ok()) return idw.status();
+      return idw->Evaluate(points);
+    }
+    case InterpolationMethod::kRbf: {
+      auto rbf = RbfInterpolator::Create(live, options.rbf);
+      if (!rbf.ok()) return rbf.status();
+      return rbf->Evaluate(points);
+    }
+    case InterpolationMethod::kDelaunay: {
+      auto delaunay = MakeDelaunay(live, options, cache);
+      if (!delaunay.ok()) return delaunay.status();
+      return delaunay->Evaluate(points);
     }
   }
   return Status::InvalidArgument("unknown interpolation method");
@@ -95,6 +145,7 @@ std::string_view InterpolationMethodName(InterpolationMethod method) {
     case InterpolationMethod::kIdw: return "idw";
     case InterpolationMethod::kRbf: return "rbf";
     case InterpolationMethod::kDelaunay: return "delaunay";
+    case InterpolationMethod::kTrend: return "trend";
   }
   return "unknown";
 }
@@ -103,7 +154,7 @@ Result<InterpolationMethod> ParseInterpolationMethod(std::string_view name) {
   for (InterpolationMethod m : kInterpolationMethods)
     if (InterpolationMethodName(m) == name) return m;
   return Status::InvalidArgument("unknown interpolation method '" + std::string(name) +
-                                 "' (known: pile, idw, rbf, delaunay)");
+                                 "' (known: pile, idw, rbf, delaunay, trend)");
 }
 
 Status InterpolateInto(InterpolationMethod method, std::span<const PointSample> samples, const GridSpec& grid,
@@ -140,32 +191,16 @@ Result<std::vector<double>> InterpolateAt(InterpolationMethod method, std::span<
     TS_RETURN_IF_ERROR(internal::CheckPoints(points));
     auto live = internal::LiveSamples(samples);
     if (!live.ok()) return live.status();
-    switch (method) {
-      case InterpolationMethod::kPile: {
-        TS_RETURN_IF_ERROR(CheckPileOptions(options));
-        const PileInterpolator pile(*live, options.pile_x_tolerance_m);
-        std::vector<double> out;
-        out.reserve(points.size());
-        for (const Vec3& p : points) out.push_back(*pile.At(p));
-        return out;
-      }
-      case InterpolationMethod::kIdw: {
-        auto idw = IdwInterpolator::Create(*live, options.idw);
-        if (!idw.ok()) return idw.status();
-        return idw->Evaluate(points);
-      }
-      case InterpolationMethod::kRbf: {
-        auto rbf = RbfInterpolator::Create(*live, options.rbf);
-        if (!rbf.ok()) return rbf.status();
-        return rbf->Evaluate(points);
-      }
-      case InterpolationMethod::kDelaunay: {
-        auto delaunay = MakeDelaunay(*live, options, cache);
-        if (!delaunay.ok()) return delaunay.status();
-        return delaunay->Evaluate(points);
-      }
-    }
-    return Status::InvalidArgument("unknown interpolation method");
+    return ValuesAt(method, *live, points, options, cache);
+  });
+}
+
+Result<FlameTrend> FitTemperatureTrend(std::span<const PointSample> samples, const InterpolationOptions& options) {
+  return internal::GuardAllocation([&]() -> Result<FlameTrend> {
+    TS_RETURN_IF_ERROR(CheckTrend(options));
+    auto live = internal::LiveSamples(samples);
+    if (!live.ok()) return live.status();
+    return FlameTrend::Fit(*live, options.trend);
   });
 }
 

@@ -33,7 +33,7 @@ std::array<std::shared_ptr<const MeasuredField>, kMeasuredQuantities> PrepareMea
     auto t_at = InterpolateAt(context.method, temperature, at, context.options, context.cache.get());
     if (!t_at.ok()) continue;
     const QuantityCalibration& cal = (*context.calibration)[i];
-    auto field = MeasuredField::Prepare(q, samples, *t_at, cal.At(t_s), context.derivation,
+    auto field = MeasuredField::Prepare(q, samples, *t_at, cal.At(t_s), cal.residual_radius_m, context.derivation,
                                         DefaultFitRules(q, e.info.tunnel.length_m), e.info.tunnel.height_m);
     if (field) out[i] = std::make_shared<const MeasuredField>(std::move(*field));
   }

@@ -2,10 +2,12 @@
 // sensors (private to ts::core; docs/science.md, "Measured quantities"):
 //   value(p) = trend(T(p), x) + residual(p),
 // the trend the instant's correlation fit (gas_calibration.h) on the local interpolated temperature,
-// the residual the sensors' misfit to it spread by the tunnel IDW (exact at each sensor, bounded by
-// the residuals' range, linear between stations). At a sensor the value is its measurement; on
-// uniform, linear-along-x and proportional-to-the-rise fields the residuals vanish and the trend is
-// the field.
+// the residual the sensors' misfit to it spread by the tunnel IDW on plain values (exact at each
+// sensor, bounded by the residuals' range) and faded to nothing at the residual radius R from the
+// nearest live sensor: residual * max(0, 1 - d / R). R is the calibration's choice (the reach that
+// predicts the experiment's own sensors best; infinite: no fading). At a sensor the value is its
+// measurement; on uniform, linear-along-x and proportional-to-the-rise fields the residuals vanish
+// and the trend is the field.
 //
 // Also the experiment's calibration over its record (CalibrateExperiment). Immutable once prepared;
 // thread-safe. Errors are values.
@@ -37,8 +39,9 @@ bool HasSensorsOf(const Experiment& e, MeasuredQuantity q);
 using TemperatureAt = std::function<Result<std::vector<double>>(double t_s, std::span<const Vec3> points)>;
 
 // Fits every quantity that has sensors over the whole record and over windows of it (full-scale
-// time about 300 s each, at most 8), from at most 64 instants per window. Quantities without
-// sensors carry the default correlation.
+// time about 300 s each, at most 8), from at most 64 instants per window, and chooses its residual
+// radius (leaving each sensor out at up to 16 instants). Quantities without sensors carry the
+// default correlation.
 Calibration CalibrateExperiment(const Experiment& e, const DerivationParams& params, const TemperatureAt& temperature);
 
 class MeasuredField {
@@ -48,8 +51,8 @@ class MeasuredField {
   // error estimate's fallback length (error_estimate.h; the tunnel height).
   static std::optional<MeasuredField> Prepare(MeasuredQuantity q, std::span<const PointSample> samples,
                                               std::span<const double> temperature, const CorrelationFit& prior,
-                                              const DerivationParams& params, const FitRules& rules,
-                                              double error_length_m);
+                                              double residual_radius_m, const DerivationParams& params,
+                                              const FitRules& rules, double error_length_m);
 
   // Values at `points`, whose interpolated temperatures are `temperature`; out.size() == points.size().
   Status Evaluate(std::span<const Vec3> points, std::span<const float> temperature, std::span<float> out) const;
@@ -64,9 +67,10 @@ class MeasuredField {
 
  private:
   MeasuredField(MeasuredQuantity q, CorrelationFit fit, DerivationParams params, std::vector<PointSample> live,
-                std::optional<IdwInterpolator> residual, std::shared_ptr<const LazyRate> error_rate)
+                std::optional<IdwInterpolator> residual, double residual_radius_m,
+                std::shared_ptr<const LazyRate> error_rate)
       : quantity_(q), fit_(fit), params_(params), live_(std::move(live)), residual_(std::move(residual)),
-        error_rate_(std::move(error_rate)) {}
+        residual_radius_m_(residual_radius_m), error_rate_(std::move(error_rate)) {}
   float Trend(double temperature_c, double x_m) const;
 
   MeasuredQuantity quantity_;
@@ -74,6 +78,7 @@ class MeasuredField {
   DerivationParams params_;
   std::vector<PointSample> live_;
   std::optional<IdwInterpolator> residual_;  // none when every residual is negligible
+  double residual_radius_m_;                 // R above (infinity: no fading)
   std::shared_ptr<const LazyRate> error_rate_;
 };
 

@@ -112,7 +112,8 @@ Result<SweepAnswer> QuerySweep(const FieldModel& model, const DoseQuery& query, 
     // Every departure walks the same route at the same speed, so as many sub-steps as the first.
     auto first = PlanQueryWalk(model.experiment().info, q);
     if (!first.ok()) return first.status();
-    const double total = departures * static_cast<double>(first->size());
+    // A departure with a band walks three times (expected, low and high).
+    const double total = departures * static_cast<double>(first->size()) * (q.band ? 3.0 : 1.0);
     if (total > static_cast<double>(max_total_steps)) {
       return Status::ResourceExhausted("every: " + std::to_string(count) +
                                        " departures of " + std::to_string(first->size()) + " sub-steps each exceed " +

@@ -56,7 +56,41 @@ v1::ExperimentEntry ToProto(const store::ExperimentSummary& s) {
   return e;
 }
 
-v1::GetMetadataReply ToMetadataReply(const core::Experiment& experiment) {
+namespace {
+
+void ToProto(const core::CorrelationFit& fit, double t_begin_s, double t_end_s, v1::CorrelationFit* out) {
+  out->set_intercept(fit.correlation.intercept);
+  out->set_slope(fit.correlation.slope);
+  out->set_along_x(fit.correlation.along_x);
+  out->set_x_ref_m(fit.correlation.x_ref_m);
+  out->set_slope_fitted(fit.slope_fitted);
+  out->set_along_x_fitted(fit.along_x_fitted);
+  out->set_slope_clamped(fit.slope_clamped);
+  out->set_samples(static_cast<std::int64_t>(fit.samples));
+  out->set_rms_residual(fit.rms_residual);
+  out->set_value_spread(fit.value_spread);
+  out->set_t_begin_s(t_begin_s);
+  out->set_t_end_s(t_end_s);
+}
+
+}  // namespace
+
+void ToProto(const core::QuantityCalibration& c, const core::Range& record, v1::QuantityCalibration* out) {
+  out->set_quantity(std::string(core::MeasuredQuantityName(c.quantity)));
+  out->set_unit(std::string(core::MeasuredQuantityUnit(c.quantity)));
+  out->set_slope_unit(std::string(core::SlopeUnit(c.quantity)));
+  out->set_has_sensors(c.has_sensors);
+  core::CorrelationFit defaults;
+  defaults.correlation = c.default_correlation;
+  ToProto(defaults, record.min, record.max, out->mutable_default_fit());
+  ToProto(c.whole, record.min, record.max, out->mutable_whole());
+  for (const core::TimedFit& w : c.windows) ToProto(w.fit, w.t_begin_s, w.t_end_s, out->add_windows());
+  out->set_residual_radius_m(c.residual_radius_m);
+  out->set_residual_loo_rms(c.residual_loo_rms);
+  out->set_residual_loo_samples(static_cast<std::int64_t>(c.residual_loo_samples));
+}
+
+v1::GetMetadataReply ToMetadataReply(const core::Experiment& experiment, const core::Calibration* calibration) {
   const core::ExperimentInfo& info = experiment.info;
   v1::GetMetadataReply r;
   r.set_name(info.name);
@@ -104,6 +138,8 @@ v1::GetMetadataReply ToMetadataReply(const core::Experiment& experiment) {
   }
   r.mutable_derivation()->insert(info.derivation.begin(), info.derivation.end());
   for (const core::Signal& signal : experiment.signals) r.add_signals(signal.name);
+  if (calibration)
+    for (const core::QuantityCalibration& c : *calibration) ToProto(c, span, r.add_calibration());
   return r;
 }
 

@@ -117,7 +117,7 @@ Checked<DoseSpec> ToWalk(const google::protobuf::RepeatedPtrField<v1::RouteWaypo
 }  // namespace
 
 Checked<core::InterpolationMethod> ToMethod(const std::string& name) {
-  if (name.empty()) return core::InterpolationMethod::kPile;
+  if (name.empty()) return core::kDefaultInterpolationMethod;
   auto method = core::ParseInterpolationMethod(name);
   if (!method.ok()) return RequestError{method.status(), "method"};
   return *method;
@@ -168,11 +168,26 @@ Checked<VisibilitySpec> ToVisibilitySpec(const v1::VisibilityRequest& request, c
   return spec;
 }
 
+namespace {
+
+// The band a dose or sweep request asks for (none when band_sigmas is absent).
+std::optional<RequestError> SetBand(bool has, double sigmas, core::DoseQuery& q) {
+  if (!has) return std::nullopt;
+  if (!(sigmas >= 0) || !std::isfinite(sigmas))
+    return Invalid("band_sigmas must be a finite number >= 0", "band_sigmas");
+  q.band = true;
+  q.band_sigmas = sigmas;
+  return std::nullopt;
+}
+
+}  // namespace
+
 Checked<DoseSpec> ToDoseSpec(const v1::DoseRequest& request, const core::Experiment& experiment) {
   auto spec =
       ToWalk(request.waypoints(), request.has_speed_m_s() ? std::optional<double>(request.speed_m_s()) : std::nullopt,
              request.mode(), request.activity(), request.rule(), request.method(), experiment);
   if (auto* e = std::get_if<RequestError>(&spec)) return std::move(*e);
+  if (auto e = SetBand(request.has_band_sigmas(), request.band_sigmas(), std::get<DoseSpec>(spec).query)) return *e;
   if (request.has_start_time_s()) {
     if (auto e = CheckTime(request.start_time_s(), "start_time_s")) return *e;
     std::get<DoseSpec>(spec).query.start_time_s = request.start_time_s();
@@ -189,6 +204,7 @@ Checked<SweepSpec> ToSweepSpec(const v1::SweepRequest& request, const core::Expe
   if (auto* e = std::get_if<RequestError>(&walk)) return std::move(*e);
   SweepSpec spec{std::get<DoseSpec>(std::move(walk)), request.from_s(), request.to_s(), request.every_s(),
                  max_total_steps};
+  if (auto e = SetBand(request.has_band_sigmas(), request.band_sigmas(), spec.walk.query)) return *e;
   if (auto e = CheckTime(spec.from_s, "from_s")) return *e;
   if (auto e = CheckTime(spec.to_s, "to_s")) return *e;
   if (spec.to_s < spec.from_s) return Invalid("to_s must not be before from_s", "to_s");
@@ -202,7 +218,8 @@ Checked<SweepSpec> ToSweepSpec(const v1::SweepRequest& request, const core::Expe
   return spec;
 }
 
-v1::ProbeReply ToProbeReply(const ProbeSpec& spec, const core::PointValues& values) {
+v1::ProbeReply ToProbeReply(const ProbeSpec& spec, const ProbeAnswer& answer) {
+  const core::PointValues& values = answer.values;
   v1::ProbeReply r;
   r.set_time_s(spec.time_s);
   for (std::size_t f = 0; f < spec.fields.size() && f < values.size(); ++f) {
@@ -210,6 +227,7 @@ v1::ProbeReply ToProbeReply(const ProbeSpec& spec, const core::PointValues& valu
     out->set_name(std::string(core::FieldName(spec.fields[f])));
     out->set_unit(std::string(core::FieldUnit(spec.fields[f])));
     out->mutable_values()->Add(values[f].begin(), values[f].end());
+    if (f < answer.sources.size()) out->set_source(std::string(core::FieldSourceName(answer.sources[f])));
   }
   return r;
 }
@@ -224,21 +242,40 @@ v1::VisibilityReply ToVisibilityReply(const core::VisibilityAnswer& answer) {
   return r;
 }
 
+namespace {
+
+void ToProto(const core::DoseTotals& totals, v1::DoseTotals* t) {
+  t->set_fed(totals.fed());
+  t->set_gas(totals.gas);
+  t->set_co2(totals.co2);
+  t->set_heat(totals.heat);
+  t->set_governing(std::string(core::DoseFactorName(totals.governing())));
+}
+
+void SetCrossing(const std::optional<core::DoseCrossing>& c, v1::DoseCrossing* out) {
+  out->set_time_s(c->time_s);
+  ToVec(c->position, out->mutable_position_m());
+}
+
+}  // namespace
+
 v1::DoseReply ToDoseReply(const core::DoseAnswer& answer) {
   const core::RouteDose& d = answer.dose;
   v1::DoseReply r;
-  v1::DoseTotals* t = r.mutable_totals();
-  t->set_fed(d.total.fed());
-  t->set_gas(d.total.gas);
-  t->set_co2(d.total.co2);
-  t->set_heat(d.total.heat);
-  t->set_governing(std::string(core::DoseFactorName(d.total.governing())));
-  auto crossing = [](const core::DoseCrossing& c, v1::DoseCrossing* out) {
-    out->set_time_s(c.time_s);
-    ToVec(c.position, out->mutable_position_m());
-  };
-  if (d.fed_0_3) crossing(*d.fed_0_3, r.mutable_fed_0_3());
-  if (d.fed_1) crossing(*d.fed_1, r.mutable_fed_1());
+  ToProto(d.total, r.mutable_totals());
+  if (d.fed_0_3) SetCrossing(d.fed_0_3, r.mutable_fed_0_3());
+  if (d.fed_1) SetCrossing(d.fed_1, r.mutable_fed_1());
+  if (answer.band) {
+    const core::DoseBand& b = *answer.band;
+    v1::DoseBand* out = r.mutable_band();
+    out->set_sigmas(b.sigmas);
+    ToProto(b.low, out->mutable_low());
+    ToProto(b.high, out->mutable_high());
+    if (b.earliest_fed_0_3) SetCrossing(b.earliest_fed_0_3, out->mutable_earliest_fed_0_3());
+    if (b.earliest_fed_1) SetCrossing(b.earliest_fed_1, out->mutable_earliest_fed_1());
+    if (b.latest_fed_0_3) SetCrossing(b.latest_fed_0_3, out->mutable_latest_fed_0_3());
+    if (b.latest_fed_1) SetCrossing(b.latest_fed_1, out->mutable_latest_fed_1());
+  }
   r.set_full_scale_time(answer.full_scale_time);
   r.mutable_steps()->Reserve(static_cast<int>(d.steps.size()));
   for (const core::DoseStep& s : d.steps) {
@@ -267,8 +304,12 @@ v1::SweepReply ToSweepReply(const core::SweepAnswer& answer) {
     out->set_start_s(d.start_s);
     if (d.t_fed_0_3_s) out->set_t_fed_0_3_s(*d.t_fed_0_3_s);
     if (d.t_fed_1_s) out->set_t_fed_1_s(*d.t_fed_1_s);
+    if (d.earliest_t_fed_0_3_s) out->set_earliest_t_fed_0_3_s(*d.earliest_t_fed_0_3_s);
+    if (d.earliest_t_fed_1_s) out->set_earliest_t_fed_1_s(*d.earliest_t_fed_1_s);
   }
   if (answer.latest_safe_start_s) r.set_latest_safe_start_s(*answer.latest_safe_start_s);
+  if (answer.latest_safe_start_high_s) r.set_latest_safe_start_high_s(*answer.latest_safe_start_high_s);
+  r.set_band(answer.band);
   r.set_full_scale_time(answer.full_scale_time);
   return r;
 }

@@ -39,8 +39,12 @@ RequestError FromCoreError(const Status& status, std::string_view fallback) {
   return {status, std::string(fallback)};
 }
 
-Checked<core::PointValues> RunProbe(const core::FieldModel& model, const ProbeSpec& spec) {
-  return Answer(model.At(spec.time_s, spec.fields, spec.points), "");
+Checked<ProbeAnswer> RunProbe(const core::FieldModel& model, const ProbeSpec& spec) {
+  auto values = model.At(spec.time_s, spec.fields, spec.points);
+  if (!values.ok()) return FromCoreError(values.status(), "");
+  ProbeAnswer answer{std::move(values).value(), {}};
+  for (core::Field f : spec.fields) answer.sources.push_back(model.SourceAt(spec.time_s, f));
+  return answer;
 }
 
 Checked<core::VisibilityAnswer> RunVisibility(const core::FieldModel& model, const VisibilitySpec& spec) {

@@ -93,7 +93,11 @@ v1::Envelope Service::Dispatch(const v1::Envelope& request, const RequestContext
     case v1::Envelope::kGetMetadataRequest: {
       auto entry = experiment(request.get_metadata_request().experiment());
       if (auto* e = std::get_if<RequestError>(&entry)) return Error(*e);
-      *reply.mutable_get_metadata_reply() = ToMetadataReply(*std::get<ExperimentCache::Entry>(entry));
+      const auto& found = std::get<ExperimentCache::Entry>(entry);
+      // The calibration comes with the model of the default method (built here if no query has yet).
+      auto model = models_.Get(found, core::kDefaultInterpolationMethod);
+      if (!model.ok()) return proto::MakeErrorReply(0, model.status(), "experiment");  // its [derivation] table
+      *reply.mutable_get_metadata_reply() = ToMetadataReply(*found, &(*model)->model.calibration());
       return reply;
     }
     case v1::Envelope::kGetFrameRequest: {
@@ -143,11 +147,10 @@ v1::Envelope Service::Query(const v1::Envelope& request, const ExperimentCache::
   const core::Experiment& e = *entry;
   switch (request.body_case()) {
     case v1::Envelope::kProbeRequest:
-      return RunQuery<ProbeSpec, core::PointValues>(
-          entry, models_, ToProbeSpec(request.probe_request(), e), ProbeMethod, RunProbe,
-          [](const ProbeSpec& s, const core::PointValues& v, v1::Envelope& r) {
-            *r.mutable_probe_reply() = ToProbeReply(s, v);
-          });
+      return RunQuery<ProbeSpec, ProbeAnswer>(entry, models_, ToProbeSpec(request.probe_request(), e), ProbeMethod,
+                                              RunProbe, [](const ProbeSpec& s, const ProbeAnswer& a, v1::Envelope& r) {
+                                                *r.mutable_probe_reply() = ToProbeReply(s, a);
+                                              });
     case v1::Envelope::kVisibilityRequest:
       return RunQuery<VisibilitySpec, core::VisibilityAnswer>(
           entry, models_, ToVisibilitySpec(request.visibility_request(), e), VisibilityMethod, RunVisibility,

@@ -57,27 +57,6 @@ class SceneStreamTest : public ::testing::Test {
   std::unique_ptr<TestServer> server_;
 };
 
-// The service's temperature (GetFrame) on the grid of `k`, spanning the same box.
-std::vector<float> ServiceTemperature(std::uint16_t port, const client::Keyframe& k) {
-  auto c = client::Client::Connect("127.0.0.1", port);
-  EXPECT_TRUE(c.ok());
-  if (!c.ok()) return {};
-  client::FrameRequest r;
-  r.experiment = kSample;
-  r.time_s = k.time_s;
-  r.fields = {"temperature"};
-  r.region_lo_m = k.grid.origin_m;
-  r.region_hi_m = std::array<double, 3>{k.grid.origin_m[0] + (k.grid.nx - 1) * k.grid.spacing_m[0],
-                                        k.grid.origin_m[1] + (k.grid.ny - 1) * k.grid.spacing_m[1],
-                                        k.grid.origin_m[2] + (k.grid.nz - 1) * k.grid.spacing_m[2]};
-  r.nx = k.grid.nx;
-  r.ny = k.grid.ny;
-  r.nz = k.grid.nz;
-  auto frame = (*c)->GetFrame(r);
-  EXPECT_TRUE(frame.ok()) << frame.status().ToString();
-  return frame.ok() ? frame->fields.at("temperature") : std::vector<float>{};
-}
-
 // The service's probe of `field` at every grid point of `k`.
 std::vector<double> ServiceProbe(std::uint16_t port, const client::Keyframe& k, const std::string& field) {
   auto c = client::Client::Connect("127.0.0.1", port);
@@ -135,7 +114,9 @@ TEST_F(SceneStreamTest, SeveralClientsStreamingDifferentScenesEachGetTheirOwnFra
       ASSERT_EQ(k.fields.size(), c.spec.fields.size());
       EXPECT_EQ(k.fields[0].name, "temperature");
       EXPECT_EQ(k.grid.size(), c.info.grid.size());
-      const std::vector<float> expected = ServiceTemperature(server_->port(), k);
+      // The service's temperature at the keyframe's points with the same (default) method: a probe
+      // (GetFrame's temperature is the pile method's frame, whatever the default).
+      const std::vector<double> expected = ServiceProbe(server_->port(), k, "temperature");
       ASSERT_EQ(expected.size(), k.fields[0].values.size());
       for (std::size_t p = 0; p < expected.size(); ++p) {
         ASSERT_NEAR(k.fields[0].values[p], expected[p], k.fields[0].max_abs_error + 1e-3) << "point " << p;

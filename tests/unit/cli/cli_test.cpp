@@ -304,4 +304,43 @@ TEST_F(CliScienceTest, DoseAtAPointOverATimeRange) {
   EXPECT_EQ(Cli({"dose", "memorial-615b", "--at", "660,0,1.6", "--from", "600", "--to", "500"}).exit_code, 1);
 }
 
+TEST_F(CliScienceTest, InfoReportsTheCalibratedCorrelations) {
+  auto text = Cli({"info", "memorial-615b"});
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("    co: calibrated, slope "), std::string::npos) << text.out.substr(0, 1500);
+  EXPECT_NE(text.out.find("    o2: default"), std::string::npos);
+  auto json = Cli({"info", "memorial-615b", "--json"});
+  for (const char* key : {"\"calibration\":[{\"quantity\":\"o2\"", "\"status\":\"calibrated\"", "\"windows\":[{",
+                          "\"residual_radius_m\":", "\"rms_residual\":"})
+    EXPECT_NE(json.out.find(key), std::string::npos) << key;
+}
+
+TEST_F(CliScienceTest, ProbeSaysWhereEachFieldComesFromAndGivesErrors) {
+  auto r = Cli({"probe", "memorial-615b", "--t", "1200", "--at", "650,0,1.6", "--fields", "co,co_error,o2", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"sources\":{\"co\":\"measured\",\"co_error\":\"measured\",\"o2\":\"derived-default\"}"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("\"co_error\":"), std::string::npos);
+}
+
+TEST_F(CliScienceTest, DoseHasABandUnlessAskedNot) {
+  const std::vector<std::string> at = {"dose", "memorial-615b", "--at", "660,0,1.6", "--from", "600", "--to", "700"};
+  auto text = Cli(at);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("band (inputs moved by 1.0 error estimate): FED low "), std::string::npos) << text.out;
+  auto args = at;
+  args.insert(args.end(), {"--band", "2", "--json"});
+  auto two = Cli(args);
+  EXPECT_NE(two.out.find("\"band\":{\"sigmas\":2,\"fed_low\":"), std::string::npos) << two.out.substr(0, 400);
+  args = at;
+  args.insert(args.end(), {"--no-band", "--json"});
+  EXPECT_NE(Cli(args).out.find("\"band\":null"), std::string::npos);
+  args = at;
+  args.insert(args.end(), {"--band", "-1"});
+  auto bad = Cli(args);
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("--band"), std::string::npos) << bad.err;
+}
+
 }  // namespace

@@ -91,12 +91,17 @@ ServerChild* RemoteCliTest::server_ = nullptr;
 
 TEST_F(RemoteCliTest, ListIsTheSameInBothModes) { ExpectSame({"list"}); }
 
-TEST_F(RemoteCliTest, InfoIsTheSameInBothModes) { ExpectSame({"info", "memorial-615b"}); }
+TEST_F(RemoteCliTest, InfoIsTheSameInBothModes) {
+  ExpectSame({"info", "memorial-615b"});
+  ExpectSame({"info", "memorial-615b", "--json"});
+}
 
 TEST_F(RemoteCliTest, ProbeIsTheSameInBothModes) {
   ExpectSame({"probe", "memorial-615b", "--t", "1200", "--at", "620,0,6;100,0,1.6;700,-2,3", "--fields",
               "temperature,co,co2,o2,visibility,extinction,optical_density"});
   ExpectSame({"probe", "memorial-615b", "--t", "977.5", "--at", "660,0,5", "--method", "rbf"});
+  ExpectSame({"probe", "memorial-615b", "--t", "1200", "--at", "650,0,1.6;700,0,3", "--fields",
+              "co,co_error,temperature_error,visibility_error", "--json"});
 }
 
 TEST_F(RemoteCliTest, VisibilityIsTheSameInBothModes) {
@@ -109,6 +114,7 @@ TEST_F(RemoteCliTest, DoseIsTheSameInBothModes) {
   ExpectSame({"dose", "memorial-615b", "--route", Route(), "--speed", "1.2", "--start", "900"});
   ExpectSame({"dose", "memorial-615b", "--route", Route(), "--speed", "0.8", "--mode", "fds", "--activity", "heavy"});
   ExpectSame({"dose", "memorial-615b", "--at", "660,0,1.6", "--from", "600", "--to", "700", "--rule", "seed-samples"});
+  ExpectSame({"dose", "memorial-615b", "--at", "660,0,1.6", "--from", "600", "--to", "700", "--band", "2", "--json"});
 }
 
 TEST_F(RemoteCliTest, SweepIsTheSameInBothModes) {

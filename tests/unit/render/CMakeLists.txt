@@ -6,10 +6,11 @@ ts_add_test_binary(render_tests LABEL render
   LIBS ts::render ts_viewer_lib glfw)
 
 # render_effects_tests: the rendering effects (smoke optics, colour maps, flames, lamps) with only
-# ts::render: pure logic, plus pictures drawn with a real context like render_tests.
+# ts::render: pure logic, plus pictures drawn with a real context like render_tests; the
+# uncertainty hatching against its pure twin.
 ts_add_test_binary(render_effects_tests LABEL render
   SOURCES gl_test_context.cpp colour_map_test.cpp smoke_optics_test.cpp flame_particles_test.cpp lighting_test.cpp
           effects_render_test.cpp markers_render_test.cpp quality_render_test.cpp
-          tunnel_grading_test.cpp volume_layer_test.cpp
+          tunnel_grading_test.cpp volume_layer_test.cpp hatching_render_test.cpp
   LIBS ts::render glfw)
 

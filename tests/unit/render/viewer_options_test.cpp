@@ -89,6 +89,25 @@ TEST(ViewerOptionsTest, SectionWithAnUnknownPlaneOrFieldIsNamed) {
   EXPECT_FALSE(Parse({"--server", "h:1", "--section", "x=far"}).ok());
 }
 
+TEST(ViewerOptionsTest, UncertaintyIsOffByDefaultItsThresholdInPercent) {
+  auto plain = Parse({"--server", "h:1"});
+  ASSERT_TRUE(plain.ok());
+  EXPECT_FALSE(plain->uncertainty.on);
+  EXPECT_DOUBLE_EQ(plain->uncertainty.threshold_fraction, 0.10);
+  auto on = Parse({"--server", "h:1", "--uncertainty"});
+  ASSERT_TRUE(on.ok());
+  EXPECT_TRUE(on->uncertainty.on);
+  auto pct = Parse({"--server", "h:1", "--uncertainty-threshold", "25"});
+  ASSERT_TRUE(pct.ok()) << pct.status().ToString();
+  EXPECT_TRUE(pct->uncertainty.on);
+  EXPECT_DOUBLE_EQ(pct->uncertainty.threshold_fraction, 0.25);
+  for (const char* bad : {"0", "-5", "101", "lots"}) {
+    auto refused = Parse({"--server", "h:1", "--uncertainty-threshold", bad});
+    ASSERT_FALSE(refused.ok()) << bad;
+    EXPECT_NE(refused.status().message().find("--uncertainty-threshold"), std::string::npos);
+  }
+}
+
 TEST(ViewerOptionsTest, HelpNeedsNoServer) {
   auto o = Parse({"--help"});
   ASSERT_TRUE(o.ok());

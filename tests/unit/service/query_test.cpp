@@ -42,7 +42,8 @@ class QueryTest : public testing::LinearStoreTest {
     return service_->Handle(request);
   }
   // The core's model of a stored experiment, as a client of the core would build it.
-  core::FieldModel Model(const std::string& name, core::InterpolationMethod method = core::InterpolationMethod::kPile) {
+  core::FieldModel Model(const std::string& name,
+                         core::InterpolationMethod method = core::kDefaultInterpolationMethod) {
     loaded_ = std::make_unique<core::Experiment>(store_->Load(name).value());
     core::FieldModelOptions options;
     options.method = method;
@@ -478,6 +479,51 @@ TEST_F(QueryTest, BuildsOneModelPerExperimentAndMethod) {
   Call(idw);
   EXPECT_EQ(service_->models().builds(), 2u);
   EXPECT_EQ(service_->models().size(), 2u);
+}
+
+TEST_F(QueryTest, ProbeFieldsSayWhereTheirValuesComeFrom) {
+  const v1::Envelope reply = Call(Probe({{40, 0, 4}}, {"temperature", "co", "co2", "co_error"}));
+  ASSERT_TRUE(reply.has_probe_reply()) << reply.ShortDebugString();
+  const auto& r = reply.probe_reply();
+  EXPECT_EQ(r.fields(0).source(), "interpolated");
+  EXPECT_EQ(r.fields(1).source(), "measured");  // the CO_40 analyser
+  EXPECT_EQ(r.fields(2).source(), "derived-default");
+  EXPECT_EQ(r.fields(3).name(), "co_error");
+  EXPECT_EQ(r.fields(3).unit(), "ppm");
+}
+
+TEST_F(QueryTest, ADoseWithBandSigmasHasABandAroundTheExpectedDose) {
+  v1::Envelope e = Dose({{20, 0, 2}, {80, 0, 2}});
+  e.mutable_dose_request()->set_band_sigmas(1);
+  const v1::Envelope reply = Call(e);
+  ASSERT_TRUE(reply.has_dose_reply()) << reply.ShortDebugString().substr(0, 300);
+  const auto& d = reply.dose_reply();
+  ASSERT_TRUE(d.has_band());
+  EXPECT_EQ(d.band().sigmas(), 1);
+  EXPECT_LE(d.band().low().fed(), d.totals().fed());
+  EXPECT_GE(d.band().high().fed(), d.totals().fed());
+  EXPECT_FALSE(Call(Dose({{20, 0, 2}, {80, 0, 2}})).dose_reply().has_band());
+}
+
+TEST_F(QueryTest, ANegativeBandIsRefusedNamingItsField) {
+  v1::Envelope e = Dose({{20, 0, 2}, {80, 0, 2}});
+  e.mutable_dose_request()->set_band_sigmas(-1);
+  ExpectError(Call(e), v1::ERROR_CODE_INVALID_ARGUMENT, "band_sigmas", "band_sigmas");
+}
+
+TEST_F(QueryTest, ASweepWithABandGivesEachDepartureItsEarliestCrossings) {
+  ImportHot();
+  v1::Envelope e = Sweep(0, 20, 10);
+  e.mutable_sweep_request()->set_experiment("hot");
+  e.mutable_sweep_request()->set_band_sigmas(2);
+  const v1::Envelope reply = Call(e);
+  ASSERT_TRUE(reply.has_sweep_reply()) << reply.ShortDebugString().substr(0, 300);
+  EXPECT_TRUE(reply.sweep_reply().band());
+  for (const auto& d : reply.sweep_reply().departures())
+    if (d.has_t_fed_0_3_s()) {
+      ASSERT_TRUE(d.has_earliest_t_fed_0_3_s());
+      EXPECT_LE(d.earliest_t_fed_0_3_s(), d.t_fed_0_3_s());
+    }
 }
 
 }  // namespace

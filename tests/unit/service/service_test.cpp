@@ -124,6 +124,20 @@ TEST_F(ServiceTest, MetadataCarriesTheWholeExperimentDescription) {
   EXPECT_EQ(m.sensors(10).quantity(), "co");
 }
 
+TEST_F(ServiceTest, MetadataCarriesTheCalibrationOfEachMeasuredQuantity) {
+  const v1::GetMetadataReply m = Metadata("linear-tunnel").get_metadata_reply();
+  ASSERT_EQ(m.calibration_size(), 4);
+  EXPECT_EQ(m.calibration(0).quantity(), "o2");
+  EXPECT_FALSE(m.calibration(0).has_sensors());
+  const v1::QuantityCalibration& co = m.calibration(1);
+  EXPECT_EQ(co.quantity(), "co");
+  EXPECT_EQ(co.slope_unit(), "ppm/K");
+  EXPECT_TRUE(co.has_sensors());  // CO_40
+  EXPECT_GT(co.whole().samples(), 0);
+  EXPECT_GT(co.default_fit().slope(), 0);
+  EXPECT_EQ(m.calibration(3).quantity(), "extinction");
+}
+
 TEST_F(ServiceTest, KeyframesAreTheUnionOfTemperatureSampleTimes) {
   const v1::GetMetadataReply m = Metadata("linear-tunnel").get_metadata_reply();
   // The gas analyser's t = 7 is not a temperature keyframe; the plate thermometer's 15 is.

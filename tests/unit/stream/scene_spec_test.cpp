@@ -40,7 +40,7 @@ TEST_F(SceneSpecTest, NoRegionSpansTheWholeTunnel) {
   EXPECT_DOUBLE_EQ(plan.grid.Point(9, 3, 4).x, 100);
   EXPECT_DOUBLE_EQ(plan.grid.Point(9, 3, 4).y, 4);
   EXPECT_DOUBLE_EQ(plan.grid.Point(9, 3, 4).z, 6);
-  EXPECT_EQ(plan.method, core::InterpolationMethod::kPile);
+  EXPECT_EQ(plan.method, core::kDefaultInterpolationMethod);
 }
 
 TEST_F(SceneSpecTest, AnXPlaneHasOnePointAlongXAtItsPosition) {

@@ -46,6 +46,26 @@ struct ExperimentEntry {
   std::int64_t imported_at_unix_s = 0;
 };
 
+// A measured quantity's correlation with the temperature rise, calibrated to the experiment
+// (docs/science.md, "Measured quantities"): intercept + slope * basis + along_x * (x - x_ref_m).
+struct CorrelationFit {
+  double intercept = 0, slope = 0, along_x = 0, x_ref_m = 0;
+  bool slope_fitted = false, along_x_fitted = false, slope_clamped = false;
+  std::int64_t samples = 0;
+  double rms_residual = 0, value_spread = 0;
+  double t_begin_s = 0, t_end_s = 0;
+};
+
+struct QuantityCalibration {
+  std::string quantity, unit, slope_unit;  // "co", "ppm", "ppm/K"
+  bool has_sensors = false;
+  CorrelationFit default_fit, whole;
+  std::vector<CorrelationFit> windows;
+  double residual_radius_m = 0;  // infinity: the residuals reach everywhere
+  double residual_loo_rms = 0;
+  std::int64_t residual_loo_samples = 0;
+};
+
 struct ExperimentMetadata {
   std::string name, title, description, source, scale;
   double scale_factor = 1;
@@ -64,6 +84,7 @@ struct ExperimentMetadata {
   std::string tunnel_cross_section;          // "rectangular", ...
   std::map<std::string, double> derivation;  // the experiment's [derivation] table as stored
   std::vector<std::string> signals;          // whole-experiment signal names, e.g. "hrr_kw"
+  std::vector<QuantityCalibration> calibration;  // o2, co, co2, extinction
 };
 
 struct FrameRequest {
@@ -91,13 +112,14 @@ struct ProbeRequest {
   double time_s = 0;
   std::vector<std::string> fields{"temperature"};  // "temperature", "co", "visibility", ...
   std::vector<std::array<double, 3>> points;       // at most 10,000, inside the tunnel
-  std::string method;                              // "pile" (""), "idw", "rbf" or "delaunay"
+  std::string method;                              // "trend" (""), "pile", "idw", "rbf" or "delaunay"
 };
 
 struct ProbeField {
   std::string name;
   std::string unit;            // "C", "1/m", "m", "%", "ppm"
   std::vector<double> values;  // one per requested point
+  std::string source;          // "interpolated", "measured", "derived-calibrated" or "derived-default"
 };
 
 struct ProbeResult {
@@ -136,6 +158,7 @@ struct DoseRequest {
   std::string activity;                  // "rest", "light" ("") or "heavy"
   std::string rule;                      // "trapezoid" ("") or "seed-samples"
   std::string method;
+  std::optional<double> band_sigmas;     // >= 0: also the FED band (error estimates moved this many times)
 };
 
 struct DoseTotals {
@@ -155,11 +178,19 @@ struct DoseStep {
   double fed_gas = 0, fed_co2 = 0, fed_heat = 0, fed = 0;  // accumulated up to this step
 };
 
+struct DoseBand {
+  double sigmas = 1;
+  DoseTotals low, high;
+  std::optional<DoseCrossing> earliest_fed_0_3, earliest_fed_1;  // the high walk's
+  std::optional<DoseCrossing> latest_fed_0_3, latest_fed_1;      // the low walk's
+};
+
 struct DoseResult {
   DoseTotals totals;
   std::optional<DoseCrossing> fed_0_3, fed_1;  // absent when not reached
   bool full_scale_time = true;
   std::vector<DoseStep> steps;  // every sub-step
+  std::optional<DoseBand> band;  // when asked for
 };
 
 struct SweepRequest {
@@ -168,17 +199,21 @@ struct SweepRequest {
   double speed_m_s = 0;  // > 0
   std::string mode, activity, rule, method;
   double from_s = 0, to_s = 0, every_s = 0;  // at most 10,000 starts
+  std::optional<double> band_sigmas;         // as DoseRequest.band_sigmas
 };
 
 struct Departure {
   double start_s = 0;
   std::optional<double> t_fed_0_3_s, t_fed_1_s;  // absent: never reached
+  std::optional<double> earliest_t_fed_0_3_s, earliest_t_fed_1_s;  // with a band
 };
 
 struct SweepResult {
   std::vector<Departure> departures;
   std::optional<double> latest_safe_start_s;
   bool full_scale_time = true;
+  std::optional<double> latest_safe_start_high_s;  // with a band: for the high walks
+  bool band = false;
 };
 
 struct SensorSeries {

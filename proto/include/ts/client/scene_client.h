@@ -54,7 +54,7 @@ struct SceneSpec {
   std::optional<Plane> plane;  // the grid then has 1 point along its axis
   int nx = 32, ny = 8, nz = 8;
   Encoding encoding = Encoding::kFloat32;
-  std::string method;           // "" = "pile"
+  std::string method;           // "" = "trend" (the default)
   bool nearest_sensor = false;  // also the field "nearest_sensor_m"
 };
 

@@ -75,7 +75,7 @@ std::string_view FieldSourceName(FieldSource source);
 std::optional<MeasuredQuantity> QuantityOf(Field field);
 
 struct FieldModelOptions {
-  InterpolationMethod method = InterpolationMethod::kPile;
+  InterpolationMethod method = kDefaultInterpolationMethod;
   InterpolationOptions interpolation;
   // What the samples and interpolators prepared at data knots may take, kept for the next query at
   // the same knots (walks and sweeps meet them again and again); 0 prepares every knot afresh.
@@ -107,10 +107,12 @@ class FieldModel {
   Status OnGridInto(double t_s, std::span<const Field> fields, const GridSpec& grid, bool with_nearest_sensor,
                     GridValues& out) const;
   // `fields` at each (times[i], points[i]) pair, e.g. along a walk. Between two sample times of the
-  // data every sensor's value is linear in time and every method is linear in the sensor values, so
-  // the interpolant is evaluated once at each end of every data interval the pairs fall in and
-  // blended: far faster than one At() per pair, and the same numbers for temperature (measured
-  // quantities and error estimates: blended between the knots, as the header says).
+  // data every sensor's value is linear in time, so the fields are evaluated once at each end of
+  // every data interval the pairs fall in and blended linearly in time: far faster than one At()
+  // per pair. The same numbers as At() at the knots, and between them for the methods linear in
+  // the sensor values (pile, idw, rbf, delaunay); trend's flame amplitude and the measured
+  // quantities' fits are not linear in the samples, so there At() fits at the instant and AtEach
+  // blends the two knots' fields (the header says why).
   // REQUIRES: times.size() == points.size().
   Result<PointValues> AtEach(std::span<const double> times, std::span<const Field> fields,
                              std::span<const Vec3> points) const;

@@ -97,6 +97,12 @@ struct QuantityCalibration {
   Correlation default_correlation;     // what [derivation] gives
   CorrelationFit whole;                // over the whole record (the default's when no sensor)
   std::vector<TimedFit> windows;       // in time order, covering the record; empty when no sensor
+  // How far the sensors' residuals about the trend reach (measured_field.h): the candidate that
+  // predicted the experiment's own sensors best when each was left out (infinity: everywhere; the
+  // tunnel height when too few sensors to tell), with that prediction's RMS error and count.
+  double residual_radius_m = 0;
+  double residual_loo_rms = 0;
+  std::size_t residual_loo_samples = 0;
   // The fit whose window holds t (the nearest window outside the record); `whole` when no windows.
   const CorrelationFit& At(double t_s) const;
 };

@@ -21,6 +21,13 @@
 //             Outside: the value at the hull's nearest point. Degenerate sets are triangulated in
 //             their plane or line. O(n log n) once per set of live positions (kept across calls in
 //             an InterpolationCache), then per point a short walk from the previous point.
+//   trend     The default (kDefaultInterpolationMethod): a plain method (`trend_background`, pile by
+//             default) with a flame zone over the fire built from the scene's metadata, its amplitude
+//             capped per instant by the thermocouples in it (trend_interpolation.h):
+//             max(plain, T0 + a F) inside the zone. Exact at the sensors where the plain method is.
+//             Falls back to the plain method, and FitTemperatureTrend says why, where the scene
+//             does not support the trend (no scene, few sensors, no heat release, transverse
+//             ventilation ...). Cost: the plain method's plus the zone's bounding box.
 //
 // Common to all: samples with a non-finite value or position are the instant's dropouts and are
 // left out; with none left the call fails with kInvalidArgument "no live sensors at this instant".
@@ -42,16 +49,21 @@
 #include "ts/core/idw_interpolation.h"
 #include "ts/core/pile_interpolation.h"
 #include "ts/core/rbf_interpolation.h"
+#include "ts/core/trend_interpolation.h"
 #include "ts/status.h"
 
 namespace ts::core {
 
-enum class InterpolationMethod { kPile, kIdw, kRbf, kDelaunay };
+enum class InterpolationMethod { kPile, kIdw, kRbf, kDelaunay, kTrend };
 
 inline constexpr std::array kInterpolationMethods{InterpolationMethod::kPile, InterpolationMethod::kIdw,
-                                                  InterpolationMethod::kRbf, InterpolationMethod::kDelaunay};
+                                                  InterpolationMethod::kRbf, InterpolationMethod::kDelaunay,
+                                                  InterpolationMethod::kTrend};
 
-// "pile", "idw", "rbf", "delaunay": the names used by the CLI, the wire and the docs.
+// The method the server, the CLI and the wire use when none is named.
+inline constexpr InterpolationMethod kDefaultInterpolationMethod = InterpolationMethod::kTrend;
+
+// "pile", "idw", "rbf", "delaunay", "trend": the names used by the CLI, the wire and the docs.
 std::string_view InterpolationMethodName(InterpolationMethod method);
 // The method of that exact name; kInvalidArgument naming the known methods otherwise.
 Result<InterpolationMethod> ParseInterpolationMethod(std::string_view name);
@@ -61,6 +73,10 @@ struct InterpolationOptions {
   IdwOptions idw;
   RbfOptions rbf;
   DelaunayOptions delaunay;
+  // The trend method: its scene (FieldModel::Create fills it from the experiment) and the plain
+  // method under it (not kTrend).
+  TrendOptions trend;
+  InterpolationMethod trend_background = InterpolationMethod::kPile;
 };
 
 // What a method prepares from the live sensors' positions alone, kept for the next calls with the
@@ -115,5 +131,10 @@ Status InterpolateInto(InterpolationMethod method, std::span<const PointSample> 
 Result<std::vector<double>> InterpolateAt(InterpolationMethod method, std::span<const PointSample> samples,
                                           std::span<const Vec3> points, const InterpolationOptions& options = {},
                                           InterpolationCache* cache = nullptr);
+
+// The trend method's flame fit for these samples at one instant: whether it applies (and why not,
+// FlameTrend::fallback), its amplitude and tilt. Errors as InterpolateAt's for the samples, and
+// kInvalidArgument for bad trend options.
+Result<FlameTrend> FitTemperatureTrend(std::span<const PointSample> samples, const InterpolationOptions& options);
 
 }  // namespace ts::core

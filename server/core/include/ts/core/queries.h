@@ -102,7 +102,8 @@ double SweepDepartures(double from_s, double to_s, double every_s);
 inline constexpr std::size_t kMaxSweepSteps = 10'000'000;
 
 // `query` walked from every start in [from_s, to_s] at steps of every_s (at most 10,000 starts and
-// max_total_steps sub-steps in all: kResourceExhausted "every: ..." beyond).
+// max_total_steps sub-steps in all, a banded walk counting three times: kResourceExhausted
+// "every: ..." beyond).
 Result<SweepAnswer> QuerySweep(const FieldModel& model, const DoseQuery& query, double from_s, double to_s,
                                double every_s, std::size_t max_total_steps = kMaxSweepSteps);
 

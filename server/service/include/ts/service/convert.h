@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "ts/core/experiment.h"
+#include "ts/core/gas_calibration.h"
 #include "ts/service/frame_builder.h"
 #include "ts/service/request_error.h"
 #include "ts/store/experiment_store.h"
@@ -19,8 +20,11 @@ v1::ExperimentEntry ToProto(const store::ExperimentSummary& summary);
 
 // Everything the client's ExperimentMetadata holds: info, tunnel, fire, ventilation, thresholds,
 // ranges, the [derivation] table, record span, keyframe times, signal names and the sensors with
-// their positions and sample counts.
-v1::GetMetadataReply ToMetadataReply(const core::Experiment& experiment);
+// their positions and sample counts; and, when given, the measured quantities' calibration.
+v1::GetMetadataReply ToMetadataReply(const core::Experiment& experiment, const core::Calibration* calibration = nullptr);
+
+// One quantity's calibration; `record` is the whole record's span (the default's and the whole fit's window).
+void ToProto(const core::QuantityCalibration& calibration, const core::Range& record, v1::QuantityCalibration* out);
 
 // The validated frame spec of `request` for an experiment in `tunnel`. Errors, each naming its
 // field: time_s not finite; fields (see CheckFields); nx, ny or nz < 1; region corners not finite

@@ -17,7 +17,7 @@ namespace ts::service {
 
 namespace v1 = ::tunnelsight::v1;
 
-// "pile" (also ""), "idw", "rbf" or "delaunay"; kInvalidArgument, field "method", naming the known methods.
+// "trend" (also "", the default), "pile", "idw", "rbf" or "delaunay"; kInvalidArgument, field "method", naming the known methods.
 Checked<core::InterpolationMethod> ToMethod(const std::string& name);
 
 // Errors: time_s not finite; fields empty or unknown ("fields"); points empty, not finite or
@@ -29,15 +29,16 @@ Checked<ProbeSpec> ToProbeSpec(const v1::ProbeRequest& request, const core::Expe
 Checked<VisibilitySpec> ToVisibilitySpec(const v1::VisibilityRequest& request, const core::Experiment& experiment);
 // Errors: waypoints empty, not finite, outside the tunnel, without a time when there is no speed
 // (kInvalidArgument) or more than kMaxRouteWaypoints (kResourceExhausted); speed_m_s not positive;
-// start_time_s not finite; mode, activity, rule, method unknown. Without start_time_s the walk
-// leaves at the start of the record.
+// start_time_s not finite; mode, activity, rule, method unknown; band_sigmas negative or not
+// finite. Without start_time_s the walk leaves at the start of the record; with band_sigmas the
+// answer has a FED band.
 Checked<DoseSpec> ToDoseSpec(const v1::DoseRequest& request, const core::Experiment& experiment);
 // As ToDoseSpec, with speed_m_s required; and from_s, to_s (finite, from_s <= to_s), every_s
 // (positive; at most kMaxSweepDepartures starts, else kResourceExhausted).
 Checked<SweepSpec> ToSweepSpec(const v1::SweepRequest& request, const core::Experiment& experiment,
                                std::size_t max_total_steps = core::kMaxSweepSteps);
 
-v1::ProbeReply ToProbeReply(const ProbeSpec& spec, const core::PointValues& values);
+v1::ProbeReply ToProbeReply(const ProbeSpec& spec, const ProbeAnswer& answer);
 v1::VisibilityReply ToVisibilityReply(const core::VisibilityAnswer& answer);
 v1::DoseReply ToDoseReply(const core::DoseAnswer& answer);
 v1::SweepReply ToSweepReply(const core::SweepAnswer& answer);

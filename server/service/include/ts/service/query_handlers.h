@@ -22,7 +22,7 @@ struct ProbeSpec {
   double time_s = 0;                // s, finite
   std::vector<core::Field> fields;  // at least one
   std::vector<core::Vec3> points;   // 1 .. kMaxProbePoints, inside the tunnel
-  core::InterpolationMethod method = core::InterpolationMethod::kPile;
+  core::InterpolationMethod method = core::kDefaultInterpolationMethod;
 };
 
 struct VisibilitySpec {
@@ -30,12 +30,12 @@ struct VisibilitySpec {
   core::Vec3 from;       // inside the tunnel
   core::Vec3 direction;  // finite, non-zero
   core::VisibilityOptions options;
-  core::InterpolationMethod method = core::InterpolationMethod::kPile;
+  core::InterpolationMethod method = core::kDefaultInterpolationMethod;
 };
 
 struct DoseSpec {
   core::DoseQuery query;  // 1 .. kMaxRouteWaypoints waypoints, each inside the tunnel; max_steps = kMaxRouteSteps
-  core::InterpolationMethod method = core::InterpolationMethod::kPile;
+  core::InterpolationMethod method = core::kDefaultInterpolationMethod;
 };
 
 struct SweepSpec {
@@ -44,7 +44,13 @@ struct SweepSpec {
   std::size_t max_total_steps = core::kMaxSweepSteps;  // all departures' sub-steps together
 };
 
-Checked<core::PointValues> RunProbe(const core::FieldModel& model, const ProbeSpec& spec);
+// A probe's values and where each field's come from at its time.
+struct ProbeAnswer {
+  core::PointValues values;
+  std::vector<core::FieldSource> sources;  // one per field
+};
+
+Checked<ProbeAnswer> RunProbe(const core::FieldModel& model, const ProbeSpec& spec);
 Checked<core::VisibilityAnswer> RunVisibility(const core::FieldModel& model, const VisibilitySpec& spec);
 Checked<core::DoseAnswer> RunDose(const core::FieldModel& model, const DoseSpec& spec);
 Checked<core::SweepAnswer> RunSweep(const core::FieldModel& model, const SweepSpec& spec);

@@ -3,7 +3,7 @@
 // ("spec.fields", "spec.nx", "spec.plane.position_m", ...). Rules (proto/README.md, "Scenes"):
 //   - fields: at least one, distinct, each a core field name (temperature, optical_density,
 //     extinction, visibility, o2, co, co2);
-//   - method: "" (pile), "pile", "idw", "rbf", or any other name the core accepts;
+//   - method: "" (the default, trend), "trend", "pile", "idw", "rbf", or any other name the core accepts;
 //   - encoding: FLOAT32, QUANT16 or QUANT8;
 //   - region: none (the whole tunnel [0, L] x [-W/2, W/2] x [0, H]); a box (finite corners, lo <= hi,
 //     inside the tunnel with 1 um of slack); or a plane normal to x, y or z at a position within the
@@ -48,7 +48,7 @@ struct ScenePlan {
   std::string experiment;
   std::vector<core::Field> fields;  // in the spec's order
   bool nearest_sensor = false;      // also "nearest_sensor_m"
-  core::InterpolationMethod method = core::InterpolationMethod::kPile;
+  core::InterpolationMethod method = core::kDefaultInterpolationMethod;
   core::GridSpec grid;
   Encoding encoding = Encoding::kFloat32;
 
