@@ -7,7 +7,9 @@
 
 #include <imgui.h>
 
+#include "calibration_text.h"
 #include "playback.h"
+#include "readout_text.h"
 
 namespace ts::viewer {
 namespace {
@@ -54,6 +56,7 @@ void StatusPanel(const HudView& v) {
               v.playback.loop ? ", looping" : "");
   ImGui::Text("frame %.1f ms (%.0f fps)", v.frame_ms, v.frame_ms > 0 ? 1000.0 / v.frame_ms : 0.0);
   ImGui::Text("camera x %.1f  y %.1f  z %.1f m", v.camera_m.x, v.camera_m.y, v.camera_m.z);
+  for (const std::string& line : CalibrationLines(m)) ImGui::TextUnformatted(line.c_str());
   ImGui::Separator();
   if (!v.visibility) {
     ImGui::TextUnformatted("visibility: click in the scene");
@@ -63,15 +66,23 @@ void StatusPanel(const HudView& v) {
     const auto& r = v.visibility->result;
     ImGui::Text("visibility %.1f m (%s) at t = %.1f s%s", r.distance_m, r.reason.c_str(), v.visibility->request.time_s,
                 r.full_scale ? ", full scale" : "");
+    const auto& p = v.visibility->probe_point_m;
+    if (!v.visibility->probe_status.ok()) {
+      ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "at the click: %s", v.visibility->probe_status.message().c_str());
+    } else if (v.visibility->probe) {
+      ImGui::Text("at x %.1f  y %.1f  z %.1f m:", p[0], p[1], p[2]);
+      for (const std::string& line : ProbeLines(*v.visibility->probe, v.uncertainty.on)) {
+        ImGui::Text("  %s", line.c_str());
+      }
+    }
   }
   if (!v.dose) {
     ImGui::Text("walk dose: %zu waypoints, waiting for time to run", v.walk_waypoints);
   } else if (!v.dose->status.ok()) {
     ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "walk dose: %s", v.dose->status.message().c_str());
   } else {
-    const auto& d = v.dose->totals;
-    ImGui::Text("walk FED %.3f (governing: %s) over %zu waypoints", d.fed, d.governing.c_str(), v.dose->waypoints);
-    ImGui::Text("  gas %.3f  CO2 %.3f  heat %.3f", d.gas, d.co2, d.heat);
+    const DoseView dose{v.dose->waypoints, v.dose->totals, v.dose->fed_1, v.dose->band};
+    for (const std::string& line : DoseLines(dose)) ImGui::TextUnformatted(line.c_str());
   }
   if (v.recording) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "recording");
   if (!v.capture_note.empty()) ImGui::TextUnformatted(v.capture_note.c_str());
@@ -172,7 +183,9 @@ void DrawColourBar(const render::ColourBar& bar) {
 void SectionPanel(const HudView& v, HudActions& actions) {
   static const char* kPlanes[] = {"none", "x = const (across)", "y = const (along, vertical)", "z = const (level)"};
   static const char* kFields[] = {"temperature", "optical_density", "visibility", "o2", "co", "co2"};
-  ImGui::SetNextWindowPos(ImVec2(10, 215), ImGuiCond_FirstUseEver);
+  // On the right below the folded sensors and viewpoints panels: the status panel on the left grows
+  // downwards with the calibration, click and dose readouts.
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(v.width) - 10, 290), ImGuiCond_FirstUseEver, ImVec2(1, 0));
   ImGui::Begin("cross-section", nullptr, kPanel);
   SectionOption s = v.section.value_or(SectionOption{});
   int plane = v.section ? s.axis + 1 : 0;
@@ -192,6 +205,18 @@ void SectionPanel(const HudView& v, HudActions& actions) {
     if (ImGui::SliderFloat("position (m)", &position, lo, hi, "%.1f")) changed = true;
     s.position_m = position;
   }
+  UncertaintyOption u = v.uncertainty;
+  bool uncertainty_changed = ImGui::Checkbox("uncertainty (U)", &u.on);
+  if (u.on) {
+    float percent = static_cast<float>(100.0 * u.threshold_fraction);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(140);
+    if (ImGui::SliderFloat("threshold", &percent, 1.0f, 50.0f, "%.0f %% of range")) {
+      u.threshold_fraction = percent / 100.0;
+      uncertainty_changed = true;
+    }
+  }
+  if (uncertainty_changed) actions.uncertainty = u;
   if (changed) {
     if (plane == 0) {
       actions.section = std::optional<SectionOption>();
@@ -202,6 +227,7 @@ void SectionPanel(const HudView& v, HudActions& actions) {
     }
   }
   if (v.colour_bar) DrawColourBar(*v.colour_bar);
+  if (v.colour_bar && !v.hatch_legend.empty()) ImGui::TextUnformatted(v.hatch_legend.c_str());
   ImGui::End();
 }
 
@@ -235,6 +261,8 @@ const std::vector<std::string>& KeyList() {
       "K                     add the camera and time to the tour being flown",
       "J                     write that tour (var/tour-<experiment>.json, as --tour reads)",
       "M                     distance markers every metre (--markers)",
+      "U                     uncertainty: hatch the section where the error estimate is large,",
+      "                      grey beyond 3x (--uncertainty); clicks show \"± error\"",
       "F1                    this list",
       "Esc                   quit",
   };

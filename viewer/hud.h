@@ -1,7 +1,9 @@
 // The window's Dear ImGui overlay: the status panel (experiment and playback time, speed, frame
-// time, the last click's visibility, the walk's dose), the timeline (play/pause, speed, rewind,
-// step, seek, loop, real time), the cross-section panel (plane, field, position) with the shown
-// section's colour bar, the key list (F1), and the clicked ray drawn over the scene with its end
+// time, the calibration of each measured quantity, the last click's visibility and the values at
+// the clicked point with their sources, "± error" in the uncertainty view, the walk's dose with its
+// band), the timeline (play/pause, speed, rewind,
+// step, seek, loop, real time), the cross-section panel (plane, field, position, the uncertainty
+// view and its threshold) with the shown section's colour bar and hatching legend, the key list (F1), and the clicked ray drawn over the scene with its end
 // marked. Drawing only: what the user asked for comes back as HudActions, to be sent by
 // the caller. Call between ImGui::NewFrame and ImGui::Render, on the render thread.
 #pragma once
@@ -38,6 +40,8 @@ struct HudView {
   int width = 0, height = 0;        // of the window, in ImGui's (window) coordinates
   std::optional<SectionOption> section;         // the cross-section asked for
   const render::ColourBar* colour_bar = nullptr;  // the shown one's bar, or null
+  UncertaintyOption uncertainty;  // the uncertainty view (key U)
+  std::string hatch_legend;       // the shown section's (readout_text.h HatchLegend), "" for none
   std::string session_note;  // "session NAME: leading" or "... following (its lead drives the clock)"
   bool timeline_locked = false;  // a follower: the timeline shows the session's time, sends nothing
   std::string lost_note;     // "lost the server at ...; retrying" while it is away: a banner
@@ -51,6 +55,8 @@ struct HudActions {
   bool toggle_keys = false;
   // Set when the cross-section panel changed it: the new section, or nullopt for none.
   std::optional<std::optional<SectionOption>> section;
+  // Set when the panel changed the uncertainty view (on/off or its threshold).
+  std::optional<UncertaintyOption> uncertainty;
 };
 
 HudActions DrawHud(const HudView& view);

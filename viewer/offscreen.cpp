@@ -70,8 +70,8 @@ class OffscreenFrames {
   const render::PassTimes& pass_times() const { return scene_->pass_times(); }
 
   // Shows `section` on every frame (none when nullopt). Ask the stream for its field first.
-  void ShowSection(const std::optional<SectionOption>& section) {
-    drawer_->WantSection(section ? std::optional(ToCrossSection(*section)) : std::nullopt);
+  void ShowSection(const std::optional<SectionOption>& section, const UncertaintyOption& uncertainty) {
+    drawer_->WantSection(section ? std::optional(ToCrossSection(*section, uncertainty)) : std::nullopt);
   }
 
   // The frame at `t_s` from `camera`. REQUIRES: the pair around t_s has arrived (SeekAndWait).
@@ -119,11 +119,13 @@ Status RenderOffscreen(Session& session, const ViewerOptions& options, const std
   // lead has paused it).
   const double t_s = options.session ? session.stream->TimeNow() : options.time_s.value_or(session.metadata.start_time_s);
   // The network first, so a server error is reported before any GL work.
-  if (options.section) TS_RETURN_IF_ERROR(session.stream->ShowField(options.section->field));
+  if (options.section) {
+    TS_RETURN_IF_ERROR(session.stream->ShowFields(SectionFields(options.section, options.uncertainty)));
+  }
   TS_RETURN_IF_ERROR(session.stream->SeekAndWait(t_s, kKeyframeTimeout));
   auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
   if (!frames.ok()) return frames.status();
-  (*frames)->ShowSection(options.section);
+  (*frames)->ShowSection(options.section, options.uncertainty);
   (*frames)->Configure(options);
   const render::Camera camera = SessionCamera(options, *session.stream, session.scene, options.width, options.height,
                                               InitialCamera(options, session.scene));
@@ -134,7 +136,10 @@ Status RenderOffscreen(Session& session, const ViewerOptions& options, const std
   QueryWorker queries(session.host, session.port, session.tls);
   const client::VisibilityRequest request = ClickRequest(session.metadata.name, t_s, camera, options.width,
                                                          options.height, options.click->x, options.click->y);
-  auto answer = queries.WaitForVisibility(queries.AskVisibility(request), kKeyframeTimeout);
+  std::optional<SectionPlane> plane;
+  if (options.section) plane = SectionPlane{options.section->axis, options.section->position_m};
+  auto answer = queries.WaitForVisibility(
+      queries.AskVisibility(request, ClickProbe{ClickProbeFields(options.uncertainty.on), plane}), kKeyframeTimeout);
   if (!answer) return Status::Unavailable("no visibility answer within " + std::to_string(kKeyframeTimeout.count()) + " s");
   if (!answer->status.ok()) return answer->status;
   const auto& r = answer->result;
@@ -145,16 +150,26 @@ Status RenderOffscreen(Session& session, const ViewerOptions& options, const std
                 request.direction[0], request.direction[1], request.direction[2], request.time_s, r.distance_m,
                 r.reason.c_str(), r.end_m[0], r.end_m[1], r.end_m[2]);
   report << line << "\n";
+  if (!answer->probe_status.ok()) return answer->probe_status;
+  if (!answer->probe) return Status::Ok();
+  const auto& p = answer->probe_point_m;
+  std::snprintf(line, sizeof line, "probe at %.3f,%.3f,%.3f:", p[0], p[1], p[2]);
+  report << line;
+  const std::vector<std::string> values = ProbeLines(*answer->probe, options.uncertainty.on);
+  for (std::size_t i = 0; i < values.size(); ++i) report << (i == 0 ? " " : "; ") << values[i];
+  report << "\n";
   return Status::Ok();
 }
 
 Status RecordTour(Session& session, const ViewerOptions& options, const Tour& tour, const std::filesystem::path& out,
                   std::ostream& progress) {
-  if (options.section) TS_RETURN_IF_ERROR(session.stream->ShowField(options.section->field));
+  if (options.section) {
+    TS_RETURN_IF_ERROR(session.stream->ShowFields(SectionFields(options.section, options.uncertainty)));
+  }
   TS_RETURN_IF_ERROR(session.stream->SeekAndWait(tour.Frame(0).t_s, kKeyframeTimeout));
   auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
   if (!frames.ok()) return frames.status();
-  (*frames)->ShowSection(options.section);
+  (*frames)->ShowSection(options.section, options.uncertainty);
   (*frames)->Configure(options);
   auto sink = OpenFrameSink(out, options.width, options.height, tour.fps);
   if (!sink.ok()) return sink.status();
@@ -192,11 +207,13 @@ Status RunBenchmark(Session& session, const ViewerOptions& asked, std::ostream& 
   ViewerOptions options = asked;
   options.markers = true;
   if (!options.section) options.section = SectionOption{1, -0.25 * session.metadata.tunnel_size_m[1], "temperature"};
-  if (options.section) TS_RETURN_IF_ERROR(session.stream->ShowField(options.section->field));
+  if (options.section) {
+    TS_RETURN_IF_ERROR(session.stream->ShowFields(SectionFields(options.section, options.uncertainty)));
+  }
   TS_RETURN_IF_ERROR(session.stream->SeekAndWait(tour.Frame(0).t_s, kKeyframeTimeout));
   auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
   if (!frames.ok()) return frames.status();
-  (*frames)->ShowSection(options.section);
+  (*frames)->ShowSection(options.section, options.uncertainty);
   (*frames)->Configure(options);
   std::vector<double> frame_ms;
   render::PassTimes passes;  // sums over the steady frames

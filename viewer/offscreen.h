@@ -19,6 +19,9 @@ namespace ts::viewer {
 // options.width x options.height, into the PNG `out`. With options.click, then asks the server for
 // the visibility through that pixel (as a click in the window does) and writes to `report`
 //   click PX,PY: from X,Y,Z direction DX,DY,DZ t=T: D m (REASON) end X,Y,Z
+//   probe at X,Y,Z: temperature 312 °C (interpolated); CO 480 ppm ± 120 (measured); ...
+// (the probe where the ray crosses --section, else just short of the sight line's end; "± error"
+// with --uncertainty).
 Status RenderOffscreen(Session& session, const ViewerOptions& options, const std::filesystem::path& out,
                        std::ostream& report);
 

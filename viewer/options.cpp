@@ -115,6 +115,11 @@ std::string ViewerUsage() {
          "  --bezel PX           with --wall: pixels hidden between two neighbouring tiles (default 0)\n"
          "  --viewpoints FILE    saved viewpoints (Ctrl+1..9 save, 1..9 recall; default\n"
          "                       var/viewpoints-<experiment>.json)\n"
+         "  --uncertainty        hatch the cross-section where the server's error estimate of its field\n"
+         "                       exceeds the threshold, grey it out beyond 3x; the click readout shows\n"
+         "                       \"± error\" (key U toggles it)\n"
+         "  --uncertainty-threshold PCT  that threshold in percent of the field's colour range\n"
+         "                       (default 10; implies --uncertainty)\n"
          "keys (F1 in the window lists them): arrows or W/S move and turn, A/D step sideways,\n"
          "      right mouse drag looks around, PageUp/PageDown or E/Q up/down, left click asks the\n"
          "      visibility that way, space plays/pauses, +/- speed, F12 screenshot, R records, Esc quits\n";
@@ -161,6 +166,10 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
       options.lead = true;
       continue;
     }
+    if (flag == "--uncertainty") {
+      options.uncertainty.on = true;
+      continue;
+    }
     if (flag == "--markers" || flag == "--passes" || flag == "--pixel-light") {
       (flag == "--markers" ? options.markers : flag == "--passes" ? options.passes : options.pixel_light) = true;
       continue;
@@ -171,7 +180,7 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
                              flag == "--click" || flag == "--section" || flag == "--tls-ca" ||
                              flag == "--quality" || flag == "--session" || flag == "--wall" ||
                              flag == "--tile" || flag == "--bezel" || flag == "--viewpoints" ||
-                             flag == "--volume-scale";
+                             flag == "--volume-scale" || flag == "--uncertainty-threshold";
     if (!takes_value) return Status::InvalidArgument("unknown flag '" + std::string(flag) + "'");
     if (i + 1 >= args.size()) return Status::InvalidArgument(std::string(flag) + " needs a value");
     const std::string_view value = args[++i];
@@ -235,6 +244,10 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
     } else if (flag == "--volume-scale") {
       if (value.size() != 1 || value[0] < '1' || value[0] > '4') return bad("1, 2, 3 or 4");
       options.volume_scale = value[0] - '0';
+    } else if (flag == "--uncertainty-threshold") {
+      const auto percent = ParseNumber(value);
+      if (!percent || *percent <= 0 || *percent > 100) return bad("a percentage above 0, at most 100");
+      options.uncertainty = {true, *percent / 100.0};
     } else if (flag == "--tls-ca") {
       if (value.empty()) return bad("a file name");
       options.tls.enabled = true;

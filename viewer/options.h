@@ -5,7 +5,7 @@
 //                      [--benchmark] [--click PX,PY] [--section x|y|z=POS[,FIELD]]
 //                      [--tls [--tls-ca FILE]] [--quality fast|full] [--pixel-light] [--markers] [--passes]
 //                      [--session NAME [--lead | --wall COLSxROWS --tile C,R [--bezel PX]]]
-//                      [--viewpoints FILE]
+//                      [--viewpoints FILE] [--uncertainty [--uncertainty-threshold PCT]]
 // Parsing only: nothing is connected or opened here. Thread-safe (no state).
 #pragma once
 
@@ -27,6 +27,14 @@ struct SectionOption {
   int axis = 2;  // 0 x (across the tunnel's length), 1 y, 2 z
   double position_m = 1.7;
   std::string field = "temperature";
+};
+
+// The uncertainty view (issue 14, key U): the cross-section also carries its field's error estimate
+// ("<field>_error") and is hatched where that exceeds `threshold_fraction` of the field's colour
+// range (greyed out beyond 3 times that, hatching.h); the click readout adds "± error".
+struct UncertaintyOption {
+  bool on = false;
+  double threshold_fraction = 0.10;  // (0, 1]
 };
 
 // The fields a cross-section can show, as the server names them.
@@ -59,6 +67,7 @@ struct ViewerOptions {
   glm::ivec2 tile{0, 0};                  // --tile C,R: which tile, (0, 0) the top left
   int bezel_px = 0;                       // --bezel PX: pixels hidden between two tiles
   std::optional<std::string> viewpoints;  // --viewpoints FILE (default var/viewpoints-<experiment>.json)
+  UncertaintyOption uncertainty;          // --uncertainty, --uncertainty-threshold PCT (key U)
   bool help = false;
 };
 
@@ -68,7 +77,8 @@ render::RenderOptions RenderOptionsOf(const ViewerOptions& options);
 // `args` without the program name. kInvalidArgument, naming the flag, for an unknown flag, a
 // missing or malformed value, a missing --server (unless --help), or --tour without --offscreen
 // (a tour is a movie: it is rendered headless); --lead or --wall without --session, both at once,
-// --tile or --bezel without --wall, a tile outside the wall.
+// --tile or --bezel without --wall, a tile outside the wall, --uncertainty-threshold outside
+// (0, 100] percent.
 Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args);
 
 std::string ViewerUsage();

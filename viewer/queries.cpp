@@ -26,8 +26,8 @@ std::uint64_t QueryWorker::Post(std::optional<Request>& slot, std::uint64_t& ser
   return posted;
 }
 
-std::uint64_t QueryWorker::AskVisibility(client::VisibilityRequest request) {
-  return Post(next_visibility_, visibility_serial_, std::move(request));
+std::uint64_t QueryWorker::AskVisibility(client::VisibilityRequest request, ClickProbe probe) {
+  return Post(next_visibility_, visibility_serial_, std::make_pair(std::move(request), std::move(probe)));
 }
 
 std::uint64_t QueryWorker::AskDose(client::DoseRequest request) {
@@ -76,16 +76,29 @@ void QueryWorker::Run() {
     if (stop_) return;
     // A click is answered before a walk's dose: someone is waiting to see it.
     if (next_visibility_) {
-      client::VisibilityRequest request = std::move(*next_visibility_);
+      auto [request, probe] = std::move(*next_visibility_);
       next_visibility_.reset();
       const std::uint64_t serial = visibility_serial_;
       lock.unlock();
-      VisibilityAnswer answer{serial, request, EnsureConnected(client), {}};
+      VisibilityAnswer answer{serial, request, EnsureConnected(client), {}, {}, {}, {}};
       if (answer.status.ok()) {
         auto result = client->Visibility(request);
         answer.status = result.status();
         if (result.ok()) answer.result = *result;
         if (answer.status.code() == StatusCode::kUnavailable) client.reset();
+      }
+      if (answer.status.ok() && !probe.fields.empty()) {
+        answer.probe_point_m = ClickProbePoint(request.from_m, request.direction, answer.result.end_m, probe.section);
+        client::ProbeRequest asked;
+        asked.experiment = request.experiment;
+        asked.time_s = request.time_s;
+        asked.fields = probe.fields;
+        asked.points = {answer.probe_point_m};
+        asked.method = request.method;
+        auto got = client->Probe(asked);
+        answer.probe_status = got.status();
+        if (got.ok()) answer.probe = std::move(*got);
+        if (got.status().code() == StatusCode::kUnavailable) client.reset();
       }
       lock.lock();
       visibility_ = std::move(answer);
@@ -95,11 +108,15 @@ void QueryWorker::Run() {
       dose_running_ = true;
       const std::uint64_t serial = dose_serial_;
       lock.unlock();
-      DoseAnswer answer{serial, request.waypoints.size(), EnsureConnected(client), {}};
+      DoseAnswer answer{serial, request.waypoints.size(), EnsureConnected(client), {}, {}, {}};
       if (answer.status.ok()) {
         auto result = client->Dose(request);
         answer.status = result.status();
-        if (result.ok()) answer.totals = result->totals;
+        if (result.ok()) {
+          answer.totals = result->totals;
+          answer.fed_1 = result->fed_1;
+          answer.band = result->band;
+        }
         if (answer.status.code() == StatusCode::kUnavailable) client.reset();
       }
       lock.lock();

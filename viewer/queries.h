@@ -1,5 +1,7 @@
 // The viewer's questions to the server that are not keyframes: the visibility along a clicked
-// direction and the dose along the camera's walk. They run on one background thread with its own
+// direction, then the field values at the clicked point (ClickProbePoint: where the ray crosses
+// the cross-section, else just short of where the sight line ended), and the dose along the
+// camera's walk (with its band when the request asks for one). They run on one background thread with its own
 // Client, so that drawing never waits for an answer; the render thread posts a request and reads
 // the latest answer when it is there. A request posted while one of the same kind waits to start
 // replaces it (only the newest click or walk matters).
@@ -17,17 +19,30 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
+#include "readout_text.h"
 #include "ts/client/client.h"
 #include "ts/status.h"
 
 namespace ts::viewer {
+
+// What a click asks besides the visibility: these fields at the clicked point (none: no probe).
+struct ClickProbe {
+  std::vector<std::string> fields;      // e.g. ClickProbeFields(with_errors)
+  std::optional<SectionPlane> section;  // the cross-section shown, which a click can hit
+};
 
 struct VisibilityAnswer {
   std::uint64_t serial = 0;  // 1 for the first request, counting up
   client::VisibilityRequest request;
   Status status;             // OK: result holds the server's answer
   client::VisibilityResult result;
+  // The probe at the clicked point, asked after a good visibility answer when fields were given.
+  std::array<double, 3> probe_point_m{};
+  Status probe_status;
+  std::optional<client::ProbeResult> probe;
 };
 
 struct DoseAnswer {
@@ -35,6 +50,8 @@ struct DoseAnswer {
   std::size_t waypoints = 0;
   Status status;
   client::DoseTotals totals;
+  std::optional<client::DoseCrossing> fed_1;
+  std::optional<client::DoseBand> band;
 };
 
 class QueryWorker {
@@ -45,7 +62,7 @@ class QueryWorker {
   QueryWorker& operator=(const QueryWorker&) = delete;
 
   // Returns the serial the answer will carry.
-  std::uint64_t AskVisibility(client::VisibilityRequest request);
+  std::uint64_t AskVisibility(client::VisibilityRequest request, ClickProbe probe = {});
   std::uint64_t AskDose(client::DoseRequest request);
 
   std::optional<VisibilityAnswer> visibility() const;
@@ -69,7 +86,7 @@ class QueryWorker {
 
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
-  std::optional<client::VisibilityRequest> next_visibility_;
+  std::optional<std::pair<client::VisibilityRequest, ClickProbe>> next_visibility_;
   std::optional<client::DoseRequest> next_dose_;
   std::uint64_t visibility_serial_ = 0, dose_serial_ = 0;  // of the newest request
   bool dose_running_ = false;

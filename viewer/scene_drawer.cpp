@@ -4,15 +4,6 @@
 
 namespace ts::viewer {
 
-render::CrossSectionSpec ToCrossSection(const SectionOption& option) {
-  render::CrossSectionSpec spec;
-  spec.axis = static_cast<render::SectionAxis>(option.axis);
-  spec.position_m = static_cast<float>(option.position_m);
-  spec.field = option.field;
-  (void)render::DefaultFieldScale(spec.field, &spec.scale);
-  return spec;
-}
-
 Result<bool> SceneDrawer::Update(SceneStream& stream, double t_s) {
   auto pair = stream.PairAt(t_s);
   if (pair && (pair->before != before_ || pair->after != after_)) {

@@ -12,14 +12,12 @@
 
 #include "options.h"
 #include "scene_stream.h"
+#include "section_spec.h"
 #include "ts/render/camera.h"
 #include "ts/render/scene.h"
 #include "ts/status.h"
 
 namespace ts::viewer {
-
-// The render library's cross-section for `option`, on the field's default display range.
-render::CrossSectionSpec ToCrossSection(const SectionOption& option);
 
 class SceneDrawer {
  public:

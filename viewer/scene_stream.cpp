@@ -132,7 +132,7 @@ void SceneStream::Keep() {
       continue;
     }
     client::SceneSpec spec = base_spec_;
-    if (!shown_field_.empty()) spec.fields.push_back(shown_field_);
+    spec.fields.insert(spec.fields.end(), shown_fields_.begin(), shown_fields_.end());
     const double t_s = lost_time_s_;
     const client::PlaybackState was = lost_state_;
     lock.unlock();
@@ -191,7 +191,7 @@ void SceneStream::OnKeyframe(std::uint64_t connection, client::Keyframe keyframe
   std::lock_guard lock(mutex_);
   if (connection < connection_) return;  // from a connection given up
   if (keyframe.playback.version > state_.version) state_ = keyframe.playback;
-  // Made for the spec before the last ShowField (a newer connection's versions count afresh).
+  // Made for the spec before the last ShowFields (a newer connection's versions count afresh).
   if (connection == connection_ && keyframe.spec_version < spec_version_) return;
   if (!converted.ok()) {
     last_error_ = converted.status().message();
@@ -213,6 +213,10 @@ std::shared_ptr<client::SceneClient> SceneStream::Client() const {
 }
 
 Status SceneStream::ShowField(const std::string& field) {
+  return ShowFields(field.empty() ? std::vector<std::string>{} : std::vector<std::string>{field});
+}
+
+Status SceneStream::ShowFields(const std::vector<std::string>& fields) {
   std::uint32_t scene_id = 0;
   {
     std::lock_guard lock(mutex_);
@@ -220,13 +224,16 @@ Status SceneStream::ShowField(const std::string& field) {
     scene_id = scene_id_;
   }
   client::SceneSpec spec = base_spec_;
-  if (!field.empty() && std::find(spec.fields.begin(), spec.fields.end(), field) == spec.fields.end()) {
+  std::vector<std::string> extra;
+  for (const std::string& field : fields) {
+    if (field.empty() || std::find(spec.fields.begin(), spec.fields.end(), field) != spec.fields.end()) continue;
     spec.fields.push_back(field);
+    extra.push_back(field);
   }
   auto update = Client()->UpdateScene(scene_id, spec);
   if (!update.ok()) return update.status();
   std::lock_guard lock(mutex_);
-  shown_field_ = spec.fields.size() > base_spec_.fields.size() ? field : "";
+  shown_fields_ = std::move(extra);
   if (update->spec_version > spec_version_) {
     spec_version_ = update->spec_version;
     for (auto it = keyframes_.begin(); it != keyframes_.end();) {

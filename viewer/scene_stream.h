@@ -19,7 +19,7 @@
 //
 // Thread-safety: every method may be called from any thread.
 // Failure: Open and Control return the server's Status; a keyframe that cannot be converted is
-// dropped and kept as last_error(); while lost, Control and ShowField are kUnavailable.
+// dropped and kept as last_error(); while lost, Control and ShowFields are kUnavailable.
 #pragma once
 
 #include <chrono>
@@ -87,6 +87,9 @@ class SceneStream {
   // extra field), with UpdateScene: only what is shown is computed and sent. Keyframes of the
   // older spec are dropped as they arrive; the pair drawn meanwhile stays (SceneDrawer holds it).
   Status ShowField(const std::string& field);
+  // As ShowField for several extra fields at once (a cross-section's field and its error estimate,
+  // e.g. {"co", "co_error"}); those the viewer renders anyway are not asked twice. Empty: none.
+  Status ShowFields(const std::vector<std::string>& fields);
 
   std::size_t held_keyframes() const;
   std::string last_error() const;
@@ -129,7 +132,7 @@ class SceneStream {
   client::SceneInfo info_;       // as first opened (keyframe times and grid do not change)
   std::uint32_t scene_id_ = 0;   // on the current connection; guarded by mutex_
   client::SceneSpec base_spec_;  // what the viewer renders, without a cross-section's field
-  std::string shown_field_;      // the cross-section's extra field ("": none); guarded by mutex_
+  std::vector<std::string> shown_fields_;  // the cross-section's extra fields; guarded by mutex_
   bool leading_ = false;
   std::optional<client::SessionState> session_state_;
   std::optional<client::CameraPose> published_;

@@ -46,6 +46,7 @@ client::DoseRequest WalkRecorder::Request(const std::string& experiment) const {
   client::DoseRequest request;
   request.experiment = experiment;
   request.waypoints = waypoints_;
+  request.band_sigmas = 1.0;  // also the FED band: every input moved by one error estimate
   return request;
 }
 

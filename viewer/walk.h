@@ -26,7 +26,8 @@ class WalkRecorder {
   void Record(const glm::vec3& position_m, double time_s);
   void Restart();
 
-  // The DoseRequest over the walk so far (waypoints with times; seed mode, the defaults).
+  // The DoseRequest over the walk so far (waypoints with times; seed mode, the defaults), with the
+  // FED band of one error estimate (band_sigmas = 1).
   client::DoseRequest Request(const std::string& experiment) const;
   const std::vector<client::RouteWaypoint>& waypoints() const { return waypoints_; }
   // Counts changes to the walk, so that the caller asks again only when it changed.

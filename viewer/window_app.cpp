@@ -18,6 +18,7 @@
 #include "hud.h"
 #include "playback.h"
 #include "queries.h"
+#include "readout_text.h"
 #include "scene_drawer.h"
 #include "sensor_panel.h"
 #include "session_camera.h"
@@ -47,6 +48,7 @@ struct PendingInput {
   int step = 0;         // keyframes
   bool screenshot = false, toggle_recording = false, toggle_keys = false;
   bool toggle_markers = false;  // M: the distance markers
+  bool toggle_uncertainty = false;  // U: the uncertainty view
   std::optional<glm::dvec2> click;  // window coordinates
   bool looking = false;
   glm::dvec2 last_cursor{0.0};
@@ -77,6 +79,7 @@ void OnKey(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) 
     case GLFW_KEY_R: in.toggle_recording = true; break;
     case GLFW_KEY_F1: in.toggle_keys = true; break;
     case GLFW_KEY_M: in.toggle_markers = true; break;
+    case GLFW_KEY_U: in.toggle_uncertainty = true; break;
     case GLFW_KEY_K: in.viewpoint.add_tour_key = true; break;
     case GLFW_KEY_J: in.viewpoint.write_tour = true; break;
     case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
@@ -229,15 +232,23 @@ class WindowCapture {
   std::string note_;
 };
 
-// Switches the cross-section to `wanted`: the server is asked for its field only when the field
-// changes (UpdateScene), the plane itself is the render library's.
+// The cross-section on the screen: as asked, in which uncertainty view, and the extra fields the
+// stream carries for it.
+struct ShownSection {
+  std::optional<SectionOption> section;
+  UncertaintyOption uncertainty;
+  std::vector<std::string> fields;
+};
+
+// Switches the cross-section to `wanted` in `uncertainty`: the server is asked for other fields
+// only when they change (UpdateScene: the field, and its error estimate in the uncertainty view);
+// the plane and its hatching are the render library's.
 Status ShowSection(SceneStream& stream, SceneDrawer& drawer, const std::optional<SectionOption>& wanted,
-                   std::optional<SectionOption>& shown) {
-  const std::string field = wanted ? wanted->field : "";
-  const std::string before = shown ? shown->field : "";
-  if (field != before) TS_RETURN_IF_ERROR(stream.ShowField(field));
-  drawer.WantSection(wanted ? std::optional(ToCrossSection(*wanted)) : std::nullopt);
-  shown = wanted;
+                   const UncertaintyOption& uncertainty, ShownSection& shown) {
+  std::vector<std::string> fields = SectionFields(wanted, uncertainty);
+  if (fields != shown.fields) TS_RETURN_IF_ERROR(stream.ShowFields(fields));
+  drawer.WantSection(wanted ? std::optional(ToCrossSection(*wanted, uncertainty)) : std::nullopt);
+  shown = {wanted, uncertainty, std::move(fields)};
   return Status::Ok();
 }
 
@@ -331,8 +342,9 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
   SceneStream& stream = *session.stream;
   // A follower's clock is the session's: its lead plays it.
   if (!stream.session() || stream.leading()) TS_RETURN_IF_ERROR(stream.Control(client::PlaybackCommand::Play()));
-  std::optional<SectionOption> section;
-  if (options.section) TS_RETURN_IF_ERROR(ShowSection(stream, drawer, options.section, section));
+  ShownSection shown;
+  shown.uncertainty = options.uncertainty;
+  if (options.section) TS_RETURN_IF_ERROR(ShowSection(stream, drawer, options.section, options.uncertainty, shown));
 
   render::Camera camera = InitialCamera(options, session.scene);
   const float far_m = FarClip(session.scene);
@@ -377,8 +389,14 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
     }
     if (moved_time) walk.Restart();
     if (clicked.section) {
-      TS_RETURN_IF_ERROR(ShowSection(stream, drawer, *clicked.section, section));
+      TS_RETURN_IF_ERROR(ShowSection(stream, drawer, *clicked.section, shown.uncertainty, shown));
     }
+    std::optional<UncertaintyOption> uncertainty = clicked.uncertainty;
+    if (std::exchange(input.toggle_uncertainty, false)) {
+      uncertainty = uncertainty.value_or(shown.uncertainty);
+      uncertainty->on = !uncertainty->on;
+    }
+    if (uncertainty) TS_RETURN_IF_ERROR(ShowSection(stream, drawer, shown.section, *uncertainty, shown));
     if (clicked.toggle_keys || input.toggle_keys) show_keys = !show_keys;
     input.toggle_keys = false;
     if (std::exchange(input.toggle_markers, false)) {
@@ -407,7 +425,10 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
       if (input.click) {
         // Window coordinates to framebuffer pixels (they differ on high-density screens).
         const double sx = static_cast<double>(width) / window_w, sy = static_cast<double>(height) / window_h;
-        queries.AskVisibility(ClickRequest(m.name, t_s, camera, width, height, input.click->x * sx, input.click->y * sy));
+        std::optional<SectionPlane> plane;
+        if (shown.section) plane = SectionPlane{shown.section->axis, shown.section->position_m};
+        queries.AskVisibility(ClickRequest(m.name, t_s, camera, width, height, input.click->x * sx, input.click->y * sy),
+                              ClickProbe{ClickProbeFields(shown.uncertainty.on), plane});
         input.click.reset();
       }
       if (input.toggle_recording || clicked.toggle_recording) TS_RETURN_IF_ERROR(capture.ToggleRecording(width, height));
@@ -438,8 +459,10 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
       view.view_projection = camera.Projection(aspect) * camera.View();
       view.width = window_w;
       view.height = window_h;
-      view.section = section;
+      view.section = shown.section;
       view.colour_bar = (*scene)->colour_bar();
+      view.uncertainty = shown.uncertainty;
+      if (drawer.section()) view.hatch_legend = HatchLegend(*drawer.section());
       if (stream.session()) {
         view.session_note = "session " + stream.session()->name +
                             (follower ? ": following its clock (its lead drives the timeline)" : ": leading");

@@ -3,8 +3,8 @@
 # and ffprobe), its clicks answered by the server. Under ctest, run with DISPLAY set (Xvfb); one
 # case removes DISPLAY on purpose (headless EGL).
 # viewer_playback_tests: the viewer's SceneStream on that server's playback clock.
-# viewer_logic_tests: tours, the walk and clicks, the wall's frustum, saved tours and viewpoints;
-# no server, no GL.
+# viewer_logic_tests: tours, the walk and clicks, the wall's frustum, saved tours and viewpoints,
+# the HUD's calibration, probe and dose text; no server, no GL.
 # viewer_wall_tests: wall tiles of a shared session (a lead in the test) rendered by the real viewer
 # and joined, against one full-size render.
 # viewer_reconnect_tests: the SceneStream across a server killed and restarted on its port.
@@ -23,7 +23,7 @@ target_compile_definitions(viewer_playback_tests PRIVATE TS_SERVER_BIN="$<TARGET
 add_dependencies(viewer_playback_tests tunnelsight-server)
 
 ts_add_test_binary(viewer_logic_tests LABEL render
-  SOURCES viewer_logic_test.cpp viewer_wall_logic_test.cpp
+  SOURCES viewer_logic_test.cpp viewer_wall_logic_test.cpp viewer_readout_test.cpp
   LIBS ts_viewer_logic ts_test_support)
 
 ts_add_test_binary(viewer_wall_tests LABEL render
@@ -46,3 +46,13 @@ ts_add_test_binary(viewer_sensor_tests LABEL render
   LIBS ts::import ts::store ts_viewer_sensors ts_test_support)
 target_compile_definitions(viewer_sensor_tests PRIVATE TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>")
 add_dependencies(viewer_sensor_tests tunnelsight-server)
+
+# viewer_uncertainty_tests: the uncertainty view (issue 14) through the real viewer on the real
+# server: the CO section hatched far from the analysers and not at them, the click readout's
+# sources and "± error".
+ts_add_test_binary(viewer_uncertainty_tests LABEL render
+  SOURCES viewer_uncertainty_test.cpp
+  LIBS ts::import ts::store ts_test_support PkgConfig::STB)
+target_compile_definitions(viewer_uncertainty_tests PRIVATE TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>"
+                                                            TS_VIEWER_BIN="$<TARGET_FILE:tunnelsight-viewer>")
+add_dependencies(viewer_uncertainty_tests tunnelsight-server tunnelsight-viewer)

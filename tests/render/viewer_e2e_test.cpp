@@ -10,8 +10,9 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <stb/stb_image.h>
 
+#include "png_image.h"
+#include "viewer_run.h"
 #include "ts/render/camera.h"
 #include "ts/client/client.h"
 #include "ts/import/bundle.h"
@@ -26,52 +27,13 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using testing::ChildProcess;
+using viewer::testing::Png;
+using viewer::testing::ReadPng;
+using viewer::testing::ViewerRun;
 
 constexpr const char* kExperiment = "memorial-615b";
 constexpr double kHotTime = 1200;  // the fire near 100 MW, fans pushing the smoke to +x
 constexpr float kFireX = 616.65f;
-
-struct Png {
-  int width = 0, height = 0;
-  std::vector<unsigned char> rgb;
-  // Mean RGB over the middle fifth of the picture in each direction.
-  glm::dvec3 CentreMean() const {
-    glm::dvec3 sum(0);
-    int n = 0;
-    for (int y = height * 2 / 5; y < height * 3 / 5; ++y) {
-      for (int x = width * 2 / 5; x < width * 3 / 5; ++x) {
-        const unsigned char* p = &rgb[(static_cast<std::size_t>(y) * width + x) * 3];
-        sum += glm::dvec3(p[0], p[1], p[2]);
-        ++n;
-      }
-    }
-    return sum / static_cast<double>(n);
-  }
-  std::size_t DistinctColours() const {
-    std::vector<bool> seen(1u << 24);
-    std::size_t n = 0;
-    for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) {
-      const std::size_t c = std::size_t{rgb[i]} << 16 | std::size_t{rgb[i + 1]} << 8 | rgb[i + 2];
-      if (!seen[c]) seen[c] = true, ++n;
-    }
-    return n;
-  }
-};
-
-Result<Png> ReadPng(const fs::path& path) {
-  Png png;
-  int channels = 0;
-  unsigned char* data = stbi_load(path.c_str(), &png.width, &png.height, &channels, 3);
-  if (data == nullptr) return Status::IoError(path.string() + ": " + stbi_failure_reason());
-  png.rgb.assign(data, data + static_cast<std::size_t>(png.width) * png.height * 3);
-  stbi_image_free(data);
-  return png;
-}
-
-struct ViewerRun {
-  int exit_code = -1;
-  std::string output;
-};
 
 class ViewerEndToEndTest : public ::testing::Test {
  protected:
@@ -118,16 +80,7 @@ class ViewerEndToEndTest : public ::testing::Test {
 
   static ViewerRun RunViewer(std::vector<std::string> args, const std::vector<std::string>& env_drop = {}) {
     args.insert(args.begin(), TS_VIEWER_BIN);
-    ViewerRun run;
-    auto viewer = ChildProcess::Start(args, {.env = ChildProcess::Environment(env_drop), .stderr_file = {}});
-    if (!viewer.ok()) {
-      run.output = viewer.status().ToString();
-      return run;
-    }
-    auto code = (*viewer)->Wait(120s);
-    run.exit_code = code.ok() ? *code : -1;
-    run.output = (*viewer)->output();
-    return run;
+    return viewer::testing::RunViewerBinary(std::move(args), env_drop);
   }
 
   // Renders the hot phase offscreen from `camera` looking at `look_at` and reads the PNG back.

@@ -5,6 +5,7 @@ add_library(ts_render STATIC
   src/colour_map.cpp
   src/cross_section.cpp
   src/fire_box.cpp
+  src/hatching.cpp
   src/flame_particles.cpp
   src/lighting.cpp
   src/particle_draw.cpp

@@ -10,7 +10,8 @@ namespace ts::render {
 namespace {
 
 constexpr std::array kSectionLayout = {VertexAttribute{"a_position", 3}, VertexAttribute{"a_value0", 1},
-                                VertexAttribute{"a_value1", 1}};
+                                       VertexAttribute{"a_value1", 1}, VertexAttribute{"a_error0", 1},
+                                       VertexAttribute{"a_error1", 1}};
 
 int Count(const TemperatureGrid& g, int axis) { return axis == 0 ? g.nx : (axis == 1 ? g.ny : g.nz); }
 
@@ -76,6 +77,26 @@ Status CrossSection::Set(Renderer& renderer, const CrossSectionSpec& spec, const
   if (!s0.ok()) return s0.status();
   auto s1 = SamplePlane(after, *v1, spec.axis, spec.position_m);
   if (!s1.ok()) return s1.status();
+  std::vector<float> e0(s0->values.size(), 0.0f), e1(s0->values.size(), 0.0f);
+  if (spec.hatching) {
+    const Hatching& h = *spec.hatching;
+    if (!(h.threshold > 0) || !std::isfinite(h.threshold)) {
+      return Status::InvalidArgument("cross-section: the hatching threshold must be positive, not " +
+                                     std::to_string(h.threshold));
+    }
+    const std::vector<float>* err0 = before.Field(h.error_field);
+    const std::vector<float>* err1 = after.Field(h.error_field);
+    if (err0 == nullptr || err1 == nullptr) {
+      return Status::InvalidArgument("cross-section: the keyframes have no field '" + h.error_field +
+                                     "' of the grid's size");
+    }
+    auto q0 = SamplePlane(before, *err0, spec.axis, spec.position_m);
+    if (!q0.ok()) return q0.status();
+    auto q1 = SamplePlane(after, *err1, spec.axis, spec.position_m);
+    if (!q1.ok()) return q1.status();
+    e0 = std::move(q0->values);
+    e1 = std::move(q1->values);
+  }
   auto mesh = renderer.CreateMesh(kSectionLayout, s0->positions.size());
   if (!mesh.ok()) return mesh.status();
   std::vector<float> positions;
@@ -83,6 +104,8 @@ Status CrossSection::Set(Renderer& renderer, const CrossSectionSpec& spec, const
   TS_RETURN_IF_ERROR((*mesh)->SetAttribute("a_position", positions));
   TS_RETURN_IF_ERROR((*mesh)->SetAttribute("a_value0", s0->values));
   TS_RETURN_IF_ERROR((*mesh)->SetAttribute("a_value1", s1->values));
+  TS_RETURN_IF_ERROR((*mesh)->SetAttribute("a_error0", e0));
+  TS_RETURN_IF_ERROR((*mesh)->SetAttribute("a_error1", e1));
   TS_RETURN_IF_ERROR((*mesh)->SetTriangles(SliceTriangles(s0->rows, s0->cols)));
   mesh_ = std::move(*mesh);
   spec_ = spec;
@@ -98,6 +121,7 @@ Status CrossSection::Draw(Renderer& renderer, const FrameContext& frame, float m
   p.SetUniform("u_scale", static_cast<int>(spec_.scale.scale));
   p.SetUniform("u_lo", spec_.scale.lo);
   p.SetUniform("u_hi", spec_.scale.hi);
+  p.SetUniform("u_threshold", spec_.hatching ? spec_.hatching->threshold : 0.0f);
   return renderer.Draw(p, *mesh_, DrawState{});
 }
 

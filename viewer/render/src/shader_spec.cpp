@@ -36,8 +36,9 @@ BuiltinDecl Declaration(BuiltinShader which) {
               {"u_view_projection", "u_mix", "u_offset_x", "u_fire_temperature_c", "u_display_max_c", "u_slice_spacing", "u_depth_scale", "u_tunnel_size",
                "u_time_s", "u_fire_position", "u_fire_glow"}};
     case BuiltinShader::kCrossSection:
-      return {"cross_section", "cross_section.vert", "cross_section.frag", {"a_position", "a_value0", "a_value1"},
-              {"u_view_projection", "u_mix", "u_scale", "u_lo", "u_hi"}};
+      return {"cross_section", "cross_section.vert", "cross_section.frag",
+              {"a_position", "a_value0", "a_value1", "a_error0", "a_error1"},
+              {"u_view_projection", "u_mix", "u_scale", "u_lo", "u_hi", "u_threshold"}};
     case BuiltinShader::kParticles:
       return {"particles", "particles.vert", "particles.frag", {"a_centre", "a_corner", "a_alpha"},
               {"u_view_projection", "u_camera_right", "u_camera_up", "u_size_m", "u_time_s", "u_tunnel_size"}};

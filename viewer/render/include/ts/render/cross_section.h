@@ -3,12 +3,14 @@
 // The plane's points are the grid's points in the other two directions; along the plane's normal
 // the values are interpolated linearly between the two grid layers around it (SamplePlane, pure).
 // Both keyframes are uploaded and mixed per vertex, like the smoke. Drawn opaque; unknown values
-// (NaN) leave holes.
+// (NaN) leave holes. With a Hatching (hatching.h) the plane also carries the field's error
+// estimate and is hatched, or greyed out, where that is large.
 //
 // Ownership: created from and drawn with one Renderer, which must outlive it. Not thread-safe.
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -17,6 +19,7 @@
 
 #include "ts/render/colour_map.h"
 #include "ts/render/frame_context.h"
+#include "ts/render/hatching.h"
 #include "ts/render/renderer.h"
 #include "ts/render/temperature_grid.h"
 #include "ts/status.h"
@@ -30,6 +33,7 @@ struct CrossSectionSpec {
   float position_m = 1.7f;        // where the plane cuts its axis, m (clamped into the grid)
   std::string field = "temperature";  // wire name: TemperatureGrid::Field
   FieldScale scale;               // colour scale and display range; see DefaultFieldScale
+  std::optional<Hatching> hatching;  // none: the colour alone
 };
 
 // The plane's points, `rows` x `cols` of them (row-major), and the field's value at each.
@@ -50,7 +54,8 @@ class CrossSection {
   static Result<std::unique_ptr<CrossSection>> Create(Renderer& renderer);
 
   // Builds the plane of `spec` from keyframes `before` and `after` (same grid). kInvalidArgument
-  // when either lacks the field or the grids differ (what was shown before stays).
+  // when either lacks the field (or the hatching's error field), the hatching's threshold is not
+  // positive, or the grids differ (what was shown before stays).
   Status Set(Renderer& renderer, const CrossSectionSpec& spec, const TemperatureGrid& before,
              const TemperatureGrid& after);
   void Clear() { mesh_.reset(); }
