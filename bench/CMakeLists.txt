@@ -12,6 +12,7 @@ add_library(ts_bench_common STATIC
   src/visibility_bench.cpp
   src/route_dose_bench.cpp
   src/encoding_bench.cpp
+  src/gas_bench.cpp
 )
 target_include_directories(ts_bench_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(ts_bench_common PUBLIC ts::core ts::import PRIVATE ts_warnings)

@@ -9,6 +9,8 @@ Methods:
   griddata-linear   griddata(method="linear"); NaN outside the sensors' convex hull is filled with
                     griddata(method="nearest") (what an engineer does next; the fill is timed too)
   griddata-nearest  griddata(method="nearest")
+  rbf-tps           RBFInterpolator(kernel="thin_plate_spline") (exact, with its degree-1 polynomial), fitted
+                    and evaluated per call: the reference of the trend method's target
 Sensors that span no extent along an axis (e.g. Memorial's, all on the centreline y = 0) make the
 3-D Delaunay triangulation degenerate; that axis is dropped (a 2-D x-z griddata), as noted per row.
 """
@@ -19,7 +21,7 @@ import sys
 import time
 
 import numpy as np
-from scipy.interpolate import griddata
+from scipy.interpolate import RBFInterpolator, griddata
 
 FLAT_M = 1e-3  # an axis the sensors span less than this is dropped
 
@@ -49,6 +51,12 @@ def linear_filled(points, values, xi):
     return out, outside
 
 
+def thin_plate(points, values, xi, chunk=50000):
+    """SciPy's thin-plate RBF, evaluated in chunks so that a 1M-point grid stays within memory."""
+    f = RBFInterpolator(points, values, kernel="thin_plate_spline")
+    return np.concatenate([f(xi[i:i + chunk]) for i in range(0, len(xi), chunk)]) if len(xi) else np.zeros(0)
+
+
 def score(predicted, truth):
     ok = np.isfinite(truth)
     if not ok.any():
@@ -66,7 +74,8 @@ def run_case(cases_dir, row, budget_s):
     points, values = sensors[:, keep], sensors[:, 3]
     xi, truth = np.ascontiguousarray(targets[:, keep]), targets[:, 3]
     runs = [("griddata-linear", lambda: linear_filled(points, values, xi)),
-            ("griddata-nearest", lambda: (griddata(points, values, xi, method="nearest"), np.zeros(len(xi), bool)))]
+            ("griddata-nearest", lambda: (griddata(points, values, xi, method="nearest"), np.zeros(len(xi), bool))),
+            ("rbf-tps", lambda: (thin_plate(points, values, xi), np.zeros(len(xi), bool)))]
     out = []
     for name, fn in runs:
         med, mn, wall, reps, (pred, outside) = timed(fn, budget_s)

@@ -27,11 +27,17 @@ import scipy  # noqa: E402
 DEFAULT_GENERAL = ["idw", "rbf", "delaunay"]
 VARIANTS = ["idw-classic", "rbf-cubic", "delaunay-nearest"]
 GENERAL = DEFAULT_GENERAL + VARIANTS
-CPP_METHODS = ["pile"] + GENERAL
+# The trend method (the default) over pile, and over rbf for comparison.
+TREND = ["trend", "trend-rbf"]
+CPP_METHODS = ["pile"] + GENERAL + TREND
 PEERS = ["griddata-linear", "griddata-nearest"]
+# SciPy's thin-plate RBF on the same sensors: the reference of the trend method's target.
+TPS = "rbf-tps"
+TREND_TARGET = 0.8  # the default's mean FDS-lattice RMS, at most this times rbf-tps's
 STYLE = {"pile": ("C0", "o"), "idw": ("C1", "s"), "idw-classic": ("C1", "D"), "rbf": ("C2", "^"),
          "rbf-cubic": ("C2", "v"), "delaunay": ("C5", "P"), "delaunay-nearest": ("C5", "X"),
          "griddata-linear": ("C3", "x"), "griddata-nearest": ("C4", "+"),
+         "trend": ("C6", "*"), "trend-rbf": ("C6", "h"), "rbf-tps": ("C7", "1"),
          "fixed-step RMS": ("C0", "o"), "fixed-step max": ("C1", "s"), "trapezoid": ("C0", "o"),
          "seed-samples": ("C3", "s")}
 
@@ -145,7 +151,7 @@ def plot_analytic(res, out_dir, grids):
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     for ax, key, label in ((axes[0], "rms", "RMS error (K)"), (axes[1], "max", "max error (K)")):
         curves = {}
-        for m in CPP_METHODS + PEERS:
+        for m in CPP_METHODS + PEERS + [TPS]:
             curves[m] = [(num(r["median_ms"]), num(r[key])) for g in grids
                          if (r := res.frame("analytic", "t300", m, g))]
         plot_curves(ax, curves, "time per temperature frame (ms, CPU)", label,
@@ -156,7 +162,7 @@ def plot_analytic(res, out_dir, grids):
 def plot_fds(res, out_dir, grids, times):
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
     curves = {}
-    for m in CPP_METHODS + PEERS:
+    for m in CPP_METHODS + PEERS + [TPS]:
         rms = [num(r["rms"]) for t in times if (r := fds_lattice_row(res, t, m))]
         mean_rms = float(np.mean(rms)) if rms else float("nan")
         curves[m] = [(num(r["median_ms"]), mean_rms) for g in grids if (r := res.frame("fds", "timing", m, g))]
@@ -364,6 +370,16 @@ def main():
                       if route_kept else "") +
                      (f"; {fmt(num(q['ms_median']))} ms in the sweep" if q else ""),
                      verdict(ms < 5) + ("" if ms < 5 else f" ({fmt(ms / 5, 2)}× the target)")])
+    trend_rms = [num(fds_lattice_row(res, t, "trend")["rms"]) for t in fds_times if fds_lattice_row(res, t, "trend")]
+    tps_rms = [num(fds_lattice_row(res, t, TPS)["rms"]) for t in fds_times if fds_lattice_row(res, t, TPS)]
+    if trend_rms and len(trend_rms) == len(tps_rms) == len(fds_times):
+        mt, ms_ = sum(trend_rms) / len(trend_rms), sum(tps_rms) / len(tps_rms)
+        rows.append([f"default method (trend): mean RMS on the FDS lattice (t = {', '.join(map(str, fds_times))} s) "
+                     "against SciPy's thin-plate RBF on the same 58 thermocouples",
+                     f"≤ {TREND_TARGET} × rbf-tps",
+                     f"{fmt(mt)} K against {fmt(ms_)} K: {fmt(mt / ms_, 3)} × (per time: " +
+                     ", ".join(f"{fmt(a)} / {fmt(b)}" for a, b in zip(trend_rms, tps_rms)) + " K)",
+                     verdict(mt <= TREND_TARGET * ms_)])
     dom = dominance(res, grids, fds_times, lopo)
     lin = [d for d in dom if d[1] in DEFAULT_GENERAL and d[2] == "griddata-linear"]
     lin_ok = [d for d in lin if d[3] < d[4] and d[5] <= d[6]]
@@ -402,7 +418,7 @@ def main():
                  for c, m, p, tm, tp, em, ep in lost]))
     else:
         w("none.\n")
-    frames = [(m, res.gb_median(f"SixFields100k/{i}")) for i, m in enumerate(["pile"] + DEFAULT_GENERAL)]
+    frames = [(m, res.gb_median(f"SixFields100k/{i}")) for i, m in enumerate(["pile"] + DEFAULT_GENERAL + ["trend"])]
     frames = [(m, f) for m, f in frames if f]
     if frames:
         w("\nThe six-field frame of the first target with each method (Google Benchmark, `OnGridInto`, "
@@ -423,7 +439,11 @@ def main():
       "optical density, O2, CO, CO2 and visibility. delaunay's triangulation is built once per set of live "
       "sensors and kept by the model, so the timed frames reuse it as a server's frames do; its cost alone "
       "is in the triangulation table. griddata gets the samples ready-made, triangulates on every call and "
-      "computes one field.\n")
+      "computes one field. `trend` is the server's default: pile with a flame zone over the fire built from "
+      "the experiment's metadata (fire, heat release, ventilation) and capped by the thermocouples in it, "
+      "pile alone where the metadata lacks them (docs/science.md); `trend-rbf` is the same over rbf. "
+      "`rbf-tps` is SciPy's `RBFInterpolator(kernel=\"thin_plate_spline\")` on the same sensors and "
+      "coordinates, fitted and evaluated per call, timed like griddata.\n")
     w("### (a) Analytic field, physics.md §4.7\n")
     w("The Memorial tunnel's box (853.4 × 8.8 × 7.9 m), fire at x = 616.65 m, 2.2 m/s, a 100 MW design "
       "fire (n = 3, 100 GJ) at t = 300 s; 200 thermocouples at 20 stations (the Memorial loops and five more), "
@@ -431,7 +451,7 @@ def main():
       "Truth: the field itself at every grid point, the whole box (portals and corners included).\n")
     rows = []
     for g in grids:
-        for m in CPP_METHODS + PEERS:
+        for m in CPP_METHODS + PEERS + [TPS]:
             r = res.frame("analytic", "t300", m, g)
             r6 = res.frame("analytic", "t300", m, g, "6")
             if not r:
@@ -459,7 +479,7 @@ def main():
         w("The full run (`model_tunnel_devc.csv.gz`): truth is the 750-point TEMPERATURE lattice "
           "(50 × 3 × 5, x 0.1–9.9 m) at each time; the frames are timed on the tunnel box.\n")
         rows = []
-        for m in CPP_METHODS + PEERS:
+        for m in CPP_METHODS + PEERS + [TPS]:
             cells = []
             for t in fds_times:
                 r = fds_lattice_row(res, t, m)
@@ -512,7 +532,7 @@ def main():
     rows = []
     by_time = lopo_by_time(res)
     times = sorted({k[1] for k in by_time}, key=float)
-    for m in CPP_METHODS + PEERS:
+    for m in CPP_METHODS + PEERS + [TPS]:
         if m not in lopo:
             continue
         v = lopo[m]
@@ -527,8 +547,9 @@ def main():
       "pays its own triangulation.\n")
     mem = [r for r in res.frames if r["dataset"] == "memorial"]
     if mem:
-        w("\nMemorial frames (t = 1200 s, 100k points), timed only: its 18 CO analysers add the measured-gas "
-          "blend (inverse-distance spread and nearest-analyser distance per point) to the six-field frame.\n")
+        w("\nMemorial frames (t = 1200 s, 100k points), timed only: its 18 CO analysers add the measured CO field "
+          "(the calibrated trend on the local temperature, and the residuals within their radius of an analyser, "
+          "docs/science.md \"Measured quantities\") to the six-field frame.\n")
         rows = []
         for m in CPP_METHODS:
             r1 = res.frame("memorial", "t1200", m, "100k")
@@ -612,6 +633,7 @@ def main():
         w(f"\nEncoding 100,000 values takes {fmt(num(enc16[0]['encode_ms']))} ms and decoding "
           f"{fmt(num(enc16[0]['decode_ms']))} ms (16-bit, temperature).\n")
 
+    w(__import__("report_gas").section(args.results, args.out_dir))  # 5. measured gases: bench/report_gas.py
     with open(os.path.join(args.out_dir, "speed-vs-error.md"), "w") as f:
         f.write("\n".join(md))
     print(f"report: wrote {os.path.join(args.out_dir, 'speed-vs-error.md')}", file=sys.stderr)

@@ -64,6 +64,13 @@ core::Experiment SyntheticExperiment(const core::SyntheticFire& fire, double t_s
   e.info.name = "synthetic";
   e.info.title = "physics.md 4.7 analytic field";
   e.info.tunnel = fire.tunnel;
+  // What the metadata of such a test would state: the fire (a square of the equivalent radius's
+  // area) with its peak HRR, and the ventilation.
+  const double side = fire.b_fo_m * std::sqrt(std::numbers::pi);
+  e.info.fire.base_centre = {fire.x_fire_m, 0, 0};
+  e.info.fire.size_m = {side, side, 0};
+  e.info.fire.peak_hrr_kw = fire.q_max_kw;
+  e.info.ventilation = {"longitudinal", fire.velocity_m_s, "+x"};
   e.info.derivation["ambient_temperature_c"] = fire.ambient_c;
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, noise_k);

@@ -38,7 +38,8 @@ core::SyntheticFire MemorialLikeFire();
 std::vector<core::Vec3> SyntheticLayout();
 
 // An experiment whose thermocouples sample `fire` at t - 1, t and t + 1 s with Gaussian noise of
-// `noise_k` (physics.md 4.7 step 7), reproducibly from `seed`.
+// `noise_k` (physics.md 4.7 step 7), reproducibly from `seed`; its metadata states the fire (position,
+// a square of area pi b_fo^2, peak HRR) and the longitudinal ventilation.
 core::Experiment SyntheticExperiment(const core::SyntheticFire& fire, double t_s, double noise_k, unsigned seed);
 
 // The temperature sensors grouped into piles (indices into experiment.sensors), by x within tol_m.

@@ -122,6 +122,8 @@ std::vector<Variant> InterpolationVariants() {
   v.push_back({"idw", core::InterpolationMethod::kIdw, {}});
   v.push_back({"rbf", core::InterpolationMethod::kRbf, {}});
   v.push_back({"delaunay", core::InterpolationMethod::kDelaunay, {}});
+  // The default: pile with the flame trend (FieldModel fills its scene from the experiment).
+  v.push_back({"trend", core::InterpolationMethod::kTrend, {}});
   // For comparison: the previous defaults of idw (Shepard's classic global method) and rbf (r^3,
   // Euclidean), and delaunay with the nearest sensor's value outside the hull.
   core::InterpolationOptions classic;
@@ -135,6 +137,10 @@ std::vector<Variant> InterpolationVariants() {
   core::InterpolationOptions nearest;
   nearest.delaunay.outside = core::DelaunayOutside::kNearestSensor;
   v.push_back({"delaunay-nearest", core::InterpolationMethod::kDelaunay, nearest});
+  // The trend over rbf instead of pile.
+  core::InterpolationOptions trend_rbf;
+  trend_rbf.trend_background = core::InterpolationMethod::kRbf;
+  v.push_back({"trend-rbf", core::InterpolationMethod::kTrend, trend_rbf});
   return v;
 }
 
@@ -257,7 +263,13 @@ Status RunLeaveOnePileOut(const InterpolationBench& b, const core::Experiment& m
       cases.push_back(std::move(c));
     }
   }
-  for (const Variant& v : InterpolationVariants()) {
+  // InterpolateAt gets no experiment: the trend's scene is Memorial's, as FieldModel::Create fills it.
+  auto derivation = core::DerivationParams::FromTable(memorial.info.derivation);
+  if (!derivation.ok()) return derivation.status();
+  const core::TunnelScene scene =
+      core::SceneOf(memorial.info, derivation->ambient_temperature_c, derivation->heat_of_combustion_kj_kg);
+  for (Variant v : InterpolationVariants()) {
+    v.options.trend.scene = scene;
     for (const Case& c : cases) {
       auto predicted = core::InterpolateAt(v.method, c.train, c.where, v.options);
       if (!predicted.ok()) return predicted.status();

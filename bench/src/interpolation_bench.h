@@ -17,7 +17,7 @@
 namespace ts::bench {
 
 struct Variant {
-  std::string name;  // pile, idw, rbf, delaunay, and variants: idw-classic, rbf-cubic, delaunay-nearest
+  std::string name;  // pile, idw, rbf, delaunay, trend, and variants: idw-classic, rbf-cubic, delaunay-nearest, trend-rbf
   core::InterpolationMethod method;
   core::InterpolationOptions options;
 };
@@ -47,7 +47,7 @@ struct InterpolationBench {
 Status RunAnalytic(const InterpolationBench& bench);
 Status RunFds(const InterpolationBench& bench, const FdsData& fds);
 Status RunLeaveOnePileOut(const InterpolationBench& bench, const core::Experiment& memorial);
-// Memorial frames, timed only (no ground truth): its CO analysers add the measured-gas blend.
+// Memorial frames, timed only (no ground truth): its CO analysers add the measured CO field.
 Status RunMemorialFrames(const InterpolationBench& bench, const core::Experiment& memorial);
 
 }  // namespace ts::bench

@@ -10,6 +10,7 @@
 #include "case_dump.h"
 #include "datasets.h"
 #include "encoding_bench.h"
+#include "gas_bench.h"
 #include "interpolation_bench.h"
 #include "route_dose_bench.h"
 #include "table.h"
@@ -23,13 +24,13 @@ struct Args {
   fs::path out, cases, memorial, fds_input, fds_devc;
   bool fds_full = false;
   double budget_s = 0.4;
-  std::string only;  // run one study: interpolation, visibility, route, encoding
+  std::string only;  // run one study: interpolation, visibility, route, encoding, gases
 };
 
 constexpr std::string_view kUsage =
     "usage: ts_bench_speed_error --out DIR --cases DIR --memorial BUNDLE_DIR --fds-input FILE.fds\n"
     "                            --fds-devc FILE_devc.csv [--fds-full] [--budget SECONDS]\n"
-    "                            [--only interpolation|visibility|route|encoding]\n";
+    "                            [--only interpolation|visibility|route|encoding|gases]\n";
 
 std::optional<Args> Parse(int argc, char** argv) {
   Args a;
@@ -147,6 +148,11 @@ int main(int argc, char** argv) {
   if (wanted("encoding")) {
     Progress("frame encoding");
     if (auto s = RunEncoding(*memorial, budget, encoding); !s.ok()) return Fail(s);
+  }
+
+  if (wanted("gases")) {
+    Progress("measured gases");
+    if (auto s = RunGases(*memorial, *fds, args->fds_devc, args->out, budget); !s.ok()) return Fail(s);
   }
 
   for (const Table* t : {&frames, &lopo, &lopo_time, &derived, &triangulation, &rays, &single, &steps, &route, &encoding})

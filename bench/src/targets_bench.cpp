@@ -2,7 +2,7 @@
 //   six fields on a 100,000-point grid from 200 sensors with the pile method   (< 2 ms)
 //   a visibility ray through ~200 cells                                          (< 5 us)
 //   a 1 km route dose at 1 s steps                                                (< 5 ms)
-// plus the same frame with the general methods, for context. The Memorial bundle is read from
+// plus the same frame with the general methods and the default (trend), for context. The Memorial bundle is read from
 // TS_BENCH_MEMORIAL (environment) or the repository's samples/memorial-615b.
 #include <benchmark/benchmark.h>
 
@@ -55,8 +55,9 @@ void SixFields100k(benchmark::State& state) {
   state.SetLabel(v.name + ", " + std::to_string(Synthetic().sensors.size()) + " sensors, " +
                  std::to_string(grid.size()) + " points");
 }
-// pile, idw, rbf, delaunay (the first four variants: the defaults the server uses).
-BENCHMARK(SixFields100k)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+// pile, idw, rbf, delaunay, trend (the first five variants: the defaults the server uses; trend,
+// the default method, is active here: the synthetic experiment states its fire and ventilation).
+BENCHMARK(SixFields100k)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 
 struct RayScene {
   core::ScalarField extinction;
@@ -90,7 +91,7 @@ void VisibilityRay200Cells(benchmark::State& state) {
 }
 BENCHMARK(VisibilityRay200Cells)->Unit(benchmark::kMicrosecond);
 
-// state.range(0): 1 = the default FieldModel, which keeps the knots a walk prepared, so every
+// The default method (trend since issue 14). state.range(0): 1 = the default FieldModel, which keeps the knots a walk prepared, so every
 // iteration after the first finds them (a server answering many doses); 0 = every knot prepared
 // afresh, as a first query meets them.
 void RouteDose1km(benchmark::State& state) {
@@ -108,7 +109,8 @@ void RouteDose1km(benchmark::State& state) {
     steps = d->dose.steps.size();
     benchmark::DoNotOptimize(d);
   }
-  state.SetLabel("pile, Memorial 615B, " + std::to_string(steps) + " steps, " +
+  state.SetLabel(std::string(core::InterpolationMethodName(options.method)) + " (the default), Memorial 615B, " +
+                 std::to_string(steps) + " steps, " +
                  (state.range(0) ? "kept knots" : "knots afresh"));
 }
 BENCHMARK(RouteDose1km)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);

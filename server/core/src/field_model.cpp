@@ -293,22 +293,10 @@ void FieldModel::DeriveWith(std::span<const Field> fields, std::span<const float
   const auto& co2 = quantities[index(MeasuredQuantity::kCo2)];
   const auto& smoke = quantities[index(MeasuredQuantity::kSmoke)];
   const bool any_error = errors && std::any_of(fields.begin(), fields.end(), IsErrorField);
-  const Calibration& cal = *calibration_;
+  // The values (the frame loop's hot path, kept free of the estimates' work).
   for (std::size_t p = 0; p < n; ++p) {
     const DerivedAir air = DeriveFromTemperature(temperature[p], derivation_);
     const double k = std::max(0.0, smoke.empty() ? air.extinction_per_m : double{smoke[p]});
-    // Error estimates: an own quantity's from ErrorsAt, the others' from the default derivation.
-    double e_t = 0, e_k = 0;
-    auto own_or_derived = [&](MeasuredQuantity q, double rise) {
-      const auto& own = errors->quantities[index(q)];
-      if (!own.empty()) return double{own[p]};
-      return kDerivedRelativeError * std::abs(rise) +
-             std::abs(cal[index(q)].default_correlation.slope) * BasisSlope(q, temperature[p], derivation_) * e_t;
-    };
-    if (any_error) {
-      e_t = errors->temperature.empty() ? 0.0 : double{errors->temperature[p]};
-      e_k = own_or_derived(MeasuredQuantity::kSmoke, air.extinction_per_m);
-    }
     for (std::size_t f = 0; f < fields.size(); ++f) {
       if (out[f].empty()) continue;
       double v = 0;
@@ -320,10 +308,33 @@ void FieldModel::DeriveWith(std::span<const Field> fields, std::span<const float
         case Field::kExtinction: v = k; break;
         case Field::kOpticalDensity: v = k / std::numbers::ln10; break;
         case Field::kVisibility: v = LocalVisibility(k, th.visibility_factor, th.max_visibility_m); break;
+        default: continue;  // an error estimate: the pass below
+      }
+      out[f][p] = Clamp(v);
+    }
+  }
+  if (!any_error) return;
+  // The estimates: an own quantity's from ErrorsAt, the others' from the default derivation.
+  const Calibration& cal = *calibration_;
+  for (std::size_t p = 0; p < n; ++p) {
+    const DerivedAir air = DeriveFromTemperature(temperature[p], derivation_);
+    const double k = std::max(0.0, smoke.empty() ? air.extinction_per_m : double{smoke[p]});
+    const double e_t = errors->temperature.empty() ? 0.0 : double{errors->temperature[p]};
+    auto own_or_derived = [&](MeasuredQuantity q, double rise) {
+      const auto& own = errors->quantities[index(q)];
+      if (!own.empty()) return double{own[p]};
+      return kDerivedRelativeError * std::abs(rise) +
+             std::abs(cal[index(q)].default_correlation.slope) * BasisSlope(q, temperature[p], derivation_) * e_t;
+    };
+    const double e_k = own_or_derived(MeasuredQuantity::kSmoke, air.extinction_per_m);
+    for (std::size_t f = 0; f < fields.size(); ++f) {
+      if (out[f].empty() || !IsErrorField(fields[f])) continue;
+      double v = 0;
+      switch (fields[f]) {
         case Field::kTemperatureError: v = e_t; break;
-        case Field::kO2Error: v = any_error ? own_or_derived(MeasuredQuantity::kO2, derivation_.ambient_o2_pct - air.o2_pct) : 0; break;
-        case Field::kCoError: v = any_error ? own_or_derived(MeasuredQuantity::kCo, air.co_ppm) : 0; break;
-        case Field::kCo2Error: v = any_error ? own_or_derived(MeasuredQuantity::kCo2, air.co2_pct - derivation_.ambient_co2_pct) : 0; break;
+        case Field::kO2Error: v = own_or_derived(MeasuredQuantity::kO2, derivation_.ambient_o2_pct - air.o2_pct); break;
+        case Field::kCoError: v = own_or_derived(MeasuredQuantity::kCo, air.co_ppm); break;
+        case Field::kCo2Error: v = own_or_derived(MeasuredQuantity::kCo2, air.co2_pct - derivation_.ambient_co2_pct); break;
         case Field::kExtinctionError: v = e_k; break;
         case Field::kOpticalDensityError: v = e_k / std::numbers::ln10; break;
         case Field::kVisibilityError: {
@@ -333,6 +344,7 @@ void FieldModel::DeriveWith(std::span<const Field> fields, std::span<const float
           v = std::min(th.max_visibility_m, th.visibility_factor * e_k / (kk * kk));
           break;
         }
+        default: break;
       }
       out[f][p] = Clamp(v);
     }

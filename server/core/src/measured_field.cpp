@@ -304,17 +304,31 @@ Status MeasuredField::Evaluate(std::span<const Vec3> points, std::span<const flo
                                std::span<float> out) const {
   if (points.size() != temperature.size() || out.size() != points.size())
     return Status::InvalidArgument("measured field: sizes differ");
-  std::vector<double> residual;
-  std::vector<float> distance(points.size());
-  if (residual_) {
+  std::fill(out.begin(), out.end(), 0.0f);
+  if (residual_ && !std::isfinite(residual_radius_m_)) {
     auto r = residual_->Evaluate(points);
     if (!r.ok()) return r.status();
-    residual = std::move(r).value();
-    if (std::isfinite(residual_radius_m_)) NearestDistances(live_, points, distance);
+    for (std::size_t p = 0; p < points.size(); ++p) out[p] = static_cast<float>((*r)[p]);
+  } else if (residual_) {
+    // Only the points within the radius of a sensor take a residual: spread it there alone.
+    std::vector<float> distance(points.size());
+    NearestDistances(live_, points, distance);
+    std::vector<std::size_t> near;
+    std::vector<Vec3> at;
+    for (std::size_t p = 0; p < points.size(); ++p)
+      if (distance[p] < residual_radius_m_) {
+        near.push_back(p);
+        at.push_back(points[p]);
+      }
+    if (!at.empty()) {
+      auto r = residual_->Evaluate(at);
+      if (!r.ok()) return r.status();
+      for (std::size_t m = 0; m < near.size(); ++m)
+        out[near[m]] = static_cast<float>((*r)[m] * Reach(distance[near[m]], residual_radius_m_));
+    }
   }
   for (std::size_t p = 0; p < points.size(); ++p)
-    out[p] = ToFieldValue(Trend(temperature[p], points[p].x) +
-                          (residual.empty() ? 0.0 : residual[p] * Reach(distance[p], residual_radius_m_)));
+    out[p] = ToFieldValue(static_cast<double>(out[p]) + Trend(temperature[p], points[p].x));
   return Status::Ok();
 }
 
