@@ -3,6 +3,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 
 #include "ts/core/derivation.h"
@@ -143,6 +144,17 @@ v1::GetMetadataReply ToMetadataReply(const core::Experiment& experiment, const c
   return r;
 }
 
+namespace {
+
+// A whole count held in a double, written without exponent or decimals ("6000000").
+std::string FormatCount(double n) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.0f", n);
+  return text;
+}
+
+}  // namespace
+
 Checked<FrameSpec> ToFrameSpec(const v1::GetFrameRequest& request, const core::Tunnel& tunnel, std::size_t max_cells) {
   FrameSpec spec;
   if (!std::isfinite(request.time_s())) return Invalid("time_s must be a finite number of seconds", "time_s");
@@ -150,7 +162,7 @@ Checked<FrameSpec> ToFrameSpec(const v1::GetFrameRequest& request, const core::T
 
   auto fields = CheckFields({request.fields().begin(), request.fields().end()});
   if (auto* error = std::get_if<RequestError>(&fields)) return std::move(*error);
-  spec.fields = std::get<std::vector<std::string>>(std::move(fields));
+  spec.fields = std::get<std::vector<core::Field>>(std::move(fields));
 
   const struct {
     const char* name;
@@ -159,19 +171,22 @@ Checked<FrameSpec> ToFrameSpec(const v1::GetFrameRequest& request, const core::T
   for (const auto& d : dims) {
     if (d.n < 1) return Invalid(std::string(d.name) + " must be at least 1 (got " + std::to_string(d.n) + ")", d.name);
   }
-  const std::uint64_t cells = std::uint64_t(request.nx()) * std::uint64_t(request.ny()) * std::uint64_t(request.nz());
-  if (cells > max_cells) {
+  // In double: three int32 factors cannot overflow it (an integer product could wrap to a small
+  // number and pass), and every value at or below the limit is exact.
+  const double cells = static_cast<double>(request.nx()) * request.ny() * request.nz();
+  if (cells > static_cast<double>(max_cells)) {
     const auto* largest = &dims[0];
     for (const auto& d : dims) largest = d.n > largest->n ? &d : largest;
     return RequestError{
         Status::ResourceExhausted("nx*ny*nz = " + std::to_string(request.nx()) + "*" + std::to_string(request.ny()) +
-                                  "*" + std::to_string(request.nz()) + " = " + std::to_string(cells) +
+                                  "*" + std::to_string(request.nz()) + " = " + FormatCount(cells) +
                                   " cells exceeds the limit of " + std::to_string(max_cells)),
         largest->name};
   }
-  if (cells * spec.fields.size() * sizeof(float) > proto::kMaxMessageBytes - kFrameOverheadBytes) {
+  if (cells * static_cast<double>(spec.fields.size() * sizeof(float)) >
+      static_cast<double>(proto::kMaxMessageBytes - kFrameOverheadBytes)) {
     return RequestError{
-        Status::ResourceExhausted(std::to_string(spec.fields.size()) + " fields of " + std::to_string(cells) +
+        Status::ResourceExhausted(std::to_string(spec.fields.size()) + " fields of " + FormatCount(cells) +
                                   " cells do not fit in one message; ask for "
                                   "fewer fields or cells"),
         "fields"};

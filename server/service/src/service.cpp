@@ -107,8 +107,14 @@ v1::Envelope Service::Dispatch(const v1::Envelope& request, const RequestContext
       const core::Experiment& exp = *std::get<ExperimentCache::Entry>(entry);
       auto spec = ToFrameSpec(frame_request, exp.info.tunnel, options_.max_cells);
       if (auto* e = std::get_if<RequestError>(&spec)) return Error(*e);
-      auto frame = BuildFrame(exp, std::get<FrameSpec>(spec));
-      if (!frame.ok()) return proto::MakeErrorReply(0, frame.status(), "fields");
+      // The scenes' path: the experiment's model for the default method.
+      auto model = models_.Get(std::get<ExperimentCache::Entry>(entry), core::kDefaultInterpolationMethod);
+      if (!model.ok()) return proto::MakeErrorReply(0, model.status(), "experiment");  // its [derivation] table
+      auto frame = BuildFrame((*model)->model, std::get<FrameSpec>(spec));
+      if (!frame.ok()) {
+        const RequestError e = FromCoreError(frame.status(), "fields");
+        return proto::MakeErrorReply(0, e.status, e.field);
+      }
       *reply.mutable_get_frame_reply() = ToFrameReply(*frame);
       return reply;
     }

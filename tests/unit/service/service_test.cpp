@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "linear_store_test.h"
+#include "ts/core/field_model.h"
 #include "ts/core/pile_interpolation.h"
 #include "ts/store/experiment_store.h"
 
@@ -146,8 +147,9 @@ TEST_F(ServiceTest, KeyframesAreTheUnionOfTemperatureSampleTimes) {
 }
 
 TEST_F(ServiceTest, ReproducesAFieldLinearInXAndZExactly) {
+  // Upstream of the fire at x = 50, where the default method (trend) is pile alone.
   auto request = FrameRequest(12.5, 7, 3, 5);
-  SetRegion(request, {10, -2, 1}, {70, 2, 5});
+  SetRegion(request, {10, -2, 1}, {40, 2, 5});
   const v1::Envelope reply = Frame(request);
   ASSERT_TRUE(reply.has_get_frame_reply()) << reply.DebugString();
   const auto& f = reply.get_frame_reply();
@@ -209,15 +211,13 @@ TEST_F(ServiceTest, ADropoutIsNotReadAsZero) {
   EXPECT_NEAR(Values(reply.get_frame_reply())[0], LinearTemperature(40, 3, 10), 1e-3);
 }
 
-TEST_F(ServiceTest, NoTemperatureSensorGivesNaN) {
+TEST_F(ServiceTest, NoTemperatureSensorIsAnErrorNamingTheTime) {
   core::Experiment e = LinearExperiment("gas-only");
   e.sensors.erase(e.sensors.begin(), e.sensors.begin() + 10);
   Import(e);
   auto request = FrameRequest(5, 2, 1, 1);
   request.set_experiment("gas-only");
-  const v1::Envelope reply = Frame(request);
-  ASSERT_TRUE(reply.has_get_frame_reply());
-  for (float v : Values(reply.get_frame_reply())) EXPECT_TRUE(std::isnan(v));
+  ExpectError(Frame(request), v1::ERROR_CODE_INVALID_ARGUMENT, "time_s", "no live sensors");
 }
 
 TEST_F(ServiceTest, UnknownExperimentIsNotFoundNamingIt) {
@@ -233,10 +233,38 @@ TEST_F(ServiceTest, UnknownFieldIsAnErrorNamingTheField) {
   ExpectError(Frame(request), v1::ERROR_CODE_INVALID_ARGUMENT, "fields", "'smoke'");
 }
 
-TEST_F(ServiceTest, ArchitectureFieldNotServedYetIsAnError) {
-  auto request = FrameRequest(0, 2, 2, 2);
+TEST_F(ServiceTest, EveryFieldIsServedAsTheModelComputesIt) {
+  auto request = FrameRequest(12.5, 5, 3, 4);
   request.set_fields(0, "visibility");
-  ExpectError(Frame(request), v1::ERROR_CODE_INVALID_ARGUMENT, "fields", "'visibility' is not served yet");
+  request.add_fields("co");
+  request.add_fields("co_error");
+  const v1::Envelope reply = Frame(request);
+  ASSERT_TRUE(reply.has_get_frame_reply()) << reply.ShortDebugString().substr(0, 300);
+  const auto& f = reply.get_frame_reply();
+  ASSERT_EQ(f.fields_size(), 3);
+  EXPECT_EQ(f.fields(1).name(), "co");
+  const core::Experiment e = store_->Load("linear-tunnel").value();
+  auto model = core::FieldModel::Create(e).value();
+  const core::Field fields[] = {core::Field::kVisibility, core::Field::kCo, core::Field::kCoError};
+  const auto expected = model.OnGrid(12.5, fields, Grid(f)).value();
+  for (int i = 0; i < 3; ++i) {
+    std::vector<float> got(expected.fields[i].values.size());
+    ASSERT_EQ(f.fields(i).values().size(), got.size() * sizeof(float));
+    std::memcpy(got.data(), f.fields(i).values().data(), f.fields(i).values().size());
+    EXPECT_EQ(got, expected.fields[i].values) << f.fields(i).name();
+  }
+}
+
+TEST_F(ServiceTest, CellCountsWhoseProductWrapsAroundAreRefusedNotServed) {
+  // 2^21 * 2^21 * 2^22 = 2^64: a product in 64-bit integers wraps to 0 and passed the limit.
+  ExpectError(Frame(FrameRequest(0, 2097152, 2097152, 4194304)), v1::ERROR_CODE_RESOURCE_EXHAUSTED, "nz",
+              "18446744073709551616 cells");
+}
+
+TEST_F(ServiceTest, ARequestedFieldTwiceIsAnError) {
+  auto request = FrameRequest(0, 2, 2, 2);
+  request.add_fields("temperature");
+  ExpectError(Frame(request), v1::ERROR_CODE_INVALID_ARGUMENT, "fields", "requested twice");
 }
 
 TEST_F(ServiceTest, TooManyCellsIsAnErrorNamingTheLargestDimension) {
