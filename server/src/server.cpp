@@ -113,15 +113,20 @@ Server::~Server() { Shutdown(); }
 
 Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
   std::error_code fs_ec;
-  if (!std::filesystem::is_regular_file(config.db_file, fs_ec)) {
-    return Status::NotFound("no database at '" + config.db_file.string() + "' (create one with `tunnelsight import`)");
+  if (!config.create_db && !std::filesystem::is_regular_file(config.db_file, fs_ec)) {
+    return Status::NotFound("no database at '" + config.db_file.string() +
+                            "' (create one with `tunnelsight import`, or start with --create-db)");
   }
   boost::system::error_code ec;
   const asio::ip::address address = asio::ip::make_address(config.host, ec);
   if (ec) return Status::InvalidArgument("--listen: '" + config.host + "' is not an IP address");
 
   auto impl = std::make_unique<Impl>();
-  auto store = store::ExperimentStore::Open(config.db_file);
+  // Exclusive: a second server on the file is refused, since each keeps caches of what it serves.
+  store::OpenOptions open_options;
+  open_options.create_in_empty_file = config.create_db;
+  open_options.exclusive = true;
+  auto store = store::ExperimentStore::Open(config.db_file, open_options);
   if (!store.ok()) return store.status();  // its message names the file
   impl->store = std::move(store).value();
   service::ServiceOptions service_options;

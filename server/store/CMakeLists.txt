@@ -6,6 +6,7 @@ add_library(ts_store
   src/migrate.cpp
   src/write_experiment.cpp
   src/read_experiment.cpp
+  src/side_files.cpp
   src/sqlite_experiment_store.cpp
 )
 add_library(ts::store ALIAS ts_store)

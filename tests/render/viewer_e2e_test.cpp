@@ -37,16 +37,20 @@ constexpr float kFireX = 616.65f;
 
 class ViewerEndToEndTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    temp_ = new testing::TempDir("viewer-e2e");
+  // A database at `db` holding the sample experiment.
+  static void ImportSample(const fs::path& db) {
     auto experiment = import::ReadBundle(fs::path(TS_SAMPLES_DIR) / kExperiment);
     ASSERT_TRUE(experiment.ok()) << experiment.status().ToString();
-    {
-      auto store = store::ExperimentStore::Open(temp_->path() / "tunnelsight.db");
-      ASSERT_TRUE(store.ok()) << store.status().ToString();
-      Status imported = (*store)->Import(*experiment);
-      ASSERT_TRUE(imported.ok()) << imported.ToString();
-    }
+    auto store = store::ExperimentStore::Open(db);
+    ASSERT_TRUE(store.ok()) << store.status().ToString();
+    Status imported = (*store)->Import(*experiment);
+    ASSERT_TRUE(imported.ok()) << imported.ToString();
+  }
+
+  static void SetUpTestSuite() {
+    temp_ = new testing::TempDir("viewer-e2e");
+    ImportSample(temp_->path() / "tunnelsight.db");
+    if (HasFatalFailure()) return;
     auto server = testing::StartServer(TS_SERVER_BIN, {"--db", (temp_->path() / "tunnelsight.db").string()},
                                        ServerLog(), 20s);
     ASSERT_TRUE(server.ok()) << server.status().ToString();
@@ -174,8 +178,12 @@ TEST_F(ViewerEndToEndTest, CrossSectionShowsTheFieldOnItsColourScale) {
 TEST_F(ViewerEndToEndTest, ViewerReachesATlsServerWithItsCertificateAndSaysWhenTlsIsMissing) {
   auto cert = testing::MakeCertificate(temp_->path(), "viewer-tls");
   ASSERT_TRUE(cert);
+  // A database of its own: the suite's server holds its database's lock (docs/store.md, "Servers").
+  const fs::path db = temp_->path() / "tls.db";
+  ImportSample(db);
+  ASSERT_FALSE(HasFatalFailure());
   auto tls_server = testing::StartServer(TS_SERVER_BIN,
-                                         {"--db", (temp_->path() / "tunnelsight.db").string(), "--tls-cert",
+                                         {"--db", db.string(), "--tls-cert",
                                           cert->cert.string(), "--tls-key", cert->key.string()},
                                          temp_->path() / "tls-server-stderr.txt", 20s);
   ASSERT_TRUE(tls_server.ok()) << tls_server.status().ToString();

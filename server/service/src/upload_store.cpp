@@ -1,6 +1,8 @@
 #include "ts/service/upload_store.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -24,6 +26,29 @@ std::string RandomId() {
     for (int j = 0; j < 8; ++j, word >>= 4) id += kHex[word & 0xfu];
   }
   return id;
+}
+
+constexpr std::string_view kDirPrefix = "tunnelsight-uploads-";
+constexpr const char* kOwnerFile = ".owner";
+constexpr auto kUnmarkedStaleAfter = std::chrono::hours(1);
+
+fs::path TempBase(const fs::path& parent, std::error_code& ec) {
+  return parent.empty() ? fs::temp_directory_path(ec) : parent;
+}
+
+// Whether upload directory `dir` belongs to no live store: its ".owner" can be locked (its store
+// died, and the kernel dropped the lock), or it has none and has not changed for an hour.
+bool IsStale(const fs::path& dir, const struct stat& st) {
+  const fs::path owner = dir / kOwnerFile;
+  const int fd = ::open(owner.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+  if (fd < 0) {
+    if (errno != ENOENT) return false;
+    const auto age = std::chrono::system_clock::now() - std::chrono::system_clock::from_time_t(st.st_mtime);
+    return age > kUnmarkedStaleAfter;
+  }
+  const bool unlocked = ::flock(fd, LOCK_EX | LOCK_NB) == 0;
+  ::close(fd);  // drops the lock again, if taken
+  return unlocked;
 }
 
 std::string MiB(std::uint64_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
@@ -82,25 +107,55 @@ FinishedUpload::~FinishedUpload() {
   fs::remove_all(dir_, ignored);
 }
 
-UploadStore::UploadStore(fs::path root, UploadLimits limits, Clock now)
-    : root_(std::move(root)), limits_(limits), now_(std::move(now)) {}
+UploadStore::UploadStore(fs::path root, int owner_fd, UploadLimits limits, Clock now)
+    : root_(std::move(root)), owner_fd_(owner_fd), limits_(limits), now_(std::move(now)) {}
+
+std::size_t UploadStore::RemoveStale(const fs::path& parent) {
+  std::error_code ec;
+  const fs::path base = TempBase(parent, ec);
+  if (ec) return 0;
+  std::size_t removed = 0;
+  for (fs::directory_iterator it(base, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path dir = it->path();
+    if (!dir.filename().string().starts_with(kDirPrefix)) continue;
+    struct stat st {};
+    // lstat: a link is never followed; only this user's own directories are candidates.
+    if (::lstat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || st.st_uid != ::geteuid()) continue;
+    if (!IsStale(dir, st)) continue;
+    std::error_code ignored;
+    if (fs::remove_all(dir, ignored) > 0) ++removed;
+  }
+  return removed;
+}
 
 Result<std::unique_ptr<UploadStore>> UploadStore::Create(const fs::path& parent, UploadLimits limits, Clock now) {
   std::error_code ec;
-  const fs::path base = parent.empty() ? fs::temp_directory_path(ec) : parent;
+  const fs::path base = TempBase(parent, ec);
   if (ec) return Status::IoError("no temporary directory for uploads: " + ec.message());
-  std::string pattern = (base / "tunnelsight-uploads-XXXXXX").string();
+  (void)RemoveStale(base);
+  std::string pattern = (base / (std::string(kDirPrefix) + "XXXXXX")).string();
   // mkdtemp makes the directory 0700 and never reuses an existing one.
   if (::mkdtemp(pattern.data()) == nullptr) {
     return Status::IoError("cannot make a directory for uploads in '" + base.string() + "': " + std::strerror(errno));
   }
+  const fs::path root(pattern);
+  const fs::path owner = root / kOwnerFile;
+  const int fd = ::open(owner.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600);
+  if (fd < 0 || ::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const std::string error = std::strerror(errno);
+    if (fd >= 0) ::close(fd);
+    std::error_code ignored;
+    fs::remove_all(root, ignored);
+    return Status::IoError("cannot mark the directory for uploads in '" + base.string() + "': " + error);
+  }
   if (!now) now = [] { return std::chrono::steady_clock::now(); };
-  return std::unique_ptr<UploadStore>(new UploadStore(fs::path(pattern), limits, std::move(now)));
+  return std::unique_ptr<UploadStore>(new UploadStore(root, fd, limits, std::move(now)));
 }
 
 UploadStore::~UploadStore() {
   std::error_code ignored;
   fs::remove_all(root_, ignored);
+  ::close(owner_fd_);
 }
 
 RequestError UploadStore::Unknown(std::string_view id) const {

@@ -43,7 +43,10 @@ auth::Action ActionOf(const v1::Envelope& request) {
 }
 
 Writes::Writes(store::ExperimentStore& store, ExperimentCache& cache, FieldModelCache& models, WriteOptions options)
-    : store_(store), cache_(cache), models_(models), options_(std::move(options)) {}
+    : store_(store), cache_(cache), models_(models), options_(std::move(options)) {
+  // At start, not at the first upload: what a killed server left goes now (upload_store.h).
+  (void)UploadStore::RemoveStale(options_.upload_parent);
+}
 
 Result<UploadStore*> Writes::Uploads() {
   std::lock_guard lock(uploads_mu_);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "db_sql.h"
+#include "series_blob.h"
 
 namespace ts::store {
 namespace {
@@ -47,6 +48,25 @@ Result<int> CurrentVersion(sqlite::Connection& db, const std::string& context) {
   return static_cast<int>(stmt->Int(0));
 }
 
+// ts_crc32(blob): the CRC-32 of a blob (series_blob.h), NULL for anything else. Migration 002 uses
+// it to give the rows stored before it their checksums.
+void Crc32Function(sqlite3_context* context, int /*argc*/, sqlite3_value** argv) {
+  if (sqlite3_value_type(argv[0]) != SQLITE_BLOB) {
+    sqlite3_result_null(context);
+    return;
+  }
+  const auto* data = static_cast<const std::byte*>(sqlite3_value_blob(argv[0]));
+  const auto size = static_cast<std::size_t>(sqlite3_value_bytes(argv[0]));
+  sqlite3_result_int64(context, Crc32(std::span<const std::byte>(data, data == nullptr ? 0 : size)));
+}
+
+Status RegisterFunctions(sqlite::Connection& db, const std::string& context) {
+  const int rc = sqlite3_create_function_v2(db.get(), "ts_crc32", 1, SQLITE_UTF8 | SQLITE_DETERMINISTIC, nullptr,
+                                            Crc32Function, nullptr, nullptr, nullptr);
+  if (rc != SQLITE_OK) return sqlite::ErrorStatus(db.get(), rc, context + ": registering ts_crc32");
+  return Status::Ok();
+}
+
 std::int64_t UnixNow() {
   return std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch())
       .count();
@@ -61,6 +81,7 @@ Result<int> Migrate(sqlite::Connection& db, const std::filesystem::path& file) {
   auto migrations = EmbeddedMigrations();
   if (!migrations.ok()) return migrations.status();
 
+  TS_RETURN_IF_ERROR(RegisterFunctions(db, context));
   // The runner's own bookkeeping, so that the migrations themselves hold only the schema.
   TS_RETURN_IF_ERROR(db.Exec(
       "CREATE TABLE IF NOT EXISTS schema_version (version INTEGER PRIMARY KEY, applied_at INTEGER NOT NULL)",

@@ -15,7 +15,8 @@ int NewestSchemaVersion();
 // Applies every embedded migration newer than the database's version, in number order, each in its
 // own write transaction together with its `schema_version` row (version, applied_at unix seconds).
 // Returns the version reached. A database already at a newer version than this build is refused,
-// naming `file`; a failed migration leaves the database at the version before it.
+// naming `file`; a failed migration leaves the database at the version before it. Registers the SQL
+// functions the migrations use (ts_crc32) on `db` first.
 Result<int> Migrate(sqlite::Connection& db, const std::filesystem::path& file);
 
 }  // namespace ts::store

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "series_blob.h"
@@ -14,12 +15,18 @@ std::string Quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
 struct Timebase {
   std::int64_t sample_count = 0;
   std::vector<double> times_s;
-  bool valid = false;  // whether the blob held exactly sample_count float64s
+  std::string damage;  // empty when the blob held sample_count float64s matching its checksum
 };
+
+// Whether the blob in `column` matches the CRC-32 in `crc_column` (NULL: stored unchecked, accepted).
+bool ChecksumMatches(const sqlite::Statement& stmt, int column, int crc_column) {
+  if (stmt.IsNull(crc_column)) return true;
+  return static_cast<std::int64_t>(Crc32(stmt.Blob(column))) == stmt.Int(crc_column);
+}
 
 Result<std::map<std::int64_t, Timebase>> ReadTimebases(sqlite::Connection& db, std::int64_t experiment_id,
                                                        const std::string& context) {
-  auto stmt = db.Prepare("SELECT id, sample_count, times FROM timebases WHERE experiment_id = ?1",
+  auto stmt = db.Prepare("SELECT id, sample_count, times, times_crc32 FROM timebases WHERE experiment_id = ?1",
                          context + ": reading time columns");
   if (!stmt.ok()) return stmt.status();
   TS_RETURN_IF_ERROR(stmt->BindInt(1, experiment_id));
@@ -27,11 +34,16 @@ Result<std::map<std::int64_t, Timebase>> ReadTimebases(sqlite::Connection& db, s
   TS_RETURN_IF_ERROR(stmt->ForEachRow([&] {
     Timebase tb;
     tb.sample_count = stmt->Int(1);
-    if (tb.sample_count >= 0 && stmt->Type(2) == SQLITE_BLOB) {
-      if (auto times = DecodeTimes(stmt->Blob(2), static_cast<std::size_t>(tb.sample_count))) {
-        tb.times_s = std::move(*times);
-        tb.valid = true;
-      }
+    std::optional<std::vector<double>> times;
+    if (tb.sample_count >= 0 && stmt->Type(2) == SQLITE_BLOB)
+      times = DecodeTimes(stmt->Blob(2), static_cast<std::size_t>(tb.sample_count));
+    if (!times) {
+      tb.damage = "its stored times are corrupt (not " + std::to_string(tb.sample_count) +
+                  " little-endian float64 samples)";
+    } else if (!ChecksumMatches(*stmt, 2, 3)) {
+      tb.damage = "its stored times are damaged (their CRC-32 does not match the one stored when they were written)";
+    } else {
+      tb.times_s = std::move(*times);
     }
     // A broken time column is reported by the first series that uses it, which names a sensor.
     out.emplace(stmt->Int(0), std::move(tb));
@@ -41,15 +53,13 @@ Result<std::map<std::int64_t, Timebase>> ReadTimebases(sqlite::Connection& db, s
 }
 
 // The series of the row `stmt` stands on: sample_count in column `count_col`, timebase_id in
-// `count_col + 1`, the values blob in `count_col + 2`.
+// `count_col + 1`, the values blob in `count_col + 2`, its CRC-32 in `count_col + 3`.
 Result<core::Series> DecodeSeries(const sqlite::Statement& stmt, int count_col,
                                   const std::map<std::int64_t, Timebase>& timebases, const std::string& what) {
   const std::int64_t count = stmt.Int(count_col);
   auto tb = timebases.find(stmt.Int(count_col + 1));
   if (tb == timebases.end()) return Status::IoError(what + ": its time column is missing from the database");
-  if (!tb->second.valid)
-    return Status::IoError(what + ": its stored times are corrupt (not " + std::to_string(tb->second.sample_count) +
-                           " little-endian float64 samples)");
+  if (!tb->second.damage.empty()) return Status::IoError(what + ": " + tb->second.damage);
   if (count != tb->second.sample_count)
     return Status::IoError(what + ": " + std::to_string(count) + " stored values but " +
                            std::to_string(tb->second.sample_count) + " stored times");
@@ -60,6 +70,9 @@ Result<core::Series> DecodeSeries(const sqlite::Statement& stmt, int count_col,
     return Status::IoError(what + ": its stored values are corrupt (" +
                            std::to_string(stmt.Blob(count_col + 2).size()) + " bytes, expected " +
                            std::to_string(count) + " little-endian float32 samples)");
+  if (!ChecksumMatches(stmt, count_col + 2, count_col + 3))
+    return Status::IoError(what + ": its stored values are damaged (their CRC-32 does not match the one stored "
+                           "when they were written); re-import the experiment");
   return core::Series{tb->second.times_s, std::move(*values)};
 }
 
@@ -116,7 +129,8 @@ Status ReadRangesAndDerivation(sqlite::Connection& db, std::int64_t id, core::Ex
 Status ReadSensors(sqlite::Connection& db, std::int64_t id, const std::map<std::int64_t, Timebase>& timebases,
                    std::vector<core::Sensor>& sensors, const std::string& context) {
   auto stmt = db.Prepare(
-      "SELECT sensor_id, kind, quantity, x_m, y_m, z_m, sample_count, timebase_id, \"values\" FROM sensors "
+      "SELECT sensor_id, kind, quantity, x_m, y_m, z_m, sample_count, timebase_id, \"values\", values_crc32 "
+      "FROM sensors "
       "WHERE experiment_id = ?1 ORDER BY id",
       context + ": reading sensors");
   if (!stmt.ok()) return stmt.status();
@@ -145,7 +159,8 @@ Status ReadSensors(sqlite::Connection& db, std::int64_t id, const std::map<std::
 Status ReadSignals(sqlite::Connection& db, std::int64_t id, const std::map<std::int64_t, Timebase>& timebases,
                    std::vector<core::Signal>& signals, const std::string& context) {
   auto stmt =
-      db.Prepare("SELECT name, sample_count, timebase_id, \"values\" FROM signals WHERE experiment_id = ?1 ORDER BY id",
+      db.Prepare("SELECT name, sample_count, timebase_id, \"values\", values_crc32 FROM signals "
+                 "WHERE experiment_id = ?1 ORDER BY id",
                  context + ": reading signals");
   if (!stmt.ok()) return stmt.status();
   TS_RETURN_IF_ERROR(stmt->BindInt(1, id));

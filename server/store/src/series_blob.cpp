@@ -1,5 +1,6 @@
 #include "series_blob.h"
 
+#include <array>
 #include <bit>
 #include <cstdint>
 
@@ -32,7 +33,25 @@ std::optional<std::vector<Float>> Decode(std::span<const std::byte> bytes, std::
   return out;
 }
 
+constexpr std::array<std::uint32_t, 256> MakeCrcTable() {
+  std::array<std::uint32_t, 256> table{};
+  for (std::uint32_t i = 0; i < 256; ++i) {
+    std::uint32_t c = i;
+    for (int k = 0; k < 8; ++k) c = (c & 1u) != 0 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    table[i] = c;
+  }
+  return table;
+}
+
+constexpr std::array<std::uint32_t, 256> kCrcTable = MakeCrcTable();
+
 }  // namespace
+
+std::uint32_t Crc32(std::span<const std::byte> bytes) {
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (std::byte b : bytes) c = kCrcTable[(c ^ std::to_integer<std::uint32_t>(b)) & 0xffu] ^ (c >> 8);
+  return c ^ 0xFFFFFFFFu;
+}
 
 std::vector<std::byte> EncodeTimes(std::span<const double> times_s) { return Encode<double, std::uint64_t>(times_s); }
 

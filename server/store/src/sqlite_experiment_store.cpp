@@ -1,7 +1,11 @@
 #include "sqlite_experiment_store.h"
 
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdlib>
 #include <string>
+#include <system_error>
 
 #include "migrate.h"
 #include "read_experiment.h"
@@ -29,26 +33,117 @@ Status UseWal(sqlite::Connection& db, const std::filesystem::path& file, const s
   return Status::IoError(context + ": WAL mode could not be turned on (journal_mode is '" + mode + "')");
 }
 
-}  // namespace
-
-Result<std::unique_ptr<ExperimentStore>> ExperimentStore::Open(const std::filesystem::path& db_file) {
-  return SqliteExperimentStore::Open(db_file);
+// Refuses a file that is an SQLite database but not tunnelsight's: tables, and no schema_version
+// among them. One that holds nothing (0 bytes, or a database without a table) passes only when
+// `adopt_empty`. Reads only: a refused file is left exactly as it was. The first statement that
+// reads the file, so a file that is not a database at all fails here.
+Status CheckIdentity(sqlite::Connection& db, const std::filesystem::path& file, bool adopt_empty,
+                     const std::string& context) {
+  auto stmt = db.Prepare(
+      "SELECT COUNT(*), COALESCE(SUM(type = 'table' AND name = 'schema_version'), 0), "
+      "COALESCE(group_concat(CASE WHEN type = 'table' THEN name END, ', '), '') FROM sqlite_master",
+      context + ": reading its tables");
+  if (!stmt.ok()) return stmt.status();
+  auto row = stmt->Step();
+  if (!row.ok()) return row.status();
+  const std::int64_t objects = stmt->Int(0);
+  const bool ours = stmt->Int(1) > 0;
+  if (ours) return Status::Ok();
+  if (objects == 0) {
+    if (adopt_empty) return Status::Ok();
+    return Status::InvalidArgument("database '" + file.string() +
+                                   "' is an empty file, not a tunnelsight database: refusing to make it one "
+                                   "(remove it, or ask for a new database: tunnelsight-server --create-db)");
+  }
+  std::string tables = stmt->Text(2);
+  if (tables.size() > 200) tables = tables.substr(0, 200) + " ...";
+  return Status::InvalidArgument("database '" + file.string() +
+                                 "' is an SQLite database but not a tunnelsight one (no schema_version table; "
+                                 "its tables: " + tables + "): refusing to open it");
 }
 
-Result<std::unique_ptr<ExperimentStore>> SqliteExperimentStore::Open(const std::filesystem::path& db_file) {
+// Sets up `db` on `file` and migrates it: foreign keys, identity, WAL, synchronous, migrations.
+Result<int> Prepare(sqlite::Connection& db, const std::filesystem::path& file, bool adopt_empty) {
+  const std::string context = "opening database '" + file.string() + "'";
+  sqlite3_busy_timeout(db.get(), SqliteExperimentStore::kBusyTimeoutMs);
+  // Foreign keys (and so ON DELETE CASCADE) are off by default in SQLite, per connection.
+  TS_RETURN_IF_ERROR(db.Exec("PRAGMA foreign_keys = ON", context + ": turning on foreign keys"));
+  if (file != ":memory:") TS_RETURN_IF_ERROR(CheckIdentity(db, file, adopt_empty, context));
+  TS_RETURN_IF_ERROR(UseWal(db, file, context));
+  // In WAL mode NORMAL stays consistent on power loss and only risks the last commits.
+  TS_RETURN_IF_ERROR(db.Exec("PRAGMA synchronous = NORMAL", context + ": setting synchronous"));
+  // Some builds of SQLite (Debian's) default to secure_delete = ON, which overwrites every freed
+  // page with zeros: a delete then writes as many bytes as it frees, and cannot run on a full disk.
+  // FAST zeroes only what is written anyway; freed pages are reused by later imports.
+  TS_RETURN_IF_ERROR(db.Exec("PRAGMA secure_delete = FAST", context + ": setting secure_delete"));
+  return Migrate(db, file);
+}
+
+// Makes the missing `file` a whole, migrated database: built under a temporary name beside it and
+// linked into place, so no other opener ever sees it empty or half made. Another process that
+// created it first wins; its database is then opened as any existing one.
+Status CreateWhole(const std::filesystem::path& file) {
+  const std::string context = "creating database '" + file.string() + "'";
+  std::string pattern = file.string() + ".new-XXXXXX";
+  const int fd = ::mkstemp(pattern.data());
+  if (fd < 0) return Status::IoError(context + ": " + std::error_code(errno, std::generic_category()).message());
+  ::close(fd);
+  const std::filesystem::path temp(pattern);
+  auto remove_temp = [&temp] {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+  };
+  {
+    auto db = sqlite::Connection::Open(temp);
+    if (!db.ok()) {
+      remove_temp();
+      return db.status();
+    }
+    auto version = Prepare(*db, temp, /*adopt_empty=*/true);
+    if (!version.ok()) {
+      remove_temp();
+      return Status(version.status().code(), context + ": " + version.status().message());
+    }
+  }  // closing the last connection checkpoints the WAL into the file and removes it
+  const int linked = ::link(temp.c_str(), file.c_str());
+  const int error = errno;
+  remove_temp();
+  if (linked != 0 && error != EEXIST)
+    return Status::IoError(context + ": " + std::error_code(error, std::generic_category()).message());
+  return Status::Ok();
+}
+
+bool IsFull(sqlite::Connection& db) { return (sqlite3_extended_errcode(db.get()) & 0xff) == SQLITE_FULL; }
+
+}  // namespace
+
+Result<std::unique_ptr<ExperimentStore>> ExperimentStore::Open(const std::filesystem::path& db_file,
+                                                               const OpenOptions& options) {
+  return SqliteExperimentStore::Open(db_file, options);
+}
+
+Result<std::unique_ptr<ExperimentStore>> SqliteExperimentStore::Open(const std::filesystem::path& db_file,
+                                                                     const OpenOptions& options) {
+  const bool in_memory = db_file == ":memory:";
+  ExclusiveLock lock;
+  if (options.exclusive && !in_memory) {
+    auto taken = ExclusiveLock::Take(db_file);
+    if (!taken.ok()) return taken.status();
+    lock = std::move(taken).value();
+  }
+  std::error_code ec;
+  if (!in_memory && !std::filesystem::exists(std::filesystem::symlink_status(db_file, ec))) {
+    TS_RETURN_IF_ERROR(CreateWhole(db_file));
+  }
   auto db = sqlite::Connection::Open(db_file);
   if (!db.ok()) return db.status();
-  const std::string context = "opening database '" + db_file.string() + "'";
-  sqlite3_busy_timeout(db->get(), kBusyTimeoutMs);
-  // Foreign keys (and so ON DELETE CASCADE) are off by default in SQLite, per connection.
-  TS_RETURN_IF_ERROR(db->Exec("PRAGMA foreign_keys = ON", context + ": turning on foreign keys"));
-  // The first statement that reads the file: a file that is not a database fails here.
-  TS_RETURN_IF_ERROR(UseWal(*db, db_file, context));
-  // In WAL mode NORMAL stays consistent on power loss and only risks the last commits.
-  TS_RETURN_IF_ERROR(db->Exec("PRAGMA synchronous = NORMAL", context + ": setting synchronous"));
-  auto version = Migrate(*db, db_file);
+  auto version = Prepare(*db, db_file, options.create_in_empty_file);
   if (!version.ok()) return version.status();
-  return std::unique_ptr<ExperimentStore>(new SqliteExperimentStore(std::move(*db), *version));
+  const std::uint64_t reserve = in_memory ? 0 : options.reserve_bytes;
+  // Best effort: on a disk already full there is no reserve, and Delete does what it can without.
+  (void)EnsureReserve(db_file, reserve);
+  return std::unique_ptr<ExperimentStore>(
+      new SqliteExperimentStore(std::move(*db), *version, db_file, std::move(lock), reserve));
 }
 
 Status SqliteExperimentStore::Import(const core::Experiment& experiment) {
@@ -99,6 +194,17 @@ Result<core::Experiment> SqliteExperimentStore::Load(std::string_view name) cons
 
 Status SqliteExperimentStore::Delete(std::string_view name) {
   std::lock_guard lock(mutex_);
+  Status st = DeleteOnce(name);
+  // A full disk: the WAL could not grow. Give the reserve back to the file system and try again;
+  // a delete writes only the pages that list its rows (the freed ones go on SQLite's free list).
+  if (!st.ok() && reserve_bytes_ > 0 && IsFull(db_) && ReleaseReserve(file_)) st = DeleteOnce(name);
+  // Made again for the next time where there is room (the freed pages stay in the file, for the
+  // next import; the reserve needs room on the file system).
+  if (st.ok()) (void)EnsureReserve(file_, reserve_bytes_);
+  return st;
+}
+
+Status SqliteExperimentStore::DeleteOnce(std::string_view name) {
   const std::string quoted = "'" + std::string(name) + "'";
   // One statement, so atomic on its own; foreign keys cascade it to everything the experiment owns.
   auto stmt = db_.Prepare("DELETE FROM experiments WHERE name = ?1", "deleting experiment " + quoted);

@@ -3,15 +3,19 @@
 // Thread-safety: the store owns exactly one connection; a std::mutex serialises every call on it,
 // so any thread may call any method, and a long Load or Import makes the others wait. Other
 // processes may open the same file: WAL mode lets readers run beside one writer, and busy_timeout
-// makes a second writer wait rather than fail at once.
+// makes a second writer wait rather than fail at once; an exclusive opener (the server) holds
+// "<file>.lock", so a second exclusive opener is refused rather than serve stale caches.
+// A full disk: a reserve file ("<file>.reserve") is given up when a Delete fails for want of space.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <mutex>
 #include <string_view>
 #include <vector>
 
+#include "side_files.h"
 #include "sqlite.h"
 #include "ts/store/experiment_store.h"
 
@@ -22,9 +26,13 @@ class SqliteExperimentStore final : public ExperimentStore {
   // How long a call waits for another process's write lock before failing with kIoError.
   static constexpr int kBusyTimeoutMs = 5000;
 
-  // Opens `db_file` (creating it if missing), turns on foreign keys, WAL mode and busy_timeout, and
-  // applies pending migrations. Errors name the file: not a database, cannot be opened, newer schema.
-  static Result<std::unique_ptr<ExperimentStore>> Open(const std::filesystem::path& db_file);
+  // Opens `db_file` (creating a missing one whole: made and migrated under a temporary name, then
+  // linked into place), checks that it is a tunnelsight database, turns on foreign keys, WAL mode
+  // and busy_timeout, and applies pending migrations. Errors name the file: not a database, empty
+  // (unless options.create_in_empty_file), someone else's tables, cannot be opened, newer schema,
+  // locked by another exclusive opener.
+  static Result<std::unique_ptr<ExperimentStore>> Open(const std::filesystem::path& db_file,
+                                                       const OpenOptions& options = {});
 
   Status Import(const core::Experiment& experiment) override;
   Status Replace(const core::Experiment& experiment) override;
@@ -34,13 +42,24 @@ class SqliteExperimentStore final : public ExperimentStore {
   int schema_version() const override { return schema_version_; }
 
  private:
-  SqliteExperimentStore(sqlite::Connection db, int schema_version)
-      : db_(std::move(db)), schema_version_(schema_version) {}
+  SqliteExperimentStore(sqlite::Connection db, int schema_version, std::filesystem::path file, ExclusiveLock lock,
+                        std::uint64_t reserve_bytes)
+      : lock_(std::move(lock)),
+        db_(std::move(db)),
+        schema_version_(schema_version),
+        file_(std::move(file)),
+        reserve_bytes_(reserve_bytes) {}
 
+  // Runs the DELETE of experiment `name`; kNotFound when there is none. REQUIRES: mutex_ held.
+  Status DeleteOnce(std::string_view name);
+
+  ExclusiveLock lock_;  // declared before db_: released only after the connection has closed
   // Reads change no data but do use (and so mutate) the connection; both are guarded by mutex_.
   mutable std::mutex mutex_;
   mutable sqlite::Connection db_;
   const int schema_version_;  // fixed once opened
+  const std::filesystem::path file_;
+  const std::uint64_t reserve_bytes_;  // 0 for ":memory:" or when no reserve was asked for
 };
 
 }  // namespace ts::store

@@ -44,6 +44,7 @@ class TimebaseWriter {
     TS_RETURN_IF_ERROR(insert_.BindInt(1, experiment_id_));
     TS_RETURN_IF_ERROR(insert_.BindInt(2, static_cast<std::int64_t>(times_s.size())));
     TS_RETURN_IF_ERROR(insert_.BindBlob(3, bytes));
+    TS_RETURN_IF_ERROR(insert_.BindInt(4, Crc32(bytes)));
     TS_RETURN_IF_ERROR(insert_.Run());
     const std::int64_t id = db_.LastInsertRowId();
     ids_.emplace(std::move(key), id);
@@ -135,7 +136,7 @@ Status InsertSensors(sqlite::Connection& db, const std::vector<core::Sensor>& se
                      TimebaseWriter& timebases, const std::string& context) {
   auto stmt = db.Prepare(
       "INSERT INTO sensors (experiment_id, sensor_id, kind, quantity, unit, x_m, y_m, z_m, sample_count, "
-      "timebase_id, \"values\") VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)",
+      "timebase_id, \"values\", values_crc32) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)",
       context + ": inserting sensors");
   if (!stmt.ok()) return stmt.status();
   for (const core::Sensor& sensor : sensors) {
@@ -153,7 +154,9 @@ Status InsertSensors(sqlite::Connection& db, const std::vector<core::Sensor>& se
       TS_RETURN_IF_ERROR(s.BindDouble(8, sensor.position.z));
       TS_RETURN_IF_ERROR(s.BindInt(9, static_cast<std::int64_t>(sensor.series.values.size())));
       TS_RETURN_IF_ERROR(s.BindInt(10, *timebase));
-      TS_RETURN_IF_ERROR(s.BindBlob(11, EncodeValues(sensor.series.values)));
+      const std::vector<std::byte> values = EncodeValues(sensor.series.values);
+      TS_RETURN_IF_ERROR(s.BindBlob(11, values));
+      TS_RETURN_IF_ERROR(s.BindInt(12, Crc32(values)));
       st = s.Run();
     }
     if (!st.ok()) return Status(st.code(), st.message() + " (sensor " + Quoted(sensor.id) + ")");
@@ -164,8 +167,8 @@ Status InsertSensors(sqlite::Connection& db, const std::vector<core::Sensor>& se
 Status InsertSignals(sqlite::Connection& db, const std::vector<core::Signal>& signals, std::int64_t id,
                      TimebaseWriter& timebases, const std::string& context) {
   auto stmt = db.Prepare(
-      "INSERT INTO signals (experiment_id, name, sample_count, timebase_id, \"values\") "
-      "VALUES (?1, ?2, ?3, ?4, ?5)",
+      "INSERT INTO signals (experiment_id, name, sample_count, timebase_id, \"values\", values_crc32) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, ?6)",
       context + ": inserting signals");
   if (!stmt.ok()) return stmt.status();
   for (const core::Signal& signal : signals) {
@@ -177,7 +180,9 @@ Status InsertSignals(sqlite::Connection& db, const std::vector<core::Signal>& si
       TS_RETURN_IF_ERROR(s.BindText(2, signal.name));
       TS_RETURN_IF_ERROR(s.BindInt(3, static_cast<std::int64_t>(signal.series.values.size())));
       TS_RETURN_IF_ERROR(s.BindInt(4, *timebase));
-      TS_RETURN_IF_ERROR(s.BindBlob(5, EncodeValues(signal.series.values)));
+      const std::vector<std::byte> values = EncodeValues(signal.series.values);
+      TS_RETURN_IF_ERROR(s.BindBlob(5, values));
+      TS_RETURN_IF_ERROR(s.BindInt(6, Crc32(values)));
       st = s.Run();
     }
     if (!st.ok()) return Status(st.code(), st.message() + " (signal " + Quoted(signal.name) + ")");
@@ -212,7 +217,7 @@ Status InsertExperiment(sqlite::Connection& db, const core::Experiment& experime
   TS_RETURN_IF_ERROR(InsertRanges(db, info, *id, context));
   TS_RETURN_IF_ERROR(InsertDerivation(db, info, *id, context));
 
-  auto insert_timebase = db.Prepare("INSERT INTO timebases (experiment_id, sample_count, times) VALUES (?1, ?2, ?3)",
+  auto insert_timebase = db.Prepare("INSERT INTO timebases (experiment_id, sample_count, times, times_crc32) VALUES (?1, ?2, ?3, ?4)",
                                     context + ": inserting a time column");
   if (!insert_timebase.ok()) return insert_timebase.status();
   TimebaseWriter timebases(db, std::move(*insert_timebase), *id);

@@ -173,8 +173,11 @@ TEST_F(RemoteCliTest, AServerThatGoesAwayIsSaidPlainlyAndServesAgainWhenBack) {
   const std::uint16_t port = UnusedPort();
   ASSERT_NE(port, 0);
   const std::string address = "127.0.0.1:" + std::to_string(port);
+  // A database of its own: the suite's server holds *db_, and a second server on it is refused.
+  const std::string db = (scratch_.path() / "restart.db").string();
+  ASSERT_EQ(RunCli({"--db", db, "import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"}, scratch_.path()).exit_code, 0);
   auto start = [&]() -> std::unique_ptr<ChildProcess> {
-    auto child = ChildProcess::Start({TS_SERVER_BIN, "--db", *db_, "--listen", address},
+    auto child = ChildProcess::Start({TS_SERVER_BIN, "--db", db, "--listen", address},
                                      {.env = std::nullopt, .stderr_file = scratch_.path() / "server-stderr.txt"});
     if (!child.ok()) return nullptr;
     if (!(*child)->WaitForLine("listening on", std::chrono::seconds(20)).ok()) return nullptr;

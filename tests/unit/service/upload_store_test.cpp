@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
 
 #include "ts/testing/temp_dir.h"
 
@@ -181,6 +186,72 @@ TEST_F(UploadStoreTest, ParentThatCannotHoldUploadsIsAnError) {
   auto made = UploadStore::Create(dir_.path() / "missing" / "deeper", UploadLimits{});
   ASSERT_FALSE(made.ok());
   EXPECT_EQ(made.status().code(), StatusCode::kIoError);
+}
+
+}  // namespace
+}  // namespace ts::service
+
+namespace ts::service {
+namespace {
+
+// A store in a child process, killed (SIGKILL) mid-upload, leaves its folder; the next store made
+// under the same parent (a server starting) removes it, and never a live store's folder.
+TEST(UploadStaleTest, AKilledStoresFolderGoesAtTheNextStartAndALiveOnesStays) {
+  ::ts::testing::TempDir parent("stale-uploads");
+  auto live = UploadStore::Create(parent.path(), UploadLimits{});
+  ASSERT_TRUE(live.ok()) << live.status().ToString();
+  const auto live_id = (*live)->Begin("me", 10);
+  ASSERT_TRUE(std::holds_alternative<std::string>(live_id));
+  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(
+      (*live)->Append("me", std::get<std::string>(live_id), "experiment.toml", 0, "12345")));
+
+  int pipe_fds[2];
+  ASSERT_EQ(::pipe(pipe_fds), 0);
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::close(pipe_fds[0]);
+    auto store = UploadStore::Create(parent.path(), UploadLimits{});
+    if (!store.ok()) ::_exit(1);
+    const auto id = (*store)->Begin("them", 100);
+    if (!std::holds_alternative<std::string>(id)) ::_exit(2);
+    (void)(*store)->Append("them", std::get<std::string>(id), "readings.csv", 0, std::string(50, 'x'));
+    const std::string root = (*store)->root().string() + "\n";
+    (void)!::write(pipe_fds[1], root.data(), root.size());
+    for (;;) ::pause();  // until killed
+  }
+  ::close(pipe_fds[1]);
+  std::string root;
+  char c = 0;
+  while (::read(pipe_fds[0], &c, 1) == 1 && c != '\n') root += c;
+  ::close(pipe_fds[0]);
+  ::kill(child, SIGKILL);
+  ::waitpid(child, nullptr, 0);
+  ASSERT_FALSE(root.empty());
+  ASSERT_TRUE(fs::exists(root)) << "the killed store's folder should still be there";
+
+  // Folders without the marker: an old one (an older tunnelsight's) and one just being made.
+  const fs::path legacy = parent.path() / "tunnelsight-uploads-legacy";
+  const fs::path fresh = parent.path() / "tunnelsight-uploads-fresh";
+  const fs::path other = parent.path() / "someone-elses";
+  for (const fs::path& d : {legacy, fresh, other}) fs::create_directory(d);
+  fs::last_write_time(legacy, fs::file_time_type::clock::now() - std::chrono::hours(2));
+  fs::last_write_time(other, fs::file_time_type::clock::now() - std::chrono::hours(2));
+
+  // A server starting: its store removes what the dead ones left.
+  auto next = UploadStore::Create(parent.path(), UploadLimits{});
+  ASSERT_TRUE(next.ok()) << next.status().ToString();
+  EXPECT_FALSE(fs::exists(root)) << root;
+  EXPECT_FALSE(fs::exists(legacy));
+  EXPECT_TRUE(fs::exists(fresh));
+  EXPECT_TRUE(fs::exists(other));
+  EXPECT_TRUE(fs::exists((*live)->root() / std::get<std::string>(live_id) / "experiment.toml"));
+  EXPECT_TRUE(fs::exists((*next)->root()));
+  // Nothing more to remove while both live.
+  EXPECT_EQ(UploadStore::RemoveStale(parent.path()), 0u);
+  const fs::path next_root = (*next)->root();
+  next->reset();
+  EXPECT_FALSE(fs::exists(next_root));
 }
 
 }  // namespace

@@ -7,4 +7,5 @@ ts_add_test_binary(store_tests LABEL unit
     import_failure_test.cpp
     list_delete_test.cpp
     concurrency_test.cpp
+    store_faults_test.cpp
   LIBS ts::store ts_test_support SQLite::SQLite3)

@@ -26,7 +26,9 @@
 namespace ts::server {
 
 struct ServerConfig {
-  std::filesystem::path db_file;   // must exist: the server never creates an empty database
+  std::filesystem::path db_file;   // must exist and be tunnelsight's, unless create_db
+  // Make db_file a new database when it is missing or empty (--create-db); a foreign one is refused.
+  bool create_db = false;
   std::string host = "127.0.0.1";  // a literal address
   std::uint16_t port = 7420;       // 0: any free port, see port()
   int worker_threads = 0;          // threads of each worker pool; 0: one per hardware thread, at least 2
@@ -42,8 +44,9 @@ struct ServerConfig {
 
 class Server {
  public:
-  // Opens the database, binds and starts serving. kNotFound when db_file does not exist, the store's
-  // error when it cannot be opened, kInvalidArgument for a host that is not an address,
+  // Opens the database, binds and starts serving. kNotFound when db_file does not exist (and not
+  // create_db), the store's error when it cannot be opened (kUnavailable when another server holds
+  // it: the store is opened exclusively), kInvalidArgument for a host that is not an address,
   // kUnavailable when the endpoint cannot be bound. Each message is one line naming the file or
   // the endpoint.
   static Result<std::unique_ptr<Server>> Start(ServerConfig config);

@@ -4,7 +4,10 @@
 // every other owner is told it does not exist. Limits (upload_limits.h): size announced up front
 // and never exceeded, chunk size, file count, uploads per owner and in all, and an idle time after
 // which an upload is dropped (checked on every call, so a dropped upload's files go at the next
-// call, or with the store).
+// call, or with the store). A server killed mid-upload cannot remove its directory: each directory
+// is named "tunnelsight-uploads-XXXXXX" and holds ".owner", a file its store keeps locked (flock)
+// while it lives; RemoveStale, run when a server starts and before a store is made, removes the
+// directories whose lock nobody holds (docs/store.md, "Upload folders").
 //
 // Thread-safety: every method may be called from any thread; chunks of different uploads are
 // written in parallel, chunks of one upload one after another.
@@ -56,6 +59,11 @@ class UploadStore {
   // kIoError naming the parent when the directory cannot be made.
   static Result<std::unique_ptr<UploadStore>> Create(const std::filesystem::path& parent, UploadLimits limits,
                                                      Clock now = {});
+  // Removes the upload directories under `parent` (temp_directory_path() when empty) left by dead
+  // stores: this user's "tunnelsight-uploads-*" directories whose ".owner" no live store locks, and
+  // those without ".owner" (made by an older tunnelsight, or killed while being made) untouched
+  // for an hour. A live store's directory is never touched. Returns how many went; best effort.
+  static std::size_t RemoveStale(const std::filesystem::path& parent);
   // Removes the directory and every upload still in it.
   ~UploadStore();
   UploadStore(const UploadStore&) = delete;
@@ -87,7 +95,7 @@ class UploadStore {
   struct Upload;
   using Time = std::chrono::steady_clock::time_point;
 
-  UploadStore(std::filesystem::path root, UploadLimits limits, Clock now);
+  UploadStore(std::filesystem::path root, int owner_fd, UploadLimits limits, Clock now);
   // The upload `id` of `owner`, marked used now; also drops idle uploads. nullptr when unknown.
   std::shared_ptr<Upload> Find(std::string_view owner, std::string_view id);
   // Removes idle uploads from the map; the caller closes them after unlocking.
@@ -96,6 +104,7 @@ class UploadStore {
   RequestError Unknown(std::string_view id) const;
 
   const std::filesystem::path root_;
+  const int owner_fd_;  // root_/.owner, flock'ed while the store lives
   const UploadLimits limits_;
   const Clock now_;
   std::mutex mu_;

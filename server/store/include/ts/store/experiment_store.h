@@ -28,10 +28,28 @@ struct ExperimentSummary {
   std::int64_t imported_at_unix_s = 0;
 };
 
+// How Open treats the file (docs/store.md, "Opening").
+struct OpenOptions {
+  // A missing file is always created (as a whole new database, never seen half made). An existing
+  // file that holds no database yet (0 bytes, or SQLite without a single table) is made one only
+  // when this is true; otherwise Open refuses it. A file holding other tables than tunnelsight's
+  // is always refused.
+  bool create_in_empty_file = false;
+  // Holds an exclusive lock on "<file>.lock" while the store lives: a second exclusive Open of the
+  // file, in any process, is refused (kUnavailable). Others (the CLI's local mode) do not take it.
+  bool exclusive = false;
+  // Bytes of disk held back in "<file>.reserve" and given up when a Delete finds the disk full, so
+  // that the delete goes through. 0: no reserve.
+  std::uint64_t reserve_bytes = 4u << 20;
+};
+
 class ExperimentStore {
  public:
   // Opens (creating if missing) the database at `db_file` and migrates it to the newest schema.
-  static Result<std::unique_ptr<ExperimentStore>> Open(const std::filesystem::path& db_file);
+  // Refused, naming the file: an empty existing file (unless options.create_in_empty_file), a
+  // database that is not tunnelsight's, one another exclusive opener holds (options.exclusive).
+  static Result<std::unique_ptr<ExperimentStore>> Open(const std::filesystem::path& db_file,
+                                                       const OpenOptions& options = {});
 
   virtual ~ExperimentStore() = default;
   ExperimentStore(const ExperimentStore&) = delete;
@@ -44,9 +62,10 @@ class ExperimentStore {
   virtual Status Replace(const core::Experiment& experiment) = 0;
   // Every stored experiment, ordered by name.
   virtual Result<std::vector<ExperimentSummary>> List() const = 0;
-  // The whole experiment, series included. kNotFound for an unknown name.
+  // The whole experiment, series included. kNotFound for an unknown name; kIoError naming the
+  // experiment and sensor when a stored series fails its checksum (never the damaged numbers).
   virtual Result<core::Experiment> Load(std::string_view name) const = 0;
-  // kNotFound for an unknown name.
+  // kNotFound for an unknown name. Works on a full disk: the reserve is given up for it.
   virtual Status Delete(std::string_view name) = 0;
   // The schema version after migration (the newest migration's number).
   virtual int schema_version() const = 0;
