@@ -1,7 +1,12 @@
 // tunnelsight-server: parses flags, loads the access tokens, starts the wired server
 // (ts/server/server.h), prints "listening on HOST:PORT", and shuts down cleanly on SIGINT or SIGTERM
-// (exit 0). Exit status: 0 after a signal, 1 when the server cannot start (bad database, busy port,
+// (exit 0). At start it raises the soft open-files limit to the hard one and derives the default
+// connection limit from it; the limits' flags become net::SessionOptions (budgets shared by all). Exit status: 0 after a signal, 1 when the server cannot start (bad database, busy port,
 // a token file that is unreadable, malformed or not private), 2 for a usage error.
+#include <malloc.h>
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -17,6 +22,23 @@
 #include "tunnelsight.pb.h"
 
 namespace {
+
+// Raises the soft open-files limit to the hard one (each connection takes descriptors); the soft
+// limit now.
+rlim_t RaiseOpenFileLimit() {
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_NOFILE, &limit) != 0) return 1024;
+  if (limit.rlim_cur < limit.rlim_max) {
+    rlimit raised = limit;
+    raised.rlim_cur = limit.rlim_max;
+    if (::setrlimit(RLIMIT_NOFILE, &raised) == 0) limit = raised;
+  }
+  return limit.rlim_cur;
+}
+
+// The default --max-connections: the open-files limit, less a reserve for the database, the
+// listener and the log, divided by the descriptors each connection takes.
+constexpr rlim_t kReservedDescriptors = 64;
 
 int Run(int argc, char** argv) {
   const std::vector<std::string_view> args(argv + 1, argv + argc);
@@ -40,11 +62,35 @@ int Run(int argc, char** argv) {
     return 1;
   }
 
+  // Buffers of a megabyte or more (replies, frames, unfinished messages) are mapped on their own
+  // and go back to the system when freed: with glibc's default (a threshold that grows to the
+  // largest block freed, up to 32 MiB) they stay in the heap of the thread that made them, and the
+  // server keeps what a burst of never-read replies took long after those clients left.
+  (void)::mallopt(M_MMAP_THRESHOLD, 1 << 20);
+  const rlim_t open_files = RaiseOpenFileLimit();
+
   ts::server::ServerConfig config;
+  const std::size_t descriptors_each = (flags->tls_cert_file.empty() && config.write_threads > 0) ? 2 : 1;
+  config.session.max_connections =
+      flags->max_connections > 0
+          ? flags->max_connections
+          : static_cast<std::size_t>(std::max<rlim_t>(1, (open_files > 2 * kReservedDescriptors
+                                                              ? open_files - kReservedDescriptors
+                                                              : open_files / 2) /
+                                                             descriptors_each));
+  constexpr std::size_t kMiB = std::size_t{1} << 20;
+  config.session.message_timeout = std::chrono::seconds(flags->message_timeout_s);
+  config.session.unauthenticated_timeout = std::chrono::seconds(flags->unauthenticated_timeout_s);
+  config.session.max_string_bytes = flags->max_string_bytes;
+  config.session.max_queued_bytes = flags->max_queued_mib_per_connection * kMiB;
+  config.session.inbound_budget =
+      std::make_shared<ts::net::ByteBudget>(flags->max_buffered_mib * kMiB, "--max-buffered-mib");
+  config.session.outbound_budget = std::make_shared<ts::net::ByteBudget>(flags->max_queued_mib * kMiB, "--max-queued-mib");
   // Every Hello's token is checked against --tokens (and --require-read-token).
   config.session.authenticate = [policy = std::make_shared<const ts::auth::AccessPolicy>(std::move(access).value())](
                                     std::string_view token) { return policy->Authenticate(token); };
   config.db_file = flags->db_file;
+  config.create_db = flags->create_db;
   config.host = flags->host;
   config.port = flags->port;
   config.worker_threads = flags->worker_threads;
@@ -57,12 +103,15 @@ int Run(int argc, char** argv) {
     config.session.tls = std::move(tls).value();
   }
   config.session.log = ts::net::StderrLogSink();
+  const std::size_t config_max_connections = config.session.max_connections;
   auto server = ts::server::Server::Start(std::move(config));
   if (!server.ok()) {
     std::cerr << "tunnelsight-server: " << server.status().message() << "\n";
     return 1;
   }
   std::cout << "listening on " << (*server)->address() << std::endl;
+  std::cerr << "tunnelsight-server: at most " << config_max_connections << " connections (open-files limit "
+            << open_files << ")\n";
   // Who can reach it, said plainly at start (stderr: stdout's first line is the contract above).
   boost::system::error_code address_ec;
   const auto bound = boost::asio::ip::make_address(flags->host, address_ec);

@@ -4,11 +4,12 @@
 
 namespace ts::net {
 
-bool ConnectionRegistry::Add(const std::shared_ptr<Session>& session) {
+ConnectionRegistry::Added ConnectionRegistry::Add(const std::shared_ptr<Session>& session, std::size_t max_sessions) {
   std::lock_guard lock(mu_);
-  if (closed_) return false;
+  if (closed_) return Added::kClosed;
+  if (max_sessions > 0 && sessions_.size() >= max_sessions) return Added::kFull;
   sessions_[session.get()] = session;
-  return true;
+  return Added::kYes;
 }
 
 void ConnectionRegistry::Remove(const Session* session) {

@@ -7,6 +7,7 @@ namespace asio = boost::asio;
 using tcp = asio::ip::tcp;
 
 constexpr std::chrono::milliseconds kAcceptRetry{100};
+constexpr std::chrono::seconds kFailureLogEvery{1};
 
 std::string ToString(const tcp::endpoint& ep) { return ep.address().to_string() + ":" + std::to_string(ep.port()); }
 
@@ -61,7 +62,16 @@ void Listener::DoAccept() {
       asio::make_strand(io_), [self = shared_from_this()](const boost::system::error_code& ec, tcp::socket socket) {
         if (self->closed_ || ec == asio::error::operation_aborted) return;
         if (ec) {
-          if (self->options_->log) self->options_->log("listener: accept failed: " + ec.message() + "; retrying");
+          ++self->unlogged_failures_;
+          const auto now = std::chrono::steady_clock::now();
+          if (self->options_->log && now - self->last_failure_log_ >= kFailureLogEvery) {
+            self->options_->log("listener: accept failed: " + ec.message() + " (" +
+                                std::to_string(self->unlogged_failures_) +
+                                (self->unlogged_failures_ == 1 ? " time" : " times") +
+                                " since the last such line); retrying");
+            self->unlogged_failures_ = 0;
+            self->last_failure_log_ = now;
+          }
           self->retry_timer_.expires_after(kAcceptRetry);
           self->retry_timer_.async_wait([self](const boost::system::error_code& wait_ec) {
             if (!wait_ec) self->DoAccept();

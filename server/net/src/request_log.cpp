@@ -27,7 +27,12 @@ std::string Timestamp(std::chrono::system_clock::time_point at) {
 
 std::string LogValue(std::string_view value) {
   if (value.empty()) return "-";
-  bool plain = true;
+  std::string suffix;
+  if (value.size() > kMaxLogValueBytes) {
+    suffix = "...(" + std::to_string(value.size()) + " bytes)";
+    value = value.substr(0, kMaxLogValueBytes);
+  }
+  bool plain = suffix.empty();
   for (char c : value) plain = plain && Plain(c);
   if (plain) return std::string(value);
   std::string out = "\"";
@@ -44,7 +49,7 @@ std::string LogValue(std::string_view value) {
       out += c;
     }
   }
-  return out + "\"";
+  return out + suffix + "\"";
 }
 
 std::string FormatRequestLog(const RequestLogEntry& e) {

@@ -3,6 +3,9 @@
 
 #include <unistd.h>
 
+#include <google/protobuf/descriptor.h>
+#include <google/protobuf/message.h>
+
 #include <algorithm>
 #include <optional>
 #include <vector>
@@ -30,6 +33,69 @@ std::string Outcome(const v1::Envelope& reply) {
 std::string Seconds(std::chrono::milliseconds d) {
   const auto ms = d.count();
   return ms % 1000 == 0 ? std::to_string(ms / 1000) + " s" : std::to_string(ms) + " ms";
+}
+
+std::string Mib(std::size_t bytes) {
+  return bytes % (std::size_t{1} << 20) == 0 ? std::to_string(bytes >> 20) + " MiB" : std::to_string(bytes) + " bytes";
+}
+
+// The first string field of `message` (recursively; `bytes` fields are data, not strings) longer
+// than `max`, as an InvalidArgument naming its path below the request ("experiment",
+// "spec.fields"); OK when there is none.
+Status CheckStrings(const google::protobuf::Message& message, std::size_t max, const std::string& prefix,
+                    std::string* field) {
+  using google::protobuf::FieldDescriptor;
+  const auto* reflection = message.GetReflection();
+  std::vector<const FieldDescriptor*> fields;
+  reflection->ListFields(message, &fields);
+  for (const FieldDescriptor* f : fields) {
+    const std::string name = prefix + std::string(f->name());
+    if (f->type() == FieldDescriptor::TYPE_STRING) {
+      const int n = f->is_repeated() ? reflection->FieldSize(message, f) : 1;
+      for (int i = 0; i < n; ++i) {
+        std::string scratch;
+        const std::string& value = f->is_repeated() ? reflection->GetRepeatedStringReference(message, f, i, &scratch)
+                                                    : reflection->GetStringReference(message, f, &scratch);
+        if (value.size() > max) {
+          *field = name;
+          return Status::InvalidArgument(name + " is " + std::to_string(value.size()) +
+                                         " bytes long: a string of a request may have at most " + std::to_string(max) +
+                                         " bytes (--max-string-bytes)");
+        }
+      }
+    } else if (f->type() == FieldDescriptor::TYPE_MESSAGE) {
+      const int n = f->is_repeated() ? reflection->FieldSize(message, f) : 1;
+      for (int i = 0; i < n; ++i) {
+        const auto& sub = f->is_repeated() ? reflection->GetRepeatedMessage(message, f, i) : reflection->GetMessage(message, f);
+        TS_RETURN_IF_ERROR(CheckStrings(sub, max, name + ".", field));
+      }
+    }
+  }
+  return Status::Ok();
+}
+
+// `envelope`'s strings checked, the path named below its body message ("experiment").
+Status CheckRequestStrings(const v1::Envelope& envelope, std::size_t max, std::string* field) {
+  using google::protobuf::FieldDescriptor;
+  const auto* reflection = envelope.GetReflection();
+  std::vector<const FieldDescriptor*> fields;
+  reflection->ListFields(envelope, &fields);
+  for (const FieldDescriptor* f : fields) {
+    if (f->type() == FieldDescriptor::TYPE_MESSAGE && !f->is_repeated()) {
+      TS_RETURN_IF_ERROR(CheckStrings(reflection->GetMessage(envelope, f), max, "", field));
+    }
+  }
+  return Status::Ok();
+}
+
+// An error reply's message cut to Session::kMaxEchoedBytes, so that a client's long text never
+// comes back whole.
+void CutErrorText(v1::Envelope& reply, std::size_t max) {
+  if (!reply.has_error() || reply.error().message().size() <= max) return;
+  std::string* text = reply.mutable_error()->mutable_message();
+  const std::size_t full = text->size();
+  text->resize(max);
+  *text += "... (" + std::to_string(full) + " bytes, cut)";
 }
 
 }  // namespace
@@ -76,6 +142,7 @@ Session::Session(asio::ip::tcp::socket socket, HandlerFactory factory, std::shar
     : stream_(options->tls ? transport::AnyStream(std::move(socket), *options->tls)
                            : transport::AnyStream(std::move(socket))),
       timer_(stream_.get_executor()),
+      message_timer_(stream_.get_executor()),
       factory_(std::move(factory)),
       options_(std::move(options)),
       registry_(std::move(registry)),
@@ -85,7 +152,6 @@ Session::Session(asio::ip::tcp::socket socket, HandlerFactory factory, std::shar
   // waits for the peer's (possibly delayed) ACK.
   boost::system::error_code ignored;
   stream_.socket().set_option(asio::ip::tcp::no_delay(true), ignored);
-  if (options_->bulk_io && !options_->tls) OpenBulkLane();
 }
 
 // A second descriptor of the socket, registered with the bulk io_context (its own epoll set). On
@@ -111,22 +177,37 @@ void Session::OpenBulkLane() {
 Session::~Session() {
   if (handler_) handler_->Closed();
   registry_->Remove(this);
+  ReleaseInbound();
+  std::lock_guard lock(write_mu_);
+  ReleaseQueuedLocked(queued_bytes_);
 }
 
 void Session::Start() {
-  if (!registry_->Add(shared_from_this())) {
-    // The server is shutting down: refuse, with a reason the client can show.
-    asio::post(stream_.get_executor(), [self = shared_from_this()] {
+  const auto added = registry_->Add(shared_from_this(), options_->max_connections);
+  if (added != ConnectionRegistry::Added::kYes) {
+    // Shutting down, or at the connection limit: refuse, with a reason the client can show.
+    const std::string reason =
+        added == ConnectionRegistry::Added::kClosed
+            ? std::string("the server is shutting down")
+            : "the server is at its limit of " + std::to_string(options_->max_connections) +
+                  " connections (--max-connections): try again later";
+    asio::post(stream_.get_executor(), [self = shared_from_this(), reason] {
       if (self->stream_.tls()) {
         self->CloseNow();  // nothing can be said before the TLS handshake
         return;
       }
+      // What the client sent already is read first: closing with it unread would reset the
+      // connection and could destroy the answer before the client reads it.
+      boost::system::error_code ignored;
+      std::vector<char> unread(std::min<std::size_t>(self->stream_.socket().available(ignored), kReadBufferBytes));
+      if (!unread.empty()) (void)self->stream_.socket().receive(asio::buffer(unread), 0, ignored);
       self->transport_ready_ = true;
-      self->SendLocal(proto::MakeErrorReply(0, Status::Unavailable("the server is shutting down")), "connect", "");
-      self->BeginClose("the server is shutting down");
+      self->SendLocal(proto::MakeErrorReply(0, Status::Unavailable(reason)), "connect", "");
+      self->BeginClose(reason);
     });
     return;
   }
+  if (options_->bulk_io && !options_->tls) OpenBulkLane();
   asio::post(stream_.get_executor(), [self = shared_from_this()] {
     self->ArmTimer(self->options_->handshake_timeout);
     if (self->stream_.tls()) {
@@ -225,10 +306,22 @@ void Session::Pump() {
     BeginClose("the client closed its side");  // answers what is in flight, then closes
     return;
   }
+  if (!decoder_.has_message() && decoder_.buffered_bytes() == 0 && !decoder_.failed() &&
+      inbound_peak_ > kFreeInboundBytes) {
+    // A big message was taken out: its buffer's capacity goes with a fresh decoder.
+    decoder_ = proto::FrameDecoder(options_->max_message_bytes);
+    inbound_peak_ = 0;
+  }
   if (!reading_ && !peer_finished_ && !decoder_.has_message() && HasRoom()) DoRead();
 }
 
 void Session::Handle(v1::Envelope message) {
+  std::string field;
+  if (Status strings = CheckRequestStrings(message, options_->max_string_bytes, &field); !strings.ok()) {
+    SendLocal(proto::MakeErrorReply(message.request_id(), strings, field), std::string(proto::KindName(message)), "");
+    if (phase_ == Phase::kAwaitingHello) BeginClose("no hello");
+    return;
+  }
   if (phase_ == Phase::kAwaitingHello) {
     Greet(message);
     return;
@@ -280,6 +373,8 @@ void Session::Greet(const v1::Envelope& message) {
     context.role = granted->role;
     context.token_id = granted->token_id;
   }
+  unauthenticated_ = context.role == auth::Role::kNone;
+  ready_at_ = Clock::now();
   try {
     handler_ = factory_(context, std::make_shared<Channel>(shared_from_this()));
   } catch (const std::exception& e) {
@@ -299,7 +394,8 @@ void Session::Greet(const v1::Envelope& message) {
     accepting_pushes_ = true;
   }
   Touch();
-  ArmTimer(options_->idle_timeout);
+  ArmTimer(unauthenticated_ ? std::min(options_->idle_timeout, options_->unauthenticated_timeout)
+                            : options_->idle_timeout);
   SendLocal(reply, "hello", "");
 }
 
@@ -312,6 +408,7 @@ void Session::Dispatch(v1::Envelope message) {
   // network threads), logs, and posts the bytes back to this session's strand.
   auto done = [self = shared_from_this(), id, kind, experiment, started = Clock::now()](v1::Envelope reply) {
     reply.set_request_id(id);
+    CutErrorText(reply, kMaxEchoedBytes);
     auto frame = proto::EncodeFrame(reply, self->options_->max_message_bytes);
     if (!frame.ok()) {
       reply = proto::MakeErrorReply(id, frame.status());
@@ -321,7 +418,7 @@ void Session::Dispatch(v1::Envelope message) {
     self->Log(kind, experiment, ms, Outcome(reply));
     std::string bytes = frame.ok() ? std::move(frame).value() : std::string();
     asio::post(self->stream_.get_executor(),
-               [self, bytes = std::move(bytes)]() mutable { self->OnReply(std::move(bytes)); });
+               [self, id, bytes = std::move(bytes)]() mutable { self->OnReply(id, std::move(bytes)); });
   };
   try {
     handler_->Handle(std::move(message), std::move(done));
@@ -332,26 +429,132 @@ void Session::Dispatch(v1::Envelope message) {
   }
 }
 
-void Session::OnReply(std::string frame) {
+void Session::OnReply(std::uint64_t id, std::string frame) {
   --in_service_;
   if (phase_ == Phase::kClosed) return;
-  if (!frame.empty()) Enqueue(std::move(frame));
+  if (!frame.empty()) {
+    // Replies wait for a client that may not read: their bytes are bounded per connection (one
+    // reply always fits) and server-wide; one that would pass a bound is refused, not queued.
+    std::string refusal;
+    bool charged = false;
+    {
+      std::lock_guard lock(write_mu_);
+      if (queued_bytes_ > 0 && queued_bytes_ + frame.size() > options_->max_queued_bytes) {
+        refusal = "the reply (" + std::to_string(frame.size()) + " bytes) is not sent: this connection has " +
+                  std::to_string(queued_bytes_) + " bytes of replies the client has not read, its limit is " +
+                  Mib(options_->max_queued_bytes) + " (--max-queued-mib-per-connection)";
+      } else if (const auto& budget = options_->outbound_budget; budget && !budget->TryCharge(frame.size())) {
+        refusal = "the reply (" + std::to_string(frame.size()) + " bytes) is not sent: the server holds " +
+                  std::to_string(budget->used()) + " bytes of replies its clients have not read, its limit is " +
+                  Mib(budget->limit()) + " (" + budget->flag() + ")";
+      } else {
+        charged = options_->outbound_budget != nullptr;
+      }
+    }
+    if (!refusal.empty()) {
+      frame.clear();
+      frame.shrink_to_fit();
+      SendLocal(proto::MakeErrorReply(id, Status::ResourceExhausted(refusal)), "send_queue", "");
+    } else {
+      Enqueue(std::move(frame), charged);
+    }
+  }
   Pump();
 }
 
 void Session::SendLocal(const v1::Envelope& reply, std::string kind, std::string experiment) {
   if (phase_ == Phase::kClosed) return;
-  auto frame = proto::EncodeFrame(reply, options_->max_message_bytes);
-  Log(std::move(kind), std::move(experiment), 0.0, Outcome(reply));
+  v1::Envelope cut = reply;
+  CutErrorText(cut, kMaxEchoedBytes);
+  auto frame = proto::EncodeFrame(cut, options_->max_message_bytes);
+  Log(std::move(kind), std::move(experiment), 0.0, Outcome(cut));
   if (frame.ok()) Enqueue(std::move(frame).value());
 }
 
-void Session::Enqueue(std::string frame) {
+void Session::Enqueue(std::string frame, bool charged) {
   {
     std::lock_guard lock(write_mu_);
+    if (write_closed_) {
+      if (charged) options_->outbound_budget->Release(frame.size());
+      return;
+    }
+    if (!charged && options_->outbound_budget) options_->outbound_budget->ForceCharge(frame.size());
+    queued_bytes_ += frame.size();
     send_queue_.push_back(std::move(frame));
   }
   if (PushStarted started = WriteNext(Lane::kNetwork)) started();
+}
+
+void Session::ReleaseQueuedLocked(std::size_t bytes) {
+  queued_bytes_ -= bytes;
+  if (options_->outbound_budget) options_->outbound_budget->Release(bytes);
+}
+
+bool Session::AccountInbound() {
+  const std::size_t held = decoder_.buffered_bytes();
+  inbound_peak_ = std::max(inbound_peak_, held);
+  if (held == 0) {
+    if (message_started_) {
+      message_started_ = false;
+      message_timer_.cancel();
+    }
+  } else if (!message_started_) {
+    message_started_ = true;
+    message_timer_.expires_after(options_->message_timeout);
+    message_timer_.async_wait([self = shared_from_this()](const boost::system::error_code& ec) {
+      if (!ec) self->OnMessageTimer();
+    });
+  }
+  const auto& budget = options_->inbound_budget;
+  if (!budget) return true;
+  const std::size_t want = held > kFreeInboundBytes ? held - kFreeInboundBytes : 0;
+  if (want <= inbound_charged_) {
+    budget->Release(inbound_charged_ - want);
+    inbound_charged_ = want;
+    return true;
+  }
+  if (budget->TryCharge(want - inbound_charged_)) {
+    inbound_charged_ = want;
+    return true;
+  }
+  SendLocal(proto::MakeErrorReply(
+                0, Status::ResourceExhausted("the server's buffer for unfinished messages is full (its limit is " +
+                                             Mib(budget->limit()) + ", " + budget->flag() + "): a message of which " +
+                                             std::to_string(held) + " bytes came is refused")),
+            "stream", "");
+  BeginClose("the buffer for unfinished messages is full");
+  ReleaseInbound();
+  return false;
+}
+
+// Lets go of the unfinished message (the decoder is renewed: its buffer is freed) and its charge.
+// Messages decoded before it are answered by the close, which has begun (or finished) by now.
+void Session::ReleaseInbound() {
+  if (inbound_charged_ > 0) options_->inbound_budget->Release(inbound_charged_);
+  inbound_charged_ = 0;
+  if (decoder_.buffered_bytes() > 0 && !decoder_.has_message()) decoder_ = proto::FrameDecoder(options_->max_message_bytes);
+  message_started_ = false;
+  message_timer_.cancel();
+}
+
+void Session::OnMessageTimer() {
+  if (phase_ != Phase::kAwaitingHello && phase_ != Phase::kReady) return;
+  if (!message_started_ || message_timer_.expiry() > asio::steady_timer::clock_type::now()) return;
+  if (!reading_) {
+    // The server paused reading (backpressure): the client could not finish; not its time.
+    message_timer_.expires_after(options_->message_timeout);
+    message_timer_.async_wait([self = shared_from_this()](const boost::system::error_code& ec) {
+      if (!ec) self->OnMessageTimer();
+    });
+    return;
+  }
+  SendLocal(proto::MakeErrorReply(0, Status::Unavailable(
+                                         "a message must arrive whole within " + Seconds(options_->message_timeout) +
+                                         " of its first byte (--message-timeout): " +
+                                         std::to_string(decoder_.buffered_bytes()) + " bytes of it came")),
+            "timeout", "");
+  BeginClose("message timeout");
+  ReleaseInbound();
 }
 
 void Session::QueuePush(PendingPush push) {
@@ -395,7 +598,7 @@ void Session::DropPushes() {
 
 bool Session::HasRoom() const {
   std::lock_guard lock(write_mu_);
-  return in_service_ + send_queue_.size() < options_->send_queue_limit;
+  return in_service_ + send_queue_.size() < options_->send_queue_limit && queued_bytes_ < options_->max_queued_bytes;
 }
 
 bool Session::Writing() const {
@@ -417,6 +620,7 @@ void Session::OnRead(const boost::system::error_code& ec, std::size_t n) {
     // The client has said all it will; answer what it asked, then close.
     peer_finished_ = true;
     (void)decoder_.Feed(std::string_view(read_buffer_.get(), n));
+    if (!AccountInbound()) return;
     Pump();
     return;
   }
@@ -426,6 +630,7 @@ void Session::OnRead(const boost::system::error_code& ec, std::size_t n) {
   }
   // A framing error is reported by Pump through decoder_.failed().
   (void)decoder_.Feed(std::string_view(read_buffer_.get(), n));
+  if (!AccountInbound()) return;
   if (phase_ == Phase::kReady) Touch();
   Pump();
 }
@@ -470,7 +675,9 @@ PushStarted Session::WriteNext(Lane here) {
 void Session::BookWriteLocked(Lane lane, PushStarted& started) {
   constexpr std::size_t kMaxRepliesPerWrite = 4;
   writing_frames_.clear();
+  writing_reply_bytes_ = 0;
   while (lane == Lane::kNetwork && !send_queue_.empty() && writing_frames_.size() < kMaxRepliesPerWrite) {
+    writing_reply_bytes_ += send_queue_.front().size();
     writing_frames_.push_back(std::move(send_queue_.front()));
     send_queue_.pop_front();
   }
@@ -516,6 +723,8 @@ void Session::OnWrite(Lane lane, const boost::system::error_code& ec) {
   {
     std::lock_guard lock(write_mu_);
     writing_ = false;
+    ReleaseQueuedLocked(writing_reply_bytes_);
+    writing_reply_bytes_ = 0;
     push = std::move(writing_push_);
     writing_push_ = nullptr;
     frames.swap(writing_frames_);
@@ -567,9 +776,22 @@ void Session::OnTimer() {
       BeginClose("handshake timeout");
       return;
     case Phase::kReady:
+      if (unauthenticated_ && Clock::now() - ready_at_ >= options_->unauthenticated_timeout) {
+        SendLocal(proto::MakeErrorReply(0, Status::Unavailable("a connection without a token (role none) is closed " +
+                                                               Seconds(options_->unauthenticated_timeout) +
+                                                               " after its hello (--unauthenticated-timeout)"),
+                                        "token"),
+                  "timeout", "");
+        BeginClose("unauthenticated timeout");
+        return;
+      }
       if (const auto idle_since = Clock::now() - LastActivity(); idle_since < options_->idle_timeout) {
-        ArmTimer(std::chrono::duration_cast<std::chrono::milliseconds>(options_->idle_timeout - idle_since) +
-                 std::chrono::milliseconds(1));
+        auto next = std::chrono::duration_cast<std::chrono::milliseconds>(options_->idle_timeout - idle_since);
+        if (unauthenticated_) {
+          next = std::min(next, std::chrono::duration_cast<std::chrono::milliseconds>(
+                                    ready_at_ + options_->unauthenticated_timeout - Clock::now()));
+        }
+        ArmTimer(next + std::chrono::milliseconds(1));
         return;
       }
       if (in_service_ > 0) {
@@ -617,11 +839,16 @@ void Session::MaybeFinishClose() {
 void Session::CloseNow() {
   if (phase_ == Phase::kClosed) return;
   phase_ = Phase::kClosed;
+  std::deque<std::string> unsent;  // freed outside the lock
   {
     std::lock_guard lock(write_mu_);
     write_closed_ = true;
+    // What the client never read is let go of now, not when the last reference goes.
+    for (const std::string& frame : send_queue_) ReleaseQueuedLocked(frame.size());
+    unsent.swap(send_queue_);
   }
   timer_.cancel();
+  ReleaseInbound();
   stream_.Close();  // shuts the socket down: a bulk write in flight fails at once
   if (bulk_socket_) {
     asio::post(bulk_socket_->get_executor(), [self = shared_from_this()] {

@@ -1,5 +1,6 @@
 // The command line of tunnelsight-server:
 //   tunnelsight-server --db FILE [--listen HOST:PORT] [--threads N] [--tokens FILE [--require-read-token]]
+//                      [limits: --max-connections N --message-timeout S ... (Usage())]
 // ParseFlags is pure parsing; LoadAccessPolicy reads the token file the flags name. Thread-safe.
 #pragma once
 
@@ -23,8 +24,17 @@ struct Flags {
   // nobody may write.
   std::filesystem::path tokens_file;
   bool require_read_token = false;  // --require-read-token: reading needs a token too
+  bool create_db = false;  // --create-db: make --db a new database when missing or empty (docs/store.md)
   // --tls-cert FILE --tls-key FILE (both or neither): serve TLS only.
   std::filesystem::path tls_cert_file, tls_key_file;
+  // Limits (proto/README.md "Timeouts and flow control"; net::SessionOptions says what each does).
+  unsigned max_connections = 0;             // --max-connections N; 0: (open-files limit - 64) / descriptors each
+  unsigned message_timeout_s = 30;          // --message-timeout S: a message arrives whole within S s of its first byte
+  unsigned unauthenticated_timeout_s = 10;  // --unauthenticated-timeout S: role none is closed S s after its hello
+  unsigned max_buffered_mib = 256;          // --max-buffered-mib N: unfinished messages, server-wide
+  unsigned max_queued_mib = 512;            // --max-queued-mib N: replies clients have not read, server-wide
+  unsigned max_queued_mib_per_connection = 128;  // --max-queued-mib-per-connection N
+  unsigned max_string_bytes = 1024;         // --max-string-bytes N: any string of a request
   bool help = false;
 };
 

@@ -24,8 +24,10 @@ class ConnectionRegistry {
   ConnectionRegistry(const ConnectionRegistry&) = delete;
   ConnectionRegistry& operator=(const ConnectionRegistry&) = delete;
 
-  // Tracks `session`; false (not tracked) once DrainAll or StopAll has been called.
-  bool Add(const std::shared_ptr<Session>& session);
+  enum class Added { kYes, kClosed, kFull };
+  // Tracks `session`: kYes; not tracked: kClosed once DrainAll or StopAll has been called, kFull
+  // when `max_sessions` (0: no limit) are tracked already.
+  Added Add(const std::shared_ptr<Session>& session, std::size_t max_sessions = 0);
   // Forgets `session`; a no-op when it is not tracked.
   void Remove(const Session* session);
   std::size_t size() const;

@@ -1,10 +1,13 @@
 // The listener: accepts connections on one TCP endpoint and starts a Session for each, every socket
 // on its own strand (make_strand(io_context)), like Beast's advanced_server listener. A failed
-// accept (e.g. out of file descriptors) is logged and retried after a short pause.
+// accept (e.g. out of file descriptors) is retried after a short pause and logged at most once a
+// second, with the number of failures since the last line.
 //
 // Thread-safety: Start and Close may be called from any thread. The io_context must outlive it.
 #pragma once
 
+#include <chrono>
+#include <cstddef>
 #include <memory>
 
 #include "ts/net/asio.h"
@@ -45,6 +48,9 @@ class Listener : public std::enable_shared_from_this<Listener> {
   std::shared_ptr<ConnectionRegistry> registry_;
   boost::asio::ip::tcp::endpoint local_endpoint_;
   bool closed_ = false;  // on strand_
+  // Accept failures not logged yet, and when the last line was written (on strand_).
+  std::size_t unlogged_failures_ = 0;
+  std::chrono::steady_clock::time_point last_failure_log_{};
 };
 
 }  // namespace ts::net

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -24,7 +25,9 @@ struct RequestLogEntry {
 std::string FormatRequestLog(const RequestLogEntry& entry);
 
 // `value` as is when it is a plain word ([A-Za-z0-9._:/+-]+), else double-quoted with \" \\ and
-// \xNN escapes; "-" when empty.
+// \xNN escapes; "-" when empty. A value longer than kMaxLogValueBytes is cut there and quoted,
+// with its full size noted ("...(62914560 bytes)"), so that one line stays short.
+inline constexpr std::size_t kMaxLogValueBytes = 256;
 std::string LogValue(std::string_view value);
 
 // Receives finished log lines (no newline). Must be thread-safe.

@@ -15,6 +15,18 @@
 // in-flight replies, and drops unsent pushes at once (streams stop, replies finish). Pushes may be
 // written by the threads of SessionOptions::bulk_io, replies always by the network threads.
 //
+// Limits (each refusal is an ErrorReply naming the limit and its server flag; proto/README.md
+// "Timeouts and flow control"): a message must arrive whole within message_timeout of its first
+// byte; bytes of unfinished messages beyond the first kFreeInboundBytes of each connection are
+// charged to inbound_budget, and a connection that would pass it is refused and closed; every
+// string of a request is at most max_string_bytes (else an error naming the field, the connection
+// stays usable); replies queued for the client are at most max_queued_bytes per connection and
+// charged to outbound_budget: a reply that would pass either is replaced by an ErrorReply
+// (RESOURCE_EXHAUSTED) and reading pauses while the connection is at its own limit; a connection
+// beyond max_connections is told so and closed; a connection of role none is closed
+// unauthenticated_timeout after its Hello. Error texts sent and logged are cut to
+// kMaxEchoedBytes. What a closed connection queued is released at the close.
+//
 // Writes: one in flight per connection, on one of two lanes: the network lane (the strand, through
 // the socket) or the bulk lane (a strand of bulk_io, through the second descriptor). A write's
 // completion books the next one on its own lane, so a stream of keyframes on the bulk lane never
@@ -41,6 +53,7 @@
 #include <vector>
 
 #include "ts/auth/token_table.h"
+#include "ts/net/byte_budget.h"
 #include "ts/net/asio.h"
 #include "ts/net/connection.h"
 #include "ts/net/request_log.h"
@@ -60,6 +73,22 @@ struct SessionOptions {
   // Replies queued or being computed, at most; reading pauses at the limit.
   std::size_t send_queue_limit = 16;
   std::size_t max_message_bytes = proto::kMaxMessageBytes;
+  // A message must arrive whole within this once its first byte has (a trickle does not hold a
+  // connection and its buffer for ever); time spent with reading paused by the server is not counted.
+  std::chrono::milliseconds message_timeout{30'000};
+  // A connection whose Hello got role none (no token on a --require-read-token server) is closed
+  // this long after its Hello, active or not: it may do nothing, so it holds no slot for long.
+  std::chrono::milliseconds unauthenticated_timeout{10'000};
+  // Every string field of a request (names, ids, paths; not `bytes` fields), at most.
+  std::size_t max_string_bytes = 1024;
+  // Bytes of replies queued for one connection (framed, not yet written), at most.
+  std::size_t max_queued_bytes = std::size_t{128} << 20;
+  // Server-wide budgets (ts/net/byte_budget.h), shared by every session; null: unbounded.
+  std::shared_ptr<ByteBudget> inbound_budget;   // unfinished messages
+  std::shared_ptr<ByteBudget> outbound_budget;  // queued replies
+  // Connections served at once, at most (0: no limit); beyond it a connection gets an ErrorReply
+  // (UNAVAILABLE) naming the limit, then the close.
+  std::size_t max_connections = 0;
   LogSink log;  // empty: no request log
   // Checks Hello.token ("" when the client sent none) and says what it grants; an error refuses
   // the connection (its message is sent). Called on a network thread: fast and thread-safe.
@@ -100,6 +129,12 @@ class Session : public std::enable_shared_from_this<Session> {
   // "127.0.0.1:50312".
   const std::string& peer() const { return peer_; }
 
+  // Bytes of an unfinished message each connection may hold without charging inbound_budget (one
+  // read's worth: small requests never wait on the budget).
+  static constexpr std::size_t kFreeInboundBytes = 64 * 1024;
+  // Error messages sent and logged are cut to this many bytes (with a note of the full size).
+  static constexpr std::size_t kMaxEchoedBytes = 1024;
+
  private:
   enum class Phase { kAwaitingHello, kReady, kClosing, kClosed };
   enum class Lane { kNetwork, kBulk };
@@ -118,10 +153,18 @@ class Session : public std::enable_shared_from_this<Session> {
   void Handle(v1::Envelope message);
   void Greet(const v1::Envelope& message);
   void Dispatch(v1::Envelope message);
-  void OnReply(std::string frame);
+  void OnReply(std::uint64_t id, std::string frame);
+  // Charges inbound_budget with what the decoder holds now (beyond kFreeInboundBytes) and keeps the
+  // message deadline; false when the connection was refused (an error is queued, the close begun).
+  bool AccountInbound();
+  void ReleaseInbound();
+  void OnMessageTimer();
+  // Removes `bytes` of replies from queued_bytes_ and outbound_budget. Under write_mu_.
+  void ReleaseQueuedLocked(std::size_t bytes);
   // Frames `reply` and queues it, logging it as the answer to a `kind` message.
   void SendLocal(const v1::Envelope& reply, std::string kind, std::string experiment);
-  void Enqueue(std::string frame);
+  // Queues a framed reply; `charged`: its bytes are already charged to outbound_budget.
+  void Enqueue(std::string frame, bool charged = false);
   // From any thread (PushChannel::PushParts): queues the push; calls nothing back from here.
   void QueuePush(PendingPush push);
   // Stops taking pushes and drops those queued (told kDropped). On the strand.
@@ -159,6 +202,12 @@ class Session : public std::enable_shared_from_this<Session> {
   std::unique_ptr<boost::asio::ip::tcp::socket> bulk_socket_;
   bool transport_ready_ = false;  // TLS handshake done (at once for plain TCP): messages may flow
   boost::asio::steady_timer timer_;
+  boost::asio::steady_timer message_timer_;  // the deadline of the message being received
+  bool message_started_ = false;             // the decoder holds part of a message
+  std::size_t inbound_charged_ = 0;          // charged to inbound_budget
+  std::size_t inbound_peak_ = 0;             // the most the decoder held since it was last renewed
+  bool unauthenticated_ = false;             // its Hello got role none
+  std::chrono::steady_clock::time_point ready_at_;  // when its Hello was answered
   // The last read or write completed (kReady), in steady_clock ticks: written by both lanes.
   std::atomic<std::chrono::steady_clock::rep> last_activity_{0};
   HandlerFactory factory_;
@@ -183,6 +232,8 @@ class Session : public std::enable_shared_from_this<Session> {
   bool accepting_pushes_ = false;       // from the Hello's answer until the close begins
   bool write_closed_ = false;           // CloseNow ran: nothing more is written
   std::deque<std::string> send_queue_;  // framed replies, oldest first
+  std::size_t queued_bytes_ = 0;        // of the replies in send_queue_ and being written
+  std::size_t writing_reply_bytes_ = 0; // of the replies in writing_frames_
   std::deque<PendingPush> pushes_;      // unsent pushes, at most one per key, oldest first
   bool writing_ = false;
   // Owned by the lane whose write is in flight (writing_), untouched by the other.
