@@ -161,8 +161,10 @@ FieldModel::MeasuredFields FieldModel::MeasuredAt(double t_s, std::span<const Fi
   const auto own = OwnValues(fields);
   if (std::none_of(own.begin(), own.end(), [](bool b) { return b; })) return {};
   if (const auto knot = knot_cache_->At(t_s)) return knot->measured;
+  // Between knots: only the quantities these fields need.
   return internal::PrepareMeasured(
-      *experiment_, t_s, internal::MeasuredContext{options_.method, options_.interpolation, cache_, calibration_, derivation_});
+      *experiment_, t_s, internal::MeasuredContext{options_.method, options_.interpolation, cache_, calibration_, derivation_},
+      own);
 }
 
 namespace {
@@ -212,14 +214,28 @@ Status FieldModel::QuantitiesOnGrid(double t_s, std::span<const Field> fields, c
       [&](std::size_t p) { return grid.origin.x + static_cast<double>(p / per_section) * grid.spacing.x; }, out);
 }
 
-FieldModel::TemperatureErrorBasis FieldModel::TemperatureErrorAt(double t_s) const {
-  if (const auto knot = knot_cache_->At(t_s); knot && knot->temperature_error_rate)
-    return {knot->temperature_sites, knot->temperature_error_rate->Get()};
-  auto live = internal::LiveSamples(TemperatureSamples(*experiment_, t_s));
-  if (!live.ok()) return {};
-  const double rate = internal::TemperatureErrorRate(options_.method, *live, options_.interpolation,
-                                                     experiment_->info.tunnel.height_m);
-  return {std::move(live).value(), rate};
+FieldModel::ErrorBasis FieldModel::ErrorBasisAt(double t_s, const MeasuredFields& measured) const {
+  // The rates of the data knot at or before t (the first after it before the record), kept by the
+  // knot cache: a frame loop between two knots leaves sensors out once, not once a frame. The
+  // live sites change only at knots (dropouts are bridged), so the knot's are t's.
+  const auto after = std::upper_bound(knots_s_.begin(), knots_s_.end(), t_s);
+  const auto knot =
+      knots_s_.empty() ? nullptr : knot_cache_->At(after == knots_s_.begin() ? *after : *std::prev(after));
+  ErrorBasis basis;
+  if (knot && knot->temperature_error_rate) {
+    basis.temperature_sites = knot->temperature_sites;
+    basis.temperature_rate = knot->temperature_error_rate->Get();
+  } else if (auto live = internal::LiveSamples(TemperatureSamples(*experiment_, t_s)); live.ok()) {
+    basis.temperature_rate = internal::TemperatureErrorRate(options_.method, *live, options_.interpolation,
+                                                            experiment_->info.tunnel.height_m);
+    basis.temperature_sites = std::move(live).value();
+  }
+  for (std::size_t q = 0; q < kMeasuredQuantities; ++q) {
+    if (!measured[q]) continue;
+    const auto& at_knot = knot ? knot->measured[q] : nullptr;
+    basis.quantity_rates[q] = (at_knot ? at_knot : measured[q])->error_rate();
+  }
+  return basis;
 }
 
 namespace {
@@ -239,6 +255,7 @@ void FillErrors(const std::array<bool, kMeasuredQuantities>& own,
                 const std::array<std::shared_ptr<const internal::MeasuredField>, kMeasuredQuantities>& measured,
                 const Calibration& calibration, const DerivationParams& derivation, double t_s,
                 const std::vector<PointSample>& temperature_sites, double temperature_rate,
+                const std::array<double, kMeasuredQuantities>& quantity_rates,
                 std::span<const float> temperature, const Distances& distances,
                 std::vector<float>& temperature_error, std::array<std::vector<float>, kMeasuredQuantities>& out) {
   const std::size_t n = temperature.size();
@@ -251,8 +268,7 @@ void FillErrors(const std::array<bool, kMeasuredQuantities>& own,
     out[q].resize(n);
     if (measured[q]) {
       distances(std::span<const PointSample>(measured[q]->live()), std::span<float>(out[q]));
-      const double rate = measured[q]->error_rate();
-      for (float& e : out[q]) e = internal::ToFieldValue(rate * e);
+      for (float& e : out[q]) e = internal::ToFieldValue(quantity_rates[q] * e);
       continue;
     }
     const CorrelationFit& fit = calibration[q].At(t_s);
@@ -268,16 +284,18 @@ void FillErrors(const std::array<bool, kMeasuredQuantities>& own,
 
 void FieldModel::ErrorsAt(double t_s, std::span<const Field> fields, const MeasuredFields& measured,
                           std::span<const Vec3> points, std::span<const float> temperature, ErrorValues& out) const {
-  const TemperatureErrorBasis basis = TemperatureErrorAt(t_s);
-  FillErrors(OwnValues(fields), measured, *calibration_, derivation_, t_s, basis.sites, basis.rate, temperature,
+  const ErrorBasis basis = ErrorBasisAt(t_s, measured);
+  FillErrors(OwnValues(fields), measured, *calibration_, derivation_, t_s, basis.temperature_sites,
+             basis.temperature_rate, basis.quantity_rates, temperature,
              [&](std::span<const PointSample> sites, std::span<float> d) { internal::NearestDistances(sites, points, d); },
              out.temperature, out.quantities);
 }
 
 void FieldModel::ErrorsOnGrid(double t_s, std::span<const Field> fields, const MeasuredFields& measured,
                               const GridSpec& grid, std::span<const float> temperature, ErrorValues& out) const {
-  const TemperatureErrorBasis basis = TemperatureErrorAt(t_s);
-  FillErrors(OwnValues(fields), measured, *calibration_, derivation_, t_s, basis.sites, basis.rate, temperature,
+  const ErrorBasis basis = ErrorBasisAt(t_s, measured);
+  FillErrors(OwnValues(fields), measured, *calibration_, derivation_, t_s, basis.temperature_sites,
+             basis.temperature_rate, basis.quantity_rates, temperature,
              [&](std::span<const PointSample> sites, std::span<float> d) { internal::NearestDistances(sites, grid, d); },
              out.temperature, out.quantities);
 }
@@ -420,10 +438,11 @@ Result<FieldModel::Instant> FieldModel::InstantAt(double t_s, std::span<const Fi
   return internal::GuardAllocation([&]() -> Result<Instant> {
     Instant out;
     const auto knot = knot_cache_->At(t_s);
-    if (knot && knot->pile) {  // InterpolateAt's pile path, with the interpolator already built
+    if (knot && knot->pile) {  // InterpolateAt's pile (and trend over pile) path, already prepared
       TS_RETURN_IF_ERROR(internal::CheckPoints(points));
       out.temperature.reserve(points.size());
       for (const Vec3& p : points) out.temperature.push_back(*knot->pile->At(p));
+      if (knot->flame) knot->flame->Apply(points, out.temperature);
     } else {
       auto temperature = InterpolateAt(options_.method, knot ? knot->temperature : TemperatureSamples(*experiment_, t_s),
                                        points, options_.interpolation, cache_.get());
@@ -560,17 +579,24 @@ Conditions FieldModel::ConditionsAt(double t_s, const Vec3& position) const {
   return ConditionsAlong(std::span<const TimedPoint>(&one, 1)).front();
 }
 
-std::vector<Conditions> FieldModel::ConditionsAlong(std::span<const TimedPoint> walk) const {
-  const Conditions ambient{derivation_.ambient_temperature_c, derivation_.ambient_o2_pct, 0,
-                           derivation_.ambient_co2_pct,       0, experiment_->info.thresholds.max_visibility_m};
+Conditions FieldModel::Ambient() const {
+  return {derivation_.ambient_temperature_c, derivation_.ambient_o2_pct, 0, derivation_.ambient_co2_pct, 0,
+          experiment_->info.thresholds.max_visibility_m};
+}
+
+Result<PointValues> FieldModel::AlongWalk(std::span<const TimedPoint> walk, std::span<const Field> fields) const {
   std::vector<double> times;
   std::vector<Vec3> points;
   for (const auto& p : walk) {
     times.push_back(p.time_s);
     points.push_back(p.position);
   }
-  auto v = AtEach(times, kDoseFields, points);
-  std::vector<Conditions> out(walk.size(), ambient);
+  return AtEach(times, fields, points);
+}
+
+std::vector<Conditions> FieldModel::ConditionsAlong(std::span<const TimedPoint> walk) const {
+  std::vector<Conditions> out(walk.size(), Ambient());
+  auto v = AlongWalk(walk, kDoseFields);
   if (!v.ok()) return out;
   for (std::size_t i = 0; i < walk.size(); ++i)
     out[i] = {(*v)[0][i], (*v)[1][i], (*v)[2][i], (*v)[3][i], (*v)[4][i], (*v)[5][i]};
@@ -578,21 +604,14 @@ std::vector<Conditions> FieldModel::ConditionsAlong(std::span<const TimedPoint> 
 }
 
 FieldModel::ConditionsBand FieldModel::BandAlong(std::span<const TimedPoint> walk, double sigmas) const {
+  // The dose fields (kDoseFields' order), then their error estimates in the same order.
   constexpr Field kBandFields[] = {Field::kTemperature,      Field::kO2,      Field::kCo,      Field::kCo2,
                                    Field::kOpticalDensity,   Field::kVisibility, Field::kTemperatureError,
                                    Field::kO2Error,          Field::kCoError, Field::kCo2Error,
                                    Field::kOpticalDensityError, Field::kVisibilityError};
-  const Conditions ambient{derivation_.ambient_temperature_c, derivation_.ambient_o2_pct, 0,
-                           derivation_.ambient_co2_pct,       0, experiment_->info.thresholds.max_visibility_m};
-  ConditionsBand band{std::vector<Conditions>(walk.size(), ambient), std::vector<Conditions>(walk.size(), ambient),
-                      std::vector<Conditions>(walk.size(), ambient)};
-  std::vector<double> times;
-  std::vector<Vec3> points;
-  for (const auto& p : walk) {
-    times.push_back(p.time_s);
-    points.push_back(p.position);
-  }
-  auto v = AtEach(times, kBandFields, points);
+  const std::vector<Conditions> ambient(walk.size(), Ambient());
+  ConditionsBand band{ambient, ambient, ambient};
+  auto v = AlongWalk(walk, kBandFields);
   if (!v.ok()) return band;
   const double k = std::isfinite(sigmas) ? std::max(0.0, sigmas) : 1.0;
   const double max_visibility = experiment_->info.thresholds.max_visibility_m;

@@ -17,23 +17,26 @@ constexpr std::size_t kMaxSlots = 1 << 16;
 
 }  // namespace
 
-std::array<std::shared_ptr<const MeasuredField>, kMeasuredQuantities> PrepareMeasured(const Experiment& e, double t_s,
-                                                                                      const MeasuredContext& context) {
+std::array<std::shared_ptr<const MeasuredField>, kMeasuredQuantities> PrepareMeasured(
+    const Experiment& e, double t_s, const MeasuredContext& context, const std::array<bool, kMeasuredQuantities>& which) {
   std::array<std::shared_ptr<const MeasuredField>, kMeasuredQuantities> out;
+  if (!context.calibration) return out;
   auto temperature = SamplesAt(e.sensors, Quantity::kTemperature, t_s);
   std::vector<Vec3> at;
   for (MeasuredQuantity q : kAllMeasuredQuantities) {
     const std::size_t i = static_cast<std::size_t>(q);
-    const std::vector<PointSample> samples = MeasuredSamples(e, q, t_s);
-    if (samples.empty() || !context.calibration) continue;
+    if (!which[i]) continue;
+    auto live = LiveSamples(MeasuredSamples(e, q, t_s));
+    if (!live.ok()) continue;
     at.clear();
-    for (const auto& s : samples) at.push_back(s.position);
+    for (const auto& s : *live) at.push_back(s.position);
     // A sensor whose position the interpolation refuses has no temperature: the instant keeps
     // the correlation alone for that quantity (as with no live sensor).
     auto t_at = InterpolateAt(context.method, temperature, at, context.options, context.cache.get());
     if (!t_at.ok()) continue;
     const QuantityCalibration& cal = (*context.calibration)[i];
-    auto field = MeasuredField::Prepare(q, samples, *t_at, cal.At(t_s), cal.residual_radius_m, context.derivation,
+    auto field = MeasuredField::Prepare(q, std::move(live).value(), *t_at, cal.At(t_s), cal.residual_radius_m,
+                                        context.derivation,
                                         DefaultFitRules(q, e.info.tunnel.length_m), e.info.tunnel.height_m);
     if (field) out[i] = std::make_shared<const MeasuredField>(std::move(*field));
   }
@@ -46,9 +49,13 @@ std::shared_ptr<const KnotInstant> PrepareKnot(const Experiment& e, double t_s, 
   auto live = LiveSamples(k->temperature);
   if (!live.ok()) {
     k->temperature_live = live.status();
-  } else if (context.method == InterpolationMethod::kPile && context.options.pile_x_tolerance_m > 0 &&
-             std::isfinite(context.options.pile_x_tolerance_m)) {
-    k->pile.emplace(*live, context.options.pile_x_tolerance_m);
+  } else if (const InterpolationOptions& o = context.options;
+             o.pile_x_tolerance_m > 0 && std::isfinite(o.pile_x_tolerance_m) &&
+             (context.method == InterpolationMethod::kPile ||
+              (context.method == InterpolationMethod::kTrend && o.trend_background == InterpolationMethod::kPile &&
+               CheckTrendOptions(o.trend).ok()))) {
+    k->pile.emplace(*live, o.pile_x_tolerance_m);
+    if (context.method == InterpolationMethod::kTrend) k->flame = FlameTrend::Fit(*live, o.trend);
   }
   if (live.ok()) {
     k->temperature_sites = *live;
@@ -56,7 +63,9 @@ std::shared_ptr<const KnotInstant> PrepareKnot(const Experiment& e, double t_s, 
         [sites = *live, method = context.method, options = context.options, h = e.info.tunnel.height_m] {
           return TemperatureErrorRate(method, sites, options, h);
         });
-    k->measured = PrepareMeasured(e, t_s, context);
+    std::array<bool, kMeasuredQuantities> every;
+    every.fill(true);
+    k->measured = PrepareMeasured(e, t_s, context, every);  // kept for whichever fields come later
   }
   return k;
 }

@@ -24,6 +24,7 @@
 #include "ts/core/gas_calibration.h"
 #include "ts/core/interpolation.h"
 #include "ts/core/pile_interpolation.h"
+#include "ts/core/trend_interpolation.h"
 #include "ts/status.h"
 
 namespace ts::core::internal {
@@ -38,15 +39,19 @@ struct MeasuredContext {
   DerivationParams derivation;
 };
 
-// Each measured quantity's field at t (null where no sample is live), its fit's prior the
-// calibration's window at t, on the temperature interpolated at the sensors.
-std::array<std::shared_ptr<const MeasuredField>, kMeasuredQuantities> PrepareMeasured(const Experiment& e, double t_s,
-                                                                                      const MeasuredContext& context);
+// The field at t of each measured quantity `which` marks (null where no sample is live, or not
+// asked for), its fit's prior the calibration's window at t, on the temperature interpolated at
+// the sensors.
+std::array<std::shared_ptr<const MeasuredField>, kMeasuredQuantities> PrepareMeasured(
+    const Experiment& e, double t_s, const MeasuredContext& context, const std::array<bool, kMeasuredQuantities>& which);
 
 struct KnotInstant {
   std::vector<PointSample> temperature;  // SamplesAt(temperature): every sensor with a value at t
   Status temperature_live;               // LiveSamples' verdict on them
-  std::optional<PileInterpolator> pile;  // for the pile method, when temperature_live is OK
+  // For the pile method, and for trend over pile, when temperature_live is OK: the interpolator
+  // built from the live samples, and trend's flame fitted to them.
+  std::optional<PileInterpolator> pile;
+  std::optional<FlameTrend> flame;
   std::vector<PointSample> temperature_sites;  // the live ones, when temperature_live is OK
   std::shared_ptr<const LazyRate> temperature_error_rate;  // error_estimate.h, when live
   std::array<std::shared_ptr<const MeasuredField>, kMeasuredQuantities> measured;  // PrepareMeasured

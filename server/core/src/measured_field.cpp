@@ -43,25 +43,6 @@ std::vector<double> Thinned(std::span<const double> knots, std::size_t n) {
   return out;
 }
 
-// The trend samples of the quantity at the given instants: each live sensor's value, with the
-// basis of the interpolated temperature at it. An instant without temperature is skipped.
-std::vector<TrendSample> TrendSamples(const Experiment& e, MeasuredQuantity q, const DerivationParams& params,
-                                      const TemperatureAt& temperature, std::span<const double> instants) {
-  std::vector<TrendSample> out;
-  std::vector<Vec3> at;
-  for (double t : instants) {
-    auto live = LiveSamples(MeasuredSamples(e, q, t));
-    if (!live.ok()) continue;
-    at.clear();
-    for (const auto& s : *live) at.push_back(s.position);
-    auto temps = temperature(t, at);
-    if (!temps.ok()) continue;
-    for (std::size_t i = 0; i < live->size(); ++i)
-      out.push_back({CorrelationBasis(q, (*temps)[i], params), (*live)[i].position.x, (*live)[i].value});
-  }
-  return out;
-}
-
 // One instant's live samples of a quantity with their trend samples (basis from the temperature).
 struct InstantSamples {
   std::vector<PointSample> live;
@@ -79,6 +60,16 @@ std::optional<InstantSamples> SamplesOfInstant(const Experiment& e, MeasuredQuan
   InstantSamples out{std::move(live).value(), {}};
   for (std::size_t i = 0; i < out.live.size(); ++i)
     out.trend.push_back({CorrelationBasis(q, (*temps)[i], params), out.live[i].position.x, out.live[i].value});
+  return out;
+}
+
+// The trend samples of the quantity at the given instants (SamplesOfInstant's, together).
+std::vector<TrendSample> TrendSamples(const Experiment& e, MeasuredQuantity q, const DerivationParams& params,
+                                      const TemperatureAt& temperature, std::span<const double> instants) {
+  std::vector<TrendSample> out;
+  for (double t : instants)
+    if (const auto instant = SamplesOfInstant(e, q, params, temperature, t))
+      out.insert(out.end(), instant->trend.begin(), instant->trend.end());
   return out;
 }
 
@@ -261,22 +252,14 @@ Calibration CalibrateExperiment(const Experiment& e, const DerivationParams& par
   return out;
 }
 
-std::optional<MeasuredField> MeasuredField::Prepare(MeasuredQuantity q, std::span<const PointSample> samples,
+std::optional<MeasuredField> MeasuredField::Prepare(MeasuredQuantity q, std::vector<PointSample> live,
                                                     std::span<const double> temperature, const CorrelationFit& prior,
                                                     double residual_radius_m, const DerivationParams& params,
                                                     const FitRules& rules, double error_length_m) {
+  if (live.empty() || temperature.size() != live.size()) return std::nullopt;
   std::vector<TrendSample> trend;
-  std::vector<PointSample> live;
-  for (std::size_t i = 0; i < samples.size() && i < temperature.size(); ++i) {
-    const auto& s = samples[i];
-    if (!std::isfinite(s.value) || !std::isfinite(s.position.x) || !std::isfinite(s.position.y) ||
-        !std::isfinite(s.position.z) || std::abs(s.position.x) > kMaxCoordinateM ||
-        std::abs(s.position.y) > kMaxCoordinateM || std::abs(s.position.z) > kMaxCoordinateM)
-      continue;
-    live.push_back(s);
-    trend.push_back({CorrelationBasis(q, temperature[i], params), s.position.x, s.value});
-  }
-  if (live.empty()) return std::nullopt;
+  for (std::size_t i = 0; i < live.size(); ++i)
+    trend.push_back({CorrelationBasis(q, temperature[i], params), live[i].position.x, live[i].value});
   const CorrelationFit fit = FitCorrelation(q, trend, prior.correlation, rules);
   auto error_rate = std::make_shared<const LazyRate>(
       [q, live, trend, prior = prior.correlation, rules, error_length_m, residual_radius_m] {

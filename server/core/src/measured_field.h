@@ -46,10 +46,11 @@ Calibration CalibrateExperiment(const Experiment& e, const DerivationParams& par
 
 class MeasuredField {
  public:
-  // nullopt when no sample is live. `temperature` holds the interpolated temperature at each of
-  // `samples` (same order); `prior` is the fit of the instant's window; `error_length_m` the
-  // error estimate's fallback length (error_estimate.h; the tunnel height).
-  static std::optional<MeasuredField> Prepare(MeasuredQuantity q, std::span<const PointSample> samples,
+  // `live` are the instant's live samples (LiveSamples'), `temperature` the interpolated temperature
+  // at each (same order); `prior` is the fit of the instant's window; `error_length_m` the error
+  // estimate's fallback length (error_estimate.h; the tunnel height). nullopt when `live` is empty
+  // or the sizes differ.
+  static std::optional<MeasuredField> Prepare(MeasuredQuantity q, std::vector<PointSample> live,
                                               std::span<const double> temperature, const CorrelationFit& prior,
                                               double residual_radius_m, const DerivationParams& params,
                                               const FitRules& rules, double error_length_m);

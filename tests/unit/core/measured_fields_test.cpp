@@ -58,6 +58,19 @@ void AddAnalysers(Experiment& e, Quantity q, const Truth& truth) {
     }
 }
 
+// The first case: thermocouples at 75 degC, analysers reading CO 3,500 ppm, CO2 4.2 % and
+// O2 16.1 % everywhere.
+Experiment UniformGases() {
+  Experiment e = Tunnel(UniformTemperature);
+  AddAnalysers(e, Quantity::kCo, [](const Vec3&) { return 3500; });
+  AddAnalysers(e, Quantity::kCo2, [](const Vec3&) { return 4.2; });
+  AddAnalysers(e, Quantity::kO2, [](const Vec3&) { return 16.1; });
+  return e;
+}
+
+// A person standing at `at` from t0 to t1.
+std::vector<Waypoint> Standing(const Vec3& at, double t0, double t1) { return {{at, t0}, {at, t1}}; }
+
 // Between and beyond the analysers: off-centre, between stations, beyond the end stations, low and
 // high (within the thermocouples' heights).
 std::vector<Vec3> Probes() {
@@ -86,10 +99,7 @@ TEST(MeasuredFieldsTest, AtALiveAnalyserTheFieldIsItsMeasurement) {
 }
 
 TEST(MeasuredFieldsTest, UniformGasesHoldBetweenAndBeyondTheAnalysers) {
-  Experiment e = Tunnel(UniformTemperature);
-  AddAnalysers(e, Quantity::kCo, [](const Vec3&) { return 3500; });
-  AddAnalysers(e, Quantity::kCo2, [](const Vec3&) { return 4.2; });
-  AddAnalysers(e, Quantity::kO2, [](const Vec3&) { return 16.1; });
+  const Experiment e = UniformGases();
   auto m = *FieldModel::Create(e);
   ExpectWithinOnePercent(m, Field::kCo, [](const Vec3&) { return 3500; });
   ExpectWithinOnePercent(m, Field::kCo2, [](const Vec3&) { return 4.2; });
@@ -163,13 +173,10 @@ TEST(MeasuredFieldsTest, ASightLineThroughUniformSmokeEndsWhereTheClosedFormSays
 }
 
 TEST(MeasuredFieldsTest, ADoseInUniformMeasuredGasesMatchesTheClosedForm) {
-  Experiment e = Tunnel(UniformTemperature);
-  AddAnalysers(e, Quantity::kCo, [](const Vec3&) { return 3500; });
-  AddAnalysers(e, Quantity::kCo2, [](const Vec3&) { return 4.2; });
-  AddAnalysers(e, Quantity::kO2, [](const Vec3&) { return 16.1; });
+  const Experiment e = UniformGases();
   auto m = *FieldModel::Create(e);
   DoseQuery q;
-  q.route = {{{50, 0, 1.6}, 100.0}, {{50, 0, 1.6}, 700.0}};
+  q.route = Standing({50, 0, 1.6}, 100, 700);
   auto d = QueryRouteDose(m, q);
   ASSERT_TRUE(d.ok()) << d.status().message();
   const DoseRates r = RatesPerMinute({3500, 4.2, 16.1, 75}, DoseOptions{});
@@ -329,13 +336,10 @@ TEST(ErrorEstimateTest, OneAnalyserGivesAFiniteFallbackEstimate) {
 }
 
 TEST(ErrorEstimateTest, AnExactCaseHasANarrowBand) {
-  Experiment e = Tunnel(UniformTemperature);
-  AddAnalysers(e, Quantity::kCo, [](const Vec3&) { return 3500; });
-  AddAnalysers(e, Quantity::kCo2, [](const Vec3&) { return 4.2; });
-  AddAnalysers(e, Quantity::kO2, [](const Vec3&) { return 16.1; });
+  const Experiment e = UniformGases();
   auto m = *FieldModel::Create(e);
   DoseQuery q;
-  q.route = {{{50, 0, 1.6}, 100.0}, {{50, 0, 1.6}, 700.0}};
+  q.route = Standing({50, 0, 1.6}, 100, 700);
   q.band = true;
   auto d = *QueryRouteDose(m, q);
   ASSERT_TRUE(d.band.has_value());
@@ -348,7 +352,7 @@ TEST(ErrorEstimateTest, TheBandHoldsTheExpectedDoseAndTheEarliestCrossingComesFi
   AddAnalysers(e, Quantity::kCo, [](const Vec3& p) { return 3000 + 0.5 * (p.x - 50) * (p.x - 50); });
   auto m = *FieldModel::Create(e);
   DoseQuery q;
-  q.route = {{{40, 0, 1.6}, 100.0}, {{40, 0, 1.6}, 900.0}};
+  q.route = Standing({40, 0, 1.6}, 100, 900);
   q.band = true;
   auto d = *QueryRouteDose(m, q);
   ASSERT_TRUE(d.band && d.dose.fed_0_3 && d.band->earliest_fed_0_3);

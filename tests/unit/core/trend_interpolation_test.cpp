@@ -254,7 +254,9 @@ TEST(TrendInterpolation, RefusesBadOptions) {
   EXPECT_FALSE(InterpolateAt(InterpolationMethod::kTrend, Stations(FlamedField), {{{1, 0, 1}}}, o).ok());
 }
 
-TEST(TrendInterpolation, FieldModelTakesTheSceneFromTheExperiment) {
+// The flamed field sampled by thermocouple stations at t = 0 and 10 s, in an experiment stating
+// the scene's fire and ventilation.
+Experiment FlamedExperiment() {
   Experiment e;
   e.info.tunnel = Scene().tunnel;
   e.info.fire = Scene().fire;
@@ -267,6 +269,11 @@ TEST(TrendInterpolation, FieldModelTakesTheSceneFromTheExperiment) {
     sensor.series = {{0, 10}, {static_cast<float>(s.value), static_cast<float>(s.value)}};
     e.sensors.push_back(sensor);
   }
+  return e;
+}
+
+TEST(TrendInterpolation, FieldModelTakesTheSceneFromTheExperiment) {
+  const Experiment e = FlamedExperiment();
   auto model = FieldModel::Create(e);
   ASSERT_TRUE(model.ok());
   const Field temperature[] = {Field::kTemperature};
@@ -274,6 +281,21 @@ TEST(TrendInterpolation, FieldModelTakesTheSceneFromTheExperiment) {
   auto v = model->At(5, temperature, flame);
   ASSERT_TRUE(v.ok());
   EXPECT_GT((*v)[0][0], 400);  // pile alone reads the 92 and 112 m stations: under 200 degC there
+}
+
+TEST(TrendInterpolation, AWalkThroughTheFlameAtAKnotEqualsTheProbe) {
+  // AtEach at a data knot takes the knot cache's prepared pile and flame: the same as At's own fit.
+  const Experiment e = FlamedExperiment();
+  auto model = FieldModel::Create(e);
+  ASSERT_TRUE(model.ok());
+  const Field temperature[] = {Field::kTemperature};
+  const std::vector<Vec3> points{{103, 0, 1.2}, {101, 0.5, 0.4}, {60, 0, 3}};
+  const std::vector<double> at_knot(points.size(), 10.0);
+  auto walk = model->AtEach(at_knot, temperature, points);
+  auto probe = model->At(10, temperature, points);
+  ASSERT_TRUE(walk.ok() && probe.ok());
+  EXPECT_GT((*probe)[0][0], 400);
+  for (std::size_t i = 0; i < points.size(); ++i) EXPECT_DOUBLE_EQ((*walk)[0][i], (*probe)[0][i]) << i;
 }
 
 }  // namespace

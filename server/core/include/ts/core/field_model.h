@@ -160,12 +160,14 @@ class FieldModel {
     std::vector<float> temperature;
     QuantityValues quantities;
   };
-  // The temperature's live sensors at t and its error rate there (error_estimate.h).
-  struct TemperatureErrorBasis {
-    std::vector<PointSample> sites;
-    double rate = 0;
+  // The temperature's live sensors at t, its error rate, and each measured field's (error_estimate.h),
+  // taken at the data knot at or before t.
+  struct ErrorBasis {
+    std::vector<PointSample> temperature_sites;
+    double temperature_rate = 0;
+    std::array<double, kMeasuredQuantities> quantity_rates{};  // where `measured` has a field
   };
-  TemperatureErrorBasis TemperatureErrorAt(double t_s) const;
+  ErrorBasis ErrorBasisAt(double t_s, const MeasuredFields& measured) const;
   // The error estimates at `points` (or on `grid`) of an instant whose temperatures are `temperature`.
   void ErrorsAt(double t_s, std::span<const Field> fields, const MeasuredFields& measured,
                 std::span<const Vec3> points, std::span<const float> temperature, ErrorValues& out) const;
@@ -175,6 +177,10 @@ class FieldModel {
   // error fields, the error estimates (`errors` may be null when none is asked for).
   void DeriveWith(std::span<const Field> fields, std::span<const float> temperature, const QuantityValues& quantities,
                   const ErrorValues* errors, std::vector<std::span<float>> out) const;
+  // Clean ambient air: what a walk meets where nothing is known.
+  Conditions Ambient() const;
+  // `fields` at each point of a walk, through AtEach.
+  Result<PointValues> AlongWalk(std::span<const TimedPoint> walk, std::span<const Field> fields) const;
   // Interpolated temperature, quantity values and error estimates at `points` at one instant;
   // AtEach evaluates each data knot once for the points of both intervals it bounds.
   struct Instant {
