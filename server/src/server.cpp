@@ -22,6 +22,7 @@
 #include "ts/store/experiment_store.h"
 #include "ts/stream/server_clock.h"
 #include "ts/stream/stream_server.h"
+#include "ts/work/fair_scheduler.h"
 
 namespace ts::server {
 namespace {
@@ -62,7 +63,7 @@ struct Server::Impl {
   std::optional<asio::executor_work_guard<asio::io_context::executor_type>> work{io.get_executor()};
   // After the io_context, so that tasks a forced stop abandoned (holding sessions, sockets and
   // strands) are destroyed while it still exists. Two lanes (stream_server.h): requests, streaming.
-  std::unique_ptr<asio::thread_pool> request_workers;
+  std::unique_ptr<work::FairScheduler> request_workers;
   std::unique_ptr<asio::thread_pool> stream_workers;
   std::shared_ptr<net::Listener> listener;
   std::vector<std::thread> io_threads;
@@ -135,15 +136,18 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
   service_options.experiment_changed = [raw = impl.get()](const std::string& name) { raw->ExperimentChanged(name); };
   impl->service = std::make_unique<service::Service>(*impl->store, std::move(service_options));
   const auto threads_per_pool = static_cast<std::size_t>(WorkerCount(config.worker_threads));
-  impl->request_workers = std::make_unique<asio::thread_pool>(threads_per_pool);
+  work::SchedulerOptions scheduler;
+  scheduler.run_slots = threads_per_pool;
+  impl->request_workers = std::make_unique<work::FairScheduler>(scheduler);
   impl->stream_workers = std::make_unique<asio::thread_pool>(threads_per_pool);
   if (config.session.server_version == net::SessionOptions{}.server_version) {
     config.session.server_version = std::string("tunnelsight-server/") + TS_VERSION;
   }
 
-  // Requests, frames and encodings run on the worker pool; the session's `done` posts the reply
-  // back to its strand. Scene, session and clock requests are the stream server's; the rest go on
-  // to the service with the connection's role.
+  // Requests run on the fair scheduler, a lane per connection (ts/work/fair_scheduler.h); frames
+  // and encodings on the streaming pool. The session's `done` posts the reply back to its strand.
+  // Scene, session and clock requests are the stream server's; the rest go on to the service with
+  // the connection's role.
   auto post_to = [](asio::thread_pool* workers) {
     return [workers](std::function<void()> task) {
       asio::post(*workers, [task = std::move(task)] {
@@ -158,7 +162,7 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
   // Scenes and queries share one experiment cache and one field-model cache: an experiment is
   // loaded, and its interpolation prepared, once.
   impl->streams = std::make_unique<stream::StreamServer>(*impl->service, impl->service->cache(), impl->service->models(),
-                                                         stream::StreamServer::Lanes{post_to(impl->request_workers.get()),
+                                                         stream::StreamServer::Lanes{impl->request_workers->Lanes(),
                                                                                      post_to(impl->stream_workers.get())},
                                                          stream::MonotonicClock().AsFunction(), config.stream);
   config.session.bulk_io = nullptr;
@@ -208,8 +212,7 @@ void Server::Shutdown() {
   s.streams->Shutdown();
   // After a drain nothing is queued; after a forced stop, queued requests are dropped unanswered.
   // Requests first: one may still book streaming work (a scene's first keyframe) as it finishes.
-  if (!drained) s.request_workers->stop();
-  s.request_workers->join();
+  s.request_workers->Stop(/*drain=*/drained);
   if (!drained) s.stream_workers->stop();
   s.stream_workers->join();
 

@@ -10,6 +10,7 @@
 #include "interpolation_input.h"
 #include "knot_instants.h"
 #include "measured_field.h"
+#include "ts/checkpoint.h"
 #include "ts/core/pile_interpolation.h"
 
 namespace ts::core {
@@ -511,6 +512,8 @@ Result<PointValues> FieldModel::AtEach(std::span<const double> times, std::span<
   std::vector<float> temperature;
   std::optional<Instant> carried;  // the next group's values at its start, from its shared knot
   for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+    // A long walk runs in pieces: another client's request may go first, a cancelled one stops.
+    if (!Checkpoint()) return Cancelled();
     const Group& g = groups[gi];
     const double ta = g.ta, tb = g.tb;
     group.clear();

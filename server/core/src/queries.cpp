@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "ts/checkpoint.h"
+
 namespace ts::core {
 namespace {
 
@@ -76,11 +78,14 @@ Result<DoseAnswer> QueryRouteDose(const FieldModel& model, const DoseQuery& q) {
   const Scaling scale = ScalingOf(info);
   if (!q.band) {
     const std::vector<Conditions> conditions = model.ConditionsAlong(*walk);
+    // A walk stopped half way holds ambient conditions beyond the stop: never an answer.
+    if (!Checkpoint()) return Cancelled();
     return DoseAnswer{IntegrateDose(*walk, conditions, q.dose, q.rule, scale.time), scale.full_scale(), std::nullopt};
   }
   if (!(q.band_sigmas >= 0) || !std::isfinite(q.band_sigmas))
     return Status::InvalidArgument("band: sigmas must be a finite number >= 0");
   const FieldModel::ConditionsBand conditions = model.BandAlong(*walk, q.band_sigmas);
+  if (!Checkpoint()) return Cancelled();
   DoseAnswer answer{IntegrateDose(*walk, conditions.expected, q.dose, q.rule, scale.time), scale.full_scale(),
                     DoseBand{}};
   const RouteDose low = IntegrateDose(*walk, conditions.low, q.dose, q.rule, scale.time);
@@ -124,6 +129,7 @@ Result<SweepAnswer> QuerySweep(const FieldModel& model, const DoseQuery& query, 
   for (std::size_t i = 0; i < count; ++i) {
     // The last start is to_s itself when it is one: a rounding above it does not drop it.
     const double start = std::min(to_s, from_s + static_cast<double>(i) * every_s);
+    if (!Checkpoint()) return Cancelled();
     q.start_time_s = start;
     auto dose = QueryRouteDose(model, q);
     if (!dose.ok()) return dose.status();

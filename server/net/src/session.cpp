@@ -377,6 +377,7 @@ void Session::Greet(const v1::Envelope& message) {
   ready_at_ = Clock::now();
   try {
     handler_ = factory_(context, std::make_shared<Channel>(shared_from_this()));
+    abandon_ = handler_;
   } catch (const std::exception& e) {
     SendLocal(proto::MakeErrorReply(id, Status::Internal(std::string("cannot serve this connection: ") + e.what())),
               "hello", "");
@@ -860,6 +861,9 @@ void Session::CloseNow() {
   // them until its (aborted) completion runs, on either lane.
   DropPushes();
   if (auto handler = std::move(handler_)) handler->Closed();
+  // Nobody reads this connection's replies any more: the work still queued for it can go.
+  if (auto handler = abandon_.lock()) handler->Abandoned();
+  abandon_.reset();
   registry_->Remove(this);
 }
 

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <array>
+#include <span>
 #include <string>
 #include <utility>
+
+#include "ts/checkpoint.h"
 
 namespace ts::service {
 namespace {
@@ -40,9 +43,18 @@ RequestError FromCoreError(const Status& status, std::string_view fallback) {
 }
 
 Checked<ProbeAnswer> RunProbe(const core::FieldModel& model, const ProbeSpec& spec) {
-  auto values = model.At(spec.time_s, spec.fields, spec.points);
-  if (!values.ok()) return FromCoreError(values.status(), "");
-  ProbeAnswer answer{std::move(values).value(), {}};
+  // In blocks, with a checkpoint between them: 10,000 points are several pieces of work, each point's
+  // values the same as in one call.
+  constexpr std::size_t kBlock = 1'000;
+  core::PointValues values(spec.fields.size());
+  const std::span<const core::Vec3> points(spec.points);
+  for (std::size_t begin = 0; begin == 0 || begin < points.size(); begin += kBlock) {
+    if (begin > 0 && !Checkpoint()) return RequestError{Cancelled(), ""};
+    auto block = model.At(spec.time_s, spec.fields, points.subspan(begin, std::min(kBlock, points.size() - begin)));
+    if (!block.ok()) return FromCoreError(block.status(), "");
+    for (std::size_t f = 0; f < values.size(); ++f) values[f].insert(values[f].end(), (*block)[f].begin(), (*block)[f].end());
+  }
+  ProbeAnswer answer{std::move(values), {}};
   for (core::Field f : spec.fields) answer.sources.push_back(model.SourceAt(spec.time_s, f));
   return answer;
 }

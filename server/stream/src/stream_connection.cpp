@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "ts/auth/access.h"
+#include "ts/checkpoint.h"
 #include "ts/proto/envelope.h"
 #include "ts/service/metadata.h"
 #include "ts/service/request_context.h"
@@ -53,7 +54,10 @@ std::string SessionKey(const std::string& name) { return "session:" + name; }
 
 StreamConnection::StreamConnection(std::shared_ptr<StreamServer::Core> core, net::ConnectionContext context,
                                    std::shared_ptr<net::PushChannel> channel)
-    : core_(std::move(core)), context_(std::move(context)), channel_(std::move(channel)) {}
+    : core_(std::move(core)),
+      context_(std::move(context)),
+      channel_(std::move(channel)),
+      lane_(core_->open_request_lane()) {}
 
 StreamConnection::~StreamConnection() { Closed(); }
 
@@ -77,7 +81,14 @@ void StreamConnection::Handle(v1::Envelope request, net::ReplyCallback done) {
     done(std::move(reply));
     return;
   }
-  core_->post_request([self = shared_from_this(), request = std::move(request), done = std::move(done)]() mutable {
+  // `done` is shared by the task and its drop: the lane calls exactly one of them.
+  auto reply_to = std::make_shared<net::ReplyCallback>(std::move(done));
+  auto dropped = [reply_to, id] {
+    v1::Envelope cancelled = Error(Cancelled(), "");
+    cancelled.set_request_id(id);
+    (*reply_to)(std::move(cancelled));
+  };
+  lane_->Post([self = shared_from_this(), request = std::move(request), reply_to]() mutable {
     After after;
     v1::Envelope reply;
     try {
@@ -87,9 +98,9 @@ void StreamConnection::Handle(v1::Envelope request, net::ReplyCallback done) {
       after = nullptr;
     }
     reply.set_request_id(request.request_id());
-    done(std::move(reply));
+    (*reply_to)(std::move(reply));
     if (after) after();
-  });
+  }, std::move(dropped));
 }
 
 v1::Envelope StreamConnection::Serve(const v1::Envelope& request, After& after) {
@@ -485,6 +496,8 @@ void StreamConnection::PushState(const SessionSnapshot& state) {
   *push.mutable_session_state() = ToProto(state);
   channel_->Push(SessionKey(state.name), push, nullptr);
 }
+
+void StreamConnection::Abandoned() { lane_->Cancel(); }
 
 void StreamConnection::Closed() {
   std::map<std::string, Membership> memberships;

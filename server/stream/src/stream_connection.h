@@ -41,6 +41,7 @@ class StreamConnection final : public net::ConnectionHandler,
 
   void Handle(v1::Envelope request, net::ReplyCallback done) override;
   void Closed() override;
+  void Abandoned() override;
   void OnSessionState(const SessionSnapshot& state) override;
 
  private:
@@ -115,6 +116,7 @@ class StreamConnection final : public net::ConnectionHandler,
   const std::shared_ptr<StreamServer::Core> core_;
   const net::ConnectionContext context_;
   const std::shared_ptr<net::PushChannel> channel_;
+  const std::shared_ptr<work::Lane> lane_;  // this connection's requests, in order
 
   std::mutex mu_;
   bool closed_ = false;                                  // guarded by mu_

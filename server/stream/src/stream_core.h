@@ -14,12 +14,12 @@
 namespace ts::stream {
 
 struct StreamServer::Core {
-  Core(service::Service& s, service::ExperimentCache& e, service::FieldModelCache& m, StreamServer::Post r,
+  Core(service::Service& s, service::ExperimentCache& e, service::FieldModelCache& m, work::LaneFactory r,
        StreamServer::Post p, ServerClock n, StreamOptions o)
       : service(s),
         experiments(e),
         models(m),
-        post_request(std::move(r)),
+        open_request_lane(std::move(r)),
         post(std::move(p)),
         now(std::move(n)),
         options(o),
@@ -29,7 +29,7 @@ struct StreamServer::Core {
   service::Service& service;
   service::ExperimentCache& experiments;
   service::FieldModelCache& models;
-  StreamServer::Post post_request;  // the requests' lane
+  work::LaneFactory open_request_lane;  // each connection's requests
   StreamServer::Post post;          // the streaming lane
   ServerClock now;
   StreamOptions options;

@@ -20,6 +20,7 @@
 #include "ts/store/experiment_store.h"
 #include "ts/stream/stream_server.h"
 #include "ts/testing/temp_dir.h"
+#include "ts/work/direct_lanes.h"
 
 namespace ts::stream {
 namespace {
@@ -110,7 +111,7 @@ class StreamPushOrderTest : public ::testing::Test {
     ASSERT_TRUE(store_->Import(*testing::SampleExperiment()).ok());
     service_ = std::make_unique<service::Service>(*store_);
     streams_ = std::make_unique<StreamServer>(*service_, service_->cache(), service_->models(),
-                                              StreamServer::Lanes{tasks_.Post(), tasks_.Post()},
+                                              StreamServer::Lanes{work::DirectLanes(tasks_.Post()), tasks_.Post()},
                                               [] { return 100.0; });
     channel_ = std::make_shared<ScriptedChannel>();
     handler_ = streams_->MakeHandler(net::ConnectionContext{}, channel_);

@@ -92,6 +92,11 @@ class ConnectionHandler {
   // shuts down): pushes are dropped from now on, and requests already handed over still get their
   // replies. Called once; the handler should stop its streams and let go of what it holds.
   virtual void Closed() = 0;
+  // The connection is closed for good (after Closed): no reply can reach the client any more, so
+  // work still queued or running for it may be dropped or stopped; the `done` of a request it drops
+  // must still be called (its reply goes nowhere). Called at most once, on the strand, as long as
+  // the handler is alive. The default keeps computing what was asked.
+  virtual void Abandoned() {}
 };
 
 // Makes the handler of a connection whose handshake succeeded. Called on the connection's strand.

@@ -12,7 +12,8 @@
 // ErrorReply, never a silent disconnect: a framing error, a stream that ends inside a message, or a
 // missing Hello is answered, then the connection closes. Timeouts: no Hello within handshake_timeout, or nothing sent,
 // received or computed for idle_timeout, gets an ErrorReply and a close; a close waits at most close_grace for
-// in-flight replies, and drops unsent pushes at once (streams stop, replies finish). Pushes may be
+// in-flight replies, and drops unsent pushes at once (streams stop, replies finish); once closed for
+// good the handler is told Abandoned(), so that work nobody will read is dropped. Pushes may be
 // written by the threads of SessionOptions::bulk_io, replies always by the network threads.
 //
 // Limits (each refusal is an ErrorReply naming the limit and its server flag; proto/README.md
@@ -212,6 +213,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::atomic<std::chrono::steady_clock::rep> last_activity_{0};
   HandlerFactory factory_;
   std::shared_ptr<ConnectionHandler> handler_;  // made after the Hello
+  std::weak_ptr<ConnectionHandler> abandon_;    // told Abandoned() at the close (handler_ is gone by then)
   std::shared_ptr<const SessionOptions> options_;
   std::shared_ptr<ConnectionRegistry> registry_;
   std::string peer_;

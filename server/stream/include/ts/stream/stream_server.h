@@ -6,7 +6,7 @@
 //
 // Threads: two worker lanes, never the network threads (only clock sync is answered where it
 // arrives, for its timestamps): a client's requests (what it waits for: queries, seeks, scene and
-// session changes) run on `lanes.requests`, the streaming work (frame computations, keyframe
+// session changes) run on the connection's lane from `lanes.requests`, the streaming work (frame computations, keyframe
 // bookkeeping, scene wake-ups) on `lanes.streaming`, so that no answer waits behind keyframes. One ticker
 // thread wakes scenes whose lookahead window moves while nothing else happens. Keyframes leave
 // through the connection's PushChannel under one replace key per scene, one push per scene in
@@ -31,6 +31,7 @@
 #include "ts/service/service.h"
 #include "ts/stream/scene_spec.h"
 #include "ts/stream/server_clock.h"
+#include "ts/work/lane.h"
 
 namespace ts::stream {
 
@@ -47,7 +48,9 @@ class StreamServer {
  public:
   using Post = std::function<void(std::function<void()>)>;
   struct Lanes {
-    Post requests;   // a client's requests and the service's work for them
+    // Each connection's requests and the service's work for them go to a lane of their own
+    // (ts/work/lane.h: fair between connections, cancelled once the connection is abandoned).
+    work::LaneFactory requests;
     Post streaming;  // frames, keyframe bookkeeping, ticks
   };
 
