@@ -5,6 +5,8 @@ add_library(ts_store
   src/series_blob.cpp
   src/migrate.cpp
   src/write_experiment.cpp
+  src/row_digest.cpp
+  src/stream_import.cpp
   src/read_experiment.cpp
   src/side_files.cpp
   src/sqlite_experiment_store.cpp

@@ -1,13 +1,16 @@
 #include "local_commands.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "text_format.h"
 #include "write_output.h"
 #include "ts/import/bundle.h"
+#include "ts/import/bundle_source.h"
 #include "ts/import/fds.h"
 
 namespace ts::cli {
@@ -33,18 +36,50 @@ Result<core::Tunnel> ParseTunnel(const std::string& text) {
   return core::Tunnel{v[0], v[1], v[2], "rectangular"};
 }
 
-void PrintImportedLocally(const core::Experiment& e, const std::string& db, std::ostream& out) {
+// What the CLI says of an in-memory import (FDS): the figures the store reports of a streamed one.
+store::ImportedExperiment Figures(const core::Experiment& e) {
+  store::ImportedExperiment out;
+  out.name = e.info.name;
+  out.sensor_count = e.sensors.size();
   double t0 = INFINITY, t1 = -INFINITY;
-  std::size_t samples = 0;
   for (const auto& s : e.sensors) {
     if (s.series.times_s.empty()) continue;
     t0 = std::min(t0, s.series.times_s.front());
     t1 = std::max(t1, s.series.times_s.back());
-    samples += s.series.values.size();
+    out.sample_count += s.series.values.size();
   }
-  out << "imported " << e.info.name << ": " << e.sensors.size() << " sensors, " << samples
-      << " samples, t = " << Fixed(std::isfinite(t0) ? t0 : 0, 1) << " .. " << Fixed(std::isfinite(t1) ? t1 : 0, 1)
-      << " s, into " << db << "\n";
+  out.start_time_s = std::isfinite(t0) ? t0 : 0;
+  out.end_time_s = std::isfinite(t1) ? t1 : 0;
+  return out;
+}
+
+void PrintImportedLocally(const store::ImportedExperiment& e, const std::string& db, std::ostream& out) {
+  out << "imported " << e.name << ": " << e.sensor_count << " sensors, " << e.sample_count
+      << " samples, t = " << Fixed(e.start_time_s, 1) << " .. " << Fixed(e.end_time_s, 1) << " s, into " << db
+      << "\n";
+}
+
+// A bundle is streamed into the store (BundleSource): the import holds a batch of rows, not the bundle.
+Result<store::ImportedExperiment> ImportBundle(const std::string& dir, store::ExperimentStore& store) {
+  auto source = import::BundleSource::Open(dir);
+  if (!source.ok()) return source.status();
+  return store.ImportFrom(**source, store::IfExists::kRefuse);
+}
+
+Result<store::ImportedExperiment> ImportFds(const Arguments& args, store::ExperimentStore& store,
+                                            std::vector<std::string>& notes) {
+  import::FdsOptions options;
+  if (auto it = args.options.find("tunnel"); it != args.options.end()) {
+    auto tunnel = ParseTunnel(it->second);
+    if (!tunnel.ok()) return tunnel.status();
+    options.tunnel = *tunnel;
+  }
+  if (auto it = args.options.find("name"); it != args.options.end()) options.name = it->second;
+  auto read = import::ReadFds(args.positional[0], args.positional[1], options);
+  if (!read.ok()) return read.status();
+  notes = std::move(read->notes);
+  TS_RETURN_IF_ERROR(store.Import(read->experiment));
+  return Figures(read->experiment);
 }
 
 Status Import(const Arguments& args, store::ExperimentStore& store, std::ostream& out) {
@@ -54,36 +89,19 @@ Status Import(const Arguments& args, store::ExperimentStore& store, std::ostream
                                        : "import takes one BUNDLE_DIR (or --fds CASE.fds CASE_devc.csv)");
   if (!fds && (args.options.count("tunnel") || args.options.count("name")))
     return Status::InvalidArgument("--tunnel and --name apply to import --fds only");
-  core::Experiment experiment;
   std::vector<std::string> notes;
-  if (fds) {
-    import::FdsOptions options;
-    if (auto it = args.options.find("tunnel"); it != args.options.end()) {
-      auto tunnel = ParseTunnel(it->second);
-      if (!tunnel.ok()) return tunnel.status();
-      options.tunnel = *tunnel;
-    }
-    if (auto it = args.options.find("name"); it != args.options.end()) options.name = it->second;
-    auto read = import::ReadFds(args.positional[0], args.positional[1], options);
-    if (!read.ok()) return read.status();
-    notes = std::move(read->notes);
-    experiment = std::move(read->experiment);
-  } else {
-    auto read = import::ReadBundle(args.positional[0]);
-    if (!read.ok()) return read.status();
-    experiment = std::move(*read);
-  }
-  TS_RETURN_IF_ERROR(store.Import(experiment));
+  auto imported = fds ? ImportFds(args, store, notes) : ImportBundle(args.positional[0], store);
+  if (!imported.ok()) return imported.status();
   if (args.flags.count("json")) {
     auto list = store.List();
     if (!list.ok()) return list.status();
     for (const auto& summary : *list) {
-      if (summary.name == experiment.info.name) PrintImported(summary, notes, "into " + *args.db, true, out);
+      if (summary.name == imported->name) PrintImported(summary, notes, "into " + *args.db, true, out);
     }
     return Status::Ok();
   }
   for (const auto& note : notes) out << "note: " << note << "\n";
-  PrintImportedLocally(experiment, *args.db, out);
+  PrintImportedLocally(*imported, *args.db, out);
   return Status::Ok();
 }
 

@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "bundle_rules.h"
 #include "experiment_toml.h"
 #include "sensors_csv.h"
 #include "series_table.h"
@@ -16,54 +17,33 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr char kToml[] = "experiment.toml";
-constexpr char kSensors[] = "sensors.csv";
-constexpr char kReadings[] = "readings.csv";
-constexpr char kSignals[] = "signals.csv";
-
-bool IsValidSignalName(std::string_view name) {
-  if (name.empty()) return false;
-  for (char c : name)
-    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
-  return true;
-}
-
 // Matches readings columns to sensors both ways and hands each sensor its series.
 Status AttachReadings(const fs::path& dir, const std::vector<SensorRow>& rows, SeriesTable& table,
                       std::vector<core::Sensor>& sensors) {
-  std::map<std::string_view, std::size_t> column_of;
-  for (std::size_t c = 0; c < table.columns.size(); ++c) column_of[table.columns[c]] = c;
-  std::set<std::string_view> ids;
-  for (const SensorRow& row : rows) ids.insert(row.sensor.id);
-  for (const std::string& column : table.columns)
-    if (!ids.contains(column))
-      return ErrorAt(dir / kReadings, 1, "column " + column + ": no sensor " + column + " in sensors.csv");
+  Result<std::vector<std::size_t>> sensor_of_column = MatchReadingsColumns(dir, rows, table.columns);
+  if (!sensor_of_column.ok()) return sensor_of_column.status();
+  std::vector<std::size_t> column_of_sensor(rows.size());
+  for (std::size_t c = 0; c < sensor_of_column->size(); ++c) column_of_sensor[(*sensor_of_column)[c]] = c;
 
   sensors.reserve(rows.size());
-  for (const SensorRow& row : rows) {
-    auto it = column_of.find(row.sensor.id);
-    if (it == column_of.end())
-      return ErrorAt(dir / kSensors, row.line, "sensor " + row.sensor.id + " has no column in readings.csv");
-    core::Sensor sensor = row.sensor;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    core::Sensor sensor = rows[i].sensor;
     sensor.series.times_s = table.times_s;
-    sensor.series.values = std::move(table.values[it->second]);
+    sensor.series.values = std::move(table.values[column_of_sensor[i]]);
     sensors.push_back(std::move(sensor));
   }
   return Status::Ok();
 }
 
 Status ReadSignals(const fs::path& dir, std::vector<core::Signal>& signals) {
-  const fs::path path = dir / kSignals;
+  const fs::path path = dir / kSignalsFile;
   std::error_code ec;
   if (!fs::exists(path, ec)) return Status::Ok();
   Result<SeriesTable> table = ReadSeriesTable(path);
   if (!table.ok()) return table.status();
-  for (std::size_t c = 0; c < table->columns.size(); ++c) {
-    const std::string& name = table->columns[c];
-    if (!IsValidSignalName(name))
-      return ErrorAt(path, 1, "column " + Quote(name) + ": signal names are lower case letters, digits and '_'");
-    signals.push_back({name, {table->times_s, std::move(table->values[c])}});
-  }
+  TS_RETURN_IF_ERROR(CheckSignalNames(path, table->columns));
+  for (std::size_t c = 0; c < table->columns.size(); ++c)
+    signals.push_back({table->columns[c], {table->times_s, std::move(table->values[c])}});
   return Status::Ok();
 }
 
@@ -125,13 +105,13 @@ Result<core::Experiment> ReadBundle(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return Status::NotFound(dir.string() + ": bundle folder not found");
   core::Experiment experiment;
-  Result<core::ExperimentInfo> info = ReadExperimentToml(dir / kToml);
+  Result<core::ExperimentInfo> info = ReadExperimentToml(dir / kTomlFile);
   if (!info.ok()) return info.status();
   experiment.info = std::move(info).value();
 
-  Result<std::vector<SensorRow>> rows = ReadSensorsCsv(dir / kSensors, experiment.info.tunnel);
+  Result<std::vector<SensorRow>> rows = ReadSensorsCsv(dir / kSensorsFile, experiment.info.tunnel);
   if (!rows.ok()) return rows.status();
-  Result<SeriesTable> readings = ReadSeriesTable(dir / kReadings);
+  Result<SeriesTable> readings = ReadSeriesTable(dir / kReadingsFile);
   if (!readings.ok()) return readings.status();
   TS_RETURN_IF_ERROR(AttachReadings(dir, *rows, *readings, experiment.sensors));
   TS_RETURN_IF_ERROR(ReadSignals(dir, experiment.signals));
@@ -149,13 +129,13 @@ Status WriteBundle(const core::Experiment& experiment, const fs::path& dir) {
   std::vector<std::pair<std::string, const core::Series*>> signals;
   for (const core::Signal& s : experiment.signals) signals.emplace_back(s.name, &s.series);
 
-  TS_RETURN_IF_ERROR(WriteTextFile(dir / kToml, FormatExperimentToml(experiment.info)));
-  TS_RETURN_IF_ERROR(WriteTextFile(dir / kSensors, FormatSensorsCsv(experiment.sensors)));
-  TS_RETURN_IF_ERROR(WriteTextFile(dir / kReadings, FormatSeriesTable(Widen(readings))));
-  if (!signals.empty()) return WriteTextFile(dir / kSignals, FormatSeriesTable(Widen(signals)));
+  TS_RETURN_IF_ERROR(WriteTextFile(dir / kTomlFile, FormatExperimentToml(experiment.info)));
+  TS_RETURN_IF_ERROR(WriteTextFile(dir / kSensorsFile, FormatSensorsCsv(experiment.sensors)));
+  TS_RETURN_IF_ERROR(WriteTextFile(dir / kReadingsFile, FormatSeriesTable(Widen(readings))));
+  if (!signals.empty()) return WriteTextFile(dir / kSignalsFile, FormatSeriesTable(Widen(signals)));
   // A stale signals.csv from an earlier export would otherwise be read back as this experiment's.
-  fs::remove(dir / kSignals, ec);
-  if (ec) return Status::IoError((dir / kSignals).string() + ": cannot remove: " + ec.message());
+  fs::remove(dir / kSignalsFile, ec);
+  if (ec) return Status::IoError((dir / kSignalsFile).string() + ": cannot remove: " + ec.message());
   return Status::Ok();
 }
 

@@ -3,69 +3,110 @@
 #include "text_file.h"
 
 namespace ts::import {
+namespace {
 
-Result<std::vector<CsvRecord>> ParseCsv(std::string_view text, const std::filesystem::path& path) {
-  constexpr std::string_view kBom = "\xEF\xBB\xBF";
-  if (text.substr(0, kBom.size()) == kBom) text.remove_prefix(kBom.size());
+constexpr std::string_view kBom = "\xEF\xBB\xBF";
 
-  std::vector<CsvRecord> records;
-  std::size_t line = 1;
-  std::size_t i = 0;
+bool EndsCell(char c) { return c == ',' || c == '\r' || c == '\n'; }
+
+}  // namespace
+
+CsvScanner::Outcome CsvScanner::Scan(std::string_view text, bool text_ends_file, std::size_t& pos, std::size_t& line,
+                                     CsvRecordView& out) {
   const std::size_t n = text.size();
-  while (i < n) {
-    CsvRecord record;
-    record.line = line;
-    std::string cell;
-    bool record_has_text = false;
-    bool at_cell_start = true;
-    bool ended_by_newline = false;
-    while (i < n) {
-      char c = text[i];
-      if (c == '"' && at_cell_start) {
-        const std::size_t quote_line = line;
-        ++i;
-        bool closed = false;
-        while (i < n) {
-          if (text[i] == '"') {
-            if (i + 1 < n && text[i + 1] == '"') {
-              cell += '"';
-              i += 2;
-              continue;
-            }
-            ++i;
-            closed = true;
-            break;
+  std::size_t i = pos;
+  std::size_t ln = line;
+  if (i >= n) return text_ends_file ? Outcome::kEnd : Outcome::kNeedMore;
+  scratch_.clear();
+  refs_.clear();
+  bool record_has_text = false;
+  bool ended_by_newline = false;
+  for (;;) {
+    // At the start of a cell.
+    if (i < n && text[i] == '"') {
+      const std::size_t quote_line = ln;
+      const std::size_t begin = scratch_.size();
+      ++i;
+      bool closed = false;
+      while (i < n) {
+        const char c = text[i];
+        if (c == '"') {
+          // A quote is doubled ("") or closes the field: the next byte says which.
+          if (i + 1 >= n && !text_ends_file) return Outcome::kNeedMore;
+          if (i + 1 < n && text[i + 1] == '"') {
+            scratch_ += '"';
+            i += 2;
+            continue;
           }
-          if (text[i] == '\n') ++line;
-          cell += text[i++];
+          ++i;
+          closed = true;
+          break;
         }
-        if (!closed) return ErrorAt(path, quote_line, "quoted field is never closed");
-        at_cell_start = false;
-        record_has_text = true;
-        continue;
-      }
-      if (c == ',') {
-        record.cells.push_back(std::move(cell));
-        cell.clear();
-        at_cell_start = true;
-        record_has_text = true;
+        if (c == '\n') ++ln;
+        scratch_ += c;
         ++i;
-        continue;
       }
-      if (c == '\r' || c == '\n') {
-        // CRLF, LF and a lone CR all end the line.
-        i += (c == '\r' && i + 1 < n && text[i + 1] == '\n') ? 2 : 1;
-        ++line;
-        ended_by_newline = true;
-        break;
+      if (!closed) {
+        if (!text_ends_file) return Outcome::kNeedMore;
+        open_quote_line_ = quote_line;
+        return Outcome::kOpenQuote;
       }
-      cell += c;
-      at_cell_start = false;
+      record_has_text = true;
+      // What follows the closing quote belongs to the cell too, literally (a quote included).
+      while (i < n && !EndsCell(text[i])) scratch_ += text[i++];
+      refs_.push_back({begin, scratch_.size() - begin, true});
+    } else {
+      const std::size_t begin = i;
+      while (i < n && !EndsCell(text[i])) ++i;
+      if (i > begin) record_has_text = true;
+      refs_.push_back({begin, i - begin, false});
+    }
+    if (i >= n) {
+      if (!text_ends_file) return Outcome::kNeedMore;
+      break;  // the file ends mid-record
+    }
+    const char c = text[i];
+    if (c == ',') {
       record_has_text = true;
       ++i;
+      continue;
     }
-    if (record_has_text) record.cells.push_back(std::move(cell));
-    record.ends_file_mid_line = !ended_by_newline;
+    // CRLF, LF and a lone CR all end the line; a CR at the end of the text may be half a CRLF.
+    if (c == '\r' && i + 1 >= n && !text_ends_file) return Outcome::kNeedMore;
+    i += (c == '\r' && i + 1 < n && text[i + 1] == '\n') ? 2 : 1;
+    ++ln;
+    ended_by_newline = true;
+    break;
+  }
+  out.line = line;
+  out.ends_file_mid_line = !ended_by_newline;
+  out.cells.clear();
+  // A line with no text at all (not even a comma) is a blank line: no cells.
+  if (record_has_text) {
+    for (const CellRef& r : refs_)
+      out.cells.push_back(r.in_scratch ? std::string_view(scratch_).substr(r.begin, r.size) : text.substr(r.begin, r.size));
+  }
+  pos = i;
+  line = ln;
+  return Outcome::kRecord;
+}
+
+Result<std::vector<CsvRecord>> ParseCsv(std::string_view text, const std::filesystem::path& path) {
+  if (text.substr(0, kBom.size()) == kBom) text.remove_prefix(kBom.size());
+  std::vector<CsvRecord> records;
+  CsvScanner scanner;
+  CsvRecordView view;
+  std::size_t pos = 0;
+  std::size_t line = 1;
+  for (;;) {
+    const CsvScanner::Outcome outcome = scanner.Scan(text, /*text_ends_file=*/true, pos, line, view);
+    if (outcome == CsvScanner::Outcome::kOpenQuote)
+      return ErrorAt(path, scanner.open_quote_line(), "quoted field is never closed");
+    if (outcome != CsvScanner::Outcome::kRecord) break;  // kEnd: the whole text is one file
+    CsvRecord record;
+    record.line = view.line;
+    record.cells.assign(view.cells.begin(), view.cells.end());
+    record.ends_file_mid_line = view.ends_file_mid_line;
     records.push_back(std::move(record));
   }
   return records;

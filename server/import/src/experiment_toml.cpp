@@ -15,6 +15,27 @@
 namespace ts::import {
 namespace {
 
+// toml++'s descriptions may quote the offending text raw, newline included ("saw 'tru\n'"): an
+// error message stays one line, its control characters escaped.
+std::string OneLine(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[(c >> 4) & 0xf];
+      out += kHex[c & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 // Reads one experiment.toml; every method returns the first broken rule as a Status.
 class InfoReader {
  public:
@@ -311,7 +332,7 @@ Result<core::ExperimentInfo> ReadExperimentToml(const std::filesystem::path& pat
     toml::table root = toml::parse(*text, path.string());
     return InfoReader(path).Read(root);
   } catch (const toml::parse_error& e) {
-    return ErrorAt(path, e.source().begin.line, "TOML syntax: " + std::string(e.description()));
+    return ErrorAt(path, e.source().begin.line, "TOML syntax: " + OneLine(e.description()));
   } catch (const std::exception& e) {
     return Status::Internal(path.string() + ": " + e.what());
   }

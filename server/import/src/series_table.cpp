@@ -4,7 +4,6 @@
 #include <limits>
 #include <set>
 
-#include "csv.h"
 #include "numbers.h"
 #include "text_file.h"
 
@@ -28,7 +27,7 @@ Status CheckHeader(const CsvRecord& header, const std::filesystem::path& path) {
   return Status::Ok();
 }
 
-Status CheckShape(const CsvRecord& row, std::size_t header_cells, const std::filesystem::path& path) {
+Status CheckShape(const CsvRecordView& row, std::size_t header_cells, const std::filesystem::path& path) {
   if (row.cells.empty()) return ErrorAt(path, row.line, "blank line");
   if (row.cells.size() == header_cells) return Status::Ok();
   std::string counts = std::to_string(row.cells.size()) + " cells, header has " + std::to_string(header_cells);
@@ -38,61 +37,122 @@ Status CheckShape(const CsvRecord& row, std::size_t header_cells, const std::fil
   return ErrorAt(path, row.line, why);
 }
 
+std::vector<std::size_t> Identity(std::size_t n) {
+  std::vector<std::size_t> slots(n);
+  for (std::size_t c = 0; c < n; ++c) slots[c] = c;
+  return slots;
+}
+
 }  // namespace
 
-Result<SeriesTable> ReadSeriesTable(const std::filesystem::path& path) {
-  Result<std::string> text = ReadTextFile(path);
-  if (!text.ok()) return text.status();
-  Result<std::vector<CsvRecord>> records = ParseCsv(*text, path);
-  if (!records.ok()) return records.status();
-  if (records->empty()) return ErrorAt(path, 1, "file is empty (expected a header starting with time_s)");
+SeriesTableReader::SeriesTableReader(std::unique_ptr<CsvFile> file, std::vector<std::string> columns, std::size_t rows)
+    : file_(std::move(file)), columns_(std::move(columns)), rows_(rows), slots_(Identity(columns_.size())) {}
 
-  const CsvRecord& header = records->front();
+Result<std::unique_ptr<SeriesTableReader>> SeriesTableReader::Open(const std::filesystem::path& path,
+                                                                   std::size_t read_bytes) {
+  auto file = CsvFile::Open(path, read_bytes);
+  if (!file.ok()) return file.status();
+  // The whole file first, as a reader of the whole text would: a quoted field left open anywhere
+  // is the error before the header's and the rows'.
+  CsvRecordView view;
+  CsvRecord header;
+  std::size_t records = 0;
+  for (;;) {
+    Result<bool> more = (*file)->Next(view);
+    if (!more.ok()) return more.status();
+    if (!*more) break;
+    if (records++ == 0) {
+      header.line = view.line;
+      header.cells.assign(view.cells.begin(), view.cells.end());
+    }
+  }
+  if (records == 0) return ErrorAt(path, 1, "file is empty (expected a header starting with time_s)");
   TS_RETURN_IF_ERROR(CheckHeader(header, path));
-  const std::size_t width = header.cells.size();
+  std::vector<std::string> columns(header.cells.begin() + 1, header.cells.end());
+  std::unique_ptr<SeriesTableReader> reader(new SeriesTableReader(std::move(file).value(), std::move(columns), records - 1));
+  TS_RETURN_IF_ERROR(reader->Rewind());
+  return reader;
+}
 
-  SeriesTable table;
-  table.columns.assign(header.cells.begin() + 1, header.cells.end());
-  table.values.assign(width - 1, {});
-  const std::size_t rows = records->size() - 1;
-  table.times_s.reserve(rows);
-  for (auto& column : table.values) column.reserve(rows);
+Status SeriesTableReader::Rewind() {
+  TS_RETURN_IF_ERROR(file_->Rewind());
+  have_previous_ = false;
+  Result<bool> header = file_->Next(record_);  // checked when the reader was opened
+  if (!header.ok()) return header.status();
+  return Status::Ok();
+}
 
-  std::size_t previous_line = 0;
-  for (std::size_t r = 1; r < records->size(); ++r) {
-    const CsvRecord& row = (*records)[r];
+Result<std::size_t> SeriesTableReader::Next(std::span<double> times, std::span<float> values, std::size_t stride) {
+  const std::filesystem::path& path = file_->path();
+  const std::size_t width = columns_.size() + 1;
+  std::size_t r = 0;
+  while (r < times.size()) {
+    Result<bool> more = file_->Next(record_);
+    if (!more.ok()) return more.status();
+    if (!*more) break;
+    const CsvRecordView& row = record_;
     TS_RETURN_IF_ERROR(CheckShape(row, width, path));
 
-    const std::string& time_cell = row.cells[0];
+    const std::string_view time_cell = row.cells[0];
     if (Trim(time_cell).empty()) return ErrorAt(path, row.line, "column time_s: time is missing");
     std::optional<double> t = ParseDouble(time_cell);
     if (!t) return ErrorAt(path, row.line, "column time_s: " + Quote(time_cell) + " is not a finite number");
-    if (!table.times_s.empty()) {
-      double prev = table.times_s.back();
-      if (*t == prev)
-        return ErrorAt(
-            path, row.line,
-            "column time_s: time " + FormatDouble(*t) + " repeats the time of line " + std::to_string(previous_line));
-      if (*t < prev)
+    if (have_previous_) {
+      if (*t == previous_time_)
+        return ErrorAt(path, row.line,
+                       "column time_s: time " + FormatDouble(*t) + " repeats the time of line " +
+                           std::to_string(previous_line_));
+      if (*t < previous_time_)
         return ErrorAt(path, row.line,
                        "column time_s: time " + FormatDouble(*t) + " does not increase (previous " +
-                           FormatDouble(prev) + " at line " + std::to_string(previous_line) + ")");
+                           FormatDouble(previous_time_) + " at line " + std::to_string(previous_line_) + ")");
     }
-    table.times_s.push_back(*t);
-    previous_line = row.line;
+    times[r] = *t;
+    have_previous_ = true;
+    previous_time_ = *t;
+    previous_line_ = row.line;
 
     for (std::size_t c = 1; c < width; ++c) {
-      const std::string& cell = row.cells[c];
-      if (IsMissingCell(cell)) {
-        table.values[c - 1].push_back(kMissing);
-        continue;
+      const std::string_view cell = row.cells[c];
+      float value = kMissing;
+      if (!IsMissingCell(cell)) {
+        std::optional<float> v = ParseFloat(cell);
+        if (!v) {
+          std::string_view why = ParseDouble(cell) ? " is out of the float32 range" : " is not a number";
+          return ErrorAt(path, row.line, "column " + columns_[c - 1] + ": " + Quote(cell) + std::string(why));
+        }
+        value = *v;
       }
-      std::optional<float> v = ParseFloat(cell);
-      if (!v) {
-        std::string_view why = ParseDouble(cell) ? " is out of the float32 range" : " is not a number";
-        return ErrorAt(path, row.line, "column " + table.columns[c - 1] + ": " + Quote(cell) + std::string(why));
-      }
-      table.values[c - 1].push_back(*v);
+      const std::size_t slot = slots_[c - 1];
+      if (slot != kSkip) values[slot * stride + r] = value;
+    }
+    ++r;
+  }
+  return r;
+}
+
+Result<SeriesTable> ReadSeriesTable(const std::filesystem::path& path) {
+  auto reader = SeriesTableReader::Open(path);
+  if (!reader.ok()) return reader.status();
+  SeriesTable table;
+  table.columns = (*reader)->columns();
+  const std::size_t columns = table.columns.size();
+  const std::size_t rows = (*reader)->rows();
+  table.times_s.reserve(rows);
+  table.values.assign(columns, {});
+  for (auto& column : table.values) column.reserve(rows);
+
+  constexpr std::size_t kBatchRows = 1024;
+  std::vector<double> times(kBatchRows);
+  std::vector<float> values(kBatchRows * columns);
+  for (;;) {
+    Result<std::size_t> n = (*reader)->Next(times, values, kBatchRows);
+    if (!n.ok()) return n.status();
+    if (*n == 0) break;
+    table.times_s.insert(table.times_s.end(), times.begin(), times.begin() + static_cast<std::ptrdiff_t>(*n));
+    for (std::size_t c = 0; c < columns; ++c) {
+      const auto first = values.begin() + static_cast<std::ptrdiff_t>(c * kBatchRows);
+      table.values[c].insert(table.values[c].end(), first, first + static_cast<std::ptrdiff_t>(*n));
     }
   }
   return table;

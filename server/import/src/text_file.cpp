@@ -8,10 +8,15 @@
 
 namespace ts::import {
 
-Result<std::string> ReadTextFile(const std::filesystem::path& path) {
+Status CheckReadableFile(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return Status::NotFound(path.string() + ": file not found");
   if (std::filesystem::is_directory(path, ec)) return Status::InvalidArgument(path.string() + ": is a folder");
+  return Status::Ok();
+}
+
+Result<std::string> ReadTextFile(const std::filesystem::path& path) {
+  TS_RETURN_IF_ERROR(CheckReadableFile(path));
   std::ifstream in(path, std::ios::binary);
   if (!in) return Status::IoError(path.string() + ": cannot open: " + std::strerror(errno));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

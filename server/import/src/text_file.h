@@ -14,6 +14,10 @@ namespace ts::import {
 // The file's bytes. kNotFound when it does not exist, kIoError when it cannot be read.
 Result<std::string> ReadTextFile(const std::filesystem::path& path);
 
+// What ReadTextFile refuses before opening: kNotFound "PATH: file not found", kInvalidArgument
+// "PATH: is a folder". Shared with the readers that read a file in pieces (csv_file.h).
+Status CheckReadableFile(const std::filesystem::path& path);
+
 // Writes `text` to `path` through a temporary file in the same folder, so a failed write never
 // leaves half a file under the real name.
 Status WriteTextFile(const std::filesystem::path& path, std::string_view text);

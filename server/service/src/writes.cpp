@@ -1,6 +1,6 @@
 #include "writes.h"
 
-#include "ts/import/bundle.h"
+#include "ts/import/bundle_source.h"
 #include "ts/proto/envelope.h"
 #include "ts/service/convert.h"
 
@@ -89,41 +89,40 @@ v1::Envelope Writes::Import(const v1::ImportRequest& request, const RequestConte
   auto taken = (*uploads)->Take(context.token_id, request.upload_id());
   if (auto* e = std::get_if<RequestError>(&taken)) return Error(*e);
   // The files go when `upload` does, whatever the outcome: a bad bundle is sent again, fixed.
+  // Declared before `source`, so the folder goes after the files are closed.
   const FinishedUpload upload = std::get<FinishedUpload>(std::move(taken));
-  auto experiment = import::ReadBundle(upload.dir());
-  if (!experiment.ok()) return proto::MakeErrorReply(0, InBundleTerms(experiment.status(), upload.dir()), "upload_id");
+  // Streamed into the store a batch of rows at a time: the server never holds the bundle whole.
+  auto source = import::BundleSource::Open(upload.dir());
+  if (!source.ok()) return proto::MakeErrorReply(0, InBundleTerms(source.status(), upload.dir()), "upload_id");
 
-  auto notes = Store(*experiment, request.replace());
-  if (auto* e = std::get_if<RequestError>(&notes)) return Error(*e);
+  auto stored = Store(**source, upload.dir(), request.replace());
+  if (auto* e = std::get_if<RequestError>(&stored)) return Error(*e);
+  const store::ImportedExperiment& imported = std::get<store::ImportedExperiment>(stored);
   auto list = store_.List();
   if (!list.ok()) return proto::MakeErrorReply(0, list.status());
   v1::Envelope reply;
   v1::ImportReply* out = reply.mutable_import_reply();
   for (const auto& summary : *list) {
-    if (summary.name == experiment->info.name) *out->mutable_experiment() = ToProto(summary);
+    if (summary.name == imported.name) *out->mutable_experiment() = ToProto(summary);
   }
-  for (const auto& note : std::get<std::vector<std::string>>(notes)) out->add_notes(note);
+  if (imported.replaced) out->add_notes("replaced the experiment '" + imported.name + "' stored before");
   return reply;
 }
 
-Checked<std::vector<std::string>> Writes::Store(const core::Experiment& experiment, bool replace) {
-  const std::string& name = experiment.info.name;
+Checked<store::ImportedExperiment> Writes::Store(import::BundleSource& source, const std::filesystem::path& dir,
+                                                 bool replace) {
+  const std::string& name = source.info().name;
   std::lock_guard lock(store_mu_);
-  std::vector<std::string> notes;
-  Status stored = store_.Import(experiment);
-  if (stored.code() == StatusCode::kAlreadyExists && !replace) {
-    return RequestError{Status::AlreadyExists(stored.message() +
+  auto stored = store_.ImportFrom(source, replace ? store::IfExists::kReplace : store::IfExists::kRefuse);
+  if (!stored.ok() && source.failed()) return RequestError{InBundleTerms(stored.status(), dir), "upload_id"};
+  if (stored.status().code() == StatusCode::kAlreadyExists) {
+    return RequestError{Status::AlreadyExists(stored.status().message() +
                                               "; import with replace (a token of role admin) to replace it"),
                         "replace"};
   }
-  if (stored.code() == StatusCode::kAlreadyExists) {
-    // One transaction: a failed or interrupted replace leaves the old experiment whole.
-    stored = store_.Replace(experiment);
-    if (stored.ok()) notes.push_back("replaced the experiment '" + name + "' stored before");
-  }
-  if (!stored.ok()) return RequestError{stored, ""};
+  if (!stored.ok()) return RequestError{stored.status(), ""};
   Forget(name);
-  return notes;
+  return std::move(stored).value();
 }
 
 v1::Envelope Writes::Delete(const v1::DeleteRequest& request) {

@@ -1,6 +1,7 @@
 // The write requests of the service (proto/README.md, "Writes"): BeginUpload and UploadChunk fill
-// the upload store, Import reads a finished upload with the bundle importer (the one the CLI's
-// local import uses) and stores it in one transaction, Delete removes an experiment. After a change
+// the upload store, Import streams a finished upload into the store in one transaction with the
+// bundle reader the CLI's local import uses (import::BundleSource: one batch of rows held at a
+// time, never the bundle), Delete removes an experiment. After a change
 // the experiment and field-model caches forget the experiment and `changed` is told, so that no
 // stale frame or answer is served. Permissions are checked by the caller (Service) beforehand.
 //
@@ -15,6 +16,7 @@
 #include <string>
 
 #include "ts/auth/access.h"
+#include "ts/import/bundle_source.h"
 #include "ts/service/experiment_cache.h"
 #include "ts/service/field_model_cache.h"
 #include "ts/service/request_context.h"
@@ -56,8 +58,10 @@ class Writes {
  private:
   // The upload store, or the error to answer with.
   Result<UploadStore*> Uploads();
-  // Stores `experiment` (replacing one of the same name when `replace`); notes for the reply.
-  Checked<std::vector<std::string>> Store(const core::Experiment& experiment, bool replace);
+  // Stores the bundle `source` reads from upload folder `dir` (replacing one of the same name when
+  // `replace`); the bundle's errors in its own terms (InBundleTerms), naming upload_id.
+  Checked<store::ImportedExperiment> Store(import::BundleSource& source, const std::filesystem::path& dir,
+                                           bool replace);
   void Forget(const std::string& name);
 
   store::ExperimentStore& store_;

@@ -10,13 +10,17 @@ namespace {
 // Byte by byte through the integer's bits, so the format does not depend on the host's byte order;
 // the compiler folds the loops into plain loads and stores on a little-endian host.
 template <typename Float, typename Bits>
-std::vector<std::byte> Encode(std::span<const Float> samples) {
-  std::vector<std::byte> out(samples.size() * sizeof(Bits));
-  std::byte* p = out.data();
+void EncodeInto(std::span<const Float> samples, std::byte* p) {
   for (Float f : samples) {
     const auto bits = std::bit_cast<Bits>(f);
     for (std::size_t b = 0; b < sizeof(Bits); ++b) *p++ = static_cast<std::byte>((bits >> (8 * b)) & 0xffu);
   }
+}
+
+template <typename Float, typename Bits>
+std::vector<std::byte> Encode(std::span<const Float> samples) {
+  std::vector<std::byte> out(samples.size() * sizeof(Bits));
+  EncodeInto<Float, Bits>(samples, out.data());
   return out;
 }
 
@@ -47,8 +51,8 @@ constexpr std::array<std::uint32_t, 256> kCrcTable = MakeCrcTable();
 
 }  // namespace
 
-std::uint32_t Crc32(std::span<const std::byte> bytes) {
-  std::uint32_t c = 0xFFFFFFFFu;
+std::uint32_t Crc32(std::span<const std::byte> bytes, std::uint32_t crc) {
+  std::uint32_t c = crc ^ 0xFFFFFFFFu;
   for (std::byte b : bytes) c = kCrcTable[(c ^ std::to_integer<std::uint32_t>(b)) & 0xffu] ^ (c >> 8);
   return c ^ 0xFFFFFFFFu;
 }
@@ -56,6 +60,14 @@ std::uint32_t Crc32(std::span<const std::byte> bytes) {
 std::vector<std::byte> EncodeTimes(std::span<const double> times_s) { return Encode<double, std::uint64_t>(times_s); }
 
 std::vector<std::byte> EncodeValues(std::span<const float> values) { return Encode<float, std::uint32_t>(values); }
+
+void EncodeTimesInto(std::span<const double> times_s, std::span<std::byte> out) {
+  EncodeInto<double, std::uint64_t>(times_s, out.data());
+}
+
+void EncodeValuesInto(std::span<const float> values, std::span<std::byte> out) {
+  EncodeInto<float, std::uint32_t>(values, out.data());
+}
 
 std::optional<std::vector<double>> DecodeTimes(std::span<const std::byte> bytes, std::size_t count) {
   return Decode<double, std::uint64_t>(bytes, count);

@@ -48,6 +48,10 @@ Status Statement::BindBlob(int index, std::span<const std::byte> bytes) {
   return Check(sqlite3_bind_blob64(stmt_.get(), index, bytes.data(), bytes.size(), SQLITE_TRANSIENT), index);
 }
 
+Status Statement::BindZeroBlob(int index, std::uint64_t bytes) {
+  return Check(sqlite3_bind_zeroblob64(stmt_.get(), index, bytes), index);
+}
+
 Result<bool> Statement::Step() {
   const int rc = sqlite3_step(stmt_.get());
   if (rc == SQLITE_ROW) return true;
@@ -131,6 +135,42 @@ Result<Statement> Connection::Prepare(std::string_view sql, std::string_view wha
 std::int64_t Connection::Changes() const { return sqlite3_changes64(db_.get()); }
 
 std::int64_t Connection::LastInsertRowId() const { return sqlite3_last_insert_rowid(db_.get()); }
+
+// ---- Blob
+
+Result<Blob> Blob::Open(Connection& db, const char* table, const char* column, std::int64_t rowid, bool writable,
+                        std::string_view what) {
+  sqlite3_blob* raw = nullptr;
+  const int rc = sqlite3_blob_open(db.get(), "main", table, column, rowid, writable ? 1 : 0, &raw);
+  Blob blob(db.get(), raw, rowid, std::string(what));  // owns the handle even when opening failed
+  if (rc != SQLITE_OK) return ErrorStatus(db.get(), rc, std::string(what) + " (opening the blob)");
+  return blob;
+}
+
+Status Blob::MoveTo(std::int64_t rowid) {
+  if (rowid == rowid_) return Status::Ok();
+  const int rc = sqlite3_blob_reopen(blob_.get(), rowid);
+  if (rc != SQLITE_OK) return ErrorStatus(db_, rc, what_ + " (moving to row " + std::to_string(rowid) + ")");
+  rowid_ = rowid;
+  return Status::Ok();
+}
+
+Status Blob::Write(std::span<const std::byte> bytes, std::size_t offset) {
+  if (bytes.size() > static_cast<std::size_t>(INT_MAX) || offset > static_cast<std::size_t>(INT_MAX))
+    return Status::Internal(what_ + ": a blob write past 2 GiB");
+  const int rc =
+      sqlite3_blob_write(blob_.get(), bytes.data(), static_cast<int>(bytes.size()), static_cast<int>(offset));
+  if (rc != SQLITE_OK) return ErrorStatus(db_, rc, what_ + " (writing)");
+  return Status::Ok();
+}
+
+Status Blob::Read(std::span<std::byte> bytes, std::size_t offset) {
+  if (bytes.size() > static_cast<std::size_t>(INT_MAX) || offset > static_cast<std::size_t>(INT_MAX))
+    return Status::Internal(what_ + ": a blob read past 2 GiB");
+  const int rc = sqlite3_blob_read(blob_.get(), bytes.data(), static_cast<int>(bytes.size()), static_cast<int>(offset));
+  if (rc != SQLITE_OK) return ErrorStatus(db_, rc, what_ + " (reading)");
+  return Status::Ok();
+}
 
 // ---- Transaction
 

@@ -38,6 +38,8 @@ class Statement {
   Status BindText(int index, std::string_view text);
   Status BindOptional(int index, std::optional<double> value);  // nullopt binds NULL
   Status BindBlob(int index, std::span<const std::byte> bytes);  // empty binds a zero-length blob
+  // A blob of `bytes` zeros, never allocated as such: filled afterwards through a Blob.
+  Status BindZeroBlob(int index, std::uint64_t bytes);
 
   // Advances the statement: true when a row is ready to read, false when it has finished.
   Result<bool> Step();
@@ -89,6 +91,34 @@ class Connection {
   explicit Connection(sqlite3* db) : db_(db) {}
 
   std::unique_ptr<sqlite3, Closer> db_;
+};
+
+// Incremental I/O on one blob column (sqlite3_blob_*): reads and writes parts of a stored blob, so
+// that a series is written in pieces rather than bound whole. It cannot change a blob's length.
+// Must not outlive its Connection; a change to its row by other means than Write ends it (SQLite
+// "expires" the handle, and Read and Write then fail).
+class Blob {
+ public:
+  // The blob in `column` of row `rowid` of `table` (names as in the schema, unquoted), for reading
+  // and, when `writable`, writing. `what` says what it is for, for errors.
+  static Result<Blob> Open(Connection& db, const char* table, const char* column, std::int64_t rowid, bool writable,
+                           std::string_view what);
+  // The same column of row `rowid` of the same table (cheaper than opening another).
+  Status MoveTo(std::int64_t rowid);
+  Status Write(std::span<const std::byte> bytes, std::size_t offset);
+  Status Read(std::span<std::byte> bytes, std::size_t offset);
+
+ private:
+  struct Closer {
+    void operator()(sqlite3_blob* b) const { sqlite3_blob_close(b); }
+  };
+  Blob(sqlite3* db, sqlite3_blob* blob, std::int64_t rowid, std::string what)
+      : db_(db), blob_(blob), rowid_(rowid), what_(std::move(what)) {}
+
+  sqlite3* db_ = nullptr;
+  std::unique_ptr<sqlite3_blob, Closer> blob_;
+  std::int64_t rowid_ = 0;
+  std::string what_;
 };
 
 // A transaction that rolls back unless committed: BEGIN IMMEDIATE for writes (takes the write lock at

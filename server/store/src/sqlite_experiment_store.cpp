@@ -9,6 +9,7 @@
 
 #include "migrate.h"
 #include "read_experiment.h"
+#include "stream_import.h"
 #include "write_experiment.h"
 
 namespace ts::store {
@@ -170,6 +171,34 @@ Status SqliteExperimentStore::Replace(const core::Experiment& experiment) {
   TS_RETURN_IF_ERROR(stmt->Run());
   TS_RETURN_IF_ERROR(InsertExperiment(db_, experiment, UnixNow()));
   return tx->Commit();
+}
+
+Result<ImportedExperiment> SqliteExperimentStore::ImportFrom(ExperimentSource& source, IfExists if_exists) {
+  const std::string& name = source.info().name;
+  const std::string context = "importing experiment '" + name + "'";
+  // The first reading needs no database: neither other calls nor other processes' writes wait for it.
+  auto checked = CheckSource(source);
+  if (!checked.ok()) return checked.status();
+
+  std::lock_guard lock(mutex_);
+  auto tx = Transaction::Begin(db_, Transaction::Mode::kWrite, context);
+  if (!tx.ok()) return tx.status();
+  // On any error `tx` rolls back as it goes out of scope: the database is left as it was.
+  auto taken = NameTaken(db_, name, context);
+  if (!taken.ok()) return taken.status();
+  if (*taken) {
+    if (if_exists == IfExists::kRefuse) return Status::AlreadyExists("experiment '" + name + "' already exists");
+    // The delete cascades to everything the old experiment owns, and commits with the new one or not at all.
+    auto stmt = db_.Prepare("DELETE FROM experiments WHERE name = ?1", context + " (deleting the one stored before)");
+    if (!stmt.ok()) return stmt.status();
+    TS_RETURN_IF_ERROR(stmt->BindText(1, name));
+    TS_RETURN_IF_ERROR(stmt->Run());
+  }
+  auto imported = InsertStreamed(db_, source, *checked, UnixNow(), context);
+  if (!imported.ok()) return imported.status();
+  imported->replaced = *taken;
+  TS_RETURN_IF_ERROR(tx->Commit());
+  return imported;
 }
 
 Result<std::vector<ExperimentSummary>> SqliteExperimentStore::List() const {

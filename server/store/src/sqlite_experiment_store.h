@@ -36,6 +36,7 @@ class SqliteExperimentStore final : public ExperimentStore {
 
   Status Import(const core::Experiment& experiment) override;
   Status Replace(const core::Experiment& experiment) override;
+  Result<ImportedExperiment> ImportFrom(ExperimentSource& source, IfExists if_exists) override;
   Result<std::vector<ExperimentSummary>> List() const override;
   Result<core::Experiment> Load(std::string_view name) const override;
   Status Delete(std::string_view name) override;

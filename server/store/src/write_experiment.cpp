@@ -134,24 +134,14 @@ Status InsertDerivation(sqlite::Connection& db, const core::ExperimentInfo& info
 
 Status InsertSensors(sqlite::Connection& db, const std::vector<core::Sensor>& sensors, std::int64_t id,
                      TimebaseWriter& timebases, const std::string& context) {
-  auto stmt = db.Prepare(
-      "INSERT INTO sensors (experiment_id, sensor_id, kind, quantity, unit, x_m, y_m, z_m, sample_count, "
-      "timebase_id, \"values\", values_crc32) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)",
-      context + ": inserting sensors");
+  auto stmt = PrepareSensorInsert(db, context);
   if (!stmt.ok()) return stmt.status();
   for (const core::Sensor& sensor : sensors) {
     auto timebase = timebases.IdFor(sensor.series.times_s);
     Status st = timebase.status();
     if (st.ok()) {
       sqlite::Statement& s = *stmt;
-      TS_RETURN_IF_ERROR(s.BindInt(1, id));
-      TS_RETURN_IF_ERROR(s.BindText(2, sensor.id));
-      TS_RETURN_IF_ERROR(s.BindText(3, core::KindName(sensor.kind)));
-      TS_RETURN_IF_ERROR(s.BindText(4, core::QuantityName(sensor.quantity)));
-      TS_RETURN_IF_ERROR(s.BindText(5, core::UnitOf(sensor.quantity)));
-      TS_RETURN_IF_ERROR(s.BindDouble(6, sensor.position.x));
-      TS_RETURN_IF_ERROR(s.BindDouble(7, sensor.position.y));
-      TS_RETURN_IF_ERROR(s.BindDouble(8, sensor.position.z));
+      TS_RETURN_IF_ERROR(BindSensorColumns(s, id, sensor));
       TS_RETURN_IF_ERROR(s.BindInt(9, static_cast<std::int64_t>(sensor.series.values.size())));
       TS_RETURN_IF_ERROR(s.BindInt(10, *timebase));
       const std::vector<std::byte> values = EncodeValues(sensor.series.values);
@@ -166,10 +156,7 @@ Status InsertSensors(sqlite::Connection& db, const std::vector<core::Sensor>& se
 
 Status InsertSignals(sqlite::Connection& db, const std::vector<core::Signal>& signals, std::int64_t id,
                      TimebaseWriter& timebases, const std::string& context) {
-  auto stmt = db.Prepare(
-      "INSERT INTO signals (experiment_id, name, sample_count, timebase_id, \"values\", values_crc32) "
-      "VALUES (?1, ?2, ?3, ?4, ?5, ?6)",
-      context + ": inserting signals");
+  auto stmt = PrepareSignalInsert(db, context);
   if (!stmt.ok()) return stmt.status();
   for (const core::Signal& signal : signals) {
     auto timebase = timebases.IdFor(signal.series.times_s);
@@ -201,24 +188,66 @@ Status CheckImportable(const core::Experiment& experiment) {
   return Status::Ok();
 }
 
+Result<sqlite::Statement> PrepareTimebaseInsert(sqlite::Connection& db, const std::string& context) {
+  return db.Prepare("INSERT INTO timebases (experiment_id, sample_count, times, times_crc32) VALUES (?1, ?2, ?3, ?4)",
+                    context + ": inserting a time column");
+}
+
+Result<sqlite::Statement> PrepareSensorInsert(sqlite::Connection& db, const std::string& context) {
+  return db.Prepare(
+      "INSERT INTO sensors (experiment_id, sensor_id, kind, quantity, unit, x_m, y_m, z_m, sample_count, "
+      "timebase_id, \"values\", values_crc32) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)",
+      context + ": inserting sensors");
+}
+
+Result<sqlite::Statement> PrepareSignalInsert(sqlite::Connection& db, const std::string& context) {
+  return db.Prepare(
+      "INSERT INTO signals (experiment_id, name, sample_count, timebase_id, \"values\", values_crc32) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, ?6)",
+      context + ": inserting signals");
+}
+
+Status BindSensorColumns(sqlite::Statement& s, std::int64_t experiment_id, const core::Sensor& sensor) {
+  TS_RETURN_IF_ERROR(s.BindInt(1, experiment_id));
+  TS_RETURN_IF_ERROR(s.BindText(2, sensor.id));
+  TS_RETURN_IF_ERROR(s.BindText(3, core::KindName(sensor.kind)));
+  TS_RETURN_IF_ERROR(s.BindText(4, core::QuantityName(sensor.quantity)));
+  TS_RETURN_IF_ERROR(s.BindText(5, core::UnitOf(sensor.quantity)));
+  TS_RETURN_IF_ERROR(s.BindDouble(6, sensor.position.x));
+  TS_RETURN_IF_ERROR(s.BindDouble(7, sensor.position.y));
+  TS_RETURN_IF_ERROR(s.BindDouble(8, sensor.position.z));
+  return Status::Ok();
+}
+
+Result<bool> NameTaken(sqlite::Connection& db, const std::string& name, const std::string& context) {
+  auto exists = db.Prepare("SELECT 1 FROM experiments WHERE name = ?1", context + ": looking up the name");
+  if (!exists.ok()) return exists.status();
+  TS_RETURN_IF_ERROR(exists->BindText(1, name));
+  return exists->Step();
+}
+
+Result<std::int64_t> InsertExperimentHeader(sqlite::Connection& db, const core::ExperimentInfo& info,
+                                            std::pair<double, double> span, std::int64_t imported_at_unix_s,
+                                            const std::string& context) {
+  auto id = InsertExperimentRow(db, info, span, imported_at_unix_s, context);
+  if (!id.ok()) return id.status();
+  TS_RETURN_IF_ERROR(InsertRanges(db, info, *id, context));
+  TS_RETURN_IF_ERROR(InsertDerivation(db, info, *id, context));
+  return id;
+}
+
 Status InsertExperiment(sqlite::Connection& db, const core::Experiment& experiment, std::int64_t imported_at_unix_s) {
   const core::ExperimentInfo& info = experiment.info;
   const std::string context = "importing experiment " + Quoted(info.name);
 
-  auto exists = db.Prepare("SELECT 1 FROM experiments WHERE name = ?1", context + ": looking up the name");
-  if (!exists.ok()) return exists.status();
-  TS_RETURN_IF_ERROR(exists->BindText(1, info.name));
-  auto taken = exists->Step();
+  auto taken = NameTaken(db, info.name, context);
   if (!taken.ok()) return taken.status();
   if (*taken) return Status::AlreadyExists("experiment " + Quoted(info.name) + " already exists");
 
-  auto id = InsertExperimentRow(db, info, SensorTimeSpan(experiment), imported_at_unix_s, context);
+  auto id = InsertExperimentHeader(db, info, SensorTimeSpan(experiment), imported_at_unix_s, context);
   if (!id.ok()) return id.status();
-  TS_RETURN_IF_ERROR(InsertRanges(db, info, *id, context));
-  TS_RETURN_IF_ERROR(InsertDerivation(db, info, *id, context));
 
-  auto insert_timebase = db.Prepare("INSERT INTO timebases (experiment_id, sample_count, times, times_crc32) VALUES (?1, ?2, ?3, ?4)",
-                                    context + ": inserting a time column");
+  auto insert_timebase = PrepareTimebaseInsert(db, context);
   if (!insert_timebase.ok()) return insert_timebase.status();
   TimebaseWriter timebases(db, std::move(*insert_timebase), *id);
   TS_RETURN_IF_ERROR(InsertSensors(db, experiment.sensors, *id, timebases, context));

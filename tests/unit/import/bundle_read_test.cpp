@@ -30,19 +30,7 @@ class BundleReadTest : public ::testing::Test {
   }
   // Sets one cell of readings.csv (1-based line, 0-based cell).
   void EditCell(std::size_t line, std::size_t cell, const std::string& text) {
-    std::vector<std::string> lines = testing::Lines(File("readings.csv"));
-    std::vector<std::string> cells;
-    std::string& row = lines[line - 1];
-    for (std::size_t start = 0;;) {
-      std::size_t comma = row.find(',', start);
-      cells.push_back(row.substr(start, comma - start));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
-    cells.at(cell) = text;
-    row.clear();
-    for (std::size_t i = 0; i < cells.size(); ++i) row += (i ? "," : "") + cells[i];
-    testing::WriteLines(File("readings.csv"), lines);
+    testing::EditCell(File("readings.csv"), line, cell, text);
   }
 
   testing::TempDir tmp_;
@@ -283,6 +271,17 @@ TEST_F(BundleReadTest, RangeMinMustBeBelowMax) {
 TEST_F(BundleReadTest, TomlSyntaxErrorNamesTheLine) {
   CopySample();
   testing::EditLine(File("experiment.toml"), 3, "title = \"unterminated");
+  EXPECT_TRUE(ExpectErrorMentions("experiment.toml", 3, {"TOML syntax"}));
+}
+
+TEST_F(BundleReadTest, TomlSyntaxErrorIsOneLineWhenTheParserQuotesANewline) {
+  // toml++ says "expected 'true', saw 'tru\n'" with the newline raw (found by the bundle fuzzer).
+  CopySample();
+  testing::EditLine(File("experiment.toml"), 3, "flag = tru");
+  const Status status = ReadStatus();
+  ASSERT_FALSE(status.ok());
+  EXPECT_EQ(status.message().find('\n'), std::string::npos) << status.message();
+  EXPECT_NE(status.message().find("saw 'tru\\n'"), std::string::npos) << status.message();
   EXPECT_TRUE(ExpectErrorMentions("experiment.toml", 3, {"TOML syntax"}));
 }
 

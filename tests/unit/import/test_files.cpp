@@ -35,6 +35,22 @@ void ReplaceInLine(const fs::path& file, std::size_t line, std::string_view from
   WriteLines(file, lines);
 }
 
+void EditCell(const fs::path& file, std::size_t line, std::size_t cell, const std::string& text) {
+  std::vector<std::string> lines = Lines(file);
+  std::vector<std::string> cells;
+  std::string& row = lines.at(line - 1);
+  for (std::size_t start = 0;;) {
+    std::size_t comma = row.find(',', start);
+    cells.push_back(row.substr(start, comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  cells.at(cell) = text;
+  row.clear();
+  for (std::size_t i = 0; i < cells.size(); ++i) row += (i ? "," : "") + cells[i];
+  WriteLines(file, lines);
+}
+
 void CopyFolder(const fs::path& from, const fs::path& to) {
   fs::create_directories(to);
   for (const auto& entry : fs::directory_iterator(from))

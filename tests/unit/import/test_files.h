@@ -26,6 +26,8 @@ void WriteLines(const std::filesystem::path& file, const std::vector<std::string
 void EditLine(const std::filesystem::path& file, std::size_t line, const std::string& text);
 // Replaces the first `from` in 1-based line `line` by `to`; fails the test when absent.
 void ReplaceInLine(const std::filesystem::path& file, std::size_t line, std::string_view from, std::string_view to);
+// Sets cell `cell` (0-based) of 1-based line `line` of a comma-separated file to `text`.
+void EditCell(const std::filesystem::path& file, std::size_t line, std::size_t cell, const std::string& text);
 // Copies every file of folder `from` into a new folder `to`.
 void CopyFolder(const std::filesystem::path& from, const std::filesystem::path& to);
 

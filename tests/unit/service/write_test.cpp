@@ -205,6 +205,35 @@ TEST_F(WriteTest, MissingBundleFileIsNamed) {
   EXPECT_TRUE(reply.error().message().starts_with("sensors.csv: ")) << reply.error().message();
 }
 
+TEST_F(WriteTest, EveryFailedImportRemovesItsUploadedFiles) {
+  // What is left in the upload folder: its owner mark only.
+  const auto left = [this] {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(service_->uploads()->root()))
+      names.push_back(entry.path().filename().string());
+    return names;
+  };
+  const std::vector<std::string> nothing{".owner"};
+  // Refused when the bundle is opened (sensors.csv), while it is streamed (a signal's cell, the
+  // last file read), and by the store (a taken name).
+  fs::path dir = Bundle(LinearExperiment("third-tunnel"));
+  ::ts::testing::WriteAll(dir / "sensors.csv", "id,kind\n");
+  EXPECT_TRUE(Import(Upload(dir, As(auth::Role::kWrite)), false, As(auth::Role::kWrite)).has_error());
+  EXPECT_EQ(left(), nothing);
+
+  dir = Bundle(LinearExperiment("third-tunnel"));
+  ::ts::testing::WriteAll(dir / "signals.csv", "time_s,hrr_kw\n0,1\n1,x\n");
+  const v1::Envelope streamed = Import(Upload(dir, As(auth::Role::kWrite)), false, As(auth::Role::kWrite));
+  ExpectError(streamed, v1::ERROR_CODE_INVALID_ARGUMENT, "upload_id", "signals.csv:3: column hrr_kw: 'x' is not a number");
+  EXPECT_EQ(left(), nothing);
+
+  EXPECT_TRUE(Import(Upload(Bundle(LinearExperiment()), As(auth::Role::kWrite)), false, As(auth::Role::kWrite))
+                  .has_error());
+  EXPECT_EQ(left(), nothing);
+  EXPECT_EQ(Names(), std::vector<std::string>{"linear-tunnel"});
+  EXPECT_TRUE(changed_.empty());
+}
+
 TEST_F(WriteTest, IncompleteUploadIsRefusedAndCanBeFinished) {
   v1::Envelope begin;
   begin.mutable_begin_upload_request()->set_total_bytes(5);

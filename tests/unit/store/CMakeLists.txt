@@ -5,6 +5,7 @@ ts_add_test_binary(store_tests LABEL unit
     import_load_test.cpp
     replace_test.cpp
     import_failure_test.cpp
+    import_from_test.cpp
     list_delete_test.cpp
     concurrency_test.cpp
     store_faults_test.cpp

@@ -11,13 +11,11 @@ using testing::Dump;
 using testing::MakeExperiment;
 
 // Every failing import must leave the file exactly as it was: compared through a dump of every table.
-class ImportFailureTest : public testing::StoreTest {
+class ImportFailureTest : public testing::ExistingExperimentTest {
  protected:
   void SetUp() override {
-    store_ = OpenStore();
-    ASSERT_NE(store_, nullptr);
-    ASSERT_TRUE(store_->Import(MakeExperiment("existing")).ok());
-    before_ = Dump(db_file());
+    ExistingExperimentTest::SetUp();
+    if (HasFatalFailure()) return;
     ASSERT_NE(before_.find("== sensors"), std::string::npos);
   }
   // Imports `e`, expects `code` and a message containing `text`, and the database unchanged.
@@ -29,9 +27,6 @@ class ImportFailureTest : public testing::StoreTest {
     EXPECT_EQ(store_->Load(e.info.name).status().code(),
               e.info.name == "existing" ? StatusCode::kOk : StatusCode::kNotFound);
   }
-
-  std::unique_ptr<ExperimentStore> store_;
-  std::string before_;
 };
 
 TEST_F(ImportFailureTest, TakenNameIsRefusedAndNothingChanges) {

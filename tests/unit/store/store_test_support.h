@@ -50,4 +50,19 @@ std::string QueryText(const std::filesystem::path& db_file, const std::string& s
 // Runs `sql`; fails the current test when it fails.
 void ExecRaw(const std::filesystem::path& db_file, const std::string& sql);
 
+// A store on db_file() holding MakeExperiment("existing"), and the dump of the file then: what an
+// import that fails must leave it as.
+class ExistingExperimentTest : public StoreTest {
+ protected:
+  void SetUp() override {
+    store_ = OpenStore();
+    ASSERT_NE(store_, nullptr);
+    ASSERT_TRUE(store_->Import(MakeExperiment("existing")).ok());
+    before_ = Dump(db_file());
+  }
+
+  std::unique_ptr<ExperimentStore> store_;
+  std::string before_;
+};
+
 }  // namespace ts::store::testing

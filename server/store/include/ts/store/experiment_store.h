@@ -6,6 +6,7 @@
 // Failure: methods return Status/Result; a failed Import leaves the database exactly as it was.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -15,6 +16,7 @@
 
 #include "ts/core/experiment.h"
 #include "ts/status.h"
+#include "ts/store/experiment_source.h"
 
 namespace ts::store {
 
@@ -26,6 +28,22 @@ struct ExperimentSummary {
   double start_time_s = 0;   // first sample time of any sensor
   double end_time_s = 0;     // last sample time of any sensor
   std::int64_t imported_at_unix_s = 0;
+};
+
+// What ImportFrom does when an experiment of the same name is stored already.
+enum class IfExists {
+  kRefuse,   // kAlreadyExists, nothing changed
+  kReplace,  // the stored one is deleted and the new one stored, in the one transaction
+};
+
+// What ImportFrom stored.
+struct ImportedExperiment {
+  std::string name;
+  std::size_t sensor_count = 0;
+  std::size_t sample_count = 0;  // over every sensor, missing samples included
+  double start_time_s = 0;       // first and last sample time of any sensor; 0, 0 without samples
+  double end_time_s = 0;
+  bool replaced = false;         // an experiment of that name was stored before (IfExists::kReplace)
 };
 
 // How Open treats the file (docs/store.md, "Opening").
@@ -60,6 +78,13 @@ class ExperimentStore {
   // Stores `experiment` in place of the one of the same name (or as new when there is none), in one
   // transaction: afterwards the database holds either the old experiment or the new one, whole.
   virtual Status Replace(const core::Experiment& experiment) = 0;
+  // Stores the experiment `source` hands out, in one transaction, holding a batch of rows at a
+  // time (docs/store.md, "Imports in bounded memory"): the stored rows are those Import would
+  // store for the same experiment. The source is read through once before the write transaction
+  // (its errors come first, then kAlreadyExists under IfExists::kRefuse) and once inside it; a
+  // source that hands out other rows the second time is refused (kIoError). On any error the
+  // database is left as it was.
+  virtual Result<ImportedExperiment> ImportFrom(ExperimentSource& source, IfExists if_exists) = 0;
   // Every stored experiment, ordered by name.
   virtual Result<std::vector<ExperimentSummary>> List() const = 0;
   // The whole experiment, series included. kNotFound for an unknown name; kIoError naming the
