@@ -2,6 +2,7 @@
 # ts_server_lib so that the integration tests start exactly what main starts.
 add_library(ts_server_lib STATIC
   src/flags.cpp
+  src/limits.cpp
   src/server.cpp
 )
 target_include_directories(ts_server_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

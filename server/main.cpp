@@ -4,7 +4,6 @@
 // connection limit from it; the limits' flags become net::SessionOptions (budgets shared by all). Exit status: 0 after a signal, 1 when the server cannot start (bad database, busy port,
 // a token file that is unreadable, malformed or not private), 2 for a usage error.
 #include <malloc.h>
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <csignal>
@@ -17,28 +16,12 @@
 #include "ts/net/asio.h"
 #include "ts/net/request_log.h"
 #include "ts/server/flags.h"
+#include "ts/server/limits.h"
 #include "ts/server/server.h"
 #include "ts/transport/tls_context.h"
 #include "tunnelsight.pb.h"
 
 namespace {
-
-// Raises the soft open-files limit to the hard one (each connection takes descriptors); the soft
-// limit now.
-rlim_t RaiseOpenFileLimit() {
-  rlimit limit{};
-  if (::getrlimit(RLIMIT_NOFILE, &limit) != 0) return 1024;
-  if (limit.rlim_cur < limit.rlim_max) {
-    rlimit raised = limit;
-    raised.rlim_cur = limit.rlim_max;
-    if (::setrlimit(RLIMIT_NOFILE, &raised) == 0) limit = raised;
-  }
-  return limit.rlim_cur;
-}
-
-// The default --max-connections: the open-files limit, less a reserve for the database, the
-// listener and the log, divided by the descriptors each connection takes.
-constexpr rlim_t kReservedDescriptors = 64;
 
 int Run(int argc, char** argv) {
   const std::vector<std::string_view> args(argv + 1, argv + argc);
@@ -67,17 +50,10 @@ int Run(int argc, char** argv) {
   // largest block freed, up to 32 MiB) they stay in the heap of the thread that made them, and the
   // server keeps what a burst of never-read replies took long after those clients left.
   (void)::mallopt(M_MMAP_THRESHOLD, 1 << 20);
-  const rlim_t open_files = RaiseOpenFileLimit();
+  const std::uint64_t open_files = ts::server::RaiseOpenFileLimit();
 
   ts::server::ServerConfig config;
-  const std::size_t descriptors_each = (flags->tls_cert_file.empty() && config.write_threads > 0) ? 2 : 1;
-  config.session.max_connections =
-      flags->max_connections > 0
-          ? flags->max_connections
-          : static_cast<std::size_t>(std::max<rlim_t>(1, (open_files > 2 * kReservedDescriptors
-                                                              ? open_files - kReservedDescriptors
-                                                              : open_files / 2) /
-                                                             descriptors_each));
+  config.session.max_connections = flags->max_connections;  // 0: Server::Start derives it from open_files
   constexpr std::size_t kMiB = std::size_t{1} << 20;
   config.session.message_timeout = std::chrono::seconds(flags->message_timeout_s);
   config.session.unauthenticated_timeout = std::chrono::seconds(flags->unauthenticated_timeout_s);
@@ -103,14 +79,13 @@ int Run(int argc, char** argv) {
     config.session.tls = std::move(tls).value();
   }
   config.session.log = ts::net::StderrLogSink();
-  const std::size_t config_max_connections = config.session.max_connections;
   auto server = ts::server::Server::Start(std::move(config));
   if (!server.ok()) {
     std::cerr << "tunnelsight-server: " << server.status().message() << "\n";
     return 1;
   }
   std::cout << "listening on " << (*server)->address() << std::endl;
-  std::cerr << "tunnelsight-server: at most " << config_max_connections << " connections (open-files limit "
+  std::cerr << "tunnelsight-server: at most " << (*server)->max_connections() << " connections (open-files limit "
             << open_files << ")\n";
   // Who can reach it, said plainly at start (stderr: stdout's first line is the contract above).
   boost::system::error_code address_ec;

@@ -2,7 +2,21 @@
 # tunnelsight-server as a child process, light and real clients on loopback, the raw loopback TCP
 # throughput of the same run for comparison. Built with the benchmarks (TS_BUILD_BENCH); run with
 # bench/net/run.
-add_executable(ts_bench_server
+
+# A benchmark that starts the real server binary (building it builds the server too).
+function(ts_bench_net_executable name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE
+    ts::store ts::import ts::core ts::client ts::proto ts::transport Boost::headers Threads::Threads ts_warnings)
+  target_compile_definitions(${name} PRIVATE
+    TS_BENCH_SERVER_BINARY="$<TARGET_FILE:tunnelsight-server>"
+    TS_BENCH_MEMORIAL_BUNDLE="${PROJECT_SOURCE_DIR}/samples/memorial-615b"
+    TS_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+  target_compile_features(${name} PRIVATE cxx_std_20)
+  add_dependencies(${name} tunnelsight-server)
+endfunction()
+
+ts_bench_net_executable(ts_bench_server
   src/main.cpp
   src/dense_experiment.cpp
   src/server_process.cpp
@@ -16,12 +30,16 @@ add_executable(ts_bench_server
   src/cpu_meter.cpp
   src/server_log.cpp
 )
-target_link_libraries(ts_bench_server PRIVATE
-  ts::store ts::import ts::core ts::client ts::proto ts::transport Boost::headers Threads::Threads ts_warnings)
-target_compile_definitions(ts_bench_server PRIVATE
-  TS_BENCH_SERVER_BINARY="$<TARGET_FILE:tunnelsight-server>"
-  TS_BENCH_MEMORIAL_BUNDLE="${PROJECT_SOURCE_DIR}/samples/memorial-615b"
-  TS_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
-target_compile_features(ts_bench_server PRIVATE cxx_std_20)
-# The benchmark starts the server binary: building it builds the server too.
-add_dependencies(ts_bench_server tunnelsight-server)
+
+# Issue 15's fairness target (docs/bench/fairness.md): a sweep flood and another client's probes;
+# bench/net/run-fairness.
+ts_bench_net_executable(ts_bench_fairness
+  src/fairness_main.cpp
+  src/sweep_flood.cpp
+  src/latency.cpp
+  src/stream_load.cpp
+  src/light_client.cpp
+  src/skim_decoder.cpp
+  src/server_process.cpp
+  src/machine.cpp
+)

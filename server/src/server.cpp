@@ -1,5 +1,6 @@
 #include "ts/server/server.h"
 
+#include <malloc.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -22,6 +23,7 @@
 #include "ts/store/experiment_store.h"
 #include "ts/stream/server_clock.h"
 #include "ts/stream/stream_server.h"
+#include "ts/server/limits.h"
 #include "ts/work/fair_scheduler.h"
 
 namespace ts::server {
@@ -71,6 +73,26 @@ struct Server::Impl {
   std::condition_variable io_done;
   int io_running = 0;  // guarded by io_mu
   bool shut_down = false;
+  // glibc keeps freed heap memory for reuse, so a burst of large replies to clients that left would
+  // stay the server's for good: every second, when the bytes queued and buffered have fallen by 8 MiB
+  // or more from their high since the last trim, the heap is trimmed. On a strand of its own.
+  asio::steady_timer trim_timer{asio::make_strand(io)};
+  std::size_t trim_high = 0;
+  bool trimming = true;  // on the timer's strand
+
+  void TrimAfterBursts() {
+    if (!trimming) return;
+    const std::size_t used = config.session.inbound_budget->used() + config.session.outbound_budget->used();
+    trim_high = std::max(trim_high, used);
+    if (trim_high - used >= (std::size_t{8} << 20)) {
+      (void)::malloc_trim(0);
+      trim_high = used;
+    }
+    trim_timer.expires_after(std::chrono::seconds(1));
+    trim_timer.async_wait([this](const boost::system::error_code& ec) {
+      if (!ec) TrimAfterBursts();
+    });
+  }
 
   // After an import or delete: the service has already dropped the experiment from its caches
   // (which the scenes share); the frame cache forgets its frames.
@@ -121,6 +143,9 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
   boost::system::error_code ec;
   const asio::ip::address address = asio::ip::make_address(config.host, ec);
   if (ec) return Status::InvalidArgument("--listen: '" + config.host + "' is not an IP address");
+
+  // Budgets and the connection limit the config leaves unset get their defaults (ts/server/limits.h).
+  ApplyDefaultLimits(config.session, (!config.session.tls && config.write_threads > 0) ? 2 : 1);
 
   auto impl = std::make_unique<Impl>();
   // Exclusive: a second server on the file is refused, since each keeps caches of what it serves.
@@ -181,6 +206,7 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
   impl->listener = std::move(listener).value();
   impl->config = std::move(config);
   impl->listener->Start();
+  asio::post(impl->trim_timer.get_executor(), [raw = impl.get()] { raw->TrimAfterBursts(); });
 
   for (auto& writer : impl->bulk_io) {
     impl->bulk_threads.emplace_back([raw = impl.get(), io = writer.get()] { raw->RunBulk(*io); });
@@ -190,6 +216,8 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
   for (int i = 0; i < n; ++i) impl->io_threads.emplace_back([raw = impl.get()] { raw->RunIo(); });
   return std::unique_ptr<Server>(new Server(std::move(impl)));
 }
+
+std::size_t Server::max_connections() const { return impl_->config.session.max_connections; }
 
 std::uint16_t Server::port() const { return impl_->listener->local_endpoint().port(); }
 
@@ -226,6 +254,10 @@ void Server::Shutdown() {
   for (auto& t : s.bulk_threads) t.join();
   s.bulk_threads.clear();
 
+  asio::post(s.trim_timer.get_executor(), [&s] {
+    s.trimming = false;
+    s.trim_timer.cancel();
+  });
   s.work.reset();
   {
     std::unique_lock lock(s.io_mu);

@@ -5,9 +5,11 @@
 ts_add_test_binary(hostile_tests LABEL hostile
   SOURCES hostile_client_test.cpp ../reliability/faulty_client_support.cpp
           ../integration/test_support.cpp ../integration/stream/stream_support.cpp
+          ${PROJECT_SOURCE_DIR}/bench/net/src/sweep_flood.cpp
   LIBS ts_server_lib ts::client ts::store ts::import ts::core ts_test_support SQLite::SQLite3)
 target_include_directories(hostile_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../reliability
                                                  ${CMAKE_CURRENT_SOURCE_DIR}/../integration
-                                                 ${CMAKE_CURRENT_SOURCE_DIR}/../integration/stream)
+                                                 ${CMAKE_CURRENT_SOURCE_DIR}/../integration/stream
+                                                 ${PROJECT_SOURCE_DIR}/bench/net/src)
 target_compile_definitions(hostile_tests PRIVATE TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>")
 add_dependencies(hostile_tests tunnelsight-server)

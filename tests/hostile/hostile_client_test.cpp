@@ -16,7 +16,10 @@
 
 #include "faulty_client_support.h"
 #include "stream_support.h"
+#include "sweep_flood.h"
 #include "test_support.h"
+#include "ts/client/client.h"
+#include "ts/import/bundle.h"
 #include "ts/proto/envelope.h"
 #include "ts/proto/framing.h"
 #include "ts/testing/child_process.h"
@@ -116,6 +119,18 @@ class HostileClientTest : public ::testing::Test {
     ASSERT_TRUE(ServedWithin(port(), 5s).ok() || !extra.empty());
     baseline_ = Rss();
     ASSERT_GT(baseline_, 0u);
+    cpu_at_start_ = bench::ProcessCpuSeconds(pid()).value();
+    started_at_ = Clock::now();
+  }
+  // The server's CPU over the test, from its start (the attack and the normal client's checks).
+  void TearDown() override {
+    if (!server_.process) return;
+    auto cpu = bench::ProcessCpuSeconds(pid());
+    if (!cpu.ok()) return;
+    const double seconds = Ms(Clock::now() - started_at_) / 1000;
+    std::printf("[hostile] %s: server CPU %.2f s in %.1f s (%.2f cores)\n",
+                ::testing::UnitTest::GetInstance()->current_test_info()->name(), *cpu - cpu_at_start_, seconds,
+                (*cpu - cpu_at_start_) / seconds);
   }
   std::filesystem::path stderr_file() const { return dir_.path() / "stderr.txt"; }
   std::size_t Rss() const { return ResidentBytes(server_.process->pid()); }
@@ -144,7 +159,95 @@ class HostileClientTest : public ::testing::Test {
   TempDir dir_{"hostile"};
   ServerChild server_;
   std::size_t baseline_ = 0;
+  double cpu_at_start_ = 0;
+  Clock::time_point started_at_;
 };
+
+// Finding 1: a GetFrameRequest whose cell count, nx * ny * nz = 2^21 * 2^21 * 2^22, wraps a 64-bit
+// product to 0 crashed the server. It is refused naming the limit, and the server lives.
+TEST_F(HostileClientTest, AFrameWhoseCellCountWrapsIsRefusedAndTheServerLives) {
+  StartServer({});
+  RawConnection c(port(), 10s);
+  ASSERT_TRUE(c.connected());
+  ASSERT_TRUE(c.Send(Hello("")));
+  ASSERT_TRUE(c.Receive());
+  v1::Envelope frame;
+  frame.set_request_id(2);
+  auto* r = frame.mutable_get_frame_request();
+  r->set_experiment(kSample);
+  r->set_time_s(600);
+  r->add_fields("temperature");
+  r->set_nx(2'097'152);
+  r->set_ny(2'097'152);
+  r->set_nz(4'194'304);
+  ASSERT_TRUE(c.Send(frame));
+  auto reply = c.Receive();
+  ASSERT_TRUE(reply.has_value()) << "no reply: the server died or hung up";
+  ASSERT_TRUE(reply->has_error());
+  EXPECT_EQ(reply->error().code(), v1::ERROR_CODE_RESOURCE_EXHAUSTED) << reply->error().message();
+  EXPECT_NE(reply->error().message().find("4000000"), std::string::npos) << reply->error().message();
+  ExpectAlive();
+  const auto latency = ExpectServed("after the wrapping frame");
+  std::printf("[hostile] a 2^64-cell frame: refused (%s); normal client %.1f ms\n", reply->error().message().c_str(),
+              Ms(latency));
+}
+
+// Finding 2: four connections each pipeline sixteen sweeps at the limits (about 2 minutes of the
+// server's two workers) and never read. Another client's one-point probes are answered within
+// 250 ms at p99 meanwhile (the benchmark's target, 50 ms, is docs/bench/fairness.md's); once the
+// four close, the server stops computing for them within the close grace (5 s) and 3 s more, and
+// the probes are as fast as before.
+TEST_F(HostileClientTest, PipelinedSweepsNeitherStarveOthersNorOutliveTheirConnections) {
+  StartServer({});
+  auto experiment = import::ReadBundle(std::filesystem::path(TS_SAMPLES_DIR) / "memorial-615b");
+  ASSERT_TRUE(experiment.ok()) << experiment.status().ToString();
+  auto sweep = bench::SweepAtTheLimits(*experiment);
+  ASSERT_TRUE(sweep.ok()) << sweep.status().ToString();
+  auto connected = client::Client::Connect("127.0.0.1", port(), 10s);
+  ASSERT_TRUE(connected.ok()) << connected.status().ToString();
+  client::Client& prober = **connected;
+  client::ProbeRequest probe;
+  probe.experiment = kSample;
+  probe.time_s = 600;
+  probe.points = {{100, 0, 1.6}};
+  // Probes for `length`; their latencies, sorted.
+  auto probes = [&](Clock::duration length) {
+    std::vector<double> ms;
+    for (const auto end = Clock::now() + length; Clock::now() < end;) {
+      const auto t0 = Clock::now();
+      auto got = prober.Probe(probe);
+      EXPECT_TRUE(got.ok()) << got.status().ToString();
+      if (!got.ok()) break;
+      ms.push_back(Ms(Clock::now() - t0));
+    }
+    std::sort(ms.begin(), ms.end());
+    return ms;
+  };
+  auto p99 = [](const std::vector<double>& ms) { return ms.empty() ? 1e9 : ms[(ms.size() * 99) / 100]; };
+  const auto idle = probes(1s);
+
+  auto flood = bench::SweepFlood::Start(port(), 4, 16, sweep->request);
+  ASSERT_TRUE(flood.ok()) << flood.status().ToString();
+  const double cpu_before = bench::ProcessCpuSeconds(pid()).value();
+  const auto flood_start = Clock::now();
+  const auto flooded = probes(5s);
+  const double flood_cores = (bench::ProcessCpuSeconds(pid()).value() - cpu_before) / (Ms(Clock::now() - flood_start) / 1000);
+  (*flood)->Close();
+  auto quiet = bench::WaitUntilQuiet(pid(), 20s);
+  ASSERT_TRUE(quiet.ok()) << "the server kept computing for the closed connections";
+  const auto after = probes(1s);
+  ExpectAlive();
+  std::printf(
+      "[hostile] 4 x 16 pipelined sweeps at the limits (%zu departures x %zu sub-steps each, %zu bytes sent): probe "
+      "p99 %.2f ms idle, %.2f ms under the flood (%zu probes, max %.1f ms, server %.2f cores), %.2f ms after; the "
+      "server quiet %.2f s after the flood closed\n",
+      sweep->departures, sweep->steps_per_walk, (*flood)->bytes_sent(), p99(idle), p99(flooded), flooded.size(),
+      flooded.empty() ? 0.0 : flooded.back(), flood_cores, p99(after), Ms(*quiet) / 1000);
+  EXPECT_LT(p99(flooded), 250);
+  EXPECT_GT(flooded.size(), 100u);
+  EXPECT_LT(*quiet, 8s);
+  EXPECT_LT(p99(after), 50);
+}
 
 // Finding 3a: sixteen connections announce a 64 MiB message each and send 63 MiB of it, then
 // stall. The server-wide buffer (--max-buffered-mib 64 here) refuses those that would pass it;
@@ -262,21 +365,24 @@ TEST_F(HostileClientTest, ClientsThatNeverReadTheirFramesHoldBoundedMemory) {
   const std::size_t stuck_rss = Rss();
   const auto latency = ExpectServed("while 8 clients never read");
   greedy.clear();
-  const std::size_t after = RssFallsUnder(baseline_ + 32 * kMiB, 10s);
+  // What they held goes back to the system (the server trims its heap after such a fall).
+  const auto closed_at = Clock::now();
+  const std::size_t after = RssFallsUnder(baseline_ + 8 * kMiB, 10s);
+  const auto fell_after = Clock::now() - closed_at;
   watch.Stop();
   ExpectAlive();
   ExpectServed("after the never-reading clients left");
   std::printf(
       "[hostile] 8 never-reading clients x 16 frames of 4 MB (--max-queued-mib 24, per connection 8): computed in "
       "%.1f s, %d replies refused; server RSS %s before, %s stuck, peak %s, %s after they closed; normal client "
-      "%.1f ms\n",
+      "%.1f ms; RSS back under baseline + 8 MiB %.1f s after they closed\n",
       Ms(computed_after) / 1000, refusals, Mib(baseline_).c_str(), Mib(stuck_rss).c_str(), Mib(watch.peak()).c_str(),
-      Mib(after).c_str(), Ms(latency));
+      Mib(after).c_str(), Ms(latency), Ms(fell_after) / 1000);
   EXPECT_GT(refusals, 0);
   // Queued replies (24 MiB) plus the frames being computed and framed on the two workers.
   EXPECT_LT(watch.peak(), baseline_ + 24 * kMiB + 96 * kMiB);
   EXPECT_LT(stuck_rss, baseline_ + 24 * kMiB + 48 * kMiB);
-  EXPECT_LT(after, baseline_ + 32 * kMiB);
+  EXPECT_LT(after, baseline_ + 8 * kMiB);
 }
 
 // Finding 3c: a 60 MiB experiment name is refused naming the field and --max-string-bytes; the

@@ -1,5 +1,6 @@
 // The client library against the in-process server: the paths the viewer and CLI take.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <cmath>
@@ -7,6 +8,7 @@
 
 #include "test_support.h"
 #include "ts/client/client.h"
+#include "ts/server/limits.h"
 
 namespace ts::testing {
 namespace {
@@ -194,6 +196,35 @@ TEST_F(ServerTest, ShutdownLetsAnInFlightReplyFinish) {
   request.join();
   ASSERT_TRUE(frame.ok()) << frame.status().ToString();
   EXPECT_EQ(frame->fields.at("temperature").size(), 4'000'000u);
+}
+
+TEST_F(ServerTest, AServerStartedInProcessGetsTheDefaultConnectionLimit) {
+  // TestServer leaves max_connections and the budgets unset, as a tool embedding the server would.
+  rlimit files{};
+  ASSERT_EQ(::getrlimit(RLIMIT_NOFILE, &files), 0);
+  EXPECT_EQ(server_->server().max_connections(), server::MaxConnectionsFor(files.rlim_cur, 2));
+  EXPECT_GT(server_->server().max_connections(), 0u);
+}
+
+TEST(ServerLimitsTest, TheConnectionLimitKeepsDescriptorsBackAndCountsTwoEach) {
+  EXPECT_EQ(server::MaxConnectionsFor(1024, 2), (1024 - 64) / 2);
+  EXPECT_EQ(server::MaxConnectionsFor(1024, 1), 1024 - 64);
+  EXPECT_EQ(server::MaxConnectionsFor(100, 2), 25);  // under twice the reserve: half of what there is
+  EXPECT_EQ(server::MaxConnectionsFor(1, 2), 1);
+}
+
+TEST(ServerLimitsTest, UnsetBudgetsGetTheDefaultsAndSetOnesAreKept) {
+  net::SessionOptions unset;
+  server::ApplyDefaultLimits(unset, 2);
+  ASSERT_TRUE(unset.inbound_budget && unset.outbound_budget);
+  EXPECT_EQ(unset.inbound_budget->limit(), std::size_t{server::kDefaultMaxBufferedMib} << 20);
+  EXPECT_EQ(unset.outbound_budget->limit(), std::size_t{server::kDefaultMaxQueuedMib} << 20);
+  net::SessionOptions set;
+  set.inbound_budget = std::make_shared<net::ByteBudget>(5, "--max-buffered-mib");
+  set.max_connections = 7;
+  server::ApplyDefaultLimits(set, 2);
+  EXPECT_EQ(set.inbound_budget->limit(), 5u);
+  EXPECT_EQ(set.max_connections, 7u);
 }
 
 TEST(ClientTest, ConnectingToAClosedPortIsUnavailable) {

@@ -1,12 +1,12 @@
 #include "ts/net/session.h"
 
-
-#include <unistd.h>
-
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/message.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <optional>
 #include <vector>
 
@@ -312,7 +312,34 @@ void Session::Pump() {
     decoder_ = proto::FrameDecoder(options_->max_message_bytes);
     inbound_peak_ = 0;
   }
-  if (!reading_ && !peer_finished_ && !decoder_.has_message() && HasRoom()) DoRead();
+  if (!reading_ && !peer_finished_ && !decoder_.has_message() && HasRoom()) {
+    DoRead();
+  } else if (!reading_ && !peer_finished_ && !watching_) {
+    WatchForClose();
+  }
+}
+
+// Reading is paused (backpressure), yet a client that leaves must be seen: a flood of pipelined
+// requests followed by a close would otherwise keep the server computing for nobody until the first
+// reply fails. Readiness with nothing to read is the end of the stream; a reset is a close.
+void Session::WatchForClose() {
+  watching_ = true;
+  stream_.socket().async_wait(asio::ip::tcp::socket::wait_read,
+                              [self = shared_from_this()](const boost::system::error_code& ec) { self->OnWatch(ec); });
+}
+
+void Session::OnWatch(const boost::system::error_code& ec) {
+  watching_ = false;
+  if (ec || phase_ == Phase::kClosed || reading_ || peer_finished_) return;
+  char byte = 0;
+  const ssize_t n = ::recv(stream_.socket().native_handle(), &byte, 1, MSG_PEEK | MSG_DONTWAIT);
+  if (n == 0) {
+    peer_finished_ = true;  // as OnRead's end of stream: answer what is in flight, then close
+    Pump();
+  } else if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
+    CloseNow();
+  }
+  // Bytes waiting: the next read takes them once there is room (the next Pump watches again).
 }
 
 void Session::Handle(v1::Envelope message) {

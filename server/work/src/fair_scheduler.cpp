@@ -51,7 +51,10 @@ struct Runner final : CheckpointHandler {
   std::condition_variable granted_cv;
   bool granted = false;
   bool stopped = false;  // a checkpoint told it to stop
-  Clock::time_point slice_start;
+  Clock::time_point held_since;  // when it got its slot
+  Clock::time_point charged_at;  // computing time before this is charged to the client
+  Clock::time_point checked_at;  // the last checkpoint that looked at the waiters
+  void Began() { held_since = charged_at = checked_at = Clock::now(); }
 };
 
 struct FairScheduler::Shared {
@@ -69,21 +72,29 @@ struct FairScheduler::Shared {
   std::condition_variable work_cv;
   std::vector<std::shared_ptr<Client>> busy;  // clients with work queued or running
   std::vector<Runner*> waiting;                // runners waiting for a slot
+  std::atomic<std::size_t> waiting_count{0};   // waiting.size(), read by checkpoints without the lock
   std::size_t free_slots = 0;
   std::size_t idle_threads = 0;
   std::uint64_t next_join = 0;
+  // The least runtime of the busy clients when one last joined, never decreasing (CFS's
+  // min_vruntime): a new or returning client starts from it, not from zero.
+  std::int64_t floor_ns = 0;
   bool stopping = false;
   SchedulerStats stats;
   std::vector<std::thread> threads;
 
   std::int64_t Bonus() const { return 10 * std::chrono::duration_cast<std::chrono::nanoseconds>(options.quantum).count(); }
 
-  // `c` becomes busy: it joins at the least runtime of the busy clients, less the bonus.
+  // `c` becomes busy: it joins at the least runtime of the busy clients (or the floor, when none
+  // is), less the bonus.
   void JoinLocked(const std::shared_ptr<Client>& c) {
     if (c->busy) return;
-    std::int64_t least = std::numeric_limits<std::int64_t>::max();
-    for (const auto& b : busy) least = std::min(least, b->runtime_ns);
-    if (!busy.empty()) c->runtime_ns = std::max(c->runtime_ns, least - Bonus());
+    if (!busy.empty()) {
+      std::int64_t least = std::numeric_limits<std::int64_t>::max();
+      for (const auto& b : busy) least = std::min(least, b->runtime_ns);
+      floor_ns = std::max(floor_ns, least);
+    }
+    c->runtime_ns = std::max(c->runtime_ns, floor_ns - Bonus());
     c->busy = true;
     c->joined = next_join++;
     busy.push_back(c);
@@ -92,6 +103,7 @@ struct FairScheduler::Shared {
     if (!c->busy || !c->queued.empty() || c->running > 0) return;
     c->busy = false;
     busy.erase(std::find(busy.begin(), busy.end(), c));
+    if (busy.empty()) floor_ns = std::max(floor_ns, c->runtime_ns);
   }
   static bool Before(const Client& a, const Client& b) {
     return a.runtime_ns != b.runtime_ns ? a.runtime_ns < b.runtime_ns : a.joined < b.joined;
@@ -117,6 +129,7 @@ struct FairScheduler::Shared {
   void GrantLocked(std::vector<Runner*>::iterator w) {
     Runner* r = *w;
     waiting.erase(w);
+    waiting_count.store(waiting.size(), std::memory_order_relaxed);
     r->granted = true;
     r->granted_cv.notify_one();
   }
@@ -126,8 +139,12 @@ struct FairScheduler::Shared {
       --free_slots;
       return;
     }
+    WaitForSlotLocked(r, lock);
+  }
+  void WaitForSlotLocked(Runner& r, std::unique_lock<std::mutex>& lock) {
     r.granted = false;
     waiting.push_back(&r);
+    waiting_count.store(waiting.size(), std::memory_order_relaxed);
     r.granted_cv.wait(lock, [&] { return r.granted; });
   }
   void ReleaseSlotLocked() {
@@ -137,9 +154,10 @@ struct FairScheduler::Shared {
       ++free_slots;
   }
   void Charge(Runner& r, Clock::time_point now) {
-    r.client->runtime_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(now - r.slice_start).count();
-    r.slice_start = now;
+    r.client->runtime_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(now - r.charged_at).count();
+    r.charged_at = now;
   }
+  std::int64_t QuantumNs() const { return std::chrono::duration_cast<std::chrono::nanoseconds>(options.quantum).count(); }
 
   void Post(const std::shared_ptr<Client>& c, Entry e) {
     {
@@ -183,7 +201,7 @@ struct FairScheduler::Shared {
       Runner runner(*this, c);
       AcquireSlotLocked(runner, lock);
       lock.unlock();
-      runner.slice_start = Clock::now();
+      runner.Began();
       {
         ScopedCheckpoint scope(&runner);
         try {
@@ -212,19 +230,26 @@ bool Runner::OnCheckpoint() {
     stopped = true;
     return false;
   }
+  // Within its quantum a task looks at the waiters only every tenth of one, and hands over only to
+  // a client a whole quantum behind it (one that was idle: a probe); after it, to any client behind.
   const Clock::time_point now = Clock::now();
-  if (now - slice_start < shared.options.quantum) return true;
+  const auto quantum = shared.options.quantum;
+  if (now - checked_at < quantum / 10) return true;
+  const bool quantum_over = now - held_since >= quantum;
+  if (!quantum_over && shared.waiting_count.load(std::memory_order_relaxed) == 0) return true;
+  checked_at = now;
   std::unique_lock lock(shared.mu);
   shared.Charge(*this, now);
   if (!shared.waiting.empty()) {
     const auto best = shared.BestWaiterLocked();
-    if (FairScheduler::Shared::Before(*(*best)->client, *client)) {
+    const Client& other = *(*best)->client;
+    const bool hand_over = quantum_over ? FairScheduler::Shared::Before(other, *client)
+                                        : other.runtime_ns + shared.QuantumNs() < client->runtime_ns;
+    if (hand_over || other.cancelled.load()) {
       ++shared.stats.handovers;
       shared.GrantLocked(best);
-      granted = false;
-      shared.waiting.push_back(this);
-      granted_cv.wait(lock, [&] { return granted; });
-      slice_start = Clock::now();
+      shared.WaitForSlotLocked(*this, lock);
+      Began();
     }
   }
   if (client->cancelled.load()) {

@@ -158,6 +158,31 @@ TEST(FairSchedulerTest, ANewClientsTaskRunsBeforeABusyClientsQueue) {
   EXPECT_GT(scheduler.stats().handovers, 0u);
 }
 
+TEST(FairSchedulerTest, AClientThatComputedAloneIsNotBehindANewcomer) {
+  // A computes 200 ms alone; then a new client B queues a second of work; A's next small task
+  // starts within a few quanta, not after B has caught up A's 200 ms.
+  FairScheduler scheduler({.run_slots = 1, .quantum = 2ms});
+  auto a = scheduler.OpenLane(), b = scheduler.OpenLane();
+  std::promise<void> alone;
+  a->Post([&] {
+    Compute(200ms);
+    alone.set_value();
+  });
+  alone.get_future().wait();
+  std::this_thread::sleep_for(5ms);  // A has gone idle
+  for (int i = 0; i < 20; ++i) b->Post([] { Compute(50ms); });
+  std::this_thread::sleep_for(20ms);
+  const auto posted = Clock::now();
+  std::promise<Clock::time_point> ran;
+  a->Post([&] { ran.set_value(Clock::now()); });
+  auto when = ran.get_future();
+  ASSERT_EQ(when.wait_for(5s), std::future_status::ready);
+  const auto waited = when.get() - posted;
+  EXPECT_LT(waited, 120ms) << std::chrono::duration<double, std::milli>(waited).count() << " ms";
+  b->Cancel();
+  scheduler.Stop(/*drain=*/true);
+}
+
 TEST(FairSchedulerTest, BusyClientsShareTheSlotsInTurn) {
   // Two clients with the same work on one slot progress together: neither finishes its queue
   // before the other has done most of its own.

@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "ts/auth/access.h"
+#include "ts/server/limits.h"
 #include "ts/status.h"
 
 namespace ts::server {
@@ -31,8 +32,8 @@ struct Flags {
   unsigned max_connections = 0;             // --max-connections N; 0: (open-files limit - 64) / descriptors each
   unsigned message_timeout_s = 30;          // --message-timeout S: a message arrives whole within S s of its first byte
   unsigned unauthenticated_timeout_s = 10;  // --unauthenticated-timeout S: role none is closed S s after its hello
-  unsigned max_buffered_mib = 256;          // --max-buffered-mib N: unfinished messages, server-wide
-  unsigned max_queued_mib = 512;            // --max-queued-mib N: replies clients have not read, server-wide
+  unsigned max_buffered_mib = kDefaultMaxBufferedMib;  // --max-buffered-mib N: unfinished messages, server-wide
+  unsigned max_queued_mib = kDefaultMaxQueuedMib;      // --max-queued-mib N: replies clients have not read, server-wide
   unsigned max_queued_mib_per_connection = 128;  // --max-queued-mib-per-connection N
   unsigned max_string_bytes = 1024;         // --max-string-bytes N: any string of a request
   bool help = false;

@@ -38,7 +38,9 @@ struct ServerConfig {
   // (and session.bulk_io is ignored: the server sets it).
   int write_threads = 2;
   std::chrono::milliseconds shutdown_grace{5'000};
-  net::SessionOptions session;  // server_version is filled in when left at its default
+  // server_version is filled in when left at its default; unset budgets and max_connections get
+  // the defaults of ts/server/limits.h.
+  net::SessionOptions session;
   stream::StreamOptions stream;  // scene limits, frame cache size, scenes and sessions per connection
 };
 
@@ -55,6 +57,8 @@ class Server {
   Server(const Server&) = delete;
   Server& operator=(const Server&) = delete;
 
+  // Connections served at once, at most (the config's, or the default the open-files limit allows).
+  std::size_t max_connections() const;
   // The bound port (the real one when 0 was asked for).
   std::uint16_t port() const;
   // "HOST:PORT" as bound, e.g. "127.0.0.1:7420".

@@ -171,6 +171,9 @@ class Session : public std::enable_shared_from_this<Session> {
   // Stops taking pushes and drops those queued (told kDropped). On the strand.
   void DropPushes();
   void DoRead();
+  // While reading is paused: notices the client's end of stream or reset without reading its bytes.
+  void WatchForClose();
+  void OnWatch(const boost::system::error_code& ec);
   void ExpectTls();
   void RefusePlainText();
   static constexpr unsigned char kTlsHandshakeRecord = 22;
@@ -226,6 +229,7 @@ class Session : public std::enable_shared_from_this<Session> {
   static constexpr std::size_t kReadBufferBytes = 64 * 1024;
   std::unique_ptr<char[]> read_buffer_ = std::make_unique_for_overwrite<char[]>(kReadBufferBytes);
   bool reading_ = false;
+  bool watching_ = false;       // WatchForClose's wait is pending
   bool peer_finished_ = false;  // the client closed its side
   std::size_t in_service_ = 0;  // requests handed to the handler whose reply has not come back
 

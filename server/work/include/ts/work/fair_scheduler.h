@@ -2,14 +2,17 @@
 // tasks run in the order posted, at most `per_client_running` at once. Free threads take the next
 // task from the client that has had the least computing time (its "virtual runtime", as Linux's
 // CFS keeps it), so a client with sixteen sweeps queued waits behind its own queue, not in front of
-// another client's probe. A client that was idle joins at the least runtime of the busy ones, less
-// a small bonus: a first request is served next, yet a returning client cannot claim back what it
-// did not use.
+// another client's probe. A client that was idle (or is new) joins at the least runtime of the busy
+// ones (when none is busy, of the last one busy), less a small bonus: a first request is served
+// next, yet a returning client cannot claim back what it did not use, and a new one does not start
+// from zero ahead of everyone who has computed before.
 //
 // At most `run_slots` tasks compute at once (the cores the server may use). A task that holds a
 // slot for longer than `quantum` hands it, at its next checkpoint (ts/checkpoint.h), to a waiting
-// task of a client with less runtime, and waits for it back; so long queries (sweeps, large doses)
-// run in pieces, and a one-point probe waits at most about one quantum plus one piece. A task of a
+// task of a client with less runtime, and waits for it back; within its quantum it hands over only
+// to a client a whole quantum behind it (one that was idle), looking every tenth of a quantum. So
+// long queries (sweeps, large doses) run in pieces, and a one-point probe waits about a tenth of a
+// quantum plus one piece. A task of a
 // cancelled lane stops at its next checkpoint (Checkpoint() returns false); its queued tasks are
 // dropped without running.
 //
