@@ -1,6 +1,8 @@
 #include "arguments.h"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 
 #include "ts/client/client.h"
 
@@ -10,8 +12,9 @@ const std::vector<CommandSpec>& Commands() {
   // One row per command reads better than one line per member.
   // clang-format off
   static const std::vector<CommandSpec> kCommands = {
-      {"import", {"fds", "replace", "json"}, {"tunnel", "name"}, 1, 2,
-       "import BUNDLE_DIR [--replace] [--json] | import --fds CASE.fds CASE_devc.csv [--tunnel L,W,H] [--name NAME]",
+      {"import", {"fds", "replace", "json"}, {"tunnel", "name", "scale", "scale-factor"}, 1, 2,
+       "import BUNDLE_DIR [--replace] [--json] | import --fds CASE.fds CASE_devc.csv [--tunnel L,W,H] [--name NAME] "
+       "[--scale full|model --scale-factor N]",
        true},
       {"list", {"json"}, {}, 0, 0, "list [--json]", true},
       {"info", {"json"}, {}, 1, 1, "info NAME [--json]", true},
@@ -109,11 +112,22 @@ Result<Arguments> ParseArguments(const std::vector<std::string>& argv) {
   if (args.server && !spec->remote)
     return Status::InvalidArgument("'" + args.command + "' works on a database file only (--db FILE)");
   if (args.token && !args.server) return Status::InvalidArgument("--token works with --server only");
-  if (args.server && (args.flags.count("fds") || args.options.count("tunnel") || args.options.count("name")))
+  if (args.server && (args.flags.count("fds") || args.options.count("tunnel") || args.options.count("name") ||
+                      args.options.count("scale") || args.options.count("scale-factor")))
     return Status::InvalidArgument("import --fds works on a database file only (--db FILE)");
   if (args.db && args.flags.count("replace"))
     return Status::InvalidArgument("--replace works with --server only (locally: delete NAME, then import)");
   return args;
+}
+
+Result<double> NumberArgument(const std::string& flag, std::string_view text) {
+  double v = 0;
+  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
+  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
+  auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v))
+    return Status::InvalidArgument("--" + flag + ": '" + std::string(text) + "' is not a number");
+  return v;
 }
 
 }  // namespace ts::cli

@@ -50,6 +50,10 @@ const std::vector<CommandSpec>& Commands();
 // kInvalidArgument with a message fit for "usage error: <message>".
 Result<Arguments> ParseArguments(const std::vector<std::string>& argv);
 
+// `text` (spaces around it allowed) as a finite number; else kInvalidArgument "--FLAG: 'text' is
+// not a number".
+Result<double> NumberArgument(const std::string& flag, std::string_view text);
+
 std::string UsageText();
 
 }  // namespace ts::cli

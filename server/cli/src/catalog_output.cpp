@@ -139,7 +139,11 @@ void WriteInfoText(const ExperimentDescription& d, std::ostream& out) {
   out << "  fire         base centre (" << Fixed(i.fire.base_centre.x) << ", " << Fixed(i.fire.base_centre.y) << ", "
       << Fixed(i.fire.base_centre.z) << ") m, size " << Fixed(i.fire.size_m.x) << " x " << Fixed(i.fire.size_m.y)
       << " x " << Fixed(i.fire.size_m.z) << " m";
-  if (i.fire.peak_hrr_kw) out << ", peak " << Fixed(*i.fire.peak_hrr_kw / 1000.0, 1) << " MW";
+  // Model fires are kilowatts: "0.0 MW" would say there is none.
+  if (i.fire.peak_hrr_kw) {
+    const double kw = *i.fire.peak_hrr_kw;
+    out << ", peak " << (kw < 1000 ? Fixed(kw, kw < 10 ? 2 : 1) + " kW" : Fixed(kw / 1000.0, 1) + " MW");
+  }
   out << "\n  ventilation  " << i.ventilation.kind << " " << i.ventilation.direction;
   if (i.ventilation.velocity_m_s) out << " " << Fixed(*i.ventilation.velocity_m_s) << " m/s";
   out << "\n  thresholds   fire " << Fixed(i.thresholds.fire_temperature_c, 0) << " C, visibility factor "

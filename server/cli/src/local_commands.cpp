@@ -75,6 +75,12 @@ Result<store::ImportedExperiment> ImportFds(const Arguments& args, store::Experi
     options.tunnel = *tunnel;
   }
   if (auto it = args.options.find("name"); it != args.options.end()) options.name = it->second;
+  if (auto it = args.options.find("scale"); it != args.options.end()) options.scale = it->second;
+  if (auto it = args.options.find("scale-factor"); it != args.options.end()) {
+    auto factor = NumberArgument("scale-factor", it->second);
+    if (!factor.ok()) return factor.status();
+    options.scale_factor = *factor;
+  }
   auto read = import::ReadFds(args.positional[0], args.positional[1], options);
   if (!read.ok()) return read.status();
   notes = std::move(read->notes);
@@ -87,8 +93,9 @@ Status Import(const Arguments& args, store::ExperimentStore& store, std::ostream
   if (fds != (args.positional.size() == 2))
     return Status::InvalidArgument(fds ? "import --fds needs CASE.fds and CASE_devc.csv"
                                        : "import takes one BUNDLE_DIR (or --fds CASE.fds CASE_devc.csv)");
-  if (!fds && (args.options.count("tunnel") || args.options.count("name")))
-    return Status::InvalidArgument("--tunnel and --name apply to import --fds only");
+  if (!fds && (args.options.count("tunnel") || args.options.count("name") || args.options.count("scale") ||
+               args.options.count("scale-factor")))
+    return Status::InvalidArgument("--tunnel, --name, --scale and --scale-factor apply to import --fds only");
   std::vector<std::string> notes;
   auto imported = fds ? ImportFds(args, store, notes) : ImportBundle(args.positional[0], store);
   if (!imported.ok()) return imported.status();

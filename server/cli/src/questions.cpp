@@ -16,20 +16,10 @@ const std::string* Option(const Arguments& a, const std::string& name) {
   return it == a.options.end() ? nullptr : &it->second;
 }
 
-Result<double> Number(const std::string& flag, std::string_view text) {
-  double v = 0;
-  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
-  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
-  auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v))
-    return Status::InvalidArgument("--" + flag + ": '" + std::string(text) + "' is not a number");
-  return v;
-}
-
 Result<double> RequiredNumber(const Arguments& a, const std::string& name) {
   const std::string* v = Option(a, name);
   if (!v) return Status::InvalidArgument("--" + name + " is required");
-  return Number(name, *v);
+  return NumberArgument(name, *v);
 }
 
 Result<Vec3> ParseVec3(const std::string& flag, std::string_view text) {
@@ -38,7 +28,7 @@ Result<Vec3> ParseVec3(const std::string& flag, std::string_view text) {
     const auto comma = text.find(',');
     if ((i < 2) != (comma != std::string_view::npos))
       return Status::InvalidArgument("--" + flag + ": expected x,y,z, got '" + std::string(text) + "'");
-    auto v = Number(flag, text.substr(0, comma));
+    auto v = NumberArgument(flag, text.substr(0, comma));
     if (!v.ok()) return v.status();
     c[i] = *v;
     text = i < 2 ? text.substr(comma + 1) : std::string_view();
@@ -127,7 +117,7 @@ Result<VisibilityQuestion> VisibilityQuestionFrom(const Arguments& a) {
   if (!dir.ok()) return dir.status();
   q.direction = *dir;
   if (const std::string* s = Option(a, "step")) {
-    auto step = Number("step", *s);
+    auto step = NumberArgument("step", *s);
     if (!step.ok()) return step.status();
     if (!(*step > 0)) return Status::InvalidArgument("--step: must be positive");
     q.options.fixed_step_m = *step;
@@ -160,12 +150,12 @@ Result<DoseQuestion> DoseQuestionFrom(const Arguments& a) {
     q.route = std::move(*waypoints);
   }
   if (const std::string* s = Option(a, "speed")) {
-    auto speed = Number("speed", *s);
+    auto speed = NumberArgument("speed", *s);
     if (!speed.ok()) return speed.status();
     q.speed_m_s = *speed;
   }
   if (const std::string* s = Option(a, "start")) {
-    auto start = Number("start", *s);
+    auto start = NumberArgument("start", *s);
     if (!start.ok()) return start.status();
     q.start_time_s = *start;
   }
@@ -196,7 +186,7 @@ Result<DoseQuestion> DoseQuestionFrom(const Arguments& a) {
       return Status::InvalidArgument("--rule: '" + *m + "' is not trapezoid or seed-samples");
   }
   if (const std::string* b = Option(a, "band")) {
-    auto sigmas = Number("band", *b);
+    auto sigmas = NumberArgument("band", *b);
     if (!sigmas.ok()) return sigmas.status();
     if (!(*sigmas >= 0) || !std::isfinite(*sigmas)) return Status::InvalidArgument("--band: must be a number >= 0");
     q.band_sigmas = *sigmas;

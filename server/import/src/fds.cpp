@@ -155,9 +155,7 @@ class CaseBuilder {
     info.title = "FDS case " + chid;
     info.description = in_.title && !in_.title->empty() ? *in_.title : "FDS case " + chid + " (no &HEAD TITLE)";
     info.source = "FDS input " + fds_file_.filename().string();
-    info.scale = "full";
-    info.scale_factor = 1.0;
-    Note("FDS gives no model scale: scale set to full, scale_factor 1");
+    TS_RETURN_IF_ERROR(SetScale(info));
 
     if (options_.tunnel) {
       const core::Tunnel& t = *options_.tunnel;
@@ -179,6 +177,24 @@ class CaseBuilder {
     if (in_.visibility_factor) info.thresholds.visibility_factor = *in_.visibility_factor;
     if (in_.maximum_visibility) info.thresholds.max_visibility_m = *in_.maximum_visibility;
     if (in_.tmpa) info.derivation["ambient_temperature_c"] = *in_.tmpa;
+    return Status::Ok();
+  }
+
+  Status SetScale(core::ExperimentInfo& info) {
+    const std::string scale = options_.scale.value_or(options_.scale_factor ? "model" : "full");
+    if (scale != "full" && scale != "model")
+      return Status::InvalidArgument("--scale: must be 'full' or 'model', found " + Quote(scale));
+    const double factor = options_.scale_factor.value_or(1.0);
+    if (scale == "model" && !(factor > 1 && std::isfinite(factor)))
+      return Status::InvalidArgument("--scale-factor: a model at 1:N needs N > 1 (finite), found " + Short(factor));
+    if (scale == "full" && factor != 1)
+      return Status::InvalidArgument("--scale-factor: must be 1 for --scale full, found " + Short(factor));
+    info.scale = scale;
+    info.scale_factor = factor;
+    if (!options_.scale && !options_.scale_factor)
+      Note("FDS gives no model scale: scale set to full, scale_factor 1 (--scale model --scale-factor N for a 1:N model)");
+    else
+      Note("scale " + scale + ", scale_factor " + Short(factor) + " (given)");
     return Status::Ok();
   }
 

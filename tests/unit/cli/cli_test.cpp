@@ -196,6 +196,26 @@ TEST_F(CliTest, ImportsAnFdsCase) {
   EXPECT_NE(info.out.find("\"length_m\":10"), std::string::npos) << info.out.substr(0, 400);
 }
 
+TEST_F(CliTest, AnFdsCaseImportedAsAModelSaysItsScaleAndItsFireInKilowatts) {
+  const fs::path fds = fs::path(TS_TEST_DATA_DIR) / "import" / "fds-model-tunnel";
+  auto r = Cli({"import", "--fds", (fds / "model_tunnel.fds").string(), (fds / "model_tunnel_devc.csv").string(),
+                "--scale", "model", "--scale-factor", "10"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto info = Cli({"info", "model_tunnel"});
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("model 1:10"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("peak 15.0 kW"), std::string::npos) << info.out;
+}
+
+TEST_F(CliTest, AnFdsScaleFactorThatIsNotANumberIsOneLineNamingTheOption) {
+  const fs::path fds = fs::path(TS_TEST_DATA_DIR) / "import" / "fds-model-tunnel";
+  auto r = Cli({"import", "--fds", (fds / "model_tunnel.fds").string(), (fds / "model_tunnel_devc.csv").string(),
+                "--scale", "model", "--scale-factor", "ten"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--scale-factor: 'ten' is not a number"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
 TEST_F(CliTest, FdsTunnelOptionMustBeThreeNumbers) {
   const fs::path fds = fs::path(TS_TEST_DATA_DIR) / "import" / "fds-model-tunnel";
   auto r = Cli({"import", "--fds", (fds / "model_tunnel.fds").string(), (fds / "model_tunnel_devc.csv").string(),

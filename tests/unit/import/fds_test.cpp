@@ -143,6 +143,55 @@ TEST_F(FdsTest, OptionsOverrideTunnelAndName) {
   EXPECT_TRUE(AnyNoteMentions(*c, "outside the tunnel box"));
 }
 
+FdsOptions Scaled(std::optional<std::string> scale, std::optional<double> factor) {
+  FdsOptions options;
+  options.scale = std::move(scale);
+  options.scale_factor = factor;
+  return options;
+}
+
+TEST_F(FdsTest, WithoutAScaleTheCaseIsFullScaleWithANote) {
+  auto c = Read(Sample());
+  ASSERT_TRUE(c.ok()) << c.status().ToString();
+  EXPECT_EQ(c->experiment.info.scale, "full");
+  EXPECT_EQ(c->experiment.info.scale_factor, 1.0);
+  EXPECT_TRUE(std::any_of(c->notes.begin(), c->notes.end(),
+                          [](const std::string& n) { return n.find("--scale model --scale-factor N") != std::string::npos; }));
+}
+
+TEST_F(FdsTest, AModelScaleAndItsFactorAreTaken) {
+  auto c = Read(Sample(), Scaled("model", 10.0));
+  ASSERT_TRUE(c.ok()) << c.status().ToString();
+  EXPECT_EQ(c->experiment.info.scale, "model");
+  EXPECT_EQ(c->experiment.info.scale_factor, 10.0);
+  auto implied = Read(Sample(), Scaled(std::nullopt, 25.0));  // a factor alone means a model
+  ASSERT_TRUE(implied.ok()) << implied.status().ToString();
+  EXPECT_EQ(implied->experiment.info.scale, "model");
+}
+
+TEST_F(FdsTest, AScaleOutOfItsRangeIsRefusedNamingTheOption) {
+  const std::vector<std::pair<FdsOptions, std::string>> cases = {
+      {Scaled("half", std::nullopt), "--scale: must be 'full' or 'model'"},
+      {Scaled("model", std::nullopt), "--scale-factor: a model at 1:N needs N > 1"},
+      {Scaled("model", 0.5), "--scale-factor: a model at 1:N needs N > 1"},
+      {Scaled("full", 4.0), "--scale-factor: must be 1 for --scale full"},
+  };
+  for (const auto& [options, message] : cases) {
+    const Status s = Read(Sample(), options).status();
+    EXPECT_EQ(s.code(), StatusCode::kInvalidArgument) << message;
+    EXPECT_NE(s.message().find(message), std::string::npos) << s.message();
+    EXPECT_EQ(s.message().find('\n'), std::string::npos) << s.message();
+  }
+}
+
+TEST_F(FdsTest, TheBurnersHeatReleaseIsReadFromTheInput) {
+  // HRRPUA 656.25 kW/m2 over the 0.171 x 0.133 m burner: 15 kW.
+  auto c = Read(Sample());
+  ASSERT_TRUE(c.ok()) << c.status().ToString();
+  ASSERT_TRUE(c->experiment.info.fire.peak_hrr_kw.has_value());
+  EXPECT_NEAR(*c->experiment.info.fire.peak_hrr_kw, 15.0, 0.05);
+}
+
 TEST_F(FdsTest, BadNumberNamesFileLineAndColumn) {
   fs::path dir = SampleWithCell(10, " 2.0000000E+0x1");
   Status s = Read(dir).status();

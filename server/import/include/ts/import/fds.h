@@ -24,6 +24,10 @@ struct FdsOptions {
   std::optional<core::Tunnel> tunnel;
   // The experiment's name; when absent, derived from CHID (lower-cased, '_' kept).
   std::optional<std::string> name;
+  // What FDS cannot say: the scale the case models. "full" (scale_factor absent or 1) or "model"
+  // with scale_factor N > 1 (a 1:N model; physics.md "Scale"). Absent: full, with a note.
+  std::optional<std::string> scale;
+  std::optional<double> scale_factor;
 };
 
 struct FdsCase {
