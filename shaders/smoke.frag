@@ -26,8 +26,11 @@ out vec4 o_colour;
 void main() {
   vec3 p = v_position;
   float half_width = 0.5 * u_tunnel_size.y;
-  float edge = smoothstep(0.0, 0.6, half_width - abs(p.y)) * smoothstep(0.0, 0.3, p.z) *
-               smoothstep(0.0, 0.3, u_tunnel_size.z - p.z);
+  // Soft edges 0.6 m in from the walls and 0.3 m from road and ceiling in a road tunnel; in a model
+  // tunnel the same share of its width and height (else the fade covers its whole section).
+  float fade_y = min(0.6, 0.15 * u_tunnel_size.y), fade_z = min(0.3, 0.05 * u_tunnel_size.z);
+  float edge = smoothstep(0.0, fade_y, half_width - abs(p.y)) * smoothstep(0.0, fade_z, p.z) *
+               smoothstep(0.0, fade_z, u_tunnel_size.z - p.z);
   float depth = v_extinction * u_slice_spacing * u_depth_scale;  // optical depth of the slab
   float density = 1.0 - exp(-depth);
   // TS_NO_FLAME (SmokeSlices' fast path, for slices nowhere near the flame threshold) leaves the

@@ -5,7 +5,11 @@
 
 namespace ts::viewer {
 
-float FarClip(const render::TunnelScene& scene) { return std::max(1000.0f, 1.5f * scene.tunnel_size_m.x); }
+float FarClip(const render::TunnelScene& scene) {
+  return std::max(1000.0f * render::LengthScale(scene), 1.5f * scene.tunnel_size_m.x);
+}
+
+float NearClip(const render::TunnelScene& scene) { return 0.1f * render::LengthScale(scene); }
 
 void Strafe(render::Camera& camera, float metres) {
   constexpr float kQuarterTurn = 1.5707963f;
@@ -15,12 +19,13 @@ void Strafe(render::Camera& camera, float metres) {
 }
 
 void Look(render::Camera& camera, float yaw, float pitch, float far_m) {
+  const float near_m = camera.near_m();
   const float new_yaw = camera.yaw() + yaw;
   const float new_pitch = camera.pitch() + pitch;
   const glm::vec3 direction(std::cos(new_pitch) * std::cos(new_yaw), std::cos(new_pitch) * std::sin(new_yaw),
                             std::sin(new_pitch));
   camera = render::Camera::LookingAt(camera.position(), camera.position() + direction);
-  camera.set_clip(0.1f, far_m);
+  camera.set_clip(near_m, far_m);
 }
 
 glm::vec3 ClickDirection(const render::Camera& camera, int width, int height, double px, double py) {

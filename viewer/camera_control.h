@@ -15,11 +15,14 @@ namespace ts::viewer {
 
 // The far clipping distance every viewer camera uses: the whole tunnel and some.
 float FarClip(const render::TunnelScene& scene);
+// The near one: 0.1 m at full scale, times the tunnel's LengthScale (a model's walls are close).
+float NearClip(const render::TunnelScene& scene);
 
 // Moves `camera` sideways, to its right for positive metres, level.
 void Strafe(render::Camera& camera, float metres);
 
-// Turns left by `yaw` and tilts up by `pitch` radians (held off the vertical, as LookingAt does).
+// Turns left by `yaw` and tilts up by `pitch` radians (held off the vertical, as LookingAt does),
+// keeping the camera's near clipping distance.
 void Look(render::Camera& camera, float yaw, float pitch, float far_m);
 
 // The unit direction from the camera through pixel (`px`, `py`) of a `width` x `height` viewport:

@@ -111,10 +111,11 @@ Result<Tour> ReadTour(const std::filesystem::path& path) {
 
 Tour BenchmarkTour(const render::TunnelScene& scene, double start_s, double end_s) {
   const glm::vec3 size = scene.tunnel_size_m;
-  const float eye = std::min(1.7f, 0.5f * size.z);
+  const float ls = render::LengthScale(scene);  // a model tunnel: the same views, scaled
+  const float eye = std::min(1.7f * ls, 0.5f * size.z);
   const float fire_x = scene.fire_base_centre_m.x;
-  const float x0 = std::min(5.0f, 0.25f * size.x);
-  const float x1 = std::min(size.x - 1.0f, fire_x + 0.15f * size.x);
+  const float x0 = std::min(5.0f * ls, 0.25f * size.x);
+  const float x1 = std::min(size.x - ls, fire_x + 0.15f * size.x);
   // The hot phase where the record has one: 900 s to 1200 s, else its second half.
   double t0 = 900, t1 = 1200;
   if (t1 > end_s || t0 < start_s) t0 = start_s + 0.5 * (end_s - start_s), t1 = end_s;
@@ -129,7 +130,7 @@ Tour BenchmarkTour(const render::TunnelScene& scene, double start_s, double end_
     key.at_s = 10.0 * s;
     key.t_s = t0 + s * (t1 - t0);
     key.position = {x, y, eye};
-    key.look_at = {x + 40.0f, -0.5f * y, eye + (i % 3 == 1 ? 1.0f : 0.0f)};
+    key.look_at = {x + 40.0f * ls, -0.5f * y, eye + (i % 3 == 1 ? ls : 0.0f)};
     tour.keyframes.push_back(key);
   }
   return tour;

@@ -9,11 +9,12 @@
 namespace ts::render {
 
 Camera DefaultCamera(const TunnelScene& scene) {
-  constexpr float kEyeHeight = 1.7f;
-  const float x = std::min(5.0f, 0.5f * scene.tunnel_size_m.x);
-  Camera camera = Camera::LookingAt({x, 0.0f, kEyeHeight},
-                                    {scene.fire_base_centre_m.x, 0.0f, kEyeHeight});
-  camera.set_clip(0.1f, std::max(1000.0f, 1.5f * scene.tunnel_size_m.x));
+  // Full-scale distances, times the tunnel's length scale: a model's eye is at its head height.
+  const float s = LengthScale(scene);
+  const float eye = 1.7f * s;
+  const float x = std::min(5.0f * s, 0.5f * scene.tunnel_size_m.x);
+  Camera camera = Camera::LookingAt({x, 0.0f, eye}, {scene.fire_base_centre_m.x, 0.0f, eye});
+  camera.set_clip(0.1f * s, std::max(1000.0f * s, 1.5f * scene.tunnel_size_m.x));
   return camera;
 }
 
@@ -64,7 +65,7 @@ void Scene::ClearKeyframes() {
 }
 
 Status Scene::SetSensors(std::span<const glm::vec3> positions, int picked) {
-  return sensors_->Set(renderer_, positions, picked);
+  return sensors_->Set(renderer_, positions, picked, LengthScale(scene_));
 }
 
 Status Scene::SetCrossSection(const std::optional<CrossSectionSpec>& spec) {
@@ -176,7 +177,7 @@ Status Scene::DrawTransparent(const FrameContext& frame, float mix) {
 VolumeLayer::DrawnBox Scene::DrawnBox(const FrameContext& frame) const {
   // Slices span the tunnel's cross-section; 1.5 m more each way covers the particles' billboards
   // (1.2 m across) wherever a particle is.
-  constexpr float kMargin = 1.5f;
+  const float kMargin = 1.5f * LengthScale(scene_);
   const glm::vec3 size = scene_.tunnel_size_m;
   std::optional<std::pair<float, float>> x = smoke_->FastDrawnRangeX(frame);
   if (particles_on_) {

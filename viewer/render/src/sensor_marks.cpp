@@ -31,13 +31,13 @@ Result<std::unique_ptr<SensorMarks>> SensorMarks::Create(Renderer& renderer) {
   return marks;
 }
 
-Status SensorMarks::Set(Renderer& renderer, std::span<const glm::vec3> positions, int picked) {
+Status SensorMarks::Set(Renderer& renderer, std::span<const glm::vec3> positions, int picked, float length_scale) {
   mesh_.reset();
   if (positions.empty()) return Status::Ok();
   SurfaceGeometry geometry;
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const bool is_picked = static_cast<int>(i) == picked;
-    AddBox(geometry, positions[i], is_picked ? kPickedSensorBoxM : kSensorBoxM,
+    AddBox(geometry, positions[i], (is_picked ? kPickedSensorBoxM : kSensorBoxM) * length_scale,
            is_picked ? kSurfacePicked : kSurfaceSensor);
   }
   auto mesh = geometry.Upload(renderer);

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "surface_geometry.h"
 
 namespace ts::render {
@@ -76,8 +78,16 @@ SurfaceGeometry TunnelGeometry(std::span<const float> rings, const glm::vec3& si
 
 glm::vec3 TunnelMesh::BackgroundColour() { return {0.62f, 0.68f, 0.74f}; }
 
-Result<std::unique_ptr<TunnelMesh>> TunnelMesh::Create(Renderer& renderer, const TunnelScene& scene) {
+Result<std::unique_ptr<TunnelMesh>> TunnelMesh::Create(Renderer& renderer, const TunnelScene& model) {
   std::unique_ptr<TunnelMesh> tunnel(new TunnelMesh());
+  // The materials and the light (shaders/tunnel.frag, tunnel_light.glsl) are written in a road
+  // tunnel's metres: a model is shaded as its full-scale twin.
+  const float unit = LengthScale(model);
+  TunnelScene scene = model;
+  scene.tunnel_size_m /= unit;
+  scene.fire_base_centre_m /= unit;
+  scene.fire_size_m /= unit;
+  tunnel->unit_ = unit;
   auto program = renderer.CreateBuiltinProgram(BuiltinShader::kTunnel);
   if (!program.ok()) return program.status();
   tunnel->program_ = std::move(*program);
@@ -111,8 +121,9 @@ Status TunnelMesh::UpdateGradedMesh(Renderer& renderer, float camera_x_m) {
 Status TunnelMesh::Draw(Renderer& renderer, const FrameContext& frame) {
   std::vector<float> intensity(frame.lamp_intensity);
   intensity.resize(lamps_.size(), 1.0f);
+  const glm::mat4 to_model = glm::scale(glm::mat4(1.0f), glm::vec3(unit_));
   auto set = [&](ShaderProgram& p) {
-    p.SetUniform("u_view_projection", frame.view_projection);
+    p.SetUniform("u_view_projection", frame.view_projection * to_model);
     p.SetUniform("u_tunnel_size", scene_.tunnel_size_m);
     p.SetUniform("u_lamp_count", static_cast<int>(lamps_.size()));
     p.SetUniform("u_lamp_positions", lamps_);
@@ -120,7 +131,7 @@ Status TunnelMesh::Draw(Renderer& renderer, const FrameContext& frame) {
     p.SetUniform("u_fire_glow", frame.fire_light);
     p.SetUniform("u_fire_downstream", frame.fire_downstream);
     p.SetUniform("u_lamp_intensity", std::span<const float>(intensity));
-    p.SetUniform("u_camera_position", frame.camera_position);
+    p.SetUniform("u_camera_position", frame.camera_position / unit_);
     p.SetUniform("u_background", BackgroundColour());
   };
   if (frame.quality == Quality::kFull) {
@@ -128,7 +139,7 @@ Status TunnelMesh::Draw(Renderer& renderer, const FrameContext& frame) {
     return renderer.Draw(*program_, *whole_mesh_, DrawState{});
   }
   const bool vertex_light = frame.vertex_light;
-  if (vertex_light) TS_RETURN_IF_ERROR(UpdateGradedMesh(renderer, frame.camera_position.x));
+  if (vertex_light) TS_RETURN_IF_ERROR(UpdateGradedMesh(renderer, frame.camera_position.x / unit_));
   Mesh& mesh = vertex_light ? *graded_mesh_ : *whole_mesh_;
   for (int surface = 0; surface < 3; ++surface) {
     ShaderProgram& p = vertex_light ? *vertex_lit_programs_[surface] : *surface_programs_[surface];

@@ -34,6 +34,8 @@ class Camera {
   float pitch() const { return pitch_; }
 
   void set_clip(float near_m, float far_m) { near_m_ = near_m, far_m_ = far_m; }
+  float near_m() const { return near_m_; }
+  float far_m() const { return far_m_; }
   void set_fov_y(float radians) { fov_y_ = radians; }
 
  private:

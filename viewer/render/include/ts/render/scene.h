@@ -63,7 +63,8 @@ class Scene {
   const ColourBar* colour_bar() const;
 
   // Marks the experiment's sensors at `positions` (m), `picked` (index, or -1) highlighted
-  // (sensor_marks.h); drawn on every frame until set again (empty: none).
+  // (sensor_marks.h), sized to the tunnel (LengthScale); drawn on every frame until set again
+  // (empty: none).
   Status SetSensors(std::span<const glm::vec3> positions, int picked);
 
   void set_particles_enabled(bool on) { particles_on_ = on; }

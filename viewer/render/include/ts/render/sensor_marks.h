@@ -17,16 +17,17 @@
 
 namespace ts::render {
 
-inline constexpr float kSensorBoxM = 0.25f;        // edge of a sensor's box
+inline constexpr float kSensorBoxM = 0.25f;        // edge of a sensor's box at full scale
 inline constexpr float kPickedSensorBoxM = 0.45f;  // edge of the picked one's
 
 class SensorMarks {
  public:
   static Result<std::unique_ptr<SensorMarks>> Create(Renderer& renderer);
 
-  // Marks `positions` (m), `picked` (an index into them, or -1) highlighted. Nothing is drawn for
-  // no positions.
-  Status Set(Renderer& renderer, std::span<const glm::vec3> positions, int picked);
+  // Marks `positions` (m), `picked` (an index into them, or -1) highlighted, the boxes' edges
+  // times `length_scale` (tunnel_scene.h LengthScale). Nothing is drawn for no positions. One
+  // mesh for all of them: one draw call whatever their number.
+  Status Set(Renderer& renderer, std::span<const glm::vec3> positions, int picked, float length_scale = 1.0f);
   bool empty() const { return mesh_ == nullptr; }
   Status Draw(Renderer& renderer, const FrameContext& frame);
 

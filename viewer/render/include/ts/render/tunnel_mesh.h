@@ -6,6 +6,9 @@
 // FrameContext::vertex_light too, the light is computed at the vertices of a mesh graded finer
 // near the camera (tunnel_grading.h, rebuilt when the camera's move changes its rings) and
 // interpolated: the one approximation here, measured in docs/bench/viewer-frame-rate.md.
+// A model tunnel (LengthScale s < 1) is built and shaded as its full-scale twin (every length / s:
+// road markings, tiles, lamp spacing, light falloff and haze as in a road tunnel) and drawn with
+// the view scaled by s, so that its pixels and depths land where the model's own metres put them.
 //
 // Ownership: created from and drawn with one Renderer, which must outlive it. Not thread-safe.
 #pragma once
@@ -40,7 +43,8 @@ class TunnelMesh {
   TunnelMesh() = default;
   Status UpdateGradedMesh(Renderer& renderer, float camera_x_m);
 
-  TunnelScene scene_;
+  TunnelScene scene_;  // the full-scale twin: lengths / unit_
+  float unit_ = 1;     // LengthScale of the scene as given
   RingGrading grading_;
   std::vector<glm::vec3> lamps_;
   std::unique_ptr<ShaderProgram> program_;

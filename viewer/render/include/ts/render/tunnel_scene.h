@@ -20,6 +20,12 @@ struct TunnelScene {
   float smoke_opacity_scale = 4.0f;    // opacity per unit of (T - ambient) / display span
 };
 
+// Metres of this tunnel per metre of a full-scale road tunnel: 1 for a tunnel at least 5 m high,
+// else its height / 5 m (a 0.3 m model tunnel: 0.06, about its 1:20). The renderer's sizes meant
+// for a full-scale tunnel (eye height, near plane, lamp spacing, sensor marks) are multiplied by
+// it, so that a model tunnel is drawn as its full-scale twin would be, in its own metres.
+float LengthScale(const TunnelScene& scene);
+
 // The largest number of ceiling lamps the tunnel shader takes.
 inline constexpr int kMaxLamps = 32;
 
@@ -27,7 +33,7 @@ inline constexpr int kMaxLamps = 32;
 glm::vec3 FireLightPosition(const TunnelScene& scene);
 
 // Ceiling lamps at even spacing along the tunnel's centreline, just below the ceiling: about one
-// every 30 m, at least 4 and at most kMaxLamps.
+// every 30 m of full scale (30 m x LengthScale), at least 4 and at most kMaxLamps.
 std::vector<glm::vec3> LampPositions(const TunnelScene& scene);
 
 }  // namespace ts::render
