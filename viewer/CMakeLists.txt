@@ -7,7 +7,8 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # text: calibration, probe and dose readouts, the cross-section asked for): no GL, no network, unit-tested on its own. ts_client only for its plain structs.
 add_library(ts_viewer_logic STATIC options.cpp playback.cpp camera_control.cpp walk.cpp tour.cpp tour_writer.cpp
                                    viewpoints.cpp wall_frustum.cpp session_camera.cpp calibration_text.cpp
-                                   readout_text.cpp section_spec.cpp)
+                                   readout_text.cpp section_spec.cpp experiment_checks.cpp
+                                   panel_layout.cpp scale_text.cpp)
 target_include_directories(ts_viewer_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ts_viewer_logic PUBLIC ts::base ts::render ts_client glm::glm
                                       PRIVATE protobuf::libprotobuf ts_warnings)
@@ -22,11 +23,11 @@ target_link_libraries(ts_viewer_lib PUBLIC ts_viewer_logic ts::render ts_client 
 # The sensor picker: the series fetch (tested against a real server) and its ImGui panel.
 add_library(ts_viewer_sensors STATIC sensor_panel.cpp)
 target_include_directories(ts_viewer_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ts_viewer_sensors PUBLIC ts::base ts_client glm::glm Threads::Threads
+target_link_libraries(ts_viewer_sensors PUBLIC ts::base ts::render ts_viewer_lib ts_client glm::glm Threads::Threads
                                         PRIVATE PkgConfig::IMGUI ts_warnings)
 
 add_executable(tunnelsight-viewer main.cpp gl_context.cpp offscreen.cpp hud.cpp effects_panel.cpp window_app.cpp
-                                  wall_app.cpp viewpoint_panel.cpp)
+                                  wall_app.cpp viewpoint_panel.cpp panel_place.cpp)
 target_link_libraries(tunnelsight-viewer PRIVATE ts_viewer_lib ts_viewer_sensors ts::render glfw PkgConfig::IMGUI PkgConfig::STB
                                                  OpenGL::GL OpenGL::EGL ts_warnings)
 install(TARGETS tunnelsight-viewer RUNTIME DESTINATION bin)

@@ -58,6 +58,13 @@ Result<ViewerKeyframe> ToViewerKeyframe(const client::Keyframe& keyframe) {
   return out;
 }
 
+std::vector<glm::vec3> SensorPositions(const std::vector<client::SensorInfo>& sensors) {
+  std::vector<glm::vec3> out;
+  out.reserve(sensors.size());
+  for (const auto& s : sensors) out.push_back(ToVec3(s.position_m));
+  return out;
+}
+
 render::TunnelScene ToTunnelScene(const client::ExperimentMetadata& metadata, float ambient_c) {
   render::TunnelScene scene;
   scene.tunnel_size_m = ToVec3(metadata.tunnel_size_m);

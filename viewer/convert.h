@@ -39,4 +39,7 @@ Result<ViewerKeyframe> ToViewerKeyframe(const client::Keyframe& keyframe);
 // ambient_temperature_c).
 render::TunnelScene ToTunnelScene(const client::ExperimentMetadata& metadata, float ambient_c);
 
+// The sensors' positions (m), in the metadata's order: what the scene marks.
+std::vector<glm::vec3> SensorPositions(const std::vector<client::SensorInfo>& sensors);
+
 }  // namespace ts::viewer

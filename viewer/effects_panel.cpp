@@ -2,20 +2,22 @@
 
 #include <imgui.h>
 
+#include "panel_place.h"
+
 namespace ts::viewer {
 
-bool DrawEffectsPanel(EffectsChoice& choice) {
+bool DrawEffectsPanel(EffectsChoice& choice, const PanelBox& box) {
   render::RenderOptions& o = choice.options;
   bool changed = false;
-  // Top right, its right edge 10 px in whatever its width; the sensors and viewpoints panels start
-  // folded below it (no panel covers another).
-  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 10, 10), ImGuiCond_FirstUseEver, ImVec2(1, 0));
-  ImGui::Begin("effects", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  if (box.h <= 0) return false;
+  PlaceNextPanel(box, Align::kRight);
+  ImGui::Begin("effects", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
   changed |= ImGui::Checkbox("smoke and flames", &o.smoke);
   changed |= ImGui::Checkbox("flame particles", &choice.particles);
   changed |= ImGui::Checkbox("lamps dimmed by the smoke", &o.lamps_follow_smoke);
   changed |= ImGui::Checkbox("fire light", &o.fire_light);
   changed |= ImGui::Checkbox("distance markers (M)", &o.markers);
+  changed |= ImGui::Checkbox("sensor marks (N)", &choice.sensor_marks);
   bool full = o.quality == render::Quality::kFull;
   if (ImGui::Checkbox("full quality (slower)", &full)) {
     o.quality = full ? render::Quality::kFull : render::Quality::kFast;

@@ -4,12 +4,17 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <span>
+#include <string_view>
+#include <vector>
 
 #include <imgui.h>
 
 #include "calibration_text.h"
 #include "playback.h"
+#include "panel_place.h"
 #include "readout_text.h"
+#include "scale_text.h"
 
 namespace ts::viewer {
 namespace {
@@ -47,15 +52,20 @@ void DrawRay(const HudView& v) {
 }
 
 void StatusPanel(const HudView& v) {
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  PlaceNextPanel(v.layout.status, Align::kLeft);
   ImGui::Begin("tunnelsight", nullptr, kPanel);
+  // Long lines (titles, calibrations) wrap at the column's width instead of widening the panel.
+  ImGui::PushTextWrapPos(v.layout.status.w - 2 * ImGui::GetStyle().WindowPadding.x);
   const auto& m = *v.metadata;
+  if (!v.option_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", v.option_error.c_str());
   ImGui::TextUnformatted(m.title.empty() ? m.name.c_str() : m.title.c_str());
-  ImGui::Text("time %.1f s  (%.0f .. %.0f s)", v.time_s, m.start_time_s, m.end_time_s);
+  if (const std::string scale = ScaleLine(m); !scale.empty()) ImGui::TextUnformatted(scale.c_str());
+  ImGui::TextUnformatted(TunnelLine(m).c_str());
+  ImGui::TextUnformatted(TimeLine(m, v.time_s).c_str());
   ImGui::Text("speed %+.2gx  %s%s", v.playback.speed, v.playback.playing ? "playing" : "paused",
               v.playback.loop ? ", looping" : "");
   ImGui::Text("frame %.1f ms (%.0f fps)", v.frame_ms, v.frame_ms > 0 ? 1000.0 / v.frame_ms : 0.0);
-  ImGui::Text("camera x %.1f  y %.1f  z %.1f m", v.camera_m.x, v.camera_m.y, v.camera_m.z);
+  ImGui::TextUnformatted(CameraLine(m, v.camera_m).c_str());
   for (const std::string& line : CalibrationLines(m)) ImGui::TextUnformatted(line.c_str());
   ImGui::Separator();
   if (!v.visibility) {
@@ -64,13 +74,16 @@ void StatusPanel(const HudView& v) {
     ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "visibility: %s", v.visibility->status.message().c_str());
   } else {
     const auto& r = v.visibility->result;
-    ImGui::Text("visibility %.1f m (%s) at t = %.1f s%s", r.distance_m, r.reason.c_str(), v.visibility->request.time_s,
-                r.full_scale ? ", full scale" : "");
+    // A model's answer is in full-scale metres (physics.md "Scale"); its own lengths in model metres.
+    const int decimals = r.full_scale ? 1 : LengthDecimals(m);
+    ImGui::Text("visibility %.*f m (%s) at t = %.1f s%s", decimals, r.distance_m, r.reason.c_str(),
+                v.visibility->request.time_s, r.full_scale ? ", full-scale metres" : "");
     const auto& p = v.visibility->probe_point_m;
+    const int d = LengthDecimals(m);
     if (!v.visibility->probe_status.ok()) {
       ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "at the click: %s", v.visibility->probe_status.message().c_str());
     } else if (v.visibility->probe) {
-      ImGui::Text("at x %.1f  y %.1f  z %.1f m:", p[0], p[1], p[2]);
+      ImGui::Text("at x %.*f  y %.*f  z %.*f m:", d, p[0], d, p[1], d, p[2]);
       for (const std::string& line : ProbeLines(*v.visibility->probe, v.uncertainty.on)) {
         ImGui::Text("  %s", line.c_str());
       }
@@ -90,13 +103,15 @@ void StatusPanel(const HudView& v) {
   if (!v.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", v.error.c_str());
   if (!v.session_note.empty()) ImGui::TextColored(ImVec4(0.5f, 0.8f, 1, 1), "%s", v.session_note.c_str());
   ImGui::TextDisabled("F1: keys");
+  ImGui::PopTextWrapPos();
   ImGui::End();
 }
 
 void Timeline(const HudView& v, HudActions& actions) {
   const auto& m = *v.metadata;
-  ImGui::SetNextWindowPos(ImVec2(10, static_cast<float>(v.height) - 90), ImGuiCond_FirstUseEver);
-  ImGui::Begin("timeline", nullptr, kPanel);
+  PlaceNextPanelExactly(v.layout.timeline);
+  ImGui::Begin("timeline", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                        ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
   if (v.timeline_locked) {
     ImGui::TextUnformatted("the session's time: its lead drives it");
     ImGui::BeginDisabled();
@@ -135,7 +150,7 @@ void Timeline(const HudView& v, HudActions& actions) {
 
   static float seek = 0;  // the slider's own value while dragged; follows the clock otherwise
   if (!ImGui::IsAnyItemActive()) seek = static_cast<float>(v.time_s);
-  ImGui::SetNextItemWidth(std::max(200.0f, static_cast<float>(v.width) * 0.6f));
+  ImGui::SetNextItemWidth(-1);  // the strip's width
   ImGui::SliderFloat("##seek", &seek, static_cast<float>(m.start_time_s), static_cast<float>(m.end_time_s), "%.1f s");
   if (ImGui::IsItemDeactivatedAfterEdit()) {
     actions.commands.push_back(client::PlaybackCommand::Seek(seek));
@@ -160,9 +175,9 @@ void LostBanner(const HudView& v) {
 }
 
 // The bar as swatches with round tick values under it, the title (field and unit) above.
-void DrawColourBar(const render::ColourBar& bar) {
+void DrawColourBar(const render::ColourBar& bar, float ui_scale) {
   ImGui::TextUnformatted(bar.title.c_str());
-  constexpr float kWidth = 260, kHeight = 14;
+  const float kWidth = std::min(260 * ui_scale, ImGui::GetContentRegionAvail().x), kHeight = 14 * ui_scale;
   const ImVec2 at = ImGui::GetCursorScreenPos();
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const auto n = static_cast<float>(std::max<std::size_t>(bar.swatches.size(), 1));
@@ -175,26 +190,31 @@ void DrawColourBar(const render::ColourBar& bar) {
   for (const auto& tick : bar.ticks) {
     const float x = at.x + kWidth * tick.position;
     draw->AddLine(ImVec2(x, at.y + kHeight), ImVec2(x, at.y + kHeight + 4), IM_COL32(255, 255, 255, 255));
-    draw->AddText(ImVec2(x - 8, at.y + kHeight + 5), IM_COL32(255, 255, 255, 255), tick.label.c_str());
+    // Centred under its tick, but kept inside the bar's width: the first and last are not clipped.
+    const float w = ImGui::CalcTextSize(tick.label.c_str()).x;
+    const float left = std::clamp(x - 0.5f * w, at.x, std::max(at.x, at.x + kWidth - w));
+    draw->AddText(ImVec2(left, at.y + kHeight + 5), IM_COL32(255, 255, 255, 255), tick.label.c_str());
   }
-  ImGui::Dummy(ImVec2(kWidth, kHeight + 22));
+  ImGui::Dummy(ImVec2(kWidth, kHeight + 5 + ImGui::GetTextLineHeightWithSpacing()));
 }
 
 void SectionPanel(const HudView& v, HudActions& actions) {
   static const char* kPlanes[] = {"none", "x = const (across)", "y = const (along, vertical)", "z = const (level)"};
-  static const char* kFields[] = {"temperature", "optical_density", "visibility", "o2", "co", "co2"};
-  // On the right below the folded sensors and viewpoints panels: the status panel on the left grows
-  // downwards with the calibration, click and dose readouts.
-  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(v.width) - 10, 290), ImGuiCond_FirstUseEver, ImVec2(1, 0));
+  // Every field the server can colour a section by (options.h), in the command line's order.
+  const std::span<const std::string_view> names = SectionFieldNames();
+  std::vector<const char*> fields;
+  for (std::string_view name : names) fields.push_back(name.data());  // literals: NUL-terminated
+  if (v.section_box.h <= 0) return;
+  PlaceNextPanel(v.section_box, Align::kRight);
   ImGui::Begin("cross-section", nullptr, kPanel);
   SectionOption s = v.section.value_or(SectionOption{});
   int plane = v.section ? s.axis + 1 : 0;
   int field = 0;
-  for (int i = 0; i < 6; ++i) {
-    if (s.field == kFields[i]) field = i;
+  for (int i = 0; i < static_cast<int>(fields.size()); ++i) {
+    if (s.field == fields[static_cast<std::size_t>(i)]) field = i;
   }
   bool changed = ImGui::Combo("plane", &plane, kPlanes, 4);
-  changed = ImGui::Combo("field", &field, kFields, 6) || changed;
+  changed = ImGui::Combo("field", &field, fields.data(), static_cast<int>(fields.size())) || changed;
   if (plane > 0) {
     const auto& size = v.metadata->tunnel_size_m;  // length, width, height
     const int axis = plane - 1;
@@ -202,7 +222,9 @@ void SectionPanel(const HudView& v, HudActions& actions) {
     const float hi = axis == 0 ? static_cast<float>(size[0]) : axis == 1 ? static_cast<float>(size[1] / 2)
                                                                         : static_cast<float>(size[2]);
     float position = static_cast<float>(std::clamp(s.position_m, static_cast<double>(lo), static_cast<double>(hi)));
-    if (ImGui::SliderFloat("position (m)", &position, lo, hi, "%.1f")) changed = true;
+    char format[16];
+    std::snprintf(format, sizeof format, "%%.%df", LengthDecimals(*v.metadata));
+    if (ImGui::SliderFloat("position (m)", &position, lo, hi, format)) changed = true;
     s.position_m = position;
   }
   UncertaintyOption u = v.uncertainty;
@@ -210,7 +232,7 @@ void SectionPanel(const HudView& v, HudActions& actions) {
   if (u.on) {
     float percent = static_cast<float>(100.0 * u.threshold_fraction);
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(140);
+    ImGui::SetNextItemWidth(140 * v.ui_scale);
     if (ImGui::SliderFloat("threshold", &percent, 1.0f, 50.0f, "%.0f %% of range")) {
       u.threshold_fraction = percent / 100.0;
       uncertainty_changed = true;
@@ -222,19 +244,23 @@ void SectionPanel(const HudView& v, HudActions& actions) {
       actions.section = std::optional<SectionOption>();
     } else {
       s.axis = plane - 1;
-      s.field = kFields[field];
+      s.field = fields[static_cast<std::size_t>(field)];
       actions.section = std::optional<SectionOption>(s);
     }
   }
-  if (v.colour_bar) DrawColourBar(*v.colour_bar);
+  if (v.colour_bar) DrawColourBar(*v.colour_bar, v.ui_scale);
   if (v.colour_bar && !v.hatch_legend.empty()) ImGui::TextUnformatted(v.hatch_legend.c_str());
   ImGui::End();
 }
 
+// Over the middle and the right column (whose panels give way while it is shown); the lines wrap
+// at its width and it scrolls when the window is too short for them.
 void KeysPanel(const HudView& v) {
-  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(v.width) - 420, 10), ImGuiCond_FirstUseEver);
-  ImGui::Begin("keys (F1)", nullptr, kPanel);
-  for (const std::string& line : KeyList()) ImGui::TextUnformatted(line.c_str());
+  PlaceNextPanelExactly(v.layout.keys);
+  ImGui::Begin("keys (F1 closes)", nullptr,
+               ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize |
+                   ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoFocusOnAppearing);
+  for (const std::string& line : KeyList()) ImGui::TextWrapped("%s", line.c_str());
   ImGui::End();
 }
 
@@ -261,6 +287,7 @@ const std::vector<std::string>& KeyList() {
       "K                     add the camera and time to the tour being flown",
       "J                     write that tour (var/tour-<experiment>.json, as --tour reads)",
       "M                     distance markers every metre (--markers)",
+      "N                     sensor marks on / off (--sensor-marks; off by default above 300 sensors)",
       "U                     uncertainty: hatch the section where the error estimate is large,",
       "                      grey beyond 3x (--uncertainty); clicks show \"± error\"",
       "F1                    this list",
@@ -274,8 +301,11 @@ HudActions DrawHud(const HudView& view) {
   DrawRay(view);
   StatusPanel(view);
   Timeline(view, actions);
-  SectionPanel(view, actions);
-  if (view.show_keys) KeysPanel(view);
+  if (view.show_keys) {
+    KeysPanel(view);
+  } else {
+    SectionPanel(view, actions);
+  }
   LostBanner(view);
   return actions;
 }

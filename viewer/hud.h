@@ -4,7 +4,8 @@
 // band), the timeline (play/pause, speed, rewind,
 // step, seek, loop, real time), the cross-section panel (plane, field, position, the uncertainty
 // view and its threshold) with the shown section's colour bar and hatching legend, the key list (F1), and the clicked ray drawn over the scene with its end
-// marked. Drawing only: what the user asked for comes back as HudActions, to be sent by
+// marked. Each panel in its box of view.layout (panel_layout.h); lengths and times in the
+// experiment's units, with full-scale equivalents for a model (scale_text.h). Drawing only: what the user asked for comes back as HudActions, to be sent by
 // the caller. Call between ImGui::NewFrame and ImGui::Render, on the render thread.
 #pragma once
 
@@ -15,6 +16,7 @@
 #include <glm/glm.hpp>
 
 #include "options.h"
+#include "panel_layout.h"
 #include "queries.h"
 #include "ts/render/colour_map.h"
 #include "ts/client/client.h"
@@ -45,6 +47,10 @@ struct HudView {
   std::string session_note;  // "session NAME: leading" or "... following (its lead drives the clock)"
   bool timeline_locked = false;  // a follower: the timeline shows the session's time, sends nothing
   std::string lost_note;     // "lost the server at ...; retrying" while it is away: a banner
+  std::string option_error;  // a command-line range the experiment broke (experiment_checks.h)
+  PanelLayout layout;        // where the panels go (panel_layout.h), for width x height
+  PanelBox section_box;      // the cross-section panel's place in the right column; h 0: not drawn
+  float ui_scale = 1;        // the window's content scale
 };
 
 struct HudActions {

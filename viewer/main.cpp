@@ -1,6 +1,7 @@
 // tunnelsight-viewer: wiring only. Parses the command line, opens a session with the server, and
 // runs the window, renders one frame offscreen, records a tour or runs the benchmark. Exit codes: 0 done, 1 runtime failure (server
-// unreachable, unknown experiment, no OpenGL), 2 bad command line.
+// unreachable, unknown experiment, no OpenGL), 2 bad command line (without a window: also a
+// --time or --section outside the experiment, told once its metadata has arrived).
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -24,7 +25,8 @@ int Run(int argc, char** argv) {
   const std::vector<std::string_view> args(argv + 1, argv + argc);
   auto options = ParseViewerOptions(args);
   if (!options.ok()) {
-    std::cerr << "tunnelsight-viewer: " << options.status().message() << "\n" << ViewerUsage();
+    // One line: the flag and what it takes; the usage would bury it.
+    std::cerr << "tunnelsight-viewer: " << options.status().message() << " (--help lists the options)\n";
     return 2;
   }
   if (options->help) {
@@ -32,7 +34,7 @@ int Run(int argc, char** argv) {
     return 0;
   }
   if (auto address = ts::client::ParseHostPort(options->server); !address.ok()) {
-    std::cerr << "tunnelsight-viewer: --server: " << address.status().message() << "\n" << ViewerUsage();
+    std::cerr << "tunnelsight-viewer: --server: " << address.status().message() << "\n";
     return 2;
   }
   std::filesystem::path out = options->out.value_or(kDefaultFrame);
@@ -62,6 +64,15 @@ int Run(int argc, char** argv) {
     std::cerr << "tunnelsight-viewer: " << s.ToString() << "\n";
     return 1;
   };
+  // A range only the experiment knows was broken: a run without a window to say it in stops (as a
+  // bad command line does); the window goes on without that option and shows the line.
+  const std::string& out_of_range = session->checked.error;
+  const bool headless = offscreen || options->benchmark || tour || options->wall;
+  if (!out_of_range.empty() && headless) {
+    std::cerr << "tunnelsight-viewer: " << out_of_range << "\n";
+    return 2;
+  }
+  const ViewerOptions& usable = session->checked.usable;
   if (options->benchmark) {
     if (ts::Status s = RunBenchmark(*session, *options, std::cout); !s.ok()) return fail(s);
     return 0;
@@ -79,7 +90,7 @@ int Run(int argc, char** argv) {
     if (ts::Status s = RunWall(*session, *options); !s.ok()) return fail(s);
     return 0;
   }
-  if (ts::Status s = RunWindow(*session, *options); !s.ok()) return fail(s);
+  if (ts::Status s = RunWindow(*session, usable); !s.ok()) return fail(s);
   return 0;
 }
 

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "capture.h"
+#include "convert.h"
 #include "camera_control.h"
 #include "gl_context.h"
 #include "png_writer.h"
@@ -62,10 +63,13 @@ class OffscreenFrames {
     context_.reset();
   }
 
-  // Quality and markers as the command line asked; pass timing for --benchmark --passes.
-  void Configure(const ViewerOptions& options) {
+  // Quality, markers and sensor marks as the command line asked (the sensors of `metadata`); pass
+  // timing for --benchmark --passes.
+  Status Configure(const ViewerOptions& options, const client::ExperimentMetadata& metadata) {
     scene_->set_options(RenderOptionsOf(options));
     scene_->set_measure_passes(options.benchmark && options.passes);
+    if (!SensorMarksShown(options.sensor_marks, metadata.sensors.size())) return Status::Ok();
+    return scene_->SetSensors(SensorPositions(metadata.sensors), -1);
   }
   const render::PassTimes& pass_times() const { return scene_->pass_times(); }
 
@@ -101,7 +105,7 @@ class OffscreenFrames {
 
 render::Camera PoseCamera(const TourPose& pose, const render::TunnelScene& scene) {
   render::Camera camera = render::Camera::LookingAt(pose.position, pose.look_at);
-  camera.set_clip(0.1f, FarClip(scene));
+  camera.set_clip(NearClip(scene), FarClip(scene));
   return camera;
 }
 
@@ -117,7 +121,9 @@ Status RenderOffscreen(Session& session, const ViewerOptions& options, const std
                        std::ostream& report) {
   // In a session, the time its clock shows (a wall tile's picture joins its neighbours' when the
   // lead has paused it).
-  const double t_s = options.session ? session.stream->TimeNow() : options.time_s.value_or(session.metadata.start_time_s);
+  // A lead given --time has moved the session's clock there (OpenSession), and shows that time.
+  const bool own_time = !options.session || (options.lead && options.time_s);
+  const double t_s = own_time ? options.time_s.value_or(session.metadata.start_time_s) : session.stream->TimeNow();
   // The network first, so a server error is reported before any GL work.
   if (options.section) {
     TS_RETURN_IF_ERROR(session.stream->ShowFields(SectionFields(options.section, options.uncertainty)));
@@ -126,7 +132,7 @@ Status RenderOffscreen(Session& session, const ViewerOptions& options, const std
   auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
   if (!frames.ok()) return frames.status();
   (*frames)->ShowSection(options.section, options.uncertainty);
-  (*frames)->Configure(options);
+  TS_RETURN_IF_ERROR((*frames)->Configure(options, session.metadata));
   const render::Camera camera = SessionCamera(options, *session.stream, session.scene, options.width, options.height,
                                               InitialCamera(options, session.scene));
   auto image = (*frames)->Render(*session.stream, t_s, camera);
@@ -170,7 +176,7 @@ Status RecordTour(Session& session, const ViewerOptions& options, const Tour& to
   auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
   if (!frames.ok()) return frames.status();
   (*frames)->ShowSection(options.section, options.uncertainty);
-  (*frames)->Configure(options);
+  TS_RETURN_IF_ERROR((*frames)->Configure(options, session.metadata));
   auto sink = OpenFrameSink(out, options.width, options.height, tour.fps);
   if (!sink.ok()) return sink.status();
   const bool terminal = isatty(STDERR_FILENO) != 0 && &progress == &std::cerr;
@@ -214,7 +220,7 @@ Status RunBenchmark(Session& session, const ViewerOptions& asked, std::ostream& 
   auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
   if (!frames.ok()) return frames.status();
   (*frames)->ShowSection(options.section, options.uncertainty);
-  (*frames)->Configure(options);
+  TS_RETURN_IF_ERROR((*frames)->Configure(options, session.metadata));
   std::vector<double> frame_ms;
   render::PassTimes passes;  // sums over the steady frames
   double read_ms = 0;

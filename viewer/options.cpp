@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 namespace ts::viewer {
@@ -120,16 +121,32 @@ std::string ViewerUsage() {
          "                       \"± error\" (key U toggles it)\n"
          "  --uncertainty-threshold PCT  that threshold in percent of the field's colour range\n"
          "                       (default 10; implies --uncertainty)\n"
+         "  --sensor-marks M     mark the sensors in the tunnel: auto (default: when there are at most\n"
+         "                       300), on or off (key N and the sensors panel switch them)\n"
          "keys (F1 in the window lists them): arrows or W/S move and turn, A/D step sideways,\n"
          "      right mouse drag looks around, PageUp/PageDown or E/Q up/down, left click asks the\n"
-         "      visibility that way, space plays/pauses, +/- speed, F12 screenshot, R records, Esc quits\n";
+         "      visibility that way, space plays/pauses, +/- speed, N sensor marks, F12 screenshot,\n"
+         "      R records, Esc quits\n"
+         "ranges that need the experiment (--time within its record, --section within the tunnel) are\n"
+         "checked when its metadata arrives: offscreen an error, in the window a note\n";
+}
+
+std::span<const std::string_view> SectionFieldNames() {
+  static constexpr std::string_view kNames[] = {"temperature", "optical_density", "extinction", "visibility",
+                                                "o2",          "co",              "co2"};
+  return kNames;
 }
 
 bool IsSectionField(std::string_view field) {
-  for (std::string_view known : {"temperature", "optical_density", "extinction", "visibility", "o2", "co", "co2"}) {
+  for (std::string_view known : SectionFieldNames()) {
     if (field == known) return true;
   }
   return false;
+}
+
+bool SensorMarksShown(SensorMarks mode, std::size_t sensor_count) {
+  if (mode == SensorMarks::kAuto) return sensor_count <= kAutoSensorMarksMax;
+  return mode == SensorMarks::kOn;
 }
 
 render::RenderOptions RenderOptionsOf(const ViewerOptions& options) {
@@ -180,7 +197,8 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
                              flag == "--click" || flag == "--section" || flag == "--tls-ca" ||
                              flag == "--quality" || flag == "--session" || flag == "--wall" ||
                              flag == "--tile" || flag == "--bezel" || flag == "--viewpoints" ||
-                             flag == "--volume-scale" || flag == "--uncertainty-threshold";
+                             flag == "--volume-scale" || flag == "--uncertainty-threshold" ||
+                             flag == "--sensor-marks";
     if (!takes_value) return Status::InvalidArgument("unknown flag '" + std::string(flag) + "'");
     if (i + 1 >= args.size()) return Status::InvalidArgument(std::string(flag) + " needs a value");
     const std::string_view value = args[++i];
@@ -248,6 +266,16 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
       const auto percent = ParseNumber(value);
       if (!percent || *percent <= 0 || *percent > 100) return bad("a percentage above 0, at most 100");
       options.uncertainty = {true, *percent / 100.0};
+    } else if (flag == "--sensor-marks") {
+      if (value == "auto") {
+        options.sensor_marks = SensorMarks::kAuto;
+      } else if (value == "on") {
+        options.sensor_marks = SensorMarks::kOn;
+      } else if (value == "off") {
+        options.sensor_marks = SensorMarks::kOff;
+      } else {
+        return bad("auto, on or off");
+      }
     } else if (flag == "--tls-ca") {
       if (value.empty()) return bad("a file name");
       options.tls.enabled = true;
@@ -262,7 +290,11 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
       if (comma != std::string_view::npos) {
         section.field = std::string(rest.substr(comma + 1));
         rest = rest.substr(0, comma);
-        if (!IsSectionField(section.field)) return bad("x|y|z=POS[,FIELD] with a known field");
+        if (!IsSectionField(section.field)) {
+          std::string known;
+          for (std::string_view name : SectionFieldNames()) known += (known.empty() ? "" : ", ") + std::string(name);
+          return bad(("x|y|z=POS[,FIELD] with FIELD one of " + known).c_str());
+        }
       }
       const auto position = ParseNumber(rest);
       if (!position) return bad("x|y|z=POS[,FIELD] with POS in metres");
@@ -285,6 +317,13 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
   }
   if (!options.help && options.server.empty()) return Status::InvalidArgument("--server HOST:PORT is required");
   if (options.click && !options.offscreen) return Status::InvalidArgument("--click needs --offscreen");
+  if (options.click && (options.click->x < 0 || options.click->x > options.width || options.click->y < 0 ||
+                        options.click->y > options.height)) {
+    char range[160];
+    std::snprintf(range, sizeof range, "--click %g,%g: outside the %dx%d picture (PX from 0 to %d, PY from 0 to %d)",
+                  options.click->x, options.click->y, options.width, options.height, options.width, options.height);
+    return Status::InvalidArgument(range);
+  }
   if (options.tour && !options.offscreen) return Status::InvalidArgument("--tour needs --offscreen");
   if (options.tour && !options.record) return Status::InvalidArgument("--tour needs --record OUT");
   if (options.lead && !options.session) return Status::InvalidArgument("--lead needs --session NAME");

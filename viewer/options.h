@@ -6,6 +6,7 @@
 //                      [--tls [--tls-ca FILE]] [--quality fast|full] [--pixel-light] [--markers] [--passes]
 //                      [--session NAME [--lead | --wall COLSxROWS --tile C,R [--bezel PX]]]
 //                      [--viewpoints FILE] [--uncertainty [--uncertainty-threshold PCT]]
+//                      [--sensor-marks auto|on|off]
 // Parsing only: nothing is connected or opened here. Thread-safe (no state).
 #pragma once
 
@@ -37,8 +38,16 @@ struct UncertaintyOption {
   double threshold_fraction = 0.10;  // (0, 1]
 };
 
-// The fields a cross-section can show, as the server names them.
+// The fields a cross-section can show, as the server names them, in the order lists show them.
+std::span<const std::string_view> SectionFieldNames();
 bool IsSectionField(std::string_view field);
+
+// Whether the sensors are marked in the tunnel (key N, the sensors panel's checkbox): kAuto marks
+// them when the experiment has at most kAutoSensorMarksMax sensors (an FDS case's thousands of
+// devices would hide the tunnel).
+enum class SensorMarks { kAuto, kOn, kOff };
+inline constexpr std::size_t kAutoSensorMarksMax = 300;
+bool SensorMarksShown(SensorMarks mode, std::size_t sensor_count);
 
 struct ViewerOptions {
   std::string server;                     // "HOST:PORT", as given
@@ -68,6 +77,7 @@ struct ViewerOptions {
   int bezel_px = 0;                       // --bezel PX: pixels hidden between two tiles
   std::optional<std::string> viewpoints;  // --viewpoints FILE (default var/viewpoints-<experiment>.json)
   UncertaintyOption uncertainty;          // --uncertainty, --uncertainty-threshold PCT (key U)
+  SensorMarks sensor_marks = SensorMarks::kAuto;  // --sensor-marks auto|on|off (key N)
   bool help = false;
 };
 
@@ -78,7 +88,8 @@ render::RenderOptions RenderOptionsOf(const ViewerOptions& options);
 // missing or malformed value, a missing --server (unless --help), or --tour without --offscreen
 // (a tour is a movie: it is rendered headless); --lead or --wall without --session, both at once,
 // --tile or --bezel without --wall, a tile outside the wall, --uncertainty-threshold outside
-// (0, 100] percent.
+// (0, 100] percent, --click outside the --size picture. Each message is one line that names the
+// flag and what it takes (ranges that need the experiment: experiment_checks.h).
 Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args);
 
 std::string ViewerUsage();

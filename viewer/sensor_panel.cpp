@@ -7,6 +7,9 @@
 
 #include <imgui.h>
 
+#include "convert.h"
+#include "ts/render/colour_map.h"
+
 namespace ts::viewer {
 namespace {
 
@@ -39,7 +42,36 @@ float ValueAt(const client::SensorSeries& s, double t_s) {
   return NAN;
 }
 
+// Ticks and round time labels under the plot (which starts at `x0` and is `width` wide), the last
+// one with its unit.
+void DrawTimeAxis(const SensorPlot& plot, float x0, float width) {
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const float y = ImGui::GetCursorScreenPos().y;
+  const ImU32 colour = IM_COL32(220, 220, 220, 255);
+  const std::vector<SensorPlotTick> ticks = SensorPlotTimeTicks(plot, 5);
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    const float x = x0 + static_cast<float>(ticks[i].fraction) * width;
+    draw->AddLine(ImVec2(x, y), ImVec2(x, y + 4), colour);
+    const std::string label = ticks[i].label + (i + 1 == ticks.size() ? " s" : "");
+    const float w = ImGui::CalcTextSize(label.c_str()).x;
+    draw->AddText(ImVec2(std::clamp(x - 0.5f * w, x0, x0 + width - w), y + 5), colour, label.c_str());
+  }
+  ImGui::Dummy(ImVec2(width, 5 + ImGui::GetTextLineHeightWithSpacing()));
+}
+
 }  // namespace
+
+std::vector<SensorPlotTick> SensorPlotTimeTicks(const SensorPlot& plot, int max_ticks) {
+  std::vector<SensorPlotTick> ticks;
+  const double span = plot.t1_s - plot.t0_s;
+  if (!(span > 0)) return ticks;
+  for (float t : render::NiceTicks(static_cast<float>(plot.t0_s), static_cast<float>(plot.t1_s), max_ticks)) {
+    char label[32];
+    std::snprintf(label, sizeof label, "%g", static_cast<double>(t));
+    ticks.push_back({(t - plot.t0_s) / span, label});
+  }
+  return ticks;
+}
 
 SensorPlot MakeSensorPlot(const client::SensorSeries& series, double time_s, int points) {
   SensorPlot plot;
@@ -75,15 +107,7 @@ SensorPanel::~SensorPanel() {
   if (fetch_.valid()) fetch_.wait();
 }
 
-std::vector<glm::vec3> SensorPanel::Positions() const {
-  std::vector<glm::vec3> out;
-  out.reserve(sensors_.size());
-  for (const auto& s : sensors_) {
-    out.emplace_back(static_cast<float>(s.position_m[0]), static_cast<float>(s.position_m[1]),
-                     static_cast<float>(s.position_m[2]));
-  }
-  return out;
-}
+std::vector<glm::vec3> SensorPanel::Positions() const { return SensorPositions(sensors_); }
 
 void SensorPanel::Pick(int index) {
   if (index < -1 || index >= static_cast<int>(sensors_.size())) index = -1;
@@ -115,20 +139,27 @@ bool SensorPanel::WaitForSeries(std::chrono::milliseconds timeout) {
 
 bool SensorPanel::Draw(double time_s) {
   bool changed = false;
+  // The caller places it (panel_place.h); its size is then at most its box.
   ImGui::SetNextWindowSize(ImVec2(420, 360), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 430, 230), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
-  ImGui::Begin("sensors");
+  ImGui::Begin("sensors", nullptr, ImGuiWindowFlags_NoSavedSettings);
   ImGui::Text("%zu sensors", sensors_.size());
   if (ImGui::BeginListBox("##sensors", ImVec2(-1, 140))) {
-    for (int i = 0; i < static_cast<int>(sensors_.size()); ++i) {
-      const auto& s = sensors_[static_cast<std::size_t>(i)];
-      char label[200];
-      std::snprintf(label, sizeof label, "%-10s %-13s x=%.1f y=%.1f z=%.1f", s.id.c_str(), s.kind.c_str(),
-                    s.position_m[0], s.position_m[1], s.position_m[2]);
-      if (ImGui::Selectable(label, i == picked_)) {
-        Pick(i == picked_ ? -1 : i);
-        changed = true;
+    // Only the rows in sight are formatted and laid out: an FDS case has thousands of devices.
+    ImGuiListClipper clipper;
+    clipper.Begin(static_cast<int>(sensors_.size()));
+    while (clipper.Step()) {
+      for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+        const auto& s = sensors_[static_cast<std::size_t>(i)];
+        char label[200];
+        std::snprintf(label, sizeof label, "%-10s %-13s x=%.3g y=%.3g z=%.3g", s.id.c_str(), s.kind.c_str(),
+                      s.position_m[0], s.position_m[1], s.position_m[2]);
+        ImGui::PushID(i);
+        if (ImGui::Selectable(label, i == picked_)) {
+          Pick(i == picked_ ? -1 : i);
+          changed = true;
+        }
+        ImGui::PopID();
       }
     }
     ImGui::EndListBox();
@@ -157,7 +188,8 @@ bool SensorPanel::Draw(double time_s) {
                                               2.0f);
         }
         ImGui::Text("%.1f", plot.lo);
-        ImGui::Text("t = %.0f .. %.0f s (now %.0f s); %s", plot.t0_s, plot.t1_s, time_s, plot.value_label.c_str());
+        DrawTimeAxis(plot, at.x, size.x);
+        ImGui::Text("now %.1f s; %s", time_s, plot.value_label.c_str());
       }
     }
   }

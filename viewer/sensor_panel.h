@@ -1,7 +1,7 @@
 // The sensor picker (issue 5): a list of the experiment's sensors (id, kind, position) to pick
 // one from; the picked sensor's measured time series, asked of the server (Client::
 // GetSensorSeries) on a background task so that drawing never waits, plotted with its unit and
-// the playback time marked. The scene marks the sensors in 3D (render::SensorMarks); the panel
+// the playback time marked and a time axis under it. The scene marks the sensors in 3D (render::SensorMarks); the panel
 // says which one is picked.
 //
 // The data path (Pick, Poll, series, MakeSensorPlot) needs no GUI and is what the tests drive
@@ -38,6 +38,14 @@ struct SensorPlot {
 
 // `points` >= 2. Empty values when the series has no known sample.
 SensorPlot MakeSensorPlot(const client::SensorSeries& series, double time_s, int points = 256);
+
+// The plot's time axis: round times (1, 2 or 5 x a power of ten apart) within [t0_s, t1_s], at
+// most about `max_ticks`, each at its fraction of the plot's width, labelled in seconds.
+struct SensorPlotTick {
+  double fraction = 0;  // 0 at t0_s .. 1 at t1_s
+  std::string label;    // "60"
+};
+std::vector<SensorPlotTick> SensorPlotTimeTicks(const SensorPlot& plot, int max_ticks);
 
 class SensorPanel {
  public:

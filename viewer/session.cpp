@@ -36,6 +36,8 @@ Result<Session> OpenSession(const ViewerOptions& options) {
   if (!metadata.ok()) return metadata.status();
   session.metadata = std::move(*metadata);
 
+  session.checked = CheckAgainstExperiment(options, session.metadata);
+  const ViewerOptions& usable = session.checked.usable;
   session.scene = ToTunnelScene(session.metadata, static_cast<float>(session.metadata.ambient_temperature_c));
   std::optional<StreamSession> shared;
   if (options.session) {
@@ -43,9 +45,13 @@ Result<Session> OpenSession(const ViewerOptions& options) {
                            options.wall ? client::Follow::kClockAndCamera : client::Follow::kClock};
   }
   auto stream = SceneStream::Open(session.host, session.port, session.tls, session.metadata, options.encoding,
-                                  options.time_s.value_or(session.metadata.start_time_s), shared);
+                                  usable.time_s.value_or(session.metadata.start_time_s), shared);
   if (!stream.ok()) return stream.status();
   session.stream = std::move(*stream);
+  // A session's clock is its own (a fresh one starts at 0): the lead sets it to the asked time.
+  if (usable.session && usable.time_s && session.stream->leading()) {
+    TS_RETURN_IF_ERROR(session.stream->Control(client::PlaybackCommand::Seek(*usable.time_s)));
+  }
   return session;
 }
 
@@ -71,7 +77,7 @@ render::Camera InitialCamera(const ViewerOptions& options, const render::TunnelS
   glm::vec3 target = eye + glm::vec3(scene.fire_base_centre_m.x >= eye.x ? 1.0f : -1.0f, 0.0f, 0.0f);
   if (options.look_at) target = *options.look_at;
   render::Camera chosen = render::Camera::LookingAt(eye, target);
-  chosen.set_clip(0.1f, FarClip(scene));
+  chosen.set_clip(NearClip(scene), FarClip(scene));
   return chosen;
 }
 

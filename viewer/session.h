@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "experiment_checks.h"
 #include "options.h"
 #include "scene_stream.h"
 #include "ts/client/client.h"
@@ -27,11 +28,16 @@ struct Session {
   client::ExperimentMetadata metadata;
   render::TunnelScene scene;
   std::unique_ptr<SceneStream> stream;
+  // The command line against the experiment (experiment_checks.h): what was out of range, and
+  // the options to go on with (the scene was opened with those).
+  ExperimentCheck checked;
 };
 
 // Connects to options.server, picks options.experiment (or the first the server lists), reads its
 // metadata and opens the scene at options.time_s (default: the record's start), paused; with
-// options.session, the scene follows that shared session (a wall tile its camera too).
+// options.session, the scene follows that shared session (a wall tile its camera too); a lead
+// given --time moves the session's clock there. A --time or --section out of the experiment's
+// range is left out and said in `checked.error` (the caller decides whether that ends the run).
 // kUnavailable when the server cannot be reached, kNotFound for an unknown experiment or an empty
 // server.
 Result<Session> OpenSession(const ViewerOptions& options);

@@ -14,7 +14,6 @@ ViewpointActions MergeActions(ViewpointActions a, const ViewpointActions& b) {
 
 ViewpointActions DrawViewpointPanel(const Viewpoints& viewpoints, std::size_t tour_keys, const std::string& note) {
   ViewpointActions actions;
-  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 430, 260), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
   ImGui::Begin("viewpoints", nullptr,
                ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |

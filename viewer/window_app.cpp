@@ -1,9 +1,11 @@
 #include "window_app.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <memory>
 #include <utility>
+#include <vector>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -16,6 +18,8 @@
 #include "effects_panel.h"
 #include "gl_context.h"
 #include "hud.h"
+#include "panel_layout.h"
+#include "panel_place.h"
 #include "playback.h"
 #include "queries.h"
 #include "readout_text.h"
@@ -27,6 +31,7 @@
 #include "viewpoints.h"
 #include "ts/render/gl/gl_renderer.h"
 #include "ts/render/scene.h"
+#include "ts/render/tunnel_scene.h"
 #include "walk.h"
 
 namespace ts::viewer {
@@ -48,6 +53,7 @@ struct PendingInput {
   int step = 0;         // keyframes
   bool screenshot = false, toggle_recording = false, toggle_keys = false;
   bool toggle_markers = false;  // M: the distance markers
+  bool toggle_sensor_marks = false;  // N: the sensors marked in the tunnel
   bool toggle_uncertainty = false;  // U: the uncertainty view
   std::optional<glm::dvec2> click;  // window coordinates
   bool looking = false;
@@ -79,6 +85,7 @@ void OnKey(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) 
     case GLFW_KEY_R: in.toggle_recording = true; break;
     case GLFW_KEY_F1: in.toggle_keys = true; break;
     case GLFW_KEY_M: in.toggle_markers = true; break;
+    case GLFW_KEY_N: in.toggle_sensor_marks = true; break;
     case GLFW_KEY_U: in.toggle_uncertainty = true; break;
     case GLFW_KEY_K: in.viewpoint.add_tour_key = true; break;
     case GLFW_KEY_J: in.viewpoint.write_tour = true; break;
@@ -106,10 +113,11 @@ void OnCursor(GLFWwindow* window, double x, double y) {
   in.last_cursor = glm::dvec2(x, y);
 }
 
-void MoveCamera(GLFWwindow* window, render::Camera& camera, float dt) {
+// `scale`: the tunnel's LengthScale, so that a model tunnel is walked through at its scaled pace.
+void MoveCamera(GLFWwindow* window, render::Camera& camera, float dt, float scale) {
   auto held = [window](int key) { return glfwGetKey(window, key) == GLFW_PRESS; };
   const float run = held(GLFW_KEY_LEFT_SHIFT) || held(GLFW_KEY_RIGHT_SHIFT) ? 4.0f : 1.0f;
-  const float walk = kWalkSpeed * run * dt, climb = kClimbSpeed * run * dt;
+  const float walk = kWalkSpeed * scale * run * dt, climb = kClimbSpeed * scale * run * dt;
   if (held(GLFW_KEY_UP) || held(GLFW_KEY_W)) camera.MoveForward(walk);
   if (held(GLFW_KEY_DOWN) || held(GLFW_KEY_S)) camera.MoveForward(-walk);
   if (held(GLFW_KEY_A)) Strafe(camera, -walk);
@@ -120,13 +128,29 @@ void MoveCamera(GLFWwindow* window, render::Camera& camera, float dt) {
   if (held(GLFW_KEY_PAGE_DOWN) || held(GLFW_KEY_Q)) camera.MoveUp(-climb);
 }
 
+// The window's content scale (1 on an ordinary screen, 2 on a high-density one), the larger axis.
+float ContentScale(GLFWwindow* window) {
+  float x = 1, y = 1;
+  glfwGetWindowContentScale(window, &x, &y);
+  const float s = std::max(x, y);
+  return s > 0 ? s : 1.0f;
+}
+
 class ImGuiGuard {
  public:
-  explicit ImGuiGuard(GLFWwindow* window) {
+  // `ui_scale`: the content scale; the font is rasterised at that size (sharp, not stretched) and
+  // the style's paddings and sizes are scaled with it.
+  ImGuiGuard(GLFWwindow* window, float ui_scale) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to wherever the viewer runs
     ImGui::StyleColorsDark();
+    if (ui_scale != 1.0f) {
+      ImFontConfig font;
+      font.SizePixels = 13.0f * ui_scale;
+      ImGui::GetIO().Fonts->AddFontDefault(&font);
+      ImGui::GetStyle().ScaleAllSizes(ui_scale);
+    }
     ImGui_ImplGlfw_InitForOpenGL(window, true);  // chains the viewer's own callbacks
     ImGui_ImplOpenGL3_Init("#version 330 core");
   }
@@ -272,7 +296,7 @@ class ViewpointBook {
   const std::string& note() const { return note_; }
 
   // Applies `a`; a recall moves `camera` and returns the time to seek to.
-  std::optional<double> Apply(const ViewpointActions& a, render::Camera& camera, double t_s, float far_m) {
+  std::optional<double> Apply(const ViewpointActions& a, render::Camera& camera, double t_s, float near_m, float far_m) {
     const glm::vec3 look_at = camera.position() + kLookAtDistance * camera.Forward();
     std::optional<double> seek;
     if (a.save_slot) {
@@ -283,7 +307,7 @@ class ViewpointBook {
     if (a.recall_slot) {
       if (const auto& v = viewpoints_.slots[static_cast<std::size_t>(*a.recall_slot) - 1]) {
         camera = render::Camera::LookingAt(v->position, v->look_at);
-        camera.set_clip(0.1f, far_m);
+        camera.set_clip(near_m, far_m);
         seek = v->t_s;
         note_ = "viewpoint " + std::to_string(*a.recall_slot);
       } else {
@@ -328,14 +352,23 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
 
   auto renderer = render::gl::CreateGlRenderer();
   if (!renderer.ok()) return renderer.status();
-  ImGuiGuard imgui(window);
+  const float ui_scale = ContentScale(window);
+  ImGuiGuard imgui(window, ui_scale);
   auto scene = render::Scene::Create(**renderer, session.scene);
   if (!scene.ok()) return scene.status();
   SceneDrawer drawer(**scene);
-  EffectsChoice effects{RenderOptionsOf(options), true};
+  EffectsChoice effects{RenderOptionsOf(options), true, SensorMarksShown(options.sensor_marks, m.sensors.size())};
   (*scene)->set_options(effects.options);
   SensorPanel sensor_panel(session.host, session.port, session.tls, m.name, m.sensors);
-  TS_RETURN_IF_ERROR((*scene)->SetSensors(sensor_panel.Positions(), -1));
+  // Every sensor when the marks are on; else only the picked one, so that a pick is still seen.
+  auto mark_sensors = [&]() -> Status {
+    if (effects.sensor_marks) return (*scene)->SetSensors(sensor_panel.Positions(), sensor_panel.picked());
+    std::vector<glm::vec3> picked;
+    if (sensor_panel.picked() >= 0) picked.push_back(sensor_panel.Positions()[static_cast<std::size_t>(sensor_panel.picked())]);
+    return (*scene)->SetSensors(picked, picked.empty() ? -1 : 0);
+  };
+  TS_RETURN_IF_ERROR(mark_sensors());
+  const float length_scale = render::LengthScale(session.scene);
   WindowCapture capture(**renderer, options.record.value_or(kDefaultRecording));
   QueryWorker queries(session.host, session.port, session.tls);
   WalkRecorder walk(session.scene.tunnel_size_m);
@@ -347,7 +380,7 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
   if (options.section) TS_RETURN_IF_ERROR(ShowSection(stream, drawer, options.section, options.uncertainty, shown));
 
   render::Camera camera = InitialCamera(options, session.scene);
-  const float far_m = FarClip(session.scene);
+  const float far_m = FarClip(session.scene), near_m = NearClip(session.scene);
   ViewpointBook book(options, m.name);
   ViewpointActions panel_actions;
   bool show_keys = false;
@@ -365,7 +398,7 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
     last = now;
     frame_ms = frame_ms == 0 ? dt * 1000.0 : 0.9 * frame_ms + 0.1 * dt * 1000.0;
 
-    if (!ImGui::GetIO().WantCaptureKeyboard) MoveCamera(window, camera, static_cast<float>(dt));
+    if (!ImGui::GetIO().WantCaptureKeyboard) MoveCamera(window, camera, static_cast<float>(dt), length_scale);
     if (input.look_delta != glm::dvec2(0.0)) {
       Look(camera, static_cast<float>(-input.look_delta.x * kMouseLook),
            static_cast<float>(-input.look_delta.y * kMouseLook), far_m);
@@ -377,7 +410,7 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
     std::vector<client::PlaybackCommand> commands = KeyCommands(input, stream.playback(), &moved_time);
     commands.insert(commands.begin(), clicked.commands.begin(), clicked.commands.end());
     const ViewpointActions asked = MergeActions(std::exchange(input.viewpoint, {}), std::exchange(panel_actions, {}));
-    if (auto seek = book.Apply(asked, camera, stream.TimeNow(), far_m)) {
+    if (auto seek = book.Apply(asked, camera, stream.TimeNow(), near_m, far_m)) {
       commands.push_back(client::PlaybackCommand::Seek(*seek));
       moved_time = true;
     }
@@ -402,6 +435,10 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
     if (std::exchange(input.toggle_markers, false)) {
       effects.options.markers = !effects.options.markers;
       (*scene)->set_options(effects.options);
+    }
+    if (std::exchange(input.toggle_sensor_marks, false)) {
+      effects.sensor_marks = !effects.sensor_marks;
+      TS_RETURN_IF_ERROR(mark_sensors());
     }
 
     const double t_s = stream.TimeNow();
@@ -469,15 +506,32 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
       }
       view.timeline_locked = follower;
       view.lost_note = stream.lost_note();
+      view.option_error = session.checked.error;
+      view.ui_scale = ui_scale;
+      view.layout = LayoutPanels(static_cast<float>(window_w), static_cast<float>(window_h), ui_scale);
+      // The right column, top down: effects, cross-section, sensors, viewpoints, each under the
+      // last one as it was drawn; all give way to the F1 list.
+      static constexpr const char* kRight[] = {"effects", "cross-section", "sensors", "viewpoints"};
+      std::vector<float> heights;
+      for (const char* name : kRight) heights.push_back(show_keys ? 0.0f : DrawnHeight(name));
+      std::vector<PanelBox> right = StackPanels(view.layout.right, heights, view.layout.gap,
+                                                show_keys ? 1e9f : ImGui::GetFrameHeight());
+      view.section_box = right[1];
       hud_actions = DrawHud(view);
-      panel_actions = DrawViewpointPanel(book.viewpoints(), book.tour_keys(), book.note());
-      if (DrawEffectsPanel(effects)) {
+      if (right[3].h > 0) {
+        PlaceNextPanel(right[3], Align::kRight);
+        panel_actions = DrawViewpointPanel(book.viewpoints(), book.tour_keys(), book.note());
+      }
+      const bool marks_were = effects.sensor_marks;
+      if (DrawEffectsPanel(effects, right[0])) {
         (*scene)->set_options(effects.options);
         (*scene)->set_particles_enabled(effects.particles);
+        if (effects.sensor_marks != marks_were) TS_RETURN_IF_ERROR(mark_sensors());
       }
       sensor_panel.Poll();
-      if (sensor_panel.Draw(t_s)) {
-        TS_RETURN_IF_ERROR((*scene)->SetSensors(sensor_panel.Positions(), sensor_panel.picked()));
+      if (right[2].h > 0) {
+        PlaceNextPanel(right[2], Align::kRight);
+        if (sensor_panel.Draw(t_s)) TS_RETURN_IF_ERROR(mark_sensors());
       }
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

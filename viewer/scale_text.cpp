@@ -1,0 +1,62 @@
+#include "scale_text.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace ts::viewer {
+namespace {
+
+std::string Format(const char* format, auto... values) {
+  char text[200];
+  std::snprintf(text, sizeof text, format, values...);
+  return text;
+}
+
+std::string Point(const glm::vec3& p, int decimals) {
+  return Format("x %.*f  y %.*f  z %.*f m", decimals, static_cast<double>(p.x), decimals, static_cast<double>(p.y),
+                decimals, static_cast<double>(p.z));
+}
+
+std::string Size(const std::array<double, 3>& s, int decimals) {
+  return Format("%.*f x %.*f x %.*f m", decimals, s[0], decimals, s[1], decimals, s[2]);
+}
+
+}  // namespace
+
+bool IsModelScale(const client::ExperimentMetadata& m) { return m.scale_factor > 1.0; }
+
+int LengthDecimals(const client::ExperimentMetadata& m) {
+  const double h = m.tunnel_size_m[2];
+  if (h >= 3.0) return 1;
+  if (h >= 0.3) return 2;
+  return 3;
+}
+
+std::string ScaleLine(const client::ExperimentMetadata& m) {
+  if (!IsModelScale(m)) return "";
+  return Format("model scale 1:%g (Froude): full scale = lengths x %g, times x %.2f", m.scale_factor, m.scale_factor,
+                std::sqrt(m.scale_factor));
+}
+
+std::string TimeLine(const client::ExperimentMetadata& m, double time_s) {
+  std::string line = Format("time %.1f s  (%.0f .. %.0f s)", time_s, m.start_time_s, m.end_time_s);
+  if (IsModelScale(m)) line += Format("; full scale %.1f s", time_s * std::sqrt(m.scale_factor));
+  return line;
+}
+
+std::string CameraLine(const client::ExperimentMetadata& m, const glm::vec3& camera_m) {
+  std::string line = "camera " + Point(camera_m, LengthDecimals(m));
+  if (IsModelScale(m)) line += "; full scale " + Point(camera_m * static_cast<float>(m.scale_factor), 1);
+  return line;
+}
+
+std::string TunnelLine(const client::ExperimentMetadata& m) {
+  std::string line = "tunnel " + Size(m.tunnel_size_m, LengthDecimals(m));
+  if (IsModelScale(m)) {
+    const double n = m.scale_factor;
+    line += " (full scale " + Size({m.tunnel_size_m[0] * n, m.tunnel_size_m[1] * n, m.tunnel_size_m[2] * n}, 1) + ")";
+  }
+  return line;
+}
+
+}  // namespace ts::viewer
