@@ -27,7 +27,8 @@ target_link_libraries(ts_viewer_sensors PUBLIC ts::base ts::render ts_viewer_lib
                                         PRIVATE PkgConfig::IMGUI ts_warnings)
 
 add_executable(tunnelsight-viewer main.cpp gl_context.cpp offscreen.cpp hud.cpp effects_panel.cpp window_app.cpp
-                                  wall_app.cpp viewpoint_panel.cpp panel_place.cpp)
+                                  wall_app.cpp viewpoint_panel.cpp panel_place.cpp panels.cpp
+                                  offscreen_panels.cpp)
 target_link_libraries(tunnelsight-viewer PRIVATE ts_viewer_lib ts_viewer_sensors ts::render glfw PkgConfig::IMGUI PkgConfig::STB
                                                  OpenGL::GL OpenGL::EGL ts_warnings)
 install(TARGETS tunnelsight-viewer RUNTIME DESTINATION bin)

@@ -11,7 +11,11 @@ bool DrawEffectsPanel(EffectsChoice& choice, const PanelBox& box) {
   bool changed = false;
   if (box.h <= 0) return false;
   PlaceNextPanel(box, Align::kRight);
+  // Folded at first in a short window: the cross-section panel under it matters more there.
+  const float scale = ImGui::GetFontSize() / 13.0f;
+  ImGui::SetNextWindowCollapsed(ImGui::GetIO().DisplaySize.y < 720.0f * scale, ImGuiCond_FirstUseEver);
   ImGui::Begin("effects", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
+  ImGui::PushItemWidth(0.45f * box.w);  // the labels stay inside the column
   changed |= ImGui::Checkbox("smoke and flames", &o.smoke);
   changed |= ImGui::Checkbox("flame particles", &choice.particles);
   changed |= ImGui::Checkbox("lamps dimmed by the smoke", &o.lamps_follow_smoke);
@@ -27,6 +31,7 @@ bool DrawEffectsPanel(EffectsChoice& choice, const PanelBox& box) {
     changed |= ImGui::SliderInt("smoke at 1/N size", &o.volume_scale, 1, 4);
     changed |= ImGui::Checkbox("tunnel light per vertex", &o.vertex_light);
   }
+  ImGui::PopItemWidth();
   ImGui::End();
   return changed;
 }

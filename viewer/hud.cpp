@@ -207,6 +207,7 @@ void SectionPanel(const HudView& v, HudActions& actions) {
   if (v.section_box.h <= 0) return;
   PlaceNextPanel(v.section_box, Align::kRight);
   ImGui::Begin("cross-section", nullptr, kPanel);
+  ImGui::PushItemWidth(0.5f * v.section_box.w);  // the labels stay inside the column
   SectionOption s = v.section.value_or(SectionOption{});
   int plane = v.section ? s.axis + 1 : 0;
   int field = 0;
@@ -250,6 +251,7 @@ void SectionPanel(const HudView& v, HudActions& actions) {
   }
   if (v.colour_bar) DrawColourBar(*v.colour_bar, v.ui_scale);
   if (v.colour_bar && !v.hatch_legend.empty()) ImGui::TextUnformatted(v.hatch_legend.c_str());
+  ImGui::PopItemWidth();
   ImGui::End();
 }
 

@@ -4,6 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <memory>
+#include <optional>
 #include <iostream>
 #include <numeric>
 #include <vector>
@@ -14,6 +17,7 @@
 #include "convert.h"
 #include "camera_control.h"
 #include "gl_context.h"
+#include "offscreen_panels.h"
 #include "png_writer.h"
 #include "queries.h"
 #include "scene_drawer.h"
@@ -72,18 +76,22 @@ class OffscreenFrames {
     return scene_->SetSensors(SensorPositions(metadata.sensors), -1);
   }
   const render::PassTimes& pass_times() const { return scene_->pass_times(); }
+  const render::ColourBar* colour_bar() const { return scene_->colour_bar(); }
 
   // Shows `section` on every frame (none when nullopt). Ask the stream for its field first.
   void ShowSection(const std::optional<SectionOption>& section, const UncertaintyOption& uncertainty) {
     drawer_->WantSection(section ? std::optional(ToCrossSection(*section, uncertainty)) : std::nullopt);
   }
 
-  // The frame at `t_s` from `camera`. REQUIRES: the pair around t_s has arrived (SeekAndWait).
-  Result<render::Image> Render(SceneStream& stream, double t_s, const render::Camera& camera) {
+  // The frame at `t_s` from `camera`, `overlay` (if any) drawn over it before it is read.
+  // REQUIRES: the pair around t_s has arrived (SeekAndWait).
+  Result<render::Image> Render(SceneStream& stream, double t_s, const render::Camera& camera,
+                               const std::function<void()>& overlay = {}) {
     auto bound = drawer_->Update(stream, t_s);
     if (!bound.ok()) return bound.status();
     renderer_->BindTarget(*target_);
     TS_RETURN_IF_ERROR(drawer_->Draw(camera, aspect_, t_s));
+    if (overlay) overlay();
     const auto read_start = std::chrono::steady_clock::now();
     auto image = renderer_->ReadPixels(*target_);
     read_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - read_start).count();
@@ -135,7 +143,36 @@ Status RenderOffscreen(Session& session, const ViewerOptions& options, const std
   TS_RETURN_IF_ERROR((*frames)->Configure(options, session.metadata));
   const render::Camera camera = SessionCamera(options, *session.stream, session.scene, options.width, options.height,
                                               InitialCamera(options, session.scene));
-  auto image = (*frames)->Render(*session.stream, t_s, camera);
+  // --panels: the window's panels over the frame, as they would be laid out at this size.
+  std::unique_ptr<OffscreenPanels> panels;
+  std::optional<SensorPanel> sensors;
+  EffectsChoice effects{RenderOptionsOf(options), true, SensorMarksShown(options.sensor_marks, session.metadata.sensors.size())};
+  std::function<void()> overlay;
+  if (options.panels) {
+    auto made = OffscreenPanels::Create(options.ui_scale);
+    if (!made.ok()) return made.status();
+    panels = std::move(*made);
+    sensors.emplace(session.host, session.port, session.tls, session.metadata.name, session.metadata.sensors);
+    overlay = [&] {
+      HudView view;
+      view.metadata = &session.metadata;
+      view.playback = session.stream->playback();
+      view.time_s = t_s;
+      view.camera_m = camera.position();
+      view.has_keyframes = true;
+      view.view_projection = camera.Projection(static_cast<float>(options.width) / static_cast<float>(options.height)) *
+                             camera.View();
+      view.width = options.width;
+      view.height = options.height;
+      view.section = options.section;
+      view.colour_bar = (*frames)->colour_bar();
+      view.uncertainty = options.uncertainty;
+      view.option_error = session.checked.error;
+      view.ui_scale = options.ui_scale;
+      panels->Draw(view, effects, *sensors);
+    };
+  }
+  auto image = (*frames)->Render(*session.stream, t_s, camera, overlay);
   if (!image.ok()) return image.status();
   TS_RETURN_IF_ERROR(WritePng(*image, out));
   if (!options.click) return Status::Ok();

@@ -122,7 +122,10 @@ std::string ViewerUsage() {
          "  --uncertainty-threshold PCT  that threshold in percent of the field's colour range\n"
          "                       (default 10; implies --uncertainty)\n"
          "  --sensor-marks M     mark the sensors in the tunnel: auto (default: when there are at most\n"
-         "                       300), on or off (key N and the sensors panel switch them)\n"
+         "                       300), on or off (key N and the effects panel switch them)\n"
+         "  --panels             with --offscreen: draw the window's panels over the frame, laid out\n"
+         "                       for --size; --ui-scale S (0.5..4, default 1) as on a screen of that\n"
+         "                       content scale\n"
          "keys (F1 in the window lists them): arrows or W/S move and turn, A/D step sideways,\n"
          "      right mouse drag looks around, PageUp/PageDown or E/Q up/down, left click asks the\n"
          "      visibility that way, space plays/pauses, +/- speed, N sensor marks, F12 screenshot,\n"
@@ -183,6 +186,10 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
       options.lead = true;
       continue;
     }
+    if (flag == "--panels") {
+      options.panels = true;
+      continue;
+    }
     if (flag == "--uncertainty") {
       options.uncertainty.on = true;
       continue;
@@ -198,7 +205,7 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
                              flag == "--quality" || flag == "--session" || flag == "--wall" ||
                              flag == "--tile" || flag == "--bezel" || flag == "--viewpoints" ||
                              flag == "--volume-scale" || flag == "--uncertainty-threshold" ||
-                             flag == "--sensor-marks";
+                             flag == "--sensor-marks" || flag == "--ui-scale";
     if (!takes_value) return Status::InvalidArgument("unknown flag '" + std::string(flag) + "'");
     if (i + 1 >= args.size()) return Status::InvalidArgument(std::string(flag) + " needs a value");
     const std::string_view value = args[++i];
@@ -266,6 +273,10 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
       const auto percent = ParseNumber(value);
       if (!percent || *percent <= 0 || *percent > 100) return bad("a percentage above 0, at most 100");
       options.uncertainty = {true, *percent / 100.0};
+    } else if (flag == "--ui-scale") {
+      const auto scale = ParseNumber(value);
+      if (!scale || *scale < 0.5 || *scale > 4) return bad("a content scale from 0.5 to 4");
+      options.ui_scale = static_cast<float>(*scale);
     } else if (flag == "--sensor-marks") {
       if (value == "auto") {
         options.sensor_marks = SensorMarks::kAuto;
@@ -325,6 +336,7 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
     return Status::InvalidArgument(range);
   }
   if (options.tour && !options.offscreen) return Status::InvalidArgument("--tour needs --offscreen");
+  if (options.panels && !options.offscreen) return Status::InvalidArgument("--panels needs --offscreen (the window always has them)");
   if (options.tour && !options.record) return Status::InvalidArgument("--tour needs --record OUT");
   if (options.lead && !options.session) return Status::InvalidArgument("--lead needs --session NAME");
   if (options.wall && !options.session) return Status::InvalidArgument("--wall needs --session NAME");

@@ -6,7 +6,7 @@
 //                      [--tls [--tls-ca FILE]] [--quality fast|full] [--pixel-light] [--markers] [--passes]
 //                      [--session NAME [--lead | --wall COLSxROWS --tile C,R [--bezel PX]]]
 //                      [--viewpoints FILE] [--uncertainty [--uncertainty-threshold PCT]]
-//                      [--sensor-marks auto|on|off]
+//                      [--sensor-marks auto|on|off] [--panels [--ui-scale S]]
 // Parsing only: nothing is connected or opened here. Thread-safe (no state).
 #pragma once
 
@@ -78,6 +78,8 @@ struct ViewerOptions {
   std::optional<std::string> viewpoints;  // --viewpoints FILE (default var/viewpoints-<experiment>.json)
   UncertaintyOption uncertainty;          // --uncertainty, --uncertainty-threshold PCT (key U)
   SensorMarks sensor_marks = SensorMarks::kAuto;  // --sensor-marks auto|on|off (key N)
+  bool panels = false;                    // --panels: with --offscreen, the window's panels drawn over
+  float ui_scale = 1;                     // --ui-scale S: with --panels, as on a screen of that content scale
   bool help = false;
 };
 

@@ -9,7 +9,7 @@ namespace {
 // bar, a row of buttons and the seek slider; the columns as wide as their longest usual line, but
 // never more than about a third of the window each so that the picture keeps its middle.
 constexpr float kGap = 8, kTimelineH = 84;
-constexpr float kColumnMinW = 240, kColumnMaxW = 470, kColumnShare = 0.3f, kColumnMaxShare = 0.36f;
+constexpr float kColumnMinW = 240, kColumnMaxW = 470, kColumnShare = 0.3f, kColumnMaxShare = 0.35f;
 
 float ColumnWidth(float width, float s) {
   const float wanted = std::clamp(kColumnShare * width, kColumnMinW * s, kColumnMaxW * s);
@@ -45,10 +45,9 @@ std::vector<PanelBox> StackPanels(const PanelBox& column, std::span<const float>
       boxes.push_back({column.x, y, column.w, 0});
       continue;
     }
-    // A panel not drawn yet is given the rest; the next frame stacks it at its own height.
-    const float h = wanted > 0 ? std::min(wanted, left) : left;
-    boxes.push_back({column.x, y, column.w, h});
-    y += h + gap;
+    // A panel not drawn yet takes the rest; the next frame stacks it at its own height.
+    boxes.push_back({column.x, y, column.w, left});
+    y += (wanted > 0 ? std::min(wanted, left) : left) + gap;
   }
   return boxes;
 }

@@ -27,9 +27,11 @@ struct PanelLayout {
 // REQUIRES: width, height > 0, ui_scale > 0.
 PanelLayout LayoutPanels(float width, float height, float ui_scale);
 
-// Boxes for panels stacked top down in `column`, each as tall as `heights` says (its last drawn
-// height; 0 when not drawn yet) but never taller than what is left of the column, and as wide as
-// the column. A panel with less than `min_h` left gets h = 0: it is not drawn.
+// Boxes for panels stacked top down in `column`, as wide as the column: each starts under the
+// ones above as tall as `heights` says (their last drawn heights; 0 when not drawn yet: the rest
+// of the column) and may grow to the column's bottom (h is that room: a panel that grows pushes
+// the next ones down on the next frame). A panel with less than `min_h` left gets h = 0: it is
+// not drawn. Panels whose heights are at most `heights` never overlap.
 std::vector<PanelBox> StackPanels(const PanelBox& column, std::span<const float> heights, float gap, float min_h);
 
 bool Overlaps(const PanelBox& a, const PanelBox& b);

@@ -18,8 +18,7 @@
 #include "effects_panel.h"
 #include "gl_context.h"
 #include "hud.h"
-#include "panel_layout.h"
-#include "panel_place.h"
+#include "panels.h"
 #include "playback.h"
 #include "queries.h"
 #include "readout_text.h"
@@ -508,31 +507,14 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
       view.lost_note = stream.lost_note();
       view.option_error = session.checked.error;
       view.ui_scale = ui_scale;
-      view.layout = LayoutPanels(static_cast<float>(window_w), static_cast<float>(window_h), ui_scale);
-      // The right column, top down: effects, cross-section, sensors, viewpoints, each under the
-      // last one as it was drawn; all give way to the F1 list.
-      static constexpr const char* kRight[] = {"effects", "cross-section", "sensors", "viewpoints"};
-      std::vector<float> heights;
-      for (const char* name : kRight) heights.push_back(show_keys ? 0.0f : DrawnHeight(name));
-      std::vector<PanelBox> right = StackPanels(view.layout.right, heights, view.layout.gap,
-                                                show_keys ? 1e9f : ImGui::GetFrameHeight());
-      view.section_box = right[1];
-      hud_actions = DrawHud(view);
-      if (right[3].h > 0) {
-        PlaceNextPanel(right[3], Align::kRight);
-        panel_actions = DrawViewpointPanel(book.viewpoints(), book.tour_keys(), book.note());
-      }
-      const bool marks_were = effects.sensor_marks;
-      if (DrawEffectsPanel(effects, right[0])) {
+      const PanelsDrawn drawn = DrawPanels(view, effects, sensor_panel, book.viewpoints(), book.tour_keys(), book.note());
+      hud_actions = drawn.hud;
+      panel_actions = drawn.viewpoints;
+      if (drawn.effects_changed) {
         (*scene)->set_options(effects.options);
         (*scene)->set_particles_enabled(effects.particles);
-        if (effects.sensor_marks != marks_were) TS_RETURN_IF_ERROR(mark_sensors());
       }
-      sensor_panel.Poll();
-      if (right[2].h > 0) {
-        PlaceNextPanel(right[2], Align::kRight);
-        if (sensor_panel.Draw(t_s)) TS_RETURN_IF_ERROR(mark_sensors());
-      }
+      if (drawn.sensor_marks_changed) TS_RETURN_IF_ERROR(mark_sensors());
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     }

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "panel_layout.h"
 #include "png_image.h"
 #include "viewer_run.h"
 #include "ts/render/camera.h"
@@ -225,10 +226,98 @@ TEST_F(ViewerEndToEndTest, UnreachableServerFailsWithOneLine) {
   EXPECT_EQ(run.output.find('\n'), run.output.size() - 1) << run.output;
 }
 
-TEST_F(ViewerEndToEndTest, UnknownFlagPrintsUsage) {
+TEST_F(ViewerEndToEndTest, UnknownFlagIsOneLineWithoutTheUsage) {
   ViewerRun run = RunViewer({"--server", *address_, "--fly"});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.output.find("usage: tunnelsight-viewer"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("--fly"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("usage: tunnelsight-viewer"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find('\n'), run.output.size() - 1) << run.output;
+  ViewerRun section = RunViewer({"--server", *address_, "--section", "q=1"});
+  EXPECT_EQ(section.exit_code, 2);
+  EXPECT_NE(section.output.find("--section: 'q=1'"), std::string::npos) << section.output;
+  EXPECT_EQ(section.output.find('\n'), section.output.size() - 1) << section.output;
+}
+
+TEST_F(ViewerEndToEndTest, RangesOfTheExperimentAreOneLineErrorsOffscreen) {
+  // Memorial: 853 m long; told once the metadata has arrived, before any frame is drawn.
+  const fs::path out = temp_->path() / "never-range.png";
+  ViewerRun section = RunViewer({"--server", *address_, "--experiment", kExperiment, "--offscreen", "--section",
+                                 "x=3000", "--out", out.string()});
+  EXPECT_EQ(section.exit_code, 2);
+  EXPECT_NE(section.output.find("--section x=3000: outside memorial-615b's tunnel, x from 0 to 853"),
+            std::string::npos)
+      << section.output;
+  EXPECT_EQ(section.output.find('\n'), section.output.size() - 1) << section.output;
+  ViewerRun time = RunViewer({"--server", *address_, "--experiment", kExperiment, "--offscreen", "--time", "100000",
+                              "--out", out.string()});
+  EXPECT_EQ(time.exit_code, 2);
+  EXPECT_NE(time.output.find("--time 100000: outside memorial-615b's record, "), std::string::npos) << time.output;
+  EXPECT_EQ(time.output.find('\n'), time.output.size() - 1) << time.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(ViewerEndToEndTest, ALeadGivenATimeShowsThatTime) {
+  // A fresh session's clock starts at 0: the lead's --time must move it, and the frame must be the
+  // one a plain --time draws (the smoke at the hot time, not the clear start).
+  const std::string eye = std::to_string(kFireX + 60) + ",0,1.7", target = std::to_string(kFireX + 200) + ",0,1.7";
+  auto plain = Frame("plain-hot", kHotTime, eye, target);
+  auto lead = Frame("lead-hot", kHotTime, eye, target, {"--session", "lead-time-test", "--lead"});
+  auto cold = Frame("plain-cold", 0, eye, target);
+  ASSERT_TRUE(plain.ok()) << plain.status().ToString();
+  ASSERT_TRUE(lead.ok()) << lead.status().ToString();
+  ASSERT_TRUE(cold.ok()) << cold.status().ToString();
+  const double to_plain = glm::length(lead->CentreMean() - plain->CentreMean());
+  const double hot_to_cold = glm::length(plain->CentreMean() - cold->CentreMean());
+  EXPECT_GT(hot_to_cold, 10.0);  // the test can tell the two times apart
+  EXPECT_LT(to_plain, 0.1 * hot_to_cold);
+}
+
+TEST_F(ViewerEndToEndTest, PanelsAt800x450CoverOnlyTheirColumnsAndStrip) {
+  // The same frame with and without the window's panels (--panels): the picture's middle, between
+  // the layout's columns and above its timeline strip, is the scene's own; each column and the
+  // strip hold a panel.
+  const int w = 800, h = 450;
+  auto render = [&](const std::string& name, std::vector<std::string> more) {
+    const fs::path out = temp_->path() / (name + ".png");
+    std::vector<std::string> args = {"--server", *address_, "--experiment", kExperiment, "--offscreen", "--size",
+                                     "800x450", "--time", "1200", "--camera", std::to_string(kFireX + 60) + ",0,1.7",
+                                     "--look-at", std::to_string(kFireX - 100) + ",0,3", "--out", out.string()};
+    args.insert(args.end(), more.begin(), more.end());
+    ViewerRun run = RunViewer(args);
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    return ReadPng(out);
+  };
+  auto bare = render("bare-800", {});
+  auto panels = render("panels-800", {"--panels"});
+  ASSERT_TRUE(bare.ok()) << bare.status().ToString();
+  ASSERT_TRUE(panels.ok()) << panels.status().ToString();
+  ASSERT_EQ(panels->width, w);
+  ASSERT_EQ(panels->height, h);
+  const viewer::PanelLayout layout = viewer::LayoutPanels(static_cast<float>(w), static_cast<float>(h), 1.0f);
+  // Mean absolute difference of the two frames over a box of the layout.
+  auto differs = [&](const viewer::PanelBox& box) {
+    double sum = 0;
+    int n = 0;
+    for (int y = static_cast<int>(box.y); y < static_cast<int>(box.y + box.h); ++y) {
+      for (int x = static_cast<int>(box.x); x < static_cast<int>(box.x + box.w); ++x) {
+        for (int c = 0; c < 3; ++c) {
+          const std::size_t i = (static_cast<std::size_t>(y) * w + x) * 3 + c;
+          sum += std::abs(static_cast<int>(bare->rgb[i]) - static_cast<int>(panels->rgb[i]));
+          ++n;
+        }
+      }
+    }
+    return n > 0 ? sum / n : 0.0;
+  };
+  const float middle_x = layout.status.x + layout.status.w + layout.gap;
+  const viewer::PanelBox middle{middle_x, 0, layout.right.x - layout.gap - middle_x, layout.timeline.y - layout.gap};
+  ASSERT_GT(middle.w, 100);
+  EXPECT_LT(differs(middle), 0.5);
+  // The status panel's top, the right column's top (the effects panel's title at least) and the
+  // timeline strip.
+  EXPECT_GT(differs({layout.status.x, layout.status.y, layout.status.w, 60}), 10.0);
+  EXPECT_GT(differs({layout.right.x + 0.5f * layout.right.w, layout.right.y, 0.5f * layout.right.w, 18}), 10.0);
+  EXPECT_GT(differs(layout.timeline), 10.0);
 }
 
 TEST_F(ViewerEndToEndTest, ClickSendsTheVisibilityRequestThroughThatPixel) {

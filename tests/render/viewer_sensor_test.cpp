@@ -88,6 +88,29 @@ TEST_F(ViewerSensorTest, PlotSpansTheSeriesAndMarksThePlaybackTime) {
   }
 }
 
+TEST_F(ViewerSensorTest, PlotHasATimeAxisOfRoundSecondsAcrossIt) {
+  panel_->Pick(0);
+  ASSERT_TRUE(panel_->WaitForSeries(20s));
+  ASSERT_TRUE(panel_->series().has_value()) << panel_->status().ToString();
+  const SensorPlot plot = MakeSensorPlot(*panel_->series(), 0, 64);
+  const auto ticks = SensorPlotTimeTicks(plot, 5);
+  ASSERT_GE(ticks.size(), 2u);
+  EXPECT_LE(ticks.size(), 8u);
+  double last = -1;
+  for (const auto& tick : ticks) {
+    EXPECT_GE(tick.fraction, 0.0);
+    EXPECT_LE(tick.fraction, 1.0);
+    EXPECT_GT(tick.fraction, last);
+    last = tick.fraction;
+    // The label is the time at that fraction of the plot's span.
+    const double t = plot.t0_s + tick.fraction * (plot.t1_s - plot.t0_s);
+    EXPECT_NEAR(std::stod(tick.label), t, 1e-3 * (plot.t1_s - plot.t0_s)) << tick.label;
+  }
+  SensorPlot one_instant = plot;
+  one_instant.t1_s = one_instant.t0_s;
+  EXPECT_TRUE(SensorPlotTimeTicks(one_instant, 5).empty());  // no span, no axis
+}
+
 TEST_F(ViewerSensorTest, UnknownPickShowsNothingAndAsksNothing) {
   panel_->Pick(100000);
   EXPECT_EQ(panel_->picked(), -1);

@@ -14,3 +14,9 @@ ts_add_test_binary(render_effects_tests LABEL render
           tunnel_grading_test.cpp volume_layer_test.cpp hatching_render_test.cpp
   LIBS ts::render glfw)
 
+
+# viewer_layout_tests: the window's panel layout, the command line's ranges against an
+# experiment and the HUD's model-scale text: pure logic, no GL, no server.
+ts_add_test_binary(viewer_layout_tests LABEL unit
+  SOURCES panel_layout_test.cpp experiment_checks_test.cpp scale_text_test.cpp
+  LIBS ts_viewer_logic)

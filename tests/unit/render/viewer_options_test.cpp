@@ -132,5 +132,71 @@ TEST(ViewerOptionsTest, CameraAtItsTargetIsRejected) {
   EXPECT_FALSE(Parse({"--server", "h:1", "--camera", "1,2,3", "--look-at", "1,2,3"}).ok());
 }
 
+TEST(ViewerOptionsTest, SensorMarksDefaultToShownOnlyForFewSensors) {
+  auto d = Parse({"--server", "h:1"});
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d->sensor_marks, SensorMarks::kAuto);
+  EXPECT_TRUE(SensorMarksShown(d->sensor_marks, 130));      // Memorial 615B's instruments
+  EXPECT_TRUE(SensorMarksShown(d->sensor_marks, kAutoSensorMarksMax));
+  EXPECT_FALSE(SensorMarksShown(d->sensor_marks, 3808));    // the FDS model tunnel's devices
+  auto on = Parse({"--server", "h:1", "--sensor-marks", "on"});
+  ASSERT_TRUE(on.ok());
+  EXPECT_TRUE(SensorMarksShown(on->sensor_marks, 3808));
+  auto off = Parse({"--server", "h:1", "--sensor-marks", "off"});
+  ASSERT_TRUE(off.ok());
+  EXPECT_FALSE(SensorMarksShown(off->sensor_marks, 3));
+  auto bad = Parse({"--server", "h:1", "--sensor-marks", "some"});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.status().message(), "--sensor-marks: 'some' is not auto, on or off");
+}
+
+TEST(ViewerOptionsTest, EveryRangeErrorIsOneLineNamingTheOptionAndTheRange) {
+  struct Case {
+    std::vector<std::string_view> args;
+    std::string_view names;
+  };
+  const std::vector<Case> cases = {
+      {{"--server", "h:1", "--offscreen", "--size", "640x360", "--click", "700,10"}, "PX from 0 to 640, PY from 0 to 360"},
+      {{"--server", "h:1", "--size", "0x10"}, "sides from 1 to 16384"},
+      {{"--server", "h:1", "--volume-scale", "9"}, "1, 2, 3 or 4"},
+      {{"--server", "h:1", "--uncertainty-threshold", "0"}, "above 0, at most 100"},
+      {{"--server", "h:1", "--offscreen", "--panels", "--ui-scale", "9"}, "from 0.5 to 4"},
+      {{"--server", "h:1", "--section", "z=1,smoke"}, "temperature, optical_density, extinction, visibility, o2, co, co2"},
+  };
+  for (const Case& c : cases) {
+    auto o = Parse(c.args);
+    ASSERT_FALSE(o.ok()) << c.names;
+    const std::string m = o.status().message();
+    EXPECT_NE(m.find(c.names), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    EXPECT_EQ(m.rfind("--", 0), 0u) << "names its option first: " << m;
+  }
+}
+
+TEST(ViewerOptionsTest, PanelsAreForOffscreenFrames) {
+  auto o = Parse({"--server", "h:1", "--offscreen", "--panels", "--ui-scale", "2"});
+  ASSERT_TRUE(o.ok()) << o.status().ToString();
+  EXPECT_TRUE(o->panels);
+  EXPECT_EQ(o->ui_scale, 2.0f);
+  EXPECT_FALSE(Parse({"--server", "h:1", "--panels"}).ok());
+}
+
+TEST(ViewerOptionsTest, TheSectionListsEveryFieldTheServerColours) {
+  std::vector<std::string_view> names(SectionFieldNames().begin(), SectionFieldNames().end());
+  EXPECT_EQ(names, (std::vector<std::string_view>{"temperature", "optical_density", "extinction", "visibility", "o2",
+                                                   "co", "co2"}));
+  for (std::string_view name : names) EXPECT_TRUE(IsSectionField(name)) << name;
+  auto o = Parse({"--server", "h:1", "--section", "x=3,extinction"});
+  ASSERT_TRUE(o.ok()) << o.status().ToString();
+  EXPECT_EQ(o->section->field, "extinction");
+}
+
+TEST(ViewerOptionsTest, TimeIsKeptWithLead) {
+  auto o = Parse({"--server", "h:1", "--session", "s", "--lead", "--time", "600"});
+  ASSERT_TRUE(o.ok()) << o.status().ToString();
+  EXPECT_TRUE(o->lead);
+  EXPECT_EQ(o->time_s, 600.0);
+}
+
 }  // namespace
 }  // namespace ts::viewer

@@ -51,7 +51,11 @@ Status SensorMarks::Draw(Renderer& renderer, const FrameContext& frame) {
   program_->SetUniform("u_view_projection", frame.view_projection);
   program_->SetUniform("u_camera_position", frame.camera_position);
   program_->SetUniform("u_background", TunnelMesh::BackgroundColour());
-  return renderer.Draw(*program_, *mesh_, DrawState{});
+  // Closed boxes wound counter-clockwise from outside: the back faces are never seen, and culling
+  // them halves the triangles a CPU rasterizer sets up for thousands of sensors.
+  DrawState state;
+  state.cull_back_faces = true;
+  return renderer.Draw(*program_, *mesh_, state);
 }
 
 }  // namespace ts::render
