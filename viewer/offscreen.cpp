@@ -169,6 +169,7 @@ Status RenderOffscreen(Session& session, const ViewerOptions& options, const std
       view.uncertainty = options.uncertainty;
       view.option_error = session.checked.error;
       view.ui_scale = options.ui_scale;
+      view.show_keys = options.keys;
       panels->Draw(view, effects, *sensors);
     };
   }

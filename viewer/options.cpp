@@ -125,7 +125,7 @@ std::string ViewerUsage() {
          "                       300), on or off (key N and the effects panel switch them)\n"
          "  --panels             with --offscreen: draw the window's panels over the frame, laid out\n"
          "                       for --size; --ui-scale S (0.5..4, default 1) as on a screen of that\n"
-         "                       content scale\n"
+         "                       content scale; --keys: with the F1 key list shown\n"
          "keys (F1 in the window lists them): arrows or W/S move and turn, A/D step sideways,\n"
          "      right mouse drag looks around, PageUp/PageDown or E/Q up/down, left click asks the\n"
          "      visibility that way, space plays/pauses, +/- speed, N sensor marks, F12 screenshot,\n"
@@ -186,8 +186,8 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
       options.lead = true;
       continue;
     }
-    if (flag == "--panels") {
-      options.panels = true;
+    if (flag == "--panels" || flag == "--keys") {
+      (flag == "--panels" ? options.panels : options.keys) = true;
       continue;
     }
     if (flag == "--uncertainty") {
@@ -337,6 +337,7 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
   }
   if (options.tour && !options.offscreen) return Status::InvalidArgument("--tour needs --offscreen");
   if (options.panels && !options.offscreen) return Status::InvalidArgument("--panels needs --offscreen (the window always has them)");
+  if (options.keys && !options.panels) return Status::InvalidArgument("--keys needs --panels (in the window F1 shows them)");
   if (options.tour && !options.record) return Status::InvalidArgument("--tour needs --record OUT");
   if (options.lead && !options.session) return Status::InvalidArgument("--lead needs --session NAME");
   if (options.wall && !options.session) return Status::InvalidArgument("--wall needs --session NAME");

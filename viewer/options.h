@@ -6,7 +6,7 @@
 //                      [--tls [--tls-ca FILE]] [--quality fast|full] [--pixel-light] [--markers] [--passes]
 //                      [--session NAME [--lead | --wall COLSxROWS --tile C,R [--bezel PX]]]
 //                      [--viewpoints FILE] [--uncertainty [--uncertainty-threshold PCT]]
-//                      [--sensor-marks auto|on|off] [--panels [--ui-scale S]]
+//                      [--sensor-marks auto|on|off] [--panels [--ui-scale S] [--keys]]
 // Parsing only: nothing is connected or opened here. Thread-safe (no state).
 #pragma once
 
@@ -80,6 +80,7 @@ struct ViewerOptions {
   SensorMarks sensor_marks = SensorMarks::kAuto;  // --sensor-marks auto|on|off (key N)
   bool panels = false;                    // --panels: with --offscreen, the window's panels drawn over
   float ui_scale = 1;                     // --ui-scale S: with --panels, as on a screen of that content scale
+  bool keys = false;                      // --keys: with --panels, the F1 key list shown
   bool help = false;
 };
 
