@@ -32,7 +32,7 @@ ExperimentCheck CheckAgainstExperiment(const ViewerOptions& options, const clien
       const std::string what = std::string("--section ") + axis + "=" + Plain(options.section->position_m) +
                                ": outside " + name + "'s tunnel, " + axis + " from " + Plain(range.lo) + " to " +
                                Plain(range.hi) + " m";
-      if (check.error.empty()) check.error = what;
+      check.error += (check.error.empty() ? "" : "; ") + what;
       check.usable.section.reset();
     }
   }

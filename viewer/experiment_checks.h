@@ -11,7 +11,7 @@
 namespace ts::viewer {
 
 struct ExperimentCheck {
-  std::string error;   // "" when every range holds; else the first broken one, one line
+  std::string error;   // "" when every range holds; else each broken one, "; " between: one line
   ViewerOptions usable;  // the options with the broken ones dropped (--time: the record's start)
 };
 

@@ -49,6 +49,15 @@ TEST(ExperimentChecksTest, ATimePastTheRecordNamesTheOptionAndTheRecord) {
   EXPECT_FALSE(CheckAgainstExperiment(Parse({"--time", "-1"}), Tunnel(10, 0.4, 0.3, 120)).error.empty());
 }
 
+TEST(ExperimentChecksTest, EveryBrokenRangeIsSaidOnTheOneLine) {
+  const auto check =
+      CheckAgainstExperiment(Parse({"--time", "500", "--section", "x=3000"}), Tunnel(10, 0.4, 0.3, 120));
+  EXPECT_EQ(check.error,
+            "--time 500: outside t's record, 0 to 120 s; --section x=3000: outside t's tunnel, x from 0 to 10 m");
+  EXPECT_FALSE(check.usable.time_s.has_value());
+  EXPECT_FALSE(check.usable.section.has_value());
+}
+
 TEST(ExperimentChecksTest, OptionsInsideTheExperimentPassUnchanged) {
   const auto check =
       CheckAgainstExperiment(Parse({"--time", "120", "--section", "x=10,extinction"}), Tunnel(10, 0.4, 0.3, 120));
