@@ -4,6 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <memory>
+#include <optional>
 #include <iostream>
 #include <numeric>
 #include <vector>
@@ -11,8 +14,10 @@
 #include <unistd.h>
 
 #include "capture.h"
+#include "convert.h"
 #include "camera_control.h"
 #include "gl_context.h"
+#include "offscreen_panels.h"
 #include "png_writer.h"
 #include "queries.h"
 #include "scene_drawer.h"
@@ -62,24 +67,31 @@ class OffscreenFrames {
     context_.reset();
   }
 
-  // Quality and markers as the command line asked; pass timing for --benchmark --passes.
-  void Configure(const ViewerOptions& options) {
+  // Quality, markers and sensor marks as the command line asked (the sensors of `metadata`); pass
+  // timing for --benchmark --passes.
+  Status Configure(const ViewerOptions& options, const client::ExperimentMetadata& metadata) {
     scene_->set_options(RenderOptionsOf(options));
     scene_->set_measure_passes(options.benchmark && options.passes);
+    if (!SensorMarksShown(options.sensor_marks, metadata.sensors.size())) return Status::Ok();
+    return scene_->SetSensors(SensorPositions(metadata.sensors), -1);
   }
   const render::PassTimes& pass_times() const { return scene_->pass_times(); }
+  const render::ColourBar* colour_bar() const { return scene_->colour_bar(); }
 
   // Shows `section` on every frame (none when nullopt). Ask the stream for its field first.
   void ShowSection(const std::optional<SectionOption>& section, const UncertaintyOption& uncertainty) {
     drawer_->WantSection(section ? std::optional(ToCrossSection(*section, uncertainty)) : std::nullopt);
   }
 
-  // The frame at `t_s` from `camera`. REQUIRES: the pair around t_s has arrived (SeekAndWait).
-  Result<render::Image> Render(SceneStream& stream, double t_s, const render::Camera& camera) {
+  // The frame at `t_s` from `camera`, `overlay` (if any) drawn over it before it is read.
+  // REQUIRES: the pair around t_s has arrived (SeekAndWait).
+  Result<render::Image> Render(SceneStream& stream, double t_s, const render::Camera& camera,
+                               const std::function<void()>& overlay = {}) {
     auto bound = drawer_->Update(stream, t_s);
     if (!bound.ok()) return bound.status();
     renderer_->BindTarget(*target_);
     TS_RETURN_IF_ERROR(drawer_->Draw(camera, aspect_, t_s));
+    if (overlay) overlay();
     const auto read_start = std::chrono::steady_clock::now();
     auto image = renderer_->ReadPixels(*target_);
     read_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - read_start).count();
@@ -101,7 +113,7 @@ class OffscreenFrames {
 
 render::Camera PoseCamera(const TourPose& pose, const render::TunnelScene& scene) {
   render::Camera camera = render::Camera::LookingAt(pose.position, pose.look_at);
-  camera.set_clip(0.1f, FarClip(scene));
+  camera.set_clip(NearClip(scene), FarClip(scene));
   return camera;
 }
 
@@ -117,7 +129,9 @@ Status RenderOffscreen(Session& session, const ViewerOptions& options, const std
                        std::ostream& report) {
   // In a session, the time its clock shows (a wall tile's picture joins its neighbours' when the
   // lead has paused it).
-  const double t_s = options.session ? session.stream->TimeNow() : options.time_s.value_or(session.metadata.start_time_s);
+  // A lead given --time has moved the session's clock there (OpenSession), and shows that time.
+  const bool own_time = !options.session || (options.lead && options.time_s);
+  const double t_s = own_time ? options.time_s.value_or(session.metadata.start_time_s) : session.stream->TimeNow();
   // The network first, so a server error is reported before any GL work.
   if (options.section) {
     TS_RETURN_IF_ERROR(session.stream->ShowFields(SectionFields(options.section, options.uncertainty)));
@@ -126,10 +140,40 @@ Status RenderOffscreen(Session& session, const ViewerOptions& options, const std
   auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
   if (!frames.ok()) return frames.status();
   (*frames)->ShowSection(options.section, options.uncertainty);
-  (*frames)->Configure(options);
+  TS_RETURN_IF_ERROR((*frames)->Configure(options, session.metadata));
   const render::Camera camera = SessionCamera(options, *session.stream, session.scene, options.width, options.height,
                                               InitialCamera(options, session.scene));
-  auto image = (*frames)->Render(*session.stream, t_s, camera);
+  // --panels: the window's panels over the frame, as they would be laid out at this size.
+  std::unique_ptr<OffscreenPanels> panels;
+  std::optional<SensorPanel> sensors;
+  EffectsChoice effects{RenderOptionsOf(options), true, SensorMarksShown(options.sensor_marks, session.metadata.sensors.size())};
+  std::function<void()> overlay;
+  if (options.panels) {
+    auto made = OffscreenPanels::Create(options.ui_scale);
+    if (!made.ok()) return made.status();
+    panels = std::move(*made);
+    sensors.emplace(session.host, session.port, session.tls, session.metadata.name, session.metadata.sensors);
+    overlay = [&] {
+      HudView view;
+      view.metadata = &session.metadata;
+      view.playback = session.stream->playback();
+      view.time_s = t_s;
+      view.camera_m = camera.position();
+      view.has_keyframes = true;
+      view.view_projection = camera.Projection(static_cast<float>(options.width) / static_cast<float>(options.height)) *
+                             camera.View();
+      view.width = options.width;
+      view.height = options.height;
+      view.section = options.section;
+      view.colour_bar = (*frames)->colour_bar();
+      view.uncertainty = options.uncertainty;
+      view.option_error = session.checked.error;
+      view.ui_scale = options.ui_scale;
+      view.show_keys = options.keys;
+      panels->Draw(view, effects, *sensors);
+    };
+  }
+  auto image = (*frames)->Render(*session.stream, t_s, camera, overlay);
   if (!image.ok()) return image.status();
   TS_RETURN_IF_ERROR(WritePng(*image, out));
   if (!options.click) return Status::Ok();
@@ -170,7 +214,7 @@ Status RecordTour(Session& session, const ViewerOptions& options, const Tour& to
   auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
   if (!frames.ok()) return frames.status();
   (*frames)->ShowSection(options.section, options.uncertainty);
-  (*frames)->Configure(options);
+  TS_RETURN_IF_ERROR((*frames)->Configure(options, session.metadata));
   auto sink = OpenFrameSink(out, options.width, options.height, tour.fps);
   if (!sink.ok()) return sink.status();
   const bool terminal = isatty(STDERR_FILENO) != 0 && &progress == &std::cerr;
@@ -214,7 +258,7 @@ Status RunBenchmark(Session& session, const ViewerOptions& asked, std::ostream& 
   auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
   if (!frames.ok()) return frames.status();
   (*frames)->ShowSection(options.section, options.uncertainty);
-  (*frames)->Configure(options);
+  TS_RETURN_IF_ERROR((*frames)->Configure(options, session.metadata));
   std::vector<double> frame_ms;
   render::PassTimes passes;  // sums over the steady frames
   double read_ms = 0;

@@ -31,13 +31,13 @@ Result<std::unique_ptr<SensorMarks>> SensorMarks::Create(Renderer& renderer) {
   return marks;
 }
 
-Status SensorMarks::Set(Renderer& renderer, std::span<const glm::vec3> positions, int picked) {
+Status SensorMarks::Set(Renderer& renderer, std::span<const glm::vec3> positions, int picked, float length_scale) {
   mesh_.reset();
   if (positions.empty()) return Status::Ok();
   SurfaceGeometry geometry;
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const bool is_picked = static_cast<int>(i) == picked;
-    AddBox(geometry, positions[i], is_picked ? kPickedSensorBoxM : kSensorBoxM,
+    AddBox(geometry, positions[i], (is_picked ? kPickedSensorBoxM : kSensorBoxM) * length_scale,
            is_picked ? kSurfacePicked : kSurfaceSensor);
   }
   auto mesh = geometry.Upload(renderer);
@@ -51,7 +51,11 @@ Status SensorMarks::Draw(Renderer& renderer, const FrameContext& frame) {
   program_->SetUniform("u_view_projection", frame.view_projection);
   program_->SetUniform("u_camera_position", frame.camera_position);
   program_->SetUniform("u_background", TunnelMesh::BackgroundColour());
-  return renderer.Draw(*program_, *mesh_, DrawState{});
+  // Closed boxes wound counter-clockwise from outside: the back faces are never seen, and culling
+  // them halves the triangles a CPU rasterizer sets up for thousands of sensors.
+  DrawState state;
+  state.cull_back_faces = true;
+  return renderer.Draw(*program_, *mesh_, state);
 }
 
 }  // namespace ts::render
