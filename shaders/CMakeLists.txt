@@ -8,6 +8,8 @@ ts_embed_files(TARGET ts_shaders NAMESPACE ts::shaders HEADER shaders.h FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/fire_box.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/smoke.vert
   ${CMAKE_CURRENT_SOURCE_DIR}/smoke.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/flame.vert
+  ${CMAKE_CURRENT_SOURCE_DIR}/flame.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/cross_section.vert
   ${CMAKE_CURRENT_SOURCE_DIR}/cross_section.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/particles.vert

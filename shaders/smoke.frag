@@ -1,23 +1,32 @@
 #version 330 core
-// Colour and opacity of a smoke slice. Below the fire threshold: grey smoke whose opacity follows
-// Beer–Lambert over the slab the slice stands for, alpha = 1 - exp(-K * spacing * depth scale),
-// darker as it thickens, lit orange by the fire's glow close to the fire. Above the threshold:
-// flame colour instead of smoke (no smoke where it burns, Algorithm 1). A marbled, drifting texture
-// varies the optical depth around its mean, and slices fade out where they meet the walls, road and
-// ceiling (seed section 5.3.6).
+// Colour and opacity of a smoke slice (seed sections 5.3.2, 5.3.7, 5.3.8, Algorithm 1).
+// Opacity: Beer–Lambert over the slab the slice stands for, along the ray: alpha =
+// 1 - exp(-K * spacing * depth scale * analysis factor / |cos|), |cos| the ray's angle to the
+// tunnel's axis (a ray crossing the slices obliquely goes farther through each slab; clamped so
+// that slices seen edge-on do not turn into lines). Colour: grey by the optical density per metre,
+// D = K / ln 10 (section 5.3.8: dense smoke black, thin smoke grey), lit by the ceiling lamps
+// above the slice as the smoke dims them, and warmed by the fire only within a few metres of it.
+// Above the fire threshold the smoke thins to nothing (Algorithm 1: no smoke where it burns); the
+// flames are flame.frag's own pass. A marbled texture, drifting with the flow, varies the optical
+// depth around its mean (section 5.3.2), and slices fade out where they meet the walls, road,
+// ceiling and the fire box (section 5.3.6).
 
 uniform float u_fire_temperature_c;
-uniform float u_display_max_c;
 uniform float u_slice_spacing;  // m: the slab each slice stands for
 uniform float u_depth_scale;    // 1, or the moving slice's share of its slab (section 5.3.5)
+uniform float u_extinction_scale;  // 1 (realistic), or the analysis view's thinning
 uniform vec3 u_tunnel_size;     // length (x), width (y), height (z), m
 uniform float u_time_s;
-uniform vec3 u_fire_position;  // where the flames' light comes from, m
-uniform float u_fire_glow;     // 0 (cold) .. 1 (burning)
+uniform vec3 u_camera_position;
+uniform vec3 u_fire_box_lo;     // the fire box, m: the smoke fades into it
+uniform vec3 u_fire_box_hi;
+uniform vec3 u_flow;            // m/s along x the marble drifts with (0: none)
 
 in float v_temperature;
 in float v_extinction;
 in vec3 v_position;
+in float v_lamp_light;  // the lamps' light at this vertex (smoke.vert)
+in float v_fire_light;  // the fire's
 
 out vec4 o_colour;
 
@@ -26,46 +35,51 @@ out vec4 o_colour;
 void main() {
   vec3 p = v_position;
   float half_width = 0.5 * u_tunnel_size.y;
-  float edge = smoothstep(0.0, 0.6, half_width - abs(p.y)) * smoothstep(0.0, 0.3, p.z) *
-               smoothstep(0.0, 0.3, u_tunnel_size.z - p.z);
-  float depth = v_extinction * u_slice_spacing * u_depth_scale;  // optical depth of the slab
-  float density = 1.0 - exp(-depth);
-  // TS_NO_FLAME (SmokeSlices' fast path, for slices nowhere near the flame threshold) leaves the
-  // flame's work out: a CPU rasterizer computes both sides of the mix below.
-#ifdef TS_NO_FLAME
-  const float burning = 0.0;
-#else
-  float burning = smoothstep(u_fire_temperature_c - 25.0, u_fire_temperature_c + 25.0, v_temperature);
+  // Soft edges: fade over a fraction of the cross-section, at least a few centimetres (model scale).
+  float wall_fade = max(0.08 * u_tunnel_size.y, 0.02);
+  float floor_fade = max(0.06 * u_tunnel_size.z, 0.02);
+  vec3 ray = p - u_camera_position;
+  // Soft edges (section 5.3.6) by the distance along the ray from the slice to the surface behind
+  // it (the walls, road, ceiling, or the fire box: all boxes, so that the distance is exact): a
+  // slice stands for the slab behind it, so a surface inside that slab gets only the share of the
+  // slab's optical depth in front of it. The picture's optical depth then grows continuously along
+  // a wall instead of in one step per slice (the stepped bands), and a slice fades out exactly where
+  // it cuts a surface. (A fade by the distance to the wall left a clear strip at every slice's rim,
+  // seen along the tunnel as a nest of frames.)
+  vec3 dir = ray * inversesqrt(max(dot(ray, ray), 1e-8));
+  vec3 inv = 1.0 / max(abs(dir), vec3(1e-5));
+  float to_wall = ((dir.y > 0.0 ? half_width - p.y : half_width + p.y)) * inv.y;
+  float to_road = (dir.z > 0.0 ? u_tunnel_size.z - p.z : p.z) * inv.z;
+  vec3 sgn = sign(dir) + vec3(equal(dir, vec3(0.0)));
+  vec3 t_near = (mix(u_fire_box_hi, u_fire_box_lo, 0.5 + 0.5 * sgn) - p) * sgn * inv;
+  vec3 t_far = (mix(u_fire_box_lo, u_fire_box_hi, 0.5 + 0.5 * sgn) - p) * sgn * inv;
+  float box_in = max(max(t_near.x, t_near.y), t_near.z), box_out = min(min(t_far.x, t_far.y), t_far.z);
+  float to_box = box_in <= box_out && box_out > 0.0 ? max(box_in, 0.0) : 1e6;
+  float behind = min(min(to_wall, to_road), to_box);
+  float along = max(abs(dir.x), 0.3);
+  float slab_along_ray = u_slice_spacing * u_depth_scale / along;
+  float edge = clamp(behind / max(slab_along_ray, max(wall_fade, floor_fade)), 0.0, 1.0);
+  float depth = v_extinction * slab_along_ray * u_extinction_scale * edge;
+#ifndef TS_NO_FLAME
+  // Algorithm 1: where it burns there is no smoke; over a band so that no line is drawn.
+  depth *= 1.0 - smoothstep(u_fire_temperature_c - 60.0, u_fire_temperature_c + 40.0, v_temperature);
 #endif
-  // Clear air, the most of most slices: leave before any texture work (1.3 is the marble's peak).
-  if (burning == 0.0 && (1.0 - exp(-1.3 * depth)) * edge < 0.004) discard;
+  // Clear air, the most of most slices: leave before any texture work (1.25 is the marble's peak).
+  if (1.0 - exp(-1.25 * depth) < 0.004) discard;
 
-  // Smoke.
-  vec2 uv_smoke = p.yz * 0.7 + vec2(0.07 * u_time_s, 0.0);
-  float marble = 0.7 + 0.6 * (0.6 * Noise(uv_smoke) + 0.4 * Noise(uv_smoke * 3.1 + 3.0));
-  vec3 smoke = mix(vec3(0.62, 0.62, 0.6), vec3(0.2, 0.2, 0.2), density);
-  vec3 to_fire = u_fire_position - p;
-  smoke += vec3(1.0, 0.45, 0.12) * 0.7 * u_fire_glow / (1.0 + dot(to_fire, to_fire) / 400.0);
-  // The marble scales the optical depth, with mean 1, so that on average the slab passes exp(-K d).
-  float smoke_alpha = 1.0 - exp(-depth * marble);
-
-#ifdef TS_NO_FLAME
-  vec3 colour = smoke;
-  float alpha = smoke_alpha * edge;
-#else
-  // Flame: rises (the texture moves up) and sways sideways (seed section 5.3.3.1).
-  float heat = clamp((v_temperature - u_fire_temperature_c) /
-                     max(u_display_max_c - u_fire_temperature_c, 1.0), 0.0, 1.0);
-  vec2 uv_flame = vec2(p.y * 0.9 + 0.4 * sin(u_time_s * 1.3 + p.x), p.z * 0.6 - 1.5 * u_time_s);
-  float flicker = 0.5 * Noise(uv_flame) + 0.5 * Noise(uv_flame * 2.3 + 7.0);
-  vec3 flame = mix(vec3(0.85, 0.22, 0.02), vec3(1.0, 0.85, 0.35), clamp(heat + 0.4 * flicker - 0.2, 0.0, 1.0));
-  float flame_alpha = clamp((0.5 + 0.4 * heat) * (0.75 + 0.5 * flicker), 0.0, 1.0) * u_depth_scale;
-
-  // Flame instead of smoke above the threshold, over a narrow band (`burning`) so that the
-  // boundary does not draw a hard line across the tunnel.
-  vec3 colour = mix(smoke, flame, burning);
-  float alpha = mix(smoke_alpha, flame_alpha, burning) * edge;
-#endif
+  // The marble: two octaves, each slice its own, drifting downstream with the flow.
+  vec2 uv = vec2(p.y, p.z) * (1.6 / max(u_tunnel_size.z, 0.05)) + vec2(0.61 * p.x - 0.05 * u_flow.x * u_time_s, 0.0);
+  float n = 0.6 * Noise(uv) + 0.4 * Noise(uv * 2.7 + vec2(3.0, 0.02 * u_time_s));
+  float marble = 0.75 + 0.5 * n;  // mean about 1, so that on average the slab passes exp(-K d)
+  float alpha = 1.0 - exp(-depth * marble);
   if (alpha < 0.004) discard;
+
+  float od = v_extinction / 2.302585;  // optical density per metre, base 10
+  float grey = 0.03 + 0.6 * exp(-1.8 * od);
+  // Billows: the marble also shades the smoke, and the fire's light catches some more than others
+  // (dense smoke takes little of it: it is lit only at its surface).
+  vec3 lamps = vec3(grey) * (0.12 + vec3(1.0, 0.97, 0.92) * v_lamp_light) * (0.7 + 0.6 * n);
+  vec3 fire = vec3(1.0, 0.42, 0.1) * 1.4 * v_fire_light * (0.2 + 0.8 * grey) * (0.3 + 1.4 * n * n);
+  vec3 colour = lamps + fire;
   o_colour = vec4(min(colour, vec3(1.0)), alpha);
 }

@@ -65,6 +65,7 @@ render::TunnelScene ToTunnelScene(const client::ExperimentMetadata& metadata, fl
   scene.fire_size_m = ToVec3(metadata.fire_size_m);
   scene.ambient_c = ambient_c;
   scene.fire_temperature_c = static_cast<float>(metadata.fire_temperature_c);
+  scene.ventilation_m_s = static_cast<float>(std::abs(metadata.ventilation_velocity_m_s.value_or(0.0)));
   if (auto range = metadata.ranges.find("temperature_c"); range != metadata.ranges.end() &&
                                                           range->second.second > range->second.first) {
     scene.display_min_c = static_cast<float>(range->second.first);

@@ -56,6 +56,7 @@ void StatusPanel(const HudView& v) {
               v.playback.loop ? ", looping" : "");
   ImGui::Text("frame %.1f ms (%.0f fps)", v.frame_ms, v.frame_ms > 0 ? 1000.0 / v.frame_ms : 0.0);
   ImGui::Text("camera x %.1f  y %.1f  z %.1f m", v.camera_m.x, v.camera_m.y, v.camera_m.z);
+  if (!v.view_label.empty()) ImGui::TextUnformatted(v.view_label.c_str());
   for (const std::string& line : CalibrationLines(m)) ImGui::TextUnformatted(line.c_str());
   ImGui::Separator();
   if (!v.visibility) {
@@ -261,6 +262,7 @@ const std::vector<std::string>& KeyList() {
       "K                     add the camera and time to the tour being flown",
       "J                     write that tour (var/tour-<experiment>.json, as --tour reads)",
       "M                     distance markers every metre (--markers)",
+      "V                     analysis view: smoke thinned, section over it (--analysis)",
       "U                     uncertainty: hatch the section where the error estimate is large,",
       "                      grey beyond 3x (--uncertainty); clicks show \"± error\"",
       "F1                    this list",

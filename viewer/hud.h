@@ -35,6 +35,7 @@ struct HudView {
   std::size_t walk_waypoints = 0;
   std::string capture_note;  // the last screenshot or recording line
   bool recording = false;
+  std::string view_label;  // render::ViewLabel: realistic or analysis, with its thinning
   bool show_keys = false;
   glm::mat4 view_projection{1.0f};  // of the drawn frame, for the ray overlay
   int width = 0, height = 0;        // of the window, in ImGui's (window) coordinates

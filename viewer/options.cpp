@@ -106,6 +106,7 @@ std::string ViewerUsage() {
          "  --pixel-light        with --quality fast: light the tunnel per pixel, not per vertex of a\n"
          "                       mesh graded finer near the camera\n"
          "  --markers            distance markers every metre at eye height (key M toggles them)\n"
+         "  --analysis           the analysis view: smoke thinned x0.2, the cross-section over it (key V)\n"
          "  --session NAME       join the shared session NAME: follow its clock with a camera of your own\n"
          "  --lead               with --session: create or lead it; the timeline drives the session's\n"
          "                       clock and the camera is published to its followers\n"
@@ -138,6 +139,7 @@ render::RenderOptions RenderOptionsOf(const ViewerOptions& options) {
   out.volume_scale = options.volume_scale;
   out.vertex_light = !options.pixel_light;
   out.markers = options.markers;
+  out.analysis = options.analysis;
   return out;
 }
 
@@ -168,6 +170,10 @@ Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args)
     }
     if (flag == "--uncertainty") {
       options.uncertainty.on = true;
+      continue;
+    }
+    if (flag == "--analysis") {
+      options.analysis = true;
       continue;
     }
     if (flag == "--markers" || flag == "--passes" || flag == "--pixel-light") {

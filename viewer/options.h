@@ -60,6 +60,7 @@ struct ViewerOptions {
   int volume_scale = 2;                   // --volume-scale N: the fast path's smoke layer at 1/N size
   bool pixel_light = false;               // --pixel-light: the fast path lights the tunnel per pixel
   bool markers = false;                   // --markers: distance markers every metre (key M)
+  bool analysis = false;                  // --analysis: the analysis view (key V; render_options.h)
   bool passes = false;                    // --passes: with --benchmark, the mean time of each pass
   std::optional<std::string> session;     // --session NAME: join that shared session
   bool lead = false;                      // --lead: create or lead it (the timeline drives its clock)

@@ -48,6 +48,7 @@ struct PendingInput {
   int step = 0;         // keyframes
   bool screenshot = false, toggle_recording = false, toggle_keys = false;
   bool toggle_markers = false;  // M: the distance markers
+  bool toggle_analysis = false;  // V: realistic or analysis view
   bool toggle_uncertainty = false;  // U: the uncertainty view
   std::optional<glm::dvec2> click;  // window coordinates
   bool looking = false;
@@ -79,6 +80,7 @@ void OnKey(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) 
     case GLFW_KEY_R: in.toggle_recording = true; break;
     case GLFW_KEY_F1: in.toggle_keys = true; break;
     case GLFW_KEY_M: in.toggle_markers = true; break;
+    case GLFW_KEY_V: in.toggle_analysis = true; break;
     case GLFW_KEY_U: in.toggle_uncertainty = true; break;
     case GLFW_KEY_K: in.viewpoint.add_tour_key = true; break;
     case GLFW_KEY_J: in.viewpoint.write_tour = true; break;
@@ -403,6 +405,10 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
       effects.options.markers = !effects.options.markers;
       (*scene)->set_options(effects.options);
     }
+    if (std::exchange(input.toggle_analysis, false)) {
+      effects.options.analysis = !effects.options.analysis;
+      (*scene)->set_options(effects.options);
+    }
 
     const double t_s = stream.TimeNow();
     if (Status s = stream.PublishCamera(ToCameraPose(camera)); !s.ok()) error = s.message();
@@ -447,6 +453,7 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
       view.playback = stream.playback();
       view.time_s = t_s;
       view.frame_ms = frame_ms;
+      view.view_label = render::ViewLabel((*scene)->options());
       view.camera_m = camera.position();
       view.has_keyframes = *bound;
       view.error = error;

@@ -9,6 +9,7 @@ add_library(ts_render STATIC
   src/flame_particles.cpp
   src/lighting.cpp
   src/particle_draw.cpp
+  src/render_options.cpp
   src/scene.cpp
   src/screen_bounds.cpp
   src/sensor_marks.cpp

@@ -116,6 +116,10 @@ class GlRenderer final : public Renderer {
         glEnable(GL_BLEND);
         glBlendFuncSeparate(GL_ONE, GL_SRC_ALPHA, GL_ZERO, GL_ONE);
         break;
+      case Blend::kAdd:
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE, GL_ZERO, GL_ONE);
+        break;
     }
     if (state.scissor) {
       glEnable(GL_SCISSOR_TEST);

@@ -25,6 +25,8 @@ Result<std::unique_ptr<FireBox>> FireBox::Create(Renderer& renderer, const Tunne
   std::unique_ptr<FireBox> box(new FireBox());
   box->program_ = std::move(*program);
   box->mesh_ = std::move(*mesh);
+  box->lo_ = {x0, y0, z0};
+  box->hi_ = {x1, y1, z1};
   return box;
 }
 
@@ -32,6 +34,8 @@ Status FireBox::Draw(Renderer& renderer, const FrameContext& frame) {
   program_->SetUniform("u_view_projection", frame.view_projection);
   program_->SetUniform("u_time_s", frame.time_s);
   program_->SetUniform("u_fire_glow", frame.fire_glow);
+  program_->SetUniform("u_box_lo", lo_);
+  program_->SetUniform("u_box_hi", hi_);
   return renderer.Draw(*program_, *mesh_, DrawState{});
 }
 

@@ -53,6 +53,13 @@ ParticleEmitters PlaceEmitters(const TemperatureGrid& grid, std::span<const floa
   return out;
 }
 
+ParticleSystemOptions ParticleOptionsFor(const TunnelScene& scene) {
+  ParticleSystemOptions options;
+  options.speed_m_s = std::clamp(2.5f * std::sqrt(std::max(scene.tunnel_size_m.z, 0.0f) / 6.0f), 0.3f, 4.0f);
+  options.spawn_radius_m = 0.4f * std::min(scene.fire_size_m.x, scene.fire_size_m.y);
+  return options;
+}
+
 float ParticleAlpha(const Particle& particle) {
   const float f = particle.life_s > 0 ? particle.age_s / particle.life_s : 1.0f;
   return f <= 0.7f ? 1.0f : std::clamp((1.0f - f) / 0.3f, 0.0f, 1.0f);

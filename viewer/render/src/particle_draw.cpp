@@ -9,10 +9,11 @@ namespace ts::render {
 namespace {
 
 constexpr std::array kParticleLayout = {VertexAttribute{"a_centre", 3}, VertexAttribute{"a_corner", 2},
-                                VertexAttribute{"a_alpha", 1}};
-constexpr float kSizeM = 1.2f;  // billboard edge
+                                VertexAttribute{"a_alpha", 1}, VertexAttribute{"a_direction", 3}};
 
 }  // namespace
+
+float ParticleSizeM(const TunnelScene& scene) { return std::clamp(0.3f * scene.tunnel_size_m.z, 0.02f, 2.4f); }
 
 std::vector<int> ParticlesBackToFront(std::span<const Particle> particles, const glm::vec3& eye) {
   std::vector<int> order(particles.size());
@@ -49,14 +50,18 @@ Status ParticleDraw::Prepare(Renderer& renderer, std::span<const Particle> parti
     TS_RETURN_IF_ERROR((*mesh)->SetTriangles(triangles));
     mesh_ = std::move(*mesh);
   }
-  std::vector<float> centres, corners, alphas;
+  std::vector<float> centres, corners, alphas, directions;
+  directions.reserve(capacity_ * 12);
   centres.reserve(capacity_ * 12);
   corners.reserve(capacity_ * 8);
   alphas.reserve(capacity_ * 4);
   for (int i : ParticlesBackToFront(particles, frame.camera_position)) {
     const Particle& p = particles[i];
     const float alpha = ParticleAlpha(p);
+    const glm::vec3 flight = p.end - p.start;
+    const glm::vec3 dir = glm::length(flight) > 1e-6f ? glm::normalize(flight) : glm::vec3(0, 0, 1);
     for (glm::vec2 corner : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+      directions.insert(directions.end(), {dir.x, dir.y, dir.z});
       centres.insert(centres.end(), {p.position.x, p.position.y, p.position.z});
       corners.insert(corners.end(), {corner.x, corner.y});
       alphas.push_back(alpha);
@@ -67,6 +72,8 @@ Status ParticleDraw::Prepare(Renderer& renderer, std::span<const Particle> parti
   centres.resize(capacity_ * 12, 0.0f);
   corners.resize(capacity_ * 8, 0.0f);
   alphas.resize(capacity_ * 4, 0.0f);
+  directions.resize(capacity_ * 12, 0.0f);
+  TS_RETURN_IF_ERROR(mesh_->SetAttribute("a_direction", directions));
   TS_RETURN_IF_ERROR(mesh_->SetAttribute("a_centre", centres));
   TS_RETURN_IF_ERROR(mesh_->SetAttribute("a_corner", corners));
   return mesh_->SetAttribute("a_alpha", alphas);
@@ -76,22 +83,16 @@ Status ParticleDraw::DrawFartherThan(Renderer& renderer, const FrameContext& fra
   std::size_t end = next_;
   while (end < distance_x_.size() && (distance_x < 0 || distance_x_[end] > distance_x)) ++end;
   if (end == next_) return Status::Ok();
-  const glm::mat4 view_projection = frame.view_projection;
-  // Billboards face the camera: its right and up in world space.
-  const glm::vec3 forward = glm::normalize(frame.camera_forward);
-  glm::vec3 right = glm::cross(forward, glm::vec3(0, 0, 1));
-  right = glm::length(right) > 1e-4f ? glm::normalize(right) : glm::vec3(0, 1, 0);
-  const glm::vec3 up = glm::cross(right, forward);
   ShaderProgram& p = *program_;
-  p.SetUniform("u_view_projection", view_projection);
-  p.SetUniform("u_camera_right", right);
-  p.SetUniform("u_camera_up", up);
-  p.SetUniform("u_size_m", kSizeM);
+  p.SetUniform("u_view_projection", frame.view_projection);
+  p.SetUniform("u_camera_position", frame.camera_position);
+  p.SetUniform("u_size_m", ParticleSizeM(scene_));
   p.SetUniform("u_time_s", frame.time_s);
   p.SetUniform("u_tunnel_size", scene_.tunnel_size_m);
+  p.SetUniform("u_emission", frame.flame_emission);
   DrawState state;
   state.depth_write = false;
-  state.blend = frame.transparent_blend;
+  state.blend = Blend::kAdd;  // flames emit: onto the picture or into the volume layer alike
   Status drawn = renderer.DrawRange(p, *mesh_, state, next_ * 2, (end - next_) * 2);
   next_ = end;
   return drawn;

@@ -37,6 +37,7 @@ Result<std::unique_ptr<Scene>> Scene::Create(Renderer& renderer, const TunnelSce
   out->sensors_ = std::move(*sensors);
   out->section_ = std::move(*section);
   out->particle_draw_ = std::move(*particle_draw);
+  out->particles_ = ParticleSystem(ParticleOptionsFor(scene));
   out->lamp_intensity_.assign(LampPositions(scene).size(), 1.0f);
   out->tunnel_ = std::move(*tunnel);
   out->fire_box_ = std::move(*fire_box);
@@ -117,7 +118,12 @@ void Scene::Sample(float mix, float time_s, FrameContext& frame) {
                                                scene_.fire_base_centre_m.x + half_x, mix);
   const float span = std::max(scene_.fire_temperature_c - scene_.ambient_c, 1.0f);
   frame.fire_glow = std::clamp((hottest - scene_.ambient_c) / span, 0.0f, 1.0f);
-  frame.fire_light = frame.fire_glow * FireFlicker(time_s);
+  const float flicker = FireFlicker(time_s);
+  frame.fire_light = frame.fire_glow * flicker;
+  // Where the gas burns the flames glow whatever the box's own reading; the flicker is shared
+  // with the fire's light, so that flames and the light they cast pulse together.
+  frame.flame_emission = flicker;
+  frame.extinction_scale = options_.analysis ? std::clamp(options_.analysis_thinning, 0.0f, 1.0f) : 1.0f;
 
   const double second = std::floor(time_s);
   if (!smoke_->empty() && (resample_ || second != sampled_second_)) {
@@ -134,6 +140,7 @@ void Scene::Sample(float mix, float time_s, FrameContext& frame) {
   if (!options_.lamps_follow_smoke) frame.lamp_intensity.clear();  // empty: every lamp at full strength
   if (!options_.fire_light) frame.fire_light = 0;
   frame.fire_downstream = downstream_;
+  frame.flow_m_s = downstream_.x * scene_.ventilation_m_s;
   if (particles_on_ && !smoke_->empty()) {
     const float dt = last_time_s_ ? time_s - *last_time_s_ : 1e9f;
     if (std::abs(dt) > 1.0f) {
@@ -166,19 +173,30 @@ Status Scene::DrawOpaque(const FrameContext& frame, float mix) {
 }
 
 Status Scene::DrawTransparent(const FrameContext& frame, float mix) {
-  if (!particles_on_ || smoke_->empty()) return smoke_->Draw(renderer_, frame, mix);
+  const bool particles = particles_on_ && !smoke_->empty();
+  if (!particles) return options_.smoke ? smoke_->Draw(renderer_, frame, mix) : Status::Ok();
   TS_RETURN_IF_ERROR(particle_draw_->Prepare(renderer_, particles_.particles(), frame));
+  // Smoke off: the flame particles alone.
+  if (!options_.smoke) return particle_draw_->DrawFartherThan(renderer_, frame, -1.0f);
   return smoke_->Draw(renderer_, frame, mix, [&](float distance_x) {
     return particle_draw_->DrawFartherThan(renderer_, frame, distance_x);
   });
 }
 
+Status Scene::DrawOverlays(const FrameContext& frame, float mix) {
+  // The analysis view: the cross-section again, over the smoke, where it is the nearest opaque
+  // thing (the depth test passes on its own depth), so that no smoke in front hides it.
+  if (!options_.analysis) return Status::Ok();
+  return section_->Draw(renderer_, frame, mix);
+}
+
 VolumeLayer::DrawnBox Scene::DrawnBox(const FrameContext& frame) const {
-  // Slices span the tunnel's cross-section; 1.5 m more each way covers the particles' billboards
-  // (1.2 m across) wherever a particle is.
-  constexpr float kMargin = 1.5f;
+  // Slices span the tunnel's cross-section; the margin each way covers the particles' quads (up to
+  // 0.75 of their size from their centre) wherever a particle is.
+  const float margin = std::max(1.5f, 1.2f * ParticleSizeM(scene_));
   const glm::vec3 size = scene_.tunnel_size_m;
-  std::optional<std::pair<float, float>> x = smoke_->FastDrawnRangeX(frame);
+  std::optional<std::pair<float, float>> x;
+  if (options_.smoke) x = smoke_->FastDrawnRangeX(frame);
   if (particles_on_) {
     for (const Particle& p : particles_.particles()) {
       x = x ? std::pair{std::min(x->first, p.position.x), std::max(x->second, p.position.x)}
@@ -186,8 +204,8 @@ VolumeLayer::DrawnBox Scene::DrawnBox(const FrameContext& frame) const {
     }
   }
   if (!x) return VolumeLayer::DrawnBox{.nothing = true};
-  return VolumeLayer::DrawnBox{{x->first - kMargin, -0.5f * size.y - kMargin, -kMargin},
-                               {x->second + kMargin, 0.5f * size.y + kMargin, size.z + kMargin}};
+  return VolumeLayer::DrawnBox{{x->first - margin, -0.5f * size.y - margin, -margin},
+                               {x->second + margin, 0.5f * size.y + margin, size.z + margin}};
 }
 
 Status Scene::Draw(const Camera& camera, float aspect, float mix, float time_s) {
@@ -205,7 +223,7 @@ Status Scene::Draw(const Camera& camera, float aspect, float mix, float time_s) 
 
   TS_RETURN_IF_ERROR(DrawOpaque(frame, mix));
   pass_times_.opaque_ms = clock.Lap();
-  if (!options_.smoke) return Status::Ok();
+  if (!options_.smoke && !particles_on_) return Status::Ok();
   const bool fast = options_.quality == Quality::kFast && !layer_failed_ && !smoke_->empty();
   if (fast) {
     if (Status begun = layer_->Begin(renderer_, std::max(1, options_.volume_scale)); !begun.ok()) {
@@ -217,12 +235,12 @@ Status Scene::Draw(const Camera& camera, float aspect, float mix, float time_s) 
       pass_times_.transparent_ms = clock.Lap();
       TS_RETURN_IF_ERROR(layer_->End(renderer_, frame.view_projection, DrawnBox(frame)));
       pass_times_.composite_ms = clock.Lap();
-      return Status::Ok();
+      return DrawOverlays(frame, mix);
     }
   }
   TS_RETURN_IF_ERROR(DrawTransparent(frame, mix));
   pass_times_.transparent_ms = clock.Lap();
-  return Status::Ok();
+  return DrawOverlays(frame, mix);
 }
 
 }  // namespace ts::render

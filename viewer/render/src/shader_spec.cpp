@@ -9,9 +9,9 @@
 namespace ts::render {
 namespace {
 
-constexpr std::array kBuiltins = {BuiltinShader::kTunnel, BuiltinShader::kFireBox, BuiltinShader::kSmoke,
-                                   BuiltinShader::kCrossSection, BuiltinShader::kParticles,
-                                   BuiltinShader::kComposite,    BuiltinShader::kMarkers};
+constexpr std::array kBuiltins = {BuiltinShader::kTunnel,       BuiltinShader::kFireBox,   BuiltinShader::kSmoke,
+                                   BuiltinShader::kFlame,        BuiltinShader::kCrossSection,
+                                   BuiltinShader::kParticles,    BuiltinShader::kComposite, BuiltinShader::kMarkers};
 
 struct BuiltinDecl {
   const char* name;
@@ -30,18 +30,25 @@ BuiltinDecl Declaration(BuiltinShader which) {
     case BuiltinShader::kFireBox:
       // Shares the tunnel's vertex stage: same attributes, its own material.
       return {"fire_box", "tunnel.vert", "fire_box.frag", {"a_position", "a_normal", "a_surface"},
-              {"u_view_projection", "u_time_s", "u_fire_glow"}};
+              {"u_view_projection", "u_time_s", "u_fire_glow", "u_box_lo", "u_box_hi"}};
     case BuiltinShader::kSmoke:
       return {"smoke", "smoke.vert", "smoke.frag", {"a_position", "a_temp0", "a_temp1", "a_ext0", "a_ext1"},
-              {"u_view_projection", "u_mix", "u_offset_x", "u_fire_temperature_c", "u_display_max_c", "u_slice_spacing", "u_depth_scale", "u_tunnel_size",
-               "u_time_s", "u_fire_position", "u_fire_glow"}};
+              {"u_view_projection", "u_mix", "u_offset_x", "u_lamp_count", "u_lamp_positions", "u_lamp_intensity",
+               "u_fire_position", "u_fire_light", "u_fire_reach", "u_fire_temperature_c", "u_slice_spacing",
+               "u_depth_scale", "u_extinction_scale", "u_tunnel_size", "u_time_s", "u_camera_position",
+               "u_fire_box_lo", "u_fire_box_hi", "u_flow"}};
+    case BuiltinShader::kFlame:
+      // The smoke slices' meshes, their own emissive pass (Blend::kAdd).
+      return {"flame", "flame.vert", "flame.frag", {"a_position", "a_temp0", "a_temp1"},
+              {"u_view_projection", "u_mix", "u_offset_x", "u_fire_temperature_c", "u_display_max_c",
+               "u_slice_spacing", "u_depth_scale", "u_tunnel_size", "u_time_s", "u_flame_scale", "u_emission"}};
     case BuiltinShader::kCrossSection:
       return {"cross_section", "cross_section.vert", "cross_section.frag",
               {"a_position", "a_value0", "a_value1", "a_error0", "a_error1"},
               {"u_view_projection", "u_mix", "u_scale", "u_lo", "u_hi", "u_threshold"}};
     case BuiltinShader::kParticles:
-      return {"particles", "particles.vert", "particles.frag", {"a_centre", "a_corner", "a_alpha"},
-              {"u_view_projection", "u_camera_right", "u_camera_up", "u_size_m", "u_time_s", "u_tunnel_size"}};
+      return {"particles", "particles.vert", "particles.frag", {"a_centre", "a_corner", "a_alpha", "a_direction"},
+              {"u_view_projection", "u_camera_position", "u_size_m", "u_time_s", "u_tunnel_size", "u_emission"}};
     case BuiltinShader::kComposite:
       return {"composite", "composite.vert", "composite.frag", {"a_position"}, {"u_layer"}};
     case BuiltinShader::kMarkers:

@@ -39,6 +39,14 @@ Status CheckGrid(const TemperatureGrid& grid, const char* which) {
 
 }  // namespace
 
+float FireReachM(const TunnelScene& scene) {
+  return std::max(0.5f * scene.fire_size_m.x, 0.6f * scene.tunnel_size_m.z);
+}
+
+float FlameScaleM(const TunnelScene& scene) {
+  return std::clamp(0.5f * std::min(scene.fire_size_m.y, scene.tunnel_size_m.z), 0.02f, 3.0f);
+}
+
 std::vector<int> BackToFront(std::span<const float> slice_x, float eye_x) {
   std::vector<int> order(slice_x.size());
   std::iota(order.begin(), order.end(), 0);
@@ -71,12 +79,16 @@ Result<std::unique_ptr<SmokeSlices>> SmokeSlices::Create(Renderer& renderer, con
   // Without the flame, temperature is not read at all.
   auto spec = BuiltinShaderSpec(BuiltinShader::kSmoke);
   if (!spec.ok()) return spec.status();
-  constexpr std::string_view kInactive[] = {"a_temp0", "a_temp1", "u_fire_temperature_c", "u_display_max_c"};
+  constexpr std::string_view kInactive[] = {"a_temp0", "a_temp1", "u_fire_temperature_c"};
   auto smoke_only = Specialise(std::move(*spec), "TS_NO_FLAME", kInactive);
   if (!smoke_only.ok()) return smoke_only.status();
   auto smoke_only_program = renderer.CreateProgram(*smoke_only);
   if (!smoke_only_program.ok()) return smoke_only_program.status();
   smoke->smoke_only_ = std::move(*smoke_only_program);
+  auto flame = renderer.CreateBuiltinProgram(BuiltinShader::kFlame);
+  if (!flame.ok()) return flame.status();
+  smoke->flame_ = std::move(*flame);
+  smoke->lamps_ = LampPositions(scene);
   return smoke;
 }
 
@@ -146,11 +158,13 @@ Status SmokeSlices::SetKeyframes(Renderer& renderer, const TemperatureGrid& befo
 }
 
 void SmokeSlices::Classify() {
-  // The shader's own thresholds (smoke.frag): burning is exactly 0 below fire - 25 degC, and a
-  // fragment is discarded when 1 - exp(-1.3 K spacing) < 0.004 (1.3 the marble's peak, the edge
-  // fade and the moving slice's weight only lower it). Mixed values lie between the keyframes'.
-  const float no_flame_below = scene_.fire_temperature_c - 25.0f;
-  const float clear_below = -std::log(1.0f - 0.004f) / (1.3f * std::max(spacing_m_, 1e-6f));
+  // The shaders' own thresholds: flame.frag draws nothing and smoke.frag does not thin the smoke
+  // below fire - kFlameOnsetC, and smoke.frag discards a fragment when 1 - exp(-1.25 K spacing /
+  // 0.3) < 0.004 (1.25 the marble's peak, 1 / 0.3 the longest oblique path through a slab; the
+  // edge fade, the moving slice's weight and the analysis view's thinning only lower it). Mixed
+  // values lie between the keyframes'.
+  const float no_flame_below = scene_.fire_temperature_c - kFlameOnsetC;
+  const float clear_below = -std::log(1.0f - 0.004f) * 0.3f / (1.25f * std::max(spacing_m_, 1e-6f));
   const auto per_slice = static_cast<std::size_t>(shape_.ny) * shape_.nz;
   kinds_.assign(slices_.size(), SliceKind::kClear);
   for (std::size_t i = 0; i < slices_.size(); ++i) {
@@ -196,21 +210,46 @@ Status SmokeSlices::Draw(Renderer& renderer, const FrameContext& frame, float mi
     return before_slice ? before_slice(-1.0f) : Status::Ok();
   }
   const bool fast = frame.quality == Quality::kFast;
+  std::vector<float> intensity(frame.lamp_intensity);
+  intensity.resize(lamps_.size(), 1.0f);
+  const glm::vec3 half = 0.5f * scene_.fire_size_m;
+  const glm::vec3 box_lo = scene_.fire_base_centre_m - glm::vec3(half.x, half.y, 0.0f);
+  const glm::vec3 box_hi = scene_.fire_base_centre_m + glm::vec3(half.x, half.y, scene_.fire_size_m.z);
   for (ShaderProgram* p : {program_.get(), fast ? smoke_only_.get() : nullptr}) {
     if (p == nullptr) continue;
     p->SetUniform("u_view_projection", frame.view_projection);
     p->SetUniform("u_mix", std::clamp(mix, 0.0f, 1.0f));
     p->SetUniform("u_fire_temperature_c", scene_.fire_temperature_c);
-    p->SetUniform("u_display_max_c", scene_.display_max_c);
     p->SetUniform("u_slice_spacing", spacing_m_);
+    p->SetUniform("u_extinction_scale", frame.extinction_scale);
     p->SetUniform("u_tunnel_size", scene_.tunnel_size_m);
     p->SetUniform("u_time_s", frame.time_s);
+    p->SetUniform("u_camera_position", frame.camera_position);
+    p->SetUniform("u_lamp_count", static_cast<int>(lamps_.size()));
+    p->SetUniform("u_lamp_positions", lamps_);
+    p->SetUniform("u_lamp_intensity", std::span<const float>(intensity));
     p->SetUniform("u_fire_position", FireLightPosition(scene_));
-    p->SetUniform("u_fire_glow", frame.fire_glow);
+    p->SetUniform("u_fire_light", frame.fire_light);
+    p->SetUniform("u_fire_reach", FireReachM(scene_));
+    p->SetUniform("u_fire_box_lo", box_lo);
+    p->SetUniform("u_fire_box_hi", box_hi);
+    p->SetUniform("u_flow", glm::vec3(frame.flow_m_s, 0.0f, 0.0f));
   }
+  ShaderProgram& flame = *flame_;
+  flame.SetUniform("u_view_projection", frame.view_projection);
+  flame.SetUniform("u_mix", std::clamp(mix, 0.0f, 1.0f));
+  flame.SetUniform("u_fire_temperature_c", scene_.fire_temperature_c);
+  flame.SetUniform("u_display_max_c", scene_.display_max_c);
+  flame.SetUniform("u_slice_spacing", spacing_m_);
+  flame.SetUniform("u_tunnel_size", scene_.tunnel_size_m);
+  flame.SetUniform("u_time_s", frame.time_s);
+  flame.SetUniform("u_flame_scale", FlameScaleM(scene_));
+  flame.SetUniform("u_emission", frame.flame_emission);
   DrawState state;
   state.depth_write = false;
   state.blend = frame.transparent_blend;
+  DrawState emissive = state;
+  emissive.blend = Blend::kAdd;
   for (const SliceDraw& d : DrawOrder(frame)) {
     if (before_slice) TS_RETURN_IF_ERROR(before_slice(std::abs(d.x_m - frame.camera_position.x)));
     const SliceKind k = fast ? kinds_[static_cast<std::size_t>(d.slice)] : SliceKind::kSmokeAndFlame;
@@ -219,6 +258,11 @@ Status SmokeSlices::Draw(Renderer& renderer, const FrameContext& frame, float mi
     p.SetUniform("u_offset_x", d.x_m - slice_x_[d.slice]);
     p.SetUniform("u_depth_scale", d.depth_scale);
     TS_RETURN_IF_ERROR(renderer.Draw(p, *slices_[d.slice], state));
+    if (k != SliceKind::kSmokeAndFlame || frame.flame_emission <= 0.0f) continue;
+    // The flame's light on top of this slice's smoke: the slices nearer the eye then dim it.
+    flame.SetUniform("u_offset_x", d.x_m - slice_x_[d.slice]);
+    flame.SetUniform("u_depth_scale", d.depth_scale);
+    TS_RETURN_IF_ERROR(renderer.Draw(flame, *slices_[d.slice], emissive));
   }
   return before_slice ? before_slice(-1.0f) : Status::Ok();
 }

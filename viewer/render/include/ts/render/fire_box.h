@@ -1,5 +1,6 @@
-// The fire source box at the experiment's fire position and size: opaque, its top glowing with
-// the fire (FrameContext::fire_glow).
+// The fire source box at the experiment's fire position and size, drawn as a burning pool: opaque,
+// a steel pan whose fuel surface burns with the fire (FrameContext::fire_glow), its sides sooted
+// and lit from above.
 //
 // Ownership: created from and drawn with one Renderer, which must outlive it. Not thread-safe.
 #pragma once
@@ -22,6 +23,7 @@ class FireBox {
   FireBox() = default;
   std::unique_ptr<ShaderProgram> program_;
   std::unique_ptr<Mesh> mesh_;
+  glm::vec3 lo_{0.0f}, hi_{0.0f};  // the box's corners, m
 };
 
 }  // namespace ts::render

@@ -46,15 +46,21 @@ struct Particle {
 // 1 until 70 % of the particle's life, then linearly down to 0 at its end.
 float ParticleAlpha(const Particle& particle);
 
+struct ParticleSystemOptions {
+  int max_particles = 400;
+  float speed_m_s = 2.5f;
+  float spawn_radius_m = 1.0f;
+  float spawn_per_s = 240.0f;
+  std::uint32_t seed = 1;
+};
+
+// Options to `scene`'s scale: speed 2.5 m/s in a 6 m tall tunnel, by the square root of the height
+// (Froude), within 0.3 .. 4 m/s; spawned over 0.4 of the fire box's smaller side.
+ParticleSystemOptions ParticleOptionsFor(const TunnelScene& scene);
+
 class ParticleSystem {
  public:
-  struct Options {
-    int max_particles = 400;
-    float speed_m_s = 2.5f;
-    float spawn_radius_m = 1.0f;
-    float spawn_per_s = 240.0f;
-    std::uint32_t seed = 1;
-  };
+  using Options = ParticleSystemOptions;
   ParticleSystem() : ParticleSystem(Options{}) {}
   explicit ParticleSystem(const Options& options) : options_(options), random_(options.seed) {}
 

@@ -17,8 +17,15 @@ struct FrameContext {
   float time_s = 0.0f;     // playback time: animates flames and smoke texture
   float fire_glow = 0.0f;  // 0 (cold) .. 1 (burning): lights the tunnel and the fire box
   float fire_light = 0.0f;  // fire_glow times its flicker: the fire's light on the tunnel
+  float flame_emission = 0.0f;  // 0 .. 1: the flames' brightness, flickering (flame.frag, particles)
   glm::vec3 fire_downstream{0.0f};       // unit x direction the smoke goes, or 0 without flow
   std::vector<float> lamp_intensity;     // per ceiling lamp, 0 .. 1 (LampIntensities); empty: all 1
+  // The smoke's extinction is drawn times this: 1 in the realistic view, the analysis view's
+  // thinning factor in the analysis view (render_options.h).
+  float extinction_scale = 1.0f;
+  // The flow along the tunnel at the fire, m/s (+x positive): the ventilation's speed, its sign
+  // from where the hot gas goes (DownstreamSign). Drifts the smoke's texture.
+  float flow_m_s = 0.0f;
   // How smoke, flames and particles blend: kOver onto the picture, kLayer into the volume layer.
   Blend transparent_blend = Blend::kOver;
   // kFast lets pieces use their cheaper programs that draw the same pixels (TunnelMesh: one

@@ -1,5 +1,7 @@
-// Draws a ParticleSystem's particles as camera-facing billboards with a procedural fire texture,
-// fading with ParticleAlpha and near the tunnel's surfaces (seed section 5.3.6).
+// Draws a ParticleSystem's particles as billboards facing the camera and stretched along each
+// particle's flight (so they lean with the flow), with a procedural, emissive fire texture added to
+// the picture (Blend::kAdd), fading with ParticleAlpha and near the tunnel's surfaces (seed section
+// 5.3.6).
 //
 // Transparency: Prepare sorts the particles back to front by their distance along x from the eye
 // (then by full distance), the order the smoke slices use, so that DrawFartherThan(d) draws the run
@@ -19,6 +21,10 @@
 #include "ts/status.h"
 
 namespace ts::render {
+
+// A particle's size (m): 0.3 of the tunnel's height (a quad 0.7 of it across and 1.5 of it along
+// its flight), within 0.02 .. 2.4 m, so that a model tunnel's flames are to its scale.
+float ParticleSizeM(const TunnelScene& scene);
 
 // Indices of `particles` farthest first: by |x - eye_x|, then by distance to `eye`.
 std::vector<int> ParticlesBackToFront(std::span<const Particle> particles, const glm::vec3& eye);

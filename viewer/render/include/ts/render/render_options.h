@@ -3,9 +3,16 @@
 // fast path existed: for comparison and capture), and the optional overlays. Plain value.
 #pragma once
 
+#include <string>
+
 namespace ts::render {
 
 enum class Quality { kFast = 0, kFull = 1 };
+
+// The analysis view's default thinning of the smoke: a fifth of the physics' extinction, so that
+// 100 m of smoke with a 5 m sight distance (K = 0.6/m, C = 3) passes exp(-12) instead of exp(-60)
+// and the layer's shape stays readable from tens of metres.
+inline constexpr float kDefaultAnalysisThinning = 0.2f;
 
 struct RenderOptions {
   Quality quality = Quality::kFast;
@@ -21,7 +28,16 @@ struct RenderOptions {
   bool smoke = true;               // smoke and flame slices, and the particles among them
   bool lamps_follow_smoke = true;  // false: every lamp at full strength, whatever the smoke below
   bool fire_light = true;          // the fire's warm, flickering light on the tunnel
+  // The view: realistic (false: the smoke as opaque as the physics says) or analysis (true: the
+  // smoke's extinction drawn times `analysis_thinning`, so that the smoke layer, the back-layering
+  // front and the flames stay visible, and the cross-section drawn over the smoke).
+  bool analysis = false;
+  float analysis_thinning = kDefaultAnalysisThinning;
 };
+
+// The HUD's line for the view: "realistic view (smoke as measured)" or "analysis view: smoke
+// thinned x0.20".
+std::string ViewLabel(const RenderOptions& options);
 
 // Milliseconds each pass of the last Scene::Draw took, measured by waiting for the renderer
 // (Renderer::Finish) after each pass: only when Scene::set_measure_passes(true), since waiting

@@ -83,6 +83,10 @@ enum class Blend {
   kLayer,
   // Such a layer put over what is there: colour + transmittance * what is there; alpha kept.
   kComposite,
+  // Light added (emission: flames): colour + source alpha * source colour, alpha kept. Onto the
+  // picture or into a kLayer layer alike (the layer's colour is premultiplied, its transmittance
+  // is not changed by light).
+  kAdd,
 };
 
 // A rectangle of pixels of the bound target, origin at the bottom left (OpenGL's window

@@ -13,7 +13,9 @@
 // specialised programs; kFull draws everything at full size with the original programs, for
 // comparison and capture (docs/bench/viewer-frame-rate.md has the speed and the error). A window
 // whose depth cannot be copied into the layer falls back to the full path. Options add distance
-// markers every metre (visibility_markers.h); SetSensors marks the sensors (sensor_marks.h).
+// markers every metre (visibility_markers.h); SetSensors marks the sensors (sensor_marks.h). The
+// analysis view (RenderOptions::analysis) thins the smoke by a stated factor and draws the
+// cross-section over it. With the smoke off the flame particles are still drawn (when on).
 //
 // Ownership: the Renderer passed to Create must outlive the Scene. Not thread-safe: use it on the
 // renderer's thread.
@@ -89,6 +91,7 @@ class Scene {
   void Sample(float mix, float time_s, FrameContext& frame);
   Status DrawOpaque(const FrameContext& frame, float mix);
   Status DrawTransparent(const FrameContext& frame, float mix);
+  Status DrawOverlays(const FrameContext& frame, float mix);
   // Where the fast path's transparent pass drew: its slices' and particles' box.
   VolumeLayer::DrawnBox DrawnBox(const FrameContext& frame) const;
   Renderer& renderer_;

@@ -29,7 +29,7 @@ struct ShaderSpec {
 };
 
 // The programs the scene pieces use.
-enum class BuiltinShader { kTunnel, kFireBox, kSmoke, kCrossSection, kParticles, kComposite, kMarkers };
+enum class BuiltinShader { kTunnel, kFireBox, kSmoke, kFlame, kCrossSection, kParticles, kComposite, kMarkers };
 
 std::span<const BuiltinShader> AllBuiltinShaders();
 

@@ -3,9 +3,13 @@
 // extinction coefficient K (smoke_optics.h: from the keyframe's extinction or optical density, or a
 // stand-in from temperature) of the two keyframes around the playback time; the vertex shader
 // interpolates them by a uniform every frame, so a new keyframe pair is uploaded only when playback
-// crosses a keyframe. Each slice's opacity is 1 - exp(-K * spacing) (Beer–Lambert), no smoke is
-// drawn above the fire threshold (flame instead), and the slice the camera last passed moves along
-// in front of it with its remaining share of optical depth (section 5.3.5).
+// crosses a keyframe. Each slice's opacity is 1 - exp(-K * spacing / |cos|) (Beer–Lambert along the
+// ray, |cos| its angle to the tunnel's axis, at least 0.3), its grey by the optical density (dense
+// smoke black, thin grey), lit by the lamps and, near it, by the fire (smoke.vert, smoke.frag). No
+// smoke is drawn above the fire threshold; there each slice also draws its flames, an animated
+// emissive texture in a pass of its own added to the picture (Blend::kAdd, flame.frag) right after
+// its smoke, so that nearer slices dim them. The slice the camera last passed moves along in front
+// of it with its remaining share of optical depth (section 5.3.5).
 //
 // Transparency: slices are drawn back to front with alpha blending and depth writes off. Slices
 // are planes of constant x, so the distance along x orders them exactly from any viewpoint inside
@@ -42,6 +46,16 @@ namespace ts::render {
 // Indices of slices at `slice_x` ordered farthest first from a camera at x = `eye_x` (slices are
 // planes of constant x, so distance along x orders them).
 std::vector<int> BackToFront(std::span<const float> slice_x, float eye_x);
+
+// The flames start this far (degC) below the fire threshold, so that the burning region's outline
+// is the flame texture's and not the grid's (flame.frag, smoke.frag use the same).
+inline constexpr float kFlameOnsetC = 60.0f;
+
+// How far the fire's light reaches into the smoke (m; it falls to half there): half the fire box's
+// length or 0.6 of the tunnel's height, the larger, so that only the smoke near the fire is tinted.
+float FireReachM(const TunnelScene& scene);
+// The size of the flames' texture (m): half the fire box's width or the tunnel's height, the smaller.
+float FlameScaleM(const TunnelScene& scene);
 
 // The triangle list of one ny x nz slice whose vertex (j, k) is j*nz + k: two triangles per cell.
 std::vector<std::uint32_t> SliceTriangles(int ny, int nz);
@@ -101,6 +115,8 @@ class SmokeSlices {
   void Classify();
   std::unique_ptr<ShaderProgram> program_;
   std::unique_ptr<ShaderProgram> smoke_only_;  // TS_NO_FLAME
+  std::unique_ptr<ShaderProgram> flame_;       // flame.frag, the emissive pass
+  std::vector<glm::vec3> lamps_;
   std::vector<SliceKind> kinds_;
   TemperatureGrid shape_;  // the bound grid's shape (values unused)
   std::vector<std::unique_ptr<Mesh>> slices_;

@@ -18,6 +18,7 @@ struct TunnelScene {
   float display_min_c = 0.0f;          // the experiment's display range for temperature
   float display_max_c = 1000.0f;
   float smoke_opacity_scale = 4.0f;    // opacity per unit of (T - ambient) / display span
+  float ventilation_m_s = 0.0f;        // the ventilation's speed (m/s, >= 0; 0 unknown or none)
 };
 
 // The largest number of ceiling lamps the tunnel shader takes.
