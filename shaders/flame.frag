@@ -38,17 +38,18 @@ void main() {
   vec2 uv = vec2((p.y + sway * p.z * 0.4) * s * 1.6, p.z * s * 0.8 - 1.1 * u_time_s) + vec2(0.37 * p.x, 0.0);
   float n = 0.62 * Noise(uv) + 0.38 * Noise(uv * 2.4 + vec2(5.1, -1.7 * u_time_s));
   // Hotter gas burns over more of the texture; the edge of a tongue is a smooth ramp.
-  float tongue = smoothstep(0.0, 0.35, n + 0.9 * heat - 0.75);
-  float intensity = tongue * (0.45 + 0.55 * heat) * edge * u_emission;
+  // Just above the threshold about half the texture burns, from 0.3 of the range above it all.
+  float tongue = smoothstep(0.0, 0.3, n - 0.55 + 1.5 * heat);
+  float intensity = tongue * (0.55 + 0.45 * heat) * edge * u_emission;
   if (intensity < 0.004) discard;
   // Black-body-like ramp: deep red at the rims, orange, yellow-white in the hottest cores.
   float t = clamp(intensity * (0.6 + 0.6 * n), 0.0, 1.0);
   // Green and blue stay well under red: where several slices add up, red saturates first, and a
   // yellower mix would turn olive once the smoke in front dims it.
   vec3 colour = mix(vec3(0.55, 0.08, 0.01), vec3(1.0, 0.38, 0.05), smoothstep(0.0, 0.5, t));
-  colour = mix(colour, vec3(1.0, 0.7, 0.3), smoothstep(0.6, 1.0, t));
+  colour = mix(colour, vec3(1.0, 0.6, 0.12), smoothstep(0.6, 1.0, t));
   // Each slice stands for its slab: thin slabs glow less, so that the total does not follow the
-  // grid; about eight slabs of a metre or more add up to full brightness.
-  float slab = 0.3 * (1.0 - exp(-u_slice_spacing / 1.0)) * u_depth_scale;
+  // grid; a dozen slabs of a metre or more add up to full brightness.
+  float slab = 0.18 * (1.0 - exp(-u_slice_spacing / 1.0)) * u_depth_scale;
   o_colour = vec4(colour, intensity * slab);
 }

@@ -24,11 +24,13 @@ void main() {
   if (r >= 1.0 || v_alpha <= 0.0) discard;
   float n = Noise(vec2(v_uv.x * 2.0 + v_position.x * 3.0, v_uv.y * 2.5 - 4.0 * u_time_s));
   float core = (1.0 - r) * (0.55 + 0.9 * n);
-  vec3 colour = mix(vec3(0.8, 0.18, 0.02), vec3(1.0, 0.85, 0.45), clamp(core * 1.5, 0.0, 1.0));
+  // Green and blue well under red, and each particle adding only 0.15 of its colour: a few
+  // hundred overlap at the fire, and more would add up to white.
+  vec3 colour = mix(vec3(0.8, 0.16, 0.02), vec3(1.0, 0.55, 0.1), clamp(core * 1.5, 0.0, 1.0));
   float fade = max(0.3 * u_size_m, 0.01);
   float edge = smoothstep(0.0, fade, 0.5 * u_tunnel_size.y - abs(v_position.y)) *
                smoothstep(0.0, 0.3 * fade, v_position.z) * smoothstep(0.0, fade, u_tunnel_size.z - v_position.z);
-  float alpha = clamp(core * 1.4, 0.0, 1.0) * v_alpha * edge * u_emission * 0.8;
+  float alpha = clamp(core * 1.4, 0.0, 1.0) * v_alpha * edge * u_emission * 0.15;
   if (alpha < 0.004) discard;
   o_colour = vec4(colour, alpha);
 }

@@ -11,6 +11,6 @@ ts_add_test_binary(render_tests LABEL render
 ts_add_test_binary(render_effects_tests LABEL render
   SOURCES gl_test_context.cpp colour_map_test.cpp smoke_optics_test.cpp flame_particles_test.cpp lighting_test.cpp
           effects_render_test.cpp markers_render_test.cpp quality_render_test.cpp
-          tunnel_grading_test.cpp volume_layer_test.cpp hatching_render_test.cpp
+          tunnel_grading_test.cpp volume_layer_test.cpp hatching_render_test.cpp visibility_check_render_test.cpp
   LIBS ts::render glfw)
 
