@@ -31,7 +31,7 @@ void main() {
     float cells = 0.6 * Noise(uv + vec2(0.0, -1.3 * u_time_s)) + 0.4 * Noise(uv * 2.3 + vec2(1.7 * u_time_s, 0.0));
     float burning = u_fire_glow * (0.55 + 0.45 * cells);
     vec3 fuel = mix(vec3(0.05, 0.04, 0.03), vec3(0.6, 0.12, 0.01), smoothstep(0.0, 0.5, burning));
-    fuel = mix(fuel, vec3(1.0, 0.55, 0.12), smoothstep(0.55, 1.0, burning));
+    fuel = mix(fuel, vec3(1.0, 0.48, 0.1), smoothstep(0.55, 1.0, burning));
     colour = mix(vec3(0.08, 0.075, 0.07), fuel, lip);
   } else {
     float shade = 0.55 + 0.45 * abs(normalize(v_normal).x);

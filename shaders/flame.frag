@@ -1,6 +1,6 @@
 #version 330 core
 // Flames on the smoke slices (seed section 5.3.3.1): where a slice's gas is above the fire
-// threshold it glows, drawn in a pass of its own with additive blending (Blend::kAdd), so that the
+// threshold it glows, drawn in a pass of its own that adds light (Blend::kGlow), so that the
 // flames emit light instead of covering what is behind them like smoke. An animated, marbled
 // texture breaks the burning region into tongues: it scrolls upward (the flames rise) and sways
 // sideways with a sine (section 5.3.3.1's s- and t-axis animation); hotter gas burns over more of
@@ -51,5 +51,7 @@ void main() {
   // Each slice stands for its slab: thin slabs glow less, so that the total does not follow the
   // grid; a dozen slabs of a metre or more add up to full brightness.
   float slab = 0.18 * (1.0 - exp(-u_slice_spacing / 1.0)) * u_depth_scale;
-  o_colour = vec4(colour, intensity * slab);
+  // Premultiplied light, covering half as much as it adds (Blend::kGlow).
+  float a = intensity * slab;
+  o_colour = vec4(colour * a, 0.5 * a);
 }

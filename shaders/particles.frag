@@ -1,5 +1,5 @@
 #version 330 core
-// A flame particle's procedural fire texture, emissive (drawn with Blend::kAdd: it adds light, as
+// A flame particle's procedural fire texture, emissive (drawn with Blend::kGlow: it adds light, as
 // the flame slices do): a yellow-white core fading to red at the rim, narrower towards its tip,
 // broken up by noise that rises along it; faded near the walls, road and ceiling (seed section
 // 5.3.6) and with the fire's flicker.
@@ -32,5 +32,5 @@ void main() {
                smoothstep(0.0, 0.3 * fade, v_position.z) * smoothstep(0.0, fade, u_tunnel_size.z - v_position.z);
   float alpha = clamp(core * 1.4, 0.0, 1.0) * v_alpha * edge * u_emission * 0.15;
   if (alpha < 0.004) discard;
-  o_colour = vec4(colour, alpha);
+  o_colour = vec4(colour * alpha, 0.5 * alpha);  // premultiplied light (Blend::kGlow)
 }

@@ -39,6 +39,18 @@ void main() {
   float wall_fade = max(0.08 * u_tunnel_size.y, 0.02);
   float floor_fade = max(0.06 * u_tunnel_size.z, 0.02);
   vec3 ray = p - u_camera_position;
+  vec3 dir = ray * inversesqrt(max(dot(ray, ray), 1e-8));
+  float along = max(abs(dir.x), 0.3);
+  float slab_along_ray = u_slice_spacing * u_depth_scale / along;
+  float depth = v_extinction * slab_along_ray * u_extinction_scale;
+#ifndef TS_NO_FLAME
+  // Algorithm 1: where it burns there is no smoke; over a band so that no line is drawn.
+  depth *= 1.0 - smoothstep(u_fire_temperature_c - 60.0, u_fire_temperature_c + 40.0, v_temperature);
+#endif
+  // Clear air, the most of most slices: leave before any other work. 1 - exp(-1.25 d) < 0.004
+  // (1.25 the marble's peak; the soft edge below only lowers d).
+  if (depth < 0.0032) discard;
+
   // Soft edges (section 5.3.6) by the distance along the ray from the slice to the surface behind
   // it (the walls, road, ceiling, or the fire box: all boxes, so that the distance is exact): a
   // slice stands for the slab behind it, so a surface inside that slab gets only the share of the
@@ -46,7 +58,6 @@ void main() {
   // a wall instead of in one step per slice (the stepped bands), and a slice fades out exactly where
   // it cuts a surface. (A fade by the distance to the wall left a clear strip at every slice's rim,
   // seen along the tunnel as a nest of frames.)
-  vec3 dir = ray * inversesqrt(max(dot(ray, ray), 1e-8));
   vec3 inv = 1.0 / max(abs(dir), vec3(1e-5));
   float to_wall = ((dir.y > 0.0 ? half_width - p.y : half_width + p.y)) * inv.y;
   float to_road = (dir.z > 0.0 ? u_tunnel_size.z - p.z : p.z) * inv.z;
@@ -56,16 +67,7 @@ void main() {
   float box_in = max(max(t_near.x, t_near.y), t_near.z), box_out = min(min(t_far.x, t_far.y), t_far.z);
   float to_box = box_in <= box_out && box_out > 0.0 ? max(box_in, 0.0) : 1e6;
   float behind = min(min(to_wall, to_road), to_box);
-  float along = max(abs(dir.x), 0.3);
-  float slab_along_ray = u_slice_spacing * u_depth_scale / along;
-  float edge = clamp(behind / max(slab_along_ray, max(wall_fade, floor_fade)), 0.0, 1.0);
-  float depth = v_extinction * slab_along_ray * u_extinction_scale * edge;
-#ifndef TS_NO_FLAME
-  // Algorithm 1: where it burns there is no smoke; over a band so that no line is drawn.
-  depth *= 1.0 - smoothstep(u_fire_temperature_c - 60.0, u_fire_temperature_c + 40.0, v_temperature);
-#endif
-  // Clear air, the most of most slices: leave before any texture work (1.25 is the marble's peak).
-  if (1.0 - exp(-1.25 * depth) < 0.004) discard;
+  depth *= clamp(behind / max(slab_along_ray, max(wall_fade, floor_fade)), 0.0, 1.0);
 
   // The marble: two octaves, each slice its own, drifting downstream with the flow.
   vec2 uv = vec2(p.y, p.z) * (1.6 / max(u_tunnel_size.z, 0.05)) + vec2(0.61 * p.x - 0.05 * u_flow.x * u_time_s, 0.0);

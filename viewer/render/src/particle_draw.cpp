@@ -13,7 +13,7 @@ constexpr std::array kParticleLayout = {VertexAttribute{"a_centre", 3}, VertexAt
 
 }  // namespace
 
-float ParticleSizeM(const TunnelScene& scene) { return std::clamp(0.3f * scene.tunnel_size_m.z, 0.02f, 2.4f); }
+float ParticleSizeM(const TunnelScene& scene) { return std::clamp(0.22f * scene.tunnel_size_m.z, 0.02f, 1.8f); }
 
 std::vector<int> ParticlesBackToFront(std::span<const Particle> particles, const glm::vec3& eye) {
   std::vector<int> order(particles.size());
@@ -92,7 +92,7 @@ Status ParticleDraw::DrawFartherThan(Renderer& renderer, const FrameContext& fra
   p.SetUniform("u_emission", frame.flame_emission);
   DrawState state;
   state.depth_write = false;
-  state.blend = Blend::kAdd;  // flames emit: onto the picture or into the volume layer alike
+  state.blend = frame.glow_blend();  // flames glow: light added, a little of what is behind covered
   Status drawn = renderer.DrawRange(p, *mesh_, state, next_ * 2, (end - next_) * 2);
   next_ = end;
   return drawn;

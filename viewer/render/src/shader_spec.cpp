@@ -38,7 +38,7 @@ BuiltinDecl Declaration(BuiltinShader which) {
                "u_depth_scale", "u_extinction_scale", "u_tunnel_size", "u_time_s", "u_camera_position",
                "u_fire_box_lo", "u_fire_box_hi", "u_flow"}};
     case BuiltinShader::kFlame:
-      // The smoke slices' meshes, their own emissive pass (Blend::kAdd).
+      // The smoke slices' meshes, their own emissive pass (Blend::kGlow).
       return {"flame", "flame.vert", "flame.frag", {"a_position", "a_temp0", "a_temp1"},
               {"u_view_projection", "u_mix", "u_offset_x", "u_fire_temperature_c", "u_display_max_c",
                "u_slice_spacing", "u_depth_scale", "u_tunnel_size", "u_time_s", "u_flame_scale", "u_emission"}};

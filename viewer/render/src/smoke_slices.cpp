@@ -249,7 +249,7 @@ Status SmokeSlices::Draw(Renderer& renderer, const FrameContext& frame, float mi
   state.depth_write = false;
   state.blend = frame.transparent_blend;
   DrawState emissive = state;
-  emissive.blend = Blend::kAdd;
+  emissive.blend = frame.glow_blend();
   for (const SliceDraw& d : DrawOrder(frame)) {
     if (before_slice) TS_RETURN_IF_ERROR(before_slice(std::abs(d.x_m - frame.camera_position.x)));
     const SliceKind k = fast ? kinds_[static_cast<std::size_t>(d.slice)] : SliceKind::kSmokeAndFlame;

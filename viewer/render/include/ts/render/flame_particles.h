@@ -47,7 +47,7 @@ struct Particle {
 float ParticleAlpha(const Particle& particle);
 
 struct ParticleSystemOptions {
-  int max_particles = 400;
+  int max_particles = 300;
   float speed_m_s = 2.5f;
   float spawn_radius_m = 1.0f;
   float spawn_per_s = 240.0f;

@@ -28,6 +28,8 @@ struct FrameContext {
   float flow_m_s = 0.0f;
   // How smoke, flames and particles blend: kOver onto the picture, kLayer into the volume layer.
   Blend transparent_blend = Blend::kOver;
+  // How flames and flame particles blend: kGlow onto the picture, kGlowLayer into the layer.
+  Blend glow_blend() const { return transparent_blend == Blend::kLayer ? Blend::kGlowLayer : Blend::kGlow; }
   // kFast lets pieces use their cheaper programs that draw the same pixels (TunnelMesh: one
   // program per surface); kFull draws exactly as before the fast path existed.
   Quality quality = Quality::kFull;

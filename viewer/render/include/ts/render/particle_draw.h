@@ -1,6 +1,6 @@
 // Draws a ParticleSystem's particles as billboards facing the camera and stretched along each
 // particle's flight (so they lean with the flow), with a procedural, emissive fire texture added to
-// the picture (Blend::kAdd), fading with ParticleAlpha and near the tunnel's surfaces (seed section
+// the picture (Blend::kGlow), fading with ParticleAlpha and near the tunnel's surfaces (seed section
 // 5.3.6).
 //
 // Transparency: Prepare sorts the particles back to front by their distance along x from the eye
@@ -22,8 +22,9 @@
 
 namespace ts::render {
 
-// A particle's size (m): 0.3 of the tunnel's height (a quad 0.7 of it across and 1.5 of it along
-// its flight), within 0.02 .. 2.4 m, so that a model tunnel's flames are to its scale.
+// A particle's size (m): 0.22 of the tunnel's height (a quad 0.7 of it across and 1.5 of it along
+// its flight), within 0.02 .. 1.8 m, so that a model tunnel's flames are to its scale. (0.3 and
+// 2.4 m cost 3 ms a frame more on llvmpipe at 1280x720: the particles' fill.)
 float ParticleSizeM(const TunnelScene& scene);
 
 // Indices of `particles` farthest first: by |x - eye_x|, then by distance to `eye`.

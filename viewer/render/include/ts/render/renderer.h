@@ -83,10 +83,13 @@ enum class Blend {
   kLayer,
   // Such a layer put over what is there: colour + transmittance * what is there; alpha kept.
   kComposite,
-  // Light added (emission: flames): colour + source alpha * source colour, alpha kept. Onto the
-  // picture or into a kLayer layer alike (the layer's colour is premultiplied, its transmittance
-  // is not changed by light).
-  kAdd,
+  // Glowing (flames): the source's colour is premultiplied light added to what is there, which it
+  // also covers by its alpha: colour = source + (1 - source alpha) * what is there. Covering a
+  // little keeps the hue: pure addition saturates red first and turns orange over a light
+  // background yellow, olive once smoke dims it. kGlow onto the picture keeps its alpha; kGlowLayer
+  // into a kLayer layer multiplies the transmittance by (1 - source alpha).
+  kGlow,
+  kGlowLayer,
 };
 
 // A rectangle of pixels of the bound target, origin at the bottom left (OpenGL's window

@@ -7,7 +7,7 @@
 // ray, |cos| its angle to the tunnel's axis, at least 0.3), its grey by the optical density (dense
 // smoke black, thin grey), lit by the lamps and, near it, by the fire (smoke.vert, smoke.frag). No
 // smoke is drawn above the fire threshold; there each slice also draws its flames, an animated
-// emissive texture in a pass of its own added to the picture (Blend::kAdd, flame.frag) right after
+// emissive texture in a pass of its own added to the picture (Blend::kGlow, flame.frag) right after
 // its smoke, so that nearer slices dim them. The slice the camera last passed moves along in front
 // of it with its remaining share of optical depth (section 5.3.5).
 //
