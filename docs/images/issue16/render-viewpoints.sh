@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Renders issue 16's viewpoints (README.md beside this script) with one viewer build against a
-# running server, 1280x720, and keeps each as a 640x360 PNG in OUT_DIR.
+# running server, 1280x720, and keeps each as a 640x360 PNG of 256 colours in OUT_DIR.
 # Usage: render-viewpoints.sh VIEWER SERVER_HOST:PORT OUT_DIR [extra viewer flags...]
 # Needs DISPLAY (deploy/lib.sh: ensure_display) and ffmpeg for the downscale.
 set -euo pipefail
@@ -11,7 +11,8 @@ shot() { # name experiment time camera look-at [flags...]
   local big="$OUT/$name.full.png"
   "$V" --server "$S" --experiment "$exp" --offscreen --size 1280x720 --time "$t" \
        --camera "$cam" --look-at "$at" --out "$big" "$@" "${EXTRA[@]}" >/dev/null
-  ffmpeg -loglevel error -y -i "$big" -vf scale=640:360:flags=area -pix_fmt rgb24 "$OUT/$name.png"
+  # 640x360, 256 colours (about half the size of a truecolour PNG; no dithering)
+  ffmpeg -loglevel error -y -i "$big" -vf "scale=640:360:flags=area,split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse=dither=none" "$OUT/$name.png"
   rm -f "$big"
 }
 EXTRA=("$@")
