@@ -8,9 +8,11 @@ uniform int u_scale;  // 0 temperature, 1 optical density, 2 gas, 3 visibility (
 uniform float u_lo;   // the display range; lo > hi reverses the scale
 uniform float u_hi;
 uniform float u_threshold;  // the error estimate hatched above, in the field's unit; 0: no hatching
+uniform float u_nearest_step;  // m between the nearest-sensor lines; 0: none
 
 in float v_value;
 in float v_error;
+in float v_nearest;
 
 out vec4 o_colour;
 
@@ -49,5 +51,13 @@ void main() {
   else if (u_scale == 1) colour = vec3(1.0 - t);
   else if (u_scale == 2) colour = HsvToRgb(120.0 * (1.0 - t));
   else colour = HsvToRgb(120.0 * t);
-  o_colour = vec4(Hatch(colour), 1.0);
+  colour = Hatch(colour);
+  // Lines of equal distance to the nearest live sensor, every u_nearest_step metres, about 1.5
+  // pixels wide whatever the distance (fwidth): where the field is measured and where guessed.
+  if (u_nearest_step > 0.0 && v_nearest >= 0.0) {
+    float d = v_nearest / u_nearest_step;
+    float line = abs(fract(d + 0.5) - 0.5) / max(fwidth(d), 1e-6);
+    colour *= mix(0.2, 1.0, smoothstep(0.5, 1.5, line));
+  }
+  o_colour = vec4(colour, 1.0);
 }

@@ -23,6 +23,8 @@ client::SceneSpec ViewerSceneSpec(const client::ExperimentMetadata& metadata, cl
   spec.ny = 9;
   spec.nz = 9;
   spec.encoding = encoding;
+  // The distance to the nearest live sensor, for the section's overlay of where the field is guessed.
+  spec.nearest_sensor = true;
   return spec;
 }
 

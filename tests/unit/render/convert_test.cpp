@@ -71,6 +71,7 @@ TEST(ConvertTest, SceneSpecAsksForTemperatureAndSmokeAlongTheTunnel) {
   EXPECT_EQ(s.experiment, "memorial-615b");
   EXPECT_EQ(s.fields, (std::vector<std::string>{"temperature", "optical_density"}));
   EXPECT_EQ(s.nx, 108);  // about one slice every 8 m
+  EXPECT_TRUE(s.nearest_sensor);  // the section's overlay of the distance to the nearest sensor
   EXPECT_EQ(s.encoding, client::Encoding::kQuant16);
   EXPECT_FALSE(s.box.has_value());
   EXPECT_FALSE(s.plane.has_value());

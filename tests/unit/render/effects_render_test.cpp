@@ -107,6 +107,41 @@ TEST_F(EffectsRenderTest, CrossSectionPixelMatchesTheColourMap) {
   EXPECT_NEAR(px[2], want.b, 2.0);
 }
 
+TEST_F(EffectsRenderTest, CrossSectionDrawsLinesOfDistanceToTheNearestSensor) {
+  // The distance to the nearest sensor grows 4 m per metre away from z = 3 m; the grid's largest
+  // spacing is 4 m, so lines lie at z = 3 +- 1, 2, 3 m, and none halfway between.
+  TemperatureGrid keyframe = Keyframe([](glm::vec3) { return kAmbient; });
+  keyframe.fields["co"] = std::vector<float>(keyframe.size(), 700.0f);
+  auto scene = MakeScene(keyframe);
+  ASSERT_NE(scene, nullptr);
+  CrossSectionSpec spec;
+  spec.axis = SectionAxis::kX;
+  spec.position_m = 50;
+  spec.field = "co";
+  ASSERT_TRUE(DefaultFieldScale("co", &spec.scale));
+  ASSERT_TRUE(scene->SetCrossSection(spec).ok());
+  const Camera camera = Camera::LookingAt({44, 0, 3}, {50, 0, 3});
+  const Image plain = Draw(*scene, camera);
+  std::vector<float>& nearest = keyframe.fields["nearest_sensor_m"];
+  nearest.resize(keyframe.size());
+  for (int i = 0; i < keyframe.nx; ++i)
+    for (int j = 0; j < keyframe.ny; ++j)
+      for (int k = 0; k < keyframe.nz; ++k) nearest[keyframe.Index(i, j, k)] = 4.0f * std::abs(keyframe.Point(i, j, k).z - 3.0f);
+  ASSERT_TRUE(scene->SetKeyframes(keyframe, keyframe).ok());
+  const Image lined = Draw(*scene, camera);
+  auto row_of = [&](float z) {
+    const glm::vec4 clip = camera.Projection(160.0f / 90.0f) * camera.View() * glm::vec4(50, 0, z, 1);
+    return static_cast<int>((0.5f - 0.5f * clip.y / clip.w) * 90.0f);
+  };
+  auto brightness = [](const Image& im, int row) {
+    const std::uint8_t* px = &im.rgba[(static_cast<std::size_t>(row) * 160u + 80u) * 4u];
+    return px[0] + px[1] + px[2];
+  };
+  const int on_line = row_of(4.0f), between = row_of(4.5f);
+  EXPECT_LT(brightness(lined, on_line), 0.6 * brightness(plain, on_line)) << "row " << on_line;
+  EXPECT_NEAR(brightness(lined, between), brightness(plain, between), 6) << "row " << between;
+}
+
 TEST_F(EffectsRenderTest, CrossSectionOfAMissingFieldIsRefused) {
   auto scene = MakeScene(Keyframe([](glm::vec3) { return kAmbient; }));
   ASSERT_NE(scene, nullptr);

@@ -11,7 +11,7 @@ namespace {
 
 constexpr std::array kSectionLayout = {VertexAttribute{"a_position", 3}, VertexAttribute{"a_value0", 1},
                                        VertexAttribute{"a_value1", 1}, VertexAttribute{"a_error0", 1},
-                                       VertexAttribute{"a_error1", 1}};
+                                       VertexAttribute{"a_error1", 1}, VertexAttribute{"a_nearest", 1}};
 
 int Count(const TemperatureGrid& g, int axis) { return axis == 0 ? g.nx : (axis == 1 ? g.ny : g.nz); }
 
@@ -57,6 +57,10 @@ Result<PlaneSamples> SamplePlane(const TemperatureGrid& grid, std::span<const fl
   return out;
 }
 
+float NearestSensorStepM(const TemperatureGrid& grid) {
+  return std::max({grid.spacing_m.x, grid.spacing_m.y, grid.spacing_m.z, 1e-3f});
+}
+
 Result<std::unique_ptr<CrossSection>> CrossSection::Create(Renderer& renderer) {
   auto program = renderer.CreateBuiltinProgram(BuiltinShader::kCrossSection);
   if (!program.ok()) return program.status();
@@ -97,6 +101,16 @@ Status CrossSection::Set(Renderer& renderer, const CrossSectionSpec& spec, const
     e0 = std::move(q0->values);
     e1 = std::move(q1->values);
   }
+  // The distance to the nearest live sensor, from the later keyframe (it changes only when a
+  // sensor drops out); -1 (no lines) without the field.
+  std::vector<float> nearest(s0->values.size(), -1.0f);
+  nearest_step_m_ = 0.0f;
+  if (const std::vector<float>* d = after.Field(kNearestSensorField)) {
+    auto q = SamplePlane(after, *d, spec.axis, spec.position_m);
+    if (!q.ok()) return q.status();
+    for (std::size_t i = 0; i < nearest.size(); ++i) nearest[i] = std::isfinite(q->values[i]) ? q->values[i] : -1.0f;
+    nearest_step_m_ = NearestSensorStepM(after);
+  }
   auto mesh = renderer.CreateMesh(kSectionLayout, s0->positions.size());
   if (!mesh.ok()) return mesh.status();
   std::vector<float> positions;
@@ -106,6 +120,7 @@ Status CrossSection::Set(Renderer& renderer, const CrossSectionSpec& spec, const
   TS_RETURN_IF_ERROR((*mesh)->SetAttribute("a_value1", s1->values));
   TS_RETURN_IF_ERROR((*mesh)->SetAttribute("a_error0", e0));
   TS_RETURN_IF_ERROR((*mesh)->SetAttribute("a_error1", e1));
+  TS_RETURN_IF_ERROR((*mesh)->SetAttribute("a_nearest", nearest));
   TS_RETURN_IF_ERROR((*mesh)->SetTriangles(SliceTriangles(s0->rows, s0->cols)));
   mesh_ = std::move(*mesh);
   spec_ = spec;
@@ -122,6 +137,7 @@ Status CrossSection::Draw(Renderer& renderer, const FrameContext& frame, float m
   p.SetUniform("u_lo", spec_.scale.lo);
   p.SetUniform("u_hi", spec_.scale.hi);
   p.SetUniform("u_threshold", spec_.hatching ? spec_.hatching->threshold : 0.0f);
+  p.SetUniform("u_nearest_step", nearest_step_m_);
   return renderer.Draw(p, *mesh_, DrawState{});
 }
 

@@ -44,8 +44,8 @@ BuiltinDecl Declaration(BuiltinShader which) {
                "u_slice_spacing", "u_depth_scale", "u_tunnel_size", "u_time_s", "u_flame_scale", "u_emission"}};
     case BuiltinShader::kCrossSection:
       return {"cross_section", "cross_section.vert", "cross_section.frag",
-              {"a_position", "a_value0", "a_value1", "a_error0", "a_error1"},
-              {"u_view_projection", "u_mix", "u_scale", "u_lo", "u_hi", "u_threshold"}};
+              {"a_position", "a_value0", "a_value1", "a_error0", "a_error1", "a_nearest"},
+              {"u_view_projection", "u_mix", "u_scale", "u_lo", "u_hi", "u_threshold", "u_nearest_step"}};
     case BuiltinShader::kParticles:
       return {"particles", "particles.vert", "particles.frag", {"a_centre", "a_corner", "a_alpha", "a_direction"},
               {"u_view_projection", "u_camera_position", "u_size_m", "u_time_s", "u_tunnel_size", "u_emission"}};

@@ -4,7 +4,10 @@
 // the values are interpolated linearly between the two grid layers around it (SamplePlane, pure).
 // Both keyframes are uploaded and mixed per vertex, like the smoke. Drawn opaque; unknown values
 // (NaN) leave holes. With a Hatching (hatching.h) the plane also carries the field's error
-// estimate and is hatched, or greyed out, where that is large.
+// estimate and is hatched, or greyed out, where that is large. When the later keyframe carries
+// "nearest_sensor_m" (the server's distance to the nearest live sensor), thin dark lines are drawn
+// on the plane every NearestSensorStepM metres of that distance: rings around the sensors, so that
+// one sees how far from any measurement (how guessed) each part of the field is.
 //
 // Ownership: created from and drawn with one Renderer, which must outlive it. Not thread-safe.
 #pragma once
@@ -27,6 +30,11 @@
 namespace ts::render {
 
 enum class SectionAxis { kX = 0, kY = 1, kZ = 2 };
+
+inline constexpr const char* kNearestSensorField = "nearest_sensor_m";
+// The spacing of the nearest-sensor lines (m): the grid's largest spacing, so that a line is one
+// grid step farther from any sensor than the one before.
+float NearestSensorStepM(const TemperatureGrid& grid);
 
 struct CrossSectionSpec {
   SectionAxis axis = SectionAxis::kZ;
@@ -72,6 +80,7 @@ class CrossSection {
   std::unique_ptr<Mesh> mesh_;
   CrossSectionSpec spec_;
   ColourBar bar_;
+  float nearest_step_m_ = 0.0f;  // 0: no nearest-sensor lines
 };
 
 }  // namespace ts::render
