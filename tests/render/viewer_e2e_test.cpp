@@ -150,8 +150,11 @@ TEST_F(ViewerEndToEndTest, SmokeNearTheFireDiffersFromTheUpstreamPortal) {
   // Upstream the air stays at ambient: the portal view does not change.
   EXPECT_LT(glm::length(portal - portal_cold->CentreMean()), 3.0) << show(portal) << " vs "
                                                                   << show(portal_cold->CentreMean());
-  // Above the flame threshold the smoke is drawn as flame: warm, not grey.
-  EXPECT_GT(near.r, near.b + 40.0) << show(near);
+  // The server's extinction there is about 2/m (sight under 2 m): the smoke is drawn grey by its
+  // optical density, dense smoke near black (seed section 5.3.8), so the view is darker than the
+  // cold one, not a warm haze (issue 16). The flames beyond are hidden by it, as Beer-Lambert says.
+  const glm::dvec3 cold = near_cold->CentreMean();
+  EXPECT_LT(near.r + near.g + near.b, 0.5 * (cold.r + cold.g + cold.b)) << show(near) << " vs " << show(cold);
   EXPECT_GT(glm::length(near - portal), 40.0) << show(near) << " vs " << show(portal);
 }
 

@@ -49,6 +49,23 @@ class EffectsRenderTest : public testing::GlTest {
 
 double Brightness(const glm::dvec3& c) { return (c.r + c.g + c.b) / 3.0; }
 
+// Ambient air with CO at 700 ppm everywhere.
+TemperatureGrid CoKeyframe() {
+  TemperatureGrid keyframe = Keyframe([](glm::vec3) { return kAmbient; });
+  keyframe.fields["co"] = std::vector<float>(keyframe.size(), 700.0f);
+  return keyframe;
+}
+
+// A section across the tunnel at x = 50 m, coloured by CO on its default scale.
+CrossSectionSpec CoSectionAt50() {
+  CrossSectionSpec spec;
+  spec.axis = SectionAxis::kX;
+  spec.position_m = 50;
+  spec.field = "co";
+  EXPECT_TRUE(DefaultFieldScale("co", &spec.scale));
+  return spec;
+}
+
 TEST_F(EffectsRenderTest, SmokeIsDarkerDownstreamThanUpstreamLate) {
   // Late in a fire with the flow to +x: warm, dense smoke downstream of the fire, clear air upstream.
   auto scene = MakeScene(Keyframe([](glm::vec3 p) { return p.x > 60 ? 150.0f : kAmbient; },
@@ -86,15 +103,9 @@ TEST_F(EffectsRenderTest, FlamesAreFireColouredAtTheFireBox) {
 }
 
 TEST_F(EffectsRenderTest, CrossSectionPixelMatchesTheColourMap) {
-  TemperatureGrid keyframe = Keyframe([](glm::vec3) { return kAmbient; });
-  keyframe.fields["co"] = std::vector<float>(keyframe.size(), 700.0f);
-  auto scene = MakeScene(keyframe);
+  auto scene = MakeScene(CoKeyframe());
   ASSERT_NE(scene, nullptr);
-  CrossSectionSpec spec;
-  spec.axis = SectionAxis::kX;
-  spec.position_m = 50;
-  spec.field = "co";
-  ASSERT_TRUE(DefaultFieldScale("co", &spec.scale));
+  const CrossSectionSpec spec = CoSectionAt50();
   Status set = scene->SetCrossSection(spec);
   ASSERT_TRUE(set.ok()) << set.ToString();
   ASSERT_NE(scene->colour_bar(), nullptr);
@@ -110,16 +121,10 @@ TEST_F(EffectsRenderTest, CrossSectionPixelMatchesTheColourMap) {
 TEST_F(EffectsRenderTest, CrossSectionDrawsLinesOfDistanceToTheNearestSensor) {
   // The distance to the nearest sensor grows 4 m per metre away from z = 3 m; the grid's largest
   // spacing is 4 m, so lines lie at z = 3 +- 1, 2, 3 m, and none halfway between.
-  TemperatureGrid keyframe = Keyframe([](glm::vec3) { return kAmbient; });
-  keyframe.fields["co"] = std::vector<float>(keyframe.size(), 700.0f);
+  TemperatureGrid keyframe = CoKeyframe();
   auto scene = MakeScene(keyframe);
   ASSERT_NE(scene, nullptr);
-  CrossSectionSpec spec;
-  spec.axis = SectionAxis::kX;
-  spec.position_m = 50;
-  spec.field = "co";
-  ASSERT_TRUE(DefaultFieldScale("co", &spec.scale));
-  ASSERT_TRUE(scene->SetCrossSection(spec).ok());
+  ASSERT_TRUE(scene->SetCrossSection(CoSectionAt50()).ok());
   const Camera camera = Camera::LookingAt({44, 0, 3}, {50, 0, 3});
   const Image plain = Draw(*scene, camera);
   std::vector<float>& nearest = keyframe.fields["nearest_sensor_m"];
