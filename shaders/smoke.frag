@@ -61,12 +61,16 @@ void main() {
   vec3 inv = 1.0 / max(abs(dir), vec3(1e-5));
   float to_wall = ((dir.y > 0.0 ? half_width - p.y : half_width + p.y)) * inv.y;
   float to_road = (dir.z > 0.0 ? u_tunnel_size.z - p.z : p.z) * inv.z;
+  float behind = min(to_wall, to_road);
+  // TS_NO_BOX (SmokeSlices, for slices more than a slab from the fire box along x): no ray from
+  // such a slice meets the box within the slab, so the test is left out.
+#ifndef TS_NO_BOX
   vec3 sgn = sign(dir) + vec3(equal(dir, vec3(0.0)));
   vec3 t_near = (mix(u_fire_box_hi, u_fire_box_lo, 0.5 + 0.5 * sgn) - p) * sgn * inv;
   vec3 t_far = (mix(u_fire_box_lo, u_fire_box_hi, 0.5 + 0.5 * sgn) - p) * sgn * inv;
   float box_in = max(max(t_near.x, t_near.y), t_near.z), box_out = min(min(t_far.x, t_far.y), t_far.z);
-  float to_box = box_in <= box_out && box_out > 0.0 ? max(box_in, 0.0) : 1e6;
-  float behind = min(min(to_wall, to_road), to_box);
+  if (box_in <= box_out && box_out > 0.0) behind = min(behind, max(box_in, 0.0));
+#endif
   depth *= clamp(behind / max(slab_along_ray, max(wall_fade, floor_fade)), 0.0, 1.0);
 
   // The marble: two octaves, each slice its own, drifting downstream with the flow.

@@ -14,6 +14,9 @@ namespace {
 constexpr std::array kSliceLayout = {VertexAttribute{"a_position", 3}, VertexAttribute{"a_temp0", 1},
                                 VertexAttribute{"a_temp1", 1}, VertexAttribute{"a_ext0", 1},
                                 VertexAttribute{"a_ext1", 1}};
+// The flame pass's meshes: the slice's burning triangles, what flame.vert reads.
+constexpr std::array kFlameLayout = {VertexAttribute{"a_position", 3}, VertexAttribute{"a_temp0", 1},
+                                     VertexAttribute{"a_temp1", 1}};
 // How far in front of the eye the moving slice sits: past the near plane (0.1 m).
 constexpr float kMovingSliceAhead = 0.3f;
 
@@ -82,6 +85,12 @@ Result<std::unique_ptr<SmokeSlices>> SmokeSlices::Create(Renderer& renderer, con
   constexpr std::string_view kInactive[] = {"a_temp0", "a_temp1", "u_fire_temperature_c"};
   auto smoke_only = Specialise(std::move(*spec), "TS_NO_FLAME", kInactive);
   if (!smoke_only.ok()) return smoke_only.status();
+  constexpr std::string_view kNoBox[] = {"u_fire_box_lo", "u_fire_box_hi"};
+  auto far_from_box = Specialise(*smoke_only, "TS_NO_BOX", kNoBox);
+  if (!far_from_box.ok()) return far_from_box.status();
+  auto far_program = renderer.CreateProgram(*far_from_box);
+  if (!far_program.ok()) return far_program.status();
+  smoke->smoke_far_ = std::move(*far_program);
   auto smoke_only_program = renderer.CreateProgram(*smoke_only);
   if (!smoke_only_program.ok()) return smoke_only_program.status();
   smoke->smoke_only_ = std::move(*smoke_only_program);
@@ -100,6 +109,7 @@ void SmokeSlices::Clear() {
   ext_before_.clear();
   ext_after_.clear();
   kinds_.clear();
+  flame_meshes_.clear();
   shape_ = TemperatureGrid{};
 }
 
@@ -154,6 +164,43 @@ Status SmokeSlices::SetKeyframes(Renderer& renderer, const TemperatureGrid& befo
     TS_RETURN_IF_ERROR(slices_[i]->SetAttribute("a_ext1", part(ext_after_)));
   }
   Classify();
+  return BuildFlameMeshes(renderer);
+}
+
+Status SmokeSlices::BuildFlameMeshes(Renderer& renderer) {
+  // Only the triangles with a vertex where flame.frag can draw (within kFlameOnsetC of the
+  // threshold in either keyframe): the flame pass then rasterises the burning region, not the
+  // whole slice (on llvmpipe the whole slices cost 3-4 ms a frame at 1280x720).
+  const float onset = scene_.fire_temperature_c - kFlameOnsetC;
+  const auto per_slice = static_cast<std::size_t>(shape_.ny) * shape_.nz;
+  const std::vector<std::uint32_t> all = SliceTriangles(shape_.ny, shape_.nz);
+  flame_meshes_.clear();
+  flame_meshes_.resize(slices_.size());
+  for (std::size_t i = 0; i < slices_.size(); ++i) {
+    if (kinds_[i] != SliceKind::kSmokeAndFlame) continue;
+    const std::size_t base = i * per_slice;
+    auto hot = [&](std::uint32_t v) { return before_[base + v] >= onset || after_[base + v] >= onset; };
+    std::vector<std::uint32_t> burning;
+    for (std::size_t t = 0; t + 2 < all.size(); t += 3) {
+      if (hot(all[t]) || hot(all[t + 1]) || hot(all[t + 2])) burning.insert(burning.end(), {all[t], all[t + 1], all[t + 2]});
+    }
+    if (burning.empty()) continue;
+    auto mesh = renderer.CreateMesh(kFlameLayout, per_slice);
+    if (!mesh.ok()) return mesh.status();
+    std::vector<float> positions;
+    positions.reserve(per_slice * 3);
+    for (int j = 0; j < shape_.ny; ++j) {
+      for (int k = 0; k < shape_.nz; ++k) {
+        const glm::vec3 p = shape_.Point(static_cast<int>(i), j, k);
+        positions.insert(positions.end(), {p.x, p.y, p.z});
+      }
+    }
+    TS_RETURN_IF_ERROR((*mesh)->SetAttribute("a_position", positions));
+    TS_RETURN_IF_ERROR((*mesh)->SetAttribute("a_temp0", std::span<const float>(before_.data() + base, per_slice)));
+    TS_RETURN_IF_ERROR((*mesh)->SetAttribute("a_temp1", std::span<const float>(after_.data() + base, per_slice)));
+    TS_RETURN_IF_ERROR((*mesh)->SetTriangles(burning));
+    flame_meshes_[i] = std::move(*mesh);
+  }
   return Status::Ok();
 }
 
@@ -215,7 +262,7 @@ Status SmokeSlices::Draw(Renderer& renderer, const FrameContext& frame, float mi
   const glm::vec3 half = 0.5f * scene_.fire_size_m;
   const glm::vec3 box_lo = scene_.fire_base_centre_m - glm::vec3(half.x, half.y, 0.0f);
   const glm::vec3 box_hi = scene_.fire_base_centre_m + glm::vec3(half.x, half.y, scene_.fire_size_m.z);
-  for (ShaderProgram* p : {program_.get(), fast ? smoke_only_.get() : nullptr}) {
+  for (ShaderProgram* p : {program_.get(), fast ? smoke_only_.get() : nullptr, fast ? smoke_far_.get() : nullptr}) {
     if (p == nullptr) continue;
     p->SetUniform("u_view_projection", frame.view_projection);
     p->SetUniform("u_mix", std::clamp(mix, 0.0f, 1.0f));
@@ -248,21 +295,27 @@ Status SmokeSlices::Draw(Renderer& renderer, const FrameContext& frame, float mi
   DrawState state;
   state.depth_write = false;
   state.blend = frame.transparent_blend;
+  const glm::vec3 size = scene_.tunnel_size_m;
+  const float box_reach = 1.01f * std::max({spacing_m_, 0.08f * size.y, 0.06f * size.z, 0.02f});
   DrawState emissive = state;
   emissive.blend = frame.glow_blend();
   for (const SliceDraw& d : DrawOrder(frame)) {
     if (before_slice) TS_RETURN_IF_ERROR(before_slice(std::abs(d.x_m - frame.camera_position.x)));
     const SliceKind k = fast ? kinds_[static_cast<std::size_t>(d.slice)] : SliceKind::kSmokeAndFlame;
     if (k == SliceKind::kClear) continue;
-    ShaderProgram& p = k == SliceKind::kSmokeOnly ? *smoke_only_ : *program_;
+    // smoke.frag fades a slice over max(slab along the ray, the fade floor) behind it; along x that
+    // reaches at most max(spacing, floor): a box farther than that along x is never in the fade.
+    const bool near_box = d.x_m > box_lo.x - box_reach && d.x_m < box_hi.x + box_reach;
+    ShaderProgram& p = k == SliceKind::kSmokeOnly ? (near_box ? *smoke_only_ : *smoke_far_) : *program_;
     p.SetUniform("u_offset_x", d.x_m - slice_x_[d.slice]);
     p.SetUniform("u_depth_scale", d.depth_scale);
     TS_RETURN_IF_ERROR(renderer.Draw(p, *slices_[d.slice], state));
-    if (k != SliceKind::kSmokeAndFlame || frame.flame_emission <= 0.0f) continue;
+    const Mesh* flame_mesh = flame_meshes_[static_cast<std::size_t>(d.slice)].get();
+    if (k != SliceKind::kSmokeAndFlame || flame_mesh == nullptr || frame.flame_emission <= 0.0f) continue;
     // The flame's light on top of this slice's smoke: the slices nearer the eye then dim it.
     flame.SetUniform("u_offset_x", d.x_m - slice_x_[d.slice]);
     flame.SetUniform("u_depth_scale", d.depth_scale);
-    TS_RETURN_IF_ERROR(renderer.Draw(flame, *slices_[d.slice], emissive));
+    TS_RETURN_IF_ERROR(renderer.Draw(flame, *flame_meshes_[static_cast<std::size_t>(d.slice)], emissive));
   }
   return before_slice ? before_slice(-1.0f) : Status::Ok();
 }

@@ -21,7 +21,8 @@
 // Fast path (FrameContext::quality kFast), the same pixels for less work: a slice whose every
 // fragment the shader would discard (clear air in both keyframes, nowhere near burning) is not
 // drawn, and a slice nowhere near the flame threshold in either keyframe is drawn with the smoke
-// program compiled without its flame part (TS_NO_FLAME).
+// program compiled without its flame part (TS_NO_FLAME), and without its fire-box soft edge too
+// (TS_NO_BOX) when more than a slab from the box along x.
 //
 // Unknown values (NaN) are uploaded as the ambient temperature: where the server knows nothing,
 // nothing is drawn.
@@ -113,10 +114,14 @@ class SmokeSlices {
   static std::vector<float> Mixed(const std::vector<float>& a, const std::vector<float>& b, float mix);
   TunnelScene scene_;
   void Classify();
+  Status BuildFlameMeshes(Renderer& renderer);
   std::unique_ptr<ShaderProgram> program_;
   std::unique_ptr<ShaderProgram> smoke_only_;  // TS_NO_FLAME
+  std::unique_ptr<ShaderProgram> smoke_far_;   // TS_NO_FLAME and TS_NO_BOX: slices far from the fire box
   std::unique_ptr<ShaderProgram> flame_;       // flame.frag, the emissive pass
   std::vector<glm::vec3> lamps_;
+  // Per slice, its burning triangles for the flame pass (null: none, or not kSmokeAndFlame).
+  std::vector<std::unique_ptr<Mesh>> flame_meshes_;
   std::vector<SliceKind> kinds_;
   TemperatureGrid shape_;  // the bound grid's shape (values unused)
   std::vector<std::unique_ptr<Mesh>> slices_;
