@@ -21,6 +21,8 @@ uniform vec3 u_camera_position;
 uniform vec3 u_fire_box_lo;     // the fire box, m: the smoke fades into it
 uniform vec3 u_fire_box_hi;
 uniform vec3 u_flow;            // m/s along x the marble drifts with (0: none)
+uniform vec3 u_section_normal;  // the cross-section: dot(p, normal) = position; normal 0: none
+uniform float u_section_position;
 
 in float v_temperature;
 in float v_extinction;
@@ -52,7 +54,8 @@ void main() {
   if (depth < 0.0032) discard;
 
   // Soft edges (section 5.3.6) by the distance along the ray from the slice to the surface behind
-  // it (the walls, road, ceiling, or the fire box: all boxes, so that the distance is exact): a
+  // it (the walls, road, ceiling, the fire box, the cross-section: boxes and a plane, so that the
+  // distance is exact): a
   // slice stands for the slab behind it, so a surface inside that slab gets only the share of the
   // slab's optical depth in front of it. The picture's optical depth then grows continuously along
   // a wall instead of in one step per slice (the stepped bands), and a slice fades out exactly where
@@ -62,6 +65,12 @@ void main() {
   float to_wall = ((dir.y > 0.0 ? half_width - p.y : half_width + p.y)) * inv.y;
   float to_road = (dir.z > 0.0 ? u_tunnel_size.z - p.z : p.z) * inv.z;
   float behind = min(to_wall, to_road);
+  // The cross-section is a plane too.
+  float toward_section = dot(dir, u_section_normal);
+  if (abs(toward_section) > 1e-5) {
+    float t = (u_section_position - dot(p, u_section_normal)) / toward_section;
+    if (t > 0.0) behind = min(behind, t);
+  }
   // TS_NO_BOX (SmokeSlices, for slices more than a slab from the fire box along x): no ray from
   // such a slice meets the box within the slab, so the test is left out.
 #ifndef TS_NO_BOX

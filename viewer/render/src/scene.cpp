@@ -141,6 +141,10 @@ void Scene::Sample(float mix, float time_s, FrameContext& frame) {
   if (!options_.fire_light) frame.fire_light = 0;
   frame.fire_downstream = downstream_;
   frame.flow_m_s = downstream_.x * scene_.ventilation_m_s;
+  if (section_spec_ && !section_->empty()) {
+    frame.section_normal[static_cast<int>(section_spec_->axis)] = 1.0f;
+    frame.section_position_m = section_spec_->position_m;
+  }
   if (particles_on_ && !smoke_->empty()) {
     const float dt = last_time_s_ ? time_s - *last_time_s_ : 1e9f;
     if (std::abs(dt) > 1.0f) {

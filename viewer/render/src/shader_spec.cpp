@@ -36,7 +36,8 @@ BuiltinDecl Declaration(BuiltinShader which) {
               {"u_view_projection", "u_mix", "u_offset_x", "u_lamp_count", "u_lamp_positions", "u_lamp_intensity",
                "u_fire_position", "u_fire_light", "u_fire_reach", "u_fire_temperature_c", "u_slice_spacing",
                "u_depth_scale", "u_extinction_scale", "u_tunnel_size", "u_time_s", "u_camera_position",
-               "u_fire_box_lo", "u_fire_box_hi", "u_flow"}};
+               "u_fire_box_lo", "u_fire_box_hi", "u_flow", "u_section_normal",
+               "u_section_position"}};
     case BuiltinShader::kFlame:
       // The smoke slices' meshes, their own emissive pass (Blend::kGlow).
       return {"flame", "flame.vert", "flame.frag", {"a_position", "a_temp0", "a_temp1"},

@@ -281,6 +281,8 @@ Status SmokeSlices::Draw(Renderer& renderer, const FrameContext& frame, float mi
     p->SetUniform("u_fire_box_lo", box_lo);
     p->SetUniform("u_fire_box_hi", box_hi);
     p->SetUniform("u_flow", glm::vec3(frame.flow_m_s, 0.0f, 0.0f));
+    p->SetUniform("u_section_normal", frame.section_normal);
+    p->SetUniform("u_section_position", frame.section_position_m);
   }
   ShaderProgram& flame = *flame_;
   flame.SetUniform("u_view_projection", frame.view_projection);

@@ -26,6 +26,10 @@ struct FrameContext {
   // The flow along the tunnel at the fire, m/s (+x positive): the ventilation's speed, its sign
   // from where the hot gas goes (DownstreamSign). Drifts the smoke's texture.
   float flow_m_s = 0.0f;
+  // The shown cross-section's plane, dot(p, section_normal) = section_position_m (the normal a unit
+  // axis), for the smoke's soft edge against it; normal 0 when none is shown.
+  glm::vec3 section_normal{0.0f};
+  float section_position_m = 0.0f;
   // How smoke, flames and particles blend: kOver onto the picture, kLayer into the volume layer.
   Blend transparent_blend = Blend::kOver;
   // How flames and flame particles blend: kGlow onto the picture, kGlowLayer into the layer.
