@@ -66,6 +66,7 @@ void StatusPanel(const HudView& v) {
               v.playback.loop ? ", looping" : "");
   ImGui::Text("frame %.1f ms (%.0f fps)", v.frame_ms, v.frame_ms > 0 ? 1000.0 / v.frame_ms : 0.0);
   ImGui::TextUnformatted(CameraLine(m, v.camera_m).c_str());
+  if (!v.view_label.empty()) ImGui::TextUnformatted(v.view_label.c_str());
   for (const std::string& line : CalibrationLines(m)) ImGui::TextUnformatted(line.c_str());
   ImGui::Separator();
   if (!v.visibility) {
@@ -290,6 +291,7 @@ const std::vector<std::string>& KeyList() {
       "J                     write that tour (var/tour-<experiment>.json, as --tour reads)",
       "M                     distance markers every metre (--markers)",
       "N                     sensor marks on / off (--sensor-marks; off by default above 300 sensors)",
+      "V                     analysis view: smoke thinned, section over it (--analysis)",
       "U                     uncertainty: hatch the section where the error estimate is large,",
       "                      grey beyond 3x (--uncertainty); clicks show \"± error\"",
       "F1                    this list",

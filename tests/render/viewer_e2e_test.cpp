@@ -151,8 +151,11 @@ TEST_F(ViewerEndToEndTest, SmokeNearTheFireDiffersFromTheUpstreamPortal) {
   // Upstream the air stays at ambient: the portal view does not change.
   EXPECT_LT(glm::length(portal - portal_cold->CentreMean()), 3.0) << show(portal) << " vs "
                                                                   << show(portal_cold->CentreMean());
-  // Above the flame threshold the smoke is drawn as flame: warm, not grey.
-  EXPECT_GT(near.r, near.b + 40.0) << show(near);
+  // The server's extinction there is about 2/m (sight under 2 m): the smoke is drawn grey by its
+  // optical density, dense smoke near black (seed section 5.3.8), so the view is darker than the
+  // cold one, not a warm haze (issue 16). The flames beyond are hidden by it, as Beer-Lambert says.
+  const glm::dvec3 cold = near_cold->CentreMean();
+  EXPECT_LT(near.r + near.g + near.b, 0.5 * (cold.r + cold.g + cold.b)) << show(near) << " vs " << show(cold);
   EXPECT_GT(glm::length(near - portal), 40.0) << show(near) << " vs " << show(portal);
 }
 
@@ -275,12 +278,13 @@ TEST_F(ViewerEndToEndTest, ALeadGivenATimeShowsThatTime) {
 TEST_F(ViewerEndToEndTest, PanelsAt800x450CoverOnlyTheirColumnsAndStrip) {
   // The same frame with and without the window's panels (--panels): the picture's middle, between
   // the layout's columns and above its timeline strip, is the scene's own; each column and the
-  // strip hold a panel.
+  // strip hold a panel. Early in the fire (t = 120 s), so that the lit tunnel behind the panels is
+  // not the near-black of dense smoke, as dark as a panel's background.
   const int w = 800, h = 450;
   auto render = [&](const std::string& name, std::vector<std::string> more) {
     const fs::path out = temp_->path() / (name + ".png");
     std::vector<std::string> args = {"--server", *address_, "--experiment", kExperiment, "--offscreen", "--size",
-                                     "800x450", "--time", "1200", "--camera", std::to_string(kFireX + 60) + ",0,1.7",
+                                     "800x450", "--time", "120", "--camera", std::to_string(kFireX + 60) + ",0,1.7",
                                      "--look-at", std::to_string(kFireX - 100) + ",0,3", "--out", out.string()};
     args.insert(args.end(), more.begin(), more.end());
     ViewerRun run = RunViewer(args);
