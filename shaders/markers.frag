@@ -9,6 +9,7 @@
 
 uniform vec3 u_camera_position;
 uniform vec3 u_background;  // the far haze, as the tunnel's
+uniform float u_length_scale;  // the plates' LengthScale (model tunnels); 0 (unset, sensor boxes): 1
 
 in vec3 v_position;
 flat in int v_surface;  // 100 + the marker's metre along the tunnel; 10 or 11 a sensor box
@@ -18,7 +19,8 @@ out vec4 o_colour;
 void main() {
   int metre = v_surface - 100;
   // Four bands over the plate's 0.4 m height (centred at eye height, 1.7 m).
-  int band = int(floor((v_position.z - 1.5) / 0.1));
+  float scale = u_length_scale > 0.0 ? u_length_scale : 1.0;
+  int band = int(floor((v_position.z / scale - 1.5) / 0.1));
   bool odd = (band & 1) == 1;
   vec3 a = vec3(0.95, 0.8, 0.1), b = vec3(0.05);
   if (metre % 10 == 0) {

@@ -10,7 +10,7 @@ shot() { # name experiment time camera look-at [flags...]
   local name=$1 exp=$2 t=$3 cam=$4 at=$5; shift 5
   local big="$OUT/$name.full.png"
   "$V" --server "$S" --experiment "$exp" --offscreen --size 1280x720 --time "$t" \
-       --camera "$cam" --look-at "$at" --out "$big" "$@" "${EXTRA[@]}" >/dev/null
+       --camera "$cam" --look-at "$at" --out "$big" --sensor-marks off "$@" "${EXTRA[@]}" >/dev/null
   # 640x360, 256 colours (about half the size of a truecolour PNG; no dithering)
   ffmpeg -loglevel error -y -i "$big" -vf "scale=640:360:flags=area,split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse=dither=none" "$OUT/$name.png"
   rm -f "$big"

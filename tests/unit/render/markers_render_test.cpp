@@ -100,5 +100,21 @@ TEST(MarkerCentresTest, OneEveryMetreOnEachWallAtEyeHeight) {
   testing::ExpectVecNear(centres.back(), {99, 5.0f - kMarkerWallGapM, kMarkerCentreZM});
 }
 
+TEST(MarkerCentresTest, AModelTunnelsMarkersStandInsideItEveryFullScaleMetre) {
+  // The FDS model tunnel: 10 x 0.4 x 0.3 m, LengthScale 0.06: a mark every 6 cm at 10.2 cm.
+  TunnelScene model = testing::SyntheticTunnel();
+  model.tunnel_size_m = {10.0f, 0.4f, 0.3f};
+  const float s = LengthScale(model);
+  ASSERT_NEAR(s, 0.06f, 1e-6f);
+  const std::vector<glm::vec3> centres = MarkerCentres(model);
+  ASSERT_EQ(centres.size(), 2u * 166u);  // ceil(10 / 0.06) - 1 marks on each wall
+  testing::ExpectVecNear(centres[0], {s, -(0.2f - kMarkerWallGapM * s), kMarkerCentreZM * s});
+  for (const glm::vec3& c : centres) {
+    EXPECT_LT(c.x, 10.0f);
+    EXPECT_LT(c.z + 0.5f * kMarkerHeightM * s, 0.3f);  // under the roof
+    EXPECT_LT(std::abs(c.y) + 0.5f * kMarkerWidthM * s, 0.2f);  // off the walls
+  }
+}
+
 }  // namespace
 }  // namespace ts::render

@@ -56,7 +56,7 @@ BuiltinDecl Declaration(BuiltinShader which) {
       // Shares the tunnel's vertex stage: the surface id carries the marker's metre. Self-lit, so
       // the normal is not read.
       return {"markers", "tunnel.vert", "markers.frag", {"a_position", "a_surface"},
-              {"u_view_projection", "u_camera_position", "u_background"}};
+              {"u_view_projection", "u_camera_position", "u_background", "u_length_scale"}};
   }
   return {};
 }

@@ -17,7 +17,8 @@ constexpr std::array kSliceLayout = {VertexAttribute{"a_position", 3}, VertexAtt
 // The flame pass's meshes: the slice's burning triangles, what flame.vert reads.
 constexpr std::array kFlameLayout = {VertexAttribute{"a_position", 3}, VertexAttribute{"a_temp0", 1},
                                      VertexAttribute{"a_temp1", 1}};
-// How far in front of the eye the moving slice sits: past the near plane (0.1 m).
+// How far in front of the eye the moving slice sits: past the near plane (0.1 m), both times
+// LengthScale in a model tunnel.
 constexpr float kMovingSliceAhead = 0.3f;
 
 std::vector<float> KnownOrAmbient(const std::vector<float>& values, float ambient_c) {
@@ -230,7 +231,8 @@ void SmokeSlices::Classify() {
 
 std::vector<SliceDraw> SmokeSlices::DrawOrder(const FrameContext& frame) const {
   std::vector<SliceDraw> draws;
-  const auto moving = MovingSliceFor(slice_x_, frame.camera_position.x, frame.camera_forward.x, kMovingSliceAhead);
+  const auto moving = MovingSliceFor(slice_x_, frame.camera_position.x, frame.camera_forward.x,
+                                     kMovingSliceAhead * LengthScale(scene_));
   for (int i : BackToFront(slice_x_, frame.camera_position.x)) {
     if (moving && i == moving->slice) continue;
     draws.push_back({i, slice_x_[i], 1.0f});

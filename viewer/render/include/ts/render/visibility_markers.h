@@ -18,14 +18,16 @@
 
 namespace ts::render {
 
-// The plates' size and height (m): centred at eye height.
+// The plates' size and height (m) in a road tunnel, centred at eye height; in a model tunnel each
+// length (and the spacing) times LengthScale, so that a 1:N model shows a full-scale metre's marks.
 inline constexpr float kMarkerWidthM = 0.3f;
 inline constexpr float kMarkerHeightM = 0.4f;
 inline constexpr float kMarkerCentreZM = 1.7f;
 // How far in from each wall a plate's centre stands.
 inline constexpr float kMarkerWallGapM = 0.3f;
 
-// The centre of each marker: at x = 1, 2, .. m (inside the tunnel), one per wall (y < 0 first).
+// The centre of each marker: at x = 1, 2, .. full-scale metres (LengthScale each; inside the tunnel),
+// one per wall (y < 0 first).
 std::vector<glm::vec3> MarkerCentres(const TunnelScene& scene);
 
 class VisibilityMarkers {
@@ -37,6 +39,7 @@ class VisibilityMarkers {
   VisibilityMarkers() = default;
   std::unique_ptr<ShaderProgram> program_;
   std::unique_ptr<Mesh> mesh_;
+  float length_scale_ = 1.0f;  // LengthScale of the tunnel the plates were made for
 };
 
 }  // namespace ts::render
