@@ -17,6 +17,7 @@ ts_embed_files(TARGET ts_shaders NAMESPACE ts::shaders HEADER shaders.h FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/composite.vert
   ${CMAKE_CURRENT_SOURCE_DIR}/composite.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/markers.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/burning.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/gamma.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/lamps.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/noise.glsl

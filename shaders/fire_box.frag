@@ -29,15 +29,18 @@ void main() {
     float lip = smoothstep(0.03, 0.07, min(inset.x, inset.y));
     vec2 uv = p.xy / scale * 3.0;
     float cells = 0.6 * Noise(uv + vec2(0.0, -1.3 * u_time_s)) + 0.4 * Noise(uv * 2.3 + vec2(1.7 * u_time_s, 0.0));
-    float burning = u_fire_glow * (0.55 + 0.45 * cells);
-    vec3 fuel = mix(vec3(0.05, 0.04, 0.03), vec3(0.6, 0.12, 0.01), smoothstep(0.0, 0.5, burning));
-    fuel = mix(fuel, vec3(1.0, 0.48, 0.1), smoothstep(0.55, 1.0, burning));
+    // Burning patches and dark crust between them, so that the pool reads as fuel on fire and not
+    // as a lit slab; the hottest patches yellow-white.
+    float burning = u_fire_glow * smoothstep(0.25, 0.8, cells);
+    vec3 fuel = mix(vec3(0.04, 0.025, 0.015), vec3(0.75, 0.16, 0.01), smoothstep(0.0, 0.45, burning));
+    fuel = mix(fuel, vec3(1.0, 0.72, 0.3), smoothstep(0.6, 1.0, burning));
     colour = mix(vec3(0.08, 0.075, 0.07), fuel, lip);
   } else {
     float shade = 0.55 + 0.45 * abs(normalize(v_normal).x);
     float up = clamp((p.z - u_box_lo.z) / max(size.z, 1e-3), 0.0, 1.0);
-    vec3 steel = mix(vec3(0.2, 0.2, 0.21), vec3(0.05, 0.045, 0.04), up * up);  // soot at the lip
-    colour = steel * shade + vec3(0.7, 0.28, 0.05) * u_fire_glow * shade * (0.3 + 0.7 * up);
+    vec3 steel = mix(vec3(0.13, 0.13, 0.14), vec3(0.035, 0.03, 0.025), up);  // sooted towards the lip
+    // The flames' light on the sides: a warm sheen that grows towards the lip, never a lit face.
+    colour = steel * shade + vec3(0.32, 0.11, 0.02) * u_fire_glow * shade * up;
   }
   o_colour = vec4(EncodeGamma(colour), 1.0);
 }

@@ -4,7 +4,14 @@
 #ifndef TS_NOISE_GLSL
 #define TS_NOISE_GLSL
 
-float Hash(vec2 p) { return fract(sin(dot(p, vec2(127.1, 311.7))) * 43758.5453); }
+// Integer multiplies and an xor (iq's "integer hash III"), no sin(): a CPU rasterizer (llvmpipe)
+// evaluates sin() as a long polynomial with range reduction, four times per Noise(), and the road,
+// walls, smoke and flames call Noise() for nearly every pixel. Callers pass lattice points.
+float Hash(vec2 p) {
+  uvec2 q = uvec2(ivec2(floor(p))) * uvec2(1597334673u, 3812015801u);
+  uint n = (q.x ^ q.y) * 1597334673u;
+  return float(n) * (1.0 / 4294967296.0);
+}
 
 float Noise(vec2 p) {
   vec2 i = floor(p);

@@ -18,8 +18,10 @@ uniform float u_extinction_scale;  // 1 (realistic), or the analysis view's thin
 uniform vec3 u_tunnel_size;     // length (x), width (y), height (z), m
 uniform float u_time_s;
 uniform vec3 u_camera_position;
+#ifndef TS_NO_BOX
 uniform vec3 u_fire_box_lo;     // the fire box, m: the smoke fades into it
 uniform vec3 u_fire_box_hi;
+#endif
 uniform vec3 u_flow;            // m/s along x the marble drifts with (0: none)
 uniform vec3 u_section_normal;  // the cross-section: dot(p, normal) = position; normal 0: none
 uniform float u_section_position;

@@ -9,6 +9,9 @@
 // near the fire.
 
 #include "lamps.glsl"
+#ifndef TS_NO_FLAME
+#include "burning.glsl"
+#endif
 
 uniform mat4 u_view_projection;
 uniform float u_mix;       // 0: the earlier keyframe, 1: the later one
@@ -24,16 +27,20 @@ in float a_temp1;  // degC at the later keyframe
 in float a_ext0;   // extinction coefficient K, 1/m, at the earlier keyframe
 in float a_ext1;   // ... at the later one
 
-out float v_temperature;
+out float v_temperature;  // degC, as burning counts it (burning.glsl)
 out float v_extinction;
 out vec3 v_position;
 out float v_lamp_light;  // the lamps' light here, 0 .. 1.2
 out float v_fire_light;  // the fire's light here, 0 .. 1
 
 void main() {
-  v_temperature = mix(a_temp0, a_temp1, u_mix);
   v_extinction = max(mix(a_ext0, a_ext1, u_mix), 0.0);
   vec3 p = a_position + vec3(u_offset_x, 0.0, 0.0);
+#ifdef TS_NO_FLAME
+  v_temperature = 0.0;  // not read
+#else
+  v_temperature = BurningTemperature(p, mix(a_temp0, a_temp1, u_mix));
+#endif
   v_position = p;
   // Lamps: an inverse-square falloff over half a lamp spacing, so that between two lamps the
   // smoke is about as lit as under one.

@@ -72,6 +72,8 @@ render::TunnelScene ToTunnelScene(const client::ExperimentMetadata& metadata, fl
   scene.tunnel_size_m = ToVec3(metadata.tunnel_size_m);
   scene.fire_base_centre_m = ToVec3(metadata.fire_base_centre_m);
   scene.fire_size_m = ToVec3(metadata.fire_size_m);
+  scene.hrr_times_s = metadata.hrr_times_s;
+  scene.hrr_kw = metadata.hrr_kw;
   scene.ambient_c = ambient_c;
   scene.fire_temperature_c = static_cast<float>(metadata.fire_temperature_c);
   scene.ventilation_m_s = static_cast<float>(std::abs(metadata.ventilation_velocity_m_s.value_or(0.0)));

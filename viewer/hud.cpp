@@ -62,6 +62,7 @@ void StatusPanel(const HudView& v) {
   if (const std::string scale = ScaleLine(m); !scale.empty()) ImGui::TextUnformatted(scale.c_str());
   ImGui::TextUnformatted(TunnelLine(m).c_str());
   ImGui::TextUnformatted(TimeLine(m, v.time_s).c_str());
+  if (const std::string heat = HeatReleaseLine(m, v.time_s); !heat.empty()) ImGui::TextUnformatted(heat.c_str());
   ImGui::Text("speed %+.2gx  %s%s", v.playback.speed, v.playback.playing ? "playing" : "paused",
               v.playback.loop ? ", looping" : "");
   ImGui::Text("frame %.1f ms (%.0f fps)", v.frame_ms, v.frame_ms > 0 ? 1000.0 / v.frame_ms : 0.0);

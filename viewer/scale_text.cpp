@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
+
+#include "ts/render/lighting.h"
 
 namespace ts::viewer {
 namespace {
@@ -41,6 +44,16 @@ std::string ScaleLine(const client::ExperimentMetadata& m) {
 std::string TimeLine(const client::ExperimentMetadata& m, double time_s) {
   std::string line = Format("time %.1f s  (%.0f .. %.0f s)", time_s, m.start_time_s, m.end_time_s);
   if (IsModelScale(m)) line += Format("; full scale %.1f s", time_s * std::sqrt(m.scale_factor));
+  return line;
+}
+
+std::string HeatReleaseLine(const client::ExperimentMetadata& m, double time_s) {
+  const std::optional<double> kw = render::HeatReleaseAt(m.hrr_times_s, m.hrr_kw, time_s);
+  if (!kw) return "";
+  auto power = [](double v) { return std::abs(v) >= 1000 ? Format("%.1f MW", v / 1000) : Format("%.1f kW", v); };
+  std::string line = "heat release " + power(*kw) + " (measured)";
+  // Froude scaling: heat release goes as the length scale to the power 5/2.
+  if (IsModelScale(m)) line += "; full scale " + power(*kw * std::pow(m.scale_factor, 2.5));
   return line;
 }
 

@@ -23,6 +23,9 @@ std::string ScaleLine(const client::ExperimentMetadata& m);
 
 // "time 60.0 s (0 .. 120 s)", for a model "time 60.0 s (0 .. 120 s); full scale 268.3 s".
 std::string TimeLine(const client::ExperimentMetadata& m, double time_s);
+// "heat release 95.3 MW (measured)" at `time_s` from the experiment's hrr_kw curve (with the
+// full-scale equivalent, x N^(5/2), for a model); "" when it has none.
+std::string HeatReleaseLine(const client::ExperimentMetadata& m, double time_s);
 
 // "camera x 1.25  y 0.00  z 0.09 m", for a model "...; full scale x 25.0  y 0.0  z 1.7 m".
 std::string CameraLine(const client::ExperimentMetadata& m, const glm::vec3& camera_m);

@@ -97,6 +97,10 @@ ExperimentMetadata FromProto(const v1::GetMetadataReply& r) {
   m.fire_base_centre_m = FromVec(r.fire().base_centre_m());
   m.fire_size_m = FromVec(r.fire().size_m());
   if (r.fire().has_peak_hrr_kw()) m.peak_hrr_kw = r.fire().peak_hrr_kw();
+  if (r.fire().hrr_times_s_size() == r.fire().hrr_kw_size()) {
+    m.hrr_times_s.assign(r.fire().hrr_times_s().begin(), r.fire().hrr_times_s().end());
+    m.hrr_kw.assign(r.fire().hrr_kw().begin(), r.fire().hrr_kw().end());
+  }
   m.ventilation_kind = r.ventilation().kind();
   m.ventilation_direction = r.ventilation().direction();
   if (r.ventilation().has_velocity_m_s()) m.ventilation_velocity_m_s = r.ventilation().velocity_m_s();

@@ -110,6 +110,11 @@ v1::GetMetadataReply ToMetadataReply(const core::Experiment& experiment, const c
   ToVec(info.fire.base_centre, r.mutable_fire()->mutable_base_centre_m());
   ToVec(info.fire.size_m, r.mutable_fire()->mutable_size_m());
   if (info.fire.peak_hrr_kw) r.mutable_fire()->set_peak_hrr_kw(*info.fire.peak_hrr_kw);
+  for (const core::Signal& signal : experiment.signals) {
+    if (signal.name != "hrr_kw") continue;
+    r.mutable_fire()->mutable_hrr_times_s()->Add(signal.series.times_s.begin(), signal.series.times_s.end());
+    r.mutable_fire()->mutable_hrr_kw()->Add(signal.series.values.begin(), signal.series.values.end());
+  }
   r.mutable_ventilation()->set_kind(info.ventilation.kind);
   if (info.ventilation.velocity_m_s) r.mutable_ventilation()->set_velocity_m_s(*info.ventilation.velocity_m_s);
   r.mutable_ventilation()->set_direction(info.ventilation.direction);

@@ -29,10 +29,42 @@ TEST(LightingTest, LampDimsByTheSmokeInTheColumnBelowIt) {
 
 TEST(LightingTest, FlickerStaysInItsBand) {
   float lo = 1, hi = 0;
-  for (float t = 0; t < 20; t += 0.01f) lo = std::min(lo, FireFlicker(t)), hi = std::max(hi, FireFlicker(t));
+  for (float t = 0; t < 20; t += 0.01f) lo = std::min(lo, FireFlicker(t, 1.0f)), hi = std::max(hi, FireFlicker(t, 1.0f));
   EXPECT_GE(lo, 0.7f);
   EXPECT_LE(hi, 1.0f);
   EXPECT_GT(hi - lo, 0.1f);
+}
+
+TEST(LightingTest, FlickerRunsAtTheGivenFrequency) {
+  // Twice the frequency: the same flicker at half the time.
+  for (float t = 0; t < 5; t += 0.37f) EXPECT_NEAR(FireFlicker(t, 2.0f), FireFlicker(2.0f * t, 1.0f), 1e-4f);
+}
+
+TEST(LightingTest, AFireBoxOfOneSquareMetrePuffsAtCetegenAndAhmedsFrequency) {
+  TunnelScene scene;
+  scene.fire_size_m = {1.0f, 1.0f, 0.5f};
+  // D = sqrt(4 / pi) = 1.128 m: f = 1.5 / sqrt(1.128) = 1.412 Hz.
+  EXPECT_NEAR(PuffingFrequencyHz(scene), 1.412f, 0.002f);
+  scene.fire_size_m = {15.3f, 3.6f, 0.6f};  // Memorial's pans: D = 8.38 m, 0.518 Hz
+  EXPECT_NEAR(PuffingFrequencyHz(scene), 0.518f, 0.002f);
+}
+
+TEST(LightingTest, TheHeatReleaseShareFollowsTheCurveOverItsPeak) {
+  TunnelScene scene;
+  scene.hrr_times_s = {0, 10, 20, 30};
+  scene.hrr_kw = {0, 50000, NAN, 100000};
+  EXPECT_NEAR(*HeatReleaseShare(scene, 5), 0.25f, 1e-6f);
+  EXPECT_NEAR(*HeatReleaseShare(scene, 20), 0.75f, 1e-6f);  // the missing sample skipped
+  EXPECT_NEAR(*HeatReleaseShare(scene, -5), 0.0f, 1e-6f);   // held at the ends
+  EXPECT_NEAR(*HeatReleaseShare(scene, 99), 1.0f, 1e-6f);
+}
+
+TEST(LightingTest, NoHeatReleaseShareWithoutAUsableCurve) {
+  TunnelScene scene;
+  EXPECT_FALSE(HeatReleaseShare(scene, 5).has_value());
+  scene.hrr_times_s = {0, 10};
+  scene.hrr_kw = {NAN, 0.0f};
+  EXPECT_FALSE(HeatReleaseShare(scene, 5).has_value());
 }
 
 TEST(LightingTest, DownstreamIsWhereTheGasIsHotter) {

@@ -24,6 +24,24 @@ TEST(ScaleTextTest, AModelShowsModelUnitsWithFullScaleBeside) {
   EXPECT_EQ(TunnelLine(m), "tunnel 10.00 x 0.40 x 0.30 m (full scale 200.0 x 8.0 x 6.0 m)");
 }
 
+TEST(ScaleTextTest, TheMeasuredHeatReleaseIsShownAtThePlayhead) {
+  auto m = ModelTunnel(1);
+  m.hrr_times_s = {0, 100};
+  m.hrr_kw = {0, 100000};
+  EXPECT_EQ(HeatReleaseLine(m, 50), "heat release 50.0 MW (measured)");
+  m.hrr_kw = {0, 10};
+  EXPECT_EQ(HeatReleaseLine(m, 50), "heat release 5.0 kW (measured)");
+  m.hrr_kw.clear();
+  EXPECT_EQ(HeatReleaseLine(m, 50), "");
+}
+
+TEST(ScaleTextTest, AModelsHeatReleaseHasItsFroudeScaledFullScaleBeside) {
+  auto m = ModelTunnel(10);
+  m.hrr_times_s = {0};
+  m.hrr_kw = {15};  // 15 kW x 10^2.5 = 4.74 MW
+  EXPECT_EQ(HeatReleaseLine(m, 3), "heat release 15.0 kW (measured); full scale 4.7 MW");
+}
+
 TEST(ScaleTextTest, FullScaleShowsNoEquivalents) {
   auto m = ModelTunnel(1);
   m.tunnel_size_m = {853.4, 8.8, 7.9};

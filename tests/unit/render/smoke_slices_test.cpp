@@ -28,6 +28,21 @@ TEST(SmokeSlicesTest, TooSmallSliceHasNoTriangles) {
   EXPECT_TRUE(SliceTriangles(1, 5).empty());
 }
 
+TEST(SmokeSlicesTest, OverTheFuelTheGasBurnsFromFortyPerCentOfTheThresholdsRise) {
+  TunnelScene scene;  // fire box 2 x 2 m at x = 50, ambient 20 degC
+  EXPECT_FLOAT_EQ(BurningTemperatureC(scene, {50, 0, 3}, 180), 20 + 2.5f * 160);
+  EXPECT_FLOAT_EQ(BurningTemperatureC(scene, {50.9f, 0.9f, 1}, 180), 20 + 2.5f * 160);  // inside, near a corner
+}
+
+TEST(SmokeSlicesTest, AwayFromTheFuelOrAtAmbientTheTemperatureIsItsOwn) {
+  TunnelScene scene;
+  EXPECT_FLOAT_EQ(BurningTemperatureC(scene, {52, 0, 3}, 180), 180);  // 1 m out, beyond the 0.5 m fade
+  EXPECT_FLOAT_EQ(BurningTemperatureC(scene, {50, 0, 3}, 15), 15);    // below ambient: unchanged
+  const float fading = BurningTemperatureC(scene, {51.25f, 0, 3}, 180);  // halfway through the fade
+  EXPECT_GT(fading, 180);
+  EXPECT_LT(fading, 20 + 2.5f * 160);
+}
+
 TEST(TunnelSceneTest, LampsAreEvenlySpacedUnderTheCeiling) {
   TunnelScene scene;
   scene.tunnel_size_m = {853.4f, 8.8f, 7.9f};

@@ -27,9 +27,44 @@ std::vector<float> LampIntensities(std::span<const glm::vec3> lamps, const Tempe
   return out;
 }
 
-float FireFlicker(float time_s) {
-  const float s = std::sin(7.3f * time_s) + 0.7f * std::sin(12.9f * time_s + 1.3f) + 0.5f * std::sin(3.1f * time_s + 0.4f);
+float FireFlicker(float time_s, float frequency_hz) {
+  const float w = 6.2831853f * std::max(frequency_hz, 0.01f) * time_s;
+  const float s = std::sin(w) + 0.7f * std::sin(1.77f * w + 1.3f) + 0.5f * std::sin(0.42f * w + 0.4f);
   return 0.85f + 0.15f * s / 2.2f;  // |s| <= 2.2
+}
+
+float PuffingFrequencyHz(const TunnelScene& scene) {
+  const float area = scene.fire_size_m.x * scene.fire_size_m.y;
+  if (!(area > 0.0f)) return 1.5f;
+  const float diameter = std::sqrt(4.0f * area / 3.14159265f);
+  return 1.5f / std::sqrt(diameter);
+}
+
+std::optional<double> HeatReleaseAt(std::span<const double> times_s, std::span<const float> kw, double time_s) {
+  if (times_s.empty() || times_s.size() != kw.size()) return std::nullopt;
+  // The known samples on either side of time_s.
+  std::optional<std::size_t> before, after;
+  const auto upper = static_cast<std::size_t>(std::upper_bound(times_s.begin(), times_s.end(), time_s) - times_s.begin());
+  for (std::size_t i = upper; i-- > 0;)
+    if (std::isfinite(kw[i])) { before = i; break; }
+  for (std::size_t i = upper; i < times_s.size(); ++i)
+    if (std::isfinite(kw[i])) { after = i; break; }
+  if (!before && !after) return std::nullopt;
+  if (before && after && times_s[*after] > times_s[*before]) {
+    const double f = (time_s - times_s[*before]) / (times_s[*after] - times_s[*before]);
+    return kw[*before] + f * (kw[*after] - kw[*before]);
+  }
+  return before ? kw[*before] : kw[*after];
+}
+
+std::optional<float> HeatReleaseShare(const TunnelScene& scene, double time_s) {
+  float peak = 0.0f;
+  for (float v : scene.hrr_kw)
+    if (std::isfinite(v)) peak = std::max(peak, v);
+  if (!(peak > 0.0f)) return std::nullopt;
+  const std::optional<double> kw = HeatReleaseAt(scene.hrr_times_s, scene.hrr_kw, time_s);
+  if (!kw) return std::nullopt;
+  return static_cast<float>(std::clamp(*kw / peak, 0.0, 1.0));
 }
 
 int DownstreamSign(const TemperatureGrid& grid, std::span<const float> temperature_c, float fire_x, float ambient_c,

@@ -118,12 +118,16 @@ void Scene::Sample(float mix, float time_s, FrameContext& frame) {
   const float hottest = smoke_->MaxTemperature(scene_.fire_base_centre_m.x - half_x,
                                                scene_.fire_base_centre_m.x + half_x, mix);
   const float span = std::max(scene_.fire_temperature_c - scene_.ambient_c, 1.0f);
-  frame.fire_glow = std::clamp((hottest - scene_.ambient_c) / span, 0.0f, 1.0f);
-  const float flicker = FireFlicker(time_s);
+  // The measured heat release, where the experiment has it, sets the fire's strength; else the gas
+  // over the fire source does.
+  const std::optional<float> heat_release = HeatReleaseShare(scene_, time_s);
+  frame.fire_glow = heat_release ? *heat_release : std::clamp((hottest - scene_.ambient_c) / span, 0.0f, 1.0f);
+  const float flicker = FireFlicker(time_s, PuffingFrequencyHz(scene_));
   frame.fire_light = frame.fire_glow * flicker;
-  // Where the gas burns the flames glow whatever the box's own reading; the flicker is shared
-  // with the fire's light, so that flames and the light they cast pulse together.
-  frame.flame_emission = flicker;
+  // Where the gas burns the flames glow; the flicker is shared with the fire's light, so that
+  // flames and the light they cast pulse together, and with a measured heat release they are as
+  // bright as its share of the peak (never below a third: the gas is over the threshold there).
+  frame.flame_emission = flicker * (heat_release ? 0.33f + 0.67f * *heat_release : 1.0f);
   frame.extinction_scale = options_.analysis ? std::clamp(options_.analysis_thinning, 0.0f, 1.0f) : 1.0f;
 
   const double second = std::floor(time_s);

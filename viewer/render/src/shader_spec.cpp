@@ -36,13 +36,14 @@ BuiltinDecl Declaration(BuiltinShader which) {
               {"u_view_projection", "u_mix", "u_offset_x", "u_lamp_count", "u_lamp_positions", "u_lamp_intensity",
                "u_fire_position", "u_fire_light", "u_fire_reach", "u_fire_temperature_c", "u_slice_spacing",
                "u_depth_scale", "u_extinction_scale", "u_tunnel_size", "u_time_s", "u_camera_position",
-               "u_fire_box_lo", "u_fire_box_hi", "u_flow", "u_section_normal",
+               "u_fire_box_lo", "u_fire_box_hi", "u_ambient_c", "u_flow", "u_section_normal",
                "u_section_position"}};
     case BuiltinShader::kFlame:
       // The smoke slices' meshes, their own emissive pass (Blend::kGlow).
       return {"flame", "flame.vert", "flame.frag", {"a_position", "a_temp0", "a_temp1"},
               {"u_view_projection", "u_mix", "u_offset_x", "u_fire_temperature_c", "u_display_max_c",
-               "u_slice_spacing", "u_depth_scale", "u_tunnel_size", "u_time_s", "u_flame_scale", "u_emission"}};
+               "u_slice_spacing", "u_depth_scale", "u_tunnel_size", "u_time_s", "u_flame_scale", "u_emission",
+               "u_fire_box_lo", "u_fire_box_hi", "u_ambient_c"}};
     case BuiltinShader::kCrossSection:
       return {"cross_section", "cross_section.vert", "cross_section.frag",
               {"a_position", "a_value0", "a_value1", "a_error0", "a_error1", "a_nearest"},

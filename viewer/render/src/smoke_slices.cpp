@@ -74,6 +74,18 @@ std::vector<std::uint32_t> SliceTriangles(int ny, int nz) {
   return indices;
 }
 
+float BurningTemperatureC(const TunnelScene& scene, const glm::vec3& p, float t_c) {
+  constexpr float kFuelRiseFactor = 2.5f;
+  const glm::vec2 half = 0.5f * glm::vec2(scene.fire_size_m);
+  const glm::vec2 centre(scene.fire_base_centre_m);
+  const float margin = std::max(0.25f * 2.0f * std::min(half.x, half.y), 1e-3f);
+  const glm::vec2 inside = half - glm::abs(glm::vec2(p) - centre);
+  const float e = std::clamp((std::min(inside.x, inside.y) + margin) / margin, 0.0f, 1.0f);
+  const float over_fuel = e * e * (3.0f - 2.0f * e);  // GLSL's smoothstep
+  const float rise = t_c - scene.ambient_c;
+  return rise <= 0.0f ? t_c : scene.ambient_c + rise * (1.0f + (kFuelRiseFactor - 1.0f) * over_fuel);
+}
+
 Result<std::unique_ptr<SmokeSlices>> SmokeSlices::Create(Renderer& renderer, const TunnelScene& scene) {
   auto program = renderer.CreateBuiltinProgram(BuiltinShader::kSmoke);
   if (!program.ok()) return program.status();
@@ -83,7 +95,7 @@ Result<std::unique_ptr<SmokeSlices>> SmokeSlices::Create(Renderer& renderer, con
   // Without the flame, temperature is not read at all.
   auto spec = BuiltinShaderSpec(BuiltinShader::kSmoke);
   if (!spec.ok()) return spec.status();
-  constexpr std::string_view kInactive[] = {"a_temp0", "a_temp1", "u_fire_temperature_c"};
+  constexpr std::string_view kInactive[] = {"a_temp0", "a_temp1", "u_fire_temperature_c", "u_ambient_c"};
   auto smoke_only = Specialise(std::move(*spec), "TS_NO_FLAME", kInactive);
   if (!smoke_only.ok()) return smoke_only.status();
   constexpr std::string_view kNoBox[] = {"u_fire_box_lo", "u_fire_box_hi"};
@@ -180,7 +192,10 @@ Status SmokeSlices::BuildFlameMeshes(Renderer& renderer) {
   for (std::size_t i = 0; i < slices_.size(); ++i) {
     if (kinds_[i] != SliceKind::kSmokeAndFlame) continue;
     const std::size_t base = i * per_slice;
-    auto hot = [&](std::uint32_t v) { return before_[base + v] >= onset || after_[base + v] >= onset; };
+    auto hot = [&](std::uint32_t v) {
+      const glm::vec3 p = shape_.Point(static_cast<int>(i), static_cast<int>(v) / shape_.nz, static_cast<int>(v) % shape_.nz);
+      return BurningTemperatureC(scene_, p, std::max(before_[base + v], after_[base + v])) >= onset;
+    };
     std::vector<std::uint32_t> burning;
     for (std::size_t t = 0; t + 2 < all.size(); t += 3) {
       if (hot(all[t]) || hot(all[t + 1]) || hot(all[t + 2])) burning.insert(burning.end(), {all[t], all[t + 1], all[t + 2]});
@@ -218,7 +233,9 @@ void SmokeSlices::Classify() {
   for (std::size_t i = 0; i < slices_.size(); ++i) {
     float hottest = -1e30f, densest = 0.0f;
     for (std::size_t v = i * per_slice; v < (i + 1) * per_slice; ++v) {
-      hottest = std::max({hottest, before_[v], after_[v]});
+      const auto in_slice = static_cast<int>(v - i * per_slice);
+      const glm::vec3 p = shape_.Point(static_cast<int>(i), in_slice / shape_.nz, in_slice % shape_.nz);
+      hottest = std::max(hottest, BurningTemperatureC(scene_, p, std::max(before_[v], after_[v])));
       densest = std::max({densest, ext_before_[v], ext_after_[v]});
     }
     if (hottest >= no_flame_below) {
@@ -282,6 +299,7 @@ Status SmokeSlices::Draw(Renderer& renderer, const FrameContext& frame, float mi
     p->SetUniform("u_fire_reach", FireReachM(scene_));
     p->SetUniform("u_fire_box_lo", box_lo);
     p->SetUniform("u_fire_box_hi", box_hi);
+    p->SetUniform("u_ambient_c", scene_.ambient_c);
     p->SetUniform("u_flow", glm::vec3(frame.flow_m_s, 0.0f, 0.0f));
     p->SetUniform("u_section_normal", frame.section_normal);
     p->SetUniform("u_section_position", frame.section_position_m);
@@ -296,6 +314,9 @@ Status SmokeSlices::Draw(Renderer& renderer, const FrameContext& frame, float mi
   flame.SetUniform("u_time_s", frame.time_s);
   flame.SetUniform("u_flame_scale", FlameScaleM(scene_));
   flame.SetUniform("u_emission", frame.flame_emission);
+  flame.SetUniform("u_fire_box_lo", box_lo);
+  flame.SetUniform("u_fire_box_hi", box_hi);
+  flame.SetUniform("u_ambient_c", scene_.ambient_c);
   DrawState state;
   state.depth_write = false;
   state.blend = frame.transparent_blend;

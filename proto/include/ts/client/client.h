@@ -73,6 +73,8 @@ struct ExperimentMetadata {
   std::array<double, 3> fire_base_centre_m{};  // centre of the fire box's base
   std::array<double, 3> fire_size_m{};
   std::optional<double> peak_hrr_kw;
+  std::vector<double> hrr_times_s;  // the heat release over time (signal "hrr_kw"), s; empty: none
+  std::vector<float> hrr_kw;        // kW, one per time (NaN: missing)
   std::string ventilation_kind, ventilation_direction;
   std::optional<double> ventilation_velocity_m_s;
   double fire_temperature_c = 400, visibility_factor = 3, max_visibility_m = 30;

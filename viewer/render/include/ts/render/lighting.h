@@ -3,12 +3,14 @@
 // Pure functions, thread-safe.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "ts/render/temperature_grid.h"
+#include "ts/render/tunnel_scene.h"
 
 namespace ts::render {
 
@@ -19,9 +21,23 @@ namespace ts::render {
 std::vector<float> LampIntensities(std::span<const glm::vec3> lamps, const TemperatureGrid& grid,
                                    std::span<const float> extinction);
 
-// The fire light's flicker at `time_s`: a sum of incommensurate sines, in [0.7, 1], never the same
-// twice within a few seconds.
-float FireFlicker(float time_s);
+// The fire light's flicker at `time_s`: a sum of incommensurate sines around `frequency_hz` (the
+// fire's puffing, PuffingFrequencyHz), in [0.7, 1], never the same twice within a few periods.
+float FireFlicker(float time_s, float frequency_hz);
+
+// The puffing frequency of a pool fire the size of the fire box (Hz): f = 1.5 / sqrt(D), D (m) the
+// diameter of a circle of the box's floor area (Cetegen & Ahmed 1993). A model fire puffs faster,
+// as Froude scaling of its time says. 1.5 Hz for a box of no area.
+float PuffingFrequencyHz(const TunnelScene& scene);
+
+// A measured heat release (kW) at `time_s`: linear between the known samples on either side
+// (missing ones, NaN, skipped), held at the ends; nullopt when no sample is known or the two
+// spans differ in length.
+std::optional<double> HeatReleaseAt(std::span<const double> times_s, std::span<const float> kw, double time_s);
+
+// The fire's strength at `time_s`, 0..1: HeatReleaseAt of the scene's curve over the largest
+// value of the record; nullopt without a curve (no known value, or a peak of 0 kW or less).
+std::optional<float> HeatReleaseShare(const TunnelScene& scene, double time_s);
 
 // Which way the smoke goes from the fire at x = `fire_x`: +1 when the gas downstream in +x is
 // hotter than upstream (mean excess over ambient within `reach_m`), -1 for the reverse, 0 when the

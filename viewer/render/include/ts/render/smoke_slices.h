@@ -52,6 +52,12 @@ std::vector<int> BackToFront(std::span<const float> slice_x, float eye_x);
 // is the flame texture's and not the grid's (flame.frag, smoke.frag use the same).
 inline constexpr float kFlameOnsetC = 60.0f;
 
+// The temperature (degC) as the flames and Algorithm 1 count it at `p` (burning.glsl, the same
+// formula): over the burning fuel (the fire box's footprint, faded over a quarter of its width
+// around it) the rise above ambient counts 2.5 times, so that the gas there burns from 40 % of the
+// threshold's rise; elsewhere `t_c` itself.
+float BurningTemperatureC(const TunnelScene& scene, const glm::vec3& p, float t_c);
+
 // How far the fire's light reaches into the smoke (m; it falls to half there): half the fire box's
 // length or 0.6 of the tunnel's height, the larger, so that only the smoke near the fire is tinted.
 float FireReachM(const TunnelScene& scene);

@@ -19,6 +19,11 @@ struct TunnelScene {
   float display_max_c = 1000.0f;
   float smoke_opacity_scale = 4.0f;    // opacity per unit of (T - ambient) / display span
   float ventilation_m_s = 0.0f;        // the ventilation's speed (m/s, >= 0; 0 unknown or none)
+  // The measured heat release over time (s, kW; NaN missing), where the experiment has one: the
+  // fire's light and flames follow it (lighting.h FireStrength). Empty: they follow the gas
+  // temperature over the fire instead.
+  std::vector<double> hrr_times_s;
+  std::vector<float> hrr_kw;
 };
 
 // Metres of this tunnel per metre of a full-scale road tunnel: 1 for a tunnel at least 5 m high,
