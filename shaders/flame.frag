@@ -50,7 +50,7 @@ void main() {
   colour = mix(colour, vec3(1.0, 0.6, 0.12), smoothstep(0.6, 1.0, t));
   // Each slice stands for its slab: thin slabs glow less, so that the total does not follow the
   // grid; a dozen slabs of a metre or more add up to full brightness.
-  float slab = 0.18 * (1.0 - exp(-u_slice_spacing / 1.0)) * u_depth_scale;
+  float slab = 0.35 * (1.0 - exp(-u_slice_spacing / 1.0)) * u_depth_scale;
   // Premultiplied light, covering half as much as it adds (Blend::kGlow).
   float a = intensity * slab;
   o_colour = vec4(colour * a, 0.5 * a);
