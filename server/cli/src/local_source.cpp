@@ -43,22 +43,13 @@ Result<std::unique_ptr<Loaded>> Load(const store::ExperimentStore& store, const 
   return loaded;
 }
 
-// The first sample time of any sensor (0 for an empty record): the default departure, as the
-// server's (GetMetadataReply.start_time_s).
-double RecordStart(const core::Experiment& e) {
-  double start = INFINITY;
-  for (const auto& s : e.sensors)
-    if (!s.series.times_s.empty()) start = std::min(start, s.series.times_s.front());
-  return std::isfinite(start) ? start : 0.0;
-}
-
 Result<core::DoseQuery> DoseQueryFor(const DoseQuestion& q, const core::Experiment& e) {
   for (std::size_t i = 0; i < q.route.size(); ++i)
     TS_RETURN_IF_ERROR(CheckInside(e.info.tunnel, q.route[i].position, "waypoint " + std::to_string(i + 1)));
   core::DoseQuery query;
   query.route = q.route;
   query.speed_m_s = q.speed_m_s;
-  query.start_time_s = q.start_time_s ? *q.start_time_s : RecordStart(e);
+  query.start_time_s = q.start_time_s ? *q.start_time_s : core::RecordSpan(e).min;
   query.dose = q.dose;
   query.rule = q.rule;
   query.band = q.band_sigmas.has_value();

@@ -494,12 +494,7 @@ Result<std::vector<double>> DelaunayInterpolator::Evaluate(std::span<const Vec3>
 }
 
 Result<ScalarField> DelaunayInterpolator::Evaluate(const GridSpec& grid) const {
-  return internal::GuardAllocation([&]() -> Result<ScalarField> {
-    TS_RETURN_IF_ERROR(internal::CheckGrid(grid));
-    ScalarField field{grid, std::vector<float>(grid.size())};
-    TS_RETURN_IF_ERROR(Evaluate(grid, field.values));
-    return field;
-  });
+  return internal::EvaluateField(grid, [this](const GridSpec& g, std::span<float> out) { return Evaluate(g, out); });
 }
 
 Status DelaunayInterpolator::Evaluate(const GridSpec& grid, std::span<float> out) const {

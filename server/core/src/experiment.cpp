@@ -1,6 +1,8 @@
 #include "ts/core/experiment.h"
 
+#include <algorithm>
 #include <array>
+#include <limits>
 #include <utility>
 
 namespace ts::core {
@@ -83,6 +85,18 @@ bool KindMeasures(SensorKind kind, Quantity q) {
 bool Tunnel::Contains(const Vec3& p, double tol) const {
   return p.x >= -tol && p.x <= length_m + tol && p.y >= -width_m / 2 - tol && p.y <= width_m / 2 + tol &&
          p.z >= -tol && p.z <= height_m + tol;
+}
+
+Range RecordSpan(const Experiment& experiment) {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  for (const Sensor& s : experiment.sensors) {
+    if (s.series.times_s.empty()) continue;
+    lo = std::min(lo, s.series.times_s.front());
+    hi = std::max(hi, s.series.times_s.back());
+  }
+  if (lo > hi) return {0, 0};
+  return {lo, hi};
 }
 
 }  // namespace ts::core

@@ -56,4 +56,16 @@ auto GuardAllocation(Body&& body) -> decltype(body()) {
   }
 }
 
+// A whole field over `grid`, filled by `fill(grid, out)` (an interpolator's Evaluate into a span):
+// the grid checked, the values allocated, an allocation failure kResourceExhausted.
+template <typename Fill>
+Result<ScalarField> EvaluateField(const GridSpec& grid, Fill&& fill) {
+  return GuardAllocation([&]() -> Result<ScalarField> {
+    TS_RETURN_IF_ERROR(CheckGrid(grid));
+    ScalarField field{grid, std::vector<float>(grid.size())};
+    TS_RETURN_IF_ERROR(fill(grid, std::span<float>(field.values)));
+    return field;
+  });
+}
+
 }  // namespace ts::core::internal

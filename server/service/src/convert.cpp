@@ -126,7 +126,7 @@ v1::GetMetadataReply ToMetadataReply(const core::Experiment& experiment, const c
     out.set_min(range.min);
     out.set_max(range.max);
   }
-  const core::Range span = RecordSpan(experiment);
+  const core::Range span = core::RecordSpan(experiment);
   r.set_start_time_s(span.min);
   r.set_end_time_s(span.max);
   for (double t : KeyframeTimes(experiment)) r.add_keyframe_times_s(t);

@@ -110,7 +110,7 @@ Checked<DoseSpec> ToWalk(const google::protobuf::RepeatedPtrField<v1::RouteWaypo
   if (auto* e = std::get_if<RequestError>(&interpolation)) return std::move(*e);
   spec.method = std::get<core::InterpolationMethod>(interpolation);
   q.max_steps = kMaxRouteSteps;
-  q.start_time_s = RecordSpan(experiment).min;
+  q.start_time_s = core::RecordSpan(experiment).min;
   return spec;
 }
 

@@ -18,19 +18,6 @@ Status CheckSeries(const core::Series& series, const std::string& what) {
                                  std::to_string(series.values.size()) + " values");
 }
 
-// The span of sample times over every sensor (signals are not sensors); 0, 0 without samples.
-std::pair<double, double> SensorTimeSpan(const core::Experiment& e) {
-  bool any = false;
-  double start = 0, end = 0;
-  for (const core::Sensor& s : e.sensors) {
-    if (s.series.times_s.empty()) continue;
-    start = any ? std::min(start, s.series.times_s.front()) : s.series.times_s.front();
-    end = any ? std::max(end, s.series.times_s.back()) : s.series.times_s.back();
-    any = true;
-  }
-  return {start, end};
-}
-
 // Writes each distinct time column once per experiment and hands out its row id.
 class TimebaseWriter {
  public:
@@ -59,7 +46,7 @@ class TimebaseWriter {
 };
 
 Result<std::int64_t> InsertExperimentRow(sqlite::Connection& db, const core::ExperimentInfo& info,
-                                         std::pair<double, double> span, std::int64_t imported_at,
+                                         core::Range span, std::int64_t imported_at,
                                          const std::string& context) {
   auto stmt = db.Prepare(
       "INSERT INTO experiments (name, title, description, source, scale, scale_factor, tunnel_length_m, "
@@ -95,8 +82,8 @@ Result<std::int64_t> InsertExperimentRow(sqlite::Connection& db, const core::Exp
   TS_RETURN_IF_ERROR(s.BindDouble(22, info.thresholds.visibility_factor));
   TS_RETURN_IF_ERROR(s.BindDouble(23, info.thresholds.max_visibility_m));
   TS_RETURN_IF_ERROR(s.BindInt(24, imported_at));
-  TS_RETURN_IF_ERROR(s.BindDouble(25, span.first));
-  TS_RETURN_IF_ERROR(s.BindDouble(26, span.second));
+  TS_RETURN_IF_ERROR(s.BindDouble(25, span.min));
+  TS_RETURN_IF_ERROR(s.BindDouble(26, span.max));
   TS_RETURN_IF_ERROR(s.Run());
   return db.LastInsertRowId();
 }
@@ -227,7 +214,7 @@ Result<bool> NameTaken(sqlite::Connection& db, const std::string& name, const st
 }
 
 Result<std::int64_t> InsertExperimentHeader(sqlite::Connection& db, const core::ExperimentInfo& info,
-                                            std::pair<double, double> span, std::int64_t imported_at_unix_s,
+                                            core::Range span, std::int64_t imported_at_unix_s,
                                             const std::string& context) {
   auto id = InsertExperimentRow(db, info, span, imported_at_unix_s, context);
   if (!id.ok()) return id.status();
@@ -244,7 +231,7 @@ Status InsertExperiment(sqlite::Connection& db, const core::Experiment& experime
   if (!taken.ok()) return taken.status();
   if (*taken) return Status::AlreadyExists("experiment " + Quoted(info.name) + " already exists");
 
-  auto id = InsertExperimentHeader(db, info, SensorTimeSpan(experiment), imported_at_unix_s, context);
+  auto id = InsertExperimentHeader(db, info, core::RecordSpan(experiment), imported_at_unix_s, context);
   if (!id.ok()) return id.status();
 
   auto insert_timebase = PrepareTimebaseInsert(db, context);

@@ -36,7 +36,7 @@ Status BindSensorColumns(sqlite::Statement& s, std::int64_t experiment_id, const
 // and its ranges and derivation constants; the new experiment's id. Errors as InsertExperiment's.
 // REQUIRES: a write transaction is open on `db`.
 Result<std::int64_t> InsertExperimentHeader(sqlite::Connection& db, const core::ExperimentInfo& info,
-                                            std::pair<double, double> span, std::int64_t imported_at_unix_s,
+                                            core::Range span, std::int64_t imported_at_unix_s,
                                             const std::string& context);
 
 // Inserts `experiment`. kAlreadyExists when its name is taken; a schema rule it breaks (a duplicated

@@ -172,7 +172,7 @@ v1::Envelope StreamConnection::OpenScene(const v1::OpenSceneRequest& request, Af
   auto model = core_->models.Get(*experiment, plan.method);
   if (!model.ok()) return Error(model.status(), "spec.experiment");  // its [derivation] table
 
-  const core::Range span = service::RecordSpan(**experiment);
+  const core::Range span = core::RecordSpan(**experiment);
   std::vector<double> times = service::KeyframeTimes(**experiment);
 
   std::lock_guard lock(mu_);
@@ -359,7 +359,7 @@ v1::Envelope StreamConnection::JoinSession(const v1::JoinSessionRequest& request
       }
       return Error(experiment.status(), "experiment");
     }
-    const core::Range span = service::RecordSpan(**experiment);
+    const core::Range span = core::RecordSpan(**experiment);
     record = SessionRecord{span.min, span.max, service::KeyframeTimes(**experiment)};
   }
   auto joined =

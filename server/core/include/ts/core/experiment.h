@@ -124,4 +124,9 @@ struct Experiment {
   std::vector<Signal> signals;
 };
 
+// The record's time span: the first and last sample time of any sensor (signals are not sensors);
+// {0, 0} when no sensor has a sample. What the store keeps as start/end, the metadata reports and
+// the default departure of a dose is.
+Range RecordSpan(const Experiment& experiment);
+
 }  // namespace ts::core

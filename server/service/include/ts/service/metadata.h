@@ -1,5 +1,5 @@
-// Facts about an experiment that the metadata reply carries beyond its stored info: the time span
-// of the record and the keyframe times (the data's own sample times). Pure, thread-safe.
+// Facts about an experiment that the metadata reply carries beyond its stored info: the keyframe
+// times (the data's own sample times); the record's span is core::RecordSpan. Pure, thread-safe.
 #pragma once
 
 #include <vector>
@@ -7,9 +7,6 @@
 #include "ts/core/experiment.h"
 
 namespace ts::service {
-
-// [first, last] sample time over every sensor's series; {0, 0} when there is no sample at all.
-core::Range RecordSpan(const core::Experiment& experiment);
 
 // The sorted, distinct union of the sample times of the sensors that feed the temperature field:
 // the times at which a frame is exact rather than interpolated in time.
