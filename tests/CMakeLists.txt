@@ -15,6 +15,7 @@ function(ts_add_test_binary name)
 endfunction()
 
 add_subdirectory(support)
+add_subdirectory(unit/json)
 add_subdirectory(unit/core)
 add_subdirectory(unit/import)
 add_subdirectory(unit/store)

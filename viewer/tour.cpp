@@ -5,15 +5,10 @@
 #include <fstream>
 #include <sstream>
 
-#include <google/protobuf/struct.pb.h>
-#include <google/protobuf/util/json_util.h>
-
 #include "json_fields.h"
 
 namespace ts::viewer {
 namespace {
-
-using google::protobuf::Value;
 
 glm::vec3 CatmullRom(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2, const glm::vec3& p3, float u) {
   const float u2 = u * u, u3 = u2 * u;
@@ -53,28 +48,23 @@ TourPose Tour::At(double at_s) const {
 }
 
 Result<Tour> ParseTour(std::string_view text, const std::string& name) {
-  google::protobuf::Struct root;
-  auto parsed = google::protobuf::util::JsonStringToMessage(std::string(text), &root);
-  if (!parsed.ok()) {
-    return Status::InvalidArgument(name + ": not a JSON object: " + std::string(parsed.message()));
-  }
+  Result<JsonDocument> document = ParseJsonObject(text, name);
+  if (!document.ok()) return document.status();
+  const Json& root = document->root();
   FieldReader read(name);
   Tour tour;
   auto fps = read.Number(root, "fps", "fps");
   if (!fps.ok()) return fps.status();
   if (!(*fps > 0 && *fps <= 240)) return read.Error("fps", "must be above 0 and at most 240");
   tour.fps = *fps;
-  auto list = root.fields().find("keyframes");
-  if (list == root.fields().end()) return read.Error("keyframes", "missing");
-  if (list->second.kind_case() != Value::kListValue || list->second.list_value().values_size() == 0) {
-    return read.Error("keyframes", "not a non-empty array");
-  }
-  const auto& values = list->second.list_value().values();
-  for (int i = 0; i < values.size(); ++i) {
+  const auto list = root.find("keyframes");
+  if (list == root.end()) return read.Error("keyframes", "missing");
+  if (!list->is_array() || list->empty()) return read.Error("keyframes", "not a non-empty array");
+  for (std::size_t i = 0; i < list->size(); ++i) {
     const std::string at = "keyframes[" + std::to_string(i) + "]";
-    if (values[i].kind_case() != Value::kStructValue) return read.Error(at, "not an object");
-    const auto& object = values[i].struct_value();
-    for (const auto& [key, value] : object.fields()) {
+    const Json& object = (*list)[i];
+    if (!object.is_object()) return read.Error(at, "not an object");
+    for (const auto& [key, value] : object.items()) {
       if (key != "at_s" && key != "t_s" && key != "position" && key != "look_at") {
         return read.Error(at + "." + key, "unknown field (at_s, t_s, position, look_at)");
       }
@@ -95,7 +85,7 @@ Result<Tour> ParseTour(std::string_view text, const std::string& name) {
     }
     tour.keyframes.push_back({*at_s, *t_s, *position, *look_at});
   }
-  for (const auto& [key, value] : root.fields()) {
+  for (const auto& [key, value] : root.items()) {
     if (key != "fps" && key != "keyframes") return read.Error(key, "unknown field (fps, keyframes)");
   }
   return tour;

@@ -1,37 +1,19 @@
 #include "tour_writer.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <fstream>
 #include <system_error>
 
+#include "json_fields.h"
+
 namespace ts::viewer {
-namespace {
-
-std::string Number(double value) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
-
-}  // namespace
-
-std::string JsonVec3(const glm::vec3& v) {
-  char text[96];
-  std::snprintf(text, sizeof text, "[%.9g, %.9g, %.9g]", static_cast<double>(v.x), static_cast<double>(v.y),
-                static_cast<double>(v.z));
-  return text;
-}
 
 std::string TourJson(const Tour& tour) {
-  std::string json = "{\"fps\": " + Number(tour.fps) + ", \"keyframes\": [";
-  for (std::size_t i = 0; i < tour.keyframes.size(); ++i) {
-    const TourKeyframe& k = tour.keyframes[i];
-    json += i == 0 ? "\n  " : ",\n  ";
-    json += "{\"at_s\": " + Number(k.at_s) + ", \"t_s\": " + Number(k.t_s) + ", \"position\": " + JsonVec3(k.position) +
-            ", \"look_at\": " + JsonVec3(k.look_at) + "}";
-  }
-  return json + "\n]}\n";
+  Json keyframes = Json::array();
+  for (const TourKeyframe& k : tour.keyframes)
+    keyframes.push_back(
+        {{"at_s", k.at_s}, {"t_s", k.t_s}, {"position", JsonVec3(k.position)}, {"look_at", JsonVec3(k.look_at)}});
+  return JsonFileText({{"fps", tour.fps}, {"keyframes", std::move(keyframes)}});
 }
 
 Status WriteFileWhole(const std::filesystem::path& path, const std::string& text) {

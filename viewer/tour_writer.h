@@ -12,12 +12,9 @@
 
 namespace ts::viewer {
 
-// `tour` as JSON. Positions are written with every digit a float has, so ParseTour gives back
-// equal keyframes.
+// `tour` as JSON. Positions are written with the digits that read back to the same floats, so
+// ParseTour gives back equal keyframes.
 std::string TourJson(const Tour& tour);
-
-// A JSON array [x, y, z] with every digit a float has.
-std::string JsonVec3(const glm::vec3& v);
 
 // Writes TourJson(tour) to `path` (its folder made when missing). kIoError naming the file.
 // kInvalidArgument when the tour has no keyframes.

@@ -1,79 +1,43 @@
 #include "viewpoints.h"
 
-#include <cstdio>
 #include <fstream>
 #include <sstream>
-
-#include <google/protobuf/struct.pb.h>
-#include <google/protobuf/util/json_util.h>
 
 #include "json_fields.h"
 #include "tour_writer.h"
 
 namespace ts::viewer {
-namespace {
-
-using google::protobuf::Value;
-
-// A JSON string literal of `text` (names are plain, but quotes and control bytes are escaped).
-std::string Quoted(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\', out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-}  // namespace
 
 std::filesystem::path DefaultViewpointsFile(const std::string& experiment) {
   return std::filesystem::path("var") / ("viewpoints-" + experiment + ".json");
 }
 
 std::string ViewpointsJson(const Viewpoints& viewpoints) {
-  std::string json = "{\"experiment\": " + Quoted(viewpoints.experiment) + ", \"viewpoints\": [";
-  bool first = true;
+  Json list = Json::array();
   for (int i = 0; i < kViewpointSlots; ++i) {
     const auto& v = viewpoints.slots[static_cast<std::size_t>(i)];
     if (!v) continue;
-    char t[40];
-    std::snprintf(t, sizeof t, "%.17g", v->t_s);
-    json += first ? "\n  " : ",\n  ";
-    first = false;
-    json += "{\"slot\": " + std::to_string(i + 1) + ", \"position\": " + JsonVec3(v->position) +
-            ", \"look_at\": " + JsonVec3(v->look_at) + ", \"t_s\": " + t + "}";
+    list.push_back(
+        {{"slot", i + 1}, {"position", JsonVec3(v->position)}, {"look_at", JsonVec3(v->look_at)}, {"t_s", v->t_s}});
   }
-  return json + "\n]}\n";
+  return JsonFileText({{"experiment", viewpoints.experiment}, {"viewpoints", std::move(list)}});
 }
 
 Result<Viewpoints> ParseViewpoints(std::string_view text, const std::string& name) {
-  google::protobuf::Struct root;
-  auto parsed = google::protobuf::util::JsonStringToMessage(std::string(text), &root);
-  if (!parsed.ok()) return Status::InvalidArgument(name + ": not a JSON object: " + std::string(parsed.message()));
+  Result<JsonDocument> document = ParseJsonObject(text, name);
+  if (!document.ok()) return document.status();
+  const Json& root = document->root();
   FieldReader read(name);
   Viewpoints viewpoints;
-  auto experiment = root.fields().find("experiment");
-  if (experiment == root.fields().end() || experiment->second.kind_case() != Value::kStringValue) {
-    return read.Error("experiment", "missing or not a string");
-  }
-  viewpoints.experiment = experiment->second.string_value();
-  auto list = root.fields().find("viewpoints");
-  if (list == root.fields().end() || list->second.kind_case() != Value::kListValue) {
-    return read.Error("viewpoints", "missing or not an array");
-  }
-  const auto& values = list->second.list_value().values();
-  for (int i = 0; i < values.size(); ++i) {
+  const auto experiment = root.find("experiment");
+  if (experiment == root.end() || !experiment->is_string()) return read.Error("experiment", "missing or not a string");
+  viewpoints.experiment = experiment->get<std::string>();
+  const auto list = root.find("viewpoints");
+  if (list == root.end() || !list->is_array()) return read.Error("viewpoints", "missing or not an array");
+  for (std::size_t i = 0; i < list->size(); ++i) {
     const std::string at = "viewpoints[" + std::to_string(i) + "]";
-    if (values[i].kind_case() != Value::kStructValue) return read.Error(at, "not an object");
-    const auto& object = values[i].struct_value();
+    const Json& object = (*list)[i];
+    if (!object.is_object()) return read.Error(at, "not an object");
     auto slot = read.Number(object, "slot", at + ".slot");
     if (!slot.ok()) return slot.status();
     if (*slot < 1 || *slot > kViewpointSlots || *slot != static_cast<int>(*slot)) {

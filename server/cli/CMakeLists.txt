@@ -3,7 +3,8 @@
 add_library(ts_cli_lib STATIC
   src/arguments.cpp
   src/catalog_output.cpp
-  src/json_writer.cpp
+  src/json_text.cpp
+  src/json_values.cpp
   src/text_format.cpp
   src/local_commands.cpp
   src/local_source.cpp
@@ -15,7 +16,8 @@ add_library(ts_cli_lib STATIC
   src/write_output.cpp
 )
 target_include_directories(ts_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ts_cli_lib PUBLIC ts::import ts::bundle_source ts::store ts::core ts::client PRIVATE ts_warnings)
+target_link_libraries(ts_cli_lib PUBLIC ts::import ts::bundle_source ts::store ts::core ts::client ts::json
+                                 PRIVATE ts_warnings)
 
 add_executable(tunnelsight src/main.cpp)
 target_link_libraries(tunnelsight PRIVATE ts_cli_lib ts_warnings)

@@ -42,6 +42,10 @@ TEST(TourTest, ErrorsNameTheFileAndField) {
                 .find("keyframes[0].zoom: unknown field"),
             std::string::npos);
   EXPECT_NE(bad("{nope").find("t.json: not a JSON object"), std::string::npos);
+  // Text that is not JSON: where it goes wrong; JSON that is not an object: no more to say.
+  EXPECT_EQ(bad("{\"fps\": 30,\n nope").rfind("t.json: not a JSON object: 2:2: syntax error", 0), 0u)
+      << bad("{\"fps\": 30,\n nope");
+  EXPECT_EQ(bad("[1]"), "t.json: not a JSON object");
 }
 
 TEST(WalkTest, RecordsMovesAndTimeAndRestartsWhenTimeGoesBack) {

@@ -2,6 +2,7 @@
 // window writes (a flown tour read back by tour.h's parser, saved viewpoints). No server, no GL.
 #include <array>
 #include <filesystem>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -128,6 +129,16 @@ TEST(TourWriterTest, AFlownTourReadsBackWithEqualKeyframes) {
     EXPECT_EQ(a.look_at, b.look_at);
   }
   EXPECT_FALSE(WriteTour(Tour{}, dir.path() / "empty.json").ok());
+}
+
+TEST(TourWriterTest, WritesTheShortestDigitsThatReadBackToTheFloats) {
+  Tour tour;
+  tour.keyframes.push_back({0, 600.25, {1.1f, -2.3f, 1.7f}, {11.1f, -2.0f, 1.9f}});
+  const std::string text = TourJson(tour);
+  EXPECT_NE(text.find("1.1,"), std::string::npos) << text;
+  EXPECT_NE(text.find("600.25"), std::string::npos) << text;
+  EXPECT_EQ(text.find("0000"), std::string::npos) << text;  // no float widened to its double's digits
+  EXPECT_EQ(text.back(), '\n');
 }
 
 TEST(ViewpointsTest, SavedViewpointsReadBackAndABadFileIsNamed) {

@@ -5,8 +5,10 @@
 #include <cstdio>
 #include <map>
 
-#include "json_writer.h"
+#include "json_text.h"
+#include "json_values.h"
 #include "text_format.h"
+#include "ts/json.h"
 
 namespace ts::cli {
 namespace {
@@ -20,35 +22,43 @@ std::string_view CalibrationStatus(const core::QuantityCalibration& c) {
   return c.whole.slope_fitted ? "calibrated" : "default-slope";
 }
 
-void FitJson(JsonWriter& w, const core::CorrelationFit& f) {
-  w.BeginObject().Key("intercept").Number(f.correlation.intercept).Key("slope").Number(f.correlation.slope);
-  w.Key("along_x_per_m").Number(f.correlation.along_x).Key("x_ref_m").Number(f.correlation.x_ref_m);
-  w.Key("slope_fitted").Bool(f.slope_fitted).Key("along_x_fitted").Bool(f.along_x_fitted);
-  w.Key("slope_clamped").Bool(f.slope_clamped).Key("samples").Int(static_cast<long long>(f.samples));
-  w.Key("rms_residual").Number(f.rms_residual).Key("value_spread").Number(f.value_spread);
+Json FitJson(const core::CorrelationFit& f) {
+  return {{"intercept", f.correlation.intercept},
+          {"slope", f.correlation.slope},
+          {"along_x_per_m", f.correlation.along_x},
+          {"x_ref_m", f.correlation.x_ref_m},
+          {"slope_fitted", f.slope_fitted},
+          {"along_x_fitted", f.along_x_fitted},
+          {"slope_clamped", f.slope_clamped},
+          {"samples", static_cast<long long>(f.samples)},
+          {"rms_residual", f.rms_residual},
+          {"value_spread", f.value_spread}};
 }
 
-void CalibrationJson(JsonWriter& w, const std::vector<core::QuantityCalibration>& calibration) {
-  w.Key("calibration").BeginArray();
+Json CalibrationJson(const std::vector<core::QuantityCalibration>& calibration) {
+  Json list = Json::array();
   for (const auto& c : calibration) {
-    w.BeginObject().Key("quantity").String(core::MeasuredQuantityName(c.quantity));
-    w.Key("unit").String(core::MeasuredQuantityUnit(c.quantity)).Key("slope_unit").String(core::SlopeUnit(c.quantity));
-    w.Key("has_sensors").Bool(c.has_sensors).Key("status").String(CalibrationStatus(c));
-    w.Key("default").BeginObject().Key("intercept").Number(c.default_correlation.intercept);
-    w.Key("slope").Number(c.default_correlation.slope).EndObject();
-    w.Key("whole");
-    FitJson(w, c.whole);
-    w.EndObject().Key("windows").BeginArray();
+    Json windows = Json::array();
     for (const auto& win : c.windows) {
-      FitJson(w, win.fit);
-      w.Key("t_begin_s").Number(win.t_begin_s).Key("t_end_s").Number(win.t_end_s).EndObject();
+      Json window = FitJson(win.fit);
+      window["t_begin_s"] = win.t_begin_s;
+      window["t_end_s"] = win.t_end_s;
+      windows.push_back(std::move(window));
     }
-    w.EndArray().Key("residual_radius_m");
-    std::isfinite(c.residual_radius_m) ? w.Number(c.residual_radius_m) : w.Null();  // null: everywhere
-    w.Key("residual_loo_rms").Number(c.residual_loo_rms);
-    w.Key("residual_loo_samples").Int(static_cast<long long>(c.residual_loo_samples)).EndObject();
+    list.push_back({{"quantity", core::MeasuredQuantityName(c.quantity)},
+                    {"unit", core::MeasuredQuantityUnit(c.quantity)},
+                    {"slope_unit", core::SlopeUnit(c.quantity)},
+                    {"has_sensors", c.has_sensors},
+                    {"status", CalibrationStatus(c)},
+                    {"default",
+                     {{"intercept", c.default_correlation.intercept}, {"slope", c.default_correlation.slope}}},
+                    {"whole", FitJson(c.whole)},
+                    {"windows", std::move(windows)},
+                    {"residual_radius_m", c.residual_radius_m},  // infinite, so null: everywhere
+                    {"residual_loo_rms", c.residual_loo_rms},
+                    {"residual_loo_samples", static_cast<long long>(c.residual_loo_samples)}});
   }
-  w.EndArray();
+  return list;
 }
 
 void CalibrationText(const std::vector<core::QuantityCalibration>& calibration, std::ostream& out) {
@@ -89,45 +99,48 @@ void CalibrationText(const std::vector<core::QuantityCalibration>& calibration, 
 
 void WriteInfoJson(const ExperimentDescription& d, std::ostream& out) {
   const auto& i = d.info;
-  JsonWriter w;
-  w.BeginObject();
-  w.Key("name").String(i.name).Key("title").String(i.title).Key("description").String(i.description);
-  w.Key("source").String(i.source).Key("scale").String(i.scale).Key("scale_factor").Number(i.scale_factor);
-  w.Key("tunnel").BeginObject().Key("length_m").Number(i.tunnel.length_m).Key("width_m").Number(i.tunnel.width_m);
-  w.Key("height_m").Number(i.tunnel.height_m).Key("cross_section").String(i.tunnel.cross_section).EndObject();
-  w.Key("fire").BeginObject().Key("base_centre_m").BeginArray().Number(i.fire.base_centre.x);
-  w.Number(i.fire.base_centre.y).Number(i.fire.base_centre.z).EndArray();
-  w.Key("size_m").BeginArray().Number(i.fire.size_m.x).Number(i.fire.size_m.y).Number(i.fire.size_m.z).EndArray();
-  w.Key("peak_hrr_kw");
-  i.fire.peak_hrr_kw ? w.Number(*i.fire.peak_hrr_kw) : w.Null();
-  w.EndObject();
-  w.Key("ventilation").BeginObject().Key("kind").String(i.ventilation.kind).Key("velocity_m_s");
-  i.ventilation.velocity_m_s ? w.Number(*i.ventilation.velocity_m_s) : w.Null();
-  w.Key("direction").String(i.ventilation.direction).EndObject();
-  w.Key("thresholds").BeginObject().Key("fire_temperature_c").Number(i.thresholds.fire_temperature_c);
-  w.Key("visibility_factor").Number(i.thresholds.visibility_factor);
-  w.Key("max_visibility_m").Number(i.thresholds.max_visibility_m).EndObject();
-  w.Key("ranges").BeginObject();
-  for (const auto& [k, r] : i.ranges) w.Key(k).BeginArray().Number(r.min).Number(r.max).EndArray();
-  w.EndObject().Key("derivation").BeginObject();
-  for (const auto& [k, v] : i.derivation) w.Key(k).Number(v);
-  w.EndObject();
-  w.Key("sensor_count").Int(static_cast<long long>(d.sensors.size()));
-  w.Key("sensors").BeginArray();
+  Json ranges = Json::object(), derivation = Json::object(), sensors = Json::array();
+  for (const auto& [k, r] : i.ranges) ranges[k] = Json::array({r.min, r.max});
+  for (const auto& [k, v] : i.derivation) derivation[k] = v;
   for (const auto& s : d.sensors) {
-    w.BeginObject().Key("id").String(s.id).Key("kind").String(s.kind);
-    w.Key("quantity").String(s.quantity).Key("unit").String(s.unit);
-    w.Key("position_m").BeginArray().Number(s.position.x).Number(s.position.y).Number(s.position.z).EndArray();
-    w.Key("sample_count").Int(static_cast<long long>(s.sample_count));
-    w.Key("missing_count").Int(static_cast<long long>(s.missing_count)).EndObject();
+    sensors.push_back({{"id", s.id},
+                       {"kind", s.kind},
+                       {"quantity", s.quantity},
+                       {"unit", s.unit},
+                       {"position_m", PointJson(s.position)},
+                       {"sample_count", static_cast<long long>(s.sample_count)},
+                       {"missing_count", static_cast<long long>(s.missing_count)}});
   }
-  w.EndArray();
-  w.Key("signals").BeginArray();
-  for (const auto& s : d.signals) w.String(s);
-  w.EndArray();
-  CalibrationJson(w, d.calibration);
-  w.EndObject();
-  out << w.str() << "\n";
+  out << JsonText({{"name", i.name},
+                   {"title", i.title},
+                   {"description", i.description},
+                   {"source", i.source},
+                   {"scale", i.scale},
+                   {"scale_factor", i.scale_factor},
+                   {"tunnel",
+                    {{"length_m", i.tunnel.length_m},
+                     {"width_m", i.tunnel.width_m},
+                     {"height_m", i.tunnel.height_m},
+                     {"cross_section", i.tunnel.cross_section}}},
+                   {"fire",
+                    {{"base_centre_m", PointJson(i.fire.base_centre)},
+                     {"size_m", PointJson(i.fire.size_m)},
+                     {"peak_hrr_kw", OrNull(i.fire.peak_hrr_kw)}}},
+                   {"ventilation",
+                    {{"kind", i.ventilation.kind},
+                     {"velocity_m_s", OrNull(i.ventilation.velocity_m_s)},
+                     {"direction", i.ventilation.direction}}},
+                   {"thresholds",
+                    {{"fire_temperature_c", i.thresholds.fire_temperature_c},
+                     {"visibility_factor", i.thresholds.visibility_factor},
+                     {"max_visibility_m", i.thresholds.max_visibility_m}}},
+                   {"ranges", std::move(ranges)},
+                   {"derivation", std::move(derivation)},
+                   {"sensor_count", static_cast<long long>(d.sensors.size())},
+                   {"sensors", std::move(sensors)},
+                   {"signals", d.signals},
+                   {"calibration", CalibrationJson(d.calibration)}})
+      << "\n";
 }
 
 void WriteInfoText(const ExperimentDescription& d, std::ostream& out) {
@@ -180,17 +193,9 @@ void WriteInfoText(const ExperimentDescription& d, std::ostream& out) {
 void PrintList(const std::vector<store::ExperimentSummary>& list, const std::string& where, bool json,
                std::ostream& out) {
   if (json) {
-    JsonWriter w;
-    w.BeginObject().Key("experiments").BeginArray();
-    for (const auto& e : list) {
-      w.BeginObject();
-      w.Key("name").String(e.name).Key("title").String(e.title).Key("scale").String(e.scale);
-      w.Key("sensor_count").Int(e.sensor_count).Key("start_time_s").Number(e.start_time_s);
-      w.Key("end_time_s").Number(e.end_time_s).Key("imported_at_unix_s").Int(e.imported_at_unix_s);
-      w.EndObject();
-    }
-    w.EndArray().EndObject();
-    out << w.str() << "\n";
+    Json experiments = Json::array();
+    for (const auto& e : list) experiments.push_back(SummaryJson(e));
+    out << JsonText({{"experiments", std::move(experiments)}}) << "\n";
     return;
   }
   if (list.empty()) {

@@ -5,44 +5,35 @@
 #include <cstdio>
 #include <string>
 
-#include "json_writer.h"
+#include "json_text.h"
+#include "json_values.h"
 #include "text_format.h"
+#include "ts/json.h"
 
 namespace ts::cli {
-namespace {
 
 using core::Field;
-using core::Vec3;
-
-void Point(JsonWriter& w, const Vec3& p) { w.BeginArray().Number(p.x).Number(p.y).Number(p.z).EndArray(); }
-void OptionalNumber(JsonWriter& w, const std::optional<double>& v) { v ? w.Number(*v) : w.Null(); }
-
-}  // namespace
 
 void PrintProbe(const ProbeQuestion& q, const ProbeAnswer& answer, bool json, std::ostream& out) {
   const core::PointValues& values = answer.values;
   auto source = [&](std::size_t f) { return f < answer.sources.size() ? answer.sources[f] : std::string(); };
   if (json) {
-    JsonWriter w;
-    w.BeginObject().Key("experiment").String(q.experiment).Key("t_s").Number(q.t_s);
-    w.Key("units").BeginObject();
-    for (Field f : q.fields) w.Key(core::FieldName(f)).String(core::FieldUnit(f));
-    w.EndObject().Key("sources").BeginObject();
-    for (std::size_t f = 0; f < q.fields.size(); ++f) w.Key(core::FieldName(q.fields[f])).String(source(f));
-    w.EndObject().Key("points").BeginArray();
-    for (std::size_t p = 0; p < q.points.size(); ++p) {
-      w.BeginObject()
-          .Key("x_m")
-          .Number(q.points[p].x)
-          .Key("y_m")
-          .Number(q.points[p].y)
-          .Key("z_m")
-          .Number(q.points[p].z);
-      for (std::size_t f = 0; f < q.fields.size(); ++f) w.Key(core::FieldName(q.fields[f])).Number(values[f][p]);
-      w.EndObject();
+    Json units = Json::object(), sources = Json::object(), points = Json::array();
+    for (std::size_t f = 0; f < q.fields.size(); ++f) {
+      units[core::FieldName(q.fields[f])] = core::FieldUnit(q.fields[f]);
+      sources[core::FieldName(q.fields[f])] = source(f);
     }
-    w.EndArray().EndObject();
-    out << w.str() << "\n";
+    for (std::size_t p = 0; p < q.points.size(); ++p) {
+      Json point = {{"x_m", q.points[p].x}, {"y_m", q.points[p].y}, {"z_m", q.points[p].z}};
+      for (std::size_t f = 0; f < q.fields.size(); ++f) point[core::FieldName(q.fields[f])] = values[f][p];
+      points.push_back(std::move(point));
+    }
+    out << JsonText({{"experiment", q.experiment},
+                     {"t_s", q.t_s},
+                     {"units", std::move(units)},
+                     {"sources", std::move(sources)},
+                     {"points", std::move(points)}})
+        << "\n";
     return;
   }
   out << q.experiment << " at t = " << Fixed(q.t_s, 1) << " s\n";
@@ -72,14 +63,16 @@ void PrintProbe(const ProbeQuestion& q, const ProbeAnswer& answer, bool json, st
 void PrintVisibility(const VisibilityQuestion& q, const core::VisibilityAnswer& v, bool json, std::ostream& out) {
   const core::RayResult& r = v.ray;
   if (json) {
-    JsonWriter w;
-    w.BeginObject().Key("experiment").String(q.experiment).Key("t_s").Number(q.t_s);
-    w.Key("from").Call([&](JsonWriter& j) { Point(j, q.from); });
-    w.Key("distance_m").Number(r.distance_m).Key("reason").String(core::RayEndName(r.reason));
-    w.Key("end").Call([&](JsonWriter& j) { Point(j, r.end); });
-    w.Key("optical_depth").Number(r.optical_depth).Key("full_scale").Bool(v.scaled_to_full);
-    w.Key("integrator").String(q.options.fixed_step_m > 0 ? "fixed-step" : "exact").EndObject();
-    out << w.str() << "\n";
+    out << JsonText({{"experiment", q.experiment},
+                     {"t_s", q.t_s},
+                     {"from", PointJson(q.from)},
+                     {"distance_m", r.distance_m},
+                     {"reason", core::RayEndName(r.reason)},
+                     {"end", PointJson(r.end)},
+                     {"optical_depth", r.optical_depth},
+                     {"full_scale", v.scaled_to_full},
+                     {"integrator", q.options.fixed_step_m > 0 ? "fixed-step" : "exact"}})
+        << "\n";
     return;
   }
   out << "visibility " << Fixed(r.distance_m, 2) << " m" << (v.scaled_to_full ? " (full scale)" : "") << ", ended by "
@@ -93,38 +86,49 @@ void PrintDose(const DoseQuestion& q, const core::DoseAnswer& answer, bool json,
     return c ? std::optional<double>(c->time_s) : std::nullopt;
   };
   if (json) {
-    JsonWriter w;
-    w.BeginObject().Key("experiment").String(q.experiment);
-    w.Key("fed").Number(d.total.fed()).Key("fed_gas").Number(d.total.gas).Key("fed_co2").Number(d.total.co2);
-    w.Key("fed_heat").Number(d.total.heat).Key("governing").String(core::DoseFactorName(d.total.governing()));
-    w.Key("t_fed_0_3_s").Call([&](JsonWriter& j) { OptionalNumber(j, crossing(d.fed_0_3)); });
-    w.Key("t_fed_1_s").Call([&](JsonWriter& j) { OptionalNumber(j, crossing(d.fed_1)); });
-    w.Key("mode").String(ModeName(q.dose.mode)).Key("full_scale_time").Bool(answer.full_scale_time);
-    w.Key("band");
+    Json band;  // null without a band
     if (answer.band) {
       const core::DoseBand& b = *answer.band;
-      w.BeginObject().Key("sigmas").Number(b.sigmas).Key("fed_low").Number(b.low.fed());
-      w.Key("fed_expected").Number(d.total.fed()).Key("fed_high").Number(b.high.fed());
-      w.Key("earliest_t_fed_0_3_s").Call([&](JsonWriter& j) { OptionalNumber(j, crossing(b.earliest_fed_0_3)); });
-      w.Key("earliest_t_fed_1_s").Call([&](JsonWriter& j) { OptionalNumber(j, crossing(b.earliest_fed_1)); });
-      w.Key("latest_t_fed_0_3_s").Call([&](JsonWriter& j) { OptionalNumber(j, crossing(b.latest_fed_0_3)); });
-      w.Key("latest_t_fed_1_s").Call([&](JsonWriter& j) { OptionalNumber(j, crossing(b.latest_fed_1)); });
-      w.EndObject();
-    } else {
-      w.Null();
+      band = {{"sigmas", b.sigmas},
+              {"fed_low", b.low.fed()},
+              {"fed_expected", d.total.fed()},
+              {"fed_high", b.high.fed()},
+              {"earliest_t_fed_0_3_s", OrNull(crossing(b.earliest_fed_0_3))},
+              {"earliest_t_fed_1_s", OrNull(crossing(b.earliest_fed_1))},
+              {"latest_t_fed_0_3_s", OrNull(crossing(b.latest_fed_0_3))},
+              {"latest_t_fed_1_s", OrNull(crossing(b.latest_fed_1))}};
     }
-    w.Key("steps").BeginArray();
+    Json steps = Json::array();
     for (const auto& s : d.steps) {
       const auto& c = s.conditions;
-      w.BeginObject().Key("t_s").Number(s.at.time_s).Key("x_m").Number(s.at.position.x);
-      w.Key("y_m").Number(s.at.position.y).Key("z_m").Number(s.at.position.z);
-      w.Key("temperature_c").Number(c.temperature_c).Key("o2_pct").Number(c.o2_pct).Key("co_ppm").Number(c.co_ppm);
-      w.Key("co2_pct").Number(c.co2_pct).Key("optical_density_per_m").Number(c.optical_density_per_m);
-      w.Key("visibility_m").Number(c.visibility_m).Key("fed_gas").Number(s.dose.gas).Key("fed_co2").Number(s.dose.co2);
-      w.Key("fed_heat").Number(s.dose.heat).Key("fed").Number(s.dose.fed()).EndObject();
+      steps.push_back({{"t_s", s.at.time_s},
+                       {"x_m", s.at.position.x},
+                       {"y_m", s.at.position.y},
+                       {"z_m", s.at.position.z},
+                       {"temperature_c", c.temperature_c},
+                       {"o2_pct", c.o2_pct},
+                       {"co_ppm", c.co_ppm},
+                       {"co2_pct", c.co2_pct},
+                       {"optical_density_per_m", c.optical_density_per_m},
+                       {"visibility_m", c.visibility_m},
+                       {"fed_gas", s.dose.gas},
+                       {"fed_co2", s.dose.co2},
+                       {"fed_heat", s.dose.heat},
+                       {"fed", s.dose.fed()}});
     }
-    w.EndArray().EndObject();
-    out << w.str() << "\n";
+    out << JsonText({{"experiment", q.experiment},
+                     {"fed", d.total.fed()},
+                     {"fed_gas", d.total.gas},
+                     {"fed_co2", d.total.co2},
+                     {"fed_heat", d.total.heat},
+                     {"governing", core::DoseFactorName(d.total.governing())},
+                     {"t_fed_0_3_s", OrNull(crossing(d.fed_0_3))},
+                     {"t_fed_1_s", OrNull(crossing(d.fed_1))},
+                     {"mode", ModeName(q.dose.mode)},
+                     {"full_scale_time", answer.full_scale_time},
+                     {"band", std::move(band)},
+                     {"steps", std::move(steps)}})
+        << "\n";
     return;
   }
   out << q.experiment << ": FED " << Fixed(d.total.fed(), 4) << " (gas " << Fixed(d.total.gas, 4) << ", co2 "
@@ -172,24 +176,23 @@ void PrintDose(const DoseQuestion& q, const core::DoseAnswer& answer, bool json,
 void PrintSweep(const SweepQuestion& q, const core::SweepAnswer& sweep, bool json, std::ostream& out) {
   const std::string_view mode = ModeName(q.walk.dose.mode);
   if (json) {
-    JsonWriter w;
-    w.BeginObject().Key("experiment").String(q.walk.experiment).Key("mode").String(mode);
-    w.Key("full_scale_time").Bool(sweep.full_scale_time);
-    w.Key("latest_safe_start_s").Call([&](JsonWriter& j) { OptionalNumber(j, sweep.latest_safe_start_s); });
-    w.Key("band").Bool(sweep.band);
-    w.Key("latest_safe_start_high_s").Call([&](JsonWriter& j) { OptionalNumber(j, sweep.latest_safe_start_high_s); });
-    w.Key("departures").BeginArray();
+    Json departures = Json::array();
     for (const auto& d : sweep.departures) {
-      w.BeginObject().Key("start_s").Number(d.start_s);
-      w.Key("t_fed_0_3_s").Call([&](JsonWriter& j) { OptionalNumber(j, d.t_fed_0_3_s); });
-      w.Key("t_fed_1_s").Call([&](JsonWriter& j) { OptionalNumber(j, d.t_fed_1_s); });
-      w.Key("earliest_t_fed_0_3_s").Call([&](JsonWriter& j) { OptionalNumber(j, d.earliest_t_fed_0_3_s); });
-      w.Key("earliest_t_fed_1_s").Call([&](JsonWriter& j) { OptionalNumber(j, d.earliest_t_fed_1_s); });
-      w.Key("latest_safe_start_s").Call([&](JsonWriter& j) { OptionalNumber(j, sweep.latest_safe_start_s); });
-      w.EndObject();
+      departures.push_back({{"start_s", d.start_s},
+                            {"t_fed_0_3_s", OrNull(d.t_fed_0_3_s)},
+                            {"t_fed_1_s", OrNull(d.t_fed_1_s)},
+                            {"earliest_t_fed_0_3_s", OrNull(d.earliest_t_fed_0_3_s)},
+                            {"earliest_t_fed_1_s", OrNull(d.earliest_t_fed_1_s)},
+                            {"latest_safe_start_s", OrNull(sweep.latest_safe_start_s)}});
     }
-    w.EndArray().EndObject();
-    out << w.str() << "\n";
+    out << JsonText({{"experiment", q.walk.experiment},
+                     {"mode", mode},
+                     {"full_scale_time", sweep.full_scale_time},
+                     {"latest_safe_start_s", OrNull(sweep.latest_safe_start_s)},
+                     {"band", sweep.band},
+                     {"latest_safe_start_high_s", OrNull(sweep.latest_safe_start_high_s)},
+                     {"departures", std::move(departures)}})
+        << "\n";
     return;
   }
   out << q.walk.experiment << ": latest safe departure "
@@ -216,17 +219,15 @@ void PrintSeries(const SeriesQuestion& q, const core::Sensor& s, bool json, std:
   const std::size_t missing = static_cast<std::size_t>(
       std::count_if(s.series.values.begin(), s.series.values.end(), [](float v) { return std::isnan(v); }));
   if (json) {
-    JsonWriter w;
-    w.BeginObject().Key("experiment").String(q.experiment).Key("id").String(s.id);
-    w.Key("kind").String(core::KindName(s.kind)).Key("quantity").String(core::QuantityName(s.quantity));
-    w.Key("unit").String(core::UnitOf(s.quantity));
-    w.Key("position_m").Call([&](JsonWriter& j) { Point(j, s.position); });
-    w.Key("times_s").BeginArray();
-    for (double t : s.series.times_s) w.Number(t);
-    w.EndArray().Key("values").BeginArray();
-    for (float v : s.series.values) w.Number(v);  // a missing sample is null
-    w.EndArray().EndObject();
-    out << w.str() << "\n";
+    out << JsonText({{"experiment", q.experiment},
+                     {"id", s.id},
+                     {"kind", core::KindName(s.kind)},
+                     {"quantity", core::QuantityName(s.quantity)},
+                     {"unit", core::UnitOf(s.quantity)},
+                     {"position_m", PointJson(s.position)},
+                     {"times_s", s.series.times_s},
+                     {"values", s.series.values}})  // a missing sample (NaN) is null
+        << "\n";
     return;
   }
   out << q.experiment << " " << s.id << ": " << core::KindName(s.kind) << ", " << core::QuantityName(s.quantity) << " ["

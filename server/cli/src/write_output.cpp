@@ -1,6 +1,7 @@
 #include "write_output.h"
 
-#include "json_writer.h"
+#include "json_text.h"
+#include "json_values.h"
 #include "text_format.h"
 
 namespace ts::cli {
@@ -8,15 +9,7 @@ namespace ts::cli {
 void PrintImported(const store::ExperimentSummary& e, const std::vector<std::string>& notes, const std::string& where,
                    bool json, std::ostream& out) {
   if (json) {
-    JsonWriter w;
-    w.BeginObject().Key("imported").BeginObject();
-    w.Key("name").String(e.name).Key("title").String(e.title).Key("scale").String(e.scale);
-    w.Key("sensor_count").Int(e.sensor_count).Key("start_time_s").Number(e.start_time_s);
-    w.Key("end_time_s").Number(e.end_time_s).Key("imported_at_unix_s").Int(e.imported_at_unix_s);
-    w.EndObject().Key("notes").BeginArray();
-    for (const auto& n : notes) w.String(n);
-    w.EndArray().EndObject();
-    out << w.str() << "\n";
+    out << JsonText({{"imported", SummaryJson(e)}, {"notes", notes}}) << "\n";
     return;
   }
   for (const auto& n : notes) out << "note: " << n << "\n";
@@ -26,9 +19,7 @@ void PrintImported(const store::ExperimentSummary& e, const std::vector<std::str
 
 void PrintDeleted(const std::string& name, bool json, std::ostream& out) {
   if (json) {
-    JsonWriter w;
-    w.BeginObject().Key("deleted").String(name).EndObject();
-    out << w.str() << "\n";
+    out << JsonText({{"deleted", name}}) << "\n";
     return;
   }
   out << "deleted " << name << "\n";

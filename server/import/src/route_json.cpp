@@ -2,10 +2,10 @@
 #include <array>
 #include <optional>
 
-#include "json.h"
 #include "route_formats.h"
 #include "text_file.h"
 #include "ts/import/route.h"
+#include "ts/json.h"
 
 namespace ts::import {
 namespace {
@@ -18,29 +18,33 @@ constexpr JsonLimits kLimits{kMaxRouteBytes, 64, 1'000'000};
 
 class RouteReader {
  public:
-  RouteReader(std::string_view text, std::string_view name) : text_(text), name_(name) {}
+  RouteReader(std::string_view text, std::string_view name, const JsonDocument& document)
+      : text_(text), name_(name), document_(document) {}
 
-  Result<std::vector<core::Waypoint>> Read(const JsonValue& root) {
-    const JsonValue* list = &root;
-    if (root.type() == JsonType::kObject) {
-      list = root.Find("waypoints");
-      if (list == nullptr)
-        return Fail(root.offset(), "missing key waypoints (a route is an array of waypoints or an object holding one)");
+  Result<std::vector<core::Waypoint>> Read() {
+    const Json& root = document_.root();
+    const Json* list = &root;
+    if (root.is_object()) {
+      const auto found = root.find("waypoints");
+      if (found == root.end())
+        return Fail(root, "missing key waypoints (a route is an array of waypoints or an object holding one)");
+      list = &*found;
     }
-    if (list->type() != JsonType::kArray)
-      return Fail(list->offset(), std::string(list == &root ? "" : "key waypoints: ") + "expected an array, got " +
-                                      std::string(JsonTypeName(list->type())));
-    const JsonValue::Array& items = list->array();
-    if (items.empty()) return Fail(list->offset(), "no waypoints");
+    if (!list->is_array())
+      return Fail(*list, std::string(list == &root ? "" : "key waypoints: ") + "expected an array, got " +
+                             std::string(JsonTypeName(*list)));
+    const Json& items = *list;
+    if (items.empty()) return Fail(items, "no waypoints");
     if (items.size() > kMaxRouteWaypoints)
-      return JsonErrorAt(StatusCode::kResourceExhausted, name_, text_, items[kMaxRouteWaypoints].offset(),
+      return JsonErrorAt(StatusCode::kResourceExhausted, name_, text_, document_.offset(items[kMaxRouteWaypoints]),
                          "more than " + std::to_string(kMaxRouteWaypoints) + " waypoints");
 
-    form_ = items.front().type();
-    if (form_ != JsonType::kObject && form_ != JsonType::kArray)
-      return Fail(items.front().offset(), "waypoint 1: expected an object or an array of 3 or 4 numbers, got " +
-                                              std::string(JsonTypeName(form_)));
-    timed_ = form_ == JsonType::kObject ? items.front().Find("t_s") != nullptr : items.front().array().size() == 4;
+    const Json& first = items.front();
+    if (!first.is_object() && !first.is_array())
+      return Fail(first, "waypoint 1: expected an object or an array of 3 or 4 numbers, got " +
+                             std::string(JsonTypeName(first)));
+    objects_ = first.is_object();
+    timed_ = objects_ ? first.contains("t_s") : first.size() == 4;
 
     std::vector<core::Waypoint> waypoints;
     waypoints.reserve(items.size());
@@ -64,6 +68,7 @@ class RouteReader {
   Status Fail(std::size_t offset, std::string_view message) const {
     return JsonErrorAt(StatusCode::kInvalidArgument, name_, text_, offset, message);
   }
+  Status Fail(const Json& value, std::string_view message) const { return Fail(document_.offset(value), message); }
   static std::string Prefix(std::size_t index, std::string_view field = {}) {
     std::string out = "waypoint " + std::to_string(index) + ": ";
     if (!field.empty()) out += "field " + std::string(field) + ": ";
@@ -71,45 +76,44 @@ class RouteReader {
   }
 
   // The number `value` holds, or the error naming waypoint `index` and its field `k`.
-  Result<double> Number(const JsonValue& value, std::size_t index, std::size_t k) const {
-    if (value.type() != JsonType::kNumber)
-      return Fail(value.offset(),
-                  Prefix(index, kFields[k]) + "expected a number, got " + std::string(JsonTypeName(value.type())));
-    return value.number();
+  Result<double> Number(const Json& value, std::size_t index, std::size_t k) const {
+    if (!value.is_number())
+      return Fail(value, Prefix(index, kFields[k]) + "expected a number, got " + std::string(JsonTypeName(value)));
+    return value.get<double>();
   }
 
-  Result<Timed> ReadWaypoint(const JsonValue& item, std::size_t index) const {
-    if (item.type() != form_)
-      return Fail(item.offset(), Prefix(index) + "expected " + std::string(JsonTypeName(form_)) + " like waypoint 1, got " +
-                                     std::string(JsonTypeName(item.type())));
-    std::array<const JsonValue*, 4> fields{};
-    if (form_ == JsonType::kObject) {
-      for (const JsonMember& member : item.object()) {
+  Result<Timed> ReadWaypoint(const Json& item, std::size_t index) const {
+    if (objects_ ? !item.is_object() : !item.is_array())
+      return Fail(item, Prefix(index) + "expected " + (objects_ ? "an object" : "an array") + " like waypoint 1, got " +
+                            std::string(JsonTypeName(item)));
+    std::array<const Json*, 4> fields{};
+    if (objects_) {
+      for (auto member = item.begin(); member != item.end(); ++member) {
         bool known = false;
         for (std::size_t k = 0; k < kFields.size(); ++k)
-          if (member.key == kFields[k]) {
-            fields[k] = &member.value;
+          if (member.key() == kFields[k]) {
+            fields[k] = &member.value();
             known = true;
           }
         if (!known)
-          return Fail(member.key_offset, Prefix(index) + "unknown key " + Quote(member.key) +
-                                             " (a waypoint has x_m, y_m, z_m and optionally t_s)");
+          return Fail(document_.key_offset(member.value()), Prefix(index) + "unknown key " + Quote(member.key()) +
+                                                                " (a waypoint has x_m, y_m, z_m and optionally t_s)");
       }
       for (std::size_t k = 0; k < 3; ++k)
-        if (fields[k] == nullptr) return Fail(item.offset(), Prefix(index) + "missing key " + std::string(kFields[k]));
+        if (fields[k] == nullptr) return Fail(item, Prefix(index) + "missing key " + std::string(kFields[k]));
       if (timed_ && fields[3] == nullptr)
-        return Fail(item.offset(), Prefix(index) + "missing key t_s (waypoint 1 has a time, so every waypoint needs one)");
+        return Fail(item, Prefix(index) + "missing key t_s (waypoint 1 has a time, so every waypoint needs one)");
       if (!timed_ && fields[3] != nullptr)
-        return Fail(fields[3]->offset(), Prefix(index, "t_s") + "waypoint 1 has no time, so no waypoint may have one");
+        return Fail(*fields[3], Prefix(index, "t_s") + "waypoint 1 has no time, so no waypoint may have one");
     } else {
-      const JsonValue::Array& numbers = item.array();
+      const Json& numbers = item;
       const std::size_t expected = timed_ ? 4 : 3;
       if (numbers.size() != 3 && numbers.size() != 4)
-        return Fail(item.offset(), Prefix(index) + "expected [x, y, z] or [x, y, z, t], got " +
-                                       std::to_string(numbers.size()) + " elements");
+        return Fail(item, Prefix(index) + "expected [x, y, z] or [x, y, z, t], got " + std::to_string(numbers.size()) +
+                              " elements");
       if (numbers.size() != expected)
-        return Fail(item.offset(), Prefix(index) + "expected " + std::to_string(expected) +
-                                       " elements like waypoint 1, got " + std::to_string(numbers.size()));
+        return Fail(item, Prefix(index) + "expected " + std::to_string(expected) + " elements like waypoint 1, got " +
+                              std::to_string(numbers.size()));
       for (std::size_t k = 0; k < numbers.size(); ++k) fields[k] = &numbers[k];
     }
 
@@ -123,23 +127,24 @@ class RouteReader {
     out.waypoint.position = {v[0], v[1], v[2]};
     if (timed_) {
       out.waypoint.time_s = v[3];
-      out.time_offset = fields[3]->offset();
+      out.time_offset = document_.offset(*fields[3]);
     }
     return out;
   }
 
   std::string_view text_;
   std::string_view name_;
-  JsonType form_ = JsonType::kArray;
+  const JsonDocument& document_;
+  bool objects_ = false;  // the waypoints are objects (like waypoint 1), else arrays
   bool timed_ = false;
 };
 
 }  // namespace
 
 Result<std::vector<core::Waypoint>> ParseRouteJson(std::string_view text, std::string_view name) {
-  Result<JsonValue> root = ParseJson(text, name, kLimits);
-  if (!root.ok()) return root.status();
-  return RouteReader(text, name).Read(*root);
+  Result<JsonDocument> document = ParseJson(text, name, kLimits);
+  if (!document.ok()) return document.status();
+  return RouteReader(text, name, *document).Read();
 }
 
 }  // namespace ts::import

@@ -7,3 +7,8 @@ ts_add_test_binary(cli_tests LABEL integration
 target_compile_definitions(cli_tests PRIVATE TS_CLI_BIN="$<TARGET_FILE:tunnelsight>"
                                              TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>")
 add_dependencies(cli_tests tunnelsight tunnelsight-server)
+
+# The CLI's own units, without the binary: the --json text.
+ts_add_test_binary(cli_unit_tests LABEL unit
+  SOURCES json_text_test.cpp
+  LIBS ts_cli_lib)
