@@ -117,14 +117,15 @@ class JsonDocumentBuilder {
     const std::size_t at = NextToken();
     return AddAt(at, value, at + std::to_string(value).size());
   }
-  bool number_float(double, const std::string& spelled) {
+  bool number_float(double parsed, const std::string& spelled) {
     const std::size_t at = NextToken();
-    // from_chars, unlike the strtod nlohmann uses, reports an underflow (nlohmann reports overflow);
-    // nlohmann has checked the spelling, so that is all that can go wrong here.
+    // from_chars, unlike the strtod nlohmann uses, reports an underflow (nlohmann reports overflow).
     double value = 0;
     const auto [end, error] = std::from_chars(spelled.data(), spelled.data() + spelled.size(), value);
-    if (error != std::errc() || end != spelled.data() + spelled.size())
+    if (error == std::errc::result_out_of_range)
       return Fail(StatusCode::kInvalidArgument, at, "number " + Quoted(spelled) + " is out of the range of a double");
+    // nlohmann spells the point as the C locale's decimal point, which from_chars may not read.
+    if (error != std::errc() || end != spelled.data() + spelled.size()) value = parsed;
     return AddAt(at, value, at + spelled.size());
   }
   bool string(std::string& value) { return AddAt(NextToken(), std::move(value), taken_); }
