@@ -40,7 +40,8 @@ struct Tour {
 };
 
 // Parses `text`; errors are kInvalidArgument "NAME: keyframes[2].position: ..." naming the field
-// (or, for text that is not JSON, the parser's message). fps must lie in (0, 240].
+// (or, for text that is not JSON, "NAME: not a JSON object: LINE:COLUMN: ..."). fps must lie in
+// (0, 240].
 Result<Tour> ParseTour(std::string_view text, const std::string& name);
 // Reads and parses a file; kIoError naming it when it cannot be read.
 Result<Tour> ReadTour(const std::filesystem::path& path);

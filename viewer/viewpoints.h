@@ -34,7 +34,8 @@ struct Viewpoints {
 std::filesystem::path DefaultViewpointsFile(const std::string& experiment);
 
 std::string ViewpointsJson(const Viewpoints& viewpoints);
-// kInvalidArgument "NAME: viewpoints[1].slot: ..." naming the field.
+// kInvalidArgument "NAME: viewpoints[1].slot: ..." naming the field (or, for text that is not
+// JSON, "NAME: not a JSON object: LINE:COLUMN: ...").
 Result<Viewpoints> ParseViewpoints(std::string_view text, const std::string& name);
 // A missing file is no viewpoints (for `experiment`); an unreadable or bad one is an error.
 Result<Viewpoints> ReadViewpoints(const std::filesystem::path& path, const std::string& experiment);
