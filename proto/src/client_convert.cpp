@@ -1,7 +1,9 @@
 #include "client_convert.h"
 
 #include <bit>
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace ts::client {
 namespace {
@@ -54,6 +56,66 @@ DoseTotals FromTotals(const v1::DoseTotals& t) { return {t.fed(), t.gas(), t.co2
 CorrelationFit FromFit(const v1::CorrelationFit& f) {
   return {f.intercept(),    f.slope(),   f.along_x(),      f.x_ref_m(),      f.slope_fitted(), f.along_x_fitted(),
           f.slope_clamped(), f.samples(), f.rms_residual(), f.value_spread(), f.t_begin_s(),    f.t_end_s()};
+}
+
+// Scenes and sessions (scene_client.cpp).
+
+v1::Encoding ToProto(Encoding e) {
+  switch (e) {
+    case Encoding::kFloat32:
+      return v1::ENCODING_FLOAT32;
+    case Encoding::kQuant16:
+      return v1::ENCODING_QUANT16;
+    case Encoding::kQuant8:
+      return v1::ENCODING_QUANT8;
+  }
+  return v1::ENCODING_FLOAT32;
+}
+
+// One field's values, decoded; kInternal when the bytes do not match the grid (a server bug).
+Result<KeyframeField> Decode(const v1::EncodedField& f, std::size_t points) {
+  KeyframeField out;
+  out.name = f.name();
+  out.unit = f.unit();
+  out.max_abs_error = f.max_abs_error();
+  out.values.resize(points);
+  const std::string& bytes = f.values();
+  auto size_error = [&](std::size_t per) {
+    return Status::Internal("field '" + f.name() + "' has " + std::to_string(bytes.size()) + " bytes, not " +
+                            std::to_string(points * per));
+  };
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  switch (f.encoding()) {
+    case v1::ENCODING_FLOAT32: {
+      out.encoding = Encoding::kFloat32;
+      if (bytes.size() != points * 4) return size_error(4);
+      for (std::size_t i = 0; i < points; ++i) {
+        const std::uint32_t bits = std::uint32_t{data[4 * i]} | (std::uint32_t{data[4 * i + 1]} << 8) |
+                                   (std::uint32_t{data[4 * i + 2]} << 16) | (std::uint32_t{data[4 * i + 3]} << 24);
+        out.values[i] = std::bit_cast<float>(bits);
+      }
+      return out;
+    }
+    case v1::ENCODING_QUANT16:
+    case v1::ENCODING_QUANT8: {
+      const bool wide = f.encoding() == v1::ENCODING_QUANT16;
+      out.encoding = wide ? Encoding::kQuant16 : Encoding::kQuant8;
+      const std::size_t per = wide ? 2 : 1;
+      if (bytes.size() != points * per) return size_error(per);
+      const std::uint32_t nan_code = wide ? 0xFFFFu : 0xFFu;
+      const double offset = f.offset();
+      const double scale = f.scale();
+      for (std::size_t i = 0; i < points; ++i) {
+        const std::uint32_t code =
+            wide ? (std::uint32_t{data[2 * i]} | (std::uint32_t{data[2 * i + 1]} << 8)) : std::uint32_t{data[i]};
+        out.values[i] = code == nan_code ? std::numeric_limits<float>::quiet_NaN()
+                                         : static_cast<float>(offset + static_cast<double>(code) * scale);
+      }
+      return out;
+    }
+    default:
+      return Status::Internal("field '" + f.name() + "' has an unknown encoding");
+  }
 }
 
 }  // namespace
@@ -280,6 +342,116 @@ ImportResult FromProto(const v1::ImportReply& r) {
   ImportResult out;
   out.experiment = FromEntry(r.experiment());
   out.notes.assign(r.notes().begin(), r.notes().end());
+  return out;
+}
+
+// Scenes and sessions (scene_client.cpp).
+
+v1::Vec3 ToVec3(const std::array<double, 3>& v) {
+  v1::Vec3 out;
+  out.set_x(v[0]);
+  out.set_y(v[1]);
+  out.set_z(v[2]);
+  return out;
+}
+
+v1::Follow ToProto(Follow f) {
+  switch (f) {
+    case Follow::kClockAndCamera:
+      return v1::FOLLOW_CLOCK_AND_CAMERA;
+    case Follow::kClock:
+      return v1::FOLLOW_CLOCK;
+    case Follow::kDetached:
+      return v1::DETACHED;
+  }
+  return v1::FOLLOW_CLOCK_AND_CAMERA;
+}
+
+Result<v1::SceneSpec> ToProto(const SceneSpec& spec) {
+  if (spec.box && spec.plane) return Status::InvalidArgument("a scene has a box or a plane, not both");
+  v1::SceneSpec out;
+  out.set_experiment(spec.experiment);
+  for (const auto& f : spec.fields) out.add_fields(f);
+  if (spec.box) {
+    *out.mutable_box()->mutable_lo_m() = ToVec3(spec.box->lo_m);
+    *out.mutable_box()->mutable_hi_m() = ToVec3(spec.box->hi_m);
+  }
+  if (spec.plane) {
+    out.mutable_plane()->set_axis(spec.plane->axis == Axis::kX   ? v1::AXIS_X
+                                  : spec.plane->axis == Axis::kY ? v1::AXIS_Y
+                                                                 : v1::AXIS_Z);
+    out.mutable_plane()->set_position_m(spec.plane->position_m);
+  }
+  out.set_nx(spec.nx);
+  out.set_ny(spec.ny);
+  out.set_nz(spec.nz);
+  out.set_encoding(ToProto(spec.encoding));
+  out.set_method(spec.method);
+  out.set_nearest_sensor(spec.nearest_sensor);
+  return out;
+}
+
+void SetPlaybackCommand(const PlaybackCommand& c, v1::PlaybackRequest& r) {
+  using Kind = PlaybackCommand::Kind;
+  switch (c.kind) {
+    case Kind::kPlay:
+      r.set_play(true);
+      return;
+    case Kind::kPause:
+      r.set_play(false);
+      return;
+    case Kind::kSpeed:
+      r.set_speed(c.value);
+      return;
+    case Kind::kSeek:
+      r.set_seek_s(c.value);
+      return;
+    case Kind::kStep:
+      r.set_step(static_cast<std::int32_t>(std::lround(c.value)));
+      return;
+    case Kind::kLoop:
+      r.set_loop(c.value != 0);
+      return;
+    case Kind::kRealTime:
+      r.set_real_time(true);
+      return;
+  }
+}
+
+Grid FromProto(const v1::Grid& g) { return {FromVec(g.origin_m()), FromVec(g.spacing_m()), g.nx(), g.ny(), g.nz()}; }
+
+PlaybackState FromProto(const v1::PlaybackState& p) {
+  return {p.playing(), p.speed(), p.loop(), p.time_s(), p.server_time_s(), p.start_s(), p.end_s(), p.version()};
+}
+
+SessionState FromProto(const v1::SessionState& s) {
+  SessionState out;
+  out.name = s.name();
+  out.experiment = s.experiment();
+  out.playback = FromProto(s.playback());
+  if (s.has_camera()) {
+    out.camera =
+        CameraPose{FromVec(s.camera().eye_m()), FromVec(s.camera().look_at_m()), FromVec(s.camera().up()), s.camera().fov_y_deg()};
+  }
+  out.lead_member_id = s.lead_member_id();
+  out.members = s.members();
+  out.camera_version = s.camera_version();
+  return out;
+}
+
+Result<Keyframe> FromProto(const v1::Keyframe& k) {
+  Keyframe out;
+  out.scene_id = k.scene_id();
+  out.spec_version = k.spec_version();
+  out.index = k.index();
+  out.time_s = k.time_s();
+  out.grid = FromProto(k.grid());
+  out.playback = FromProto(k.playback());
+  for (const auto& f : k.fields()) {
+    auto field = Decode(f, out.grid.size());
+    if (!field.ok()) return field.status();
+    out.fields.push_back(std::move(field).value());
+  }
   return out;
 }
 

@@ -1,10 +1,11 @@
-// Conversion between the client library's plain structs (ts/client/client.h) and the wire messages.
-// Internal to ts_client. Pure functions, thread-safe.
+// Conversion between the client library's plain structs (ts/client/client.h, scene_client.h) and the wire
+// messages. Internal to ts_client. Pure functions, thread-safe.
 #pragma once
 
 #include <vector>
 
 #include "ts/client/client.h"
+#include "ts/client/scene_client.h"
 #include "ts/status.h"
 #include "tunnelsight.pb.h"
 
@@ -32,5 +33,18 @@ SweepResult FromProto(const v1::SweepReply& reply);
 SensorSeries FromProto(const v1::SensorSeriesReply& reply);
 ServerStatus FromProto(const v1::ServerStatusReply& reply);
 ImportResult FromProto(const v1::ImportReply& reply);
+
+// Scenes and sessions (the streaming client, scene_client.cpp).
+v1::Vec3 ToVec3(const std::array<double, 3>& v);
+v1::Follow ToProto(Follow follow);
+// kInvalidArgument when the spec has both a box and a plane.
+Result<v1::SceneSpec> ToProto(const SceneSpec& spec);
+// Sets the one field of `request` that `command` stands for.
+void SetPlaybackCommand(const PlaybackCommand& command, v1::PlaybackRequest& request);
+Grid FromProto(const v1::Grid& grid);
+PlaybackState FromProto(const v1::PlaybackState& playback);
+SessionState FromProto(const v1::SessionState& state);
+// kInternal when a field's bytes do not match the grid or its encoding is unknown (a server bug).
+Result<Keyframe> FromProto(const v1::Keyframe& keyframe);
 
 }  // namespace ts::client

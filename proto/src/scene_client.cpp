@@ -4,15 +4,13 @@
 #include "ts/client/scene_client.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <condition_variable>
-#include <cstring>
 #include <deque>
-#include <limits>
 #include <mutex>
 #include <thread>
 
+#include "client_convert.h"
 #include "ts/proto/playback_time.h"
 #include "wire_connection.h"
 
@@ -24,174 +22,6 @@ using internal::Clock;
 using internal::Guarded;
 
 double Seconds(Clock::time_point t) { return std::chrono::duration<double>(t.time_since_epoch()).count(); }
-
-v1::Vec3 Vec(const std::array<double, 3>& v) {
-  v1::Vec3 out;
-  out.set_x(v[0]);
-  out.set_y(v[1]);
-  out.set_z(v[2]);
-  return out;
-}
-
-std::array<double, 3> Arr(const v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
-v1::Encoding ToProto(Encoding e) {
-  switch (e) {
-    case Encoding::kFloat32:
-      return v1::ENCODING_FLOAT32;
-    case Encoding::kQuant16:
-      return v1::ENCODING_QUANT16;
-    case Encoding::kQuant8:
-      return v1::ENCODING_QUANT8;
-  }
-  return v1::ENCODING_FLOAT32;
-}
-
-v1::Follow ToProto(Follow f) {
-  switch (f) {
-    case Follow::kClockAndCamera:
-      return v1::FOLLOW_CLOCK_AND_CAMERA;
-    case Follow::kClock:
-      return v1::FOLLOW_CLOCK;
-    case Follow::kDetached:
-      return v1::DETACHED;
-  }
-  return v1::FOLLOW_CLOCK_AND_CAMERA;
-}
-
-Result<v1::SceneSpec> ToProto(const SceneSpec& spec) {
-  if (spec.box && spec.plane) return Status::InvalidArgument("a scene has a box or a plane, not both");
-  v1::SceneSpec out;
-  out.set_experiment(spec.experiment);
-  for (const auto& f : spec.fields) out.add_fields(f);
-  if (spec.box) {
-    *out.mutable_box()->mutable_lo_m() = Vec(spec.box->lo_m);
-    *out.mutable_box()->mutable_hi_m() = Vec(spec.box->hi_m);
-  }
-  if (spec.plane) {
-    out.mutable_plane()->set_axis(spec.plane->axis == Axis::kX   ? v1::AXIS_X
-                                  : spec.plane->axis == Axis::kY ? v1::AXIS_Y
-                                                                 : v1::AXIS_Z);
-    out.mutable_plane()->set_position_m(spec.plane->position_m);
-  }
-  out.set_nx(spec.nx);
-  out.set_ny(spec.ny);
-  out.set_nz(spec.nz);
-  out.set_encoding(ToProto(spec.encoding));
-  out.set_method(spec.method);
-  out.set_nearest_sensor(spec.nearest_sensor);
-  return out;
-}
-
-void Set(const PlaybackCommand& c, v1::PlaybackRequest& r) {
-  using Kind = PlaybackCommand::Kind;
-  switch (c.kind) {
-    case Kind::kPlay:
-      r.set_play(true);
-      return;
-    case Kind::kPause:
-      r.set_play(false);
-      return;
-    case Kind::kSpeed:
-      r.set_speed(c.value);
-      return;
-    case Kind::kSeek:
-      r.set_seek_s(c.value);
-      return;
-    case Kind::kStep:
-      r.set_step(static_cast<std::int32_t>(std::lround(c.value)));
-      return;
-    case Kind::kLoop:
-      r.set_loop(c.value != 0);
-      return;
-    case Kind::kRealTime:
-      r.set_real_time(true);
-      return;
-  }
-}
-
-Grid FromProto(const v1::Grid& g) { return {Arr(g.origin_m()), Arr(g.spacing_m()), g.nx(), g.ny(), g.nz()}; }
-
-PlaybackState FromProto(const v1::PlaybackState& p) {
-  return {p.playing(), p.speed(), p.loop(), p.time_s(), p.server_time_s(), p.start_s(), p.end_s(), p.version()};
-}
-
-SessionState FromProto(const v1::SessionState& s) {
-  SessionState out;
-  out.name = s.name();
-  out.experiment = s.experiment();
-  out.playback = FromProto(s.playback());
-  if (s.has_camera()) {
-    out.camera =
-        CameraPose{Arr(s.camera().eye_m()), Arr(s.camera().look_at_m()), Arr(s.camera().up()), s.camera().fov_y_deg()};
-  }
-  out.lead_member_id = s.lead_member_id();
-  out.members = s.members();
-  out.camera_version = s.camera_version();
-  return out;
-}
-
-// One field's values, decoded; kInternal when the bytes do not match the grid (a server bug).
-Result<KeyframeField> Decode(const v1::EncodedField& f, std::size_t points) {
-  KeyframeField out;
-  out.name = f.name();
-  out.unit = f.unit();
-  out.max_abs_error = f.max_abs_error();
-  out.values.resize(points);
-  const std::string& bytes = f.values();
-  auto size_error = [&](std::size_t per) {
-    return Status::Internal("field '" + f.name() + "' has " + std::to_string(bytes.size()) + " bytes, not " +
-                            std::to_string(points * per));
-  };
-  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
-  switch (f.encoding()) {
-    case v1::ENCODING_FLOAT32: {
-      out.encoding = Encoding::kFloat32;
-      if (bytes.size() != points * 4) return size_error(4);
-      for (std::size_t i = 0; i < points; ++i) {
-        const std::uint32_t bits = std::uint32_t{data[4 * i]} | (std::uint32_t{data[4 * i + 1]} << 8) |
-                                   (std::uint32_t{data[4 * i + 2]} << 16) | (std::uint32_t{data[4 * i + 3]} << 24);
-        out.values[i] = std::bit_cast<float>(bits);
-      }
-      return out;
-    }
-    case v1::ENCODING_QUANT16:
-    case v1::ENCODING_QUANT8: {
-      const bool wide = f.encoding() == v1::ENCODING_QUANT16;
-      out.encoding = wide ? Encoding::kQuant16 : Encoding::kQuant8;
-      const std::size_t per = wide ? 2 : 1;
-      if (bytes.size() != points * per) return size_error(per);
-      const std::uint32_t nan_code = wide ? 0xFFFFu : 0xFFu;
-      const double offset = f.offset();
-      const double scale = f.scale();
-      for (std::size_t i = 0; i < points; ++i) {
-        const std::uint32_t code =
-            wide ? (std::uint32_t{data[2 * i]} | (std::uint32_t{data[2 * i + 1]} << 8)) : std::uint32_t{data[i]};
-        out.values[i] = code == nan_code ? std::numeric_limits<float>::quiet_NaN()
-                                         : static_cast<float>(offset + static_cast<double>(code) * scale);
-      }
-      return out;
-    }
-    default:
-      return Status::Internal("field '" + f.name() + "' has an unknown encoding");
-  }
-}
-
-Result<Keyframe> FromProto(const v1::Keyframe& k) {
-  Keyframe out;
-  out.scene_id = k.scene_id();
-  out.spec_version = k.spec_version();
-  out.index = k.index();
-  out.time_s = k.time_s();
-  out.grid = FromProto(k.grid());
-  out.playback = FromProto(k.playback());
-  for (const auto& f : k.fields()) {
-    auto field = Decode(f, out.grid.size());
-    if (!field.ok()) return field.status();
-    out.fields.push_back(std::move(field).value());
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -381,7 +211,7 @@ Result<PlaybackState> SceneClient::Playback(std::uint32_t scene_id, const Playba
   return Guarded([&]() -> Result<PlaybackState> {
     v1::Envelope e;
     e.mutable_playback_request()->set_scene_id(scene_id);
-    Set(command, *e.mutable_playback_request());
+    SetPlaybackCommand(command, *e.mutable_playback_request());
     auto reply = impl_->wire->Call(std::move(e), v1::Envelope::kPlaybackReply, impl_->options.request_timeout);
     if (!reply.ok()) return reply.status();
     return FromProto(reply->envelope.playback_reply().playback());
@@ -392,7 +222,7 @@ Result<PlaybackState> SceneClient::SessionPlayback(const std::string& session, c
   return Guarded([&]() -> Result<PlaybackState> {
     v1::Envelope e;
     e.mutable_playback_request()->set_session(session);
-    Set(command, *e.mutable_playback_request());
+    SetPlaybackCommand(command, *e.mutable_playback_request());
     auto reply = impl_->wire->Call(std::move(e), v1::Envelope::kPlaybackReply, impl_->options.request_timeout);
     if (!reply.ok()) return reply.status();
     return FromProto(reply->envelope.playback_reply().playback());
@@ -432,9 +262,9 @@ Result<std::uint64_t> SceneClient::SetCamera(const std::string& session, const C
     v1::Envelope e;
     auto* r = e.mutable_set_camera_request();
     r->set_session(session);
-    *r->mutable_camera()->mutable_eye_m() = Vec(camera.eye_m);
-    *r->mutable_camera()->mutable_look_at_m() = Vec(camera.look_at_m);
-    *r->mutable_camera()->mutable_up() = Vec(camera.up);
+    *r->mutable_camera()->mutable_eye_m() = ToVec3(camera.eye_m);
+    *r->mutable_camera()->mutable_look_at_m() = ToVec3(camera.look_at_m);
+    *r->mutable_camera()->mutable_up() = ToVec3(camera.up);
     r->mutable_camera()->set_fov_y_deg(camera.fov_y_deg);
     auto reply = impl_->wire->Call(std::move(e), v1::Envelope::kSetCameraReply, impl_->options.request_timeout);
     if (!reply.ok()) return reply.status();
