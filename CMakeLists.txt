@@ -23,6 +23,7 @@ include(cmake/fuzz.cmake)
 
 # Dependency order: each part stands above what it uses.
 add_subdirectory(base)
+add_subdirectory(cmdline)
 add_subdirectory(server/core)
 add_subdirectory(server/import)
 add_subdirectory(db)

@@ -7,7 +7,7 @@ add_library(ts_server_lib STATIC
 )
 target_include_directories(ts_server_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(ts_server_lib
-  PUBLIC ts::base ts::net ts::auth ts::stream ts::work
+  PUBLIC ts::base ts::cmdline ts::net ts::auth ts::stream ts::work
   PRIVATE ts::service ts::store ts::proto Boost::headers Threads::Threads ts_warnings)
 target_compile_definitions(ts_server_lib PRIVATE TS_VERSION="${PROJECT_VERSION}")
 target_compile_features(ts_server_lib PUBLIC cxx_std_20)

@@ -25,9 +25,12 @@ namespace {
 
 int Run(int argc, char** argv) {
   const std::vector<std::string_view> args(argv + 1, argv + argc);
-  auto flags = ts::server::ParseFlags(args);
+  ts::cmdline::Refusal refusal{};
+  auto flags = ts::server::ParseFlags(args, &refusal);
   if (!flags.ok()) {
-    std::cerr << "tunnelsight-server: " << flags.status().message() << "\n" << ts::server::Usage();
+    // A bad value's line says what the flag takes; the usage follows a usage error only.
+    std::cerr << "tunnelsight-server: " << flags.status().message() << "\n"
+              << (refusal == ts::cmdline::Refusal::kUsage ? ts::server::Usage() : "");
     return 2;
   }
   if (flags->help) {

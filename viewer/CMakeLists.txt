@@ -5,13 +5,13 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # Pure logic (command line, playback helpers, camera moves and clicks, the walk, tours, the HUD's
 # text: calibration, probe and dose readouts, the cross-section asked for): no GL, no network, unit-tested on its own. ts_client only for its plain structs.
-add_library(ts_viewer_logic STATIC options.cpp playback.cpp camera_control.cpp walk.cpp tour.cpp tour_writer.cpp
+add_library(ts_viewer_logic STATIC options.cpp option_values.cpp playback.cpp camera_control.cpp walk.cpp tour.cpp tour_writer.cpp
                                    viewpoints.cpp wall_frustum.cpp session_camera.cpp calibration_text.cpp
                                    readout_text.cpp section_spec.cpp experiment_checks.cpp
                                    panel_layout.cpp scale_text.cpp)
 target_include_directories(ts_viewer_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ts_viewer_logic PUBLIC ts::base ts::render ts_client glm::glm
-                                      PRIVATE protobuf::libprotobuf ts_warnings)
+                                      PRIVATE ts::cmdline protobuf::libprotobuf ts_warnings)
 
 # The edge to the server: conversions, the scene stream, the query worker, and drawing the stream
 # (no window): what the tests drive against a real server.

@@ -33,10 +33,6 @@ int Run(int argc, char** argv) {
     std::cout << ViewerUsage();
     return 0;
   }
-  if (auto address = ts::client::ParseHostPort(options->server); !address.ok()) {
-    std::cerr << "tunnelsight-viewer: --server: " << address.status().message() << "\n";
-    return 2;
-  }
   std::filesystem::path out = options->out.value_or(kDefaultFrame);
   bool offscreen = options->offscreen;
   if (!offscreen && !HasDisplay()) {

@@ -7,7 +7,8 @@
 //                      [--session NAME [--lead | --wall COLSxROWS --tile C,R [--bezel PX]]]
 //                      [--viewpoints FILE] [--uncertainty [--uncertainty-threshold PCT]]
 //                      [--sensor-marks auto|on|off] [--panels [--ui-scale S] [--keys]]
-// Parsing only: nothing is connected or opened here. Thread-safe (no state).
+// Parsing only (one ts::cmdline declaration, which ViewerUsage() formats too): nothing is connected
+// or opened here. Thread-safe (no state).
 #pragma once
 
 #include <optional>
@@ -89,7 +90,8 @@ struct ViewerOptions {
 render::RenderOptions RenderOptionsOf(const ViewerOptions& options);
 
 // `args` without the program name. kInvalidArgument, naming the flag, for an unknown flag, a
-// missing or malformed value, a missing --server (unless --help), or --tour without --offscreen
+// missing or malformed value (also a --server that is not HOST:PORT), a missing --server (unless
+// --help), or --tour without --offscreen
 // (a tour is a movie: it is rendered headless); --lead or --wall without --session, both at once,
 // --tile or --bezel without --wall, a tile outside the wall, --uncertainty-threshold outside
 // (0, 100] percent, --click outside the --size picture. Each message is one line that names the

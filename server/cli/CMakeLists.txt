@@ -2,6 +2,7 @@
 # remote mode (a server, through the client library), printing the same answers.
 add_library(ts_cli_lib STATIC
   src/arguments.cpp
+  src/command_table.cpp
   src/catalog_output.cpp
   src/json_writer.cpp
   src/text_format.cpp
@@ -15,7 +16,7 @@ add_library(ts_cli_lib STATIC
   src/write_output.cpp
 )
 target_include_directories(ts_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ts_cli_lib PUBLIC ts::import ts::bundle_source ts::store ts::core ts::client PRIVATE ts_warnings)
+target_link_libraries(ts_cli_lib PUBLIC ts::cmdline ts::import ts::bundle_source ts::store ts::core ts::client PRIVATE ts_warnings)
 
 add_executable(tunnelsight src/main.cpp)
 target_link_libraries(tunnelsight PRIVATE ts_cli_lib ts_warnings)

@@ -1,115 +1,124 @@
 #include "arguments.h"
 
-#include <algorithm>
-#include <charconv>
-#include <cmath>
+#include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <utility>
+
+#include "command_table.h"
 #include "ts/client/client.h"
+#include "ts/cmdline/values.h"
 
 namespace ts::cli {
+namespace {
 
-const std::vector<CommandSpec>& Commands() {
-  // One row per command reads better than one line per member.
-  // clang-format off
-  static const std::vector<CommandSpec> kCommands = {
-      {"import", {"fds", "replace", "json"}, {"tunnel", "name", "scale", "scale-factor"}, 1, 2,
-       "import BUNDLE_DIR [--replace] [--json] | import --fds CASE.fds CASE_devc.csv [--tunnel L,W,H] [--name NAME] "
-       "[--scale full|model --scale-factor N]",
-       true},
-      {"list", {"json"}, {}, 0, 0, "list [--json]", true},
-      {"info", {"json"}, {}, 1, 1, "info NAME [--json]", true},
-      {"delete", {"json"}, {}, 1, 1, "delete NAME [--json]", true},
-      {"export", {}, {}, 2, 2, "export NAME DIR"},
-      {"probe", {"json"}, {"t", "at", "fields", "method"}, 1, 1,
-       "probe NAME --t T --at x,y,z[;x,y,z...] [--fields f1,f2...] [--method trend|pile|idw|rbf|delaunay] [--json]", true},
-      {"visibility", {"json"}, {"t", "from", "dir", "method", "step"}, 1, 1,
-       "visibility NAME --t T --from x,y,z --dir dx,dy,dz [--method M] [--step S] [--json]", true},
-      {"dose", {"json", "no-band"}, {"route", "speed", "start", "at", "from", "to", "mode", "activity", "rule", "method", "band"}, 1, 1,
-       "dose NAME (--route FILE [--speed V --start T] | --at x,y,z --from T0 --to T1) [--mode seed|fds] "
-       "[--activity rest|light|heavy] [--rule trapezoid|seed-samples] [--method M] [--band S | --no-band] [--json]", true},
-      {"sweep", {"json", "no-band"}, {"route", "speed", "from", "to", "every", "mode", "activity", "rule", "method", "band"}, 1, 1,
-       "sweep NAME --route FILE --speed V --from T0 --to T1 --every DT [--mode seed|fds] [--method M] [--band S | --no-band] [--json]", true},
-      {"series", {"json"}, {}, 2, 2, "series NAME SENSOR_ID [--json]", true},
-  };
-  // clang-format on
-  return kCommands;
-}
+using cmdline::AddOption;
 
-std::string UsageText() {
-  std::string text =
-      "usage: tunnelsight (--db FILE | --server HOST:PORT [--token TOKEN] [--tls [--tls-ca FILE]]) COMMAND [ARGS]\n"
-      "  --tls: the server speaks TLS (started with --tls-cert); --tls-ca FILE: the PEM certificate that\n"
-      "  vouches for it (its CA, or its self-signed certificate), else the system's CAs\n"
-      "commands (those marked * also with --server, where import and delete need a token of role write\n"
-      "from --token or TUNNELSIGHT_TOKEN; import --replace needs --server and role admin, --fds needs --db):\n";
-  for (const auto& c : Commands()) text += std::string(c.remote ? "* " : "  ") + c.usage + "\n";
-  return text;
-}
-
-Result<Arguments> ParseArguments(const std::vector<std::string>& argv) {
-  Arguments args;
-  std::size_t i = 0;
-  // Global options come before the command.
-  for (; i < argv.size() && argv[i].starts_with("--"); ++i) {
-    if (argv[i] == "--help" || argv[i] == "-h") {
-      args.help = true;
-    } else if (argv[i] == "--db") {
-      if (i + 1 >= argv.size()) return Status::InvalidArgument("--db needs a FILE");
-      args.db = argv[++i];
-    } else if (argv[i] == "--server") {
-      if (i + 1 >= argv.size()) return Status::InvalidArgument("--server needs HOST:PORT");
-      const std::string& text = argv[++i];
-      auto address = client::ParseHostPort(text);
-      if (!address.ok()) return Status::InvalidArgument("--server: " + address.status().message());
-      args.server = ServerAddress{address->first, address->second, text};
-    } else if (argv[i] == "--token") {
-      if (i + 1 >= argv.size()) return Status::InvalidArgument("--token needs a TOKEN");
-      args.token = argv[++i];
-    } else if (argv[i] == "--tls") {
-      args.tls.enabled = true;
-    } else if (argv[i] == "--tls-ca") {
-      if (i + 1 >= argv.size()) return Status::InvalidArgument("--tls-ca needs a FILE");
-      args.tls.enabled = true;
-      args.tls.ca_file = argv[++i];
-    } else {
-      return Status::InvalidArgument("unknown option '" + argv[i] + "'");
-    }
-  }
-  if (args.help) return args;
-  if (i >= argv.size()) return Status::InvalidArgument("no command given");
-  args.command = argv[i++];
+const CommandSpec* FindCommand(std::string_view name) {
   const auto& commands = Commands();
-  auto spec =
-      std::find_if(commands.begin(), commands.end(), [&](const CommandSpec& c) { return c.name == args.command; });
-  if (spec == commands.end()) return Status::InvalidArgument("unknown command '" + args.command + "'");
-  for (; i < argv.size(); ++i) {
-    const std::string& a = argv[i];
-    if (a == "--help" || a == "-h") {
-      args.help = true;
-    } else if (a == "--token") {
-      if (i + 1 >= argv.size()) return Status::InvalidArgument("--token needs a TOKEN");
-      args.token = argv[++i];
-    } else if (a.starts_with("--")) {
-      const std::string name = a.substr(2);
-      if (spec->flags.count(name)) {
-        args.flags.insert(name);
-      } else if (spec->valued.count(name)) {
-        if (i + 1 >= argv.size()) return Status::InvalidArgument(a + " needs a value");
-        args.options[name] = argv[++i];
-      } else {
-        return Status::InvalidArgument("'" + args.command + "' has no option '" + a + "'");
-      }
+  auto it = std::find_if(commands.begin(), commands.end(), [&](const CommandSpec& c) { return c.name == name; });
+  return it == commands.end() ? nullptr : &*it;
+}
+
+// --token is taken before the command and after it, among the command's own options.
+void DeclareToken(CLI::App& app, Arguments& args) {
+  AddOption(app, "--token", "TOKEN", args.token, cmdline::Verbatim(),
+            "the access token for --server (default: the TUNNELSIGHT_TOKEN variable)");
+}
+
+void DeclareSource(CLI::App& app, Arguments& args) {
+  AddOption(app, "--db", "FILE", args.db, cmdline::Verbatim(), "local mode: this database file (created when missing)");
+  AddOption(
+      app, "--server", "HOST:PORT",
+      [&args](std::string_view text) {
+        auto address = client::ParseHostPort(text);
+        if (!address.ok()) return address.status();
+        args.server = ServerAddress{address->first, address->second, std::string(text)};
+        return Status::Ok();
+      },
+      "remote mode: ask this tunnelsight-server");
+  DeclareToken(app, args);
+  app.add_flag("--tls", args.tls.enabled, "the server speaks TLS (started with --tls-cert)");
+  AddOption(
+      app, "--tls-ca", "FILE",
+      [&args](std::string_view text) {
+        args.tls.enabled = true;
+        args.tls.ca_file = std::string(text);
+        return Status::Ok();
+      },
+      "implies --tls: the PEM certificate that vouches for the server (its CA, or its\n"
+      "self-signed certificate), else the system's CAs");
+}
+
+void DeclareCommand(CLI::App& app, const CommandSpec& c, Arguments& args) {
+  CLI::App* sub = app.add_subcommand(c.name, c.synopsis + "\n" + c.description);
+  sub->group(c.remote ? "Commands (--db FILE or --server HOST:PORT)" : "Commands (--db FILE only)");
+  sub->preparse_callback([&args, name = c.name](std::size_t) { args.command = name; });
+  for (std::size_t i = 0; i < c.operands.size(); ++i) {
+    CLI::Option* operand = AddOption(
+        *sub, c.operands[i].name, "",
+        [&args](std::string_view text) {
+          args.positional.emplace_back(text);
+          return Status::Ok();
+        },
+        c.operands[i].description);
+    operand->required(i < c.required_operands);
+  }
+  for (const OptionSpec& o : c.options) {
+    const std::string& name = o.name;
+    if (o.metavar.empty()) {
+      sub->add_flag_callback("--" + name, [&args, name] { args.flags.insert(name); }, o.description);
     } else {
-      args.positional.push_back(a);
+      AddOption(
+          *sub, "--" + name, o.metavar,
+          [&args, name](std::string_view text) {
+            args.options[name] = std::string(text);
+            return Status::Ok();
+          },
+          o.description);
     }
   }
-  if (args.help) return args;
-  if (args.positional.size() < spec->min_positional || args.positional.size() > spec->max_positional)
-    return Status::InvalidArgument("wrong number of arguments: " + spec->usage);
+  DeclareToken(*sub, args);
+}
+
+void Declare(CLI::App& app, Arguments& args) {
+  app.name("tunnelsight");
+  app.description("Experiments in a database file (--db) or on a server (--server): import, describe, ask (docs/cli.md).");
+  // A second command name on the line is an operand (an experiment may be called "list").
+  app.require_subcommand(0, 1);
+  DeclareSource(app, args);
+  for (const CommandSpec& c : Commands()) DeclareCommand(app, c, args);
+  app.footer(
+      "With --server, import and delete need a token of role write (--token TOKEN or the TUNNELSIGHT_TOKEN\n"
+      "variable), import --replace role admin; import --fds and export need --db.\n"
+      "tunnelsight COMMAND --help lists that command's options.");
+}
+
+std::string WrongNumber(const std::string& command) {
+  const CommandSpec* spec = FindCommand(command);
+  return "wrong number of arguments: " + (spec ? spec->Usage() : command);
+}
+
+// The tool's words for what CLI11 refuses: options before the command belong to the tool, those
+// after it to the command; a missing or surplus operand is the wrong number of arguments.
+cmdline::Wording Words() {
+  cmdline::Wording words;
+  words.unknown = [](const CLI::App& where, const std::string& arg) {
+    const bool option = arg.starts_with("-");
+    if (where.get_parent() == nullptr) return (option ? "unknown option '" : "unknown command '") + arg + "'";
+    if (option) return "'" + where.get_name() + "' has no option '" + arg + "'";
+    return WrongNumber(where.get_name());
+  };
+  words.missing = [](const CLI::App& where, const CLI::Option&) { return WrongNumber(where.get_name()); };
+  return words;
+}
+
+// What one option allows only beside another, in the order the messages were always checked.
+Status CheckModes(const Arguments& args) {
   if (args.db && args.server) return Status::InvalidArgument("--db and --server exclude each other");
   if (args.tls.enabled && !args.server) return Status::InvalidArgument("--tls and --tls-ca need --server");
   if (!args.db && !args.server) return Status::InvalidArgument("--db FILE or --server HOST:PORT is required");
-  if (args.server && !spec->remote)
+  if (args.server && !FindCommand(args.command)->remote)
     return Status::InvalidArgument("'" + args.command + "' works on a database file only (--db FILE)");
   if (args.token && !args.server) return Status::InvalidArgument("--token works with --server only");
   if (args.server && (args.flags.count("fds") || args.options.count("tunnel") || args.options.count("name") ||
@@ -117,17 +126,39 @@ Result<Arguments> ParseArguments(const std::vector<std::string>& argv) {
     return Status::InvalidArgument("import --fds works on a database file only (--db FILE)");
   if (args.db && args.flags.count("replace"))
     return Status::InvalidArgument("--replace works with --server only (locally: delete NAME, then import)");
+  return Status::Ok();
+}
+
+}  // namespace
+
+std::string UsageText(std::string_view command) {
+  Arguments unused;
+  return cmdline::Help([&unused](CLI::App& app) { Declare(app, unused); },
+                       FindCommand(command) ? command : std::string_view());
+}
+
+Result<Arguments> ParseArguments(const std::vector<std::string>& argv, cmdline::Refusal* refusal) {
+  Arguments args;
+  const std::vector<std::string_view> views(argv.begin(), argv.end());
+  auto parsed = cmdline::Parse([&args](CLI::App& app) { Declare(app, args); }, views, refusal, Words());
+  if (!parsed.ok()) return parsed.status();
+  if (*parsed == cmdline::Parsed::kHelp) {
+    args.help = true;
+    return args;
+  }
+  Status modes = args.command.empty() ? Status::InvalidArgument("no command given") : CheckModes(args);
+  if (!modes.ok()) {
+    if (refusal) *refusal = cmdline::Refusal::kUsage;
+    return modes;
+  }
   return args;
 }
 
 Result<double> NumberArgument(const std::string& flag, std::string_view text) {
-  double v = 0;
   while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
   while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
-  auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v))
-    return Status::InvalidArgument("--" + flag + ": '" + std::string(text) + "' is not a number");
-  return v;
+  if (auto v = cmdline::ParseNumber(text)) return *v;
+  return Status::InvalidArgument("--" + flag + ": '" + std::string(text) + "' is not a number");
 }
 
 }  // namespace ts::cli

@@ -1,7 +1,9 @@
 // Command-line parsing for `tunnelsight`: the data source (--db FILE or --server HOST:PORT, exactly
 // one), the access token for a server (--token TOKEN, anywhere on the line), a command, its
-// positional arguments and its options. Pure (the TUNNELSIGHT_TOKEN variable is main's business);
-// errors are usage errors (exit status 2) with a one-line message.
+// operands and its options, declared once with ts::cmdline (UsageText formats the same
+// declaration). Pure (the TUNNELSIGHT_TOKEN variable is main's business); errors are usage errors
+// (exit status 2) with a one-line message. The command options' values are read by the commands
+// (questions.h), whose errors are user errors (exit status 1).
 #pragma once
 
 #include <cstdint>
@@ -9,9 +11,11 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ts/client/tls_options.h"
+#include "ts/cmdline/parse.h"
 #include "ts/status.h"
 
 namespace ts::cli {
@@ -31,29 +35,19 @@ struct Arguments {
   std::vector<std::string> positional;         // the command's operands
   std::set<std::string> flags;                 // e.g. "json", "fds"
   std::map<std::string, std::string> options;  // e.g. "tunnel" -> "10,0.4,0.3"
-  bool help = false;
+  bool help = false;                           // -h/--help: for `command` when one was given
 };
 
-// Which options a command takes: flags have no value, valued options take the next argument.
-struct CommandSpec {
-  std::string name;
-  std::set<std::string> flags;
-  std::set<std::string> valued;
-  std::size_t min_positional = 0;
-  std::size_t max_positional = 0;
-  std::string usage;    // e.g. "import BUNDLE_DIR | import --fds CASE.fds CASE_devc.csv [--tunnel L,W,H]"
-  bool remote = false;  // also runs against a server (--server)
-};
-
-const std::vector<CommandSpec>& Commands();
-
-// kInvalidArgument with a message fit for "usage error: <message>".
-Result<Arguments> ParseArguments(const std::vector<std::string>& argv);
+// kInvalidArgument with a message fit for "usage error: <message>"; `refusal`, when given, says
+// whether the usage should follow it (not after a bad value, such as a --server that is not
+// HOST:PORT).
+Result<Arguments> ParseArguments(const std::vector<std::string>& argv, cmdline::Refusal* refusal = nullptr);
 
 // `text` (spaces around it allowed) as a finite number; else kInvalidArgument "--FLAG: 'text' is
 // not a number".
 Result<double> NumberArgument(const std::string& flag, std::string_view text);
 
-std::string UsageText();
+// The help of the whole tool, or of one of its commands.
+std::string UsageText(std::string_view command = {});
 
 }  // namespace ts::cli

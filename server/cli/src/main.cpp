@@ -27,13 +27,16 @@ ts::Status RunLocal(const ts::cli::Arguments& args) {
 }
 
 int Run(const std::vector<std::string>& argv) {
-  auto args = ts::cli::ParseArguments(argv);
+  ts::cmdline::Refusal refusal{};
+  auto args = ts::cli::ParseArguments(argv, &refusal);
   if (!args.ok()) {
-    std::cerr << "tunnelsight: usage error: " << args.status().message() << "\n" << ts::cli::UsageText();
+    // A bad value's line says what the option takes; the usage follows a usage error only.
+    std::cerr << "tunnelsight: usage error: " << args.status().message() << "\n"
+              << (refusal == ts::cmdline::Refusal::kUsage ? ts::cli::UsageText() : "");
     return 2;
   }
   if (args->help) {
-    std::cout << ts::cli::UsageText();
+    std::cout << ts::cli::UsageText(args->command);
     return 0;
   }
   ts::Status status;

@@ -1,7 +1,8 @@
 // The command line of tunnelsight-server:
 //   tunnelsight-server --db FILE [--listen HOST:PORT] [--threads N] [--tokens FILE [--require-read-token]]
 //                      [limits: --max-connections N --message-timeout S ... (Usage())]
-// ParseFlags is pure parsing; LoadAccessPolicy reads the token file the flags name. Thread-safe.
+// ParseFlags is pure parsing (one ts::cmdline declaration, which Usage() formats too);
+// LoadAccessPolicy reads the token file the flags name. Thread-safe.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <string_view>
 
 #include "ts/auth/access.h"
+#include "ts/cmdline/parse.h"
 #include "ts/server/limits.h"
 #include "ts/status.h"
 
@@ -40,9 +42,12 @@ struct Flags {
 };
 
 // The flags in `args` (argv without the program name); "--flag VALUE" and "--flag=VALUE" both work.
-// kInvalidArgument naming the flag for an unknown flag, a missing or malformed value, no --db,
-// --require-read-token without --tokens, or only one of --tls-cert and --tls-key. With --help / -h, returns help = true and checks nothing else.
-Result<Flags> ParseFlags(std::span<const std::string_view> args);
+// kInvalidArgument, one line naming the flag, for an unknown flag, a missing or malformed value
+// ("--threads: 'x' is not a number from 1 to 256"), no --db, --require-read-token without
+// --tokens, or only one of --tls-cert and --tls-key; `refusal`, when given, says whether that was a
+// usage error or a bad value. With --help / -h, returns help = true and checks nothing else (but
+// the values given before it).
+Result<Flags> ParseFlags(std::span<const std::string_view> args, cmdline::Refusal* refusal = nullptr);
 
 // The access rules `flags` ask for: the token table read from --tokens (refused, with the reason,
 // when others may read it or a line is malformed: see TokenTable::Load) and --require-read-token.
