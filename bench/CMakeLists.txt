@@ -19,7 +19,7 @@ target_link_libraries(ts_bench_common PUBLIC ts::core ts::import PRIVATE ts_warn
 target_compile_features(ts_bench_common PUBLIC cxx_std_20)
 
 add_executable(ts_bench_speed_error src/speed_error_main.cpp)
-target_link_libraries(ts_bench_speed_error PRIVATE ts_bench_common ts_warnings)
+target_link_libraries(ts_bench_speed_error PRIVATE ts_bench_common ts::cmdline ts_warnings)
 target_compile_definitions(ts_bench_speed_error PRIVATE
   TS_BENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   TS_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

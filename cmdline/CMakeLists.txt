@@ -1,8 +1,10 @@
 # ts::cmdline: every program's command line through CLI11 (parse.h: declare once, parse, help; errors
-# as values), and the typed option values they share (values.h). CLI11 is public: programs declare
+# as values), the typed option values they share (values.h) and the common report of a refused line
+# (report.h). CLI11 is public: programs declare
 # their options with it.
 add_library(ts_cmdline STATIC
   src/parse.cpp
+  src/report.cpp
   src/values.cpp
 )
 add_library(ts::cmdline ALIAS ts_cmdline)

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ts/cmdline/report.h"
 #include "ts/net/asio.h"
 #include "ts/net/request_log.h"
 #include "ts/server/flags.h"
@@ -27,12 +28,7 @@ int Run(int argc, char** argv) {
   const std::vector<std::string_view> args(argv + 1, argv + argc);
   ts::cmdline::Refusal refusal{};
   auto flags = ts::server::ParseFlags(args, &refusal);
-  if (!flags.ok()) {
-    // A bad value's line says what the flag takes; the usage follows a usage error only.
-    std::cerr << "tunnelsight-server: " << flags.status().message() << "\n"
-              << (refusal == ts::cmdline::Refusal::kUsage ? ts::server::Usage() : "");
-    return 2;
-  }
+  if (!flags.ok()) return ts::cmdline::Refuse("tunnelsight-server", flags.status(), refusal, ts::server::Usage());
   if (flags->help) {
     std::cout << ts::server::Usage();
     return 0;

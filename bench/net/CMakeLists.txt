@@ -7,7 +7,8 @@
 function(ts_bench_net_executable name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE
-    ts::store ts::import ts::core ts::client ts::proto ts::transport Boost::headers Threads::Threads ts_warnings)
+    ts::cmdline ts::store ts::import ts::core ts::client ts::proto ts::transport Boost::headers Threads::Threads
+    ts_warnings)
   target_compile_definitions(${name} PRIVATE
     TS_BENCH_SERVER_BINARY="$<TARGET_FILE:tunnelsight-server>"
     TS_BENCH_MEMORIAL_BUNDLE="${PROJECT_SOURCE_DIR}/samples/memorial-615b"
@@ -18,6 +19,7 @@ endfunction()
 
 ts_bench_net_executable(ts_bench_server
   src/main.cpp
+  src/bench_flags.cpp
   src/dense_experiment.cpp
   src/server_process.cpp
   src/raw_loopback.cpp
@@ -35,6 +37,7 @@ ts_bench_net_executable(ts_bench_server
 # bench/net/run-fairness.
 ts_bench_net_executable(ts_bench_fairness
   src/fairness_main.cpp
+  src/bench_flags.cpp
   src/sweep_flood.cpp
   src/latency.cpp
   src/stream_load.cpp

@@ -6,27 +6,29 @@
 // the running sweeps stopped). Writes the markdown to --out (docs/bench/fairness.md via
 // bench/net/run-fairness).
 //
-// Usage: ts_bench_fairness [--out FILE] [--commit TEXT] [--server BINARY] [--bundle DIR]
-//                          [--measure-s S] [--connections N] [--sweeps N] [--keep]
+// Usage: ts_bench_fairness --help (bench_flags.h and Declare below).
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iostream>
-#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
+#include "bench_flags.h"
 #include "latency.h"
 #include "machine.h"
 #include "server_process.h"
 #include "sweep_flood.h"
 #include "ts/client/client.h"
+#include "ts/cmdline/report.h"
+#include "ts/cmdline/values.h"
 #include "ts/import/bundle.h"
 #include "ts/store/experiment_store.h"
 
@@ -40,46 +42,21 @@ using namespace std::chrono_literals;
 constexpr double kTargetP99Ms = 50;
 constexpr auto kQuietPhase = std::chrono::seconds(2);  // idle, and after the flood
 
-struct Args {
-  fs::path out, server = TS_BENCH_SERVER_BINARY, bundle = TS_BENCH_MEMORIAL_BUNDLE;
-  std::string commit = "unknown";
+struct Args : CommonFlags {
   double measure_s = 10;
   int connections = 4, sweeps = 16;
-  bool keep = false;
 };
 
-Result<Args> ParseArgs(int argc, char** argv) {
-  Args a;
-  // The flags that take a value, each with what it sets (std::stod and std::stoi throw on junk).
-  const std::map<std::string, std::function<void(const std::string&)>> setters = {
-      {"--out", [&](const std::string& v) { a.out = v; }},
-      {"--commit", [&](const std::string& v) { a.commit = v; }},
-      {"--server", [&](const std::string& v) { a.server = v; }},
-      {"--bundle", [&](const std::string& v) { a.bundle = v; }},
-      {"--measure-s", [&](const std::string& v) { a.measure_s = std::stod(v); }},
-      {"--connections", [&](const std::string& v) { a.connections = std::stoi(v); }},
-      {"--sweeps", [&](const std::string& v) { a.sweeps = std::stoi(v); }},
-  };
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--keep") {
-      a.keep = true;
-      continue;
-    }
-    const auto setter = setters.find(flag);
-    if (setter == setters.end()) return Status::InvalidArgument("unknown flag " + flag);
-    if (i + 1 >= argc) return Status::InvalidArgument(flag + " needs a value");
-    const std::string value = argv[++i];
-    try {
-      setter->second(value);
-    } catch (const std::exception&) {
-      return Status::InvalidArgument(flag + ": '" + value + "' is not a number");
-    }
-  }
-  if (!(a.measure_s > 0 && a.measure_s <= 600)) return Status::InvalidArgument("--measure-s: 0 < S <= 600");
-  if (a.connections < 1 || a.connections > 64 || a.sweeps < 1 || a.sweeps > 16)
-    return Status::InvalidArgument("--connections 1..64, --sweeps 1..16 (the server's send queue)");
-  return a;
+void Declare(CLI::App& app, Args& a) {
+  using cmdline::AddOption;
+  app.name("ts_bench_fairness");
+  app.description("Another client's probes under a flood of sweeps (docs/bench/fairness.md, bench/net/run-fairness).");
+  DeclareCommonFlags(app, a, a.measure_s);
+  // The server's send queue holds 16 replies per connection.
+  AddOption(app, "--connections", "N", a.connections, cmdline::Whole<int>("a whole number from 1 to 64", 1, 64),
+            "raw connections of the flood (default 4)");
+  AddOption(app, "--sweeps", "N", a.sweeps, cmdline::Whole<int>("a whole number from 1 to 16", 1, 16),
+            "sweeps each connection pipelines (default 16)");
 }
 
 void Progress(const std::string& what) { std::cerr << "ts_bench_fairness: " << what << "\n"; }
@@ -235,12 +212,10 @@ Status Run(const Args& args) {
 }  // namespace ts::bench
 
 int main(int argc, char** argv) {
-  auto args = ts::bench::ParseArgs(argc, argv);
-  if (!args.ok()) {
-    std::cerr << "ts_bench_fairness: " << args.status().message() << "\n";
-    return 2;
-  }
-  const ts::Status status = ts::bench::Run(*args);
+  ts::bench::Args args;
+  const auto declare = [&args](CLI::App& app) { ts::bench::Declare(app, args); };
+  if (auto code = ts::cmdline::ParseOrExit("ts_bench_fairness", declare, argc, argv)) return *code;
+  const ts::Status status = ts::bench::Run(args);
   if (!status.ok()) {
     std::cerr << "ts_bench_fairness: " << status.ToString() << "\n";
     return 1;

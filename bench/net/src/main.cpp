@@ -4,12 +4,10 @@
 // query latency under load and the server's memory; prints the markdown report (report.h) and
 // writes it to --out. How the figures are taken: bench/net/run and docs/bench/server-throughput.md.
 //
-// Usage: ts_bench_server [--out FILE] [--commit TEXT] [--server BINARY] [--bundle DIR]
-//                        [--server-env NAME=VALUE]... [--nice-load] [--warmup-s S] [--measure-s S] [--keep]
+// Usage: ts_bench_server --help (bench_flags.h and Declare below).
 #include <unistd.h>
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -23,6 +21,9 @@
 #include <thread>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
+#include "bench_flags.h"
 #include "cpu_meter.h"
 #include "dense_experiment.h"
 #include "latency.h"
@@ -32,6 +33,8 @@
 #include "server_log.h"
 #include "server_process.h"
 #include "stream_load.h"
+#include "ts/cmdline/report.h"
+#include "ts/cmdline/values.h"
 
 namespace ts::bench {
 namespace {
@@ -51,12 +54,9 @@ constexpr PhaseTiming kTargetRoundTiming{0.3, 1.0};
 constexpr int kQueries = 200;  // of each kind
 constexpr int kServerThreads = 2;
 
-struct Args {
-  fs::path out, server = TS_BENCH_SERVER_BINARY, bundle = TS_BENCH_MEMORIAL_BUNDLE;
-  std::string commit = "unknown";
+struct Args : CommonFlags {
   std::vector<std::string> server_env;  // --server-env NAME=VALUE, for experiments
   PhaseTiming timing;
-  bool keep = false;
   bool nice_load = false;  // --nice-load: the streaming clients at nice 19
   // --only N --repeat R: after the warm-up, only the throughput phases for N clients, R times
   // (for A/B runs of server changes); no report.
@@ -65,61 +65,27 @@ struct Args {
   int repeat = 1;
 };
 
-std::optional<double> ParseSeconds(const std::string& text) {
-  double v = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || !(v >= 0) || v > 600) return std::nullopt;
-  return v;
-}
-
-Result<Args> ParseArgs(int argc, char** argv) {
-  Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--keep") {
-      a.keep = true;
-      continue;
-    }
-    if (flag == "--nice-load") {
-      a.nice_load = true;
-      continue;
-    }
-    if (flag == "--only-latency") {
-      a.only_latency = true;
-      continue;
-    }
-    if (i + 1 >= argc) return Status::InvalidArgument(flag + " needs a value (or is unknown)");
-    const std::string value = argv[++i];
-    if (flag == "--out") {
-      a.out = value;
-    } else if (flag == "--commit") {
-      a.commit = value;
-    } else if (flag == "--server") {
-      a.server = value;
-    } else if (flag == "--bundle") {
-      a.bundle = value;
-    } else if (flag == "--server-env") {
-      if (value.find('=') == std::string::npos || value.front() == '=') {
-        return Status::InvalidArgument("--server-env: '" + value + "' is not NAME=VALUE");
-      }
-      a.server_env.push_back(value);
-    } else if (flag == "--only" || flag == "--repeat") {
-      int v = 0;
-      const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
-      if (ec != std::errc() || end != value.data() + value.size() || v < 1 || v > 256) {
-        return Status::InvalidArgument(flag + ": '" + value + "' is not a whole number from 1 to 256");
-      }
-      (flag == "--only" ? a.only_clients : a.repeat) = v;
-    } else if (flag == "--warmup-s" || flag == "--measure-s") {
-      const auto s = ParseSeconds(value);
-      if (!s) return Status::InvalidArgument(flag + ": '" + value + "' is not a number of seconds from 0 to 600");
-      (flag == "--warmup-s" ? a.timing.warmup_s : a.timing.measure_s) = *s;
-    } else {
-      return Status::InvalidArgument("unknown flag '" + flag + "'");
-    }
-  }
-  if (!(a.timing.measure_s > 0)) return Status::InvalidArgument("--measure-s must be above 0");
-  return a;
+void Declare(CLI::App& app, Args& a) {
+  using cmdline::AddOption;
+  app.name("ts_bench_server");
+  app.description("The server throughput benchmark (docs/bench/server-throughput.md, bench/net/run).");
+  DeclareCommonFlags(app, a, a.timing.measure_s);
+  AddOption(
+      app, "--server-env", "NAME=VALUE",
+      [&a](std::string_view text) {
+        if (text.find('=') == std::string_view::npos || text.starts_with('=')) return cmdline::NotA(text, "NAME=VALUE");
+        a.server_env.emplace_back(text);
+        return Status::Ok();
+      },
+      "an environment variable of the server (repeatable), for experiments");
+  app.add_flag("--nice-load", a.nice_load, "the streaming clients at nice 19");
+  AddOption(app, "--warmup-s", "S", a.timing.warmup_s,
+            cmdline::Number("a number of seconds from 0 to 600", 0, 600), "each phase's warm-up, not counted");
+  const auto count = cmdline::Whole<int>("a whole number from 1 to 256", 1, 256);
+  AddOption(app, "--only", "N", a.only_clients, count,
+            "after the warm-up only the throughput phases for N clients, side by side (no report)");
+  app.add_flag("--only-latency", a.only_latency, "after the warm-up only the seeks and queries under load (no report)");
+  AddOption(app, "--repeat", "K", a.repeat, count, "with --only or --only-latency: K times");
 }
 
 void Progress(const std::string& line) { std::cerr << "ts_bench_server: " << line << std::endl; }
@@ -465,12 +431,9 @@ Status Run(const Args& args, BenchResults& r, const fs::path& tmp) {
 }
 
 int Main(int argc, char** argv) {
-  auto args = ParseArgs(argc, argv);
-  if (!args.ok()) {
-    std::cerr << "ts_bench_server: " << args.status().message() << "\n"
-              << "usage: ts_bench_server [--out FILE] [--commit TEXT] [--server BINARY] [--bundle DIR] "
-                 "[--server-env NAME=VALUE]... [--nice-load] [--warmup-s S] [--measure-s S] [--keep] [--only N | --only-latency] [--repeat K]\n";
-    return 2;
+  Args args;
+  if (auto code = cmdline::ParseOrExit("ts_bench_server", [&args](CLI::App& app) { Declare(app, args); }, argc, argv)) {
+    return *code;
   }
   const fs::path tmp = fs::temp_directory_path() /
                        ("ts-bench-server-" + std::to_string(getpid()) + "-" +
@@ -482,14 +445,14 @@ int Main(int argc, char** argv) {
     return 1;
   }
   BenchResults results;
-  const Status status = Run(*args, results, tmp);
+  const Status status = Run(args, results, tmp);
   if (!status.ok()) {
     // What the server said last is the first thing to read when a phase failed.
     const std::string log = FileText(tmp / "server.log");
     const std::size_t from = log.size() > 4000 ? log.size() - 4000 : 0;
     if (!log.empty()) std::cerr << "ts_bench_server: the server's stderr ends with:\n" << log.substr(from) << "\n";
   }
-  if (args->keep) {
+  if (args.keep) {
     Progress("kept " + tmp.string());
   } else {
     fs::remove_all(tmp, ec);
@@ -498,18 +461,18 @@ int Main(int argc, char** argv) {
     std::cerr << "ts_bench_server: " << status.ToString() << "\n";
     return 1;
   }
-  if (args->only_clients > 0 || args->only_latency) return 0;
+  if (args.only_clients > 0 || args.only_latency) return 0;
   const std::string report = RenderMarkdown(results);
   std::cout << report;
-  if (!args->out.empty()) {
-    if (args->out.has_parent_path()) fs::create_directories(args->out.parent_path(), ec);
-    std::ofstream out(args->out, std::ios::binary | std::ios::trunc);
+  if (!args.out.empty()) {
+    if (args.out.has_parent_path()) fs::create_directories(args.out.parent_path(), ec);
+    std::ofstream out(args.out, std::ios::binary | std::ios::trunc);
     out << report;
     if (!out) {
-      std::cerr << "ts_bench_server: cannot write " << args->out << "\n";
+      std::cerr << "ts_bench_server: cannot write " << args.out << "\n";
       return 1;
     }
-    Progress("wrote " + args->out.string());
+    Progress("wrote " + args.out.string());
   }
   return 0;
 }

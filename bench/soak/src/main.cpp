@@ -16,6 +16,7 @@
 #include "soak_flags.h"
 #include "soak_report.h"
 #include "ts/client/client.h"
+#include "ts/cmdline/report.h"
 
 namespace fs = std::filesystem;
 using namespace ts;
@@ -229,11 +230,9 @@ int Run(const SoakFlags& flags) {
 
 int main(int argc, char** argv) {
   std::vector<std::string_view> args(argv + 1, argv + argc);
-  auto flags = ParseSoakFlags(args);
-  if (!flags.ok()) {
-    std::fprintf(stderr, "ts_soak: %s\n%s", flags.status().message().c_str(), Usage().c_str());
-    return 2;
-  }
+  cmdline::Refusal refusal{};
+  auto flags = ParseSoakFlags(args, &refusal);
+  if (!flags.ok()) return cmdline::Refuse("ts_soak", flags.status(), refusal, Usage());
   if (flags->help) {
     std::printf("%s", Usage().c_str());
     return 0;

@@ -1,5 +1,6 @@
 // The soak tool's command line: how many clients, for how long, against which server, what each
-// streams and how often it asks, and where the report goes. Pure parsing; thread-safe (no state).
+// streams and how often it asks, and where the report goes. Pure parsing (one ts::cmdline
+// declaration, which Usage() formats too); thread-safe (no state).
 #pragma once
 
 #include <chrono>
@@ -10,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "ts/cmdline/parse.h"
 #include "ts/status.h"
 
 namespace ts::soak {
@@ -32,7 +34,8 @@ struct SoakFlags {
 };
 
 std::string Usage();
-// kInvalidArgument naming the flag and the value.
-Result<SoakFlags> ParseSoakFlags(std::span<const std::string_view> args);
+// kInvalidArgument, one line naming the flag and the value ("--clients: 'x' is not a number from 1
+// to 4096"); `refusal`, when given, says whether it was a usage error or a bad value.
+Result<SoakFlags> ParseSoakFlags(std::span<const std::string_view> args, cmdline::Refusal* refusal = nullptr);
 
 }  // namespace ts::soak
