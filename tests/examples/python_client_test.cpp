@@ -17,25 +17,7 @@
 namespace ts::testing {
 namespace {
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-Outcome RunProgram(const std::vector<std::string>& argv, const std::filesystem::path& err_file) {
-  Outcome run;
-  auto child = ChildProcess::Start(argv, {.env = std::nullopt, .stderr_file = err_file});
-  if (!child.ok()) {
-    run.err = child.status().ToString();
-    return run;
-  }
-  auto code = (*child)->Wait(std::chrono::seconds(60));
-  run.exit_code = code.ok() ? *code : -1;
-  run.out = (*child)->output();
-  run.err = ReadAll(err_file);
-  return run;
-}
+using Outcome = ProgramRun;
 
 // The number after `"key": ` at its first occurrence; NaN when absent (the script prints json.dumps).
 double NumberAfter(const std::string& json, const std::string& key, std::size_t from = 0) {
@@ -56,7 +38,7 @@ class PythonClientTest : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new TempDir("python-client");
     const auto db = (dir_->path() / "experiments.db").string();
-    const auto imported = RunProgram({TS_CLI_BIN, "--db", db, "import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"},
+    const auto imported = RunToEnd({TS_CLI_BIN, "--db", db, "import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"},
                                      dir_->path() / "import-stderr");
     ASSERT_EQ(imported.exit_code, 0) << imported.out << imported.err;
     auto server = StartServer(TS_SERVER_BIN, {"--db", db, "--threads", "2"}, dir_->path() / "server-stderr");
@@ -77,7 +59,7 @@ class PythonClientTest : public ::testing::Test {
     std::vector<std::string> argv{"/usr/bin/python3", TS_PYTHON_CLIENT, "--server", server_->Address(), "--pb-dir",
                                   TS_PYTHON_PROTO_DIR};
     argv.insert(argv.end(), args.begin(), args.end());
-    return RunProgram(argv, scratch_.path() / "python-stderr");
+    return RunToEnd(argv, scratch_.path() / "python-stderr");
   }
   static std::string Route() { return (dir_->path() / "route.csv").string(); }
 

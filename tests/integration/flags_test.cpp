@@ -42,5 +42,31 @@ TEST(ServerFlagsTest, MalformedListenIsNamedInTheServersWords) {
   }
 }
 
+TEST(ServerFlagsTest, ALimitOutsideItsRangeIsABadValueNamingTheRange) {
+  cmdline::Refusal refusal = cmdline::Refusal::kUsage;
+  const std::vector<std::string_view> args = {"--db", "x.db", "--max-string-bytes", "8"};
+  auto flags = ParseFlags(args, &refusal);
+  ASSERT_FALSE(flags.ok());
+  EXPECT_EQ(flags.status().message(), "--max-string-bytes: '8' is not a number from 16 to 67108864");
+  EXPECT_EQ(refusal, cmdline::Refusal::kValue);
+}
+
+TEST(ServerFlagsTest, AnUnknownFlagOrAMissingDatabaseIsAUsageError) {
+  for (const std::vector<std::string_view>& args :
+       {std::vector<std::string_view>{"--db", "x.db", "--frobnicate"}, std::vector<std::string_view>{"--threads", "2"}}) {
+    cmdline::Refusal refusal = cmdline::Refusal::kValue;
+    auto flags = ParseFlags(args, &refusal);
+    ASSERT_FALSE(flags.ok());
+    EXPECT_EQ(refusal, cmdline::Refusal::kUsage) << flags.status().message();
+  }
+  EXPECT_EQ(Parse({"--threads", "2"}).status().message(), "--db FILE is required");
+}
+
+TEST(ServerFlagsTest, HelpNeedsNoDatabase) {
+  auto flags = Parse({"--help"});
+  ASSERT_TRUE(flags.ok()) << flags.status().ToString();
+  EXPECT_TRUE(flags->help);
+}
+
 }  // namespace
 }  // namespace ts::server

@@ -17,6 +17,8 @@
 #include <iterator>
 #include <thread>
 
+#include "ts/testing/temp_dir.h"
+
 extern char** environ;
 
 namespace ts::testing {
@@ -194,6 +196,21 @@ std::uint16_t UnusedPort() {
   }
   ::close(fd);
   return port;
+}
+
+ProgramRun RunToEnd(const std::vector<std::string>& argv, const std::filesystem::path& stderr_file,
+                    std::chrono::milliseconds timeout) {
+  ProgramRun run;
+  auto child = ChildProcess::Start(argv, {.env = std::nullopt, .stderr_file = stderr_file});
+  if (!child.ok()) {
+    run.err = child.status().ToString();
+    return run;
+  }
+  auto code = (*child)->Wait(timeout);
+  run.exit_code = code.ok() ? *code : -1;
+  run.out = (*child)->output();
+  run.err = ReadAll(stderr_file);
+  return run;
 }
 
 }  // namespace ts::testing

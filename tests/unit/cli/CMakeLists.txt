@@ -6,3 +6,8 @@ ts_add_test_binary(cli_tests LABEL integration
 target_compile_definitions(cli_tests PRIVATE TS_CLI_BIN="$<TARGET_FILE:tunnelsight>"
                                              TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>")
 add_dependencies(cli_tests tunnelsight tunnelsight-server)
+
+# The command line parsed in-process: what goes where, the usage errors' words.
+ts_add_test_binary(cli_arguments_tests LABEL unit
+  SOURCES arguments_test.cpp
+  LIBS ts_cli_lib)

@@ -68,6 +68,12 @@ TEST(ViewerOptionsTest, UnknownFlagIsNamed) {
 
 TEST(ViewerOptionsTest, MissingServerIsRejected) { EXPECT_FALSE(Parse({"--offscreen"}).ok()); }
 
+TEST(ViewerOptionsTest, AServerThatIsNotHostPortIsNamed) {
+  auto o = Parse({"--server", "nowhere"});
+  ASSERT_FALSE(o.ok());
+  EXPECT_EQ(o.status().message(), "--server: 'nowhere' is not HOST:PORT (e.g. 127.0.0.1:7420)");
+}
+
 TEST(ViewerOptionsTest, SectionNamesPlanePositionAndField) {
   auto o = Parse({"--server", "h:1", "--section", "z=1.7,co"});
   ASSERT_TRUE(o.ok()) << o.status().ToString();

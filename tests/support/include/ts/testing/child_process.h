@@ -1,7 +1,7 @@
 // Running the project's real binaries from a test: a child started with posix_spawn whose stdout
 // (and, unless sent to a file, stderr) is read through a pipe, line by line or whole; waited for
 // with a deadline; stopped with SIGTERM, then SIGKILL. Plus a tunnelsight-server child on
-// 127.0.0.1:0 and the port it printed, and a port that nothing listens on.
+// 127.0.0.1:0 and the port it printed, a port that nothing listens on, and a program run to its end.
 // A ChildProcess owns its process: one still running when the object dies is stopped and reaped.
 // Not thread-safe: one thread drives a ChildProcess. Failures are values; nothing throws.
 #pragma once
@@ -89,5 +89,16 @@ Result<ServerChild> StartServer(const std::filesystem::path& server_binary, std:
 
 // A port on 127.0.0.1 that nothing listens on (bound once, then released); 0 when none was bound.
 std::uint16_t UnusedPort();
+
+// A program run to its end: its exit code (-1 when it did not start or end in time), its stdout and
+// its stderr.
+struct ProgramRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+// Runs `argv` to its end, at most `timeout`, its stderr through `stderr_file`.
+ProgramRun RunToEnd(const std::vector<std::string>& argv, const std::filesystem::path& stderr_file,
+                    std::chrono::milliseconds timeout = std::chrono::seconds(60));
 
 }  // namespace ts::testing
