@@ -15,19 +15,19 @@ struct Parse {
   cmdline::Refusal refusal = cmdline::Refusal::kUsage;
 };
 
-Parse Run(std::vector<std::string> argv) {
+Parse ParseLine(std::vector<std::string> argv) {
   Parse p{Status::Internal("not parsed")};
   p.args = ParseArguments(argv, &p.refusal);
   return p;
 }
 
 std::string Error(std::vector<std::string> argv) {
-  const Parse p = Run(std::move(argv));
+  const Parse p = ParseLine(std::move(argv));
   return p.args.ok() ? "(parsed)" : p.args.status().message();
 }
 
 TEST(CliArgumentsTest, ACommandGetsItsOperandsFlagsAndOptions) {
-  const Parse p = Run({"--db", "t.db", "probe", "m", "--t", "600", "--at", "1,0,1.7;2,0,1.7", "--json"});
+  const Parse p = ParseLine({"--db", "t.db", "probe", "m", "--t", "600", "--at", "1,0,1.7;2,0,1.7", "--json"});
   ASSERT_TRUE(p.args.ok()) << p.args.status().ToString();
   EXPECT_EQ(*p.args->db, "t.db");
   EXPECT_EQ(p.args->command, "probe");
@@ -40,7 +40,7 @@ TEST(CliArgumentsTest, ACommandGetsItsOperandsFlagsAndOptions) {
 TEST(CliArgumentsTest, TheTokenMayComeBeforeOrAfterTheCommand) {
   for (const auto& argv : std::vector<std::vector<std::string>>{
            {"--server", "h:1", "--token", "tok", "list"}, {"--server", "h:1", "list", "--token", "tok"}}) {
-    const Parse p = Run(argv);
+    const Parse p = ParseLine(argv);
     ASSERT_TRUE(p.args.ok()) << p.args.status().ToString();
     EXPECT_EQ(*p.args->token, "tok");
     EXPECT_EQ(p.args->server->port, 1);
@@ -48,14 +48,14 @@ TEST(CliArgumentsTest, TheTokenMayComeBeforeOrAfterTheCommand) {
 }
 
 TEST(CliArgumentsTest, ANameLikeACommandIsAnOperand) {
-  const Parse p = Run({"--db", "t.db", "info", "list"});
+  const Parse p = ParseLine({"--db", "t.db", "info", "list"});
   ASSERT_TRUE(p.args.ok()) << p.args.status().ToString();
   EXPECT_EQ(p.args->command, "info");
   EXPECT_EQ(p.args->positional, std::vector<std::string>{"list"});
 }
 
 TEST(CliArgumentsTest, NegativeNumbersAreValues) {
-  const Parse p = Run({"--db", "t.db", "visibility", "m", "--t", "1", "--from", "-1,0,1.7", "--dir", "-1,0,0"});
+  const Parse p = ParseLine({"--db", "t.db", "visibility", "m", "--t", "1", "--from", "-1,0,1.7", "--dir", "-1,0,0"});
   ASSERT_TRUE(p.args.ok()) << p.args.status().ToString();
   EXPECT_EQ(p.args->options.at("dir"), "-1,0,0");
 }
@@ -74,14 +74,14 @@ TEST(CliArgumentsTest, UsageErrorsAreWordedAsTheyAlwaysWere) {
 }
 
 TEST(CliArgumentsTest, OnlyABadServerAddressIsABadValue) {
-  const Parse bad = Run({"--server", "no-port", "list"});
+  const Parse bad = ParseLine({"--server", "no-port", "list"});
   ASSERT_FALSE(bad.args.ok());
   EXPECT_EQ(bad.refusal, cmdline::Refusal::kValue);
-  EXPECT_EQ(Run({"--db", "t.db"}).refusal, cmdline::Refusal::kUsage);
+  EXPECT_EQ(ParseLine({"--db", "t.db"}).refusal, cmdline::Refusal::kUsage);
 }
 
 TEST(CliArgumentsTest, HelpIsForTheCommandWhenOneIsGiven) {
-  const Parse p = Run({"dose", "--help"});
+  const Parse p = ParseLine({"dose", "--help"});
   ASSERT_TRUE(p.args.ok()) << p.args.status().ToString();
   EXPECT_TRUE(p.args->help);
   EXPECT_EQ(p.args->command, "dose");

@@ -32,7 +32,7 @@ struct Outcome {
   Refusal refusal;
 };
 
-Outcome Run(Options& o, std::vector<std::string_view> args) {
+Outcome ParseLine(Options& o, std::vector<std::string_view> args) {
   Refusal refusal = Refusal::kUsage;
   auto result = Parse(Program(o), args, &refusal);
   return {std::move(result), refusal};
@@ -40,7 +40,7 @@ Outcome Run(Options& o, std::vector<std::string_view> args) {
 
 TEST(CmdlineParseTest, ValuesAreStoredBothWithASpaceAndAnEqualsSign) {
   Options o;
-  auto r = Run(o, {"--db=x.db", "--n", "3", "--quiet"});
+  auto r = ParseLine(o, {"--db=x.db", "--n", "3", "--quiet"});
   ASSERT_TRUE(r.result.ok()) << r.result.status().ToString();
   EXPECT_EQ(*r.result, Parsed::kOptions);
   EXPECT_EQ(o.db, "x.db");
@@ -50,14 +50,14 @@ TEST(CmdlineParseTest, ValuesAreStoredBothWithASpaceAndAnEqualsSign) {
 
 TEST(CmdlineParseTest, TheLastOfARepeatedOptionWins) {
   Options o;
-  ASSERT_TRUE(Run(o, {"--db", "a", "--n", "2", "--db", "b", "--n", "7"}).result.ok());
+  ASSERT_TRUE(ParseLine(o, {"--db", "a", "--n", "2", "--db", "b", "--n", "7"}).result.ok());
   EXPECT_EQ(o.db, "b");
   EXPECT_EQ(o.n, 7);
 }
 
 TEST(CmdlineParseTest, ABadValueIsOneLineNamingTheOptionAndTheRange) {
   Options o;
-  auto r = Run(o, {"--db", "x", "--n", "10"});
+  auto r = ParseLine(o, {"--db", "x", "--n", "10"});
   ASSERT_FALSE(r.result.ok());
   EXPECT_EQ(r.result.status().code(), StatusCode::kInvalidArgument);
   EXPECT_EQ(r.result.status().message(), "--n: '10' is not a number from 1 to 9");
@@ -66,14 +66,14 @@ TEST(CmdlineParseTest, ABadValueIsOneLineNamingTheOptionAndTheRange) {
 
 TEST(CmdlineParseTest, TheFirstBadValueInCommandLineOrderIsReported) {
   Options o;
-  auto r = Run(o, {"--n", "x", "--db", ""});
+  auto r = ParseLine(o, {"--n", "x", "--db", ""});
   ASSERT_FALSE(r.result.ok());
   EXPECT_EQ(r.result.status().message(), "--n: 'x' is not a number from 1 to 9");
 }
 
 TEST(CmdlineParseTest, AnUnknownFlagIsAUsageError) {
   Options o;
-  auto r = Run(o, {"--db", "x", "--frobnicate", "--n", "bad"});
+  auto r = ParseLine(o, {"--db", "x", "--frobnicate", "--n", "bad"});
   ASSERT_FALSE(r.result.ok());
   EXPECT_EQ(r.result.status().message(), "unknown flag '--frobnicate'");
   EXPECT_EQ(r.refusal, Refusal::kUsage);
@@ -81,7 +81,7 @@ TEST(CmdlineParseTest, AnUnknownFlagIsAUsageError) {
 
 TEST(CmdlineParseTest, AMissingValueIsAUsageError) {
   Options o;
-  auto r = Run(o, {"--db", "x", "--n"});
+  auto r = ParseLine(o, {"--db", "x", "--n"});
   ASSERT_FALSE(r.result.ok());
   EXPECT_EQ(r.result.status().message(), "--n needs a value");
   EXPECT_EQ(r.refusal, Refusal::kUsage);
@@ -89,7 +89,7 @@ TEST(CmdlineParseTest, AMissingValueIsAUsageError) {
 
 TEST(CmdlineParseTest, AValueLooksLikeAnOptionOnlyWhereNoValueIsDue) {
   Options o;
-  ASSERT_TRUE(Run(o, {"--db", "--quiet"}).result.ok());
+  ASSERT_TRUE(ParseLine(o, {"--db", "--quiet"}).result.ok());
   EXPECT_EQ(o.db, "--quiet");
   EXPECT_FALSE(o.quiet);
 }
@@ -97,7 +97,7 @@ TEST(CmdlineParseTest, AValueLooksLikeAnOptionOnlyWhereNoValueIsDue) {
 TEST(CmdlineParseTest, AFlagTakesNoValue) {
   Options o;
   for (const char* arg : {"--quiet=yes", "--quiet=true"}) {
-    auto r = Run(o, {"--db", "x", arg});
+    auto r = ParseLine(o, {"--db", "x", arg});
     ASSERT_FALSE(r.result.ok()) << arg;
     EXPECT_EQ(r.result.status().message(), "--quiet takes no value");
   }
@@ -105,7 +105,7 @@ TEST(CmdlineParseTest, AFlagTakesNoValue) {
 
 TEST(CmdlineParseTest, AMissingRequiredOptionIsNamedWithItsMetavar) {
   Options o;
-  auto r = Run(o, {"--n", "2"});
+  auto r = ParseLine(o, {"--n", "2"});
   ASSERT_FALSE(r.result.ok());
   EXPECT_EQ(r.result.status().message(), "--db FILE is required");
   EXPECT_EQ(r.refusal, Refusal::kUsage);
@@ -114,7 +114,7 @@ TEST(CmdlineParseTest, AMissingRequiredOptionIsNamedWithItsMetavar) {
 TEST(CmdlineParseTest, HelpNeedsNoRequiredOption) {
   for (const char* help : {"--help", "-h"}) {
     Options o;
-    auto r = Run(o, {help});
+    auto r = ParseLine(o, {help});
     ASSERT_TRUE(r.result.ok()) << r.result.status().ToString();
     EXPECT_EQ(*r.result, Parsed::kHelp);
   }
