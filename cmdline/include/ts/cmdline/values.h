@@ -27,7 +27,7 @@ using Parser = std::function<Result<T>(std::string_view text)>;
 
 // Declares `name` ("--db", or an operand's "NAME") taking one value, shown as METAVAR in the help.
 // `store` runs as each occurrence is read; its non-OK Status refuses the value, reported
-// "NAME: <its message>".
+// "NAME: <its message>". For use inside a Declaration: Parse and Help catch what CLI11 throws there.
 CLI::Option* AddOption(CLI::App& app, const std::string& name, const std::string& metavar,
                        std::function<Status(std::string_view text)> store, const std::string& description);
 
