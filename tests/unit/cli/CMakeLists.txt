@@ -12,3 +12,8 @@ add_dependencies(cli_tests tunnelsight tunnelsight-server)
 ts_add_test_binary(cli_unit_tests LABEL unit
   SOURCES json_text_test.cpp
   LIBS ts_cli_lib)
+
+# The command line parsed in-process: what goes where, the usage errors' words.
+ts_add_test_binary(cli_arguments_tests LABEL unit
+  SOURCES arguments_test.cpp
+  LIBS ts_cli_lib)
