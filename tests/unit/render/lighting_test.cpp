@@ -53,18 +53,21 @@ TEST(LightingTest, TheHeatReleaseShareFollowsTheCurveOverItsPeak) {
   TunnelScene scene;
   scene.hrr_times_s = {0, 10, 20, 30};
   scene.hrr_kw = {0, 50000, NAN, 100000};
-  EXPECT_NEAR(*HeatReleaseShare(scene, 5), 0.25f, 1e-6f);
-  EXPECT_NEAR(*HeatReleaseShare(scene, 20), 0.75f, 1e-6f);  // the missing sample skipped
-  EXPECT_NEAR(*HeatReleaseShare(scene, -5), 0.0f, 1e-6f);   // held at the ends
-  EXPECT_NEAR(*HeatReleaseShare(scene, 99), 1.0f, 1e-6f);
+  const float peak = *HeatReleasePeakKw(scene);
+  EXPECT_FLOAT_EQ(peak, 100000.0f);
+  EXPECT_NEAR(*HeatReleaseShare(scene, peak, 5), 0.25f, 1e-6f);
+  EXPECT_NEAR(*HeatReleaseShare(scene, peak, 20), 0.75f, 1e-6f);  // the missing sample skipped
+  EXPECT_NEAR(*HeatReleaseShare(scene, peak, -5), 0.0f, 1e-6f);   // held at the ends
+  EXPECT_NEAR(*HeatReleaseShare(scene, peak, 99), 1.0f, 1e-6f);
 }
 
 TEST(LightingTest, NoHeatReleaseShareWithoutAUsableCurve) {
   TunnelScene scene;
-  EXPECT_FALSE(HeatReleaseShare(scene, 5).has_value());
+  EXPECT_FALSE(HeatReleasePeakKw(scene).has_value());
+  EXPECT_FALSE(HeatReleaseShare(scene, 1000.0f, 5).has_value());
   scene.hrr_times_s = {0, 10};
   scene.hrr_kw = {NAN, 0.0f};
-  EXPECT_FALSE(HeatReleaseShare(scene, 5).has_value());
+  EXPECT_FALSE(HeatReleasePeakKw(scene).has_value());
 }
 
 TEST(LightingTest, DownstreamIsWhereTheGasIsHotter) {

@@ -57,14 +57,18 @@ std::optional<double> HeatReleaseAt(std::span<const double> times_s, std::span<c
   return before ? kw[*before] : kw[*after];
 }
 
-std::optional<float> HeatReleaseShare(const TunnelScene& scene, double time_s) {
+std::optional<float> HeatReleasePeakKw(const TunnelScene& scene) {
   float peak = 0.0f;
   for (float v : scene.hrr_kw)
     if (std::isfinite(v)) peak = std::max(peak, v);
   if (!(peak > 0.0f)) return std::nullopt;
+  return peak;
+}
+
+std::optional<float> HeatReleaseShare(const TunnelScene& scene, float peak_kw, double time_s) {
   const std::optional<double> kw = HeatReleaseAt(scene.hrr_times_s, scene.hrr_kw, time_s);
-  if (!kw) return std::nullopt;
-  return static_cast<float>(std::clamp(*kw / peak, 0.0, 1.0));
+  if (!kw || !(peak_kw > 0.0f)) return std::nullopt;
+  return static_cast<float>(std::clamp(*kw / peak_kw, 0.0, 1.0));
 }
 
 int DownstreamSign(const TemperatureGrid& grid, std::span<const float> temperature_c, float fire_x, float ambient_c,

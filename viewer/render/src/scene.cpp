@@ -40,6 +40,8 @@ Result<std::unique_ptr<Scene>> Scene::Create(Renderer& renderer, const TunnelSce
   out->particle_draw_ = std::move(*particle_draw);
   out->particles_ = ParticleSystem(ParticleOptionsFor(scene));
   out->lamp_intensity_.assign(LampPositions(scene).size(), 1.0f);
+  out->heat_release_peak_kw_ = HeatReleasePeakKw(scene);
+  out->puffing_hz_ = PuffingFrequencyHz(scene);
   out->tunnel_ = std::move(*tunnel);
   out->fire_box_ = std::move(*fire_box);
   out->smoke_ = std::move(*smoke);
@@ -113,16 +115,20 @@ class PassClock {
 }  // namespace
 
 void Scene::Sample(float mix, float time_s, FrameContext& frame) {
-  // The fire glows as hot as the gas over the fire source is, relative to the flame threshold.
-  const float half_x = 0.5f * scene_.fire_size_m.x;
-  const float hottest = smoke_->MaxTemperature(scene_.fire_base_centre_m.x - half_x,
-                                               scene_.fire_base_centre_m.x + half_x, mix);
-  const float span = std::max(scene_.fire_temperature_c - scene_.ambient_c, 1.0f);
-  // The measured heat release, where the experiment has it, sets the fire's strength; else the gas
-  // over the fire source does.
-  const std::optional<float> heat_release = HeatReleaseShare(scene_, time_s);
-  frame.fire_glow = heat_release ? *heat_release : std::clamp((hottest - scene_.ambient_c) / span, 0.0f, 1.0f);
-  const float flicker = FireFlicker(time_s, PuffingFrequencyHz(scene_));
+  // The measured heat release, where the experiment has it, sets the fire's strength; else the fire
+  // glows as hot as the gas over the fire source is, relative to the flame threshold.
+  const std::optional<float> heat_release =
+      heat_release_peak_kw_ ? HeatReleaseShare(scene_, *heat_release_peak_kw_, time_s) : std::nullopt;
+  if (heat_release) {
+    frame.fire_glow = *heat_release;
+  } else {
+    const float half_x = 0.5f * scene_.fire_size_m.x;
+    const float hottest = smoke_->MaxTemperature(scene_.fire_base_centre_m.x - half_x,
+                                                 scene_.fire_base_centre_m.x + half_x, mix);
+    const float span = std::max(scene_.fire_temperature_c - scene_.ambient_c, 1.0f);
+    frame.fire_glow = std::clamp((hottest - scene_.ambient_c) / span, 0.0f, 1.0f);
+  }
+  const float flicker = FireFlicker(time_s, puffing_hz_);
   frame.fire_light = frame.fire_glow * flicker;
   // Where the gas burns the flames glow; the flicker is shared with the fire's light, so that
   // flames and the light they cast pulse together, and with a measured heat release they are as

@@ -35,9 +35,13 @@ float PuffingFrequencyHz(const TunnelScene& scene);
 // spans differ in length.
 std::optional<double> HeatReleaseAt(std::span<const double> times_s, std::span<const float> kw, double time_s);
 
-// The fire's strength at `time_s`, 0..1: HeatReleaseAt of the scene's curve over the largest
-// value of the record; nullopt without a curve (no known value, or a peak of 0 kW or less).
-std::optional<float> HeatReleaseShare(const TunnelScene& scene, double time_s);
+// The largest known value of the scene's heat-release curve (kW); nullopt without one, or when
+// it is 0 kW or less.
+std::optional<float> HeatReleasePeakKw(const TunnelScene& scene);
+
+// The fire's strength at `time_s`, 0..1: HeatReleaseAt of the scene's curve over `peak_kw`
+// (HeatReleasePeakKw, computed once per scene); nullopt without a known value.
+std::optional<float> HeatReleaseShare(const TunnelScene& scene, float peak_kw, double time_s);
 
 // Which way the smoke goes from the fire at x = `fire_x`: +1 when the gas downstream in +x is
 // hotter than upstream (mean excess over ambient within `reach_m`), -1 for the reverse, 0 when the

@@ -97,6 +97,8 @@ class Scene {
   VolumeLayer::DrawnBox DrawnBox(const FrameContext& frame) const;
   Renderer& renderer_;
   TunnelScene scene_;
+  std::optional<float> heat_release_peak_kw_;  // HeatReleasePeakKw(scene_), once
+  float puffing_hz_ = 1.5f;                    // PuffingFrequencyHz(scene_), once
   std::unique_ptr<TunnelMesh> tunnel_;
   std::unique_ptr<FireBox> fire_box_;
   std::unique_ptr<SmokeSlices> smoke_;
