@@ -1,6 +1,8 @@
-// The blocking client: each call is one request and one reply over the shared WireConnection
-// (wire_connection.h: connect, handshake, a reader thread matching replies to requests by id), the
-// same transport the SceneClient uses; this file only converts requests and replies.
+// The blocking client: each call is one request and one reply, over the shared WireConnection
+// (wire_connection.h: connect, handshake, a reader thread matching replies to requests by id; the
+// same transport the SceneClient uses) or to a service in this process (InProcess). This file
+// only converts requests and replies; both transports turn replies into Results alike
+// (internal::CheckReply).
 #include "ts/client/client.h"
 
 #include <algorithm>
@@ -9,6 +11,7 @@
 #include <functional>
 
 #include "client_convert.h"
+#include "ts/proto/envelope.h"
 #include "ts/proto/host_port.h"
 #include "wire_connection.h"
 
@@ -24,20 +27,60 @@ constexpr std::chrono::seconds kRequestTimeout{60};
 // Upload chunks: well under the server's 8 MiB limit, small enough for a lively progress line.
 constexpr std::size_t kUploadChunkBytes = 1 << 20;
 
-class WireClient final : public Client {
+// Where a request goes and its reply comes from.
+class Transport {
  public:
-  Status Open(const std::string& host, std::uint16_t port, const ConnectOptions& options) {
-    internal::WireOptions wire;
-    wire.client_name = options.client_name;
-    wire.token = options.token;
-    wire.connect_timeout = options.timeout;
-    wire.tls = options.tls;
-    // A request-reply client opens no scene, so the server pushes nothing to it: nothing to keep.
-    auto connection = internal::WireConnection::Open(host, port, wire, [](v1::Envelope, Clock::time_point, std::size_t) {});
-    if (!connection.ok()) return connection.status();
-    connection_ = std::move(connection).value();
-    return Status::Ok();
+  virtual ~Transport() = default;
+  // The reply to `request`: an ErrorReply is its Status, a reply of another body than `expected`
+  // kInternal (internal::CheckReply).
+  virtual Result<v1::Envelope> Call(v1::Envelope request, v1::Envelope::BodyCase expected,
+                                    std::chrono::milliseconds timeout) = 0;
+  virtual const std::string& server_version() const = 0;
+  virtual const std::string& role() const = 0;
+};
+
+class WireTransport final : public Transport {
+ public:
+  explicit WireTransport(std::unique_ptr<internal::WireConnection> connection) : connection_(std::move(connection)) {}
+  Result<v1::Envelope> Call(v1::Envelope request, v1::Envelope::BodyCase expected,
+                            std::chrono::milliseconds timeout) override {
+    auto reply = connection_->Call(std::move(request), expected, timeout);
+    if (!reply.ok()) return reply.status();
+    return std::move(reply->envelope);
   }
+  const std::string& server_version() const override { return connection_->server_version(); }
+  const std::string& role() const override { return connection_->role(); }
+
+ private:
+  std::unique_ptr<internal::WireConnection> connection_;
+};
+
+// Each request serialized, handed to the service in this process, its reply parsed: the bytes a
+// server would see, without a socket (no deadline: the call runs on this thread).
+class InProcessTransport final : public Transport {
+ public:
+  InProcessTransport(InProcessHandler handle, std::string server_version, std::string role)
+      : handle_(std::move(handle)), server_version_(std::move(server_version)), role_(std::move(role)) {}
+  Result<v1::Envelope> Call(v1::Envelope request, v1::Envelope::BodyCase expected, std::chrono::milliseconds) override {
+    request.set_request_id(++next_id_);
+    v1::Envelope reply;
+    if (!reply.ParseFromString(handle_(request.SerializeAsString())))
+      return Status::Internal("the service's reply to " + std::string(proto::KindName(request)) +
+                              " is not an Envelope");
+    return internal::CheckReply(request, std::move(reply), expected);
+  }
+  const std::string& server_version() const override { return server_version_; }
+  const std::string& role() const override { return role_; }
+
+ private:
+  InProcessHandler handle_;
+  std::string server_version_, role_;
+  std::uint64_t next_id_ = 0;
+};
+
+class RequestClient final : public Client {
+ public:
+  explicit RequestClient(std::unique_ptr<Transport> transport) : transport_(std::move(transport)) {}
 
   Result<std::vector<ExperimentEntry>> ListExperiments() override {
     return Guarded([&]() -> Result<std::vector<ExperimentEntry>> { return DoListExperiments(); });
@@ -113,8 +156,8 @@ class WireClient final : public Client {
     });
   }
 
-  const std::string& server_version() const override { return connection_->server_version(); }
-  const std::string& role() const override { return connection_->role(); }
+  const std::string& server_version() const override { return transport_->server_version(); }
+  const std::string& role() const override { return transport_->role(); }
 
  private:
   struct BundleFile {
@@ -222,12 +265,10 @@ class WireClient final : public Client {
   // kind than `expected` is kInternal; a broken connection is kUnavailable.
   Result<v1::Envelope> Call(v1::Envelope request, v1::Envelope::BodyCase expected, Clock::time_point deadline) {
     const auto timeout = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-    auto reply = connection_->Call(std::move(request), expected, std::max(timeout, std::chrono::milliseconds(1)));
-    if (!reply.ok()) return reply.status();
-    return std::move(reply->envelope);
+    return transport_->Call(std::move(request), expected, std::max(timeout, std::chrono::milliseconds(1)));
   }
 
-  std::unique_ptr<internal::WireConnection> connection_;
+  std::unique_ptr<Transport> transport_;
 };
 
 }  // namespace
@@ -247,10 +288,23 @@ Result<std::unique_ptr<Client>> Client::Connect(const std::string& host, std::ui
 Result<std::unique_ptr<Client>> Client::Connect(const std::string& host, std::uint16_t port,
                                                 const ConnectOptions& options) {
   return Guarded([&]() -> Result<std::unique_ptr<Client>> {
-    auto client = std::make_unique<WireClient>();
-    TS_RETURN_IF_ERROR(client->Open(host, port, options));
-    return std::unique_ptr<Client>(std::move(client));
+    internal::WireOptions wire;
+    wire.client_name = options.client_name;
+    wire.token = options.token;
+    wire.connect_timeout = options.timeout;
+    wire.tls = options.tls;
+    // A request-reply client opens no scene, so the server pushes nothing to it: nothing to keep.
+    auto connection =
+        internal::WireConnection::Open(host, port, wire, [](v1::Envelope, Clock::time_point, std::size_t) {});
+    if (!connection.ok()) return connection.status();
+    return std::unique_ptr<Client>(
+        std::make_unique<RequestClient>(std::make_unique<WireTransport>(std::move(connection).value())));
   });
+}
+
+std::unique_ptr<Client> Client::InProcess(InProcessHandler handle, std::string server_version, std::string role) {
+  return std::make_unique<RequestClient>(
+      std::make_unique<InProcessTransport>(std::move(handle), std::move(server_version), std::move(role)));
 }
 
 Result<ImportResult> Client::ImportBundle(const fs::path& dir, bool replace, const UploadProgress& progress) {

@@ -76,11 +76,13 @@ v1::Envelope MakeErrorReply(std::uint64_t request_id, const Status& status, std:
   v1::ErrorReply* error = out.mutable_error();
   error->set_code(ToErrorCode(status.ok() ? StatusCode::kInternal : status.code()));
   error->set_message(status.message());
-  error->set_field(std::move(field));
+  error->set_field(field.empty() ? status.field() : std::move(field));
   return out;
 }
 
-Status StatusFromError(const v1::ErrorReply& error) { return Status(FromErrorCode(error.code()), error.message()); }
+Status StatusFromError(const v1::ErrorReply& error) {
+  return Status(FromErrorCode(error.code()), error.message(), error.field());
+}
 
 std::string_view KindName(const v1::Envelope& envelope) {
   // The body's field name in tunnelsight.proto, less "_request": one rule for every message, so a

@@ -236,11 +236,23 @@ Result<WireReply> WireConnection::Call(v1::Envelope request, v1::Envelope::BodyC
   if (!got) return Status::Unavailable("no reply to " + kind + " within " + Millis(timeout));
   if (!got->ok()) return got->status();
   WireReply reply = std::move(*got).value();
-  if (reply.envelope.has_error()) return proto::StatusFromError(reply.envelope.error());
-  if (reply.envelope.body_case() != expected) {
-    return Status::Internal("the server answered " + kind + " with " + std::string(proto::KindName(reply.envelope)));
+  auto checked = CheckReply(kind, std::move(reply.envelope), expected);
+  if (!checked.ok()) return checked.status();
+  reply.envelope = std::move(checked).value();
+  return reply;
+}
+
+Result<v1::Envelope> CheckReply(std::string_view request_kind, v1::Envelope reply, v1::Envelope::BodyCase expected) {
+  if (reply.has_error()) return proto::StatusFromError(reply.error());
+  if (reply.body_case() != expected) {
+    return Status::Internal("the server answered " + std::string(request_kind) + " with " +
+                            std::string(proto::KindName(reply)));
   }
   return reply;
+}
+
+Result<v1::Envelope> CheckReply(const v1::Envelope& request, v1::Envelope reply, v1::Envelope::BodyCase expected) {
+  return CheckReply(proto::KindName(request), std::move(reply), expected);
 }
 
 void WireConnection::Close() {

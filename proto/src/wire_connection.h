@@ -61,6 +61,11 @@ struct WireReply {
   Clock::time_point received;  // when the reader decoded it
 };
 
+// `reply` to a request of kind `request_kind` ("probe", ...) as its caller takes it: an ErrorReply
+// is its Status (code, message, field), a reply of another body than `expected` kInternal.
+Result<v1::Envelope> CheckReply(std::string_view request_kind, v1::Envelope reply, v1::Envelope::BodyCase expected);
+Result<v1::Envelope> CheckReply(const v1::Envelope& request, v1::Envelope reply, v1::Envelope::BodyCase expected);
+
 class WireConnection {
  public:
   // A push: the message, when it arrived, and its size on the wire (frame header included).

@@ -1,5 +1,5 @@
-# tunnelsight: the command-line tool, local mode (a database file: store + core in this process) and
-# remote mode (a server, through the client library), printing the same answers.
+# tunnelsight: the command-line tool, local mode (a database file: the server's service in this
+# process) and remote mode (a server), both through the client library, printing the same answers.
 add_library(ts_cli_lib STATIC
   src/arguments.cpp
   src/command_table.cpp
@@ -8,16 +8,15 @@ add_library(ts_cli_lib STATIC
   src/json_values.cpp
   src/text_format.cpp
   src/local_commands.cpp
-  src/local_source.cpp
   src/questions.cpp
   src/read_commands.cpp
-  src/remote_source.cpp
+  src/client_source.cpp
   src/remote_writes.cpp
   src/science_output.cpp
   src/write_output.cpp
 )
 target_include_directories(ts_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ts_cli_lib PUBLIC ts::cmdline ts::import ts::bundle_source ts::store ts::core ts::client ts::json
+target_link_libraries(ts_cli_lib PUBLIC ts::cmdline ts::import ts::bundle_source ts::store ts::core ts::client ts::service ts::proto ts::json
                                  PRIVATE ts_warnings)
 
 add_executable(tunnelsight src/main.cpp)

@@ -26,6 +26,7 @@ add_library(ts_core
   src/measured_field.cpp
   src/error_estimate.cpp
   src/queries.cpp
+  src/query_checks.cpp
   src/correlations.cpp
   src/interpolation.cpp
   src/trend_interpolation.cpp

@@ -1,7 +1,9 @@
 // Status and Result<T>: the error values every tunnelsight library returns.
 //
 // A Status is cheap when OK (no allocation) and carries a code plus a one-line, user-facing
-// message otherwise. Result<T> holds either a value or a non-OK Status. Neither throws; both are
+// message otherwise, and, for a refused request, the request field it concerns (what an
+// ErrorReply names: "experiment", "nx", "waypoints"; "" when no one field is to blame).
+// Result<T> holds either a value or a non-OK Status. Neither throws; both are
 // safe to copy and move between threads (no shared state).
 #pragma once
 
@@ -31,27 +33,54 @@ std::string_view StatusCodeName(StatusCode code);
 class [[nodiscard]] Status {
  public:
   Status() = default;
-  Status(StatusCode code, std::string message) : code_(code), message_(std::move(message)) {}
+  Status(StatusCode code, std::string message, std::string field = {})
+      : code_(code), message_(std::move(message)), field_(std::move(field)) {}
 
   static Status Ok() { return Status(); }
-  static Status InvalidArgument(std::string m) { return {StatusCode::kInvalidArgument, std::move(m)}; }
-  static Status NotFound(std::string m) { return {StatusCode::kNotFound, std::move(m)}; }
-  static Status AlreadyExists(std::string m) { return {StatusCode::kAlreadyExists, std::move(m)}; }
-  static Status PermissionDenied(std::string m) { return {StatusCode::kPermissionDenied, std::move(m)}; }
-  static Status ResourceExhausted(std::string m) { return {StatusCode::kResourceExhausted, std::move(m)}; }
-  static Status Unavailable(std::string m) { return {StatusCode::kUnavailable, std::move(m)}; }
-  static Status IoError(std::string m) { return {StatusCode::kIoError, std::move(m)}; }
-  static Status Internal(std::string m) { return {StatusCode::kInternal, std::move(m)}; }
+  // `field`: the request field to blame, when the error refuses a request.
+  static Status InvalidArgument(std::string m, std::string field = {}) {
+    return {StatusCode::kInvalidArgument, std::move(m), std::move(field)};
+  }
+  static Status NotFound(std::string m, std::string field = {}) {
+    return {StatusCode::kNotFound, std::move(m), std::move(field)};
+  }
+  static Status AlreadyExists(std::string m, std::string field = {}) {
+    return {StatusCode::kAlreadyExists, std::move(m), std::move(field)};
+  }
+  static Status PermissionDenied(std::string m, std::string field = {}) {
+    return {StatusCode::kPermissionDenied, std::move(m), std::move(field)};
+  }
+  static Status ResourceExhausted(std::string m, std::string field = {}) {
+    return {StatusCode::kResourceExhausted, std::move(m), std::move(field)};
+  }
+  static Status Unavailable(std::string m, std::string field = {}) {
+    return {StatusCode::kUnavailable, std::move(m), std::move(field)};
+  }
+  static Status IoError(std::string m, std::string field = {}) {
+    return {StatusCode::kIoError, std::move(m), std::move(field)};
+  }
+  static Status Internal(std::string m, std::string field = {}) {
+    return {StatusCode::kInternal, std::move(m), std::move(field)};
+  }
 
   bool ok() const { return code_ == StatusCode::kOk; }
   StatusCode code() const { return code_; }
   const std::string& message() const { return message_; }
+  // The request field this error concerns; "" when none (or OK).
+  const std::string& field() const { return field_; }
+  // The same error naming `field`, the request field to blame. An OK status stays OK, fieldless.
+  Status WithField(std::string field) const& { return ok() ? Status() : Status(code_, message_, std::move(field)); }
+  Status WithField(std::string field) && {
+    if (!ok()) field_ = std::move(field);
+    return std::move(*this);
+  }
   // "OK", or "<code name>: <message>".
   std::string ToString() const;
 
  private:
   StatusCode code_ = StatusCode::kOk;
   std::string message_;
+  std::string field_;
 };
 
 // Either a T or a non-OK Status. REQUIRES: a Status passed in is not OK.

@@ -1,5 +1,5 @@
-// Where the CLI's answers come from: a database file (LocalSource: the store and ts::core, computed
-// in this process) or a server (RemoteSource: the client library). Both return the same
+// Where the CLI's answers come from (ClientSource: a server, or the server's service in this
+// process on a database file). Every source returns the same
 // representation of each answer (the core's answer structs, a store summary, an
 // ExperimentDescription), so the printers, and therefore the output, cannot tell them apart.
 //

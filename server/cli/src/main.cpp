@@ -9,10 +9,9 @@
 #include <vector>
 
 #include "arguments.h"
+#include "client_source.h"
 #include "local_commands.h"
-#include "local_source.h"
 #include "read_commands.h"
-#include "remote_source.h"
 #include "remote_writes.h"
 #include "ts/store/experiment_store.h"
 
@@ -22,8 +21,8 @@ ts::Status RunLocal(const ts::cli::Arguments& args) {
   auto store = ts::store::ExperimentStore::Open(*args.db);
   if (!store.ok()) return store.status();
   if (ts::cli::IsStoreCommand(args.command)) return ts::cli::RunStoreCommand(args, **store, std::cout);
-  ts::cli::LocalSource source(**store, *args.db);
-  return ts::cli::RunReadCommand(args, source, std::cout);
+  auto source = ts::cli::ClientSource::Local(**store, *args.db);
+  return ts::cli::RunReadCommand(args, *source, std::cout);
 }
 
 int Run(const std::vector<std::string>& argv) {
@@ -46,11 +45,11 @@ int Run(const std::vector<std::string>& argv) {
     if (!args->token) {
       if (const char* env = std::getenv("TUNNELSIGHT_TOKEN")) token = env;
     }
-    ts::cli::RemoteSource source(*args->server, token, args->tls);
+    auto source = ts::cli::ClientSource::Remote(*args->server, token, args->tls);
     if (ts::cli::IsStoreCommand(args->command)) {
-      status = ts::cli::RunRemoteWrite(*args, source, std::cout, std::cerr, ::isatty(STDERR_FILENO) == 1);
+      status = ts::cli::RunRemoteWrite(*args, *source, std::cout, std::cerr, ::isatty(STDERR_FILENO) == 1);
     } else {
-      status = ts::cli::RunReadCommand(*args, source, std::cout);
+      status = ts::cli::RunReadCommand(*args, *source, std::cout);
     }
     if (status.code() == ts::StatusCode::kPermissionDenied && token.empty()) {
       status = ts::Status(status.code(), status.message() + " (give one with --token TOKEN or TUNNELSIGHT_TOKEN)");

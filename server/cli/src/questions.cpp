@@ -59,23 +59,14 @@ Status EachPiece(const std::string& text, char separator, F&& add) {
   return Status::Ok();
 }
 
-}  // namespace
-
-std::string_view ModeName(core::DoseMode m) { return m == core::DoseMode::kFds ? "fds" : "seed"; }
-
-std::string_view ActivityName(core::Activity a) {
-  switch (a) {
-    case core::Activity::kRest:
-      return "rest";
-    case core::Activity::kLight:
-      return "light";
-    case core::Activity::kHeavy:
-      return "heavy";
-  }
-  return "light";
+// --option's value among `names`: "--mode: 'x' is not seed or fds" otherwise.
+template <typename E, std::size_t N>
+Result<E> Choice(const std::array<core::NamedChoice<E>, N>& names, const std::string& option, const std::string& text) {
+  if (auto value = core::ParseChoice(names, text)) return *value;
+  return Status::InvalidArgument("--" + option + ": '" + text + "' is not " + core::ChoiceList(names, " or "));
 }
 
-std::string_view RuleName(core::DoseRule r) { return r == core::DoseRule::kSeedSamples ? "seed-samples" : "trapezoid"; }
+}  // namespace
 
 Result<ProbeQuestion> ProbeQuestionFrom(const Arguments& a) {
   ProbeQuestion q;
@@ -160,30 +151,19 @@ Result<DoseQuestion> DoseQuestionFrom(const Arguments& a) {
     q.start_time_s = *start;
   }
   if (const std::string* m = Option(a, "mode")) {
-    if (*m == "seed")
-      q.dose.mode = core::DoseMode::kSeed;
-    else if (*m == "fds")
-      q.dose.mode = core::DoseMode::kFds;
-    else
-      return Status::InvalidArgument("--mode: '" + *m + "' is not seed or fds");
+    auto mode = Choice(core::kDoseModeNames, "mode", *m);
+    if (!mode.ok()) return mode.status();
+    q.dose.mode = *mode;
   }
   if (const std::string* m = Option(a, "activity")) {
-    if (*m == "rest")
-      q.dose.activity = core::Activity::kRest;
-    else if (*m == "light")
-      q.dose.activity = core::Activity::kLight;
-    else if (*m == "heavy")
-      q.dose.activity = core::Activity::kHeavy;
-    else
-      return Status::InvalidArgument("--activity: '" + *m + "' is not rest, light or heavy");
+    auto activity = Choice(core::kActivityNames, "activity", *m);
+    if (!activity.ok()) return activity.status();
+    q.dose.activity = *activity;
   }
   if (const std::string* m = Option(a, "rule")) {
-    if (*m == "trapezoid")
-      q.rule = core::DoseRule::kTrapezoid;
-    else if (*m == "seed-samples")
-      q.rule = core::DoseRule::kSeedSamples;
-    else
-      return Status::InvalidArgument("--rule: '" + *m + "' is not trapezoid or seed-samples");
+    auto rule = Choice(core::kDoseRuleNames, "rule", *m);
+    if (!rule.ok()) return rule.status();
+    q.rule = *rule;
   }
   if (const std::string* b = Option(a, "band")) {
     auto sigmas = NumberArgument("band", *b);

@@ -13,6 +13,7 @@
 #include "ts/core/field_model.h"
 #include "ts/core/interpolation.h"
 #include "ts/core/queries.h"
+#include "ts/core/query_names.h"
 #include "ts/core/route_dose.h"
 #include "ts/status.h"
 
@@ -62,10 +63,5 @@ Result<VisibilityQuestion> VisibilityQuestionFrom(const Arguments& args);
 Result<DoseQuestion> DoseQuestionFrom(const Arguments& args);
 Result<SweepQuestion> SweepQuestionFrom(const Arguments& args);
 SeriesQuestion SeriesQuestionFrom(const Arguments& args);
-
-// The wire's names: "seed"/"fds", "rest"/"light"/"heavy", "trapezoid"/"seed-samples".
-std::string_view ModeName(core::DoseMode mode);
-std::string_view ActivityName(core::Activity activity);
-std::string_view RuleName(core::DoseRule rule);
 
 }  // namespace ts::cli

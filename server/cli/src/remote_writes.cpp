@@ -21,7 +21,7 @@ std::string BundleName(const std::string& dir) {
   return name.empty() || name == "." ? dir : name;
 }
 
-Status Import(const Arguments& args, RemoteSource& source, std::ostream& out, std::ostream& err, bool terminal) {
+Status Import(const Arguments& args, ClientSource& source, std::ostream& out, std::ostream& err, bool terminal) {
   auto c = source.Connection();
   if (!c.ok()) return c.status();
   ProgressLine progress(BundleName(args.positional.at(0)), err, terminal);
@@ -36,7 +36,7 @@ Status Import(const Arguments& args, RemoteSource& source, std::ostream& out, st
   return Status::Ok();
 }
 
-Status Delete(const Arguments& args, RemoteSource& source, std::ostream& out) {
+Status Delete(const Arguments& args, ClientSource& source, std::ostream& out) {
   auto c = source.Connection();
   if (!c.ok()) return c.status();
   if (Status s = (*c)->Delete(args.positional.at(0)); !s.ok()) return source.Failure(s);
@@ -46,7 +46,7 @@ Status Delete(const Arguments& args, RemoteSource& source, std::ostream& out) {
 
 }  // namespace
 
-Status RunRemoteWrite(const Arguments& args, RemoteSource& source, std::ostream& out, std::ostream& err,
+Status RunRemoteWrite(const Arguments& args, ClientSource& source, std::ostream& out, std::ostream& err,
                       bool terminal) {
   return args.command == "import" ? Import(args, source, out, err, terminal) : Delete(args, source, out);
 }

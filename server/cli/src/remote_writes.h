@@ -7,13 +7,12 @@
 #include <ostream>
 
 #include "arguments.h"
-#include "remote_source.h"
+#include "client_source.h"
 #include "ts/status.h"
 
 namespace ts::cli {
 
 // REQUIRES: args.server and args.command is "import" or "delete". `terminal`: whether `err` is one.
-Status RunRemoteWrite(const Arguments& args, RemoteSource& source, std::ostream& out, std::ostream& err,
-                      bool terminal);
+Status RunRemoteWrite(const Arguments& args, ClientSource& source, std::ostream& out, std::ostream& err, bool terminal);
 
 }  // namespace ts::cli

@@ -124,7 +124,7 @@ void PrintDose(const DoseQuestion& q, const core::DoseAnswer& answer, bool json,
                      {"governing", core::DoseFactorName(d.total.governing())},
                      {"t_fed_0_3_s", OrNull(crossing(d.fed_0_3))},
                      {"t_fed_1_s", OrNull(crossing(d.fed_1))},
-                     {"mode", ModeName(q.dose.mode)},
+                     {"mode", core::ChoiceName(core::kDoseModeNames, q.dose.mode)},
                      {"full_scale_time", answer.full_scale_time},
                      {"band", std::move(band)},
                      {"steps", std::move(steps)}})
@@ -133,7 +133,7 @@ void PrintDose(const DoseQuestion& q, const core::DoseAnswer& answer, bool json,
   }
   out << q.experiment << ": FED " << Fixed(d.total.fed(), 4) << " (gas " << Fixed(d.total.gas, 4) << ", co2 "
       << Fixed(d.total.co2, 4) << ", heat " << Fixed(d.total.heat, 4) << "), governed by "
-      << core::DoseFactorName(d.total.governing()) << "; mode " << ModeName(q.dose.mode)
+      << core::DoseFactorName(d.total.governing()) << "; mode " << core::ChoiceName(core::kDoseModeNames, q.dose.mode)
       << (answer.full_scale_time ? "" : ", full-scale time") << "\n";
   auto level = [&](const char* name, const std::optional<core::DoseCrossing>& c) {
     out << "  FED " << name << ": ";
@@ -174,7 +174,7 @@ void PrintDose(const DoseQuestion& q, const core::DoseAnswer& answer, bool json,
 }
 
 void PrintSweep(const SweepQuestion& q, const core::SweepAnswer& sweep, bool json, std::ostream& out) {
-  const std::string_view mode = ModeName(q.walk.dose.mode);
+  const std::string_view mode = core::ChoiceName(core::kDoseModeNames, q.walk.dose.mode);
   if (json) {
     Json departures = Json::array();
     for (const auto& d : sweep.departures) {

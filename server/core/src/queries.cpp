@@ -5,11 +5,10 @@
 #include <string>
 
 #include "ts/checkpoint.h"
+#include "ts/core/query_checks.h"
 
 namespace ts::core {
 namespace {
-
-constexpr std::size_t kMaxDepartures = 10'000;
 
 Vec3 Add(const Vec3& a, const Vec3& b, double s) { return {a.x + s * b.x, a.y + s * b.y, a.z + s * b.z}; }
 
@@ -36,9 +35,10 @@ Result<VisibilityAnswer> QueryVisibility(const FieldModel& model, double t_s, co
                                          const VisibilityOptions& options) {
   const ExperimentInfo& info = model.experiment().info;
   const Scaling scale = ScalingOf(info);
+  TS_RETURN_IF_ERROR(CheckDirection(direction));
+  TS_RETURN_IF_ERROR(CheckInside(info.tunnel, from, kEyeToleranceM, "from point", "from_m"));
   const double len = std::sqrt(direction.x * direction.x + direction.y * direction.y + direction.z * direction.z);
-  if (!std::isfinite(len) || len == 0) return Status::InvalidArgument("dir: must be a non-zero vector");
-  if (!info.tunnel.Contains(from, 1e-9)) return Status::InvalidArgument("from: the point is outside the tunnel");
+  if (!std::isfinite(len)) return CheckDirection({len, 0, 0});  // overflowing components
   const Vec3 unit{direction.x / len, direction.y / len, direction.z / len};
   // In model units: sight ends where scale * integral K ds = C, capped at the full-scale cap.
   RayQuery ray{from, unit, info.thresholds.visibility_factor / scale.length,
@@ -62,9 +62,7 @@ namespace {
 
 // The walk of `q`'s route, its waypoints checked to be inside the tunnel.
 Result<std::vector<TimedPoint>> PlanQueryWalk(const ExperimentInfo& info, const DoseQuery& q) {
-  for (std::size_t i = 0; i < q.route.size(); ++i)
-    if (!info.tunnel.Contains(q.route[i].position, 1e-6))
-      return Status::InvalidArgument("route: waypoint " + std::to_string(i + 1) + " is outside the tunnel");
+  TS_RETURN_IF_ERROR(CheckRoute(info.tunnel, q.route, q.speed_m_s));
   const double step_m = q.max_step_m > 0 ? q.max_step_m : std::min(info.tunnel.width_m, info.tunnel.height_m) / 16.0;
   return PlanWalk({q.route, q.speed_m_s, q.start_time_s, q.max_step_s, step_m, q.max_steps});
 }
@@ -82,8 +80,7 @@ Result<DoseAnswer> QueryRouteDose(const FieldModel& model, const DoseQuery& q) {
     if (!Checkpoint()) return Cancelled();
     return DoseAnswer{IntegrateDose(*walk, conditions, q.dose, q.rule, scale.time), scale.full_scale(), std::nullopt};
   }
-  if (!(q.band_sigmas >= 0) || !std::isfinite(q.band_sigmas))
-    return Status::InvalidArgument("band: sigmas must be a finite number >= 0");
+  TS_RETURN_IF_ERROR(CheckBandSigmas(q.band_sigmas));
   const FieldModel::ConditionsBand conditions = model.BandAlong(*walk, q.band_sigmas);
   if (!Checkpoint()) return Cancelled();
   DoseAnswer answer{IntegrateDose(*walk, conditions.expected, q.dose, q.rule, scale.time), scale.full_scale(),
@@ -94,21 +91,10 @@ Result<DoseAnswer> QueryRouteDose(const FieldModel& model, const DoseQuery& q) {
   return answer;
 }
 
-double SweepDepartures(double from_s, double to_s, double every_s) {
-  // The relative slack keeps to_s a departure when (to - from) / every is a whole number that
-  // rounding put just below it (0 to 0.3 every 0.1); it is relative, so that no tiny every_s can
-  // make it count for more than that one.
-  return std::floor((to_s - from_s) / every_s * (1 + 1e-12)) + 1;
-}
-
 Result<SweepAnswer> QuerySweep(const FieldModel& model, const DoseQuery& query, double from_s, double to_s,
                                double every_s, std::size_t max_total_steps) {
-  if (!std::isfinite(from_s) || !std::isfinite(to_s) || to_s < from_s)
-    return Status::InvalidArgument("from/to: need finite times with from <= to");
-  if (!(every_s > 0) || !std::isfinite(every_s)) return Status::InvalidArgument("every: must be positive");
+  TS_RETURN_IF_ERROR(CheckSweepTimes(from_s, to_s, every_s));
   const double departures = SweepDepartures(from_s, to_s, every_s);
-  if (departures > static_cast<double>(kMaxDepartures))
-    return Status::ResourceExhausted("sweep: more than " + std::to_string(kMaxDepartures) + " departures");
   const auto count = static_cast<std::size_t>(departures);
   SweepAnswer answer;
   bool still_safe = true, still_safe_high = true;
@@ -120,10 +106,11 @@ Result<SweepAnswer> QuerySweep(const FieldModel& model, const DoseQuery& query, 
     // A departure with a band walks three times (expected, low and high).
     const double total = departures * static_cast<double>(first->size()) * (q.band ? 3.0 : 1.0);
     if (total > static_cast<double>(max_total_steps)) {
-      return Status::ResourceExhausted("every: " + std::to_string(count) +
-                                       " departures of " + std::to_string(first->size()) + " sub-steps each exceed " +
-                                       "the limit of " + std::to_string(max_total_steps) +
-                                       " sub-steps in one sweep: depart less often or walk a shorter route");
+      return Status::ResourceExhausted("every: " + std::to_string(count) + " departures of " +
+                                           std::to_string(first->size()) + " sub-steps each exceed " + "the limit of " +
+                                           std::to_string(max_total_steps) +
+                                           " sub-steps in one sweep: depart less often or walk a shorter route",
+                                       "every_s");
     }
   }
   for (std::size_t i = 0; i < count; ++i) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ts/core/query_checks.h"
+
 namespace ts::core {
 namespace {
 
@@ -10,7 +12,6 @@ double Distance(const Vec3& a, const Vec3& b) { return std::hypot(b.x - a.x, b.y
 Vec3 Lerp(const Vec3& a, const Vec3& b, double w) {
   return {a.x + w * (b.x - a.x), a.y + w * (b.y - a.y), a.z + w * (b.z - a.z)};
 }
-bool Finite(const Vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 Exposure ToExposure(const Conditions& c) { return {c.co_ppm, c.co2_pct, c.o2_pct, c.temperature_c}; }
 
@@ -26,23 +27,19 @@ std::optional<DoseCrossing> Crossing(const DoseStep& a, const DoseStep& b, doubl
 
 Result<std::vector<TimedPoint>> PlanWalk(const WalkPlan& plan) {
   const auto& w = plan.waypoints;
-  if (w.empty()) return Status::InvalidArgument("route: has no waypoints");
+  TS_RETURN_IF_ERROR(CheckSpeed(plan.speed_m_s));
+  TS_RETURN_IF_ERROR(CheckWaypoints(w, plan.speed_m_s));
   if (!(plan.max_step_s > 0) || !(plan.max_step_m > 0)) return Status::InvalidArgument("step: must be positive");
-  if (!std::isfinite(plan.start_time_s)) return Status::InvalidArgument("start: must be a finite time");
-  if (plan.speed_m_s && (!(*plan.speed_m_s > 0) || !std::isfinite(*plan.speed_m_s)))
-    return Status::InvalidArgument("speed: must be a positive number of m/s");
+  TS_RETURN_IF_ERROR(CheckTime(plan.start_time_s, "start_time_s"));
   std::vector<double> times(w.size());
   for (std::size_t i = 0; i < w.size(); ++i) {
-    if (!Finite(w[i].position))
-      return Status::InvalidArgument("route: waypoint " + std::to_string(i + 1) + " is not a finite position");
     if (plan.speed_m_s) {
       times[i] = i == 0 ? plan.start_time_s : times[i - 1] + Distance(w[i - 1].position, w[i].position) / *plan.speed_m_s;
     } else {
-      if (!w[i].time_s || !std::isfinite(*w[i].time_s))
-        return Status::InvalidArgument("route: waypoint " + std::to_string(i + 1) + " has no time and no --speed was given");
       times[i] = *w[i].time_s;
       if (i > 0 && times[i] < times[i - 1])
-        return Status::InvalidArgument("route: the time of waypoint " + std::to_string(i + 1) + " goes backwards");
+        return Status::InvalidArgument("route: the time of waypoint " + std::to_string(i + 1) + " goes backwards",
+                                       "waypoints");
     }
   }
   std::vector<TimedPoint> out{{times[0], w[0].position}};
@@ -51,8 +48,9 @@ Result<std::vector<TimedPoint>> PlanWalk(const WalkPlan& plan) {
     const double dl = Distance(w[i - 1].position, w[i].position);
     const double pieces = std::ceil(std::max(dt / plan.max_step_s, dl / plan.max_step_m));
     if (pieces + static_cast<double>(out.size()) > static_cast<double>(plan.max_steps))
-      return Status::ResourceExhausted("route: more than " + std::to_string(plan.max_steps) +
-                                       " sub-steps; shorten the route or lengthen the step");
+      return Status::ResourceExhausted(
+          "route: more than " + std::to_string(plan.max_steps) + " sub-steps; shorten the route or lengthen the step",
+          "waypoints");
     const auto n = static_cast<std::size_t>(std::max(1.0, pieces));
     if (dt == 0 && dl == 0) continue;  // a revisited point adds nothing
     for (std::size_t k = 1; k <= n; ++k) {

@@ -36,10 +36,6 @@ std::string FloatBytes(const std::vector<float>& values) {
   return out;
 }
 
-RequestError Invalid(std::string message, std::string field) {
-  return {Status::InvalidArgument(std::move(message)), std::move(field)};
-}
-
 // Room left in one message for everything but the field values (grid, names, envelope).
 constexpr std::size_t kFrameOverheadBytes = std::size_t{1} << 20;
 
@@ -160,21 +156,24 @@ std::string FormatCount(double n) {
 
 }  // namespace
 
-Checked<FrameSpec> ToFrameSpec(const v1::GetFrameRequest& request, const core::Tunnel& tunnel, std::size_t max_cells) {
+Result<FrameSpec> ToFrameSpec(const v1::GetFrameRequest& request, const core::Tunnel& tunnel, std::size_t max_cells) {
   FrameSpec spec;
-  if (!std::isfinite(request.time_s())) return Invalid("time_s must be a finite number of seconds", "time_s");
+  if (!std::isfinite(request.time_s()))
+    return Status::InvalidArgument("time_s must be a finite number of seconds", "time_s");
   spec.time_s = request.time_s();
 
   auto fields = CheckFields({request.fields().begin(), request.fields().end()});
-  if (auto* error = std::get_if<RequestError>(&fields)) return std::move(*error);
-  spec.fields = std::get<std::vector<core::Field>>(std::move(fields));
+  if (!fields.ok()) return fields.status();
+  spec.fields = std::move(fields).value();
 
   const struct {
     const char* name;
     std::int32_t n;
   } dims[] = {{"nx", request.nx()}, {"ny", request.ny()}, {"nz", request.nz()}};
   for (const auto& d : dims) {
-    if (d.n < 1) return Invalid(std::string(d.name) + " must be at least 1 (got " + std::to_string(d.n) + ")", d.name);
+    if (d.n < 1)
+      return Status::InvalidArgument(std::string(d.name) + " must be at least 1 (got " + std::to_string(d.n) + ")",
+                                     d.name);
   }
   // In double: three int32 factors cannot overflow it (an integer product could wrap to a small
   // number and pass), and every value at or below the limit is exact.
@@ -182,19 +181,17 @@ Checked<FrameSpec> ToFrameSpec(const v1::GetFrameRequest& request, const core::T
   if (cells > static_cast<double>(max_cells)) {
     const auto* largest = &dims[0];
     for (const auto& d : dims) largest = d.n > largest->n ? &d : largest;
-    return RequestError{
-        Status::ResourceExhausted("nx*ny*nz = " + std::to_string(request.nx()) + "*" + std::to_string(request.ny()) +
-                                  "*" + std::to_string(request.nz()) + " = " + FormatCount(cells) +
-                                  " cells exceeds the limit of " + std::to_string(max_cells)),
-        largest->name};
+    return Status::ResourceExhausted("nx*ny*nz = " + std::to_string(request.nx()) + "*" + std::to_string(request.ny()) +
+                                         "*" + std::to_string(request.nz()) + " = " + FormatCount(cells) +
+                                         " cells exceeds the limit of " + std::to_string(max_cells),
+                                     largest->name);
   }
   if (cells * static_cast<double>(spec.fields.size() * sizeof(float)) >
       static_cast<double>(proto::kMaxMessageBytes - kFrameOverheadBytes)) {
-    return RequestError{
-        Status::ResourceExhausted(std::to_string(spec.fields.size()) + " fields of " + FormatCount(cells) +
-                                  " cells do not fit in one message; ask for "
-                                  "fewer fields or cells"),
-        "fields"};
+    return Status::ResourceExhausted(std::to_string(spec.fields.size()) + " fields of " + FormatCount(cells) +
+                                         " cells do not fit in one message; ask for "
+                                         "fewer fields or cells",
+                                     "fields");
   }
 
   core::Vec3 lo{0, -tunnel.width_m / 2, 0};
@@ -202,16 +199,16 @@ Checked<FrameSpec> ToFrameSpec(const v1::GetFrameRequest& request, const core::T
   if (request.has_region()) {
     lo = FromVec(request.region().lo_m());
     hi = FromVec(request.region().hi_m());
-    if (!Finite(lo) || !Finite(hi)) return Invalid("region corners must be finite", "region");
+    if (!Finite(lo) || !Finite(hi)) return Status::InvalidArgument("region corners must be finite", "region");
     const struct {
       const char* axis;
       double lo, hi;
     } axes[] = {{"x", lo.x, hi.x}, {"y", lo.y, hi.y}, {"z", lo.z, hi.z}};
     for (const auto& a : axes) {
       if (a.lo > a.hi) {
-        return Invalid(std::string("region lo exceeds hi on ") + a.axis + " (" + std::to_string(a.lo) + " > " +
-                           std::to_string(a.hi) + ")",
-                       "region");
+        return Status::InvalidArgument(std::string("region lo exceeds hi on ") + a.axis + " (" + std::to_string(a.lo) +
+                                           " > " + std::to_string(a.hi) + ")",
+                                       "region");
       }
     }
   }

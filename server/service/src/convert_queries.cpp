@@ -2,18 +2,16 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <string_view>
 #include <utility>
 
+#include "ts/core/query_checks.h"
+#include "ts/core/query_names.h"
 #include "ts/service/metadata.h"
 #include "ts/service/query_limits.h"
 
 namespace ts::service {
 namespace {
-
-// Waypoints and probe points may sit on the tunnel's faces up to rounding (the CLI's tolerance).
-constexpr double kInsideToleranceM = 1e-6;
 
 core::Vec3 FromVec(const v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -23,92 +21,57 @@ void ToVec(const core::Vec3& p, v1::Vec3* out) {
   out->set_z(p.z);
 }
 
-bool Finite(const core::Vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
-
-std::string Show(const core::Vec3& p) {
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "(%g, %g, %g)", p.x, p.y, p.z);
-  return buf;
+Status TooMany(std::size_t n, std::size_t limit, const std::string& what, std::string field) {
+  return Status::ResourceExhausted(std::to_string(n) + " " + what + " exceed the limit of " + std::to_string(limit),
+                                   std::move(field));
 }
 
-RequestError Invalid(std::string message, std::string field) {
-  return {Status::InvalidArgument(std::move(message)), std::move(field)};
-}
-
-RequestError TooMany(std::size_t n, std::size_t limit, const std::string& what, std::string field) {
-  return {Status::ResourceExhausted(std::to_string(n) + " " + what + " exceed the limit of " + std::to_string(limit)),
-          std::move(field)};
-}
-
-std::optional<RequestError> CheckTime(double t, const std::string& field) {
-  if (!std::isfinite(t)) return Invalid(field + " must be a finite number of seconds", field);
-  return std::nullopt;
-}
-
-// A point the tunnel must contain: `what` names it in the message ("point 2", "from_m").
-std::optional<RequestError> CheckInside(const core::Vec3& p, const core::Tunnel& tunnel, double tolerance,
-                                        const std::string& what, const std::string& field) {
-  if (!Finite(p)) return Invalid(what + " is not a finite position", field);
-  if (!tunnel.Contains(p, tolerance)) return Invalid(what + " " + Show(p) + " is outside the tunnel", field);
-  return std::nullopt;
-}
-
-// One of `names` (the first is the default, also meant by ""); `field` names the request field.
+// One of `names`, `fallback` for "" (the request left it out); `field` names the request field.
 template <typename E, std::size_t N>
-Checked<E> Choose(const std::string& text, const std::array<std::pair<std::string_view, E>, N>& names,
-                  const std::string& field) {
-  if (text.empty()) return names[0].second;
-  std::string known;
-  for (const auto& [name, value] : names) {
-    if (name == text) return value;
-    known += (known.empty() ? "" : ", ") + std::string(name);
-  }
-  return Invalid("unknown " + field + " '" + text + "' (known: " + known + ")", field);
+Result<E> Choose(const std::string& text, const std::array<core::NamedChoice<E>, N>& names, E fallback,
+                 const std::string& field) {
+  if (text.empty()) return fallback;
+  if (auto value = core::ParseChoice(names, text)) return *value;
+  return Status::InvalidArgument("unknown " + field + " '" + text + "' (known: " + core::ChoiceList(names, ", ") + ")",
+                                 field);
 }
 
-// The validated walk shared by dose and sweep.
-Checked<DoseSpec> ToWalk(const google::protobuf::RepeatedPtrField<v1::RouteWaypoint>& waypoints,
-                         std::optional<double> speed_m_s, const std::string& mode, const std::string& activity,
-                         const std::string& rule, const std::string& method, const core::Experiment& experiment) {
-  static constexpr std::array<std::pair<std::string_view, core::DoseMode>, 2> kModes{
-      {{"seed", core::DoseMode::kSeed}, {"fds", core::DoseMode::kFds}}};
-  static constexpr std::array<std::pair<std::string_view, core::Activity>, 3> kActivities{
-      {{"light", core::Activity::kLight}, {"rest", core::Activity::kRest}, {"heavy", core::Activity::kHeavy}}};
-  static constexpr std::array<std::pair<std::string_view, core::DoseRule>, 2> kRules{
-      {{"trapezoid", core::DoseRule::kTrapezoid}, {"seed-samples", core::DoseRule::kSeedSamples}}};
+// The band a dose or sweep request asks for (none when band_sigmas is absent).
+Status SetBand(bool has, double sigmas, core::DoseQuery& q) {
+  if (!has) return Status::Ok();
+  TS_RETURN_IF_ERROR(core::CheckBandSigmas(sigmas));
+  q.band = true;
+  q.band_sigmas = sigmas;
+  return Status::Ok();
+}
 
+// The validated walk shared by dose and sweep: the route's checks are the core's (query_checks.h),
+// the limits the server's (query_limits.h).
+Result<DoseSpec> ToWalk(const google::protobuf::RepeatedPtrField<v1::RouteWaypoint>& waypoints,
+                        std::optional<double> speed_m_s, const std::string& mode, const std::string& activity,
+                        const std::string& rule, const std::string& method, const core::Experiment& experiment) {
   DoseSpec spec;
   core::DoseQuery& q = spec.query;
   const auto n = static_cast<std::size_t>(waypoints.size());
-  if (n == 0) return Invalid("the route has no waypoints", "waypoints");
   if (n > kMaxRouteWaypoints) return TooMany(n, kMaxRouteWaypoints, "waypoints", "waypoints");
-  if (speed_m_s && !(*speed_m_s > 0 && std::isfinite(*speed_m_s)))
-    return Invalid("speed_m_s must be a positive number of m/s", "speed_m_s");
   q.speed_m_s = speed_m_s;
   q.route.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const v1::RouteWaypoint& w = waypoints[static_cast<int>(i)];
-    const std::string what = "waypoint " + std::to_string(i + 1);
-    const core::Vec3 p = FromVec(w.position_m());
-    if (auto e = CheckInside(p, experiment.info.tunnel, kInsideToleranceM, what, "waypoints")) return *e;
-    if (w.has_time_s() && !std::isfinite(w.time_s()))
-      return Invalid(what + " has a time that is not finite", "waypoints");
-    if (!speed_m_s && !w.has_time_s())
-      return Invalid(what + " has no time_s and the request no speed_m_s", "waypoints");
-    q.route.push_back({p, w.has_time_s() ? std::optional<double>(w.time_s()) : std::nullopt});
-  }
-  auto m = Choose(mode, kModes, "mode");
-  if (auto* e = std::get_if<RequestError>(&m)) return std::move(*e);
-  q.dose.mode = std::get<core::DoseMode>(m);
-  auto a = Choose(activity, kActivities, "activity");
-  if (auto* e = std::get_if<RequestError>(&a)) return std::move(*e);
-  q.dose.activity = std::get<core::Activity>(a);
-  auto r = Choose(rule, kRules, "rule");
-  if (auto* e = std::get_if<RequestError>(&r)) return std::move(*e);
-  q.rule = std::get<core::DoseRule>(r);
+  for (const v1::RouteWaypoint& w : waypoints)
+    q.route.push_back({FromVec(w.position_m()), w.has_time_s() ? std::optional<double>(w.time_s()) : std::nullopt});
+  TS_RETURN_IF_ERROR(core::CheckRoute(experiment.info.tunnel, q.route, q.speed_m_s));
+  const core::DoseOptions defaults;
+  auto m = Choose(mode, core::kDoseModeNames, defaults.mode, "mode");
+  if (!m.ok()) return m.status();
+  q.dose.mode = *m;
+  auto a = Choose(activity, core::kActivityNames, defaults.activity, "activity");
+  if (!a.ok()) return a.status();
+  q.dose.activity = *a;
+  auto r = Choose(rule, core::kDoseRuleNames, core::DoseQuery{}.rule, "rule");
+  if (!r.ok()) return r.status();
+  q.rule = *r;
   auto interpolation = ToMethod(method);
-  if (auto* e = std::get_if<RequestError>(&interpolation)) return std::move(*e);
-  spec.method = std::get<core::InterpolationMethod>(interpolation);
+  if (!interpolation.ok()) return interpolation.status();
+  spec.method = *interpolation;
   q.max_steps = kMaxRouteSteps;
   q.start_time_s = core::RecordSpan(experiment).min;
   return spec;
@@ -116,105 +79,81 @@ Checked<DoseSpec> ToWalk(const google::protobuf::RepeatedPtrField<v1::RouteWaypo
 
 }  // namespace
 
-Checked<core::InterpolationMethod> ToMethod(const std::string& name) {
+Result<core::InterpolationMethod> ToMethod(const std::string& name) {
   if (name.empty()) return core::kDefaultInterpolationMethod;
   auto method = core::ParseInterpolationMethod(name);
-  if (!method.ok()) return RequestError{method.status(), "method"};
+  if (!method.ok()) return method.status().WithField("method");
   return *method;
 }
 
-Checked<ProbeSpec> ToProbeSpec(const v1::ProbeRequest& request, const core::Experiment& experiment) {
+Result<ProbeSpec> ToProbeSpec(const v1::ProbeRequest& request, const core::Experiment& experiment) {
   ProbeSpec spec;
-  if (auto e = CheckTime(request.time_s(), "time_s")) return *e;
+  TS_RETURN_IF_ERROR(core::CheckTime(request.time_s(), "time_s"));
   spec.time_s = request.time_s();
-  if (request.fields().empty()) return Invalid("no field requested", "fields");
+  if (request.fields().empty()) return Status::InvalidArgument("no field requested", "fields");
   for (const std::string& name : request.fields()) {
     auto field = core::ParseField(name);
-    if (!field.ok()) return RequestError{field.status(), "fields"};
+    if (!field.ok()) return field.status().WithField("fields");
     spec.fields.push_back(*field);
   }
   const auto n = static_cast<std::size_t>(request.points_size());
-  if (n == 0) return Invalid("no point given", "points");
+  if (n == 0) return Status::InvalidArgument("no point given", "points");
   if (n > kMaxProbePoints) return TooMany(n, kMaxProbePoints, "points", "points");
   spec.points.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const core::Vec3 p = FromVec(request.points(static_cast<int>(i)));
-    if (auto e = CheckInside(p, experiment.info.tunnel, kInsideToleranceM, "point " + std::to_string(i + 1), "points"))
-      return *e;
+    TS_RETURN_IF_ERROR(core::CheckInside(experiment.info.tunnel, p, core::kPointToleranceM,
+                                         "point " + std::to_string(i + 1), "points"));
     spec.points.push_back(p);
   }
   auto method = ToMethod(request.method());
-  if (auto* e = std::get_if<RequestError>(&method)) return std::move(*e);
-  spec.method = std::get<core::InterpolationMethod>(method);
+  if (!method.ok()) return method.status();
+  spec.method = *method;
   return spec;
 }
 
-Checked<VisibilitySpec> ToVisibilitySpec(const v1::VisibilityRequest& request, const core::Experiment& experiment) {
+Result<VisibilitySpec> ToVisibilitySpec(const v1::VisibilityRequest& request, const core::Experiment& experiment) {
   VisibilitySpec spec;
-  if (auto e = CheckTime(request.time_s(), "time_s")) return *e;
+  TS_RETURN_IF_ERROR(core::CheckTime(request.time_s(), "time_s"));
   spec.time_s = request.time_s();
   spec.from = FromVec(request.from_m());
-  // The core's own tolerance for the eye (core/queries.h), so that every point it accepts passes.
-  if (auto e = CheckInside(spec.from, experiment.info.tunnel, 1e-9, "from point", "from_m")) return *e;
+  TS_RETURN_IF_ERROR(
+      core::CheckInside(experiment.info.tunnel, spec.from, core::kEyeToleranceM, "from point", "from_m"));
   spec.direction = FromVec(request.direction());
-  if (!Finite(spec.direction) || (spec.direction.x == 0 && spec.direction.y == 0 && spec.direction.z == 0))
-    return Invalid("direction must be a finite, non-zero vector", "direction");
+  TS_RETURN_IF_ERROR(core::CheckDirection(spec.direction));
   if (!std::isfinite(request.fixed_step_m()) || request.fixed_step_m() < 0)
-    return Invalid("fixed_step_m must be 0 (exact) or a positive number of metres", "fixed_step_m");
+    return Status::InvalidArgument("fixed_step_m must be 0 (exact) or a positive number of metres", "fixed_step_m");
   spec.options.fixed_step_m = request.fixed_step_m();
   auto method = ToMethod(request.method());
-  if (auto* e = std::get_if<RequestError>(&method)) return std::move(*e);
-  spec.method = std::get<core::InterpolationMethod>(method);
+  if (!method.ok()) return method.status();
+  spec.method = *method;
   return spec;
 }
 
-namespace {
-
-// The band a dose or sweep request asks for (none when band_sigmas is absent).
-std::optional<RequestError> SetBand(bool has, double sigmas, core::DoseQuery& q) {
-  if (!has) return std::nullopt;
-  if (!(sigmas >= 0) || !std::isfinite(sigmas))
-    return Invalid("band_sigmas must be a finite number >= 0", "band_sigmas");
-  q.band = true;
-  q.band_sigmas = sigmas;
-  return std::nullopt;
-}
-
-}  // namespace
-
-Checked<DoseSpec> ToDoseSpec(const v1::DoseRequest& request, const core::Experiment& experiment) {
+Result<DoseSpec> ToDoseSpec(const v1::DoseRequest& request, const core::Experiment& experiment) {
   auto spec =
       ToWalk(request.waypoints(), request.has_speed_m_s() ? std::optional<double>(request.speed_m_s()) : std::nullopt,
              request.mode(), request.activity(), request.rule(), request.method(), experiment);
-  if (auto* e = std::get_if<RequestError>(&spec)) return std::move(*e);
-  if (auto e = SetBand(request.has_band_sigmas(), request.band_sigmas(), std::get<DoseSpec>(spec).query)) return *e;
+  if (!spec.ok()) return spec.status();
+  TS_RETURN_IF_ERROR(SetBand(request.has_band_sigmas(), request.band_sigmas(), spec->query));
   if (request.has_start_time_s()) {
-    if (auto e = CheckTime(request.start_time_s(), "start_time_s")) return *e;
-    std::get<DoseSpec>(spec).query.start_time_s = request.start_time_s();
+    TS_RETURN_IF_ERROR(core::CheckTime(request.start_time_s(), "start_time_s"));
+    spec->query.start_time_s = request.start_time_s();
   }
   return spec;
 }
 
-Checked<SweepSpec> ToSweepSpec(const v1::SweepRequest& request, const core::Experiment& experiment,
-                               std::size_t max_total_steps) {
+Result<SweepSpec> ToSweepSpec(const v1::SweepRequest& request, const core::Experiment& experiment,
+                              std::size_t max_total_steps) {
   if (!(request.speed_m_s() > 0) || !std::isfinite(request.speed_m_s()))
-    return Invalid("speed_m_s must be a positive number of m/s (a sweep walks at a speed)", "speed_m_s");
+    return Status::InvalidArgument("speed_m_s must be a positive number of m/s (a sweep walks at a speed)",
+                                   "speed_m_s");
   auto walk = ToWalk(request.waypoints(), request.speed_m_s(), request.mode(), request.activity(), request.rule(),
                      request.method(), experiment);
-  if (auto* e = std::get_if<RequestError>(&walk)) return std::move(*e);
-  SweepSpec spec{std::get<DoseSpec>(std::move(walk)), request.from_s(), request.to_s(), request.every_s(),
-                 max_total_steps};
-  if (auto e = SetBand(request.has_band_sigmas(), request.band_sigmas(), spec.walk.query)) return *e;
-  if (auto e = CheckTime(spec.from_s, "from_s")) return *e;
-  if (auto e = CheckTime(spec.to_s, "to_s")) return *e;
-  if (spec.to_s < spec.from_s) return Invalid("to_s must not be before from_s", "to_s");
-  if (!(spec.every_s > 0) || !std::isfinite(spec.every_s))
-    return Invalid("every_s must be a positive number of seconds", "every_s");
-  if (core::SweepDepartures(spec.from_s, spec.to_s, spec.every_s) > static_cast<double>(kMaxSweepDepartures)) {
-    return RequestError{
-        Status::ResourceExhausted("sweep: more than " + std::to_string(kMaxSweepDepartures) + " departures"),
-        "every_s"};
-  }
+  if (!walk.ok()) return walk.status();
+  SweepSpec spec{std::move(walk).value(), request.from_s(), request.to_s(), request.every_s(), max_total_steps};
+  TS_RETURN_IF_ERROR(SetBand(request.has_band_sigmas(), request.band_sigmas(), spec.walk.query));
+  TS_RETURN_IF_ERROR(core::CheckSweepTimes(spec.from_s, spec.to_s, spec.every_s));
   return spec;
 }
 

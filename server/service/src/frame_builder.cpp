@@ -5,7 +5,7 @@
 namespace ts::service {
 namespace {
 
-RequestError FieldsError(std::string message) { return {Status::InvalidArgument(std::move(message)), "fields"}; }
+Status FieldsError(std::string message) { return Status::InvalidArgument(std::move(message), "fields"); }
 
 }  // namespace
 
@@ -14,7 +14,7 @@ bool FeedsTemperature(const core::Sensor& sensor) {
          (sensor.kind == core::SensorKind::kThermocouple || sensor.kind == core::SensorKind::kPlateThermometer);
 }
 
-Checked<std::vector<core::Field>> CheckFields(const std::vector<std::string>& fields) {
+Result<std::vector<core::Field>> CheckFields(const std::vector<std::string>& fields) {
   if (fields.empty()) return FieldsError("no field requested");
   std::vector<core::Field> out;
   for (const std::string& name : fields) {

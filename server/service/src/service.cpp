@@ -10,23 +10,23 @@
 namespace ts::service {
 namespace {
 
-v1::Envelope Error(const RequestError& e) { return proto::MakeErrorReply(0, e.status, e.field); }
+v1::Envelope Error(const Status& e) { return proto::MakeErrorReply(0, e); }
 
 // Answers a checked `spec` (or its error): `run` on the experiment's model for the spec's method,
 // the answer put into the reply by `set`.
 template <typename Spec, typename Out>
-v1::Envelope RunQuery(const ExperimentCache::Entry& experiment, FieldModelCache& models, Checked<Spec> spec,
+v1::Envelope RunQuery(const ExperimentCache::Entry& experiment, FieldModelCache& models, Result<Spec> spec,
                       core::InterpolationMethod (*method_of)(const Spec&),
-                      Checked<Out> (*run)(const core::FieldModel&, const Spec&),
+                      Result<Out> (*run)(const core::FieldModel&, const Spec&),
                       const std::function<void(const Spec&, const Out&, v1::Envelope&)>& set) {
-  if (auto* e = std::get_if<RequestError>(&spec)) return Error(*e);
-  const Spec& checked = std::get<Spec>(spec);
+  if (!spec.ok()) return Error(spec.status());
+  const Spec& checked = spec.value();
   auto model = models.Get(experiment, method_of(checked));
   if (!model.ok()) return proto::MakeErrorReply(0, model.status(), "experiment");  // its [derivation] table
   auto answer = run((*model)->model, checked);
-  if (auto* e = std::get_if<RequestError>(&answer)) return Error(*e);
+  if (!answer.ok()) return Error(answer.status());
   v1::Envelope reply;
-  set(checked, std::get<Out>(answer), reply);
+  set(checked, answer.value(), reply);
   return reply;
 }
 
@@ -71,14 +71,14 @@ v1::Envelope Service::Dispatch(const v1::Envelope& request, const RequestContext
   }
 
   // Looks up the experiment a request names; the error already phrased for the client.
-  auto experiment = [this](const std::string& name) -> Checked<ExperimentCache::Entry> {
-    if (name.empty()) return RequestError{Status::InvalidArgument("the request names no experiment"), "experiment"};
+  auto experiment = [this](const std::string& name) -> Result<ExperimentCache::Entry> {
+    if (name.empty()) return Status::InvalidArgument("the request names no experiment", "experiment");
     auto entry = cache_.Get(name);
     if (entry.ok()) return std::move(entry).value();
     if (entry.status().code() == StatusCode::kNotFound) {
-      return RequestError{Status::NotFound("no experiment named '" + name + "'"), "experiment"};
+      return Status::NotFound("no experiment named '" + name + "'", "experiment");
     }
-    return RequestError{entry.status(), "experiment"};
+    return entry.status().WithField("experiment");
   };
 
   v1::Envelope reply;
@@ -92,8 +92,8 @@ v1::Envelope Service::Dispatch(const v1::Envelope& request, const RequestContext
     }
     case v1::Envelope::kGetMetadataRequest: {
       auto entry = experiment(request.get_metadata_request().experiment());
-      if (auto* e = std::get_if<RequestError>(&entry)) return Error(*e);
-      const auto& found = std::get<ExperimentCache::Entry>(entry);
+      if (!entry.ok()) return Error(entry.status());
+      const auto& found = entry.value();
       // The calibration comes with the model of the default method (built here if no query has yet).
       auto model = models_.Get(found, core::kDefaultInterpolationMethod);
       if (!model.ok()) return proto::MakeErrorReply(0, model.status(), "experiment");  // its [derivation] table
@@ -103,17 +103,17 @@ v1::Envelope Service::Dispatch(const v1::Envelope& request, const RequestContext
     case v1::Envelope::kGetFrameRequest: {
       const v1::GetFrameRequest& frame_request = request.get_frame_request();
       auto entry = experiment(frame_request.experiment());
-      if (auto* e = std::get_if<RequestError>(&entry)) return Error(*e);
-      const core::Experiment& exp = *std::get<ExperimentCache::Entry>(entry);
+      if (!entry.ok()) return Error(entry.status());
+      const core::Experiment& exp = *entry.value();
       auto spec = ToFrameSpec(frame_request, exp.info.tunnel, options_.max_cells);
-      if (auto* e = std::get_if<RequestError>(&spec)) return Error(*e);
+      if (!spec.ok()) return Error(spec.status());
       // The scenes' path: the experiment's model for the default method.
-      auto model = models_.Get(std::get<ExperimentCache::Entry>(entry), core::kDefaultInterpolationMethod);
+      auto model = models_.Get(entry.value(), core::kDefaultInterpolationMethod);
       if (!model.ok()) return proto::MakeErrorReply(0, model.status(), "experiment");  // its [derivation] table
-      auto frame = BuildFrame((*model)->model, std::get<FrameSpec>(spec));
+      auto frame = BuildFrame((*model)->model, spec.value());
       if (!frame.ok()) {
-        const RequestError e = FromCoreError(frame.status(), "fields");
-        return proto::MakeErrorReply(0, e.status, e.field);
+        const Status e = FromCoreError(frame.status(), "fields");
+        return proto::MakeErrorReply(0, e);
       }
       *reply.mutable_get_frame_reply() = ToFrameReply(*frame);
       return reply;
@@ -124,8 +124,8 @@ v1::Envelope Service::Dispatch(const v1::Envelope& request, const RequestContext
     case v1::Envelope::kSweepRequest:
     case v1::Envelope::kSensorSeriesRequest: {
       auto entry = experiment(proto::ExperimentOf(request));
-      if (auto* e = std::get_if<RequestError>(&entry)) return Error(*e);
-      return Query(request, std::get<ExperimentCache::Entry>(entry));
+      if (!entry.ok()) return Error(entry.status());
+      return Query(request, entry.value());
     }
     case v1::Envelope::kServerStatusRequest:
       return StatusReply();
@@ -177,9 +177,9 @@ v1::Envelope Service::Query(const v1::Envelope& request, const ExperimentCache::
                                                     });
     default: {
       auto sensor = FindSensor(e, request.sensor_series_request().sensor_id());
-      if (auto* err = std::get_if<RequestError>(&sensor)) return Error(*err);
+      if (!sensor.ok()) return Error(sensor.status());
       v1::Envelope reply;
-      *reply.mutable_sensor_series_reply() = ToSensorSeriesReply(*std::get<const core::Sensor*>(sensor));
+      *reply.mutable_sensor_series_reply() = ToSensorSeriesReply(*sensor.value());
       return reply;
     }
   }

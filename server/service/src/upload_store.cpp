@@ -158,12 +158,13 @@ UploadStore::~UploadStore() {
   ::close(owner_fd_);
 }
 
-RequestError UploadStore::Unknown(std::string_view id) const {
+Status UploadStore::Unknown(std::string_view id) const {
   std::string shown(id.substr(0, 64));
   for (char& c : shown) c = (c >= 0x20 && c < 0x7f) ? c : '?';
-  return {Status::NotFound("no upload '" + shown + "' (never begun with this token, imported already, or dropped after " +
-                           std::to_string(limits_.idle_timeout.count()) + " minutes idle)"),
-          "upload_id"};
+  return Status::NotFound("no upload '" + shown +
+                              "' (never begun with this token, imported already, or dropped after " +
+                              std::to_string(limits_.idle_timeout.count()) + " minutes idle)",
+                          "upload_id");
 }
 
 void UploadStore::Close(Upload& upload) {
@@ -214,23 +215,22 @@ std::size_t UploadStore::size() {
   return n;
 }
 
-Checked<std::string> UploadStore::Begin(std::string_view owner, std::uint64_t total_bytes) {
+Result<std::string> UploadStore::Begin(std::string_view owner, std::uint64_t total_bytes) {
   if (total_bytes == 0) {
-    return RequestError{Status::InvalidArgument("total_bytes is 0: a bundle has at least experiment.toml"),
-                        "total_bytes"};
+    return Status::InvalidArgument("total_bytes is 0: a bundle has at least experiment.toml", "total_bytes");
   }
   if (total_bytes > limits_.max_upload_bytes) {
-    return RequestError{Status::ResourceExhausted("a bundle of " + std::to_string(total_bytes) +
-                                                  " bytes is larger than the server accepts (" +
-                                                  MiB(limits_.max_upload_bytes) + ")"),
-                        "total_bytes"};
+    return Status::ResourceExhausted("a bundle of " + std::to_string(total_bytes) +
+                                         " bytes is larger than the server accepts (" + MiB(limits_.max_upload_bytes) +
+                                         ")",
+                                     "total_bytes");
   }
   auto upload = std::make_shared<Upload>();
   upload->owner = std::string(owner);
   upload->total_bytes = total_bytes;
   std::vector<std::shared_ptr<Upload>> idle;
   std::string id;
-  Checked<std::string> result = std::string();
+  Result<std::string> result = std::string();
   {
     std::lock_guard lock(mu_);
     const Time now = now_();
@@ -238,15 +238,15 @@ Checked<std::string> UploadStore::Begin(std::string_view owner, std::uint64_t to
     std::size_t mine = 0;
     for (const auto& [_, u] : uploads_) mine += u->owner == owner ? 1 : 0;
     if (mine >= limits_.max_uploads_per_token) {
-      result = RequestError{Status::ResourceExhausted("this token has " + std::to_string(mine) +
-                                                      " uploads in progress, the most it may have; import them or "
-                                                      "wait until they are dropped (" +
-                                                      std::to_string(limits_.idle_timeout.count()) + " minutes idle)"),
-                            "total_bytes"};
+      result = Status::ResourceExhausted("this token has " + std::to_string(mine) +
+                                             " uploads in progress, the most it may have; import them or "
+                                             "wait until they are dropped (" +
+                                             std::to_string(limits_.idle_timeout.count()) + " minutes idle)",
+                                         "total_bytes");
     } else if (uploads_.size() >= limits_.max_uploads) {
-      result = RequestError{Status::ResourceExhausted("the server has " + std::to_string(uploads_.size()) +
-                                                      " uploads in progress, the most it takes; try again later"),
-                            "total_bytes"};
+      result = Status::ResourceExhausted("the server has " + std::to_string(uploads_.size()) +
+                                             " uploads in progress, the most it takes; try again later",
+                                         "total_bytes");
     } else {
       do {
         id = RandomId();
@@ -258,26 +258,26 @@ Checked<std::string> UploadStore::Begin(std::string_view owner, std::uint64_t to
     }
   }
   for (auto& u : idle) Close(*u);
-  if (std::holds_alternative<RequestError>(result)) return result;
+  if (!result.ok()) return result;
   std::error_code ec;
   fs::create_directory(upload->dir, ec);
   if (ec) {
     std::lock_guard lock(mu_);
     uploads_.erase(id);
-    return RequestError{Status::IoError("the server cannot store the upload: " + ec.message()), ""};
+    return Status::IoError("the server cannot store the upload: " + ec.message());
   }
   return result;
 }
 
-Checked<std::uint64_t> UploadStore::Append(std::string_view owner, std::string_view upload_id, std::string_view path,
-                                           std::uint64_t offset, std::string_view data) {
+Result<std::uint64_t> UploadStore::Append(std::string_view owner, std::string_view upload_id, std::string_view path,
+                                          std::uint64_t offset, std::string_view data) {
   if (data.size() > limits_.max_chunk_bytes) {
-    return RequestError{Status::ResourceExhausted("a chunk of " + std::to_string(data.size()) +
-                                                  " bytes is larger than the server accepts (" +
-                                                  MiB(limits_.max_chunk_bytes) + ")"),
-                        "data"};
+    return Status::ResourceExhausted("a chunk of " + std::to_string(data.size()) +
+                                         " bytes is larger than the server accepts (" + MiB(limits_.max_chunk_bytes) +
+                                         ")",
+                                     "data");
   }
-  if (Status p = CheckUploadPath(path); !p.ok()) return RequestError{p, "path"};
+  if (Status p = CheckUploadPath(path); !p.ok()) return p.WithField("path");
   auto upload = Find(owner, upload_id);
   if (!upload) return Unknown(upload_id);
 
@@ -286,35 +286,33 @@ Checked<std::uint64_t> UploadStore::Append(std::string_view owner, std::string_v
   auto file = upload->files.find(path);
   const std::uint64_t held = file == upload->files.end() ? 0 : file->second;
   if (offset != held) {
-    return RequestError{Status::InvalidArgument("offset " + std::to_string(offset) + " of '" + std::string(path) +
-                                                "' does not follow the " + std::to_string(held) +
-                                                " bytes the server holds of it"),
-                        "offset"};
+    return Status::InvalidArgument("offset " + std::to_string(offset) + " of '" + std::string(path) +
+                                       "' does not follow the " + std::to_string(held) +
+                                       " bytes the server holds of it",
+                                   "offset");
   }
   if (data.size() > upload->total_bytes - upload->received) {
-    return RequestError{Status::ResourceExhausted("this chunk would take the upload past the " +
-                                                  std::to_string(upload->total_bytes) +
-                                                  " bytes announced in total_bytes"),
-                        "data"};
+    return Status::ResourceExhausted("this chunk would take the upload past the " +
+                                         std::to_string(upload->total_bytes) + " bytes announced in total_bytes",
+                                     "data");
   }
   if (file == upload->files.end()) {
     if (upload->files.size() >= limits_.max_files) {
-      return RequestError{
-          Status::ResourceExhausted("an upload holds at most " + std::to_string(limits_.max_files) + " files"), "path"};
+      return Status::ResourceExhausted("an upload holds at most " + std::to_string(limits_.max_files) + " files",
+                                       "path");
     }
     for (const auto& [other, _] : upload->files) {
       if (Nested(other, path)) {
-        return RequestError{Status::InvalidArgument("path '" + std::string(path) + "' and '" + other +
-                                                    "' cannot both be files"),
-                            "path"};
+        return Status::InvalidArgument("path '" + std::string(path) + "' and '" + other + "' cannot both be files",
+                                       "path");
       }
     }
     const fs::path parent = (upload->dir / std::string(path)).parent_path();
     std::error_code ec;
     fs::create_directories(parent, ec);
-    if (ec) return RequestError{Status::IoError("the server cannot store the upload: " + ec.message()), ""};
+    if (ec) return Status::IoError("the server cannot store the upload: " + ec.message());
   }
-  if (Status s = AppendToFile(upload->dir / std::string(path), held, data); !s.ok()) return RequestError{s, ""};
+  if (Status s = AppendToFile(upload->dir / std::string(path), held, data); !s.ok()) return s;
   if (file == upload->files.end()) {
     upload->files.emplace(std::string(path), data.size());
   } else {
@@ -324,15 +322,15 @@ Checked<std::uint64_t> UploadStore::Append(std::string_view owner, std::string_v
   return upload->received;
 }
 
-Checked<FinishedUpload> UploadStore::Take(std::string_view owner, std::string_view upload_id) {
+Result<FinishedUpload> UploadStore::Take(std::string_view owner, std::string_view upload_id) {
   auto upload = Find(owner, upload_id);
   if (!upload) return Unknown(upload_id);
   std::lock_guard lock(upload->mu);
   if (upload->closed) return Unknown(upload_id);
   if (upload->received != upload->total_bytes) {
-    return RequestError{Status::InvalidArgument("the upload is incomplete: " + std::to_string(upload->received) +
-                                                " of " + std::to_string(upload->total_bytes) + " bytes received"),
-                        "upload_id"};
+    return Status::InvalidArgument("the upload is incomplete: " + std::to_string(upload->received) + " of " +
+                                       std::to_string(upload->total_bytes) + " bytes received",
+                                   "upload_id");
   }
   upload->closed = true;
   {

@@ -7,7 +7,7 @@
 namespace ts::service {
 namespace {
 
-v1::Envelope Error(const RequestError& e) { return proto::MakeErrorReply(0, e.status, e.field); }
+v1::Envelope Error(const Status& e) { return proto::MakeErrorReply(0, e); }
 
 void ReplaceAll(std::string& text, const std::string& from, const std::string& to) {
   if (from.empty()) return;
@@ -67,9 +67,9 @@ v1::Envelope Writes::BeginUpload(const v1::BeginUploadRequest& request, const Re
   auto uploads = Uploads();
   if (!uploads.ok()) return proto::MakeErrorReply(0, uploads.status());
   auto id = (*uploads)->Begin(context.token_id, request.total_bytes());
-  if (auto* e = std::get_if<RequestError>(&id)) return Error(*e);
+  if (!id.ok()) return Error(id.status());
   v1::Envelope reply;
-  reply.mutable_begin_upload_reply()->set_upload_id(std::get<std::string>(id));
+  reply.mutable_begin_upload_reply()->set_upload_id(id.value());
   return reply;
 }
 
@@ -77,9 +77,9 @@ v1::Envelope Writes::UploadChunk(const v1::UploadChunkRequest& request, const Re
   auto uploads = Uploads();
   if (!uploads.ok()) return proto::MakeErrorReply(0, uploads.status());
   auto held = (*uploads)->Append(context.token_id, request.upload_id(), request.path(), request.offset(), request.data());
-  if (auto* e = std::get_if<RequestError>(&held)) return Error(*e);
+  if (!held.ok()) return Error(held.status());
   v1::Envelope reply;
-  reply.mutable_upload_chunk_reply()->set_received_bytes(std::get<std::uint64_t>(held));
+  reply.mutable_upload_chunk_reply()->set_received_bytes(held.value());
   return reply;
 }
 
@@ -87,17 +87,17 @@ v1::Envelope Writes::Import(const v1::ImportRequest& request, const RequestConte
   auto uploads = Uploads();
   if (!uploads.ok()) return proto::MakeErrorReply(0, uploads.status());
   auto taken = (*uploads)->Take(context.token_id, request.upload_id());
-  if (auto* e = std::get_if<RequestError>(&taken)) return Error(*e);
+  if (!taken.ok()) return Error(taken.status());
   // The files go when `upload` does, whatever the outcome: a bad bundle is sent again, fixed.
   // Declared before `source`, so the folder goes after the files are closed.
-  const FinishedUpload upload = std::get<FinishedUpload>(std::move(taken));
+  const FinishedUpload upload = std::move(taken).value();
   // Streamed into the store a batch of rows at a time: the server never holds the bundle whole.
   auto source = import::BundleSource::Open(upload.dir());
   if (!source.ok()) return proto::MakeErrorReply(0, InBundleTerms(source.status(), upload.dir()), "upload_id");
 
   auto stored = Store(**source, upload.dir(), request.replace());
-  if (auto* e = std::get_if<RequestError>(&stored)) return Error(*e);
-  const store::ImportedExperiment& imported = std::get<store::ImportedExperiment>(stored);
+  if (!stored.ok()) return Error(stored.status());
+  const store::ImportedExperiment& imported = stored.value();
   auto list = store_.List();
   if (!list.ok()) return proto::MakeErrorReply(0, list.status());
   v1::Envelope reply;
@@ -109,18 +109,17 @@ v1::Envelope Writes::Import(const v1::ImportRequest& request, const RequestConte
   return reply;
 }
 
-Checked<store::ImportedExperiment> Writes::Store(import::BundleSource& source, const std::filesystem::path& dir,
-                                                 bool replace) {
+Result<store::ImportedExperiment> Writes::Store(import::BundleSource& source, const std::filesystem::path& dir,
+                                                bool replace) {
   const std::string& name = source.info().name;
   std::lock_guard lock(store_mu_);
   auto stored = store_.ImportFrom(source, replace ? store::IfExists::kReplace : store::IfExists::kRefuse);
-  if (!stored.ok() && source.failed()) return RequestError{InBundleTerms(stored.status(), dir), "upload_id"};
+  if (!stored.ok() && source.failed()) return InBundleTerms(stored.status(), dir).WithField("upload_id");
   if (stored.status().code() == StatusCode::kAlreadyExists) {
-    return RequestError{Status::AlreadyExists(stored.status().message() +
-                                              "; import with replace (a token of role admin) to replace it"),
-                        "replace"};
+    return Status::AlreadyExists(
+        stored.status().message() + "; import with replace (a token of role admin) to replace it", "replace");
   }
-  if (!stored.ok()) return RequestError{stored.status(), ""};
+  if (!stored.ok()) return (stored.status());
   Forget(name);
   return std::move(stored).value();
 }

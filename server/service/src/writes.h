@@ -60,8 +60,7 @@ class Writes {
   Result<UploadStore*> Uploads();
   // Stores the bundle `source` reads from upload folder `dir` (replacing one of the same name when
   // `replace`); the bundle's errors in its own terms (InBundleTerms), naming upload_id.
-  Checked<store::ImportedExperiment> Store(import::BundleSource& source, const std::filesystem::path& dir,
-                                           bool replace);
+  Result<store::ImportedExperiment> Store(import::BundleSource& source, const std::filesystem::path& dir, bool replace);
   void Forget(const std::string& name);
 
   store::ExperimentStore& store_;

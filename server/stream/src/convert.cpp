@@ -23,10 +23,6 @@ v1::Vec3 Vec(const std::array<double, 3>& v) {
 
 std::array<double, 3> Arr(const v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
-service::RequestError Invalid(std::string message, std::string field) {
-  return {Status::InvalidArgument(std::move(message)), std::move(field)};
-}
-
 }  // namespace
 
 v1::PlaybackState ToProto(const PlaybackState& s) {
@@ -85,7 +81,7 @@ v1::Follow ToProto(Follow follow) {
   return v1::FOLLOW_CLOCK_AND_CAMERA;
 }
 
-service::Checked<Follow> FromProto(v1::Follow follow) {
+Result<Follow> FromProto(v1::Follow follow) {
   switch (follow) {
     case v1::FOLLOW_UNSPECIFIED:
     case v1::FOLLOW_CLOCK_AND_CAMERA:
@@ -95,35 +91,36 @@ service::Checked<Follow> FromProto(v1::Follow follow) {
     case v1::DETACHED:
       return Follow::kDetached;
     default:
-      return Invalid("unknown follow mode " + std::to_string(follow), "follow");
+      return Status::InvalidArgument("unknown follow mode " + std::to_string(follow), "follow");
   }
 }
 
-service::Checked<CameraPose> FromProto(const v1::CameraPose& c) {
+Result<CameraPose> FromProto(const v1::CameraPose& c) {
   const CameraPose pose{Arr(c.eye_m()), Arr(c.look_at_m()), Arr(c.up()), c.fov_y_deg()};
   for (const auto* v : {&pose.eye_m, &pose.look_at_m, &pose.up}) {
     for (double x : *v) {
-      if (!std::isfinite(x)) return Invalid("a camera needs finite vectors", "camera");
+      if (!std::isfinite(x)) return Status::InvalidArgument("a camera needs finite vectors", "camera");
     }
   }
   const std::array<double, 3> view{pose.look_at_m[0] - pose.eye_m[0], pose.look_at_m[1] - pose.eye_m[1],
                                    pose.look_at_m[2] - pose.eye_m[2]};
   const double view_len = std::sqrt(view[0] * view[0] + view[1] * view[1] + view[2] * view[2]);
   const double up_len = std::sqrt(pose.up[0] * pose.up[0] + pose.up[1] * pose.up[1] + pose.up[2] * pose.up[2]);
-  if (!(view_len > 0)) return Invalid("the camera's look_at_m equals its eye_m", "camera");
-  if (!(up_len > 0)) return Invalid("the camera's up is zero", "camera");
+  if (!(view_len > 0)) return Status::InvalidArgument("the camera's look_at_m equals its eye_m", "camera");
+  if (!(up_len > 0)) return Status::InvalidArgument("the camera's up is zero", "camera");
   const std::array<double, 3> cross{view[1] * pose.up[2] - view[2] * pose.up[1],
                                     view[2] * pose.up[0] - view[0] * pose.up[2],
                                     view[0] * pose.up[1] - view[1] * pose.up[0]};
   const double cross_len = std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
-  if (cross_len <= 1e-9 * view_len * up_len) return Invalid("the camera's up is parallel to its view", "camera");
+  if (cross_len <= 1e-9 * view_len * up_len)
+    return Status::InvalidArgument("the camera's up is parallel to its view", "camera");
   if (!(pose.fov_y_deg > 0 && pose.fov_y_deg < 180)) {
-    return Invalid("the camera's fov_y_deg must be in (0, 180)", "camera");
+    return Status::InvalidArgument("the camera's fov_y_deg must be in (0, 180)", "camera");
   }
   return pose;
 }
 
-service::Checked<PlaybackAction> ActionOf(const v1::PlaybackRequest& r) {
+Result<PlaybackAction> ActionOf(const v1::PlaybackRequest& r) {
   using Kind = PlaybackAction::Kind;
   switch (r.action_case()) {
     case v1::PlaybackRequest::kPlay:
@@ -141,7 +138,8 @@ service::Checked<PlaybackAction> ActionOf(const v1::PlaybackRequest& r) {
     case v1::PlaybackRequest::ACTION_NOT_SET:
       break;
   }
-  return Invalid("the playback request carries no action (play, speed, seek_s, step, loop or real_time)", "action");
+  return Status::InvalidArgument(
+      "the playback request carries no action (play, speed, seek_s, step, loop or real_time)", "action");
 }
 
 }  // namespace ts::stream

@@ -12,10 +12,6 @@ namespace {
 // Keyframe times within this of the clock count as "at" it (times are seconds of a record).
 constexpr double kAtKeyframeS = 1e-9;
 
-service::RequestError Invalid(std::string message, std::string field) {
-  return {Status::InvalidArgument(std::move(message)), std::move(field)};
-}
-
 }  // namespace
 
 double PlaybackState::TimeAt(double now) const {
@@ -57,11 +53,11 @@ void PlaybackClock::Play(bool play, double now) {
   ++state_.version;
 }
 
-service::Checked<bool> PlaybackClock::SetSpeed(double speed, double now) {
+Result<bool> PlaybackClock::SetSpeed(double speed, double now) {
   const double magnitude = std::fabs(speed);
   if (!std::isfinite(speed) || magnitude < kMinSpeed * (1 - 1e-12) || magnitude > kMaxSpeed * (1 + 1e-12)) {
-    return Invalid("speed must be between 0.1 and 16 in magnitude (negative rewinds), not " + std::to_string(speed),
-                   "speed");
+    return Status::InvalidArgument(
+        "speed must be between 0.1 and 16 in magnitude (negative rewinds), not " + std::to_string(speed), "speed");
   }
   Settle(now);
   Rebase(now);
@@ -70,8 +66,8 @@ service::Checked<bool> PlaybackClock::SetSpeed(double speed, double now) {
   return true;
 }
 
-service::Checked<bool> PlaybackClock::Seek(double time_s, double now) {
-  if (!std::isfinite(time_s)) return Invalid("seek_s must be a finite time", "seek_s");
+Result<bool> PlaybackClock::Seek(double time_s, double now) {
+  if (!std::isfinite(time_s)) return Status::InvalidArgument("seek_s must be a finite time", "seek_s");
   Settle(now);
   state_.time_s = std::clamp(time_s, state_.start_s, state_.end_s);
   state_.server_time_s = now;

@@ -7,12 +7,9 @@ namespace {
 
 constexpr std::size_t kMaxNameBytes = 64;
 
-service::RequestError Error(Status status, std::string field) { return {std::move(status), std::move(field)}; }
-
 }  // namespace
 
-service::Checked<bool> Apply(PlaybackClock& clock, const PlaybackAction& action, std::span<const double> keyframes,
-                             double now) {
+Result<bool> Apply(PlaybackClock& clock, const PlaybackAction& action, std::span<const double> keyframes, double now) {
   switch (action.kind) {
     case PlaybackAction::Kind::kPlay:
       clock.Play(action.value != 0, now);
@@ -23,7 +20,7 @@ service::Checked<bool> Apply(PlaybackClock& clock, const PlaybackAction& action,
       return clock.Seek(action.value, now);
     case PlaybackAction::Kind::kStep: {
       if (!std::isfinite(action.value) || std::fabs(action.value) > 1e6) {
-        return Error(Status::InvalidArgument("step must be a whole number of keyframes"), "step");
+        return Status::InvalidArgument("step must be a whole number of keyframes", "step");
       }
       clock.Step(static_cast<int>(action.value), keyframes, now);
       return true;
@@ -39,7 +36,7 @@ service::Checked<bool> Apply(PlaybackClock& clock, const PlaybackAction& action,
       }
       return true;
   }
-  return Error(Status::InvalidArgument("the playback request carries no action"), "action");
+  return Status::InvalidArgument("the playback request carries no action", "action");
 }
 
 SessionHub::SessionHub(ServerClock now) : now_(std::move(now)) {}
@@ -68,12 +65,11 @@ void SessionHub::Deliver(Notices& notices) {
   for (auto& [listener, state] : notices) listener->OnSessionState(state);
 }
 
-service::Checked<SessionHub::Joined> SessionHub::Join(const std::string& name, const std::string& experiment,
-                                                      const SessionRecord& record, bool lead, Follow follow,
-                                                      std::weak_ptr<Listener> listener) {
+Result<SessionHub::Joined> SessionHub::Join(const std::string& name, const std::string& experiment,
+                                            const SessionRecord& record, bool lead, Follow follow,
+                                            std::weak_ptr<Listener> listener) {
   if (!ValidName(name)) {
-    return Error(Status::InvalidArgument("session names are 1 to 64 of A-Z a-z 0-9 _ . -, not '" + name + "'"),
-                 "session");
+    return Status::InvalidArgument("session names are 1 to 64 of A-Z a-z 0-9 _ . -, not '" + name + "'", "session");
   }
   Notices notices;
   Joined joined;
@@ -82,8 +78,8 @@ service::Checked<SessionHub::Joined> SessionHub::Join(const std::string& name, c
     auto it = sessions_.find(name);
     if (it == sessions_.end()) {
       if (experiment.empty()) {
-        return Error(Status::InvalidArgument("there is no session '" + name + "': creating it needs an experiment"),
-                     "experiment");
+        return Status::InvalidArgument("there is no session '" + name + "': creating it needs an experiment",
+                                       "experiment");
       }
       Session s;
       s.state.name = name;
@@ -93,9 +89,9 @@ service::Checked<SessionHub::Joined> SessionHub::Join(const std::string& name, c
       it = sessions_.emplace(name, std::move(s)).first;
       lead = true;  // a creator always leads
     } else if (!experiment.empty() && experiment != it->second.state.experiment) {
-      return Error(Status::InvalidArgument("session '" + name + "' is on experiment '" + it->second.state.experiment +
-                                           "', not '" + experiment + "'"),
-                   "experiment");
+      return Status::InvalidArgument(
+          "session '" + name + "' is on experiment '" + it->second.state.experiment + "', not '" + experiment + "'",
+          "experiment");
     }
     Session& s = it->second;
     const std::uint64_t id = next_member_++;
@@ -110,27 +106,27 @@ service::Checked<SessionHub::Joined> SessionHub::Join(const std::string& name, c
   return joined;
 }
 
-service::Checked<SessionHub::Session*> SessionHub::Find(const std::string& name, std::uint64_t member, bool lead) {
+Result<SessionHub::Session*> SessionHub::Find(const std::string& name, std::uint64_t member, bool lead) {
   auto it = sessions_.find(name);
   if (it == sessions_.end() || it->second.members.count(member) == 0) {
-    return Error(Status::NotFound("this connection is not a member of session '" + name + "'"), "session");
+    return Status::NotFound("this connection is not a member of session '" + name + "'", "session");
   }
   Session& s = it->second;
   if (lead && s.state.lead_member_id != member) {
-    return Error(Status::PermissionDenied("only the lead of session '" + name + "' (member " +
-                                          std::to_string(s.state.lead_member_id) + ") may do that"),
-                 "session");
+    return Status::PermissionDenied(
+        "only the lead of session '" + name + "' (member " + std::to_string(s.state.lead_member_id) + ") may do that",
+        "session");
   }
   return &s;
 }
 
-service::Checked<bool> SessionHub::Leave(const std::string& name, std::uint64_t member) {
+Result<bool> SessionHub::Leave(const std::string& name, std::uint64_t member) {
   Notices notices;
   {
     std::lock_guard lock(mu_);
     auto found = Find(name, member, false);
-    if (auto* e = std::get_if<service::RequestError>(&found)) return *e;
-    Session& s = *std::get<Session*>(found);
+    if (!found.ok()) return found.status();
+    Session& s = *found.value();
     s.members.erase(member);
     if (s.members.empty()) {
       sessions_.erase(name);
@@ -150,17 +146,17 @@ service::Checked<bool> SessionHub::Leave(const std::string& name, std::uint64_t 
   return true;
 }
 
-service::Checked<PlaybackState> SessionHub::Playback(const std::string& name, std::uint64_t member,
-                                                     const PlaybackAction& action) {
+Result<PlaybackState> SessionHub::Playback(const std::string& name, std::uint64_t member,
+                                           const PlaybackAction& action) {
   Notices notices;
   PlaybackState state;
   {
     std::lock_guard lock(mu_);
     auto found = Find(name, member, true);
-    if (auto* e = std::get_if<service::RequestError>(&found)) return *e;
-    Session& s = *std::get<Session*>(found);
+    if (!found.ok()) return found.status();
+    Session& s = *found.value();
     auto applied = Apply(s.clock, action, s.keyframe_times_s, now_());
-    if (auto* e = std::get_if<service::RequestError>(&applied)) return *e;
+    if (!applied.ok()) return applied.status();
     Changed(s, notices);
     state = s.state.playback;
   }
@@ -168,15 +164,14 @@ service::Checked<PlaybackState> SessionHub::Playback(const std::string& name, st
   return state;
 }
 
-service::Checked<std::uint64_t> SessionHub::SetCamera(const std::string& name, std::uint64_t member,
-                                                      const CameraPose& camera) {
+Result<std::uint64_t> SessionHub::SetCamera(const std::string& name, std::uint64_t member, const CameraPose& camera) {
   Notices notices;
   std::uint64_t version = 0;
   {
     std::lock_guard lock(mu_);
     auto found = Find(name, member, true);
-    if (auto* e = std::get_if<service::RequestError>(&found)) return *e;
-    Session& s = *std::get<Session*>(found);
+    if (!found.ok()) return found.status();
+    Session& s = *found.value();
     s.state.camera = camera;
     version = ++s.state.camera_version;
     Changed(s, notices);
@@ -185,18 +180,16 @@ service::Checked<std::uint64_t> SessionHub::SetCamera(const std::string& name, s
   return version;
 }
 
-service::Checked<SessionSnapshot> SessionHub::HandOver(const std::string& name, std::uint64_t member,
-                                                       std::uint64_t to) {
+Result<SessionSnapshot> SessionHub::HandOver(const std::string& name, std::uint64_t member, std::uint64_t to) {
   Notices notices;
   SessionSnapshot state;
   {
     std::lock_guard lock(mu_);
     auto found = Find(name, member, true);
-    if (auto* e = std::get_if<service::RequestError>(&found)) return *e;
-    Session& s = *std::get<Session*>(found);
+    if (!found.ok()) return found.status();
+    Session& s = *found.value();
     if (s.members.count(to) == 0) {
-      return Error(Status::NotFound("member " + std::to_string(to) + " is not in session '" + name + "'"),
-                   "to_member_id");
+      return Status::NotFound("member " + std::to_string(to) + " is not in session '" + name + "'", "to_member_id");
     }
     s.state.lead_member_id = to;
     Changed(s, notices);
@@ -206,11 +199,11 @@ service::Checked<SessionSnapshot> SessionHub::HandOver(const std::string& name, 
   return state;
 }
 
-service::Checked<SessionSnapshot> SessionHub::SetFollow(const std::string& name, std::uint64_t member, Follow follow) {
+Result<SessionSnapshot> SessionHub::SetFollow(const std::string& name, std::uint64_t member, Follow follow) {
   std::lock_guard lock(mu_);
   auto found = Find(name, member, false);
-  if (auto* e = std::get_if<service::RequestError>(&found)) return *e;
-  Session& s = *std::get<Session*>(found);
+  if (!found.ok()) return found.status();
+  Session& s = *found.value();
   s.members[member].follow = follow;
   return s.state;
 }

@@ -15,9 +15,6 @@
 namespace ts::stream {
 namespace {
 
-using service::Checked;
-using service::RequestError;
-
 // How many keyframes beyond the one being sent are computed ahead.
 constexpr std::size_t kPrefetch = 2;
 // While a keyframe of a scene is queued or being written, its completion re-evaluates the scene:
@@ -26,7 +23,7 @@ constexpr std::size_t kPrefetch = 2;
 // every 30 ms per scene for nothing.
 constexpr double kBusyRecheckS = 0.25;
 
-v1::Envelope Error(const RequestError& e) { return proto::MakeErrorReply(0, e.status, e.field); }
+v1::Envelope Error(const Status& e) { return proto::MakeErrorReply(0, e); }
 v1::Envelope Error(Status status, std::string field) { return proto::MakeErrorReply(0, status, std::move(field)); }
 
 // The requests served here that need role read. ClockSync needs none: it tells only the time.
@@ -157,8 +154,8 @@ v1::Envelope StreamConnection::OpenScene(const v1::OpenSceneRequest& request, Af
     return Error(experiment.status(), "spec.experiment");
   }
   auto checked = CheckSceneSpec(spec, (*experiment)->info.tunnel, core_->options.limits);
-  if (auto* e = std::get_if<RequestError>(&checked)) return Error(*e);
-  ScenePlan plan = std::move(std::get<ScenePlan>(checked));
+  if (!checked.ok()) return Error(checked.status());
+  ScenePlan plan = std::move(checked.value());
   double lookahead = request.lookahead_s();
   if (!std::isfinite(lookahead) || lookahead < 0 || lookahead > core_->options.max_lookahead_s) {
     return Error(Status::InvalidArgument("lookahead_s must be between 0 and " +
@@ -235,8 +232,8 @@ v1::Envelope StreamConnection::UpdateScene(const v1::UpdateSceneRequest& request
     experiment = it->second.model->experiment;
   }
   auto checked = CheckSceneSpec(request.spec(), experiment->info.tunnel, core_->options.limits);
-  if (auto* e = std::get_if<RequestError>(&checked)) return Error(*e);
-  ScenePlan plan = std::move(std::get<ScenePlan>(checked));
+  if (!checked.ok()) return Error(checked.status());
+  ScenePlan plan = std::move(checked.value());
   auto model = core_->models.Get(experiment, plan.method);
   if (!model.ok()) return Error(model.status(), "spec.experiment");
 
@@ -275,16 +272,15 @@ v1::Envelope StreamConnection::CloseScene(const v1::CloseSceneRequest& request) 
 
 v1::Envelope StreamConnection::Playback(const v1::PlaybackRequest& request, After& after) {
   auto action = ActionOf(request);
-  if (auto* e = std::get_if<RequestError>(&action)) return Error(*e);
+  if (!action.ok()) return Error(action.status());
   v1::Envelope reply;
   if (!request.session().empty()) {
     auto member = MemberOf(request.session());
-    if (auto* e = std::get_if<RequestError>(&member)) return Error(*e);
+    if (!member.ok()) return Error(member.status());
     // The hub tells every member, this one too, and their scenes re-plan from that notice.
-    auto state =
-        core_->hub.Playback(request.session(), std::get<std::uint64_t>(member), std::get<PlaybackAction>(action));
-    if (auto* e = std::get_if<RequestError>(&state)) return Error(*e);
-    *reply.mutable_playback_reply()->mutable_playback() = ToProto(std::get<PlaybackState>(state));
+    auto state = core_->hub.Playback(request.session(), member.value(), action.value());
+    if (!state.ok()) return Error(state.status());
+    *reply.mutable_playback_reply()->mutable_playback() = ToProto(state.value());
     return reply;
   }
   std::lock_guard lock(mu_);
@@ -299,8 +295,8 @@ v1::Envelope StreamConnection::Playback(const v1::PlaybackRequest& request, Afte
                                          "': control the session (PlaybackRequest.session) or detach first"),
                  "scene_id");
   }
-  auto applied = Apply(s.own, std::get<PlaybackAction>(action), s.times, core_->now());
-  if (auto* e = std::get_if<RequestError>(&applied)) return Error(*e);
+  auto applied = Apply(s.own, action.value(), s.times, core_->now());
+  if (!applied.ok()) return Error(applied.status());
   *reply.mutable_playback_reply()->mutable_playback() = ToProto(s.own.state());
   after = EvaluateLater(s.id);
   return reply;
@@ -314,11 +310,11 @@ StreamConnection::After StreamConnection::EvaluateLater(std::uint32_t scene_id) 
 
 // ---- Shared sessions
 
-Checked<std::uint64_t> StreamConnection::MemberOf(const std::string& session) {
+Result<std::uint64_t> StreamConnection::MemberOf(const std::string& session) {
   std::lock_guard lock(mu_);
   auto it = memberships_.find(session);
   if (it == memberships_.end()) {
-    return RequestError{Status::NotFound("this connection is not a member of session '" + session + "'"), "session"};
+    return Status::NotFound("this connection is not a member of session '" + session + "'", "session");
   }
   return it->second.member_id;
 }
@@ -330,7 +326,7 @@ v1::Envelope StreamConnection::JoinSession(const v1::JoinSessionRequest& request
                  "session");
   }
   auto follow = FromProto(request.follow());
-  if (auto* e = std::get_if<RequestError>(&follow)) return Error(*e);
+  if (!follow.ok()) return Error(follow.status());
   {
     std::lock_guard lock(mu_);
     if (closed_) return Error(Status::Unavailable("the connection is closing"), "");
@@ -362,13 +358,12 @@ v1::Envelope StreamConnection::JoinSession(const v1::JoinSessionRequest& request
     const core::Range span = core::RecordSpan(**experiment);
     record = SessionRecord{span.min, span.max, service::KeyframeTimes(**experiment)};
   }
-  auto joined =
-      core_->hub.Join(name, request.experiment(), record, request.lead(), std::get<Follow>(follow), weak_from_this());
-  if (auto* e = std::get_if<RequestError>(&joined)) {
+  auto joined = core_->hub.Join(name, request.experiment(), record, request.lead(), follow.value(), weak_from_this());
+  if (!joined.ok()) {
     unjoin();
-    return Error(*e);
+    return Error(joined.status());
   }
-  const SessionHub::Joined& j = std::get<SessionHub::Joined>(joined);
+  const SessionHub::Joined& j = joined.value();
   bool left = false;
   {
     std::lock_guard lock(mu_);
@@ -376,7 +371,7 @@ v1::Envelope StreamConnection::JoinSession(const v1::JoinSessionRequest& request
     if (closed_) {
       left = true;
     } else {
-      Membership m{j.member_id, std::get<Follow>(follow), j.state};
+      Membership m{j.member_id, follow.value(), j.state};
       auto early = early_states_.find(name);
       if (early != early_states_.end() && early->second.sequence > m.state.sequence) {
         m.state = early->second;
@@ -426,39 +421,39 @@ v1::Envelope StreamConnection::LeaveSession(const v1::LeaveSessionRequest& reque
 
 v1::Envelope StreamConnection::SetCamera(const v1::SetCameraRequest& request) {
   auto camera = FromProto(request.camera());
-  if (auto* e = std::get_if<RequestError>(&camera)) return Error(*e);
+  if (!camera.ok()) return Error(camera.status());
   auto member = MemberOf(request.session());
-  if (auto* e = std::get_if<RequestError>(&member)) return Error(*e);
-  auto version = core_->hub.SetCamera(request.session(), std::get<std::uint64_t>(member), std::get<CameraPose>(camera));
-  if (auto* e = std::get_if<RequestError>(&version)) return Error(*e);
+  if (!member.ok()) return Error(member.status());
+  auto version = core_->hub.SetCamera(request.session(), member.value(), camera.value());
+  if (!version.ok()) return Error(version.status());
   v1::Envelope reply;
-  reply.mutable_set_camera_reply()->set_camera_version(std::get<std::uint64_t>(version));
+  reply.mutable_set_camera_reply()->set_camera_version(version.value());
   return reply;
 }
 
 v1::Envelope StreamConnection::HandOver(const v1::HandOverRequest& request) {
   auto member = MemberOf(request.session());
-  if (auto* e = std::get_if<RequestError>(&member)) return Error(*e);
-  auto state = core_->hub.HandOver(request.session(), std::get<std::uint64_t>(member), request.to_member_id());
-  if (auto* e = std::get_if<RequestError>(&state)) return Error(*e);
+  if (!member.ok()) return Error(member.status());
+  auto state = core_->hub.HandOver(request.session(), member.value(), request.to_member_id());
+  if (!state.ok()) return Error(state.status());
   v1::Envelope reply;
-  *reply.mutable_hand_over_reply()->mutable_state() = ToProto(std::get<SessionSnapshot>(state));
+  *reply.mutable_hand_over_reply()->mutable_state() = ToProto(state.value());
   return reply;
 }
 
 v1::Envelope StreamConnection::SetFollow(const v1::SetFollowRequest& request) {
   auto follow = FromProto(request.follow());
-  if (auto* e = std::get_if<RequestError>(&follow)) return Error(*e);
+  if (!follow.ok()) return Error(follow.status());
   auto member = MemberOf(request.session());
-  if (auto* e = std::get_if<RequestError>(&member)) return Error(*e);
-  auto state = core_->hub.SetFollow(request.session(), std::get<std::uint64_t>(member), std::get<Follow>(follow));
-  if (auto* e = std::get_if<RequestError>(&state)) return Error(*e);
+  if (!member.ok()) return Error(member.status());
+  auto state = core_->hub.SetFollow(request.session(), member.value(), follow.value());
+  if (!state.ok()) return Error(state.status());
   {
     std::lock_guard lock(mu_);
     auto it = memberships_.find(request.session());
     if (it != memberships_.end()) {
       const bool was_detached = it->second.follow == Follow::kDetached;
-      it->second.follow = std::get<Follow>(follow);
+      it->second.follow = follow.value();
       const bool detached = it->second.follow == Follow::kDetached;
       for (auto& [id, scene] : scenes_) {
         if (scene.session != request.session() || was_detached == detached) continue;
@@ -469,7 +464,7 @@ v1::Envelope StreamConnection::SetFollow(const v1::SetFollowRequest& request) {
     }
   }
   v1::Envelope reply;
-  *reply.mutable_set_follow_reply()->mutable_state() = ToProto(std::get<SessionSnapshot>(state));
+  *reply.mutable_set_follow_reply()->mutable_state() = ToProto(state.value());
   return reply;
 }
 

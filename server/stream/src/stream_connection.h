@@ -95,7 +95,7 @@ class StreamConnection final : public net::ConnectionHandler,
   v1::Envelope SetFollow(const v1::SetFollowRequest& request);
 
   // The member id of this connection in `session`, or the error reply.
-  service::Checked<std::uint64_t> MemberOf(const std::string& session);
+  Result<std::uint64_t> MemberOf(const std::string& session);
   After EvaluateLater(std::uint32_t scene_id);
 
   // REQUIRES: mu_ held, for the rest.

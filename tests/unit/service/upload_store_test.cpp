@@ -46,14 +46,14 @@ class UploadStoreTest : public ::testing::Test {
   }
   std::string Begin(std::uint64_t total, const std::string& owner = "line1") {
     auto id = store_->Begin(owner, total);
-    EXPECT_TRUE(std::holds_alternative<std::string>(id));
-    return std::holds_alternative<std::string>(id) ? std::get<std::string>(id) : "";
+    EXPECT_TRUE(id.ok());
+    return id.ok() ? id.value() : "";
   }
   static void ExpectRefused(const auto& checked, StatusCode code, const std::string& field) {
-    ASSERT_TRUE(std::holds_alternative<RequestError>(checked));
-    const RequestError& e = std::get<RequestError>(checked);
-    EXPECT_EQ(e.status.code(), code) << e.status.message();
-    EXPECT_EQ(e.field, field) << e.status.message();
+    ASSERT_TRUE(!checked.ok());
+    const Status e = checked.status();
+    EXPECT_EQ(e.code(), code) << e.message();
+    EXPECT_EQ(e.field(), field) << e.message();
   }
 
   ::ts::testing::TempDir dir_{"uploads"};
@@ -64,14 +64,14 @@ class UploadStoreTest : public ::testing::Test {
 TEST_F(UploadStoreTest, ChunksAddUpAndTakeHandsOverTheFiles) {
   const std::string id = Begin(10);
   EXPECT_EQ(id.size(), 32u);
-  EXPECT_EQ(std::get<std::uint64_t>(store_->Append("line1", id, "a.csv", 0, "abcd")), 4u);
-  EXPECT_EQ(std::get<std::uint64_t>(store_->Append("line1", id, "sub/b.csv", 0, "xy")), 6u);
-  EXPECT_EQ(std::get<std::uint64_t>(store_->Append("line1", id, "a.csv", 4, "efgh")), 10u);
+  EXPECT_EQ((store_->Append("line1", id, "a.csv", 0, "abcd")).value(), 4u);
+  EXPECT_EQ((store_->Append("line1", id, "sub/b.csv", 0, "xy")).value(), 6u);
+  EXPECT_EQ((store_->Append("line1", id, "a.csv", 4, "efgh")).value(), 10u);
   auto taken = store_->Take("line1", id);
-  ASSERT_TRUE(std::holds_alternative<FinishedUpload>(taken));
+  ASSERT_TRUE(taken.ok());
   fs::path dir;
   {
-    const FinishedUpload upload = std::get<FinishedUpload>(std::move(taken));
+    const FinishedUpload upload = std::move(taken).value();
     dir = upload.dir();
     EXPECT_EQ(::ts::testing::ReadAll(dir / "a.csv"), "abcdefgh");
     EXPECT_EQ(::ts::testing::ReadAll(dir / "sub" / "b.csv"), "xy");
@@ -88,7 +88,7 @@ TEST_F(UploadStoreTest, DirectoryIsPrivateAndGoesWithTheStore) {
   ASSERT_EQ(::stat(root.c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 0777u, 0700u);
   const std::string id = Begin(3);
-  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", id, "a", 0, "abc")));
+  ASSERT_TRUE((store_->Append("line1", id, "a", 0, "abc")).ok());
   store_.reset();
   EXPECT_FALSE(fs::exists(root));
 }
@@ -96,10 +96,10 @@ TEST_F(UploadStoreTest, DirectoryIsPrivateAndGoesWithTheStore) {
 TEST_F(UploadStoreTest, OffsetMustFollowWhatIsHeld) {
   const std::string id = Begin(10);
   ExpectRefused(store_->Append("line1", id, "a.csv", 3, "abc"), StatusCode::kInvalidArgument, "offset");
-  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", id, "a.csv", 0, "abc")));
+  ASSERT_TRUE((store_->Append("line1", id, "a.csv", 0, "abc")).ok());
   ExpectRefused(store_->Append("line1", id, "a.csv", 2, "abc"), StatusCode::kInvalidArgument, "offset");
   ExpectRefused(store_->Append("line1", id, "a.csv", 0, "abc"), StatusCode::kInvalidArgument, "offset");
-  EXPECT_EQ(std::get<std::uint64_t>(store_->Append("line1", id, "a.csv", 3, "d")), 4u);
+  EXPECT_EQ((store_->Append("line1", id, "a.csv", 3, "d")).value(), 4u);
 }
 
 TEST_F(UploadStoreTest, SizesAreLimited) {
@@ -111,9 +111,9 @@ TEST_F(UploadStoreTest, SizesAreLimited) {
   ExpectRefused(store_->Begin("line1", 101), StatusCode::kResourceExhausted, "total_bytes");
   const std::string id = Begin(10);
   ExpectRefused(store_->Append("line1", id, "a", 0, "123456789"), StatusCode::kResourceExhausted, "data");
-  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", id, "a", 0, "12345678")));
+  ASSERT_TRUE((store_->Append("line1", id, "a", 0, "12345678")).ok());
   ExpectRefused(store_->Append("line1", id, "a", 8, "123"), StatusCode::kResourceExhausted, "data");
-  EXPECT_EQ(std::get<std::uint64_t>(store_->Append("line1", id, "a", 8, "12")), 10u);
+  EXPECT_EQ((store_->Append("line1", id, "a", 8, "12")).value(), 10u);
 }
 
 TEST_F(UploadStoreTest, DefaultLimitsAreOneGibAndEightMib) {
@@ -131,21 +131,21 @@ TEST_F(UploadStoreTest, FilesAreLimitedAndCannotNest) {
   limits.max_files = 2;
   Make(limits);
   const std::string id = Begin(10);
-  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", id, "a", 0, "1")));
+  ASSERT_TRUE((store_->Append("line1", id, "a", 0, "1")).ok());
   ExpectRefused(store_->Append("line1", id, "a/b", 0, "1"), StatusCode::kInvalidArgument, "path");
-  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", id, "b", 0, "1")));
+  ASSERT_TRUE((store_->Append("line1", id, "b", 0, "1")).ok());
   ExpectRefused(store_->Append("line1", id, "c", 0, "1"), StatusCode::kResourceExhausted, "path");
   ExpectRefused(store_->Append("line1", id, "../c", 0, "1"), StatusCode::kInvalidArgument, "path");
 }
 
 TEST_F(UploadStoreTest, IncompleteUploadIsNotTakenAndCanBeFinished) {
   const std::string id = Begin(6);
-  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", id, "a", 0, "abc")));
+  ASSERT_TRUE((store_->Append("line1", id, "a", 0, "abc")).ok());
   auto early = store_->Take("line1", id);
   ExpectRefused(early, StatusCode::kInvalidArgument, "upload_id");
-  EXPECT_EQ(std::get<RequestError>(early).status.message(), "the upload is incomplete: 3 of 6 bytes received");
-  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", id, "a", 3, "def")));
-  EXPECT_TRUE(std::holds_alternative<FinishedUpload>(store_->Take("line1", id)));
+  EXPECT_EQ(early.status().message(), "the upload is incomplete: 3 of 6 bytes received");
+  ASSERT_TRUE((store_->Append("line1", id, "a", 3, "def")).ok());
+  EXPECT_TRUE((store_->Take("line1", id)).ok());
 }
 
 TEST_F(UploadStoreTest, AnUploadBelongsToItsOwner) {
@@ -153,7 +153,7 @@ TEST_F(UploadStoreTest, AnUploadBelongsToItsOwner) {
   ExpectRefused(store_->Append("line2", id, "a", 0, "abc"), StatusCode::kNotFound, "upload_id");
   ExpectRefused(store_->Take("line2", id), StatusCode::kNotFound, "upload_id");
   ExpectRefused(store_->Append("line1", "0123", "a", 0, "abc"), StatusCode::kNotFound, "upload_id");
-  EXPECT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", id, "a", 0, "abc")));
+  EXPECT_TRUE((store_->Append("line1", id, "a", 0, "abc")).ok());
 }
 
 TEST_F(UploadStoreTest, UploadsPerOwnerAndInAllAreLimited) {
@@ -172,14 +172,14 @@ TEST_F(UploadStoreTest, UploadsPerOwnerAndInAllAreLimited) {
 TEST_F(UploadStoreTest, IdleUploadsAreDroppedWithTheirFiles) {
   const std::string idle = Begin(6);
   const std::string busy = Begin(6);
-  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", idle, "a", 0, "abc")));
+  ASSERT_TRUE((store_->Append("line1", idle, "a", 0, "abc")).ok());
   now_ += std::chrono::minutes(6);
-  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", busy, "a", 0, "abc")));
+  ASSERT_TRUE((store_->Append("line1", busy, "a", 0, "abc")).ok());
   now_ += std::chrono::minutes(5);
   EXPECT_EQ(store_->size(), 1u);
   EXPECT_FALSE(fs::exists(store_->root() / idle));
   ExpectRefused(store_->Append("line1", idle, "a", 3, "def"), StatusCode::kNotFound, "upload_id");
-  EXPECT_TRUE(std::holds_alternative<std::uint64_t>(store_->Append("line1", busy, "a", 3, "def")));
+  EXPECT_TRUE((store_->Append("line1", busy, "a", 3, "def")).ok());
 }
 
 TEST_F(UploadStoreTest, ParentThatCannotHoldUploadsIsAnError) {
@@ -201,9 +201,8 @@ TEST(UploadStaleTest, AKilledStoresFolderGoesAtTheNextStartAndALiveOnesStays) {
   auto live = UploadStore::Create(parent.path(), UploadLimits{});
   ASSERT_TRUE(live.ok()) << live.status().ToString();
   const auto live_id = (*live)->Begin("me", 10);
-  ASSERT_TRUE(std::holds_alternative<std::string>(live_id));
-  ASSERT_TRUE(std::holds_alternative<std::uint64_t>(
-      (*live)->Append("me", std::get<std::string>(live_id), "experiment.toml", 0, "12345")));
+  ASSERT_TRUE(live_id.ok());
+  ASSERT_TRUE(((*live)->Append("me", live_id.value(), "experiment.toml", 0, "12345")).ok());
 
   int pipe_fds[2];
   ASSERT_EQ(::pipe(pipe_fds), 0);
@@ -214,8 +213,8 @@ TEST(UploadStaleTest, AKilledStoresFolderGoesAtTheNextStartAndALiveOnesStays) {
     auto store = UploadStore::Create(parent.path(), UploadLimits{});
     if (!store.ok()) ::_exit(1);
     const auto id = (*store)->Begin("them", 100);
-    if (!std::holds_alternative<std::string>(id)) ::_exit(2);
-    (void)(*store)->Append("them", std::get<std::string>(id), "readings.csv", 0, std::string(50, 'x'));
+    if (!id.ok()) ::_exit(2);
+    (void)(*store)->Append("them", id.value(), "readings.csv", 0, std::string(50, 'x'));
     const std::string root = (*store)->root().string() + "\n";
     (void)!::write(pipe_fds[1], root.data(), root.size());
     for (;;) ::pause();  // until killed
@@ -245,7 +244,7 @@ TEST(UploadStaleTest, AKilledStoresFolderGoesAtTheNextStartAndALiveOnesStays) {
   EXPECT_FALSE(fs::exists(legacy));
   EXPECT_TRUE(fs::exists(fresh));
   EXPECT_TRUE(fs::exists(other));
-  EXPECT_TRUE(fs::exists((*live)->root() / std::get<std::string>(live_id) / "experiment.toml"));
+  EXPECT_TRUE(fs::exists((*live)->root() / live_id.value() / "experiment.toml"));
   EXPECT_TRUE(fs::exists((*next)->root()));
   // Nothing more to remove while both live.
   EXPECT_EQ(UploadStore::RemoveStale(parent.path()), 0u);

@@ -25,7 +25,7 @@ TEST_F(PlaybackClockTest, StartsPausedAtItsTime) {
 TEST_F(PlaybackClockTest, PlayAdvancesAtItsSpeed) {
   clock_.Play(true, kT0);
   EXPECT_DOUBLE_EQ(clock_.TimeAt(kT0 + 5), 15);
-  ASSERT_TRUE(std::holds_alternative<bool>(clock_.SetSpeed(4, kT0 + 5)));
+  ASSERT_TRUE((clock_.SetSpeed(4, kT0 + 5)).ok());
   EXPECT_DOUBLE_EQ(clock_.TimeAt(kT0 + 7), 23);
 }
 
@@ -37,7 +37,7 @@ TEST_F(PlaybackClockTest, PauseHoldsTheTimeReached) {
 }
 
 TEST_F(PlaybackClockTest, NegativeSpeedRewinds) {
-  ASSERT_TRUE(std::holds_alternative<bool>(clock_.SetSpeed(-2, kT0)));
+  ASSERT_TRUE((clock_.SetSpeed(-2, kT0)).ok());
   clock_.Play(true, kT0);
   EXPECT_DOUBLE_EQ(clock_.TimeAt(kT0 + 2), 6);
   EXPECT_DOUBLE_EQ(clock_.TimeAt(kT0 + 20), 0);  // clamped at the start
@@ -46,12 +46,12 @@ TEST_F(PlaybackClockTest, NegativeSpeedRewinds) {
 TEST_F(PlaybackClockTest, SpeedOutOfRangeIsRefusedAndChangesNothing) {
   for (double bad : {0.0, 0.05, -0.09, 16.5, -17.0}) {
     auto r = clock_.SetSpeed(bad, kT0);
-    ASSERT_TRUE(std::holds_alternative<service::RequestError>(r)) << bad;
-    EXPECT_EQ(std::get<service::RequestError>(r).field, "speed");
+    ASSERT_TRUE(!r.ok()) << bad;
+    EXPECT_EQ(r.status().field(), "speed");
   }
   EXPECT_EQ(clock_.state().version, 1u);
-  EXPECT_TRUE(std::holds_alternative<bool>(clock_.SetSpeed(0.1, kT0)));
-  EXPECT_TRUE(std::holds_alternative<bool>(clock_.SetSpeed(-16, kT0)));
+  EXPECT_TRUE((clock_.SetSpeed(0.1, kT0)).ok());
+  EXPECT_TRUE((clock_.SetSpeed(-16, kT0)).ok());
 }
 
 TEST_F(PlaybackClockTest, WithoutLoopItStopsAtTheEnd) {
@@ -75,18 +75,18 @@ TEST_F(PlaybackClockTest, WithLoopItWrapsAround) {
   clock_.Play(true, kT0);
   EXPECT_DOUBLE_EQ(clock_.TimeAt(kT0 + 95), 5);
   EXPECT_FALSE(clock_.Settle(kT0 + 95));
-  ASSERT_TRUE(std::holds_alternative<bool>(clock_.SetSpeed(-1, kT0 + 95)));
+  ASSERT_TRUE((clock_.SetSpeed(-1, kT0 + 95)).ok());
   EXPECT_DOUBLE_EQ(clock_.TimeAt(kT0 + 101), 99);
 }
 
 TEST_F(PlaybackClockTest, SeekClampsAndKeepsPlaying) {
   clock_.Play(true, kT0);
-  ASSERT_TRUE(std::holds_alternative<bool>(clock_.Seek(30, kT0 + 2)));
+  ASSERT_TRUE((clock_.Seek(30, kT0 + 2)).ok());
   EXPECT_TRUE(clock_.state().playing);
   EXPECT_DOUBLE_EQ(clock_.TimeAt(kT0 + 3), 31);
-  ASSERT_TRUE(std::holds_alternative<bool>(clock_.Seek(250, kT0 + 4)));
+  ASSERT_TRUE((clock_.Seek(250, kT0 + 4)).ok());
   EXPECT_DOUBLE_EQ(clock_.state().time_s, 100);
-  EXPECT_TRUE(std::holds_alternative<service::RequestError>(clock_.Seek(std::nan(""), kT0)));
+  EXPECT_TRUE(!(clock_.Seek(std::nan(""), kT0)).ok());
 }
 
 TEST_F(PlaybackClockTest, StepFromBetweenKeyframesGoesToTheNextOrPrevious) {
@@ -94,7 +94,7 @@ TEST_F(PlaybackClockTest, StepFromBetweenKeyframesGoesToTheNextOrPrevious) {
   EXPECT_DOUBLE_EQ(clock_.state().time_s, 20);
   clock_.Step(2, keyframes_, kT0);
   EXPECT_DOUBLE_EQ(clock_.state().time_s, 60);
-  ASSERT_TRUE(std::holds_alternative<bool>(clock_.Seek(45, kT0)));
+  ASSERT_TRUE((clock_.Seek(45, kT0)).ok());
   clock_.Step(-1, keyframes_, kT0);
   EXPECT_DOUBLE_EQ(clock_.state().time_s, 40);
 }
@@ -109,7 +109,7 @@ TEST_F(PlaybackClockTest, StepPausesAndClampsAtTheEnds) {
 }
 
 TEST_F(PlaybackClockTest, RealTimeIsSpeedOneAndPlaying) {
-  ASSERT_TRUE(std::holds_alternative<bool>(clock_.SetSpeed(8, kT0)));
+  ASSERT_TRUE((clock_.SetSpeed(8, kT0)).ok());
   clock_.RealTime(kT0);
   EXPECT_TRUE(clock_.state().playing);
   EXPECT_DOUBLE_EQ(clock_.state().speed, 1);

@@ -14,19 +14,17 @@ class SceneSpecTest : public ::testing::Test {
     spec_.set_ny(4);
     spec_.set_nz(5);
   }
-  service::Checked<ScenePlan> Check(const SceneLimits& limits = {}) { return CheckSceneSpec(spec_, tunnel_, limits); }
+  Result<ScenePlan> Check(const SceneLimits& limits = {}) { return CheckSceneSpec(spec_, tunnel_, limits); }
   // The error's field, or "" when the spec passed.
   std::string FieldOfError(const SceneLimits& limits = {}) {
     auto checked = Check(limits);
-    auto* e = std::get_if<service::RequestError>(&checked);
-    return e ? e->field : "";
+    return checked.status().field();
   }
   StatusCode CodeOfError() {
     auto checked = Check();
-    auto* e = std::get_if<service::RequestError>(&checked);
-    return e ? e->status.code() : StatusCode::kOk;
+    return checked.status().code();
   }
-  ScenePlan Plan() { return std::get<ScenePlan>(Check()); }
+  ScenePlan Plan() { return (Check()).value(); }
 
   core::Tunnel tunnel_{100.0, 8.0, 6.0, "rectangular"};
   v1::SceneSpec spec_;

@@ -20,13 +20,12 @@ class SessionHubTest : public ::testing::Test {
   SessionHub::Joined Join(const std::shared_ptr<Recorder>& who, bool lead = false,
                           const std::string& experiment = "x") {
     auto joined = hub_.Join("wall", experiment, record_, lead, Follow::kClockAndCamera, who);
-    EXPECT_TRUE(std::holds_alternative<SessionHub::Joined>(joined));
-    return std::get<SessionHub::Joined>(joined);
+    EXPECT_TRUE(joined.ok());
+    return joined.value();
   }
   template <typename T>
-  static std::string FieldOfError(const service::Checked<T>& r) {
-    auto* e = std::get_if<service::RequestError>(&r);
-    return e ? e->field : "";
+  static std::string FieldOfError(const Result<T>& r) {
+    return r.status().field();
   }
 
   double now_ = 500;
@@ -92,8 +91,8 @@ TEST_F(SessionHubTest, OnlyTheLeadControlsTheClockAndTheCamera) {
   Join(NewMember(), true);
   const auto follower = Join(NewMember());
   auto played = hub_.Playback("wall", follower.member_id, {PlaybackAction::Kind::kPlay, 1});
-  ASSERT_TRUE(std::holds_alternative<service::RequestError>(played));
-  EXPECT_EQ(std::get<service::RequestError>(played).status.code(), StatusCode::kPermissionDenied);
+  ASSERT_TRUE(!played.ok());
+  EXPECT_EQ(played.status().code(), StatusCode::kPermissionDenied);
   EXPECT_EQ(FieldOfError(hub_.SetCamera("wall", follower.member_id, CameraPose{})), "session");
 }
 
@@ -102,8 +101,8 @@ TEST_F(SessionHubTest, TheLeadHandsOverToAMember) {
   const auto next = Join(NewMember());
   EXPECT_EQ(FieldOfError(hub_.HandOver("wall", lead.member_id, 999)), "to_member_id");
   auto state = hub_.HandOver("wall", lead.member_id, next.member_id);
-  ASSERT_TRUE(std::holds_alternative<SessionSnapshot>(state));
-  EXPECT_EQ(std::get<SessionSnapshot>(state).lead_member_id, next.member_id);
+  ASSERT_TRUE(state.ok());
+  EXPECT_EQ(state.value().lead_member_id, next.member_id);
   EXPECT_EQ(FieldOfError(hub_.Playback("wall", lead.member_id, {PlaybackAction::Kind::kPlay, 1})), "session");
 }
 
@@ -134,15 +133,15 @@ TEST_F(SessionHubTest, FollowIsKeptPerMember) {
   Join(NewMember(), true);
   const auto wall = Join(NewMember());
   auto state = hub_.SetFollow("wall", wall.member_id, Follow::kDetached);
-  ASSERT_TRUE(std::holds_alternative<SessionSnapshot>(state));
+  ASSERT_TRUE(state.ok());
   EXPECT_EQ(hub_.FollowOf("wall", wall.member_id), Follow::kDetached);
 }
 
 TEST_F(SessionHubTest, SessionStepMovesByItsKeyframes) {
   const auto lead = Join(NewMember(), true);
   auto state = hub_.Playback("wall", lead.member_id, {PlaybackAction::Kind::kStep, 2});
-  ASSERT_TRUE(std::holds_alternative<PlaybackState>(state));
-  EXPECT_DOUBLE_EQ(std::get<PlaybackState>(state).time_s, 200);
+  ASSERT_TRUE(state.ok());
+  EXPECT_DOUBLE_EQ(state.value().time_s, 200);
 }
 
 }  // namespace

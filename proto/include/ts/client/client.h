@@ -1,6 +1,7 @@
 // The client library every tunnelsight client uses (viewer, CLI, tests): a blocking connection to
 // tunnelsight-server over the framed protocol of proto/README.md, with the version handshake (and
-// the access token, "Tokens and roles") done in Connect. Replies are converted to the plain structs
+// the access token, "Tokens and roles") done in Connect; or the same requests to a service in this
+// process (InProcess: the CLI's local mode). Replies are converted to the plain structs
 // below, so callers never see protobuf.
 //
 // Thread-safety: a Client is used from one thread at a time (one request in flight).
@@ -255,6 +256,10 @@ struct ConnectOptions {
 // ts::proto::ParseHostPort (ts/proto/host_port.h, which says what it accepts).
 Result<std::pair<std::string, std::uint16_t>> ParseHostPort(std::string_view text);
 
+// A service in this process: takes one serialized request Envelope (tunnelsight.proto) and returns
+// the serialized reply Envelope, as the server's service does (ts::service::Service::Handle).
+using InProcessHandler = std::function<std::string(const std::string& request)>;
+
 class Client {
  public:
   // Connects and performs the version handshake within `timeout`, without a token.
@@ -264,6 +269,10 @@ class Client {
   // ("the token is not valid on this server").
   static Result<std::unique_ptr<Client>> Connect(const std::string& host, std::uint16_t port,
                                                  const ConnectOptions& options);
+  // A client of the service `handle` stands for, in this process: the same requests and replies
+  // as over a connection, without a socket or a handshake (server_version() and role() are the
+  // given ones). Calls run `handle` on the calling thread.
+  static std::unique_ptr<Client> InProcess(InProcessHandler handle, std::string server_version, std::string role);
   virtual ~Client() = default;
   Client(const Client&) = delete;
   Client& operator=(const Client&) = delete;

@@ -23,10 +23,11 @@ StatusCode FromErrorCode(v1::ErrorCode code);
 // "invalid_argument", "not_found", ... (snake case, for logs).
 std::string_view ErrorCodeName(v1::ErrorCode code);
 
-// An Envelope carrying ErrorReply{code, message, field} for request `request_id`.
+// An Envelope carrying ErrorReply{code, message, field} for request `request_id`; the field is
+// `field`, or the status's own field() when `field` is empty.
 // REQUIRES: !status.ok().
 v1::Envelope MakeErrorReply(std::uint64_t request_id, const Status& status, std::string field = {});
-// The Status an ErrorReply stands for: its code and message.
+// The Status an ErrorReply stands for: its code, message and field.
 Status StatusFromError(const v1::ErrorReply& error);
 
 // The body's kind: its field name in tunnelsight.proto without "_request" ("hello", "probe",

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ts/core/field_model.h"
+#include "ts/core/query_checks.h"
 #include "ts/core/route_dose.h"
 #include "ts/core/visibility_ray.h"
 #include "ts/status.h"
@@ -92,10 +93,6 @@ struct SweepAnswer {
   bool band = false;
   bool full_scale_time = true;
 };
-
-// How many departures a sweep from from_s to to_s every every_s has (finite times, from <= to,
-// every > 0): to_s is one when it lies a whole number of every_s after from_s.
-double SweepDepartures(double from_s, double to_s, double every_s);
 
 // The most sub-steps one sweep walks, all departures together (a few seconds of one core): every
 // departure walks the same number, so a sweep over this is refused before any walk starts.

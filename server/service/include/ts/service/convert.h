@@ -8,7 +8,7 @@
 #include "ts/core/experiment.h"
 #include "ts/core/gas_calibration.h"
 #include "ts/service/frame_builder.h"
-#include "ts/service/request_error.h"
+#include "ts/status.h"
 #include "ts/store/experiment_store.h"
 #include "tunnelsight.pb.h"
 
@@ -31,7 +31,7 @@ void ToProto(const core::QuantityCalibration& calibration, const core::Range& re
 // or lo > hi; more than `max_cells` grid points (kResourceExhausted, field: the largest of nx, ny,
 // nz); values too large for one message (kResourceExhausted, field "fields").
 // Without a region the grid spans the whole tunnel: [0, L] x [-W/2, W/2] x [0, H].
-Checked<FrameSpec> ToFrameSpec(const v1::GetFrameRequest& request, const core::Tunnel& tunnel, std::size_t max_cells);
+Result<FrameSpec> ToFrameSpec(const v1::GetFrameRequest& request, const core::Tunnel& tunnel, std::size_t max_cells);
 
 // The reply for `frame`: each field's values as little-endian float32 bytes.
 v1::GetFrameReply ToFrameReply(const Frame& frame);

@@ -10,7 +10,7 @@
 #include "ts/core/experiment.h"
 #include "ts/core/interpolation.h"
 #include "ts/service/query_handlers.h"
-#include "ts/service/request_error.h"
+#include "ts/status.h"
 #include "tunnelsight.pb.h"
 
 namespace ts::service {
@@ -18,25 +18,25 @@ namespace ts::service {
 namespace v1 = ::tunnelsight::v1;
 
 // "trend" (also "", the default), "pile", "idw", "rbf" or "delaunay"; kInvalidArgument, field "method", naming the known methods.
-Checked<core::InterpolationMethod> ToMethod(const std::string& name);
+Result<core::InterpolationMethod> ToMethod(const std::string& name);
 
 // Errors: time_s not finite; fields empty or unknown ("fields"); points empty, not finite or
 // outside the tunnel (kInvalidArgument) or more than kMaxProbePoints (kResourceExhausted), field
 // "points"; method.
-Checked<ProbeSpec> ToProbeSpec(const v1::ProbeRequest& request, const core::Experiment& experiment);
+Result<ProbeSpec> ToProbeSpec(const v1::ProbeRequest& request, const core::Experiment& experiment);
 // Errors: time_s; from_m not finite or outside the tunnel; direction not finite or zero;
 // fixed_step_m negative or not finite; method.
-Checked<VisibilitySpec> ToVisibilitySpec(const v1::VisibilityRequest& request, const core::Experiment& experiment);
+Result<VisibilitySpec> ToVisibilitySpec(const v1::VisibilityRequest& request, const core::Experiment& experiment);
 // Errors: waypoints empty, not finite, outside the tunnel, without a time when there is no speed
 // (kInvalidArgument) or more than kMaxRouteWaypoints (kResourceExhausted); speed_m_s not positive;
 // start_time_s not finite; mode, activity, rule, method unknown; band_sigmas negative or not
 // finite. Without start_time_s the walk leaves at the start of the record; with band_sigmas the
 // answer has a FED band.
-Checked<DoseSpec> ToDoseSpec(const v1::DoseRequest& request, const core::Experiment& experiment);
+Result<DoseSpec> ToDoseSpec(const v1::DoseRequest& request, const core::Experiment& experiment);
 // As ToDoseSpec, with speed_m_s required; and from_s, to_s (finite, from_s <= to_s), every_s
 // (positive; at most kMaxSweepDepartures starts, else kResourceExhausted).
-Checked<SweepSpec> ToSweepSpec(const v1::SweepRequest& request, const core::Experiment& experiment,
-                               std::size_t max_total_steps = core::kMaxSweepSteps);
+Result<SweepSpec> ToSweepSpec(const v1::SweepRequest& request, const core::Experiment& experiment,
+                              std::size_t max_total_steps = core::kMaxSweepSteps);
 
 v1::ProbeReply ToProbeReply(const ProbeSpec& spec, const ProbeAnswer& answer);
 v1::VisibilityReply ToVisibilityReply(const core::VisibilityAnswer& answer);

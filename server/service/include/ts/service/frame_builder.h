@@ -11,7 +11,7 @@
 #include "ts/core/experiment.h"
 #include "ts/core/field_model.h"
 #include "ts/core/grid.h"
-#include "ts/service/request_error.h"
+#include "ts/status.h"
 
 namespace ts::service {
 
@@ -22,7 +22,7 @@ bool FeedsTemperature(const core::Sensor& sensor);
 // The checked field list: at least one, each a field the model computes (core::ParseField: the
 // fields and their "_error" estimates), none twice. An error names the offending field in its
 // message and has field "fields".
-Checked<std::vector<core::Field>> CheckFields(const std::vector<std::string>& fields);
+Result<std::vector<core::Field>> CheckFields(const std::vector<std::string>& fields);
 
 struct FrameSpec {
   double time_s = 0;                // s, finite

@@ -1,7 +1,7 @@
 // The queries as the service runs them, on domain types only (no protobuf): the checked request
 // specs that convert_queries.h builds from the wire, and the calls into ts::core that answer them.
 // The answers are the core's own (core/queries.h), so a reply equals what the CLI's local mode
-// computes for the same question. A core error becomes a RequestError naming the request field it
+// computes for the same question. A core error becomes a Status naming the request field it
 // concerns.
 //
 // Pure functions, thread-safe (the FieldModel is only read).
@@ -14,7 +14,7 @@
 #include "ts/core/field_model.h"
 #include "ts/core/interpolation.h"
 #include "ts/core/queries.h"
-#include "ts/service/request_error.h"
+#include "ts/status.h"
 
 namespace ts::service {
 
@@ -50,16 +50,17 @@ struct ProbeAnswer {
   std::vector<core::FieldSource> sources;  // one per field
 };
 
-Checked<ProbeAnswer> RunProbe(const core::FieldModel& model, const ProbeSpec& spec);
-Checked<core::VisibilityAnswer> RunVisibility(const core::FieldModel& model, const VisibilitySpec& spec);
-Checked<core::DoseAnswer> RunDose(const core::FieldModel& model, const DoseSpec& spec);
-Checked<core::SweepAnswer> RunSweep(const core::FieldModel& model, const SweepSpec& spec);
+Result<ProbeAnswer> RunProbe(const core::FieldModel& model, const ProbeSpec& spec);
+Result<core::VisibilityAnswer> RunVisibility(const core::FieldModel& model, const VisibilitySpec& spec);
+Result<core::DoseAnswer> RunDose(const core::FieldModel& model, const DoseSpec& spec);
+Result<core::SweepAnswer> RunSweep(const core::FieldModel& model, const SweepSpec& spec);
 
 // The sensor `id` of `experiment`: kNotFound (field "sensor_id") naming it otherwise.
-Checked<const core::Sensor*> FindSensor(const core::Experiment& experiment, std::string_view id);
+Result<const core::Sensor*> FindSensor(const core::Experiment& experiment, std::string_view id);
 
-// The request field a core error concerns, read from the field name the core puts before its
-// message ("route: ...", "t: ..."); `fallback` when it names none.
-RequestError FromCoreError(const Status& status, std::string_view fallback);
+// The request field a core error concerns: its own field() when the core set one (query_checks.h),
+// else read from the name the core puts before its message ("t: ...", "every: ..."); `fallback`
+// when it names none.
+Status FromCoreError(const Status& status, std::string_view fallback);
 
 }  // namespace ts::service

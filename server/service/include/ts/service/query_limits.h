@@ -5,6 +5,8 @@
 
 #include <cstddef>
 
+#include "ts/core/query_checks.h"
+
 namespace ts::service {
 
 // ProbeRequest.points.
@@ -13,7 +15,7 @@ inline constexpr std::size_t kMaxProbePoints = 10'000;
 inline constexpr std::size_t kMaxRouteWaypoints = 100'000;
 // Sub-steps one walk is cut into (core::DoseQuery::max_steps); per departure in a sweep.
 inline constexpr std::size_t kMaxRouteSteps = 200'000;
-// Start times of one sweep.
-inline constexpr std::size_t kMaxSweepDepartures = 10'000;
+// Start times of one sweep: the core's own limit.
+inline constexpr std::size_t kMaxSweepDepartures = core::kMaxSweepDepartures;
 
 }  // namespace ts::service

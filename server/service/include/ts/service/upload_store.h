@@ -11,7 +11,7 @@
 //
 // Thread-safety: every method may be called from any thread; chunks of different uploads are
 // written in parallel, chunks of one upload one after another.
-// Failure: every refusal is a RequestError naming the request field (upload_id, path, offset,
+// Failure: every refusal is a Status naming the request field (upload_id, path, offset,
 // data, total_bytes) and leaves the upload as it was.
 #pragma once
 
@@ -27,7 +27,6 @@
 #include <string_view>
 #include <vector>
 
-#include "ts/service/request_error.h"
 #include "ts/service/upload_limits.h"
 #include "ts/status.h"
 
@@ -71,19 +70,19 @@ class UploadStore {
 
   // A new, empty upload of `total_bytes` for `owner`; its id (32 random hex digits). Refused:
   // total_bytes 0 or over the limit (total_bytes), `owner` or everyone at their upload limit.
-  Checked<std::string> Begin(std::string_view owner, std::uint64_t total_bytes);
+  Result<std::string> Begin(std::string_view owner, std::uint64_t total_bytes);
 
   // Writes `data` at `offset` of file `path` of upload `upload_id`; the bytes of the whole upload
   // held afterwards. Refused: an unknown id or another owner's (upload_id), a bad path or one too
   // many files (path), an offset other than the file's size so far (offset), a chunk over the limit
   // or one that would take the upload past its announced size (data); a failed write (kIoError).
-  Checked<std::uint64_t> Append(std::string_view owner, std::string_view upload_id, std::string_view path,
-                                std::uint64_t offset, std::string_view data);
+  Result<std::uint64_t> Append(std::string_view owner, std::string_view upload_id, std::string_view path,
+                               std::uint64_t offset, std::string_view data);
 
   // Removes the complete upload `upload_id` from the store and hands its files to the caller.
   // Refused: unknown id or another owner's (upload_id); fewer bytes held than announced (upload_id;
   // the upload stays, to be finished).
-  Checked<FinishedUpload> Take(std::string_view owner, std::string_view upload_id);
+  Result<FinishedUpload> Take(std::string_view owner, std::string_view upload_id);
 
   // Uploads in progress (begun and neither taken nor dropped), after dropping idle ones.
   std::size_t size();
@@ -101,7 +100,7 @@ class UploadStore {
   // Removes idle uploads from the map; the caller closes them after unlocking.
   std::vector<std::shared_ptr<Upload>> TakeIdleLocked(Time now);
   static void Close(Upload& upload);
-  RequestError Unknown(std::string_view id) const;
+  Status Unknown(std::string_view id) const;
 
   const std::filesystem::path root_;
   const int owner_fd_;  // root_/.owner, flock'ed while the store lives

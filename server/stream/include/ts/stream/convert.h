@@ -4,7 +4,7 @@
 #pragma once
 
 #include "ts/core/grid.h"
-#include "ts/service/request_error.h"
+#include "ts/status.h"
 #include "ts/stream/playback_clock.h"
 #include "ts/stream/session_hub.h"
 #include "tunnelsight.pb.h"
@@ -20,11 +20,11 @@ v1::SessionState ToProto(const SessionSnapshot& state);
 v1::Follow ToProto(Follow follow);
 
 // FOLLOW_UNSPECIFIED reads as FOLLOW_CLOCK_AND_CAMERA; an unknown number is kInvalidArgument "follow".
-service::Checked<Follow> FromProto(v1::Follow follow);
+Result<Follow> FromProto(v1::Follow follow);
 // A usable camera: finite, eye != look_at, up non-zero and not parallel to the view, fov in (0, 180).
 // kInvalidArgument "camera" otherwise.
-service::Checked<CameraPose> FromProto(const v1::CameraPose& camera);
+Result<CameraPose> FromProto(const v1::CameraPose& camera);
 // The request's action; kInvalidArgument "action" when it carries none.
-service::Checked<PlaybackAction> ActionOf(const v1::PlaybackRequest& request);
+Result<PlaybackAction> ActionOf(const v1::PlaybackRequest& request);
 
 }  // namespace ts::stream

@@ -22,7 +22,6 @@
 #include <cstdint>
 #include <span>
 
-#include "ts/service/request_error.h"
 #include "ts/status.h"
 
 namespace ts::stream {
@@ -59,8 +58,8 @@ class PlaybackClock {
   bool Settle(double now);
 
   void Play(bool play, double now);
-  service::Checked<bool> SetSpeed(double speed, double now);
-  service::Checked<bool> Seek(double time_s, double now);
+  Result<bool> SetSpeed(double speed, double now);
+  Result<bool> Seek(double time_s, double now);
   // `keyframe_times_s` sorted ascending; with none, the clock only pauses.
   void Step(int n, std::span<const double> keyframe_times_s, double now);
   void SetLoop(bool loop, double now);

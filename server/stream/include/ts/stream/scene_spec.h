@@ -25,7 +25,7 @@
 #include "ts/core/grid.h"
 #include "ts/core/interpolation.h"
 #include "ts/proto/framing.h"
-#include "ts/service/request_error.h"
+#include "ts/status.h"
 #include "tunnelsight.pb.h"
 
 namespace ts::stream {
@@ -57,7 +57,6 @@ struct ScenePlan {
 };
 
 // The plan of `spec` in `tunnel` (spec.experiment is taken as it is: the caller has found it).
-service::Checked<ScenePlan> CheckSceneSpec(const v1::SceneSpec& spec, const core::Tunnel& tunnel,
-                                           const SceneLimits& limits = {});
+Result<ScenePlan> CheckSceneSpec(const v1::SceneSpec& spec, const core::Tunnel& tunnel, const SceneLimits& limits = {});
 
 }  // namespace ts::stream

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "ts/service/request_error.h"
+#include "ts/status.h"
 #include "ts/stream/playback_clock.h"
 #include "ts/stream/server_clock.h"
 
@@ -64,8 +64,7 @@ struct PlaybackAction {
 };
 
 // Applies `action` to `clock`; errors name the PlaybackRequest field ("speed", "seek_s").
-service::Checked<bool> Apply(PlaybackClock& clock, const PlaybackAction& action, std::span<const double> keyframes,
-                             double now);
+Result<bool> Apply(PlaybackClock& clock, const PlaybackAction& action, std::span<const double> keyframes, double now);
 
 class SessionHub {
  public:
@@ -91,17 +90,17 @@ class SessionHub {
   // Joins `name` (see above). `record` is that of `experiment`, used when the session is created.
   // Errors: kInvalidArgument "session" (bad name), "experiment" (none to create with, or another
   // than the session's).
-  service::Checked<Joined> Join(const std::string& name, const std::string& experiment, const SessionRecord& record,
-                                bool lead, Follow follow, std::weak_ptr<Listener> listener);
+  Result<Joined> Join(const std::string& name, const std::string& experiment, const SessionRecord& record, bool lead,
+                      Follow follow, std::weak_ptr<Listener> listener);
   // Leaves; kNotFound "session" when `member` is not in it. Whoever leads afterwards is told.
-  service::Checked<bool> Leave(const std::string& name, std::uint64_t member);
+  Result<bool> Leave(const std::string& name, std::uint64_t member);
 
   // The lead's actions. kNotFound "session" for a non-member, kPermissionDenied "session" for a
   // member who does not lead; HandOver: kNotFound "to_member_id" for a non-member target.
-  service::Checked<PlaybackState> Playback(const std::string& name, std::uint64_t member, const PlaybackAction& action);
-  service::Checked<std::uint64_t> SetCamera(const std::string& name, std::uint64_t member, const CameraPose& camera);
-  service::Checked<SessionSnapshot> HandOver(const std::string& name, std::uint64_t member, std::uint64_t to);
-  service::Checked<SessionSnapshot> SetFollow(const std::string& name, std::uint64_t member, Follow follow);
+  Result<PlaybackState> Playback(const std::string& name, std::uint64_t member, const PlaybackAction& action);
+  Result<std::uint64_t> SetCamera(const std::string& name, std::uint64_t member, const CameraPose& camera);
+  Result<SessionSnapshot> HandOver(const std::string& name, std::uint64_t member, std::uint64_t to);
+  Result<SessionSnapshot> SetFollow(const std::string& name, std::uint64_t member, Follow follow);
 
   // The state now (a clock that ran off its end reads as paused there), or nullopt.
   std::optional<SessionSnapshot> State(const std::string& name);
@@ -125,7 +124,7 @@ class SessionHub {
   using Notices = std::vector<std::pair<std::shared_ptr<Listener>, SessionSnapshot>>;
 
   // The session and the member, or the error for a non-member (and for a non-lead when `lead`).
-  service::Checked<Session*> Find(const std::string& name, std::uint64_t member, bool lead);
+  Result<Session*> Find(const std::string& name, std::uint64_t member, bool lead);
   // Records a change: settles the clock into the snapshot, bumps the sequence, and collects the
   // notices for every member.
   void Changed(Session& s, Notices& notices);

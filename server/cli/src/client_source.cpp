@@ -1,7 +1,13 @@
-#include "remote_source.h"
+#include "client_source.h"
 
 #include <algorithm>
 #include <array>
+
+#include "questions.h"
+#include "ts/core/query_names.h"
+#include "ts/proto/envelope.h"
+#include "ts/service/service.h"
+#include "tunnelsight.pb.h"
 
 namespace ts::cli {
 namespace {
@@ -77,25 +83,53 @@ core::RouteDose ToRouteDose(const client::DoseResult& r) {
 
 }  // namespace
 
-Result<client::Client*> RemoteSource::Connection() {
+std::unique_ptr<ClientSource> ClientSource::Remote(ServerAddress server, std::string token, client::TlsOptions tls) {
+  std::unique_ptr<ClientSource> source(new ClientSource());
+  source->where_ = "on " + server.text;
+  source->server_ = std::move(server);
+  source->token_ = std::move(token);
+  source->tls_ = std::move(tls);
+  return source;
+}
+
+std::unique_ptr<ClientSource> ClientSource::Local(store::ExperimentStore& store, std::string db) {
+  std::unique_ptr<ClientSource> source(new ClientSource());
+  source->where_ = "in " + db;
+  source->service_ = std::make_unique<service::Service>(store);
+  service::Service* service = source->service_.get();
+  // The user holds the file: read access, as a server without tokens gives everyone.
+  source->client_ = client::Client::InProcess(
+      [service](const std::string& bytes) {
+        ::tunnelsight::v1::Envelope request;
+        if (!request.ParseFromString(bytes))
+          return proto::MakeErrorReply(0, Status::Internal("the request is not an Envelope")).SerializeAsString();
+        return service->Handle(request).SerializeAsString();
+      },
+      service::ServiceOptions::kDefaultServerVersion, "read");
+  return source;
+}
+
+ClientSource::~ClientSource() = default;
+
+Result<client::Client*> ClientSource::Connection() {
   if (!client_) {
     client::ConnectOptions options;
     options.token = token_;
     options.client_name = "tunnelsight-cli";
     options.tls = tls_;
-    auto connected = client::Client::Connect(server_.host, server_.port, options);
+    auto connected = client::Client::Connect(server_->host, server_->port, options);
     if (!connected.ok()) return Failure(connected.status());
     client_ = std::move(connected).value();
   }
   return client_.get();
 }
 
-Status RemoteSource::Failure(const Status& status) const {
-  if (status.code() != StatusCode::kUnavailable) return status;
-  return Status::Unavailable("cannot reach the server at " + server_.text + ": " + status.message());
+Status ClientSource::Failure(const Status& status) const {
+  if (status.code() != StatusCode::kUnavailable || !server_) return status;
+  return Status::Unavailable("cannot reach the server at " + server_->text + ": " + status.message());
 }
 
-Result<std::vector<store::ExperimentSummary>> RemoteSource::List() {
+Result<std::vector<store::ExperimentSummary>> ClientSource::List() {
   auto c = Connection();
   if (!c.ok()) return c.status();
   auto list = (*c)->ListExperiments();
@@ -106,7 +140,7 @@ Result<std::vector<store::ExperimentSummary>> RemoteSource::List() {
   return out;
 }
 
-Result<ExperimentDescription> RemoteSource::Describe(const std::string& experiment) {
+Result<ExperimentDescription> ClientSource::Describe(const std::string& experiment) {
   auto c = Connection();
   if (!c.ok()) return c.status();
   auto m = (*c)->GetMetadata(experiment);
@@ -139,7 +173,7 @@ Result<ExperimentDescription> RemoteSource::Describe(const std::string& experime
   return d;
 }
 
-Result<ProbeAnswer> RemoteSource::Probe(const ProbeQuestion& q) {
+Result<ProbeAnswer> ClientSource::Probe(const ProbeQuestion& q) {
   auto c = Connection();
   if (!c.ok()) return c.status();
   client::ProbeRequest request;
@@ -161,7 +195,7 @@ Result<ProbeAnswer> RemoteSource::Probe(const ProbeQuestion& q) {
   return answer;
 }
 
-Result<core::VisibilityAnswer> RemoteSource::Visibility(const VisibilityQuestion& q) {
+Result<core::VisibilityAnswer> ClientSource::Visibility(const VisibilityQuestion& q) {
   auto c = Connection();
   if (!c.ok()) return c.status();
   client::VisibilityRequest request;
@@ -178,7 +212,7 @@ Result<core::VisibilityAnswer> RemoteSource::Visibility(const VisibilityQuestion
   return core::VisibilityAnswer{{r->distance_m, *reason, ToVec3(r->end_m), r->optical_depth}, r->full_scale};
 }
 
-Result<core::DoseAnswer> RemoteSource::Dose(const DoseQuestion& q) {
+Result<core::DoseAnswer> ClientSource::Dose(const DoseQuestion& q) {
   auto c = Connection();
   if (!c.ok()) return c.status();
   client::DoseRequest request;
@@ -186,9 +220,9 @@ Result<core::DoseAnswer> RemoteSource::Dose(const DoseQuestion& q) {
   request.waypoints = Waypoints(q.route);
   request.speed_m_s = q.speed_m_s;
   request.start_time_s = q.start_time_s;
-  request.mode = ModeName(q.dose.mode);
-  request.activity = ActivityName(q.dose.activity);
-  request.rule = RuleName(q.rule);
+  request.mode = core::ChoiceName(core::kDoseModeNames, q.dose.mode);
+  request.activity = core::ChoiceName(core::kActivityNames, q.dose.activity);
+  request.rule = core::ChoiceName(core::kDoseRuleNames, q.rule);
   request.method = core::InterpolationMethodName(q.method);
   request.band_sigmas = q.band_sigmas;
   auto r = (*c)->Dose(request);
@@ -207,16 +241,16 @@ Result<core::DoseAnswer> RemoteSource::Dose(const DoseQuestion& q) {
   return answer;
 }
 
-Result<core::SweepAnswer> RemoteSource::Sweep(const SweepQuestion& q) {
+Result<core::SweepAnswer> ClientSource::Sweep(const SweepQuestion& q) {
   auto c = Connection();
   if (!c.ok()) return c.status();
   client::SweepRequest request;
   request.experiment = q.walk.experiment;
   request.waypoints = Waypoints(q.walk.route);
   request.speed_m_s = q.walk.speed_m_s.value_or(0);
-  request.mode = ModeName(q.walk.dose.mode);
-  request.activity = ActivityName(q.walk.dose.activity);
-  request.rule = RuleName(q.walk.rule);
+  request.mode = core::ChoiceName(core::kDoseModeNames, q.walk.dose.mode);
+  request.activity = core::ChoiceName(core::kActivityNames, q.walk.dose.activity);
+  request.rule = core::ChoiceName(core::kDoseRuleNames, q.walk.rule);
   request.method = core::InterpolationMethodName(q.walk.method);
   request.from_s = q.from_s;
   request.to_s = q.to_s;
@@ -234,7 +268,7 @@ Result<core::SweepAnswer> RemoteSource::Sweep(const SweepQuestion& q) {
   return answer;
 }
 
-Result<core::Sensor> RemoteSource::Series(const SeriesQuestion& q) {
+Result<core::Sensor> ClientSource::Series(const SeriesQuestion& q) {
   auto c = Connection();
   if (!c.ok()) return c.status();
   auto r = (*c)->GetSensorSeries(q.experiment, q.sensor_id);
