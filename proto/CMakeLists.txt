@@ -18,6 +18,7 @@ add_library(ts_proto
   src/envelope.cpp
   src/host_port.cpp
   src/playback_time.cpp
+  src/vocabulary_wire.cpp
 )
 add_library(ts::proto ALIAS ts_proto)
 target_include_directories(ts_proto PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

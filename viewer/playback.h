@@ -7,23 +7,15 @@
 #include <optional>
 #include <span>
 
+#include "ts/client/scene_client.h"
+
 namespace ts::viewer {
 
-// The keyframes around a time: indices into the keyframe times, and where the time lies between
-// them (0 at `before`, 1 at `after`).
-struct KeyframePair {
-  std::size_t before = 0;
-  std::size_t after = 0;
-  float mix = 0;
-  friend bool operator==(const KeyframePair&, const KeyframePair&) = default;
-};
-
-// The pair around `t_s` in increasing `times_s`. Outside the record, the time is held at its
-// first or last keyframe (before == after). nullopt when there are no keyframes.
-std::optional<KeyframePair> Bracket(std::span<const double> times_s, double t_s);
-
-// Where `t_s` lies between keyframe times `t0_s` and `t1_s`, clamped to [0, 1] (0 when equal).
-float MixBetween(double t0_s, double t1_s, double t_s);
+// The keyframes around a time, and where the time lies between them: the protocol's own bracket
+// (ts/proto/playback_time.h), the pair the server's scheduler sends first.
+using KeyframePair = client::KeyframePair;
+using client::BracketKeyframes;
+using client::MixBetween;
 
 // The speed one step faster (steps > 0) or slower (steps < 0) than `speed`, by doublings, within
 // the server's range: |speed| from 0.1 to 16, negative rewinds. Slowing down through 0.1 does not

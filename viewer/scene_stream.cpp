@@ -279,14 +279,14 @@ client::PlaybackState SceneStream::playback() const {
 }
 
 bool SceneStream::HasPairLocked(double t_s) const {
-  auto pair = Bracket(info_.keyframe_times_s, t_s);
+  auto pair = BracketKeyframes(info_.keyframe_times_s, t_s);
   if (!pair) return false;
   return keyframes_.count(static_cast<std::uint32_t>(pair->before)) > 0 &&
          keyframes_.count(static_cast<std::uint32_t>(pair->after)) > 0;
 }
 
 std::optional<KeyframePairView> SceneStream::PairAt(double t_s) {
-  auto pair = Bracket(info_.keyframe_times_s, t_s);
+  auto pair = BracketKeyframes(info_.keyframe_times_s, t_s);
   if (!pair) return std::nullopt;
   std::lock_guard lock(mutex_);
   const auto centre = static_cast<std::int64_t>(pair->before);

@@ -60,18 +60,6 @@ CorrelationFit FromFit(const v1::CorrelationFit& f) {
 
 // Scenes and sessions (scene_client.cpp).
 
-v1::Encoding ToProto(Encoding e) {
-  switch (e) {
-    case Encoding::kFloat32:
-      return v1::ENCODING_FLOAT32;
-    case Encoding::kQuant16:
-      return v1::ENCODING_QUANT16;
-    case Encoding::kQuant8:
-      return v1::ENCODING_QUANT8;
-  }
-  return v1::ENCODING_FLOAT32;
-}
-
 // One field's values, decoded; kInternal when the bytes do not match the grid (a server bug).
 Result<KeyframeField> Decode(const v1::EncodedField& f, std::size_t points) {
   KeyframeField out;
@@ -353,18 +341,6 @@ v1::Vec3 ToVec3(const std::array<double, 3>& v) {
   out.set_y(v[1]);
   out.set_z(v[2]);
   return out;
-}
-
-v1::Follow ToProto(Follow f) {
-  switch (f) {
-    case Follow::kClockAndCamera:
-      return v1::FOLLOW_CLOCK_AND_CAMERA;
-    case Follow::kClock:
-      return v1::FOLLOW_CLOCK;
-    case Follow::kDetached:
-      return v1::DETACHED;
-  }
-  return v1::FOLLOW_CLOCK_AND_CAMERA;
 }
 
 Result<v1::SceneSpec> ToProto(const SceneSpec& spec) {

@@ -6,6 +6,7 @@
 
 #include "ts/client/client.h"
 #include "ts/client/scene_client.h"
+#include "ts/proto/vocabulary_wire.h"
 #include "ts/status.h"
 #include "tunnelsight.pb.h"
 
@@ -36,7 +37,7 @@ ImportResult FromProto(const v1::ImportReply& reply);
 
 // Scenes and sessions (the streaming client, scene_client.cpp).
 v1::Vec3 ToVec3(const std::array<double, 3>& v);
-v1::Follow ToProto(Follow follow);
+using proto::ToProto;  // Encoding, Follow (ts/proto/vocabulary_wire.h)
 // kInvalidArgument when the spec has both a box and a plane.
 Result<v1::SceneSpec> ToProto(const SceneSpec& spec);
 // Sets the one field of `request` that `command` stands for.

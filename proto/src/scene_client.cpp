@@ -25,8 +25,14 @@ double Seconds(Clock::time_point t) { return std::chrono::duration<double>(t.tim
 
 }  // namespace
 
-double PlaybackState::TimeAt(double now) const {
-  return proto::PlaybackTimeAt({playing, speed, loop, time_s, server_time_s, start_s, end_s}, now);
+std::optional<KeyframePair> BracketKeyframes(std::span<const double> times_s, double t_s) {
+  auto around = proto::BracketKeyframes(times_s, t_s);
+  if (!around) return std::nullopt;
+  return KeyframePair{around->before, around->after, static_cast<float>(around->mix)};
+}
+
+float MixBetween(double t0_s, double t1_s, double t_s) {
+  return static_cast<float>(proto::MixBetween(t0_s, t1_s, t_s));
 }
 
 const KeyframeField* Keyframe::Field(std::string_view name) const {

@@ -69,30 +69,9 @@ v1::SessionState ToProto(const SessionSnapshot& s) {
   return out;
 }
 
-v1::Follow ToProto(Follow follow) {
-  switch (follow) {
-    case Follow::kClockAndCamera:
-      return v1::FOLLOW_CLOCK_AND_CAMERA;
-    case Follow::kClock:
-      return v1::FOLLOW_CLOCK;
-    case Follow::kDetached:
-      return v1::DETACHED;
-  }
-  return v1::FOLLOW_CLOCK_AND_CAMERA;
-}
-
-Result<Follow> FromProto(v1::Follow follow) {
-  switch (follow) {
-    case v1::FOLLOW_UNSPECIFIED:
-    case v1::FOLLOW_CLOCK_AND_CAMERA:
-      return Follow::kClockAndCamera;
-    case v1::FOLLOW_CLOCK:
-      return Follow::kClock;
-    case v1::DETACHED:
-      return Follow::kDetached;
-    default:
-      return Status::InvalidArgument("unknown follow mode " + std::to_string(follow), "follow");
-  }
+Result<Follow> FollowOf(v1::Follow follow) {
+  if (auto known = proto::FromProto(follow)) return *known;
+  return Status::InvalidArgument("unknown follow mode " + std::to_string(follow), "follow");
 }
 
 Result<CameraPose> FromProto(const v1::CameraPose& c) {

@@ -14,15 +14,12 @@ constexpr double kAtKeyframeS = 1e-9;
 
 }  // namespace
 
-double PlaybackState::TimeAt(double now) const {
-  return proto::PlaybackTimeAt({playing, speed, loop, time_s, server_time_s, start_s, end_s}, now);
-}
-
 PlaybackClock::PlaybackClock(double start_s, double end_s, double time_s, double now) {
   state_.start_s = start_s;
   state_.end_s = end_s;
   state_.time_s = std::clamp(time_s, start_s, end_s);
   state_.server_time_s = now;
+  state_.version = 1;
 }
 
 void PlaybackClock::Rebase(double now) {

@@ -39,20 +39,13 @@ Status CheckFields(const v1::SceneSpec& spec, ScenePlan& plan) {
 }
 
 Status CheckEncoding(const v1::SceneSpec& spec, ScenePlan& plan) {
-  switch (spec.encoding()) {
-    case v1::ENCODING_FLOAT32:
-      plan.encoding = Encoding::kFloat32;
-      return Status::Ok();
-    case v1::ENCODING_QUANT16:
-      plan.encoding = Encoding::kQuant16;
-      return Status::Ok();
-    case v1::ENCODING_QUANT8:
-      plan.encoding = Encoding::kQuant8;
-      return Status::Ok();
-    default:
-      return Status::InvalidArgument(
-          "unknown encoding " + std::to_string(spec.encoding()) + " (FLOAT32, QUANT16 or QUANT8)", "spec.encoding");
+  auto encoding = proto::FromProto(spec.encoding());
+  if (!encoding) {
+    return Status::InvalidArgument(
+        "unknown encoding " + std::to_string(spec.encoding()) + " (FLOAT32, QUANT16 or QUANT8)", "spec.encoding");
   }
+  plan.encoding = *encoding;
+  return Status::Ok();
 }
 
 struct Extent {
@@ -129,18 +122,6 @@ std::size_t BytesPerValue(Encoding encoding) {
       return 1;
   }
   return 4;
-}
-
-v1::Encoding ToProto(Encoding encoding) {
-  switch (encoding) {
-    case Encoding::kFloat32:
-      return v1::ENCODING_FLOAT32;
-    case Encoding::kQuant16:
-      return v1::ENCODING_QUANT16;
-    case Encoding::kQuant8:
-      return v1::ENCODING_QUANT8;
-  }
-  return v1::ENCODING_FLOAT32;
 }
 
 std::size_t ScenePlan::value_bytes() const {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "ts/proto/playback_time.h"
+
 namespace ts::stream {
 namespace {
 
@@ -66,7 +68,7 @@ std::vector<std::uint32_t> WantedKeyframes(std::span<const double> times, const 
   const double t = clock.TimeAt(now);
   const bool backwards = clock.playing && clock.speed < 0;
   // hi: the first keyframe after t; lo: the last at or before it.
-  const long hi = std::upper_bound(times.begin(), times.end(), t) - times.begin();
+  const auto hi = static_cast<long>(proto::FirstKeyframeAfter(times, t));
   const long lo = hi - 1;
   if (lo < 0) {
     out.Add(0);

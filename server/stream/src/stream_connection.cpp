@@ -325,7 +325,7 @@ v1::Envelope StreamConnection::JoinSession(const v1::JoinSessionRequest& request
     return Error(Status::InvalidArgument("session names are 1 to 64 of A-Z a-z 0-9 _ . -, not '" + name + "'"),
                  "session");
   }
-  auto follow = FromProto(request.follow());
+  auto follow = FollowOf(request.follow());
   if (!follow.ok()) return Error(follow.status());
   {
     std::lock_guard lock(mu_);
@@ -442,7 +442,7 @@ v1::Envelope StreamConnection::HandOver(const v1::HandOverRequest& request) {
 }
 
 v1::Envelope StreamConnection::SetFollow(const v1::SetFollowRequest& request) {
-  auto follow = FromProto(request.follow());
+  auto follow = FollowOf(request.follow());
   if (!follow.ok()) return Error(follow.status());
   auto member = MemberOf(request.session());
   if (!member.ok()) return Error(member.status());

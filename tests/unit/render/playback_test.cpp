@@ -10,7 +10,7 @@ namespace {
 const std::vector<double> kTimes = {0, 2, 18.5, 48};
 
 TEST(PlaybackTest, BracketFindsTheTwoKeyframesAroundTheTime) {
-  auto pair = Bracket(kTimes, 10.25);
+  auto pair = BracketKeyframes(kTimes, 10.25);
   ASSERT_TRUE(pair.has_value());
   EXPECT_EQ(pair->before, 1u);
   EXPECT_EQ(pair->after, 2u);
@@ -18,16 +18,16 @@ TEST(PlaybackTest, BracketFindsTheTwoKeyframesAroundTheTime) {
 }
 
 TEST(PlaybackTest, BracketOnAKeyframeStartsThere) {
-  EXPECT_EQ(Bracket(kTimes, 18.5), (KeyframePair{2, 3, 0.0f}));
+  EXPECT_EQ(BracketKeyframes(kTimes, 18.5), (KeyframePair{2, 3, 0.0f}));
 }
 
 TEST(PlaybackTest, BracketHoldsTheEndsOutsideTheRecord) {
-  EXPECT_EQ(Bracket(kTimes, -5), (KeyframePair{0, 0, 0.0f}));
-  EXPECT_EQ(Bracket(kTimes, 48), (KeyframePair{3, 3, 0.0f}));
-  EXPECT_EQ(Bracket(kTimes, 1e9), (KeyframePair{3, 3, 0.0f}));
+  EXPECT_EQ(BracketKeyframes(kTimes, -5), (KeyframePair{0, 0, 0.0f}));
+  EXPECT_EQ(BracketKeyframes(kTimes, 48), (KeyframePair{3, 3, 0.0f}));
+  EXPECT_EQ(BracketKeyframes(kTimes, 1e9), (KeyframePair{3, 3, 0.0f}));
 }
 
-TEST(PlaybackTest, BracketWithoutKeyframesIsEmpty) { EXPECT_FALSE(Bracket({}, 1.0).has_value()); }
+TEST(PlaybackTest, BracketWithoutKeyframesIsEmpty) { EXPECT_FALSE(BracketKeyframes({}, 1.0).has_value()); }
 
 TEST(PlaybackTest, MixBetweenIsClamped) {
   EXPECT_FLOAT_EQ(MixBetween(10, 20, 15), 0.5f);

@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include "ts/proto/playback_time.h"
+
 namespace ts::stream {
 namespace {
 
@@ -31,6 +33,17 @@ TEST_F(SchedulerTest, PausedWantsThePairFirstThenItsNeighbours) { EXPECT_EQ(Want
 TEST_F(SchedulerTest, OnAKeyframeThePairIsItAndTheNext) {
   EXPECT_EQ(Wanted(At(30)).at(0), 3u);
   EXPECT_EQ(Wanted(At(30)).at(1), 4u);
+}
+
+TEST_F(SchedulerTest, ThePairSentFirstIsTheBracketAViewerBlends) {
+  for (double t : {0.0, 0.5, 10.0, 35.0, 99.9}) {
+    const auto around = proto::BracketKeyframes(times_, t);
+    ASSERT_TRUE(around.has_value());
+    const Indexes wanted = Wanted(At(t));
+    ASSERT_GE(wanted.size(), 2u) << t;
+    EXPECT_EQ(wanted[0], around->before) << t;
+    EXPECT_EQ(wanted[1], around->after) << t;
+  }
 }
 
 TEST_F(SchedulerTest, PlayingWantsWhatTheLookaheadReachesInOrder) {

@@ -27,16 +27,18 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "ts/client/tls_options.h"
+#include "ts/proto/vocabulary.h"
 #include "ts/status.h"
 
 namespace ts::client {
 
-enum class Encoding { kFloat32, kQuant16, kQuant8 };
+using Encoding = proto::Encoding;
 enum class Axis { kX, kY, kZ };
 
 // What a scene needs (SceneSpec). At most one of box and plane; neither: the whole tunnel.
@@ -67,14 +69,21 @@ struct Grid {
 
 // A playback clock (PlaybackState): the experiment time at server time T is
 // playing ? clamp_or_loop(time_s + speed * (T - server_time_s)) : time_s.
-struct PlaybackState {
-  bool playing = false;
-  double speed = 1;
-  bool loop = false;
-  double time_s = 0, server_time_s = 0, start_s = 0, end_s = 0;
-  std::uint64_t version = 0;
-  double TimeAt(double server_time_s) const;
+using PlaybackState = proto::PlaybackState;
+
+// The keyframes around a time (ts/proto/playback_time.h, BracketKeyframes): indices into
+// SceneInfo.keyframe_times_s and where the time lies between them (0 at `before`, 1 at `after`).
+// Outside the record the time is held at its first or last keyframe (before == after).
+struct KeyframePair {
+  std::size_t before = 0;
+  std::size_t after = 0;
+  float mix = 0;
+  friend bool operator==(const KeyframePair&, const KeyframePair&) = default;
 };
+// The pair around `t_s` in increasing `times_s`; none when there are no keyframes.
+std::optional<KeyframePair> BracketKeyframes(std::span<const double> times_s, double t_s);
+// Where `t_s` lies between keyframe times `t0_s` and `t1_s`, clamped to [0, 1] (0 when equal).
+float MixBetween(double t0_s, double t1_s, double t_s);
 
 struct SceneInfo {
   std::uint32_t scene_id = 0;
@@ -127,12 +136,8 @@ struct PlaybackCommand {
   static PlaybackCommand RealTime() { return {Kind::kRealTime, 0}; }
 };
 
-enum class Follow { kClockAndCamera, kClock, kDetached };
-
-struct CameraPose {
-  std::array<double, 3> eye_m{}, look_at_m{}, up{0, 0, 1};
-  double fov_y_deg = 60;
-};
+using Follow = proto::Follow;
+using CameraPose = proto::CameraPose;
 
 struct SessionState {
   std::string name, experiment;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "ts/core/grid.h"
+#include "ts/proto/vocabulary_wire.h"
 #include "ts/status.h"
 #include "ts/stream/playback_clock.h"
 #include "ts/stream/session_hub.h"
@@ -17,10 +18,10 @@ v1::PlaybackState ToProto(const PlaybackState& state);
 v1::Grid ToProto(const core::GridSpec& grid);
 v1::CameraPose ToProto(const CameraPose& camera);
 v1::SessionState ToProto(const SessionSnapshot& state);
-v1::Follow ToProto(Follow follow);
+using proto::ToProto;  // Encoding, Follow (ts/proto/vocabulary_wire.h)
 
 // FOLLOW_UNSPECIFIED reads as FOLLOW_CLOCK_AND_CAMERA; an unknown number is kInvalidArgument "follow".
-Result<Follow> FromProto(v1::Follow follow);
+Result<Follow> FollowOf(v1::Follow follow);
 // A usable camera: finite, eye != look_at, up non-zero and not parallel to the view, fov in (0, 180).
 // kInvalidArgument "camera" otherwise.
 Result<CameraPose> FromProto(const v1::CameraPose& camera);

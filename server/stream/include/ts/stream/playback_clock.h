@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <span>
 
+#include "ts/proto/vocabulary.h"
 #include "ts/status.h"
 
 namespace ts::stream {
@@ -29,19 +30,8 @@ namespace ts::stream {
 inline constexpr double kMinSpeed = 0.1;
 inline constexpr double kMaxSpeed = 16.0;
 
-struct PlaybackState {
-  bool playing = false;
-  double speed = 1;
-  bool loop = false;
-  double time_s = 0;         // the experiment time at server_time_s
-  double server_time_s = 0;  // server seconds
-  double start_s = 0;
-  double end_s = 0;
-  std::uint64_t version = 1;
-
-  // The experiment time at server time `now` (the formula above).
-  double TimeAt(double now) const;
-};
+// The protocol's own (ts/proto/vocabulary.h); a clock's versions start at 1.
+using PlaybackState = proto::PlaybackState;
 
 class PlaybackClock {
  public:

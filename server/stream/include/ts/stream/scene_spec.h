@@ -25,6 +25,7 @@
 #include "ts/core/grid.h"
 #include "ts/core/interpolation.h"
 #include "ts/proto/framing.h"
+#include "ts/proto/vocabulary_wire.h"
 #include "ts/status.h"
 #include "tunnelsight.pb.h"
 
@@ -32,11 +33,11 @@ namespace ts::stream {
 
 namespace v1 = ::tunnelsight::v1;
 
-enum class Encoding { kFloat32, kQuant16, kQuant8 };
+using Encoding = proto::Encoding;
+using proto::ToProto;  // Encoding (ts/proto/vocabulary_wire.h)
 
 // Bytes per grid point on the wire: 4, 2 or 1.
 std::size_t BytesPerValue(Encoding encoding);
-v1::Encoding ToProto(Encoding encoding);
 
 struct SceneLimits {
   std::size_t max_points = 4'000'000;

@@ -25,18 +25,15 @@
 #include <string>
 #include <vector>
 
+#include "ts/proto/vocabulary.h"
 #include "ts/status.h"
 #include "ts/stream/playback_clock.h"
 #include "ts/stream/server_clock.h"
 
 namespace ts::stream {
 
-enum class Follow { kClockAndCamera, kClock, kDetached };
-
-struct CameraPose {
-  std::array<double, 3> eye_m{}, look_at_m{}, up{};
-  double fov_y_deg = 0;
-};
+using Follow = proto::Follow;
+using CameraPose = proto::CameraPose;
 
 // A session's state as members see it.
 struct SessionSnapshot {
