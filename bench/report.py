@@ -292,22 +292,35 @@ def verdict(ok):
     return "**PASS**" if ok else "**FAIL**"
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("results", help="the folder with the benchmark tables")
-    ap.add_argument("out_dir", help="where speed-vs-error.md and the plots go (docs/bench)")
-    args = ap.parse_args()
-    res = Results(args.results)
-    os.makedirs(args.out_dir, exist_ok=True)
-    grids = [g for g in ("10k", "100k", "1M") if res.frame("analytic", "t300", "pile", g)]
-    fds_times = [t for t in (30, 60, 120) if fds_lattice_row(res, t, "pile")]
-    full = res.meta.get("fds_full_lattice") == "1"
-    lopo = lopo_summary(res)
+# ---------------------------------------------------------------- the report, section by section
+# Each section takes the Report and returns its markdown chunks; main() joins them with "\n".
+
+class Report:
+    """What the sections share: the results, the output folder, and the cases found in the results."""
+
+    def __init__(self, results_dir, out_dir):
+        self.results_dir = results_dir
+        self.out_dir = out_dir
+        self.res = res = Results(results_dir)
+        os.makedirs(out_dir, exist_ok=True)
+        self.grids = [g for g in ("10k", "100k", "1M") if res.frame("analytic", "t300", "pile", g)]
+        self.fds_times = [t for t in (30, 60, 120) if fds_lattice_row(res, t, "pile")]
+        self.full = res.meta.get("fds_full_lattice") == "1"
+        self.lopo = lopo_summary(res)
+        self.dom = dominance(res, self.grids, self.fds_times, self.lopo)
+
+
+def title(rep):
+    """Reads nothing; prints the report's title and that bench/run writes it."""
+    return ["# Speed against error\n",
+            "Written by `bench/run` (issue 3); do not edit by hand: run `bench/run [DATA_DIR]` again.\n"]
+
+
+def machine_and_method(rep):
+    """Reads run.csv, meta.csv, targets.json's context, this Python; prints the machine table, how times are taken."""
+    res, full = rep.res, rep.full
     md = []
     w = md.append
-
-    w("# Speed against error\n")
-    w("Written by `bench/run` (issue 3); do not edit by hand: run `bench/run [DATA_DIR]` again.\n")
     w("## Machine and method\n")
     os_name = res.run.get("os", platform.platform())
     w(table(["", ""], [
@@ -335,64 +348,105 @@ def main():
       "work, and the wall clock would also count the time others hold the core. Wall-clock medians are "
       "in the CSV files. The Google Benchmark target figures are medians of "
       f"{res.run.get('gb_repetitions', '?')} repetitions.\n")
+    return md
 
-    # --- targets
-    w("## Targets (issue 3)\n")
-    rows = []
+
+def target_six_fields(rep):
+    """Reads SixFields100k/0 (both JSON files) and the 100k six-field sweep; the frame target's row, or None."""
+    res = rep.res
     six = res.gb_median("SixFields100k/0")
     six_kept = res.gb_median("SixFields100k/0", kept=True)
     six_table = res.frame("analytic", "t300", "pile", "100k", "6")
-    if six:
-        cpu = ms_of(six[0], six[2])
-        text = f"{fmt(cpu)} ms (Google Benchmark, CPU; wall {fmt(ms_of(six[1], six[2]))} ms)"
-        if six_kept:
-            text += f"; {fmt(ms_of(six_kept[0], six_kept[2]))} ms with glibc keeping freed memory"
-        if six_table:
-            text += f"; {fmt(num(six_table['median_ms']))} ms in the sweep below"
-        rows.append(["six fields, 100,000-point grid, 200 sensors, pile", "< 2 ms", text,
-                     verdict(cpu < 2) + ("" if cpu < 2 else f" ({fmt(cpu / 2, 2)}× the target)")])
+    if not six:
+        return None
+    cpu = ms_of(six[0], six[2])
+    text = f"{fmt(cpu)} ms (Google Benchmark, CPU; wall {fmt(ms_of(six[1], six[2]))} ms)"
+    if six_kept:
+        text += f"; {fmt(ms_of(six_kept[0], six_kept[2]))} ms with glibc keeping freed memory"
+    if six_table:
+        text += f"; {fmt(num(six_table['median_ms']))} ms in the sweep below"
+    return ["six fields, 100,000-point grid, 200 sensors, pile", "< 2 ms", text,
+            verdict(cpu < 2) + ("" if cpu < 2 else f" ({fmt(cpu / 2, 2)}× the target)")]
+
+
+def target_ray(rep):
+    """Reads VisibilityRay200Cells and visibility_single.csv; the visibility-ray target's row, or None."""
+    res = rep.res
     ray = res.gb_median("VisibilityRay200Cells")
-    if ray:
-        us = ms_of(ray[0], ray[2]) * 1e3
-        single = next((r for r in res.vis_single if r["what"] == "ray-200-cells" and r["integrator"] == "exact"), None)
-        rows.append(["visibility ray through 200 cells (exact)", "< 5 µs",
-                     f"{fmt(us)} µs ({ray[3]}; wall {fmt(ms_of(ray[1], ray[2]) * 1e3)} µs)" +
-                     (f"; {fmt(num(single['us_median']))} µs in the sweep" if single else ""),
-                     verdict(us < 5) + ("" if us < 5 else f" ({fmt(us / 5, 2)}× the target)")])
+    if not ray:
+        return None
+    us = ms_of(ray[0], ray[2]) * 1e3
+    single = next((r for r in res.vis_single if r["what"] == "ray-200-cells" and r["integrator"] == "exact"), None)
+    return ["visibility ray through 200 cells (exact)", "< 5 µs",
+            f"{fmt(us)} µs ({ray[3]}; wall {fmt(ms_of(ray[1], ray[2]) * 1e3)} µs)" +
+            (f"; {fmt(num(single['us_median']))} µs in the sweep" if single else ""),
+            verdict(us < 5) + ("" if us < 5 else f" ({fmt(us / 5, 2)}× the target)")]
+
+
+def target_route(rep):
+    """Reads RouteDose1km/0 and /1 and route_1km.csv; the 1 km route-dose target's row, or None."""
+    res = rep.res
     route = res.gb_median("RouteDose1km/0")  # every knot prepared afresh: a first query
     route_kept = res.gb_median("RouteDose1km/1")  # the knots a previous walk prepared, kept
-    if route:
-        ms = ms_of(route[0], route[2])
-        q = next((r for r in res.route if r["what"] == "query"), None)
-        rows.append(["1 km route dose at 1 s steps", "< 5 ms",
-                     f"{fmt(ms)} ms with every knot prepared afresh ({route[3]}; wall {fmt(ms_of(route[1], route[2]))} ms)" +
-                     (f"; {fmt(ms_of(route_kept[0], route_kept[2]))} ms with the knots kept from an earlier query"
-                      if route_kept else "") +
-                     (f"; {fmt(num(q['ms_median']))} ms in the sweep" if q else ""),
-                     verdict(ms < 5) + ("" if ms < 5 else f" ({fmt(ms / 5, 2)}× the target)")])
+    if not route:
+        return None
+    ms = ms_of(route[0], route[2])
+    q = next((r for r in res.route if r["what"] == "query"), None)
+    return ["1 km route dose at 1 s steps", "< 5 ms",
+            f"{fmt(ms)} ms with every knot prepared afresh ({route[3]}; wall {fmt(ms_of(route[1], route[2]))} ms)" +
+            (f"; {fmt(ms_of(route_kept[0], route_kept[2]))} ms with the knots kept from an earlier query"
+             if route_kept else "") +
+            (f"; {fmt(num(q['ms_median']))} ms in the sweep" if q else ""),
+            verdict(ms < 5) + ("" if ms < 5 else f" ({fmt(ms / 5, 2)}× the target)")]
+
+
+def target_trend(rep):
+    """Reads trend's and rbf-tps's FDS lattice rows; the default method's target row, None unless both at every time."""
+    res, fds_times = rep.res, rep.fds_times
     trend_rms = [num(fds_lattice_row(res, t, "trend")["rms"]) for t in fds_times if fds_lattice_row(res, t, "trend")]
     tps_rms = [num(fds_lattice_row(res, t, TPS)["rms"]) for t in fds_times if fds_lattice_row(res, t, TPS)]
-    if trend_rms and len(trend_rms) == len(tps_rms) == len(fds_times):
-        mt, ms_ = sum(trend_rms) / len(trend_rms), sum(tps_rms) / len(tps_rms)
-        rows.append([f"default method (trend): mean RMS on the FDS lattice (t = {', '.join(map(str, fds_times))} s) "
-                     "against SciPy's thin-plate RBF on the same 58 thermocouples",
-                     f"≤ {TREND_TARGET} × rbf-tps",
-                     f"{fmt(mt)} K against {fmt(ms_)} K: {fmt(mt / ms_, 3)} × (per time: " +
-                     ", ".join(f"{fmt(a)} / {fmt(b)}" for a, b in zip(trend_rms, tps_rms)) + " K)",
-                     verdict(mt <= TREND_TARGET * ms_)])
-    dom = dominance(res, grids, fds_times, lopo)
-    lin = [d for d in dom if d[1] in DEFAULT_GENERAL and d[2] == "griddata-linear"]
-    lin_ok = [d for d in lin if d[3] < d[4] and d[5] <= d[6]]
-    near = [d for d in dom if d[1] in DEFAULT_GENERAL and d[2] == "griddata-nearest"]
-    near_ok = [d for d in near if d[3] < d[4] and d[5] <= d[6]]
+    if not (trend_rms and len(trend_rms) == len(tps_rms) == len(fds_times)):
+        return None
+    mt, ms_ = sum(trend_rms) / len(trend_rms), sum(tps_rms) / len(tps_rms)
+    return [f"default method (trend): mean RMS on the FDS lattice (t = {', '.join(map(str, fds_times))} s) "
+            "against SciPy's thin-plate RBF on the same 58 thermocouples",
+            f"≤ {TREND_TARGET} × rbf-tps",
+            f"{fmt(mt)} K against {fmt(ms_)} K: {fmt(mt / ms_, 3)} × (per time: " +
+            ", ".join(f"{fmt(a)} / {fmt(b)}" for a, b in zip(trend_rms, tps_rms)) + " K)",
+            verdict(mt <= TREND_TARGET * ms_)]
+
+
+def won(d):
+    """Whether a dominance comparison is won: the method faster and at least as accurate."""
+    return d[3] < d[4] and d[5] <= d[6]
+
+
+def target_griddata(rep):
+    """Reads the comparisons with griddata (analytic, FDS lattice, leave-one-pile-out); the griddata target's row."""
+    lin = [d for d in rep.dom if d[1] in DEFAULT_GENERAL and d[2] == "griddata-linear"]
+    lin_ok = [d for d in lin if won(d)]
+    near = [d for d in rep.dom if d[1] in DEFAULT_GENERAL and d[2] == "griddata-nearest"]
+    near_ok = [d for d in near if won(d)]
     per_method = "; ".join(
         f"{m} {sum(1 for d in lin_ok if d[1] == m)} of {sum(1 for d in lin if d[1] == m)}" for m in DEFAULT_GENERAL)
-    rows.append(["every general method (idw, rbf, delaunay) faster than griddata at equal or lower error",
-                 "faster and RMS ≤ on every case",
-                 f"against griddata linear: {len(lin_ok)} of {len(lin)} comparisons ({per_method}); against griddata "
-                 f"nearest: {len(near_ok)} of {len(near)} (details below)",
-                 verdict(len(lin_ok) == len(lin) and len(lin) > 0)])
+    return ["every general method (idw, rbf, delaunay) faster than griddata at equal or lower error",
+            "faster and RMS ≤ on every case",
+            f"against griddata linear: {len(lin_ok)} of {len(lin)} comparisons ({per_method}); against griddata "
+            f"nearest: {len(near_ok)} of {len(near)} (details below)",
+            verdict(len(lin_ok) == len(lin) and len(lin) > 0)]
+
+
+def targets(rep):
+    """Reads targets.json, targets_malloc_kept.json, the sweeps; prints the targets, their verdicts, the malloc note."""
+    res = rep.res
+    md = []
+    w = md.append
+    w("## Targets (issue 3)\n")
+    rows = [r for r in (target_six_fields(rep), target_ray(rep), target_route(rep), target_trend(rep)) if r]
+    rows.append(target_griddata(rep))
     w(table(["target", "wanted", "measured", "verdict"], rows))
+    six = res.gb_median("SixFields100k/0")
+    six_kept = res.gb_median("SixFields100k/0", kept=True)
     if six and six_kept:
         fresh, kept = ms_of(six[0], six[2]), ms_of(six_kept[0], six_kept[2])
         w(f"\nThe six-field frame costs {fmt(fresh)} ms in a fresh process and {fmt(kept)} ms when glibc keeps "
@@ -400,6 +454,14 @@ def main():
           "case runs a frame loop as the server does, `FieldModel::OnGridInto` reusing one set of frame "
           "buffers, so the two agree; the sweep below calls `FieldModel::OnGrid`, which allocates a frame's "
           "buffers each time and pays the page faults of fresh memory. The verdict uses the first figure.\n")
+    return md
+
+
+def griddata_comparisons(rep):
+    """Reads the comparisons with griddata; prints every one with griddata linear and every one the defaults lost."""
+    lin = [d for d in rep.dom if d[1] in DEFAULT_GENERAL and d[2] == "griddata-linear"]
+    md = []
+    w = md.append
     w("\nThe griddata comparison counts a case as won only when the method is both faster and at least "
       "as accurate (RMS) as griddata on the same sensors and points; the verdict is against griddata's "
       "default, linear (with its NaN outside the convex hull filled by nearest, as an engineer must), for "
@@ -409,7 +471,7 @@ def main():
             [[c, m, fmt(tm), fmt(tp), fmt(em), fmt(ep), "yes" if (tm < tp and em <= ep) else
               "**no** (" + " and ".join(x for x, bad in (("time", tm >= tp), ("error", em > ep)) if bad) + ")"]
              for c, m, p, tm, tp, em, ep in lin]))
-    lost = [d for d in dom if d[1] in DEFAULT_GENERAL and not (d[3] < d[4] and d[5] <= d[6])]
+    lost = [d for d in rep.dom if d[1] in DEFAULT_GENERAL and not won(d)]
     w("\nLost comparisons of the defaults against either griddata variant:\n")
     if lost:
         w(table(["case", "method", "against", "method ms", "griddata ms", "method RMS", "griddata RMS", "lost on"],
@@ -418,32 +480,48 @@ def main():
                  for c, m, p, tm, tp, em, ep in lost]))
     else:
         w("none.\n")
-    frames = [(m, res.gb_median(f"SixFields100k/{i}")) for i, m in enumerate(["pile"] + DEFAULT_GENERAL + ["trend"])]
-    frames = [(m, f) for m, f in frames if f]
-    if frames:
-        w("\nThe six-field frame of the first target with each method (Google Benchmark, `OnGridInto`, "
-          "100,000 points, 200 sensors): " + ", ".join(f"{m} {fmt(ms_of(f[0], f[2]))} ms" for m, f in frames) +
-          ".\n")
+    return md
 
-    # --- interpolation
-    w("\n## 1. Interpolation\n")
-    w("Methods, with the defaults the server uses (docs/science.md): `pile` (the seed's); `idw` (the 16 "
-      "nearest sensors, eight upstream and eight downstream, power 1, each sensor's value carried along its "
-      "vertical gradient, within the range of the values used); `rbf` (polyharmonic r with a linear term); "
-      "`delaunay` (linear on CGAL's Delaunay tetrahedralisation, the nearest hull point's value outside the "
-      "hull). The three general methods measure distance with an across-tunnel metre counted as 0.3 m (rbf "
-      "also an along-tunnel one). Variants for comparison: `idw-classic` and `rbf-cubic` are the previous "
-      "defaults (Shepard's global power-2 mean; r³; both Euclidean), `delaunay-nearest` fills outside the "
-      "hull with the nearest sensor (in the same metric), as griddata's users do. Times per frame through "
-      "`FieldModel::OnGrid`: the live samples at t, the interpolation, and, for six fields, temperature, "
-      "optical density, O2, CO, CO2 and visibility. delaunay's triangulation is built once per set of live "
-      "sensors and kept by the model, so the timed frames reuse it as a server's frames do; its cost alone "
-      "is in the triangulation table. griddata gets the samples ready-made, triangulates on every call and "
-      "computes one field. `trend` is the server's default: pile with a flame zone over the fire built from "
-      "the experiment's metadata (fire, heat release, ventilation) and capped by the thermocouples in it, "
-      "pile alone where the metadata lacks them (docs/science.md); `trend-rbf` is the same over rbf. "
-      "`rbf-tps` is SciPy's `RBFInterpolator(kernel=\"thin_plate_spline\")` on the same sensors and "
-      "coordinates, fitted and evaluated per call, timed like griddata.\n")
+
+def six_field_frames(rep):
+    """Reads SixFields100k/0-4 in targets.json; prints the first target's frame time with each method, if any."""
+    frames = [(m, rep.res.gb_median(f"SixFields100k/{i}"))
+              for i, m in enumerate(["pile"] + DEFAULT_GENERAL + ["trend"])]
+    frames = [(m, f) for m, f in frames if f]
+    if not frames:
+        return []
+    return ["\nThe six-field frame of the first target with each method (Google Benchmark, `OnGridInto`, "
+            "100,000 points, 200 sensors): " + ", ".join(f"{m} {fmt(ms_of(f[0], f[2]))} ms" for m, f in frames) +
+            ".\n"]
+
+
+def interpolation_intro(rep):
+    """Reads nothing; prints section 1's heading and what the methods are."""
+    return ["\n## 1. Interpolation\n",
+            "Methods, with the defaults the server uses (docs/science.md): `pile` (the seed's); `idw` (the 16 "
+            "nearest sensors, eight upstream and eight downstream, power 1, each sensor's value carried along its "
+            "vertical gradient, within the range of the values used); `rbf` (polyharmonic r with a linear term); "
+            "`delaunay` (linear on CGAL's Delaunay tetrahedralisation, the nearest hull point's value outside the "
+            "hull). The three general methods measure distance with an across-tunnel metre counted as 0.3 m (rbf "
+            "also an along-tunnel one). Variants for comparison: `idw-classic` and `rbf-cubic` are the previous "
+            "defaults (Shepard's global power-2 mean; r³; both Euclidean), `delaunay-nearest` fills outside the "
+            "hull with the nearest sensor (in the same metric), as griddata's users do. Times per frame through "
+            "`FieldModel::OnGrid`: the live samples at t, the interpolation, and, for six fields, temperature, "
+            "optical density, O2, CO, CO2 and visibility. delaunay's triangulation is built once per set of live "
+            "sensors and kept by the model, so the timed frames reuse it as a server's frames do; its cost alone "
+            "is in the triangulation table. griddata gets the samples ready-made, triangulates on every call and "
+            "computes one field. `trend` is the server's default: pile with a flame zone over the fire built from "
+            "the experiment's metadata (fire, heat release, ventilation) and capped by the thermocouples in it, "
+            "pile alone where the metadata lacks them (docs/science.md); `trend-rbf` is the same over rbf. "
+            "`rbf-tps` is SciPy's `RBFInterpolator(kernel=\"thin_plate_spline\")` on the same sensors and "
+            "coordinates, fitted and evaluated per call, timed like griddata.\n"]
+
+
+def analytic(rep):
+    """Reads the analytic rows of interpolation.csv, peer.csv, and triangulation.csv; prints 1 (a), writes its plot."""
+    res, grids = rep.res, rep.grids
+    md = []
+    w = md.append
     w("### (a) Analytic field, physics.md §4.7\n")
     w("The Memorial tunnel's box (853.4 × 8.8 × 7.9 m), fire at x = 616.65 m, 2.2 m/s, a 100 MW design "
       "fire (n = 3, 100 GJ) at t = 300 s; 200 thermocouples at 20 stations (the Memorial loops and five more), "
@@ -467,61 +545,84 @@ def main():
              if (r := res.frame("analytic", "t300", m, grids[-1])) and r.get("worst_at")]
     if worst:
         w(f"\nWorst points on the {grids[-1]} grid: " + "; ".join(f"{m} {at} °C" for m, at in worst) + ".\n")
-    w("\n![analytic](" + plot_analytic(res, args.out_dir, grids) + ")\n")
+    w("\n![analytic](" + plot_analytic(res, rep.out_dir, grids) + ")\n")
     if res.triangulation:
         w("\nWhat delaunay's first frame adds (a triangulation built anew; later frames reuse it while the "
           "live sensors stay the same):\n")
         w(table(["data", "sensors", "dimension of their hull", "ms"],
                 [[r["dataset"], r["sensors"], r["dimension"], fmt(num(r["ms_median"]))] for r in res.triangulation]))
+    return md
 
+
+def fds_lattice(rep):
+    """Reads the FDS rows and meta.csv's lattice flag; prints 1 (b)'s lattice table and plot, or why there are none."""
+    res, grids, fds_times = rep.res, rep.grids, rep.fds_times
+    md = []
+    w = md.append
     w("\n### (b) FDS model tunnel: sensors = the 58 thermocouples, truth = the lattice\n")
-    if full:
-        w("The full run (`model_tunnel_devc.csv.gz`): truth is the 750-point TEMPERATURE lattice "
-          "(50 × 3 × 5, x 0.1–9.9 m) at each time; the frames are timed on the tunnel box.\n")
-        rows = []
-        for m in CPP_METHODS + PEERS + [TPS]:
-            cells = []
-            for t in fds_times:
-                r = fds_lattice_row(res, t, m)
-                cells += [fmt(num(r["rms"])), fmt(num(r["max"]))] if r else ["—", "—"]
-            r100 = res.frame("fds", "timing", m, "100k")
-            r100_6 = res.frame("fds", "timing", m, "100k", "6")
-            lat = fds_lattice_row(res, fds_times[0], m) if fds_times else None
-            rows.append([m] + cells + [fmt(num(lat["median_ms"])) if lat else "—",
-                                       fmt(num(r100["median_ms"])) if r100 else "—",
-                                       fmt(num(r100_6["median_ms"])) if r100_6 else "—"])
-        head = ["method"] + [f"{k} t = {t} s" for t in fds_times for k in ("RMS K", "max K")]
-        w(table(head + ["750 points ms", "100k frame ms", "100k six fields ms"], rows))
-        worst = [(m, r["worst_at"]) for m in CPP_METHODS
-                 if (r := fds_lattice_row(res, fds_times[-1], m)) and r.get("worst_at")]
-        if worst:
-            w(f"\nWhere the largest error sits at t = {fds_times[-1]} s: " +
-              "; ".join(f"{m} {at} °C" for m, at in worst) +
-              " (the hottest lattice points lie in the flame above the burner at x ≈ 3 m, where no thermocouple "
-              "is).\n")
-        w("\n![fds](" + plot_fds(res, args.out_dir, grids, fds_times) + ")\n")
-    else:
+    if not rep.full:
         w("Only the trimmed copy was available: it has no temperature lattice, so the temperature cannot "
           "be scored here; the derived fields below are scored at its 10 gas and smoke lattice points "
           "(XO2, XCO, XCO2, K). Give the full run's folder to `bench/run` for the 750-point lattice.\n")
-    if res.derived:
-        t_last = max(num(r["time_s"]) for r in res.derived)
-        w(f"\nDerived fields against FDS's own, t = {fmt(t_last)} s (the derivation's default constants of "
-          "docs/science.md, not this fire's: EPUMO2 17.5 MJ/kg, soot yield 0.10, CO yield 0.05): this "
-          "measures the derivation model more than the interpolation.\n")
-        rows = []
-        for field in ("o2", "co", "co2", "extinction"):
-            line = [field]
-            for m in CPP_METHODS:
-                r = next((r for r in res.derived if r["field"] == field and r["method"] == m and
-                          num(r["time_s"]) == t_last), None)
-                line.append(f"{fmt(num(r['rms']))} / {fmt(num(r['max']))}" if r else "—")
-            r = next((r for r in res.derived if r["field"] == field and num(r["time_s"]) == t_last), None)
-            line.append(fmt(num(r["truth_mean"])) if r else "—")
-            line.append(r["n"] if r else "—")
-            rows.append(line)
-        w(table(["field"] + [f"{m} RMS / max" for m in CPP_METHODS] + ["FDS mean", "points"], rows))
+        return md
+    w("The full run (`model_tunnel_devc.csv.gz`): truth is the 750-point TEMPERATURE lattice "
+      "(50 × 3 × 5, x 0.1–9.9 m) at each time; the frames are timed on the tunnel box.\n")
+    rows = []
+    for m in CPP_METHODS + PEERS + [TPS]:
+        cells = []
+        for t in fds_times:
+            r = fds_lattice_row(res, t, m)
+            cells += [fmt(num(r["rms"])), fmt(num(r["max"]))] if r else ["—", "—"]
+        r100 = res.frame("fds", "timing", m, "100k")
+        r100_6 = res.frame("fds", "timing", m, "100k", "6")
+        lat = fds_lattice_row(res, fds_times[0], m) if fds_times else None
+        rows.append([m] + cells + [fmt(num(lat["median_ms"])) if lat else "—",
+                                   fmt(num(r100["median_ms"])) if r100 else "—",
+                                   fmt(num(r100_6["median_ms"])) if r100_6 else "—"])
+    head = ["method"] + [f"{k} t = {t} s" for t in fds_times for k in ("RMS K", "max K")]
+    w(table(head + ["750 points ms", "100k frame ms", "100k six fields ms"], rows))
+    worst = [(m, r["worst_at"]) for m in CPP_METHODS
+             if (r := fds_lattice_row(res, fds_times[-1], m)) and r.get("worst_at")]
+    if worst:
+        w(f"\nWhere the largest error sits at t = {fds_times[-1]} s: " +
+          "; ".join(f"{m} {at} °C" for m, at in worst) +
+          " (the hottest lattice points lie in the flame above the burner at x ≈ 3 m, where no thermocouple "
+          "is).\n")
+    w("\n![fds](" + plot_fds(res, rep.out_dir, grids, fds_times) + ")\n")
+    return md
 
+
+def derived_fields(rep):
+    """Reads derived.csv; prints the derived fields' errors against FDS's own at the last time, if any."""
+    res = rep.res
+    if not res.derived:
+        return []
+    md = []
+    w = md.append
+    t_last = max(num(r["time_s"]) for r in res.derived)
+    w(f"\nDerived fields against FDS's own, t = {fmt(t_last)} s (the derivation's default constants of "
+      "docs/science.md, not this fire's: EPUMO2 17.5 MJ/kg, soot yield 0.10, CO yield 0.05): this "
+      "measures the derivation model more than the interpolation.\n")
+    rows = []
+    for field in ("o2", "co", "co2", "extinction"):
+        line = [field]
+        for m in CPP_METHODS:
+            r = next((r for r in res.derived if r["field"] == field and r["method"] == m and
+                      num(r["time_s"]) == t_last), None)
+            line.append(f"{fmt(num(r['rms']))} / {fmt(num(r['max']))}" if r else "—")
+        r = next((r for r in res.derived if r["field"] == field and num(r["time_s"]) == t_last), None)
+        line.append(fmt(num(r["truth_mean"])) if r else "—")
+        line.append(r["n"] if r else "—")
+        rows.append(line)
+    w(table(["field"] + [f"{m} RMS / max" for m in CPP_METHODS] + ["FDS mean", "points"], rows))
+    return md
+
+
+def leave_one_pile_out(rep):
+    """Reads lopo.csv, lopo_time.csv and the lopo rows of peer.csv; prints 1 (c), writing its plot."""
+    res, lopo = rep.res, rep.lopo
+    md = []
+    w = md.append
     w("\n### (c) Leave-one-pile-out, Memorial 615B\n")
     dims = lopo.get("griddata-linear", {}).get("dims", "xyz")
     n_piles = len({r["pile_x_m"] for r in res.lopo})
@@ -540,25 +641,39 @@ def main():
                     [v["n"], fmt(v["ms"])])
     w(table(["method", "RMS K", "max K"] + [f"RMS t = {t} s" for t in times] + ["sensors scored", "sweep ms"],
             rows))
-    w("\n![lopo](" + plot_lopo(res, args.out_dir, lopo) + ")\n")
+    w("\n![lopo](" + plot_lopo(res, rep.out_dir, lopo) + ")\n")
     w("\nThe leave-one-pile-out error is dominated by the three piles beside the fire (x = 603.6, 615.2 and "
       "627.2 m), which no method can predict from piles 12 to 30 m away; differences of a few kelvin in the "
       "overall RMS there decide the comparison. The sweep calls `InterpolateAt` without a cache: every case "
       "pays its own triangulation.\n")
-    mem = [r for r in res.frames if r["dataset"] == "memorial"]
-    if mem:
-        w("\nMemorial frames (t = 1200 s, 100k points), timed only: its 18 CO analysers add the measured CO field "
-          "(the calibrated trend on the local temperature, and the residuals within their radius of an analyser, "
-          "docs/science.md \"Measured quantities\") to the six-field frame.\n")
-        rows = []
-        for m in CPP_METHODS:
-            r1 = res.frame("memorial", "t1200", m, "100k")
-            r6 = res.frame("memorial", "t1200", m, "100k", "6")
-            if r1 and r6:
-                rows.append([m, fmt(num(r1["median_ms"])), fmt(num(r6["median_ms"]))])
-        w(table(["method", "temperature ms", "six fields ms"], rows))
+    return md
 
-    # --- visibility
+
+def memorial_frames(rep):
+    """Reads the memorial rows of interpolation.csv; prints the Memorial frame times, if any."""
+    res = rep.res
+    if not [r for r in res.frames if r["dataset"] == "memorial"]:
+        return []
+    md = []
+    w = md.append
+    w("\nMemorial frames (t = 1200 s, 100k points), timed only: its 18 CO analysers add the measured CO field "
+      "(the calibrated trend on the local temperature, and the residuals within their radius of an analyser, "
+      "docs/science.md \"Measured quantities\") to the six-field frame.\n")
+    rows = []
+    for m in CPP_METHODS:
+        r1 = res.frame("memorial", "t1200", m, "100k")
+        r6 = res.frame("memorial", "t1200", m, "100k", "6")
+        if r1 and r6:
+            rows.append([m, fmt(num(r1["median_ms"])), fmt(num(r6["median_ms"]))])
+    w(table(["method", "temperature ms", "six fields ms"], rows))
+    return md
+
+
+def visibility(rep):
+    """Reads visibility.csv, visibility_single.csv; prints section 2 (integrators, defect, one ray), writes its plot."""
+    res = rep.res
+    md = []
+    w = md.append
     w("\n## 2. Visibility\n")
     w("Memorial 615B at t = 1200 s (forward fans, smoke south of the fire): the extinction coefficient "
       "through `FieldModel::OnGrid` (pile) on x 560 m to the south portal at QueryVisibility's spacing "
@@ -583,9 +698,15 @@ def main():
     w(table(["what", "integrator", "cells", "µs"], rows))
     w("\n`ray-200-cells`: one oblique ray that never reaches the threshold, through that many cells; "
       "`query-*`: the whole `QueryVisibility`, computing the extinction on the box around the ray first.\n")
-    w("\n![visibility](" + plot_visibility(res, args.out_dir) + ")\n")
+    w("\n![visibility](" + plot_visibility(res, rep.out_dir) + ")\n")
+    return md
 
-    # --- route dose
+
+def route_dose(rep):
+    """Reads route_dose.csv, route_1km.csv; prints section 3 (reference, rules' errors, 1 km route), writes its plot."""
+    res = rep.res
+    md = []
+    w = md.append
     w("\n## 3. Route dose\n")
     ref = next((r for r in res.dose if r["rule"].startswith("reference")), None)
     if ref:
@@ -598,12 +719,18 @@ def main():
             for r in res.dose if not r["rule"].startswith("reference")]
     w(table(["rule", "sub-step s", "steps", "ms per query", "FED", "relative error", "t(0.3) error s",
              "t(1.0) error s"], rows))
-    w("\n![route dose](" + plot_dose(res, args.out_dir) + ")\n")
+    w("\n![route dose](" + plot_dose(res, rep.out_dir) + ")\n")
     w("\nThe 1 km route of the target (x 100 → 850 → 600 m at 1 m/s from t = 300 s, 1 s sub-steps) and "
       "where its time goes:\n")
     w(table(["part", "steps", "ms"], [[r["what"], r["steps"], fmt(num(r["ms_median"]))] for r in res.route]))
+    return md
 
-    # --- encoding
+
+def encoding(rep):
+    """Reads encoding.csv; prints section 4 (bytes and worst errors per field and encoding, encode/decode time)."""
+    res = rep.res
+    md = []
+    w = md.append
     w("\n## 4. Frame encoding\n")
     w("A Memorial frame (t = 1200 s, pile, 100,000 points); quantized bytes include the 8-byte header "
       "(offset, scale as float32). The bound is what the encoder states (scale/2 plus the float rounding "
@@ -632,11 +759,33 @@ def main():
     if enc16:
         w(f"\nEncoding 100,000 values takes {fmt(num(enc16[0]['encode_ms']))} ms and decoding "
           f"{fmt(num(enc16[0]['decode_ms']))} ms (16-bit, temperature).\n")
+    return md
 
-    w(__import__("report_gas").section(args.results, args.out_dir))  # 5. measured gases: bench/report_gas.py
-    with open(os.path.join(args.out_dir, "speed-vs-error.md"), "w") as f:
+
+def measured_gases(rep):
+    """Reads the gas_*.csv tables through bench/report_gas.py; prints section 5 (measured gases), writes its plot."""
+    return [__import__("report_gas").section(rep.results_dir, rep.out_dir)]
+
+
+def write_report(rep, md):
+    """Reads the sections' chunks; writes them, joined by newlines, to OUT_DIR/speed-vs-error.md, says so on stderr."""
+    with open(os.path.join(rep.out_dir, "speed-vs-error.md"), "w") as f:
         f.write("\n".join(md))
-    print(f"report: wrote {os.path.join(args.out_dir, 'speed-vs-error.md')}", file=sys.stderr)
+    print(f"report: wrote {os.path.join(rep.out_dir, 'speed-vs-error.md')}", file=sys.stderr)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results", help="the folder with the benchmark tables")
+    ap.add_argument("out_dir", help="where speed-vs-error.md and the plots go (docs/bench)")
+    args = ap.parse_args()
+    rep = Report(args.results, args.out_dir)
+    md = []
+    for section in (title, machine_and_method, targets, griddata_comparisons, six_field_frames,
+                    interpolation_intro, analytic, fds_lattice, derived_fields, leave_one_pile_out,
+                    memorial_frames, visibility, route_dose, encoding, measured_gases):
+        md += section(rep)
+    write_report(rep, md)
 
 
 if __name__ == "__main__":
