@@ -78,6 +78,8 @@ struct ExperimentMetadata {
   std::vector<float> hrr_kw;        // kW, one per time (NaN: missing)
   std::string ventilation_kind, ventilation_direction;
   std::optional<double> ventilation_velocity_m_s;
+  // The experiment's [thresholds] as the server sends them; the defaults (core's Thresholds, which
+  // the client cannot include) only stand in a metadata made by hand.
   double fire_temperature_c = 400, visibility_factor = 3, max_visibility_m = 30;
   std::map<std::string, std::pair<double, double>> ranges;  // display ranges, e.g. temperature_c
   double ambient_temperature_c = 20;                        // the air before the fire

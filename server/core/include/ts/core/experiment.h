@@ -70,10 +70,15 @@ struct Ventilation {
   std::string direction = "+x";   // "+x" or "-x"
 };
 
+// The defaults an experiment.toml without [thresholds] gets (physics.md: C = 3 for light-reflecting
+// signs, sight capped at 30 m).
+inline constexpr double kDefaultVisibilityFactor = 3.0;
+inline constexpr double kDefaultMaxVisibilityM = 30.0;
+
 struct Thresholds {
-  double fire_temperature_c = 400.0;  // above: drawn as flame
-  double visibility_factor = 3.0;     // C in S = C/K
-  double max_visibility_m = 30.0;
+  double fire_temperature_c = 400.0;                   // above: drawn as flame
+  double visibility_factor = kDefaultVisibilityFactor;  // C in S = C/K
+  double max_visibility_m = kDefaultMaxVisibilityM;
 };
 
 struct Range {

@@ -27,8 +27,8 @@ std::string_view RayEndName(RayEnd end);  // "threshold", "wall", "ceiling", "ro
 struct RayQuery {
   Vec3 origin;               // inside the tunnel box
   Vec3 direction;            // any length > 0
-  double visibility_factor = 3.0;  // C: the optical depth (natural base) at which sight ends
-  double max_distance_m = 30.0;    // the cap
+  double visibility_factor = kDefaultVisibilityFactor;  // C: the optical depth (natural base) at which sight ends
+  double max_distance_m = kDefaultMaxVisibilityM;       // the cap
 };
 
 struct RayResult {
