@@ -15,7 +15,7 @@ add_library(ts_bench_common STATIC
   src/gas_bench.cpp
 )
 target_include_directories(ts_bench_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ts_bench_common PUBLIC ts::core ts::import PRIVATE ts_warnings)
+target_link_libraries(ts_bench_common PUBLIC ts::core ts::import PRIVATE fmt::fmt ts_warnings)
 target_compile_features(ts_bench_common PUBLIC cxx_std_20)
 
 add_executable(ts_bench_speed_error src/speed_error_main.cpp)

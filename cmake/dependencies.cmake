@@ -6,6 +6,7 @@ find_package(Protobuf REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
 # CLI11 (header-only): Debian's package has a CMake config; where a copy has none, its include path.
 find_package(CLI11 CONFIG QUIET)
 if(NOT TARGET CLI11::CLI11)

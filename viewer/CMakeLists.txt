@@ -14,24 +14,24 @@ add_library(ts_viewer_logic STATIC options.cpp option_values.cpp playback.cpp ca
                                    panel_layout.cpp scale_text.cpp)
 target_include_directories(ts_viewer_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ts_viewer_logic PUBLIC ts::base ts::render ts_client glm::glm
-                                      PRIVATE ts::json ts::cmdline ts_warnings)
+                                      PRIVATE ts::json ts::cmdline fmt::fmt ts_warnings)
 
 # The edge to the server: conversions, the scene stream, the query worker, and drawing the stream
 # (no window): what the tests drive against a real server.
 add_library(ts_viewer_lib STATIC convert.cpp scene_stream.cpp queries.cpp scene_drawer.cpp session.cpp
                                  capture.cpp png_writer.cpp)
 target_link_libraries(ts_viewer_lib PUBLIC ts_viewer_logic ts::render ts_client Threads::Threads
-                                    PRIVATE PkgConfig::STB ts_warnings)
+                                    PRIVATE PkgConfig::STB fmt::fmt ts_warnings)
 
 # The sensor picker: the series fetch (tested against a real server) and its ImGui panel.
 add_library(ts_viewer_sensors STATIC sensor_panel.cpp)
 target_include_directories(ts_viewer_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ts_viewer_sensors PUBLIC ts::base ts::render ts_viewer_lib ts_client glm::glm Threads::Threads
-                                        PRIVATE PkgConfig::IMGUI ts_warnings)
+                                        PRIVATE PkgConfig::IMGUI fmt::fmt ts_warnings)
 
 add_executable(tunnelsight-viewer main.cpp gl_context.cpp offscreen.cpp hud.cpp effects_panel.cpp window_app.cpp
                                   wall_app.cpp viewpoint_panel.cpp panel_place.cpp panels.cpp
                                   offscreen_panels.cpp)
 target_link_libraries(tunnelsight-viewer PRIVATE ts_viewer_lib ts_viewer_sensors ts::render glfw PkgConfig::IMGUI PkgConfig::STB
-                                                 OpenGL::GL OpenGL::EGL ts_warnings)
+                                                 OpenGL::GL OpenGL::EGL fmt::fmt ts_warnings)
 install(TARGETS tunnelsight-viewer RUNTIME DESTINATION bin)

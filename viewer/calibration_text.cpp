@@ -1,7 +1,8 @@
 #include "calibration_text.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
-#include <cstdio>
 
 namespace ts::viewer {
 
@@ -13,18 +14,11 @@ std::string QuantityLabel(std::string_view quantity) {
 }
 
 std::string ShortNumber(double value) {
-  char text[32];
   const double a = std::abs(value);
-  if (!std::isfinite(value)) {
-    std::snprintf(text, sizeof text, "%g", value);
-  } else if (a == 0 || a >= 100) {
-    std::snprintf(text, sizeof text, "%.0f", value);
-  } else if (a >= 1e-4 && a < 1e6) {
-    std::snprintf(text, sizeof text, "%.3g", value);
-  } else {
-    std::snprintf(text, sizeof text, "%.2e", value);
-  }
-  return text;
+  if (!std::isfinite(value)) return fmt::format("{:g}", value);
+  if (a == 0 || a >= 100) return fmt::format("{:.0f}", value);
+  if (a >= 1e-4 && a < 1e6) return fmt::format("{:.3g}", value);
+  return fmt::format("{:.2e}", value);
 }
 
 std::string CalibrationLine(const client::QuantityCalibration& c) {

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <span>
 #include <string_view>
 #include <vector>
 
+#include <fmt/format.h>
 #include <imgui.h>
 
 #include "calibration_text.h"
@@ -45,9 +45,8 @@ void DrawRay(const HudView& v) {
   if (a && b) draw->AddLine(*a, *b, colour, 2.0f);
   if (b) {
     draw->AddCircle(*b, 7.0f, colour, 16, 2.0f);
-    char label[64];
-    std::snprintf(label, sizeof label, "%.1f m", v.visibility->result.distance_m);
-    draw->AddText(ImVec2(b->x + 9, b->y - 7), colour, label);
+    draw->AddText(ImVec2(b->x + 9, b->y - 7), colour,
+                  fmt::format("{:.1f} m", v.visibility->result.distance_m).c_str());
   }
 }
 
@@ -225,9 +224,9 @@ void SectionPanel(const HudView& v, HudActions& actions) {
     const float hi = axis == 0 ? static_cast<float>(size[0]) : axis == 1 ? static_cast<float>(size[1] / 2)
                                                                         : static_cast<float>(size[2]);
     float position = static_cast<float>(std::clamp(s.position_m, static_cast<double>(lo), static_cast<double>(hi)));
-    char format[16];
-    std::snprintf(format, sizeof format, "%%.%df", LengthDecimals(*v.metadata));
-    if (ImGui::SliderFloat("position (m)", &position, lo, hi, format)) changed = true;
+    // ImGui's slider takes a printf format: "%.2f" for two decimals.
+    const std::string format = fmt::format("%.{}f", LengthDecimals(*v.metadata));
+    if (ImGui::SliderFloat("position (m)", &position, lo, hi, format.c_str())) changed = true;
     s.position_m = position;
   }
   UncertaintyOption u = v.uncertainty;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -11,6 +10,7 @@
 #include <numeric>
 #include <vector>
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include "capture.h"
@@ -187,18 +187,16 @@ Status RenderOffscreen(Session& session, const ViewerOptions& options, const std
   if (!answer) return Status::Unavailable("no visibility answer within " + std::to_string(kKeyframeTimeout.count()) + " s");
   if (!answer->status.ok()) return answer->status;
   const auto& r = answer->result;
-  char line[400];
-  std::snprintf(line, sizeof line,
-                "click %g,%g: from %.6f,%.6f,%.6f direction %.6f,%.6f,%.6f t=%.3f: %.3f m (%s) end %.6f,%.6f,%.6f",
-                options.click->x, options.click->y, request.from_m[0], request.from_m[1], request.from_m[2],
-                request.direction[0], request.direction[1], request.direction[2], request.time_s, r.distance_m,
-                r.reason.c_str(), r.end_m[0], r.end_m[1], r.end_m[2]);
-  report << line << "\n";
+  report << fmt::format(
+      "click {:g},{:g}: from {:.6f},{:.6f},{:.6f} direction {:.6f},{:.6f},{:.6f} t={:.3f}: {:.3f} m ({}) end "
+      "{:.6f},{:.6f},{:.6f}\n",
+      options.click->x, options.click->y, request.from_m[0], request.from_m[1], request.from_m[2], request.direction[0],
+      request.direction[1], request.direction[2], request.time_s, r.distance_m, r.reason, r.end_m[0], r.end_m[1],
+      r.end_m[2]);
   if (!answer->probe_status.ok()) return answer->probe_status;
   if (!answer->probe) return Status::Ok();
   const auto& p = answer->probe_point_m;
-  std::snprintf(line, sizeof line, "probe at %.3f,%.3f,%.3f:", p[0], p[1], p[2]);
-  report << line;
+  report << fmt::format("probe at {:.3f},{:.3f},{:.3f}:", p[0], p[1], p[2]);
   const std::vector<std::string> values = ProbeLines(*answer->probe, options.uncertainty.on);
   for (std::size_t i = 0; i < values.size(); ++i) report << (i == 0 ? " " : "; ") << values[i];
   report << "\n";
@@ -230,10 +228,10 @@ Status RecordTour(Session& session, const ViewerOptions& options, const Tour& to
     const int tenth = (i + 1) * 10 / n;
     if (terminal || tenth != last_tenth) {
       last_tenth = tenth;
-      char line[160];
-      std::snprintf(line, sizeof line, "recording %s: frame %d/%d (%3d%%), t = %.1f s", out.c_str(), i + 1, n,
-                    (i + 1) * 100 / n, pose.t_s);
-      progress << (terminal ? "\r" : "") << line << (terminal ? "" : "\n") << std::flush;
+      progress << (terminal ? "\r" : "")
+               << fmt::format("recording {}: frame {}/{} ({:3}%), t = {:.1f} s", out, i + 1, n, (i + 1) * 100 / n,
+                              pose.t_s)
+               << (terminal ? "" : "\n") << std::flush;
     }
   }
   if (terminal) progress << "\n";
@@ -282,21 +280,16 @@ Status RunBenchmark(Session& session, const ViewerOptions& asked, std::ostream& 
   std::vector<double> steady(frame_ms.begin() + static_cast<std::ptrdiff_t>(warm), frame_ms.end());
   std::sort(steady.begin(), steady.end());
   const double mean = std::accumulate(steady.begin(), steady.end(), 0.0) / static_cast<double>(steady.size());
-  char line[200];
-  std::snprintf(line, sizeof line, "benchmark: %zu frames at %dx%d over t = %.0f..%.0f s (first %zu left out)",
-                steady.size(), options.width, options.height, tour.keyframes.front().t_s, tour.keyframes.back().t_s,
-                warm);
-  out << line << "\n";
+  out << fmt::format("benchmark: {} frames at {}x{} over t = {:.0f}..{:.0f} s (first {} left out)\n", steady.size(),
+                     options.width, options.height, tour.keyframes.front().t_s, tour.keyframes.back().t_s, warm);
   if (options.passes && n > 5) {
     const double k = 1.0 / (n - 5);
-    std::snprintf(line, sizeof line, "passes_ms setup=%.2f opaque=%.2f transparent=%.2f composite=%.2f read=%.2f",
-                  passes.setup_ms * k, passes.opaque_ms * k, passes.transparent_ms * k, passes.composite_ms * k,
-                  read_ms * k);
-    out << line << "\n";
+    out << fmt::format("passes_ms setup={:.2f} opaque={:.2f} transparent={:.2f} composite={:.2f} read={:.2f}\n",
+                       passes.setup_ms * k, passes.opaque_ms * k, passes.transparent_ms * k, passes.composite_ms * k,
+                       read_ms * k);
   }
-  std::snprintf(line, sizeof line, "frame_ms mean=%.2f p50=%.2f p99=%.2f fps=%.1f", mean, Percentile(steady, 0.5),
-                Percentile(steady, 0.99), 1000.0 / mean);
-  out << line << "\n";
+  out << fmt::format("frame_ms mean={:.2f} p50={:.2f} p99={:.2f} fps={:.1f}\n", mean, Percentile(steady, 0.5),
+                     Percentile(steady, 0.99), 1000.0 / mean);
   return Status::Ok();
 }
 

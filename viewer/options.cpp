@@ -1,8 +1,7 @@
 #include "options.h"
 
 #include <CLI/CLI.hpp>
-
-#include <cstdio>
+#include <fmt/format.h>
 
 #include "option_values.h"
 #include "ts/client/client.h"
@@ -222,10 +221,9 @@ Status CheckCombinations(const ViewerOptions& options, const Given& given) {
   if (options.click && !options.offscreen) return Status::InvalidArgument("--click needs --offscreen");
   if (options.click && (options.click->x < 0 || options.click->x > options.width || options.click->y < 0 ||
                         options.click->y > options.height)) {
-    char range[160];
-    std::snprintf(range, sizeof range, "--click %g,%g: outside the %dx%d picture (PX from 0 to %d, PY from 0 to %d)",
-                  options.click->x, options.click->y, options.width, options.height, options.width, options.height);
-    return Status::InvalidArgument(range);
+    return Status::InvalidArgument(
+        fmt::format("--click {:g},{:g}: outside the {}x{} picture (PX from 0 to {}, PY from 0 to {})", options.click->x,
+                    options.click->y, options.width, options.height, options.width, options.height));
   }
   if (options.tour && !options.offscreen) return Status::InvalidArgument("--tour needs --offscreen");
   if (options.panels && !options.offscreen) return Status::InvalidArgument("--panels needs --offscreen (the window always has them)");

@@ -1,8 +1,9 @@
 #include "readout_text.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "calibration_text.h"
 #include "ts/render/hatching.h"
@@ -14,17 +15,9 @@ constexpr double kProbeInsetM = 0.05;
 
 std::string UnitLabel(std::string_view unit) { return unit == "C" ? "°C" : std::string(unit); }
 
-std::string Seconds(double t_s) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.0f s", t_s);
-  return text;
-}
+std::string Seconds(double t_s) { return fmt::format("{:.0f} s", t_s); }
 
-std::string Fed(double fed) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2f", fed);
-  return text;
-}
+std::string Fed(double fed) { return fmt::format("{:.2f}", fed); }
 
 }  // namespace
 

@@ -1,7 +1,8 @@
 #include "scale_text.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
-#include <cstdio>
 #include <optional>
 
 #include "ts/render/lighting.h"
@@ -9,19 +10,13 @@
 namespace ts::viewer {
 namespace {
 
-std::string Format(const char* format, auto... values) {
-  char text[200];
-  std::snprintf(text, sizeof text, format, values...);
-  return text;
-}
-
 std::string Point(const glm::vec3& p, int decimals) {
-  return Format("x %.*f  y %.*f  z %.*f m", decimals, static_cast<double>(p.x), decimals, static_cast<double>(p.y),
-                decimals, static_cast<double>(p.z));
+  return fmt::format("x {:.{}f}  y {:.{}f}  z {:.{}f} m", static_cast<double>(p.x), decimals, static_cast<double>(p.y),
+                     decimals, static_cast<double>(p.z), decimals);
 }
 
 std::string Size(const std::array<double, 3>& s, int decimals) {
-  return Format("%.*f x %.*f x %.*f m", decimals, s[0], decimals, s[1], decimals, s[2]);
+  return fmt::format("{:.{}f} x {:.{}f} x {:.{}f} m", s[0], decimals, s[1], decimals, s[2], decimals);
 }
 
 }  // namespace
@@ -37,20 +32,22 @@ int LengthDecimals(const client::ExperimentMetadata& m) {
 
 std::string ScaleLine(const client::ExperimentMetadata& m) {
   if (!IsModelScale(m)) return "";
-  return Format("model scale 1:%g (Froude): full scale = lengths x %g, times x %.2f", m.scale_factor, m.scale_factor,
-                std::sqrt(m.scale_factor));
+  return fmt::format("model scale 1:{:g} (Froude): full scale = lengths x {:g}, times x {:.2f}", m.scale_factor,
+                     m.scale_factor, std::sqrt(m.scale_factor));
 }
 
 std::string TimeLine(const client::ExperimentMetadata& m, double time_s) {
-  std::string line = Format("time %.1f s  (%.0f .. %.0f s)", time_s, m.start_time_s, m.end_time_s);
-  if (IsModelScale(m)) line += Format("; full scale %.1f s", time_s * std::sqrt(m.scale_factor));
+  std::string line = fmt::format("time {:.1f} s  ({:.0f} .. {:.0f} s)", time_s, m.start_time_s, m.end_time_s);
+  if (IsModelScale(m)) line += fmt::format("; full scale {:.1f} s", time_s * std::sqrt(m.scale_factor));
   return line;
 }
 
 std::string HeatReleaseLine(const client::ExperimentMetadata& m, double time_s) {
   const std::optional<double> kw = render::HeatReleaseAt(m.hrr_times_s, m.hrr_kw, time_s);
   if (!kw) return "";
-  auto power = [](double v) { return std::abs(v) >= 1000 ? Format("%.1f MW", v / 1000) : Format("%.1f kW", v); };
+  auto power = [](double v) {
+    return std::abs(v) >= 1000 ? fmt::format("{:.1f} MW", v / 1000) : fmt::format("{:.1f} kW", v);
+  };
   std::string line = "heat release " + power(*kw) + " (measured)";
   // Froude scaling: heat release goes as the length scale to the power 5/2.
   if (IsModelScale(m)) line += "; full scale " + power(*kw * std::pow(m.scale_factor, 2.5));

@@ -1,7 +1,8 @@
 #include "scene_stream.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
-#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
@@ -150,9 +151,8 @@ void SceneStream::Keep() {
     // the new one sent while it was being set up stay: the server will not send them again.
     for (auto it = keyframes_.begin(); it != keyframes_.end();)
       it = it->second->connection != connection_ ? keyframes_.erase(it) : std::next(it);
-    char line[160];
-    std::snprintf(line, sizeof line, "reconnected to %s at t = %.3f s", Address(host_, port_).c_str(), t_s);
-    *log_ << "tunnelsight-viewer: " << line << std::endl;
+    *log_ << fmt::format("tunnelsight-viewer: reconnected to {} at t = {:.3f} s", Address(host_, port_), t_s)
+          << std::endl;
   }
 }
 

@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <utility>
 
+#include <fmt/format.h>
 #include <imgui.h>
 
 #include "convert.h"
 #include "ts/render/colour_map.h"
+#include "ts/text_pad.h"
 
 namespace ts::viewer {
 namespace {
@@ -66,9 +67,7 @@ std::vector<SensorPlotTick> SensorPlotTimeTicks(const SensorPlot& plot, int max_
   const double span = plot.t1_s - plot.t0_s;
   if (!(span > 0)) return ticks;
   for (float t : render::NiceTicks(static_cast<float>(plot.t0_s), static_cast<float>(plot.t1_s), max_ticks)) {
-    char label[32];
-    std::snprintf(label, sizeof label, "%g", static_cast<double>(t));
-    ticks.push_back({(t - plot.t0_s) / span, label});
+    ticks.push_back({(t - plot.t0_s) / span, fmt::format("{:g}", static_cast<double>(t))});
   }
   return ticks;
 }
@@ -151,11 +150,10 @@ bool SensorPanel::Draw(double time_s) {
     while (clipper.Step()) {
       for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
         const auto& s = sensors_[static_cast<std::size_t>(i)];
-        char label[200];
-        std::snprintf(label, sizeof label, "%-10s %-13s x=%.3g y=%.3g z=%.3g", s.id.c_str(), s.kind.c_str(),
-                      s.position_m[0], s.position_m[1], s.position_m[2]);
+        const std::string label = fmt::format("{} {} x={:.3g} y={:.3g} z={:.3g}", PadRight(s.id, 10),
+                                              PadRight(s.kind, 13), s.position_m[0], s.position_m[1], s.position_m[2]);
         ImGui::PushID(i);
-        if (ImGui::Selectable(label, i == picked_)) {
+        if (ImGui::Selectable(label.c_str(), i == picked_)) {
           Pick(i == picked_ ? -1 : i);
           changed = true;
         }

@@ -8,7 +8,7 @@ function(ts_bench_net_executable name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE
     ts::cmdline ts::store ts::import ts::core ts::client ts::proto ts::transport Boost::headers Threads::Threads
-    ts_warnings)
+    fmt::fmt ts_warnings)
   target_compile_definitions(${name} PRIVATE
     TS_BENCH_SERVER_BINARY="$<TARGET_FILE:tunnelsight-server>"
     TS_BENCH_MEMORIAL_BUNDLE="${PROJECT_SOURCE_DIR}/samples/memorial-615b"

@@ -14,7 +14,8 @@ add_executable(ts_soak
   ../net/src/cpu_meter.cpp
 )
 target_include_directories(ts_soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../net/src)
-target_link_libraries(ts_soak PRIVATE ts::cmdline ts::store ts::import ts::core ts::client ts::proto Threads::Threads ts_warnings)
+target_link_libraries(ts_soak PRIVATE ts::cmdline ts::store ts::import ts::core ts::client ts::proto Threads::Threads
+                              fmt::fmt ts_warnings)
 target_compile_definitions(ts_soak PRIVATE
   TS_SOAK_SERVER_BINARY="$<TARGET_FILE:tunnelsight-server>"
   TS_SOAK_MEMORIAL_BUNDLE="${PROJECT_SOURCE_DIR}/samples/memorial-615b")

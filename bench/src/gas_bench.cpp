@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "table.h"
 #include "ts/core/derivation.h"
 #include "ts/core/dose.h"
@@ -577,13 +579,9 @@ Status RunDose(const FdsData& fds, const FdsTruth& truth, const std::filesystem:
   std::vector<Route> routes;
   for (double x : {3.5, 5.5, 9.5}) {
     Route r;
-    char name[64];
-    std::snprintf(name, sizeof name, "stand x=%.1f 0-120 s", x);
-    r.name = name;
+    r.name = fmt::format("stand x={:.1f} 0-120 s", x);
     r.query.route = {{{x, 0, 0.105}, 0.0}, {{x, 0, 0.105}, 120.0}};
-    char dev[64];
-    std::snprintf(dev, sizeof dev, "FED_x%.4f_y0.2000_z0.1050", x);
-    r.fds_device = dev;
+    r.fds_device = fmt::format("FED_x{:.4f}_y0.2000_z0.1050", x);
     routes.push_back(r);
   }
   {
@@ -649,12 +647,11 @@ Status RunDose(const FdsData& fds, const FdsTruth& truth, const std::filesystem:
       add("calibrated-band-low", band->band->low.fed(), untimed, band->dose.steps.size());
       add("calibrated-band-high", band->band->high.fed(), untimed, band->dose.steps.size());
       add("blend", *blend, t_blend, cal->dose.steps.size());
-      char device[48] = "";
-      if (std::isfinite(fds_fed)) std::snprintf(device, sizeof device, ", FDS's FED device %.4g", fds_fed);
+      const std::string device = std::isfinite(fds_fed) ? fmt::format(", FDS's FED device {:.4g}", fds_fed) : "";
       std::printf("  %-26s %-20s reference FED %.4g, calibrated %.4g (%+.1f %%; band %.4g to %.4g), blend %.4g (%+.1f %%)%s\n",
                   r.name.c_str(), scale.c_str(), ref_fed, cal->dose.total.fed(),
                   100 * (cal->dose.total.fed() - ref_fed) / ref_fed, band->band->low.fed(), band->band->high.fed(),
-                  *blend, 100 * (*blend - ref_fed) / ref_fed, device);
+                  *blend, 100 * (*blend - ref_fed) / ref_fed, device.c_str());
     }
   }
   return Status::Ok();

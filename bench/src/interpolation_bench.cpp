@@ -1,8 +1,9 @@
 #include "interpolation_bench.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <span>
 #include <string>
@@ -35,9 +36,7 @@ struct Score {
   std::string WorstAt(std::span<const core::Vec3> where) const {
     if (!n || worst >= where.size()) return "";
     const core::Vec3& p = where[worst];
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "(%.2f %.2f %.3f) truth %.1f", p.x, p.y, p.z, worst_truth);
-    return buf;
+    return fmt::format("({:.2f} {:.2f} {:.3f}) truth {:.1f}", p.x, p.y, p.z, worst_truth);
   }
 };
 

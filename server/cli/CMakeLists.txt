@@ -18,7 +18,7 @@ add_library(ts_cli_lib STATIC
 )
 target_include_directories(ts_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(ts_cli_lib PUBLIC ts::cmdline ts::import ts::bundle_source ts::store ts::core ts::client ts::json
-                                 PRIVATE ts_warnings)
+                                 PRIVATE fmt::fmt ts_warnings)
 
 add_executable(tunnelsight src/main.cpp)
 target_link_libraries(tunnelsight PRIVATE ts_cli_lib ts_warnings)

@@ -21,7 +21,7 @@ add_library(ts_import
 add_library(ts::import ALIAS ts_import)
 target_include_directories(ts_import PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ts_import PUBLIC ts::core PRIVATE ts::json tomlplusplus::tomlplusplus ts_warnings)
+target_link_libraries(ts_import PUBLIC ts::core PRIVATE ts::json tomlplusplus::tomlplusplus fmt::fmt ts_warnings)
 target_compile_features(ts_import PUBLIC cxx_std_20)
 
 # ts::bundle_source: a bundle read in batches of rows for the store's streamed import

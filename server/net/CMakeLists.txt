@@ -10,5 +10,6 @@ add_library(ts_net
 )
 add_library(ts::net ALIAS ts_net)
 target_include_directories(ts_net PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(ts_net PUBLIC ts::proto ts::auth ts::transport Boost::headers Threads::Threads PRIVATE ts_warnings)
+target_link_libraries(ts_net PUBLIC ts::proto ts::auth ts::transport Boost::headers Threads::Threads
+                             PRIVATE fmt::fmt ts_warnings)
 target_compile_features(ts_net PUBLIC cxx_std_20)

@@ -18,5 +18,5 @@ add_library(ts::stream ALIAS ts_stream)
 target_include_directories(ts_stream PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(ts_stream
   PUBLIC ts::service ts::net ts::core ts::proto ts::auth ts::work Threads::Threads
-  PRIVATE ts_warnings)
+  PRIVATE fmt::fmt ts_warnings)
 target_compile_features(ts_stream PUBLIC cxx_std_20)

@@ -1,8 +1,8 @@
 #include "faulty_client_support.h"
 
+#include <fmt/format.h>
 #include <sys/resource.h>
 
-#include <cstdio>
 #include <cstring>
 
 #include "stream_support.h"
@@ -127,10 +127,6 @@ Result<int> WellBehavedClient::WaitForConnectionsAtMost(int at_most, std::chrono
   }
 }
 
-std::string Mib(std::size_t bytes) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f MiB", static_cast<double>(bytes) / (1 << 20));
-  return buf;
-}
+std::string Mib(std::size_t bytes) { return fmt::format("{:.1f} MiB", static_cast<double>(bytes) / (1 << 20)); }
 
 }  // namespace ts::testing

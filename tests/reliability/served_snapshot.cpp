@@ -1,17 +1,14 @@
 #include "served_snapshot.h"
 
-#include <cstdio>
+#include <fmt/format.h>
+
 #include <set>
 #include <sstream>
 
 namespace ts::testing {
 namespace {
 
-std::string Num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string Num(double v) { return fmt::format("{:.17g}", v); }
 
 void WriteMetadata(const client::ExperimentMetadata& m, std::ostringstream& out) {
   const std::string p = "info " + m.name + " ";

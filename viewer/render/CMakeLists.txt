@@ -30,7 +30,7 @@ add_library(ts::render ALIAS ts_render)
 target_include_directories(ts_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/gl)
 target_compile_features(ts_render PUBLIC cxx_std_20)
-target_link_libraries(ts_render PUBLIC ts::base glm::glm PRIVATE OpenGL::GL ts::shaders ts_warnings)
+target_link_libraries(ts_render PUBLIC ts::base glm::glm PRIVATE OpenGL::GL ts::shaders fmt::fmt ts_warnings)
 
 # tunnelsight-image-diff: mean and largest pixel difference of two renders of a frame (the fast
 # path against --quality full, docs/bench/viewer-frame-rate.md).

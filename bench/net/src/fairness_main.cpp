@@ -10,7 +10,6 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -20,6 +19,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "bench_flags.h"
 #include "latency.h"
@@ -104,10 +104,8 @@ Phase ProbePhase(client::Client& c, pid_t server, const std::string& experiment,
 }
 
 std::string Row(const std::string& phase, const LatencyStats& s, double cores) {
-  char line[256];
-  std::snprintf(line, sizeof line, "| %s | %zu | %.2f | %.2f | %.2f | %zu | %.2f |\n", phase.c_str(), s.samples,
-                s.p50_ms, s.p99_ms, s.max_ms, s.failures, cores);
-  return line;
+  return fmt::format("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {} | {:.2f} |\n", phase, s.samples, s.p50_ms, s.p99_ms,
+                     s.max_ms, s.failures, cores);
 }
 
 Status Run(const Args& args) {

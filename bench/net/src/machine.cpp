@@ -1,9 +1,9 @@
 #include "machine.h"
 
+#include <fmt/format.h>
 #include <sys/utsname.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <sstream>
@@ -36,9 +36,7 @@ MachineInfo DescribeMachine() {
   std::istringstream kib(FieldOf("/proc/meminfo", "MemTotal", ':'));
   double total = 0;
   if (kib >> total) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f GiB", total / (1024.0 * 1024.0));
-    m.memory = text;
+    m.memory = fmt::format("{:.1f} GiB", total / (1024.0 * 1024.0));
   } else {
     m.memory = "?";
   }

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "bench_flags.h"
 #include "cpu_meter.h"
@@ -201,10 +202,8 @@ Result<Round> MeasureRound(const BenchResults& r, const ServerProcess& s, int cl
 // (or child sender) and of this process, and each per gigabyte.
 std::string Gbps(const Throughput& t) {
   const double gb = t.BytesPerSecond() / 1e9;
-  char text[128];
-  std::snprintf(text, sizeof text, "%5.2f GB/s (cpu %.2f + %.2f, %.3f + %.3f core-s/GB)", gb, t.cpu.server_cores,
-                t.cpu.bench_cores, gb > 0 ? t.cpu.server_cores / gb : 0.0, gb > 0 ? t.cpu.bench_cores / gb : 0.0);
-  return text;
+  return fmt::format("{:>5.2f} GB/s (cpu {:.2f} + {:.2f}, {:.3f} + {:.3f} core-s/GB)", gb, t.cpu.server_cores,
+                     t.cpu.bench_cores, gb > 0 ? t.cpu.server_cores / gb : 0.0, gb > 0 ? t.cpu.bench_cores / gb : 0.0);
 }
 
 // --only N: the raw baselines and N skimming clients, side by side, `repeat` times; with the raw

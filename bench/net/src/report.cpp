@@ -1,7 +1,8 @@
 #include "report.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
-#include <cstdio>
 #include <sstream>
 
 #include "skim_decoder.h"
@@ -10,11 +11,7 @@
 namespace ts::bench {
 namespace {
 
-std::string Fixed(double v, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
+std::string Fixed(double v, int digits) { return fmt::format("{:.{}f}", v, digits); }
 
 std::string GBs(double bytes_per_s) { return Fixed(bytes_per_s / 1e9, 2) + " GB/s"; }
 std::string Gbit(double bytes_per_s) { return Fixed(bytes_per_s * 8 / 1e9, 1) + " Gbit/s"; }

@@ -1,20 +1,16 @@
 #include "soak_flags.h"
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include <cmath>
-#include <cstdio>
 
 #include "ts/cmdline/values.h"
 
 namespace ts::soak {
 namespace {
 
-std::string From(double lo, double hi) {
-  char text[64];
-  std::snprintf(text, sizeof text, "a number from %g to %g", lo, hi);
-  return text;
-}
+std::string From(double lo, double hi) { return fmt::format("a number from {:g} to {:g}", lo, hi); }
 
 // A number from `lo` to `hi`, kept as `convert` makes it (the flags keep whole units).
 template <typename T, typename Convert>

@@ -4,8 +4,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 
 namespace ts::auth {
@@ -28,11 +29,7 @@ std::vector<std::string_view> Words(std::string_view line) {
   return words;
 }
 
-std::string Octal(unsigned mode) {
-  char text[8];
-  std::snprintf(text, sizeof text, "%04o", mode & 07777u);
-  return text;
-}
+std::string Octal(unsigned mode) { return fmt::format("{:04o}", mode & 07777u); }
 
 // Checks one token; the reason it is unusable, or "".
 std::string TokenProblem(std::string_view token) {

@@ -1,14 +1,16 @@
 #include "catalog_output.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 
 #include "json_text.h"
 #include "json_values.h"
 #include "text_format.h"
 #include "ts/json.h"
+#include "ts/text_pad.h"
 
 namespace ts::cli {
 namespace {
@@ -177,14 +179,11 @@ void WriteInfoText(const ExperimentDescription& d, std::ostream& out) {
     out << "\n";
   }
   CalibrationText(d.calibration, out);
-  char line[256];
-  std::snprintf(line, sizeof line, "  %-20s %-18s %-22s %9s %9s %9s %8s\n", "ID", "KIND", "QUANTITY", "X_M", "Y_M",
-                "Z_M", "SAMPLES");
-  out << line;
+  out << fmt::format("  {:<20} {:<18} {:<22} {:>9} {:>9} {:>9} {:>8}\n", "ID", "KIND", "QUANTITY", "X_M", "Y_M", "Z_M",
+                     "SAMPLES");
   for (const auto& s : d.sensors) {
-    std::snprintf(line, sizeof line, "  %-20s %-18s %-22s %9.3f %9.3f %9.3f %8zu\n", s.id.c_str(), s.kind.c_str(),
-                  s.quantity.c_str(), s.position.x, s.position.y, s.position.z, s.sample_count);
-    out << line;
+    out << fmt::format("  {} {} {} {:>9.3f} {:>9.3f} {:>9.3f} {:>8}\n", PadRight(s.id, 20), PadRight(s.kind, 18),
+                       PadRight(s.quantity, 22), s.position.x, s.position.y, s.position.z, s.sample_count);
   }
 }
 
@@ -202,14 +201,10 @@ void PrintList(const std::vector<store::ExperimentSummary>& list, const std::str
     out << "no experiments " << where << "\n";
     return;
   }
-  char line[512];
-  std::snprintf(line, sizeof line, "%-28s %-6s %8s %10s %10s  %s\n", "NAME", "SCALE", "SENSORS", "START_S", "END_S",
-                "TITLE");
-  out << line;
+  out << fmt::format("{:<28} {:<6} {:>8} {:>10} {:>10}  {}\n", "NAME", "SCALE", "SENSORS", "START_S", "END_S", "TITLE");
   for (const auto& e : list) {
-    std::snprintf(line, sizeof line, "%-28s %-6s %8d %10.1f %10.1f  %s\n", e.name.c_str(), e.scale.c_str(),
-                  e.sensor_count, e.start_time_s, e.end_time_s, e.title.c_str());
-    out << line;
+    out << fmt::format("{} {} {:>8} {:>10.1f} {:>10.1f}  {}\n", PadRight(e.name, 28), PadRight(e.scale, 6),
+                       e.sensor_count, e.start_time_s, e.end_time_s, e.title);
   }
 }
 

@@ -1,14 +1,16 @@
 #include "science_output.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "json_text.h"
 #include "json_values.h"
 #include "text_format.h"
 #include "ts/json.h"
+#include "ts/text_pad.h"
 
 namespace ts::cli {
 
@@ -37,22 +39,13 @@ void PrintProbe(const ProbeQuestion& q, const ProbeAnswer& answer, bool json, st
     return;
   }
   out << q.experiment << " at t = " << Fixed(q.t_s, 1) << " s\n";
-  char cell[64];
-  std::snprintf(cell, sizeof cell, "%10s %8s %8s", "X_M", "Y_M", "Z_M");
-  out << cell;
-  for (Field f : q.fields) {
-    const std::string head = std::string(core::FieldName(f)) + " [" + std::string(core::FieldUnit(f)) + "]";
-    std::snprintf(cell, sizeof cell, " %18s", head.c_str());
-    out << cell;
-  }
+  out << fmt::format("{:>10} {:>8} {:>8}", "X_M", "Y_M", "Z_M");
+  for (Field f : q.fields)
+    out << " " << PadLeft(std::string(core::FieldName(f)) + " [" + std::string(core::FieldUnit(f)) + "]", 18);
   out << "\n";
   for (std::size_t p = 0; p < q.points.size(); ++p) {
-    std::snprintf(cell, sizeof cell, "%10.2f %8.2f %8.2f", q.points[p].x, q.points[p].y, q.points[p].z);
-    out << cell;
-    for (std::size_t f = 0; f < q.fields.size(); ++f) {
-      std::snprintf(cell, sizeof cell, " %18.4f", values[f][p]);
-      out << cell;
-    }
+    out << fmt::format("{:>10.2f} {:>8.2f} {:>8.2f}", q.points[p].x, q.points[p].y, q.points[p].z);
+    for (std::size_t f = 0; f < q.fields.size(); ++f) out << fmt::format(" {:>18.4f}", values[f][p]);
     out << "\n";
   }
   out << "sources:";
@@ -156,20 +149,17 @@ void PrintDose(const DoseQuestion& q, const core::DoseAnswer& answer, bool json,
     out << "  earliest FED 0.3: " << when(b.earliest_fed_0_3) << "; earliest FED 1.0: " << when(b.earliest_fed_1)
         << "\n";
   }
-  char row[256];
-  std::snprintf(row, sizeof row, "  %9s %8s %6s %6s %8s %6s %8s %6s %8s %8s\n", "T_S", "X_M", "Y_M", "Z_M", "TEMP_C",
-                "O2_%", "CO_PPM", "CO2_%", "VIS_M", "FED");
-  out << row;
+  out << fmt::format("  {:>9} {:>8} {:>6} {:>6} {:>8} {:>6} {:>8} {:>6} {:>8} {:>8}\n", "T_S", "X_M", "Y_M", "Z_M",
+                     "TEMP_C", "O2_%", "CO_PPM", "CO2_%", "VIS_M", "FED");
   // A readable table: about 25 rows spread over the walk, and the last step (--json has every step).
   const std::size_t every = std::max<std::size_t>(1, d.steps.size() / 25);
   for (std::size_t i = 0; i < d.steps.size(); ++i) {
     if (i % every != 0 && i + 1 != d.steps.size()) continue;
     const auto& s = d.steps[i];
     const auto& c = s.conditions;
-    std::snprintf(row, sizeof row, "  %9.1f %8.2f %6.2f %6.2f %8.1f %6.2f %8.1f %6.2f %8.2f %8.4f\n", s.at.time_s,
-                  s.at.position.x, s.at.position.y, s.at.position.z, c.temperature_c, c.o2_pct, c.co_ppm, c.co2_pct,
-                  c.visibility_m, s.dose.fed());
-    out << row;
+    out << fmt::format("  {:>9.1f} {:>8.2f} {:>6.2f} {:>6.2f} {:>8.1f} {:>6.2f} {:>8.1f} {:>6.2f} {:>8.2f} {:>8.4f}\n",
+                       s.at.time_s, s.at.position.x, s.at.position.y, s.at.position.z, c.temperature_c, c.o2_pct,
+                       c.co_ppm, c.co2_pct, c.visibility_m, s.dose.fed());
   }
 }
 
@@ -203,15 +193,12 @@ void PrintSweep(const SweepQuestion& q, const core::SweepAnswer& sweep, bool jso
         << (sweep.latest_safe_start_high_s ? "t = " + Fixed(*sweep.latest_safe_start_high_s, 1) + " s"
                                            : std::string("none"))
         << "\n";
-  char row[160];
-  std::snprintf(row, sizeof row, "  %10s %14s %14s %16s %16s\n", "START_S", "T_FED_0_3_S", "T_FED_1_S",
-                "EARLIEST_0_3_S", "EARLIEST_1_S");
-  out << row;
+  out << fmt::format("  {:>10} {:>14} {:>14} {:>16} {:>16}\n", "START_S", "T_FED_0_3_S", "T_FED_1_S",
+                     "EARLIEST_0_3_S", "EARLIEST_1_S");
   auto cell = [](const std::optional<double>& v) { return v ? Fixed(*v, 1) : std::string("-"); };
   for (const auto& d : sweep.departures) {
-    std::snprintf(row, sizeof row, "  %10.1f %14s %14s %16s %16s\n", d.start_s, cell(d.t_fed_0_3_s).c_str(),
-                  cell(d.t_fed_1_s).c_str(), cell(d.earliest_t_fed_0_3_s).c_str(), cell(d.earliest_t_fed_1_s).c_str());
-    out << row;
+    out << fmt::format("  {:>10.1f} {:>14} {:>14} {:>16} {:>16}\n", d.start_s, cell(d.t_fed_0_3_s),
+                       cell(d.t_fed_1_s), cell(d.earliest_t_fed_0_3_s), cell(d.earliest_t_fed_1_s));
   }
 }
 
@@ -233,12 +220,9 @@ void PrintSeries(const SeriesQuestion& q, const core::Sensor& s, bool json, std:
   out << q.experiment << " " << s.id << ": " << core::KindName(s.kind) << ", " << core::QuantityName(s.quantity) << " ["
       << core::UnitOf(s.quantity) << "] at (" << Fixed(s.position.x, 2) << ", " << Fixed(s.position.y, 2) << ", "
       << Fixed(s.position.z, 2) << "), " << s.series.values.size() << " samples (" << missing << " missing)\n";
-  char row[96];
-  std::snprintf(row, sizeof row, "  %10s %14s\n", "T_S", "VALUE");
-  out << row;
+  out << fmt::format("  {:>10} {:>14}\n", "T_S", "VALUE");
   for (std::size_t i = 0; i < s.series.times_s.size() && i < s.series.values.size(); ++i) {
-    std::snprintf(row, sizeof row, "  %10.2f %14s\n", s.series.times_s[i], Fixed(s.series.values[i], 4).c_str());
-    out << row;
+    out << fmt::format("  {:>10.2f} {:>14}\n", s.series.times_s[i], Fixed(s.series.values[i], 4));
   }
 }
 

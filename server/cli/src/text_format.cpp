@@ -1,15 +1,14 @@
 #include "text_format.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
-#include <cstdio>
 
 namespace ts::cli {
 
 std::string Fixed(double v, int decimals) {
   if (!std::isfinite(v)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
+  return fmt::format("{:.{}f}", v, decimals);
 }
 
 }  // namespace ts::cli

@@ -1,8 +1,8 @@
 #include "ts/core/trend_interpolation.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 #include "interpolation_input.h"
@@ -30,11 +30,14 @@ double McCaffrey(double s_star) {
   return 22.3 * std::pow(s_star, -5.0 / 3.0);
 }
 
-std::string At(const Vec3& p) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.3g %.3g %.3g)", p.x, p.y, p.z);
-  return buf;
+// Three significant digits, as printf's "%.3g" writes them (std::to_chars with a precision is
+// specified to match it): the pure core takes no formatting library for one message.
+std::string Short3(double v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 3).ptr);
 }
+
+std::string At(const Vec3& p) { return "(" + Short3(p.x) + " " + Short3(p.y) + " " + Short3(p.z) + ")"; }
 
 // Index range [first, last] of the grid points along one axis within [lo, hi]; empty when first > last.
 std::pair<int, int> AxisRange(double origin, double spacing, int n, double lo, double hi) {

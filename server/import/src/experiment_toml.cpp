@@ -2,10 +2,12 @@
 
 #include <toml++/toml.h>
 
+#include <fmt/format.h>
+
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <optional>
+#include <sstream>
 #include <tuple>
 #include <utility>
 
@@ -185,10 +187,10 @@ class InfoReader {
     const core::Vec3& s = fire.size_m;
     if (c.x - s.x / 2 < -kEps || c.x + s.x / 2 > tunnel.length_m + kEps || c.y - s.y / 2 < -tunnel.width_m / 2 - kEps ||
         c.y + s.y / 2 > tunnel.width_m / 2 + kEps || c.z < -kEps || c.z + s.z > tunnel.height_m + kEps) {
-      char box[200];
-      std::snprintf(box, sizeof box, "box (centre of base %g,%g,%g, size %g x %g x %g m) is not inside the tunnel", c.x,
-                    c.y, c.z, s.x, s.y, s.z);
-      return Error(t, "fire", "x_m/y_m/z_m/size_m", box);
+      return Error(t, "fire", "x_m/y_m/z_m/size_m",
+                   fmt::format("box (centre of base {:g},{:g},{:g}, size {:g} x {:g} x {:g} m) is not inside the "
+                               "tunnel",
+                               c.x, c.y, c.z, s.x, s.y, s.z));
     }
     return Status::Ok();
   }
@@ -262,44 +264,12 @@ class InfoReader {
   std::filesystem::path path_;
 };
 
-// A TOML basic string: quotes, backslashes and control characters escaped.
+// A TOML basic string: quotes, backslashes and control characters escaped, by toml++'s own writer
+// (UTF-8 kept as it is; a byte that is not UTF-8 written as \u00XX).
 std::string TomlString(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\b':
-        out += "\\b";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\f':
-        out += "\\f";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04X", static_cast<unsigned>(static_cast<unsigned char>(c)));
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  out += '"';
-  return out;
+  std::ostringstream out;
+  out << toml::toml_formatter{toml::value<std::string>{std::string(s)}, toml::format_flags::allow_unicode_strings};
+  return std::move(out).str();
 }
 
 std::string TomlKey(std::string_view key) {

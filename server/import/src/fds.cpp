@@ -1,10 +1,11 @@
 #include "ts/import/fds.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
 #include <set>
@@ -98,11 +99,7 @@ std::string ListSome(const std::vector<std::string>& items) {
 }
 
 // Six significant digits, for notes meant for people.
-std::string Short(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string Short(double v) { return fmt::format("{:.6g}", v); }
 
 std::string DeriveName(std::string_view chid) {
   std::string out;

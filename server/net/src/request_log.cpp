@@ -1,7 +1,10 @@
 #include "ts/net/request_log.h"
 
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <ctime>
+#include <iterator>
 #include <mutex>
 
 namespace ts::net {
@@ -17,10 +20,8 @@ std::string Timestamp(std::chrono::system_clock::time_point at) {
   const std::time_t secs = static_cast<std::time_t>(ms / 1000);
   std::tm utc{};
   gmtime_r(&secs, &utc);
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday,
-                utc.tm_hour, utc.tm_min, utc.tm_sec, static_cast<int>(ms % 1000));
-  return buf;
+  return fmt::format("{:04}-{:02}-{:02}T{:02}:{:02}:{:02}.{:03}Z", utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday,
+                     utc.tm_hour, utc.tm_min, utc.tm_sec, static_cast<int>(ms % 1000));
 }
 
 }  // namespace
@@ -42,9 +43,7 @@ std::string LogValue(std::string_view value) {
       out += '\\';
       out += c;
     } else if (u < 0x20 || u == 0x7f) {
-      char hex[5];
-      std::snprintf(hex, sizeof hex, "\\x%02x", u);
-      out += hex;
+      fmt::format_to(std::back_inserter(out), "\\x{:02x}", u);
     } else {
       out += c;
     }
@@ -53,10 +52,8 @@ std::string LogValue(std::string_view value) {
 }
 
 std::string FormatRequestLog(const RequestLogEntry& e) {
-  char duration[32];
-  std::snprintf(duration, sizeof duration, "%.1f", e.duration_ms);
-  return "ts=" + Timestamp(e.at) + " client=" + LogValue(e.client) + " kind=" + LogValue(e.kind) +
-         " experiment=" + LogValue(e.experiment) + " duration_ms=" + duration + " outcome=" + LogValue(e.outcome);
+  return fmt::format("ts={} client={} kind={} experiment={} duration_ms={:.1f} outcome={}", Timestamp(e.at),
+                     LogValue(e.client), LogValue(e.kind), LogValue(e.experiment), e.duration_ms, LogValue(e.outcome));
 }
 
 LogSink StderrLogSink() {

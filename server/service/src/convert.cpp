@@ -1,9 +1,10 @@
 #include "ts/service/convert.h"
 
+#include <fmt/format.h>
+
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 
 #include "ts/core/derivation.h"
@@ -152,11 +153,7 @@ v1::GetMetadataReply ToMetadataReply(const core::Experiment& experiment, const c
 namespace {
 
 // A whole count held in a double, written without exponent or decimals ("6000000").
-std::string FormatCount(double n) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.0f", n);
-  return text;
-}
+std::string FormatCount(double n) { return fmt::format("{:.0f}", n); }
 
 }  // namespace
 

@@ -1,8 +1,9 @@
 #include "ts/stream/scene_spec.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 #include <utility>
 
@@ -21,11 +22,7 @@ RequestError Invalid(std::string message, std::string field) {
   return {Status::InvalidArgument(std::move(message)), std::move(field)};
 }
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+std::string Num(double v) { return fmt::format("{:g}", v); }
 
 bool Finite(const v1::Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 

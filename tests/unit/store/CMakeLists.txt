@@ -9,4 +9,4 @@ ts_add_test_binary(store_tests LABEL unit
     list_delete_test.cpp
     concurrency_test.cpp
     store_faults_test.cpp
-  LIBS ts::store ts_test_support SQLite::SQLite3)
+  LIBS ts::store ts_test_support SQLite::SQLite3 fmt::fmt)

@@ -1,10 +1,10 @@
 #include "store_test_support.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -29,20 +29,10 @@ std::string CellText(sqlite3_stmt* stmt, int col) {
   switch (sqlite3_column_type(stmt, col)) {
     case SQLITE_NULL: return "NULL";
     case SQLITE_INTEGER: return std::to_string(sqlite3_column_int64(stmt, col));
-    case SQLITE_FLOAT: {
-      char buf[40];
-      std::snprintf(buf, sizeof buf, "%.17g", sqlite3_column_double(stmt, col));
-      return buf;
-    }
+    case SQLITE_FLOAT: return fmt::format("{:.17g}", sqlite3_column_double(stmt, col));
     case SQLITE_BLOB: {
       const auto* p = static_cast<const unsigned char*>(sqlite3_column_blob(stmt, col));
-      std::string hex = "x'";
-      for (int i = 0; i < sqlite3_column_bytes(stmt, col); ++i) {
-        char buf[3];
-        std::snprintf(buf, sizeof buf, "%02x", p[i]);
-        hex += buf;
-      }
-      return hex + "'";
+      return fmt::format("x'{:02x}'", fmt::join(p, p + sqlite3_column_bytes(stmt, col), ""));
     }
     default:
       return "'" + std::string(reinterpret_cast<const char*>(sqlite3_column_text(stmt, col))) + "'";

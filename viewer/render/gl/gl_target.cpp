@@ -1,6 +1,7 @@
 #include "gl_target.h"
 
-#include <cstdio>
+#include <fmt/format.h>
+
 #include <string>
 
 namespace ts::render::gl {
@@ -34,9 +35,7 @@ Result<std::unique_ptr<GlTarget>> GlTarget::Create(int width, int height) {
   const GLenum complete = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (complete != GL_FRAMEBUFFER_COMPLETE) {
-    char code[16];
-    std::snprintf(code, sizeof code, "0x%04x", complete);
-    return Status::Unavailable(std::string("framebuffer incomplete (status ") + code + ")");
+    return Status::Unavailable(fmt::format("framebuffer incomplete (status 0x{:04x})", complete));
   }
   if (std::string errors = TakeGlErrors(); !errors.empty()) {
     return Status::Internal("creating a render target: GL error " + errors);

@@ -1,8 +1,9 @@
 #include "ts/render/colour_map.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace ts::render {
 
@@ -85,9 +86,7 @@ ColourBar MakeColourBar(std::string_view field, const FieldScale& scale, int swa
     bar.swatches.push_back(MapColour(scale.scale, static_cast<float>(i) / static_cast<float>(swatch_count - 1)));
   }
   for (float v : NiceTicks(scale.lo, scale.hi, max_ticks)) {
-    char label[32];
-    std::snprintf(label, sizeof label, "%g", static_cast<double>(v));
-    bar.ticks.push_back({v, NormaliseToRange(v, scale.lo, scale.hi), label});
+    bar.ticks.push_back({v, NormaliseToRange(v, scale.lo, scale.hi), fmt::format("{:g}", static_cast<double>(v))});
   }
   return bar;
 }

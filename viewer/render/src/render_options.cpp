@@ -1,14 +1,12 @@
 #include "ts/render/render_options.h"
 
-#include <cstdio>
+#include <fmt/format.h>
 
 namespace ts::render {
 
 std::string ViewLabel(const RenderOptions& options) {
   if (!options.analysis) return "realistic view (smoke as measured)";
-  char text[64];
-  std::snprintf(text, sizeof text, "analysis view: smoke thinned x%.2f", options.analysis_thinning);
-  return text;
+  return fmt::format("analysis view: smoke thinned x{:.2f}", options.analysis_thinning);
 }
 
 }  // namespace ts::render

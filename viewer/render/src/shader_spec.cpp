@@ -1,7 +1,9 @@
 #include "ts/render/shader_spec.h"
 
+#include <fmt/format.h>
+
 #include <array>
-#include <cstdio>
+#include <iterator>
 #include <string>
 
 #include "shaders.h"
@@ -160,9 +162,7 @@ std::string NumberSourceLines(std::string_view source) {
     std::size_t end = source.find('\n', start);
     if (end == std::string_view::npos) end = source.size();
     if (start == source.size() && end == start) break;  // no empty line after a final newline
-    char number[16];
-    std::snprintf(number, sizeof number, "%4d | ", line++);
-    out += number;
+    fmt::format_to(std::back_inserter(out), "{:4} | ", line++);
     out.append(source.substr(start, end - start));
     out += '\n';
     start = end + 1;
