@@ -30,6 +30,7 @@ target_link_libraries(ts_viewer_sensors PUBLIC ts::base ts::render ts_viewer_lib
                                         PRIVATE PkgConfig::IMGUI fmt::fmt ts_warnings)
 
 add_executable(tunnelsight-viewer main.cpp gl_context.cpp offscreen.cpp hud.cpp effects_panel.cpp window_app.cpp
+                                  window_input.cpp window_viewpoints.cpp
                                   wall_app.cpp viewpoint_panel.cpp panel_place.cpp panels.cpp
                                   offscreen_panels.cpp)
 target_link_libraries(tunnelsight-viewer PRIVATE ts_viewer_lib ts_viewer_sensors ts::render glfw PkgConfig::IMGUI PkgConfig::STB

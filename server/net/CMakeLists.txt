@@ -5,6 +5,7 @@
 add_library(ts_net
   src/request_log.cpp
   src/session.cpp
+  src/session_writer.cpp
   src/connection_registry.cpp
   src/listener.cpp
 )

@@ -35,6 +35,10 @@
 // other one (a reply, a prompt push). The write queues are therefore guarded by a mutex
 // (write_mu_), never held while calling out.
 //
+// Code: the handshake, reads, dispatch, timers and the close are session.cpp; the write path (reply
+// queueing, flow control, pushes, the write loop) is session_writer.cpp. One class: both halves
+// share the strand, the socket and the lifetime that every pending operation holds.
+//
 // Thread-safety: Start, Drain and Stop may be called from any thread; the write path runs on either
 // lane's strand under write_mu_; the rest runs on the strand.
 // Lifetime: held by shared_ptr; every pending operation and every outstanding `done` callback keeps
@@ -149,17 +153,41 @@ class Session : public std::enable_shared_from_this<Session> {
     PushCallback done;
   };
 
+  // The handshake, reads, dispatch, timers and the close: session.cpp, on the strand.
   void OpenBulkLane();
   void Pump();
   void Handle(v1::Envelope message);
   void Greet(const v1::Envelope& message);
   void Dispatch(v1::Envelope message);
-  void OnReply(std::uint64_t id, std::string frame);
   // Charges inbound_budget with what the decoder holds now (beyond kFreeInboundBytes) and keeps the
   // message deadline; false when the connection was refused (an error is queued, the close begun).
   bool AccountInbound();
   void ReleaseInbound();
   void OnMessageTimer();
+  void DoRead();
+  // While reading is paused: notices the client's end of stream or reset without reading its bytes.
+  void WatchForClose();
+  void OnWatch(const boost::system::error_code& ec);
+  void ExpectTls();
+  void RefusePlainText();
+  static constexpr unsigned char kTlsHandshakeRecord = 22;
+  void OnRead(const boost::system::error_code& ec, std::size_t n);
+  void ArmTimer(std::chrono::milliseconds after);
+  void OnTimer();
+  void BeginClose(std::string reason);
+  void MaybeFinishClose();
+  void CloseNow();
+  void Touch() { last_activity_.store(std::chrono::steady_clock::now().time_since_epoch().count()); }
+  std::chrono::steady_clock::time_point LastActivity() const {
+    return std::chrono::steady_clock::time_point(std::chrono::steady_clock::duration(last_activity_.load()));
+  }
+  void Log(std::string kind, std::string experiment, double duration_ms, std::string outcome) const;
+
+  // The write path: session_writer.cpp. Reply queueing and flow control:
+  // The PushChannel a handler gets: holds `session` weakly.
+  static std::shared_ptr<PushChannel> MakeChannel(const std::shared_ptr<Session>& session);
+  // A computed reply back on the strand: queued, or refused (an ErrorReply) when it would pass a limit.
+  void OnReply(std::uint64_t id, std::string frame);
   // Removes `bytes` of replies from queued_bytes_ and outbound_budget. Under write_mu_.
   void ReleaseQueuedLocked(std::size_t bytes);
   // Frames `reply` and queues it, logging it as the answer to a `kind` message.
@@ -170,15 +198,11 @@ class Session : public std::enable_shared_from_this<Session> {
   void QueuePush(PendingPush push);
   // Stops taking pushes and drops those queued (told kDropped). On the strand.
   void DropPushes();
-  void DoRead();
-  // While reading is paused: notices the client's end of stream or reset without reading its bytes.
-  void WatchForClose();
-  void OnWatch(const boost::system::error_code& ec);
-  void ExpectTls();
-  void RefusePlainText();
-  static constexpr unsigned char kTlsHandshakeRecord = 22;
-  void OnRead(const boost::system::error_code& ec, std::size_t n);
-  // The write path. Each runs on the strand of `here` (Kick posts there first when needed).
+  // Room for another request: replies queued or in service below send_queue_limit, bytes below
+  // max_queued_bytes. Reading pauses without it.
+  bool HasRoom() const;
+  bool Writing() const;
+  // The write loop. Each runs on the strand of `here` (Kick posts there first when needed).
   void Kick(Lane lane);
   // Books the next write if none is in flight and starts it when it belongs to `here`, or asks the
   // other lane to; returns the booked push's `started`, for the caller to tell outside the lock.
@@ -187,18 +211,6 @@ class Session : public std::enable_shared_from_this<Session> {
   void BookWriteLocked(Lane lane, PushStarted& started);
   void StartWrite(Lane lane);
   void OnWrite(Lane lane, const boost::system::error_code& ec);
-  bool Writing() const;
-  void ArmTimer(std::chrono::milliseconds after);
-  void OnTimer();
-  void BeginClose(std::string reason);
-  void MaybeFinishClose();
-  void CloseNow();
-  bool HasRoom() const;
-  void Touch() { last_activity_.store(std::chrono::steady_clock::now().time_since_epoch().count()); }
-  std::chrono::steady_clock::time_point LastActivity() const {
-    return std::chrono::steady_clock::time_point(std::chrono::steady_clock::duration(last_activity_.load()));
-  }
-  void Log(std::string kind, std::string experiment, double duration_ms, std::string outcome) const;
 
   transport::AnyStream stream_;
   // The bulk lane's descriptor of the same socket (SessionOptions::bulk_io), on a strand of that
