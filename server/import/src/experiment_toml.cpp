@@ -6,6 +6,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <iterator>
 #include <optional>
 #include <sstream>
 #include <tuple>
@@ -27,10 +28,7 @@ std::string OneLine(std::string_view text) {
     } else if (c == '\r') {
       out += "\\r";
     } else if (static_cast<unsigned char>(c) < 0x20) {
-      static constexpr char kHex[] = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[(c >> 4) & 0xf];
-      out += kHex[c & 0xf];
+      fmt::format_to(std::back_inserter(out), "\\x{:02x}", static_cast<unsigned char>(c));
     } else {
       out += c;
     }
