@@ -229,8 +229,8 @@ Status RecordTour(Session& session, const ViewerOptions& options, const Tour& to
     if (terminal || tenth != last_tenth) {
       last_tenth = tenth;
       progress << (terminal ? "\r" : "")
-               << fmt::format("recording {}: frame {}/{} ({:3}%), t = {:.1f} s", out, i + 1, n, (i + 1) * 100 / n,
-                              pose.t_s)
+               << fmt::format("recording {}: frame {}/{} ({:3}%), t = {:.1f} s", out.string(), i + 1, n,
+                              (i + 1) * 100 / n, pose.t_s)
                << (terminal ? "" : "\n") << std::flush;
     }
   }
