@@ -8,9 +8,9 @@ target_compile_definitions(cli_tests PRIVATE TS_CLI_BIN="$<TARGET_FILE:tunnelsig
                                              TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>")
 add_dependencies(cli_tests tunnelsight tunnelsight-server)
 
-# The CLI's own units, without the binary: the --json text.
+# The CLI's own units, without the binary: the --json text, the readable tables' numbers and columns.
 ts_add_test_binary(cli_unit_tests LABEL unit
-  SOURCES json_text_test.cpp
+  SOURCES json_text_test.cpp text_format_test.cpp
   LIBS ts_cli_lib)
 
 # The command line parsed in-process: what goes where, the usage errors' words.
