@@ -1,18 +1,20 @@
 #include "ts/core/query_checks.h"
 
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 
 namespace ts::core {
 namespace {
 
 bool Finite(const Vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
-std::string Show(const Vec3& p) {
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "(%g, %g, %g)", p.x, p.y, p.z);
-  return buf;
+// As printf's "%g" writes it (std::to_chars with a precision is specified to match).
+std::string G(double v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6).ptr);
 }
+
+std::string Show(const Vec3& p) { return "(" + G(p.x) + ", " + G(p.y) + ", " + G(p.z) + ")"; }
 
 Status Invalid(std::string message, std::string_view field) {
   return Status::InvalidArgument(std::move(message), std::string(field));

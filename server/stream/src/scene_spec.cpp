@@ -1,8 +1,9 @@
 #include "ts/stream/scene_spec.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 #include <utility>
 
@@ -14,11 +15,7 @@ constexpr double kSlackM = 1e-6;
 // Room in a keyframe message for everything but the values: header, grid, clock, field names.
 constexpr std::size_t kKeyframeOverheadBytes = 4096;
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+std::string Num(double v) { return fmt::format("{:g}", v); }
 
 bool Finite(const v1::Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 
