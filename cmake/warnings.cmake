@@ -8,6 +8,11 @@ target_compile_options(ts_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(ts_warnings INTERFACE -Wno-restrict)
 endif()
+# Clang checks the locking that base/include/ts/mutex.h's annotations (GUARDED_BY, REQUIRES, ...)
+# describe; GCC has no such analysis and the macros are empty there.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  target_compile_options(ts_warnings INTERFACE -Wthread-safety)
+endif()
 if(TS_WARNINGS_AS_ERRORS)
   target_compile_options(ts_warnings INTERFACE -Werror)
 endif()

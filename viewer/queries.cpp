@@ -7,7 +7,7 @@ QueryWorker::QueryWorker(std::string host, std::uint16_t port, client::TlsOption
 
 QueryWorker::~QueryWorker() {
   {
-    std::lock_guard lock(mutex_);
+    ts::MutexLock lock(mutex_);
     stop_ = true;
   }
   changed_.notify_all();
@@ -18,7 +18,7 @@ template <typename Request>
 std::uint64_t QueryWorker::Post(std::optional<Request>& slot, std::uint64_t& serial, Request request) {
   std::uint64_t posted = 0;
   {
-    std::lock_guard lock(mutex_);
+    ts::MutexLock lock(mutex_);
     slot = std::move(request);
     posted = ++serial;
   }
@@ -35,24 +35,24 @@ std::uint64_t QueryWorker::AskDose(client::DoseRequest request) {
 }
 
 std::optional<VisibilityAnswer> QueryWorker::visibility() const {
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   return visibility_;
 }
 
 std::optional<DoseAnswer> QueryWorker::dose() const {
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   return dose_;
 }
 
 bool QueryWorker::dose_pending() const {
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   return next_dose_.has_value() || dose_running_;
 }
 
 std::optional<VisibilityAnswer> QueryWorker::WaitForVisibility(std::uint64_t serial,
                                                                std::chrono::milliseconds timeout) const {
-  std::unique_lock lock(mutex_);
-  changed_.wait_for(lock, timeout, [&] { return visibility_ && visibility_->serial >= serial; });
+  ts::MutexLock lock(mutex_);
+  changed_.wait_for(lock, timeout, [&]() REQUIRES(mutex_) { return visibility_ && visibility_->serial >= serial; });
   if (visibility_ && visibility_->serial >= serial) return visibility_;
   return std::nullopt;
 }
@@ -70,9 +70,9 @@ Status QueryWorker::EnsureConnected(std::unique_ptr<client::Client>& client) con
 
 void QueryWorker::Run() {
   std::unique_ptr<client::Client> client;
-  std::unique_lock lock(mutex_);
+  ts::MutexLock lock(mutex_);
   while (true) {
-    changed_.wait(lock, [&] { return stop_ || next_visibility_ || next_dose_; });
+    changed_.wait(lock, [&]() REQUIRES(mutex_) { return stop_ || next_visibility_ || next_dose_; });
     if (stop_) return;
     // A click is answered before a walk's dose: someone is waiting to see it.
     if (next_visibility_) {

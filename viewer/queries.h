@@ -12,10 +12,8 @@
 #pragma once
 
 #include <chrono>
-#include <condition_variable>
 #include <cstdint>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
@@ -24,6 +22,7 @@
 
 #include "readout_text.h"
 #include "ts/client/client.h"
+#include "ts/mutex.h"
 #include "ts/status.h"
 
 namespace ts::viewer {
@@ -61,9 +60,10 @@ class QueryWorker {
   QueryWorker(const QueryWorker&) = delete;
   QueryWorker& operator=(const QueryWorker&) = delete;
 
-  // Returns the serial the answer will carry.
-  std::uint64_t AskVisibility(client::VisibilityRequest request, ClickProbe probe = {});
-  std::uint64_t AskDose(client::DoseRequest request);
+  // Returns the serial the answer will carry. (Post takes mutex_ for the members these hand it,
+  // which the analysis cannot see.)
+  std::uint64_t AskVisibility(client::VisibilityRequest request, ClickProbe probe = {}) NO_THREAD_SAFETY_ANALYSIS;
+  std::uint64_t AskDose(client::DoseRequest request) NO_THREAD_SAFETY_ANALYSIS;
 
   std::optional<VisibilityAnswer> visibility() const;
   std::optional<DoseAnswer> dose() const;
@@ -84,15 +84,15 @@ class QueryWorker {
   const std::uint16_t port_;
   const client::TlsOptions tls_;
 
-  mutable std::mutex mutex_;
-  mutable std::condition_variable changed_;
-  std::optional<std::pair<client::VisibilityRequest, ClickProbe>> next_visibility_;
-  std::optional<client::DoseRequest> next_dose_;
-  std::uint64_t visibility_serial_ = 0, dose_serial_ = 0;  // of the newest request
-  bool dose_running_ = false;
-  std::optional<VisibilityAnswer> visibility_;
-  std::optional<DoseAnswer> dose_;
-  bool stop_ = false;
+  mutable ts::Mutex mutex_;
+  mutable ts::CondVar changed_;
+  std::optional<std::pair<client::VisibilityRequest, ClickProbe>> next_visibility_ GUARDED_BY(mutex_);
+  std::optional<client::DoseRequest> next_dose_ GUARDED_BY(mutex_);
+  std::uint64_t visibility_serial_ GUARDED_BY(mutex_) = 0, dose_serial_ GUARDED_BY(mutex_) = 0;  // of the newest request
+  bool dose_running_ GUARDED_BY(mutex_) = false;
+  std::optional<VisibilityAnswer> visibility_ GUARDED_BY(mutex_);
+  std::optional<DoseAnswer> dose_ GUARDED_BY(mutex_);
+  bool stop_ GUARDED_BY(mutex_) = false;
   std::thread thread_;  // last: starts once everything above exists
 };
 

@@ -48,7 +48,7 @@ Status SceneStream::Connect(const client::SceneSpec& spec, double time_s) {
   options.tls = tls_;
   std::uint64_t connection = 0;
   {
-    std::lock_guard lock(mutex_);
+    ts::MutexLock lock(mutex_);
     connection = ++connections_made_;
   }
   options.on_keyframe = [this, connection](client::Keyframe keyframe) { OnKeyframe(connection, std::move(keyframe)); };
@@ -72,7 +72,7 @@ Status SceneStream::Connect(const client::SceneSpec& spec, double time_s) {
   if (!info.ok()) return info.status();
   std::shared_ptr<client::SceneClient> old;
   {
-    std::lock_guard lock(mutex_);
+    ts::MutexLock lock(mutex_);
     if (info_.keyframe_times_s.empty()) info_ = *info;
     scene_id_ = info->scene_id;
     spec_version_ = info->spec_version;
@@ -94,14 +94,14 @@ Status SceneStream::Connect(const client::SceneSpec& spec, double time_s) {
 // OnKeyframe, before the members they use.
 SceneStream::~SceneStream() {
   {
-    std::lock_guard lock(mutex_);
+    ts::MutexLock lock(mutex_);
     stop_ = true;
   }
   keeper_wake_.notify_all();
   if (keeper_.joinable()) keeper_.join();
   std::shared_ptr<client::SceneClient> client;
   {
-    std::lock_guard lock(mutex_);
+    ts::MutexLock lock(mutex_);
     client = std::move(client_);
   }
   client.reset();
@@ -109,7 +109,7 @@ SceneStream::~SceneStream() {
 
 void SceneStream::Keep() {
   std::chrono::milliseconds retry = kFirstRetry;
-  std::unique_lock lock(mutex_);
+  ts::MutexLock lock(mutex_);
   while (!stop_) {
     keeper_wake_.wait_for(lock, lost_ ? retry : kWatchEvery, [&] { return stop_; });
     if (stop_) break;
@@ -168,14 +168,14 @@ Status SceneStream::Restore(const client::PlaybackState& was, double time_s) {
   std::uint32_t scene_id = 0;
   std::optional<client::CameraPose> camera;
   {
-    std::lock_guard lock(mutex_);
+    ts::MutexLock lock(mutex_);
     scene_id = scene_id_;
     camera = published_;
   }
   for (const auto& command : commands) {
     auto state = session_ ? client->SessionPlayback(session_->name, command) : client->Playback(scene_id, command);
     if (!state.ok()) return state.status();
-    std::lock_guard lock(mutex_);
+    ts::MutexLock lock(mutex_);
     if (state->version >= state_.version) state_ = *state;
   }
   if (camera) {
@@ -188,7 +188,7 @@ Status SceneStream::Restore(const client::PlaybackState& was, double time_s) {
 void SceneStream::OnKeyframe(std::uint64_t connection, client::Keyframe keyframe) {
   auto converted = ToViewerKeyframe(keyframe);
   if (converted.ok()) converted->connection = connection;
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   if (connection < connection_) return;  // from a connection given up
   if (keyframe.playback.version > state_.version) state_ = keyframe.playback;
   // Made for the spec before the last ShowFields (a newer connection's versions count afresh).
@@ -202,13 +202,13 @@ void SceneStream::OnKeyframe(std::uint64_t connection, client::Keyframe keyframe
 }
 
 void SceneStream::OnSessionState(client::SessionState state) {
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   if (state.playback.version > state_.version) state_ = state.playback;
   session_state_ = std::move(state);  // pushed in order: the newest
 }
 
 std::shared_ptr<client::SceneClient> SceneStream::Client() const {
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   return client_;
 }
 
@@ -219,7 +219,7 @@ Status SceneStream::ShowField(const std::string& field) {
 Status SceneStream::ShowFields(const std::vector<std::string>& fields) {
   std::uint32_t scene_id = 0;
   {
-    std::lock_guard lock(mutex_);
+    ts::MutexLock lock(mutex_);
     if (lost_) return Status::Unavailable(lost_note_);
     scene_id = scene_id_;
   }
@@ -232,7 +232,7 @@ Status SceneStream::ShowFields(const std::vector<std::string>& fields) {
   }
   auto update = Client()->UpdateScene(scene_id, spec);
   if (!update.ok()) return update.status();
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   shown_fields_ = std::move(extra);
   if (update->spec_version > spec_version_) {
     spec_version_ = update->spec_version;
@@ -246,7 +246,7 @@ Status SceneStream::ShowFields(const std::vector<std::string>& fields) {
 Status SceneStream::Control(const client::PlaybackCommand& command) {
   std::uint32_t scene_id = 0;
   {
-    std::lock_guard lock(mutex_);
+    ts::MutexLock lock(mutex_);
     if (lost_) return Status::Unavailable(lost_note_);
     if (session_ && !leading_) {
       return Status::PermissionDenied("following session " + session_->name + ": its lead drives the clock");
@@ -256,21 +256,21 @@ Status SceneStream::Control(const client::PlaybackCommand& command) {
   auto client = Client();
   auto state = session_ ? client->SessionPlayback(session_->name, command) : client->Playback(scene_id, command);
   if (!state.ok()) return state.status();
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   if (state->version >= state_.version) state_ = *state;
   return Status::Ok();
 }
 
 double SceneStream::TimeNow() const {
   {
-    std::lock_guard lock(mutex_);
+    ts::MutexLock lock(mutex_);
     if (lost_) return lost_time_s_;
   }
   return Client()->ExperimentTimeNow(playback());
 }
 
 client::PlaybackState SceneStream::playback() const {
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   if (!lost_) return state_;
   client::PlaybackState frozen = lost_state_;
   frozen.time_s = lost_time_s_;
@@ -288,7 +288,7 @@ bool SceneStream::HasPairLocked(double t_s) const {
 std::optional<KeyframePairView> SceneStream::PairAt(double t_s) {
   auto pair = Bracket(info_.keyframe_times_s, t_s);
   if (!pair) return std::nullopt;
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   const auto centre = static_cast<std::int64_t>(pair->before);
   for (auto it = keyframes_.begin(); it != keyframes_.end();) {
     const bool far = std::llabs(static_cast<std::int64_t>(it->first) - centre) > kKeepAround;
@@ -303,15 +303,15 @@ std::optional<KeyframePairView> SceneStream::PairAt(double t_s) {
 Status SceneStream::SeekAndWait(double t_s, std::chrono::milliseconds timeout) {
   bool follower = false;
   {
-    std::lock_guard lock(mutex_);
+    ts::MutexLock lock(mutex_);
     if (HasPairLocked(t_s)) return Status::Ok();
     follower = session_ && !leading_;
   }
   // A follower cannot seek: the session's clock is there already, its keyframes on the way.
   if (!follower) TS_RETURN_IF_ERROR(Control(client::PlaybackCommand::Seek(t_s)));
   auto client = Client();
-  std::unique_lock lock(mutex_);
-  if (arrived_.wait_for(lock, timeout, [&] { return HasPairLocked(t_s) || !client->status().ok(); }) &&
+  ts::MutexLock lock(mutex_);
+  if (arrived_.wait_for(lock, timeout, [&]() REQUIRES(mutex_) { return HasPairLocked(t_s) || !client->status().ok(); }) &&
       HasPairLocked(t_s)) {
     return Status::Ok();
   }
@@ -321,52 +321,52 @@ Status SceneStream::SeekAndWait(double t_s, std::chrono::milliseconds timeout) {
 }
 
 std::size_t SceneStream::held_keyframes() const {
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   return keyframes_.size();
 }
 
 std::string SceneStream::last_error() const {
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   return last_error_;
 }
 
 bool SceneStream::leading() const {
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   return leading_;
 }
 
 std::optional<client::SessionState> SceneStream::session_state() const {
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   return session_state_;
 }
 
 Status SceneStream::PublishCamera(const client::CameraPose& pose) {
   const auto now = std::chrono::steady_clock::now();
   {
-    std::lock_guard lock(mutex_);
+    ts::MutexLock lock(mutex_);
     if (!session_ || !leading_ || lost_) return Status::Ok();
     if (published_ && (!PoseMoved(*published_, pose) || now - published_at_ < kCameraEvery)) return Status::Ok();
   }
   auto sent = Client()->SetCamera(session_->name, pose);
   if (!sent.ok()) return sent.status();
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   published_ = pose;
   published_at_ = now;
   return Status::Ok();
 }
 
 bool SceneStream::lost() const {
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   return lost_;
 }
 
 std::string SceneStream::lost_note() const {
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   return lost_note_;
 }
 
 int SceneStream::reconnections() const {
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   return reconnections_;
 }
 

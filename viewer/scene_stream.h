@@ -23,11 +23,9 @@
 #pragma once
 
 #include <chrono>
-#include <condition_variable>
 #include <cstdint>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <ostream>
 #include <optional>
 #include <string>
@@ -37,6 +35,7 @@
 #include "convert.h"
 #include "ts/client/client.h"
 #include "ts/client/scene_client.h"
+#include "ts/mutex.h"
 #include "ts/status.h"
 
 namespace ts::viewer {
@@ -113,7 +112,7 @@ class SceneStream {
   // `connection`: the Connect that set this callback up (1, 2, ... in order).
   void OnKeyframe(std::uint64_t connection, client::Keyframe keyframe);
   void OnSessionState(client::SessionState state);
-  bool HasPairLocked(double t_s) const;
+  bool HasPairLocked(double t_s) const REQUIRES(mutex_);
   std::shared_ptr<client::SceneClient> Client() const;
   // Connects, joins the session and opens the scene with `spec` at `time_s`; on success the new
   // client and scene replace the old ones.
@@ -128,11 +127,11 @@ class SceneStream {
   std::optional<StreamSession> session_;
   std::ostream* log_ = nullptr;
 
-  std::shared_ptr<client::SceneClient> client_;  // guarded by mutex_; replaced on reconnection
+  std::shared_ptr<client::SceneClient> client_ GUARDED_BY(mutex_);  // replaced on reconnection
   client::SceneInfo info_;       // as first opened (keyframe times and grid do not change)
-  std::uint32_t scene_id_ = 0;   // on the current connection; guarded by mutex_
+  std::uint32_t scene_id_ GUARDED_BY(mutex_) = 0;  // on the current connection
   client::SceneSpec base_spec_;  // what the viewer renders, without a cross-section's field
-  std::vector<std::string> shown_fields_;  // the cross-section's extra fields; guarded by mutex_
+  std::vector<std::string> shown_fields_ GUARDED_BY(mutex_);  // the cross-section's extra fields
   bool leading_ = false;
   std::optional<client::SessionState> session_state_;
   std::optional<client::CameraPose> published_;
@@ -144,19 +143,19 @@ class SceneStream {
   std::string lost_note_;
   int reconnections_ = 0;
   bool stop_ = false;
-  std::condition_variable keeper_wake_;
+  ts::CondVar keeper_wake_;
   std::thread keeper_;
 
-  mutable std::mutex mutex_;
-  std::condition_variable arrived_;
-  client::PlaybackState state_;  // the newest by version
-  std::map<std::uint32_t, std::shared_ptr<const ViewerKeyframe>> keyframes_;  // by index
-  std::uint64_t spec_version_ = 0;  // keyframes of an older spec are dropped
+  mutable ts::Mutex mutex_;
+  ts::CondVar arrived_;
+  client::PlaybackState state_ GUARDED_BY(mutex_);  // the newest by version
+  std::map<std::uint32_t, std::shared_ptr<const ViewerKeyframe>> keyframes_ GUARDED_BY(mutex_);  // by index
+  std::uint64_t spec_version_ GUARDED_BY(mutex_) = 0;  // keyframes of an older spec are dropped
   // Connections made so far, and the one whose scene is the current one. A keyframe from a newer
   // connection (arriving while it opens its scene) is kept; one from an older connection is not.
-  std::uint64_t connections_made_ = 0;
-  std::uint64_t connection_ = 0;
-  std::string last_error_;
+  std::uint64_t connections_made_ GUARDED_BY(mutex_) = 0;
+  std::uint64_t connection_ GUARDED_BY(mutex_) = 0;
+  std::string last_error_ GUARDED_BY(mutex_);
 };
 
 }  // namespace ts::viewer

@@ -5,12 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <condition_variable>
 #include <deque>
-#include <mutex>
 #include <thread>
 
 #include "client_convert.h"
+#include "ts/mutex.h"
 #include "ts/proto/playback_time.h"
 #include "wire_connection.h"
 
@@ -40,14 +39,14 @@ struct SceneClient::Impl {
   SceneClientOptions options;
   std::unique_ptr<internal::WireConnection> wire;
 
-  mutable std::mutex mu;
-  std::condition_variable pushed;
-  std::deque<Keyframe> keyframes;         // guarded by mu
-  std::deque<SessionState> states;        // guarded by mu
-  std::optional<ClockEstimate> estimate;  // guarded by mu
+  mutable ts::Mutex mu;
+  ts::CondVar pushed;
+  std::deque<Keyframe> keyframes GUARDED_BY(mu);
+  std::deque<SessionState> states GUARDED_BY(mu);
+  std::optional<ClockEstimate> estimate GUARDED_BY(mu);
   std::atomic<std::uint64_t> dropped{0};
-  bool stopping = false;  // guarded by mu
-  std::condition_variable stop_cv;
+  bool stopping GUARDED_BY(mu) = false;
+  ts::CondVar stop_cv;
   std::thread resync;
 
   // The reader thread delivers into the members above: it stops before they go.
@@ -70,7 +69,7 @@ struct SceneClient::Impl {
         return;
       }
       {
-        std::lock_guard lock(mu);
+        ts::MutexLock lock(mu);
         keyframes.push_back(std::move(keyframe).value());
         if (keyframes.size() > options.max_queued) {
           keyframes.pop_front();
@@ -85,7 +84,7 @@ struct SceneClient::Impl {
         return;
       }
       {
-        std::lock_guard lock(mu);
+        ts::MutexLock lock(mu);
         states.push_back(std::move(state));
         if (states.size() > options.max_queued) states.pop_front();
       }
@@ -94,7 +93,7 @@ struct SceneClient::Impl {
   }
 
   void ResyncLoop() {
-    std::unique_lock lock(mu);
+    ts::MutexLock lock(mu);
     while (!stopping) {
       stop_cv.wait_for(lock, options.clock_resync);
       if (stopping) return;
@@ -123,7 +122,7 @@ struct SceneClient::Impl {
       if (!best || round_trip < best->round_trip_s) best = ClockEstimate{offset, round_trip, 0};
     }
     best->samples = std::max(1, rounds);
-    std::lock_guard lock(mu);
+    ts::MutexLock lock(mu);
     estimate = best;
     return *best;
   }
@@ -133,7 +132,7 @@ SceneClient::SceneClient(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 SceneClient::~SceneClient() {
   {
-    std::lock_guard lock(impl_->mu);
+    ts::MutexLock lock(impl_->mu);
     impl_->stopping = true;
   }
   impl_->stop_cv.notify_all();
@@ -299,7 +298,7 @@ Result<ClockEstimate> SceneClient::SyncClock(int rounds) {
 }
 
 std::optional<ClockEstimate> SceneClient::clock() const {
-  std::lock_guard lock(impl_->mu);
+  ts::MutexLock lock(impl_->mu);
   return impl_->estimate;
 }
 
@@ -313,16 +312,16 @@ double SceneClient::ServerNow() const {
 double SceneClient::ExperimentTimeNow(const PlaybackState& state) const { return state.TimeAt(ServerNow()); }
 
 std::optional<Keyframe> SceneClient::NextKeyframe(std::chrono::milliseconds timeout) {
-  std::unique_lock lock(impl_->mu);
-  if (!impl_->pushed.wait_for(lock, timeout, [&] { return !impl_->keyframes.empty(); })) return std::nullopt;
+  ts::MutexLock lock(impl_->mu);
+  if (!impl_->pushed.wait_for(lock, timeout, [&]() REQUIRES(impl_->mu) { return !impl_->keyframes.empty(); })) return std::nullopt;
   Keyframe k = std::move(impl_->keyframes.front());
   impl_->keyframes.pop_front();
   return k;
 }
 
 std::optional<SessionState> SceneClient::NextSessionState(std::chrono::milliseconds timeout) {
-  std::unique_lock lock(impl_->mu);
-  if (!impl_->pushed.wait_for(lock, timeout, [&] { return !impl_->states.empty(); })) return std::nullopt;
+  ts::MutexLock lock(impl_->mu);
+  if (!impl_->pushed.wait_for(lock, timeout, [&]() REQUIRES(impl_->mu) { return !impl_->states.empty(); })) return std::nullopt;
   SessionState s = std::move(impl_->states.front());
   impl_->states.pop_front();
   return s;

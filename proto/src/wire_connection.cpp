@@ -161,7 +161,7 @@ void WireConnection::OnMessage(v1::Envelope message, Clock::time_point received)
     return;
   }
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     auto it = waiting_.find(id);
     if (it == waiting_.end()) return;  // its caller gave up waiting
     it->second.emplace(WireReply{std::move(message), received});
@@ -171,7 +171,7 @@ void WireConnection::OnMessage(v1::Envelope message, Clock::time_point received)
 
 void WireConnection::Break(Status why) {
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     if (!broken_.ok()) return;
     broken_ = std::move(why);
     for (auto& [id, reply] : waiting_) {
@@ -185,7 +185,7 @@ void WireConnection::Break(Status why) {
 }
 
 Status WireConnection::broken() const {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   if (closed_) return Status::Unavailable("the connection was closed");
   return broken_;
 }
@@ -213,7 +213,7 @@ Result<WireReply> WireConnection::Call(v1::Envelope request, v1::Envelope::BodyC
   const std::string kind(proto::KindName(request));
   std::uint64_t id = 0;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     if (closed_) return Status::Unavailable("the connection was closed");
     if (!broken_.ok()) return broken_;
     id = next_id_++;
@@ -222,14 +222,14 @@ Result<WireReply> WireConnection::Call(v1::Envelope request, v1::Envelope::BodyC
   request.set_request_id(id);
   auto frame = proto::EncodeFrame(request);
   if (!frame.ok()) {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     waiting_.erase(id);
     return frame.status();
   }
   asio::post(io_, [this, frame = std::move(frame).value()]() mutable { QueueWrite(std::move(frame)); });
 
-  std::unique_lock lock(mu_);
-  replied_.wait_until(lock, deadline, [&] { return waiting_.at(id).has_value(); });
+  ts::MutexLock lock(mu_);
+  replied_.wait_until(lock, deadline, [&]() REQUIRES(mu_) { return waiting_.at(id).has_value(); });
   std::optional<Result<WireReply>> got = std::move(waiting_.at(id));
   waiting_.erase(id);
   lock.unlock();
@@ -245,7 +245,7 @@ Result<WireReply> WireConnection::Call(v1::Envelope request, v1::Envelope::BodyC
 
 void WireConnection::Close() {
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     if (closed_) return;
     closed_ = true;
   }
@@ -255,7 +255,7 @@ void WireConnection::Close() {
   work_.reset();
   if (reader_.joinable()) reader_.join();
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     for (auto& [id, reply] : waiting_) {
       if (!reply) reply.emplace(Status::Unavailable("the connection was closed"));
     }

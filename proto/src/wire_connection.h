@@ -13,20 +13,19 @@
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <functional>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
 
 #include "asio.h"
 #include "ts/client/tls_options.h"
+#include "ts/mutex.h"
 #include "ts/proto/framing.h"
 #include "ts/status.h"
 #include "ts/transport/any_stream.h"
@@ -111,12 +110,12 @@ class WireConnection {
   std::deque<std::string> writes_;             // on the reader thread: frames to send, front in flight
   std::atomic<std::uint64_t> bytes_received_{0};
 
-  mutable std::mutex mu_;
-  std::condition_variable replied_;
-  std::uint64_t next_id_ = 1;                                          // guarded by mu_
-  std::map<std::uint64_t, std::optional<Result<WireReply>>> waiting_;  // guarded by mu_
-  Status broken_;                                                      // guarded by mu_
-  bool closed_ = false;                                                // guarded by mu_
+  mutable ts::Mutex mu_;
+  ts::CondVar replied_;
+  std::uint64_t next_id_ GUARDED_BY(mu_) = 1;
+  std::map<std::uint64_t, std::optional<Result<WireReply>>> waiting_ GUARDED_BY(mu_);
+  Status broken_ GUARDED_BY(mu_);
+  bool closed_ GUARDED_BY(mu_) = false;
 
   std::string server_version_, role_;
 };

@@ -6,13 +6,12 @@
 
 #include <algorithm>
 #include <atomic>
-#include <condition_variable>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <thread>
 #include <vector>
 
+#include "ts/mutex.h"
 #include "ts/net/asio.h"
 #include "ts/net/connection_registry.h"
 #include "ts/net/listener.h"
@@ -69,9 +68,9 @@ struct Server::Impl {
   std::unique_ptr<asio::thread_pool> stream_workers;
   std::shared_ptr<net::Listener> listener;
   std::vector<std::thread> io_threads;
-  std::mutex io_mu;
-  std::condition_variable io_done;
-  int io_running = 0;  // guarded by io_mu
+  ts::Mutex io_mu;
+  ts::CondVar io_done;
+  int io_running GUARDED_BY(io_mu) = 0;
   bool shut_down = false;
   // glibc keeps freed heap memory for reuse, so a burst of large replies to clients that left would
   // stay the server's for good: every second, when the bytes queued and buffered have fallen by 8 MiB
@@ -124,7 +123,7 @@ struct Server::Impl {
 
   void RunIo() {
     Run(io, "network thread");
-    std::lock_guard lock(io_mu);
+    ts::MutexLock lock(io_mu);
     --io_running;
     io_done.notify_all();
   }
@@ -212,7 +211,10 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
     impl->bulk_threads.emplace_back([raw = impl.get(), io = writer.get()] { raw->RunBulk(*io); });
   }
   const int n = std::max(1, impl->config.io_threads);
-  impl->io_running = n;
+  {
+    ts::MutexLock lock(impl->io_mu);  // no io thread runs yet: only for the analysis
+    impl->io_running = n;
+  }
   for (int i = 0; i < n; ++i) impl->io_threads.emplace_back([raw = impl.get()] { raw->RunIo(); });
   return std::unique_ptr<Server>(new Server(std::move(impl)));
 }
@@ -260,8 +262,8 @@ void Server::Shutdown() {
   });
   s.work.reset();
   {
-    std::unique_lock lock(s.io_mu);
-    if (!s.io_done.wait_for(lock, kIoStopGrace, [&] { return s.io_running == 0; })) s.io.stop();
+    ts::MutexLock lock(s.io_mu);
+    if (!s.io_done.wait_for(lock, kIoStopGrace, [&]() REQUIRES(s.io_mu) { return s.io_running == 0; })) s.io.stop();
   }
   for (auto& t : s.io_threads) t.join();
   s.io_threads.clear();

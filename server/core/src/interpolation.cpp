@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 #include <string>
 
 #include "interpolation_input.h"
@@ -116,13 +115,13 @@ Result<DelaunayInterpolator> InterpolationCache::Delaunay(std::span<const PointS
                                                           const DelaunayOptions& options) {
   std::vector<std::shared_ptr<const internal::DelaunayMesh>> kept;
   {
-    const std::lock_guard lock(mutex_);
+    const ts::MutexLock lock(mutex_);
     kept = kept_;
   }
   // Triangulating happens outside the lock: concurrent frames of another live set do not wait.
   auto made = DelaunayInterpolator::Create(samples, options, kept);
   if (!made.ok()) return made;
-  const std::lock_guard lock(mutex_);
+  const ts::MutexLock lock(mutex_);
   const auto at = std::find(kept_.begin(), kept_.end(), made->mesh());
   if (at == kept_.end()) {
     ++built_;
@@ -135,7 +134,7 @@ Result<DelaunayInterpolator> InterpolationCache::Delaunay(std::span<const PointS
 }
 
 std::size_t InterpolationCache::triangulations_built() const {
-  const std::lock_guard lock(mutex_);
+  const ts::MutexLock lock(mutex_);
   return built_;
 }
 

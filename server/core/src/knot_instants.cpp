@@ -86,14 +86,14 @@ std::shared_ptr<const KnotInstant> KnotInstantCache::At(double t_s) const {
   const auto knot = static_cast<std::size_t>(it - knots_.begin());
   Slot& slot = slots_[knot % slots_.size()];
   {
-    std::lock_guard lock(slot.mu);
+    ts::MutexLock lock(slot.mu);
     if (slot.knot == knot) return slot.instant;
   }
   auto prepared = GuardAllocation([&]() -> Result<std::shared_ptr<const KnotInstant>> {
     return PrepareKnot(*experiment_, t_s, context_);
   });
   if (!prepared.ok()) return nullptr;  // out of memory: the caller computes without the cache
-  std::lock_guard lock(slot.mu);
+  ts::MutexLock lock(slot.mu);
   slot.knot = knot;
   slot.instant = *prepared;
   return slot.instant;

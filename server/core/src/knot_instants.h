@@ -14,7 +14,6 @@
 #include <array>
 #include <cstddef>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -25,6 +24,7 @@
 #include "ts/core/interpolation.h"
 #include "ts/core/pile_interpolation.h"
 #include "ts/core/trend_interpolation.h"
+#include "ts/mutex.h"
 #include "ts/status.h"
 
 namespace ts::core::internal {
@@ -73,9 +73,9 @@ class KnotInstantCache {
 
  private:
   struct Slot {
-    std::mutex mu;
-    std::size_t knot = static_cast<std::size_t>(-1);
-    std::shared_ptr<const KnotInstant> instant;
+    ts::Mutex mu;
+    std::size_t knot GUARDED_BY(mu) = static_cast<std::size_t>(-1);
+    std::shared_ptr<const KnotInstant> instant GUARDED_BY(mu);
   };
   const Experiment* experiment_;
   std::vector<double> knots_;

@@ -5,7 +5,7 @@
 namespace ts::net {
 
 ConnectionRegistry::Added ConnectionRegistry::Add(const std::shared_ptr<Session>& session, std::size_t max_sessions) {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   if (closed_) return Added::kClosed;
   if (max_sessions > 0 && sessions_.size() >= max_sessions) return Added::kFull;
   sessions_[session.get()] = session;
@@ -13,17 +13,17 @@ ConnectionRegistry::Added ConnectionRegistry::Add(const std::shared_ptr<Session>
 }
 
 void ConnectionRegistry::Remove(const Session* session) {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   if (sessions_.erase(session) > 0 && sessions_.empty()) emptied_.notify_all();
 }
 
 std::size_t ConnectionRegistry::size() const {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   return sessions_.size();
 }
 
 std::vector<std::shared_ptr<Session>> ConnectionRegistry::Snapshot() {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   closed_ = true;
   std::vector<std::shared_ptr<Session>> live;
   for (const auto& [key, weak] : sessions_) {
@@ -41,8 +41,8 @@ void ConnectionRegistry::StopAll() {
 }
 
 bool ConnectionRegistry::WaitUntilEmpty(std::chrono::steady_clock::time_point deadline) {
-  std::unique_lock lock(mu_);
-  return emptied_.wait_until(lock, deadline, [this] { return sessions_.empty(); });
+  ts::MutexLock lock(mu_);
+  return emptied_.wait_until(lock, deadline, [this]() REQUIRES(mu_) { return sessions_.empty(); });
 }
 
 }  // namespace ts::net

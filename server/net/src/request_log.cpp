@@ -2,7 +2,8 @@
 
 #include <cstdio>
 #include <ctime>
-#include <mutex>
+
+#include "ts/mutex.h"
 
 namespace ts::net {
 namespace {
@@ -61,8 +62,8 @@ std::string FormatRequestLog(const RequestLogEntry& e) {
 
 LogSink StderrLogSink() {
   return [](const std::string& line) {
-    static std::mutex mu;
-    std::lock_guard lock(mu);
+    static ts::Mutex mu;
+    ts::MutexLock lock(mu);
     std::fwrite(line.data(), 1, line.size(), stderr);
     std::fputc('\n', stderr);
     std::fflush(stderr);

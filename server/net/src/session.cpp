@@ -178,7 +178,7 @@ Session::~Session() {
   if (handler_) handler_->Closed();
   registry_->Remove(this);
   ReleaseInbound();
-  std::lock_guard lock(write_mu_);
+  ts::MutexLock lock(write_mu_);
   ReleaseQueuedLocked(queued_bytes_);
 }
 
@@ -418,7 +418,7 @@ void Session::Greet(const v1::Envelope& message) {
   reply.mutable_hello_reply()->set_role(std::string(auth::RoleName(context.role)));
   phase_ = Phase::kReady;
   {
-    std::lock_guard lock(write_mu_);
+    ts::MutexLock lock(write_mu_);
     accepting_pushes_ = true;
   }
   Touch();
@@ -466,7 +466,7 @@ void Session::OnReply(std::uint64_t id, std::string frame) {
     std::string refusal;
     bool charged = false;
     {
-      std::lock_guard lock(write_mu_);
+      ts::MutexLock lock(write_mu_);
       if (queued_bytes_ > 0 && queued_bytes_ + frame.size() > options_->max_queued_bytes) {
         refusal = "the reply (" + std::to_string(frame.size()) + " bytes) is not sent: this connection has " +
                   std::to_string(queued_bytes_) + " bytes of replies the client has not read, its limit is " +
@@ -501,7 +501,7 @@ void Session::SendLocal(const v1::Envelope& reply, std::string kind, std::string
 
 void Session::Enqueue(std::string frame, bool charged) {
   {
-    std::lock_guard lock(write_mu_);
+    ts::MutexLock lock(write_mu_);
     if (write_closed_) {
       if (charged) options_->outbound_budget->Release(frame.size());
       return;
@@ -592,7 +592,7 @@ void Session::QueuePush(PendingPush push) {
   PushOutcome outcome = PushOutcome::kDropped;
   std::optional<Lane> kick;
   {
-    std::lock_guard lock(write_mu_);
+    ts::MutexLock lock(write_mu_);
     if (!accepting_pushes_) {
       refused = std::move(push.done);
     } else {
@@ -615,7 +615,7 @@ void Session::QueuePush(PendingPush push) {
 void Session::DropPushes() {
   std::deque<PendingPush> dropped;
   {
-    std::lock_guard lock(write_mu_);
+    ts::MutexLock lock(write_mu_);
     accepting_pushes_ = false;
     dropped.swap(pushes_);
   }
@@ -625,12 +625,12 @@ void Session::DropPushes() {
 }
 
 bool Session::HasRoom() const {
-  std::lock_guard lock(write_mu_);
+  ts::MutexLock lock(write_mu_);
   return in_service_ + send_queue_.size() < options_->send_queue_limit && queued_bytes_ < options_->max_queued_bytes;
 }
 
 bool Session::Writing() const {
-  std::lock_guard lock(write_mu_);
+  ts::MutexLock lock(write_mu_);
   return writing_;
 }
 
@@ -687,7 +687,7 @@ PushStarted Session::WriteNext(Lane here) {
   PushStarted started;
   Lane lane = here;
   {
-    std::lock_guard lock(write_mu_);
+    ts::MutexLock lock(write_mu_);
     if (writing_ || write_closed_ || (send_queue_.empty() && pushes_.empty())) return nullptr;
     lane = LaneOfNextLocked();
     if (lane == here) BookWriteLocked(lane, started);
@@ -749,7 +749,7 @@ void Session::OnWrite(Lane lane, const boost::system::error_code& ec) {
   bool closed = false;
   bool closing = false;
   {
-    std::lock_guard lock(write_mu_);
+    ts::MutexLock lock(write_mu_);
     writing_ = false;
     ReleaseQueuedLocked(writing_reply_bytes_);
     writing_reply_bytes_ = 0;
@@ -858,7 +858,7 @@ void Session::MaybeFinishClose() {
   if (phase_ != Phase::kClosing || in_service_ > 0) return;
   bool idle = false;
   {
-    std::lock_guard lock(write_mu_);
+    ts::MutexLock lock(write_mu_);
     idle = send_queue_.empty() && !writing_;
   }
   if (idle) CloseNow();
@@ -869,7 +869,7 @@ void Session::CloseNow() {
   phase_ = Phase::kClosed;
   std::deque<std::string> unsent;  // freed outside the lock
   {
-    std::lock_guard lock(write_mu_);
+    ts::MutexLock lock(write_mu_);
     write_closed_ = true;
     // What the client never read is let go of now, not when the last reference goes.
     for (const std::string& frame : send_queue_) ReleaseQueuedLocked(frame.size());

@@ -20,7 +20,7 @@ Result<ExperimentCache::Entry> ExperimentCache::Get(std::string_view name) {
   bool load_here = false;
   std::size_t load = 0;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     if (auto it = entries_.find(name); it != entries_.end()) {
       pending = it->second.entry;
     } else {
@@ -36,7 +36,7 @@ Result<ExperimentCache::Entry> ExperimentCache::Get(std::string_view name) {
     Result<Entry> result = Load(name);
     if (!result.ok()) {
       // Only this load's own entry: an Erase and a newer load may have replaced it meanwhile.
-      std::lock_guard lock(mu_);
+      ts::MutexLock lock(mu_);
       if (auto it = entries_.find(name); it != entries_.end() && it->second.load == load) entries_.erase(it);
     }
     promise.set_value(std::move(result));
@@ -45,17 +45,17 @@ Result<ExperimentCache::Entry> ExperimentCache::Get(std::string_view name) {
 }
 
 void ExperimentCache::Erase(std::string_view name) {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   if (auto it = entries_.find(name); it != entries_.end()) entries_.erase(it);
 }
 
 std::size_t ExperimentCache::size() const {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   return entries_.size();
 }
 
 std::size_t ExperimentCache::loads() const {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   return loads_;
 }
 

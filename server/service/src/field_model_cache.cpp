@@ -25,7 +25,7 @@ Result<FieldModelCache::Entry> FieldModelCache::Get(const ExperimentCache::Entry
   std::promise<Result<Entry>> promise;
   bool build_here = false;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     auto it = slots_.find(key);
     if (it != slots_.end() && it->second.experiment == experiment.get()) {
       pending = it->second.model;
@@ -40,7 +40,7 @@ Result<FieldModelCache::Entry> FieldModelCache::Get(const ExperimentCache::Entry
     // Built outside the lock: models of other keys build in parallel; callers of this key wait.
     Result<Entry> result = Build(experiment, method);
     if (!result.ok()) {
-      std::lock_guard lock(mu_);
+      ts::MutexLock lock(mu_);
       auto it = slots_.find(key);
       if (it != slots_.end() && it->second.experiment == experiment.get()) slots_.erase(it);
     }
@@ -50,19 +50,19 @@ Result<FieldModelCache::Entry> FieldModelCache::Get(const ExperimentCache::Entry
 }
 
 void FieldModelCache::Erase(const std::string& name) {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   for (auto it = slots_.begin(); it != slots_.end();) {
     it = it->first.first == name ? slots_.erase(it) : std::next(it);
   }
 }
 
 std::size_t FieldModelCache::size() const {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   return slots_.size();
 }
 
 std::size_t FieldModelCache::builds() const {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   return builds_;
 }
 

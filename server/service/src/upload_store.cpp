@@ -95,10 +95,10 @@ struct UploadStore::Upload {
   fs::path dir;
   Time last_used;  // guarded by the store's mu_
 
-  std::mutex mu;  // serialises the chunks of this upload
-  bool closed = false;                                 // taken or dropped; guarded by mu
-  std::uint64_t received = 0;                          // guarded by mu
-  std::map<std::string, std::uint64_t, std::less<>> files;  // path -> bytes held; guarded by mu
+  ts::Mutex mu;  // serialises the chunks of this upload
+  bool closed GUARDED_BY(mu) = false;                                 // taken or dropped
+  std::uint64_t received GUARDED_BY(mu) = 0;
+  std::map<std::string, std::uint64_t, std::less<>> files GUARDED_BY(mu);  // path -> bytes held
 };
 
 FinishedUpload::~FinishedUpload() {
@@ -167,7 +167,7 @@ RequestError UploadStore::Unknown(std::string_view id) const {
 }
 
 void UploadStore::Close(Upload& upload) {
-  std::lock_guard lock(upload.mu);
+  ts::MutexLock lock(upload.mu);
   upload.closed = true;
   std::error_code ignored;
   fs::remove_all(upload.dir, ignored);
@@ -190,7 +190,7 @@ std::shared_ptr<UploadStore::Upload> UploadStore::Find(std::string_view owner, s
   std::shared_ptr<Upload> found;
   std::vector<std::shared_ptr<Upload>> idle;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     const Time now = now_();
     idle = TakeIdleLocked(now);
     if (auto it = uploads_.find(id); it != uploads_.end() && it->second->owner == owner) {
@@ -206,7 +206,7 @@ std::size_t UploadStore::size() {
   std::vector<std::shared_ptr<Upload>> idle;
   std::size_t n = 0;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     idle = TakeIdleLocked(now_());
     n = uploads_.size();
   }
@@ -232,7 +232,7 @@ Checked<std::string> UploadStore::Begin(std::string_view owner, std::uint64_t to
   std::string id;
   Checked<std::string> result = std::string();
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     const Time now = now_();
     idle = TakeIdleLocked(now);
     std::size_t mine = 0;
@@ -262,7 +262,7 @@ Checked<std::string> UploadStore::Begin(std::string_view owner, std::uint64_t to
   std::error_code ec;
   fs::create_directory(upload->dir, ec);
   if (ec) {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     uploads_.erase(id);
     return RequestError{Status::IoError("the server cannot store the upload: " + ec.message()), ""};
   }
@@ -281,7 +281,7 @@ Checked<std::uint64_t> UploadStore::Append(std::string_view owner, std::string_v
   auto upload = Find(owner, upload_id);
   if (!upload) return Unknown(upload_id);
 
-  std::lock_guard lock(upload->mu);
+  ts::MutexLock lock(upload->mu);
   if (upload->closed) return Unknown(upload_id);
   auto file = upload->files.find(path);
   const std::uint64_t held = file == upload->files.end() ? 0 : file->second;
@@ -327,7 +327,7 @@ Checked<std::uint64_t> UploadStore::Append(std::string_view owner, std::string_v
 Checked<FinishedUpload> UploadStore::Take(std::string_view owner, std::string_view upload_id) {
   auto upload = Find(owner, upload_id);
   if (!upload) return Unknown(upload_id);
-  std::lock_guard lock(upload->mu);
+  ts::MutexLock lock(upload->mu);
   if (upload->closed) return Unknown(upload_id);
   if (upload->received != upload->total_bytes) {
     return RequestError{Status::InvalidArgument("the upload is incomplete: " + std::to_string(upload->received) +
@@ -336,7 +336,7 @@ Checked<FinishedUpload> UploadStore::Take(std::string_view owner, std::string_vi
   }
   upload->closed = true;
   {
-    std::lock_guard map_lock(mu_);
+    ts::MutexLock map_lock(mu_);
     if (auto it = uploads_.find(upload_id); it != uploads_.end() && it->second == upload) uploads_.erase(it);
   }
   return FinishedUpload(upload->dir);

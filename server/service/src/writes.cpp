@@ -49,7 +49,7 @@ Writes::Writes(store::ExperimentStore& store, ExperimentCache& cache, FieldModel
 }
 
 Result<UploadStore*> Writes::Uploads() {
-  std::lock_guard lock(uploads_mu_);
+  ts::MutexLock lock(uploads_mu_);
   if (!uploads_) {
     auto made = UploadStore::Create(options_.upload_parent, options_.limits, options_.clock);
     if (!made.ok()) return Status::IoError("the server cannot take uploads: " + made.status().message());
@@ -112,7 +112,7 @@ v1::Envelope Writes::Import(const v1::ImportRequest& request, const RequestConte
 Checked<store::ImportedExperiment> Writes::Store(import::BundleSource& source, const std::filesystem::path& dir,
                                                  bool replace) {
   const std::string& name = source.info().name;
-  std::lock_guard lock(store_mu_);
+  ts::MutexLock lock(store_mu_);
   auto stored = store_.ImportFrom(source, replace ? store::IfExists::kReplace : store::IfExists::kRefuse);
   if (!stored.ok() && source.failed()) return RequestError{InBundleTerms(stored.status(), dir), "upload_id"};
   if (stored.status().code() == StatusCode::kAlreadyExists) {
@@ -129,7 +129,7 @@ v1::Envelope Writes::Delete(const v1::DeleteRequest& request) {
   const std::string& name = request.experiment();
   if (name.empty()) return proto::MakeErrorReply(0, Status::InvalidArgument("the request names no experiment"), "experiment");
   {
-    std::lock_guard lock(store_mu_);
+    ts::MutexLock lock(store_mu_);
     Status s = store_.Delete(name);
     if (!s.ok()) return proto::MakeErrorReply(0, s, s.code() == StatusCode::kNotFound ? "experiment" : "");
     Forget(name);

@@ -12,11 +12,11 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
-#include <mutex>
 #include <string>
 
 #include "ts/auth/access.h"
 #include "ts/import/bundle_source.h"
+#include "ts/mutex.h"
 #include "ts/service/experiment_cache.h"
 #include "ts/service/field_model_cache.h"
 #include "ts/service/request_context.h"
@@ -68,9 +68,9 @@ class Writes {
   ExperimentCache& cache_;
   FieldModelCache& models_;
   WriteOptions options_;
-  std::mutex uploads_mu_;
+  ts::Mutex uploads_mu_;
   std::unique_ptr<UploadStore> uploads_;  // guarded by uploads_mu_ until made, then fixed
-  std::mutex store_mu_;                   // one import or delete at a time
+  ts::Mutex store_mu_;                    // one import or delete at a time
 };
 
 }  // namespace ts::service

@@ -149,7 +149,7 @@ Result<std::unique_ptr<ExperimentStore>> SqliteExperimentStore::Open(const std::
 
 Status SqliteExperimentStore::Import(const core::Experiment& experiment) {
   TS_RETURN_IF_ERROR(CheckImportable(experiment));
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   auto tx = Transaction::Begin(db_, Transaction::Mode::kWrite,
                                "importing experiment '" + experiment.info.name + "'");
   if (!tx.ok()) return tx.status();
@@ -160,7 +160,7 @@ Status SqliteExperimentStore::Import(const core::Experiment& experiment) {
 
 Status SqliteExperimentStore::Replace(const core::Experiment& experiment) {
   TS_RETURN_IF_ERROR(CheckImportable(experiment));
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   const std::string what = "replacing experiment '" + experiment.info.name + "'";
   auto tx = Transaction::Begin(db_, Transaction::Mode::kWrite, what);
   if (!tx.ok()) return tx.status();
@@ -180,7 +180,7 @@ Result<ImportedExperiment> SqliteExperimentStore::ImportFrom(ExperimentSource& s
   auto checked = CheckSource(source);
   if (!checked.ok()) return checked.status();
 
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   auto tx = Transaction::Begin(db_, Transaction::Mode::kWrite, context);
   if (!tx.ok()) return tx.status();
   // On any error `tx` rolls back as it goes out of scope: the database is left as it was.
@@ -202,7 +202,7 @@ Result<ImportedExperiment> SqliteExperimentStore::ImportFrom(ExperimentSource& s
 }
 
 Result<std::vector<ExperimentSummary>> SqliteExperimentStore::List() const {
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   auto tx = Transaction::Begin(db_, Transaction::Mode::kRead, "listing experiments");
   if (!tx.ok()) return tx.status();
   auto summaries = ReadSummaries(db_);
@@ -212,7 +212,7 @@ Result<std::vector<ExperimentSummary>> SqliteExperimentStore::List() const {
 }
 
 Result<core::Experiment> SqliteExperimentStore::Load(std::string_view name) const {
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   auto tx = Transaction::Begin(db_, Transaction::Mode::kRead, "loading experiment '" + std::string(name) + "'");
   if (!tx.ok()) return tx.status();
   auto experiment = ReadExperiment(db_, name);
@@ -222,7 +222,7 @@ Result<core::Experiment> SqliteExperimentStore::Load(std::string_view name) cons
 }
 
 Status SqliteExperimentStore::Delete(std::string_view name) {
-  std::lock_guard lock(mutex_);
+  ts::MutexLock lock(mutex_);
   Status st = DeleteOnce(name);
   // A full disk: the WAL could not grow. Give the reserve back to the file system and try again;
   // a delete writes only the pages that list its rows (the freed ones go on SQLite's free list).

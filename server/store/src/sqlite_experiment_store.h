@@ -11,12 +11,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
-#include <mutex>
 #include <string_view>
 #include <vector>
 
 #include "side_files.h"
 #include "sqlite.h"
+#include "ts/mutex.h"
 #include "ts/store/experiment_store.h"
 
 namespace ts::store {
@@ -51,13 +51,13 @@ class SqliteExperimentStore final : public ExperimentStore {
         file_(std::move(file)),
         reserve_bytes_(reserve_bytes) {}
 
-  // Runs the DELETE of experiment `name`; kNotFound when there is none. REQUIRES: mutex_ held.
-  Status DeleteOnce(std::string_view name);
+  // Runs the DELETE of experiment `name`; kNotFound when there is none.
+  Status DeleteOnce(std::string_view name) REQUIRES(mutex_);
 
   ExclusiveLock lock_;  // declared before db_: released only after the connection has closed
   // Reads change no data but do use (and so mutate) the connection; both are guarded by mutex_.
-  mutable std::mutex mutex_;
-  mutable sqlite::Connection db_;
+  mutable ts::Mutex mutex_;
+  mutable sqlite::Connection db_ GUARDED_BY(mutex_);
   const int schema_version_;  // fixed once opened
   const std::filesystem::path file_;
   const std::uint64_t reserve_bytes_;  // 0 for ":memory:" or when no reserve was asked for

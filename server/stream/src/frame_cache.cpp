@@ -12,13 +12,13 @@ namespace ts::stream {
 struct FrameCache::Gather {
   Encoding encoding = Encoding::kFloat32;
   Ready ready;
-  std::mutex mu;
-  std::vector<std::shared_ptr<Entry>> entries;  // guarded by mu
-  std::size_t missing = 0;                      // guarded by mu
+  ts::Mutex mu;
+  std::vector<std::shared_ptr<Entry>> entries GUARDED_BY(mu);
+  std::size_t missing GUARDED_BY(mu) = 0;
 
   // Whether this was the last missing entry.
   bool Set(std::size_t i, const std::shared_ptr<Entry>& e) {
-    std::lock_guard lock(mu);
+    ts::MutexLock lock(mu);
     entries[i] = e;
     return --missing == 0;
   }
@@ -66,7 +66,7 @@ void FrameCache::PromoteLocked(std::uint64_t id) {
 void FrameCache::RunNextJob() {
   Job job;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     std::deque<Job>& from = !urgent_.empty() ? urgent_ : speculative_;
     if (from.empty()) return;  // cannot happen: one RunNextJob is posted per job
     job = std::move(from.front());
@@ -83,7 +83,7 @@ void FrameCache::RunNextJob() {
 void FrameCache::Prefetch(const Request& request) {
   bool booked = false;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     std::vector<std::pair<int, Key>> claimed;
     for (int field : FieldsOf(request)) {
       const Key key = KeyOf(request, field);
@@ -103,13 +103,13 @@ std::optional<FrameCache::Records> FrameCache::TryGet(const Request& request) {
   const auto encoding = static_cast<std::size_t>(request.encoding);
   Records records;
   records.reserve(fields.size());
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   std::vector<std::list<Key>::iterator> used;
   for (int field : fields) {
     auto it = slots_.find(KeyOf(request, field));
     if (it == slots_.end() || !it->second.entry) return std::nullopt;
     Entry& e = *it->second.entry;
-    std::lock_guard entry_lock(e.mu);  // the cache's lock, then an entry's: never the other way
+    ts::MutexLock entry_lock(e.mu);  // the cache's lock, then an entry's: never the other way
     if (!e.records[encoding]) return std::nullopt;
     records.push_back(e.records[encoding]);
     used.push_back(it->second.lru);
@@ -124,13 +124,16 @@ void FrameCache::Get(const Request& request, Ready ready) {
   auto gather = std::make_shared<Gather>();
   gather->encoding = request.encoding;
   gather->ready = std::move(ready);
-  gather->entries.resize(fields.size());
-  gather->missing = fields.size();
+  {
+    ts::MutexLock gather_lock(gather->mu);  // not shared yet: uncontended
+    gather->entries.resize(fields.size());
+    gather->missing = fields.size();
+  }
 
   std::vector<std::pair<std::size_t, std::shared_ptr<Entry>>> present;
   bool booked = false;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     std::vector<std::pair<int, Key>> claimed;
     for (std::size_t i = 0; i < fields.size(); ++i) {
       const Key key = KeyOf(request, fields[i]);
@@ -206,7 +209,7 @@ void FrameCache::Compute(Request request, std::vector<std::pair<int, Key>> claim
 void FrameCache::Insert(const Key& key, const std::shared_ptr<Entry>& entry) {
   std::vector<std::function<void(const std::shared_ptr<Entry>&)>> waiters;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     Slot& slot = slots_[key];
     waiters.swap(slot.waiters);
     slot.entry = entry;
@@ -222,14 +225,19 @@ void FrameCache::Insert(const Key& key, const std::shared_ptr<Entry>& entry) {
 
 void FrameCache::Finish(const std::shared_ptr<Gather>& gather) {
   post_([this, gather] {
+    std::vector<std::shared_ptr<Entry>> filled;
+    {
+      ts::MutexLock lock(gather->mu);  // every Set is done (the last one finished it): uncontended
+      filled = gather->entries;
+    }
     Records records;
-    records.reserve(gather->entries.size());
+    records.reserve(filled.size());
     const auto slot = static_cast<std::size_t>(gather->encoding);
-    for (const auto& e : gather->entries) {
+    for (const auto& e : filled) {
       std::shared_ptr<const std::string> record;
       std::size_t added = 0;
       {
-        std::lock_guard lock(e->mu);
+        ts::MutexLock lock(e->mu);
         if (!e->records[slot]) {
           auto encoded = EncodeFieldRecord(e->name, e->unit, e->values, gather->encoding);
           if (!encoded.ok()) {
@@ -242,7 +250,7 @@ void FrameCache::Finish(const std::shared_ptr<Gather>& gather) {
         record = e->records[slot];
       }
       if (added > 0) {
-        std::lock_guard lock(mu_);
+        ts::MutexLock lock(mu_);
         // The record counts only while its entry is cached: an evicted one was already subtracted.
         if (e->cached) {
           e->bytes += added;
@@ -268,7 +276,7 @@ void FrameCache::EvictLocked() {
 }
 
 void FrameCache::Forget(std::string_view name) {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   for (auto it = slots_.begin(); it != slots_.end();) {
     Slot& slot = it->second;
     if (slot.entry && slot.entry->model->experiment->info.name == name) {
@@ -283,12 +291,12 @@ void FrameCache::Forget(std::string_view name) {
 }
 
 std::size_t FrameCache::bytes() const {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   return bytes_;
 }
 
 std::size_t FrameCache::entries() const {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   return lru_.size();
 }
 

@@ -78,7 +78,7 @@ service::Checked<SessionHub::Joined> SessionHub::Join(const std::string& name, c
   Notices notices;
   Joined joined;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     auto it = sessions_.find(name);
     if (it == sessions_.end()) {
       if (experiment.empty()) {
@@ -127,7 +127,7 @@ service::Checked<SessionHub::Session*> SessionHub::Find(const std::string& name,
 service::Checked<bool> SessionHub::Leave(const std::string& name, std::uint64_t member) {
   Notices notices;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     auto found = Find(name, member, false);
     if (auto* e = std::get_if<service::RequestError>(&found)) return *e;
     Session& s = *std::get<Session*>(found);
@@ -155,7 +155,7 @@ service::Checked<PlaybackState> SessionHub::Playback(const std::string& name, st
   Notices notices;
   PlaybackState state;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     auto found = Find(name, member, true);
     if (auto* e = std::get_if<service::RequestError>(&found)) return *e;
     Session& s = *std::get<Session*>(found);
@@ -173,7 +173,7 @@ service::Checked<std::uint64_t> SessionHub::SetCamera(const std::string& name, s
   Notices notices;
   std::uint64_t version = 0;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     auto found = Find(name, member, true);
     if (auto* e = std::get_if<service::RequestError>(&found)) return *e;
     Session& s = *std::get<Session*>(found);
@@ -190,7 +190,7 @@ service::Checked<SessionSnapshot> SessionHub::HandOver(const std::string& name, 
   Notices notices;
   SessionSnapshot state;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     auto found = Find(name, member, true);
     if (auto* e = std::get_if<service::RequestError>(&found)) return *e;
     Session& s = *std::get<Session*>(found);
@@ -207,7 +207,7 @@ service::Checked<SessionSnapshot> SessionHub::HandOver(const std::string& name, 
 }
 
 service::Checked<SessionSnapshot> SessionHub::SetFollow(const std::string& name, std::uint64_t member, Follow follow) {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   auto found = Find(name, member, false);
   if (auto* e = std::get_if<service::RequestError>(&found)) return *e;
   Session& s = *std::get<Session*>(found);
@@ -219,7 +219,7 @@ std::optional<SessionSnapshot> SessionHub::State(const std::string& name) {
   Notices notices;
   std::optional<SessionSnapshot> state;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     auto it = sessions_.find(name);
     if (it == sessions_.end()) return std::nullopt;
     Session& s = it->second;
@@ -232,7 +232,7 @@ std::optional<SessionSnapshot> SessionHub::State(const std::string& name) {
 }
 
 std::optional<Follow> SessionHub::FollowOf(const std::string& name, std::uint64_t member) {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   auto it = sessions_.find(name);
   if (it == sessions_.end()) return std::nullopt;
   auto m = it->second.members.find(member);
@@ -241,7 +241,7 @@ std::optional<Follow> SessionHub::FollowOf(const std::string& name, std::uint64_
 }
 
 std::size_t SessionHub::size() const {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   return sessions_.size();
 }
 

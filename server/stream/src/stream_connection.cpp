@@ -175,7 +175,7 @@ v1::Envelope StreamConnection::OpenScene(const v1::OpenSceneRequest& request, Af
   const core::Range span = core::RecordSpan(**experiment);
   std::vector<double> times = service::KeyframeTimes(**experiment);
 
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   if (closed_) return Error(Status::Unavailable("the connection is closing"), "");
   if (scenes_.size() >= core_->options.max_scenes_per_connection) {
     return Error(Status::ResourceExhausted("a connection may hold at most " +
@@ -221,7 +221,7 @@ v1::Envelope StreamConnection::OpenScene(const v1::OpenSceneRequest& request, Af
 v1::Envelope StreamConnection::UpdateScene(const v1::UpdateSceneRequest& request, After& after) {
   service::ExperimentCache::Entry experiment;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     auto it = scenes_.find(request.scene_id());
     if (it == scenes_.end()) {
       return Error(Status::NotFound("no scene " + std::to_string(request.scene_id()) + " on this connection"),
@@ -240,7 +240,7 @@ v1::Envelope StreamConnection::UpdateScene(const v1::UpdateSceneRequest& request
   auto model = core_->models.Get(experiment, plan.method);
   if (!model.ok()) return Error(model.status(), "spec.experiment");
 
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   auto it = scenes_.find(request.scene_id());
   if (it == scenes_.end()) {
     return Error(Status::NotFound("no scene " + std::to_string(request.scene_id()) + " on this connection"),
@@ -262,7 +262,7 @@ v1::Envelope StreamConnection::UpdateScene(const v1::UpdateSceneRequest& request
 }
 
 v1::Envelope StreamConnection::CloseScene(const v1::CloseSceneRequest& request) {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   if (scenes_.erase(request.scene_id()) == 0) {
     return Error(Status::NotFound("no scene " + std::to_string(request.scene_id()) + " on this connection"),
                  "scene_id");
@@ -287,7 +287,7 @@ v1::Envelope StreamConnection::Playback(const v1::PlaybackRequest& request, Afte
     *reply.mutable_playback_reply()->mutable_playback() = ToProto(std::get<PlaybackState>(state));
     return reply;
   }
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   auto it = scenes_.find(request.scene_id());
   if (it == scenes_.end()) {
     return Error(Status::NotFound("no scene " + std::to_string(request.scene_id()) + " on this connection"),
@@ -315,7 +315,7 @@ StreamConnection::After StreamConnection::EvaluateLater(std::uint32_t scene_id) 
 // ---- Shared sessions
 
 Checked<std::uint64_t> StreamConnection::MemberOf(const std::string& session) {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   auto it = memberships_.find(session);
   if (it == memberships_.end()) {
     return RequestError{Status::NotFound("this connection is not a member of session '" + session + "'"), "session"};
@@ -332,7 +332,7 @@ v1::Envelope StreamConnection::JoinSession(const v1::JoinSessionRequest& request
   auto follow = FromProto(request.follow());
   if (auto* e = std::get_if<RequestError>(&follow)) return Error(*e);
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     if (closed_) return Error(Status::Unavailable("the connection is closing"), "");
     if (memberships_.count(name) > 0 || joining_.count(name) > 0) {
       return Error(Status::AlreadyExists("this connection is already a member of session '" + name + "'"), "session");
@@ -345,7 +345,7 @@ v1::Envelope StreamConnection::JoinSession(const v1::JoinSessionRequest& request
     joining_.insert(name);
   }
   auto unjoin = [&] {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     joining_.erase(name);
     early_states_.erase(name);
   };
@@ -371,7 +371,7 @@ v1::Envelope StreamConnection::JoinSession(const v1::JoinSessionRequest& request
   const SessionHub::Joined& j = std::get<SessionHub::Joined>(joined);
   bool left = false;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     joining_.erase(name);
     if (closed_) {
       left = true;
@@ -401,7 +401,7 @@ v1::Envelope StreamConnection::JoinSession(const v1::JoinSessionRequest& request
 v1::Envelope StreamConnection::LeaveSession(const v1::LeaveSessionRequest& request) {
   std::uint64_t member = 0;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     auto it = memberships_.find(request.session());
     if (it == memberships_.end()) {
       return Error(Status::NotFound("this connection is not a member of session '" + request.session() + "'"),
@@ -454,7 +454,7 @@ v1::Envelope StreamConnection::SetFollow(const v1::SetFollowRequest& request) {
   auto state = core_->hub.SetFollow(request.session(), std::get<std::uint64_t>(member), std::get<Follow>(follow));
   if (auto* e = std::get_if<RequestError>(&state)) return Error(*e);
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     auto it = memberships_.find(request.session());
     if (it != memberships_.end()) {
       const bool was_detached = it->second.follow == Follow::kDetached;
@@ -474,7 +474,7 @@ v1::Envelope StreamConnection::SetFollow(const v1::SetFollowRequest& request) {
 }
 
 void StreamConnection::OnSessionState(const SessionSnapshot& state) {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   if (closed_) return;
   auto it = memberships_.find(state.name);
   if (it == memberships_.end()) {
@@ -502,7 +502,7 @@ void StreamConnection::Abandoned() { lane_->Cancel(); }
 void StreamConnection::Closed() {
   std::map<std::string, Membership> memberships;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     if (closed_) return;
     closed_ = true;
     core_->scenes -= scenes_.size();
@@ -526,7 +526,7 @@ PlaybackState StreamConnection::ClockOf(const Scene& scene) const {
 }
 
 void StreamConnection::OnTick(std::uint32_t scene_id) {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   auto it = scenes_.find(scene_id);
   if (closed_ || it == scenes_.end()) return;
   it->second.tick_at.reset();
@@ -629,7 +629,7 @@ void StreamConnection::ScheduleTick(Scene& scene, double delay_s) {
 }
 
 void StreamConnection::OnFrame(std::uint32_t scene_id, std::uint64_t issue, Result<FrameCache::Records> records) {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   auto it = scenes_.find(scene_id);
   if (closed_ || it == scenes_.end()) return;
   Scene& s = it->second;
@@ -646,7 +646,7 @@ void StreamConnection::OnFrame(std::uint32_t scene_id, std::uint64_t issue, Resu
 }
 
 void StreamConnection::OnStarted(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index) {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   auto it = scenes_.find(scene_id);
   if (closed_ || it == scenes_.end()) return;
   Scene& s = it->second;
@@ -663,7 +663,7 @@ void StreamConnection::OnPushed(std::uint32_t scene_id, std::uint64_t issue, std
                                 std::uint64_t spec_version, net::PushOutcome outcome) {
   if (outcome == net::PushOutcome::kWritten) ++core_->keyframes_sent;
   if (outcome == net::PushOutcome::kDropped) return;  // the connection is closing: nothing more goes out
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   auto it = scenes_.find(scene_id);
   if (closed_ || it == scenes_.end()) return;
   Scene& s = it->second;

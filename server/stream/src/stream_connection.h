@@ -15,13 +15,13 @@
 #include <functional>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "stream_core.h"
+#include "ts/mutex.h"
 #include "ts/net/connection.h"
 #include "ts/stream/frame_cache.h"
 #include "ts/stream/playback_clock.h"
@@ -98,14 +98,14 @@ class StreamConnection final : public net::ConnectionHandler,
   service::Checked<std::uint64_t> MemberOf(const std::string& session);
   After EvaluateLater(std::uint32_t scene_id);
 
-  // REQUIRES: mu_ held, for the rest.
-  bool Following(const Scene& scene) const;
-  PlaybackState ClockOf(const Scene& scene) const;
-  void Evaluate(Scene& scene);
-  void Issue(Scene& scene, std::uint32_t index, bool prompt);
-  void PushKeyframe(Scene& scene, Scene::Pending pending, const FrameCache::Records& records);
-  void ScheduleTick(Scene& scene, double delay_s);
-  void PushState(const SessionSnapshot& state);
+  // With mu_ held, the rest.
+  bool Following(const Scene& scene) const REQUIRES(mu_);
+  PlaybackState ClockOf(const Scene& scene) const REQUIRES(mu_);
+  void Evaluate(Scene& scene) REQUIRES(mu_);
+  void Issue(Scene& scene, std::uint32_t index, bool prompt) REQUIRES(mu_);
+  void PushKeyframe(Scene& scene, Scene::Pending pending, const FrameCache::Records& records) REQUIRES(mu_);
+  void ScheduleTick(Scene& scene, double delay_s) REQUIRES(mu_);
+  void PushState(const SessionSnapshot& state) REQUIRES(mu_);
 
   void OnFrame(std::uint32_t scene_id, std::uint64_t issue, Result<FrameCache::Records> records);
   void OnStarted(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index);
@@ -118,14 +118,14 @@ class StreamConnection final : public net::ConnectionHandler,
   const std::shared_ptr<net::PushChannel> channel_;
   const std::shared_ptr<work::Lane> lane_;  // this connection's requests, in order
 
-  std::mutex mu_;
-  bool closed_ = false;                                  // guarded by mu_
-  std::uint32_t next_scene_id_ = 1;                      // guarded by mu_
-  std::uint64_t next_issue_ = 1;                         // guarded by mu_
-  std::map<std::uint32_t, Scene> scenes_;                // guarded by mu_
-  std::map<std::string, Membership> memberships_;        // guarded by mu_
-  std::set<std::string> joining_;                        // guarded by mu_
-  std::map<std::string, SessionSnapshot> early_states_;  // guarded by mu_: heard while joining
+  ts::Mutex mu_;
+  bool closed_ GUARDED_BY(mu_) = false;
+  std::uint32_t next_scene_id_ GUARDED_BY(mu_) = 1;
+  std::uint64_t next_issue_ GUARDED_BY(mu_) = 1;
+  std::map<std::uint32_t, Scene> scenes_ GUARDED_BY(mu_);
+  std::map<std::string, Membership> memberships_ GUARDED_BY(mu_);
+  std::set<std::string> joining_ GUARDED_BY(mu_);
+  std::map<std::string, SessionSnapshot> early_states_ GUARDED_BY(mu_);  // heard while joining
 };
 
 }  // namespace ts::stream

@@ -8,7 +8,7 @@ Ticker::~Ticker() { Stop(); }
 
 void Ticker::Stop() {
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     stop_ = true;
     due_.clear();
   }
@@ -19,7 +19,7 @@ void Ticker::Stop() {
 void Ticker::At(Clock::time_point when, std::function<void()> fn) {
   bool earliest = false;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     if (stop_) return;
     const auto added = due_.emplace(when, std::move(fn));
     earliest = added == due_.begin();
@@ -29,7 +29,7 @@ void Ticker::At(Clock::time_point when, std::function<void()> fn) {
 }
 
 void Ticker::Run() {
-  std::unique_lock lock(mu_);
+  ts::MutexLock lock(mu_);
   while (!stop_) {
     if (due_.empty()) {
       wake_.wait(lock);

@@ -2,15 +2,14 @@
 
 #include <algorithm>
 #include <atomic>
-#include <condition_variable>
 #include <deque>
 #include <limits>
-#include <mutex>
 #include <thread>
 #include <utility>
 #include <vector>
 
 #include "ts/checkpoint.h"
+#include "ts/mutex.h"
 
 namespace ts::work {
 namespace {
@@ -48,7 +47,7 @@ struct Runner final : CheckpointHandler {
 
   FairScheduler::Shared& shared;
   std::shared_ptr<Client> client;
-  std::condition_variable granted_cv;
+  ts::CondVar granted_cv;
   bool granted = false;
   bool stopped = false;  // a checkpoint told it to stop
   Clock::time_point held_since;  // when it got its slot
@@ -68,26 +67,28 @@ struct FairScheduler::Shared {
   }
 
   SchedulerOptions options;
-  mutable std::mutex mu;
-  std::condition_variable work_cv;
-  std::vector<std::shared_ptr<Client>> busy;  // clients with work queued or running
-  std::vector<Runner*> waiting;                // runners waiting for a slot
+  // Also guards the Clients and Runners, which the analysis cannot see (their members are
+  // another object's).
+  mutable ts::Mutex mu;
+  ts::CondVar work_cv;
+  std::vector<std::shared_ptr<Client>> busy GUARDED_BY(mu);  // clients with work queued or running
+  std::vector<Runner*> waiting GUARDED_BY(mu);                // runners waiting for a slot
   std::atomic<std::size_t> waiting_count{0};   // waiting.size(), read by checkpoints without the lock
-  std::size_t free_slots = 0;
-  std::size_t idle_threads = 0;
-  std::uint64_t next_join = 0;
+  std::size_t free_slots GUARDED_BY(mu) = 0;
+  std::size_t idle_threads GUARDED_BY(mu) = 0;
+  std::uint64_t next_join GUARDED_BY(mu) = 0;
   // The least runtime of the busy clients when one last joined, never decreasing (CFS's
   // min_vruntime): a new or returning client starts from it, not from zero.
-  std::int64_t floor_ns = 0;
-  bool stopping = false;
-  SchedulerStats stats;
+  std::int64_t floor_ns GUARDED_BY(mu) = 0;
+  bool stopping GUARDED_BY(mu) = false;
+  SchedulerStats stats GUARDED_BY(mu);
   std::vector<std::thread> threads;
 
   std::int64_t Bonus() const { return 10 * std::chrono::duration_cast<std::chrono::nanoseconds>(options.quantum).count(); }
 
   // `c` becomes busy: it joins at the least runtime of the busy clients (or the floor, when none
   // is), less the bonus.
-  void JoinLocked(const std::shared_ptr<Client>& c) {
+  void JoinLocked(const std::shared_ptr<Client>& c) REQUIRES(mu) {
     if (c->busy) return;
     if (!busy.empty()) {
       std::int64_t least = std::numeric_limits<std::int64_t>::max();
@@ -99,7 +100,7 @@ struct FairScheduler::Shared {
     c->joined = next_join++;
     busy.push_back(c);
   }
-  void LeaveIfIdleLocked(const std::shared_ptr<Client>& c) {
+  void LeaveIfIdleLocked(const std::shared_ptr<Client>& c) REQUIRES(mu) {
     if (!c->busy || !c->queued.empty() || c->running > 0) return;
     c->busy = false;
     busy.erase(std::find(busy.begin(), busy.end(), c));
@@ -110,7 +111,7 @@ struct FairScheduler::Shared {
   }
 
   // The client whose next task a free thread should start, or null.
-  std::shared_ptr<Client> PickLocked() const {
+  std::shared_ptr<Client> PickLocked() const REQUIRES(mu) {
     std::shared_ptr<Client> best;
     for (const auto& c : busy) {
       if (c->queued.empty() || c->running >= options.per_client_running) continue;
@@ -119,14 +120,14 @@ struct FairScheduler::Shared {
     }
     return best;
   }
-  std::vector<Runner*>::iterator BestWaiterLocked() {
+  std::vector<Runner*>::iterator BestWaiterLocked() REQUIRES(mu) {
     // A cancelled client's task first: it only unwinds, and gives its thread back.
     return std::min_element(waiting.begin(), waiting.end(), [](const Runner* a, const Runner* b) {
       const bool ca = a->client->cancelled.load(), cb = b->client->cancelled.load();
       return ca != cb ? ca : Before(*a->client, *b->client);
     });
   }
-  void GrantLocked(std::vector<Runner*>::iterator w) {
+  void GrantLocked(std::vector<Runner*>::iterator w) REQUIRES(mu) {
     Runner* r = *w;
     waiting.erase(w);
     waiting_count.store(waiting.size(), std::memory_order_relaxed);
@@ -134,20 +135,20 @@ struct FairScheduler::Shared {
     r->granted_cv.notify_one();
   }
   // Waits, under `lock`, until `r` holds a slot.
-  void AcquireSlotLocked(Runner& r, std::unique_lock<std::mutex>& lock) {
+  void AcquireSlotLocked(Runner& r, ts::MutexLock& lock) REQUIRES(mu) {
     if (free_slots > 0 && waiting.empty()) {
       --free_slots;
       return;
     }
     WaitForSlotLocked(r, lock);
   }
-  void WaitForSlotLocked(Runner& r, std::unique_lock<std::mutex>& lock) {
+  void WaitForSlotLocked(Runner& r, ts::MutexLock& lock) REQUIRES(mu) {
     r.granted = false;
     waiting.push_back(&r);
     waiting_count.store(waiting.size(), std::memory_order_relaxed);
     r.granted_cv.wait(lock, [&] { return r.granted; });
   }
-  void ReleaseSlotLocked() {
+  void ReleaseSlotLocked() REQUIRES(mu) {
     if (!waiting.empty())
       GrantLocked(BestWaiterLocked());
     else
@@ -161,7 +162,7 @@ struct FairScheduler::Shared {
 
   void Post(const std::shared_ptr<Client>& c, Entry e) {
     {
-      std::lock_guard lock(mu);
+      ts::MutexLock lock(mu);
       if (!stopping && !c->cancelled.load()) {
         JoinLocked(c);
         c->queued.push_back(std::move(e));
@@ -176,7 +177,7 @@ struct FairScheduler::Shared {
   void Cancel(const std::shared_ptr<Client>& c) {
     std::deque<Entry> dropped;
     {
-      std::lock_guard lock(mu);
+      ts::MutexLock lock(mu);
       c->cancelled.store(true);
       dropped.swap(c->queued);
       stats.tasks_dropped += dropped.size();
@@ -186,7 +187,7 @@ struct FairScheduler::Shared {
   }
 
   void Carry() {
-    std::unique_lock lock(mu);
+    ts::MutexLock lock(mu);
     for (;;) {
       std::shared_ptr<Client> c = PickLocked();
       if (!c) {
@@ -238,7 +239,7 @@ bool Runner::OnCheckpoint() {
   const bool quantum_over = now - held_since >= quantum;
   if (!quantum_over && shared.waiting_count.load(std::memory_order_relaxed) == 0) return true;
   checked_at = now;
-  std::unique_lock lock(shared.mu);
+  ts::MutexLock lock(shared.mu);
   shared.Charge(*this, now);
   if (!shared.waiting.empty()) {
     const auto best = shared.BestWaiterLocked();
@@ -305,7 +306,7 @@ void FairScheduler::Stop(bool drain) {
   std::deque<Entry> dropped;
   std::vector<std::thread> threads;
   {
-    std::lock_guard lock(shared_->mu);
+    ts::MutexLock lock(shared_->mu);
     if (shared_->threads.empty()) return;
     shared_->stopping = true;
     if (!drain) {
@@ -323,7 +324,7 @@ void FairScheduler::Stop(bool drain) {
 }
 
 SchedulerStats FairScheduler::stats() const {
-  std::lock_guard lock(shared_->mu);
+  ts::MutexLock lock(shared_->mu);
   return shared_->stats;
 }
 

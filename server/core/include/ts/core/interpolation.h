@@ -39,7 +39,6 @@
 #include <array>
 #include <cstddef>
 #include <memory>
-#include <mutex>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -50,6 +49,7 @@
 #include "ts/core/pile_interpolation.h"
 #include "ts/core/rbf_interpolation.h"
 #include "ts/core/trend_interpolation.h"
+#include "ts/mutex.h"
 #include "ts/status.h"
 
 namespace ts::core {
@@ -98,9 +98,9 @@ class InterpolationCache {
   std::size_t triangulations_built() const;
 
  private:
-  mutable std::mutex mutex_;
-  std::vector<std::shared_ptr<const internal::DelaunayMesh>> kept_;  // most recent first
-  std::size_t built_ = 0;
+  mutable ts::Mutex mutex_;
+  std::vector<std::shared_ptr<const internal::DelaunayMesh>> kept_ GUARDED_BY(mutex_);  // most recent first
+  std::size_t built_ GUARDED_BY(mutex_) = 0;
 };
 
 struct InterpolatedField {

@@ -7,12 +7,12 @@
 #pragma once
 
 #include <chrono>
-#include <condition_variable>
 #include <cstddef>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <vector>
+
+#include "ts/mutex.h"
 
 namespace ts::net {
 
@@ -40,12 +40,12 @@ class ConnectionRegistry {
   bool WaitUntilEmpty(std::chrono::steady_clock::time_point deadline);
 
  private:
-  std::vector<std::shared_ptr<Session>> Snapshot();
+  std::vector<std::shared_ptr<Session>> Snapshot() EXCLUDES(mu_);
 
-  mutable std::mutex mu_;
-  std::condition_variable emptied_;
-  std::map<const Session*, std::weak_ptr<Session>> sessions_;  // guarded by mu_
-  bool closed_ = false;                                        // guarded by mu_
+  mutable ts::Mutex mu_;
+  ts::CondVar emptied_;
+  std::map<const Session*, std::weak_ptr<Session>> sessions_ GUARDED_BY(mu_);
+  bool closed_ GUARDED_BY(mu_) = false;
 };
 
 }  // namespace ts::net

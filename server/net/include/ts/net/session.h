@@ -48,12 +48,12 @@
 #include <deque>
 #include <functional>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "ts/auth/token_table.h"
+#include "ts/mutex.h"
 #include "ts/net/byte_budget.h"
 #include "ts/net/asio.h"
 #include "ts/net/connection.h"
@@ -161,7 +161,7 @@ class Session : public std::enable_shared_from_this<Session> {
   void ReleaseInbound();
   void OnMessageTimer();
   // Removes `bytes` of replies from queued_bytes_ and outbound_budget. Under write_mu_.
-  void ReleaseQueuedLocked(std::size_t bytes);
+  void ReleaseQueuedLocked(std::size_t bytes) REQUIRES(write_mu_);
   // Frames `reply` and queues it, logging it as the answer to a `kind` message.
   void SendLocal(const v1::Envelope& reply, std::string kind, std::string experiment);
   // Queues a framed reply; `charged`: its bytes are already charged to outbound_budget.
@@ -183,8 +183,8 @@ class Session : public std::enable_shared_from_this<Session> {
   // Books the next write if none is in flight and starts it when it belongs to `here`, or asks the
   // other lane to; returns the booked push's `started`, for the caller to tell outside the lock.
   PushStarted WriteNext(Lane here);
-  Lane LaneOfNextLocked() const;
-  void BookWriteLocked(Lane lane, PushStarted& started);
+  Lane LaneOfNextLocked() const REQUIRES(write_mu_);
+  void BookWriteLocked(Lane lane, PushStarted& started) REQUIRES(write_mu_);
   void StartWrite(Lane lane);
   void OnWrite(Lane lane, const boost::system::error_code& ec);
   bool Writing() const;
@@ -233,15 +233,14 @@ class Session : public std::enable_shared_from_this<Session> {
   bool peer_finished_ = false;  // the client closed its side
   std::size_t in_service_ = 0;  // requests handed to the handler whose reply has not come back
 
-  mutable std::mutex write_mu_;
-  // Guarded by write_mu_.
-  bool accepting_pushes_ = false;       // from the Hello's answer until the close begins
-  bool write_closed_ = false;           // CloseNow ran: nothing more is written
-  std::deque<std::string> send_queue_;  // framed replies, oldest first
-  std::size_t queued_bytes_ = 0;        // of the replies in send_queue_ and being written
-  std::size_t writing_reply_bytes_ = 0; // of the replies in writing_frames_
-  std::deque<PendingPush> pushes_;      // unsent pushes, at most one per key, oldest first
-  bool writing_ = false;
+  mutable ts::Mutex write_mu_;
+  bool accepting_pushes_ GUARDED_BY(write_mu_) = false;       // from the Hello's answer until the close begins
+  bool write_closed_ GUARDED_BY(write_mu_) = false;           // CloseNow ran: nothing more is written
+  std::deque<std::string> send_queue_ GUARDED_BY(write_mu_);  // framed replies, oldest first
+  std::size_t queued_bytes_ GUARDED_BY(write_mu_) = 0;        // of the replies in send_queue_ and being written
+  std::size_t writing_reply_bytes_ GUARDED_BY(write_mu_) = 0; // of the replies in writing_frames_
+  std::deque<PendingPush> pushes_ GUARDED_BY(write_mu_);      // unsent pushes, at most one per key, oldest first
+  bool writing_ GUARDED_BY(write_mu_) = false;
   // Owned by the lane whose write is in flight (writing_), untouched by the other.
   std::vector<std::string> writing_frames_;  // replies, then a push's head
   std::vector<SharedBytes> writing_parts_;   // a push's shared parts, after writing_frames_

@@ -11,11 +11,11 @@
 #include <future>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <string_view>
 
 #include "ts/core/experiment.h"
+#include "ts/mutex.h"
 #include "ts/status.h"
 #include "ts/store/experiment_store.h"
 
@@ -50,9 +50,9 @@ class ExperimentCache {
     std::shared_future<Result<Entry>> entry;
   };
 
-  mutable std::mutex mu_;
-  std::map<std::string, Slot, std::less<>> entries_;  // guarded by mu_
-  std::size_t loads_ = 0;                             // guarded by mu_
+  mutable ts::Mutex mu_;
+  std::map<std::string, Slot, std::less<>> entries_ GUARDED_BY(mu_);
+  std::size_t loads_ GUARDED_BY(mu_) = 0;
 };
 
 }  // namespace ts::service

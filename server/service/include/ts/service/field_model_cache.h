@@ -13,12 +13,12 @@
 #include <future>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <utility>
 
 #include "ts/core/field_model.h"
 #include "ts/core/interpolation.h"
+#include "ts/mutex.h"
 #include "ts/service/experiment_cache.h"
 #include "ts/status.h"
 
@@ -56,9 +56,9 @@ class FieldModelCache {
     std::shared_future<Result<Entry>> model;
   };
 
-  mutable std::mutex mu_;
-  std::map<Key, Slot> slots_;  // guarded by mu_
-  std::size_t builds_ = 0;     // guarded by mu_
+  mutable ts::Mutex mu_;
+  std::map<Key, Slot> slots_ GUARDED_BY(mu_);
+  std::size_t builds_ GUARDED_BY(mu_) = 0;
 };
 
 }  // namespace ts::service

@@ -22,11 +22,11 @@
 #include <functional>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "ts/mutex.h"
 #include "ts/service/request_error.h"
 #include "ts/service/upload_limits.h"
 #include "ts/status.h"
@@ -99,7 +99,7 @@ class UploadStore {
   // The upload `id` of `owner`, marked used now; also drops idle uploads. nullptr when unknown.
   std::shared_ptr<Upload> Find(std::string_view owner, std::string_view id);
   // Removes idle uploads from the map; the caller closes them after unlocking.
-  std::vector<std::shared_ptr<Upload>> TakeIdleLocked(Time now);
+  std::vector<std::shared_ptr<Upload>> TakeIdleLocked(Time now) REQUIRES(mu_);
   static void Close(Upload& upload);
   RequestError Unknown(std::string_view id) const;
 
@@ -107,8 +107,8 @@ class UploadStore {
   const int owner_fd_;  // root_/.owner, flock'ed while the store lives
   const UploadLimits limits_;
   const Clock now_;
-  std::mutex mu_;
-  std::map<std::string, std::shared_ptr<Upload>, std::less<>> uploads_;  // guarded by mu_
+  ts::Mutex mu_;
+  std::map<std::string, std::shared_ptr<Upload>, std::less<>> uploads_ GUARDED_BY(mu_);
 };
 
 }  // namespace ts::service

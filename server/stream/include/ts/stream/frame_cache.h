@@ -29,7 +29,6 @@
 #include <list>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -37,6 +36,7 @@
 
 #include "ts/core/field_model.h"
 #include "ts/core/grid.h"
+#include "ts/mutex.h"
 #include "ts/service/field_model_cache.h"
 #include "ts/stream/scene_spec.h"
 
@@ -98,8 +98,8 @@ class FrameCache {
     service::FieldModelCache::Entry model;  // keeps the key's model address taken
     std::string name, unit;
     std::vector<float> values;
-    std::mutex mu;                                              // guards records
-    std::array<std::shared_ptr<const std::string>, 3> records;  // by Encoding
+    ts::Mutex mu;
+    std::array<std::shared_ptr<const std::string>, 3> records GUARDED_BY(mu);  // by Encoding
     std::size_t bytes = 0;                                      // under the cache's mu_
     bool cached = false;                                        // under the cache's mu_
   };
@@ -122,25 +122,25 @@ class FrameCache {
   static Key KeyOf(const Request& request, int field);
   // Books a job (urgent: a Get waits for it); the caller then posts RunNextJob once, with mu_
   // released.
-  void BookLocked(const Request& request, std::vector<std::pair<int, Key>> claimed, bool urgent);
+  void BookLocked(const Request& request, std::vector<std::pair<int, Key>> claimed, bool urgent) REQUIRES(mu_);
   // Moves the speculative job `id` among the urgent ones, if it is still queued.
-  void PromoteLocked(std::uint64_t id);
+  void PromoteLocked(std::uint64_t id) REQUIRES(mu_);
   // Computes the most urgent booked job (one per RunNextJob posted).
   void RunNextJob();
   void Compute(Request request, std::vector<std::pair<int, Key>> claimed);
   void Insert(const Key& key, const std::shared_ptr<Entry>& entry);
   void Finish(const std::shared_ptr<Gather>& gather);
-  void EvictLocked();
+  void EvictLocked() REQUIRES(mu_);
 
   Post post_;
   const std::size_t max_bytes_;
   std::atomic<std::uint64_t> computed_{0};
-  mutable std::mutex mu_;
-  std::map<Key, Slot> slots_;  // guarded by mu_
-  std::list<Key> lru_;         // guarded by mu_: ready keys, most recently used first
-  std::size_t bytes_ = 0;      // guarded by mu_
-  std::deque<Job> urgent_, speculative_;  // guarded by mu_: booked jobs, oldest first
-  std::uint64_t next_job_ = 1;            // guarded by mu_
+  mutable ts::Mutex mu_;
+  std::map<Key, Slot> slots_ GUARDED_BY(mu_);
+  std::list<Key> lru_ GUARDED_BY(mu_);  // ready keys, most recently used first
+  std::size_t bytes_ GUARDED_BY(mu_) = 0;
+  std::deque<Job> urgent_ GUARDED_BY(mu_), speculative_ GUARDED_BY(mu_);  // booked jobs, oldest first
+  std::uint64_t next_job_ GUARDED_BY(mu_) = 1;
 };
 
 }  // namespace ts::stream

@@ -20,11 +20,11 @@
 #include <cstdint>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "ts/mutex.h"
 #include "ts/service/request_error.h"
 #include "ts/stream/playback_clock.h"
 #include "ts/stream/server_clock.h"
@@ -125,17 +125,17 @@ class SessionHub {
   using Notices = std::vector<std::pair<std::shared_ptr<Listener>, SessionSnapshot>>;
 
   // The session and the member, or the error for a non-member (and for a non-lead when `lead`).
-  service::Checked<Session*> Find(const std::string& name, std::uint64_t member, bool lead);
+  service::Checked<Session*> Find(const std::string& name, std::uint64_t member, bool lead) REQUIRES(mu_);
   // Records a change: settles the clock into the snapshot, bumps the sequence, and collects the
   // notices for every member.
-  void Changed(Session& s, Notices& notices);
+  void Changed(Session& s, Notices& notices) REQUIRES(mu_);
   static void Deliver(Notices& notices);
 
   ServerClock now_;
-  mutable std::mutex mu_;
-  std::map<std::string, Session> sessions_;  // guarded by mu_
-  std::uint64_t next_member_ = 1;            // guarded by mu_
-  std::uint64_t next_join_ = 1;              // guarded by mu_
+  mutable ts::Mutex mu_;
+  std::map<std::string, Session> sessions_ GUARDED_BY(mu_);
+  std::uint64_t next_member_ GUARDED_BY(mu_) = 1;
+  std::uint64_t next_join_ GUARDED_BY(mu_) = 1;
 };
 
 }  // namespace ts::stream

@@ -8,11 +8,11 @@
 #pragma once
 
 #include <chrono>
-#include <condition_variable>
 #include <functional>
 #include <map>
-#include <mutex>
 #include <thread>
+
+#include "ts/mutex.h"
 
 namespace ts::stream {
 
@@ -33,10 +33,10 @@ class Ticker {
  private:
   void Run();
 
-  std::mutex mu_;
-  std::condition_variable wake_;
-  std::multimap<Clock::time_point, std::function<void()>> due_;  // guarded by mu_
-  bool stop_ = false;                                            // guarded by mu_
+  ts::Mutex mu_;
+  ts::CondVar wake_;
+  std::multimap<Clock::time_point, std::function<void()>> due_ GUARDED_BY(mu_);
+  bool stop_ GUARDED_BY(mu_) = false;
   std::thread thread_;
 };
 
