@@ -12,6 +12,8 @@ target_compile_features(ts_proto_messages PUBLIC cxx_std_20)
 protobuf_generate(TARGET ts_proto_messages LANGUAGE cpp
   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
   PROTOC_OUT_DIR ${TS_PROTO_OUT})
+# Only the generated header, not its compiled code: what deploy/run-tidy needs before it parses.
+add_custom_target(ts_proto_headers DEPENDS ${TS_PROTO_OUT}/tunnelsight.pb.h)
 
 add_library(ts_proto
   src/framing.cpp
