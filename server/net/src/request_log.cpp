@@ -5,7 +5,8 @@
 #include <cstdio>
 #include <ctime>
 #include <iterator>
-#include <mutex>
+
+#include "ts/mutex.h"
 
 namespace ts::net {
 namespace {
@@ -58,8 +59,8 @@ std::string FormatRequestLog(const RequestLogEntry& e) {
 
 LogSink StderrLogSink() {
   return [](const std::string& line) {
-    static std::mutex mu;
-    std::lock_guard lock(mu);
+    static ts::Mutex mu;
+    ts::MutexLock lock(mu);
     std::fwrite(line.data(), 1, line.size(), stderr);
     std::fputc('\n', stderr);
     std::fflush(stderr);

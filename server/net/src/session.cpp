@@ -127,7 +127,7 @@ Session::~Session() {
   if (handler_) handler_->Closed();
   registry_->Remove(this);
   ReleaseInbound();
-  std::lock_guard lock(write_mu_);
+  ts::MutexLock lock(write_mu_);
   ReleaseQueuedLocked(queued_bytes_);
 }
 
@@ -367,7 +367,7 @@ void Session::Greet(const v1::Envelope& message) {
   reply.mutable_hello_reply()->set_role(std::string(auth::RoleName(context.role)));
   phase_ = Phase::kReady;
   {
-    std::lock_guard lock(write_mu_);
+    ts::MutexLock lock(write_mu_);
     accepting_pushes_ = true;
   }
   Touch();
@@ -578,7 +578,7 @@ void Session::MaybeFinishClose() {
   if (phase_ != Phase::kClosing || in_service_ > 0) return;
   bool idle = false;
   {
-    std::lock_guard lock(write_mu_);
+    ts::MutexLock lock(write_mu_);
     idle = send_queue_.empty() && !writing_;
   }
   if (idle) CloseNow();
@@ -589,7 +589,7 @@ void Session::CloseNow() {
   phase_ = Phase::kClosed;
   std::deque<std::string> unsent;  // freed outside the lock
   {
-    std::lock_guard lock(write_mu_);
+    ts::MutexLock lock(write_mu_);
     write_closed_ = true;
     // What the client never read is let go of now, not when the last reference goes.
     for (const std::string& frame : send_queue_) ReleaseQueuedLocked(frame.size());

@@ -74,7 +74,7 @@ Result<SessionHub::Joined> SessionHub::Join(const std::string& name, const std::
   Notices notices;
   Joined joined;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     auto it = sessions_.find(name);
     if (it == sessions_.end()) {
       if (experiment.empty()) {
@@ -123,7 +123,7 @@ Result<SessionHub::Session*> SessionHub::Find(const std::string& name, std::uint
 Result<bool> SessionHub::Leave(const std::string& name, std::uint64_t member) {
   Notices notices;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     auto found = Find(name, member, false);
     if (!found.ok()) return found.status();
     Session& s = *found.value();
@@ -151,7 +151,7 @@ Result<PlaybackState> SessionHub::Playback(const std::string& name, std::uint64_
   Notices notices;
   PlaybackState state;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     auto found = Find(name, member, true);
     if (!found.ok()) return found.status();
     Session& s = *found.value();
@@ -168,7 +168,7 @@ Result<std::uint64_t> SessionHub::SetCamera(const std::string& name, std::uint64
   Notices notices;
   std::uint64_t version = 0;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     auto found = Find(name, member, true);
     if (!found.ok()) return found.status();
     Session& s = *found.value();
@@ -184,7 +184,7 @@ Result<SessionSnapshot> SessionHub::HandOver(const std::string& name, std::uint6
   Notices notices;
   SessionSnapshot state;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     auto found = Find(name, member, true);
     if (!found.ok()) return found.status();
     Session& s = *found.value();
@@ -200,7 +200,7 @@ Result<SessionSnapshot> SessionHub::HandOver(const std::string& name, std::uint6
 }
 
 Result<SessionSnapshot> SessionHub::SetFollow(const std::string& name, std::uint64_t member, Follow follow) {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   auto found = Find(name, member, false);
   if (!found.ok()) return found.status();
   Session& s = *found.value();
@@ -212,7 +212,7 @@ std::optional<SessionSnapshot> SessionHub::State(const std::string& name) {
   Notices notices;
   std::optional<SessionSnapshot> state;
   {
-    std::lock_guard lock(mu_);
+    ts::MutexLock lock(mu_);
     auto it = sessions_.find(name);
     if (it == sessions_.end()) return std::nullopt;
     Session& s = it->second;
@@ -225,7 +225,7 @@ std::optional<SessionSnapshot> SessionHub::State(const std::string& name) {
 }
 
 std::optional<Follow> SessionHub::FollowOf(const std::string& name, std::uint64_t member) {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   auto it = sessions_.find(name);
   if (it == sessions_.end()) return std::nullopt;
   auto m = it->second.members.find(member);
@@ -234,7 +234,7 @@ std::optional<Follow> SessionHub::FollowOf(const std::string& name, std::uint64_
 }
 
 std::size_t SessionHub::size() const {
-  std::lock_guard lock(mu_);
+  ts::MutexLock lock(mu_);
   return sessions_.size();
 }
 
