@@ -11,6 +11,9 @@ add_library(ts_stream
   src/scheduler.cpp
   src/session_hub.cpp
   src/stream_connection.cpp
+  src/scene_requests.cpp
+  src/session_membership.cpp
+  src/keyframe_push.cpp
   src/stream_server.cpp
   src/ticker.cpp
 )

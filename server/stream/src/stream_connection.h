@@ -1,13 +1,17 @@
 // The handler of one connection (see stream_server.h): its scenes with their schedulers and push
-// state, and its memberships of shared sessions. Internal to ts_stream.
+// state, and its memberships of shared sessions. Internal to ts_stream. One class in four files:
+// stream_connection.cpp (requests in, replies out, close), scene_requests.cpp (open, update,
+// close, playback), session_membership.cpp (shared sessions), keyframe_push.cpp (choosing,
+// computing and pushing keyframes).
 //
 // Locking: one mutex per connection guards its scenes and memberships. It is never held while
 // calling the session hub (whose listeners lock connections); the frame cache, the ticker and the
 // push channel only post, so they may be called under it.
 //
 // Streaming: a keyframe's bytes are the cache's shared records behind a small per-send head, never
-// copied per connection (only the head is built per send, cheaply, under the lock); the next one of a scene is queued as soon as the previous one starts going to the
-// socket, so the socket stays busy while a scene still has at most one unsent push.
+// copied per connection (only the head is built per send, cheaply, under the lock); the next one of a scene is queued
+// as soon as the previous one starts going to the socket, so the socket stays busy while a scene still has at most one
+// unsent push.
 #pragma once
 
 #include <algorithm>
@@ -20,13 +24,13 @@
 #include <string>
 #include <vector>
 
-#include "stream_core.h"
+#include "stream_shared.h"
 #include "ts/mutex.h"
 #include "ts/net/connection.h"
 #include "ts/stream/frame_cache.h"
 #include "ts/stream/playback_clock.h"
-#include "ts/stream/scheduler.h"
 #include "ts/stream/scene_spec.h"
+#include "ts/stream/scheduler.h"
 #include "ts/stream/session_hub.h"
 
 namespace ts::stream {
@@ -35,7 +39,7 @@ class StreamConnection final : public net::ConnectionHandler,
                                public SessionHub::Listener,
                                public std::enable_shared_from_this<StreamConnection> {
  public:
-  StreamConnection(std::shared_ptr<StreamServer::Core> core, net::ConnectionContext context,
+  StreamConnection(std::shared_ptr<StreamServer::Shared> shared, net::ConnectionContext context,
                    std::shared_ptr<net::PushChannel> channel);
   ~StreamConnection() override;
 
@@ -113,7 +117,7 @@ class StreamConnection final : public net::ConnectionHandler,
                 net::PushOutcome outcome);
   void OnTick(std::uint32_t scene_id);
 
-  const std::shared_ptr<StreamServer::Core> core_;
+  const std::shared_ptr<StreamServer::Shared> shared_;
   const net::ConnectionContext context_;
   const std::shared_ptr<net::PushChannel> channel_;
   const std::shared_ptr<work::Lane> lane_;  // this connection's requests, in order

@@ -79,10 +79,10 @@ class StreamServer {
   std::uint64_t keyframes_sent() const;
   std::uint64_t frames_computed() const;
 
-  struct Core;
+  struct Shared;
 
  private:
-  std::shared_ptr<Core> core_;
+  std::shared_ptr<Shared> shared_;
 };
 
 }  // namespace ts::stream

@@ -1,5 +1,5 @@
-// What every connection of a StreamServer shares: the service and its caches, the two worker lanes,
-// the frame cache, the session hub, the ticker and the counters. Internal to ts_stream.
+// StreamServer::Shared: what every connection of a StreamServer shares: the service and its caches, the two worker
+// lanes, the frame cache, the session hub, the ticker and the counters. Internal to ts_stream.
 #pragma once
 
 #include <atomic>
@@ -13,9 +13,9 @@
 
 namespace ts::stream {
 
-struct StreamServer::Core {
-  Core(service::Service& s, service::ExperimentCache& e, service::FieldModelCache& m, work::LaneFactory r,
-       StreamServer::Post p, ServerClock n, StreamOptions o)
+struct StreamServer::Shared {
+  Shared(service::Service& s, service::ExperimentCache& e, service::FieldModelCache& m, work::LaneFactory r,
+         StreamServer::Post p, ServerClock n, StreamOptions o)
       : service(s),
         experiments(e),
         models(m),
@@ -30,7 +30,7 @@ struct StreamServer::Core {
   service::ExperimentCache& experiments;
   service::FieldModelCache& models;
   work::LaneFactory open_request_lane;  // each connection's requests
-  StreamServer::Post post;          // the streaming lane
+  StreamServer::Post post;              // the streaming lane
   ServerClock now;
   StreamOptions options;
   FrameCache frames;
