@@ -1,13 +1,14 @@
-// The CLI's --json output, byte for byte: every command that prints JSON (import, list, info,
-// series, probe, visibility, dose, sweep, delete), run with fixed arguments on the shipped sample
-// (and the FDS model tunnel of tests/data) imported into a fresh database, against the files in
-// tests/data/golden/cli/. A mismatch fails with a unified diff. The one value that changes from
+// The CLI's output, byte for byte: every command that prints JSON (import, list, info, series,
+// probe, visibility, dose, sweep, delete) with --json, and the read commands' tables without it,
+// run with fixed arguments on the shipped sample (and the FDS model tunnel of tests/data) imported
+// into a fresh database, against the files in tests/data/golden/cli/ (NAME.json, NAME.txt). A mismatch fails with a unified diff. The one value that changes from
 // run to run, "imported_at_unix_s", is set to 0 in both before they are compared.
 //
 // To write the golden files again (after a deliberate change of the contract in docs/cli.md), run
 // with TS_UPDATE_GOLDEN=1; the test then writes instead of comparing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -31,8 +32,12 @@ const fs::path kFds = fs::path(TS_TEST_DATA_DIR) / "import" / "fds-model-tunnel"
 
 // ROUTE_CSV and ROUTE_JSON in arguments stand for files the fixture writes.
 struct GoldenCase {
-  std::string name;               // the golden file is NAME.json
+  std::string name;               // the golden file is NAME.json with --json, else NAME.txt
   std::vector<std::string> args;  // none: the output of the fixture's import of that name
+  std::string File() const {
+    const bool json = args.empty() || std::find(args.begin(), args.end(), "--json") != args.end();
+    return name + (json ? ".json" : ".txt");
+  }
 };
 
 // Names a case in a failure's message (GoogleTest would print its bytes).
@@ -67,6 +72,21 @@ const std::vector<GoldenCase>& Cases() {
       {"sweep_no_band",
        {"sweep", "memorial-615b", "--route", "ROUTE_CSV", "--speed", "0.8", "--from", "0", "--to", "1200", "--every",
         "300", "--no-band", "--json"}},
+      // The tables people read, without --json.
+      {"list_text", {"list"}},
+      {"info_text", {"info", "memorial-615b"}},
+      {"series_text", {"series", "memorial-615b", "TC_214_A"}},
+      {"probe_text",
+       {"probe", "memorial-615b", "--t", "600", "--at", "620,0,5;700,1,2;800,-2,1.6", "--fields",
+        "temperature,temperature_error,visibility,optical_density,extinction,o2,co,co_error,co2"}},
+      {"visibility_text", {"visibility", "memorial-615b", "--t", "600", "--from", "700,0,1.6", "--dir", "-1,0,0"}},
+      {"dose_route_band_text", {"dose", "memorial-615b", "--route", "ROUTE_CSV", "--speed", "1.2", "--start", "600"}},
+      {"dose_at_point_fds_text",
+       {"dose", "memorial-615b", "--at", "660,0,1.6", "--from", "600", "--to", "640", "--mode", "fds", "--activity",
+        "heavy"}},
+      {"sweep_band_text",
+       {"sweep", "memorial-615b", "--route", "ROUTE_CSV", "--speed", "1.2", "--from", "300", "--to", "900", "--every",
+        "150"}},
       {"delete", {"delete", "memorial-615b", "--json"}},
   };
   return kCases;
@@ -147,7 +167,7 @@ class CliGoldenTest : public ::testing::TestWithParam<GoldenCase> {
   std::map<std::string, std::string> imports_;  // what the fixture's imports printed, by case name
 };
 
-TEST_P(CliGoldenTest, PrintsTheGoldenJson) {
+TEST_P(CliGoldenTest, PrintsTheGoldenOutput) {
   const GoldenCase& c = GetParam();
   std::string out = imports_[c.name];
   if (!c.args.empty()) {
@@ -157,7 +177,7 @@ TEST_P(CliGoldenTest, PrintsTheGoldenJson) {
     out = run.out;
   }
   out = Normalised(out);
-  const fs::path golden = kGoldenDir / (c.name + ".json");
+  const fs::path golden = kGoldenDir / c.File();
   if (std::getenv("TS_UPDATE_GOLDEN") != nullptr) {
     fs::create_directories(kGoldenDir);
     WriteAll(golden, out);
@@ -166,11 +186,11 @@ TEST_P(CliGoldenTest, PrintsTheGoldenJson) {
   ASSERT_TRUE(fs::exists(golden)) << golden << " is missing (TS_UPDATE_GOLDEN=1 writes it)";
   const std::string expected = ReadAll(golden);
   if (out != expected)
-    ADD_FAILURE() << "--json output differs from " << golden << ":\n"
+    ADD_FAILURE() << "the output differs from " << golden << ":\n"
                   << UnifiedDiff(golden, expected, out, dir_.path());
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryJsonCommand, CliGoldenTest, ::testing::ValuesIn(Cases()),
+INSTANTIATE_TEST_SUITE_P(EveryCommand, CliGoldenTest, ::testing::ValuesIn(Cases()),
                          [](const ::testing::TestParamInfo<GoldenCase>& c) { return c.param.name; });
 
 }  // namespace
