@@ -8,14 +8,6 @@
 namespace ts::client {
 namespace {
 
-std::array<double, 3> FromVec(const v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
-void ToVec(const std::array<double, 3>& a, v1::Vec3* v) {
-  v->set_x(a[0]);
-  v->set_y(a[1]);
-  v->set_z(a[2]);
-}
-
 // Little-endian float32 bytes to floats.
 std::vector<float> DecodeFloats(const std::string& bytes) {
   std::vector<float> out(bytes.size() / sizeof(float));
@@ -35,7 +27,7 @@ void ToWaypoints(const std::vector<RouteWaypoint>& waypoints,
   out->Reserve(static_cast<int>(waypoints.size()));
   for (const RouteWaypoint& w : waypoints) {
     v1::RouteWaypoint* p = out->Add();
-    ToVec(w.position_m, p->mutable_position_m());
+    *p->mutable_position_m() = ToProto(w.position_m);
     if (w.time_s) p->set_time_s(*w.time_s);
   }
 }
@@ -44,7 +36,7 @@ ExperimentEntry FromEntry(const v1::ExperimentEntry& e) {
   return {e.name(), e.title(), e.scale(), e.sensor_count(), e.start_time_s(), e.end_time_s(), e.imported_at_unix_s()};
 }
 
-DoseCrossing FromCrossing(const v1::DoseCrossing& c) { return {c.time_s(), FromVec(c.position_m())}; }
+DoseCrossing FromCrossing(const v1::DoseCrossing& c) { return {c.time_s(), FromProto(c.position_m())}; }
 
 // A proto3 optional scalar as a std::optional.
 std::optional<double> IfPresent(bool present, double value) {
@@ -117,8 +109,8 @@ Result<v1::GetFrameRequest> ToProto(const FrameRequest& request) {
   out.set_time_s(request.time_s);
   for (const auto& f : request.fields) out.add_fields(f);
   if (request.region_lo_m) {
-    ToVec(*request.region_lo_m, out.mutable_region()->mutable_lo_m());
-    ToVec(*request.region_hi_m, out.mutable_region()->mutable_hi_m());
+    *out.mutable_region()->mutable_lo_m() = ToProto(*request.region_lo_m);
+    *out.mutable_region()->mutable_hi_m() = ToProto(*request.region_hi_m);
   }
   out.set_nx(request.nx);
   out.set_ny(request.ny);
@@ -144,8 +136,8 @@ ExperimentMetadata FromProto(const v1::GetMetadataReply& r) {
   m.ambient_temperature_c = r.ambient_temperature_c();
   m.tunnel_size_m = {r.tunnel().length_m(), r.tunnel().width_m(), r.tunnel().height_m()};
   m.tunnel_cross_section = r.tunnel().cross_section();
-  m.fire_base_centre_m = FromVec(r.fire().base_centre_m());
-  m.fire_size_m = FromVec(r.fire().size_m());
+  m.fire_base_centre_m = FromProto(r.fire().base_centre_m());
+  m.fire_size_m = FromProto(r.fire().size_m());
   if (r.fire().has_peak_hrr_kw()) m.peak_hrr_kw = r.fire().peak_hrr_kw();
   if (r.fire().hrr_times_s_size() == r.fire().hrr_kw_size()) {
     m.hrr_times_s.assign(r.fire().hrr_times_s().begin(), r.fire().hrr_times_s().end());
@@ -164,7 +156,7 @@ ExperimentMetadata FromProto(const v1::GetMetadataReply& r) {
   m.sensors.reserve(static_cast<std::size_t>(r.sensors_size()));
   for (const auto& s : r.sensors()) {
     m.sensors.push_back(
-        {s.id(), s.kind(), s.quantity(), s.unit(), FromVec(s.position_m()), s.sample_count(), s.missing_count()});
+        {s.id(), s.kind(), s.quantity(), s.unit(), FromProto(s.position_m()), s.sample_count(), s.missing_count()});
   }
   m.derivation.insert(r.derivation().begin(), r.derivation().end());
   m.signals.assign(r.signals().begin(), r.signals().end());
@@ -186,8 +178,8 @@ Result<Frame> FromProto(const v1::GetFrameReply& r) {
   }
   Frame f;
   f.time_s = r.time_s();
-  f.origin_m = FromVec(r.origin_m());
-  f.spacing_m = FromVec(r.spacing_m());
+  f.origin_m = FromProto(r.origin_m());
+  f.spacing_m = FromProto(r.spacing_m());
   f.nx = r.nx();
   f.ny = r.ny();
   f.nz = r.nz();
@@ -209,7 +201,7 @@ v1::ProbeRequest ToProto(const ProbeRequest& request) {
   out.set_time_s(request.time_s);
   for (const auto& f : request.fields) out.add_fields(f);
   out.mutable_points()->Reserve(static_cast<int>(request.points.size()));
-  for (const auto& p : request.points) ToVec(p, out.add_points());
+  for (const auto& p : request.points) *out.add_points() = ToProto(p);
   out.set_method(request.method);
   return out;
 }
@@ -218,8 +210,8 @@ v1::VisibilityRequest ToProto(const VisibilityRequest& request) {
   v1::VisibilityRequest out;
   out.set_experiment(request.experiment);
   out.set_time_s(request.time_s);
-  ToVec(request.from_m, out.mutable_from_m());
-  ToVec(request.direction, out.mutable_direction());
+  *out.mutable_from_m() = ToProto(request.from_m);
+  *out.mutable_direction() = ToProto(request.direction);
   out.set_method(request.method);
   out.set_fixed_step_m(request.fixed_step_m);
   return out;
@@ -264,7 +256,7 @@ ProbeResult FromProto(const v1::ProbeReply& reply) {
 }
 
 VisibilityResult FromProto(const v1::VisibilityReply& r) {
-  return {r.distance_m(), r.reason(), FromVec(r.end_m()), r.optical_depth(), r.full_scale()};
+  return {r.distance_m(), r.reason(), FromProto(r.end_m()), r.optical_depth(), r.full_scale()};
 }
 
 DoseResult FromProto(const v1::DoseReply& r) {
@@ -275,7 +267,7 @@ DoseResult FromProto(const v1::DoseReply& r) {
   out.full_scale_time = r.full_scale_time();
   out.steps.reserve(static_cast<std::size_t>(r.steps_size()));
   for (const v1::DoseStep& s : r.steps()) {
-    out.steps.push_back({s.time_s(), FromVec(s.position_m()), s.temperature_c(), s.o2_pct(), s.co_ppm(), s.co2_pct(),
+    out.steps.push_back({s.time_s(), FromProto(s.position_m()), s.temperature_c(), s.o2_pct(), s.co_ppm(), s.co2_pct(),
                          s.optical_density_per_m(), s.visibility_m(), s.fed_gas(), s.fed_co2(), s.fed_heat(), s.fed()});
   }
   if (r.has_band()) {
@@ -311,7 +303,7 @@ SensorSeries FromProto(const v1::SensorSeriesReply& r) {
           r.kind(),
           r.quantity(),
           r.unit(),
-          FromVec(r.position_m()),
+          FromProto(r.position_m()),
           {r.times_s().begin(), r.times_s().end()},
           {r.values().begin(), r.values().end()}};
 }
@@ -335,22 +327,14 @@ ImportResult FromProto(const v1::ImportReply& r) {
 
 // Scenes and sessions (scene_client.cpp).
 
-v1::Vec3 ToVec3(const std::array<double, 3>& v) {
-  v1::Vec3 out;
-  out.set_x(v[0]);
-  out.set_y(v[1]);
-  out.set_z(v[2]);
-  return out;
-}
-
 Result<v1::SceneSpec> ToProto(const SceneSpec& spec) {
   if (spec.box && spec.plane) return Status::InvalidArgument("a scene has a box or a plane, not both");
   v1::SceneSpec out;
   out.set_experiment(spec.experiment);
   for (const auto& f : spec.fields) out.add_fields(f);
   if (spec.box) {
-    *out.mutable_box()->mutable_lo_m() = ToVec3(spec.box->lo_m);
-    *out.mutable_box()->mutable_hi_m() = ToVec3(spec.box->hi_m);
+    *out.mutable_box()->mutable_lo_m() = ToProto(spec.box->lo_m);
+    *out.mutable_box()->mutable_hi_m() = ToProto(spec.box->hi_m);
   }
   if (spec.plane) {
     out.mutable_plane()->set_axis(spec.plane->axis == Axis::kX   ? v1::AXIS_X
@@ -394,10 +378,8 @@ void SetPlaybackCommand(const PlaybackCommand& c, v1::PlaybackRequest& r) {
   }
 }
 
-Grid FromProto(const v1::Grid& g) { return {FromVec(g.origin_m()), FromVec(g.spacing_m()), g.nx(), g.ny(), g.nz()}; }
-
-PlaybackState FromProto(const v1::PlaybackState& p) {
-  return {p.playing(), p.speed(), p.loop(), p.time_s(), p.server_time_s(), p.start_s(), p.end_s(), p.version()};
+Grid FromProto(const v1::Grid& g) {
+  return {FromProto(g.origin_m()), FromProto(g.spacing_m()), g.nx(), g.ny(), g.nz()};
 }
 
 SessionState FromProto(const v1::SessionState& s) {
@@ -406,8 +388,7 @@ SessionState FromProto(const v1::SessionState& s) {
   out.experiment = s.experiment();
   out.playback = FromProto(s.playback());
   if (s.has_camera()) {
-    out.camera =
-        CameraPose{FromVec(s.camera().eye_m()), FromVec(s.camera().look_at_m()), FromVec(s.camera().up()), s.camera().fov_y_deg()};
+    out.camera = FromProto(s.camera());
   }
   out.lead_member_id = s.lead_member_id();
   out.members = s.members();

@@ -36,14 +36,13 @@ ServerStatus FromProto(const v1::ServerStatusReply& reply);
 ImportResult FromProto(const v1::ImportReply& reply);
 
 // Scenes and sessions (the streaming client, scene_client.cpp).
-v1::Vec3 ToVec3(const std::array<double, 3>& v);
-using proto::ToProto;  // Encoding, Follow (ts/proto/vocabulary_wire.h)
+using proto::FromProto;  // Encoding, Follow, Vec3, CameraPose, PlaybackState (ts/proto/vocabulary_wire.h)
+using proto::ToProto;
 // kInvalidArgument when the spec has both a box and a plane.
 Result<v1::SceneSpec> ToProto(const SceneSpec& spec);
 // Sets the one field of `request` that `command` stands for.
 void SetPlaybackCommand(const PlaybackCommand& command, v1::PlaybackRequest& request);
 Grid FromProto(const v1::Grid& grid);
-PlaybackState FromProto(const v1::PlaybackState& playback);
 SessionState FromProto(const v1::SessionState& state);
 // kInternal when a field's bytes do not match the grid or its encoding is unknown (a server bug).
 Result<Keyframe> FromProto(const v1::Keyframe& keyframe);

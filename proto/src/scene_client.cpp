@@ -267,10 +267,7 @@ Result<std::uint64_t> SceneClient::SetCamera(const std::string& session, const C
     v1::Envelope e;
     auto* r = e.mutable_set_camera_request();
     r->set_session(session);
-    *r->mutable_camera()->mutable_eye_m() = ToVec3(camera.eye_m);
-    *r->mutable_camera()->mutable_look_at_m() = ToVec3(camera.look_at_m);
-    *r->mutable_camera()->mutable_up() = ToVec3(camera.up);
-    r->mutable_camera()->set_fov_y_deg(camera.fov_y_deg);
+    *r->mutable_camera() = ToProto(camera);
     auto reply = impl_->wire->Call(std::move(e), v1::Envelope::kSetCameraReply, impl_->options.request_timeout);
     if (!reply.ok()) return reply.status();
     return reply->envelope.set_camera_reply().camera_version();

@@ -53,4 +53,44 @@ std::optional<Follow> FromProto(v1::Follow follow) {
   }
 }
 
+v1::Vec3 ToProto(const std::array<double, 3>& v) {
+  v1::Vec3 out;
+  out.set_x(v[0]);
+  out.set_y(v[1]);
+  out.set_z(v[2]);
+  return out;
+}
+
+std::array<double, 3> FromProto(const v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+v1::CameraPose ToProto(const CameraPose& c) {
+  v1::CameraPose out;
+  *out.mutable_eye_m() = ToProto(c.eye_m);
+  *out.mutable_look_at_m() = ToProto(c.look_at_m);
+  *out.mutable_up() = ToProto(c.up);
+  out.set_fov_y_deg(c.fov_y_deg);
+  return out;
+}
+
+CameraPose FromProto(const v1::CameraPose& c) {
+  return {FromProto(c.eye_m()), FromProto(c.look_at_m()), FromProto(c.up()), c.fov_y_deg()};
+}
+
+v1::PlaybackState ToProto(const PlaybackState& s) {
+  v1::PlaybackState out;
+  out.set_playing(s.playing);
+  out.set_speed(s.speed);
+  out.set_loop(s.loop);
+  out.set_time_s(s.time_s);
+  out.set_server_time_s(s.server_time_s);
+  out.set_start_s(s.start_s);
+  out.set_end_s(s.end_s);
+  out.set_version(s.version);
+  return out;
+}
+
+PlaybackState FromProto(const v1::PlaybackState& p) {
+  return {p.playing(), p.speed(), p.loop(), p.time_s(), p.server_time_s(), p.start_s(), p.end_s(), p.version()};
+}
+
 }  // namespace ts::proto

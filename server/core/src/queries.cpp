@@ -38,7 +38,6 @@ Result<VisibilityAnswer> QueryVisibility(const FieldModel& model, double t_s, co
   TS_RETURN_IF_ERROR(CheckDirection(direction));
   TS_RETURN_IF_ERROR(CheckInside(info.tunnel, from, kEyeToleranceM, "from point", "from_m"));
   const double len = std::sqrt(direction.x * direction.x + direction.y * direction.y + direction.z * direction.z);
-  if (!std::isfinite(len)) return CheckDirection({len, 0, 0});  // overflowing components
   const Vec3 unit{direction.x / len, direction.y / len, direction.z / len};
   // In model units: sight ends where scale * integral K ds = C, capped at the full-scale cap.
   RayQuery ray{from, unit, info.thresholds.visibility_factor / scale.length,
@@ -60,9 +59,9 @@ Result<VisibilityAnswer> QueryVisibility(const FieldModel& model, double t_s, co
 
 namespace {
 
-// The walk of `q`'s route, its waypoints checked to be inside the tunnel.
+// The walk of `q`'s route, its waypoints checked to be inside the tunnel (PlanWalk checks the rest).
 Result<std::vector<TimedPoint>> PlanQueryWalk(const ExperimentInfo& info, const DoseQuery& q) {
-  TS_RETURN_IF_ERROR(CheckRoute(info.tunnel, q.route, q.speed_m_s));
+  TS_RETURN_IF_ERROR(CheckRouteInside(info.tunnel, q.route));
   const double step_m = q.max_step_m > 0 ? q.max_step_m : std::min(info.tunnel.width_m, info.tunnel.height_m) / 16.0;
   return PlanWalk({q.route, q.speed_m_s, q.start_time_s, q.max_step_s, step_m, q.max_steps});
 }

@@ -36,7 +36,9 @@ Status CheckInside(const Tunnel& tunnel, const Vec3& p, double tolerance, std::s
 }
 
 Status CheckDirection(const Vec3& d) {
-  if (!Finite(d) || (d.x == 0 && d.y == 0 && d.z == 0))
+  // Its length too: finite components can overflow it, and a tracer divides by it.
+  const double length = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+  if (!Finite(d) || !std::isfinite(length) || length == 0)
     return Invalid("direction must be a finite, non-zero vector", "direction");
   return Status::Ok();
 }
@@ -60,13 +62,17 @@ Status CheckWaypoints(std::span<const Waypoint> route, std::optional<double> spe
   return Status::Ok();
 }
 
-Status CheckRoute(const Tunnel& tunnel, std::span<const Waypoint> route, std::optional<double> speed_m_s) {
-  TS_RETURN_IF_ERROR(CheckSpeed(speed_m_s));
-  TS_RETURN_IF_ERROR(CheckWaypoints(route, speed_m_s));
+Status CheckRouteInside(const Tunnel& tunnel, std::span<const Waypoint> route) {
   for (std::size_t i = 0; i < route.size(); ++i)
     TS_RETURN_IF_ERROR(
         CheckInside(tunnel, route[i].position, kPointToleranceM, "waypoint " + std::to_string(i + 1), "waypoints"));
   return Status::Ok();
+}
+
+Status CheckRoute(const Tunnel& tunnel, std::span<const Waypoint> route, std::optional<double> speed_m_s) {
+  TS_RETURN_IF_ERROR(CheckSpeed(speed_m_s));
+  TS_RETURN_IF_ERROR(CheckWaypoints(route, speed_m_s));
+  return CheckRouteInside(tunnel, route);
 }
 
 Status CheckBandSigmas(double sigmas) {

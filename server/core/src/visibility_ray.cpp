@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ts/core/field_sampling.h"
+#include "ts/core/query_checks.h"
 
 namespace ts::core {
 namespace {
@@ -38,12 +39,10 @@ Exit ExitOf(const Ray& r, const Tunnel& t) {
 }
 
 Result<Ray> Validate(const Tunnel& t, const RayQuery& q) {
+  TS_RETURN_IF_ERROR(CheckDirection(q.direction));
+  TS_RETURN_IF_ERROR(CheckInside(t, q.origin, kEyeToleranceM, "from point", "from_m"));
   const Vec3& d = q.direction;
   const double len = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-  if (!std::isfinite(len) || len == 0) return Status::InvalidArgument("direction: must be a non-zero vector");
-  if (!std::isfinite(q.origin.x) || !std::isfinite(q.origin.y) || !std::isfinite(q.origin.z))
-    return Status::InvalidArgument("from: must be finite");
-  if (!t.Contains(q.origin, 1e-9)) return Status::InvalidArgument("from: the point is outside the tunnel");
   if (!(q.visibility_factor > 0) || !std::isfinite(q.visibility_factor))
     return Status::InvalidArgument("visibility_factor: must be positive");
   if (!(q.max_distance_m > 0)) return Status::InvalidArgument("max_distance_m: must be positive");

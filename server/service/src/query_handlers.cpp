@@ -21,25 +21,17 @@ Result<T> Answer(Result<T> result, std::string_view fallback) {
 
 Status FromCoreError(const Status& status, std::string_view fallback) {
   if (!status.field().empty()) return status;  // the core's checks name their field (query_checks.h)
-  // The core's prefixes (core/src/*.cpp) and the wire's field names they stand for.
-  static constexpr std::array<std::pair<std::string_view, std::string_view>, 11> kPrefixes{{
+  // The prefixes of the core's errors that name no field (field_model.cpp, interpolation_input.cpp,
+  // visibility_ray.cpp) and the wire's field names they stand for.
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 3> kPrefixes{{
       {"t:", "time_s"},
       {"no live sensors", "time_s"},
-      {"route:", "waypoints"},
-      {"speed:", "speed_m_s"},
-      {"start:", "start_time_s"},
-      {"dir:", "direction"},
-      {"direction:", "direction"},
-      {"from/to:", "from_s"},
-      {"from:", "from_m"},
-      {"every:", "every_s"},
       {"step_m:", "fixed_step_m"},
   }};
   const std::string& message = status.message();
   for (const auto& [prefix, field] : kPrefixes) {
     if (message.starts_with(prefix)) return status.WithField(std::string(field));
   }
-  if (message.starts_with("sweep:")) return status.WithField("every_s");
   return status.WithField(std::string(fallback));
 }
 

@@ -13,30 +13,7 @@ v1::Vec3 Vec(const core::Vec3& v) {
   return out;
 }
 
-v1::Vec3 Vec(const std::array<double, 3>& v) {
-  v1::Vec3 out;
-  out.set_x(v[0]);
-  out.set_y(v[1]);
-  out.set_z(v[2]);
-  return out;
-}
-
-std::array<double, 3> Arr(const v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
 }  // namespace
-
-v1::PlaybackState ToProto(const PlaybackState& s) {
-  v1::PlaybackState out;
-  out.set_playing(s.playing);
-  out.set_speed(s.speed);
-  out.set_loop(s.loop);
-  out.set_time_s(s.time_s);
-  out.set_server_time_s(s.server_time_s);
-  out.set_start_s(s.start_s);
-  out.set_end_s(s.end_s);
-  out.set_version(s.version);
-  return out;
-}
 
 v1::Grid ToProto(const core::GridSpec& grid) {
   v1::Grid out;
@@ -45,15 +22,6 @@ v1::Grid ToProto(const core::GridSpec& grid) {
   out.set_nx(grid.nx);
   out.set_ny(grid.ny);
   out.set_nz(grid.nz);
-  return out;
-}
-
-v1::CameraPose ToProto(const CameraPose& c) {
-  v1::CameraPose out;
-  *out.mutable_eye_m() = Vec(c.eye_m);
-  *out.mutable_look_at_m() = Vec(c.look_at_m);
-  *out.mutable_up() = Vec(c.up);
-  out.set_fov_y_deg(c.fov_y_deg);
   return out;
 }
 
@@ -74,8 +42,8 @@ Result<Follow> FollowOf(v1::Follow follow) {
   return Status::InvalidArgument("unknown follow mode " + std::to_string(follow), "follow");
 }
 
-Result<CameraPose> FromProto(const v1::CameraPose& c) {
-  const CameraPose pose{Arr(c.eye_m()), Arr(c.look_at_m()), Arr(c.up()), c.fov_y_deg()};
+Result<CameraPose> CameraOf(const v1::CameraPose& c) {
+  const CameraPose pose = proto::FromProto(c);
   for (const auto* v : {&pose.eye_m, &pose.look_at_m, &pose.up}) {
     for (double x : *v) {
       if (!std::isfinite(x)) return Status::InvalidArgument("a camera needs finite vectors", "camera");

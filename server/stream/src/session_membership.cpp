@@ -130,7 +130,7 @@ v1::Envelope StreamConnection::LeaveSession(const v1::LeaveSessionRequest& reque
 }
 
 v1::Envelope StreamConnection::SetCamera(const v1::SetCameraRequest& request) {
-  auto camera = FromProto(request.camera());
+  auto camera = CameraOf(request.camera());
   if (!camera.ok()) return Error(camera.status());
   auto member = MemberOf(request.session());
   if (!member.ok()) return Error(member.status());

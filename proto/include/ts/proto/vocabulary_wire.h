@@ -19,4 +19,14 @@ v1::Follow ToProto(Follow follow);
 // FOLLOW_UNSPECIFIED reads as kClockAndCamera; none for a number tunnelsight.proto does not define.
 std::optional<Follow> FromProto(v1::Follow follow);
 
+v1::Vec3 ToProto(const std::array<double, 3>& v);
+std::array<double, 3> FromProto(const v1::Vec3& v);
+
+// Field by field; a receiver that must refuse a bad camera checks the result itself.
+v1::CameraPose ToProto(const CameraPose& camera);
+CameraPose FromProto(const v1::CameraPose& camera);
+
+v1::PlaybackState ToProto(const PlaybackState& state);
+PlaybackState FromProto(const v1::PlaybackState& state);
+
 }  // namespace ts::proto

@@ -29,14 +29,16 @@ Status CheckTime(double t_s, std::string_view field);
 // "from point"): "point 2 (1, 2, 99) is outside the tunnel".
 Status CheckInside(const Tunnel& tunnel, const Vec3& p, double tolerance, std::string_view what,
                    std::string_view field);
-// A sight line's direction: finite and not zero (field "direction").
+// A sight line's direction: finite, not zero, and of a finite length (field "direction").
 Status CheckDirection(const Vec3& direction);
 // A walking speed when given: positive and finite (field "speed_m_s").
 Status CheckSpeed(std::optional<double> speed_m_s);
 // A route without a tunnel to check against: at least one waypoint, finite positions and times,
 // and a time on every waypoint when there is no speed (field "waypoints").
 Status CheckWaypoints(std::span<const Waypoint> route, std::optional<double> speed_m_s);
-// CheckSpeed, CheckWaypoints, and every waypoint inside `tunnel` (kPointToleranceM).
+// Every waypoint finite and inside `tunnel` (kPointToleranceM), naming the first that is not.
+Status CheckRouteInside(const Tunnel& tunnel, std::span<const Waypoint> route);
+// CheckSpeed, CheckWaypoints and CheckRouteInside: the whole route of a request.
 Status CheckRoute(const Tunnel& tunnel, std::span<const Waypoint> route, std::optional<double> speed_m_s);
 // A FED band's width in error estimates: finite, >= 0 (field "band_sigmas").
 Status CheckBandSigmas(double sigmas);

@@ -59,7 +59,7 @@ Result<core::SweepAnswer> RunSweep(const core::FieldModel& model, const SweepSpe
 Result<const core::Sensor*> FindSensor(const core::Experiment& experiment, std::string_view id);
 
 // The request field a core error concerns: its own field() when the core set one (query_checks.h),
-// else read from the name the core puts before its message ("t: ...", "every: ..."); `fallback`
+// else read from the name the core puts before its message ("t: ...", "step_m: ..."); `fallback`
 // when it names none.
 Status FromCoreError(const Status& status, std::string_view fallback);
 

@@ -14,17 +14,15 @@ namespace ts::stream {
 
 namespace v1 = ::tunnelsight::v1;
 
-v1::PlaybackState ToProto(const PlaybackState& state);
 v1::Grid ToProto(const core::GridSpec& grid);
-v1::CameraPose ToProto(const CameraPose& camera);
 v1::SessionState ToProto(const SessionSnapshot& state);
-using proto::ToProto;  // Encoding, Follow (ts/proto/vocabulary_wire.h)
+using proto::ToProto;  // Encoding, Follow, CameraPose, PlaybackState (ts/proto/vocabulary_wire.h)
 
 // FOLLOW_UNSPECIFIED reads as FOLLOW_CLOCK_AND_CAMERA; an unknown number is kInvalidArgument "follow".
 Result<Follow> FollowOf(v1::Follow follow);
 // A usable camera: finite, eye != look_at, up non-zero and not parallel to the view, fov in (0, 180).
 // kInvalidArgument "camera" otherwise.
-Result<CameraPose> FromProto(const v1::CameraPose& camera);
+Result<CameraPose> CameraOf(const v1::CameraPose& camera);
 // The request's action; kInvalidArgument "action" when it carries none.
 Result<PlaybackAction> ActionOf(const v1::PlaybackRequest& request);
 
