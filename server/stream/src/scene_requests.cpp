@@ -16,6 +16,7 @@
 namespace ts::stream {
 
 using internal::Error;
+using internal::NoScene;
 
 v1::Envelope StreamConnection::OpenScene(const v1::OpenSceneRequest& request, After& after) {
   const v1::SceneSpec& spec = request.spec();
@@ -97,8 +98,7 @@ v1::Envelope StreamConnection::UpdateScene(const v1::UpdateSceneRequest& request
     ts::MutexLock lock(mu_);
     auto it = scenes_.find(request.scene_id());
     if (it == scenes_.end()) {
-      return Error(Status::NotFound("no scene " + std::to_string(request.scene_id()) + " on this connection"),
-                   "scene_id");
+      return Error(NoScene(request.scene_id()));
     }
     if (request.spec().experiment() != it->second.plan.experiment) {
       return Error(Status::InvalidArgument("a scene stays on its experiment '" + it->second.plan.experiment +
@@ -116,8 +116,7 @@ v1::Envelope StreamConnection::UpdateScene(const v1::UpdateSceneRequest& request
   ts::MutexLock lock(mu_);
   auto it = scenes_.find(request.scene_id());
   if (it == scenes_.end()) {
-    return Error(Status::NotFound("no scene " + std::to_string(request.scene_id()) + " on this connection"),
-                 "scene_id");
+    return Error(NoScene(request.scene_id()));
   }
   Scene& s = it->second;
   s.plan = std::move(plan);
@@ -137,8 +136,7 @@ v1::Envelope StreamConnection::UpdateScene(const v1::UpdateSceneRequest& request
 v1::Envelope StreamConnection::CloseScene(const v1::CloseSceneRequest& request) {
   ts::MutexLock lock(mu_);
   if (scenes_.erase(request.scene_id()) == 0) {
-    return Error(Status::NotFound("no scene " + std::to_string(request.scene_id()) + " on this connection"),
-                 "scene_id");
+    return Error(NoScene(request.scene_id()));
   }
   --shared_->scenes;
   v1::Envelope reply;
@@ -162,8 +160,7 @@ v1::Envelope StreamConnection::Playback(const v1::PlaybackRequest& request, Afte
   ts::MutexLock lock(mu_);
   auto it = scenes_.find(request.scene_id());
   if (it == scenes_.end()) {
-    return Error(Status::NotFound("no scene " + std::to_string(request.scene_id()) + " on this connection"),
-                 "scene_id");
+    return Error(NoScene(request.scene_id()));
   }
   Scene& s = it->second;
   if (Following(s)) {

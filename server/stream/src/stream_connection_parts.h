@@ -29,6 +29,11 @@ inline v1::Envelope Error(const Status& status, std::string field) {
   return proto::MakeErrorReply(0, status, std::move(field));
 }
 
+// The refusal of a request naming a scene this connection has not opened.
+inline Status NoScene(std::uint32_t id) {
+  return Status::NotFound("no scene " + std::to_string(id) + " on this connection", "scene_id");
+}
+
 // The push channel's keys: a newer push under a key replaces an unsent older one.
 inline std::string SceneKey(std::uint32_t id) { return "scene:" + std::to_string(id); }
 inline std::string SessionKey(const std::string& name) { return "session:" + name; }
