@@ -136,6 +136,35 @@ class RequestClient final : public Client {
     });
   }
 
+  Result<HistoryResult> History(const HistoryRequest& request) override {
+    return Guarded([&]() -> Result<HistoryResult> {
+      v1::Envelope e;
+      *e.mutable_history_request() = ToProto(request);
+      return Ask<HistoryResult>(std::move(e), v1::Envelope::kHistoryReply, &v1::Envelope::history_reply);
+    });
+  }
+  Result<FrontResult> Front(const FrontRequest& request) override {
+    return Guarded([&]() -> Result<FrontResult> {
+      v1::Envelope e;
+      *e.mutable_front_request() = ToProto(request);
+      return Ask<FrontResult>(std::move(e), v1::Envelope::kFrontReply, &v1::Envelope::front_reply);
+    });
+  }
+  Result<CompareResult> Compare(const CompareRequest& request) override {
+    return Guarded([&]() -> Result<CompareResult> {
+      v1::Envelope e;
+      *e.mutable_compare_request() = ToProto(request);
+      return Ask<CompareResult>(std::move(e), v1::Envelope::kCompareReply, &v1::Envelope::compare_reply);
+    });
+  }
+  Result<DifferenceResult> Difference(const DifferenceRequest& request) override {
+    return Guarded([&]() -> Result<DifferenceResult> {
+      v1::Envelope e;
+      *e.mutable_difference_request() = ToProto(request);
+      return Ask<DifferenceResult>(std::move(e), v1::Envelope::kDifferenceReply, &v1::Envelope::difference_reply);
+    });
+  }
+
   Result<std::string> UploadBundle(const fs::path& dir, const UploadProgress& progress) override {
     return Guarded([&]() -> Result<std::string> { return DoUpload(dir, progress); });
   }

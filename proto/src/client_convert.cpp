@@ -33,7 +33,8 @@ void ToWaypoints(const std::vector<RouteWaypoint>& waypoints,
 }
 
 ExperimentEntry FromEntry(const v1::ExperimentEntry& e) {
-  return {e.name(), e.title(), e.scale(), e.sensor_count(), e.start_time_s(), e.end_time_s(), e.imported_at_unix_s()};
+  return {e.name(),         e.title(),      e.scale(), e.sensor_count(), e.start_time_s(), e.end_time_s(),
+          e.imported_at_unix_s(), e.ignition_s()};
 }
 
 DoseCrossing FromCrossing(const v1::DoseCrossing& c) { return {c.time_s(), FromProto(c.position_m())}; }
@@ -151,6 +152,7 @@ ExperimentMetadata FromProto(const v1::GetMetadataReply& r) {
   m.max_visibility_m = r.thresholds().max_visibility_m();
   for (const auto& [name, range] : r.ranges()) m.ranges[name] = {range.min(), range.max()};
   m.start_time_s = r.start_time_s();
+  m.ignition_s = r.ignition_s();
   m.end_time_s = r.end_time_s();
   m.keyframe_times_s.assign(r.keyframe_times_s().begin(), r.keyframe_times_s().end());
   m.sensors.reserve(static_cast<std::size_t>(r.sensors_size()));
@@ -409,6 +411,177 @@ Result<Keyframe> FromProto(const v1::Keyframe& k) {
     if (!field.ok()) return field.status();
     out.fields.push_back(std::move(field).value());
   }
+  return out;
+}
+
+namespace {
+
+v1::TimeSpan ToSpan(const TimeSpan& span) {
+  v1::TimeSpan out;
+  if (span.from_s) out.set_from_s(*span.from_s);
+  if (span.to_s) out.set_to_s(*span.to_s);
+  out.set_every_s(span.every_s);
+  return out;
+}
+
+template <typename Repeated>
+void AddPoints(const std::vector<std::array<double, 3>>& points, Repeated* out) {
+  out->Reserve(static_cast<int>(points.size()));
+  for (const auto& p : points) *out->Add() = ToProto(p);
+}
+
+template <typename T>
+std::optional<T> Optional(bool has, T value) {
+  return has ? std::optional<T>(value) : std::nullopt;
+}
+
+v1::Axis AxisOf(char axis) {
+  switch (axis) {
+    case 'y': return v1::AXIS_Y;
+    case 'z': return v1::AXIS_Z;
+    default: return v1::AXIS_X;
+  }
+}
+
+}  // namespace
+
+v1::HistoryRequest ToProto(const HistoryRequest& request) {
+  v1::HistoryRequest out;
+  out.set_experiment(request.experiment);
+  for (const auto& f : request.fields) out.add_fields(f);
+  AddPoints(request.points, out.mutable_points());
+  *out.mutable_times() = ToSpan(request.times);
+  out.set_method(request.method);
+  out.set_mode(request.mode);
+  out.set_activity(request.activity);
+  return out;
+}
+
+v1::FrontRequest ToProto(const FrontRequest& request) {
+  v1::FrontRequest out;
+  out.set_experiment(request.experiment);
+  out.set_field(request.field);
+  out.set_level(request.level);
+  if (request.y_m) out.set_y_m(*request.y_m);
+  if (request.z_m) out.set_z_m(*request.z_m);
+  out.set_nx(request.nx);
+  *out.mutable_times() = ToSpan(request.times);
+  out.set_method(request.method);
+  out.set_mode(request.mode);
+  out.set_activity(request.activity);
+  return out;
+}
+
+v1::CompareRequest ToProto(const CompareRequest& request) {
+  v1::CompareRequest out;
+  out.set_experiment_a(request.experiment_a);
+  out.set_experiment_b(request.experiment_b);
+  for (const auto& q : request.quantities) out.add_quantities(q);
+  for (const auto& id : request.sensor_ids) out.add_sensor_ids(id);
+  AddPoints(request.points, out.mutable_points());
+  *out.mutable_times() = ToSpan(request.times);
+  out.set_time_shift_s(request.time_shift_s);
+  out.set_froude(request.froude);
+  out.set_method(request.method);
+  out.set_include_series(request.include_series);
+  return out;
+}
+
+v1::DifferenceRequest ToProto(const DifferenceRequest& request) {
+  v1::DifferenceRequest out;
+  out.set_experiment_a(request.experiment_a);
+  out.set_experiment_b(request.experiment_b);
+  out.set_field(request.field);
+  out.mutable_plane()->set_axis(AxisOf(request.axis));
+  out.mutable_plane()->set_position_m(request.position_m);
+  out.set_nu(request.nu);
+  out.set_nv(request.nv);
+  out.set_since_ignition_s(request.since_ignition_s);
+  out.set_time_shift_s(request.time_shift_s);
+  out.set_froude(request.froude);
+  out.set_method(request.method);
+  return out;
+}
+
+HistoryResult FromProto(const v1::HistoryReply& reply) {
+  HistoryResult out;
+  out.times_s.assign(reply.times_s().begin(), reply.times_s().end());
+  for (const auto& f : reply.fields()) out.fields.push_back({f.name(), f.unit(), {f.values().begin(), f.values().end()}});
+  return out;
+}
+
+FrontResult FromProto(const v1::FrontReply& r) {
+  FrontResult out;
+  out.field = r.field();
+  out.unit = r.unit();
+  out.level = r.level();
+  out.y_m = r.y_m();
+  out.z_m = r.z_m();
+  out.fire_x_m = r.fire_x_m();
+  out.downstream = r.downstream();
+  out.x_m.assign(r.x_m().begin(), r.x_m().end());
+  out.times_s.assign(r.times_s().begin(), r.times_s().end());
+  out.values.assign(r.values().begin(), r.values().end());
+  for (const auto& f : r.fronts()) {
+    out.fronts.push_back({f.time_s(), Optional(f.has_upstream_x_m(), f.upstream_x_m()),
+                          Optional(f.has_downstream_x_m(), f.downstream_x_m())});
+  }
+  for (const auto& a : r.arrivals()) out.arrivals.push_back({a.x_m(), Optional(a.has_time_s(), a.time_s())});
+  out.upstream_speed_m_s = Optional(r.has_upstream_speed_m_s(), r.upstream_speed_m_s());
+  out.downstream_speed_m_s = Optional(r.has_downstream_speed_m_s(), r.downstream_speed_m_s());
+  return out;
+}
+
+CompareResult FromProto(const v1::CompareReply& r) {
+  CompareResult out;
+  for (const auto& c : r.comparisons()) {
+    Comparison o;
+    o.id = c.id();
+    o.quantity = c.quantity();
+    o.unit = c.unit();
+    o.position_a_m = FromProto(c.position_a_m());
+    o.position_b_m = FromProto(c.position_b_m());
+    o.baseline_a = c.baseline_a();
+    o.baseline_b = c.baseline_b();
+    o.peak_a = c.peak_a();
+    o.peak_b = c.peak_b();
+    o.peak_a_time_s = c.peak_a_time_s();
+    o.peak_b_time_s = c.peak_b_time_s();
+    o.relative_difference = Optional(c.has_relative_difference(), c.relative_difference());
+    o.peak_time_shift_s = c.peak_time_shift_s();
+    o.rms_difference = c.rms_difference();
+    o.samples = c.samples();
+    o.times_s.assign(c.times_s().begin(), c.times_s().end());
+    o.values_a.assign(c.values_a().begin(), c.values_a().end());
+    o.values_b.assign(c.values_b().begin(), c.values_b().end());
+    out.comparisons.push_back(std::move(o));
+  }
+  for (const auto& q : r.summary()) {
+    out.summary.push_back({q.quantity(), q.unit(), q.comparisons(), q.mean_relative_difference(),
+                           q.rms_relative_difference(), q.mean_time_shift_s(), q.mean_rms_difference()});
+  }
+  out.ignition_a_s = r.ignition_a_s();
+  out.ignition_b_s = r.ignition_b_s();
+  out.time_scale = r.time_scale();
+  out.length_scale = r.length_scale();
+  return out;
+}
+
+DifferenceResult FromProto(const v1::DifferenceReply& r) {
+  DifferenceResult out;
+  out.field = r.field();
+  out.unit = r.unit();
+  out.origin_m = FromProto(r.grid().origin_m());
+  out.spacing_m = FromProto(r.grid().spacing_m());
+  out.nx = r.grid().nx();
+  out.ny = r.grid().ny();
+  out.nz = r.grid().nz();
+  out.time_a_s = r.time_a_s();
+  out.time_b_s = r.time_b_s();
+  out.a.assign(r.a().begin(), r.a().end());
+  out.b.assign(r.b().begin(), r.b().end());
+  out.difference.assign(r.difference().begin(), r.difference().end());
+  out.max_abs_difference = r.max_abs_difference();
   return out;
 }
 

@@ -35,6 +35,15 @@ SensorSeries FromProto(const v1::SensorSeriesReply& reply);
 ServerStatus FromProto(const v1::ServerStatusReply& reply);
 ImportResult FromProto(const v1::ImportReply& reply);
 
+v1::HistoryRequest ToProto(const HistoryRequest& request);
+v1::FrontRequest ToProto(const FrontRequest& request);
+v1::CompareRequest ToProto(const CompareRequest& request);
+v1::DifferenceRequest ToProto(const DifferenceRequest& request);
+HistoryResult FromProto(const v1::HistoryReply& reply);
+FrontResult FromProto(const v1::FrontReply& reply);
+CompareResult FromProto(const v1::CompareReply& reply);
+DifferenceResult FromProto(const v1::DifferenceReply& reply);
+
 // Scenes and sessions (the streaming client, scene_client.cpp).
 using proto::FromProto;  // Encoding, Follow, Vec3, CameraPose, PlaybackState (ts/proto/vocabulary_wire.h)
 using proto::ToProto;

@@ -115,6 +115,14 @@ const std::string& ExperimentOf(const v1::Envelope& envelope) {
       return envelope.sweep_request().experiment();
     case v1::Envelope::kSensorSeriesRequest:
       return envelope.sensor_series_request().experiment();
+    case v1::Envelope::kHistoryRequest:
+      return envelope.history_request().experiment();
+    case v1::Envelope::kFrontRequest:
+      return envelope.front_request().experiment();
+    case v1::Envelope::kCompareRequest:  // A's: the experiment the comparison is of
+      return envelope.compare_request().experiment_a();
+    case v1::Envelope::kDifferenceRequest:
+      return envelope.difference_request().experiment_a();
     case v1::Envelope::kDeleteRequest:
       return envelope.delete_request().experiment();
     case v1::Envelope::kOpenSceneRequest:

@@ -10,6 +10,9 @@ add_library(ts_cli_lib STATIC
   src/local_commands.cpp
   src/questions.cpp
   src/read_commands.cpp
+  src/analysis_commands.cpp
+  src/analysis_output.cpp
+  src/compare_plot.cpp
   src/client_source.cpp
   src/remote_writes.cpp
   src/science_output.cpp

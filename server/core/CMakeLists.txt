@@ -26,6 +26,9 @@ add_library(ts_core
   src/measured_field.cpp
   src/error_estimate.cpp
   src/queries.cpp
+  src/analysis.cpp
+  src/front.cpp
+  src/compare_curves.cpp
   src/query_checks.cpp
   src/correlations.cpp
   src/interpolation.cpp

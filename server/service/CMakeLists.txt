@@ -10,6 +10,8 @@ add_library(ts_service
   src/query_handlers.cpp
   src/convert.cpp
   src/convert_queries.cpp
+  src/analysis_requests.cpp
+  src/comparison_requests.cpp
   src/upload_limits.cpp
   src/upload_store.cpp
   src/writes.cpp

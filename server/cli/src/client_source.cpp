@@ -136,7 +136,8 @@ Result<std::vector<store::ExperimentSummary>> ClientSource::List() {
   if (!list.ok()) return Failure(list.status());
   std::vector<store::ExperimentSummary> out;
   for (const auto& e : *list)
-    out.push_back({e.name, e.title, e.scale, e.sensor_count, e.start_time_s, e.end_time_s, e.imported_at_unix_s});
+    out.push_back(
+        {e.name, e.title, e.scale, e.sensor_count, e.start_time_s, e.end_time_s, e.imported_at_unix_s, e.ignition_s});
   return out;
 }
 
@@ -154,7 +155,7 @@ Result<ExperimentDescription> ClientSource::Describe(const std::string& experime
   i.scale = m->scale;
   i.scale_factor = m->scale_factor;
   i.tunnel = {m->tunnel_size_m[0], m->tunnel_size_m[1], m->tunnel_size_m[2], m->tunnel_cross_section};
-  i.fire = {ToVec3(m->fire_base_centre_m), ToVec3(m->fire_size_m), m->peak_hrr_kw};
+  i.fire = {ToVec3(m->fire_base_centre_m), ToVec3(m->fire_size_m), m->peak_hrr_kw, m->ignition_s};
   i.ventilation = {m->ventilation_kind, m->ventilation_velocity_m_s, m->ventilation_direction};
   i.thresholds = {m->fire_temperature_c, m->visibility_factor, m->max_visibility_m};
   for (const auto& [name, range] : m->ranges) i.ranges[name] = {range.first, range.second};

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis_commands.h"
 #include "arguments.h"
 #include "client_source.h"
 #include "local_commands.h"
@@ -17,12 +18,20 @@
 
 namespace {
 
+// A read or analysis command, its time options first moved from --since-ignition.
+ts::Status RunQuestion(const ts::cli::Arguments& given, ts::cli::ClientSource& source) {
+  auto args = ts::cli::ResolveSinceIgnition(given, source);
+  if (!args.ok()) return args.status();
+  if (ts::cli::IsAnalysisCommand(args->command)) return ts::cli::RunAnalysisCommand(*args, source, std::cout);
+  return ts::cli::RunReadCommand(*args, source, std::cout);
+}
+
 ts::Status RunLocal(const ts::cli::Arguments& args) {
   auto store = ts::store::ExperimentStore::Open(*args.db);
   if (!store.ok()) return store.status();
   if (ts::cli::IsStoreCommand(args.command)) return ts::cli::RunStoreCommand(args, **store, std::cout);
   auto source = ts::cli::ClientSource::Local(**store, *args.db);
-  return ts::cli::RunReadCommand(args, *source, std::cout);
+  return RunQuestion(args, *source);
 }
 
 int Run(const std::vector<std::string>& argv) {
@@ -49,7 +58,7 @@ int Run(const std::vector<std::string>& argv) {
     if (ts::cli::IsStoreCommand(args->command)) {
       status = ts::cli::RunRemoteWrite(*args, *source, std::cout, std::cerr, ::isatty(STDERR_FILENO) == 1);
     } else {
-      status = ts::cli::RunReadCommand(*args, *source, std::cout);
+      status = RunQuestion(*args, *source);
     }
     if (status.code() == ts::StatusCode::kPermissionDenied && token.empty()) {
       status = ts::Status(status.code(), status.message() + " (give one with --token TOKEN or TUNNELSIGHT_TOKEN)");

@@ -68,6 +68,19 @@ Result<E> Choice(const std::array<core::NamedChoice<E>, N>& names, const std::st
 
 }  // namespace
 
+Result<core::Vec3> PointArgument(const std::string& flag, std::string_view text) { return ParseVec3(flag, text); }
+
+Result<std::vector<core::Vec3>> PointsArgument(const std::string& flag, const std::string& text) {
+  std::vector<core::Vec3> out;
+  TS_RETURN_IF_ERROR(EachPiece(text, ';', [&](std::string_view piece) {
+    auto p = ParseVec3(flag, piece);
+    if (!p.ok()) return p.status();
+    out.push_back(*p);
+    return Status::Ok();
+  }));
+  return out;
+}
+
 Result<ProbeQuestion> ProbeQuestionFrom(const Arguments& a) {
   ProbeQuestion q;
   q.experiment = a.positional.at(0);
@@ -76,12 +89,9 @@ Result<ProbeQuestion> ProbeQuestionFrom(const Arguments& a) {
   q.t_s = *t;
   const std::string* at = Option(a, "at");
   if (!at) return Status::InvalidArgument("--at is required");
-  TS_RETURN_IF_ERROR(EachPiece(*at, ';', [&](std::string_view piece) {
-    auto p = ParseVec3("at", piece);
-    if (!p.ok()) return p.status();
-    q.points.push_back(*p);
-    return Status::Ok();
-  }));
+  auto points = PointsArgument("at", *at);
+  if (!points.ok()) return points.status();
+  q.points = std::move(*points);
   const std::string names = Option(a, "fields") ? *Option(a, "fields") : "temperature";
   TS_RETURN_IF_ERROR(EachPiece(names, ',', [&](std::string_view piece) {
     auto f = core::ParseField(piece);

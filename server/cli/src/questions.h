@@ -57,6 +57,10 @@ struct SeriesQuestion {
   std::string sensor_id;
 };
 
+// The option readers the analysis commands share (analysis_commands.cpp): "x,y,z"; "x,y,z;x,y,z...".
+Result<core::Vec3> PointArgument(const std::string& flag, std::string_view text);
+Result<std::vector<core::Vec3>> PointsArgument(const std::string& flag, const std::string& text);
+
 Result<ProbeQuestion> ProbeQuestionFrom(const Arguments& args);
 Result<VisibilityQuestion> VisibilityQuestionFrom(const Arguments& args);
 // Reads the route file (CSV or JSON, import/route.h).

@@ -99,4 +99,8 @@ Range RecordSpan(const Experiment& experiment) {
   return {lo, hi};
 }
 
+double IgnitionTime(const Experiment& experiment) {
+  return experiment.info.fire.ignition_s.value_or(RecordSpan(experiment).min);
+}
+
 }  // namespace ts::core

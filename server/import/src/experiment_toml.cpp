@@ -179,6 +179,8 @@ class InfoReader {
     TS_RETURN_IF_ERROR(GetNumber(t, "fire", "peak_hrr_kw", false, peak));
     if (peak && *peak <= 0) return Error(*t.get("peak_hrr_kw"), "fire", "peak_hrr_kw", "must be positive");
     fire.peak_hrr_kw = peak;
+    // Any finite experiment time: a logger may start after the fire is lit, or long before.
+    TS_RETURN_IF_ERROR(GetNumber(t, "fire", "ignition_s", false, fire.ignition_s));
 
     constexpr double kEps = 1e-9;
     const core::Vec3& c = fire.base_centre;
@@ -335,6 +337,7 @@ std::string FormatExperimentToml(const core::ExperimentInfo& info) {
   line("size_m", "[" + TomlFloat(info.fire.size_m.x) + ", " + TomlFloat(info.fire.size_m.y) + ", " +
                      TomlFloat(info.fire.size_m.z) + "]");
   if (info.fire.peak_hrr_kw) line("peak_hrr_kw", TomlFloat(*info.fire.peak_hrr_kw));
+  if (info.fire.ignition_s) line("ignition_s", TomlFloat(*info.fire.ignition_s));
 
   out += "\n[ventilation]\n";
   line("kind", TomlString(info.ventilation.kind));

@@ -188,6 +188,7 @@ class CaseBuilder {
       return Status::InvalidArgument("--scale-factor: must be 1 for --scale full, found " + Short(factor));
     info.scale = scale;
     info.scale_factor = factor;
+    info.fire.ignition_s = 0.0;  // FDS's clock starts with the fire (T_BEGIN 0)
     if (!options_.scale && !options_.scale_factor)
       Note("FDS gives no model scale: scale set to full, scale_factor 1 (--scale model --scale-factor N for a 1:N model)");
     else

@@ -10,17 +10,10 @@
 #include "ts/core/derivation.h"
 #include "ts/proto/framing.h"
 #include "ts/service/metadata.h"
+#include "request_fields.h"
 
 namespace ts::service {
 namespace {
-
-void ToVec(const core::Vec3& p, v1::Vec3* out) {
-  out->set_x(p.x);
-  out->set_y(p.y);
-  out->set_z(p.z);
-}
-
-core::Vec3 FromVec(const v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 bool Finite(const core::Vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
@@ -51,6 +44,7 @@ v1::ExperimentEntry ToProto(const store::ExperimentSummary& s) {
   e.set_start_time_s(s.start_time_s);
   e.set_end_time_s(s.end_time_s);
   e.set_imported_at_unix_s(s.imported_at_unix_s);
+  e.set_ignition_s(s.ignition_s);
   return e;
 }
 
@@ -125,6 +119,7 @@ v1::GetMetadataReply ToMetadataReply(const core::Experiment& experiment, const c
   }
   const core::Range span = core::RecordSpan(experiment);
   r.set_start_time_s(span.min);
+  r.set_ignition_s(core::IgnitionTime(experiment));
   r.set_end_time_s(span.max);
   for (double t : KeyframeTimes(experiment)) r.add_keyframe_times_s(t);
   for (const core::Sensor& s : experiment.sensors) {

@@ -9,32 +9,10 @@
 #include "ts/core/query_names.h"
 #include "ts/service/metadata.h"
 #include "ts/service/query_limits.h"
+#include "request_fields.h"
 
 namespace ts::service {
 namespace {
-
-core::Vec3 FromVec(const v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
-void ToVec(const core::Vec3& p, v1::Vec3* out) {
-  out->set_x(p.x);
-  out->set_y(p.y);
-  out->set_z(p.z);
-}
-
-Status TooMany(std::size_t n, std::size_t limit, const std::string& what, std::string field) {
-  return Status::ResourceExhausted(std::to_string(n) + " " + what + " exceed the limit of " + std::to_string(limit),
-                                   std::move(field));
-}
-
-// One of `names`, `fallback` for "" (the request left it out); `field` names the request field.
-template <typename E, std::size_t N>
-Result<E> Choose(const std::string& text, const std::array<core::NamedChoice<E>, N>& names, E fallback,
-                 const std::string& field) {
-  if (text.empty()) return fallback;
-  if (auto value = core::ParseChoice(names, text)) return *value;
-  return Status::InvalidArgument("unknown " + field + " '" + text + "' (known: " + core::ChoiceList(names, ", ") + ")",
-                                 field);
-}
 
 // The band a dose or sweep request asks for (none when band_sigmas is absent).
 Status SetBand(bool has, double sigmas, core::DoseQuery& q) {

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "ts/proto/envelope.h"
+#include "ts/service/analysis_requests.h"
 #include "ts/service/convert.h"
 #include "ts/service/convert_queries.h"
 #include "writes.h"
@@ -127,6 +128,14 @@ v1::Envelope Service::Dispatch(const v1::Envelope& request, const RequestContext
       if (!entry.ok()) return Error(entry.status());
       return Query(request, entry.value());
     }
+    case v1::Envelope::kHistoryRequest:
+      return AnswerHistory(request.history_request(), Models());
+    case v1::Envelope::kFrontRequest:
+      return AnswerFront(request.front_request(), Models());
+    case v1::Envelope::kCompareRequest:
+      return AnswerCompare(request.compare_request(), Models());
+    case v1::Envelope::kDifferenceRequest:
+      return AnswerDifference(request.difference_request(), Models());
     case v1::Envelope::kServerStatusRequest:
       return StatusReply();
     case v1::Envelope::kBeginUploadRequest:
@@ -183,6 +192,22 @@ v1::Envelope Service::Query(const v1::Envelope& request, const ExperimentCache::
       return reply;
     }
   }
+}
+
+ModelLookup Service::Models() {
+  return [this](const std::string& name, core::InterpolationMethod method,
+                const std::string& field) -> Result<FieldModelCache::Entry> {
+    if (name.empty()) return Status::InvalidArgument("the request names no " + field, field);
+    auto entry = cache_.Get(name);
+    if (!entry.ok()) {
+      if (entry.status().code() == StatusCode::kNotFound)
+        return Status::NotFound("no experiment named '" + name + "'", field);
+      return entry.status().WithField(field);
+    }
+    auto model = models_.Get(*entry, method);
+    if (!model.ok()) return model.status().WithField(field);  // its [derivation] table
+    return *model;
+  };
 }
 
 v1::Envelope Service::StatusReply() {

@@ -81,7 +81,7 @@ Status ReadInfo(sqlite::Connection& db, std::string_view name, core::ExperimentI
       "SELECT id, name, title, description, source, scale, scale_factor, tunnel_length_m, tunnel_width_m, "
       "tunnel_height_m, tunnel_cross_section, fire_x_m, fire_y_m, fire_z_m, fire_size_x_m, fire_size_y_m, "
       "fire_size_z_m, fire_peak_hrr_kw, ventilation_kind, ventilation_velocity_m_s, ventilation_direction, "
-      "fire_temperature_c, visibility_factor, max_visibility_m FROM experiments WHERE name = ?1",
+      "fire_temperature_c, visibility_factor, max_visibility_m, fire_ignition_s FROM experiments WHERE name = ?1",
       "loading experiment " + Quoted(name));
   if (!stmt.ok()) return stmt.status();
   sqlite::Statement& s = *stmt;
@@ -104,6 +104,7 @@ Status ReadInfo(sqlite::Connection& db, std::string_view name, core::ExperimentI
   info.ventilation.velocity_m_s = s.IsNull(19) ? std::nullopt : std::optional<double>(s.Double(19));
   info.ventilation.direction = s.Text(20);
   info.thresholds = core::Thresholds{s.Double(21), s.Double(22), s.Double(23)};
+  info.fire.ignition_s = s.IsNull(24) ? std::nullopt : std::optional<double>(s.Double(24));
   return Status::Ok();
 }
 
@@ -180,7 +181,8 @@ Status ReadSignals(sqlite::Connection& db, std::int64_t id, const std::map<std::
 Result<std::vector<ExperimentSummary>> ReadSummaries(sqlite::Connection& db) {
   auto stmt = db.Prepare(
       "SELECT e.name, e.title, e.scale, (SELECT COUNT(*) FROM sensors s WHERE s.experiment_id = e.id), "
-      "e.start_time_s, e.end_time_s, e.imported_at FROM experiments e ORDER BY e.name",
+      "e.start_time_s, e.end_time_s, e.imported_at, COALESCE(e.fire_ignition_s, e.start_time_s) FROM experiments e "
+      "ORDER BY e.name",
       "listing experiments");
   if (!stmt.ok()) return stmt.status();
   std::vector<ExperimentSummary> out;
@@ -193,6 +195,7 @@ Result<std::vector<ExperimentSummary>> ReadSummaries(sqlite::Connection& db) {
     s.start_time_s = stmt->Double(4);
     s.end_time_s = stmt->Double(5);
     s.imported_at_unix_s = stmt->Int(6);
+    s.ignition_s = stmt->Double(7);
     out.push_back(std::move(s));
     return Status::Ok();
   }));

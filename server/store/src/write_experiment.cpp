@@ -53,8 +53,8 @@ Result<std::int64_t> InsertExperimentRow(sqlite::Connection& db, const core::Exp
       "tunnel_width_m, tunnel_height_m, tunnel_cross_section, fire_x_m, fire_y_m, fire_z_m, fire_size_x_m, "
       "fire_size_y_m, fire_size_z_m, fire_peak_hrr_kw, ventilation_kind, ventilation_velocity_m_s, "
       "ventilation_direction, fire_temperature_c, visibility_factor, max_visibility_m, imported_at, start_time_s, "
-      "end_time_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, "
-      "?20, ?21, ?22, ?23, ?24, ?25, ?26)",
+      "end_time_s, fire_ignition_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, "
+      "?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27)",
       context + ": inserting the experiment row");
   if (!stmt.ok()) return stmt.status();
   sqlite::Statement& s = *stmt;
@@ -84,6 +84,7 @@ Result<std::int64_t> InsertExperimentRow(sqlite::Connection& db, const core::Exp
   TS_RETURN_IF_ERROR(s.BindInt(24, imported_at));
   TS_RETURN_IF_ERROR(s.BindDouble(25, span.min));
   TS_RETURN_IF_ERROR(s.BindDouble(26, span.max));
+  TS_RETURN_IF_ERROR(s.BindOptional(27, info.fire.ignition_s));
   TS_RETURN_IF_ERROR(s.Run());
   return db.LastInsertRowId();
 }

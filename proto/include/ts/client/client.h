@@ -45,6 +45,7 @@ struct ExperimentEntry {
   double start_time_s = 0;
   double end_time_s = 0;
   std::int64_t imported_at_unix_s = 0;
+  double ignition_s = 0;  // experiment time of ignition
 };
 
 // A measured quantity's correlation with the temperature rise, calibrated to the experiment
@@ -84,6 +85,7 @@ struct ExperimentMetadata {
   std::map<std::string, std::pair<double, double>> ranges;  // display ranges, e.g. temperature_c
   double ambient_temperature_c = 20;                        // the air before the fire
   double start_time_s = 0, end_time_s = 0;
+  double ignition_s = 0;  // experiment time of ignition ([fire] ignition_s; default start_time_s)
   std::vector<double> keyframe_times_s;  // the data's own sample times (union over sensors)
   std::vector<SensorInfo> sensors;
   std::string tunnel_cross_section;          // "rectangular", ...
@@ -228,6 +230,106 @@ struct SensorSeries {
   std::vector<float> values;  // NaN marks a missing sample
 };
 
+// ---- Analysis (proto/README.md, "Analysis").
+// from .. to (absent: the record's ends) every every_s; every_s 0: the experiment's keyframe times.
+struct TimeSpan {
+  std::optional<double> from_s, to_s;
+  double every_s = 0;
+};
+struct HistoryRequest {
+  std::string experiment;
+  std::vector<std::string> fields{"temperature"};  // probe fields, or "fed" (a person standing there)
+  std::vector<std::array<double, 3>> points;       // at most 1,000
+  TimeSpan times;
+  std::string method, mode, activity;              // mode and activity: for "fed"
+};
+struct HistoryField {
+  std::string name, unit;
+  std::vector<float> values;  // point-major: index p * times_s.size() + t
+};
+struct HistoryResult {
+  std::vector<double> times_s;
+  std::vector<HistoryField> fields;
+};
+struct FrontRequest {
+  std::string experiment;
+  std::string field = "temperature";
+  double level = 50;
+  std::optional<double> y_m, z_m;  // absent: the centreline; 0.9 H (visibility, fed: eye height)
+  int nx = 0;                      // 0: one point per 0.25 tunnel heights
+  TimeSpan times;
+  std::string method, mode, activity;
+};
+struct FrontAtTime {
+  double time_s = 0;
+  std::optional<double> upstream_x_m, downstream_x_m;
+};
+struct FrontArrival {
+  double x_m = 0;
+  std::optional<double> time_s;  // absent: never reached
+};
+struct FrontResult {
+  std::string field, unit;
+  double level = 0, y_m = 0, z_m = 0, fire_x_m = 0;
+  std::string downstream;  // "+x" or "-x"
+  std::vector<double> x_m, times_s;
+  std::vector<float> values;  // time-major: index t * x_m.size() + i
+  std::vector<FrontAtTime> fronts;
+  std::vector<FrontArrival> arrivals;
+  std::optional<double> upstream_speed_m_s, downstream_speed_m_s;
+};
+struct CompareRequest {
+  std::string experiment_a, experiment_b;
+  std::vector<std::string> quantities;  // empty: every quantity of A's sensors B gives
+  std::vector<std::string> sensor_ids;  // empty: all
+  std::vector<std::array<double, 3>> points;  // instead of sensors
+  TimeSpan times;                             // with points: since-ignition times
+  double time_shift_s = 0;
+  bool froude = false;
+  std::string method;
+  bool include_series = false;
+};
+struct Comparison {
+  std::string id, quantity, unit;
+  std::array<double, 3> position_a_m{}, position_b_m{};
+  double baseline_a = 0, baseline_b = 0, peak_a = 0, peak_b = 0;
+  double peak_a_time_s = 0, peak_b_time_s = 0;  // since A's ignition
+  std::optional<double> relative_difference;  // absent: A does not depart from its baseline
+  double peak_time_shift_s = 0, rms_difference = 0;
+  int samples = 0;
+  std::vector<double> times_s;  // with include_series: since A's ignition
+  std::vector<float> values_a, values_b;
+};
+struct CompareSummary {
+  std::string quantity, unit;
+  int comparisons = 0;
+  double mean_relative_difference = 0, rms_relative_difference = 0, mean_time_shift_s = 0, mean_rms_difference = 0;
+};
+struct CompareResult {
+  std::vector<Comparison> comparisons;
+  std::vector<CompareSummary> summary;
+  double ignition_a_s = 0, ignition_b_s = 0, time_scale = 1, length_scale = 1;
+};
+struct DifferenceRequest {
+  std::string experiment_a, experiment_b;
+  std::string field = "temperature";
+  char axis = 'x';          // the plane x = position_m ('x'), y = ... ('y') or z = ... ('z'), in A
+  double position_m = 0;
+  int nu = 64, nv = 32;     // points along the plane's free axes (x: y, z; y: x, z; z: x, y)
+  double since_ignition_s = 0;
+  double time_shift_s = 0;
+  bool froude = false;
+  std::string method;
+};
+struct DifferenceResult {
+  std::string field, unit;
+  std::array<double, 3> origin_m{}, spacing_m{};
+  int nx = 0, ny = 0, nz = 0;  // 1 along the plane's axis; index (i*ny + j)*nz + k
+  double time_a_s = 0, time_b_s = 0;
+  std::vector<float> a, b, difference;
+  double max_abs_difference = 0;
+};
+
 struct ServerStatus {
   std::string server_version;
   double uptime_s = 0;
@@ -290,6 +392,11 @@ class Client {
   virtual Result<SweepResult> Sweep(const SweepRequest& request) = 0;
   virtual Result<SensorSeries> GetSensorSeries(std::string_view experiment, std::string_view sensor_id) = 0;
   virtual Result<ServerStatus> GetServerStatus() = 0;
+  // The analysis requests (proto/README.md, "Analysis"); errors as the queries'.
+  virtual Result<HistoryResult> History(const HistoryRequest& request) = 0;
+  virtual Result<FrontResult> Front(const FrontRequest& request) = 0;
+  virtual Result<CompareResult> Compare(const CompareRequest& request) = 0;
+  virtual Result<DifferenceResult> Difference(const DifferenceRequest& request) = 0;
 
   // Sends the bundle in `dir` (its regular files, hidden ones left out; docs/formats.md) in chunks
   // of at most 1 MiB, calling `progress` after each; the upload id for Import. kInvalidArgument

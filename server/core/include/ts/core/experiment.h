@@ -62,6 +62,8 @@ struct FireSource {
   Vec3 base_centre;               // centre of the box's base, m
   Vec3 size_m;                    // extent along x, y, z, m
   std::optional<double> peak_hrr_kw;
+  // Experiment time of ignition ([fire] ignition_s); absent: the record's first sample (IgnitionTime).
+  std::optional<double> ignition_s;
 };
 
 struct Ventilation {
@@ -133,5 +135,9 @@ struct Experiment {
 // {0, 0} when no sensor has a sample. What the store keeps as start/end, the metadata reports and
 // the default departure of a dose is.
 Range RecordSpan(const Experiment& experiment);
+
+// When the fire was lit, in experiment time: [fire] ignition_s, else the record's first sample.
+// Analyses line experiments up on the time since it (issue 18).
+double IgnitionTime(const Experiment& experiment);
 
 }  // namespace ts::core

@@ -15,6 +15,18 @@ inline constexpr std::size_t kMaxProbePoints = 10'000;
 inline constexpr std::size_t kMaxRouteWaypoints = 100'000;
 // Sub-steps one walk is cut into (core::DoseQuery::max_steps); per departure in a sweep.
 inline constexpr std::size_t kMaxRouteSteps = 200'000;
+// The analysis requests (analysis_requests.h): HistoryRequest.points and CompareRequest.points.
+inline constexpr std::size_t kMaxAnalysisPoints = 1'000;
+// Times of one analysis (TimeSpan).
+inline constexpr std::size_t kMaxAnalysisTimes = 100'000;
+// Values one analysis computes: points x times x fields (history), x points x times (front); a
+// standing dose counts its 1 s sub-steps.
+inline constexpr std::size_t kMaxAnalysisValues = 4'000'000;
+// FrontRequest.nx.
+inline constexpr std::size_t kMaxFrontPoints = 4'000;
+// DifferenceRequest.nu and nv.
+inline constexpr std::size_t kMaxDifferenceSide = 1'000;
+
 // Start times of one sweep: the core's own limit.
 inline constexpr std::size_t kMaxSweepDepartures = core::kMaxSweepDepartures;
 

@@ -23,6 +23,7 @@
 #include <string>
 
 #include "ts/core/queries.h"
+#include "ts/service/analysis_requests.h"
 #include "ts/service/experiment_cache.h"
 #include "ts/service/field_model_cache.h"
 #include "ts/service/request_context.h"
@@ -90,6 +91,8 @@ class Service {
   // The queries on one experiment: probe, visibility, dose, sweep and sensor_series.
   ::tunnelsight::v1::Envelope Query(const ::tunnelsight::v1::Envelope& request, const ExperimentCache::Entry& entry);
   ::tunnelsight::v1::Envelope StatusReply();
+  // The analyses' view of the caches: an experiment's model by name (analysis_requests.h).
+  ModelLookup Models();
 
   store::ExperimentStore& store_;
   ServiceOptions options_;

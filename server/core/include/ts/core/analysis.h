@@ -1,0 +1,118 @@
+// The analyses over time and across experiments (issue 18; docs/cli.md, "Analysis"): a point's
+// history, the front where a field passes a level along a line, and experiment A against B at A's
+// sensors or given points and on a plane. Times are given explicitly (the service turns a request's
+// span into them); everything is answered from FieldModels, so the CLI and the server agree.
+// Pure and thread-safe (the models are only read).
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ts/core/dose.h"
+#include "ts/core/field_model.h"
+#include "ts/status.h"
+
+namespace ts::core {
+
+// A field an analysis follows: one of the FieldModel's, or "fed", the accumulated dose of a person
+// standing at the point from the first time asked (docs/science.md, "Dose").
+struct AnalysisField {
+  std::optional<Field> field;  // none: fed
+  bool fed() const { return !field; }
+  std::string_view name() const;  // "temperature", ..., "fed"
+  std::string_view unit() const;  // "C", ..., "" for fed
+  // Where the front is "reached": above the level, or for visibility and O2 below it.
+  bool falls() const;
+};
+// kInvalidArgument naming the known names (error fields are not analysed), field `request_field`.
+Result<AnalysisField> ParseAnalysisField(std::string_view name, std::string_view request_field);
+
+// values[f][p * times.size() + t] for every field, point and time. Fed integrates the standing
+// dose over `times` with `dose` (model-scale time scaled as QueryRouteDose does).
+// REQUIRES: times increasing, points inside the tunnel.
+Result<std::vector<std::vector<float>>> PointHistories(const FieldModel& model, std::span<const AnalysisField> fields,
+                                                       std::span<const Vec3> points, std::span<const double> times,
+                                                       const DoseOptions& dose = {});
+
+// ---- The front.
+struct FrontAtTime {
+  double time_s = 0;
+  std::optional<double> upstream_x_m, downstream_x_m;
+};
+struct FrontArrival {
+  double x_m = 0;
+  std::optional<double> time_s;
+};
+struct FrontLine {
+  std::vector<double> x_m;     // increasing, >= 2 points
+  std::vector<double> times_s; // increasing
+  std::vector<float> values;   // time-major: t * x_m.size() + i
+};
+struct FrontAnswer {
+  std::vector<FrontAtTime> fronts;     // one per time
+  std::vector<FrontArrival> arrivals;  // one per x
+  std::optional<double> upstream_speed_m_s, downstream_speed_m_s;  // + away from the fire
+};
+// Per time, the farthest point reached on either side of fire_x (downstream towards +x when
+// downstream_positive), the crossing interpolated linearly between it and its unreached neighbour
+// outwards (the line's end when that is reached); per x, the first time reached, linear between
+// times; the speeds, each side's mean advance: the distance gained from the front's first
+// appearance to the first time it is farthest from the fire, over that time (a later retreat does
+// not count). Reached: value >= level, or <= level when `falls`.
+FrontAnswer FindFront(const FrontLine& line, double level, bool falls, double fire_x_m, bool downstream_positive);
+
+struct FrontQuery {
+  AnalysisField field;
+  double level = 0;
+  double y_m = 0, z_m = 0;
+  std::vector<double> x_m;
+  std::vector<double> times_s;
+  DoseOptions dose;
+};
+struct FrontResult {
+  FrontLine line;
+  FrontAnswer front;
+};
+Result<FrontResult> QueryFront(const FieldModel& model, const FrontQuery& query);
+
+// ---- A against B.
+// How A's positions and times map into B's: on time since ignition, B moved later by shift_s, B's
+// seconds per A second time_scale, positions per axis scaled.
+struct ExperimentMapping {
+  double ignition_a_s = 0, ignition_b_s = 0;
+  double shift_s = 0;
+  double time_scale = 1;
+  Vec3 length_scale{1, 1, 1};
+  double TimeInB(double since_ignition_a_s) const { return ignition_b_s + (since_ignition_a_s - shift_s) * time_scale; }
+  Vec3 PositionInB(const Vec3& a) const { return {a.x * length_scale.x, a.y * length_scale.y, a.z * length_scale.z}; }
+};
+// froude: both scaled by the scale factors (x N_A / N_B, t sqrt(N_A / N_B)); otherwise positions by
+// their fraction of each tunnel and times 1:1.
+ExperimentMapping MappingBetween(const Experiment& a, const Experiment& b, bool froude, double shift_s);
+
+// The FDS Validation Guide's comparison of one measured curve with one predicted: both on A's
+// since-ignition times.
+struct CurveComparison {
+  double baseline_a = 0, baseline_b = 0;  // the first finite samples
+  double peak_a = 0, peak_b = 0;          // farthest from the baseline in the quantity's direction
+  double peak_a_time_s = 0, peak_b_time_s = 0;
+  std::optional<double> relative_difference;  // (dB - dA) / dA, d = |peak - baseline|; none when dA = 0
+  double rms_difference = 0;                  // of B - A over the samples where both are finite
+  int samples = 0;
+};
+// `falls`: the peak is the minimum (O2). REQUIRES: one value of each per time. kInvalidArgument
+// "no sample" when no time has both values finite.
+Result<CurveComparison> CompareCurves(std::span<const double> times_s, std::span<const float> a,
+                                      std::span<const float> b, bool falls);
+
+struct ComparisonSummary {
+  int comparisons = 0;
+  double mean_relative_difference = 0, rms_relative_difference = 0;  // over those with one
+  double mean_time_shift_s = 0, mean_rms_difference = 0;
+};
+ComparisonSummary Summarize(std::span<const CurveComparison> comparisons);
+
+}  // namespace ts::core
