@@ -33,8 +33,9 @@ void ToWaypoints(const std::vector<RouteWaypoint>& waypoints,
 }
 
 ExperimentEntry FromEntry(const v1::ExperimentEntry& e) {
-  return {e.name(),         e.title(),      e.scale(), e.sensor_count(), e.start_time_s(), e.end_time_s(),
-          e.imported_at_unix_s(), e.ignition_s()};
+  return {
+      e.name(),      e.title(), e.scale(), e.sensor_count(), e.start_time_s(), e.end_time_s(), e.imported_at_unix_s(),
+      e.ignition_s()};
 }
 
 DoseCrossing FromCrossing(const v1::DoseCrossing& c) { return {c.time_s(), FromProto(c.position_m())}; }
@@ -437,9 +438,12 @@ std::optional<T> Optional(bool has, T value) {
 
 v1::Axis AxisOf(char axis) {
   switch (axis) {
-    case 'y': return v1::AXIS_Y;
-    case 'z': return v1::AXIS_Z;
-    default: return v1::AXIS_X;
+    case 'y':
+      return v1::AXIS_Y;
+    case 'z':
+      return v1::AXIS_Z;
+    default:
+      return v1::AXIS_X;
   }
 }
 
@@ -506,7 +510,8 @@ v1::DifferenceRequest ToProto(const DifferenceRequest& request) {
 HistoryResult FromProto(const v1::HistoryReply& reply) {
   HistoryResult out;
   out.times_s.assign(reply.times_s().begin(), reply.times_s().end());
-  for (const auto& f : reply.fields()) out.fields.push_back({f.name(), f.unit(), {f.values().begin(), f.values().end()}});
+  for (const auto& f : reply.fields())
+    out.fields.push_back({f.name(), f.unit(), {f.values().begin(), f.values().end()}});
   return out;
 }
 

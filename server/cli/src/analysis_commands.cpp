@@ -92,7 +92,8 @@ Status History(const Arguments& a, ClientSource& source, client::Client& c, std:
 Status Line(const Arguments& a, ClientSource& source, client::Client& c, std::ostream& out) {
   client::ProbeRequest r;
   r.experiment = a.positional.at(0);
-  auto from = Option(a, "from") ? PointArgument("from", *Option(a, "from")) : Status::InvalidArgument("--from is required");
+  auto from =
+      Option(a, "from") ? PointArgument("from", *Option(a, "from")) : Status::InvalidArgument("--from is required");
   if (!from.ok()) return from.status();
   auto to = Option(a, "to") ? PointArgument("to", *Option(a, "to")) : Status::InvalidArgument("--to is required");
   if (!to.ok()) return to.status();
@@ -107,7 +108,8 @@ Status Line(const Arguments& a, ClientSource& source, client::Client& c, std::os
   r.time_s = **t;
   for (int i = 0; i < static_cast<int>(count); ++i) {
     const double f = i / (count - 1);
-    r.points.push_back({from->x + f * (to->x - from->x), from->y + f * (to->y - from->y), from->z + f * (to->z - from->z)});
+    r.points.push_back(
+        {from->x + f * (to->x - from->x), from->y + f * (to->y - from->y), from->z + f * (to->z - from->z)});
   }
   r.fields = List(a, "fields", {"temperature"});
   r.method = OptionText(a, "method");

@@ -96,7 +96,8 @@ void PrintLine(const client::ProbeRequest& q, const client::ProbeResult& p, doub
   for (const auto& f : p.fields) out << "," << Column(f.name, f.unit);
   out << "\n";
   for (std::size_t i = 0; i < q.points.size(); ++i) {
-    out << Cell(distance(i)) << "," << Cell(q.points[i][0]) << "," << Cell(q.points[i][1]) << "," << Cell(q.points[i][2]);
+    out << Cell(distance(i)) << "," << Cell(q.points[i][0]) << "," << Cell(q.points[i][1]) << ","
+        << Cell(q.points[i][2]);
     for (const auto& f : p.fields) out << "," << Cell(static_cast<float>(f.values[i]));  // the field's precision
     out << "\n";
   }
@@ -121,7 +122,8 @@ void PrintFront(const client::FrontRequest& q, const client::FrontResult& f, dou
   if (format == FrontFormat::kJson) {
     Json fronts = Json::array(), arrivals = Json::array();
     for (const auto& at : f.fronts)
-      fronts.push_back({{"time_s", at.time_s}, {"upstream_x_m", Optional(at.upstream_x_m)},
+      fronts.push_back({{"time_s", at.time_s},
+                        {"upstream_x_m", Optional(at.upstream_x_m)},
                         {"downstream_x_m", Optional(at.downstream_x_m)}});
     for (const auto& a : f.arrivals) arrivals.push_back({{"x_m", a.x_m}, {"first_reached_s", Optional(a.time_s)}});
     out << JsonText({{"experiment", q.experiment},
@@ -157,14 +159,16 @@ void PrintFront(const client::FrontRequest& q, const client::FrontResult& f, dou
       return;
     }
     out << fmt::format("{}: farthest x = {} m at t = {} s; speed {}\n", name, Fixed(*(far->*member), 2),
-                       Fixed(far->time_s, 1), speed ? Fixed(*speed, 3) + " m/s" : std::string("- (not inside the tunnel at two times)"));
+                       Fixed(far->time_s, 1),
+                       speed ? Fixed(*speed, 3) + " m/s" : std::string("- (not inside the tunnel at two times)"));
   };
   side("downstream", &client::FrontAtTime::downstream_x_m, f.downstream_speed_m_s);
   side("upstream (back-layering)", &client::FrontAtTime::upstream_x_m, f.upstream_speed_m_s);
   out << fmt::format("  {:>10} {:>10} {:>14} {:>14}\n", "T_S", "SINCE_IGN_S", "UPSTREAM_X_M", "DOWNSTREAM_X_M");
   for (const auto& at : f.fronts) {
     out << fmt::format("  {:>10} {:>10} {:>14} {:>14}\n", Fixed(at.time_s, 1), Fixed(at.time_s - ignition_s, 1),
-                       at.upstream_x_m ? Fixed(*at.upstream_x_m, 2) : "-", at.downstream_x_m ? Fixed(*at.downstream_x_m, 2) : "-");
+                       at.upstream_x_m ? Fixed(*at.upstream_x_m, 2) : "-",
+                       at.downstream_x_m ? Fixed(*at.downstream_x_m, 2) : "-");
   }
 }
 
@@ -214,18 +218,19 @@ void PrintCompare(const client::CompareRequest& q, const client::CompareResult& 
     out << "id,quantity,unit,x_m,y_m,z_m,baseline_a,baseline_b,peak_a,peak_b,peak_a_time_s,peak_b_time_s,"
            "relative_difference,peak_time_shift_s,rms_difference,samples\n";
     for (const auto& x : c.comparisons) {
-      out << x.id << "," << x.quantity << "," << x.unit << "," << Cell(x.position_a_m[0]) << "," << Cell(x.position_a_m[1])
-          << "," << Cell(x.position_a_m[2]) << "," << Cell(x.baseline_a) << "," << Cell(x.baseline_b) << ","
-          << Cell(x.peak_a) << "," << Cell(x.peak_b) << "," << Cell(x.peak_a_time_s) << "," << Cell(x.peak_b_time_s)
-          << "," << Cell(x.relative_difference) << "," << Cell(x.peak_time_shift_s) << "," << Cell(x.rms_difference)
-          << "," << x.samples << "\n";
+      out << x.id << "," << x.quantity << "," << x.unit << "," << Cell(x.position_a_m[0]) << ","
+          << Cell(x.position_a_m[1]) << "," << Cell(x.position_a_m[2]) << "," << Cell(x.baseline_a) << ","
+          << Cell(x.baseline_b) << "," << Cell(x.peak_a) << "," << Cell(x.peak_b) << "," << Cell(x.peak_a_time_s) << ","
+          << Cell(x.peak_b_time_s) << "," << Cell(x.relative_difference) << "," << Cell(x.peak_time_shift_s) << ","
+          << Cell(x.rms_difference) << "," << x.samples << "\n";
     }
     return;
   }
-  out << fmt::format("{} (A, measured) against {} (B): on time since ignition (A {} s, B {} s), B later by {} s, "
-                     "{} B s per A s, {} B m per A m along x\n",
-                     q.experiment_a, q.experiment_b, Fixed(c.ignition_a_s, 1), Fixed(c.ignition_b_s, 1),
-                     Fixed(q.time_shift_s, 1), fmt::format("{:g}", c.time_scale), fmt::format("{:g}", c.length_scale));
+  out << fmt::format(
+      "{} (A, measured) against {} (B): on time since ignition (A {} s, B {} s), B later by {} s, "
+      "{} B s per A s, {} B m per A m along x\n",
+      q.experiment_a, q.experiment_b, Fixed(c.ignition_a_s, 1), Fixed(c.ignition_b_s, 1), Fixed(q.time_shift_s, 1),
+      fmt::format("{:g}", c.time_scale), fmt::format("{:g}", c.length_scale));
   out << fmt::format("  {:<14} {:<12} {:>10} {:>10} {:>10} {:>10} {:>9} {:>9} {:>10} {:>6}\n", "ID", "QUANTITY",
                      "PEAK_A", "T_PEAK_A", "PEAK_B", "T_PEAK_B", "REL_DIFF", "SHIFT_S", "RMS", "N");
   for (const auto& x : c.comparisons) {
@@ -236,10 +241,11 @@ void PrintCompare(const client::CompareRequest& q, const client::CompareResult& 
                        fmt::format("{:+.1f}", x.peak_time_shift_s), Fixed(x.rms_difference, 2), x.samples);
   }
   for (const auto& s : c.summary) {
-    out << fmt::format("summary {} [{}]: {} comparisons; peaks: mean relative difference {:+.1f} %, RMS {:.1f} %; "
-                       "mean peak time shift {:+.1f} s; mean RMS difference {} {}\n",
-                       s.quantity, s.unit, s.comparisons, 100 * s.mean_relative_difference,
-                       100 * s.rms_relative_difference, s.mean_time_shift_s, Fixed(s.mean_rms_difference, 2), s.unit);
+    out << fmt::format(
+        "summary {} [{}]: {} comparisons; peaks: mean relative difference {:+.1f} %, RMS {:.1f} %; "
+        "mean peak time shift {:+.1f} s; mean RMS difference {} {}\n",
+        s.quantity, s.unit, s.comparisons, 100 * s.mean_relative_difference, 100 * s.rms_relative_difference,
+        s.mean_time_shift_s, Fixed(s.mean_rms_difference, 2), s.unit);
   }
 }
 

@@ -19,7 +19,7 @@ constexpr double kMaxDoseStepS = 1.0;
 
 // FED at `times` for a person standing at `point` from times.front().
 std::vector<double> StandingFed(const FieldModel& model, const Vec3& point, std::span<const double> times,
-                               const DoseOptions& dose, double time_scale) {
+                                const DoseOptions& dose, double time_scale) {
   std::vector<TimedPoint> walk;
   std::vector<std::size_t> asked;  // walk index of each asked time
   for (std::size_t t = 0; t < times.size(); ++t) {
@@ -49,9 +49,10 @@ Result<AnalysisField> ParseAnalysisField(std::string_view name, std::string_view
   if (name == kFedName) return AnalysisField{};
   auto field = ParseField(name);
   if (!field.ok() || IsErrorField(*field)) {
-    return Status::InvalidArgument("unknown field '" + std::string(name) +
-                                       "' (known: temperature, optical_density, extinction, visibility, o2, co, co2, fed)",
-                                   std::string(request_field));
+    return Status::InvalidArgument(
+        "unknown field '" + std::string(name) +
+            "' (known: temperature, optical_density, extinction, visibility, o2, co, co2, fed)",
+        std::string(request_field));
   }
   return AnalysisField{*field};
 }

@@ -2,10 +2,10 @@
 // fields, points and dose choices, each refusal naming its request field. Internal to ts_service.
 #pragma once
 
+#include <fmt/format.h>
+
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "request_fields.h"
 #include "ts/core/analysis.h"
@@ -28,8 +28,9 @@ inline Result<std::vector<core::AnalysisField>> AnalysisFields(
   return out;
 }
 
-inline Result<std::vector<core::Vec3>> AnalysisPoints(const google::protobuf::RepeatedPtrField<::tunnelsight::v1::Vec3>& points,
-                                                      const core::Tunnel& tunnel, const std::string& field) {
+inline Result<std::vector<core::Vec3>> AnalysisPoints(
+    const google::protobuf::RepeatedPtrField<::tunnelsight::v1::Vec3>& points, const core::Tunnel& tunnel,
+    const std::string& field) {
   const auto n = static_cast<std::size_t>(points.size());
   if (n == 0) return Status::InvalidArgument("no point given", field);
   if (n > kMaxAnalysisPoints) return TooMany(n, kMaxAnalysisPoints, "points", field);

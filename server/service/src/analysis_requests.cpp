@@ -30,15 +30,17 @@ v1::Envelope Refuse(const Status& status) { return proto::MakeErrorReply(0, stat
 
 // Every value of a history or front counted against kMaxAnalysisValues: a standing dose is
 // integrated in 1 s sub-steps (analysis.cpp), so it counts those.
-Status CheckValues(std::size_t points, const std::vector<double>& times, const std::vector<core::AnalysisField>& fields) {
+Status CheckValues(std::size_t points, const std::vector<double>& times,
+                   const std::vector<core::AnalysisField>& fields) {
   std::size_t per_point = 0;
   for (const auto& f : fields) {
-    per_point += f.fed() ? std::max(times.size(), static_cast<std::size_t>(times.back() - times.front()) + 1)
-                         : times.size();
+    per_point +=
+        f.fed() ? std::max(times.size(), static_cast<std::size_t>(times.back() - times.front()) + 1) : times.size();
   }
   const double n = static_cast<double>(points) * static_cast<double>(per_point);
   if (n > static_cast<double>(kMaxAnalysisValues))
-    return TooMany(static_cast<std::size_t>(n), kMaxAnalysisValues, "values (points x times x fields)", "times.every_s");
+    return TooMany(static_cast<std::size_t>(n), kMaxAnalysisValues, "values (points x times x fields)",
+                   "times.every_s");
   return Status::Ok();
 }
 
@@ -66,7 +68,8 @@ Result<std::vector<double>> SpanTimes(const v1::TimeSpan& span, const core::Expe
     const double steps = std::floor((to - from) / every * (1 + 1e-12));
     if (steps + 1 > static_cast<double>(max_times))
       return TooMany(static_cast<std::size_t>(std::min(steps + 1, 1e18)), max_times, "times", "times.every_s");
-    for (std::size_t i = 0; i <= static_cast<std::size_t>(steps); ++i) times.push_back(from + every * static_cast<double>(i));
+    for (std::size_t i = 0; i <= static_cast<std::size_t>(steps); ++i)
+      times.push_back(from + every * static_cast<double>(i));
   }
   if (times.size() > max_times) return TooMany(times.size(), max_times, "times", "times.every_s");
   return times;
@@ -122,9 +125,11 @@ v1::Envelope AnswerFront(const v1::FrontRequest& request, const ModelLookup& loo
   const double eye = std::min(kEyeHeightM / core::ScalingOf(experiment.info).length, tunnel.height_m);
   q.z_m = request.has_z_m() ? request.z_m() : at_eye ? eye : kCeilingLineFraction * tunnel.height_m;
   if (!(std::abs(q.y_m) <= tunnel.width_m / 2))
-    return Refuse(Status::InvalidArgument("y_m must lie across the tunnel, within +-" + Short(tunnel.width_m / 2) + " m", "y_m"));
+    return Refuse(
+        Status::InvalidArgument("y_m must lie across the tunnel, within +-" + Short(tunnel.width_m / 2) + " m", "y_m"));
   if (!(q.z_m >= 0 && q.z_m <= tunnel.height_m))
-    return Refuse(Status::InvalidArgument("z_m must lie between the road and the ceiling, 0 .. " + Short(tunnel.height_m) + " m", "z_m"));
+    return Refuse(Status::InvalidArgument(
+        "z_m must lie between the road and the ceiling, 0 .. " + Short(tunnel.height_m) + " m", "z_m"));
   std::size_t nx = static_cast<std::size_t>(std::max(0, request.nx()));
   if (request.nx() == 0) {
     const double n = std::ceil(tunnel.length_m / (kDefaultFrontSpacingHeights * tunnel.height_m)) + 1;
@@ -134,7 +139,8 @@ v1::Envelope AnswerFront(const v1::FrontRequest& request, const ModelLookup& loo
   } else if (nx > kMaxFrontPoints) {
     return Refuse(TooMany(nx, kMaxFrontPoints, "points", "nx"));
   }
-  for (std::size_t i = 0; i < nx; ++i) q.x_m.push_back(tunnel.length_m * static_cast<double>(i) / static_cast<double>(nx - 1));
+  for (std::size_t i = 0; i < nx; ++i)
+    q.x_m.push_back(tunnel.length_m * static_cast<double>(i) / static_cast<double>(nx - 1));
   auto times = SpanTimes(request.times(), experiment, kMaxAnalysisTimes);
   if (!times.ok()) return Refuse(times.status());
   q.times_s = *times;

@@ -1,7 +1,7 @@
 // CompareRequest and DifferenceRequest: experiment A against B (analysis_requests.h).
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 
@@ -31,13 +31,20 @@ core::Vec3 ClampInto(const core::Tunnel& t, const core::Vec3& p) {
 // The sensor quantities a comparison can be of, and the field of B that answers each.
 std::optional<core::Field> FieldOfQuantity(core::Quantity q) {
   switch (q) {
-    case core::Quantity::kTemperature: return core::Field::kTemperature;
-    case core::Quantity::kO2: return core::Field::kO2;
-    case core::Quantity::kCo2: return core::Field::kCo2;
-    case core::Quantity::kCo: return core::Field::kCo;
-    case core::Quantity::kOpticalDensity: return core::Field::kOpticalDensity;
-    case core::Quantity::kExtinctionCoefficient: return core::Field::kExtinction;
-    default: return std::nullopt;
+    case core::Quantity::kTemperature:
+      return core::Field::kTemperature;
+    case core::Quantity::kO2:
+      return core::Field::kO2;
+    case core::Quantity::kCo2:
+      return core::Field::kCo2;
+    case core::Quantity::kCo:
+      return core::Field::kCo;
+    case core::Quantity::kOpticalDensity:
+      return core::Field::kOpticalDensity;
+    case core::Quantity::kExtinctionCoefficient:
+      return core::Field::kExtinction;
+    default:
+      return std::nullopt;
   }
 }
 
@@ -59,7 +66,8 @@ Result<std::vector<core::Quantity>> Quantities(const v1::CompareRequest& request
     auto q = core::ParseQuantity(name);
     if (!q || !FieldOfQuantity(*q)) {
       return Status::InvalidArgument(
-          "unknown quantity '" + name + "' (known: temperature, o2, co, co2, optical_density, extinction)", "quantities");
+          "unknown quantity '" + name + "' (known: temperature, o2, co, co2, optical_density, extinction)",
+          "quantities");
     }
     if (std::find(out.begin(), out.end(), *q) == out.end()) out.push_back(*q);
   }
@@ -100,7 +108,8 @@ Result<std::vector<Place>> SensorPlaces(const v1::CompareRequest& request, const
     }
     out.push_back(std::move(p));
   }
-  if (out.empty()) return Status::InvalidArgument("no sensor of '" + a.info.name + "' is of the quantities asked", "sensor_ids");
+  if (out.empty())
+    return Status::InvalidArgument("no sensor of '" + a.info.name + "' is of the quantities asked", "sensor_ids");
   return out;
 }
 
@@ -211,8 +220,9 @@ v1::Envelope AnswerCompare(const v1::CompareRequest& request, const ModelLookup&
     }
   }
   if (out->comparisons().empty()) {
-    return Refuse(Status::InvalidArgument("no time of '" + a.info.name + "' after its ignition falls within the record of '" +
-                                              b.info.name + "' (check time_shift_s)",
+    return Refuse(Status::InvalidArgument("no time of '" + a.info.name +
+                                              "' after its ignition falls within the record of '" + b.info.name +
+                                              "' (check time_shift_s)",
                                           "time_shift_s"));
   }
   for (core::Quantity q : order) {
@@ -252,7 +262,8 @@ v1::Envelope AnswerDifference(const v1::DifferenceRequest& request, const ModelL
     return Refuse(Status::InvalidArgument("time_shift_s must be a finite number of seconds", "time_shift_s"));
   const core::Tunnel& t = a.info.tunnel;
   const int axis = request.plane().axis() - v1::AXIS_X;  // 0 x, 1 y, 2 z
-  if (axis < 0 || axis > 2) return Refuse(Status::InvalidArgument("plane.axis must be AXIS_X, AXIS_Y or AXIS_Z", "plane"));
+  if (axis < 0 || axis > 2)
+    return Refuse(Status::InvalidArgument("plane.axis must be AXIS_X, AXIS_Y or AXIS_Z", "plane"));
   const double lo[3] = {0, -t.width_m / 2, 0};
   const double hi[3] = {t.length_m, t.width_m / 2, t.height_m};
   const double pos = request.plane().position_m();
@@ -262,9 +273,8 @@ v1::Envelope AnswerDifference(const v1::DifferenceRequest& request, const ModelL
                                           "plane"));
   for (auto [n, name] : {std::pair{request.nu(), "nu"}, std::pair{request.nv(), "nv"}}) {
     if (n < 2 || static_cast<std::size_t>(n) > kMaxDifferenceSide)
-      return Refuse(Status::InvalidArgument(std::string(name) + " must be 2 .. " + std::to_string(kMaxDifferenceSide) +
-                                                " grid points",
-                                            name));
+      return Refuse(Status::InvalidArgument(
+          std::string(name) + " must be 2 .. " + std::to_string(kMaxDifferenceSide) + " grid points", name));
   }
   // The plane's free axes in order (x before y before z) carry nu then nv points.
   int counts[3] = {1, 1, 1};

@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <cstring>
 
+#include "request_fields.h"
 #include "ts/core/derivation.h"
 #include "ts/proto/framing.h"
 #include "ts/service/metadata.h"
-#include "request_fields.h"
 
 namespace ts::service {
 namespace {

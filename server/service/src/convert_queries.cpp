@@ -5,11 +5,11 @@
 #include <string_view>
 #include <utility>
 
+#include "request_fields.h"
 #include "ts/core/query_checks.h"
 #include "ts/core/query_names.h"
 #include "ts/service/metadata.h"
 #include "ts/service/query_limits.h"
-#include "request_fields.h"
 
 namespace ts::service {
 namespace {

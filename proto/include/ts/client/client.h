@@ -85,7 +85,7 @@ struct ExperimentMetadata {
   std::map<std::string, std::pair<double, double>> ranges;  // display ranges, e.g. temperature_c
   double ambient_temperature_c = 20;                        // the air before the fire
   double start_time_s = 0, end_time_s = 0;
-  double ignition_s = 0;  // experiment time of ignition ([fire] ignition_s; default start_time_s)
+  double ignition_s = 0;                 // experiment time of ignition ([fire] ignition_s; default start_time_s)
   std::vector<double> keyframe_times_s;  // the data's own sample times (union over sensors)
   std::vector<SensorInfo> sensors;
   std::string tunnel_cross_section;          // "rectangular", ...
@@ -241,7 +241,7 @@ struct HistoryRequest {
   std::vector<std::string> fields{"temperature"};  // probe fields, or "fed" (a person standing there)
   std::vector<std::array<double, 3>> points;       // at most 1,000
   TimeSpan times;
-  std::string method, mode, activity;              // mode and activity: for "fed"
+  std::string method, mode, activity;  // mode and activity: for "fed"
 };
 struct HistoryField {
   std::string name, unit;
@@ -280,8 +280,8 @@ struct FrontResult {
 };
 struct CompareRequest {
   std::string experiment_a, experiment_b;
-  std::vector<std::string> quantities;  // empty: every quantity of A's sensors B gives
-  std::vector<std::string> sensor_ids;  // empty: all
+  std::vector<std::string> quantities;        // empty: every quantity of A's sensors B gives
+  std::vector<std::string> sensor_ids;        // empty: all
   std::vector<std::array<double, 3>> points;  // instead of sensors
   TimeSpan times;                             // with points: since-ignition times
   double time_shift_s = 0;
@@ -294,7 +294,7 @@ struct Comparison {
   std::array<double, 3> position_a_m{}, position_b_m{};
   double baseline_a = 0, baseline_b = 0, peak_a = 0, peak_b = 0;
   double peak_a_time_s = 0, peak_b_time_s = 0;  // since A's ignition
-  std::optional<double> relative_difference;  // absent: A does not depart from its baseline
+  std::optional<double> relative_difference;    // absent: A does not depart from its baseline
   double peak_time_shift_s = 0, rms_difference = 0;
   int samples = 0;
   std::vector<double> times_s;  // with include_series: since A's ignition
@@ -313,9 +313,9 @@ struct CompareResult {
 struct DifferenceRequest {
   std::string experiment_a, experiment_b;
   std::string field = "temperature";
-  char axis = 'x';          // the plane x = position_m ('x'), y = ... ('y') or z = ... ('z'), in A
+  char axis = 'x';  // the plane x = position_m ('x'), y = ... ('y') or z = ... ('z'), in A
   double position_m = 0;
-  int nu = 64, nv = 32;     // points along the plane's free axes (x: y, z; y: x, z; z: x, y)
+  int nu = 64, nv = 32;  // points along the plane's free axes (x: y, z; y: x, z; z: x, y)
   double since_ignition_s = 0;
   double time_shift_s = 0;
   bool froude = false;

@@ -47,13 +47,13 @@ struct FrontArrival {
   std::optional<double> time_s;
 };
 struct FrontLine {
-  std::vector<double> x_m;     // increasing, >= 2 points
-  std::vector<double> times_s; // increasing
-  std::vector<float> values;   // time-major: t * x_m.size() + i
+  std::vector<double> x_m;      // increasing, >= 2 points
+  std::vector<double> times_s;  // increasing
+  std::vector<float> values;    // time-major: t * x_m.size() + i
 };
 struct FrontAnswer {
-  std::vector<FrontAtTime> fronts;     // one per time
-  std::vector<FrontArrival> arrivals;  // one per x
+  std::vector<FrontAtTime> fronts;                                 // one per time
+  std::vector<FrontArrival> arrivals;                              // one per x
   std::optional<double> upstream_speed_m_s, downstream_speed_m_s;  // + away from the fire
 };
 // Per time, the farthest point reached on either side of fire_x (downstream towards +x when

@@ -16,9 +16,8 @@
 namespace ts::service {
 
 // The model of the experiment `name` by `method`; the refusal (unknown experiment, ...) names `field`.
-using ModelLookup = std::function<Result<FieldModelCache::Entry>(const std::string& name,
-                                                                 core::InterpolationMethod method,
-                                                                 const std::string& field)>;
+using ModelLookup = std::function<Result<FieldModelCache::Entry>(
+    const std::string& name, core::InterpolationMethod method, const std::string& field)>;
 
 // The times a span stands for in `experiment` (from/to absent: the record's ends; every 0: the
 // experiment's keyframe times in [from, to], or from alone when none lies there); at most

@@ -28,7 +28,7 @@ struct ExperimentSummary {
   double start_time_s = 0;   // first sample time of any sensor
   double end_time_s = 0;     // last sample time of any sensor
   std::int64_t imported_at_unix_s = 0;
-  double ignition_s = 0;     // experiment time of ignition ([fire] ignition_s, else start_time_s)
+  double ignition_s = 0;  // experiment time of ignition ([fire] ignition_s, else start_time_s)
 };
 
 // What ImportFrom does when an experiment of the same name is stored already.
