@@ -34,6 +34,11 @@ class RemoteCliTest : public ::testing::Test {
     const auto imported =
         RunCli({"--db", *db_, "import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"}, dir_->path());
     ASSERT_EQ(imported.exit_code, 0) << imported.err;
+    const fs::path fds = fs::path(TS_TEST_DATA_DIR) / "import" / "fds-model-tunnel";
+    const auto fds_imported = RunCli({"--db", *db_, "import", "--fds", (fds / "model_tunnel.fds").string(),
+                                      (fds / "model_tunnel_devc.csv").string(), "--name", "fds-case"},
+                                     dir_->path());
+    ASSERT_EQ(fds_imported.exit_code, 0) << fds_imported.err;
     auto server = StartServer(TS_SERVER_BIN, {"--db", *db_, "--threads", "2"}, dir_->path() / "server-stderr");
     ASSERT_TRUE(server.ok()) << server.status().ToString();
     server_ = new ServerChild(std::move(*server));
@@ -125,6 +130,30 @@ TEST_F(RemoteCliTest, SweepIsTheSameInBothModes) {
 TEST_F(RemoteCliTest, SeriesIsTheSameInBothModes) {
   ExpectSame({"series", "memorial-615b", "TC_214_A"});
   ExpectSame({"series", "memorial-615b", "TC_213_H"});
+}
+
+TEST_F(RemoteCliTest, HistoryIsTheSameInBothModes) {
+  ExpectSame({"history", "memorial-615b", "--at", "616,0,7;300,0,1.8", "--every", "60", "--fields", "temperature,co,fed"});
+  ExpectSame({"history", "fds-case", "--at", "1,0,0.2", "--from", "10", "--to", "40", "--every", "5",
+              "--since-ignition"});
+}
+
+TEST_F(RemoteCliTest, LineIsTheSameInBothModes) {
+  ExpectSame({"line", "memorial-615b", "--from", "0,0,7", "--to", "853.4,0,7", "--n", "50", "--t", "300",
+              "--fields", "temperature,visibility"});
+  ExpectSame({"line", "fds-case", "--from", "0.1,0,0.2", "--to", "2,0,0.2", "--n", "20", "--t", "30"});
+}
+
+TEST_F(RemoteCliTest, FrontIsTheSameInBothModes) {
+  ExpectSame({"front", "memorial-615b", "--level", "50", "--every", "30"});
+  ExpectSame({"front", "memorial-615b", "--field", "visibility", "--level", "10", "--every", "60", "--csv"});
+  ExpectSame({"front", "fds-case", "--level", "40", "--every", "5", "--arrivals"});
+}
+
+TEST_F(RemoteCliTest, CompareIsTheSameInBothModes) {
+  ExpectSame({"compare", "memorial-615b", "memorial-615b", "--shift", "30", "--sensors", "TC_214_A,TC_305_A"});
+  ExpectSame({"compare", "memorial-615b", "memorial-615b", "--quantities", "co", "--csv"});
+  ExpectSame({"compare", "fds-case", "fds-case", "--at", "1,0,0.2;2,0,0.25", "--every", "5"});
 }
 
 TEST_F(RemoteCliTest, SeriesPrintsEverySample) {

@@ -63,7 +63,7 @@ struct FireSource {
   Vec3 size_m;                    // extent along x, y, z, m
   std::optional<double> peak_hrr_kw;
   // Experiment time of ignition ([fire] ignition_s); absent: the record's first sample (IgnitionTime).
-  std::optional<double> ignition_s;
+  std::optional<double> ignition_s = std::nullopt;
 };
 
 struct Ventilation {
