@@ -19,8 +19,11 @@ add_library(ts_cli_lib STATIC
   src/write_output.cpp
 )
 target_include_directories(ts_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# stb: the compare plot's font and PNG (compare_plot.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 target_link_libraries(ts_cli_lib PUBLIC ts::cmdline ts::import ts::bundle_source ts::store ts::core ts::client ts::service ts::proto ts::json
-                                 PRIVATE fmt::fmt ts_warnings)
+                                 PRIVATE fmt::fmt PkgConfig::STB ts_warnings)
 
 add_executable(tunnelsight src/main.cpp)
 target_link_libraries(tunnelsight PRIVATE ts_cli_lib ts_warnings)

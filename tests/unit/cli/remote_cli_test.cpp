@@ -133,14 +133,15 @@ TEST_F(RemoteCliTest, SeriesIsTheSameInBothModes) {
 }
 
 TEST_F(RemoteCliTest, HistoryIsTheSameInBothModes) {
-  ExpectSame({"history", "memorial-615b", "--at", "616,0,7;300,0,1.8", "--every", "60", "--fields", "temperature,co,fed"});
-  ExpectSame({"history", "fds-case", "--at", "1,0,0.2", "--from", "10", "--to", "40", "--every", "5",
-              "--since-ignition"});
+  ExpectSame(
+      {"history", "memorial-615b", "--at", "616,0,7;300,0,1.8", "--every", "60", "--fields", "temperature,co,fed"});
+  ExpectSame(
+      {"history", "fds-case", "--at", "1,0,0.2", "--from", "10", "--to", "40", "--every", "5", "--since-ignition"});
 }
 
 TEST_F(RemoteCliTest, LineIsTheSameInBothModes) {
-  ExpectSame({"line", "memorial-615b", "--from", "0,0,7", "--to", "853.4,0,7", "--n", "50", "--t", "300",
-              "--fields", "temperature,visibility"});
+  ExpectSame({"line", "memorial-615b", "--from", "0,0,7", "--to", "853.4,0,7", "--n", "50", "--t", "300", "--fields",
+              "temperature,visibility"});
   ExpectSame({"line", "fds-case", "--from", "0.1,0,0.2", "--to", "2,0,0.2", "--n", "20", "--t", "30"});
 }
 
@@ -154,6 +155,45 @@ TEST_F(RemoteCliTest, CompareIsTheSameInBothModes) {
   ExpectSame({"compare", "memorial-615b", "memorial-615b", "--shift", "30", "--sensors", "TC_214_A,TC_305_A"});
   ExpectSame({"compare", "memorial-615b", "memorial-615b", "--quantities", "co", "--csv"});
   ExpectSame({"compare", "fds-case", "fds-case", "--at", "1,0,0.2;2,0,0.25", "--every", "5"});
+}
+
+TEST_F(RemoteCliTest, ComparePlotsThePeaksAsAPng) {
+  const fs::path png = scratch_.path() / "plots" / "peaks.png";
+  const CliOutcome r =
+      Remote({"compare", "memorial-615b", "memorial-615b", "--plot", png.string(), "--band-pct", "10"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(png, std::ios::binary);
+  std::string head(8, '\0');
+  in.read(head.data(), 8);
+  EXPECT_EQ(head, "\x89PNG\r\n\x1a\n");
+  EXPECT_GT(fs::file_size(png), 5000u);
+  const CliOutcome bad = Local({"compare", "memorial-615b", "memorial-615b", "--band-pct", "120", "--plot", "x.png"});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("--band-pct"), std::string::npos) << bad.err;
+}
+
+TEST_F(RemoteCliTest, SinceIgnitionMovesEveryTimeOption) {
+  // The sample's ignition is its first sample (0 s): the same answer either way.
+  const CliOutcome plain = Local({"probe", "memorial-615b", "--t", "300", "--at", "620,0,6"});
+  const CliOutcome since = Local({"probe", "memorial-615b", "--t", "300", "--at", "620,0,6", "--since-ignition"});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(plain.out, since.out);
+  const CliOutcome history = Remote(
+      {"history", "fds-case", "--at", "1,0,0.2", "--from", "10", "--to", "20", "--every", "10", "--since-ignition"});
+  ASSERT_EQ(history.exit_code, 0) << history.err;
+  EXPECT_EQ(history.out.rfind("time_s,since_ignition_s,temperature_C\n10,10,", 0), 0u) << history.out;
+}
+
+TEST_F(RemoteCliTest, AnalysisRefusalsAreOneLineNamingTheOption) {
+  const CliOutcome outside = Remote({"history", "memorial-615b", "--at", "5000,0,1"});
+  EXPECT_EQ(outside.exit_code, 1);
+  EXPECT_NE(outside.err.find("point 1 (5000, 0, 1) is outside the tunnel"), std::string::npos) << outside.err;
+  const CliOutcome field = Remote({"front", "memorial-615b", "--field", "smoke", "--level", "1"});
+  EXPECT_EQ(field.exit_code, 1);
+  EXPECT_NE(field.err.find("unknown field 'smoke'"), std::string::npos) << field.err;
+  const CliOutcome n = Local({"line", "memorial-615b", "--from", "0,0,1", "--to", "10,0,1", "--n", "1", "--t", "0"});
+  EXPECT_EQ(n.exit_code, 1);
+  EXPECT_NE(n.err.find("--n"), std::string::npos) << n.err;
 }
 
 TEST_F(RemoteCliTest, SeriesPrintsEverySample) {
@@ -204,7 +244,8 @@ TEST_F(RemoteCliTest, AServerThatGoesAwayIsSaidPlainlyAndServesAgainWhenBack) {
   const std::string address = "127.0.0.1:" + std::to_string(port);
   // A database of its own: the suite's server holds *db_, and a second server on it is refused.
   const std::string db = (scratch_.path() / "restart.db").string();
-  ASSERT_EQ(RunCli({"--db", db, "import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"}, scratch_.path()).exit_code, 0);
+  ASSERT_EQ(RunCli({"--db", db, "import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"}, scratch_.path()).exit_code,
+            0);
   auto start = [&]() -> std::unique_ptr<ChildProcess> {
     auto child = ChildProcess::Start({TS_SERVER_BIN, "--db", db, "--listen", address},
                                      {.env = std::nullopt, .stderr_file = scratch_.path() / "server-stderr.txt"});
@@ -268,9 +309,9 @@ TEST(RemoteCliTlsTest, ListOverTlsAndAPlainAttemptToldToUseTls) {
   ASSERT_EQ(RunCli({"--db", db, "import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"}, dir.path()).exit_code, 0);
   auto cert = MakeCertificate(dir.path(), "server");
   ASSERT_TRUE(cert);
-  auto server = StartServer(TS_SERVER_BIN,
-                            {"--db", db, "--tls-cert", cert->cert.string(), "--tls-key", cert->key.string()},
-                            dir.path() / "server-stderr");
+  auto server =
+      StartServer(TS_SERVER_BIN, {"--db", db, "--tls-cert", cert->cert.string(), "--tls-key", cert->key.string()},
+                  dir.path() / "server-stderr");
   ASSERT_TRUE(server.ok()) << server.status().ToString();
   const auto tls = RunCli({"--server", server->Address(), "--tls-ca", cert->cert.string(), "list"}, dir.path());
   EXPECT_EQ(tls.exit_code, 0) << tls.err;
