@@ -183,6 +183,30 @@ def command_dose(conn, args):
     return out
 
 
+def command_front(conn, args):
+    request = pb.FrontRequest(experiment=args.experiment, field=args.field, level=args.level,
+                              times=pb.TimeSpan(every_s=args.every))
+    front = conn.call("front_request", request).front_reply
+    out = {"field": front.field, "unit": front.unit, "level": front.level, "z_m": front.z_m,
+           "points": len(front.x_m), "times": len(front.times_s)}
+    for side in ("upstream", "downstream"):
+        name = side + "_speed_m_s"
+        out[name] = getattr(front, name) if front.HasField(name) else None
+        reached = [getattr(f, side + "_x_m") for f in front.fronts if f.HasField(side + "_x_m")]
+        out[side + "_farthest_x_m"] = (max(reached, key=lambda x: abs(x - front.fire_x_m))
+                                       if reached else None)
+    return out
+
+
+def command_history(conn, args):
+    x, y, z = (float(c) for c in args.at.split(","))
+    request = pb.HistoryRequest(experiment=args.experiment, fields=args.fields.split(","),
+                                points=[pb.Vec3(x=x, y=y, z=z)], times=pb.TimeSpan(every_s=args.every))
+    history = conn.call("history_request", request).history_reply
+    return {"times_s": list(history.times_s),
+            "fields": {f.name: {"unit": f.unit, "values": list(f.values)} for f in history.fields}}
+
+
 def command_keyframes(conn, args):
     encoding = {"float32": pb.ENCODING_FLOAT32, "quant16": pb.ENCODING_QUANT16,
                 "quant8": pb.ENCODING_QUANT8}[args.encoding]
@@ -231,6 +255,16 @@ def main(argv):
     dose.add_argument("--start", type=float)
     dose.add_argument("--mode", default="")
     dose.add_argument("--activity", default="")
+    front = sub.add_parser("front")
+    front.add_argument("experiment")
+    front.add_argument("--field", default="temperature")
+    front.add_argument("--level", type=float, required=True)
+    front.add_argument("--every", type=float, default=0.0)
+    history = sub.add_parser("history")
+    history.add_argument("experiment")
+    history.add_argument("--at", required=True, help="x,y,z in metres")
+    history.add_argument("--fields", default="temperature")
+    history.add_argument("--every", type=float, default=0.0)
     frames = sub.add_parser("keyframes")
     frames.add_argument("experiment")
     frames.add_argument("--fields", default="temperature")
@@ -255,7 +289,9 @@ def main(argv):
     try:
         conn = Connection(host, int(port), token=args.token)
         try:
-            result = {"list": command_list, "dose": command_dose, "keyframes": command_keyframes}[args.command](conn, args)
+            commands = {"list": command_list, "dose": command_dose, "front": command_front,
+                        "history": command_history, "keyframes": command_keyframes}
+            result = commands[args.command](conn, args)
         finally:
             conn.close()
     except ServerError as e:

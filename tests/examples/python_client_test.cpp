@@ -98,6 +98,37 @@ TEST_F(PythonClientTest, DoseAlongARouteEqualsTheCppClients) {
   EXPECT_EQ(NumberAfter(run.out, "steps"), static_cast<double>(dose->steps.size()));
 }
 
+TEST_F(PythonClientTest, TheFrontEqualsTheCppClients) {
+  const Outcome run = Python({"front", "memorial-615b", "--level", "50", "--every", "30"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto client = client::Client::Connect("127.0.0.1", server_->port);
+  ASSERT_TRUE(client.ok()) << client.status().ToString();
+  client::FrontRequest request;
+  request.experiment = "memorial-615b";
+  request.level = 50;
+  request.times.every_s = 30;
+  auto front = (*client)->Front(request);
+  ASSERT_TRUE(front.ok()) << front.status().ToString();
+  ASSERT_TRUE(front->downstream_speed_m_s.has_value());
+  EXPECT_DOUBLE_EQ(NumberAfter(run.out, "downstream_speed_m_s"), *front->downstream_speed_m_s);
+  EXPECT_EQ(NumberAfter(run.out, "times"), static_cast<double>(front->times_s.size()));
+}
+
+TEST_F(PythonClientTest, AHistoryEqualsTheCppClients) {
+  const Outcome run = Python({"history", "memorial-615b", "--at", "616,0,7", "--every", "500"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto client = client::Client::Connect("127.0.0.1", server_->port);
+  ASSERT_TRUE(client.ok()) << client.status().ToString();
+  client::HistoryRequest request;
+  request.experiment = "memorial-615b";
+  request.points = {{616, 0, 7}};
+  request.times.every_s = 500;
+  auto history = (*client)->History(request);
+  ASSERT_TRUE(history.ok()) << history.status().ToString();
+  EXPECT_EQ(history->times_s.size(), 6u);  // 0, 500, ... 2500
+  EXPECT_NE(run.out.find("\"unit\": \"C\""), std::string::npos) << run.out;
+}
+
 TEST_F(PythonClientTest, ReadsKeyframesInEveryEncoding) {
   double float_max = 0;
   for (const std::string encoding : {"float32", "quant16", "quant8"}) {
