@@ -39,7 +39,7 @@ class PythonClientTest : public ::testing::Test {
     dir_ = new TempDir("python-client");
     const auto db = (dir_->path() / "experiments.db").string();
     const auto imported = RunToEnd({TS_CLI_BIN, "--db", db, "import", std::string(TS_SAMPLES_DIR) + "/memorial-615b"},
-                                     dir_->path() / "import-stderr");
+                                   dir_->path() / "import-stderr");
     ASSERT_EQ(imported.exit_code, 0) << imported.out << imported.err;
     auto server = StartServer(TS_SERVER_BIN, {"--db", db, "--threads", "2"}, dir_->path() / "server-stderr");
     ASSERT_TRUE(server.ok()) << server.status().ToString();
@@ -56,8 +56,8 @@ class PythonClientTest : public ::testing::Test {
   }
 
   Outcome Python(std::vector<std::string> args) {
-    std::vector<std::string> argv{"/usr/bin/python3", TS_PYTHON_CLIENT, "--server", server_->Address(), "--pb-dir",
-                                  TS_PYTHON_PROTO_DIR};
+    std::vector<std::string> argv{"/usr/bin/python3", TS_PYTHON_CLIENT, "--server",
+                                  server_->Address(), "--pb-dir",       TS_PYTHON_PROTO_DIR};
     argv.insert(argv.end(), args.begin(), args.end());
     return RunToEnd(argv, scratch_.path() / "python-stderr");
   }
@@ -133,7 +133,7 @@ TEST_F(PythonClientTest, ReadsKeyframesInEveryEncoding) {
   double float_max = 0;
   for (const std::string encoding : {"float32", "quant16", "quant8"}) {
     const Outcome run = Python({"keyframes", "memorial-615b", "--encoding", encoding, "--time", "900", "--count", "2",
-                            "--nx", "40", "--ny", "4", "--nz", "6"});
+                                "--nx", "40", "--ny", "4", "--nz", "6"});
     ASSERT_EQ(run.exit_code, 0) << encoding << ": " << run.err;
     EXPECT_EQ(Count(run.out, "\"time_s\""), 2u) << run.out;
     EXPECT_EQ(NumberAfter(run.out, "count"), 40 * 4 * 6) << run.out;

@@ -244,6 +244,21 @@ TEST_F(BundleReadTest, WrongTypeNamesTheKey) {
   EXPECT_TRUE(ExpectErrorMentions("experiment.toml", 11, {"[tunnel] width_m: must be a finite number"}));
 }
 
+TEST_F(BundleReadTest, TheIgnitionTimeIsReadAndAbsentByDefault) {
+  EXPECT_FALSE(ReadBundle(CopySample())->info.fire.ignition_s.has_value());
+  testing::EditLine(File("experiment.toml"), 20, "peak_hrr_kw = 100000.0\nignition_s = 42.5");
+  Result<core::Experiment> e = ReadBundle(tmp_.path() / "memorial-615b");
+  ASSERT_TRUE(e.ok()) << e.status().ToString();
+  EXPECT_EQ(e->info.fire.ignition_s, 42.5);
+  EXPECT_EQ(core::IgnitionTime(*e), 42.5);
+}
+
+TEST_F(BundleReadTest, AnIgnitionTimeThatIsNotANumberNamesItsLine) {
+  CopySample();
+  testing::EditLine(File("experiment.toml"), 20, "peak_hrr_kw = 100000.0\nignition_s = \"soon\"");
+  EXPECT_TRUE(ExpectErrorMentions("experiment.toml", 21, {"[fire] ignition_s: must be a finite number"}));
+}
+
 TEST_F(BundleReadTest, FireBoxMustBeInsideTheTunnel) {
   CopySample();
   std::string toml = testing::ReadAll(File("experiment.toml"));

@@ -47,10 +47,25 @@ TEST_F(ImportLoadTest, AbsentOptionalsAndEmptySeriesRoundTrip) {
   EXPECT_FALSE(loaded.info.ventilation.velocity_m_s.has_value());
 }
 
+TEST_F(ImportLoadTest, TheIgnitionTimeRoundTripsAndListsWithItsDefault) {
+  core::Experiment lit = MakeExperiment("lit");
+  lit.info.fire.ignition_s = 12.5;
+  EXPECT_EQ(RoundTrip(lit).info.fire.ignition_s, 12.5);
+  const core::Experiment plain = MakeExperiment("plain");
+  EXPECT_FALSE(RoundTrip(plain).info.fire.ignition_s.has_value());
+  auto list = store_->List();
+  ASSERT_TRUE(list.ok());
+  EXPECT_EQ((*list)[0].ignition_s, 12.5);
+  EXPECT_EQ((*list)[1].ignition_s, core::RecordSpan(plain).min);  // the first sample stands in
+}
+
 TEST_F(ImportLoadTest, NaNDropoutsStayAtTheirPositions) {
   core::Experiment e = MakeExperiment("dropouts", 1, 6);
-  e.sensors[0].series.values = {1.0f, std::numeric_limits<float>::quiet_NaN(), 3.0f,
-                                -std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+  e.sensors[0].series.values = {1.0f,
+                                std::numeric_limits<float>::quiet_NaN(),
+                                3.0f,
+                                -std::numeric_limits<float>::quiet_NaN(),
+                                std::numeric_limits<float>::infinity(),
                                 std::numeric_limits<float>::quiet_NaN()};
   const core::Experiment loaded = RoundTrip(e);
   ASSERT_EQ(loaded.sensors.size(), 1u);
@@ -113,8 +128,9 @@ TEST_F(ImportLoadTest, MismatchedSeriesLengthsAreRefused) {
 TEST_F(ImportLoadTest, TruncatedValuesBlobIsReportedWithExperimentAndSensor) {
   ASSERT_TRUE(store_->Import(MakeExperiment("damaged")).ok());
   // The schema's CHECK would refuse this write; a damaged file has no such guard.
-  ExecRaw(db_file(), "PRAGMA ignore_check_constraints = ON; "
-                     "UPDATE sensors SET \"values\" = substr(\"values\", 1, 10) WHERE sensor_id = 'S3'");
+  ExecRaw(db_file(),
+          "PRAGMA ignore_check_constraints = ON; "
+          "UPDATE sensors SET \"values\" = substr(\"values\", 1, 10) WHERE sensor_id = 'S3'");
   auto loaded = store_->Load("damaged");
   ASSERT_FALSE(loaded.ok());
   EXPECT_EQ(loaded.status().code(), StatusCode::kIoError);
@@ -124,8 +140,9 @@ TEST_F(ImportLoadTest, TruncatedValuesBlobIsReportedWithExperimentAndSensor) {
 
 TEST_F(ImportLoadTest, CorruptTimesBlobIsReportedWithExperimentAndSensor) {
   ASSERT_TRUE(store_->Import(MakeExperiment("bad-times")).ok());
-  ExecRaw(db_file(), "PRAGMA ignore_check_constraints = ON; "
-                     "UPDATE timebases SET times = x'00' WHERE id = (SELECT timebase_id FROM sensors WHERE sensor_id = 'S0')");
+  ExecRaw(db_file(),
+          "PRAGMA ignore_check_constraints = ON; "
+          "UPDATE timebases SET times = x'00' WHERE id = (SELECT timebase_id FROM sensors WHERE sensor_id = 'S0')");
   auto loaded = store_->Load("bad-times");
   ASSERT_FALSE(loaded.ok());
   EXPECT_EQ(loaded.status().code(), StatusCode::kIoError);
