@@ -20,9 +20,19 @@ AxisRange SectionRange(int axis, const client::ExperimentMetadata& metadata) {
 ExperimentCheck CheckAgainstExperiment(const ViewerOptions& options, const client::ExperimentMetadata& metadata) {
   ExperimentCheck check{"", options};
   const std::string name = metadata.name;
-  if (options.time_s && (*options.time_s < metadata.start_time_s || *options.time_s > metadata.end_time_s)) {
-    check.error = "--time " + Plain(*options.time_s) + ": outside " + name + "'s record, " +
-                  Plain(metadata.start_time_s) + " to " + Plain(metadata.end_time_s) + " s";
+  // --since-ignition: the usable options hold experiment time (alone: the ignition itself).
+  if (options.since_ignition) {
+    check.usable.time_s = metadata.ignition_s + options.time_s.value_or(0.0);
+    check.usable.since_ignition = false;
+  }
+  const std::optional<double> time_s = check.usable.time_s;
+  if (time_s && (*time_s < metadata.start_time_s || *time_s > metadata.end_time_s)) {
+    const std::string asked = options.since_ignition
+                                  ? Plain(options.time_s.value_or(0.0)) + " --since-ignition (t = " + Plain(*time_s) +
+                                        " s, ignition at " + Plain(metadata.ignition_s) + " s)"
+                                  : Plain(*time_s);
+    check.error = "--time " + asked + ": outside " + name + "'s record, " + Plain(metadata.start_time_s) + " to " +
+                  Plain(metadata.end_time_s) + " s";
     check.usable.time_s.reset();
   }
   if (options.section) {

@@ -12,7 +12,9 @@ namespace ts::viewer {
 
 struct ExperimentCheck {
   std::string error;   // "" when every range holds; else each broken one, "; " between: one line
-  ViewerOptions usable;  // the options with the broken ones dropped (--time: the record's start)
+  // The options with the broken ones dropped (--time: the record's start); --since-ignition
+  // applied (usable.time_s is experiment time, usable.since_ignition false).
+  ViewerOptions usable;
 };
 
 // The valid range of a cross-section plane on `axis` (0 x along, 1 y across, centred, 2 z up).

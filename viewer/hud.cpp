@@ -61,6 +61,7 @@ void StatusPanel(const HudView& v) {
   if (const std::string scale = ScaleLine(m); !scale.empty()) ImGui::TextUnformatted(scale.c_str());
   ImGui::TextUnformatted(TunnelLine(m).c_str());
   ImGui::TextUnformatted(TimeLine(m, v.time_s).c_str());
+  ImGui::TextUnformatted(IgnitionLine(m, v.time_s).c_str());
   if (const std::string heat = HeatReleaseLine(m, v.time_s); !heat.empty()) ImGui::TextUnformatted(heat.c_str());
   ImGui::Text("speed %+.2gx  %s%s", v.playback.speed, v.playback.playing ? "playing" : "paused",
               v.playback.loop ? ", looping" : "");
@@ -294,6 +295,10 @@ const std::vector<std::string>& KeyList() {
       "V                     analysis view: smoke thinned, section over it (--analysis)",
       "U                     uncertainty: hatch the section where the error estimate is large,",
       "                      grey beyond 3x (--uncertainty); clicks show \"± error\"",
+      "X                     the smoke front's x-t panel (--front); a click in it seeks and moves the camera",
+      "H                     the history of the point the last click probed (any field; saved as CSV)",
+      "G                     with --compare: side by side / stacked (--split)",
+      "Ctrl+D                with --compare: the A - B difference section (--difference)",
       "F1                    this list",
       "Esc                   quit",
   };

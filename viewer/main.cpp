@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "compare_app.h"
 #include "gl_context.h"
 #include "offscreen.h"
 #include "options.h"
@@ -69,6 +70,14 @@ int Run(int argc, char** argv) {
     return 2;
   }
   const ViewerOptions& usable = session->checked.usable;
+  if (usable.compare.other) {
+    const CompareMode mode = offscreen       ? CompareMode::kOffscreen
+                             : options->wall ? CompareMode::kWall
+                                             : CompareMode::kWindow;
+    if (ts::Status s = RunCompare(*session, usable, mode, out, std::cout); !s.ok()) return fail(s);
+    if (offscreen) std::cout << out.string() << "\n";
+    return 0;
+  }
   if (options->benchmark) {
     if (ts::Status s = RunBenchmark(*session, *options, std::cout); !s.ok()) return fail(s);
     return 0;
@@ -78,7 +87,7 @@ int Run(int argc, char** argv) {
     return 0;
   }
   if (offscreen) {
-    if (ts::Status s = RenderOffscreen(*session, *options, out, std::cout); !s.ok()) return fail(s);
+    if (ts::Status s = RenderOffscreen(*session, usable, out, std::cout); !s.ok()) return fail(s);
     std::cout << out.string() << "\n";
     return 0;
   }

@@ -1,21 +1,21 @@
 #include "offscreen.h"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
-#include <memory>
-#include <optional>
 #include <iostream>
+#include <memory>
 #include <numeric>
+#include <optional>
 #include <vector>
 
-#include <fmt/format.h>
-#include <unistd.h>
-
+#include "camera_control.h"
 #include "capture.h"
 #include "convert.h"
-#include "camera_control.h"
 #include "gl_context.h"
 #include "offscreen_panels.h"
 #include "png_writer.h"
@@ -23,6 +23,7 @@
 #include "scene_drawer.h"
 #include "ts/render/gl/gl_renderer.h"
 #include "ts/render/scene.h"
+#include "xt_offscreen.h"
 
 namespace ts::viewer {
 namespace {
@@ -175,6 +176,7 @@ Status RenderOffscreen(Session& session, const ViewerOptions& options, const std
   }
   auto image = (*frames)->Render(*session.stream, t_s, camera, overlay);
   if (!image.ok()) return image.status();
+  TS_RETURN_IF_ERROR(AddOffscreenFront(session, options, t_s, camera.position().x, *image, report));
   TS_RETURN_IF_ERROR(WritePng(*image, out));
   if (!options.click) return Status::Ok();
   QueryWorker queries(session.host, session.port, session.tls);
@@ -200,7 +202,11 @@ Status RenderOffscreen(Session& session, const ViewerOptions& options, const std
   const std::vector<std::string> values = ProbeLines(*answer->probe, options.uncertainty.on);
   for (std::size_t i = 0; i < values.size(); ++i) report << (i == 0 ? " " : "; ") << values[i];
   report << "\n";
-  return Status::Ok();
+  if (!options.history_out) return Status::Ok();
+  // The history needs the clicked point: its plot goes into the frame written above, written again.
+  const Status history = AddOffscreenHistory(session, options, answer->probe_point_m, t_s, *image, report);
+  TS_RETURN_IF_ERROR(WritePng(*image, out));
+  return history;
 }
 
 Status RecordTour(Session& session, const ViewerOptions& options, const Tour& tour, const std::filesystem::path& out,

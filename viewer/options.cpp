@@ -146,6 +146,20 @@ void DeclareOutput(CLI::App& app, ViewerOptions& o) {
             "with --panels: as on a screen of that content scale (0.5..4, default 1)")
       ->group(group);
   app.add_flag("--keys", o.keys, "with --panels: with the F1 key list shown")->group(group);
+  AddOption(app, "--front", "FIELD:LEVEL[,Z]", o.front, cmdline::Parser<FrontOption>(ParseFrontOption),
+            "the smoke front's x-t panel (key X): where FIELD crosses LEVEL along\n"
+            "the tunnel at height Z (default 0.9 of its height), e.g. temperature:50;\n"
+            "offscreen it is drawn over the frame's bottom")
+      ->group(group);
+  AddOption(app, "--front-out", "PREFIX", o.front_out, file,
+            "with --offscreen: also write the x-t panel as PREFIX.png, the front as\n"
+            "PREFIX.csv and the arrivals as PREFIX-arrivals.csv (default --front\n"
+            "temperature:50)")
+      ->group(group);
+  AddOption(app, "--history-out", "FILE.csv", o.history_out, file,
+            "with --click: the clicked point's history of every field as CSV, and\n"
+            "its temperature plotted over the frame")
+      ->group(group);
   app.add_flag("--benchmark", o.benchmark,
                "fly a fixed tour offscreen at --size with every effect on (markers, and\n"
                "a section y = -width/4 unless --section says otherwise); last line:\n"
@@ -207,6 +221,7 @@ void Declare(CLI::App& app, ViewerOptions& o, Given& given) {
   DeclareView(app, o);
   DeclareOutput(app, o);
   DeclareSession(app, o, given);
+  DeclareCompare(app, o.compare, o.since_ignition);
   app.footer(
       "keys (F1 in the window lists them): arrows or W/S move and turn, A/D step sideways,\n"
       "      right mouse drag looks around, PageUp/PageDown or E/Q up/down, left click asks the\n"
@@ -226,6 +241,8 @@ Status CheckCombinations(const ViewerOptions& options, const Given& given) {
                     options.click->y, options.width, options.height, options.width, options.height));
   }
   if (options.tour && !options.offscreen) return Status::InvalidArgument("--tour needs --offscreen");
+  if (options.front_out && !options.offscreen) return Status::InvalidArgument("--front-out needs --offscreen");
+  if (options.history_out && !options.click) return Status::InvalidArgument("--history-out needs --click PX,PY");
   if (options.panels && !options.offscreen) return Status::InvalidArgument("--panels needs --offscreen (the window always has them)");
   if (options.keys && !options.panels) return Status::InvalidArgument("--keys needs --panels (in the window F1 shows them)");
   if (options.tour && !options.record) return Status::InvalidArgument("--tour needs --record OUT");
@@ -239,6 +256,9 @@ Status CheckCombinations(const ViewerOptions& options, const Given& given) {
                                    " lies outside the " + std::to_string(options.wall->x) + "x" +
                                    std::to_string(options.wall->y) + " wall");
   }
+  TS_RETURN_IF_ERROR(CheckCompareCombinations(
+      options.compare,
+      {options.section.has_value(), options.tour.has_value() || options.benchmark, options.click.has_value()}));
   if (options.camera && options.look_at && *options.camera == *options.look_at) {
     return Status::InvalidArgument("--camera and --look-at are the same point");
   }

@@ -7,20 +7,24 @@
 //                      [--session NAME [--lead | --wall COLSxROWS --tile C,R [--bezel PX]]]
 //                      [--viewpoints FILE] [--uncertainty [--uncertainty-threshold PCT]]
 //                      [--sensor-marks auto|on|off] [--panels [--ui-scale S] [--keys]]
+//                      [--since-ignition] [--compare OTHER [--split side|stacked] [--froude]
+//                       [--time-shift S] [--difference] [--compare-sensor ID]]
+//                      [--front FIELD:LEVEL[,Z]] [--front-out PREFIX] [--history-out FILE.csv]
 // Parsing only (one ts::cmdline declaration, which ViewerUsage() formats too): nothing is connected
 // or opened here. Thread-safe (no state).
 #pragma once
 
+#include <glm/glm.hpp>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 
-#include <glm/glm.hpp>
-
+#include "compare_options.h"
 #include "ts/client/scene_client.h"
 #include "ts/render/render_options.h"
 #include "ts/status.h"
+#include "xt_option.h"
 
 namespace ts::viewer {
 
@@ -83,6 +87,11 @@ struct ViewerOptions {
   bool panels = false;                    // --panels: with --offscreen, the window's panels drawn over
   float ui_scale = 1;                     // --ui-scale S: with --panels, as on a screen of that content scale
   bool keys = false;                      // --keys: with --panels, the F1 key list shown
+  bool since_ignition = false;            // --since-ignition: --time counts from the ignition
+  CompareOptions compare;                 // --compare OTHER and its options (compare_options.h)
+  std::optional<FrontOption> front;       // --front FIELD:LEVEL[,Z]: the smoke front's x–t panel (key X)
+  std::optional<std::string> front_out;   // --front-out PREFIX: with --offscreen, PREFIX.png and PREFIX.csv
+  std::optional<std::string> history_out;  // --history-out FILE.csv: with --click, the point's history
   bool help = false;
 };
 

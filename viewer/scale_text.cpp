@@ -42,6 +42,10 @@ std::string TimeLine(const client::ExperimentMetadata& m, double time_s) {
   return line;
 }
 
+std::string IgnitionLine(const client::ExperimentMetadata& m, double time_s) {
+  return fmt::format("{:.1f} s since ignition (at {:.1f} s)", time_s - m.ignition_s, m.ignition_s);
+}
+
 std::string HeatReleaseLine(const client::ExperimentMetadata& m, double time_s) {
   const std::optional<double> kw = render::HeatReleaseAt(m.hrr_times_s, m.hrr_kw, time_s);
   if (!kw) return "";

@@ -23,6 +23,9 @@ std::string ScaleLine(const client::ExperimentMetadata& m);
 
 // "time 60.0 s (0 .. 120 s)", for a model "time 60.0 s (0 .. 120 s); full scale 268.3 s".
 std::string TimeLine(const client::ExperimentMetadata& m, double time_s);
+// "580.0 s since ignition (at 20.0 s)": the time on the clock two experiments are lined up on
+// (--since-ignition, --compare); before the ignition the seconds are negative.
+std::string IgnitionLine(const client::ExperimentMetadata& m, double time_s);
 // "heat release 95.3 MW (measured)" at `time_s` from the experiment's hrr_kw curve (with the
 // full-scale equivalent, x N^(5/2), for a model); "" when it has none.
 std::string HeatReleaseLine(const client::ExperimentMetadata& m, double time_s);

@@ -16,6 +16,7 @@
 #include "camera_control.h"
 #include "effects_panel.h"
 #include "gl_context.h"
+#include "history_panel.h"
 #include "hud.h"
 #include "panels.h"
 #include "playback.h"
@@ -24,14 +25,17 @@
 #include "scene_drawer.h"
 #include "sensor_panel.h"
 #include "session_camera.h"
-#include "viewpoint_panel.h"
 #include "ts/render/gl/gl_renderer.h"
 #include "ts/render/scene.h"
 #include "ts/render/tunnel_scene.h"
+#include "viewpoint_panel.h"
 #include "walk.h"
 #include "window_capture.h"
 #include "window_input.h"
 #include "window_viewpoints.h"
+#include "xt_panel.h"
+#include "xt_place.h"
+#include "xt_queries.h"
 
 namespace ts::viewer {
 namespace {
@@ -128,6 +132,12 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
   const float length_scale = render::LengthScale(session.scene);
   WindowCapture capture(**renderer, options.record.value_or(kDefaultRecording));
   QueryWorker queries(session.host, session.port, session.tls);
+  // The analysis panels (issue 18) ask on their own thread: a front takes the server seconds.
+  AnalysisWorker analysis(session.host, session.port, session.tls);
+  XtPanel front_panel(analysis, m.name, options.front, TemperatureDisplayRange(m), ui_scale);
+  HistoryPanel history_panel(analysis, m.name, ui_scale);
+  std::uint64_t history_click = 0;  // the click whose point's history was last asked for
+  XtActions xt_actions;             // last frame's click in the x–t panel
   WalkRecorder walk(session.scene.tunnel_size_m);
   SceneStream& stream = *session.stream;
   // A follower's clock is the session's: its lead plays it.
@@ -166,6 +176,13 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
     bool moved_time = clicked.moved_time;
     std::vector<client::PlaybackCommand> commands = KeyCommands(input, stream.playback(), &moved_time);
     commands.insert(commands.begin(), clicked.commands.begin(), clicked.commands.end());
+    if (const XtActions xt = std::exchange(xt_actions, XtActions{}); xt.seek_s) {
+      commands.push_back(client::PlaybackCommand::Seek(*xt.seek_s));
+      moved_time = true;
+      if (xt.camera_x_m) camera = CameraMovedToX(camera, *xt.camera_x_m);
+    }
+    if (std::exchange(input.toggle_front, false)) front_panel.Toggle();
+    if (std::exchange(input.toggle_history, false)) history_panel.Toggle();
     const ViewpointActions asked = MergeActions(std::exchange(input.viewpoint, {}), std::exchange(panel_actions, {}));
     if (auto seek = book.Apply(asked, camera, stream.TimeNow(), near_m, far_m)) {
       commands.push_back(client::PlaybackCommand::Seek(*seek));
@@ -250,6 +267,11 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
       view.has_keyframes = *bound;
       view.error = error;
       view.visibility = queries.visibility();
+      // A click that probed a point: its history, when the history panel is open.
+      if (view.visibility && view.visibility->serial > history_click && view.visibility->probe) {
+        history_click = view.visibility->serial;
+        if (history_panel.open()) history_panel.AskAt(view.visibility->probe_point_m);
+      }
       view.dose = queries.dose();
       view.walk_waypoints = walk.waypoints().size();
       view.capture_note = capture.note();
@@ -278,6 +300,11 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
         (*scene)->set_particles_enabled(effects.particles);
       }
       if (drawn.sensor_marks_changed) TS_RETURN_IF_ERROR(mark_sensors());
+      const AnalysisBoxes analysis_boxes =
+          PlaceAnalysisPanels(LayoutPanels(static_cast<float>(window_w), static_cast<float>(window_h), ui_scale),
+                              front_panel.open(), history_panel.open(), ui_scale);
+      xt_actions = front_panel.Draw(analysis_boxes.front, t_s, camera.position().x);
+      history_panel.Draw(analysis_boxes.history, t_s);
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     }

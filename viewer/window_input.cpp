@@ -40,6 +40,12 @@ void OnKey(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) 
     case GLFW_KEY_N: in.toggle_sensor_marks = true; break;
     case GLFW_KEY_V: in.toggle_analysis = true; break;
     case GLFW_KEY_U: in.toggle_uncertainty = true; break;
+    case GLFW_KEY_X:
+      in.toggle_front = true;
+      break;
+    case GLFW_KEY_H:
+      in.toggle_history = true;
+      break;
     case GLFW_KEY_K: in.viewpoint.add_tour_key = true; break;
     case GLFW_KEY_J: in.viewpoint.write_tour = true; break;
     case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;

@@ -30,6 +30,8 @@ struct PendingInput {
   bool toggle_sensor_marks = false;  // N: the sensors marked in the tunnel
   bool toggle_analysis = false;  // V: realistic or analysis view
   bool toggle_uncertainty = false;  // U: the uncertainty view
+  bool toggle_front = false;        // X: the smoke front's x–t panel
+  bool toggle_history = false;      // H: the clicked point's history
   std::optional<glm::dvec2> click;  // window coordinates
   bool looking = false;
   glm::dvec2 last_cursor{0.0};

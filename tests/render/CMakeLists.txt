@@ -56,3 +56,34 @@ ts_add_test_binary(viewer_uncertainty_tests LABEL render
 target_compile_definitions(viewer_uncertainty_tests PRIVATE TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>"
                                                             TS_VIEWER_BIN="$<TARGET_FILE:tunnelsight-viewer>")
 add_dependencies(viewer_uncertainty_tests tunnelsight-server tunnelsight-viewer)
+
+# viewer_xt_tests: the analysis panels (issue 18) from hand-made server answers: the x–t panel's
+# image, curves, marks and clicks, a point's history plot, their CSVs; no server, no GL.
+ts_add_test_binary(viewer_xt_tests LABEL render
+  SOURCES viewer_xt_test.cpp
+  LIBS ts_viewer_analysis ts_test_support)
+
+# viewer_compare_logic_tests: the split view's clock, camera, follower, halves, wall halves, the
+# difference scale and throttle, --compare and --since-ignition (issue 18); no server, no GL.
+ts_add_test_binary(viewer_compare_logic_tests LABEL render
+  SOURCES viewer_compare_logic_test.cpp
+  LIBS ts_viewer_logic ts_test_support)
+
+# viewer_compare_tests: the split view end to end (issue 18): the sample stored twice with
+# different ignitions, the real server, the real viewer offscreen with --compare; the sensor
+# comparison's data path against the server.
+ts_add_test_binary(viewer_compare_tests LABEL render
+  SOURCES viewer_compare_test.cpp
+  LIBS ts::import ts::store ts_viewer_sensors ts_test_support PkgConfig::STB)
+target_compile_definitions(viewer_compare_tests PRIVATE TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>"
+                                                        TS_VIEWER_BIN="$<TARGET_FILE:tunnelsight-viewer>")
+add_dependencies(viewer_compare_tests tunnelsight-server tunnelsight-viewer)
+
+# viewer_xt_e2e_tests: the analysis panels through the real viewer on the real server: --front-out's
+# PNG and CSVs (the server's own front), the panel over the frame's bottom, --click --history-out.
+ts_add_test_binary(viewer_xt_e2e_tests LABEL render
+  SOURCES viewer_xt_e2e_test.cpp
+  LIBS ts::import ts::store ts_client ts_viewer_logic ts_test_support PkgConfig::STB)
+target_compile_definitions(viewer_xt_e2e_tests PRIVATE TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>"
+                                                       TS_VIEWER_BIN="$<TARGET_FILE:tunnelsight-viewer>")
+add_dependencies(viewer_xt_e2e_tests tunnelsight-server tunnelsight-viewer)

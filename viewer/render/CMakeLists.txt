@@ -8,6 +8,7 @@ add_library(ts_render STATIC
   src/hatching.cpp
   src/flame_particles.cpp
   src/lighting.cpp
+  src/plot_canvas.cpp
   src/particle_draw.cpp
   src/render_options.cpp
   src/scene.cpp
@@ -22,7 +23,9 @@ add_library(ts_render STATIC
   src/tunnel_scene.cpp
   src/visibility_markers.cpp
   src/volume_layer.cpp
+  gl/gl_image_texture.cpp
   gl/gl_mesh.cpp
+  gl/gl_present.cpp
   gl/gl_program.cpp
   gl/gl_renderer.cpp
   gl/gl_target.cpp)
