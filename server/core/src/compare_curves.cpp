@@ -4,27 +4,45 @@
 
 namespace ts::core {
 
-Result<CurveComparison> CompareCurves(std::span<const double> times_s, std::span<const float> a,
-                                      std::span<const float> b, bool falls) {
-  CurveComparison out;
-  bool have_a = false, have_b = false;
-  double sum_sq = 0;
-  // Farther from the baseline in the quantity's direction: up, or down for a falling one.
-  auto beyond = [falls](double v, double peak) { return falls ? v < peak : v > peak; };
+namespace {
+
+struct Peak {
+  bool found = false;
+  double baseline = 0, peak = 0, time_s = 0;
+};
+
+// The first finite value and the one farthest from it in the quantity's direction: up, or down for
+// a falling one.
+Peak PeakOf(std::span<const double> times_s, std::span<const float> values, bool falls) {
+  Peak p;
   for (std::size_t t = 0; t < times_s.size(); ++t) {
-    const bool fa = std::isfinite(a[t]), fb = std::isfinite(b[t]);
-    if (fa && !have_a) have_a = true, out.baseline_a = out.peak_a = a[t], out.peak_a_time_s = times_s[t];
-    if (fb && !have_b) have_b = true, out.baseline_b = out.peak_b = b[t], out.peak_b_time_s = times_s[t];
-    if (fa && beyond(a[t], out.peak_a)) out.peak_a = a[t], out.peak_a_time_s = times_s[t];
-    if (fb && beyond(b[t], out.peak_b)) out.peak_b = b[t], out.peak_b_time_s = times_s[t];
-    if (fa && fb) {
-      const double d = static_cast<double>(b[t]) - static_cast<double>(a[t]);
-      sum_sq += d * d;
-      ++out.samples;
-    }
+    if (!std::isfinite(values[t])) continue;
+    if (!p.found) p = {true, values[t], values[t], times_s[t]};
+    if (falls ? values[t] < p.peak : values[t] > p.peak) p.peak = values[t], p.time_s = times_s[t];
+  }
+  return p;
+}
+
+}  // namespace
+
+Result<CurveComparison> CompareCurves(std::span<const double> times_s, std::span<const float> a,
+                                      std::span<const float> b, bool falls, std::span<const double> b_own_times_s,
+                                      std::span<const float> b_own) {
+  CurveComparison out;
+  double sum_sq = 0;
+  for (std::size_t t = 0; t < times_s.size(); ++t) {
+    if (!std::isfinite(a[t]) || !std::isfinite(b[t])) continue;
+    const double d = static_cast<double>(b[t]) - static_cast<double>(a[t]);
+    sum_sq += d * d;
+    ++out.samples;
   }
   if (out.samples == 0) return Status::InvalidArgument("no sample where both curves have a value");
   out.rms_difference = std::sqrt(sum_sq / out.samples);
+  const Peak pa = PeakOf(times_s, a, falls);
+  Peak pb = PeakOf(b_own_times_s, b_own, falls);
+  if (!pb.found) pb = PeakOf(times_s, b, falls);
+  out.baseline_a = pa.baseline, out.peak_a = pa.peak, out.peak_a_time_s = pa.time_s;
+  out.baseline_b = pb.baseline, out.peak_b = pb.peak, out.peak_b_time_s = pb.time_s;
   const double da = std::abs(out.peak_a - out.baseline_a);
   const double db = std::abs(out.peak_b - out.baseline_b);
   if (da > 0) out.relative_difference = (db - da) / da;

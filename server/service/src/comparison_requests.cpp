@@ -11,6 +11,7 @@
 #include "ts/proto/envelope.h"
 #include "ts/service/analysis_requests.h"
 #include "ts/service/convert_queries.h"
+#include "ts/service/metadata.h"
 #include "ts/service/query_handlers.h"
 
 namespace ts::service {
@@ -170,6 +171,7 @@ v1::Envelope AnswerCompare(const v1::CompareRequest& request, const ModelLookup&
   if (!places.ok()) return Refuse(places.status());
 
   const core::Range record_b = core::RecordSpan(b);
+  const std::vector<double> keyframes_b = KeyframeTimes(b);
   v1::Envelope reply;
   v1::CompareReply* out = reply.mutable_compare_reply();
   std::vector<core::Quantity> order;
@@ -193,7 +195,26 @@ v1::Envelope AnswerCompare(const v1::CompareRequest& request, const ModelLookup&
       if (!values.ok()) return Refuse(FromCoreError(values.status(), "experiment_b"));
       for (std::size_t k = 0; k < index.size(); ++k) values_b[index[k]] = static_cast<float>((*values)[0][k]);
     }
-    auto c = core::CompareCurves(place.since_ignition_s, place.values_a, values_b, place.field == core::Field::kO2);
+    // B's peak on B's own sample times in the span compared (on A's clock), not only at A's: a
+    // peak between A's samples is not missed.
+    std::vector<double> own_times_b, own_since;
+    std::vector<float> own_b;
+    if (!times_b.empty()) {
+      const double from = std::max(record_b.min, map.TimeInB(place.since_ignition_s.front()));
+      const double to = std::min(record_b.max, map.TimeInB(place.since_ignition_s.back()));
+      for (double tb : keyframes_b) {
+        if (tb < from || tb > to) continue;
+        own_times_b.push_back(tb);
+        own_since.push_back(map.SinceIgnitionInA(tb));
+      }
+      const core::Field fields[] = {place.field};
+      const std::vector<core::Vec3> here(own_times_b.size(), at_b);
+      auto values = model_b.AtEach(own_times_b, fields, here);
+      if (!values.ok()) return Refuse(FromCoreError(values.status(), "experiment_b"));
+      for (double v : (*values)[0]) own_b.push_back(static_cast<float>(v));
+    }
+    auto c = core::CompareCurves(place.since_ignition_s, place.values_a, values_b, place.field == core::Field::kO2,
+                                 own_since, own_b);
     if (!c.ok()) continue;  // no time where both have a value: nothing to compare at this place
     if (by_quantity.find(place.quantity) == by_quantity.end()) order.push_back(place.quantity);
     by_quantity[place.quantity].push_back(*c);

@@ -159,6 +159,18 @@ TEST_F(AnalysisTest, ACopyLitLaterIsAheadByTheDelayUntilShifted) {
   EXPECT_EQ(aligned.compare_reply().comparisons(0).values_b_size(), 4);
 }
 
+TEST_F(AnalysisTest, BsPeakBetweenAsSamplesIsFoundOnBsOwnSamples) {
+  core::Experiment five = LinearExperiment("linear-five");
+  five.info.fire.ignition_s = 5.0;  // B's last sample, its peak, falls at 25 s since ignition
+  ASSERT_TRUE(store_->Import(five).ok());
+  const v1::Envelope reply = Call(Compare("linear-five", 0));
+  ASSERT_TRUE(reply.has_compare_reply()) << reply.error().message();
+  const auto& c = reply.compare_reply().comparisons(0);
+  EXPECT_DOUBLE_EQ(c.peak_b_time_s(), 25.0);  // A's samples are at 0, 10, 20, 30 s only
+  EXPECT_NEAR(c.peak_b(), LinearTemperature(40, 3, 30), 1e-3);
+  EXPECT_NEAR(c.rms_difference(), 0.5, 1e-4);  // on A's times B reads T(t + 5)
+}
+
 TEST_F(AnalysisTest, CompareSummarisesEachQuantity) {
   v1::Envelope e = Compare("linear-tunnel", 0);
   e.mutable_compare_request()->clear_sensor_ids();

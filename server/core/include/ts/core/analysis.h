@@ -87,13 +87,14 @@ struct ExperimentMapping {
   double time_scale = 1;
   Vec3 length_scale{1, 1, 1};
   double TimeInB(double since_ignition_a_s) const { return ignition_b_s + (since_ignition_a_s - shift_s) * time_scale; }
+  double SinceIgnitionInA(double time_b_s) const { return (time_b_s - ignition_b_s) / time_scale + shift_s; }
   Vec3 PositionInB(const Vec3& a) const { return {a.x * length_scale.x, a.y * length_scale.y, a.z * length_scale.z}; }
 };
 // froude: both scaled by the scale factors (x N_A / N_B, t sqrt(N_A / N_B)); otherwise positions by
 // their fraction of each tunnel and times 1:1.
 ExperimentMapping MappingBetween(const Experiment& a, const Experiment& b, bool froude, double shift_s);
 
-// The FDS Validation Guide's comparison of one measured curve with one predicted: both on A's
+// The FDS Validation Guide's comparison of one measured curve with one predicted, on A's
 // since-ignition times.
 struct CurveComparison {
   double baseline_a = 0, baseline_b = 0;  // the first finite samples
@@ -103,10 +104,13 @@ struct CurveComparison {
   double rms_difference = 0;                  // of B - A over the samples where both are finite
   int samples = 0;
 };
-// `falls`: the peak is the minimum (O2). REQUIRES: one value of each per time. kInvalidArgument
-// "no sample" when no time has both values finite.
+// `falls`: the peak is the minimum (O2). The RMS is over `times_s`, where `a` and `b` are given;
+// B's baseline and peak come from `b_own` at `b_own_times_s` (on A's clock) when given: B's own
+// samples, so that a peak of B between A's samples is not missed. REQUIRES: one value per time.
+// kInvalidArgument "no sample" when no time has both values finite.
 Result<CurveComparison> CompareCurves(std::span<const double> times_s, std::span<const float> a,
-                                      std::span<const float> b, bool falls);
+                                      std::span<const float> b, bool falls, std::span<const double> b_own_times_s = {},
+                                      std::span<const float> b_own = {});
 
 struct ComparisonSummary {
   int comparisons = 0;
