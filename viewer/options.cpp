@@ -259,6 +259,9 @@ Status CheckCombinations(const ViewerOptions& options, const Given& given) {
   TS_RETURN_IF_ERROR(CheckCompareCombinations(
       options.compare,
       {options.section.has_value(), options.tour.has_value() || options.benchmark, options.click.has_value()}));
+  // The x–t panel is of one experiment: refused rather than left out of the split view unsaid.
+  if (options.compare.other && (options.front || options.front_out))
+    return Status::InvalidArgument("--compare: not with --front or --front-out (the x–t panel shows one experiment)");
   if (options.camera && options.look_at && *options.camera == *options.look_at) {
     return Status::InvalidArgument("--camera and --look-at are the same point");
   }

@@ -248,6 +248,8 @@ TEST(CompareOptionsTest, RefusesItsOptionsWithoutCompare) {
   EXPECT_EQ(Parse({"--compare", "b", "--difference"}).status().message(),
             "--difference needs --section (the difference is taken on its plane)");
   EXPECT_FALSE(Parse({"--compare", "b", "--split", "diagonal"}).ok());
+  EXPECT_EQ(Parse({"--compare", "b", "--front", "temperature:50"}).status().message(),
+            "--compare: not with --front or --front-out (the x–t panel shows one experiment)");
 }
 
 TEST(SinceIgnitionTest, CountsTheTimeFromTheIgnition) {
