@@ -23,7 +23,7 @@ target_link_libraries(ts_viewer_logic PUBLIC ts::base ts::render ts_client glm::
 # (no window): what the tests drive against a real server.
 add_library(ts_viewer_lib STATIC convert.cpp scene_stream.cpp queries.cpp scene_drawer.cpp session.cpp
                                  capture.cpp png_writer.cpp
-                                 compare_session.cpp compare_frames.cpp compare_plan.cpp difference_worker.cpp)
+                                 compare_session.cpp compare_frames.cpp compare_plan.cpp)
 target_link_libraries(ts_viewer_lib PUBLIC ts_viewer_logic ts::render ts_client Threads::Threads
                                     PRIVATE PkgConfig::STB fmt::fmt ts_warnings)
 
@@ -36,7 +36,7 @@ target_link_libraries(ts_viewer_sensors PUBLIC ts::base ts::render ts_viewer_lib
 # The analysis panels (issue 18): the smoke front's x–t panel and a point's history, their queries
 # on a background thread, the font their CPU-drawn pictures use; the window's ImGui panels and the
 # offscreen output.
-add_library(ts_viewer_analysis STATIC xt_font.cpp xt_queries.cpp xt_save.cpp xt_panel.cpp history_panel.cpp xt_offscreen.cpp)
+add_library(ts_viewer_analysis STATIC xt_font.cpp xt_save.cpp xt_panel.cpp history_panel.cpp xt_offscreen.cpp)
 target_include_directories(ts_viewer_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ts_viewer_analysis PUBLIC ts_viewer_logic ts_viewer_lib ts::render ts_client Threads::Threads
                                          PRIVATE PkgConfig::IMGUI fmt::fmt ts_warnings)
