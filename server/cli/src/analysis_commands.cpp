@@ -66,6 +66,30 @@ Result<client::ExperimentMetadata> Metadata(ClientSource& source, client::Client
   return m;
 }
 
+// The span, the interpolation method and the dose's choices of a history or front request.
+template <typename Request>
+Status ReadSpanAndChoices(const Arguments& a, Request& r) {
+  auto span = SpanOf(a);
+  if (!span.ok()) return span.status();
+  r.times = *span;
+  r.method = OptionText(a, "method");
+  r.mode = OptionText(a, "mode");
+  r.activity = OptionText(a, "activity");
+  return Status::Ok();
+}
+
+// Asks `r` of the connection with `ask` and prints the answer with `print`, which also gets the
+// experiment's ignition time.
+template <typename Request, typename Ask, typename Print>
+Status AskAndPrint(ClientSource& source, client::Client& c, const Request& r, Ask ask, Print print) {
+  auto meta = Metadata(source, c, r.experiment);
+  if (!meta.ok()) return meta.status();
+  auto answer = (c.*ask)(r);
+  if (!answer.ok()) return source.Failure(answer.status());
+  print(*answer, meta->ignition_s);
+  return Status::Ok();
+}
+
 Status History(const Arguments& a, ClientSource& source, client::Client& c, std::ostream& out) {
   client::HistoryRequest r;
   r.experiment = a.positional.at(0);
@@ -75,18 +99,10 @@ Status History(const Arguments& a, ClientSource& source, client::Client& c, std:
   if (!points.ok()) return points.status();
   for (const auto& p : *points) r.points.push_back(Arr(p));
   r.fields = List(a, "fields", {"temperature"});
-  auto span = SpanOf(a);
-  if (!span.ok()) return span.status();
-  r.times = *span;
-  r.method = OptionText(a, "method");
-  r.mode = OptionText(a, "mode");
-  r.activity = OptionText(a, "activity");
-  auto meta = Metadata(source, c, r.experiment);
-  if (!meta.ok()) return meta.status();
-  auto h = c.History(r);
-  if (!h.ok()) return source.Failure(h.status());
-  PrintHistory(r, *h, meta->ignition_s, a.flags.count("json") > 0, out);
-  return Status::Ok();
+  TS_RETURN_IF_ERROR(ReadSpanAndChoices(a, r));
+  return AskAndPrint(source, c, r, &client::Client::History, [&](const client::HistoryResult& h, double ignition_s) {
+    PrintHistory(r, h, ignition_s, a.flags.count("json") > 0, out);
+  });
 }
 
 Status Line(const Arguments& a, ClientSource& source, client::Client& c, std::ostream& out) {
@@ -113,12 +129,9 @@ Status Line(const Arguments& a, ClientSource& source, client::Client& c, std::os
   }
   r.fields = List(a, "fields", {"temperature"});
   r.method = OptionText(a, "method");
-  auto meta = Metadata(source, c, r.experiment);
-  if (!meta.ok()) return meta.status();
-  auto p = c.Probe(r);
-  if (!p.ok()) return source.Failure(p.status());
-  PrintLine(r, *p, meta->ignition_s, a.flags.count("json") > 0, out);
-  return Status::Ok();
+  return AskAndPrint(source, c, r, &client::Client::Probe, [&](const client::ProbeResult& p, double ignition_s) {
+    PrintLine(r, p, ignition_s, a.flags.count("json") > 0, out);
+  });
 }
 
 Status Front(const Arguments& a, ClientSource& source, client::Client& c, std::ostream& out) {
@@ -142,22 +155,14 @@ Status Front(const Arguments& a, ClientSource& source, client::Client& c, std::o
       return Status::InvalidArgument("--nx: must be a whole number of points, at least 2");
     r.nx = static_cast<int>(**nx);
   }
-  auto span = SpanOf(a);
-  if (!span.ok()) return span.status();
-  r.times = *span;
-  r.method = OptionText(a, "method");
-  r.mode = OptionText(a, "mode");
-  r.activity = OptionText(a, "activity");
-  auto meta = Metadata(source, c, r.experiment);
-  if (!meta.ok()) return meta.status();
-  auto f = c.Front(r);
-  if (!f.ok()) return source.Failure(f.status());
+  TS_RETURN_IF_ERROR(ReadSpanAndChoices(a, r));
   const FrontFormat format = a.flags.count("json")       ? FrontFormat::kJson
                              : a.flags.count("arrivals") ? FrontFormat::kArrivalsCsv
                              : a.flags.count("csv")      ? FrontFormat::kCsv
                                                          : FrontFormat::kText;
-  PrintFront(r, *f, meta->ignition_s, format, out);
-  return Status::Ok();
+  return AskAndPrint(source, c, r, &client::Client::Front, [&](const client::FrontResult& f, double ignition_s) {
+    PrintFront(r, f, ignition_s, format, out);
+  });
 }
 
 Status Compare(const Arguments& a, ClientSource& source, client::Client& c, std::ostream& out) {

@@ -10,11 +10,34 @@
 #include "request_fields.h"
 #include "ts/core/analysis.h"
 #include "ts/core/query_checks.h"
+#include "ts/service/analysis_requests.h"
+#include "ts/service/convert_queries.h"
 #include "ts/service/query_limits.h"
 
 namespace ts::service {
 
 inline std::string Short(double v) { return fmt::format("{:g}", v); }
+
+// The model of the experiment a request names (`field`), by its interpolation method.
+inline Result<FieldModelCache::Entry> ModelOf(const ModelLookup& lookup, const std::string& name,
+                                              const std::string& method, const std::string& field) {
+  auto m = ToMethod(method);
+  if (!m.ok()) return m.status();
+  return lookup(name, *m, field);
+}
+
+// The two models of a request comparing experiment_a with experiment_b.
+struct ModelPair {
+  FieldModelCache::Entry a, b;
+};
+template <typename Request>
+Result<ModelPair> ModelsOf(const ModelLookup& lookup, const Request& request) {
+  auto a = ModelOf(lookup, request.experiment_a(), request.method(), "experiment_a");
+  if (!a.ok()) return a.status();
+  auto b = ModelOf(lookup, request.experiment_b(), request.method(), "experiment_b");
+  if (!b.ok()) return b.status();
+  return ModelPair{*a, *b};
+}
 
 inline Result<std::vector<core::AnalysisField>> AnalysisFields(
     const google::protobuf::RepeatedPtrField<std::string>& names, const std::string& field) {

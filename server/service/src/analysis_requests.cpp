@@ -76,9 +76,7 @@ Result<std::vector<double>> SpanTimes(const v1::TimeSpan& span, const core::Expe
 }
 
 v1::Envelope AnswerHistory(const v1::HistoryRequest& request, const ModelLookup& lookup) {
-  auto method = ToMethod(request.method());
-  if (!method.ok()) return Refuse(method.status());
-  auto entry = lookup(request.experiment(), *method, "experiment");
+  auto entry = ModelOf(lookup, request.experiment(), request.method(), "experiment");
   if (!entry.ok()) return Refuse(entry.status());
   const core::FieldModel& model = (*entry)->model;
   const core::Experiment& experiment = *(*entry)->experiment;
@@ -106,9 +104,7 @@ v1::Envelope AnswerHistory(const v1::HistoryRequest& request, const ModelLookup&
 }
 
 v1::Envelope AnswerFront(const v1::FrontRequest& request, const ModelLookup& lookup) {
-  auto method = ToMethod(request.method());
-  if (!method.ok()) return Refuse(method.status());
-  auto entry = lookup(request.experiment(), *method, "experiment");
+  auto entry = ModelOf(lookup, request.experiment(), request.method(), "experiment");
   if (!entry.ok()) return Refuse(entry.status());
   const core::FieldModel& model = (*entry)->model;
   const core::Experiment& experiment = *(*entry)->experiment;

@@ -148,14 +148,10 @@ Result<std::vector<Place>> PointPlaces(const v1::CompareRequest& request, const 
 }  // namespace
 
 v1::Envelope AnswerCompare(const v1::CompareRequest& request, const ModelLookup& lookup) {
-  auto method = ToMethod(request.method());
-  if (!method.ok()) return Refuse(method.status());
-  auto entry_a = lookup(request.experiment_a(), *method, "experiment_a");
-  if (!entry_a.ok()) return Refuse(entry_a.status());
-  auto entry_b = lookup(request.experiment_b(), *method, "experiment_b");
-  if (!entry_b.ok()) return Refuse(entry_b.status());
-  const core::FieldModel& model_a = (*entry_a)->model;
-  const core::FieldModel& model_b = (*entry_b)->model;
+  auto models = ModelsOf(lookup, request);
+  if (!models.ok()) return Refuse(models.status());
+  const core::FieldModel& model_a = models->a->model;
+  const core::FieldModel& model_b = models->b->model;
   const core::Experiment& a = model_a.experiment();
   const core::Experiment& b = model_b.experiment();
   if (!std::isfinite(request.time_shift_s()))
@@ -265,14 +261,10 @@ v1::Envelope AnswerCompare(const v1::CompareRequest& request, const ModelLookup&
 }
 
 v1::Envelope AnswerDifference(const v1::DifferenceRequest& request, const ModelLookup& lookup) {
-  auto method = ToMethod(request.method());
-  if (!method.ok()) return Refuse(method.status());
-  auto entry_a = lookup(request.experiment_a(), *method, "experiment_a");
-  if (!entry_a.ok()) return Refuse(entry_a.status());
-  auto entry_b = lookup(request.experiment_b(), *method, "experiment_b");
-  if (!entry_b.ok()) return Refuse(entry_b.status());
-  const core::FieldModel& model_a = (*entry_a)->model;
-  const core::FieldModel& model_b = (*entry_b)->model;
+  auto models = ModelsOf(lookup, request);
+  if (!models.ok()) return Refuse(models.status());
+  const core::FieldModel& model_a = models->a->model;
+  const core::FieldModel& model_b = models->b->model;
   const core::Experiment& a = model_a.experiment();
   const core::Experiment& b = model_b.experiment();
   auto field = core::ParseAnalysisField(request.field(), "field");
