@@ -3,6 +3,7 @@
 # holds every --json output to the bytes in tests/data/golden/cli/.
 ts_add_test_binary(cli_tests LABEL integration
   SOURCES cli_test.cpp cli_process.cpp cli_golden_test.cpp remote_cli_test.cpp remote_writes_cli_test.cpp
+          analysis_cli_test.cpp
   LIBS ts::store ts_test_support)
 target_compile_definitions(cli_tests PRIVATE TS_CLI_BIN="$<TARGET_FILE:tunnelsight>"
                                              TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>")
