@@ -127,7 +127,8 @@ void WriteInfoJson(const ExperimentDescription& d, std::ostream& out) {
                    {"fire",
                     {{"base_centre_m", PointJson(i.fire.base_centre)},
                      {"size_m", PointJson(i.fire.size_m)},
-                     {"peak_hrr_kw", OrNull(i.fire.peak_hrr_kw)}}},
+                     {"peak_hrr_kw", OrNull(i.fire.peak_hrr_kw)},
+                     {"ignition_s", OrNull(i.fire.ignition_s)}}},
                    {"ventilation",
                     {{"kind", i.ventilation.kind},
                      {"velocity_m_s", OrNull(i.ventilation.velocity_m_s)},
@@ -159,6 +160,7 @@ void WriteInfoText(const ExperimentDescription& d, std::ostream& out) {
     const double kw = *i.fire.peak_hrr_kw;
     out << ", peak " << (kw < 1000 ? Fixed(kw, kw < 10 ? 2 : 1) + " kW" : Fixed(kw / 1000.0, 1) + " MW");
   }
+  if (i.fire.ignition_s) out << ", lit at t = " << Fixed(*i.fire.ignition_s, 1) << " s";
   out << "\n  ventilation  " << i.ventilation.kind << " " << i.ventilation.direction;
   if (i.ventilation.velocity_m_s) out << " " << Fixed(*i.ventilation.velocity_m_s) << " m/s";
   out << "\n  thresholds   fire " << Fixed(i.thresholds.fire_temperature_c, 0) << " C, visibility factor "
