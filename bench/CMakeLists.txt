@@ -11,6 +11,7 @@ add_library(ts_bench_common STATIC
   src/interpolation_bench.cpp
   src/visibility_bench.cpp
   src/route_dose_bench.cpp
+  src/analysis_bench.cpp
   src/encoding_bench.cpp
   src/gas_bench.cpp
 )

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "case_dump.h"
+#include "analysis_bench.h"
 #include "datasets.h"
 #include "encoding_bench.h"
 #include "gas_bench.h"
@@ -29,7 +30,7 @@ struct Args {
   fs::path out, cases, memorial, fds_input, fds_devc;
   bool fds_full = false;
   double budget_s = 0.4;
-  std::string only;  // run one study: interpolation, visibility, route, encoding, gases
+  std::string only;  // run one study: interpolation, visibility, route, encoding, gases, analysis
 };
 
 void Declare(CLI::App& app, Args& a) {
@@ -46,10 +47,11 @@ void Declare(CLI::App& app, Args& a) {
   AddOption(app, "--budget", "SECONDS", a.budget_s, ts::cmdline::Number("a number of seconds"),
             "the time each measurement may take (default 0.4)");
   std::vector<std::pair<std::string, std::string>> studies;
-  for (const char* s : {"interpolation", "visibility", "route", "encoding", "gases"}) studies.emplace_back(s, s);
+  for (const char* s : {"interpolation", "visibility", "route", "encoding", "gases", "analysis"})
+    studies.emplace_back(s, s);
   AddOption(app, "--only", "STUDY", a.only,
-            ts::cmdline::OneOf(std::move(studies), "interpolation, visibility, route, encoding or gases"),
-            "run one study: interpolation, visibility, route, encoding or gases");
+            ts::cmdline::OneOf(std::move(studies), "interpolation, visibility, route, encoding, gases or analysis"),
+            "run one study: interpolation, visibility, route, encoding, gases or analysis");
 }
 
 int Fail(const ts::Status& s) {
@@ -142,7 +144,16 @@ int main(int argc, char** argv) {
     if (auto s = RunGases(*memorial, *fds, args.fds_devc, args.out, budget); !s.ok()) return Fail(s);
   }
 
-  for (const Table* t : {&frames, &lopo, &lopo_time, &derived, &triangulation, &rays, &single, &steps, &route, &encoding})
+  Table fronts(args.out / "front.csv", {"nx", "times", "ms_median", "ms_min", "repeats", "rms_error_m", "max_error_m",
+                                         "compared", "downstream_speed_m_s", "upstream_speed_m_s"});
+  Table histories(args.out / "history.csv", {"how", "values", "ms_median", "ms_min", "repeats", "rms_c", "max_c"});
+  if (wanted("analysis")) {
+    Progress("analysis: the front and histories");
+    if (auto s = RunAnalysis(*memorial, budget, {&fronts, &histories}); !s.ok()) return Fail(s);
+  }
+
+  for (const Table* t : {&frames, &lopo, &lopo_time, &derived, &triangulation, &rays, &single, &steps, &route, &encoding,
+                         &fronts, &histories})
     if (!t->ok()) return Fail(ts::Status::IoError(args.out.string() + ": a results table could not be written"));
   Progress("done");
   return 0;
