@@ -225,8 +225,9 @@ void Declare(CLI::App& app, ViewerOptions& o, Given& given) {
   app.footer(
       "keys (F1 in the window lists them): arrows or W/S move and turn, A/D step sideways,\n"
       "      right mouse drag looks around, PageUp/PageDown or E/Q up/down, left click asks the\n"
-      "      visibility that way, space plays/pauses, +/- speed, N sensor marks, F12 screenshot,\n"
-      "      R records, Esc quits\n"
+      "      visibility that way, space plays/pauses, +/- speed, N sensor marks, X the smoke front's\n"
+      "      x-t panel, H a clicked point's history, G the split (with --compare), Ctrl+D its\n"
+      "      difference section, F12 screenshot, R records, Esc quits\n"
       "ranges that need the experiment (--time within its record, --section within the tunnel) are\n"
       "checked when its metadata arrives: offscreen an error, in the window a note");
 }
