@@ -30,7 +30,7 @@ TEST(BenchCommandLineTest, ABadValueIsOneLineNamingTheRangeAndExitsTwo) {
        "ts_bench_server: --measure-s: '0' is not a number of seconds above 0, at most 600\n"},
       {TS_BENCH_FAIRNESS_BIN, {"--sweeps", "17"}, "ts_bench_fairness: --sweeps: '17' is not a whole number from 1 to 16\n"},
       {TS_BENCH_SPEED_ERROR_BIN, {"--only", "everything"},
-       "ts_bench_speed_error: --only: 'everything' is not interpolation, visibility, route, encoding or gases\n"},
+       "ts_bench_speed_error: --only: 'everything' is not interpolation, visibility, route, encoding, gases or analysis\n"},
   };
   for (const Case& c : cases) {
     const ProgramRun run = RunProgram(c.bin, c.args);
