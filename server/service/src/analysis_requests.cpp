@@ -30,17 +30,19 @@ v1::Envelope Refuse(const Status& status) { return proto::MakeErrorReply(0, stat
 
 // Every value of a history or front counted against kMaxAnalysisValues: a standing dose is
 // integrated in 1 s sub-steps (analysis.cpp), so it counts those.
-Status CheckValues(std::size_t points, const std::vector<double>& times,
-                   const std::vector<core::AnalysisField>& fields) {
-  std::size_t per_point = 0;
+Status CheckValues(std::size_t points, const std::vector<double>& times, const std::vector<core::AnalysisField>& fields) {
+  // In doubles: a span of 1e300 s has few times but a standing dose of as many sub-steps.
+  double per_point = 0;
   for (const auto& f : fields) {
-    per_point +=
-        f.fed() ? std::max(times.size(), static_cast<std::size_t>(times.back() - times.front()) + 1) : times.size();
+    const double n = static_cast<double>(times.size());
+    per_point += f.fed() ? std::max(n, times.back() - times.front() + 1) : n;
   }
-  const double n = static_cast<double>(points) * static_cast<double>(per_point);
-  if (n > static_cast<double>(kMaxAnalysisValues))
-    return TooMany(static_cast<std::size_t>(n), kMaxAnalysisValues, "values (points x times x fields)",
-                   "times.every_s");
+  const double n = static_cast<double>(points) * per_point;
+  if (n > static_cast<double>(kMaxAnalysisValues)) {
+    return Status::ResourceExhausted(Short(n) + " values (points x times x fields; a standing dose counts its 1 s "
+                                                "sub-steps) exceed the limit of " + std::to_string(kMaxAnalysisValues),
+                                     "times.every_s");
+  }
   return Status::Ok();
 }
 

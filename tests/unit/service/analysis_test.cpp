@@ -96,6 +96,10 @@ TEST_F(AnalysisTest, HistoryRefusalsNameTheirField) {
   const v1::Envelope many = Call(History({{1, 0, 1}}, {"temperature"}, 1e-5));
   EXPECT_EQ(many.error().code(), v1::ERROR_CODE_RESOURCE_EXHAUSTED);
   EXPECT_EQ(many.error().field(), "times.every_s");
+  v1::Envelope vast = History({{1, 0, 1}}, {"fed"}, 1e299);  // two times, but 1e300 s of standing dose
+  vast.mutable_history_request()->mutable_times()->set_from_s(-1e300);
+  vast.mutable_history_request()->mutable_times()->set_to_s(1e300);
+  EXPECT_EQ(Call(vast).error().code(), v1::ERROR_CODE_RESOURCE_EXHAUSTED);
   v1::Envelope backwards = History({{1, 0, 1}}, {"temperature"}, 5);
   backwards.mutable_history_request()->mutable_times()->set_from_s(20);
   backwards.mutable_history_request()->mutable_times()->set_to_s(10);
