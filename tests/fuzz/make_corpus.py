@@ -48,6 +48,15 @@ REQUESTS = {
     "delete": 'request_id: 15 delete_request { experiment: "not-there" }',
     "hello": 'request_id: 16 hello { protocol_version: 1 client_name: "fuzz" }',
     "reply-kind": "request_id: 17 list_experiments_reply {}",
+    # The analysis requests (issue 18).
+    "history": f'request_id: 20 history_request {{ {EXP} fields: "temperature" fields: "fed" '
+               'points { x: 616 y: 0 z: 7 } times { from_s: 0 to_s: 600 every_s: 60 } }',
+    "front": f'request_id: 21 front_request {{ {EXP} field: "visibility" level: 10 nx: 50 '
+             'times { every_s: 120 } }',
+    "compare": 'request_id: 22 compare_request { experiment_a: "memorial-615b" experiment_b: "memorial-615b" '
+               'sensor_ids: "TC_214_A" time_shift_s: 30 include_series: true }',
+    "difference": 'request_id: 23 difference_request { experiment_a: "memorial-615b" experiment_b: "memorial-615b" '
+                  'field: "temperature" plane { axis: AXIS_X position_m: 620 } nu: 8 nv: 6 since_ignition_s: 300 }',
 }
 
 
