@@ -31,11 +31,12 @@ add_subdirectory(transport)
 
 add_library(ts_client
   src/client.cpp
+  src/analysis_csv.cpp
   src/client_convert.cpp
   src/scene_client.cpp
   src/wire_connection.cpp
 )
 add_library(ts::client ALIAS ts_client)
 target_include_directories(ts_client PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(ts_client PUBLIC ts::base PRIVATE ts_proto ts::transport Boost::headers Threads::Threads ts_warnings)
+target_link_libraries(ts_client PUBLIC ts::base PRIVATE ts_proto ts::transport Boost::headers Threads::Threads fmt::fmt ts_warnings)
 target_compile_features(ts_client PUBLIC cxx_std_20)

@@ -12,7 +12,7 @@ add_library(ts_viewer_logic STATIC options.cpp option_values.cpp playback.cpp ca
                                    calibration_text.cpp
                                    readout_text.cpp section_spec.cpp experiment_checks.cpp
                                    panel_layout.cpp scale_text.cpp
-                                   xt_option.cpp xt_axes.cpp xt_plot.cpp xt_csv.cpp history_plot.cpp xt_place.cpp
+                                   xt_option.cpp xt_axes.cpp xt_plot.cpp history_plot.cpp xt_place.cpp
                                    compare_options.cpp compare_clock.cpp compare_camera.cpp compare_layout.cpp
                                    compare_follow.cpp compare_wall.cpp difference_scale.cpp difference_request.cpp)
 target_include_directories(ts_viewer_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -15,8 +15,8 @@
 
 namespace ts::viewer {
 
-HistoryPanel::HistoryPanel(AnalysisWorker& worker, std::string experiment, float ui_scale)
-    : worker_(worker), experiment_(std::move(experiment)), font_(PanelFont(ui_scale)) {}
+HistoryPanel::HistoryPanel(AnalysisWorker& worker, std::string experiment, double ignition_s, float ui_scale)
+    : worker_(worker), experiment_(std::move(experiment)), ignition_s_(ignition_s), font_(PanelFont(ui_scale)) {}
 
 void HistoryPanel::AskAt(const std::array<double, 3>& point_m) {
   asked_ = worker_.AskHistory(HistoryRequestAt(experiment_, point_m));
@@ -26,7 +26,7 @@ void HistoryPanel::AskAt(const std::array<double, 3>& point_m) {
 Status HistoryPanel::Save() {
   if (!drawn_ || picture_.rgba.empty()) return Status::Unavailable("no history to save yet");
   const std::filesystem::path prefix = NextFreePrefix(kWindowOutputFolder, "history-" + experiment_, ".csv");
-  TS_RETURN_IF_ERROR(SaveHistoryCsv(WithSuffix(prefix, ".csv"), drawn_->result));
+  TS_RETURN_IF_ERROR(SaveHistoryCsv(WithSuffix(prefix, ".csv"), drawn_->result, ignition_s_));
   TS_RETURN_IF_ERROR(WritePng(picture_, WithSuffix(prefix, ".png")));
   note_ = "saved " + prefix.string() + ".csv, .png";
   return Status::Ok();

@@ -24,7 +24,8 @@ namespace ts::viewer {
 
 class HistoryPanel {
  public:
-  HistoryPanel(AnalysisWorker& worker, std::string experiment, float ui_scale);
+  // `ignition_s`: the experiment's ignition, for the saved CSV's second clock.
+  HistoryPanel(AnalysisWorker& worker, std::string experiment, double ignition_s, float ui_scale);
 
   bool open() const { return open_; }
   void Toggle() { open_ = !open_; }
@@ -38,6 +39,7 @@ class HistoryPanel {
 
   AnalysisWorker& worker_;
   const std::string experiment_;
+  const double ignition_s_;
   const render::BitmapFont font_;
   bool open_ = false;
   std::uint64_t asked_ = 0;

@@ -134,8 +134,8 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
   QueryWorker queries(session.host, session.port, session.tls);
   // The analysis panels (issue 18) ask on their own thread: a front takes the server seconds.
   AnalysisWorker analysis(session.host, session.port, session.tls);
-  XtPanel front_panel(analysis, m.name, options.front, TemperatureDisplayRange(m), ui_scale);
-  HistoryPanel history_panel(analysis, m.name, ui_scale);
+  XtPanel front_panel(analysis, m.name, m.ignition_s, options.front, TemperatureDisplayRange(m), ui_scale);
+  HistoryPanel history_panel(analysis, m.name, m.ignition_s, ui_scale);
   std::uint64_t history_click = 0;  // the click whose point's history was last asked for
   XtActions xt_actions;             // last frame's click in the x–t panel
   WalkRecorder walk(session.scene.tunnel_size_m);

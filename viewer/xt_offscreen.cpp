@@ -68,7 +68,8 @@ Status AddOffscreenFront(const Session& session, const ViewerOptions& options, d
   const int saved_w = static_cast<int>(std::lround(960 * options.ui_scale)),
             saved_h = static_cast<int>(std::lround(540 * options.ui_scale));
   const XtLayout layout = LayoutXtPanel(f, saved_w, saved_h, font);
-  TS_RETURN_IF_ERROR(SaveFront(*options.front_out, f, MarkXtPanel(DrawXtPanel(f, layout, scale, font), layout, marks)));
+  TS_RETURN_IF_ERROR(SaveFront(*options.front_out, f, session.metadata.ignition_s,
+                               MarkXtPanel(DrawXtPanel(f, layout, scale, font), layout, marks)));
   report << fmt::format("front written: {}.png, {}.csv, {}-arrivals.csv\n", *options.front_out, *options.front_out,
                         *options.front_out);
   return Status::Ok();
@@ -91,7 +92,7 @@ Status AddOffscreenHistory(const Session& session, const ViewerOptions& options,
     return status;
   }
   if (w > 0 && h > 0) Composite(frame, DrawHistoryPlot(answer->result, 0, point_m, t_s, w, h, font), boxes.history);
-  TS_RETURN_IF_ERROR(SaveHistoryCsv(*options.history_out, answer->result));
+  TS_RETURN_IF_ERROR(SaveHistoryCsv(*options.history_out, answer->result, session.metadata.ignition_s));
   report << fmt::format("history at {:.3f},{:.3f},{:.3f}: {} times of {} fields written to {}\n", point_m[0],
                         point_m[1], point_m[2], answer->result.times_s.size(), answer->result.fields.size(),
                         *options.history_out);

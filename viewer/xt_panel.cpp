@@ -18,10 +18,12 @@ constexpr const char* kTitle = "smoke front (x-t)";
 
 }  // namespace
 
-XtPanel::XtPanel(AnalysisWorker& worker, std::string experiment, const std::optional<FrontOption>& shown,
-                 std::optional<std::pair<double, double>> temperature_range, float ui_scale)
+XtPanel::XtPanel(AnalysisWorker& worker, std::string experiment, double ignition_s,
+                 const std::optional<FrontOption>& shown, std::optional<std::pair<double, double>> temperature_range,
+                 float ui_scale)
     : worker_(worker),
       experiment_(std::move(experiment)),
+      ignition_s_(ignition_s),
       temperature_range_(std::move(temperature_range)),
       font_(PanelFont(ui_scale)),
       option_(shown.value_or(FrontOption{})) {
@@ -39,7 +41,7 @@ Status XtPanel::Save() {
   if (!drawn_ || marked_.rgba.empty()) return Status::Unavailable("no front to save yet");
   const std::filesystem::path prefix =
       NextFreePrefix(kWindowOutputFolder, "front-" + experiment_ + "-" + option_.field, ".png");
-  TS_RETURN_IF_ERROR(SaveFront(prefix, drawn_->result, marked_));
+  TS_RETURN_IF_ERROR(SaveFront(prefix, drawn_->result, ignition_s_, marked_));
   note_ = "saved " + prefix.string() + ".png, .csv, -arrivals.csv";
   return Status::Ok();
 }

@@ -30,8 +30,9 @@ struct XtActions {
 
 class XtPanel {
  public:
-  // `shown`: --front (the panel opens with it); `temperature_range`: the experiment's display range.
-  XtPanel(AnalysisWorker& worker, std::string experiment, const std::optional<FrontOption>& shown,
+  // `shown`: --front (the panel opens with it); `temperature_range`: the experiment's display range;
+  // `ignition_s`: its ignition, for the saved CSV's second clock.
+  XtPanel(AnalysisWorker& worker, std::string experiment, double ignition_s, const std::optional<FrontOption>& shown,
           std::optional<std::pair<double, double>> temperature_range, float ui_scale);
 
   bool open() const { return open_; }
@@ -49,6 +50,7 @@ class XtPanel {
 
   AnalysisWorker& worker_;
   const std::string experiment_;
+  const double ignition_s_;
   const std::optional<std::pair<double, double>> temperature_range_;
   const render::BitmapFont font_;
   FrontOption option_;

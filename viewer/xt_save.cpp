@@ -4,7 +4,7 @@
 
 #include "png_writer.h"
 #include "tour_writer.h"
-#include "xt_csv.h"
+#include "ts/client/analysis_csv.h"
 
 namespace ts::viewer {
 
@@ -14,14 +14,15 @@ std::filesystem::path WithSuffix(const std::filesystem::path& prefix, const std:
   return out;
 }
 
-Status SaveFront(const std::filesystem::path& prefix, const client::FrontResult& front, const render::Image& panel) {
+Status SaveFront(const std::filesystem::path& prefix, const client::FrontResult& front, double ignition_s,
+                 const render::Image& panel) {
   TS_RETURN_IF_ERROR(WritePng(panel, WithSuffix(prefix, ".png")));
-  TS_RETURN_IF_ERROR(WriteFileWhole(WithSuffix(prefix, ".csv"), FrontCsv(front)));
-  return WriteFileWhole(WithSuffix(prefix, "-arrivals.csv"), ArrivalsCsv(front));
+  TS_RETURN_IF_ERROR(WriteFileWhole(WithSuffix(prefix, ".csv"), client::FrontCsv(front, ignition_s)));
+  return WriteFileWhole(WithSuffix(prefix, "-arrivals.csv"), client::ArrivalsCsv(front, ignition_s));
 }
 
-Status SaveHistoryCsv(const std::filesystem::path& path, const client::HistoryResult& history) {
-  return WriteFileWhole(path, HistoryCsv(history));
+Status SaveHistoryCsv(const std::filesystem::path& path, const client::HistoryResult& history, double ignition_s) {
+  return WriteFileWhole(path, client::HistoryCsvOfPoint(history, 0, ignition_s));
 }
 
 std::filesystem::path NextFreePrefix(const std::filesystem::path& folder, const std::string& stem,

@@ -16,10 +16,10 @@
 
 #include "png_image.h"
 #include "sample_server.h"
+#include "ts/client/analysis_csv.h"
 #include "ts/client/client.h"
 #include "viewer_run.h"
 #include "xt_axes.h"
-#include "xt_csv.h"
 #include "xt_option.h"
 #include "xt_place.h"
 
@@ -100,8 +100,9 @@ TEST_F(ViewerXtTest, FrontOutWritesThePanelAndTheServersFrontAsCsv) {
   FrontOption option;
   auto front = client->Front(FrontRequestOf(testing::kSampleExperiment, option));
   ASSERT_TRUE(front.ok()) << front.status().ToString();
-  EXPECT_EQ(ReadText(Path("front.csv")), FrontCsv(*front));
-  EXPECT_EQ(ReadText(Path("front-arrivals.csv")), ArrivalsCsv(*front));
+  // The sample is lit at its first sample, 0 s.
+  EXPECT_EQ(ReadText(Path("front.csv")), client::FrontCsv(*front, 0));
+  EXPECT_EQ(ReadText(Path("front-arrivals.csv")), client::ArrivalsCsv(*front, 0));
   EXPECT_EQ(Lines(ReadText(Path("front.csv"))).size(), front->times_s.size() + 1);
   auto panel = testing::ReadPng(Path("front.png"));
   ASSERT_TRUE(panel.ok()) << panel.status().ToString();
@@ -146,7 +147,7 @@ TEST_F(ViewerXtTest, HistoryOutWritesTheClickedPointsHistoryWithUnits) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::vector<std::string> lines = Lines(ReadText(Path("history.csv")));
   ASSERT_GT(lines.size(), 10u);
-  EXPECT_EQ(lines[0].rfind("time_s,temperature_C,", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[0].rfind("time_s,since_ignition_s,temperature_C,", 0), 0u) << lines[0];
   // The clicked point as the viewer reported it (mm), asked again through the client library.
   const std::size_t at = run.output.find("history at ");
   ASSERT_NE(at, std::string::npos) << run.output;
@@ -160,9 +161,10 @@ TEST_F(ViewerXtTest, HistoryOutWritesTheClickedPointsHistoryWithUnits) {
   ASSERT_TRUE(history.ok()) << history.status().ToString();
   ASSERT_EQ(lines.size(), history->times_s.size() + 1);
   for (std::size_t t = 1; t < lines.size(); t += 7) {
-    double time_s = 0, temperature = 0;
-    ASSERT_EQ(std::sscanf(lines[t].c_str(), "%lf,%lf", &time_s, &temperature), 2) << lines[t];
+    double time_s = 0, since_ignition_s = 0, temperature = 0;
+    ASSERT_EQ(std::sscanf(lines[t].c_str(), "%lf,%lf,%lf", &time_s, &since_ignition_s, &temperature), 3) << lines[t];
     EXPECT_DOUBLE_EQ(time_s, history->times_s[t - 1]);
+    EXPECT_DOUBLE_EQ(since_ignition_s, time_s);  // the sample is lit at 0 s
     EXPECT_NEAR(temperature, history->fields[0].values[t - 1], 0.5) << "t = " << time_s;
   }
   // Its plot over the frame's bottom right corner.

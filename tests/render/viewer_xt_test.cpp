@@ -10,7 +10,6 @@
 
 #include "history_plot.h"
 #include "png_writer.h"
-#include "xt_csv.h"
 #include "xt_font.h"
 #include "xt_option.h"
 #include "xt_place.h"
@@ -146,19 +145,6 @@ TEST(XtPanelTest, PlotLeavesRoomForLabelsInsideThePicture) {
   EXPECT_LT(d.layout.bar.x1, 640 - 30);
 }
 
-TEST(XtCsvTest, FrontAndArrivalsHaveHeadersAndEmptyCellsForNone) {
-  client::FrontResult f = MovingFront();
-  f.fronts[0].upstream_x_m.reset();
-  const std::string front = FrontCsv(f);
-  EXPECT_EQ(front.substr(0, front.find('\n')), "time_s,upstream_x_m,downstream_x_m");
-  EXPECT_NE(front.find("\n0,,50\n"), std::string::npos) << front;
-  EXPECT_NE(front.find("\n10,48,60\n"), std::string::npos) << front;
-  const std::string arrivals = ArrivalsCsv(f);
-  EXPECT_EQ(arrivals.substr(0, arrivals.find('\n')), "x_m,arrival_time_s");
-  EXPECT_NE(arrivals.find("\n0,\n"), std::string::npos) << arrivals;
-  EXPECT_NE(arrivals.find("\n70,20\n"), std::string::npos) << arrivals;
-}
-
 client::HistoryResult RisingHistory() {
   client::HistoryResult h;
   h.times_s = {0, 60, 120, 180};
@@ -167,13 +153,6 @@ client::HistoryResult RisingHistory() {
               {"o2", "%", {21, 20, 18, 17}},
               {"fed", "", {0, 0.1f, 0.4f, 0.9f}}};
   return h;
-}
-
-TEST(HistoryCsvTest, HeaderCarriesUnitsAndMissingValuesAreEmpty) {
-  const std::string csv = HistoryCsv(RisingHistory());
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "time_s,temperature_C,extinction_per_m,o2_pct,fed");
-  EXPECT_NE(csv.find("\n60,100,0.5,20,0.1\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\n180,,2,17,0.9\n"), std::string::npos) << csv;
 }
 
 TEST(HistoryPlotTest, CurveRisesAndThePlayheadIsMarked) {

@@ -7,6 +7,7 @@
 
 #include "json_text.h"
 #include "text_format.h"
+#include "ts/client/analysis_csv.h"
 #include "ts/json.h"
 
 namespace ts::cli {
@@ -18,14 +19,6 @@ std::string Cell(T v) {
   return std::isfinite(v) ? fmt::format("{}", v) : std::string();
 }
 std::string Cell(const std::optional<double>& v) { return v ? Cell(*v) : std::string(); }
-
-// "temperature_C", "co_ppm", "fed" (no unit): a column name that says its unit.
-std::string Column(const std::string& name, const std::string& unit) {
-  if (unit.empty()) return name;
-  std::string u = unit;
-  std::replace(u.begin(), u.end(), '/', '_');  // "1/m" -> "1_m"
-  return name + "_" + u;
-}
 
 Json Point(const std::array<double, 3>& p) { return {{"x_m", p[0]}, {"y_m", p[1]}, {"z_m", p[2]}}; }
 Json Optional(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
@@ -54,18 +47,7 @@ void PrintHistory(const client::HistoryRequest& q, const client::HistoryResult& 
         << "\n";
     return;
   }
-  // One column per field and point; with several points each column says which (P1, P2, ...).
-  out << "time_s,since_ignition_s";
-  for (std::size_t p = 0; p < q.points.size(); ++p)
-    for (const auto& f : h.fields)
-      out << "," << (q.points.size() > 1 ? "P" + std::to_string(p + 1) + "_" : "") << Column(f.name, f.unit);
-  out << "\n";
-  for (std::size_t t = 0; t < nt; ++t) {
-    out << Cell(h.times_s[t]) << "," << Cell(h.times_s[t] - ignition_s);
-    for (std::size_t p = 0; p < q.points.size(); ++p)
-      for (const auto& f : h.fields) out << "," << Cell(f.values[p * nt + t]);
-    out << "\n";
-  }
+  out << client::HistoryCsv(h, q.points.size(), ignition_s);
 }
 
 void PrintLine(const client::ProbeRequest& q, const client::ProbeResult& p, double ignition_s, bool json,
@@ -92,31 +74,17 @@ void PrintLine(const client::ProbeRequest& q, const client::ProbeResult& p, doub
         << "\n";
     return;
   }
-  out << "distance_m,x_m,y_m,z_m";
-  for (const auto& f : p.fields) out << "," << Column(f.name, f.unit);
-  out << "\n";
-  for (std::size_t i = 0; i < q.points.size(); ++i) {
-    out << Cell(distance(i)) << "," << Cell(q.points[i][0]) << "," << Cell(q.points[i][1]) << ","
-        << Cell(q.points[i][2]);
-    for (const auto& f : p.fields) out << "," << Cell(static_cast<float>(f.values[i]));  // the field's precision
-    out << "\n";
-  }
+  out << client::LineCsv(q, p);
 }
 
 void PrintFront(const client::FrontRequest& q, const client::FrontResult& f, double ignition_s, FrontFormat format,
                 std::ostream& out) {
   if (format == FrontFormat::kCsv) {
-    out << "time_s,since_ignition_s,upstream_x_m,downstream_x_m\n";
-    for (const auto& at : f.fronts)
-      out << Cell(at.time_s) << "," << Cell(at.time_s - ignition_s) << "," << Cell(at.upstream_x_m) << ","
-          << Cell(at.downstream_x_m) << "\n";
+    out << client::FrontCsv(f, ignition_s);
     return;
   }
   if (format == FrontFormat::kArrivalsCsv) {
-    out << "x_m,first_reached_s,since_ignition_s\n";
-    for (const auto& a : f.arrivals)
-      out << Cell(a.x_m) << "," << Cell(a.time_s) << ","
-          << Cell(a.time_s ? std::optional<double>(*a.time_s - ignition_s) : std::nullopt) << "\n";
+    out << client::ArrivalsCsv(f, ignition_s);
     return;
   }
   if (format == FrontFormat::kJson) {
