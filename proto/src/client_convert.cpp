@@ -563,7 +563,7 @@ CompareResult FromProto(const v1::CompareReply& r) {
   }
   for (const auto& q : r.summary()) {
     out.summary.push_back({q.quantity(), q.unit(), q.comparisons(), q.mean_relative_difference(),
-                           q.rms_relative_difference(), q.mean_time_shift_s(), q.mean_rms_difference()});
+                           q.rms_relative_difference(), q.mean_time_shift_s(), q.mean_rms_difference(), q.with_rise()});
   }
   out.ignition_a_s = r.ignition_a_s();
   out.ignition_b_s = r.ignition_b_s();

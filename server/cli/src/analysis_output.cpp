@@ -166,6 +166,7 @@ void PrintCompare(const client::CompareRequest& q, const client::CompareResult& 
       summary.push_back({{"quantity", s.quantity},
                          {"unit", s.unit},
                          {"comparisons", s.comparisons},
+                         {"with_rise", s.with_rise},
                          {"mean_relative_difference", s.mean_relative_difference},
                          {"rms_relative_difference", s.rms_relative_difference},
                          {"mean_time_shift_s", s.mean_time_shift_s},
@@ -210,10 +211,10 @@ void PrintCompare(const client::CompareRequest& q, const client::CompareResult& 
   }
   for (const auto& s : c.summary) {
     out << fmt::format(
-        "summary {} [{}]: {} comparisons; peaks: mean relative difference {:+.1f} %, RMS {:.1f} %; "
-        "mean peak time shift {:+.1f} s; mean RMS difference {} {}\n",
-        s.quantity, s.unit, s.comparisons, 100 * s.mean_relative_difference, 100 * s.rms_relative_difference,
-        s.mean_time_shift_s, Fixed(s.mean_rms_difference, 2), s.unit);
+        "summary {} [{}]: {} comparisons; peaks of the {} that rise 5 % of the largest or more: mean relative "
+        "difference {:+.1f} %, RMS {:.1f} %; mean peak time shift {:+.1f} s; mean RMS difference {} {}\n",
+        s.quantity, s.unit, s.comparisons, s.with_rise, 100 * s.mean_relative_difference,
+        100 * s.rms_relative_difference, s.mean_time_shift_s, Fixed(s.mean_rms_difference, 2), s.unit);
   }
 }
 

@@ -187,7 +187,7 @@ const std::vector<CommandSpec>& Commands() {
         {"at", "x,y,z[;x,y,z...]", "compare at these points instead of A's sensors (A's metres)"},
         {"from", "T0", "with --at: the first time since ignition (default 0)"},
         {"to", "T1", "with --at: the last (default the end of A's record)"},
-        {"every", "DT", "with --at: seconds between times (default 10)"},
+        {"every", "DT", "with --at: seconds between times (default: A's own sample times)"},
         {"shift", "S", "move B later by S seconds"},
         {"froude", "", "map between scales by Froude scaling (default: by each tunnel's size, times 1:1)"},
         kMethod,

@@ -17,11 +17,15 @@ constexpr std::string_view kFedName = "fed";
 // max_step_s), whatever the times asked, so that a coarse --every does not coarsen the dose.
 constexpr double kMaxDoseStepS = 1.0;
 
-// FED at `times` for a person standing at `point` from times.front().
-std::vector<double> StandingFed(const FieldModel& model, const Vec3& point, std::span<const double> times,
-                                const DoseOptions& dose, double time_scale) {
-  std::vector<TimedPoint> walk;
-  std::vector<std::size_t> asked;  // walk index of each asked time
+// Pairs of one call: the models prepare each data knot once per call, whatever the points (one
+// call per point prepared every knot again for each: 135 points of an FDS lattice took 7 s), and a
+// block this size keeps the pairs' memory bounded (about 32 MB).
+constexpr std::size_t kPairsPerBlock = std::size_t{1} << 20;
+
+// The standing walk of one point: `times` with sub-steps no longer than kMaxDoseStepS between
+// them; `asked` gets the walk's index of each asked time.
+void StandingWalk(const Vec3& point, std::span<const double> times, std::vector<TimedPoint>& walk,
+                  std::vector<std::size_t>& asked) {
   for (std::size_t t = 0; t < times.size(); ++t) {
     if (t > 0) {
       const double gap = times[t] - times[t - 1];
@@ -31,11 +35,28 @@ std::vector<double> StandingFed(const FieldModel& model, const Vec3& point, std:
     asked.push_back(walk.size());
     walk.push_back({times[t], point});
   }
-  const std::vector<Conditions> conditions = model.ConditionsAlong(walk);
-  const RouteDose integrated = IntegrateDose(walk, conditions, dose, DoseRule::kTrapezoid, time_scale);
-  std::vector<double> out;
-  out.reserve(times.size());
-  for (std::size_t i : asked) out.push_back(integrated.steps[i].dose.fed());
+}
+
+// FED at `times` for a person standing at each of `points` from times.front(): out[p][t].
+std::vector<std::vector<double>> StandingFed(const FieldModel& model, std::span<const Vec3> points,
+                                             std::span<const double> times, const DoseOptions& dose,
+                                             double time_scale) {
+  std::vector<TimedPoint> walks;
+  std::vector<std::size_t> starts, asked;
+  for (const Vec3& p : points) {
+    starts.push_back(walks.size());
+    StandingWalk(p, times, walks, asked);
+  }
+  starts.push_back(walks.size());
+  const std::vector<Conditions> conditions = model.ConditionsAlong(walks);
+  std::vector<std::vector<double>> out(points.size());
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const std::span<const TimedPoint> walk(walks.data() + starts[p], starts[p + 1] - starts[p]);
+    const std::span<const Conditions> along(conditions.data() + starts[p], walk.size());
+    const RouteDose integrated = IntegrateDose(walk, along, dose, DoseRule::kTrapezoid, time_scale);
+    for (std::size_t t = 0; t < times.size(); ++t)
+      out[p].push_back(integrated.steps[asked[p * times.size() + t] - starts[p]].dose.fed());
+  }
   return out;
 }
 
@@ -60,27 +81,43 @@ Result<AnalysisField> ParseAnalysisField(std::string_view name, std::string_view
 Result<std::vector<std::vector<float>>> PointHistories(const FieldModel& model, std::span<const AnalysisField> fields,
                                                        std::span<const Vec3> points, std::span<const double> times,
                                                        const DoseOptions& dose) {
-  std::vector<std::vector<float>> out(fields.size(), std::vector<float>(points.size() * times.size()));
+  const std::size_t nt = times.size();
+  std::vector<std::vector<float>> out(fields.size(), std::vector<float>(points.size() * nt));
   std::vector<Field> plain;
   for (const AnalysisField& f : fields)
     if (!f.fed()) plain.push_back(*f.field);
+  const bool with_fed = plain.size() < fields.size();
   const double time_scale = ScalingOf(model.experiment().info).time;
-  for (std::size_t p = 0; p < points.size(); ++p) {
-    if (p > 0 && !Checkpoint()) return Cancelled();
-    std::vector<double> fed;
-    if (std::any_of(fields.begin(), fields.end(), [](const AnalysisField& f) { return f.fed(); }))
-      fed = StandingFed(model, points[p], times, dose, time_scale);
+  // A standing dose has its sub-steps too: a block holds as many points as its pairs allow.
+  const std::size_t per_point =
+      with_fed ? std::max(nt, static_cast<std::size_t>(times.back() - times.front()) + nt) : nt;
+  const std::size_t block = std::max<std::size_t>(1, kPairsPerBlock / std::max<std::size_t>(1, per_point));
+  for (std::size_t p0 = 0; p0 < points.size(); p0 += block) {
+    if (p0 > 0 && !Checkpoint()) return Cancelled();
+    const std::span<const Vec3> these = points.subspan(p0, std::min(block, points.size() - p0));
     PointValues values;
     if (!plain.empty()) {
-      const std::vector<Vec3> here(times.size(), points[p]);
-      auto at = model.AtEach(times, plain, here);
+      std::vector<double> at_times;
+      std::vector<Vec3> at_points;
+      for (const Vec3& p : these) {
+        at_times.insert(at_times.end(), times.begin(), times.end());
+        at_points.insert(at_points.end(), nt, p);
+      }
+      auto at = model.AtEach(at_times, plain, at_points);
       if (!at.ok()) return at.status();
       values = std::move(*at);
     }
+    std::vector<std::vector<double>> fed;
+    if (with_fed) fed = StandingFed(model, these, times, dose, time_scale);
     for (std::size_t f = 0, next_plain = 0; f < fields.size(); ++f) {
-      const std::vector<double>& from = fields[f].fed() ? fed : values[next_plain++];
-      std::transform(from.begin(), from.end(), out[f].begin() + static_cast<std::ptrdiff_t>(p * times.size()),
-                     [](double v) { return static_cast<float>(v); });
+      float* to = out[f].data() + p0 * nt;
+      if (fields[f].fed()) {
+        for (std::size_t p = 0; p < these.size(); ++p)
+          for (std::size_t t = 0; t < nt; ++t) to[p * nt + t] = static_cast<float>(fed[p][t]);
+      } else {
+        const std::vector<double>& from = values[next_plain++];
+        for (std::size_t i = 0; i < from.size(); ++i) to[i] = static_cast<float>(from[i]);
+      }
     }
   }
   return out;

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "ts/core/analysis.h"
@@ -45,7 +46,9 @@ Result<CurveComparison> CompareCurves(std::span<const double> times_s, std::span
   out.baseline_b = pb.baseline, out.peak_b = pb.peak, out.peak_b_time_s = pb.time_s;
   const double da = std::abs(out.peak_a - out.baseline_a);
   const double db = std::abs(out.peak_b - out.baseline_b);
-  if (da > 0) out.relative_difference = (db - da) / da;
+  constexpr double kNumericalZero = 1e-6;
+  if (da > kNumericalZero * std::max({1.0, std::abs(out.baseline_a), std::abs(out.peak_a)}))
+    out.relative_difference = (db - da) / da;
   return out;
 }
 
@@ -53,15 +56,18 @@ ComparisonSummary Summarize(std::span<const CurveComparison> comparisons) {
   ComparisonSummary s;
   s.comparisons = static_cast<int>(comparisons.size());
   int with_relative = 0;
+  double largest_rise = 0;
+  for (const CurveComparison& c : comparisons) largest_rise = std::max(largest_rise, std::abs(c.peak_a - c.baseline_a));
   for (const CurveComparison& c : comparisons) {
     s.mean_time_shift_s += c.peak_b_time_s - c.peak_a_time_s;
     s.mean_rms_difference += c.rms_difference;
-    if (!c.relative_difference) continue;
+    if (!c.relative_difference || std::abs(c.peak_a - c.baseline_a) < kSummaryRiseFraction * largest_rise) continue;
     ++with_relative;
     s.mean_relative_difference += *c.relative_difference;
     s.rms_relative_difference += *c.relative_difference * *c.relative_difference;
   }
   if (s.comparisons > 0) s.mean_time_shift_s /= s.comparisons, s.mean_rms_difference /= s.comparisons;
+  s.with_rise = with_relative;
   if (with_relative > 0) {
     s.mean_relative_difference /= with_relative;
     s.rms_relative_difference = std::sqrt(s.rms_relative_difference / with_relative);

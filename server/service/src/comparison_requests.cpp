@@ -21,9 +21,6 @@ namespace v1 = ::tunnelsight::v1;
 
 v1::Envelope Refuse(const Status& status) { return proto::MakeErrorReply(0, status); }
 
-// CompareRequest.times with points, default: every 10 s of A's record after its ignition.
-constexpr double kDefaultCompareStepS = 10.0;
-
 core::Vec3 ClampInto(const core::Tunnel& t, const core::Vec3& p) {
   return {std::clamp(p.x, 0.0, t.length_m), std::clamp(p.y, -t.width_m / 2, t.width_m / 2),
           std::clamp(p.z, 0.0, t.height_m)};
@@ -47,6 +44,46 @@ std::optional<core::Field> FieldOfQuantity(core::Quantity q) {
     default:
       return std::nullopt;
   }
+}
+
+// One field at one point over a list of times, evaluated with many others (EvaluateAll).
+struct Evaluation {
+  core::Field field;
+  core::Vec3 point;
+  const std::vector<double>* times;
+  std::vector<double>* values;  // filled, one per time
+};
+
+// Every evaluation, one AtEach per field and block of about a million pairs: a model prepares each
+// data knot once per call, so one call per place (an FDS lattice's 3,808 devices) took minutes.
+Status EvaluateAll(const core::FieldModel& model, std::vector<Evaluation>& all) {
+  constexpr std::size_t kPairsPerCall = std::size_t{1} << 20;
+  std::stable_sort(all.begin(), all.end(), [](const Evaluation& x, const Evaluation& y) { return x.field < y.field; });
+  for (std::size_t begin = 0; begin < all.size();) {
+    std::size_t end = begin, pairs = 0;
+    while (end < all.size() && all[end].field == all[begin].field &&
+           (end == begin || pairs + all[end].times->size() <= kPairsPerCall))
+      pairs += all[end++].times->size();
+    std::vector<double> times;
+    std::vector<core::Vec3> points;
+    times.reserve(pairs);
+    points.reserve(pairs);
+    for (std::size_t e = begin; e < end; ++e) {
+      times.insert(times.end(), all[e].times->begin(), all[e].times->end());
+      points.insert(points.end(), all[e].times->size(), all[e].point);
+    }
+    const core::Field fields[] = {all[begin].field};
+    auto values = model.AtEach(times, fields, points);
+    if (!values.ok()) return values.status();
+    for (std::size_t e = begin, at = 0; e < end; ++e) {
+      const std::size_t n = all[e].times->size();
+      all[e].values->assign((*values)[0].begin() + static_cast<std::ptrdiff_t>(at),
+                            (*values)[0].begin() + static_cast<std::ptrdiff_t>(at + n));
+      at += n;
+    }
+    begin = end;
+  }
+  return Status::Ok();
 }
 
 // One comparison to make: a place of A, its quantity, and A's curve on A's since-ignition times.
@@ -119,29 +156,29 @@ Result<std::vector<Place>> PointPlaces(const v1::CompareRequest& request, const 
   const core::Experiment& a = model_a.experiment();
   auto points = AnalysisPoints(request.points(), a.info.tunnel, "points");
   if (!points.ok()) return points.status();
-  v1::TimeSpan span = request.times();  // since ignition; default every 10 s of A's record after it
-  if (!span.has_from_s()) span.set_from_s(0);
-  if (!span.has_to_s()) span.set_to_s(std::max(0.0, core::RecordSpan(a).max - ignition_a));
-  if (span.every_s() == 0) span.set_every_s(kDefaultCompareStepS);
-  auto since = SpanTimes(span, a, kMaxAnalysisTimes);
-  if (!since.ok()) return since.status();
-  if (points->size() * quantities.size() * since->size() > kMaxAnalysisValues)
-    return TooMany(points->size() * quantities.size() * since->size(), kMaxAnalysisValues,
+  // The span is on time since ignition; SpanTimes works in experiment time, so it moves by A's
+  // ignition: every_s 0 (the default) is then A's own sample times after its ignition, the times at
+  // which A is exact, as B's peak is taken on B's own.
+  v1::TimeSpan span = request.times();
+  span.set_from_s(ignition_a + (span.has_from_s() ? span.from_s() : 0.0));
+  if (span.has_to_s()) span.set_to_s(ignition_a + span.to_s());
+  auto times_a = SpanTimes(span, a, kMaxAnalysisTimes);
+  if (!times_a.ok()) return times_a.status();
+  if (points->size() * quantities.size() * times_a->size() > kMaxAnalysisValues)
+    return TooMany(points->size() * quantities.size() * times_a->size(), kMaxAnalysisValues,
                    "values (points x quantities x times)", "times.every_s");
-  std::vector<double> times_a;
-  for (double s : *since) times_a.push_back(ignition_a + s);
+  std::vector<double> since;
+  for (double t : *times_a) since.push_back(t - ignition_a);
   std::vector<Place> out;
-  for (std::size_t i = 0; i < points->size(); ++i) {
-    const std::vector<core::Vec3> here(times_a.size(), (*points)[i]);
-    for (core::Quantity q : quantities) {
-      const core::Field fields[] = {*FieldOfQuantity(q)};
-      auto values = model_a.AtEach(times_a, fields, here);
-      if (!values.ok()) return FromCoreError(values.status(), "points");
-      Place p{"P" + std::to_string(i + 1), q, fields[0], (*points)[i], *since, {}};
-      for (double v : (*values)[0]) p.values_a.push_back(static_cast<float>(v));
-      out.push_back(std::move(p));
-    }
-  }
+  for (std::size_t i = 0; i < points->size(); ++i)
+    for (core::Quantity q : quantities)
+      out.push_back({"P" + std::to_string(i + 1), q, *FieldOfQuantity(q), (*points)[i], since, {}});
+  std::vector<std::vector<double>> values(out.size());
+  std::vector<Evaluation> all;
+  for (std::size_t k = 0; k < out.size(); ++k) all.push_back({out[k].field, out[k].position_a, &*times_a, &values[k]});
+  TS_RETURN_IF_ERROR(EvaluateAll(model_a, all).WithField("points"));
+  for (std::size_t k = 0; k < out.size(); ++k)
+    for (double v : values[k]) out[k].values_a.push_back(static_cast<float>(v));
   return out;
 }
 
@@ -172,43 +209,47 @@ v1::Envelope AnswerCompare(const v1::CompareRequest& request, const ModelLookup&
   v1::CompareReply* out = reply.mutable_compare_reply();
   std::vector<core::Quantity> order;
   std::map<core::Quantity, std::vector<core::CurveComparison>> by_quantity;
-  for (const Place& place : *places) {
-    const core::Vec3 at_b = ClampInto(b.info.tunnel, map.PositionInB(place.position_a));
-    // B where its record reaches; beyond it, no value (never B's last sample held).
-    std::vector<double> times_b;
-    std::vector<std::size_t> index;
+  // B at each place: on A's times where B's record reaches (beyond it no value: B's last sample is
+  // never held), and on B's own sample times in the span, for B's peak (one between A's samples is
+  // not missed). All evaluated together (EvaluateAll).
+  struct AtB {
+    core::Vec3 point;
+    std::vector<double> times, own_times, own_since, values, own_values;
+    std::vector<std::size_t> index;  // of each of `times` in the place's since-ignition times
+  };
+  std::vector<AtB> at(places->size());
+  std::vector<Evaluation> all;
+  for (std::size_t k = 0; k < places->size(); ++k) {
+    const Place& place = (*places)[k];
+    AtB& b_here = at[k];
+    b_here.point = ClampInto(b.info.tunnel, map.PositionInB(place.position_a));
     for (std::size_t t = 0; t < place.since_ignition_s.size(); ++t) {
       const double tb = map.TimeInB(place.since_ignition_s[t]);
       if (tb < record_b.min || tb > record_b.max) continue;
-      times_b.push_back(tb);
-      index.push_back(t);
+      b_here.times.push_back(tb);
+      b_here.index.push_back(t);
     }
+    if (b_here.times.empty()) continue;
+    const double from = std::max(record_b.min, map.TimeInB(place.since_ignition_s.front()));
+    const double to = std::min(record_b.max, map.TimeInB(place.since_ignition_s.back()));
+    for (double tb : keyframes_b) {
+      if (tb < from || tb > to) continue;
+      b_here.own_times.push_back(tb);
+      b_here.own_since.push_back(map.SinceIgnitionInA(tb));
+    }
+    all.push_back({place.field, b_here.point, &b_here.times, &b_here.values});
+    all.push_back({place.field, b_here.point, &b_here.own_times, &b_here.own_values});
+  }
+  if (Status st = EvaluateAll(model_b, all); !st.ok()) return Refuse(FromCoreError(st, "experiment_b"));
+  for (std::size_t k = 0; k < places->size(); ++k) {
+    const Place& place = (*places)[k];
+    const AtB& b_here = at[k];
+    const core::Vec3& at_b = b_here.point;
     std::vector<float> values_b(place.since_ignition_s.size(), std::numeric_limits<float>::quiet_NaN());
-    if (!times_b.empty()) {
-      const core::Field fields[] = {place.field};
-      const std::vector<core::Vec3> here(times_b.size(), at_b);
-      auto values = model_b.AtEach(times_b, fields, here);
-      if (!values.ok()) return Refuse(FromCoreError(values.status(), "experiment_b"));
-      for (std::size_t k = 0; k < index.size(); ++k) values_b[index[k]] = static_cast<float>((*values)[0][k]);
-    }
-    // B's peak on B's own sample times in the span compared (on A's clock), not only at A's: a
-    // peak between A's samples is not missed.
-    std::vector<double> own_times_b, own_since;
-    std::vector<float> own_b;
-    if (!times_b.empty()) {
-      const double from = std::max(record_b.min, map.TimeInB(place.since_ignition_s.front()));
-      const double to = std::min(record_b.max, map.TimeInB(place.since_ignition_s.back()));
-      for (double tb : keyframes_b) {
-        if (tb < from || tb > to) continue;
-        own_times_b.push_back(tb);
-        own_since.push_back(map.SinceIgnitionInA(tb));
-      }
-      const core::Field fields[] = {place.field};
-      const std::vector<core::Vec3> here(own_times_b.size(), at_b);
-      auto values = model_b.AtEach(own_times_b, fields, here);
-      if (!values.ok()) return Refuse(FromCoreError(values.status(), "experiment_b"));
-      for (double v : (*values)[0]) own_b.push_back(static_cast<float>(v));
-    }
+    for (std::size_t j = 0; j < b_here.index.size(); ++j)
+      values_b[b_here.index[j]] = static_cast<float>(b_here.values[j]);
+    std::vector<float> own_b(b_here.own_values.begin(), b_here.own_values.end());
+    const std::vector<double>& own_since = b_here.own_since;
     auto c = core::CompareCurves(place.since_ignition_s, place.values_a, values_b, place.field == core::Field::kO2,
                                  own_since, own_b);
     if (!c.ok()) continue;  // no time where both have a value: nothing to compare at this place
@@ -248,6 +289,7 @@ v1::Envelope AnswerCompare(const v1::CompareRequest& request, const ModelLookup&
     summary->set_quantity(std::string(core::QuantityName(q)));
     summary->set_unit(std::string(core::FieldUnit(*FieldOfQuantity(q))));
     summary->set_comparisons(s.comparisons);
+    summary->set_with_rise(s.with_rise);
     summary->set_mean_relative_difference(s.mean_relative_difference);
     summary->set_rms_relative_difference(s.rms_relative_difference);
     summary->set_mean_time_shift_s(s.mean_time_shift_s);

@@ -124,6 +124,25 @@ TEST(SummarizeTest, TheBiasAndScatterAreOverThePeaks) {
   EXPECT_NEAR(s.mean_time_shift_s, 5.0, 1e-12);
 }
 
+TEST(SummarizeTest, PlacesTheFireHardlyReachedAreLeftOutOfThePeaksStatistics) {
+  CurveComparison reached, grazed;
+  reached.peak_a = 300, reached.relative_difference = 0.1;
+  grazed.peak_a = 1e-3, grazed.relative_difference = 1e4;  // a rise of 0.001 against 300
+  const CurveComparison both[] = {reached, grazed};
+  const ComparisonSummary s = Summarize(both);
+  EXPECT_EQ(s.comparisons, 2);
+  EXPECT_EQ(s.with_rise, 1);
+  EXPECT_NEAR(s.mean_relative_difference, 0.1, 1e-12);
+}
+
+TEST(CompareCurvesTest, ARiseAtNumericalZeroHasNoRelativeDifference) {
+  std::vector<float> a(101, 0.0f), b = Pulse(1, 50, 0);
+  a[40] = 1e-30f;
+  auto c = CompareCurves(Seconds(), a, b, false);
+  ASSERT_TRUE(c.ok());
+  EXPECT_FALSE(c->relative_difference.has_value());
+}
+
 TEST(MappingBetweenTest, FroudeScalesAModelToFullScale) {
   Experiment model, full;
   model.info.scale = "model";

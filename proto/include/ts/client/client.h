@@ -304,6 +304,7 @@ struct CompareSummary {
   std::string quantity, unit;
   int comparisons = 0;
   double mean_relative_difference = 0, rms_relative_difference = 0, mean_time_shift_s = 0, mean_rms_difference = 0;
+  int with_rise = 0;  // comparisons in the relative-difference statistics (a rise of 5 % of the largest or more)
 };
 struct CompareResult {
   std::vector<Comparison> comparisons;

@@ -100,7 +100,9 @@ struct CurveComparison {
   double baseline_a = 0, baseline_b = 0;  // the first finite samples
   double peak_a = 0, peak_b = 0;          // farthest from the baseline in the quantity's direction
   double peak_a_time_s = 0, peak_b_time_s = 0;
-  std::optional<double> relative_difference;  // (dB - dA) / dA, d = |peak - baseline|; none when dA = 0
+  // (dB - dA) / dA, d = |peak - baseline|; none when A does not rise (dA at most 1e-6 of
+  // max(1, |baseline|, |peak|) in the unit: a numerical zero).
+  std::optional<double> relative_difference;
   double rms_difference = 0;                  // of B - A over the samples where both are finite
   int samples = 0;
 };
@@ -112,10 +114,16 @@ Result<CurveComparison> CompareCurves(std::span<const double> times_s, std::span
                                       std::span<const float> b, bool falls, std::span<const double> b_own_times_s = {},
                                       std::span<const float> b_own = {});
 
+// The peaks' statistics leave out the places the fire hardly reached: a relative difference of a
+// rise of 1e-4 ppm is noise, and one such place swamps the mean. Counted are the places whose rise
+// in A is at least this fraction of the largest rise of the quantity in A.
+inline constexpr double kSummaryRiseFraction = 0.05;
+
 struct ComparisonSummary {
   int comparisons = 0;
-  double mean_relative_difference = 0, rms_relative_difference = 0;  // over those with one
-  double mean_time_shift_s = 0, mean_rms_difference = 0;
+  int with_rise = 0;  // in the relative-difference statistics (kSummaryRiseFraction)
+  double mean_relative_difference = 0, rms_relative_difference = 0;  // over those with_rise
+  double mean_time_shift_s = 0, mean_rms_difference = 0;             // over all
 };
 ComparisonSummary Summarize(std::span<const CurveComparison> comparisons);
 
