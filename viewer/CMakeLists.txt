@@ -42,7 +42,7 @@ target_link_libraries(ts_viewer_analysis PUBLIC ts_viewer_logic ts_viewer_lib ts
                                          PRIVATE PkgConfig::IMGUI fmt::fmt ts_warnings)
 
 add_executable(tunnelsight-viewer main.cpp gl_context.cpp offscreen.cpp hud.cpp effects_panel.cpp window_app.cpp
-                                  window_input.cpp window_viewpoints.cpp
+                                  window_input.cpp window_viewpoints.cpp imgui_window.cpp
                                   wall_app.cpp viewpoint_panel.cpp panel_place.cpp panels.cpp
                                   offscreen_panels.cpp
                                   compare_app.cpp compare_window.cpp compare_offscreen.cpp compare_hud.cpp

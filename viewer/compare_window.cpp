@@ -23,6 +23,7 @@
 #include "effects_panel.h"
 #include "gl_context.h"
 #include "hud.h"
+#include "imgui_window.h"
 #include "panel_layout.h"
 #include "panels.h"
 #include "section_spec.h"
@@ -36,39 +37,6 @@ namespace ts::viewer {
 namespace {
 
 constexpr float kMouseLook = 0.003f;  // rad per pixel of drag, as the single view
-
-float ContentScale(GLFWwindow* window) {
-  float x = 1, y = 1;
-  glfwGetWindowContentScale(window, &x, &y);
-  const float s = std::max(x, y);
-  return s > 0 ? s : 1.0f;
-}
-
-// Dear ImGui on the window, as the single view sets it up (window_app.cpp).
-class ImGuiGuard {
- public:
-  ImGuiGuard(GLFWwindow* window, float ui_scale) {
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGui::GetIO().IniFilename = nullptr;
-    ImGui::StyleColorsDark();
-    if (ui_scale != 1.0f) {
-      ImFontConfig font;
-      font.SizePixels = 13.0f * ui_scale;
-      ImGui::GetIO().Fonts->AddFontDefault(&font);
-      ImGui::GetStyle().ScaleAllSizes(ui_scale);
-    }
-    ImGui_ImplGlfw_InitForOpenGL(window, true);
-    ImGui_ImplOpenGL3_Init("#version 330 core");
-  }
-  ~ImGuiGuard() {
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();
-  }
-  ImGuiGuard(const ImGuiGuard&) = delete;
-  ImGuiGuard& operator=(const ImGuiGuard&) = delete;
-};
 
 // A key's press, once (held keys repeat nothing).
 class KeyPress {
@@ -337,22 +305,11 @@ Status RunCompareWindow(Session& a, CompareSession& b, const ViewerOptions& opti
   return Status::Ok();
 }
 
-namespace {
-
-void OnWallKey(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mods*/) {
-  if (key == GLFW_KEY_ESCAPE && action == GLFW_PRESS) glfwSetWindowShouldClose(window, GLFW_TRUE);
-}
-
-}  // namespace
-
 Status RunCompareWall(Session& a, CompareSession& b, const ViewerOptions& options) {
-  auto context = CreateFullscreenContext("tunnelsight wall " + std::to_string(options.tile.x) + "," +
-                                         std::to_string(options.tile.y) + " (compare)");
+  auto context = CreateWallContext("tunnelsight wall " + std::to_string(options.tile.x) + "," +
+                                   std::to_string(options.tile.y) + " (compare)");
   if (!context.ok()) return context.status();
   GLFWwindow* window = (*context)->window();
-  glfwSwapInterval(1);
-  glfwSetKeyCallback(window, OnWallKey);
-  glfwSetInputMode(window, GLFW_CURSOR, GLFW_CURSOR_HIDDEN);
   auto renderer = render::gl::CreateGlRenderer();
   if (!renderer.ok()) return renderer.status();
   auto frames = SplitFrames::Create(**renderer, a.scene, b.scene);

@@ -51,29 +51,28 @@ std::string TickText(double value) {
 Result<DifferencePlane> ToDifferencePlane(const client::DifferenceResult& r, char axis) {
   if (axis != 'x' && axis != 'y' && axis != 'z')
     return Status::InvalidArgument(fmt::format("axis '{}' is not x, y or z", axis));
-  const int n[3] = {r.nx, r.ny, r.nz};
+  const client::Grid& g = r.grid;
+  const int n[3] = {g.nx, g.ny, g.nz};
   const int a = axis - 'x';
   const int u = a == 0 ? 1 : 0, v = a == 2 ? 1 : 2;
   if (n[a] != 1)
     return Status::InvalidArgument(fmt::format("the difference grid has {} points along its plane's axis", n[a]));
-  if (n[u] < 1 || n[v] < 1 ||
-      r.difference.size() <
-          static_cast<std::size_t>(r.nx) * static_cast<std::size_t>(r.ny) * static_cast<std::size_t>(r.nz)) {
+  if (n[u] < 1 || n[v] < 1 || r.difference.size() < g.size()) {
     return Status::InvalidArgument("the difference grid has fewer values than points");
   }
   DifferencePlane plane;
   plane.nu = n[u], plane.nv = n[v];
   plane.u_axis = static_cast<char>('x' + u), plane.v_axis = static_cast<char>('x' + v);
-  plane.u0_m = r.origin_m[static_cast<std::size_t>(u)], plane.du_m = r.spacing_m[static_cast<std::size_t>(u)];
-  plane.v0_m = r.origin_m[static_cast<std::size_t>(v)], plane.dv_m = r.spacing_m[static_cast<std::size_t>(v)];
+  plane.u0_m = g.origin_m[static_cast<std::size_t>(u)], plane.du_m = g.spacing_m[static_cast<std::size_t>(u)];
+  plane.v0_m = g.origin_m[static_cast<std::size_t>(v)], plane.dv_m = g.spacing_m[static_cast<std::size_t>(v)];
   plane.values.resize(static_cast<std::size_t>(plane.nu) * static_cast<std::size_t>(plane.nv));
   for (int iv = 0; iv < plane.nv; ++iv) {
     for (int iu = 0; iu < plane.nu; ++iu) {
       int idx[3] = {0, 0, 0};
       idx[u] = iu, idx[v] = iv;
       const std::size_t at =
-          (static_cast<std::size_t>(idx[0]) * static_cast<std::size_t>(r.ny) + static_cast<std::size_t>(idx[1])) *
-              static_cast<std::size_t>(r.nz) +
+          (static_cast<std::size_t>(idx[0]) * static_cast<std::size_t>(g.ny) + static_cast<std::size_t>(idx[1])) *
+              static_cast<std::size_t>(g.nz) +
           static_cast<std::size_t>(idx[2]);
       plane.values[static_cast<std::size_t>(iv) * static_cast<std::size_t>(plane.nu) + static_cast<std::size_t>(iu)] =
           r.difference[at];

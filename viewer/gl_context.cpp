@@ -94,6 +94,18 @@ Result<std::unique_ptr<GlContext>> CreateFullscreenContext(const std::string& ti
   return CreateGlfwContext(0, 0, title, /*visible=*/true, /*fullscreen=*/true);
 }
 
+Result<std::unique_ptr<GlContext>> CreateWallContext(const std::string& title) {
+  auto context = CreateFullscreenContext(title);
+  if (!context.ok()) return context.status();
+  GLFWwindow* window = (*context)->window();
+  glfwSwapInterval(1);
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int /*scancode*/, int action, int /*mods*/) {
+    if (key == GLFW_KEY_ESCAPE && action == GLFW_PRESS) glfwSetWindowShouldClose(w, GLFW_TRUE);
+  });
+  glfwSetInputMode(window, GLFW_CURSOR, GLFW_CURSOR_HIDDEN);
+  return context;
+}
+
 Result<std::unique_ptr<GlContext>> CreateHeadlessContext() {
   auto get_platform_display =
       reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));

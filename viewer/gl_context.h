@@ -30,6 +30,8 @@ Result<std::unique_ptr<GlContext>> CreateWindowContext(int width, int height, co
 // A window over the whole primary monitor (its current mode) with an OpenGL 3.3 core context: a
 // wall tile. kUnavailable as CreateWindowContext, or when there is no monitor.
 Result<std::unique_ptr<GlContext>> CreateFullscreenContext(const std::string& title);
+// A wall tile's window: fullscreen, vsynced, the cursor hidden, and Esc closes it.
+Result<std::unique_ptr<GlContext>> CreateWallContext(const std::string& title);
 
 // A context without any window or display, for rendering into framebuffer objects only.
 Result<std::unique_ptr<GlContext>> CreateHeadlessContext();

@@ -10,22 +10,11 @@
 #include "ts/render/scene.h"
 
 namespace ts::viewer {
-namespace {
-
-void OnWallKey(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mods*/) {
-  if (key == GLFW_KEY_ESCAPE && action == GLFW_PRESS) glfwSetWindowShouldClose(window, GLFW_TRUE);
-}
-
-}  // namespace
-
 Status RunWall(Session& session, const ViewerOptions& options) {
-  auto context = CreateFullscreenContext("tunnelsight wall " + std::to_string(options.tile.x) + "," +
-                                         std::to_string(options.tile.y));
+  auto context =
+      CreateWallContext("tunnelsight wall " + std::to_string(options.tile.x) + "," + std::to_string(options.tile.y));
   if (!context.ok()) return context.status();
   GLFWwindow* window = (*context)->window();
-  glfwSwapInterval(1);
-  glfwSetKeyCallback(window, OnWallKey);
-  glfwSetInputMode(window, GLFW_CURSOR, GLFW_CURSOR_HIDDEN);
   auto renderer = render::gl::CreateGlRenderer();
   if (!renderer.ok()) return renderer.status();
   auto scene = render::Scene::Create(**renderer, session.scene);

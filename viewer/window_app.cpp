@@ -18,6 +18,7 @@
 #include "gl_context.h"
 #include "history_panel.h"
 #include "hud.h"
+#include "imgui_window.h"
 #include "panels.h"
 #include "playback.h"
 #include "queries.h"
@@ -43,41 +44,6 @@ namespace {
 constexpr float kMouseLook = 0.003f;   // rad per pixel of drag
 constexpr double kDoseEvery = 2.0;     // s of wall time between dose requests
 constexpr const char* kDefaultRecording = "var/record.mp4";
-
-// The window's content scale (1 on an ordinary screen, 2 on a high-density one), the larger axis.
-float ContentScale(GLFWwindow* window) {
-  float x = 1, y = 1;
-  glfwGetWindowContentScale(window, &x, &y);
-  const float s = std::max(x, y);
-  return s > 0 ? s : 1.0f;
-}
-
-class ImGuiGuard {
- public:
-  // `ui_scale`: the content scale; the font is rasterised at that size (sharp, not stretched) and
-  // the style's paddings and sizes are scaled with it.
-  ImGuiGuard(GLFWwindow* window, float ui_scale) {
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to wherever the viewer runs
-    ImGui::StyleColorsDark();
-    if (ui_scale != 1.0f) {
-      ImFontConfig font;
-      font.SizePixels = 13.0f * ui_scale;
-      ImGui::GetIO().Fonts->AddFontDefault(&font);
-      ImGui::GetStyle().ScaleAllSizes(ui_scale);
-    }
-    ImGui_ImplGlfw_InitForOpenGL(window, true);  // chains the viewer's own callbacks
-    ImGui_ImplOpenGL3_Init("#version 330 core");
-  }
-  ~ImGuiGuard() {
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();
-  }
-  ImGuiGuard(const ImGuiGuard&) = delete;
-  ImGuiGuard& operator=(const ImGuiGuard&) = delete;
-};
 
 // The cross-section on the screen: as asked, in which uncertainty view, and the extra fields the
 // stream carries for it.

@@ -576,11 +576,7 @@ DifferenceResult FromProto(const v1::DifferenceReply& r) {
   DifferenceResult out;
   out.field = r.field();
   out.unit = r.unit();
-  out.origin_m = FromProto(r.grid().origin_m());
-  out.spacing_m = FromProto(r.grid().spacing_m());
-  out.nx = r.grid().nx();
-  out.ny = r.grid().ny();
-  out.nz = r.grid().nz();
+  out.grid = FromProto(r.grid());
   out.time_a_s = r.time_a_s();
   out.time_b_s = r.time_b_s();
   out.a.assign(r.a().begin(), r.a().end());

@@ -203,9 +203,9 @@ TEST(DifferenceScaleTest, LabelsTemperatureInDegrees) {
 
 TEST(DifferenceScaleTest, PlaneOfAnXSectionRunsAcrossAndUp) {
   client::DifferenceResult r;
-  r.nx = 1, r.ny = 3, r.nz = 2;
-  r.origin_m = {600, -4, 0};
-  r.spacing_m = {0, 4, 6};
+  r.grid.nx = 1, r.grid.ny = 3, r.grid.nz = 2;
+  r.grid.origin_m = {600, -4, 0};
+  r.grid.spacing_m = {0, 4, 6};
   for (int j = 0; j < 3; ++j) {
     for (int k = 0; k < 2; ++k) r.difference.push_back(static_cast<float>(10 * j + k));
   }

@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "ts/client/grid.h"
 #include "ts/client/tls_options.h"
 #include "ts/status.h"
 
@@ -324,8 +325,7 @@ struct DifferenceRequest {
 };
 struct DifferenceResult {
   std::string field, unit;
-  std::array<double, 3> origin_m{}, spacing_m{};
-  int nx = 0, ny = 0, nz = 0;  // 1 along the plane's axis; index (i*ny + j)*nz + k
+  Grid grid;  // in A's coordinates, 1 point along the plane's axis
   double time_a_s = 0, time_b_s = 0;
   std::vector<float> a, b, difference;
   double max_abs_difference = 0;

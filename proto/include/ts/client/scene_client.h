@@ -32,6 +32,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ts/client/grid.h"
 #include "ts/client/tls_options.h"
 #include "ts/proto/vocabulary.h"
 #include "ts/status.h"
@@ -58,13 +59,6 @@ struct SceneSpec {
   Encoding encoding = Encoding::kFloat32;
   std::string method;           // "" = "trend" (the default)
   bool nearest_sensor = false;  // also the field "nearest_sensor_m"
-};
-
-// Point (i, j, k) is at origin + (i, j, k) * spacing; values index (i * ny + j) * nz + k.
-struct Grid {
-  std::array<double, 3> origin_m{}, spacing_m{};
-  int nx = 0, ny = 0, nz = 0;
-  std::size_t size() const { return static_cast<std::size_t>(nx) * ny * nz; }
 };
 
 // A playback clock (PlaybackState): the experiment time at server time T is
