@@ -123,6 +123,10 @@ const std::string& ExperimentOf(const v1::Envelope& envelope) {
       return envelope.compare_request().experiment_a();
     case v1::Envelope::kDifferenceRequest:
       return envelope.difference_request().experiment_a();
+    case v1::Envelope::kAppendRowsRequest:
+      return envelope.append_rows_request().experiment();
+    case v1::Envelope::kCloseLiveRequest:
+      return envelope.close_live_request().experiment();
     case v1::Envelope::kDeleteRequest:
       return envelope.delete_request().experiment();
     case v1::Envelope::kOpenSceneRequest:

@@ -19,6 +19,7 @@ double PlaybackTimeAt(const PlaybackTerms& clock, double now_s) {
 }
 
 double PlaybackState::TimeAt(double now_s) const {
+  if (live) return end_s;
   return PlaybackTimeAt({playing, speed, loop, time_s, server_time_s, start_s, end_s}, now_s);
 }
 

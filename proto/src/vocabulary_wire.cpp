@@ -86,11 +86,13 @@ v1::PlaybackState ToProto(const PlaybackState& s) {
   out.set_start_s(s.start_s);
   out.set_end_s(s.end_s);
   out.set_version(s.version);
+  out.set_live(s.live);
   return out;
 }
 
 PlaybackState FromProto(const v1::PlaybackState& p) {
-  return {p.playing(), p.speed(), p.loop(), p.time_s(), p.server_time_s(), p.start_s(), p.end_s(), p.version()};
+  return {p.playing(), p.speed(), p.loop(),    p.time_s(), p.server_time_s(),
+          p.start_s(), p.end_s(), p.version(), p.live()};
 }
 
 }  // namespace ts::proto

@@ -1,5 +1,5 @@
 # ts::service: request -> reply. Frame builder, metadata, queries, experiment and field-model caches,
-# permissions, uploads and the writes (import through ts::import, delete).
+# permissions, uploads and the writes (import through ts::import, delete), live experiments.
 # Synchronous, no sockets; protobuf appears only in service.cpp, writes.cpp and the convert*.cpp files.
 add_library(ts_service
   src/service.cpp
@@ -15,6 +15,8 @@ add_library(ts_service
   src/upload_limits.cpp
   src/upload_store.cpp
   src/writes.cpp
+  src/live_book.cpp
+  src/live_requests.cpp
 )
 add_library(ts::service ALIAS ts_service)
 target_include_directories(ts_service PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -99,6 +99,11 @@ struct Server::Impl {
     if (streams) streams->ExperimentChanged(name);
   }
 
+  // A live experiment grew or closed: its scenes follow (the stream server only posts work here).
+  void LivePublished(const std::string& name, const service::LivePublication& publication) {
+    if (streams) streams->LivePublished(name, publication);
+  }
+
   // Runs `context` until it has no more work. No exception may end a thread silently: it is logged
   // and the thread keeps serving.
   void Run(asio::io_context& context, const char* thread) {
@@ -158,6 +163,10 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
   service_options.connections = [registry = impl->registry] { return registry->size(); };
   // Told after an import or delete changed an experiment, on a worker, while the server runs.
   service_options.experiment_changed = [raw = impl.get()](const std::string& name) { raw->ExperimentChanged(name); };
+  service_options.live_published = [raw = impl.get()](const std::string& name,
+                                                      const service::LivePublication& publication) {
+    raw->LivePublished(name, publication);
+  };
   impl->service = std::make_unique<service::Service>(*impl->store, std::move(service_options));
   const auto threads_per_pool = static_cast<std::size_t>(WorkerCount(config.worker_threads));
   work::SchedulerOptions scheduler;

@@ -8,6 +8,7 @@ add_library(ts_store
   src/row_digest.cpp
   src/stream_import.cpp
   src/read_experiment.cpp
+  src/live_rows.cpp
   src/side_files.cpp
   src/sqlite_experiment_store.cpp
 )

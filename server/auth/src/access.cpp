@@ -15,6 +15,8 @@ std::string_view Verb(Action action) {
       return "replacing an experiment";
     case Action::kDelete:
       return "deleting";
+    case Action::kRecordLive:
+      return "recording a live experiment";
   }
   return "this request";
 }
@@ -43,6 +45,7 @@ Role NeededRole(Action action) {
     case Action::kUpload:
     case Action::kImport:
     case Action::kDelete:
+    case Action::kRecordLive:
       return Role::kWrite;
     case Action::kReplace:
       return Role::kAdmin;

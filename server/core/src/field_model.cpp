@@ -124,7 +124,13 @@ Result<FieldModel> FieldModel::Create(const Experiment& experiment, const FieldM
 
 FieldModel::FieldModel(const Experiment& e, FieldModelOptions o, DerivationParams d)
     : experiment_(&e), options_(o), derivation_(d), cache_(std::make_shared<InterpolationCache>()) {
-  for (const auto& s : e.sensors) knots_s_.insert(knots_s_.end(), s.series.times_s.begin(), s.series.times_s.end());
+  // Sensors logged together share their times: each distinct run of equal columns is merged once.
+  const std::vector<double>* last = nullptr;
+  for (const auto& s : e.sensors) {
+    if (last != nullptr && *last == s.series.times_s) continue;
+    last = &s.series.times_s;
+    knots_s_.insert(knots_s_.end(), s.series.times_s.begin(), s.series.times_s.end());
+  }
   std::sort(knots_s_.begin(), knots_s_.end());
   knots_s_.erase(std::unique(knots_s_.begin(), knots_s_.end()), knots_s_.end());
   calibration_ = std::make_shared<const Calibration>(internal::CalibrateExperiment(

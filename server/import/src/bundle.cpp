@@ -118,6 +118,20 @@ Result<core::Experiment> ReadBundle(const fs::path& dir) {
   return experiment;
 }
 
+Result<core::Experiment> ReadBundleHeader(const fs::path& dir, const std::vector<std::string>& signals,
+                                          const fs::path& signals_source) {
+  core::Experiment experiment;
+  Result<core::ExperimentInfo> info = ReadExperimentToml(dir / kTomlFile);
+  if (!info.ok()) return info.status();
+  experiment.info = std::move(info).value();
+  Result<std::vector<SensorRow>> rows = ReadSensorsCsv(dir / kSensorsFile, experiment.info.tunnel);
+  if (!rows.ok()) return rows.status();
+  for (const SensorRow& row : *rows) experiment.sensors.push_back(row.sensor);
+  TS_RETURN_IF_ERROR(CheckSignalNames(signals_source, signals));
+  for (const std::string& name : signals) experiment.signals.push_back({name, {}});
+  return experiment;
+}
+
 Status WriteBundle(const core::Experiment& experiment, const fs::path& dir) {
   TS_RETURN_IF_ERROR(CheckWritable(experiment));
   std::error_code ec;

@@ -45,6 +45,7 @@ v1::ExperimentEntry ToProto(const store::ExperimentSummary& s) {
   e.set_end_time_s(s.end_time_s);
   e.set_imported_at_unix_s(s.imported_at_unix_s);
   e.set_ignition_s(s.ignition_s);
+  e.set_live(s.live);
   return e;
 }
 

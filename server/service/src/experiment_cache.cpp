@@ -49,6 +49,14 @@ void ExperimentCache::Erase(std::string_view name) {
   if (auto it = entries_.find(name); it != entries_.end()) entries_.erase(it);
 }
 
+void ExperimentCache::Put(std::string_view name, Entry entry) {
+  std::promise<Result<Entry>> ready;
+  ready.set_value(std::move(entry));
+  ts::MutexLock lock(mu_);
+  // Load number 0 is no load's: a load in flight that fails erases only its own slot (numbered from 1).
+  entries_.insert_or_assign(std::string(name), Slot{0, ready.get_future().share()});
+}
+
 std::size_t ExperimentCache::size() const {
   ts::MutexLock lock(mu_);
   return entries_.size();

@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "live_book.h"
+#include "live_requests.h"
 #include "ts/proto/envelope.h"
 #include "ts/service/analysis_requests.h"
 #include "ts/service/convert.h"
@@ -42,14 +44,26 @@ const char* const ServiceOptions::kDefaultServerVersion = "tunnelsight-server/" 
 
 Service::Service(store::ExperimentStore& store, ServiceOptions options)
     : store_(store), options_(std::move(options)), cache_(store) {
+  live_ = std::make_unique<LiveBook>(store_, cache_, models_, options_.live_publish_interval, options_.live_published);
+  // An import that replaces a live experiment, or a delete of one, ends its recording.
+  auto changed = [this](const std::string& name) {
+    live_->Forget(name);
+    if (options_.experiment_changed) options_.experiment_changed(name);
+  };
   writes_ = std::make_unique<Writes>(
       store_, cache_, models_,
-      WriteOptions{options_.upload_parent, options_.upload_limits, options_.upload_clock, options_.experiment_changed});
+      WriteOptions{options_.upload_parent, options_.upload_limits, options_.upload_clock, std::move(changed)});
 }
 
 Service::~Service() = default;
 
 UploadStore* Service::uploads() { return writes_->uploads(); }
+
+Result<bool> Service::IsLive(std::string_view name) const {
+  auto live = store_.Live(name);
+  if (!live.ok()) return live.status();
+  return live->live;
+}
 
 v1::Envelope Service::Handle(const v1::Envelope& request, const RequestContext& context) {
   ++requests_;
@@ -94,12 +108,7 @@ v1::Envelope Service::Dispatch(const v1::Envelope& request, const RequestContext
     case v1::Envelope::kGetMetadataRequest: {
       auto entry = experiment(request.get_metadata_request().experiment());
       if (!entry.ok()) return Error(entry.status());
-      const auto& found = entry.value();
-      // The calibration comes with the model of the default method (built here if no query has yet).
-      auto model = models_.Get(found, core::kDefaultInterpolationMethod);
-      if (!model.ok()) return proto::MakeErrorReply(0, model.status(), "experiment");  // its [derivation] table
-      *reply.mutable_get_metadata_reply() = ToMetadataReply(*found, &(*model)->model.calibration());
-      return reply;
+      return MetadataReply(entry.value());
     }
     case v1::Envelope::kGetFrameRequest: {
       const v1::GetFrameRequest& frame_request = request.get_frame_request();
@@ -126,7 +135,17 @@ v1::Envelope Service::Dispatch(const v1::Envelope& request, const RequestContext
     case v1::Envelope::kSensorSeriesRequest: {
       auto entry = experiment(proto::ExperimentOf(request));
       if (!entry.ok()) return Error(entry.status());
-      return Query(request, entry.value());
+      v1::Envelope answer = Query(request, entry.value());
+      auto live = store_.Live(entry.value()->info.name);
+      if (live.ok() && live->live) {
+        // The answer is on the data so far: it says up to which time.
+        const v1::DataExtent extent = ExtentOf(*entry.value());
+        if (answer.has_probe_reply()) *answer.mutable_probe_reply()->mutable_data() = extent;
+        if (answer.has_visibility_reply()) *answer.mutable_visibility_reply()->mutable_data() = extent;
+        if (answer.has_dose_reply()) *answer.mutable_dose_reply()->mutable_data() = extent;
+        if (answer.has_sweep_reply()) *answer.mutable_sweep_reply()->mutable_data() = extent;
+      }
+      return answer;
     }
     case v1::Envelope::kHistoryRequest:
       return AnswerHistory(request.history_request(), Models());
@@ -146,6 +165,12 @@ v1::Envelope Service::Dispatch(const v1::Envelope& request, const RequestContext
       return writes_->Import(request.import_request(), context);
     case v1::Envelope::kDeleteRequest:
       return writes_->Delete(request.delete_request());
+    case v1::Envelope::kCreateLiveRequest:
+      return AnswerCreateLive(request.create_live_request(), store_, options_.upload_parent);
+    case v1::Envelope::kAppendRowsRequest:
+      return AnswerAppendRows(request.append_rows_request(), *live_);
+    case v1::Envelope::kCloseLiveRequest:
+      return AnswerCloseLive(request.close_live_request(), *live_);
     case v1::Envelope::kHello:
       return proto::MakeErrorReply(0, Status::InvalidArgument("hello is only valid as a connection's first message"),
                                    "hello");
@@ -208,6 +233,28 @@ ModelLookup Service::Models() {
     if (!model.ok()) return model.status().WithField(field);  // its [derivation] table
     return *model;
   };
+}
+
+v1::Envelope Service::MetadataReply(const ExperimentCache::Entry& found) {
+  // The calibration comes with the model of the default method (built here if no query has yet).
+  auto model = models_.Get(found, core::kDefaultInterpolationMethod);
+  if (!model.ok()) return proto::MakeErrorReply(0, model.status(), "experiment");  // its [derivation] table
+  v1::Envelope reply;
+  *reply.mutable_get_metadata_reply() = ToMetadataReply(*found, &(*model)->model.calibration());
+  auto live = store_.Live(found->info.name);
+  if (!live.ok()) return proto::MakeErrorReply(0, live.status(), "experiment");
+  if (live->live) {
+    // What the store has acknowledged (a feeder resumes from it), which the copy may trail briefly.
+    auto* out = reply.mutable_get_metadata_reply()->mutable_live();
+    out->set_live(true);
+    out->set_late_window_s(live->late_window_s);
+    out->set_readings_until_s(live->readings.until_s);
+    out->set_readings_rows(live->readings.rows);
+    out->set_signals_until_s(live->signals.until_s);
+    out->set_signals_rows(live->signals.rows);
+    for (const core::Signal& s : found->signals) out->add_signals(s.name);
+  }
+  return reply;
 }
 
 v1::Envelope Service::StatusReply() {

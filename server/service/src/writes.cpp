@@ -37,6 +37,10 @@ auth::Action ActionOf(const v1::Envelope& request) {
       return request.import_request().replace() ? auth::Action::kReplace : auth::Action::kImport;
     case v1::Envelope::kDeleteRequest:
       return auth::Action::kDelete;
+    case v1::Envelope::kCreateLiveRequest:
+    case v1::Envelope::kAppendRowsRequest:
+    case v1::Envelope::kCloseLiveRequest:
+      return auth::Action::kRecordLive;
     default:
       return auth::Action::kRead;
   }

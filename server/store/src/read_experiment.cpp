@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "live_rows.h"
 #include "series_blob.h"
 
 namespace ts::store {
@@ -181,7 +182,8 @@ Status ReadSignals(sqlite::Connection& db, std::int64_t id, const std::map<std::
 Result<std::vector<ExperimentSummary>> ReadSummaries(sqlite::Connection& db) {
   auto stmt = db.Prepare(
       "SELECT e.name, e.title, e.scale, (SELECT COUNT(*) FROM sensors s WHERE s.experiment_id = e.id), "
-      "e.start_time_s, e.end_time_s, e.imported_at, COALESCE(e.fire_ignition_s, e.start_time_s) FROM experiments e "
+      "e.start_time_s, e.end_time_s, e.imported_at, COALESCE(e.fire_ignition_s, e.start_time_s), e.live "
+      "FROM experiments e "
       "ORDER BY e.name",
       "listing experiments");
   if (!stmt.ok()) return stmt.status();
@@ -196,6 +198,7 @@ Result<std::vector<ExperimentSummary>> ReadSummaries(sqlite::Connection& db) {
     s.end_time_s = stmt->Double(5);
     s.imported_at_unix_s = stmt->Int(6);
     s.ignition_s = stmt->Double(7);
+    s.live = stmt->Int(8) != 0;
     out.push_back(std::move(s));
     return Status::Ok();
   }));
@@ -212,6 +215,9 @@ Result<core::Experiment> ReadExperiment(sqlite::Connection& db, std::string_view
   if (!timebases.ok()) return timebases.status();
   TS_RETURN_IF_ERROR(ReadSensors(db, id, *timebases, experiment.sensors, context));
   TS_RETURN_IF_ERROR(ReadSignals(db, id, *timebases, experiment.signals, context));
+  auto live = ReadLiveRecord(db, name);
+  if (!live.ok()) return live.status();
+  if (live->status.live) TS_RETURN_IF_ERROR(FillFromLiveRows(db, id, experiment, context));
   return experiment;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <system_error>
 
+#include "live_rows.h"
 #include "migrate.h"
 #include "read_experiment.h"
 #include "stream_import.h"
@@ -231,6 +232,94 @@ Status SqliteExperimentStore::Delete(std::string_view name) {
   // next import; the reserve needs room on the file system).
   if (st.ok()) (void)EnsureReserve(file_, reserve_bytes_);
   return st;
+}
+
+Status SqliteExperimentStore::CreateLive(const core::Experiment& experiment, double late_window_s) {
+  TS_RETURN_IF_ERROR(CheckImportable(experiment));
+  for (const core::Sensor& s : experiment.sensors) {
+    if (!s.series.times_s.empty())
+      return Status::InvalidArgument("a live experiment starts without readings: sensor '" + s.id + "' has samples");
+  }
+  for (const core::Signal& s : experiment.signals) {
+    if (!s.series.times_s.empty())
+      return Status::InvalidArgument("a live experiment starts without readings: signal '" + s.name + "' has samples");
+  }
+  const std::string context = "creating live experiment '" + experiment.info.name + "'";
+  ts::MutexLock lock(mutex_);
+  auto tx = Transaction::Begin(db_, Transaction::Mode::kWrite, context);
+  if (!tx.ok()) return tx.status();
+  TS_RETURN_IF_ERROR(InsertExperiment(db_, experiment, UnixNow()));
+  auto record = ReadLiveRecord(db_, experiment.info.name);
+  if (!record.ok()) return record.status();
+  TS_RETURN_IF_ERROR(MarkLive(db_, record->id, true, late_window_s, context));
+  return tx->Commit();
+}
+
+Result<LiveAppended> SqliteExperimentStore::AppendLive(std::string_view name, const LiveRows& rows) {
+  const std::string context = "appending to experiment '" + std::string(name) + "'";
+  ts::MutexLock lock(mutex_);
+  // An acknowledged append must survive a power cut too, not only a killed process: FULL syncs the
+  // WAL at each commit (NORMAL, kept for imports, may lose the last commits on power loss).
+  TS_RETURN_IF_ERROR(db_.Exec("PRAGMA synchronous = FULL", context + ": setting synchronous"));
+  Result<LiveAppended> out = [&]() -> Result<LiveAppended> {
+    auto tx = Transaction::Begin(db_, Transaction::Mode::kWrite, context);
+    if (!tx.ok()) return tx.status();
+    auto record = ReadLiveRecord(db_, name);
+    if (!record.ok()) return record.status();
+    auto appended = AppendRows(db_, name, *record, rows);
+    if (!appended.ok()) return appended.status();
+    TS_RETURN_IF_ERROR(tx->Commit());
+    return appended;
+  }();
+  TS_RETURN_IF_ERROR(db_.Exec("PRAGMA synchronous = NORMAL", context + ": setting synchronous"));
+  return out;
+}
+
+Result<LiveStatus> SqliteExperimentStore::Live(std::string_view name) const {
+  ts::MutexLock lock(mutex_);
+  auto tx = Transaction::Begin(db_, Transaction::Mode::kRead, "reading experiment '" + std::string(name) + "'");
+  if (!tx.ok()) return tx.status();
+  auto record = ReadLiveRecord(db_, name);
+  if (!record.ok()) return record.status();
+  TS_RETURN_IF_ERROR(tx->Commit());
+  return record->status;
+}
+
+Result<ImportedExperiment> SqliteExperimentStore::CloseLive(std::string_view name) {
+  const std::string context = "closing live experiment '" + std::string(name) + "'";
+  ts::MutexLock lock(mutex_);
+  auto tx = Transaction::Begin(db_, Transaction::Mode::kWrite, context);
+  if (!tx.ok()) return tx.status();
+  auto record = ReadLiveRecord(db_, name);
+  if (!record.ok()) return record.status();
+  if (!record->status.live)
+    return Status::InvalidArgument("experiment '" + std::string(name) + "' is not live: it was imported or closed");
+  auto experiment = ReadExperiment(db_, name);
+  if (!experiment.ok()) return experiment.status();
+  // Stored again as an import of the same rows would store it: the old row and everything it owns
+  // go (the live rows by cascade), and the new one is written whole, in this one transaction.
+  auto imported_at = db_.Prepare("SELECT imported_at FROM experiments WHERE id = ?1", context);
+  if (!imported_at.ok()) return imported_at.status();
+  TS_RETURN_IF_ERROR(imported_at->BindInt(1, record->id));
+  auto row = imported_at->Step();
+  if (!row.ok()) return row.status();
+  const std::int64_t created = imported_at->Int(0);
+  imported_at->Reset();
+  TS_RETURN_IF_ERROR(DeleteLiveRows(db_, record->id, context));
+  auto remove = db_.Prepare("DELETE FROM experiments WHERE id = ?1", context + " (removing the live record)");
+  if (!remove.ok()) return remove.status();
+  TS_RETURN_IF_ERROR(remove->BindInt(1, record->id));
+  TS_RETURN_IF_ERROR(remove->Run());
+  TS_RETURN_IF_ERROR(InsertExperiment(db_, *experiment, created));
+  TS_RETURN_IF_ERROR(tx->Commit());
+  ImportedExperiment out;
+  out.name = experiment->info.name;
+  out.sensor_count = experiment->sensors.size();
+  for (const core::Sensor& s : experiment->sensors) out.sample_count += s.series.times_s.size();
+  const core::Range span = core::RecordSpan(*experiment);
+  out.start_time_s = span.min;
+  out.end_time_s = span.max;
+  return out;
 }
 
 Status SqliteExperimentStore::DeleteOnce(std::string_view name) {

@@ -40,6 +40,10 @@ class SqliteExperimentStore final : public ExperimentStore {
   Result<std::vector<ExperimentSummary>> List() const override;
   Result<core::Experiment> Load(std::string_view name) const override;
   Status Delete(std::string_view name) override;
+  Status CreateLive(const core::Experiment& experiment, double late_window_s) override;
+  Result<LiveAppended> AppendLive(std::string_view name, const LiveRows& rows) override;
+  Result<LiveStatus> Live(std::string_view name) const override;
+  Result<ImportedExperiment> CloseLive(std::string_view name) override;
   int schema_version() const override { return schema_version_; }
 
  private:

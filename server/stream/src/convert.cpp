@@ -82,6 +82,8 @@ Result<PlaybackAction> ActionOf(const v1::PlaybackRequest& r) {
       return PlaybackAction{Kind::kLoop, r.loop() ? 1.0 : 0.0};
     case v1::PlaybackRequest::kRealTime:
       return PlaybackAction{Kind::kRealTime, r.real_time() ? 1.0 : 0.0};
+    case v1::PlaybackRequest::kGoLive:
+      return PlaybackAction{Kind::kGoLive, r.go_live() ? 1.0 : 0.0};
     case v1::PlaybackRequest::ACTION_NOT_SET:
       break;
   }

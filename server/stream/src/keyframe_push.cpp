@@ -111,14 +111,15 @@ void StreamConnection::PushKeyframe(Scene& scene, Scene::Pending pending, const 
   }
   const std::uint32_t scene_id = scene.id;
   const std::uint64_t spec_version = scene.spec_version;
+  const double time_s = scene.times[index];
   channel_->PushParts(
       SceneKey(scene_id), std::move(bytes).value(), records,
       pending.prompt ? net::PushLane::kPrompt : net::PushLane::kBulk,
       [weak = weak_from_this(), scene_id, issue, index] {
         if (auto self = weak.lock()) self->OnStarted(scene_id, issue, index);
       },
-      [weak = weak_from_this(), scene_id, issue, index, spec_version](net::PushOutcome outcome) {
-        if (auto self = weak.lock()) self->OnPushed(scene_id, issue, index, spec_version, outcome);
+      [weak = weak_from_this(), scene_id, issue, index, time_s, spec_version](net::PushOutcome outcome) {
+        if (auto self = weak.lock()) self->OnPushed(scene_id, issue, index, time_s, spec_version, outcome);
       });
 }
 
@@ -166,7 +167,7 @@ void StreamConnection::OnStarted(std::uint32_t scene_id, std::uint64_t issue, st
   Evaluate(s);
 }
 
-void StreamConnection::OnPushed(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index,
+void StreamConnection::OnPushed(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index, double time_s,
                                 std::uint64_t spec_version, net::PushOutcome outcome) {
   if (outcome == net::PushOutcome::kWritten) ++shared_->keyframes_sent;
   if (outcome == net::PushOutcome::kDropped) return;  // the connection is closing: nothing more goes out
@@ -174,7 +175,10 @@ void StreamConnection::OnPushed(std::uint32_t scene_id, std::uint64_t issue, std
   auto it = scenes_.find(scene_id);
   if (closed_ || it == scenes_.end()) return;
   Scene& s = it->second;
-  if (outcome == net::PushOutcome::kWritten && s.spec_version == spec_version) s.sent.Insert(index);
+  // A live record whose times were spliced since (a late row) has another time at `index` now: the
+  // keyframe sent is not the one the client wants there.
+  const bool same_time = index < s.times.size() && s.times[index] == time_s;
+  if (outcome == net::PushOutcome::kWritten && s.spec_version == spec_version && same_time) s.sent.Insert(index);
   if (s.pending && s.pending->issue == issue) s.pending.reset();
   std::erase_if(s.writing, [&](const Scene::Written& w) { return w.issue == issue; });
   // One still pending is followed by its own start or completion, which evaluates then (with the

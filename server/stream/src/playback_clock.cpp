@@ -27,6 +27,33 @@ void PlaybackClock::Rebase(double now) {
   state_.server_time_s = now;
 }
 
+void PlaybackClock::LeaveLive(double now) {
+  if (!state_.live) return;
+  state_.live = false;
+  state_.playing = false;
+  state_.time_s = state_.end_s;
+  state_.server_time_s = now;
+}
+
+void PlaybackClock::GoLive(bool record_live, double now) {
+  Settle(now);
+  Rebase(now);
+  state_.playing = false;
+  state_.time_s = state_.end_s;
+  state_.live = record_live;
+  ++state_.version;
+}
+
+void PlaybackClock::Extend(double start_s, double end_s, bool record_live, double now) {
+  Settle(now);
+  Rebase(now);
+  state_.start_s = start_s;
+  state_.end_s = std::max(start_s, end_s);
+  if (!record_live) state_.live = false;
+  state_.time_s = state_.live ? state_.end_s : std::clamp(state_.time_s, state_.start_s, state_.end_s);
+  ++state_.version;
+}
+
 bool PlaybackClock::Settle(double now) {
   if (!state_.playing || state_.loop) return false;
   const double raw = state_.time_s + state_.speed * (now - state_.server_time_s);
@@ -40,6 +67,8 @@ bool PlaybackClock::Settle(double now) {
 }
 
 void PlaybackClock::Play(bool play, double now) {
+  if (play && state_.live) return;  // riding the edge is playing already
+  LeaveLive(now);
   Settle(now);
   Rebase(now);
   if (play && !state_.loop) {
@@ -56,6 +85,7 @@ Result<bool> PlaybackClock::SetSpeed(double speed, double now) {
     return Status::InvalidArgument(
         "speed must be between 0.1 and 16 in magnitude (negative rewinds), not " + std::to_string(speed), "speed");
   }
+  LeaveLive(now);
   Settle(now);
   Rebase(now);
   state_.speed = speed;
@@ -65,6 +95,7 @@ Result<bool> PlaybackClock::SetSpeed(double speed, double now) {
 
 Result<bool> PlaybackClock::Seek(double time_s, double now) {
   if (!std::isfinite(time_s)) return Status::InvalidArgument("seek_s must be a finite time", "seek_s");
+  LeaveLive(now);
   Settle(now);
   state_.time_s = std::clamp(time_s, state_.start_s, state_.end_s);
   state_.server_time_s = now;
@@ -73,6 +104,7 @@ Result<bool> PlaybackClock::Seek(double time_s, double now) {
 }
 
 void PlaybackClock::Step(int n, std::span<const double> times, double now) {
+  LeaveLive(now);
   Settle(now);
   Rebase(now);
   state_.playing = false;
@@ -95,6 +127,7 @@ void PlaybackClock::Step(int n, std::span<const double> times, double now) {
 }
 
 void PlaybackClock::SetLoop(bool loop, double now) {
+  LeaveLive(now);
   Settle(now);
   Rebase(now);
   state_.loop = loop;
@@ -102,6 +135,7 @@ void PlaybackClock::SetLoop(bool loop, double now) {
 }
 
 void PlaybackClock::RealTime(double now) {
+  LeaveLive(now);
   Settle(now);
   Rebase(now);
   state_.speed = 1;

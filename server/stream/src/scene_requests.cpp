@@ -1,6 +1,8 @@
 // StreamConnection: the scene requests (open, update, close, playback).
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 
 #include "stream_connection.h"
 #include "stream_connection_parts.h"
@@ -47,6 +49,7 @@ v1::Envelope StreamConnection::OpenScene(const v1::OpenSceneRequest& request, Af
 
   const core::Range span = core::RecordSpan(**experiment);
   std::vector<double> times = service::KeyframeTimes(**experiment);
+  auto live = shared_->service.IsLive(spec.experiment());
 
   ts::MutexLock lock(mu_);
   if (closed_) return Error(Status::Unavailable("the connection is closing"), "");
@@ -76,6 +79,7 @@ v1::Envelope StreamConnection::OpenScene(const v1::OpenSceneRequest& request, Af
   scene.plan = std::move(plan);
   scene.model = std::move(model).value();
   scene.times = std::move(times);
+  scene.live = live.ok() && *live;
   scene.sent.Reset(scene.times.size());
   scene.lookahead_s = lookahead;
   Scene& s = scenes_.emplace(scene.id, std::move(scene)).first->second;
@@ -133,6 +137,66 @@ v1::Envelope StreamConnection::UpdateScene(const v1::UpdateSceneRequest& request
   return reply;
 }
 
+void StreamConnection::OnLive(const LiveUpdate& update) {
+  // The models of the new copy, one per method in use, built (or found) outside the lock.
+  std::set<core::InterpolationMethod> methods;
+  {
+    ts::MutexLock lock(mu_);
+    if (closed_) return;
+    for (const auto& [id, scene] : scenes_) {
+      if (scene.plan.experiment == update.experiment && scene.live_sequence < update.sequence)
+        methods.insert(scene.plan.method);
+    }
+  }
+  if (methods.empty()) return;
+  std::map<core::InterpolationMethod, service::FieldModelCache::Entry> models;
+  for (core::InterpolationMethod m : methods) {
+    auto model = shared_->models.Get(update.copy, m);
+    if (model.ok()) models.emplace(m, std::move(model).value());
+  }
+  ts::MutexLock lock(mu_);
+  if (closed_) return;
+  const double now = shared_->now();
+  for (auto& [id, scene] : scenes_) {
+    if (scene.plan.experiment != update.experiment || scene.live_sequence >= update.sequence) continue;
+    auto model = models.find(scene.plan.method);
+    if (model == models.end()) continue;  // its method changed meanwhile: the next publication moves it
+    scene.live_sequence = update.sequence;
+    const auto first =
+        static_cast<std::uint32_t>(std::mismatch(scene.times.begin(), scene.times.end(),
+                                                 update.keyframe_times_s.begin(), update.keyframe_times_s.end())
+                                       .first -
+                                   scene.times.begin());
+    const bool same =
+        first == scene.times.size() && first == update.keyframe_times_s.size() && scene.live == update.live;
+    scene.model = model->second;
+    if (same) continue;  // a copy with the times the scene has (one it opened on): nothing to tell
+    scene.times = update.keyframe_times_s;
+    scene.live = update.live;
+    scene.sent.Regrow(scene.times.size(), first);
+    if (scene.pending && scene.pending->index >= first) scene.pending.reset();
+    scene.own.Extend(update.start_s, update.end_s, update.live, now);
+    PushExtended(scene, first, update);
+    Evaluate(scene);
+  }
+}
+
+void StreamConnection::PushExtended(const Scene& scene, std::uint32_t first_index, const LiveUpdate& update) {
+  v1::Envelope push;
+  auto* out = push.mutable_scene_extended();
+  out->set_scene_id(scene.id);
+  out->set_first_index(first_index);
+  for (std::size_t i = first_index; i < scene.times.size(); ++i) out->add_keyframe_times_s(scene.times[i]);
+  *out->mutable_playback() = ToProto(ClockOf(scene));
+  out->mutable_data()->set_live(update.live);
+  out->mutable_data()->set_until_s(update.end_s);
+  const auto& sensors = update.copy->sensors;
+  out->mutable_data()->set_rows(sensors.empty() ? 0 : static_cast<std::int64_t>(sensors[0].series.times_s.size()));
+  out->set_received_server_time_s(update.received_server_time_s);
+  // A key of its own: an extension is never replaced by the next (each carries only what changed).
+  channel_->Push("extended:" + std::to_string(scene.id) + ":" + std::to_string(update.sequence), push, nullptr);
+}
+
 v1::Envelope StreamConnection::CloseScene(const v1::CloseSceneRequest& request) {
   ts::MutexLock lock(mu_);
   if (scenes_.erase(request.scene_id()) == 0) {
@@ -168,7 +232,7 @@ v1::Envelope StreamConnection::Playback(const v1::PlaybackRequest& request, Afte
                                          "': control the session (PlaybackRequest.session) or detach first"),
                  "scene_id");
   }
-  auto applied = Apply(s.own, action.value(), s.times, shared_->now());
+  auto applied = Apply(s.own, action.value(), s.times, s.live, shared_->now());
   if (!applied.ok()) return Error(applied.status());
   *reply.mutable_playback_reply()->mutable_playback() = ToProto(s.own.state());
   after = EvaluateLater(s.id);

@@ -35,6 +35,15 @@ void KeyframeSet::Reset(std::size_t n) {
   members_.clear();
 }
 
+void KeyframeSet::Regrow(std::size_t n, std::uint32_t keep_below) {
+  std::erase_if(members_, [&](std::uint32_t i) {
+    if (i < keep_below && i < n) return false;
+    marks_[i] = 0;
+    return true;
+  });
+  marks_.resize(n, 0);
+}
+
 void KeyframeSet::Insert(std::uint32_t i) {
   if (i >= marks_.size() || (marks_[i] & kMember)) return;
   marks_[i] |= kMember;

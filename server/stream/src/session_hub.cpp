@@ -9,7 +9,8 @@ constexpr std::size_t kMaxNameBytes = 64;
 
 }  // namespace
 
-Result<bool> Apply(PlaybackClock& clock, const PlaybackAction& action, std::span<const double> keyframes, double now) {
+Result<bool> Apply(PlaybackClock& clock, const PlaybackAction& action, std::span<const double> keyframes,
+                   bool record_live, double now) {
   switch (action.kind) {
     case PlaybackAction::Kind::kPlay:
       clock.Play(action.value != 0, now);
@@ -34,6 +35,9 @@ Result<bool> Apply(PlaybackClock& clock, const PlaybackAction& action, std::span
       } else {
         clock.Play(false, now);
       }
+      return true;
+    case PlaybackAction::Kind::kGoLive:
+      clock.GoLive(record_live && action.value != 0, now);
       return true;
   }
   return Status::InvalidArgument("the playback request carries no action", "action");
@@ -86,6 +90,7 @@ Result<SessionHub::Joined> SessionHub::Join(const std::string& name, const std::
       s.state.experiment = experiment;
       s.clock = PlaybackClock(record.start_s, record.end_s, record.start_s, now_());
       s.keyframe_times_s = record.keyframe_times_s;
+      s.live = record.live;
       it = sessions_.emplace(name, std::move(s)).first;
       lead = true;  // a creator always leads
     } else if (!experiment.empty() && experiment != it->second.state.experiment) {
@@ -155,7 +160,7 @@ Result<PlaybackState> SessionHub::Playback(const std::string& name, std::uint64_
     auto found = Find(name, member, true);
     if (!found.ok()) return found.status();
     Session& s = *found.value();
-    auto applied = Apply(s.clock, action, s.keyframe_times_s, now_());
+    auto applied = Apply(s.clock, action, s.keyframe_times_s, s.live, now_());
     if (!applied.ok()) return applied.status();
     Changed(s, notices);
     state = s.state.playback;
@@ -206,6 +211,21 @@ Result<SessionSnapshot> SessionHub::SetFollow(const std::string& name, std::uint
   Session& s = *found.value();
   s.members[member].follow = follow;
   return s.state;
+}
+
+void SessionHub::Extend(const std::string& experiment, const SessionRecord& record) {
+  Notices notices;
+  {
+    ts::MutexLock lock(mu_);
+    for (auto& [name, s] : sessions_) {
+      if (s.state.experiment != experiment) continue;
+      s.clock.Extend(record.start_s, record.end_s, record.live, now_());
+      s.keyframe_times_s = record.keyframe_times_s;
+      s.live = record.live;
+      Changed(s, notices);
+    }
+  }
+  Deliver(notices);
 }
 
 std::optional<SessionSnapshot> SessionHub::State(const std::string& name) {

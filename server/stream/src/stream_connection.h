@@ -47,6 +47,8 @@ class StreamConnection final : public net::ConnectionHandler,
   void Closed() override;
   void Abandoned() override;
   void OnSessionState(const SessionSnapshot& state) override;
+  // A live experiment grew or closed: its scenes here move to the new copy (StreamServer::LivePublished).
+  void OnLive(const LiveUpdate& update);
 
  private:
   struct Scene {
@@ -57,6 +59,8 @@ class StreamConnection final : public net::ConnectionHandler,
     std::uint64_t spec_version = 1;
     service::FieldModelCache::Entry model;  // plan.method on the experiment copy the scene opened on
     std::vector<double> times;              // its keyframe times
+    bool live = false;                      // its experiment is live: the times grow (SceneExtended)
+    std::uint64_t live_sequence = 0;        // the newest LiveUpdate applied
     double lookahead_s = 2;
     KeyframeSet sent;  // keyframes of spec_version the client holds (as far as we know); sized to times
     struct Pending {
@@ -113,8 +117,9 @@ class StreamConnection final : public net::ConnectionHandler,
 
   void OnFrame(std::uint32_t scene_id, std::uint64_t issue, Result<FrameCache::Records> records);
   void OnStarted(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index);
-  void OnPushed(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index, std::uint64_t spec_version,
-                net::PushOutcome outcome);
+  void OnPushed(std::uint32_t scene_id, std::uint64_t issue, std::uint32_t index, double time_s,
+                std::uint64_t spec_version, net::PushOutcome outcome);
+  void PushExtended(const Scene& scene, std::uint32_t first_index, const LiveUpdate& update) REQUIRES(mu_);
   void OnTick(std::uint32_t scene_id);
 
   const std::shared_ptr<StreamServer::Shared> shared_;

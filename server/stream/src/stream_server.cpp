@@ -1,7 +1,11 @@
 #include "ts/stream/stream_server.h"
 
+#include <algorithm>
+#include <chrono>
+
 #include "stream_connection.h"
 #include "stream_shared.h"
+#include "ts/service/metadata.h"
 
 namespace ts::stream {
 
@@ -12,16 +16,58 @@ StreamServer::StreamServer(service::Service& service, service::ExperimentCache& 
 
 StreamServer::~StreamServer() = default;
 
+namespace {
+
+std::shared_ptr<StreamConnection> MakeConnection(const std::shared_ptr<StreamServer::Shared>& shared,
+                                                 const net::ConnectionContext& context,
+                                                 std::shared_ptr<net::PushChannel> channel) {
+  auto connection = std::make_shared<StreamConnection>(shared, context, std::move(channel));
+  ts::MutexLock lock(shared->connections_mu);
+  std::erase_if(shared->connections, [](const std::weak_ptr<StreamConnection>& c) { return c.expired(); });
+  shared->connections.push_back(connection);
+  return connection;
+}
+
+}  // namespace
+
 std::shared_ptr<net::ConnectionHandler> StreamServer::MakeHandler(const net::ConnectionContext& context,
                                                                   std::shared_ptr<net::PushChannel> channel) {
-  return std::make_shared<StreamConnection>(shared_, context, std::move(channel));
+  return MakeConnection(shared_, context, std::move(channel));
 }
 
 net::HandlerFactory StreamServer::Factory() {
   return [shared = shared_](const net::ConnectionContext& context, std::shared_ptr<net::PushChannel> channel) {
-    return std::shared_ptr<net::ConnectionHandler>(
-        std::make_shared<StreamConnection>(shared, context, std::move(channel)));
+    return std::shared_ptr<net::ConnectionHandler>(MakeConnection(shared, context, std::move(channel)));
   };
+}
+
+void StreamServer::LivePublished(const std::string& experiment, const service::LivePublication& publication) {
+  shared_->frames.Forget(experiment);
+  if (!publication.experiment) return;
+  auto update = std::make_shared<LiveUpdate>();
+  update->experiment = experiment;
+  update->sequence = ++shared_->live_sequence;
+  update->copy = publication.experiment;
+  update->live = publication.live;
+  const double age_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - publication.acknowledged_at).count();
+  update->received_server_time_s = shared_->now() - std::max(0.0, age_s);
+  // The rest on the streaming lane, not under the service's append lock.
+  shared_->post([shared = shared_, update] {
+    update->keyframe_times_s = service::KeyframeTimes(*update->copy);
+    const core::Range span = core::RecordSpan(*update->copy);
+    update->start_s = span.min;
+    update->end_s = span.max;
+    shared->hub.Extend(update->experiment, SessionRecord{span.min, span.max, update->keyframe_times_s, update->live});
+    std::vector<std::shared_ptr<StreamConnection>> alive;
+    {
+      ts::MutexLock lock(shared->connections_mu);
+      for (const auto& weak : shared->connections) {
+        if (auto c = weak.lock()) alive.push_back(std::move(c));
+      }
+    }
+    for (const auto& c : alive) c->OnLive(*update);
+  });
 }
 
 void StreamServer::Shutdown() { shared_->ticker.Stop(); }

@@ -5,13 +5,32 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
 
+#include "ts/core/interpolation.h"
+#include "ts/mutex.h"
+#include "ts/service/live_publication.h"
 #include "ts/stream/frame_cache.h"
 #include "ts/stream/session_hub.h"
 #include "ts/stream/stream_server.h"
 #include "ts/stream/ticker.h"
 
 namespace ts::stream {
+
+class StreamConnection;
+
+// One publication of a live experiment, as every connection applies it (StreamConnection::OnLive).
+struct LiveUpdate {
+  std::string experiment;
+  std::uint64_t sequence = 0;            // grows with every publication: an older one is ignored
+  service::ExperimentCache::Entry copy;  // what the scenes move to
+  std::vector<double> keyframe_times_s;
+  double start_s = 0, end_s = 0;
+  bool live = true;
+  double received_server_time_s = 0;  // when its newest rows were acknowledged, on the server clock
+};
 
 struct StreamServer::Shared {
   Shared(service::Service& s, service::ExperimentCache& e, service::FieldModelCache& m, work::LaneFactory r,
@@ -37,6 +56,10 @@ struct StreamServer::Shared {
   SessionHub hub;
   Ticker ticker;
   std::atomic<std::size_t> scenes{0};
+  std::atomic<std::uint64_t> live_sequence{0};
+  // Every connection, for live publications (expired ones are dropped as they are met).
+  ts::Mutex connections_mu;
+  std::vector<std::weak_ptr<StreamConnection>> connections GUARDED_BY(connections_mu);
   std::atomic<std::uint64_t> keyframes_sent{0};
 };
 

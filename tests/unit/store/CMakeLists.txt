@@ -9,4 +9,5 @@ ts_add_test_binary(store_tests LABEL unit
     list_delete_test.cpp
     concurrency_test.cpp
     store_faults_test.cpp
+    live_test.cpp
   LIBS ts::store ts_test_support SQLite::SQLite3 fmt::fmt)

@@ -112,15 +112,17 @@ TEST_F(StoreFaultsTest, MigrationGivesRowsStoredBeforeChecksumsTheirChecksums) {
     ASSERT_NE(store, nullptr);
     ASSERT_TRUE(store->Import(e).ok());
   }
-  // Back to the schema of version 1, rows and all: no checksum columns, no ignition time.
+  // Back to the schema of version 1, rows and all: no checksum columns, no ignition time, no live rows.
   ExecRaw(db_file(),
           "ALTER TABLE timebases DROP COLUMN times_crc32; ALTER TABLE sensors DROP COLUMN values_crc32; "
           "ALTER TABLE signals DROP COLUMN values_crc32; ALTER TABLE experiments DROP COLUMN fire_ignition_s; "
-          "DELETE FROM schema_version WHERE version >= 2");
+          "ALTER TABLE experiments DROP COLUMN live; ALTER TABLE experiments DROP COLUMN live_late_window_s; "
+          "DROP TABLE live_rows; DELETE FROM schema_version WHERE version >= 2");
   {
     auto store = OpenStore();
     ASSERT_NE(store, nullptr);
-    EXPECT_EQ(store->schema_version(), 3);  // 002 and 003 applied again
+    EXPECT_EQ(store->schema_version(), 4);  // 002, 003 and 004 applied again
+    EXPECT_EQ(QueryText(db_file(), "SELECT COUNT(*) FROM experiments WHERE live = 0"), "1");
     EXPECT_EQ(QueryText(db_file(), "SELECT COUNT(*) FROM experiments WHERE fire_ignition_s IS NULL"), "1");
     EXPECT_EQ(QueryText(db_file(), "SELECT COUNT(*) FROM sensors WHERE values_crc32 IS NULL"), "0");
     EXPECT_EQ(QueryText(db_file(), "SELECT COUNT(*) FROM timebases WHERE times_crc32 IS NULL"), "0");

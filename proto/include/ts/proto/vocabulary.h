@@ -30,6 +30,7 @@ struct PlaybackState {
   double server_time_s = 0;  // server seconds
   double start_s = 0, end_s = 0;
   std::uint64_t version = 0;  // grows with every change; a server's clocks start at 1
+  bool live = false;          // riding the live edge: the time is end_s (PlaybackRequest.go_live)
 
   double TimeAt(double server_time_s) const;
 };

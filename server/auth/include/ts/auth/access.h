@@ -21,7 +21,7 @@
 namespace ts::auth {
 
 // What a request does, as far as permissions go.
-enum class Action { kRead, kUpload, kImport, kReplace, kDelete };
+enum class Action { kRead, kUpload, kImport, kReplace, kDelete, kRecordLive };
 
 // The least role that may do `action`.
 Role NeededRole(Action action);

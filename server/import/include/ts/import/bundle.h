@@ -7,6 +7,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "ts/core/experiment.h"
 #include "ts/status.h"
@@ -15,6 +17,13 @@ namespace ts::import {
 
 // Reads and validates the bundle in `dir`.
 Result<core::Experiment> ReadBundle(const std::filesystem::path& dir);
+
+// What a live experiment starts from (docs/cli.md, "Live experiments"): the bundle's
+// experiment.toml and sensors.csv, checked as ReadBundle checks them (readings.csv is not read),
+// and the signal names it will carry, checked as signals.csv's header would be (`signals_source`
+// names them in errors). The sensors' and signals' series are empty.
+Result<core::Experiment> ReadBundleHeader(const std::filesystem::path& dir, const std::vector<std::string>& signals,
+                                          const std::filesystem::path& signals_source);
 
 // Writes `experiment` as a bundle into `dir` (created if missing; existing bundle files are
 // replaced). Reading it back with ReadBundle gives identical series (times and float32 values).

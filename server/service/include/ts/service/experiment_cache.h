@@ -36,6 +36,10 @@ class ExperimentCache {
   // holding an Entry keep it. Call after the store has changed the experiment.
   void Erase(std::string_view name);
 
+  // Makes `entry` the experiment `name` from now on (a live experiment's newest copy): later Gets
+  // return it, and a load in flight for the name no longer lands. Callers holding an older Entry keep it.
+  void Put(std::string_view name, Entry entry);
+
   // How many experiments are loaded or loading.
   std::size_t size() const;
   // How many times the store has been asked to load an experiment (for tests and logs).

@@ -27,6 +27,13 @@ inline constexpr std::size_t kMaxFrontPoints = 4'000;
 // DifferenceRequest.nu and nv.
 inline constexpr std::size_t kMaxDifferenceSide = 1'000;
 
+// AppendRowsRequest: rows and values (rows x columns) of one batch.
+inline constexpr std::size_t kMaxAppendRows = 100'000;
+inline constexpr std::size_t kMaxAppendValues = 4'000'000;
+// CreateLiveRequest.late_window_s: the default and the most.
+inline constexpr double kDefaultLateWindowS = 60;
+inline constexpr double kMaxLateWindowS = 3600;
+
 // Start times of one sweep: the core's own limit.
 inline constexpr std::size_t kMaxSweepDepartures = core::kMaxSweepDepartures;
 

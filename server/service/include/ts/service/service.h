@@ -26,6 +26,7 @@
 #include "ts/service/analysis_requests.h"
 #include "ts/service/experiment_cache.h"
 #include "ts/service/field_model_cache.h"
+#include "ts/service/live_publication.h"
 #include "ts/service/request_context.h"
 #include "ts/service/upload_limits.h"
 #include "ts/service/upload_store.h"
@@ -53,11 +54,18 @@ struct ServiceOptions {
   // Told the name of each experiment an import or delete has changed, after the service's own
   // caches have forgotten it: for caches elsewhere (frames). Called on a worker thread.
   std::function<void(const std::string& experiment)> experiment_changed;
+  // Live experiments (proto/README.md, "Live experiments"): a grown experiment is published at most
+  // this often (0: at every append), and each publication (and the close) is told here, for the
+  // scenes. Called on a worker thread or the service's publisher thread, with the experiment's
+  // append lock held: it must not block or call the service.
+  std::chrono::milliseconds live_publish_interval{100};
+  std::function<void(const std::string& experiment, const LivePublication& publication)> live_published;
 
   static const char* const kDefaultServerVersion;  // "tunnelsight-server/<project version>"
 };
 
 class Writes;
+class LiveBook;
 
 class Service {
  public:
@@ -83,6 +91,8 @@ class Service {
   const FieldModelCache& models() const { return models_; }
   ExperimentCache& cache() { return cache_; }
   FieldModelCache& models() { return models_; }
+  // Whether the experiment `name` is live (still being recorded); kNotFound for an unknown name.
+  Result<bool> IsLive(std::string_view name) const;
   // The uploads in progress; nullptr when the upload directory cannot be made. Made on first use.
   UploadStore* uploads();
 
@@ -91,6 +101,7 @@ class Service {
   // The queries on one experiment: probe, visibility, dose, sweep and sensor_series.
   ::tunnelsight::v1::Envelope Query(const ::tunnelsight::v1::Envelope& request, const ExperimentCache::Entry& entry);
   ::tunnelsight::v1::Envelope StatusReply();
+  ::tunnelsight::v1::Envelope MetadataReply(const ExperimentCache::Entry& experiment);
   // The analyses' view of the caches: an experiment's model by name (analysis_requests.h).
   ModelLookup Models();
 
@@ -99,6 +110,7 @@ class Service {
   ExperimentCache cache_;
   FieldModelCache models_;
   std::unique_ptr<Writes> writes_;
+  std::unique_ptr<LiveBook> live_;
   const std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   std::atomic<std::uint64_t> requests_{0};
 };

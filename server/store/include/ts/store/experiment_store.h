@@ -29,6 +29,41 @@ struct ExperimentSummary {
   double end_time_s = 0;     // last sample time of any sensor
   std::int64_t imported_at_unix_s = 0;
   double ignition_s = 0;  // experiment time of ignition ([fire] ignition_s, else start_time_s)
+  bool live = false;      // still being recorded (CreateLive): end_time_s is the newest row so far
+};
+
+// The two tables of rows a live experiment grows by: its readings (a column per sensor, in the
+// experiment's sensor order) and its signals (a column per signal named at creation).
+enum class LiveTable { kReadings = 0, kSignals = 1 };
+
+// Where a live experiment stands (docs/store.md, "Live experiments").
+struct LiveStatus {
+  bool live = false;  // false: an ordinary experiment (the rest is then zero)
+  double late_window_s = 0;
+  struct Table {
+    std::int64_t rows = 0;
+    double until_s = 0;  // the newest row's time; 0 without rows
+  };
+  Table readings, signals;
+};
+
+// Rows for one table of a live experiment, each with every column of the table (row-major:
+// values[r * columns + c], NaN where missing). `source` and `first_line` name the rows in errors
+// ("readings.csv:14: column TC_1: ..."): row r is line first_line + r.
+struct LiveRows {
+  LiveTable table = LiveTable::kReadings;
+  std::vector<double> times_s;
+  std::vector<float> values;
+  std::vector<std::string> column_names;  // the table's columns, for errors
+  std::string source = "batch";
+  std::int64_t first_line = 1;
+};
+
+struct LiveAppended {
+  int appended = 0;
+  int duplicates = 0;
+  LiveStatus::Table table;         // the table after the append
+  double earliest_appended_s = 0;  // the earliest time stored by this append (when appended > 0)
 };
 
 // What ImportFrom does when an experiment of the same name is stored already.
@@ -93,6 +128,23 @@ class ExperimentStore {
   virtual Result<core::Experiment> Load(std::string_view name) const = 0;
   // kNotFound for an unknown name. Works on a full disk: the reserve is given up for it.
   virtual Status Delete(std::string_view name) = 0;
+  // Live experiments (docs/store.md, "Live experiments").
+  // Stores `experiment` (its series all empty; signals name the signal columns) marked live, with
+  // rows allowed `late_window_s` behind the newest. kAlreadyExists when the name is taken;
+  // kInvalidArgument when a series is not empty.
+  virtual Status CreateLive(const core::Experiment& experiment, double late_window_s) = 0;
+  // Appends rows in one transaction, committed (durably: synchronous FULL) before it returns; all
+  // or nothing. A row at a stored time with the same values (bit for bit, NaN equal to NaN) is
+  // dropped as a duplicate; with other values it is refused, as is a row more than the late window
+  // behind the table's newest row stored before this batch, naming source:line and the time. kNotFound for an unknown
+  // name, kInvalidArgument for an experiment that is not live or rows of the wrong width.
+  virtual Result<LiveAppended> AppendLive(std::string_view name, const LiveRows& rows) = 0;
+  // Where the experiment stands; kNotFound for an unknown name.
+  virtual Result<LiveStatus> Live(std::string_view name) const = 0;
+  // Ends a live experiment: in one transaction its rows become the series an import of the same
+  // data stores, and it is no longer live. kInvalidArgument when it is not live.
+  virtual Result<ImportedExperiment> CloseLive(std::string_view name) = 0;
+
   // The schema version after migration (the newest migration's number).
   virtual int schema_version() const = 0;
 

@@ -15,6 +15,7 @@
 //   - step n: n keyframes from the current time (from the keyframe at it, or from the gap it is in:
 //     +1 is the next keyframe after it, -1 the one before), clamped to the first and last, and pauses.
 //   - real time: speed 1 and play.
+//   - go live: the time is the end, and moves with it (Extend); any other action leaves it there.
 //
 // Pure: no clock of its own, no I/O; a plain value used by one thread at a time.
 #pragma once
@@ -54,9 +55,18 @@ class PlaybackClock {
   void Step(int n, std::span<const double> keyframe_times_s, double now);
   void SetLoop(bool loop, double now);
   void RealTime(double now);
+  // Rides the live edge (PlaybackState.live: the time is end_s, and follows Extend); on a record
+  // that is not live, seeks to the end and pauses. Every other action leaves the live edge where it
+  // is (play while live stays live).
+  void GoLive(bool record_live, double now);
+  // The record's span grew (or shrank to a closed record's): the time stays where it is, clamped,
+  // or stays the end when live; `record_live` false also ends riding the edge (paused at the end).
+  void Extend(double start_s, double end_s, bool record_live, double now);
 
  private:
   void Rebase(double now);
+  // Leaves the live edge, paused there; no version change of its own.
+  void LeaveLive(double now);
 
   PlaybackState state_;
 };

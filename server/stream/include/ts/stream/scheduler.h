@@ -32,6 +32,9 @@ class KeyframeSet {
   // An index at or past the Reset size is ignored.
   void Insert(std::uint32_t i);
   void Clear();
+  // For indexes below n from now on, keeping the members below `keep_below` (a record that grew,
+  // its times from keep_below on replaced).
+  void Regrow(std::size_t n, std::uint32_t keep_below);
   // Drops every member that is not in `keep`.
   void RetainOnly(std::span<const std::uint32_t> keep);
   std::size_t size() const { return members_.size(); }

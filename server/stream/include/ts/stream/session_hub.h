@@ -51,17 +51,20 @@ struct SessionSnapshot {
 struct SessionRecord {
   double start_s = 0, end_s = 0;
   std::vector<double> keyframe_times_s;  // sorted: for Step
+  bool live = false;                     // a live experiment: the clock may ride its edge
 };
 
 // A playback action (PlaybackRequest's oneof).
 struct PlaybackAction {
-  enum class Kind { kPlay, kSpeed, kSeek, kStep, kLoop, kRealTime };
+  enum class Kind { kPlay, kSpeed, kSeek, kStep, kLoop, kRealTime, kGoLive };
   Kind kind = Kind::kPlay;
   double value = 0;  // play/loop/real_time: 0 or 1; speed; seek_s; step (whole number)
 };
 
-// Applies `action` to `clock`; errors name the PlaybackRequest field ("speed", "seek_s").
-Result<bool> Apply(PlaybackClock& clock, const PlaybackAction& action, std::span<const double> keyframes, double now);
+// Applies `action` to `clock` (`record_live`: whether its experiment is live, for go_live); errors
+// name the PlaybackRequest field ("speed", "seek_s").
+Result<bool> Apply(PlaybackClock& clock, const PlaybackAction& action, std::span<const double> keyframes,
+                   bool record_live, double now);
 
 class SessionHub {
  public:
@@ -101,6 +104,9 @@ class SessionHub {
 
   // The state now (a clock that ran off its end reads as paused there), or nullopt.
   std::optional<SessionSnapshot> State(const std::string& name);
+  // The record of live experiment `experiment` grew (or was closed: !record.live): every session on
+  // it extends its clock and tells its members.
+  void Extend(const std::string& experiment, const SessionRecord& record);
   std::optional<Follow> FollowOf(const std::string& name, std::uint64_t member);
 
   std::size_t size() const;
@@ -116,6 +122,7 @@ class SessionHub {
     SessionSnapshot state;
     PlaybackClock clock{0, 0, 0, 0};
     std::vector<double> keyframe_times_s;
+    bool live = false;  // its experiment is live
     std::map<std::uint64_t, Member> members;
   };
   using Notices = std::vector<std::pair<std::shared_ptr<Listener>, SessionSnapshot>>;

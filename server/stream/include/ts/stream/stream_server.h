@@ -28,6 +28,7 @@
 #include "ts/net/connection.h"
 #include "ts/service/experiment_cache.h"
 #include "ts/service/field_model_cache.h"
+#include "ts/service/live_publication.h"
 #include "ts/service/service.h"
 #include "ts/stream/scene_spec.h"
 #include "ts/stream/server_clock.h"
@@ -72,6 +73,11 @@ class StreamServer {
   // Forgets the cached frames of `experiment` after an import replaced it or a delete removed it.
   // Open scenes keep the copy they were opened on.
   void ExperimentChanged(const std::string& experiment);
+
+  // A live experiment grew or closed (service::ServiceOptions::live_published): the frames of its
+  // older copies are forgotten, its sessions' clocks extended, and every scene on it moves to the new
+  // copy and is told (SceneExtended). Only posts work: safe to call under the service's locks.
+  void LivePublished(const std::string& experiment, const service::LivePublication& publication);
 
   // The counters of ServerStatusReply.
   std::size_t scenes() const;

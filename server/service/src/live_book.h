@@ -1,0 +1,79 @@
+// The live experiments a service is recording (docs/cli.md, "Live experiments"): for each, its rows so
+// far in memory (loaded from the store on first use, then kept in step with every append), and the
+// read-only copies the rest of the server reads. An append is stored first (durably, all or nothing)
+// and only then applied in memory; a copy of the grown experiment is then published to the
+// experiment cache (the field models of the name are forgotten) and `published` is told, at once when
+// the last publication is older than `publish_interval`, else by the book's publisher thread when it
+// is due, so that a fast feeder costs one copy per interval rather than one per batch.
+//
+// Internal to ts_service. Thread-safety: every method may be called from any thread; appends and the
+// close of one experiment run one at a time, different experiments in parallel. The store and
+// caches must outlive the book; the destructor joins the publisher thread.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "ts/mutex.h"
+#include "ts/service/experiment_cache.h"
+#include "ts/service/field_model_cache.h"
+#include "ts/service/live_publication.h"
+#include "ts/status.h"
+#include "ts/store/experiment_store.h"
+
+namespace ts::service {
+
+// What LiveBook::Close stored.
+struct LiveClosed {
+  store::ImportedExperiment stored;
+  std::int64_t reading_rows = 0, signal_rows = 0;
+};
+
+class LiveBook {
+ public:
+  using Published = std::function<void(const std::string& name, const LivePublication& publication)>;
+
+  LiveBook(store::ExperimentStore& store, ExperimentCache& cache, FieldModelCache& models,
+           std::chrono::milliseconds publish_interval, Published published);
+  ~LiveBook();
+  LiveBook(const LiveBook&) = delete;
+  LiveBook& operator=(const LiveBook&) = delete;
+
+  // Stores `rows` in the live experiment `name` (ExperimentStore::AppendLive), then applies them.
+  Result<store::LiveAppended> Append(const std::string& name, const store::LiveRows& rows);
+  // Closes it (ExperimentStore::CloseLive); its copies are forgotten and `published` told (live false).
+  Result<LiveClosed> Close(const std::string& name);
+  // Forgets `name` after it was deleted or replaced by an import.
+  void Forget(const std::string& name);
+
+  // The column names of a table of live experiment `name`, in stored order (sensor ids, signal names).
+  Result<std::vector<std::string>> Columns(const std::string& name, store::LiveTable table);
+
+ private:
+  struct Entry;
+  using Clock = std::chrono::steady_clock;
+
+  // The entry of `name`, its rows loaded from the store when it is new.
+  Result<std::shared_ptr<Entry>> Find(const std::string& name);
+  // Copies the entry's experiment, publishes it and tells `published_`. REQUIRES: entry.mu held.
+  void PublishLocked(const std::string& name, Entry& entry);
+  void RunPublisher();
+
+  store::ExperimentStore& store_;
+  ExperimentCache& cache_;
+  FieldModelCache& models_;
+  const std::chrono::milliseconds interval_;
+  const Published published_;
+
+  ts::Mutex mu_;
+  std::map<std::string, std::shared_ptr<Entry>> entries_ GUARDED_BY(mu_);
+  bool stopping_ GUARDED_BY(mu_) = false;
+  ts::CondVar wake_;
+  std::thread publisher_;
+};
+
+}  // namespace ts::service
