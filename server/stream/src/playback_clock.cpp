@@ -49,8 +49,9 @@ void PlaybackClock::Extend(double start_s, double end_s, bool record_live, doubl
   Rebase(now);
   state_.start_s = start_s;
   state_.end_s = std::max(start_s, end_s);
-  if (!record_live) state_.live = false;
+  // Riding the edge of a record that closes: at its last time, paused there.
   state_.time_s = state_.live ? state_.end_s : std::clamp(state_.time_s, state_.start_s, state_.end_s);
+  if (!record_live) state_.live = false;
   ++state_.version;
 }
 

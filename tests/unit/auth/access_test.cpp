@@ -38,6 +38,7 @@ TEST(AccessTest, EachActionNeedsItsRole) {
   EXPECT_EQ(NeededRole(Action::kUpload), Role::kWrite);
   EXPECT_EQ(NeededRole(Action::kImport), Role::kWrite);
   EXPECT_EQ(NeededRole(Action::kDelete), Role::kWrite);
+  EXPECT_EQ(NeededRole(Action::kRecordLive), Role::kWrite);
   EXPECT_EQ(NeededRole(Action::kReplace), Role::kAdmin);
 }
 

@@ -130,3 +130,54 @@ TEST_F(PlaybackClockTest, EveryActionGrowsTheVersion) {
 
 }  // namespace
 }  // namespace ts::stream
+
+namespace ts::stream {
+namespace {
+
+// A live record: the clock rides its end and follows it as it grows; any other action leaves it.
+TEST_F(PlaybackClockTest, GoingLiveRidesTheEndAsTheRecordGrows) {
+  clock_.GoLive(true, kT0);
+  EXPECT_TRUE(clock_.state().live);
+  EXPECT_DOUBLE_EQ(clock_.TimeAt(kT0 + 50), 100);
+  clock_.Extend(0, 130, true, kT0 + 2);
+  EXPECT_DOUBLE_EQ(clock_.TimeAt(kT0 + 2), 130);
+  EXPECT_TRUE(clock_.state().live);
+}
+
+TEST_F(PlaybackClockTest, ASeekLeavesTheLiveEdgeAndTheEndStillGrows) {
+  clock_.GoLive(true, kT0);
+  ASSERT_TRUE(clock_.Seek(40, kT0 + 1).ok());
+  EXPECT_FALSE(clock_.state().live);
+  clock_.Extend(0, 150, true, kT0 + 2);
+  EXPECT_DOUBLE_EQ(clock_.TimeAt(kT0 + 2), 40);
+  EXPECT_DOUBLE_EQ(clock_.state().end_s, 150);
+}
+
+TEST_F(PlaybackClockTest, PlayWhileLiveStaysLiveAndPauseStopsAtTheEdge) {
+  clock_.GoLive(true, kT0);
+  const auto version = clock_.state().version;
+  clock_.Play(true, kT0 + 1);
+  EXPECT_TRUE(clock_.state().live);
+  EXPECT_EQ(clock_.state().version, version);
+  clock_.Play(false, kT0 + 2);
+  EXPECT_FALSE(clock_.state().live);
+  EXPECT_DOUBLE_EQ(clock_.TimeAt(kT0 + 9), 100);
+}
+
+TEST_F(PlaybackClockTest, GoingLiveOnAClosedRecordSeeksToTheEndAndPauses) {
+  clock_.Play(true, kT0);
+  clock_.GoLive(false, kT0 + 1);
+  EXPECT_FALSE(clock_.state().live);
+  EXPECT_FALSE(clock_.state().playing);
+  EXPECT_DOUBLE_EQ(clock_.TimeAt(kT0 + 5), 100);
+}
+
+TEST_F(PlaybackClockTest, ClosingTheRecordEndsRidingItsEdgeAtItsEnd) {
+  clock_.GoLive(true, kT0);
+  clock_.Extend(0, 120, false, kT0 + 1);
+  EXPECT_FALSE(clock_.state().live);
+  EXPECT_DOUBLE_EQ(clock_.TimeAt(kT0 + 5), 120);
+}
+
+}  // namespace
+}  // namespace ts::stream

@@ -108,6 +108,19 @@ TEST(KeyframeSetTest, IndexesPastItsSizeAreNeverHeld) {
   EXPECT_EQ(held.size(), 0u);
 }
 
+TEST(KeyframeSetTest, RegrowKeepsWhatIsHeldBelowTheSpliceAndTakesNewIndexes) {
+  KeyframeSet set;
+  set.Reset(4);
+  for (std::uint32_t i : {0u, 2u, 3u}) set.Insert(i);
+  set.Regrow(6, 3);  // times from index 3 on replaced
+  EXPECT_TRUE(set.Contains(0));
+  EXPECT_TRUE(set.Contains(2));
+  EXPECT_FALSE(set.Contains(3));
+  set.Insert(5);
+  EXPECT_TRUE(set.Contains(5));
+  EXPECT_EQ(set.size(), 3u);
+}
+
 TEST(KeyframeSetTest, RetainOnlyDropsWhatFellOutOfTheWindowAndKeepsTheRest) {
   KeyframeSet held = Holding(20, {1, 5, 6, 12});
   const Indexes window{6, 7, 12, 30};  // 7 is not held, 30 is out of range

@@ -144,5 +144,27 @@ TEST_F(SessionHubTest, SessionStepMovesByItsKeyframes) {
   EXPECT_DOUBLE_EQ(state.value().time_s, 200);
 }
 
+TEST_F(SessionHubTest, ALiveRecordThatGrowsExtendsTheSessionClockAndTellsEveryMember) {
+  record_.live = true;
+  auto lead = NewMember();
+  const auto joined = Join(lead, true);
+  ASSERT_TRUE(hub_.Playback("wall", joined.member_id, {PlaybackAction::Kind::kGoLive, 1}).ok());
+  const std::size_t heard = lead->seen.size();
+  hub_.Extend("x", SessionRecord{0, 2600, {0, 100, 200, 2600}, true});
+  ASSERT_GT(lead->seen.size(), heard);
+  EXPECT_TRUE(lead->seen.back().playback.live);
+  EXPECT_DOUBLE_EQ(lead->seen.back().playback.TimeAt(now_), 2600);
+  hub_.Extend("other", SessionRecord{0, 9000, {}, true});
+  EXPECT_DOUBLE_EQ(hub_.State("wall")->playback.end_s, 2600);
+}
+
+TEST_F(SessionHubTest, GoingLiveOnARecordThatIsNotLiveSeeksToItsEnd) {
+  const auto joined = Join(NewMember(), true);
+  auto state = hub_.Playback("wall", joined.member_id, {PlaybackAction::Kind::kGoLive, 1});
+  ASSERT_TRUE(state.ok());
+  EXPECT_FALSE(state->live);
+  EXPECT_DOUBLE_EQ(state->TimeAt(now_ + 10), 2500);
+}
+
 }  // namespace
 }  // namespace ts::stream
