@@ -28,9 +28,10 @@ void ApplyRows(const store::LiveRows& rows, std::vector<double>& times, const st
 
 struct LiveBook::Entry {
   ts::Mutex mu;
-  core::Experiment experiment GUARDED_BY(mu);  // every row stored so far
-  std::vector<double> reading_times GUARDED_BY(mu), signal_times GUARDED_BY(mu);
-  bool dirty GUARDED_BY(mu) = false;  // rows applied since the last publication
+  // The newest copy handed out, and the rows stored since: a publication copies the one and applies
+  // the other, so the book holds the data once (plus a copy while one is made), not a second master.
+  ExperimentCache::Entry published GUARDED_BY(mu);
+  std::vector<store::LiveRows> pending GUARDED_BY(mu);
   bool gone GUARDED_BY(mu) = false;   // closed, deleted or replaced: no longer the book's
   Clock::time_point published_at GUARDED_BY(mu){};
   Clock::time_point acknowledged_at GUARDED_BY(mu){};
@@ -65,9 +66,7 @@ Result<std::shared_ptr<LiveBook::Entry>> LiveBook::Find(const std::string& name)
   auto entry = std::make_shared<Entry>();
   {
     ts::MutexLock hold(entry->mu);
-    entry->experiment = std::move(loaded).value();
-    for (const core::Sensor& s : entry->experiment.sensors) entry->reading_times = s.series.times_s;
-    for (const core::Signal& s : entry->experiment.signals) entry->signal_times = s.series.times_s;
+    entry->published = std::make_shared<const core::Experiment>(std::move(loaded).value());
   }
   ts::MutexLock lock(mu_);
   // Another caller may have made it meanwhile: theirs stands (appends go through it, under its lock).
@@ -85,27 +84,33 @@ Result<store::LiveAppended> LiveBook::Append(const std::string& name, const stor
   // Stored: from here on the rows are the experiment's, whatever happens to this process.
   entry.acknowledged_at = Clock::now();
   if (appended->appended == 0) return appended;
-  std::vector<core::Series*> series;
-  if (rows.table == store::LiveTable::kReadings) {
-    for (core::Sensor& s : entry.experiment.sensors) series.push_back(&s.series);
-    ApplyRows(rows, entry.reading_times, series);
-  } else {
-    for (core::Signal& s : entry.experiment.signals) series.push_back(&s.series);
-    ApplyRows(rows, entry.signal_times, series);
-  }
-  entry.dirty = true;
+  entry.pending.push_back(rows);
   if (Clock::now() - entry.published_at >= interval_) PublishLocked(name, entry);
   return appended;
 }
 
 void LiveBook::PublishLocked(const std::string& name, Entry& entry) {
   entry.mu.AssertHeld();
-  auto copy = std::make_shared<const core::Experiment>(entry.experiment);
-  cache_.Put(name, copy);
+  auto grown = std::make_shared<core::Experiment>(*entry.published);
+  std::vector<double> reading_times, signal_times;
+  if (!grown->sensors.empty()) reading_times = grown->sensors[0].series.times_s;
+  if (!grown->signals.empty()) signal_times = grown->signals[0].series.times_s;
+  for (const store::LiveRows& rows : entry.pending) {
+    std::vector<core::Series*> series;
+    if (rows.table == store::LiveTable::kReadings) {
+      for (core::Sensor& s : grown->sensors) series.push_back(&s.series);
+      ApplyRows(rows, reading_times, series);
+    } else {
+      for (core::Signal& s : grown->signals) series.push_back(&s.series);
+      ApplyRows(rows, signal_times, series);
+    }
+  }
+  entry.pending.clear();
+  entry.published = grown;
+  cache_.Put(name, entry.published);
   models_.Erase(name);
-  entry.dirty = false;
   entry.published_at = Clock::now();
-  if (published_) published_(name, LivePublication{true, copy, entry.acknowledged_at});
+  if (published_) published_(name, LivePublication{true, entry.published, entry.acknowledged_at});
 }
 
 Result<LiveClosed> LiveBook::Close(const std::string& name) {
@@ -119,7 +124,7 @@ Result<LiveClosed> LiveBook::Close(const std::string& name) {
   Entry& entry = **found;
   ts::MutexLock lock(entry.mu);
   if (entry.gone) return Status::NotFound("experiment '" + name + "' is no longer live", "experiment");
-  if (entry.dirty) PublishLocked(name, entry);
+  if (!entry.pending.empty()) PublishLocked(name, entry);
   auto closed = store_.CloseLive(name);
   if (!closed.ok()) return closed.status();
   entry.gone = true;
@@ -133,8 +138,10 @@ Result<LiveClosed> LiveBook::Close(const std::string& name) {
     auto last = cache_.Get(name);  // the closed experiment, as the store now holds it
     published_(name, LivePublication{false, last.ok() ? *last : nullptr, entry.acknowledged_at});
   }
-  return LiveClosed{std::move(closed).value(), static_cast<std::int64_t>(entry.reading_times.size()),
-                    static_cast<std::int64_t>(entry.signal_times.size())};
+  const core::Experiment& last = *entry.published;
+  return LiveClosed{std::move(closed).value(),
+                    last.sensors.empty() ? 0 : static_cast<std::int64_t>(last.sensors[0].series.times_s.size()),
+                    last.signals.empty() ? 0 : static_cast<std::int64_t>(last.signals[0].series.times_s.size())};
 }
 
 void LiveBook::Forget(const std::string& name) {
@@ -157,9 +164,9 @@ Result<std::vector<std::string>> LiveBook::Columns(const std::string& name, stor
   ts::MutexLock lock(entry.mu);
   std::vector<std::string> out;
   if (table == store::LiveTable::kReadings) {
-    for (const core::Sensor& s : entry.experiment.sensors) out.push_back(s.id);
+    for (const core::Sensor& s : entry.published->sensors) out.push_back(s.id);
   } else {
-    for (const core::Signal& s : entry.experiment.signals) out.push_back(s.name);
+    for (const core::Signal& s : entry.published->signals) out.push_back(s.name);
   }
   return out;
 }
@@ -173,7 +180,8 @@ void LiveBook::RunPublisher() {
     lock.unlock();
     for (auto& [name, entry] : entries) {
       ts::MutexLock hold(entry->mu);
-      if (!entry->gone && entry->dirty && Clock::now() - entry->published_at >= interval_) PublishLocked(name, *entry);
+      if (!entry->gone && !entry->pending.empty() && Clock::now() - entry->published_at >= interval_)
+        PublishLocked(name, *entry);
     }
     lock.lock();
   }

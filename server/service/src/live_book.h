@@ -1,10 +1,12 @@
-// The live experiments a service is recording (docs/cli.md, "Live experiments"): for each, its rows so
-// far in memory (loaded from the store on first use, then kept in step with every append), and the
-// read-only copies the rest of the server reads. An append is stored first (durably, all or nothing)
-// and only then applied in memory; a copy of the grown experiment is then published to the
-// experiment cache (the field models of the name are forgotten) and `published` is told, at once when
-// the last publication is older than `publish_interval`, else by the book's publisher thread when it
-// is due, so that a fast feeder costs one copy per interval rather than one per batch.
+// The live experiments a service is recording (docs/cli.md, "Live experiments"): for each, the
+// newest read-only copy handed to the rest of the server (loaded from the store on first use) and
+// the rows stored since. An append is stored first (durably, all or nothing) and only then queued
+// here; a publication copies the newest copy, applies the queued rows, hands the grown copy to the
+// experiment cache (the field models of the name are forgotten) and tells `published`: at once
+// when the last publication is older than `publish_interval`, else from the book's publisher thread
+// when it is due, so that a fast feeder costs one copy per interval rather than one per batch, and
+// the data is held once (twice only while a copy is being made, or while a scene still reads an
+// older copy).
 //
 // Internal to ts_service. Thread-safety: every method may be called from any thread; appends and the
 // close of one experiment run one at a time, different experiments in parallel. The store and
