@@ -10,6 +10,13 @@ It needs Debian's python3-protobuf and the module protoc generates from proto/tu
     tunnelsight_client.py --server 127.0.0.1:7420 dose EXPERIMENT --route route.csv --speed 1.2
     tunnelsight_client.py --server 127.0.0.1:7420 keyframes EXPERIMENT --count 3 --encoding quant8
 
+Live experiments (a token of role write: --token or TUNNELSIGHT_TOKEN), so that any acquisition
+system can feed one; append_rows() is the call to copy:
+
+    tunnelsight_client.py --server 127.0.0.1:7420 create-live BUNDLE_DIR [--name NAME]
+    tunnelsight_client.py --server 127.0.0.1:7420 append-rows EXPERIMENT --csv readings.csv
+    tunnelsight_client.py --server 127.0.0.1:7420 close-live EXPERIMENT
+
 Every command prints one JSON document on stdout; a server error is printed on stderr
 ("error: NOT_FOUND (experiment): no experiment named 'x'") with exit status 1.
 """
@@ -160,7 +167,7 @@ def command_list(conn, _args):
     reply = conn.call("list_experiments_request", pb.ListExperimentsRequest())
     return {"experiments": [
         {"name": e.name, "title": e.title, "scale": e.scale, "sensor_count": e.sensor_count,
-         "start_time_s": e.start_time_s, "end_time_s": e.end_time_s}
+         "start_time_s": e.start_time_s, "end_time_s": e.end_time_s, "live": e.live}
         for e in reply.list_experiments_reply.experiments]}
 
 
@@ -241,6 +248,106 @@ def command_keyframes(conn, args):
             "keyframes": frames}
 
 
+def create_live(conn, experiment_toml, sensors_csv, signals=(), late_window_s=0.0):
+    """A new live experiment from a bundle's experiment.toml and sensors.csv texts; the reply.
+
+    Both go as the files' bytes (str is sent as UTF-8).
+    """
+    def as_bytes(text):
+        return text.encode("utf-8") if isinstance(text, str) else bytes(text)
+    request = pb.CreateLiveRequest(experiment_toml=as_bytes(experiment_toml), sensors_csv=as_bytes(sensors_csv),
+                                   signals=list(signals), late_window_s=late_window_s)
+    return conn.call("create_live_request", request).create_live_reply
+
+
+def append_rows(conn, experiment, columns, times_s, rows, table="readings", source="batch", first_line=1):
+    """Appends rows to a live experiment, all or nothing; the reply (appended, duplicates, until_s, rows).
+
+    `rows` holds one list of values per time, in the order of `columns` (sensor ids, or signal names
+    with table="signals"); float("nan") is a missing sample. The server acknowledges only once the
+    rows are durable; a row it has already with the same values comes back as a duplicate, so a
+    batch whose reply was lost can simply be sent again. A refused batch (a value that is not finite,
+    a row further behind the newest than the late window) is a ServerError naming source:line and
+    the column, row r being line first_line + r, and none of its rows is stored.
+    """
+    values = []
+    for r, row in enumerate(rows):
+        if len(row) != len(columns):
+            raise ValueError(f"row {r} has {len(row)} values for {len(columns)} columns")
+        values.extend(row)
+    request = pb.AppendRowsRequest(
+        experiment=experiment,
+        table=pb.LIVE_TABLE_SIGNALS if table == "signals" else pb.LIVE_TABLE_READINGS,
+        columns=list(columns), times_s=list(times_s), values=values, source=source, first_line=first_line)
+    return conn.call("append_rows_request", request).append_rows_reply
+
+
+def close_live(conn, experiment):
+    """Ends recording: the experiment becomes an ordinary one; the reply."""
+    return conn.call("close_live_request", pb.CloseLiveRequest(experiment=experiment)).close_live_reply
+
+
+def read_table(path):
+    """A bundle-format table (time_s first, then one column per sensor or signal): columns, times and
+    rows of floats (an empty cell or NaN: missing). Python's float() is laxer than the importer
+    ("inf" passes): the server refuses what is not finite."""
+    with open(path, newline="") as f:
+        records = list(csv.reader(f))
+    header = [c.strip() for c in records[0]]
+    if header[0] != "time_s":
+        raise SystemExit(f"{path}:1: the first column must be time_s")
+    times, rows = [], []
+    for line_no, record in enumerate(records[1:], start=2):
+        if len(record) != len(header):
+            raise SystemExit(f"{path}:{line_no}: {len(record)} cells, header has {len(header)}")
+        try:
+            times.append(float(record[0]))
+            rows.append([float("nan") if c.strip() in ("", "NaN") else float(c) for c in record[1:]])
+        except ValueError as e:
+            raise SystemExit(f"{path}:{line_no}: {e}")
+    return header[1:], times, rows
+
+
+def command_create_live(conn, args):
+    with open(os.path.join(args.bundle, "experiment.toml")) as f:
+        toml = f.read()
+    if args.name:
+        toml = "\n".join(f'name = "{args.name}"' if line.startswith("name") and "=" in line else line
+                         for line in toml.split("\n"))
+    with open(os.path.join(args.bundle, "sensors.csv")) as f:
+        sensors = f.read()
+    signals = []
+    signals_path = os.path.join(args.bundle, "signals.csv")
+    if os.path.exists(signals_path):
+        with open(signals_path, newline="") as f:
+            signals = [c.strip() for c in next(csv.reader(f))[1:]]
+    reply = create_live(conn, toml, sensors, signals, args.late_window)
+    return {"experiment": reply.experiment, "sensor_count": reply.sensor_count,
+            "late_window_s": reply.late_window_s}
+
+
+def command_append_rows(conn, args):
+    columns, times, rows = read_table(args.csv)
+    totals = {"appended": 0, "duplicates": 0, "until_s": None, "rows": None, "batches": 0}
+    for start in range(0, len(times), args.batch_rows):
+        reply = append_rows(conn, args.experiment, columns, times[start:start + args.batch_rows],
+                            rows[start:start + args.batch_rows], table=args.table,
+                            source=os.path.basename(args.csv), first_line=2 + start)
+        totals["appended"] += reply.appended
+        totals["duplicates"] += reply.duplicates
+        totals["until_s"] = reply.until_s
+        totals["rows"] = reply.rows
+        totals["batches"] += 1
+    return totals
+
+
+def command_close_live(conn, args):
+    reply = close_live(conn, args.experiment)
+    return {"experiment": reply.experiment, "reading_rows": reply.reading_rows,
+            "signal_rows": reply.signal_rows, "start_time_s": reply.start_time_s,
+            "end_time_s": reply.end_time_s}
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--server", required=True, help="HOST:PORT")
@@ -277,6 +384,17 @@ def main(argv):
     frames.add_argument("--play", type=float, help="play at this speed")
     frames.add_argument("--count", type=int, default=3)
     frames.add_argument("--timeout", type=float, default=10.0)
+    create = sub.add_parser("create-live")
+    create.add_argument("bundle", help="a bundle folder: experiment.toml, sensors.csv (signals.csv's names)")
+    create.add_argument("--name", help="the experiment's name instead of experiment.toml's")
+    create.add_argument("--late-window", type=float, default=0.0)
+    append = sub.add_parser("append-rows")
+    append.add_argument("experiment")
+    append.add_argument("--csv", required=True, help="readings.csv or signals.csv format")
+    append.add_argument("--table", default="readings", choices=["readings", "signals"])
+    append.add_argument("--batch-rows", type=int, default=500)
+    close = sub.add_parser("close-live")
+    close.add_argument("experiment")
     args = parser.parse_args(argv)
 
     if args.pb_dir:
@@ -290,7 +408,9 @@ def main(argv):
         conn = Connection(host, int(port), token=args.token)
         try:
             commands = {"list": command_list, "dose": command_dose, "front": command_front,
-                        "history": command_history, "keyframes": command_keyframes}
+                        "history": command_history, "keyframes": command_keyframes,
+                        "create-live": command_create_live, "append-rows": command_append_rows,
+                        "close-live": command_close_live}
             result = commands[args.command](conn, args)
         finally:
             conn.close()

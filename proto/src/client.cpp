@@ -185,6 +185,33 @@ class RequestClient final : public Client {
     });
   }
 
+  Result<CreateLiveResult> CreateLive(const CreateLiveRequest& request) override {
+    return Guarded([&]() -> Result<CreateLiveResult> {
+      v1::Envelope e;
+      *e.mutable_create_live_request() = ToProto(request);
+      return Ask<CreateLiveResult>(std::move(e), v1::Envelope::kCreateLiveReply, &v1::Envelope::create_live_reply);
+    });
+  }
+  Result<AppendRowsResult> AppendRows(const AppendRowsRequest& request) override {
+    return Guarded([&]() -> Result<AppendRowsResult> {
+      if (request.values.size() != request.times_s.size() * request.columns.size()) {
+        return Status::InvalidArgument("AppendRows: " + std::to_string(request.values.size()) + " values for " +
+                                       std::to_string(request.times_s.size()) + " rows of " +
+                                       std::to_string(request.columns.size()) + " columns");
+      }
+      v1::Envelope e;
+      *e.mutable_append_rows_request() = ToProto(request);
+      return Ask<AppendRowsResult>(std::move(e), v1::Envelope::kAppendRowsReply, &v1::Envelope::append_rows_reply);
+    });
+  }
+  Result<CloseLiveResult> CloseLive(std::string_view experiment) override {
+    return Guarded([&]() -> Result<CloseLiveResult> {
+      v1::Envelope e;
+      e.mutable_close_live_request()->set_experiment(std::string(experiment));
+      return Ask<CloseLiveResult>(std::move(e), v1::Envelope::kCloseLiveReply, &v1::Envelope::close_live_reply);
+    });
+  }
+
   const std::string& server_version() const override { return transport_->server_version(); }
   const std::string& role() const override { return transport_->role(); }
 

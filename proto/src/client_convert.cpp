@@ -34,8 +34,8 @@ void ToWaypoints(const std::vector<RouteWaypoint>& waypoints,
 
 ExperimentEntry FromEntry(const v1::ExperimentEntry& e) {
   return {
-      e.name(),      e.title(), e.scale(), e.sensor_count(), e.start_time_s(), e.end_time_s(), e.imported_at_unix_s(),
-      e.ignition_s()};
+      e.name(),       e.title(), e.scale(), e.sensor_count(), e.start_time_s(), e.end_time_s(), e.imported_at_unix_s(),
+      e.ignition_s(), e.live()};
 }
 
 DoseCrossing FromCrossing(const v1::DoseCrossing& c) { return {c.time_s(), FromProto(c.position_m())}; }
@@ -43,6 +43,12 @@ DoseCrossing FromCrossing(const v1::DoseCrossing& c) { return {c.time_s(), FromP
 // A proto3 optional scalar as a std::optional.
 std::optional<double> IfPresent(bool present, double value) {
   return present ? std::optional<double>(value) : std::nullopt;
+}
+
+// A reply's DataExtent, when it carries one.
+std::optional<DataExtent> FromExtent(bool present, const v1::DataExtent& d) {
+  if (!present) return std::nullopt;
+  return DataExtent{d.live(), d.until_s(), d.rows()};
 }
 
 DoseTotals FromTotals(const v1::DoseTotals& t) { return {t.fed(), t.gas(), t.co2(), t.heat(), t.governing()}; }
@@ -172,6 +178,11 @@ ExperimentMetadata FromProto(const v1::GetMetadataReply& r) {
     for (const auto& w : c.windows()) q.windows.push_back(FromFit(w));
     m.calibration.push_back(std::move(q));
   }
+  if (r.has_live() && r.live().live()) {
+    const auto& l = r.live();
+    m.live = LiveState{l.late_window_s(),   l.readings_until_s(), l.readings_rows(),
+                       l.signals_until_s(), l.signals_rows(),     {l.signals().begin(), l.signals().end()}};
+  }
   return m;
 }
 
@@ -255,11 +266,13 @@ ProbeResult FromProto(const v1::ProbeReply& reply) {
   out.time_s = reply.time_s();
   for (const auto& f : reply.fields())
     out.fields.push_back({f.name(), f.unit(), {f.values().begin(), f.values().end()}, f.source()});
+  out.data = FromExtent(reply.has_data(), reply.data());
   return out;
 }
 
 VisibilityResult FromProto(const v1::VisibilityReply& r) {
-  return {r.distance_m(), r.reason(), FromProto(r.end_m()), r.optical_depth(), r.full_scale()};
+  return {r.distance_m(),    r.reason(),     FromProto(r.end_m()),
+          r.optical_depth(), r.full_scale(), FromExtent(r.has_data(), r.data())};
 }
 
 DoseResult FromProto(const v1::DoseReply& r) {
@@ -282,6 +295,7 @@ DoseResult FromProto(const v1::DoseReply& r) {
     if (b.has_latest_fed_1()) band.latest_fed_1 = FromCrossing(b.latest_fed_1());
     out.band = band;
   }
+  out.data = FromExtent(r.has_data(), r.data());
   return out;
 }
 
@@ -298,6 +312,7 @@ SweepResult FromProto(const v1::SweepReply& r) {
   out.latest_safe_start_high_s = IfPresent(r.has_latest_safe_start_high_s(), r.latest_safe_start_high_s());
   out.band = r.band();
   out.full_scale_time = r.full_scale_time();
+  out.data = FromExtent(r.has_data(), r.data());
   return out;
 }
 
@@ -326,6 +341,39 @@ ImportResult FromProto(const v1::ImportReply& r) {
   out.experiment = FromEntry(r.experiment());
   out.notes.assign(r.notes().begin(), r.notes().end());
   return out;
+}
+
+v1::CreateLiveRequest ToProto(const CreateLiveRequest& request) {
+  v1::CreateLiveRequest out;
+  out.set_experiment_toml(request.experiment_toml);
+  out.set_sensors_csv(request.sensors_csv);
+  for (const auto& s : request.signals) out.add_signals(s);
+  out.set_late_window_s(request.late_window_s);
+  return out;
+}
+
+v1::AppendRowsRequest ToProto(const AppendRowsRequest& request) {
+  v1::AppendRowsRequest out;
+  out.set_experiment(request.experiment);
+  out.set_table(request.table == LiveTable::kSignals ? v1::LIVE_TABLE_SIGNALS : v1::LIVE_TABLE_READINGS);
+  for (const auto& c : request.columns) out.add_columns(c);
+  out.mutable_times_s()->Assign(request.times_s.begin(), request.times_s.end());
+  out.mutable_values()->Assign(request.values.begin(), request.values.end());
+  out.set_source(request.source);
+  out.set_first_line(request.first_line);
+  return out;
+}
+
+CreateLiveResult FromProto(const v1::CreateLiveReply& r) {
+  return {r.experiment(), r.sensor_count(), r.late_window_s()};
+}
+
+AppendRowsResult FromProto(const v1::AppendRowsReply& r) {
+  return {r.appended(), r.duplicates(), r.until_s(), r.rows()};
+}
+
+CloseLiveResult FromProto(const v1::CloseLiveReply& r) {
+  return {r.experiment(), r.reading_rows(), r.signal_rows(), r.start_time_s(), r.end_time_s()};
 }
 
 // Scenes and sessions (scene_client.cpp).
@@ -377,6 +425,9 @@ void SetPlaybackCommand(const PlaybackCommand& c, v1::PlaybackRequest& r) {
       return;
     case Kind::kRealTime:
       r.set_real_time(true);
+      return;
+    case Kind::kGoLive:
+      r.set_go_live(true);
       return;
   }
 }

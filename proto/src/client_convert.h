@@ -35,6 +35,12 @@ SensorSeries FromProto(const v1::SensorSeriesReply& reply);
 ServerStatus FromProto(const v1::ServerStatusReply& reply);
 ImportResult FromProto(const v1::ImportReply& reply);
 
+v1::CreateLiveRequest ToProto(const CreateLiveRequest& request);
+v1::AppendRowsRequest ToProto(const AppendRowsRequest& request);
+CreateLiveResult FromProto(const v1::CreateLiveReply& reply);
+AppendRowsResult FromProto(const v1::AppendRowsReply& reply);
+CloseLiveResult FromProto(const v1::CloseLiveReply& reply);
+
 v1::HistoryRequest ToProto(const HistoryRequest& request);
 v1::FrontRequest ToProto(const FrontRequest& request);
 v1::CompareRequest ToProto(const CompareRequest& request);

@@ -17,6 +17,15 @@ add_library(ts_cli_lib STATIC
   src/remote_writes.cpp
   src/science_output.cpp
   src/write_output.cpp
+  src/live_csv.cpp
+  src/file_follower.cpp
+  src/live_link.cpp
+  src/table_feed.cpp
+  src/live_bundle.cpp
+  src/live_feeders.cpp
+  src/live_commands.cpp
+  src/ingest_command.cpp
+  src/replay_command.cpp
 )
 target_include_directories(ts_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # stb: the compare plot's font and PNG (compare_plot.cpp).

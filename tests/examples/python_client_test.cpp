@@ -1,7 +1,10 @@
 // The Python example client against a real server on a database the real CLI imported: it lists,
 // asks for a dose (the same numbers as the C++ client), reads keyframes in every encoding, and
-// reports a server error plainly.
+// reports a server error plainly. Against a server with tokens it feeds a live experiment
+// (create-live, append-rows, close-live: what an import of the bundle stores) and has a value that
+// is not finite refused with its line and column.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <fstream>
@@ -167,6 +170,78 @@ TEST_F(PythonClientTest, ReportsAServerErrorWithItsCodeAndField) {
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("NOT_FOUND (experiment)"), std::string::npos) << run.err;
   EXPECT_EQ(run.out, "");
+}
+
+class PythonLiveClientTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto db = (dir_.path() / "experiments.db").string();
+    const auto created = RunToEnd({TS_CLI_BIN, "--db", db, "list"}, dir_.path() / "list-stderr");
+    ASSERT_EQ(created.exit_code, 0) << created.err;
+    const auto tokens = dir_.path() / "tokens";
+    std::ofstream(tokens) << kToken << " write\n";
+    ASSERT_EQ(::chmod(tokens.c_str(), 0600), 0);
+    auto server = StartServer(TS_SERVER_BIN, {"--db", db, "--threads", "2", "--tokens", tokens.string()},
+                              dir_.path() / "server-stderr");
+    ASSERT_TRUE(server.ok()) << server.status().ToString();
+    server_ = std::make_unique<ServerChild>(std::move(*server));
+  }
+
+  Outcome Python(std::vector<std::string> args) {
+    std::vector<std::string> argv{"/usr/bin/python3", TS_PYTHON_CLIENT, "--server", server_->Address(),
+                                  "--token",          kToken,           "--pb-dir", TS_PYTHON_PROTO_DIR};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return RunToEnd(argv, dir_.path() / "python-stderr");
+  }
+  static std::string Linear() { return std::string(TS_TEST_DATA_DIR) + "/linear-tunnel"; }
+
+  static inline const std::string kToken = "write-token-0123456789abcdef";
+  TempDir dir_{"python-live"};
+  std::unique_ptr<ServerChild> server_;
+};
+
+TEST_F(PythonLiveClientTest, FeedsALiveExperimentThatClosesIntoWhatAnImportStores) {
+  const Outcome created = Python({"create-live", Linear(), "--name", "py-live"});
+  ASSERT_EQ(created.exit_code, 0) << created.err;
+  EXPECT_EQ(NumberAfter(created.out, "sensor_count"), 9);
+  const Outcome appended = Python({"append-rows", "py-live", "--csv", Linear() + "/readings.csv", "--batch-rows", "3"});
+  ASSERT_EQ(appended.exit_code, 0) << appended.err;
+  EXPECT_EQ(NumberAfter(appended.out, "appended"), 4);
+  EXPECT_EQ(NumberAfter(appended.out, "batches"), 2);
+  EXPECT_EQ(NumberAfter(appended.out, "until_s"), 30);
+  // Sent again, the rows are duplicates: nothing is stored twice.
+  const Outcome again = Python({"append-rows", "py-live", "--csv", Linear() + "/readings.csv"});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(NumberAfter(again.out, "appended"), 0);
+  EXPECT_EQ(NumberAfter(again.out, "duplicates"), 4);
+  const Outcome listed = Python({"list"});
+  EXPECT_NE(listed.out.find("\"live\": true"), std::string::npos) << listed.out;
+  const Outcome closed = Python({"close-live", "py-live"});
+  ASSERT_EQ(closed.exit_code, 0) << closed.err;
+  EXPECT_EQ(NumberAfter(closed.out, "reading_rows"), 4);
+  EXPECT_EQ(NumberAfter(closed.out, "end_time_s"), 30);
+
+  auto client = client::Client::Connect("127.0.0.1", server_->port);
+  ASSERT_TRUE(client.ok()) << client.status().ToString();
+  auto series = (*client)->GetSensorSeries("py-live", "TC_40_3");
+  ASSERT_TRUE(series.ok()) << series.status().ToString();
+  EXPECT_EQ(series->times_s, (std::vector<double>{0, 10, 20, 30}));
+  EXPECT_EQ(series->values, (std::vector<float>{70, 71, 72, 73}));
+}
+
+TEST_F(PythonLiveClientTest, AValueThatIsNotFiniteIsRefusedWithItsLineAndColumn) {
+  ASSERT_EQ(Python({"create-live", Linear(), "--name", "py-bad"}).exit_code, 0);
+  const auto csv = dir_.path() / "rows.csv";
+  std::ofstream(csv) << "time_s,TC_10_1,TC_10_3\n0,1,2\n1,3,inf\n";
+  const Outcome r = Python({"append-rows", "py-bad", "--csv", csv.string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("rows.csv:3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("TC_10_3"), std::string::npos) << r.err;
+  auto client = client::Client::Connect("127.0.0.1", server_->port);
+  ASSERT_TRUE(client.ok());
+  auto m = (*client)->GetMetadata("py-bad");
+  ASSERT_TRUE(m.ok() && m->live.has_value());
+  EXPECT_EQ(m->live->readings_rows, 0);  // all or nothing: row 2 is kept out too
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 ts_add_test_binary(reliability_tests LABEL reliability
   SOURCES crash_import_test.cpp served_snapshot.cpp store_census.cpp
           faulty_client_test.cpp faulty_client_support.cpp store_faults_server_test.cpp import_memory_test.cpp
+          live_kill_test.cpp
           ../integration/test_support.cpp ../integration/stream/stream_support.cpp ${PROJECT_SOURCE_DIR}/bench/net/src/dense_experiment.cpp
   LIBS ts_server_lib ts::client ts::store ts::import ts::core ts_test_support SQLite::SQLite3 fmt::fmt)
 target_include_directories(reliability_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../integration

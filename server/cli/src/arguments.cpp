@@ -52,7 +52,9 @@ void DeclareSource(CLI::App& app, Arguments& args) {
 
 void DeclareCommand(CLI::App& app, const CommandSpec& c, Arguments& args) {
   CLI::App* sub = app.add_subcommand(c.name, c.synopsis + "\n" + c.description);
-  sub->group(c.remote ? "Commands (--db FILE or --server HOST:PORT)" : "Commands (--db FILE only)");
+  sub->group(c.server_only ? "Live experiments (--server HOST:PORT only)"
+             : c.remote    ? "Commands (--db FILE or --server HOST:PORT)"
+                           : "Commands (--db FILE only)");
   sub->preparse_callback([&args, name = c.name](std::size_t) { args.command = name; });
   for (std::size_t i = 0; i < c.operands.size(); ++i) {
     CLI::Option* operand = AddOption(
@@ -89,8 +91,8 @@ void Declare(CLI::App& app, Arguments& args) {
   DeclareSource(app, args);
   for (const CommandSpec& c : Commands()) DeclareCommand(app, c, args);
   app.footer(
-      "With --server, import and delete need a token of role write (--token TOKEN or the TUNNELSIGHT_TOKEN\n"
-      "variable), import --replace role admin; import --fds and export need --db.\n"
+      "With --server, import, delete and the live experiments' commands need a token of role write (--token\n"
+      "TOKEN or the TUNNELSIGHT_TOKEN variable), import --replace role admin; import --fds and export need --db.\n"
       "tunnelsight COMMAND --help lists that command's options.");
 }
 
@@ -120,9 +122,12 @@ Status CheckModes(const Arguments& args) {
   if (!args.db && !args.server) return Status::InvalidArgument("--db FILE or --server HOST:PORT is required");
   if (args.server && !FindCommand(args.command)->remote)
     return Status::InvalidArgument("'" + args.command + "' works on a database file only (--db FILE)");
+  if (args.db && FindCommand(args.command)->server_only)
+    return Status::InvalidArgument("'" + args.command + "' works with a server only (--server HOST:PORT)");
   if (args.token && !args.server) return Status::InvalidArgument("--token works with --server only");
-  if (args.server && (args.flags.count("fds") || args.options.count("tunnel") || args.options.count("name") ||
-                      args.options.count("scale") || args.options.count("scale-factor")))
+  if (args.server && args.command == "import" &&
+      (args.flags.count("fds") || args.options.count("tunnel") || args.options.count("name") ||
+       args.options.count("scale") || args.options.count("scale-factor")))
     return Status::InvalidArgument("import --fds works on a database file only (--db FILE)");
   if (args.db && args.flags.count("replace"))
     return Status::InvalidArgument("--replace works with --server only (locally: delete NAME, then import)");

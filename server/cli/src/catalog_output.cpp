@@ -99,6 +99,16 @@ void CalibrationText(const std::vector<core::QuantityCalibration>& calibration, 
   }
 }
 
+// null for an ordinary experiment.
+Json LiveJson(const std::optional<LiveRecording>& live) {
+  if (!live) return Json();
+  return {{"late_window_s", live->late_window_s},
+          {"readings_until_s", live->readings.until_s},
+          {"readings_rows", live->readings.rows},
+          {"signals_until_s", live->signals.until_s},
+          {"signals_rows", live->signals.rows}};
+}
+
 void WriteInfoJson(const ExperimentDescription& d, std::ostream& out) {
   const auto& i = d.info;
   Json ranges = Json::object(), derivation = Json::object(), sensors = Json::array();
@@ -142,13 +152,21 @@ void WriteInfoJson(const ExperimentDescription& d, std::ostream& out) {
                    {"sensor_count", static_cast<long long>(d.sensors.size())},
                    {"sensors", std::move(sensors)},
                    {"signals", d.signals},
-                   {"calibration", CalibrationJson(d.calibration)}})
+                   {"calibration", CalibrationJson(d.calibration)},
+                   {"live", LiveJson(d.live)}})
       << "\n";
 }
 
 void WriteInfoText(const ExperimentDescription& d, std::ostream& out) {
   const auto& i = d.info;
   out << i.name << ": " << i.title << "\n";
+  if (d.live) {
+    out << "  live         recording: readings up to t = " << Fixed(d.live->readings.until_s, 1) << " s ("
+        << d.live->readings.rows << " rows)";
+    if (!d.signals.empty())
+      out << ", signals up to t = " << Fixed(d.live->signals.until_s, 1) << " s (" << d.live->signals.rows << " rows)";
+    out << "; rows may arrive " << Fixed(d.live->late_window_s, 1) << " s late\n";
+  }
   out << "  scale        " << i.scale << (i.scale == "model" ? " 1:" + Fixed(i.scale_factor, 0) : "") << "\n";
   out << "  tunnel       " << Fixed(i.tunnel.length_m) << " x " << Fixed(i.tunnel.width_m) << " x "
       << Fixed(i.tunnel.height_m) << " m (length x width x height)\n";
@@ -191,11 +209,14 @@ void WriteInfoText(const ExperimentDescription& d, std::ostream& out) {
 
 }  // namespace
 
-void PrintList(const std::vector<store::ExperimentSummary>& list, const std::string& where, bool json,
-               std::ostream& out) {
+void PrintList(const std::vector<ListedExperiment>& list, const std::string& where, bool json, std::ostream& out) {
   if (json) {
     Json experiments = Json::array();
-    for (const auto& e : list) experiments.push_back(SummaryJson(e));
+    for (const auto& e : list) {
+      Json entry = SummaryJson(e.summary);
+      entry["live"] = e.live;
+      experiments.push_back(std::move(entry));
+    }
     out << JsonText({{"experiments", std::move(experiments)}}) << "\n";
     return;
   }
@@ -204,9 +225,10 @@ void PrintList(const std::vector<store::ExperimentSummary>& list, const std::str
     return;
   }
   out << fmt::format("{:<28} {:<6} {:>8} {:>10} {:>10}  {}\n", "NAME", "SCALE", "SENSORS", "START_S", "END_S", "TITLE");
-  for (const auto& e : list) {
-    out << fmt::format("{} {} {:>8} {:>10.1f} {:>10.1f}  {}\n", PadRight(e.name, 28), PadRight(e.scale, 6),
-                       e.sensor_count, e.start_time_s, e.end_time_s, e.title);
+  for (const auto& [e, live] : list) {
+    // A live experiment's END_S is its newest row so far.
+    out << fmt::format("{} {} {:>8} {:>10.1f} {:>10.1f}  {}{}\n", PadRight(e.name, 28), PadRight(e.scale, 6),
+                       e.sensor_count, e.start_time_s, e.end_time_s, e.title, live ? " (live)" : "");
   }
 }
 

@@ -13,8 +13,9 @@
 namespace ts::cli {
 
 // `where` ("in FILE", "on HOST:PORT") completes "no experiments ..." for an empty list.
-void PrintList(const std::vector<store::ExperimentSummary>& list, const std::string& where, bool json,
-               std::ostream& out);
+// A live experiment is marked: "(live)" after its title, "live": true in JSON; `info` adds its
+// recording ("live": null for an ordinary experiment).
+void PrintList(const std::vector<ListedExperiment>& list, const std::string& where, bool json, std::ostream& out);
 void PrintInfo(const ExperimentDescription& description, bool json, std::ostream& out);
 
 }  // namespace ts::cli

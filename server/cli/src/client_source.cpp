@@ -24,6 +24,12 @@ std::vector<client::RouteWaypoint> Waypoints(const std::vector<core::Waypoint>& 
   return out;
 }
 
+// A reply's data extent, when the experiment was live.
+std::optional<LiveExtent> LiveOf(const std::optional<client::DataExtent>& data) {
+  if (!data || !data->live) return std::nullopt;
+  return LiveExtent{data->until_s, data->rows};
+}
+
 Result<core::RayEnd> ParseRayEnd(const std::string& name) {
   for (core::RayEnd end : {core::RayEnd::kThreshold, core::RayEnd::kWall, core::RayEnd::kCeiling, core::RayEnd::kRoad,
                            core::RayEnd::kPortal, core::RayEnd::kCap}) {
@@ -124,20 +130,26 @@ Result<client::Client*> ClientSource::Connection() {
   return client_.get();
 }
 
+void ClientSource::Disconnect() {
+  if (server_) client_.reset();
+}
+
 Status ClientSource::Failure(const Status& status) const {
   if (status.code() != StatusCode::kUnavailable || !server_) return status;
   return Status::Unavailable("cannot reach the server at " + server_->text + ": " + status.message());
 }
 
-Result<std::vector<store::ExperimentSummary>> ClientSource::List() {
+Result<std::vector<ListedExperiment>> ClientSource::List() {
   auto c = Connection();
   if (!c.ok()) return c.status();
   auto list = (*c)->ListExperiments();
   if (!list.ok()) return Failure(list.status());
-  std::vector<store::ExperimentSummary> out;
-  for (const auto& e : *list)
+  std::vector<ListedExperiment> out;
+  for (const auto& e : *list) {
     out.push_back(
-        {e.name, e.title, e.scale, e.sensor_count, e.start_time_s, e.end_time_s, e.imported_at_unix_s, e.ignition_s});
+        {{e.name, e.title, e.scale, e.sensor_count, e.start_time_s, e.end_time_s, e.imported_at_unix_s, e.ignition_s},
+         e.live});
+  }
   return out;
 }
 
@@ -166,6 +178,11 @@ Result<ExperimentDescription> ClientSource::Describe(const std::string& experime
                          static_cast<std::size_t>(s.sample_count), static_cast<std::size_t>(s.missing_count)});
   }
   d.signals = m->signals;
+  if (m->live) {
+    d.live = LiveRecording{m->live->late_window_s,
+                           {m->live->readings_until_s, m->live->readings_rows},
+                           {m->live->signals_until_s, m->live->signals_rows}};
+  }
   for (const auto& quantity : m->calibration) {
     auto q = ToCalibration(quantity);
     if (!q.ok()) return q.status();
@@ -193,10 +210,11 @@ Result<ProbeAnswer> ClientSource::Probe(const ProbeQuestion& q) {
     answer.values.push_back(std::move(f.values));
     answer.sources.push_back(f.source);
   }
+  answer.live = LiveOf(r->data);
   return answer;
 }
 
-Result<core::VisibilityAnswer> ClientSource::Visibility(const VisibilityQuestion& q) {
+Result<OnData<core::VisibilityAnswer>> ClientSource::Visibility(const VisibilityQuestion& q) {
   auto c = Connection();
   if (!c.ok()) return c.status();
   client::VisibilityRequest request;
@@ -210,10 +228,11 @@ Result<core::VisibilityAnswer> ClientSource::Visibility(const VisibilityQuestion
   if (!r.ok()) return Failure(r.status());
   auto reason = ParseRayEnd(r->reason);
   if (!reason.ok()) return reason.status();
-  return core::VisibilityAnswer{{r->distance_m, *reason, ToVec3(r->end_m), r->optical_depth}, r->full_scale};
+  return OnData<core::VisibilityAnswer>{{{r->distance_m, *reason, ToVec3(r->end_m), r->optical_depth}, r->full_scale},
+                                        LiveOf(r->data)};
 }
 
-Result<core::DoseAnswer> ClientSource::Dose(const DoseQuestion& q) {
+Result<OnData<core::DoseAnswer>> ClientSource::Dose(const DoseQuestion& q) {
   auto c = Connection();
   if (!c.ok()) return c.status();
   client::DoseRequest request;
@@ -239,10 +258,10 @@ Result<core::DoseAnswer> ClientSource::Dose(const DoseQuestion& q) {
                                  ToCrossing(b.latest_fed_0_3),
                                  ToCrossing(b.latest_fed_1)};
   }
-  return answer;
+  return OnData<core::DoseAnswer>{std::move(answer), LiveOf(r->data)};
 }
 
-Result<core::SweepAnswer> ClientSource::Sweep(const SweepQuestion& q) {
+Result<OnData<core::SweepAnswer>> ClientSource::Sweep(const SweepQuestion& q) {
   auto c = Connection();
   if (!c.ok()) return c.status();
   client::SweepRequest request;
@@ -266,7 +285,7 @@ Result<core::SweepAnswer> ClientSource::Sweep(const SweepQuestion& q) {
   answer.latest_safe_start_high_s = r->latest_safe_start_high_s;
   answer.band = r->band;
   answer.full_scale_time = r->full_scale_time;
-  return answer;
+  return OnData<core::SweepAnswer>{std::move(answer), LiveOf(r->data)};
 }
 
 Result<core::Sensor> ClientSource::Series(const SeriesQuestion& q) {

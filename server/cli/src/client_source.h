@@ -31,16 +31,19 @@ class ClientSource final : public DataSource {
   ~ClientSource() override;
 
   std::string Where() const override { return where_; }
-  Result<std::vector<store::ExperimentSummary>> List() override;
+  Result<std::vector<ListedExperiment>> List() override;
   Result<ExperimentDescription> Describe(const std::string& experiment) override;
   Result<ProbeAnswer> Probe(const ProbeQuestion& question) override;
-  Result<core::VisibilityAnswer> Visibility(const VisibilityQuestion& question) override;
-  Result<core::DoseAnswer> Dose(const DoseQuestion& question) override;
-  Result<core::SweepAnswer> Sweep(const SweepQuestion& question) override;
+  Result<OnData<core::VisibilityAnswer>> Visibility(const VisibilityQuestion& question) override;
+  Result<OnData<core::DoseAnswer>> Dose(const DoseQuestion& question) override;
+  Result<OnData<core::SweepAnswer>> Sweep(const SweepQuestion& question) override;
   Result<core::Sensor> Series(const SeriesQuestion& question) override;
 
   // The connected client, connecting first when needed (for the commands that write).
   Result<client::Client*> Connection();
+  // Drops the connection after it broke (kUnavailable): the next Connection() connects anew. Local:
+  // nothing.
+  void Disconnect();
   // `status` as the user sees it: an unavailable server names the address.
   Status Failure(const Status& status) const;
   // REQUIRES: a Remote source.

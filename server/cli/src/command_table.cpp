@@ -18,6 +18,10 @@ const OptionSpec kSinceIgnition{"since-ignition", "", "the time options count fr
 const OptionSpec kFromTime{"from", "T0", "the first time (s; default the start of the record)"};
 const OptionSpec kToTime{"to", "T1", "the last time (s; default the end of the record)"};
 const OptionSpec kEvery{"every", "DT", "seconds between times (default: the experiment's own sample times)"};
+const OptionSpec kLateWindow{"late-window", "S",
+                             "rows may arrive up to S seconds behind the newest (default 60, at most 3600)"};
+const OptionSpec kBatchRows{"batch-rows", "N", "rows per append, at most (default 500)"};
+const OptionSpec kLiveName{"name", "NAME", "the experiment's name instead of experiment.toml's"};
 
 }  // namespace
 
@@ -194,6 +198,41 @@ const std::vector<CommandSpec>& Commands() {
         {"plot", "FILE.png", "also draw the peaks, B against A, with the +-P % band"},
         {"band-pct", "P", "the band of the plot in percent (default 20)"}},
        true},
+      {"live-create",
+       "BUNDLE_DIR [--name NAME] [--late-window S]",
+       "creates a live experiment from a bundle's experiment.toml and sensors.csv (and signals.csv's names)",
+       {{"BUNDLE_DIR", "the bundle's folder (readings.csv is not read)"}},
+       1,
+       {kLiveName, kLateWindow},
+       true,
+       true},
+      {"ingest",
+       "NAME --follow readings.csv [--signals signals.csv] [--batch-rows N] [--poll-ms M] "
+       "[--close-at-end | --idle-close S]",
+       "tails the CSV files a logger writes into the live experiment NAME; resumes from what the server stored",
+       {kName},
+       1,
+       {{"follow", "FILE", "the readings (readings.csv's format): each new line is a row"},
+        {"signals", "FILE", "also the signals (signals.csv's format)"},
+        kBatchRows,
+        {"poll-ms", "M", "look for new lines every M ms (default 250)"},
+        {"close-at-end", "", "send what the files hold, then close the experiment"},
+        {"idle-close", "S", "close the experiment once no new line came for S seconds"}},
+       true,
+       true},
+      {"replay",
+       "BUNDLE_DIR [--speed N] [--name NAME] [--late-window S] [--batch-rows N] [--keep-open]",
+       "plays a stored bundle into a new live experiment as if it were being recorded, then closes it",
+       {{"BUNDLE_DIR", "the bundle's folder"}},
+       1,
+       {{"speed", "N", "N experiment seconds per wall second (default 1)"},
+        kLiveName,
+        kLateWindow,
+        kBatchRows,
+        {"keep-open", "", "leave the experiment live at the end"}},
+       true,
+       true},
+      {"live-close", "NAME", "ends recording: the live experiment becomes an ordinary one", {kName}, 1, {}, true, true},
   };
   return kCommands;
 }

@@ -27,7 +27,8 @@ struct CommandSpec {
   std::vector<OperandSpec> operands;
   std::size_t required_operands = 0;  // the first ones
   std::vector<OptionSpec> options;
-  bool remote = false;  // also runs against a server (--server)
+  bool remote = false;       // also runs against a server (--server)
+  bool server_only = false;  // runs against a server only (the live experiments' commands)
 
   // "NAME SYNOPSIS", as a usage error quotes it.
   std::string Usage() const { return name + " " + synopsis; }

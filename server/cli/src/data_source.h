@@ -8,6 +8,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,31 @@ struct SensorDescription {
   std::size_t missing_count = 0;  // of which missing
 };
 
+// Where a live experiment's data ended: "on the data up to t = until_s" (proto DataExtent).
+struct LiveExtent {
+  double until_s = 0;     // s, the newest row (experiment time)
+  std::int64_t rows = 0;  // rows stored
+};
+
+// What a live experiment has stored so far (proto LiveState).
+struct LiveRecording {
+  double late_window_s = 0;  // s: a row may arrive this far behind the newest of its table
+  LiveExtent readings, signals;
+};
+
+// An experiment in the list: its summary, and whether it is still being recorded.
+struct ListedExperiment {
+  store::ExperimentSummary summary;
+  bool live = false;
+};
+
+// An answer, and on a live experiment the data it was computed on.
+template <typename Answer>
+struct OnData {
+  Answer answer;
+  std::optional<LiveExtent> live;  // set when the experiment was live
+};
+
 // What `info` prints: everything an experiment's metadata carries.
 struct ExperimentDescription {
   core::ExperimentInfo info;
@@ -36,6 +63,7 @@ struct ExperimentDescription {
   // The measured quantities' correlations calibrated to the sensors (default interpolation method):
   // o2, co, co2, extinction; empty when the source could not give them.
   std::vector<core::QuantityCalibration> calibration;
+  std::optional<LiveRecording> live;  // set while the experiment is being recorded
 };
 
 // A probe's values, one vector per question field, and where each field's values come from
@@ -43,6 +71,7 @@ struct ExperimentDescription {
 struct ProbeAnswer {
   core::PointValues values;
   std::vector<std::string> sources;
+  std::optional<LiveExtent> live;  // set when the experiment was live
 };
 
 class DataSource {
@@ -51,12 +80,12 @@ class DataSource {
 
   // "in FILE" or "on HOST:PORT", for messages such as "no experiments in FILE".
   virtual std::string Where() const = 0;
-  virtual Result<std::vector<store::ExperimentSummary>> List() = 0;
+  virtual Result<std::vector<ListedExperiment>> List() = 0;
   virtual Result<ExperimentDescription> Describe(const std::string& experiment) = 0;
   virtual Result<ProbeAnswer> Probe(const ProbeQuestion& question) = 0;
-  virtual Result<core::VisibilityAnswer> Visibility(const VisibilityQuestion& question) = 0;
-  virtual Result<core::DoseAnswer> Dose(const DoseQuestion& question) = 0;
-  virtual Result<core::SweepAnswer> Sweep(const SweepQuestion& question) = 0;
+  virtual Result<OnData<core::VisibilityAnswer>> Visibility(const VisibilityQuestion& question) = 0;
+  virtual Result<OnData<core::DoseAnswer>> Dose(const DoseQuestion& question) = 0;
+  virtual Result<OnData<core::SweepAnswer>> Sweep(const SweepQuestion& question) = 0;
   virtual Result<core::Sensor> Series(const SeriesQuestion& question) = 0;
 
  protected:

@@ -11,6 +11,7 @@
 #include "analysis_commands.h"
 #include "arguments.h"
 #include "client_source.h"
+#include "live_commands.h"
 #include "local_commands.h"
 #include "read_commands.h"
 #include "remote_writes.h"
@@ -57,6 +58,8 @@ int Run(const std::vector<std::string>& argv) {
     auto source = ts::cli::ClientSource::Remote(*args->server, token, args->tls);
     if (ts::cli::IsStoreCommand(args->command)) {
       status = ts::cli::RunRemoteWrite(*args, *source, std::cout, std::cerr, ::isatty(STDERR_FILENO) == 1);
+    } else if (ts::cli::IsLiveCommand(args->command)) {
+      status = ts::cli::RunLiveCommand(*args, *source, std::cout, std::cerr);
     } else {
       status = RunQuestion(*args, *source);
     }

@@ -46,17 +46,21 @@ Status RunReadCommand(const Arguments& args, DataSource& source, std::ostream& o
   if (c == "visibility") {
     return Answer(
         VisibilityQuestionFrom(args), [&](const VisibilityQuestion& q) { return source.Visibility(q); },
-        [&](const VisibilityQuestion& q, const core::VisibilityAnswer& v) { PrintVisibility(q, v, json, out); });
+        [&](const VisibilityQuestion& q, const OnData<core::VisibilityAnswer>& v) {
+          PrintVisibility(q, v.answer, v.live, json, out);
+        });
   }
   if (c == "dose") {
     return Answer(
         DoseQuestionFrom(args), [&](const DoseQuestion& q) { return source.Dose(q); },
-        [&](const DoseQuestion& q, const core::DoseAnswer& d) { PrintDose(q, d, json, out); });
+        [&](const DoseQuestion& q, const OnData<core::DoseAnswer>& d) { PrintDose(q, d.answer, d.live, json, out); });
   }
   if (c == "sweep") {
     return Answer(
         SweepQuestionFrom(args), [&](const SweepQuestion& q) { return source.Sweep(q); },
-        [&](const SweepQuestion& q, const core::SweepAnswer& s) { PrintSweep(q, s, json, out); });
+        [&](const SweepQuestion& q, const OnData<core::SweepAnswer>& s) {
+          PrintSweep(q, s.answer, s.live, json, out);
+        });
   }
   return Answer(
       Result<SeriesQuestion>(SeriesQuestionFrom(args)), [&](const SeriesQuestion& q) { return source.Series(q); },

@@ -16,6 +16,22 @@ namespace ts::cli {
 
 using core::Field;
 
+namespace {
+
+// `doc` with "live": {"until_s", "rows"} added when the answer was computed on a live experiment.
+Json WithLive(Json doc, const std::optional<LiveExtent>& live) {
+  if (live) doc["live"] = {{"until_s", live->until_s}, {"rows", live->rows}};
+  return doc;
+}
+
+// The readable outputs' last line on a live experiment.
+void LiveLine(const std::optional<LiveExtent>& live, std::ostream& out) {
+  if (live)
+    out << "live: on the data up to t = " << Fixed(live->until_s, 1) << " s (" << live->rows << " rows so far)\n";
+}
+
+}  // namespace
+
 void PrintProbe(const ProbeQuestion& q, const ProbeAnswer& answer, bool json, std::ostream& out) {
   const core::PointValues& values = answer.values;
   auto source = [&](std::size_t f) { return f < answer.sources.size() ? answer.sources[f] : std::string(); };
@@ -30,11 +46,12 @@ void PrintProbe(const ProbeQuestion& q, const ProbeAnswer& answer, bool json, st
       for (std::size_t f = 0; f < q.fields.size(); ++f) point[core::FieldName(q.fields[f])] = values[f][p];
       points.push_back(std::move(point));
     }
-    out << JsonText({{"experiment", q.experiment},
-                     {"t_s", q.t_s},
-                     {"units", std::move(units)},
-                     {"sources", std::move(sources)},
-                     {"points", std::move(points)}})
+    out << JsonText(WithLive({{"experiment", q.experiment},
+                              {"t_s", q.t_s},
+                              {"units", std::move(units)},
+                              {"sources", std::move(sources)},
+                              {"points", std::move(points)}},
+                             answer.live))
         << "\n";
     return;
   }
@@ -51,29 +68,34 @@ void PrintProbe(const ProbeQuestion& q, const ProbeAnswer& answer, bool json, st
   out << "sources:";
   for (std::size_t f = 0; f < q.fields.size(); ++f) out << " " << core::FieldName(q.fields[f]) << " " << source(f) << ";";
   out << "\n";
+  LiveLine(answer.live, out);
 }
 
-void PrintVisibility(const VisibilityQuestion& q, const core::VisibilityAnswer& v, bool json, std::ostream& out) {
+void PrintVisibility(const VisibilityQuestion& q, const core::VisibilityAnswer& v,
+                     const std::optional<LiveExtent>& live, bool json, std::ostream& out) {
   const core::RayResult& r = v.ray;
   if (json) {
-    out << JsonText({{"experiment", q.experiment},
-                     {"t_s", q.t_s},
-                     {"from", PointJson(q.from)},
-                     {"distance_m", r.distance_m},
-                     {"reason", core::RayEndName(r.reason)},
-                     {"end", PointJson(r.end)},
-                     {"optical_depth", r.optical_depth},
-                     {"full_scale", v.scaled_to_full},
-                     {"integrator", q.options.fixed_step_m > 0 ? "fixed-step" : "exact"}})
+    out << JsonText(WithLive({{"experiment", q.experiment},
+                              {"t_s", q.t_s},
+                              {"from", PointJson(q.from)},
+                              {"distance_m", r.distance_m},
+                              {"reason", core::RayEndName(r.reason)},
+                              {"end", PointJson(r.end)},
+                              {"optical_depth", r.optical_depth},
+                              {"full_scale", v.scaled_to_full},
+                              {"integrator", q.options.fixed_step_m > 0 ? "fixed-step" : "exact"}},
+                             live))
         << "\n";
     return;
   }
   out << "visibility " << Fixed(r.distance_m, 2) << " m" << (v.scaled_to_full ? " (full scale)" : "") << ", ended by "
       << core::RayEndName(r.reason) << " at (" << Fixed(r.end.x, 2) << ", " << Fixed(r.end.y, 2) << ", "
       << Fixed(r.end.z, 2) << "), optical depth " << Fixed(r.optical_depth, 4) << "\n";
+  LiveLine(live, out);
 }
 
-void PrintDose(const DoseQuestion& q, const core::DoseAnswer& answer, bool json, std::ostream& out) {
+void PrintDose(const DoseQuestion& q, const core::DoseAnswer& answer, const std::optional<LiveExtent>& live, bool json,
+               std::ostream& out) {
   const core::RouteDose& d = answer.dose;
   auto crossing = [](const std::optional<core::DoseCrossing>& c) {
     return c ? std::optional<double>(c->time_s) : std::nullopt;
@@ -109,18 +131,19 @@ void PrintDose(const DoseQuestion& q, const core::DoseAnswer& answer, bool json,
                        {"fed_heat", s.dose.heat},
                        {"fed", s.dose.fed()}});
     }
-    out << JsonText({{"experiment", q.experiment},
-                     {"fed", d.total.fed()},
-                     {"fed_gas", d.total.gas},
-                     {"fed_co2", d.total.co2},
-                     {"fed_heat", d.total.heat},
-                     {"governing", core::DoseFactorName(d.total.governing())},
-                     {"t_fed_0_3_s", OrNull(crossing(d.fed_0_3))},
-                     {"t_fed_1_s", OrNull(crossing(d.fed_1))},
-                     {"mode", core::ChoiceName(core::kDoseModeNames, q.dose.mode)},
-                     {"full_scale_time", answer.full_scale_time},
-                     {"band", std::move(band)},
-                     {"steps", std::move(steps)}})
+    out << JsonText(WithLive({{"experiment", q.experiment},
+                              {"fed", d.total.fed()},
+                              {"fed_gas", d.total.gas},
+                              {"fed_co2", d.total.co2},
+                              {"fed_heat", d.total.heat},
+                              {"governing", core::DoseFactorName(d.total.governing())},
+                              {"t_fed_0_3_s", OrNull(crossing(d.fed_0_3))},
+                              {"t_fed_1_s", OrNull(crossing(d.fed_1))},
+                              {"mode", core::ChoiceName(core::kDoseModeNames, q.dose.mode)},
+                              {"full_scale_time", answer.full_scale_time},
+                              {"band", std::move(band)},
+                              {"steps", std::move(steps)}},
+                             live))
         << "\n";
     return;
   }
@@ -161,9 +184,11 @@ void PrintDose(const DoseQuestion& q, const core::DoseAnswer& answer, bool json,
                        s.at.time_s, s.at.position.x, s.at.position.y, s.at.position.z, c.temperature_c, c.o2_pct,
                        c.co_ppm, c.co2_pct, c.visibility_m, s.dose.fed());
   }
+  LiveLine(live, out);
 }
 
-void PrintSweep(const SweepQuestion& q, const core::SweepAnswer& sweep, bool json, std::ostream& out) {
+void PrintSweep(const SweepQuestion& q, const core::SweepAnswer& sweep, const std::optional<LiveExtent>& live,
+                bool json, std::ostream& out) {
   const std::string_view mode = core::ChoiceName(core::kDoseModeNames, q.walk.dose.mode);
   if (json) {
     Json departures = Json::array();
@@ -175,13 +200,14 @@ void PrintSweep(const SweepQuestion& q, const core::SweepAnswer& sweep, bool jso
                             {"earliest_t_fed_1_s", OrNull(d.earliest_t_fed_1_s)},
                             {"latest_safe_start_s", OrNull(sweep.latest_safe_start_s)}});
     }
-    out << JsonText({{"experiment", q.walk.experiment},
-                     {"mode", mode},
-                     {"full_scale_time", sweep.full_scale_time},
-                     {"latest_safe_start_s", OrNull(sweep.latest_safe_start_s)},
-                     {"band", sweep.band},
-                     {"latest_safe_start_high_s", OrNull(sweep.latest_safe_start_high_s)},
-                     {"departures", std::move(departures)}})
+    out << JsonText(WithLive({{"experiment", q.walk.experiment},
+                              {"mode", mode},
+                              {"full_scale_time", sweep.full_scale_time},
+                              {"latest_safe_start_s", OrNull(sweep.latest_safe_start_s)},
+                              {"band", sweep.band},
+                              {"latest_safe_start_high_s", OrNull(sweep.latest_safe_start_high_s)},
+                              {"departures", std::move(departures)}},
+                             live))
         << "\n";
     return;
   }
@@ -200,6 +226,7 @@ void PrintSweep(const SweepQuestion& q, const core::SweepAnswer& sweep, bool jso
     out << fmt::format("  {:>10.1f} {:>14} {:>14} {:>16} {:>16}\n", d.start_s, cell(d.t_fed_0_3_s),
                        cell(d.t_fed_1_s), cell(d.earliest_t_fed_0_3_s), cell(d.earliest_t_fed_1_s));
   }
+  LiveLine(live, out);
 }
 
 void PrintSeries(const SeriesQuestion& q, const core::Sensor& s, bool json, std::ostream& out) {

@@ -47,6 +47,17 @@ struct ExperimentEntry {
   double end_time_s = 0;
   std::int64_t imported_at_unix_s = 0;
   double ignition_s = 0;  // experiment time of ignition
+  bool live = false;      // still being recorded; end_time_s is the newest row so far
+};
+
+// A live experiment's recording as GetMetadata found it (GetMetadataReply.live).
+struct LiveState {
+  double late_window_s = 0;  // a row may arrive this far behind the newest row of its table
+  double readings_until_s = 0;
+  std::int64_t readings_rows = 0;
+  double signals_until_s = 0;
+  std::int64_t signals_rows = 0;
+  std::vector<std::string> signals;  // the signal columns it was created with
 };
 
 // A measured quantity's correlation with the temperature rise, calibrated to the experiment
@@ -67,6 +78,13 @@ struct QuantityCalibration {
   double residual_radius_m = 0;  // infinity: the residuals reach everywhere
   double residual_loo_rms = 0;
   std::int64_t residual_loo_samples = 0;
+};
+
+// Where the data of a live experiment ended when an answer was computed (DataExtent).
+struct DataExtent {
+  bool live = false;      // the experiment was live then
+  double until_s = 0;     // s, the newest reading row the answer saw (experiment time)
+  std::int64_t rows = 0;  // reading rows it saw
 };
 
 struct ExperimentMetadata {
@@ -93,6 +111,7 @@ struct ExperimentMetadata {
   std::map<std::string, double> derivation;  // the experiment's [derivation] table as stored
   std::vector<std::string> signals;          // whole-experiment signal names, e.g. "hrr_kw"
   std::vector<QuantityCalibration> calibration;  // o2, co, co2, extinction
+  std::optional<LiveState> live;                 // set while the experiment is live
 };
 
 struct FrameRequest {
@@ -133,6 +152,7 @@ struct ProbeField {
 struct ProbeResult {
   double time_s = 0;
   std::vector<ProbeField> fields;  // in request order
+  std::optional<DataExtent> data;  // on a live experiment: the answer is on the data up to data->until_s
 };
 
 struct VisibilityRequest {
@@ -150,6 +170,7 @@ struct VisibilityResult {
   std::array<double, 3> end_m{};
   double optical_depth = 0;
   bool full_scale = false;  // true when a model-scale answer was scaled to full scale
+  std::optional<DataExtent> data;  // on a live experiment
 };
 
 struct RouteWaypoint {
@@ -199,6 +220,7 @@ struct DoseResult {
   bool full_scale_time = true;
   std::vector<DoseStep> steps;  // every sub-step
   std::optional<DoseBand> band;  // when asked for
+  std::optional<DataExtent> data;  // on a live experiment
 };
 
 struct SweepRequest {
@@ -222,6 +244,7 @@ struct SweepResult {
   bool full_scale_time = true;
   std::optional<double> latest_safe_start_high_s;  // with a band: for the high walks
   bool band = false;
+  std::optional<DataExtent> data;  // on a live experiment
 };
 
 struct SensorSeries {
@@ -350,6 +373,50 @@ struct ImportResult {
 // Told after each chunk the server has taken: bytes sent so far and the bundle's total.
 using UploadProgress = std::function<void(std::uint64_t sent_bytes, std::uint64_t total_bytes)>;
 
+// ---- Live experiments (proto/README.md, "Live experiments"): need a token of role write.
+
+// A new live experiment from a bundle's experiment.toml and sensors.csv, as text.
+struct CreateLiveRequest {
+  std::string experiment_toml, sensors_csv;
+  std::vector<std::string> signals;  // signals.csv's columns after time_s; may be empty
+  double late_window_s = 0;          // s; 0: the server's default (60 s); at most 3600
+};
+
+struct CreateLiveResult {
+  std::string experiment;
+  int sensor_count = 0;
+  double late_window_s = 0;
+};
+
+enum class LiveTable {
+  kReadings,  // readings.csv: the columns are sensor ids
+  kSignals,   // signals.csv: the columns are the experiment's signal names
+};
+
+// Rows for a live experiment, all or nothing.
+struct AppendRowsRequest {
+  std::string experiment;
+  LiveTable table = LiveTable::kReadings;
+  std::vector<std::string> columns;  // the rows' columns, each at most once
+  std::vector<double> times_s;       // s, one per row, finite, distinct
+  std::vector<float> values;         // row-major: values[r * columns.size() + c]; NaN: missing
+  std::string source;                // names the rows' origin in errors ("readings.csv"); "": "batch"
+  std::int64_t first_line = 1;       // the line of row 0 in `source`
+};
+
+struct AppendRowsResult {
+  int appended = 0;       // rows stored
+  int duplicates = 0;     // rows dropped as stored already with the same values
+  double until_s = 0;     // s, the table's newest row now
+  std::int64_t rows = 0;  // the table's rows now
+};
+
+struct CloseLiveResult {
+  std::string experiment;
+  std::int64_t reading_rows = 0, signal_rows = 0;
+  double start_time_s = 0, end_time_s = 0;
+};
+
 struct ConnectOptions {
   std::string token;                             // Hello.token; "" for none
   std::string client_name = "tunnelsight-client";  // Hello.client_name, for the server's logs
@@ -413,6 +480,16 @@ class Client {
   Result<ImportResult> ImportBundle(const std::filesystem::path& dir, bool replace, const UploadProgress& progress = {});
   // Deletes an experiment. kNotFound for an unknown name.
   virtual Status Delete(std::string_view name) = 0;
+
+  // Live experiments. CreateLive checks what an import of the bundle would (the errors name
+  // experiment.toml or sensors.csv, line and field); an existing name is kAlreadyExists.
+  virtual Result<CreateLiveResult> CreateLive(const CreateLiveRequest& request) = 0;
+  // Acknowledged only once the rows are durable in the store; a refused batch (a late row, a row
+  // that changes a stored one, a value that is not finite, an unknown column) is the server's
+  // error naming `source:line` and the column, and none of its rows is stored.
+  virtual Result<AppendRowsResult> AppendRows(const AppendRowsRequest& request) = 0;
+  // Ends recording: the experiment becomes an ordinary one. kNotFound for an unknown name.
+  virtual Result<CloseLiveResult> CloseLive(std::string_view experiment) = 0;
 
   // The version string the server sent in the handshake.
   virtual const std::string& server_version() const = 0;
