@@ -48,7 +48,7 @@ std::optional<double> IfPresent(bool present, double value) {
 // A reply's DataExtent, when it carries one.
 std::optional<DataExtent> FromExtent(bool present, const v1::DataExtent& d) {
   if (!present) return std::nullopt;
-  return DataExtent{d.live(), d.until_s(), d.rows()};
+  return DataExtent{d.live(), d.until_s(), d.rows(), d.reaches_s()};
 }
 
 DoseTotals FromTotals(const v1::DoseTotals& t) { return {t.fed(), t.gas(), t.co2(), t.heat(), t.governing()}; }

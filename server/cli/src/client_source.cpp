@@ -27,7 +27,7 @@ std::vector<client::RouteWaypoint> Waypoints(const std::vector<core::Waypoint>& 
 // A reply's data extent, when the experiment was live.
 std::optional<LiveExtent> LiveOf(const std::optional<client::DataExtent>& data) {
   if (!data || !data->live) return std::nullopt;
-  return LiveExtent{data->until_s, data->rows};
+  return LiveExtent{data->until_s, data->rows, data->reaches_s};
 }
 
 Result<core::RayEnd> ParseRayEnd(const std::string& name) {

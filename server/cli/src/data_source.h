@@ -34,6 +34,7 @@ struct SensorDescription {
 struct LiveExtent {
   double until_s = 0;     // s, the newest row (experiment time)
   std::int64_t rows = 0;  // rows stored
+  double reaches_s = 0;   // s, the latest time the question asked about (answers only)
 };
 
 // What a live experiment has stored so far (proto LiveState).

@@ -20,14 +20,20 @@ namespace {
 
 // `doc` with "live": {"until_s", "rows"} added when the answer was computed on a live experiment.
 Json WithLive(Json doc, const std::optional<LiveExtent>& live) {
-  if (live) doc["live"] = {{"until_s", live->until_s}, {"rows", live->rows}};
+  if (live) doc["live"] = {{"until_s", live->until_s}, {"rows", live->rows}, {"reaches_s", live->reaches_s}};
   return doc;
 }
 
 // The readable outputs' last line on a live experiment.
 void LiveLine(const std::optional<LiveExtent>& live, std::ostream& out) {
-  if (live)
-    out << "live: on the data up to t = " << Fixed(live->until_s, 1) << " s (" << live->rows << " rows so far)\n";
+  if (!live) return;
+  out << "live: on the data up to t = " << Fixed(live->until_s, 1) << " s (" << live->rows << " rows so far)\n";
+  if (live->reaches_s > live->until_s) {
+    // A growing fire: the last data held constant under-states what is still to come.
+    out << "warning: the question reaches t = " << Fixed(live->reaches_s, 1)
+        << " s, past the data: from t = " << Fixed(live->until_s, 1)
+        << " s on the last readings are held, which in a growing fire is on the unsafe side\n";
+  }
 }
 
 }  // namespace

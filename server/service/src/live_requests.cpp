@@ -147,6 +147,26 @@ v1::DataExtent ExtentOf(const core::Experiment& experiment) {
   return out;
 }
 
+double LatestTimeAsked(const v1::Envelope& request, const v1::Envelope& answer) {
+  if (answer.has_probe_reply()) return answer.probe_reply().time_s();
+  if (request.has_visibility_request()) return request.visibility_request().time_s();
+  if (answer.has_dose_reply()) {
+    const auto& steps = answer.dose_reply().steps();
+    return steps.empty() ? 0 : steps.rbegin()->time_s();
+  }
+  if (answer.has_sweep_reply() && !answer.sweep_reply().departures().empty()) {
+    const v1::SweepRequest& sweep = request.sweep_request();
+    double length = 0;
+    for (int i = 1; i < sweep.waypoints_size(); ++i) {
+      const auto &a = sweep.waypoints(i - 1).position_m(), &b = sweep.waypoints(i).position_m();
+      length += std::hypot(b.x() - a.x(), b.y() - a.y(), b.z() - a.z());
+    }
+    const double walk_s = sweep.speed_m_s() > 0 ? length / sweep.speed_m_s() : 0;
+    return answer.sweep_reply().departures().rbegin()->start_s() + walk_s;
+  }
+  return 0;
+}
+
 v1::Envelope AnswerCreateLive(const v1::CreateLiveRequest& request, store::ExperimentStore& store,
                               const std::filesystem::path& scratch_parent) {
   double window = request.late_window_s();

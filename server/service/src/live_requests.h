@@ -25,5 +25,8 @@ namespace ts::service {
 
 // What a reply computed from `experiment` says of its data (DataExtent), when the experiment is live.
 ::tunnelsight::v1::DataExtent ExtentOf(const core::Experiment& experiment);
+// The latest experiment time a query's answer depends on (DataExtent.reaches_s): a probe's or
+// visibility's time, a dose's last sub-step, a sweep's last departure plus its walk; 0 otherwise.
+double LatestTimeAsked(const ::tunnelsight::v1::Envelope& request, const ::tunnelsight::v1::Envelope& answer);
 
 }  // namespace ts::service

@@ -139,7 +139,8 @@ v1::Envelope Service::Dispatch(const v1::Envelope& request, const RequestContext
       auto live = store_.Live(entry.value()->info.name);
       if (live.ok() && live->live) {
         // The answer is on the data so far: it says up to which time.
-        const v1::DataExtent extent = ExtentOf(*entry.value());
+        v1::DataExtent extent = ExtentOf(*entry.value());
+        extent.set_reaches_s(LatestTimeAsked(request, answer));
         if (answer.has_probe_reply()) *answer.mutable_probe_reply()->mutable_data() = extent;
         if (answer.has_visibility_reply()) *answer.mutable_visibility_reply()->mutable_data() = extent;
         if (answer.has_dose_reply()) *answer.mutable_dose_reply()->mutable_data() = extent;

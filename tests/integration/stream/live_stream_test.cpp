@@ -194,6 +194,13 @@ TEST_F(LiveStreamTest, AProbeAnswersOnTheDataSoFarAndSaysUpToWhen) {
   EXPECT_TRUE(answer.probe_reply().data().live());
   EXPECT_EQ(answer.probe_reply().data().until_s(), 20);
   EXPECT_EQ(answer.probe_reply().data().rows(), 3);
+  EXPECT_EQ(answer.probe_reply().data().reaches_s(), 20);
+  // Past the data: the answer holds the last readings and says how far the question reached.
+  probe.mutable_probe_request()->set_time_s(50);
+  const v1::Envelope past = Ask(*reader_, probe);
+  ASSERT_TRUE(past.has_probe_reply()) << past.DebugString();
+  EXPECT_EQ(past.probe_reply().data().until_s(), 20);
+  EXPECT_EQ(past.probe_reply().data().reaches_s(), 50);
 }
 
 TEST_F(LiveStreamTest, AReaderMayNotAppendAndABadValueIsRefusedNamingItsLineAndColumn) {

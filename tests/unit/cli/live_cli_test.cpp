@@ -208,7 +208,7 @@ TEST_F(LiveCliTest, IngestFollowsAFileThatGrowsWhileItRuns) {
   ASSERT_EQ(probe.exit_code, 0) << probe.err;
   EXPECT_NE(probe.out.find("live: on the data up to t = 1.0 s (2 rows so far)"), std::string::npos) << probe.out;
   const CliOutcome probe_json = Remote({"probe", "grow", "--t", "0.5", "--at", "40,0,3", "--json"});
-  EXPECT_TRUE(probe_json.out.ends_with(",\"live\":{\"until_s\":1,\"rows\":2}}\n")) << probe_json.out;
+  EXPECT_TRUE(probe_json.out.ends_with(",\"live\":{\"until_s\":1,\"rows\":2,\"reaches_s\":0.5}}\n")) << probe_json.out;
   const CliOutcome list_json = Remote({"list", "--json"});
   EXPECT_NE(list_json.out.find("\"live\":true"), std::string::npos) << list_json.out;
 

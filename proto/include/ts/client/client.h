@@ -85,6 +85,7 @@ struct DataExtent {
   bool live = false;      // the experiment was live then
   double until_s = 0;     // s, the newest reading row the answer saw (experiment time)
   std::int64_t rows = 0;  // reading rows it saw
+  double reaches_s = 0;   // s, the latest time the question asked about; past until_s the last data is held
 };
 
 struct ExperimentMetadata {
