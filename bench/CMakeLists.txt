@@ -31,3 +31,4 @@ target_compile_definitions(ts_bench_targets PRIVATE
   TS_BENCH_MEMORIAL_DEFAULT="${PROJECT_SOURCE_DIR}/samples/memorial-615b")
 add_subdirectory(net)
 add_subdirectory(soak)
+add_subdirectory(live)

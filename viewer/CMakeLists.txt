@@ -14,7 +14,8 @@ add_library(ts_viewer_logic STATIC options.cpp option_values.cpp playback.cpp ca
                                    panel_layout.cpp scale_text.cpp
                                    xt_option.cpp xt_axes.cpp xt_plot.cpp history_plot.cpp xt_place.cpp
                                    compare_options.cpp compare_clock.cpp compare_camera.cpp compare_layout.cpp
-                                   compare_follow.cpp compare_wall.cpp difference_scale.cpp difference_request.cpp)
+                                   compare_follow.cpp compare_wall.cpp difference_scale.cpp difference_request.cpp
+                                   live_edge.cpp)
 target_include_directories(ts_viewer_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ts_viewer_logic PUBLIC ts::base ts::render ts_client glm::glm
                                       PRIVATE ts::json ts::cmdline fmt::fmt ts_warnings)
@@ -41,7 +42,7 @@ target_include_directories(ts_viewer_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(ts_viewer_analysis PUBLIC ts_viewer_logic ts_viewer_lib ts::render ts_client Threads::Threads
                                          PRIVATE PkgConfig::IMGUI fmt::fmt ts_warnings)
 
-add_executable(tunnelsight-viewer main.cpp gl_context.cpp offscreen.cpp hud.cpp effects_panel.cpp window_app.cpp
+add_executable(tunnelsight-viewer main.cpp gl_context.cpp offscreen.cpp hud.cpp live_hud.cpp effects_panel.cpp window_app.cpp
                                   window_input.cpp window_viewpoints.cpp imgui_window.cpp
                                   wall_app.cpp viewpoint_panel.cpp panel_place.cpp panels.cpp
                                   offscreen_panels.cpp

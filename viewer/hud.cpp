@@ -1,5 +1,8 @@
 #include "hud.h"
 
+#include <fmt/format.h>
+#include <imgui.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -7,12 +10,10 @@
 #include <string_view>
 #include <vector>
 
-#include <fmt/format.h>
-#include <imgui.h>
-
 #include "calibration_text.h"
-#include "playback.h"
+#include "live_hud.h"
 #include "panel_place.h"
+#include "playback.h"
 #include "readout_text.h"
 #include "scale_text.h"
 
@@ -63,8 +64,11 @@ void StatusPanel(const HudView& v) {
   ImGui::TextUnformatted(TimeLine(m, v.time_s).c_str());
   ImGui::TextUnformatted(IgnitionLine(m, v.time_s).c_str());
   if (const std::string heat = HeatReleaseLine(m, v.time_s); !heat.empty()) ImGui::TextUnformatted(heat.c_str());
-  ImGui::Text("speed %+.2gx  %s%s", v.playback.speed, v.playback.playing ? "playing" : "paused",
-              v.playback.loop ? ", looping" : "");
+  // Riding the live edge, the clock's own playing or pausing does not move the time shown.
+  const char* motion = v.playback.playing ? "playing" : "paused";
+  if (v.playback.live) motion = "riding the live edge";
+  ImGui::Text("speed %+.2gx  %s%s", v.playback.speed, motion, v.playback.loop ? ", looping" : "");
+  if (v.live) LiveStatusLine(*v.live);
   ImGui::Text("frame %.1f ms (%.0f fps)", v.frame_ms, v.frame_ms > 0 ? 1000.0 / v.frame_ms : 0.0);
   ImGui::TextUnformatted(CameraLine(m, v.camera_m).c_str());
   if (!v.view_label.empty()) ImGui::TextUnformatted(v.view_label.c_str());
@@ -149,11 +153,20 @@ void Timeline(const HudView& v, HudActions& actions) {
   if (ImGui::Checkbox("loop", &loop)) actions.commands.push_back(client::PlaybackCommand::Loop(loop));
   ImGui::SameLine();
   ImGui::Text("%+.2gx", speed);
+  if (v.live) {
+    ImGui::SameLine();
+    if (LiveButton(*v.live)) {
+      actions.commands.push_back(client::PlaybackCommand::GoLive());
+      actions.moved_time = true;
+    }
+  }
 
   static float seek = 0;  // the slider's own value while dragged; follows the clock otherwise
   if (!ImGui::IsAnyItemActive()) seek = static_cast<float>(v.time_s);
+  // A live record grows: the clock's end is the newest data's.
+  const double end_s = v.live ? std::max(m.end_time_s, v.playback.end_s) : m.end_time_s;
   ImGui::SetNextItemWidth(-1);  // the strip's width
-  ImGui::SliderFloat("##seek", &seek, static_cast<float>(m.start_time_s), static_cast<float>(m.end_time_s), "%.1f s");
+  ImGui::SliderFloat("##seek", &seek, static_cast<float>(m.start_time_s), static_cast<float>(end_s), "%.1f s");
   if (ImGui::IsItemDeactivatedAfterEdit()) {
     actions.commands.push_back(client::PlaybackCommand::Seek(seek));
     actions.moved_time = true;
@@ -284,6 +297,7 @@ const std::vector<std::string>& KeyList() {
       ", / .                 step one keyframe back / on",
       "L                     loop on / off",
       "T                     real time (1 s = 1 s)",
+      "End                   a live experiment: ride its newest data (--live); other playback keys leave it",
       "F12                   screenshot (var/screenshot-NNNN.png)",
       "R                     start / stop recording (--record, default var/record.mp4)",
       "Ctrl+1 .. Ctrl+9      save the viewpoint (camera and time) in that slot",
@@ -314,6 +328,11 @@ HudActions DrawHud(const HudView& view) {
     KeysPanel(view);
   } else {
     SectionPanel(view, actions);
+  }
+  if (view.live) {
+    const PanelLayout& l = view.layout;
+    DrawLiveBadge(*view.live, l.status.x + l.status.w + l.gap, l.right.x - l.gap, static_cast<float>(view.width),
+                  view.ui_scale);
   }
   LostBanner(view);
   return actions;

@@ -1,26 +1,29 @@
 // The window's Dear ImGui overlay: the status panel (experiment and playback time, speed, frame
 // time, the calibration of each measured quantity, the last click's visibility and the values at
 // the clicked point with their sources, "± error" in the uncertainty view, the walk's dose with its
-// band), the timeline (play/pause, speed, rewind,
-// step, seek, loop, real time), the cross-section panel (plane, field, position, the uncertainty
-// view and its threshold) with the shown section's colour bar and hatching legend, the key list (F1), and the clicked ray drawn over the scene with its end
-// marked. Each panel in its box of view.layout (panel_layout.h); lengths and times in the
-// experiment's units, with full-scale equivalents for a model (scale_text.h). Drawing only: what the user asked for comes back as HudActions, to be sent by
-// the caller. Call between ImGui::NewFrame and ImGui::Render, on the render thread.
+// band), the timeline (play/pause, speed, rewind, step, seek, loop, real time), the cross-section
+// panel (plane, field, position, the uncertainty view and its threshold) with the shown section's
+// colour bar and hatching legend, the key list (F1), and the clicked ray drawn over the scene with
+// its end marked; on a live experiment the live badge over the picture, its line and the timeline's
+// button back to the live edge (live_hud.h), the timeline reaching the clock's growing end. Each
+// panel in its box of view.layout (panel_layout.h); lengths and times in the experiment's units,
+// with full-scale equivalents for a model (scale_text.h). Drawing only: what the user asked for
+// comes back as HudActions, to be sent by the caller. Call between ImGui::NewFrame and
+// ImGui::Render, on the render thread.
 #pragma once
 
+#include <glm/glm.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <glm/glm.hpp>
-
+#include "live_edge.h"
 #include "options.h"
 #include "panel_layout.h"
 #include "queries.h"
-#include "ts/render/colour_map.h"
 #include "ts/client/client.h"
 #include "ts/client/scene_client.h"
+#include "ts/render/colour_map.h"
 
 namespace ts::viewer {
 
@@ -48,6 +51,7 @@ struct HudView {
   std::string session_note;  // "session NAME: leading" or "... following (its lead drives the clock)"
   bool timeline_locked = false;  // a follower: the timeline shows the session's time, sends nothing
   std::string lost_note;     // "lost the server at ...; retrying" while it is away: a banner
+  std::optional<LiveMarker> live;  // a live experiment's marker (live_edge.h): a badge, a line, a button
   std::string option_error;  // a command-line range the experiment broke (experiment_checks.h)
   PanelLayout layout;        // where the panels go (panel_layout.h), for width x height
   PanelBox section_box;      // the cross-section panel's place in the right column; h 0: not drawn

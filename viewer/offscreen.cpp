@@ -132,12 +132,19 @@ Status RenderOffscreen(Session& session, const ViewerOptions& options, const std
   // lead has paused it).
   // A lead given --time has moved the session's clock there (OpenSession), and shows that time.
   const bool own_time = !options.session || (options.lead && options.time_s);
-  const double t_s = own_time ? options.time_s.value_or(session.metadata.start_time_s) : session.stream->TimeNow();
+  double t_s = own_time ? options.time_s.value_or(session.metadata.start_time_s) : session.stream->TimeNow();
   // The network first, so a server error is reported before any GL work.
   if (options.section) {
     TS_RETURN_IF_ERROR(session.stream->ShowFields(SectionFields(options.section, options.uncertainty)));
   }
-  TS_RETURN_IF_ERROR(session.stream->SeekAndWait(t_s, kKeyframeTimeout));
+  if (session.stream->playback().live) {
+    // --live, or a session riding the edge: the newest data whose keyframes have come.
+    auto edge = session.stream->WaitForLiveEdge(kKeyframeTimeout);
+    if (!edge.ok()) return edge.status();
+    t_s = *edge;
+  } else {
+    TS_RETURN_IF_ERROR(session.stream->SeekAndWait(t_s, kKeyframeTimeout));
+  }
   auto frames = OffscreenFrames::Create(session.scene, options.width, options.height);
   if (!frames.ok()) return frames.status();
   (*frames)->ShowSection(options.section, options.uncertainty);
@@ -169,6 +176,7 @@ Status RenderOffscreen(Session& session, const ViewerOptions& options, const std
       view.colour_bar = (*frames)->colour_bar();
       view.uncertainty = options.uncertainty;
       view.option_error = session.checked.error;
+      view.live = MarkLiveEdge(session.stream->live_edge(), view.playback.live, t_s, session.stream->ServerNow());
       view.ui_scale = options.ui_scale;
       view.show_keys = options.keys;
       panels->Draw(view, effects, *sensors);

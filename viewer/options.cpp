@@ -70,6 +70,10 @@ void DeclareView(CLI::App& app, ViewerOptions& o) {
   AddOption(app, "--time", "T", o.time_s, cmdline::Number("a number of seconds"),
             "playback time in seconds (default: the experiment's start)")
       ->group(group);
+  app.add_flag("--live", o.live,
+               "a live experiment: ride its newest data as it arrives (key End; any\n"
+               "other playback key leaves it); a closed one: its end, paused")
+      ->group(group);
   AddOption(app, "--camera", "X,Y,Z", o.camera, PointValue(), "eye position in metres (default: near the upstream portal)")
       ->group(group);
   AddOption(app, "--look-at", "X,Y,Z", o.look_at, PointValue(), "point to look at in metres (default: towards the fire)")
@@ -227,9 +231,27 @@ void Declare(CLI::App& app, ViewerOptions& o, Given& given) {
       "      right mouse drag looks around, PageUp/PageDown or E/Q up/down, left click asks the\n"
       "      visibility that way, space plays/pauses, +/- speed, N sensor marks, X the smoke front's\n"
       "      x-t panel, H a clicked point's history, G the split (with --compare), Ctrl+D its\n"
-      "      difference section, F12 screenshot, R records, Esc quits\n"
+      "      difference section, End the live edge (a live experiment), F12 screenshot, R records,\n"
+      "      Esc quits\n"
       "ranges that need the experiment (--time within its record, --section within the tunnel) are\n"
       "checked when its metadata arrives: offscreen an error, in the window a note");
+}
+
+// --live moves one clock to the newest data: not beside another time, a second clock, or a clock
+// that is not this viewer's to move.
+Status CheckLive(const ViewerOptions& options) {
+  if (!options.live) return Status::Ok();
+  if (options.time_s) return Status::InvalidArgument("--live and --time: choose one (--live rides the newest data)");
+  if (options.compare.other) {
+    return Status::InvalidArgument("--live: not with --compare (the split view plays recorded experiments only)");
+  }
+  if (options.tour || options.benchmark) {
+    return Status::InvalidArgument("--live: not with --tour or --benchmark (they play their own times)");
+  }
+  if (options.session && !options.lead) {
+    return Status::InvalidArgument("--live with --session needs --lead (a follower's clock is its lead's)");
+  }
+  return Status::Ok();
 }
 
 // The options that only make sense together, in the order the messages were always checked.
@@ -263,6 +285,7 @@ Status CheckCombinations(const ViewerOptions& options, const Given& given) {
   // The x–t panel is of one experiment: refused rather than left out of the split view unsaid.
   if (options.compare.other && (options.front || options.front_out))
     return Status::InvalidArgument("--compare: not with --front or --front-out (the x–t panel shows one experiment)");
+  TS_RETURN_IF_ERROR(CheckLive(options));
   if (options.camera && options.look_at && *options.camera == *options.look_at) {
     return Status::InvalidArgument("--camera and --look-at are the same point");
   }

@@ -1,5 +1,5 @@
 // The viewer's command line:
-//   tunnelsight-viewer --server HOST:PORT [--experiment NAME] [--size WxH] [--time T]
+//   tunnelsight-viewer --server HOST:PORT [--experiment NAME] [--size WxH] [--time T | --live]
 //                      [--camera X,Y,Z] [--look-at X,Y,Z] [--offscreen] [--out FILE.png]
 //                      [--encoding float32|quant16|quant8] [--tour TOUR.json] [--record OUT]
 //                      [--benchmark] [--click PX,PY] [--section x|y|z=POS[,FIELD]]
@@ -60,6 +60,7 @@ struct ViewerOptions {
   bool offscreen = false;
   int width = 1280, height = 720;
   std::optional<double> time_s;           // absent: the experiment's start
+  bool live = false;                      // --live: ride the newest data of a live experiment (key End)
   std::optional<std::string> out;         // PNG path of an offscreen frame
   std::optional<glm::vec3> camera;        // eye, m
   std::optional<glm::vec3> look_at;       // target, m
@@ -103,7 +104,8 @@ render::RenderOptions RenderOptionsOf(const ViewerOptions& options);
 // --help), or --tour without --offscreen
 // (a tour is a movie: it is rendered headless); --lead or --wall without --session, both at once,
 // --tile or --bezel without --wall, a tile outside the wall, --uncertainty-threshold outside
-// (0, 100] percent, --click outside the --size picture. Each message is one line that names the
+// (0, 100] percent, --click outside the --size picture, --live with --time, --compare, --tour,
+// --benchmark or a follower's --session. Each message is one line that names the
 // flag and what it takes (ranges that need the experiment: experiment_checks.h).
 Result<ViewerOptions> ParseViewerOptions(std::span<const std::string_view> args);
 

@@ -39,6 +39,17 @@ Result<std::unique_ptr<SceneStream>> SceneStream::Open(const std::string& host, 
   stream->log_ = log != nullptr ? log : &std::cerr;
   stream->base_spec_ = ViewerSceneSpec(metadata, encoding);
   TS_RETURN_IF_ERROR(stream->Connect(stream->base_spec_, time_s));
+  if (metadata.live) {
+    const double now = stream->ServerNow();
+    ts::MutexLock lock(stream->mutex_);
+    // An extension may have come while the scene opened: it knows better.
+    if (!stream->live_edge_) {
+      // Rows stored between the metadata and the scene are in the scene's times.
+      const double until_s =
+          std::max(metadata.live->readings_until_s, stream->times_.empty() ? 0.0 : stream->times_.back());
+      stream->live_edge_ = LiveEdge{true, until_s, metadata.live->readings_rows, std::nullopt, now};
+    }
+  }
   stream->keeper_ = std::thread([self = stream.get()] { self->Keep(); });
   return stream;
 }
@@ -54,6 +65,9 @@ Status SceneStream::Connect(const client::SceneSpec& spec, double time_s) {
   }
   options.on_keyframe = [this, connection](client::Keyframe keyframe) { OnKeyframe(connection, std::move(keyframe)); };
   options.on_session_state = [this](client::SessionState state) { OnSessionState(std::move(state)); };
+  options.on_scene_extended = [this, connection](client::SceneExtension extension) {
+    OnSceneExtended(connection, std::move(extension));
+  };
   auto connected = client::SceneClient::Connect(host_, port_, std::move(options));
   if (!connected.ok()) return connected.status();
   std::shared_ptr<client::SceneClient> fresh = std::move(*connected);
@@ -74,7 +88,9 @@ Status SceneStream::Connect(const client::SceneSpec& spec, double time_s) {
   std::shared_ptr<client::SceneClient> old;
   {
     ts::MutexLock lock(mutex_);
-    if (info_.keyframe_times_s.empty()) info_ = *info;
+    if (connection == 1) info_ = *info;  // Open's: a reconnection keeps the grid (a live scene may have no times)
+    // A live experiment's times have grown since the first scene: the new scene's are the ones now.
+    times_ = info->keyframe_times_s;
     scene_id_ = info->scene_id;
     spec_version_ = info->spec_version;
     connection_ = connection;
@@ -85,6 +101,20 @@ Status SceneStream::Connect(const client::SceneSpec& spec, double time_s) {
       session_state_ = join->state;
       if (join->state.playback.version >= state_.version) state_ = join->state.playback;
     }
+    // What the new scene sent while it was being opened, in its order: an extension drops the
+    // keyframes before it that it renumbered, not those after it.
+    if (pending_connection_ == connection) {
+      for (auto& push : pending_) {
+        if (auto* extension = std::get_if<client::SceneExtension>(&push)) {
+          ApplyExtensionLocked(*extension);
+        } else {
+          auto& keyframe = std::get<std::shared_ptr<const ViewerKeyframe>>(push);
+          keyframes_[keyframe->index] = std::move(keyframe);
+        }
+      }
+    }
+    pending_.clear();
+    arrived_.notify_all();
     published_at_ = {};  // a lead sends its camera again at once
     old = std::exchange(client_, std::move(fresh));
   }
@@ -165,6 +195,8 @@ Status SceneStream::Restore(const client::PlaybackState& was, double time_s) {
   if (was.speed != 1) commands.push_back(client::PlaybackCommand::Speed(was.speed));
   if (was.loop) commands.push_back(client::PlaybackCommand::Loop(true));
   if (was.playing) commands.push_back(client::PlaybackCommand::Play());
+  // Last: every other command leaves the live edge.
+  if (was.live) commands.push_back(client::PlaybackCommand::GoLive());
   std::uint32_t scene_id = 0;
   std::optional<client::CameraPose> camera;
   {
@@ -197,8 +229,42 @@ void SceneStream::OnKeyframe(std::uint64_t connection, client::Keyframe keyframe
     last_error_ = converted.status().message();
     return;
   }
-  keyframes_[keyframe.index] = std::make_shared<const ViewerKeyframe>(std::move(*converted));
+  auto held = std::make_shared<const ViewerKeyframe>(std::move(*converted));
+  if (connection > connection_) {
+    PendLocked(connection, std::move(held));
+    return;
+  }
+  keyframes_[keyframe.index] = std::move(held);
   arrived_.notify_all();
+}
+
+void SceneStream::PendLocked(std::uint64_t connection, Pending push) {
+  if (pending_connection_ != connection) pending_.clear();  // an attempt given up before it opened
+  pending_connection_ = connection;
+  pending_.push_back(std::move(push));
+}
+
+void SceneStream::OnSceneExtended(std::uint64_t connection, client::SceneExtension extension) {
+  ts::MutexLock lock(mutex_);
+  if (connection < connection_) return;  // from a connection given up
+  if (connection > connection_) {
+    PendLocked(connection, std::move(extension));
+    return;
+  }
+  ApplyExtensionLocked(extension);
+  arrived_.notify_all();
+}
+
+void SceneStream::ApplyExtensionLocked(const client::SceneExtension& extension) {
+  if (extension.scene_id != scene_id_) return;
+  if (Status spliced = client::SpliceKeyframeTimes(times_, extension.first_index, extension.keyframe_times_s);
+      !spliced.ok()) {
+    last_error_ = spliced.message();
+    return;
+  }
+  DropFromIndex(keyframes_, extension.first_index);
+  state_ = ExtendedClock(state_, extension.playback);
+  live_edge_ = EdgeOf(extension);
 }
 
 void SceneStream::OnSessionState(client::SessionState state) {
@@ -275,20 +341,33 @@ client::PlaybackState SceneStream::playback() const {
   client::PlaybackState frozen = lost_state_;
   frozen.time_s = lost_time_s_;
   frozen.playing = false;
+  frozen.live = false;  // held where it was, not at an end that no longer grows
   return frozen;
 }
 
+std::vector<double> SceneStream::keyframe_times_s() const {
+  ts::MutexLock lock(mutex_);
+  return times_;
+}
+
+std::optional<LiveEdge> SceneStream::live_edge() const {
+  ts::MutexLock lock(mutex_);
+  return live_edge_;
+}
+
+double SceneStream::ServerNow() const { return Client()->ServerNow(); }
+
 bool SceneStream::HasPairLocked(double t_s) const {
-  auto pair = BracketKeyframes(info_.keyframe_times_s, t_s);
+  auto pair = BracketKeyframes(times_, t_s);
   if (!pair) return false;
   return keyframes_.count(static_cast<std::uint32_t>(pair->before)) > 0 &&
          keyframes_.count(static_cast<std::uint32_t>(pair->after)) > 0;
 }
 
 std::optional<KeyframePairView> SceneStream::PairAt(double t_s) {
-  auto pair = BracketKeyframes(info_.keyframe_times_s, t_s);
-  if (!pair) return std::nullopt;
   ts::MutexLock lock(mutex_);
+  auto pair = BracketKeyframes(times_, t_s);
+  if (!pair) return std::nullopt;
   const auto centre = static_cast<std::int64_t>(pair->before);
   for (auto it = keyframes_.begin(); it != keyframes_.end();) {
     const bool far = std::llabs(static_cast<std::int64_t>(it->first) - centre) > kKeepAround;
@@ -301,12 +380,14 @@ std::optional<KeyframePairView> SceneStream::PairAt(double t_s) {
 }
 
 Status SceneStream::SeekAndWait(double t_s, std::chrono::milliseconds timeout) {
-  bool follower = false;
+  bool follower = false, live = false;
   {
     ts::MutexLock lock(mutex_);
     if (HasPairLocked(t_s)) return Status::Ok();
     follower = session_ && !leading_;
+    live = state_.live;
   }
+  if (live) return WaitForLiveEdge(timeout).status();
   // A follower cannot seek: the session's clock is there already, its keyframes on the way.
   if (!follower) TS_RETURN_IF_ERROR(Control(client::PlaybackCommand::Seek(t_s)));
   auto client = Client();
@@ -318,6 +399,24 @@ Status SceneStream::SeekAndWait(double t_s, std::chrono::milliseconds timeout) {
   if (!client->status().ok()) return client->status();
   return Status::Unavailable("the keyframes around t = " + std::to_string(t_s) + " s did not arrive within " +
                              std::to_string(timeout.count()) + " ms");
+}
+
+Result<double> SceneStream::WaitForLiveEdge(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  auto client = Client();
+  ts::MutexLock lock(mutex_);
+  while (true) {
+    // The clock's own time: its end while it rides the edge (no server clock needed).
+    const double t_s = lost_ ? lost_time_s_ : state_.TimeAt(0);
+    if (state_.live && HasPairLocked(t_s)) return t_s;
+    if (!client->status().ok()) return client->status();
+    if (!state_.live) return Status::InvalidArgument("the clock does not ride the live edge");
+    // Woken by each keyframe and extension; the end may have moved on meanwhile.
+    if (arrived_.wait_until(lock, deadline) == std::cv_status::timeout) {
+      return Status::Unavailable("the keyframes at the live edge (t = " + std::to_string(t_s) +
+                                 " s) did not arrive within " + std::to_string(timeout.count()) + " ms");
+    }
+  }
 }
 
 std::size_t SceneStream::held_keyframes() const {

@@ -17,6 +17,13 @@
 // "reconnected to HOST:PORT at t = T s" and lost() turns false. Meanwhile the held keyframes stay,
 // so the last frame is still drawn.
 //
+// Live experiments (issue 19; live_edge.h): each SceneExtended push replaces the scene's keyframe
+// times from its first_index on and drops the held keyframes from there (their indices now stand
+// for other times; the server sends them again), brings the clock's new end and the data's edge
+// (live_edge()). Control(GoLive()) rides the newest data: TimeNow() is then the clock's end, which
+// grows with every extension; any other command leaves it (the server does that). A lost stream that
+// rode the edge goes live again when it is back.
+//
 // Thread-safety: every method may be called from any thread.
 // Failure: Open and Control return the server's Status; a keyframe that cannot be converted is
 // dropped and kept as last_error(); while lost, Control and ShowFields are kUnavailable.
@@ -26,13 +33,15 @@
 #include <cstdint>
 #include <map>
 #include <memory>
-#include <ostream>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <thread>
+#include <variant>
 #include <vector>
 
 #include "convert.h"
+#include "live_edge.h"
 #include "ts/client/client.h"
 #include "ts/client/scene_client.h"
 #include "ts/mutex.h"
@@ -73,14 +82,25 @@ class SceneStream {
   // The experiment time the clock shows now (by the estimated server clock).
   double TimeNow() const;
   client::PlaybackState playback() const;
-  const std::vector<double>& keyframe_times_s() const { return info_.keyframe_times_s; }
+  // The scene's keyframe times now (they grow on a live experiment: a copy).
+  std::vector<double> keyframe_times_s() const;
   const client::Grid& grid() const { return info_.grid; }
 
   // The pair around `t_s` when both have arrived. Drops keyframes far from that pair.
   std::optional<KeyframePairView> PairAt(double t_s);
   // Waits until the pair around `t_s` has arrived (seeking the server there first when it is not
   // held). kUnavailable on timeout or a broken connection.
+  // A clock riding the live edge is not moved: it waits for the pair at the edge's time then.
   Status SeekAndWait(double t_s, std::chrono::milliseconds timeout);
+  // Riding the live edge: waits until the pair at the clock's time (its end, which may move
+  // meanwhile) has arrived and returns that time. kUnavailable on timeout or a broken connection.
+  Result<double> WaitForLiveEdge(std::chrono::milliseconds timeout);
+
+  // The live experiment's data edge: from the metadata at Open, then from each extension; nullopt
+  // when the experiment was never live while this stream watched it.
+  std::optional<LiveEdge> live_edge() const;
+  // The server's clock now (by the estimate), e.g. to say how old live_edge() is.
+  double ServerNow() const;
 
   // Asks the server for `field` as well as what the viewer renders, for a cross-section ("": no
   // extra field), with UpdateScene: only what is shown is computed and sent. Keyframes of the
@@ -108,10 +128,17 @@ class SceneStream {
   int reconnections() const;
 
  private:
+  // A push held until its connection's scene is the current one.
+  using Pending = std::variant<client::SceneExtension, std::shared_ptr<const ViewerKeyframe>>;
+
   SceneStream() = default;
   // `connection`: the Connect that set this callback up (1, 2, ... in order).
   void OnKeyframe(std::uint64_t connection, client::Keyframe keyframe);
   void OnSessionState(client::SessionState state);
+  void OnSceneExtended(std::uint64_t connection, client::SceneExtension extension);
+  // Splices `extension` into the keyframe times and the clock (live_edge.h).
+  void ApplyExtensionLocked(const client::SceneExtension& extension) REQUIRES(mutex_);
+  void PendLocked(std::uint64_t connection, Pending push) REQUIRES(mutex_);
   bool HasPairLocked(double t_s) const REQUIRES(mutex_);
   std::shared_ptr<client::SceneClient> Client() const;
   // Connects, joins the session and opens the scene with `spec` at `time_s`; on success the new
@@ -128,7 +155,7 @@ class SceneStream {
   std::ostream* log_ = nullptr;
 
   std::shared_ptr<client::SceneClient> client_ GUARDED_BY(mutex_);  // replaced on reconnection
-  client::SceneInfo info_;       // as first opened (keyframe times and grid do not change)
+  client::SceneInfo info_;                         // as first opened (the grid does not change; the times are times_)
   std::uint32_t scene_id_ GUARDED_BY(mutex_) = 0;  // on the current connection
   client::SceneSpec base_spec_;  // what the viewer renders, without a cross-section's field
   std::vector<std::string> shown_fields_ GUARDED_BY(mutex_);  // the cross-section's extra fields
@@ -150,6 +177,12 @@ class SceneStream {
   ts::CondVar arrived_;
   client::PlaybackState state_ GUARDED_BY(mutex_);  // the newest by version
   std::map<std::uint32_t, std::shared_ptr<const ViewerKeyframe>> keyframes_ GUARDED_BY(mutex_);  // by index
+  std::vector<double> times_ GUARDED_BY(mutex_);  // the current scene's keyframe times, as extended
+  std::optional<LiveEdge> live_edge_ GUARDED_BY(mutex_);
+  // What a connection whose scene is still being opened pushed (keyframes and extensions, in
+  // order): applied once it is the current one (Connect).
+  std::vector<Pending> pending_ GUARDED_BY(mutex_);
+  std::uint64_t pending_connection_ GUARDED_BY(mutex_) = 0;
   std::uint64_t spec_version_ GUARDED_BY(mutex_) = 0;  // keyframes of an older spec are dropped
   // Connections made so far, and the one whose scene is the current one. A keyframe from a newer
   // connection (arriving while it opens its scene) is kept; one from an older connection is not.

@@ -52,6 +52,10 @@ Result<Session> OpenSession(const ViewerOptions& options) {
   if (usable.session && usable.time_s && session.stream->leading()) {
     TS_RETURN_IF_ERROR(session.stream->Control(client::PlaybackCommand::Seek(*usable.time_s)));
   }
+  // --live (a lead's or a scene's own clock: options.h refuses a follower's): to the newest data now.
+  if (usable.live && (!usable.session || session.stream->leading())) {
+    TS_RETURN_IF_ERROR(session.stream->Control(client::PlaybackCommand::GoLive()));
+  }
   return session;
 }
 

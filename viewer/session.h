@@ -36,8 +36,9 @@ struct Session {
 // Connects to options.server, picks options.experiment (or the first the server lists), reads its
 // metadata and opens the scene at options.time_s (default: the record's start), paused; with
 // options.session, the scene follows that shared session (a wall tile its camera too); a lead
-// given --time moves the session's clock there. A --time or --section out of the experiment's
-// range is left out and said in `checked.error` (the caller decides whether that ends the run).
+// given --time moves the session's clock there; with options.live the clock rides the newest data
+// (GoLive). A --time or --section out of the experiment's range is left out and said in
+// `checked.error` (the caller decides whether that ends the run).
 // kUnavailable when the server cannot be reached, kNotFound for an unknown experiment or an empty
 // server.
 Result<Session> OpenSession(const ViewerOptions& options);

@@ -106,8 +106,11 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
   XtActions xt_actions;             // last frame's click in the x–t panel
   WalkRecorder walk(session.scene.tunnel_size_m);
   SceneStream& stream = *session.stream;
-  // A follower's clock is the session's: its lead plays it.
-  if (!stream.session() || stream.leading()) TS_RETURN_IF_ERROR(stream.Control(client::PlaybackCommand::Play()));
+  // A follower's clock is the session's: its lead plays it. --live rides the edge already
+  // (OpenSession), and playing would leave it.
+  if ((!stream.session() || stream.leading()) && !options.live) {
+    TS_RETURN_IF_ERROR(stream.Control(client::PlaybackCommand::Play()));
+  }
   ShownSection shown;
   shown.uncertainty = options.uncertainty;
   if (options.section) TS_RETURN_IF_ERROR(ShowSection(stream, drawer, options.section, options.uncertainty, shown));
@@ -186,6 +189,10 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
     }
 
     const double t_s = stream.TimeNow();
+    // A live record grows: the status panel's and the timeline's span follow the clock's end.
+    if (stream.live_edge()) {
+      session.metadata.end_time_s = std::max(session.metadata.end_time_s, stream.playback().end_s);
+    }
     if (Status s = stream.PublishCamera(ToCameraPose(camera)); !s.ok()) error = s.message();
     walk.Record(camera.position(), t_s);
     if (now - last_dose > std::chrono::duration<double>(kDoseEvery) && walk.version() != dose_version &&
@@ -256,6 +263,7 @@ Status RunWindow(Session& session, const ViewerOptions& options) {
       }
       view.timeline_locked = follower;
       view.lost_note = stream.lost_note();
+      view.live = MarkLiveEdge(stream.live_edge(), view.playback.live, t_s, stream.ServerNow());
       view.option_error = session.checked.error;
       view.ui_scale = ui_scale;
       const PanelsDrawn drawn = DrawPanels(view, effects, sensor_panel, book.viewpoints(), book.tour_keys(), book.note());

@@ -33,6 +33,9 @@ void OnKey(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) 
     case GLFW_KEY_PERIOD: in.step += 1; break;
     case GLFW_KEY_L: in.loop = true; break;
     case GLFW_KEY_T: in.real_time = true; break;
+    case GLFW_KEY_END:
+      in.go_live = true;
+      break;
     case GLFW_KEY_F12: in.screenshot = true; break;
     case GLFW_KEY_R: in.toggle_recording = true; break;
     case GLFW_KEY_F1: in.toggle_keys = true; break;
@@ -110,7 +113,11 @@ std::vector<client::PlaybackCommand> KeyCommands(PendingInput& in, const client:
   }
   if (in.loop) commands.push_back(client::PlaybackCommand::Loop(!state.loop));
   if (in.real_time) commands.push_back(client::PlaybackCommand::RealTime());
-  in.toggle_play = in.rewind = in.loop = in.real_time = false;
+  if (in.go_live) {
+    commands.push_back(client::PlaybackCommand::GoLive());
+    *moved_time = true;
+  }
+  in.toggle_play = in.rewind = in.loop = in.real_time = in.go_live = false;
   in.speed_steps = in.step = 0;
   return commands;
 }

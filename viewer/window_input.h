@@ -23,6 +23,7 @@ namespace ts::viewer {
 // Key presses and clicks that act once (held keys are polled each frame).
 struct PendingInput {
   bool toggle_play = false, rewind = false, loop = false, real_time = false;
+  bool go_live = false;  // End: ride a live experiment's newest data
   int speed_steps = 0;  // doublings (+) and halvings (-)
   int step = 0;         // keyframes
   bool screenshot = false, toggle_recording = false, toggle_keys = false;
@@ -48,7 +49,8 @@ void InstallInputCallbacks(GLFWwindow* window, PendingInput& input);
 void MoveCamera(GLFWwindow* window, render::Camera& camera, float dt, float scale);
 
 // The playback commands of this frame's keys, in the order they apply.
-// Clears the presses it used; `moved_time` is set when one of them moves the clock (rewind, step).
+// Clears the presses it used; `moved_time` is set when one of them moves the clock (rewind, step,
+// going live). Going live comes last: every other command leaves the live edge.
 std::vector<client::PlaybackCommand> KeyCommands(PendingInput& in, const client::PlaybackState& state,
                                                  bool* moved_time);
 

@@ -22,7 +22,42 @@ using internal::Guarded;
 
 double Seconds(Clock::time_point t) { return std::chrono::duration<double>(t.time_since_epoch()).count(); }
 
+SceneExtension FromProto(const v1::SceneExtended& e) {
+  SceneExtension out;
+  out.scene_id = e.scene_id();
+  out.first_index = e.first_index();
+  out.keyframe_times_s.assign(e.keyframe_times_s().begin(), e.keyframe_times_s().end());
+  out.playback = proto::FromProto(e.playback());
+  out.data = {e.data().live(), e.data().until_s(), e.data().rows()};
+  out.received_server_time_s = e.received_server_time_s();
+  return out;
+}
+
+// Pushes `item` onto a bounded queue; true when the oldest had to go.
+template <typename T>
+bool PushBounded(std::deque<T>& queue, T item, std::size_t max_queued) {
+  queue.push_back(std::move(item));
+  if (queue.size() <= max_queued) return false;
+  queue.pop_front();
+  return true;
+}
+
 }  // namespace
+
+Status SpliceKeyframeTimes(std::vector<double>& times, std::uint32_t first_index, std::span<const double> tail) {
+  if (first_index > times.size()) {
+    return Status::InvalidArgument("scene extension from keyframe " + std::to_string(first_index) + ", but only " +
+                                   std::to_string(times.size()) + " are held: an extension was missed");
+  }
+  const bool joins = tail.empty() || first_index == 0 || times[first_index - 1] < tail.front();
+  if (!joins || !std::is_sorted(tail.begin(), tail.end(), std::less_equal<>())) {
+    return Status::InvalidArgument("scene extension from keyframe " + std::to_string(first_index) +
+                                   ": its times do not increase");
+  }
+  times.resize(first_index);
+  times.insert(times.end(), tail.begin(), tail.end());
+  return Status::Ok();
+}
 
 std::optional<KeyframePair> BracketKeyframes(std::span<const double> times_s, double t_s) {
   auto around = proto::BracketKeyframes(times_s, t_s);
@@ -49,6 +84,7 @@ struct SceneClient::Impl {
   ts::CondVar pushed;
   std::deque<Keyframe> keyframes GUARDED_BY(mu);
   std::deque<SessionState> states GUARDED_BY(mu);
+  std::deque<SceneExtension> extensions GUARDED_BY(mu);
   std::optional<ClockEstimate> estimate GUARDED_BY(mu);
   std::atomic<std::uint64_t> dropped{0};
   bool stopping GUARDED_BY(mu) = false;
@@ -76,11 +112,7 @@ struct SceneClient::Impl {
       }
       {
         ts::MutexLock lock(mu);
-        keyframes.push_back(std::move(keyframe).value());
-        if (keyframes.size() > options.max_queued) {
-          keyframes.pop_front();
-          ++dropped;
-        }
+        if (PushBounded(keyframes, std::move(keyframe).value(), options.max_queued)) ++dropped;
       }
       pushed.notify_all();
     } else if (message.has_session_state()) {
@@ -91,8 +123,18 @@ struct SceneClient::Impl {
       }
       {
         ts::MutexLock lock(mu);
-        states.push_back(std::move(state));
-        if (states.size() > options.max_queued) states.pop_front();
+        (void)PushBounded(states, std::move(state), options.max_queued);
+      }
+      pushed.notify_all();
+    } else if (message.has_scene_extended()) {
+      SceneExtension extension = FromProto(message.scene_extended());
+      if (options.on_scene_extended) {
+        options.on_scene_extended(std::move(extension));
+        return;
+      }
+      {
+        ts::MutexLock lock(mu);
+        (void)PushBounded(extensions, std::move(extension), options.max_queued);
       }
       pushed.notify_all();
     }
@@ -328,6 +370,16 @@ std::optional<SessionState> SceneClient::NextSessionState(std::chrono::milliseco
   SessionState s = std::move(impl_->states.front());
   impl_->states.pop_front();
   return s;
+}
+
+std::optional<SceneExtension> SceneClient::NextSceneExtension(std::chrono::milliseconds timeout) {
+  ts::MutexLock lock(impl_->mu);
+  if (!impl_->pushed.wait_for(lock, timeout, [&]() REQUIRES(impl_->mu) { return !impl_->extensions.empty(); })) {
+    return std::nullopt;
+  }
+  SceneExtension e = std::move(impl_->extensions.front());
+  impl_->extensions.pop_front();
+  return e;
 }
 
 std::uint64_t SceneClient::bytes_received() const { return impl_->wire->bytes_received(); }

@@ -2,6 +2,8 @@
 # 127.0.0.1:0 and the real tunnelsight-viewer rendering offscreen PNGs and MP4s (read back with stb
 # and ffprobe), its clicks answered by the server. Under ctest, run with DISPLAY set (Xvfb); one
 # case removes DISPLAY on purpose (headless EGL).
+# viewer_live_test.cpp (in viewer_e2e_tests): a live experiment fed by the test on a server with a
+# write token, followed by the scene client, the SceneStream and the viewer offscreen (issue 19).
 # viewer_playback_tests: the viewer's SceneStream on that server's playback clock.
 # viewer_logic_tests: tours, the walk and clicks, the wall's frustum, saved tours and viewpoints,
 # the HUD's calibration, probe and dose text; no server, no GL.
@@ -10,7 +12,7 @@
 # viewer_reconnect_tests: the SceneStream across a server killed and restarted on its port.
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 ts_add_test_binary(viewer_e2e_tests LABEL render
-  SOURCES viewer_e2e_test.cpp
+  SOURCES viewer_e2e_test.cpp viewer_live_test.cpp
   LIBS ts::import ts::store ts_viewer_lib ts_test_support PkgConfig::STB)
 target_compile_definitions(viewer_e2e_tests PRIVATE TS_SERVER_BIN="$<TARGET_FILE:tunnelsight-server>"
                                                     TS_VIEWER_BIN="$<TARGET_FILE:tunnelsight-viewer>")
@@ -23,7 +25,7 @@ target_compile_definitions(viewer_playback_tests PRIVATE TS_SERVER_BIN="$<TARGET
 add_dependencies(viewer_playback_tests tunnelsight-server)
 
 ts_add_test_binary(viewer_logic_tests LABEL render
-  SOURCES viewer_logic_test.cpp viewer_wall_logic_test.cpp viewer_readout_test.cpp
+  SOURCES viewer_logic_test.cpp viewer_wall_logic_test.cpp viewer_readout_test.cpp viewer_live_edge_test.cpp
   LIBS ts_viewer_logic ts_test_support)
 
 ts_add_test_binary(viewer_wall_tests LABEL render

@@ -5,6 +5,13 @@
 // session states arrive on the reader thread and go to the callbacks in SceneClientOptions, or, when
 // none is set, to bounded queues read with NextKeyframe / NextSessionState.
 //
+// Live experiments (proto/README.md, "Live experiments"): a scene on one grows as data arrives. Each
+// SceneExtended push (SceneExtension) replaces the scene's keyframe times from its first_index on
+// (SpliceKeyframeTimes) and brings the clock's new end; a Keyframe's index refers to the times after
+// every extension received before it. Through the callbacks the two arrive in wire order; through the
+// queues each queue keeps its own order only. PlaybackCommand::GoLive rides the newest data
+// (PlaybackState.live); any other command leaves it.
+//
 // Keyframes come decoded: float values per field, quantized ones dequantized (value = offset + code
 // * scale, computed in double and rounded once; the reserved top code is NaN), each field with the
 // worst-case error the server stated for it (0 for float32).
@@ -87,6 +94,28 @@ struct SceneInfo {
   PlaybackState playback;
 };
 
+// What a SceneExtended push says (a live scene's keyframe times grew).
+struct SceneExtension {
+  // Where the experiment's data ends now (DataExtent).
+  struct Data {
+    bool live = false;      // still recording; false in the last extension, sent when it closed
+    double until_s = 0;     // experiment time of the newest reading row
+    std::int64_t rows = 0;  // reading rows stored
+  };
+  std::uint32_t scene_id = 0;
+  std::uint32_t first_index = 0;         // the first of the scene's keyframe times that changed
+  std::vector<double> keyframe_times_s;  // the times from first_index on: they replace the held ones
+  PlaybackState playback;                // the scene's clock with its new end
+  Data data;
+  double received_server_time_s = 0;  // server clock (ServerNow) when the newest rows were acknowledged
+};
+
+// Applies an extension to a scene's keyframe times: the entries from `first_index` on become `tail`
+// (a late row may have inserted a time, so this is not always an append). kInvalidArgument, with
+// `times` unchanged, when first_index lies beyond the end (an extension was missed) or the result
+// does not increase.
+Status SpliceKeyframeTimes(std::vector<double>& times, std::uint32_t first_index, std::span<const double> tail);
+
 struct SceneUpdate {
   std::uint64_t spec_version = 0;
   Grid grid;
@@ -103,7 +132,7 @@ struct KeyframeField {
 struct Keyframe {
   std::uint32_t scene_id = 0;
   std::uint64_t spec_version = 0;
-  std::uint32_t index = 0;  // into SceneInfo.keyframe_times_s
+  std::uint32_t index = 0;  // into SceneInfo.keyframe_times_s, as extended by the SceneExtensions before it
   double time_s = 0;
   Grid grid;
   std::vector<KeyframeField> fields;
@@ -117,7 +146,7 @@ struct Keyframe {
 
 // One PlaybackRequest action.
 struct PlaybackCommand {
-  enum class Kind { kPlay, kPause, kSpeed, kSeek, kStep, kLoop, kRealTime };
+  enum class Kind { kPlay, kPause, kSpeed, kSeek, kStep, kLoop, kRealTime, kGoLive };
   Kind kind = Kind::kPlay;
   double value = 0;  // speed, seek_s, step (whole number), loop (0 or 1)
 
@@ -128,6 +157,8 @@ struct PlaybackCommand {
   static PlaybackCommand Step(int keyframes) { return {Kind::kStep, static_cast<double>(keyframes)}; }
   static PlaybackCommand Loop(bool on) { return {Kind::kLoop, on ? 1.0 : 0.0}; }
   static PlaybackCommand RealTime() { return {Kind::kRealTime, 0}; }
+  // Ride the newest data of a live experiment; on a closed one: seek to its end and pause.
+  static PlaybackCommand GoLive() { return {Kind::kGoLive, 0}; }
 };
 
 using Follow = proto::Follow;
@@ -166,6 +197,8 @@ struct SceneClientOptions {
   std::size_t max_queued = 64;                     // per queue; the oldest queued keyframe (or state) is dropped beyond
   std::function<void(Keyframe)> on_keyframe;       // set: keyframes go here, not to the queue
   std::function<void(SessionState)> on_session_state;  // set: states go here, not to the queue
+  // Set: extensions go here, not to the queue.
+  std::function<void(SceneExtension)> on_scene_extended;
 };
 
 class SceneClient {
@@ -208,6 +241,9 @@ class SceneClient {
   // The oldest queued push, waiting at most `timeout`; nullopt when none came.
   std::optional<Keyframe> NextKeyframe(std::chrono::milliseconds timeout);
   std::optional<SessionState> NextSessionState(std::chrono::milliseconds timeout);
+  // Beyond max_queued the oldest is dropped: a queue reader that falls that far behind must reopen
+  // its scene (SpliceKeyframeTimes refuses the first extension that no longer joins).
+  std::optional<SceneExtension> NextSceneExtension(std::chrono::milliseconds timeout);
 
   std::uint64_t bytes_received() const;     // every byte read from the socket
   std::uint64_t keyframes_dropped() const;  // queue overflows and undecodable keyframes
