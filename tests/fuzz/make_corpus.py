@@ -60,6 +60,28 @@ REQUESTS = {
 }
 
 
+def text_literal(text):
+    """`text` as a protobuf text-format string literal."""
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
+
+
+# The live requests (issue 19): a live experiment made from the linear test bundle's files, rows for
+# it (the fuzz world keeps only the sample, so they meet no live experiment unless mutated into one).
+LINEAR = ROOT / "tests" / "data" / "linear-tunnel"
+LIVE_TOML = (LINEAR / "experiment.toml").read_text().replace('name = "linear-tunnel"', 'name = "live-fuzz"')
+LIVE_COLUMNS = " ".join(f'columns: "{c}"' for c in (LINEAR / "readings.csv").read_text().splitlines()[0].split(",")[1:])
+LIVE_VALUES = " ".join(f"values: {20 + v}" for v in range(9))
+REQUESTS.update({
+    "create-live": f"request_id: 24 create_live_request {{ experiment_toml: {text_literal(LIVE_TOML)} "
+                   f"sensors_csv: {text_literal((LINEAR / 'sensors.csv').read_text())} signals: \"hrr_kw\" late_window_s: 30 }}",
+    "append-rows": f'request_id: 25 append_rows_request {{ experiment: "live-fuzz" {LIVE_COLUMNS} times_s: 0 '
+                   f'{LIVE_VALUES} source: "readings.csv" first_line: 2 }}',
+    "append-rows-sample": f'request_id: 26 append_rows_request {{ {EXP} table: LIVE_TABLE_SIGNALS columns: "hrr_kw" '
+                          'times_s: 1 values: 5 }',
+    "close-live": f"request_id: 27 close_live_request {{ {EXP} }}",
+})
+
+
 def encode(text, message="Envelope"):
     return subprocess.run(
         ["protoc", f"--encode=tunnelsight.v1.{message}", f"-I{ROOT / 'proto'}", "tunnelsight.proto"],
@@ -172,7 +194,8 @@ def main():
 
     # service: a role byte (0 none, 1 read, 2 write, 3 admin; +4: a token id), then the Envelope.
     for name, payload in env.items():
-        role = 3 if name in ("begin-upload", "upload-chunk", "import", "delete") else 1
+        role = 3 if name in ("begin-upload", "upload-chunk", "import", "delete", "create-live", "append-rows",
+                             "append-rows-sample", "close-live") else 1
         write("service", name, bytes([role | 4]) + payload)
     write("service", "delete-sample", bytes([2 | 4]) + encode(f"request_id: 18 delete_request {{ {EXP} }}"))
 

@@ -2,9 +2,11 @@
 // newest read-only copy handed to the rest of the server (loaded from the store on first use) and
 // the rows stored since. An append is stored first (durably, all or nothing) and only then queued
 // here; a publication copies the newest copy, applies the queued rows, hands the grown copy to the
-// experiment cache (the field models of the name are forgotten) and tells `published`: at once
-// when the last publication is older than `publish_interval`, else from the book's publisher thread
-// when it is due, so that a fast feeder costs one copy per interval rather than one per batch, and
+// experiment cache (the field models of the name are forgotten) and tells `published`, on the
+// book's publisher thread (so an append's acknowledgement waits for its commit only), at most once
+// per `publish_interval` or twice the last copy's time if longer (0: at every append, on the
+// appending thread, without a publisher), so that a fast feeder costs one copy per interval rather
+// than one per batch, a long record's copies take at most a third of a core, and
 // the data is held once (twice only while a copy is being made, or while a scene still reads an
 // older copy).
 //
@@ -61,8 +63,9 @@ class LiveBook {
 
   // The entry of `name`, its rows loaded from the store when it is new.
   Result<std::shared_ptr<Entry>> Find(const std::string& name);
-  // Copies the entry's experiment, publishes it and tells `published_`. REQUIRES: entry.mu held.
-  void PublishLocked(const std::string& name, Entry& entry);
+  // Copies the entry's newest copy with its pending rows applied (without holding entry.mu), hands
+  // it out and tells `published_`; one publication of an entry at a time.
+  void Publish(const std::string& name, Entry& entry);
   void RunPublisher();
 
   store::ExperimentStore& store_;
@@ -74,6 +77,7 @@ class LiveBook {
   ts::Mutex mu_;
   std::map<std::string, std::shared_ptr<Entry>> entries_ GUARDED_BY(mu_);
   bool stopping_ GUARDED_BY(mu_) = false;
+  bool kicked_ GUARDED_BY(mu_) = false;  // an append queued rows since the publisher last looked
   ts::CondVar wake_;
   std::thread publisher_;
 };

@@ -50,7 +50,13 @@ void FrameCache::BookLocked(const Request& request, std::vector<std::pair<int, K
   if (!urgent) {
     for (const auto& [field, key] : claimed) slots_[key].speculative_job = id;
   }
-  (urgent ? urgent_ : speculative_).push_back(Job{id, request, std::move(claimed)});
+  (urgent ? urgent_ : speculative_)
+      .push_back(Job{id, request, std::move(claimed), EpochLocked(request.model->experiment->info.name)});
+}
+
+std::uint64_t FrameCache::EpochLocked(std::string_view name) const {
+  auto it = epochs_.find(name);
+  return it == epochs_.end() ? 0 : it->second;
 }
 
 void FrameCache::PromoteLocked(std::uint64_t id) {
@@ -69,6 +75,7 @@ void FrameCache::RunNextJob() {
     ts::MutexLock lock(mu_);
     std::deque<Job>& from = !urgent_.empty() ? urgent_ : speculative_;
     if (from.empty()) return;  // cannot happen: one RunNextJob is posted per job
+    const bool guess = &from == &speculative_;
     job = std::move(from.front());
     from.pop_front();
     for (const auto& [field, key] : job.claimed) {
@@ -76,8 +83,16 @@ void FrameCache::RunNextJob() {
         s->second.speculative_job = 0;
       }
     }
+    if (guess && job.epoch != EpochLocked(job.request.model->experiment->info.name)) {
+      // A guess at a copy forgotten since: nobody waits for it (a Get would have promoted it).
+      for (const auto& [field, key] : job.claimed) {
+        if (auto s = slots_.find(key); s != slots_.end() && !s->second.entry && s->second.waiters.empty())
+          slots_.erase(s);
+      }
+      return;
+    }
   }
-  Compute(std::move(job.request), std::move(job.claimed));
+  Compute(std::move(job.request), std::move(job.claimed), job.epoch);
 }
 
 void FrameCache::Prefetch(const Request& request) {
@@ -168,7 +183,7 @@ void FrameCache::Get(const Request& request, Ready ready) {
   if (booked) post_([this] { RunNextJob(); });
 }
 
-void FrameCache::Compute(Request request, std::vector<std::pair<int, Key>> claimed) {
+void FrameCache::Compute(Request request, std::vector<std::pair<int, Key>> claimed, std::uint64_t epoch) {
   std::vector<core::Field> fields;
   bool nearest = false;
   for (const auto& [field, key] : claimed) {
@@ -202,16 +217,23 @@ void FrameCache::Compute(Request request, std::vector<std::pair<int, Key>> claim
       ++next_field;
     }
     if (!computed) e->values.assign(request.grid.size(), std::numeric_limits<float>::quiet_NaN());
-    Insert(key, e);
+    Insert(key, e, epoch);
   }
 }
 
-void FrameCache::Insert(const Key& key, const std::shared_ptr<Entry>& entry) {
+void FrameCache::Insert(const Key& key, const std::shared_ptr<Entry>& entry, std::uint64_t epoch) {
   std::vector<std::function<void(const std::shared_ptr<Entry>&)>> waiters;
   {
     ts::MutexLock lock(mu_);
     Slot& slot = slots_[key];
     waiters.swap(slot.waiters);
+    if (epoch != EpochLocked(entry->model->experiment->info.name)) {
+      // Forgotten while it was computed: its waiters get it, the cache does not keep it.
+      slots_.erase(key);
+      lock.unlock();
+      for (auto& w : waiters) w(entry);
+      return;
+    }
     slot.entry = entry;
     lru_.push_front(key);
     slot.lru = lru_.begin();
@@ -277,6 +299,7 @@ void FrameCache::EvictLocked() {
 
 void FrameCache::Forget(std::string_view name) {
   ts::MutexLock lock(mu_);
+  ++epochs_[std::string(name)];
   for (auto it = slots_.begin(); it != slots_.end();) {
     Slot& slot = it->second;
     if (slot.entry && slot.entry->model->experiment->info.name == name) {

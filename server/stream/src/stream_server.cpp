@@ -52,13 +52,26 @@ void StreamServer::LivePublished(const std::string& experiment, const service::L
   const double age_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - publication.acknowledged_at).count();
   update->received_server_time_s = shared_->now() - std::max(0.0, age_s);
-  // The rest on the streaming lane, not under the service's append lock.
-  shared_->post([shared = shared_, update] {
-    update->keyframe_times_s = service::KeyframeTimes(*update->copy);
-    const core::Range span = core::RecordSpan(*update->copy);
-    update->start_s = span.min;
-    update->end_s = span.max;
-    shared->hub.Extend(update->experiment, SessionRecord{span.min, span.max, update->keyframe_times_s, update->live});
+  {
+    ts::MutexLock lock(shared_->live_mu);
+    shared_->live_newest[experiment] = update;
+  }
+  // The rest on the streaming lane, not under the service's append lock, on the newest publication
+  // then (those it overtook are skipped: their copies are not held, their models not built).
+  shared_->post([shared = shared_, experiment] {
+    std::shared_ptr<LiveUpdate> newest;
+    {
+      ts::MutexLock lock(shared->live_mu);
+      auto it = shared->live_newest.find(experiment);
+      if (it == shared->live_newest.end()) return;  // taken by an earlier task
+      newest = std::move(it->second);
+      shared->live_newest.erase(it);
+    }
+    newest->keyframe_times_s = service::KeyframeTimes(*newest->copy);
+    const core::Range span = core::RecordSpan(*newest->copy);
+    newest->start_s = span.min;
+    newest->end_s = span.max;
+    shared->hub.Extend(newest->experiment, SessionRecord{span.min, span.max, newest->keyframe_times_s, newest->live});
     std::vector<std::shared_ptr<StreamConnection>> alive;
     {
       ts::MutexLock lock(shared->connections_mu);
@@ -66,7 +79,7 @@ void StreamServer::LivePublished(const std::string& experiment, const service::L
         if (auto c = weak.lock()) alive.push_back(std::move(c));
       }
     }
-    for (const auto& c : alive) c->OnLive(*update);
+    for (const auto& c : alive) c->OnLive(*newest);
   });
 }
 

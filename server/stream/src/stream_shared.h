@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -57,6 +58,10 @@ struct StreamServer::Shared {
   Ticker ticker;
   std::atomic<std::size_t> scenes{0};
   std::atomic<std::uint64_t> live_sequence{0};
+  // The newest publication of each live experiment: the posted work takes the newest when it runs,
+  // so a backlog of publications costs one model build, not one each, and holds no older copy.
+  ts::Mutex live_mu;
+  std::map<std::string, std::shared_ptr<LiveUpdate>, std::less<>> live_newest GUARDED_BY(live_mu);
   // Every connection, for live publications (expired ones are dropped as they are met).
   ts::Mutex connections_mu;
   std::vector<std::weak_ptr<StreamConnection>> connections GUARDED_BY(connections_mu);

@@ -216,5 +216,34 @@ TEST_F(FrameCacheTest, AGetForAPrefetchedFrameMovesItsComputationUp) {
   EXPECT_EQ(s.cache.computed(), 4u);
 }
 
+// A live experiment's copies follow one another: what was being computed for the old copy when it
+// was forgotten is answered but not kept, and guesses for it are not computed at all.
+TEST_F(FrameCacheTest, AFrameComputedAcrossAForgetIsAnsweredButNotKept) {
+  ManualWorker worker;
+  FrameCache cache(worker.Post(), std::size_t{64} << 20);
+  bool answered = false;
+  cache.Get(RequestAt(600), [&](Result<FrameCache::Records> r) { answered = r.ok(); });
+  cache.Forget("memorial-615b");
+  while (worker.waiting() > 0) worker.RunFirst();
+  EXPECT_TRUE(answered);
+  EXPECT_EQ(cache.entries(), 0u);
+  EXPECT_EQ(cache.bytes(), 0u);
+}
+
+TEST_F(FrameCacheTest, AGuessAtAForgottenCopyIsNotComputed) {
+  ManualWorker worker;
+  FrameCache cache(worker.Post(), std::size_t{64} << 20);
+  cache.Prefetch(RequestAt(600));
+  cache.Forget("memorial-615b");
+  while (worker.waiting() > 0) worker.RunFirst();
+  EXPECT_EQ(cache.computed(), 0u);
+  EXPECT_EQ(cache.entries(), 0u);
+  bool answered = false;  // and the frame can be asked for again
+  cache.Get(RequestAt(600), [&](Result<FrameCache::Records> r) { answered = r.ok(); });
+  while (worker.waiting() > 0) worker.RunFirst();
+  EXPECT_TRUE(answered);
+  EXPECT_EQ(cache.computed(), 2u);
+}
+
 }  // namespace
 }  // namespace ts::stream

@@ -76,7 +76,10 @@ class FrameCache {
   // Get soon after finds them; encodes nothing and calls nothing back.
   void Prefetch(const Request& request);
 
-  // Drops the cached frames of experiment `name` (after it was replaced or deleted).
+  // Drops the cached frames of experiment `name` (after it was replaced, deleted, or grew: a live
+  // experiment's new copy). Frames of it being computed then are handed to their waiters but not
+  // kept, and guesses (Prefetch) booked for it before are not computed: no frame of an older copy
+  // stays behind to keep that copy alive.
   void Forget(std::string_view name);
 
   std::uint64_t computed() const { return computed_.load(); }
@@ -114,6 +117,7 @@ class FrameCache {
     std::uint64_t id = 0;
     Request request;
     std::vector<std::pair<int, Key>> claimed;
+    std::uint64_t epoch = 0;  // its experiment's Forget count when booked
   };
   struct Gather;
   static constexpr int kNearestSensor = -1;
@@ -127,8 +131,12 @@ class FrameCache {
   void PromoteLocked(std::uint64_t id) REQUIRES(mu_);
   // Computes the most urgent booked job (one per RunNextJob posted).
   void RunNextJob();
-  void Compute(Request request, std::vector<std::pair<int, Key>> claimed);
-  void Insert(const Key& key, const std::shared_ptr<Entry>& entry);
+  void Compute(Request request, std::vector<std::pair<int, Key>> claimed, std::uint64_t epoch);
+  // Hands `entry` to the key's waiters and caches it, unless its experiment was forgotten since
+  // `epoch` (then the slot goes).
+  void Insert(const Key& key, const std::shared_ptr<Entry>& entry, std::uint64_t epoch);
+  // How often the experiment `name` was forgotten.
+  std::uint64_t EpochLocked(std::string_view name) const REQUIRES(mu_);
   void Finish(const std::shared_ptr<Gather>& gather);
   void EvictLocked() REQUIRES(mu_);
 
@@ -141,6 +149,7 @@ class FrameCache {
   std::size_t bytes_ GUARDED_BY(mu_) = 0;
   std::deque<Job> urgent_ GUARDED_BY(mu_), speculative_ GUARDED_BY(mu_);  // booked jobs, oldest first
   std::uint64_t next_job_ GUARDED_BY(mu_) = 1;
+  std::map<std::string, std::uint64_t, std::less<>> epochs_ GUARDED_BY(mu_);  // Forget counts by experiment
 };
 
 }  // namespace ts::stream
