@@ -307,12 +307,12 @@ int Main(int argc, char** argv) {
        "grows by "
     << fmt::format("{:.1f}", a.channels * 12 / 1024.0)
     << " KiB a row (twice that for a moment while the next copy is made).\n\n";
-  r << "| minute | rows | server RSS (MiB) | of which data held (MiB) | RSS less the data (MiB) "
-       "|\n|---|---|---|---|---|\n";
+  r << "| minute | rows | server RSS (MiB) | of which data held (MiB) | RSS less the data (MiB) | RSS less twice the "
+       "data (MiB) |\n|---|---|---|---|---|---|\n";
   for (const MemorySample& m : memory) {
     const double data = static_cast<double>(m.rows) * a.channels * 12 / (1024.0 * 1024.0);
-    r << fmt::format("| {:.1f} | {} | {:.1f} | {:.1f} | {:.1f} |\n", m.minute, m.rows, m.rss_kib / 1024.0, data,
-                     m.rss_kib / 1024.0 - data);
+    r << fmt::format("| {:.1f} | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} |\n", m.minute, m.rows, m.rss_kib / 1024.0,
+                     data, m.rss_kib / 1024.0 - data, m.rss_kib / 1024.0 - 2 * data);
   }
   if (end_memory.ok()) r << fmt::format("\nPeak resident set (VmHWM): {:.1f} MiB.\n", end_memory->hwm_kib / 1024.0);
   std::cout << r.str();
