@@ -99,17 +99,22 @@ SeriesTable Widen(const std::vector<std::pair<std::string, const core::Series*>>
   return table;
 }
 
+// experiment.toml into `info`, then sensors.csv checked against its tunnel: what every reading of a
+// bundle starts with.
+Result<std::vector<SensorRow>> ReadInfoAndSensors(const fs::path& dir, core::ExperimentInfo& info) {
+  Result<core::ExperimentInfo> read = ReadExperimentToml(dir / kTomlFile);
+  if (!read.ok()) return read.status();
+  info = std::move(read).value();
+  return ReadSensorsCsv(dir / kSensorsFile, info.tunnel);
+}
+
 }  // namespace
 
 Result<core::Experiment> ReadBundle(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return Status::NotFound(dir.string() + ": bundle folder not found");
   core::Experiment experiment;
-  Result<core::ExperimentInfo> info = ReadExperimentToml(dir / kTomlFile);
-  if (!info.ok()) return info.status();
-  experiment.info = std::move(info).value();
-
-  Result<std::vector<SensorRow>> rows = ReadSensorsCsv(dir / kSensorsFile, experiment.info.tunnel);
+  Result<std::vector<SensorRow>> rows = ReadInfoAndSensors(dir, experiment.info);
   if (!rows.ok()) return rows.status();
   Result<SeriesTable> readings = ReadSeriesTable(dir / kReadingsFile);
   if (!readings.ok()) return readings.status();
@@ -121,10 +126,7 @@ Result<core::Experiment> ReadBundle(const fs::path& dir) {
 Result<core::Experiment> ReadBundleHeader(const fs::path& dir, const std::vector<std::string>& signals,
                                           const fs::path& signals_source) {
   core::Experiment experiment;
-  Result<core::ExperimentInfo> info = ReadExperimentToml(dir / kTomlFile);
-  if (!info.ok()) return info.status();
-  experiment.info = std::move(info).value();
-  Result<std::vector<SensorRow>> rows = ReadSensorsCsv(dir / kSensorsFile, experiment.info.tunnel);
+  Result<std::vector<SensorRow>> rows = ReadInfoAndSensors(dir, experiment.info);
   if (!rows.ok()) return rows.status();
   for (const SensorRow& row : *rows) experiment.sensors.push_back(row.sensor);
   TS_RETURN_IF_ERROR(CheckSignalNames(signals_source, signals));
