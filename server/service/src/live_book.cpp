@@ -266,7 +266,10 @@ void LiveBook::RunPublisher() {
       trimmed_at = Clock::now();
     }
     lock.lock();
-    auto woken = [this] { return stopping_ || kicked_; };
+    auto woken = [this] {
+      mu_.AssertHeld();  // the condition variable calls it with the lock held
+      return stopping_ || kicked_;
+    };
     if (due == Clock::time_point::max()) {
       wake_.wait(lock, woken);
     } else {

@@ -261,18 +261,21 @@ Result<LiveAppended> SqliteExperimentStore::AppendLive(std::string_view name, co
   // An acknowledged append must survive a power cut too, not only a killed process: FULL syncs the
   // WAL at each commit (NORMAL, kept for imports, may lose the last commits on power loss).
   TS_RETURN_IF_ERROR(db_.Exec("PRAGMA synchronous = FULL", context + ": setting synchronous"));
-  Result<LiveAppended> out = [&]() -> Result<LiveAppended> {
-    auto tx = Transaction::Begin(db_, Transaction::Mode::kWrite, context);
-    if (!tx.ok()) return tx.status();
-    auto record = ReadLiveRecord(db_, name);
-    if (!record.ok()) return record.status();
-    auto appended = AppendRows(db_, name, *record, rows);
-    if (!appended.ok()) return appended.status();
-    TS_RETURN_IF_ERROR(tx->Commit());
-    return appended;
-  }();
+  Result<LiveAppended> out = AppendLiveLocked(name, rows, context);
   TS_RETURN_IF_ERROR(db_.Exec("PRAGMA synchronous = NORMAL", context + ": setting synchronous"));
   return out;
+}
+
+Result<LiveAppended> SqliteExperimentStore::AppendLiveLocked(std::string_view name, const LiveRows& rows,
+                                                             const std::string& context) {
+  auto tx = Transaction::Begin(db_, Transaction::Mode::kWrite, context);
+  if (!tx.ok()) return tx.status();
+  auto record = ReadLiveRecord(db_, name);
+  if (!record.ok()) return record.status();
+  auto appended = AppendRows(db_, name, *record, rows);
+  if (!appended.ok()) return appended.status();
+  TS_RETURN_IF_ERROR(tx->Commit());
+  return appended;
 }
 
 Result<LiveStatus> SqliteExperimentStore::Live(std::string_view name) const {

@@ -55,6 +55,9 @@ class SqliteExperimentStore final : public ExperimentStore {
         file_(std::move(file)),
         reserve_bytes_(reserve_bytes) {}
 
+  // AppendLive's transaction (the caller sets synchronous around it).
+  Result<LiveAppended> AppendLiveLocked(std::string_view name, const LiveRows& rows, const std::string& context)
+      REQUIRES(mutex_);
   // Runs the DELETE of experiment `name`; kNotFound when there is none.
   Status DeleteOnce(std::string_view name) REQUIRES(mutex_);
 
