@@ -78,6 +78,12 @@ struct LiveBook::Entry {
 LiveBook::LiveBook(store::ExperimentStore& store, ExperimentCache& cache, FieldModelCache& models,
                    std::chrono::milliseconds publish_interval, Published published)
     : store_(store), cache_(cache), models_(models), interval_(publish_interval), published_(std::move(published)) {
+  if (auto list = store_.List(); list.ok()) {
+    ts::MutexLock lock(mu_);
+    for (const store::ExperimentSummary& e : *list) {
+      if (e.live) live_names_.insert(e.name);
+    }
+  }
   if (interval_.count() > 0) publisher_ = std::thread([this] { RunPublisher(); });
 }
 
@@ -178,12 +184,7 @@ void LiveBook::Publish(const std::string& name, Entry& entry) {
 
 Result<LiveClosed> LiveBook::Close(const std::string& name) {
   auto found = Find(name);
-  if (!found.ok()) {
-    // Not live (or unknown): the store's own refusal says which.
-    auto refused = store_.CloseLive(name);
-    if (!refused.ok()) return refused.status();
-    return found.status();
-  }
+  if (!found.ok()) return found.status();  // unknown, or not live
   Entry& entry = **found;
   ts::MutexLock lock(entry.mu);
   if (entry.gone) return Status::NotFound("experiment '" + name + "' is no longer live", "experiment");
@@ -195,6 +196,7 @@ Result<LiveClosed> LiveBook::Close(const std::string& name) {
   {
     ts::MutexLock book(mu_);
     entries_.erase(name);
+    live_names_.erase(name);
   }
   cache_.Erase(name);
   models_.Erase(name);
@@ -206,10 +208,21 @@ Result<LiveClosed> LiveBook::Close(const std::string& name) {
                     rows->signals.empty() ? 0 : static_cast<std::int64_t>(rows->signals[0].series.times_s.size())};
 }
 
+bool LiveBook::IsLive(std::string_view name) const {
+  ts::MutexLock lock(mu_);
+  return live_names_.find(name) != live_names_.end();
+}
+
+void LiveBook::Created(const std::string& name) {
+  ts::MutexLock lock(mu_);
+  live_names_.insert(name);
+}
+
 void LiveBook::Forget(const std::string& name) {
   std::shared_ptr<Entry> entry;
   {
     ts::MutexLock lock(mu_);
+    live_names_.erase(name);
     auto it = entries_.find(name);
     if (it == entries_.end()) return;
     entry = it->second;

@@ -19,7 +19,9 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
+#include <string_view>
 #include <thread>
 
 #include "ts/mutex.h"
@@ -53,6 +55,11 @@ class LiveBook {
   Result<LiveClosed> Close(const std::string& name);
   // Forgets `name` after it was deleted or replaced by an import.
   void Forget(const std::string& name);
+  // Whether `name` is live, without asking the store (known from the store's list at construction,
+  // then from Created, Close and Forget): queries ask it on every answer.
+  bool IsLive(std::string_view name) const;
+  // `name` was just stored live (CreateLive).
+  void Created(const std::string& name);
 
   // The column names of a table of live experiment `name`, in stored order (sensor ids, signal names).
   Result<std::vector<std::string>> Columns(const std::string& name, store::LiveTable table);
@@ -74,8 +81,9 @@ class LiveBook {
   const std::chrono::milliseconds interval_;
   const Published published_;
 
-  ts::Mutex mu_;
+  mutable ts::Mutex mu_;
   std::map<std::string, std::shared_ptr<Entry>> entries_ GUARDED_BY(mu_);
+  std::set<std::string, std::less<>> live_names_ GUARDED_BY(mu_);
   bool stopping_ GUARDED_BY(mu_) = false;
   bool kicked_ GUARDED_BY(mu_) = false;  // an append queued rows since the publisher last looked
   ts::CondVar wake_;

@@ -168,7 +168,7 @@ double LatestTimeAsked(const v1::Envelope& request, const v1::Envelope& answer) 
 }
 
 v1::Envelope AnswerCreateLive(const v1::CreateLiveRequest& request, store::ExperimentStore& store,
-                              const std::filesystem::path& scratch_parent) {
+                              const std::filesystem::path& scratch_parent, LiveBook& book) {
   double window = request.late_window_s();
   if (!std::isfinite(window) || window < 0 || window > kMaxLateWindowS)
     return Error(Status::InvalidArgument("late_window_s must be between 0 and " + std::to_string(int(kMaxLateWindowS)) +
@@ -189,6 +189,7 @@ v1::Envelope AnswerCreateLive(const v1::CreateLiveRequest& request, store::Exper
                                        "' already exists: a live experiment needs a name of its own"),
                  "experiment_toml");
   if (!stored.ok()) return proto::MakeErrorReply(0, stored);
+  book.Created(experiment->info.name);
   v1::Envelope reply;
   auto* out = reply.mutable_create_live_reply();
   out->set_experiment(experiment->info.name);

@@ -16,10 +16,10 @@
 namespace ts::service {
 
 // `scratch_parent`: where the two texts are written for the bundle reader (a private folder made
-// and removed inside it); empty: the system's temporary directory.
+// and removed inside it); empty: the system's temporary directory. `book` learns of the new live name.
 ::tunnelsight::v1::Envelope AnswerCreateLive(const ::tunnelsight::v1::CreateLiveRequest& request,
-                                             store::ExperimentStore& store,
-                                             const std::filesystem::path& scratch_parent);
+                                             store::ExperimentStore& store, const std::filesystem::path& scratch_parent,
+                                             LiveBook& book);
 ::tunnelsight::v1::Envelope AnswerAppendRows(const ::tunnelsight::v1::AppendRowsRequest& request, LiveBook& book);
 ::tunnelsight::v1::Envelope AnswerCloseLive(const ::tunnelsight::v1::CloseLiveRequest& request, LiveBook& book);
 

@@ -59,11 +59,7 @@ Service::~Service() = default;
 
 UploadStore* Service::uploads() { return writes_->uploads(); }
 
-Result<bool> Service::IsLive(std::string_view name) const {
-  auto live = store_.Live(name);
-  if (!live.ok()) return live.status();
-  return live->live;
-}
+bool Service::IsLive(std::string_view name) const { return live_->IsLive(name); }
 
 v1::Envelope Service::Handle(const v1::Envelope& request, const RequestContext& context) {
   ++requests_;
@@ -136,8 +132,7 @@ v1::Envelope Service::Dispatch(const v1::Envelope& request, const RequestContext
       auto entry = experiment(proto::ExperimentOf(request));
       if (!entry.ok()) return Error(entry.status());
       v1::Envelope answer = Query(request, entry.value());
-      auto live = store_.Live(entry.value()->info.name);
-      if (live.ok() && live->live) {
+      if (live_->IsLive(entry.value()->info.name)) {
         // The answer is on the data so far: it says up to which time.
         v1::DataExtent extent = ExtentOf(*entry.value());
         extent.set_reaches_s(LatestTimeAsked(request, answer));
@@ -167,7 +162,7 @@ v1::Envelope Service::Dispatch(const v1::Envelope& request, const RequestContext
     case v1::Envelope::kDeleteRequest:
       return writes_->Delete(request.delete_request());
     case v1::Envelope::kCreateLiveRequest:
-      return AnswerCreateLive(request.create_live_request(), store_, options_.upload_parent);
+      return AnswerCreateLive(request.create_live_request(), store_, options_.upload_parent, *live_);
     case v1::Envelope::kAppendRowsRequest:
       return AnswerAppendRows(request.append_rows_request(), *live_);
     case v1::Envelope::kCloseLiveRequest:
@@ -242,9 +237,9 @@ v1::Envelope Service::MetadataReply(const ExperimentCache::Entry& found) {
   if (!model.ok()) return proto::MakeErrorReply(0, model.status(), "experiment");  // its [derivation] table
   v1::Envelope reply;
   *reply.mutable_get_metadata_reply() = ToMetadataReply(*found, &(*model)->model.calibration());
-  auto live = store_.Live(found->info.name);
-  if (!live.ok()) return proto::MakeErrorReply(0, live.status(), "experiment");
-  if (live->live) {
+  if (live_->IsLive(found->info.name)) {
+    auto live = store_.Live(found->info.name);
+    if (!live.ok()) return proto::MakeErrorReply(0, live.status(), "experiment");
     // What the store has acknowledged (a feeder resumes from it), which the copy may trail briefly.
     auto* out = reply.mutable_get_metadata_reply()->mutable_live();
     out->set_live(true);

@@ -79,7 +79,7 @@ v1::Envelope StreamConnection::OpenScene(const v1::OpenSceneRequest& request, Af
   scene.plan = std::move(plan);
   scene.model = std::move(model).value();
   scene.times = std::move(times);
-  scene.live = live.ok() && *live;
+  scene.live = live;
   scene.sent.Reset(scene.times.size());
   scene.lookahead_s = lookahead;
   Scene& s = scenes_.emplace(scene.id, std::move(scene)).first->second;

@@ -67,7 +67,7 @@ v1::Envelope StreamConnection::JoinSession(const v1::JoinSessionRequest& request
     }
     const core::Range span = core::RecordSpan(**experiment);
     auto live = shared_->service.IsLive(request.experiment());
-    record = SessionRecord{span.min, span.max, service::KeyframeTimes(**experiment), live.ok() && *live};
+    record = SessionRecord{span.min, span.max, service::KeyframeTimes(**experiment), live};
   }
   auto joined = shared_->hub.Join(name, request.experiment(), record, request.lead(), follow.value(), weak_from_this());
   if (!joined.ok()) {

@@ -91,8 +91,9 @@ class Service {
   const FieldModelCache& models() const { return models_; }
   ExperimentCache& cache() { return cache_; }
   FieldModelCache& models() { return models_; }
-  // Whether the experiment `name` is live (still being recorded); kNotFound for an unknown name.
-  Result<bool> IsLive(std::string_view name) const;
+  // Whether the experiment `name` is live (still being recorded); false for an unknown name. Asks
+  // no store: the service keeps the live names.
+  bool IsLive(std::string_view name) const;
   // The uploads in progress; nullptr when the upload directory cannot be made. Made on first use.
   UploadStore* uploads();
 
