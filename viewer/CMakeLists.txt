@@ -50,4 +50,4 @@ add_executable(tunnelsight-viewer main.cpp gl_context.cpp offscreen.cpp hud.cpp 
                                   difference_panel.cpp)
 target_link_libraries(tunnelsight-viewer PRIVATE ts_viewer_lib ts_viewer_sensors ts_viewer_analysis ts::render glfw PkgConfig::IMGUI PkgConfig::STB
                                                  OpenGL::GL OpenGL::EGL fmt::fmt ts_warnings)
-install(TARGETS tunnelsight-viewer RUNTIME DESTINATION bin)
+install(TARGETS tunnelsight-viewer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT viewer)

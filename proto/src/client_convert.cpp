@@ -333,6 +333,15 @@ ServerStatus FromProto(const v1::ServerStatusReply& r) {
   out.experiments = r.experiments();
   if (r.has_connections()) out.connections = r.connections();
   out.requests_served = r.requests_served();
+  out.scenes = r.scenes();
+  out.sessions = r.sessions();
+  out.live_experiments = r.live_experiments();
+  out.keyframes_sent = r.keyframes_sent();
+  out.frames_computed = r.frames_computed();
+  out.frame_cache_bytes = r.frame_cache_bytes();
+  out.frame_cache_lookups = r.frame_cache_lookups();
+  out.resident_bytes = r.resident_bytes();
+  for (const auto& c : r.requests()) out.requests.push_back({c.kind(), c.outcome(), c.count(), c.total_ms()});
   return out;
 }
 

@@ -26,6 +26,8 @@ add_library(ts_cli_lib STATIC
   src/live_commands.cpp
   src/ingest_command.cpp
   src/replay_command.cpp
+  src/status_command.cpp
+  src/backup_commands.cpp
 )
 target_include_directories(ts_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # stb: the compare plot's font and PNG (compare_plot.cpp).
@@ -36,4 +38,4 @@ target_link_libraries(ts_cli_lib PUBLIC ts::cmdline ts::import ts::bundle_source
 
 add_executable(tunnelsight src/main.cpp)
 target_link_libraries(tunnelsight PRIVATE ts_cli_lib ts_warnings)
-install(TARGETS tunnelsight RUNTIME DESTINATION bin)
+install(TARGETS tunnelsight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)

@@ -8,6 +8,7 @@ add_library(ts_net
   src/session_writer.cpp
   src/connection_registry.cpp
   src/listener.cpp
+  src/tcp_transport.cpp
 )
 add_library(ts::net ALIAS ts_net)
 target_include_directories(ts_net PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -20,7 +20,7 @@ add_library(ts_service
 )
 add_library(ts::service ALIAS ts_service)
 target_include_directories(ts_service PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(ts_service PUBLIC ts::core ts::store ts::proto ts::auth
+target_link_libraries(ts_service PUBLIC ts::core ts::store ts::proto ts::auth ts::metrics
                                  PRIVATE ts::import ts::bundle_source fmt::fmt ts_warnings)
 target_compile_definitions(ts_service PRIVATE TS_VERSION="${PROJECT_VERSION}")
 target_compile_features(ts_service PUBLIC cxx_std_20)

@@ -1,11 +1,11 @@
 #include "ts/server/flags.h"
 
 #include <CLI/CLI.hpp>
-
 #include <utility>
 
 #include "ts/cmdline/values.h"
 #include "ts/proto/host_port.h"
+#include "ts/server/config_file.h"
 
 namespace ts::server {
 namespace {
@@ -43,23 +43,37 @@ std::string NumberFrom(unsigned min, unsigned max) {
 
 // The shared HOST:PORT parser, in the server's own words. It resolves nothing: a name passes here
 // and Server::Start refuses what is not a literal IP address.
-Status StoreListen(std::string_view text, Flags& flags) {
+Status StoreHostPort(std::string_view text, std::string& host, std::uint16_t& port) {
   auto parsed = proto::ParseHostPort(text);
   if (!parsed.ok()) return cmdline::NotA(text, "HOST:PORT");
-  flags.host = std::move(parsed->first);
-  flags.port = parsed->second;
+  host = std::move(parsed->first);
+  port = parsed->second;
   return Status::Ok();
 }
 
-void Declare(CLI::App& app, Flags& flags) {
+Status StoreOptionalHostPort(std::string_view text, std::string& host, std::optional<std::uint16_t>& port) {
+  std::uint16_t parsed_port = 0;
+  TS_RETURN_IF_ERROR(StoreHostPort(text, host, parsed_port));
+  port = parsed_port;
+  return Status::Ok();
+}
+
+// `db_required`: false while the config file's settings are read (the file need not name the
+// database when the command line does) and when the file named it.
+void Declare(CLI::App& app, Flags& flags, bool db_required = true) {
   using cmdline::AddOption;
   app.name("tunnelsight-server");
   app.description("Serves one experiment database to tunnelsight clients (proto/README.md).");
   const auto file = cmdline::Text("a file name");
-  AddOption(app, "--db", "FILE", flags.db_file, file, "the experiment database (create it with `tunnelsight import`)")
-      ->required();
+  AddOption(app, "--config", "FILE", flags.config_file, file,
+            "settings from this TOML file (e.g. /etc/tunnelsight/server.toml): each key is an\n"
+            "option below without its dashes; options given here override it");
+  auto* db = AddOption(app, "--db", "FILE", flags.db_file, file,
+                       "the experiment database (create it with `tunnelsight import`)");
+  if (db_required) db->required();
   AddOption(
-      app, "--listen", "HOST:PORT", [&flags](std::string_view text) { return StoreListen(text, flags); },
+      app, "--listen", "HOST:PORT",
+      [&flags](std::string_view text) { return StoreHostPort(text, flags.host, flags.port); },
       "where to accept clients (default 127.0.0.1:7420: this machine only;\n"
       "port 0 picks a free port, printed as \"listening on HOST:PORT\")");
   app.add_flag("--create-db", flags.create_db,
@@ -76,11 +90,72 @@ void Declare(CLI::App& app, Flags& flags) {
             "clients connect with --tls (and --tls-ca FILE for a private CA)");
   AddOption(app, "--tls-key", "FILE", flags.tls_key_file, file,
             "the certificate's PEM private key (keep it private: chmod 600)");
+  AddOption(
+      app, "--http", "HOST:PORT",
+      [&flags](std::string_view text) { return StoreOptionalHostPort(text, flags.http_host, flags.http_port); },
+      "also serve the web page and WebSocket clients here (docs/web.md; default: off)");
+  AddOption(app, "--web-root", "DIR", flags.web_root, cmdline::Text("a folder name"),
+            "the web page's files for --http (default: the install's share/tunnelsight/web)");
+  AddOption(
+      app, "--metrics", "HOST:PORT",
+      [&flags](std::string_view text) { return StoreOptionalHostPort(text, flags.metrics_host, flags.metrics_port); },
+      "serve Prometheus metrics at http://HOST:PORT/metrics (docs/operations.md; default: off)");
   for (const Limit& l : kLimits) {
     AddOption(app, l.flag, l.metavar, flags.*(l.field), cmdline::Whole<unsigned>(NumberFrom(l.min, l.max), l.min, l.max), l.description)
         ->group("Limits (proto/README.md, \"Timeouts and flow control\"); a refusal names its flag");
   }
-  app.footer("Stops cleanly on SIGINT or SIGTERM.");
+  app.footer("Stops cleanly on SIGINT or SIGTERM; SIGHUP rereads the --tokens file.");
+}
+
+// The value of --config in `args` ("--config FILE" or "--config=FILE"), empty without one. The
+// full parse checks the rest; this only finds which file to read first.
+std::filesystem::path ConfigFileIn(std::span<const std::string_view> args) {
+  std::filesystem::path found;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--") break;
+    if (args[i] == "--config" && i + 1 < args.size())
+      found = std::string(args[++i]);
+    else if (args[i].starts_with("--config="))
+      found = std::string(args[i].substr(9));
+  }
+  return found;
+}
+
+// Options whose value is a file or folder: relative in the config file means beside the file.
+constexpr std::pair<std::string_view, std::filesystem::path Flags::*> kPathOptions[] = {
+    {"--db", &Flags::db_file},           {"--tokens", &Flags::tokens_file}, {"--tls-cert", &Flags::tls_cert_file},
+    {"--tls-key", &Flags::tls_key_file}, {"--web-root", &Flags::web_root},
+};
+
+// The config file's settings applied to `flags`, each parsed as its option would be. An error names
+// the file, the key's line and the key, in the option's own words without its dashes.
+Status ApplyConfigFile(const std::filesystem::path& file, Flags& flags) {
+  auto settings = ReadConfigFile(file);
+  if (!settings.ok()) return settings.status();
+  for (const ConfigSetting& setting : *settings) {
+    const std::string key = setting.flag.substr(2);
+    const std::string where = file.string() + ":" + std::to_string(setting.line) + ": " + key;
+    std::vector<std::string_view> args{setting.flag};
+    for (const auto& v : setting.value) args.push_back(v);
+    auto parsed = cmdline::Parse([&flags](CLI::App& app) { Declare(app, flags, false); }, args);
+    if (!parsed.ok()) {
+      std::string why = parsed.status().message();
+      if (why.starts_with("unknown flag"))
+        return Status::InvalidArgument(where +
+                                       ": not a setting (the keys are tunnelsight-server's options without "
+                                       "their dashes: tunnelsight-server --help)");
+      if (why.starts_with(setting.flag + ": "))
+        why.erase(0, setting.flag.size() + 2);
+      else if (why.starts_with(setting.flag))
+        why.erase(0, setting.flag.size());
+      return Status::InvalidArgument(where + ": " + why);
+    }
+    if (*parsed == cmdline::Parsed::kHelp) return Status::InvalidArgument(where + ": not a setting");
+    for (const auto& [flag, field] : kPathOptions) {
+      if (setting.flag == flag && (flags.*field).is_relative()) flags.*field = file.parent_path() / (flags.*field);
+    }
+  }
+  return Status::Ok();
 }
 
 }  // namespace
@@ -92,7 +167,15 @@ std::string Usage() {
 
 Result<Flags> ParseFlags(std::span<const std::string_view> args, cmdline::Refusal* refusal) {
   Flags flags;
-  auto parsed = cmdline::Parse([&flags](CLI::App& app) { Declare(app, flags); }, args, refusal);
+  if (const auto config = ConfigFileIn(args); !config.empty()) {
+    if (auto applied = ApplyConfigFile(config, flags); !applied.ok()) {
+      if (refusal) *refusal = cmdline::Refusal::kValue;
+      return Status::InvalidArgument("--config: " + applied.message());
+    }
+  }
+  const bool db_required = flags.db_file.empty();
+  auto parsed =
+      cmdline::Parse([&flags, db_required](CLI::App& app) { Declare(app, flags, db_required); }, args, refusal);
   if (!parsed.ok()) return parsed.status();
   if (*parsed == cmdline::Parsed::kHelp) {
     flags.help = true;

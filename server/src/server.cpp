@@ -11,18 +11,21 @@
 #include <thread>
 #include <vector>
 
+#include "ts/http/http_listener.h"
+#include "ts/metrics/prometheus.h"
+#include "ts/metrics/registry.h"
 #include "ts/mutex.h"
 #include "ts/net/asio.h"
 #include "ts/net/connection_registry.h"
 #include "ts/net/listener.h"
 #include "ts/proto/envelope.h"
+#include "ts/server/limits.h"
 #include "ts/service/experiment_cache.h"
 #include "ts/service/field_model_cache.h"
 #include "ts/service/service.h"
 #include "ts/store/experiment_store.h"
 #include "ts/stream/server_clock.h"
 #include "ts/stream/stream_server.h"
-#include "ts/server/limits.h"
 #include "ts/work/fair_scheduler.h"
 
 namespace ts::server {
@@ -38,6 +41,11 @@ constexpr int kWriterNice = 10;
 // How long network threads get to finish on their own once every session is closed.
 constexpr std::chrono::seconds kIoStopGrace{2};
 
+std::string HostPort(const asio::ip::tcp::endpoint& ep) {
+  const std::string host = ep.address().to_string();
+  return (ep.address().is_v6() ? "[" + host + "]" : host) + ":" + std::to_string(ep.port());
+}
+
 int WorkerCount(int asked) {
   if (asked > 0) return asked;
   return std::max(2, static_cast<int>(std::thread::hardware_concurrency()));
@@ -50,6 +58,8 @@ int WorkerCount(int asked) {
 // service before the store, and the registry outlives every session.
 struct Server::Impl {
   ServerConfig config;
+  // Every request the sessions answer (SessionOptions::observe): ServerStatusReply and MetricsText.
+  std::shared_ptr<metrics::Registry> request_metrics = std::make_shared<metrics::Registry>();
   std::unique_ptr<store::ExperimentStore> store;
   std::unique_ptr<service::Service> service;
   std::unique_ptr<stream::StreamServer> streams;
@@ -67,6 +77,11 @@ struct Server::Impl {
   std::unique_ptr<work::FairScheduler> request_workers;
   std::unique_ptr<asio::thread_pool> stream_workers;
   std::shared_ptr<net::Listener> listener;
+  // The sessions' options, shared by TCP and WebSocket sessions; the web and metrics listeners (off
+  // when null).
+  std::shared_ptr<const net::SessionOptions> session_options;
+  std::shared_ptr<http::HttpListener> http_listener;
+  std::shared_ptr<http::HttpListener> metrics_listener;
   std::vector<std::thread> io_threads;
   ts::Mutex io_mu;
   ts::CondVar io_done;
@@ -161,6 +176,12 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
   impl->store = std::move(store).value();
   service::ServiceOptions service_options;
   service_options.connections = [registry = impl->registry] { return registry->size(); };
+  service_options.request_metrics = impl->request_metrics;
+  config.session.observe = [registry = impl->request_metrics,
+                            also = std::move(config.session.observe)](const net::RequestLogEntry& entry) {
+    registry->Observe(entry.kind, entry.outcome, entry.duration_ms);
+    if (also) also(entry);
+  };
   // Told after an import or delete changed an experiment, on a worker, while the server runs.
   service_options.experiment_changed = [raw = impl.get()](const std::string& name) { raw->ExperimentChanged(name); };
   service_options.live_published = [raw = impl.get()](const std::string& name,
@@ -208,8 +229,9 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
     // Sessions take the writers in turn.
     config.session.bulk_io = [raw = impl.get()] { return raw->bulk_io[raw->next_writer++ % raw->bulk_io.size()].get(); };
   }
+  impl->session_options = std::make_shared<const net::SessionOptions>(config.session);
   auto listener = net::Listener::Open(impl->io, asio::ip::tcp::endpoint(address, config.port), impl->streams->Factory(),
-                                      std::make_shared<const net::SessionOptions>(config.session), impl->registry);
+                                      impl->session_options, impl->registry);
   if (!listener.ok()) return listener.status();
   impl->listener = std::move(listener).value();
   impl->config = std::move(config);
@@ -225,17 +247,77 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
     impl->io_running = n;
   }
   for (int i = 0; i < n; ++i) impl->io_threads.emplace_back([raw = impl.get()] { raw->RunIo(); });
-  return std::unique_ptr<Server>(new Server(std::move(impl)));
+  std::unique_ptr<Server> server(new Server(std::move(impl)));
+  TS_RETURN_IF_ERROR(server->StartWeb());  // a failure shuts the server down again
+  return server;
 }
 
 std::size_t Server::max_connections() const { return impl_->config.session.max_connections; }
 
 std::uint16_t Server::port() const { return impl_->listener->local_endpoint().port(); }
 
-std::string Server::address() const {
-  const auto& ep = impl_->listener->local_endpoint();
-  const std::string host = ep.address().to_string();
-  return (ep.address().is_v6() ? "[" + host + "]" : host) + ":" + std::to_string(ep.port());
+std::string Server::address() const { return HostPort(impl_->listener->local_endpoint()); }
+
+std::string Server::MetricsText() const {
+  metrics::Snapshot snapshot = impl_->service->StatusSnapshot();
+  snapshot.stream = impl_->streams->facts();
+  return metrics::PrometheusText(snapshot);
+}
+
+// --http: the page's files and /ws, whose sessions are the TCP ones (the same options, handler factory
+// and registry, so --max-connections counts both); --metrics: GET /metrics alone.
+Status Server::StartWeb() {
+  Impl& s = *impl_;
+  auto open = [&s](const ServerConfig::Endpoint& at, http::HttpOptions options,
+                   const char* flag) -> Result<std::shared_ptr<http::HttpListener>> {
+    options.log = s.config.session.log;
+    boost::system::error_code ec;
+    const asio::ip::address address = asio::ip::make_address(at.host, ec);
+    if (ec) return Status::InvalidArgument(std::string(flag) + ": '" + at.host + "' is not an IP address");
+    auto listener = http::HttpListener::Open(s.io, asio::ip::tcp::endpoint(address, at.port), std::move(options), flag);
+    if (listener.ok()) (*listener)->Start();
+    return listener;
+  };
+  if (s.config.http) {
+    http::HttpOptions options;
+    std::error_code fs_ec;
+    if (!s.config.web_root.empty() && !std::filesystem::is_directory(s.config.web_root, fs_ec)) {
+      return Status::NotFound("--web-root: no folder '" + s.config.web_root.string() + "'");
+    }
+    // The install's share/tunnelsight/web, beside bin/ (where the package puts the page).
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", fs_ec);
+    options.static_root = !s.config.web_root.empty()
+                              ? s.config.web_root
+                              : (exe.parent_path() / "../share/tunnelsight/web").lexically_normal();
+    options.missing_root_hint = "no web page is installed at '" + options.static_root.string() +
+                                "': install tunnelsight's web files there, or start the server with --web-root DIR";
+    options.max_message_bytes = s.config.session.max_message_bytes;
+    options.tls = s.config.session.tls;
+    options.websocket = [factory = s.streams->Factory(), session = s.session_options,
+                         registry = s.registry](std::shared_ptr<net::SessionTransport> transport) {
+      std::make_shared<net::Session>(std::move(transport), factory, session, registry)->Start();
+    };
+    auto listener = open(*s.config.http, std::move(options), "--http");
+    if (!listener.ok()) return listener.status();
+    s.http_listener = std::move(listener).value();
+  }
+  if (s.config.metrics) {
+    http::HttpOptions options;
+    options.routes["/metrics"] =
+        http::Route{std::string(metrics::kPrometheusContentType), [this] { return MetricsText(); }};
+    auto listener = open(*s.config.metrics, std::move(options), "--metrics");
+    if (!listener.ok()) return listener.status();
+    s.metrics_listener = std::move(listener).value();
+  }
+  return Status::Ok();
+}
+
+std::string Server::http_address() const {
+  return impl_->http_listener ? HostPort(impl_->http_listener->local_endpoint()) : std::string();
+}
+
+std::string Server::metrics_address() const {
+  return impl_->metrics_listener ? HostPort(impl_->metrics_listener->local_endpoint()) : std::string();
 }
 
 void Server::Shutdown() {
@@ -244,6 +326,8 @@ void Server::Shutdown() {
   s.shut_down = true;
 
   s.listener->Close();
+  if (s.http_listener) s.http_listener->Close();
+  if (s.metrics_listener) s.metrics_listener->Close();
   s.registry->DrainAll();
   const bool drained = s.registry->WaitUntilEmpty(Clock::now() + s.config.shutdown_grace);
   if (!drained) s.registry->StopAll();

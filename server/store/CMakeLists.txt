@@ -1,5 +1,6 @@
 # ts::store: the SQLite experiment store. Opens and migrates the database (migrations embedded from
-# db/), imports an experiment in one transaction, lists, loads and deletes.
+# db/; an older schema is backed up first), imports an experiment in one transaction, lists, loads
+# and deletes; backs a database up while it is served, and restores one (ts/store/backup.h).
 add_library(ts_store
   src/sqlite.cpp
   src/series_blob.cpp
@@ -10,6 +11,7 @@ add_library(ts_store
   src/read_experiment.cpp
   src/live_rows.cpp
   src/side_files.cpp
+  src/backup.cpp
   src/sqlite_experiment_store.cpp
 )
 add_library(ts::store ALIAS ts_store)

@@ -1,8 +1,12 @@
 // The real tunnelsight-server binary: flags, the "listening on" line, serving the client library,
 // and a clean exit on SIGTERM.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
+#include <csignal>
+#include <sstream>
+#include <thread>
 
 #include "test_support.h"
 #include "ts/client/client.h"
@@ -14,6 +18,15 @@ namespace {
 using namespace std::chrono_literals;
 
 // tunnelsight-server with `args`, stderr into `stderr_file`.
+// Whether `text` appears in `file` within 10 s.
+bool WaitForLog(const std::filesystem::path& file, const std::string& text) {
+  for (int i = 0; i < 200; ++i) {
+    if (ReadAll(file).find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(50ms);
+  }
+  return false;
+}
+
 Result<std::unique_ptr<ChildProcess>> StartBinary(std::vector<std::string> args,
                                                   const std::filesystem::path& stderr_file) {
   args.insert(args.begin(), TS_SERVER_BIN);
@@ -49,6 +62,57 @@ TEST(ServerBinaryTest, ServesTheClientAndExitsCleanlyOnSigterm) {
   const std::string log = ReadAll(dir.path() / "stderr.txt");
   EXPECT_NE(log.find("kind=get_frame experiment=memorial-615b"), std::string::npos) << log;
   EXPECT_NE(log.find("outcome=ok"), std::string::npos) << log;
+}
+
+void WritePrivate(const std::filesystem::path& file, const std::string& text) {
+  WriteAll(file, text);
+  ASSERT_EQ(::chmod(file.c_str(), 0600), 0);
+}
+
+Status Reads(std::uint16_t port, const std::string& token) {
+  client::ConnectOptions options;
+  options.token = token;
+  auto c = client::Client::Connect("127.0.0.1", port, options);
+  if (!c.ok()) return c.status();
+  auto list = (*c)->ListExperiments();
+  return list.ok() ? Status::Ok() : list.status();
+}
+
+// The service's command line: everything from the config file, and SIGHUP rotating the tokens.
+TEST(ServerBinaryTest, ServesFromAConfigFileAndRereadsTheTokensOnSighup) {
+  TempDir dir("binary-config");
+  ASSERT_TRUE(MakeSampleDatabase(dir.path() / "experiments.db").ok());
+  WritePrivate(dir.path() / "tokens", "old-token-0123456789abcdef read\n");
+  WriteAll(dir.path() / "server.toml",
+           "db = \"experiments.db\"\nlisten = \"127.0.0.1:0\"\ntokens = \"tokens\"\nrequire-read-token = true\n"
+           "threads = 2\n");
+  auto server =
+      StartServer(TS_SERVER_BIN, {"--config", (dir.path() / "server.toml").string()}, dir.path() / "stderr.txt");
+  ASSERT_TRUE(server.ok()) << server.status().ToString();
+  EXPECT_TRUE(Reads(server->port, "old-token-0123456789abcdef").ok());
+  EXPECT_EQ(Reads(server->port, "").code(), StatusCode::kPermissionDenied);
+
+  // A refused file keeps the tokens in force; a good one replaces them for new connections.
+  WriteAll(dir.path() / "tokens", "new-token-0123456789abcdef read\n");
+  ASSERT_EQ(::chmod((dir.path() / "tokens").c_str(), 0644), 0);
+  ASSERT_EQ(::kill(server->process->pid(), SIGHUP), 0);
+  ASSERT_TRUE(WaitForLog(dir.path() / "stderr.txt", "the previous tokens stay in force"));
+  EXPECT_TRUE(Reads(server->port, "old-token-0123456789abcdef").ok());
+  ASSERT_EQ(::chmod((dir.path() / "tokens").c_str(), 0600), 0);
+  ASSERT_EQ(::kill(server->process->pid(), SIGHUP), 0);
+  ASSERT_TRUE(WaitForLog(dir.path() / "stderr.txt", "1 tokens; new connections use them"));
+  EXPECT_EQ(Reads(server->port, "old-token-0123456789abcdef").code(), StatusCode::kPermissionDenied);
+  EXPECT_TRUE(Reads(server->port, "new-token-0123456789abcdef").ok());
+
+  const auto code = server->process->Terminate(10s);
+  ASSERT_TRUE(code.ok()) << code.status().ToString();
+  EXPECT_EQ(*code, 0);
+  // Every line of the log is one event with its time and level.
+  std::istringstream log(ReadAll(dir.path() / "stderr.txt"));
+  for (std::string line; std::getline(log, line);) {
+    EXPECT_EQ(line.rfind("ts=", 0), 0u) << line;
+    EXPECT_NE(line.find(" level="), std::string::npos) << line;
+  }
 }
 
 TEST(ServerBinaryTest, UnknownFlagPrintsUsageAndExitsTwo) {

@@ -10,17 +10,20 @@
 
 #include "analysis_commands.h"
 #include "arguments.h"
+#include "backup_commands.h"
 #include "client_source.h"
 #include "live_commands.h"
 #include "local_commands.h"
 #include "read_commands.h"
 #include "remote_writes.h"
+#include "status_command.h"
 #include "ts/store/experiment_store.h"
 
 namespace {
 
 // A read or analysis command, its time options first moved from --since-ignition.
 ts::Status RunQuestion(const ts::cli::Arguments& given, ts::cli::ClientSource& source) {
+  if (ts::cli::IsStatusCommand(given.command)) return ts::cli::RunStatusCommand(given, source, std::cout);
   auto args = ts::cli::ResolveSinceIgnition(given, source);
   if (!args.ok()) return args.status();
   if (ts::cli::IsAnalysisCommand(args->command)) return ts::cli::RunAnalysisCommand(*args, source, std::cout);
@@ -28,8 +31,14 @@ ts::Status RunQuestion(const ts::cli::Arguments& given, ts::cli::ClientSource& s
 }
 
 ts::Status RunLocal(const ts::cli::Arguments& args) {
+  // On the file itself, not through a store: opening one would create or migrate the database.
+  if (ts::cli::IsBackupCommand(args.command)) return ts::cli::RunBackupCommand(args, std::cout);
   auto store = ts::store::ExperimentStore::Open(*args.db);
   if (!store.ok()) return store.status();
+  if (const auto& backup = (*store)->migration_backup()) {
+    std::cerr << "tunnelsight: note: '" << *args.db << "' was backed up to '" << backup->file.string()
+              << "' before its migration from schema " << backup->from_version << " to " << backup->to_version << "\n";
+  }
   if (ts::cli::IsStoreCommand(args.command)) return ts::cli::RunStoreCommand(args, **store, std::cout);
   auto source = ts::cli::ClientSource::Local(**store, *args.db);
   return RunQuestion(args, *source);

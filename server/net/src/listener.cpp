@@ -13,24 +13,32 @@ std::string ToString(const tcp::endpoint& ep) { return ep.address().to_string() 
 
 }  // namespace
 
-Listener::Listener(asio::io_context& io, HandlerFactory factory, std::shared_ptr<const SessionOptions> options,
-                   std::shared_ptr<ConnectionRegistry> registry)
+Listener::Listener(asio::io_context& io, Accepted accepted, LogSink log)
     : io_(io),
       strand_(asio::make_strand(io)),
       acceptor_(strand_),
       retry_timer_(strand_),
-      factory_(std::move(factory)),
-      options_(std::move(options)),
-      registry_(std::move(registry)) {}
+      accepted_(std::move(accepted)),
+      log_(std::move(log)) {}
 
 Result<std::shared_ptr<Listener>> Listener::Open(asio::io_context& io, const tcp::endpoint& endpoint,
                                                  HandlerFactory factory, std::shared_ptr<const SessionOptions> options,
                                                  std::shared_ptr<ConnectionRegistry> registry) {
-  auto listener = std::make_shared<Listener>(io, std::move(factory), std::move(options), std::move(registry));
+  LogSink log = options->log;
+  auto start = [factory = std::move(factory), options = std::move(options),
+                registry = std::move(registry)](tcp::socket socket) {
+    std::make_shared<Session>(std::move(socket), factory, options, registry)->Start();
+  };
+  return Open(io, endpoint, std::move(start), std::move(log));
+}
+
+Result<std::shared_ptr<Listener>> Listener::Open(asio::io_context& io, const tcp::endpoint& endpoint, Accepted accepted,
+                                                 LogSink log, const std::string& what) {
+  auto listener = std::make_shared<Listener>(io, std::move(accepted), std::move(log));
   boost::system::error_code ec;
   auto fail = [&](const char* step) {
-    return Status::Unavailable(std::string("cannot listen on ") + ToString(endpoint) + ": " + step + ": " +
-                               ec.message());
+    return Status::Unavailable((what.empty() ? "" : what + ": ") + "cannot listen on " + ToString(endpoint) + ": " +
+                               step + ": " + ec.message());
   };
   tcp::acceptor& a = listener->acceptor_;
   if (a.open(endpoint.protocol(), ec)) return fail("open");
@@ -64,11 +72,9 @@ void Listener::DoAccept() {
         if (ec) {
           ++self->unlogged_failures_;
           const auto now = std::chrono::steady_clock::now();
-          if (self->options_->log && now - self->last_failure_log_ >= kFailureLogEvery) {
-            self->options_->log("listener: accept failed: " + ec.message() + " (" +
-                                std::to_string(self->unlogged_failures_) +
-                                (self->unlogged_failures_ == 1 ? " time" : " times") +
-                                " since the last such line); retrying");
+          if (self->log_ && now - self->last_failure_log_ >= kFailureLogEvery) {
+            self->log_("listener: accept failed: " + ec.message() + " (" + std::to_string(self->unlogged_failures_) +
+                       (self->unlogged_failures_ == 1 ? " time" : " times") + " since the last such line); retrying");
             self->unlogged_failures_ = 0;
             self->last_failure_log_ = now;
           }
@@ -78,7 +84,7 @@ void Listener::DoAccept() {
           });
           return;
         }
-        std::make_shared<Session>(std::move(socket), self->factory_, self->options_, self->registry_)->Start();
+        self->accepted_(std::move(socket));
         self->DoAccept();
       });
 }

@@ -27,12 +27,14 @@ std::string Timestamp(std::chrono::system_clock::time_point at) {
 
 }  // namespace
 
-std::string LogValue(std::string_view value) {
+std::string LogValue(std::string_view value) { return LogValue(value, kMaxLogValueBytes); }
+
+std::string LogValue(std::string_view value, std::size_t max_bytes) {
   if (value.empty()) return "-";
   std::string suffix;
-  if (value.size() > kMaxLogValueBytes) {
+  if (value.size() > max_bytes) {
     suffix = "...(" + std::to_string(value.size()) + " bytes)";
-    value = value.substr(0, kMaxLogValueBytes);
+    value = value.substr(0, max_bytes);
   }
   bool plain = suffix.empty();
   for (char c : value) plain = plain && Plain(c);
@@ -52,9 +54,33 @@ std::string LogValue(std::string_view value) {
   return out + suffix + "\"";
 }
 
+std::string_view LogLevelName(LogLevel level) {
+  switch (level) {
+    case LogLevel::kInfo:
+      return "info";
+    case LogLevel::kWarn:
+      return "warn";
+    case LogLevel::kError:
+      return "error";
+  }
+  return "error";
+}
+
+LogLevel LogLevelOfOutcome(std::string_view outcome) {
+  if (outcome == "ok") return LogLevel::kInfo;
+  if (outcome == "internal" || outcome == "io_error") return LogLevel::kError;
+  return LogLevel::kWarn;
+}
+
 std::string FormatRequestLog(const RequestLogEntry& e) {
-  return fmt::format("ts={} client={} kind={} experiment={} duration_ms={:.1f} outcome={}", Timestamp(e.at),
-                     LogValue(e.client), LogValue(e.kind), LogValue(e.experiment), e.duration_ms, LogValue(e.outcome));
+  return fmt::format("ts={} level={} client={} kind={} experiment={} duration_ms={:.1f} outcome={}", Timestamp(e.at),
+                     LogLevelName(LogLevelOfOutcome(e.outcome)), LogValue(e.client), LogValue(e.kind),
+                     LogValue(e.experiment), e.duration_ms, LogValue(e.outcome));
+}
+
+std::string FormatLogEvent(LogLevel level, std::string_view message, std::chrono::system_clock::time_point at) {
+  return fmt::format("ts={} level={} msg={}", Timestamp(at), LogLevelName(level),
+                     LogValue(message, kMaxLogMessageBytes));
 }
 
 LogSink StderrLogSink() {

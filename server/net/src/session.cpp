@@ -88,28 +88,31 @@ Status CheckRequestStrings(const v1::Envelope& envelope, std::size_t max, std::s
 
 Session::Session(asio::ip::tcp::socket socket, HandlerFactory factory, std::shared_ptr<const SessionOptions> options,
                  std::shared_ptr<ConnectionRegistry> registry)
-    : stream_(options->tls ? transport::AnyStream(std::move(socket), *options->tls)
-                           : transport::AnyStream(std::move(socket))),
-      timer_(stream_.get_executor()),
-      message_timer_(stream_.get_executor()),
+    : Session(MakeTcpTransport(std::move(socket), options->tls), std::move(factory), options, std::move(registry)) {}
+
+Session::Session(std::shared_ptr<SessionTransport> transport, HandlerFactory factory,
+                 std::shared_ptr<const SessionOptions> options, std::shared_ptr<ConnectionRegistry> registry)
+    : transport_(std::move(transport)),
+      timer_(executor()),
+      message_timer_(executor()),
       factory_(std::move(factory)),
       options_(std::move(options)),
       registry_(std::move(registry)),
-      peer_(PeerOf(stream_.socket())),
+      peer_(PeerOf(transport_->socket())),
       decoder_(options_->max_message_bytes) {
   // Replies are small and awaited; without this, one sent while a keyframe's tail is unacknowledged
   // waits for the peer's (possibly delayed) ACK.
   boost::system::error_code ignored;
-  stream_.socket().set_option(asio::ip::tcp::no_delay(true), ignored);
+  transport_->socket().set_option(asio::ip::tcp::no_delay(true), ignored);
 }
 
 // A second descriptor of the socket, registered with the bulk io_context (its own epoll set). On
 // any failure the session simply writes everything on the network threads.
 void Session::OpenBulkLane() {
-  const int fd = ::dup(stream_.socket().native_handle());
+  const int fd = ::dup(transport_->socket().native_handle());
   if (fd < 0) return;
   boost::system::error_code ec;
-  const auto protocol = stream_.socket().local_endpoint(ec).protocol();
+  const auto protocol = transport_->socket().local_endpoint(ec).protocol();
   if (ec) {
     ::close(fd);
     return;
@@ -140,26 +143,27 @@ void Session::Start() {
             ? std::string("the server is shutting down")
             : "the server is at its limit of " + std::to_string(options_->max_connections) +
                   " connections (--max-connections): try again later";
-    asio::post(stream_.get_executor(), [self = shared_from_this(), reason] {
-      if (self->stream_.tls()) {
+    asio::post(executor(), [self = shared_from_this(), reason] {
+      if (self->transport_->tls_pending()) {
         self->CloseNow();  // nothing can be said before the TLS handshake
         return;
       }
       // What the client sent already is read first: closing with it unread would reset the
       // connection and could destroy the answer before the client reads it.
       boost::system::error_code ignored;
-      std::vector<char> unread(std::min<std::size_t>(self->stream_.socket().available(ignored), kReadBufferBytes));
-      if (!unread.empty()) (void)self->stream_.socket().receive(asio::buffer(unread), 0, ignored);
+      auto& socket = self->transport_->socket();
+      std::vector<char> unread(std::min<std::size_t>(socket.available(ignored), kReadBufferBytes));
+      if (!unread.empty()) (void)socket.receive(asio::buffer(unread), 0, ignored);
       self->transport_ready_ = true;
       self->SendLocal(proto::MakeErrorReply(0, Status::Unavailable(reason)), "connect", "");
       self->BeginClose(reason);
     });
     return;
   }
-  if (options_->bulk_io && !options_->tls) OpenBulkLane();
-  asio::post(stream_.get_executor(), [self = shared_from_this()] {
+  if (options_->bulk_io && transport_->raw_socket()) OpenBulkLane();
+  asio::post(executor(), [self = shared_from_this()] {
     self->ArmTimer(self->options_->handshake_timeout);
-    if (self->stream_.tls()) {
+    if (self->transport_->tls_pending()) {
       self->ExpectTls();
       return;
     }
@@ -169,57 +173,59 @@ void Session::Start() {
 }
 
 void Session::Drain() {
-  asio::post(stream_.get_executor(), [self = shared_from_this()] { self->BeginClose("the server is shutting down"); });
+  asio::post(executor(), [self = shared_from_this()] { self->BeginClose("the server is shutting down"); });
 }
 
 void Session::Stop() {
-  asio::post(stream_.get_executor(), [self = shared_from_this()] { self->CloseNow(); });
+  asio::post(executor(), [self = shared_from_this()] { self->CloseNow(); });
 }
 
 // A TLS port: a first byte that is not a TLS handshake record (22) comes from a plain-text
 // client, which is told so in plain text; otherwise the TLS handshake, then the protocol.
 void Session::ExpectTls() {
-  stream_.socket().async_wait(asio::socket_base::wait_read, [self = shared_from_this()](const boost::system::error_code& ec) {
-    if (self->phase_ == Phase::kClosed) return;
-    unsigned char first = 0;
-    boost::system::error_code peek_ec;
-    const std::size_t n =
-        ec ? 0 : self->stream_.socket().receive(asio::buffer(&first, 1), asio::socket_base::message_peek, peek_ec);
-    if (ec || peek_ec || n == 0) {
-      self->CloseNow();
-      return;
-    }
-    if (first != kTlsHandshakeRecord) {
-      self->RefusePlainText();
-      return;
-    }
-    self->stream_.AsyncHandshake(transport::AnyStream::Side::server, [self](const boost::system::error_code& hs) {
-      if (self->phase_ == Phase::kClosed) return;
-      if (hs) {
-        self->Log("tls", "", 0, transport::TlsErrorText(hs));
-        self->CloseNow();
-        return;
-      }
-      self->transport_ready_ = true;
-      self->Pump();
-    });
-  });
+  transport_->socket().async_wait(
+      asio::socket_base::wait_read, [self = shared_from_this()](const boost::system::error_code& ec) {
+        if (self->phase_ == Phase::kClosed) return;
+        unsigned char first = 0;
+        boost::system::error_code peek_ec;
+        const std::size_t n =
+            ec ? 0
+               : self->transport_->socket().receive(asio::buffer(&first, 1), asio::socket_base::message_peek, peek_ec);
+        if (ec || peek_ec || n == 0) {
+          self->CloseNow();
+          return;
+        }
+        if (first != kTlsHandshakeRecord) {
+          self->RefusePlainText();
+          return;
+        }
+        self->transport_->AsyncHandshake([self](const boost::system::error_code& hs) {
+          if (self->phase_ == Phase::kClosed) return;
+          if (hs) {
+            self->Log("tls", "", 0, transport::TlsErrorText(hs));
+            self->CloseNow();
+            return;
+          }
+          self->transport_ready_ = true;
+          self->Pump();
+        });
+      });
 }
 
 void Session::RefusePlainText() {
   // What the client sent (its Hello) is read first: closing with it unread would reset the
   // connection and could destroy the answer before the client reads it.
   boost::system::error_code ignored;
-  std::vector<char> unread(std::min<std::size_t>(stream_.socket().available(ignored), kReadBufferBytes));
-  if (!unread.empty()) (void)stream_.socket().receive(asio::buffer(unread), 0, ignored);
+  std::vector<char> unread(std::min<std::size_t>(transport_->socket().available(ignored), kReadBufferBytes));
+  if (!unread.empty()) (void)transport_->socket().receive(asio::buffer(unread), 0, ignored);
   auto frame = proto::EncodeFrame(proto::MakeErrorReply(
       0, Status::Unavailable("this server speaks TLS: connect with TLS (the CLI's and viewer's --tls)"), "tls"));
   auto bytes = std::make_shared<std::string>(frame.ok() ? std::move(frame).value() : std::string());
   Log("connect", "", 0, "plain text on a TLS port");
-  asio::async_write(stream_.socket(), asio::buffer(*bytes),
+  asio::async_write(transport_->socket(), asio::buffer(*bytes),
                     [self = shared_from_this(), bytes](const boost::system::error_code&, std::size_t) {
                       boost::system::error_code e;
-                      self->stream_.socket().shutdown(asio::ip::tcp::socket::shutdown_send, e);
+                      self->transport_->socket().shutdown(asio::ip::tcp::socket::shutdown_send, e);
                       self->CloseNow();
                     });
 }
@@ -239,9 +245,10 @@ void Session::Pump() {
     MaybeFinishClose();
     return;
   }
-  if (decoder_.failed() && !decoder_.has_message()) {
-    SendLocal(proto::MakeErrorReply(0, decoder_.status()), "stream", "");
-    BeginClose(decoder_.status().message());
+  if ((decoder_.failed() || !refused_.ok()) && !decoder_.has_message()) {
+    const Status error = decoder_.failed() ? decoder_.status() : refused_;
+    SendLocal(proto::MakeErrorReply(0, error), "stream", "");
+    BeginClose(error.message());
     return;
   }
   if (peer_finished_ && !decoder_.has_message()) {
@@ -255,7 +262,7 @@ void Session::Pump() {
     BeginClose("the client closed its side");  // answers what is in flight, then closes
     return;
   }
-  if (!decoder_.has_message() && decoder_.buffered_bytes() == 0 && !decoder_.failed() &&
+  if (!decoder_.has_message() && decoder_.buffered_bytes() == 0 && !decoder_.failed() && refused_.ok() &&
       inbound_peak_ > kFreeInboundBytes) {
     // A big message was taken out: its buffer's capacity goes with a fresh decoder.
     decoder_ = proto::FrameDecoder(options_->max_message_bytes);
@@ -273,15 +280,16 @@ void Session::Pump() {
 // reply fails. Readiness with nothing to read is the end of the stream; a reset is a close.
 void Session::WatchForClose() {
   watching_ = true;
-  stream_.socket().async_wait(asio::ip::tcp::socket::wait_read,
-                              [self = shared_from_this()](const boost::system::error_code& ec) { self->OnWatch(ec); });
+  transport_->socket().async_wait(
+      asio::ip::tcp::socket::wait_read,
+      [self = shared_from_this()](const boost::system::error_code& ec) { self->OnWatch(ec); });
 }
 
 void Session::OnWatch(const boost::system::error_code& ec) {
   watching_ = false;
   if (ec || phase_ == Phase::kClosed || reading_ || peer_finished_) return;
   char byte = 0;
-  const ssize_t n = ::recv(stream_.socket().native_handle(), &byte, 1, MSG_PEEK | MSG_DONTWAIT);
+  const ssize_t n = ::recv(transport_->socket().native_handle(), &byte, 1, MSG_PEEK | MSG_DONTWAIT);
   if (n == 0) {
     peer_finished_ = true;  // as OnRead's end of stream: answer what is in flight, then close
     Pump();
@@ -394,7 +402,7 @@ void Session::Dispatch(v1::Envelope message) {
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
     self->Log(kind, experiment, ms, Outcome(reply));
     std::string bytes = frame.ok() ? std::move(frame).value() : std::string();
-    asio::post(self->stream_.get_executor(),
+    asio::post(self->executor(),
                [self, id, bytes = std::move(bytes)]() mutable { self->OnReply(id, std::move(bytes)); });
   };
   try {
@@ -407,7 +415,7 @@ void Session::Dispatch(v1::Envelope message) {
 }
 
 bool Session::AccountInbound() {
-  const std::size_t held = decoder_.buffered_bytes();
+  const std::size_t held = decoder_.buffered_bytes() + transport_->buffered_bytes();
   inbound_peak_ = std::max(inbound_peak_, held);
   if (held == 0) {
     if (message_started_) {
@@ -464,10 +472,11 @@ void Session::OnMessageTimer() {
     });
     return;
   }
-  SendLocal(proto::MakeErrorReply(0, Status::Unavailable(
-                                         "a message must arrive whole within " + Seconds(options_->message_timeout) +
-                                         " of its first byte (--message-timeout): " +
-                                         std::to_string(decoder_.buffered_bytes()) + " bytes of it came")),
+  SendLocal(proto::MakeErrorReply(
+                0, Status::Unavailable("a message must arrive whole within " + Seconds(options_->message_timeout) +
+                                       " of its first byte (--message-timeout): " +
+                                       std::to_string(decoder_.buffered_bytes() + transport_->buffered_bytes()) +
+                                       " bytes of it came")),
             "timeout", "");
   BeginClose("message timeout");
   ReleaseInbound();
@@ -475,18 +484,25 @@ void Session::OnMessageTimer() {
 
 void Session::DoRead() {
   reading_ = true;
-  stream_.AsyncReadSome(
-      asio::buffer(read_buffer_.get(), kReadBufferBytes),
-      [self = shared_from_this()](const boost::system::error_code& ec, std::size_t n) { self->OnRead(ec, n); });
+  transport_->AsyncRead([self = shared_from_this()](const boost::system::error_code& ec, std::string_view framed,
+                                                    Status refused) { self->OnRead(ec, framed, refused); });
 }
 
-void Session::OnRead(const boost::system::error_code& ec, std::size_t n) {
+void Session::OnRead(const boost::system::error_code& ec, std::string_view framed, const Status& refused) {
   reading_ = false;
   if (phase_ == Phase::kClosed) return;
+  if (!ec && !refused.ok()) {
+    // What the transport refused (a WebSocket text message, one over the limit) is answered as a
+    // framing error is, by Pump: the messages before it first, then the error, then the close.
+    refused_ = refused;
+    ReleaseInbound();
+    Pump();
+    return;
+  }
   if (ec == asio::error::eof) {
     // The client has said all it will; answer what it asked, then close.
     peer_finished_ = true;
-    (void)decoder_.Feed(std::string_view(read_buffer_.get(), n));
+    (void)decoder_.Feed(framed);
     if (!AccountInbound()) return;
     Pump();
     return;
@@ -496,7 +512,7 @@ void Session::OnRead(const boost::system::error_code& ec, std::size_t n) {
     return;
   }
   // A framing error is reported by Pump through decoder_.failed().
-  (void)decoder_.Feed(std::string_view(read_buffer_.get(), n));
+  (void)decoder_.Feed(framed);
   if (!AccountInbound()) return;
   if (phase_ == Phase::kReady) Touch();
   Pump();
@@ -597,7 +613,7 @@ void Session::CloseNow() {
   }
   timer_.cancel();
   ReleaseInbound();
-  stream_.Close();  // shuts the socket down: a bulk write in flight fails at once
+  transport_->Close();  // shuts the socket down: a bulk write in flight fails at once
   if (bulk_socket_) {
     asio::post(bulk_socket_->get_executor(), [self = shared_from_this()] {
       boost::system::error_code ignored;
@@ -615,9 +631,11 @@ void Session::CloseNow() {
 }
 
 void Session::Log(std::string kind, std::string experiment, double duration_ms, std::string outcome) const {
-  if (!options_->log) return;
-  options_->log(FormatRequestLog({std::chrono::system_clock::now(), peer_, std::move(kind), std::move(experiment),
-                                  duration_ms, std::move(outcome)}));
+  if (!options_->log && !options_->observe) return;
+  const RequestLogEntry entry{
+      std::chrono::system_clock::now(), peer_, std::move(kind), std::move(experiment), duration_ms, std::move(outcome)};
+  if (options_->observe) options_->observe(entry);
+  if (options_->log) options_->log(FormatRequestLog(entry));
 }
 
 }  // namespace ts::net

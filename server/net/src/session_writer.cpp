@@ -40,8 +40,7 @@ void PushChannel::PushFrame(std::string key, std::string frame, PushCallback don
 // connection pushes into nothing rather than keeping the socket alive.
 class Session::Channel final : public PushChannel {
  public:
-  explicit Channel(const std::shared_ptr<Session>& session)
-      : session_(session), executor_(session->stream_.get_executor()) {}
+  explicit Channel(const std::shared_ptr<Session>& session) : session_(session), executor_(session->executor()) {}
 
   void PushParts(std::string key, std::string head, std::vector<SharedBytes> parts, PushLane lane,
                  PushStarted started, PushCallback done) override {
@@ -148,7 +147,7 @@ void Session::QueuePush(PendingPush push) {
       if (!writing_) kick = LaneOfNextLocked();
     }
   }
-  if (refused) asio::post(stream_.get_executor(), [refused = std::move(refused), outcome] { refused(outcome); });
+  if (refused) asio::post(executor(), [refused = std::move(refused), outcome] { refused(outcome); });
   if (kick) Kick(*kick);
 }
 
@@ -190,7 +189,7 @@ void Session::Kick(Lane lane) {
   if (lane == Lane::kBulk) {
     asio::post(bulk_socket_->get_executor(), std::move(next));
   } else {
-    asio::post(stream_.get_executor(), std::move(next));
+    asio::post(executor(), std::move(next));
   }
 }
 
@@ -245,8 +244,8 @@ void Session::StartWrite(Lane lane) {
     asio::async_write(*bulk_socket_, writing_buffers_, transport::LargeWrites(),
                       [self](const boost::system::error_code& ec, std::size_t) { self->OnWrite(Lane::kBulk, ec); });
   } else {
-    stream_.AsyncWrite(writing_buffers_,
-                       [self](const boost::system::error_code& ec, std::size_t) { self->OnWrite(Lane::kNetwork, ec); });
+    transport_->AsyncWrite(writing_buffers_,
+                           [self](const boost::system::error_code& ec) { self->OnWrite(Lane::kNetwork, ec); });
   }
 }
 
@@ -276,7 +275,7 @@ void Session::OnWrite(Lane lane, const boost::system::error_code& ec) {
     if (push) push(PushOutcome::kDropped);
     if (!closed) {
       // The socket failed: the session closes on its strand.
-      asio::post(stream_.get_executor(), [self = shared_from_this()] { self->CloseNow(); });
+      asio::post(executor(), [self = shared_from_this()] { self->CloseNow(); });
     }
     return;
   }
@@ -289,7 +288,7 @@ void Session::OnWrite(Lane lane, const boost::system::error_code& ec) {
   if (lane == Lane::kNetwork) {
     Pump();  // replies went out: room to read again, or a close may finish
   } else if (closing) {
-    asio::post(stream_.get_executor(), [self = shared_from_this()] { self->Pump(); });
+    asio::post(executor(), [self = shared_from_this()] { self->Pump(); });
   }
 }
 

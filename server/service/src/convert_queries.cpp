@@ -1,7 +1,10 @@
 #include "ts/service/convert_queries.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <string_view>
 #include <utility>
 
@@ -243,13 +246,42 @@ v1::SensorSeriesReply ToSensorSeriesReply(const core::Sensor& sensor) {
   return r;
 }
 
-v1::ServerStatusReply ToServerStatusReply(const ServerStatusFacts& facts) {
+namespace {
+
+// `n` in a reply field of type T (int32 or uint32), at most its largest value.
+template <typename T>
+T Clamp(std::uint64_t n) {
+  return static_cast<T>(std::min<std::uint64_t>(n, static_cast<std::uint64_t>(std::numeric_limits<T>::max())));
+}
+
+}  // namespace
+
+void SetStreamFacts(const metrics::StreamFacts& facts, v1::ServerStatusReply& r) {
+  r.set_scenes(Clamp<std::uint32_t>(facts.scenes));
+  r.set_sessions(Clamp<std::uint32_t>(facts.sessions));
+  r.set_keyframes_sent(facts.keyframes_sent);
+  r.set_frames_computed(facts.frames_computed);
+  r.set_frame_cache_bytes(facts.frame_cache_bytes);
+  r.set_frame_cache_lookups(facts.frame_cache_lookups);
+}
+
+v1::ServerStatusReply ToServerStatusReply(const metrics::Snapshot& s) {
   v1::ServerStatusReply r;
-  r.set_server_version(facts.server_version);
-  r.set_uptime_s(facts.uptime_s);
-  r.set_experiments(facts.experiments);
-  if (facts.connections) r.set_connections(*facts.connections);
-  r.set_requests_served(facts.requests_served);
+  r.set_server_version(s.version);
+  r.set_uptime_s(s.uptime_s);
+  r.set_experiments(Clamp<std::int32_t>(s.experiments));
+  if (s.connections) r.set_connections(Clamp<std::int32_t>(*s.connections));
+  r.set_requests_served(s.requests_served);
+  SetStreamFacts(s.stream, r);
+  r.set_resident_bytes(s.resident_bytes);
+  r.set_live_experiments(Clamp<std::uint32_t>(s.live_experiments));
+  for (const metrics::RequestCount& c : s.requests) {
+    v1::RequestCount* out = r.add_requests();
+    out->set_kind(c.kind);
+    out->set_outcome(c.outcome);
+    out->set_count(c.count);
+    out->set_total_ms(c.total_ms);
+  }
   return r;
 }
 

@@ -213,6 +213,11 @@ bool LiveBook::IsLive(std::string_view name) const {
   return live_names_.find(name) != live_names_.end();
 }
 
+std::size_t LiveBook::LiveCount() const {
+  ts::MutexLock lock(mu_);
+  return live_names_.size();
+}
+
 void LiveBook::Created(const std::string& name) {
   ts::MutexLock lock(mu_);
   live_names_.insert(name);

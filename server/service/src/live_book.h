@@ -58,6 +58,8 @@ class LiveBook {
   // Whether `name` is live, without asking the store (known from the store's list at construction,
   // then from Created, Close and Forget): queries ask it on every answer.
   bool IsLive(std::string_view name) const;
+  // How many experiments are live now (as IsLive knows them).
+  std::size_t LiveCount() const;
   // `name` was just stored live (CreateLive).
   void Created(const std::string& name);
 

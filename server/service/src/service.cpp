@@ -1,9 +1,8 @@
 #include "ts/service/service.h"
 
-#include <limits>
-
 #include "live_book.h"
 #include "live_requests.h"
+#include "ts/metrics/process.h"
 #include "ts/proto/envelope.h"
 #include "ts/service/analysis_requests.h"
 #include "ts/service/convert.h"
@@ -53,6 +52,7 @@ Service::Service(store::ExperimentStore& store, ServiceOptions options)
   writes_ = std::make_unique<Writes>(
       store_, cache_, models_,
       WriteOptions{options_.upload_parent, options_.upload_limits, options_.upload_clock, std::move(changed)});
+  CountExperiments();
 }
 
 Service::~Service() = default;
@@ -70,6 +70,13 @@ v1::Envelope Service::Handle(const v1::Envelope& request, const RequestContext& 
     reply = proto::MakeErrorReply(0, Status::Internal(std::string("the service failed: ") + e.what()));
   } catch (...) {
     reply = proto::MakeErrorReply(0, Status::Internal("the service failed"));
+  }
+  // Counted again after a write that may change the list, so that StatusSnapshot, which asks no
+  // store, stays current.
+  const auto body = request.body_case();
+  if (!reply.has_error() && (body == v1::Envelope::kImportRequest || body == v1::Envelope::kDeleteRequest ||
+                             body == v1::Envelope::kCreateLiveRequest)) {
+    CountExperiments();
   }
   reply.set_request_id(request.request_id());
   return reply;
@@ -97,6 +104,7 @@ v1::Envelope Service::Dispatch(const v1::Envelope& request, const RequestContext
     case v1::Envelope::kListExperimentsRequest: {
       auto list = store_.List();
       if (!list.ok()) return proto::MakeErrorReply(0, list.status());
+      experiments_ = list->size();
       auto* out = reply.mutable_list_experiments_reply();
       for (const auto& summary : *list) *out->add_experiments() = ToProto(summary);
       return reply;
@@ -253,20 +261,33 @@ v1::Envelope Service::MetadataReply(const ExperimentCache::Entry& found) {
   return reply;
 }
 
+void Service::CountExperiments() {
+  if (auto list = store_.List(); list.ok()) experiments_ = list->size();
+}
+
+metrics::Snapshot Service::StatusSnapshot() const {
+  metrics::Snapshot s;
+  s.version = options_.server_version;
+  s.uptime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  if (options_.connections) s.connections = options_.connections();
+  s.experiments = experiments_.load();
+  s.live_experiments = live_->LiveCount();
+  s.requests_served = requests_.load();
+  s.resident_bytes = metrics::ResidentBytes();
+  if (const auto& registry = options_.request_metrics) {
+    s.requests = registry->Requests();
+    s.latencies = registry->Latencies();
+  }
+  return s;
+}
+
 v1::Envelope Service::StatusReply() {
-  ServerStatusFacts facts;
-  facts.server_version = options_.server_version;
-  facts.uptime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  // The store is asked here (on a worker), so that the reply's count is the store's now.
   auto list = store_.List();
   if (!list.ok()) return proto::MakeErrorReply(0, list.status());
-  facts.experiments = static_cast<int>(list->size());
-  if (options_.connections) {
-    const std::size_t n = options_.connections();
-    facts.connections = static_cast<int>(std::min<std::size_t>(n, std::numeric_limits<int>::max()));
-  }
-  facts.requests_served = requests_.load();
+  experiments_ = list->size();
   v1::Envelope reply;
-  *reply.mutable_server_status_reply() = ToServerStatusReply(facts);
+  *reply.mutable_server_status_reply() = ToServerStatusReply(StatusSnapshot());
   return reply;
 }
 

@@ -76,6 +76,17 @@ std::int64_t UnixNow() {
 
 int NewestSchemaVersion() { return static_cast<int>(ts::db_sql::Files().size()); }
 
+Result<int> StoredSchemaVersion(sqlite::Connection& db, const std::filesystem::path& file) {
+  const std::string context = "reading the schema version of database '" + file.string() + "'";
+  auto table =
+      db.Prepare("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'schema_version'", context);
+  if (!table.ok()) return table.status();
+  auto row = table->Step();
+  if (!row.ok()) return row.status();
+  if (table->Int(0) == 0) return 0;
+  return CurrentVersion(db, context);
+}
+
 Result<int> Migrate(sqlite::Connection& db, const std::filesystem::path& file) {
   const std::string context = "migrating database '" + file.string() + "'";
   auto migrations = EmbeddedMigrations();
@@ -91,9 +102,10 @@ Result<int> Migrate(sqlite::Connection& db, const std::filesystem::path& file) {
   if (!version.ok()) return version.status();
   const int newest = migrations->empty() ? 0 : migrations->back().version;
   if (*version > newest)
-    return Status::InvalidArgument("database '" + file.string() + "' has schema version " +
-                                   std::to_string(*version) + ", newer than this build of tunnelsight knows (" +
-                                   std::to_string(newest) + "): use a newer tunnelsight");
+    return Status::InvalidArgument("database '" + file.string() + "' has schema version " + std::to_string(*version) +
+                                   ", newer than this build of tunnelsight knows (" + std::to_string(newest) +
+                                   "): use a newer tunnelsight, or restore a backup of " + "schema " +
+                                   std::to_string(newest) + " or older (tunnelsight --db FILE restore BACKUP)");
 
   for (const Migration& m : *migrations) {
     if (m.version <= *version) continue;

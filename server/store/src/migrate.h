@@ -12,6 +12,10 @@ namespace ts::store {
 // The newest schema version this build knows (the highest migration number).
 int NewestSchemaVersion();
 
+// The version of the schema the database on `db` holds: MAX(version) of its schema_version table,
+// 0 when it has none yet (a new or adopted empty file). Reads only.
+Result<int> StoredSchemaVersion(sqlite::Connection& db, const std::filesystem::path& file);
+
 // Applies every embedded migration newer than the database's version, in number order, each in its
 // own write transaction together with its `schema_version` row (version, applied_at unix seconds).
 // Returns the version reached. A database already at a newer version than this build is refused,

@@ -15,12 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path WithSuffix(const fs::path& file, const char* suffix) {
-  fs::path out = file;
-  out += suffix;
-  return out;
-}
-
 // The process id written in the lock file by its holder, or "" when it cannot be read.
 std::string HolderOf(int fd) {
   char buf[32] = {};
@@ -32,6 +26,12 @@ std::string HolderOf(int fd) {
 }
 
 }  // namespace
+
+fs::path WithSuffix(const fs::path& file, const char* suffix) {
+  fs::path out = file;
+  out += suffix;
+  return out;
+}
 
 Result<ExclusiveLock> ExclusiveLock::Take(const fs::path& db_file) {
   const fs::path lock_file = WithSuffix(db_file, ".lock");

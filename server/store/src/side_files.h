@@ -34,6 +34,8 @@ class ExclusiveLock {
   int fd_ = -1;
 };
 
+// `file` with `suffix` appended to its name ("x.db" + ".lock": "x.db.lock").
+std::filesystem::path WithSuffix(const std::filesystem::path& file, const char* suffix);
 // "<db_file>.reserve".
 std::filesystem::path ReservePath(const std::filesystem::path& db_file);
 // Makes the reserve `bytes` long (allocated, not sparse) unless it already is. Best effort: false

@@ -105,9 +105,12 @@ std::span<const std::byte> Statement::Blob(int column) const {
 
 // ---- Connection
 
-Result<Connection> Connection::Open(const std::filesystem::path& file) {
+Result<Connection> Connection::Open(const std::filesystem::path& file, Mode mode) {
   sqlite3* raw = nullptr;
-  const int rc = sqlite3_open_v2(file.c_str(), &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
+  const int flags = mode == Mode::kCreate      ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE
+                    : mode == Mode::kReadWrite ? SQLITE_OPEN_READWRITE
+                                               : SQLITE_OPEN_READONLY;
+  const int rc = sqlite3_open_v2(file.c_str(), &raw, flags, nullptr);
   Connection db(raw);  // owns the handle even when opening failed
   if (rc != SQLITE_OK) return ErrorStatus(raw, rc, "opening database '" + file.string() + "'");
   sqlite3_extended_result_codes(raw, 1);

@@ -72,8 +72,13 @@ class Statement {
 
 class Connection {
  public:
-  // Opens (creating if missing) `file` read-write. Errors name the file.
-  static Result<Connection> Open(const std::filesystem::path& file);
+  enum class Mode {
+    kCreate,     // read-write, created when missing
+    kReadWrite,  // read-write, an existing file only
+    kReadOnly,   // read only, an existing file only (WAL still needs its -shm: made when missing)
+  };
+  // Opens `file` (by default read-write, creating it if missing). Errors name the file.
+  static Result<Connection> Open(const std::filesystem::path& file, Mode mode = Mode::kCreate);
 
   sqlite3* get() const { return db_.get(); }
   // Runs `sql` (one or more statements, no rows wanted). `what` says what it does, for errors.

@@ -4,9 +4,11 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <system_error>
 
+#include "backup.h"
 #include "live_rows.h"
 #include "migrate.h"
 #include "read_experiment.h"
@@ -64,8 +66,33 @@ Status CheckIdentity(sqlite::Connection& db, const std::filesystem::path& file, 
                                  "its tables: " + tables + "): refusing to open it");
 }
 
-// Sets up `db` on `file` and migrates it: foreign keys, identity, WAL, synchronous, migrations.
-Result<int> Prepare(sqlite::Connection& db, const std::filesystem::path& file, bool adopt_empty) {
+struct Prepared {
+  int version = 0;
+  std::optional<MigrationBackup> backup;  // made before migrating an older schema
+};
+
+// A database of an older schema is copied whole (backup.h) before its first pending migration, as
+// "<file>.schema-N.bak": an upgrade that goes wrong never costs the data. A copy that cannot be made
+// (a full disk, a damaged database) stops the migration.
+Result<std::optional<MigrationBackup>> BackUpBeforeMigrating(sqlite::Connection& db,
+                                                             const std::filesystem::path& file) {
+  auto stored = StoredSchemaVersion(db, file);
+  if (!stored.ok()) return stored.status();
+  const int newest = NewestSchemaVersion();
+  if (*stored <= 0 || *stored >= newest) return std::optional<MigrationBackup>();
+  const std::filesystem::path out = MigrationBackupPath(file, *stored);
+  auto report = WriteBackup(db, file, out, /*replace_existing=*/true);
+  if (!report.ok())
+    return Status(report.status().code(), "not migrating database '" + file.string() + "' from schema " +
+                                              std::to_string(*stored) + " to " + std::to_string(newest) +
+                                              ": its backup '" + out.string() +
+                                              "' failed: " + report.status().message());
+  return std::optional<MigrationBackup>(MigrationBackup{out, *stored, newest, report->bytes});
+}
+
+// Sets up `db` on `file` and migrates it: foreign keys, identity, WAL, synchronous, a backup when
+// migrations are pending, migrations.
+Result<Prepared> Prepare(sqlite::Connection& db, const std::filesystem::path& file, bool adopt_empty) {
   const std::string context = "opening database '" + file.string() + "'";
   sqlite3_busy_timeout(db.get(), SqliteExperimentStore::kBusyTimeoutMs);
   // Foreign keys (and so ON DELETE CASCADE) are off by default in SQLite, per connection.
@@ -78,7 +105,16 @@ Result<int> Prepare(sqlite::Connection& db, const std::filesystem::path& file, b
   // page with zeros: a delete then writes as many bytes as it frees, and cannot run on a full disk.
   // FAST zeroes only what is written anyway; freed pages are reused by later imports.
   TS_RETURN_IF_ERROR(db.Exec("PRAGMA secure_delete = FAST", context + ": setting secure_delete"));
-  return Migrate(db, file);
+  Prepared out;
+  if (file != ":memory:") {
+    auto backup = BackUpBeforeMigrating(db, file);
+    if (!backup.ok()) return backup.status();
+    out.backup = std::move(*backup);
+  }
+  auto version = Migrate(db, file);
+  if (!version.ok()) return version.status();
+  out.version = *version;
+  return out;
 }
 
 // Makes the missing `file` a whole, migrated database: built under a temporary name beside it and
@@ -139,13 +175,13 @@ Result<std::unique_ptr<ExperimentStore>> SqliteExperimentStore::Open(const std::
   }
   auto db = sqlite::Connection::Open(db_file);
   if (!db.ok()) return db.status();
-  auto version = Prepare(*db, db_file, options.create_in_empty_file);
-  if (!version.ok()) return version.status();
+  auto prepared = Prepare(*db, db_file, options.create_in_empty_file);
+  if (!prepared.ok()) return prepared.status();
   const std::uint64_t reserve = in_memory ? 0 : options.reserve_bytes;
   // Best effort: on a disk already full there is no reserve, and Delete does what it can without.
   (void)EnsureReserve(db_file, reserve);
-  return std::unique_ptr<ExperimentStore>(
-      new SqliteExperimentStore(std::move(*db), *version, db_file, std::move(lock), reserve));
+  return std::unique_ptr<ExperimentStore>(new SqliteExperimentStore(
+      std::move(*db), prepared->version, db_file, std::move(lock), reserve, std::move(prepared->backup)));
 }
 
 Status SqliteExperimentStore::Import(const core::Experiment& experiment) {

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -28,9 +29,10 @@ class SqliteExperimentStore final : public ExperimentStore {
 
   // Opens `db_file` (creating a missing one whole: made and migrated under a temporary name, then
   // linked into place), checks that it is a tunnelsight database, turns on foreign keys, WAL mode
-  // and busy_timeout, and applies pending migrations. Errors name the file: not a database, empty
-  // (unless options.create_in_empty_file), someone else's tables, cannot be opened, newer schema,
-  // locked by another exclusive opener.
+  // and busy_timeout, backs an older schema up ("<file>.schema-N.bak") and applies pending
+  // migrations. Errors name the file: not a database, empty (unless options.create_in_empty_file),
+  // someone else's tables, cannot be opened, newer schema, locked by another exclusive opener, a
+  // backup before migrating that could not be made.
   static Result<std::unique_ptr<ExperimentStore>> Open(const std::filesystem::path& db_file,
                                                        const OpenOptions& options = {});
 
@@ -45,15 +47,17 @@ class SqliteExperimentStore final : public ExperimentStore {
   Result<LiveStatus> Live(std::string_view name) const override;
   Result<ImportedExperiment> CloseLive(std::string_view name) override;
   int schema_version() const override { return schema_version_; }
+  const std::optional<MigrationBackup>& migration_backup() const override { return migration_backup_; }
 
  private:
   SqliteExperimentStore(sqlite::Connection db, int schema_version, std::filesystem::path file, ExclusiveLock lock,
-                        std::uint64_t reserve_bytes)
+                        std::uint64_t reserve_bytes, std::optional<MigrationBackup> migration_backup)
       : lock_(std::move(lock)),
         db_(std::move(db)),
         schema_version_(schema_version),
         file_(std::move(file)),
-        reserve_bytes_(reserve_bytes) {}
+        reserve_bytes_(reserve_bytes),
+        migration_backup_(std::move(migration_backup)) {}
 
   // AppendLive's transaction (the caller sets synchronous around it).
   Result<LiveAppended> AppendLiveLocked(std::string_view name, const LiveRows& rows, const std::string& context)
@@ -68,6 +72,7 @@ class SqliteExperimentStore final : public ExperimentStore {
   const int schema_version_;  // fixed once opened
   const std::filesystem::path file_;
   const std::uint64_t reserve_bytes_;  // 0 for ":memory:" or when no reserve was asked for
+  const std::optional<MigrationBackup> migration_backup_;
 };
 
 }  // namespace ts::store

@@ -97,10 +97,12 @@ void FrameCache::RunNextJob() {
 
 void FrameCache::Prefetch(const Request& request) {
   bool booked = false;
+  const std::vector<int> fields = FieldsOf(request);
+  lookups_ += fields.size();
   {
     ts::MutexLock lock(mu_);
     std::vector<std::pair<int, Key>> claimed;
-    for (int field : FieldsOf(request)) {
+    for (int field : fields) {
       const Key key = KeyOf(request, field);
       if (slots_.try_emplace(key).second) claimed.emplace_back(field, key);
     }
@@ -130,11 +132,13 @@ std::optional<FrameCache::Records> FrameCache::TryGet(const Request& request) {
     used.push_back(it->second.lru);
   }
   for (auto u : used) lru_.splice(lru_.begin(), lru_, u);
+  lookups_ += fields.size();
   return records;
 }
 
 void FrameCache::Get(const Request& request, Ready ready) {
   const std::vector<int> fields = FieldsOf(request);
+  lookups_ += fields.size();
 
   auto gather = std::make_shared<Gather>();
   gather->encoding = request.encoding;

@@ -7,6 +7,7 @@
 #include "ts/auth/access.h"
 #include "ts/checkpoint.h"
 #include "ts/proto/envelope.h"
+#include "ts/service/convert_queries.h"
 #include "ts/service/metadata.h"
 #include "ts/service/request_context.h"
 #include "ts/stream/convert.h"
@@ -113,11 +114,7 @@ v1::Envelope StreamConnection::Serve(const v1::Envelope& request, After& after) 
     case v1::Envelope::kServerStatusRequest: {
       v1::Envelope reply = Forward(request);
       if (reply.has_server_status_reply()) {
-        auto* status = reply.mutable_server_status_reply();
-        status->set_scenes(static_cast<std::uint32_t>(shared_->scenes.load()));
-        status->set_sessions(static_cast<std::uint32_t>(shared_->hub.size()));
-        status->set_keyframes_sent(shared_->keyframes_sent.load());
-        status->set_frames_computed(shared_->frames.computed());
+        service::SetStreamFacts(StreamFactsOf(*shared_), *reply.mutable_server_status_reply());
       }
       return reply;
     }

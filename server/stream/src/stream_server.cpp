@@ -87,6 +87,7 @@ void StreamServer::Shutdown() { shared_->ticker.Stop(); }
 
 void StreamServer::ExperimentChanged(const std::string& experiment) { shared_->frames.Forget(experiment); }
 
+metrics::StreamFacts StreamServer::facts() const { return StreamFactsOf(*shared_); }
 std::size_t StreamServer::scenes() const { return shared_->scenes.load(); }
 std::size_t StreamServer::sessions() const { return shared_->hub.size(); }
 std::uint64_t StreamServer::keyframes_sent() const { return shared_->keyframes_sent.load(); }

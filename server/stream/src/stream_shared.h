@@ -68,4 +68,10 @@ struct StreamServer::Shared {
   std::atomic<std::uint64_t> keyframes_sent{0};
 };
 
+// The counters of ServerStatusReply and the metrics (StreamServer::facts()).
+inline metrics::StreamFacts StreamFactsOf(const StreamServer::Shared& s) {
+  return {s.scenes.load(),     s.hub.size(),     s.keyframes_sent.load(),
+          s.frames.computed(), s.frames.bytes(), s.frames.lookups()};
+}
+
 }  // namespace ts::stream

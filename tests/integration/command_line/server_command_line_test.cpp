@@ -38,7 +38,8 @@ TEST(ServerCommandLineTest, AMissingTokenFileIsAUserErrorExitingOne) {
   const ProgramRun run = Server({"--db", (dir.path() / "x.db").string(), "--tokens", (dir.path() / "none").string()});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_TRUE(OneLine(run.err)) << run.err;
-  EXPECT_EQ(run.err.rfind("tunnelsight-server: --tokens: ", 0), 0u) << run.err;
+  EXPECT_EQ(run.err.rfind("ts=", 0), 0u) << run.err;
+  EXPECT_NE(run.err.find(" level=error msg=\"--tokens: "), std::string::npos) << run.err;
 }
 
 }  // namespace

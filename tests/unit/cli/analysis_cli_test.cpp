@@ -3,6 +3,7 @@
 // in closed form with the pile method.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <sstream>
 
 #include "cli_process.h"
@@ -33,7 +34,8 @@ std::vector<std::vector<std::string>> Rows(const std::string& csv) {
 class AnalysisCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto imported = Run({"import", std::string(TS_TEST_DATA_DIR) + "/linear-tunnel"});
+    const std::string bundle = (std::filesystem::path(TS_TEST_DATA_DIR) / "linear-tunnel").string();
+    const auto imported = Run({"import", bundle});
     ASSERT_EQ(imported.exit_code, 0) << imported.err;
   }
   CliOutcome Run(std::vector<std::string> args) {

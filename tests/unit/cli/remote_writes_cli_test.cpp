@@ -240,9 +240,12 @@ TEST_F(RemoteWritesCliTest, TokenFileOthersCanReadKeepsTheServerFromStarting) {
   auto code = (*child)->Wait(std::chrono::seconds(10));
   ASSERT_TRUE(code.ok());
   EXPECT_EQ(*code, 1);
-  EXPECT_EQ(ReadAll(dir_.path() / "refused-stderr"),
-            "tunnelsight-server: --tokens: token file '" + tokens_.string() +
-                "' is open to group or others (mode 0644); make it private: chmod 600 " + tokens_.string() + "\n");
+  const std::string err = ReadAll(dir_.path() / "refused-stderr");
+  EXPECT_NE(
+      err.find(" level=error msg=\"--tokens: token file '" + tokens_.string() +
+               "' is open to group or others (mode 0644); make it private: chmod 600 " + tokens_.string() + "\"\n"),
+      std::string::npos)
+      << err;
 }
 
 }  // namespace

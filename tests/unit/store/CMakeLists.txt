@@ -10,4 +10,7 @@ ts_add_test_binary(store_tests LABEL unit
     concurrency_test.cpp
     store_faults_test.cpp
     live_test.cpp
-  LIBS ts::store ts_test_support SQLite::SQLite3 fmt::fmt)
+    backup_test.cpp
+    restore_test.cpp
+    migration_backup_test.cpp
+  LIBS ts::store ts::import ts_test_support SQLite::SQLite3 fmt::fmt)

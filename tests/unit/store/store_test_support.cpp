@@ -146,4 +146,11 @@ void ExecRaw(const std::filesystem::path& db_file, const std::string& sql) {
   sqlite3_free(error);
 }
 
+void MakeForeignDatabase(const std::filesystem::path& db_file) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(db_file.c_str(), &db), SQLITE_OK) << db_file;
+  EXPECT_EQ(sqlite3_exec(db, "CREATE TABLE notes (text TEXT)", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(db);
+}
+
 }  // namespace ts::store::testing

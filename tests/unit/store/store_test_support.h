@@ -49,6 +49,10 @@ std::string Dump(const std::filesystem::path& db_file);
 std::string QueryText(const std::filesystem::path& db_file, const std::string& sql);
 // Runs `sql`; fails the current test when it fails.
 void ExecRaw(const std::filesystem::path& db_file, const std::string& sql);
+// Makes `db_file` a new SQLite database of another program's (one table, "notes").
+void MakeForeignDatabase(const std::filesystem::path& db_file);
+// Whether `text` holds `part`.
+inline bool Contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 // A store on db_file() holding MakeExperiment("existing"), and the dump of the file then: what an
 // import that fails must leave it as.

@@ -245,5 +245,16 @@ TEST_F(FrameCacheTest, AGuessAtAForgottenCopyIsNotComputed) {
   EXPECT_EQ(cache.computed(), 2u);
 }
 
+TEST_F(FrameCacheTest, LookupsCountEveryFieldAskedSoHitsAreLookupsLessComputed) {
+  FrameCache cache(post_, std::size_t{64} << 20);
+  Get(cache, Request(600));                               // two fields computed
+  Get(cache, Request(600));                               // two hits
+  EXPECT_TRUE(cache.TryGet(Request(600)).has_value());    // two more
+  EXPECT_FALSE(cache.TryGet(Request(1200)).has_value());  // not found: a Get follows, which counts
+  EXPECT_EQ(cache.lookups(), 6u);
+  EXPECT_EQ(cache.computed(), 2u);
+  EXPECT_GT(cache.bytes(), 0u);
+}
+
 }  // namespace
 }  // namespace ts::stream

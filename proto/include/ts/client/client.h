@@ -355,12 +355,24 @@ struct DifferenceResult {
   double max_abs_difference = 0;
 };
 
+// How many requests of one kind ended with one outcome (proto RequestCount).
+struct RequestCount {
+  std::string kind, outcome;  // "get_frame"; "ok" or an error code's name
+  std::uint64_t count = 0;
+  double total_ms = 0;  // ms, their durations summed
+};
+
 struct ServerStatus {
   std::string server_version;
   double uptime_s = 0;
   int experiments = 0;
   std::optional<int> connections;  // absent when the server does not count them
   std::uint64_t requests_served = 0;
+  std::uint32_t scenes = 0, sessions = 0, live_experiments = 0;
+  std::uint64_t keyframes_sent = 0, frames_computed = 0;
+  std::uint64_t frame_cache_bytes = 0, frame_cache_lookups = 0;  // hits = lookups - frames_computed
+  std::uint64_t resident_bytes = 0;                              // 0: unknown
+  std::vector<RequestCount> requests;                            // by kind, then outcome
 };
 
 // ---- Writes (proto/README.md, "Writes"): need a token of role write (replace: admin).

@@ -1,5 +1,6 @@
 // The command line of tunnelsight-server:
-//   tunnelsight-server --db FILE [--listen HOST:PORT] [--threads N] [--tokens FILE [--require-read-token]]
+//   tunnelsight-server [--config FILE] --db FILE [--listen HOST:PORT] [--threads N] [--tokens FILE
+//   [--require-read-token]]
 //                      [limits: --max-connections N --message-timeout S ... (Usage())]
 // ParseFlags is pure parsing (one ts::cmdline declaration, which Usage() formats too);
 // LoadAccessPolicy reads the token file the flags name. Thread-safe.
@@ -7,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -19,6 +21,8 @@
 namespace ts::server {
 
 struct Flags {
+  // --config FILE: settings read first (ts/server/config_file.h); the command line overrides them.
+  std::filesystem::path config_file;
   std::filesystem::path db_file;
   std::string host = "127.0.0.1";  // loopback unless asked otherwise
   std::uint16_t port = 7420;
@@ -38,6 +42,14 @@ struct Flags {
   unsigned max_queued_mib = kDefaultMaxQueuedMib;      // --max-queued-mib N: replies clients have not read, server-wide
   unsigned max_queued_mib_per_connection = 128;  // --max-queued-mib-per-connection N
   unsigned max_string_bytes = 1024;         // --max-string-bytes N: any string of a request
+  // --http HOST:PORT: the web page and WebSocket clients (docs/web.md); off when http_port is unset.
+  std::string http_host;
+  std::optional<std::uint16_t> http_port;
+  // --web-root DIR: the page's files served on --http (default: the install's share/tunnelsight/web).
+  std::filesystem::path web_root;
+  // --metrics HOST:PORT: Prometheus text at GET /metrics (docs/operations.md); off when unset.
+  std::string metrics_host;
+  std::optional<std::uint16_t> metrics_port;
   bool help = false;
 };
 
@@ -46,7 +58,9 @@ struct Flags {
 // ("--threads: 'x' is not a number from 1 to 256"), no --db, --require-read-token without
 // --tokens, or only one of --tls-cert and --tls-key; `refusal`, when given, says whether that was a
 // usage error or a bad value. With --help / -h, returns help = true and checks nothing else (but
-// the values given before it).
+// the values given before it). With --config FILE the file's settings are applied first (refused,
+// naming FILE:LINE: KEY, as ts/server/config_file.h says) and the command line's flags then
+// override them; --db is required from one of the two.
 Result<Flags> ParseFlags(std::span<const std::string_view> args, cmdline::Refusal* refusal = nullptr);
 
 // The access rules `flags` ask for: the token table read from --tokens (refused, with the reason,

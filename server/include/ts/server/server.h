@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "ts/net/session.h"
@@ -42,6 +43,15 @@ struct ServerConfig {
   // the defaults of ts/server/limits.h.
   net::SessionOptions session;
   stream::StreamOptions stream;  // scene limits, frame cache size, scenes and sessions per connection
+  // Further listeners, each off unless set: the web page and WebSocket clients (--http, docs/web.md,
+  // serving the files under web_root) and the Prometheus metrics (--metrics, docs/operations.md).
+  struct Endpoint {
+    std::string host;        // a literal address
+    std::uint16_t port = 0;  // 0: any free port
+  };
+  std::optional<Endpoint> http;
+  std::filesystem::path web_root;
+  std::optional<Endpoint> metrics;
 };
 
 class Server {
@@ -63,12 +73,23 @@ class Server {
   std::uint16_t port() const;
   // "HOST:PORT" as bound, e.g. "127.0.0.1:7420".
   std::string address() const;
+  // The web listener (config.http) and the metrics listener (config.metrics) as bound, "HOST:PORT";
+  // "" when off.
+  std::string http_address() const;
+  std::string metrics_address() const;
+  // The server's metrics now in Prometheus' text format 0.0.4 (ts/metrics/prometheus.h, served with
+  // metrics::kPrometheusContentType; docs/metrics.md lists them): the same snapshot as
+  // ServerStatusReply plus the request latency histograms. Asks no store and blocks on nothing long:
+  // callable from any thread, network threads included, until Shutdown.
+  std::string MetricsText() const;
   // Stops as described above and returns when every thread has been joined. Idempotent.
   void Shutdown();
 
  private:
   struct Impl;
   explicit Server(std::unique_ptr<Impl> impl);
+  // Opens and starts the listeners of config.http and config.metrics.
+  Status StartWeb();
   std::unique_ptr<Impl> impl_;
 };
 

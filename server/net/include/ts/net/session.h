@@ -2,7 +2,10 @@
 // own strand (the socket's executor), at most one write is in flight, and the send queue is bounded:
 // replies still being computed count against it, and reading pauses while it is full.
 //
-// Transport: plain TCP, or TLS when SessionOptions::tls is set (transport/any_stream.h).
+// Transport: plain TCP, or TLS when SessionOptions::tls is set (transport/any_stream.h), or any
+// SessionTransport (ts/net/session_transport.h: a WebSocket, one message per Envelope, from ts/http).
+// The session always speaks the framed stream; what a transport refuses (a WebSocket text message)
+// is answered as a framing error.
 // Protocol: the first message must be Hello of kProtocolVersion, answered here with HelloReply (or
 // an ErrorReply naming both versions, then close). Its token goes to SessionOptions::authenticate:
 // a refused token gets an ErrorReply (PERMISSION_DENIED, field "token") and a close; otherwise the
@@ -58,10 +61,11 @@
 
 #include "ts/auth/token_table.h"
 #include "ts/mutex.h"
-#include "ts/net/byte_budget.h"
 #include "ts/net/asio.h"
+#include "ts/net/byte_budget.h"
 #include "ts/net/connection.h"
 #include "ts/net/request_log.h"
+#include "ts/net/session_transport.h"
 #include "ts/proto/envelope.h"
 #include "ts/proto/framing.h"
 #include "ts/transport/any_stream.h"
@@ -95,6 +99,9 @@ struct SessionOptions {
   // (UNAVAILABLE) naming the limit, then the close.
   std::size_t max_connections = 0;
   LogSink log;  // empty: no request log
+  // Told every request the log records (set or not), e.g. for metrics (ts/metrics/registry.h); on any
+  // thread, once per entry: fast and thread-safe. Empty: nobody is told.
+  std::function<void(const RequestLogEntry& entry)> observe;
   // Checks Hello.token ("" when the client sent none) and says what it grants; an error refuses
   // the connection (its message is sent). Called on a network thread: fast and thread-safe.
   // Empty: no token is checked and every connection gets role read.
@@ -118,8 +125,12 @@ class ConnectionRegistry;
 class Session : public std::enable_shared_from_this<Session> {
  public:
   // `socket` is connected and its executor is a strand. `registry` tracks the session until closed.
+  // A TCP session: plain, or TLS when options->tls is set.
   Session(boost::asio::ip::tcp::socket socket, HandlerFactory factory, std::shared_ptr<const SessionOptions> options,
           std::shared_ptr<ConnectionRegistry> registry);
+  // A session over any transport (a WebSocket: ts/http), whose socket's executor is a strand.
+  Session(std::shared_ptr<SessionTransport> transport, HandlerFactory factory,
+          std::shared_ptr<const SessionOptions> options, std::shared_ptr<ConnectionRegistry> registry);
   ~Session();
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
@@ -171,7 +182,8 @@ class Session : public std::enable_shared_from_this<Session> {
   void ExpectTls();
   void RefusePlainText();
   static constexpr unsigned char kTlsHandshakeRecord = 22;
-  void OnRead(const boost::system::error_code& ec, std::size_t n);
+  void OnRead(const boost::system::error_code& ec, std::string_view framed, const Status& refused);
+  boost::asio::ip::tcp::socket::executor_type executor() { return transport_->socket().get_executor(); }
   void ArmTimer(std::chrono::milliseconds after);
   void OnTimer();
   void BeginClose(std::string reason);
@@ -212,7 +224,7 @@ class Session : public std::enable_shared_from_this<Session> {
   void StartWrite(Lane lane);
   void OnWrite(Lane lane, const boost::system::error_code& ec);
 
-  transport::AnyStream stream_;
+  std::shared_ptr<SessionTransport> transport_;
   // The bulk lane's descriptor of the same socket (SessionOptions::bulk_io), on a strand of that
   // io_context; null without one. Written only by the write that holds writing_.
   std::unique_ptr<boost::asio::ip::tcp::socket> bulk_socket_;
@@ -236,10 +248,9 @@ class Session : public std::enable_shared_from_this<Session> {
   Phase phase_ = Phase::kAwaitingHello;
   std::string close_reason_;
   proto::FrameDecoder decoder_;
-  // Not zero-filled: an idle connection then holds only the pages its reads touched (a thousand
-  // idle connections cost ~68 KiB each with a zeroed array).
+  Status refused_;  // what the transport refused (SessionTransport::ReadDone), answered as a framing error
+  // At most this much of what a refused client sent is read before the close (not to reset it).
   static constexpr std::size_t kReadBufferBytes = 64 * 1024;
-  std::unique_ptr<char[]> read_buffer_ = std::make_unique_for_overwrite<char[]>(kReadBufferBytes);
   bool reading_ = false;
   bool watching_ = false;       // WatchForClose's wait is pending
   bool peer_finished_ = false;  // the client closed its side

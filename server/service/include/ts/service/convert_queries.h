@@ -9,6 +9,7 @@
 
 #include "ts/core/experiment.h"
 #include "ts/core/interpolation.h"
+#include "ts/metrics/snapshot.h"
 #include "ts/service/query_handlers.h"
 #include "ts/status.h"
 #include "tunnelsight.pb.h"
@@ -44,13 +45,10 @@ v1::DoseReply ToDoseReply(const core::DoseAnswer& answer);
 v1::SweepReply ToSweepReply(const core::SweepAnswer& answer);
 v1::SensorSeriesReply ToSensorSeriesReply(const core::Sensor& sensor);
 
-struct ServerStatusFacts {
-  std::string server_version;
-  double uptime_s = 0;
-  int experiments = 0;
-  std::optional<int> connections;
-  std::uint64_t requests_served = 0;
-};
-v1::ServerStatusReply ToServerStatusReply(const ServerStatusFacts& facts);
+// The reply from the snapshot the metrics are made from too (so `tunnelsight status` and the
+// Prometheus text agree); counts beyond the reply's 32-bit fields are clamped.
+v1::ServerStatusReply ToServerStatusReply(const metrics::Snapshot& snapshot);
+// Sets the stream's counters (fields 7-11) of `reply`.
+void SetStreamFacts(const metrics::StreamFacts& facts, v1::ServerStatusReply& reply);
 
 }  // namespace ts::service

@@ -23,6 +23,8 @@
 #include <string>
 
 #include "ts/core/queries.h"
+#include "ts/metrics/registry.h"
+#include "ts/metrics/snapshot.h"
 #include "ts/service/analysis_requests.h"
 #include "ts/service/experiment_cache.h"
 #include "ts/service/field_model_cache.h"
@@ -45,6 +47,9 @@ struct ServiceOptions {
   // The number of open connections for ServerStatusReply; without it the reply leaves it out.
   // Called on a worker thread: must be thread-safe.
   std::function<std::size_t()> connections;
+  // The requests the network layer answered, for ServerStatusReply.requests and the metrics; null:
+  // none are reported.
+  std::shared_ptr<const metrics::Registry> request_metrics;
   // Where uploads are kept until imported: a private directory (mode 0700) made inside this one on
   // the first upload, removed with the service. Empty: the system's temporary directory.
   std::filesystem::path upload_parent;
@@ -96,12 +101,18 @@ class Service {
   bool IsLive(std::string_view name) const;
   // The uploads in progress; nullptr when the upload directory cannot be made. Made on first use.
   UploadStore* uploads();
+  // What ServerStatusReply reports (the stream's counters left at 0), asking no store: the stored
+  // experiments as last counted (at the start, after every write that may change them and at every
+  // list or status request). Fast and thread-safe: Server::MetricsText calls it on network threads.
+  metrics::Snapshot StatusSnapshot() const;
 
  private:
   ::tunnelsight::v1::Envelope Dispatch(const ::tunnelsight::v1::Envelope& request, const RequestContext& context);
   // The queries on one experiment: probe, visibility, dose, sweep and sensor_series.
   ::tunnelsight::v1::Envelope Query(const ::tunnelsight::v1::Envelope& request, const ExperimentCache::Entry& entry);
   ::tunnelsight::v1::Envelope StatusReply();
+  // Lists the store to count its experiments; on failure the count stays as it was.
+  void CountExperiments();
   ::tunnelsight::v1::Envelope MetadataReply(const ExperimentCache::Entry& experiment);
   // The analyses' view of the caches: an experiment's model by name (analysis_requests.h).
   ModelLookup Models();
@@ -114,6 +125,7 @@ class Service {
   std::unique_ptr<LiveBook> live_;
   const std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   std::atomic<std::uint64_t> requests_{0};
+  std::atomic<std::uint64_t> experiments_{0};  // stored, as last counted
 };
 
 }  // namespace ts::service

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -97,11 +98,22 @@ struct OpenOptions {
   std::uint64_t reserve_bytes = 4u << 20;
 };
 
+// The copy Open made of a database of an older schema before migrating it (docs/store.md,
+// "Upgrades").
+struct MigrationBackup {
+  std::filesystem::path file;  // "<db_file>.schema-N.bak" (ts/store/backup.h, MigrationBackupPath)
+  int from_version = 0;        // N: the schema the database held
+  int to_version = 0;          // the schema it was migrated to
+  std::uint64_t bytes = 0;     // the copy's size
+};
+
 class ExperimentStore {
  public:
-  // Opens (creating if missing) the database at `db_file` and migrates it to the newest schema.
-  // Refused, naming the file: an empty existing file (unless options.create_in_empty_file), a
-  // database that is not tunnelsight's, one another exclusive opener holds (options.exclusive).
+  // Opens (creating if missing) the database at `db_file` and migrates it to the newest schema,
+  // after a backup of the file as it was when migrations are pending (migration_backup(); no
+  // migration runs when that backup fails). Refused, naming the file: an empty existing file
+  // (unless options.create_in_empty_file), a database that is not tunnelsight's, one another
+  // exclusive opener holds (options.exclusive).
   static Result<std::unique_ptr<ExperimentStore>> Open(const std::filesystem::path& db_file,
                                                        const OpenOptions& options = {});
 
@@ -147,6 +159,8 @@ class ExperimentStore {
 
   // The schema version after migration (the newest migration's number).
   virtual int schema_version() const = 0;
+  // The backup Open made before migrating this database; none when no migration was pending.
+  virtual const std::optional<MigrationBackup>& migration_backup() const = 0;
 
  protected:
   ExperimentStore() = default;

@@ -15,6 +15,9 @@
 // - An instant at which the model cannot compute (no live temperature sensor) gives all-NaN
 //   values: the field is unknown there.
 // - computed() counts field frames computed (the misses): ServerStatusReply.frames_computed.
+// - lookups() counts field frames asked for: by each Get and Prefetch, and by each TryGet that found
+//   them (one that did not is followed by a Get). Every computation is one of these lookups, so
+//   hits = lookups - computed: ServerStatusReply.frame_cache_lookups.
 //
 // Thread-safety: every method may be called from any thread. `post` must run each task once, on
 // some thread, and may be called with the cache's internal lock released only.
@@ -83,6 +86,7 @@ class FrameCache {
   void Forget(std::string_view name);
 
   std::uint64_t computed() const { return computed_.load(); }
+  std::uint64_t lookups() const { return lookups_.load(); }
   std::size_t bytes() const;
   std::size_t entries() const;
 
@@ -143,6 +147,7 @@ class FrameCache {
   Post post_;
   const std::size_t max_bytes_;
   std::atomic<std::uint64_t> computed_{0};
+  std::atomic<std::uint64_t> lookups_{0};
   mutable ts::Mutex mu_;
   std::map<Key, Slot> slots_ GUARDED_BY(mu_);
   std::list<Key> lru_ GUARDED_BY(mu_);  // ready keys, most recently used first

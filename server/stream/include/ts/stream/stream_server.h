@@ -25,6 +25,7 @@
 #include <memory>
 #include <string>
 
+#include "ts/metrics/snapshot.h"
 #include "ts/net/connection.h"
 #include "ts/service/experiment_cache.h"
 #include "ts/service/field_model_cache.h"
@@ -79,7 +80,9 @@ class StreamServer {
   // copy and is told (SceneExtended). Only posts work: safe to call under the service's locks.
   void LivePublished(const std::string& experiment, const service::LivePublication& publication);
 
-  // The counters of ServerStatusReply.
+  // The counters of ServerStatusReply and the metrics, all at once.
+  metrics::StreamFacts facts() const;
+  // The same, one at a time.
   std::size_t scenes() const;
   std::size_t sessions() const;
   std::uint64_t keyframes_sent() const;

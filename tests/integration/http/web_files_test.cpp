@@ -1,0 +1,117 @@
+// The page's files on --http (GET and HEAD, types by extension, index.html for "/", caching, nothing
+// outside the root) and GET /metrics on --metrics, against the real server on loopback.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "../test_support.h"
+#include "web_client.h"
+
+namespace ts::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+void Write(const fs::path& file, const std::string& text) {
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << text;
+}
+
+std::uint16_t PortOf(const std::string& address) {
+  return static_cast<std::uint16_t>(std::stoi(address.substr(address.rfind(':') + 1)));
+}
+
+class WebFilesTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    Write(root_ / "index.html", "<!doctype html><title>tunnelsight</title>");
+    Write(root_ / "app.js", "console.log('hi');");
+    Write(root_ / "style.css", "body{}");
+    Write(root_ / "assets/viewer.3f9c2a1b.wasm", "\0asm");
+    Write(dir_.path() / "secret.txt", "not for the web");
+    fs::create_symlink(dir_.path() / "secret.txt", root_ / "leak.txt");
+    std::string error;
+    server_ = TestServer::Start(&error, [&](server::ServerConfig& c) {
+      c.http = server::ServerConfig::Endpoint{"127.0.0.1", 0};
+      c.web_root = root_;
+      c.metrics = server::ServerConfig::Endpoint{"127.0.0.1", 0};
+    });
+    ASSERT_TRUE(server_) << error;
+    port_ = PortOf(server_->server().http_address());
+  }
+
+  TempDir dir_{"web"};
+  fs::path root_ = dir_.path() / "web";
+  std::unique_ptr<TestServer> server_;
+  std::uint16_t port_ = 0;
+};
+
+TEST_F(WebFilesTest, RootServesIndexHtmlUncached) {
+  const HttpReply r = HttpRequest(port_, "GET", "/");
+  EXPECT_EQ(r.status, 200);
+  EXPECT_EQ(r.content_type, "text/html; charset=utf-8");
+  EXPECT_EQ(r.cache_control, "no-cache");
+  EXPECT_EQ(r.body, "<!doctype html><title>tunnelsight</title>");
+}
+
+TEST_F(WebFilesTest, TypesFollowTheExtension) {
+  EXPECT_EQ(HttpRequest(port_, "GET", "/app.js").content_type, "text/javascript; charset=utf-8");
+  EXPECT_EQ(HttpRequest(port_, "GET", "/style.css?v=2").content_type, "text/css; charset=utf-8");
+  const HttpReply wasm = HttpRequest(port_, "GET", "/assets/viewer.3f9c2a1b.wasm");
+  EXPECT_EQ(wasm.content_type, "application/wasm");
+  EXPECT_EQ(wasm.cache_control, "public, max-age=31536000, immutable");
+}
+
+TEST_F(WebFilesTest, HeadSaysTheLengthWithoutTheBody) {
+  const HttpReply r = HttpRequest(port_, "HEAD", "/app.js");
+  EXPECT_EQ(r.status, 200);
+  EXPECT_EQ(r.content_length, "18");
+  EXPECT_EQ(r.body, "");
+}
+
+TEST_F(WebFilesTest, MissingFileIs404AndOtherMethods405) {
+  EXPECT_EQ(HttpRequest(port_, "GET", "/nothing.js").status, 404);
+  EXPECT_EQ(HttpRequest(port_, "POST", "/index.html").status, 405);
+}
+
+TEST_F(WebFilesTest, NothingOutsideTheRootIsServed) {
+  EXPECT_EQ(HttpRequest(port_, "GET", "/../secret.txt").status, 403);
+  EXPECT_EQ(HttpRequest(port_, "GET", "/assets/%2e%2e/%2e%2e/secret.txt").status, 403);
+  const HttpReply link = HttpRequest(port_, "GET", "/leak.txt");
+  EXPECT_EQ(link.status, 403);
+  EXPECT_EQ(link.body.find("not for the web"), std::string::npos);
+}
+
+TEST_F(WebFilesTest, MetricsListenerServesPrometheusText) {
+  const HttpReply r = HttpRequest(PortOf(server_->server().metrics_address()), "GET", "/metrics");
+  EXPECT_EQ(r.status, 200);
+  EXPECT_EQ(r.content_type.rfind("text/plain; version=0.0.4", 0), 0u) << r.content_type;
+  EXPECT_NE(r.body.find("tunnelsight_"), std::string::npos);
+  EXPECT_EQ(HttpRequest(PortOf(server_->server().metrics_address()), "GET", "/").status, 404);
+}
+
+TEST(WebRootTest, MissingDefaultRootAnswers404WithAHint) {
+  std::string error;
+  auto server = TestServer::Start(&error, [](server::ServerConfig& c) {
+    c.http = server::ServerConfig::Endpoint{"127.0.0.1", 0};
+  });
+  ASSERT_TRUE(server) << error;
+  const HttpReply r = HttpRequest(PortOf(server->server().http_address()), "GET", "/");
+  EXPECT_EQ(r.status, 404);
+  EXPECT_NE(r.body.find("--web-root"), std::string::npos) << r.body;
+}
+
+TEST(WebRootTest, MissingWebRootGivenIsAStartError) {
+  std::string error;
+  auto server = TestServer::Start(&error, [](server::ServerConfig& c) {
+    c.http = server::ServerConfig::Endpoint{"127.0.0.1", 0};
+    c.web_root = "/nonexistent/tunnelsight-web";
+  });
+  EXPECT_FALSE(server);
+  EXPECT_NE(error.find("--web-root"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace ts::testing
