@@ -18,13 +18,13 @@ install(FILES deploy/tunnelsight-server.service DESTINATION /lib/systemd/system 
 # install under a prefix of one's own sets -DTS_INSTALL_SYSCONFDIR=etc (then PREFIX/etc).
 set(TS_INSTALL_SYSCONFDIR /etc CACHE STRING "where `cmake --install` puts tunnelsight/server.toml")
 install(FILES deploy/server.toml DESTINATION ${TS_INSTALL_SYSCONFDIR}/tunnelsight COMPONENT server)
-install(FILES docs/operations.md docs/metrics.md docs/web.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/../tunnelsight-server
+install(FILES docs/operations.md docs/metrics.md docs/web.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/tunnelsight-server
         COMPONENT server OPTIONAL)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/web/dist/ DESTINATION ${TS_SHARE_DIR}/web COMPONENT server OPTIONAL)
 
 install(DIRECTORY samples/ DESTINATION ${TS_SHARE_DIR}/samples COMPONENT cli)
 install(FILES docs/examples/tunnelsight_client.py DESTINATION ${TS_SHARE_DIR}/python COMPONENT cli)
-install(FILES docs/cli.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/../tunnelsight-cli COMPONENT cli)
+install(FILES docs/cli.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/tunnelsight-cli COMPONENT cli)
 
 set(CPACK_PACKAGE_NAME tunnelsight)
 set(CPACK_PACKAGE_VENDOR "tunnelsight")
