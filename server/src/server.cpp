@@ -18,6 +18,7 @@
 #include "ts/net/asio.h"
 #include "ts/net/connection_registry.h"
 #include "ts/net/listener.h"
+#include "ts/net/request_log.h"
 #include "ts/proto/envelope.h"
 #include "ts/server/limits.h"
 #include "ts/service/experiment_cache.h"
@@ -174,6 +175,12 @@ Result<std::unique_ptr<Server>> Server::Start(ServerConfig config) {
   auto store = store::ExperimentStore::Open(config.db_file, open_options);
   if (!store.ok()) return store.status();  // its message names the file
   impl->store = std::move(store).value();
+  if (const auto& backup = impl->store->migration_backup(); backup && config.session.log) {
+    config.session.log(net::FormatLogEvent(
+        net::LogLevel::kInfo, "database '" + config.db_file.string() + "' was backed up to '" + backup->file.string() +
+                                  "' before its migration from schema " + std::to_string(backup->from_version) +
+                                  " to " + std::to_string(backup->to_version)));
+  }
   service::ServiceOptions service_options;
   service_options.connections = [registry = impl->registry] { return registry->size(); };
   service_options.request_metrics = impl->request_metrics;

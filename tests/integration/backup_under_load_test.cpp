@@ -163,9 +163,9 @@ TEST_F(BackupUnderLoadTest, ACopyTakenDuringStreamsAndAnImportHoldsEveryExperime
     std::lock_guard lock(mu);
     before = committed;
   }
-  const int keyframes_before = keyframes[0] + keyframes[kViewers - 1];
   const auto started = std::chrono::steady_clock::now();
-  const ProgramRun backup = Cli(dir_.path(), {"--db", db().string(), "backup", copy().string()});
+  // The form docs/operations.md gives (--db after the command; before it works as well).
+  const ProgramRun backup = Cli(dir_.path(), {"backup", "--db", db().string(), copy().string()});
   const double backup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const std::size_t at_end = committed_count();
   // Imports and streams go on after it.
@@ -182,8 +182,8 @@ TEST_F(BackupUnderLoadTest, ACopyTakenDuringStreamsAndAnImportHoldsEveryExperime
   EXPECT_GE(committed_count(), at_end + 2) << "the imports stopped";
   for (int i = 0; i < kViewers; ++i) EXPECT_GT(keyframes[i], 0) << "viewer " << i;
   std::cout << "[backup-under-load] " << kViewers << " viewers, " << before.size() << " imports before the backup, "
-            << at_end - before.size() << " during it, backup " << backup_s << " s: " << backup.out;
-  (void)keyframes_before;
+            << at_end - before.size() << " while the CLI ran (" << backup_s
+            << " s):" << backup.out.substr(backup.out.find("': ") + 2);
 
   // The copy: whole, and each experiment committed before the backup with its bundle's values.
   auto store = store::ExperimentStore::Open(copy());

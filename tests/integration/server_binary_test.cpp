@@ -115,6 +115,22 @@ TEST(ServerBinaryTest, ServesFromAConfigFileAndRereadsTheTokensOnSighup) {
   }
 }
 
+TEST(ServerBinaryTest, LogsTheBackupItTakesBeforeMigratingAnOlderDatabase) {
+  TempDir dir("binary-upgrade");
+  const auto db = dir.path() / "old.db";
+  std::filesystem::copy_file(std::filesystem::path(TS_TEST_DATA_DIR) / "db/schema-1.db", db);
+  auto server = StartServer(TS_SERVER_BIN, {"--db", db.string(), "--threads", "2"}, dir.path() / "stderr.txt");
+  ASSERT_TRUE(server.ok()) << server.status().ToString();
+  EXPECT_TRUE(Reads(server->port, "").ok());
+  ASSERT_EQ(*server->process->Terminate(10s), 0);
+  EXPECT_TRUE(std::filesystem::exists(db.string() + ".schema-1.bak"));
+  const std::string log = ReadAll(dir.path() / "stderr.txt");
+  EXPECT_NE(log.find("level=info msg=\"database '" + db.string() + "' was backed up to '" + db.string() +
+                     ".schema-1.bak' before its migration from schema 1 to "),
+            std::string::npos)
+      << log;
+}
+
 TEST(ServerBinaryTest, UnknownFlagPrintsUsageAndExitsTwo) {
   TempDir dir("binary-flags");
   auto server = StartBinary({"--db", "x.db", "--frobnicate"}, dir.path() / "stderr.txt");

@@ -20,14 +20,19 @@ const CommandSpec* FindCommand(std::string_view name) {
   return it == commands.end() ? nullptr : &*it;
 }
 
-// --token is taken before the command and after it, among the command's own options.
+// --token and --db are taken before the command and after it, among the command's own options.
 void DeclareToken(CLI::App& app, Arguments& args) {
   AddOption(app, "--token", "TOKEN", args.token, cmdline::Verbatim(),
             "the access token for --server (default: the TUNNELSIGHT_TOKEN variable)");
 }
 
-void DeclareSource(CLI::App& app, Arguments& args) {
+// --db too: `tunnelsight backup --db FILE OUT` reads as well as `tunnelsight --db FILE backup OUT`.
+void DeclareDb(CLI::App& app, Arguments& args) {
   AddOption(app, "--db", "FILE", args.db, cmdline::Verbatim(), "local mode: this database file (created when missing)");
+}
+
+void DeclareSource(CLI::App& app, Arguments& args) {
+  DeclareDb(app, args);
   AddOption(
       app, "--server", "HOST:PORT",
       [&args](std::string_view text) {
@@ -81,6 +86,7 @@ void DeclareCommand(CLI::App& app, const CommandSpec& c, Arguments& args) {
     }
   }
   DeclareToken(*sub, args);
+  DeclareDb(*sub, args);
 }
 
 void Declare(CLI::App& app, Arguments& args) {
