@@ -339,6 +339,9 @@ TEST_F(SceneStreamTest, AFrameWantedByManyViewersIsComputedOnce) {
     status = Status();
   }
   EXPECT_EQ(status.frames_computed(), 4u);  // the pair and its two neighbours, once for all eight
+  // Every other viewer's keyframes were found in the frame cache: looked up, not computed.
+  EXPECT_GE(status.frame_cache_lookups(), 4u * kViewers);
+  EXPECT_GT(status.frame_cache_bytes(), 0u);
   EXPECT_GE(status.keyframes_sent(), 4u * kViewers);
   EXPECT_EQ(status.scenes(), kViewers);
   EXPECT_EQ(status.connections(), static_cast<int>(kViewers + 1));
