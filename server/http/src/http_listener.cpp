@@ -1,5 +1,7 @@
 #include "ts/http/http_listener.h"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <map>
 #include <string>
@@ -31,13 +33,27 @@ constexpr std::chrono::seconds kRequestTimeout{30};
 constexpr std::chrono::seconds kWriteTimeout{60};
 constexpr std::uint32_t kMaxHeaderBytes = 16 * 1024;
 constexpr std::uint64_t kMaxBodyBytes = 64 * 1024;
-// Files up to this size are sent from memory (one read), larger ones from the file in pieces.
-constexpr std::uint64_t kInMemoryFileBytes = 16 << 20;
 constexpr const char* kServerName = "tunnelsight-server";
 
 std::string_view View(boost::beast::string_view text) { return {text.data(), text.size()}; }
 std::string_view PathOf(boost::beast::string_view target) {
   return View(target).substr(0, View(target).find_first_of("?#"));
+}
+
+// Whether a WebSocket upgrade comes from this server's own page, or from no browser page at all (no
+// Origin): a page of another site that a user has open must not reach the server through the user's
+// browser (cross-site WebSocket hijacking). A proxy must pass Host on (docs/web-serving.md).
+bool SameOrigin(std::string_view origin, std::string_view host) {
+  if (origin.empty()) return true;
+  const std::size_t scheme = origin.find("://");
+  if (scheme == std::string_view::npos) return false;  // "null": a file or a sandboxed page
+  const std::string_view authority = origin.substr(scheme + 3);
+  auto lower = [](std::string_view text) {
+    std::string out(text);
+    std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
+    return out;
+  };
+  return !host.empty() && lower(authority) == lower(host);
 }
 
 bhttp::status StatusOf(const Status& status) {
@@ -95,6 +111,13 @@ void HttpConnection<Stream>::OnRead(const boost::system::error_code& ec) {
   Request& request = parser_->get();
   if (beast::websocket::is_upgrade(request)) {
     if (PathOf(request.target()) == "/ws" && options_->websocket) {
+      if (!SameOrigin(View(request[bhttp::field::origin]), View(request[bhttp::field::host]))) {
+        SendText(bhttp::status::forbidden, &request,
+                 "a WebSocket from another site's page is refused: Origin " +
+                     std::string(View(request[bhttp::field::origin])) + " is not this server (Host " +
+                     std::string(View(request[bhttp::field::host])) + ")");
+        return;
+      }
       Upgrade(parser_->release());
     } else {
       SendText(bhttp::status::not_found, &request,
@@ -165,20 +188,6 @@ void HttpConnection<Stream>::Answer(const Request& request) {
   };
   if (head) {
     bhttp::response<bhttp::empty_body> response{bhttp::status::ok, request.version()};
-    label(response);
-    Send(std::move(response));
-    return;
-  }
-  if (size <= kInMemoryFileBytes) {
-    // Read whole: Beast's file_body writes 4 KiB a call, which costs a page's big bundle ~5x its time.
-    bhttp::response<bhttp::string_body> response{bhttp::status::ok, request.version()};
-    response.body().resize(static_cast<std::size_t>(size));
-    beast::error_code read_ec;
-    const std::size_t n = body.file().read(response.body().data(), response.body().size(), read_ec);
-    if (read_ec || n != response.body().size()) {
-      SendText(bhttp::status::not_found, &request, "cannot read " + std::string(path));
-      return;
-    }
     label(response);
     Send(std::move(response));
     return;

@@ -48,9 +48,9 @@ std::string Config(const fs::path& dir, std::uint16_t port, std::uint16_t upstre
          "  server {\n    listen 127.0.0.1:" + std::to_string(port) + ";\n" + "    location /ws {\n      proxy_pass " +
          to + ";\n      proxy_http_version 1.1;\n" +
          "      proxy_set_header Upgrade $http_upgrade;\n      proxy_set_header Connection $connection_upgrade;\n" +
-         "      proxy_set_header Host $host;\n      proxy_read_timeout 600s;\n      proxy_send_timeout 600s;\n" +
+         "      proxy_set_header Host $http_host;\n      proxy_read_timeout 600s;\n      proxy_send_timeout 600s;\n" +
          "      proxy_buffering off;\n    }\n" + "    location / {\n      proxy_pass " + to +
-         ";\n      proxy_http_version 1.1;\n      proxy_set_header Host $host;\n    }\n  }\n}\n";
+         ";\n      proxy_http_version 1.1;\n      proxy_set_header Host $http_host;\n    }\n  }\n}\n";
 }
 
 class NginxProxyTest : public ::testing::Test {
@@ -98,7 +98,7 @@ TEST_F(NginxProxyTest, PageAndWebSocketThroughTheProxy) {
   const HttpReply page = HttpRequest(port_, "GET", "/");
   EXPECT_EQ(page.status, 200);
   EXPECT_EQ(page.content_type, "text/html; charset=utf-8");
-  WebSocketClient ws(port_);
+  WebSocketClient ws(port_, "", "/ws", "http://127.0.0.1:" + std::to_string(port_));  // as the page would
   ASSERT_TRUE(ws.connected()) << ws.error();
   auto hello = ws.Greet();
   ASSERT_TRUE(hello && hello->has_hello_reply());

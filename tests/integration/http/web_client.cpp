@@ -72,7 +72,7 @@ struct WebSocketClient::Impl {
   }
 };
 
-WebSocketClient::WebSocketClient(std::uint16_t port, std::string ca_file, std::string target)
+WebSocketClient::WebSocketClient(std::uint16_t port, std::string ca_file, std::string target, std::string origin)
     : impl_(std::make_unique<Impl>(!ca_file.empty())) {
   beast::error_code ec;
   if (!ca_file.empty()) impl_->tls.load_verify_file(ca_file, ec);
@@ -85,6 +85,10 @@ WebSocketClient::WebSocketClient(std::uint16_t port, std::string ca_file, std::s
   if (!ec) {
     ec = impl_->Run([&](auto& s, auto done) {
       s.binary(true);
+      if (!origin.empty()) {
+        s.set_option(websocket::stream_base::decorator(
+            [origin](websocket::request_type& request) { request.set(bhttp::field::origin, origin); }));
+      }
       s.async_handshake("127.0.0.1:" + std::to_string(port), target, done);
     });
   }

@@ -18,8 +18,9 @@ namespace v1 = ::tunnelsight::v1;
 class WebSocketClient {
  public:
   // Connects to 127.0.0.1:port and upgrades at `target`; connected() says whether that worked.
-  // `ca_file` set: over TLS (wss), trusting that certificate.
-  explicit WebSocketClient(std::uint16_t port, std::string ca_file = "", std::string target = "/ws");
+  // `ca_file` set: over TLS (wss), trusting that certificate. `origin` set: sent as a browser does.
+  explicit WebSocketClient(std::uint16_t port, std::string ca_file = "", std::string target = "/ws",
+                           std::string origin = "");
   ~WebSocketClient();
   WebSocketClient(const WebSocketClient&) = delete;
   WebSocketClient& operator=(const WebSocketClient&) = delete;

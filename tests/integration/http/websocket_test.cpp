@@ -57,6 +57,16 @@ TEST(WebSocketTest, HelloThenListExperiments) {
   EXPECT_EQ(list->list_experiments_reply().experiments(0).name(), kExperiment);
 }
 
+TEST(WebSocketTest, APageOfAnotherSiteIsRefusedItsOwnPageIsNot) {
+  auto server = WebServer();
+  ASSERT_TRUE(server);
+  const std::uint16_t port = HttpPort(*server);
+  EXPECT_FALSE(WebSocketClient(port, "", "/ws", "http://elsewhere.example").connected());
+  WebSocketClient own(port, "", "/ws", "http://127.0.0.1:" + std::to_string(port));
+  ASSERT_TRUE(own.connected()) << own.error();
+  EXPECT_TRUE(own.Greet());
+}
+
 TEST(WebSocketTest, TokenRefusalIsTheSameErrorAsOverTcp) {
   auto server = WebServer([](server::ServerConfig& c) {
     c.session.authenticate = [](std::string_view token) -> Result<auth::Grant> {

@@ -5,6 +5,8 @@
 // Session on it. With a TLS context the port speaks only HTTPS/WSS; a plain-text request there is
 // answered "400: this server speaks HTTPS".
 //
+// A /ws upgrade from a browser page of another site (an Origin that is not the request's Host) is
+// refused 403: another site's page must not reach the server through a user's browser.
 // Answers: 404 (no such file, or no route), 403 (a path out of the root), 405 (a method other than
 // GET/HEAD, with Allow), 413 (headers over 16 KiB or a body over 64 KiB), 400 (a bad request), 426
 // (/ws without an upgrade), each with a one-line text body. A request must arrive within 30 s
