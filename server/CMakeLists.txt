@@ -10,7 +10,9 @@ target_include_directories(ts_server_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
 target_link_libraries(ts_server_lib
   PUBLIC ts::base ts::cmdline ts::net ts::auth ts::stream ts::work
   PRIVATE ts::http ts::service ts::store ts::proto Boost::headers Threads::Threads tomlplusplus::tomlplusplus ts_warnings)
-target_compile_definitions(ts_server_lib PRIVATE TS_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(ts_server_lib PRIVATE TS_VERSION="${PROJECT_VERSION}"
+                                                  TS_BUILD_DIR="${CMAKE_BINARY_DIR}/"
+                                                  TS_BUILT_WEB_ROOT="${PROJECT_SOURCE_DIR}/web/dist")
 target_compile_features(ts_server_lib PUBLIC cxx_std_20)
 
 add_executable(tunnelsight-server main.cpp)

@@ -1,7 +1,8 @@
 // tunnelsight-server: parses flags (and the --config file), loads the access tokens, starts the
 // wired server (ts/server/server.h), prints "listening on HOST:PORT" on stdout, logs every event to
 // stderr as one line with its level (ts/net/request_log.h), rereads the tokens file on SIGHUP
-// (keeping the old table when the new one is refused), and shuts down cleanly on SIGINT or SIGTERM
+// (keeping the old table when the new one is refused; closing the open connections whose token was
+// withdrawn), and shuts down cleanly on SIGINT or SIGTERM
 // (exit 0). At start it raises the soft open-files limit to the hard one and derives the default
 // connection limit from it; the limits' flags become net::SessionOptions (budgets shared by all). Exit status: 0 after
 // a signal, 1 when the server cannot start (bad database, busy port, a token file that is unreadable, malformed or not
@@ -123,9 +124,11 @@ int Run(int argc, char** argv) {
     return 1;
   }
   std::cout << "listening on " << (*server)->address() << std::endl;
-  // The further listeners, one line each on stderr, in the same words as the contract above.
-  if (!(*server)->http_address().empty()) std::cerr << "http on " << (*server)->http_address() << std::endl;
-  if (!(*server)->metrics_address().empty()) std::cerr << "metrics on " << (*server)->metrics_address() << std::endl;
+  // The further listeners, one log line each, in the same words as the contract above.
+  if (!(*server)->http_address().empty())
+    Log(LogLevel::kInfo, "http on " + (*server)->http_address() + " (the web page, WebSocket clients at /ws)");
+  if (!(*server)->metrics_address().empty())
+    Log(LogLevel::kInfo, "metrics on " + (*server)->metrics_address() + " (GET /metrics)");
   Log(LogLevel::kInfo, "listening on " + (*server)->address() + ", at most " +
                            std::to_string((*server)->max_connections()) + " connections (open-files limit " +
                            std::to_string(open_files) + ")");
@@ -144,8 +147,9 @@ int Run(int argc, char** argv) {
             (flags->tokens_file.empty() ? "; without --tokens nobody can write, and anyone can read" : ""));
   }
 
-  // SIGHUP rereads --tokens: new connections are checked against the new table; a refused file
-  // keeps the old one (and says why). Connections already open keep the role they were granted.
+  // SIGHUP rereads --tokens: new connections are checked against the new table, and open ones again
+  // (a withdrawn token's connection is told so and closed); a refused file keeps the old one (and
+  // says why).
   int received = 0;
   std::function<void()> wait_for_signal = [&] {
     signals.async_wait([&](const boost::system::error_code& ec, int signal) {
@@ -161,8 +165,10 @@ int Run(int argc, char** argv) {
       } else {
         const std::size_t count = TokenCount(*reread);
         access->Replace(std::move(reread).value());
-        Log(LogLevel::kInfo, "SIGHUP: reread " + flags->tokens_file.string() + ": " + std::to_string(count) +
-                                 " tokens; new connections use them");
+        (*server)->ReauthenticateAll();
+        Log(LogLevel::kInfo,
+            "SIGHUP: reread " + flags->tokens_file.string() + ": " + std::to_string(count) +
+                " tokens; new connections use them, and open ones whose token was withdrawn are closed");
       }
       wait_for_signal();
     });

@@ -291,11 +291,17 @@ Status Server::StartWeb() {
     if (!s.config.web_root.empty() && !std::filesystem::is_directory(s.config.web_root, fs_ec)) {
       return Status::NotFound("--web-root: no folder '" + s.config.web_root.string() + "'");
     }
-    // The install's share/tunnelsight/web, beside bin/ (where the package puts the page).
+    // The install's share/tunnelsight/web, beside bin/ (where the package puts the page); a server
+    // run from its build folder, where there is none, serves its source tree's built page.
     const auto exe = std::filesystem::read_symlink("/proc/self/exe", fs_ec);
-    options.static_root = !s.config.web_root.empty()
-                              ? s.config.web_root
-                              : (exe.parent_path() / "../share/tunnelsight/web").lexically_normal();
+    const auto installed = (exe.parent_path() / "../share/tunnelsight/web").lexically_normal();
+    const std::filesystem::path built = TS_BUILT_WEB_ROOT;
+    options.static_root = !s.config.web_root.empty() ? s.config.web_root
+                          : !std::filesystem::is_directory(installed, fs_ec) &&
+                                  exe.filename() == "tunnelsight-server" && exe.string().starts_with(TS_BUILD_DIR) &&
+                                  std::filesystem::is_directory(built, fs_ec)
+                              ? built
+                              : installed;
     options.missing_root_hint = "no web page is installed at '" + options.static_root.string() +
                                 "': install tunnelsight's web files there, or start the server with --web-root DIR";
     options.max_message_bytes = s.config.session.max_message_bytes;
@@ -326,6 +332,8 @@ std::string Server::http_address() const {
 std::string Server::metrics_address() const {
   return impl_->metrics_listener ? HostPort(impl_->metrics_listener->local_endpoint()) : std::string();
 }
+
+void Server::ReauthenticateAll() { impl_->registry->ReauthenticateAll(); }
 
 void Server::Shutdown() {
   Impl& s = *impl_;

@@ -91,6 +91,12 @@ TEST(ServerBinaryTest, ServesFromAConfigFileAndRereadsTheTokensOnSighup) {
   ASSERT_TRUE(server.ok()) << server.status().ToString();
   EXPECT_TRUE(Reads(server->port, "old-token-0123456789abcdef").ok());
   EXPECT_EQ(Reads(server->port, "").code(), StatusCode::kPermissionDenied);
+  // A connection open across the rotation, with the token about to be withdrawn.
+  client::ConnectOptions old_options;
+  old_options.token = "old-token-0123456789abcdef";
+  auto open = client::Client::Connect("127.0.0.1", server->port, old_options);
+  ASSERT_TRUE(open.ok()) << open.status().ToString();
+  ASSERT_TRUE((*open)->ListExperiments().ok());
 
   // A refused file keeps the tokens in force; a good one replaces them for new connections.
   WriteAll(dir.path() / "tokens", "new-token-0123456789abcdef read\n");
@@ -103,6 +109,10 @@ TEST(ServerBinaryTest, ServesFromAConfigFileAndRereadsTheTokensOnSighup) {
   ASSERT_TRUE(WaitForLog(dir.path() / "stderr.txt", "1 tokens; new connections use them"));
   EXPECT_EQ(Reads(server->port, "old-token-0123456789abcdef").code(), StatusCode::kPermissionDenied);
   EXPECT_TRUE(Reads(server->port, "new-token-0123456789abcdef").ok());
+  // The connection opened with the withdrawn token was told and closed.
+  ASSERT_TRUE(
+      WaitForLog(dir.path() / "stderr.txt", "kind=token experiment=- duration_ms=0.0 outcome=permission_denied"));
+  EXPECT_FALSE((*open)->ListExperiments().ok());
 
   const auto code = server->process->Terminate(10s);
   ASSERT_TRUE(code.ok()) << code.status().ToString();

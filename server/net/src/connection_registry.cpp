@@ -23,8 +23,19 @@ std::size_t ConnectionRegistry::size() const {
 }
 
 std::vector<std::shared_ptr<Session>> ConnectionRegistry::Snapshot() {
+  {
+    ts::MutexLock lock(mu_);
+    closed_ = true;
+  }
+  return Live();
+}
+
+void ConnectionRegistry::ReauthenticateAll() {
+  for (const auto& s : Live()) s->Reauthenticate();
+}
+
+std::vector<std::shared_ptr<Session>> ConnectionRegistry::Live() {
   ts::MutexLock lock(mu_);
-  closed_ = true;
   std::vector<std::shared_ptr<Session>> live;
   for (const auto& [key, weak] : sessions_) {
     if (auto s = weak.lock()) live.push_back(std::move(s));

@@ -180,6 +180,30 @@ void Session::Stop() {
   asio::post(executor(), [self = shared_from_this()] { self->CloseNow(); });
 }
 
+void Session::Reauthenticate() {
+  asio::post(executor(), [self = shared_from_this()] {
+    if (self->phase_ != Phase::kReady || !self->options_->authenticate) return;
+    Result<auth::Grant> granted = Status::Internal("the token check failed");
+    try {
+      granted = self->options_->authenticate(self->token_);
+    } catch (const std::exception& e) {
+      granted = Status::Internal(std::string("the token check failed: ") + e.what());
+    }
+    if (granted.ok() && auth::Allows(granted->role, self->role_)) return;
+    const std::string why = granted.ok()
+                                ? "now grants role " + std::string(auth::RoleName(granted->role)) +
+                                      ", less than this connection's " + std::string(auth::RoleName(self->role_))
+                                : "is no longer valid (" + granted.status().message() + ")";
+    self->SendLocal(proto::MakeErrorReply(0,
+                                          Status::PermissionDenied("the server reread its tokens: this connection's "
+                                                                   "token " +
+                                                                   why + "; connect again with a valid one"),
+                                          "token"),
+                    "token", "");
+    self->BeginClose("token withdrawn");
+  });
+}
+
 // A TLS port: a first byte that is not a TLS handshake record (22) comes from a plain-text
 // client, which is told so in plain text; otherwise the TLS handshake, then the protocol.
 void Session::ExpectTls() {
@@ -358,6 +382,8 @@ void Session::Greet(const v1::Envelope& message) {
     context.token_id = granted->token_id;
   }
   unauthenticated_ = context.role == auth::Role::kNone;
+  token_ = message.hello().token();
+  role_ = context.role;
   ready_at_ = Clock::now();
   try {
     handler_ = factory_(context, MakeChannel(shared_from_this()));

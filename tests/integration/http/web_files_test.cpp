@@ -5,8 +5,10 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "../test_support.h"
+#include "ts/testing/child_process.h"
 #include "web_client.h"
 
 namespace ts::testing {
@@ -101,6 +103,29 @@ TEST(WebRootTest, MissingDefaultRootAnswers404WithAHint) {
   const HttpReply r = HttpRequest(PortOf(server->server().http_address()), "GET", "/");
   EXPECT_EQ(r.status, 404);
   EXPECT_NE(r.body.find("--web-root"), std::string::npos) << r.body;
+}
+
+// The "tunnelsight-server --http 127.0.0.1:8080 serves the page": the real binary, run from
+// its build folder (no install beside it), serves the page ts_web built into web/dist.
+TEST(WebRootTest, TheBuiltServerServesTheBuiltPageWithoutAWebRoot) {
+  if (!std::filesystem::exists(std::filesystem::path(TS_WEB_DIST) / "index.html"))
+    GTEST_SKIP() << "no page built (ts_web needs node and npm): " << TS_WEB_DIST;
+  TempDir dir("web-built-root");
+  ASSERT_TRUE(MakeSampleDatabase(dir.path() / "x.db").ok());
+  auto server = StartServer(TS_SERVER_BIN, {"--db", (dir.path() / "x.db").string(), "--http", "127.0.0.1:0"},
+                            dir.path() / "stderr.txt");
+  ASSERT_TRUE(server.ok()) << server.status().ToString();
+  std::string log;
+  for (int i = 0; i < 100 && log.find("http on 127.0.0.1:") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    log = ReadAll(dir.path() / "stderr.txt");
+  }
+  const auto at = log.find("http on 127.0.0.1:");
+  ASSERT_NE(at, std::string::npos) << log;
+  const auto port = static_cast<std::uint16_t>(std::stoi(log.substr(at + 18)));
+  const HttpReply page = HttpRequest(port, "GET", "/");
+  EXPECT_EQ(page.status, 200) << page.body;
+  EXPECT_NE(page.body.find("<html"), std::string::npos) << page.body.substr(0, 200);
 }
 
 TEST(WebRootTest, MissingWebRootGivenIsAStartError) {

@@ -82,6 +82,9 @@ class Server {
   // ServerStatusReply plus the request latency histograms. Asks no store and blocks on nothing long:
   // callable from any thread, network threads included, until Shutdown.
   std::string MetricsText() const;
+  // Every open connection checks its token again (net::Session::Reauthenticate) with the server's
+  // authenticate function, once the tokens it reads have changed (SIGHUP). Any thread.
+  void ReauthenticateAll();
   // Stops as described above and returns when every thread has been joined. Idempotent.
   void Shutdown();
 

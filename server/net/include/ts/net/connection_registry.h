@@ -36,10 +36,15 @@ class ConnectionRegistry {
   void DrainAll();
   // Refuses new sessions, then closes each live one now.
   void StopAll();
+  // Asks each live session to check its token again (Session::Reauthenticate): after the server
+  // reread its tokens file. New sessions are still taken.
+  void ReauthenticateAll();
   // Blocks until no session is tracked or `deadline` passes; whether none is left.
   bool WaitUntilEmpty(std::chrono::steady_clock::time_point deadline);
 
  private:
+  std::vector<std::shared_ptr<Session>> Live() EXCLUDES(mu_);
+  // Refuses new sessions, then Live().
   std::vector<std::shared_ptr<Session>> Snapshot() EXCLUDES(mu_);
 
   mutable ts::Mutex mu_;

@@ -141,6 +141,10 @@ class Session : public std::enable_shared_from_this<Session> {
   void Drain();
   // Closes now; replies still being computed are dropped when they arrive.
   void Stop();
+  // Checks the Hello's token again with SessionOptions::authenticate (the server reread its tokens
+  // file): a token no longer valid, or now granting less than the connection's role, gets an
+  // ErrorReply (PERMISSION_DENIED, field "token") and the close; otherwise nothing changes.
+  void Reauthenticate();
 
   // "127.0.0.1:50312".
   const std::string& peer() const { return peer_; }
@@ -235,6 +239,8 @@ class Session : public std::enable_shared_from_this<Session> {
   std::size_t inbound_charged_ = 0;          // charged to inbound_budget
   std::size_t inbound_peak_ = 0;             // the most the decoder held since it was last renewed
   bool unauthenticated_ = false;             // its Hello got role none
+  std::string token_;                        // its Hello's token, checked again by Reauthenticate
+  auth::Role role_ = auth::Role::kNone;      // what its Hello was granted
   std::chrono::steady_clock::time_point ready_at_;  // when its Hello was answered
   // The last read or write completed (kReady), in steady_clock ticks: written by both lanes.
   std::atomic<std::chrono::steady_clock::rep> last_activity_{0};
