@@ -36,7 +36,12 @@ add_subdirectory(server/metrics)
 add_subdirectory(server/service)
 add_subdirectory(server/work)
 add_subdirectory(server/net)
-add_subdirectory(server/http)
+# The web listeners (--http, --metrics) with Boost.Beast, the heaviest code to compile; the fuzz
+# build leaves them out (deploy/run-fuzz), and the server then refuses those flags.
+option(TS_BUILD_HTTP "Build the web page's and the metrics' listeners (Boost.Beast)" ON)
+if(TS_BUILD_HTTP)
+  add_subdirectory(server/http)
+endif()
 add_subdirectory(server/stream)
 add_subdirectory(server)
 add_subdirectory(server/cli)

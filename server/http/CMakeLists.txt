@@ -3,6 +3,8 @@
 # limits and requests as TCP). Knows the session's transport seam, not the service.
 add_library(ts_http
   src/http_listener.cpp
+  src/http_connection_plain.cpp
+  src/http_connection_tls.cpp
   src/static_files.cpp
 )
 add_library(ts::http ALIAS ts_http)

@@ -11,7 +11,9 @@
 #include <thread>
 #include <vector>
 
+#if TS_BUILD_HTTP
 #include "ts/http/http_listener.h"
+#endif
 #include "ts/metrics/prometheus.h"
 #include "ts/metrics/registry.h"
 #include "ts/mutex.h"
@@ -81,8 +83,10 @@ struct Server::Impl {
   // The sessions' options, shared by TCP and WebSocket sessions; the web and metrics listeners (off
   // when null).
   std::shared_ptr<const net::SessionOptions> session_options;
+#if TS_BUILD_HTTP
   std::shared_ptr<http::HttpListener> http_listener;
   std::shared_ptr<http::HttpListener> metrics_listener;
+#endif
   std::vector<std::thread> io_threads;
   ts::Mutex io_mu;
   ts::CondVar io_done;
@@ -274,10 +278,13 @@ std::string Server::MetricsText() const {
 // --http: the page's files and /ws, whose sessions are the TCP ones (the same options, handler factory
 // and registry, so --max-connections counts both); --metrics: GET /metrics alone.
 Status Server::StartWeb() {
+#if TS_BUILD_HTTP
   Impl& s = *impl_;
   auto open = [&s](const ServerConfig::Endpoint& at, http::HttpOptions options,
                    const char* flag) -> Result<std::shared_ptr<http::HttpListener>> {
     options.log = s.config.session.log;
+    // Page connections are bounded as sessions are, so that idle ones cannot take every descriptor.
+    options.max_connections = s.config.session.max_connections;
     boost::system::error_code ec;
     const asio::ip::address address = asio::ip::make_address(at.host, ec);
     if (ec) return Status::InvalidArgument(std::string(flag) + ": '" + at.host + "' is not an IP address");
@@ -323,14 +330,25 @@ Status Server::StartWeb() {
     s.metrics_listener = std::move(listener).value();
   }
   return Status::Ok();
+#else
+  if (impl_->config.http || impl_->config.metrics)
+    return Status::InvalidArgument("--http and --metrics: this build has no web listeners (TS_BUILD_HTTP=OFF)");
+  return Status::Ok();
+#endif
 }
 
 std::string Server::http_address() const {
-  return impl_->http_listener ? HostPort(impl_->http_listener->local_endpoint()) : std::string();
+#if TS_BUILD_HTTP
+  if (impl_->http_listener) return HostPort(impl_->http_listener->local_endpoint());
+#endif
+  return {};
 }
 
 std::string Server::metrics_address() const {
-  return impl_->metrics_listener ? HostPort(impl_->metrics_listener->local_endpoint()) : std::string();
+#if TS_BUILD_HTTP
+  if (impl_->metrics_listener) return HostPort(impl_->metrics_listener->local_endpoint());
+#endif
+  return {};
 }
 
 void Server::ReauthenticateAll() { impl_->registry->ReauthenticateAll(); }
@@ -341,8 +359,10 @@ void Server::Shutdown() {
   s.shut_down = true;
 
   s.listener->Close();
+#if TS_BUILD_HTTP
   if (s.http_listener) s.http_listener->Close();
   if (s.metrics_listener) s.metrics_listener->Close();
+#endif
   s.registry->DrainAll();
   const bool drained = s.registry->WaitUntilEmpty(Clock::now() + s.config.shutdown_grace);
   if (!drained) s.registry->StopAll();

@@ -21,6 +21,10 @@ class Closable {
   virtual void CloseSoon() = 0;
 };
 
+// Answers a socket beyond HttpOptions::max_connections (503 in plain text, or the close on a TLS
+// port) and closes it; `counted` is released with the socket.
+void RefuseFull(boost::asio::ip::tcp::socket socket, bool tls, std::size_t limit, std::shared_ptr<void> counted);
+
 // Registers `closable` with the listener's set (false: the listener is closed already) and forgets it.
 bool Track(HttpListener::Connections& set, const std::shared_ptr<Closable>& closable);
 void Forget(HttpListener::Connections& set, const Closable* closable);
@@ -29,11 +33,12 @@ template <class Stream>  // boost::beast::tcp_stream, or beast::ssl_stream of on
 class HttpConnection final : public Closable, public std::enable_shared_from_this<HttpConnection<Stream>> {
  public:
   HttpConnection(Stream stream, boost::beast::flat_buffer buffer, std::shared_ptr<const HttpOptions> options,
-                 std::shared_ptr<HttpListener::Connections> connections)
+                 std::shared_ptr<HttpListener::Connections> connections, std::shared_ptr<void> counted)
       : stream_(std::move(stream)),
         buffer_(std::move(buffer)),
         options_(std::move(options)),
-        connections_(std::move(connections)) {}
+        connections_(std::move(connections)),
+        counted_(std::move(counted)) {}
   ~HttpConnection() override { Forget(*connections_, this); }
 
   void Start() {
@@ -61,6 +66,11 @@ class HttpConnection final : public Closable, public std::enable_shared_from_thi
   std::shared_ptr<HttpListener::Connections> connections_;
   std::optional<boost::beast::http::request_parser<boost::beast::http::string_body>> parser_;
   bool upgraded_ = false;
+  std::shared_ptr<void> counted_;  // the socket's place in HttpOptions::max_connections
 };
+
+// Instantiated once each, in http_connection_plain.cpp and http_connection_tls.cpp.
+extern template class HttpConnection<boost::beast::tcp_stream>;
+extern template class HttpConnection<boost::beast::ssl_stream<boost::beast::tcp_stream>>;
 
 }  // namespace ts::http::internal

@@ -6,8 +6,10 @@
 #include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "../test_support.h"
+#include "ts/net/asio.h"
 #include "ts/testing/child_process.h"
 #include "web_client.h"
 
@@ -103,6 +105,35 @@ TEST(WebRootTest, MissingDefaultRootAnswers404WithAHint) {
   const HttpReply r = HttpRequest(PortOf(server->server().http_address()), "GET", "/");
   EXPECT_EQ(r.status, 404);
   EXPECT_NE(r.body.find("--web-root"), std::string::npos) << r.body;
+}
+
+// Idle page connections are bounded by --max-connections: the one beyond is told 503 and closed,
+// and one is served again once another closed.
+TEST(WebRootTest, ConnectionsBeyondTheLimitGet503AndTheRestAreServed) {
+  std::string error;
+  auto server = TestServer::Start(&error, [](server::ServerConfig& c) {
+    c.http = server::ServerConfig::Endpoint{"127.0.0.1", 0};
+    c.session.max_connections = 2;
+  });
+  ASSERT_TRUE(server) << error;
+  const auto port = PortOf(server->server().http_address());
+  boost::asio::io_context io;
+  std::vector<boost::asio::ip::tcp::socket> idle;
+  for (int i = 0; i < 2; ++i) {
+    idle.emplace_back(io);
+    idle.back().connect({boost::asio::ip::make_address("127.0.0.1"), port});
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // both accepted
+  const HttpReply refused = HttpRequest(port, "GET", "/");
+  EXPECT_EQ(refused.status, 503);
+  EXPECT_NE(refused.body.find("--max-connections"), std::string::npos) << refused.body;
+  idle.front().close();
+  HttpReply served;
+  for (int i = 0; i < 50 && served.status != 404; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    served = HttpRequest(port, "GET", "/");
+  }
+  EXPECT_EQ(served.status, 404);  // no page in this test: the answer itself shows it was served
 }
 
 // The "tunnelsight-server --http 127.0.0.1:8080 serves the page": the real binary, run from

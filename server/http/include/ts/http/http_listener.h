@@ -9,8 +9,8 @@
 // refused 403: another site's page must not reach the server through a user's browser.
 // Answers: 404 (no such file, or no route), 403 (a path out of the root), 405 (a method other than
 // GET/HEAD, with Allow), 413 (headers over 16 KiB or a body over 64 KiB), 400 (a bad request), 426
-// (/ws without an upgrade), each with a one-line text body. A request must arrive within 30 s
-// (keep-alive connections idle longer are closed).
+// (/ws without an upgrade), 503 (more than max_connections open), each with a one-line text body. A request must arrive
+// within 30 s (keep-alive connections idle longer are closed).
 //
 // Thread-safety: Open, Start and Close may be called from any thread; each connection runs on a
 // strand of its own; the callbacks (routes, websocket) are called on those strands, concurrently for
@@ -54,6 +54,11 @@ struct HttpOptions {
   std::shared_ptr<boost::asio::ssl::context> tls;
   // Told of accept failures (at most a line a second); may be empty.
   net::LogSink log;
+  // HTTP connections (TLS handshakes included) open at once, at most; 0: no limit. Beyond it a
+  // plain-text client gets "503 too many connections" and the close, a TLS one the close, so that a
+  // flood of idle page connections cannot take the descriptors the server's clients need. (An
+  // upgraded WebSocket counts with the server's sessions instead, under --max-connections.)
+  std::size_t max_connections = 0;
 };
 
 class HttpListener {
