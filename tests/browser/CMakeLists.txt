@@ -19,7 +19,7 @@ if(TS_NODE AND TS_NPM)
   file(GLOB TS_WEB_SOURCES CONFIGURE_DEPENDS ${TS_WEB_DIR}/src/*)
   add_custom_command(
     OUTPUT ${TS_WEB_DIR}/dist/index.html
-    COMMAND ${TS_NODE} build.mjs
+    COMMAND ${TS_NPM} run build
     WORKING_DIRECTORY ${TS_WEB_DIR}
     DEPENDS ${TS_WEB_DIR}/node_modules/.package-lock.json ${TS_WEB_DIR}/build.mjs ${TS_WEB_SOURCES}
             ${PROJECT_SOURCE_DIR}/proto/tunnelsight.proto

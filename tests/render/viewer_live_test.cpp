@@ -372,6 +372,9 @@ TEST_F(ViewerLiveTest, ASharedSessionRidesTheEdgeForEveryMember) {
   for (auto* stream : {lead->get(), member->get()}) {
     ASSERT_TRUE(Eventually([&] { return stream->TimeNow() == readings_->times_s[14]; }, 30s))
         << stream->TimeNow() << " " << log.str();
+    // A member's clock reaches the edge through the session's state, which may come before its own
+    // scene's SceneExtended with the new keyframe times (seen once under a full -j2 CI run).
+    EXPECT_TRUE(Eventually([&] { return stream->keyframe_times_s() == Times(0, 15); }, 30s));
     EXPECT_EQ(stream->keyframe_times_s(), Times(0, 15));
     EXPECT_TRUE(Eventually([&] { return stream->PairAt(readings_->times_s[14]).has_value(); }, 30s));
   }
