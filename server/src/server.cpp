@@ -49,6 +49,21 @@ std::string HostPort(const asio::ip::tcp::endpoint& ep) {
   return (ep.address().is_v6() ? "[" + host + "]" : host) + ":" + std::to_string(ep.port());
 }
 
+#if TS_BUILD_HTTP
+// The install's share/tunnelsight/web, beside bin/ (where the package puts the page); a
+// tunnelsight-server run from its build folder, where nothing is installed, serves its source
+// tree's built page.
+std::filesystem::path DefaultWebRoot() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const auto installed = (exe.parent_path() / "../share/tunnelsight/web").lexically_normal();
+  if (std::filesystem::is_directory(installed, ec)) return installed;
+  const std::filesystem::path built = TS_BUILT_WEB_ROOT;
+  const bool in_build_folder = exe.filename() == "tunnelsight-server" && exe.string().starts_with(TS_BUILD_DIR);
+  return in_build_folder && std::filesystem::is_directory(built, ec) ? built : installed;
+}
+#endif
+
 int WorkerCount(int asked) {
   if (asked > 0) return asked;
   return std::max(2, static_cast<int>(std::thread::hardware_concurrency()));
@@ -80,8 +95,8 @@ struct Server::Impl {
   std::unique_ptr<work::FairScheduler> request_workers;
   std::unique_ptr<asio::thread_pool> stream_workers;
   std::shared_ptr<net::Listener> listener;
-  // The sessions' options, shared by TCP and WebSocket sessions; the web and metrics listeners (off
-  // when null).
+  // The sessions' options, shared by TCP and WebSocket sessions; the web and metrics listeners (null
+  // when off).
   std::shared_ptr<const net::SessionOptions> session_options;
 #if TS_BUILD_HTTP
   std::shared_ptr<http::HttpListener> http_listener;
@@ -298,17 +313,7 @@ Status Server::StartWeb() {
     if (!s.config.web_root.empty() && !std::filesystem::is_directory(s.config.web_root, fs_ec)) {
       return Status::NotFound("--web-root: no folder '" + s.config.web_root.string() + "'");
     }
-    // The install's share/tunnelsight/web, beside bin/ (where the package puts the page); a server
-    // run from its build folder, where there is none, serves its source tree's built page.
-    const auto exe = std::filesystem::read_symlink("/proc/self/exe", fs_ec);
-    const auto installed = (exe.parent_path() / "../share/tunnelsight/web").lexically_normal();
-    const std::filesystem::path built = TS_BUILT_WEB_ROOT;
-    options.static_root = !s.config.web_root.empty() ? s.config.web_root
-                          : !std::filesystem::is_directory(installed, fs_ec) &&
-                                  exe.filename() == "tunnelsight-server" && exe.string().starts_with(TS_BUILD_DIR) &&
-                                  std::filesystem::is_directory(built, fs_ec)
-                              ? built
-                              : installed;
+    options.static_root = s.config.web_root.empty() ? DefaultWebRoot() : s.config.web_root;
     options.missing_root_hint = "no web page is installed at '" + options.static_root.string() +
                                 "': install tunnelsight's web files there, or start the server with --web-root DIR";
     options.max_message_bytes = s.config.session.max_message_bytes;
