@@ -56,7 +56,7 @@ std::string HostPort(const asio::ip::tcp::endpoint& ep) {
 std::filesystem::path DefaultWebRoot() {
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  const auto installed = (exe.parent_path() / "../share/tunnelsight/web").lexically_normal();
+  auto installed = (exe.parent_path() / "../share/tunnelsight/web").lexically_normal();
   if (std::filesystem::is_directory(installed, ec)) return installed;
   const std::filesystem::path built = TS_BUILT_WEB_ROOT;
   const bool in_build_folder = exe.filename() == "tunnelsight-server" && exe.string().starts_with(TS_BUILD_DIR);
